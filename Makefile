@@ -1,0 +1,32 @@
+# avdtc — developer entry points. `make demo` and `make test` create .venv on first use.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test bench clean venv
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+test: $(STAMP)
+	MUJOCO_GL=egl $(BIN)/python -m pytest
+
+demo: $(STAMP)
+	mkdir -p examples/out
+	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit dsl -o examples/out/living_room.scene --force
+	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit usda,png -o examples/out/living_room
+	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit dsl -o examples/out/outdoor.scene --force
+	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit usda,png -o examples/out/outdoor
+	@echo "wrote examples/out/living_room.{scene,usda,png} and examples/out/outdoor.{scene,usda,png}"
+
+bench: $(STAMP)
+	for b in bench/*.py; do $(BIN)/python $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) build *.egg-info examples/out

@@ -1,0 +1,57 @@
+"""Stage catalog: the value types of object kinds and of the model resolved for one object."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Callable
+
+if TYPE_CHECKING:  # trimesh is heavy; the catalog imports it only when meshes are built
+    import trimesh
+
+
+@dataclass(frozen=True)
+class Part:
+    """A visual part in the model's local frame: metres, Z up, origin at the bottom centre,
+    front facing −Y (DESIGN §2)."""
+
+    name: str
+    mesh: "trimesh.Trimesh"
+    color: tuple[float, float, float]  # linear RGB in 0..1
+
+
+@dataclass(frozen=True)
+class Kind:
+    """One catalog entry: what a noun becomes."""
+
+    name: str
+    dims: tuple[float, float, float]  # typical width (x), depth (y), height (z) in metres
+    synonyms: tuple[str, ...] = ()
+    category: str = "misc"
+    container: bool = False  # open top, things go "in" it
+    surface: bool = False  # has a top that holds things ("on")
+    surface_height: float | None = None  # height of the holding surface as a fraction of dims[2] (a chair seat: 0.5)
+    inner_floor: float = 0.0  # container inner bottom as a fraction of dims[2]
+    hangs: bool = False  # lamps, pictures: static when above something
+    flat: bool = False  # carpets and rugs: lie flat, others stand on them
+    rolls: bool = False  # round objects: rolling friction in physics
+    density: float = 500.0  # kg/m³ of the solid material (the mesh volume times this is the mass)
+    friction: float = 0.6
+    material: str = "plastic"
+    color: tuple[float, float, float] = (0.7, 0.7, 0.7)
+    size_source: str = ""  # where the typical size comes from
+
+
+@dataclass(frozen=True)
+class ObjectModel:
+    """The model of one IR object after the catalog resolved noun and attributes."""
+
+    kind: Kind
+    dims: tuple[float, float, float]  # actual size after size words / explicit dimensions
+    parts: tuple[Part, ...]  # visual meshes, local frame
+    collision: tuple["trimesh.Trimesh", ...]  # convex pieces, local frame (containers stay hollow)
+    color: tuple[float, float, float]
+    material: str
+    friction: float
+    mass: float  # kg
+    placeholder: bool = False  # an unknown noun shown as a labelled box
+    how: str = "exact"  # exact | synonym | hypernym | asset | placeholder

@@ -1,0 +1,19 @@
+"""Compile options: one frozen value passed explicitly from the CLI through every stage."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Options:
+    seed: int | None = None  # --seed; else the scene's seed setting; else 0 (DESIGN §2)
+    physics: bool = True  # --no-physics emits the unsettled layout
+    image_size: tuple[int, int] = (1280, 720)  # --size WxH for the PNG preview
+    assets: tuple[str, ...] = ()  # --assets DIR (repeatable), relative to the working directory
+    werror: bool = False
+
+    def seed_for(self, scene_seed: int | None) -> int:
+        if self.seed is not None:
+            return self.seed
+        return 0 if scene_seed is None else scene_seed

@@ -1,0 +1,115 @@
+"""The one place where the stages are chained (DESIGN §1).
+
+    English .txt ──extract──▶ SceneIR ──format──▶ .scene text
+    .scene text ──parse──▶ SceneIR ──check──▶ ──resolve──▶ SceneGraph ──lay_out──▶ Layout
+                ──settle──▶ Layout ──export──▶ usda | usdc | usdz | glb | mjcf | png | json
+
+Each stage is a plain function from one typed value to the next, handed the diagnostics sink
+explicitly; heavy dependencies (spaCy, trimesh, MuJoCo, usd-core) are imported inside the stage
+that needs them, so `avdtc fmt` and `avdtc check` stay light.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass, field
+
+from . import __version__
+from .diagnostics import CompileError, Sink, Source
+from .ir import SceneIR
+from .options import Options
+from .relations import Registry, load_registry
+
+SCENE_FORMATS = ("dsl", "json")
+STAGE_FORMATS = ("usda", "usdc", "usdz", "glb", "mjcf", "png")
+ALL_FORMATS = SCENE_FORMATS + STAGE_FORMATS
+EXTENSIONS = {"dsl": ".scene", "json": ".json", "usda": ".usda", "usdc": ".usdc", "usdz": ".usdz",
+              "glb": ".glb", "mjcf": ".xml", "png": ".png"}
+
+
+@dataclass
+class Context:
+    """What one compile carries besides the values: options, registry, timings."""
+
+    options: Options = field(default_factory=Options)
+    registry: Registry = field(default_factory=load_registry)
+    timings: dict[str, float] = field(default_factory=dict)
+
+    def timed(self, stage: str, fn, *args, **kwargs):
+        t0 = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
+
+
+def input_hash(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
+    """Front half: English or `.scene` text → checked SceneIR. Raises CompileError on errors."""
+    if language == "text":
+        from .nlp import extract
+
+        ir = ctx.timed("extract", extract, source, sink, ctx.registry)
+    else:
+        from .dsl import parse
+
+        ir = ctx.timed("parse", parse, source, sink, ctx.registry)
+    from .dsl import check
+
+    ctx.timed("check", check, ir, sink, ctx.registry)
+    if sink.has_errors():
+        raise CompileError()
+    return ir
+
+
+def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
+    """Back half up to the stage: SceneIR → SceneGraph → Layout → settled Layout."""
+    from .catalog import load_catalog
+    from .layout import lay_out
+    from .resolve import resolve
+
+    graph = ctx.timed("resolve", resolve, ir, sink, ctx.registry)
+    if sink.has_errors():
+        raise CompileError()
+    catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink)
+    seed = ctx.options.seed_for(ir.settings.seed)
+    layout = ctx.timed("layout", lay_out, graph, catalog, seed, sink, ctx.registry)
+    if ctx.options.physics:
+        from .physics import settle
+
+        layout = ctx.timed("settle", settle, layout, sink)
+    if sink.has_errors():
+        raise CompileError()
+    return layout
+
+
+def provenance(source: Source, seed: int) -> dict[str, str | int]:
+    return {"generator": f"avdtc {__version__}", "seed": seed, "input": source.name,
+            "input_sha256": input_hash(source.text)}
+
+
+def compile_source(source: Source, language: str, formats: list[str], sink: Sink, ctx: Context) -> dict[str, bytes]:
+    """Compile one input to every requested format; returns format → bytes (nothing is written)."""
+    ir = to_ir(source, language, sink, ctx)
+    out: dict[str, bytes] = {}
+    if "dsl" in formats:
+        from .dsl import format as format_scene
+
+        out["dsl"] = format_scene(ir).encode("utf-8")
+    if "json" in formats:
+        import json
+
+        out["json"] = (json.dumps(ir.to_json_dict(), indent=2, ensure_ascii=False) + "\n").encode("utf-8")
+    stage_formats = [f for f in formats if f in STAGE_FORMATS]
+    if stage_formats:
+        from .export import export
+
+        layout = to_layout(ir, sink, ctx)
+        prov = provenance(source, layout.seed)
+        for fmt in stage_formats:
+            out[fmt] = ctx.timed(f"export {fmt}", export, fmt, layout, prov, ctx.options)
+    return out

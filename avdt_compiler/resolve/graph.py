@@ -1,0 +1,47 @@
+"""Stage resolve: the SceneGraph value — instances, dependent → supporter edges, roots, components."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..ir import Attributes, Settings, Span
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One instance of an IR object (`apple x2` gives apple#1 and apple#2)."""
+
+    key: str  # stable, unique: "<object id>#<instance>", e.g. "apple#2"
+    object_id: str
+    noun: str
+    instance: int  # 1-based
+    attributes: Attributes
+    at: tuple[float, float, float] | None = None
+    yaw: float | None = None  # degrees
+    source: Span | None = None
+    sentence: str | None = None  # the English sentence (or .scene line) it came from
+
+
+@dataclass(frozen=True)
+class Edge:
+    """`dependent` (an instance key) stands in `relation` to `supporters` (instance keys)."""
+
+    dependent: str
+    relation: str
+    supporters: tuple[str, ...]
+    source: Span | None = None
+
+
+@dataclass
+class SceneGraph:
+    instances: dict[str, Instance]  # in declaration order
+    edges: list[Edge]
+    settings: Settings
+    roots: list[str] = field(default_factory=list)  # instances with no support/side edge of their own
+    components: list[list[str]] = field(default_factory=list)  # weakly connected, in declaration order
+
+    def edges_of(self, key: str) -> list[Edge]:
+        return [e for e in self.edges if e.dependent == key]
+
+    def dependents_of(self, key: str) -> list[Edge]:
+        return [e for e in self.edges if key in e.supporters]

@@ -1,0 +1,17 @@
+"""Relation `behind` (stage: relation library): the dependent is on the far side (+Y) of the supporter from the viewer."""
+
+from avdt_compiler.relations import RelationSpec
+
+PHRASES = (
+    "behind", "at the back of", "in back of", "on the back side of", "at the rear of", "in the rear of",
+    "to the rear of", "on the far side of", "back of",
+)
+
+RELATION = RelationSpec(
+    name="behind",
+    phrases=PHRASES,
+    arity=1,
+    support=False,
+    doc="the dependent is on the far side (+Y) of the supporter from the viewer.",
+    module=__name__,
+)

@@ -1,0 +1,17 @@
+"""Relation `beside` (stage: relation library): the dependent is on a random free side of the supporter (paper Table 2)."""
+
+from avdt_compiler.relations import RelationSpec
+
+PHRASES = (
+    "beside", "next to", "near", "by", "nearby", "close to", "alongside", "alongside of",
+    "adjacent to", "at the side of", "by the side of", "on the side of", "near to",
+)
+
+RELATION = RelationSpec(
+    name="beside",
+    phrases=PHRASES,
+    arity=1,
+    support=False,
+    doc="the dependent is on a random free side of the supporter (paper Table 2).",
+    module=__name__,
+)
