@@ -16,8 +16,9 @@ DEFAULT_DISTANCE = 1.7  # c_d of the paper's distance heuristic
 DEFAULT_JITTER_DEG = 15.0  # c_r of the paper's rotation heuristic (Fig. 9)
 MAX_COUNT = 10000
 
-# Fields that locate a node in its source; they never take part in equality.
-_LOCATION_FIELDS = frozenset({"source", "id_span", "noun_span", "count_span"})
+# Fields that locate a node in its source, or only lay it out there (a blank line above it);
+# they never take part in equality.
+_LOCATION_FIELDS = frozenset({"source", "id_span", "noun_span", "count_span", "blank_before"})
 
 
 class Span(BaseModel):
@@ -80,7 +81,9 @@ class SceneObject(Node):
     comments_before: list[str] = Field(default_factory=list)  # full-line comments above it
     source: Span | None = None
     id_span: Span | None = None
+    noun_span: Span | None = None  # the written noun (`: noun`), or None when implied by the id
     count_span: Span | None = None
+    blank_before: bool = False  # a blank line separates it from the line above; `fmt` keeps it
 
 
 class Relation(Node):
