@@ -1,0 +1,104 @@
+"""Stage export: the numeric side of the USD writer — rounded mesh arrays, crease normals, world
+bounds and the framing of the preview camera (numpy only, no usd-core)."""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import trimesh
+
+    from ..layout.model import Layout, Placed
+
+# Micrometres: far below anything a viewer or the geometry checks can see, far above the last-digit
+# differences between CPUs, so golden files and byte-identical runs survive a change of machine.
+DECIMALS = 6
+NORMAL_DECIMALS = 4
+CREASE_DEG = 40.0  # edges sharper than this stay hard (a box's corners); softer ones are smoothed
+
+# The preview camera: a 35 mm lens on a 16:9 full-frame-width back, as a photographer of a room would use.
+FOCAL_MM = 35.0
+APERTURE_MM = (36.0, 20.25)
+ELEVATION_DEG = 25.0  # raised above the scene, looking slightly down
+MARGIN = 1.15  # room around the scene's bounding sphere
+
+
+def rounded(values, decimals: int = DECIMALS) -> np.ndarray:
+    """`values` rounded to `decimals` places, with −0.0 turned into 0.0 so it prints as 0."""
+    return np.round(np.asarray(values, dtype=float), decimals) + 0.0
+
+
+def quat_matrix(q: tuple[float, float, float, float]) -> np.ndarray:
+    """Rotation matrix (column-vector convention) of the quaternion (w, x, y, z); normalised first."""
+    w, x, y, z = np.asarray(q, dtype=float) / (np.linalg.norm(q) or 1.0)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def pose(placed: "Placed") -> tuple[np.ndarray, np.ndarray]:
+    """The rounded translation and unit quaternion (w, x, y, z) the stage will carry for `placed`."""
+    q = np.asarray(placed.rotation, dtype=float)
+    q = q / (np.linalg.norm(q) or 1.0)
+    if q[0] < 0:  # q and −q are the same rotation: keep one sign so the output is stable
+        q = -q
+    return rounded(placed.position), rounded(q, 8)
+
+
+def world_points(placed: "Placed") -> np.ndarray:
+    """The visual vertices of `placed` in world space, computed from the rounded values the stage holds."""
+    t, q = pose(placed)
+    pts = [rounded(part.mesh.vertices) for part in placed.model.parts]
+    if not pts:
+        return np.zeros((0, 3))
+    return np.vstack(pts) @ quat_matrix(q).T + t
+
+
+def scene_bounds(layout: "Layout") -> tuple[np.ndarray, np.ndarray]:
+    """World box (lo, hi) of every visual mesh; a 1 m cube on the origin for an empty scene."""
+    pts = [world_points(p) for p in layout.placed]
+    pts = [p for p in pts if len(p)]
+    if not pts:
+        return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
+    allp = np.vstack(pts)
+    return allp.min(0), allp.max(0)
+
+
+def camera_framing(lo: np.ndarray, hi: np.ndarray) -> dict:
+    """Eye, target and clipping range of a camera at −Y (the viewer's side), raised ELEVATION_DEG,
+    far enough that the scene's bounding sphere fits the narrower field of view."""
+    centre = (lo + hi) / 2
+    radius = max(float(np.linalg.norm(hi - lo)) / 2, 0.25)
+    half_fov = math.atan(min(APERTURE_MM) / 2 / FOCAL_MM)
+    dist = MARGIN * radius / math.sin(half_fov)
+    elev = math.radians(ELEVATION_DEG)
+    eye = centre + dist * np.array([0.0, -math.cos(elev), math.sin(elev)])
+    near = max(0.01, (dist - radius) * 0.1)
+    far = dist + 4 * radius + 10.0  # the ground reaches beyond the objects
+    return {"eye": rounded(eye, 4), "target": rounded(centre, 4), "clip": (round(near, 4), round(far, 2))}
+
+
+def corner_normals(mesh: "trimesh.Trimesh", crease_deg: float = CREASE_DEG) -> np.ndarray:
+    """Face-varying normals (one per face corner, in face order): each corner averages the normals of
+    the faces around its vertex that meet its own face at less than `crease_deg`, weighted by area.
+    Shared-vertex boxes from trimesh would look like blobs with plain vertex normals, and cylinders
+    faceted with face normals; this keeps both right."""
+    faces = np.asarray(mesh.faces)
+    fn = np.asarray(mesh.face_normals, dtype=float)
+    area = np.asarray(mesh.area_faces, dtype=float)
+    own = np.repeat(np.arange(len(faces)), 3)
+    nb = np.asarray(mesh.vertex_faces)[faces.ravel()]  # (3F, K), padded with −1
+    valid = nb >= 0
+    nbi = np.where(valid, nb, 0)
+    nbn = fn[nbi]
+    close = np.einsum("ckj,cj->ck", nbn, fn[own]) >= math.cos(math.radians(crease_deg))
+    weight = np.where(valid & close, area[nbi], 0.0)
+    n = np.einsum("ck,ckj->cj", weight, nbn)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = np.where(length > 1e-12, n / np.maximum(length, 1e-12), fn[own])
+    return rounded(n, NORMAL_DECIMALS)
