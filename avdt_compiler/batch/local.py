@@ -1,0 +1,125 @@
+"""Batch stage, step 3 (local): run the jobs on a pool of worker processes on this machine.
+
+Workers start with 'forkserver' (or 'spawn' where there is none), never 'fork': a fork of a
+driver that has loaded spaCy, MuJoCo or usd-core threads is not safe. Each worker builds its
+Context and loads spaCy once (`work.init_worker`). A worker that dies (a segfault in a native
+library, the kernel's out-of-memory killer) breaks the whole pool and every file then in flight;
+those files are re-run one at a time in a fresh single-worker pool, so only the file that kills
+its worker again is recorded as crashed and all the others get their real results.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+
+from .work import Job, Result, Settings, compile_job, failed, init_worker, ready
+
+CRASHED = "the worker process died while compiling this file (a crash in a native library, or killed, e.g. out of memory)"
+
+
+def start_method() -> str:
+    return "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+
+
+class LocalExecutor:
+    """`map(jobs)` yields one Result per job, in completion order, whatever happens to a worker."""
+
+    name = "local"
+
+    def __init__(self, settings: Settings, jobs: int, warm_nlp: bool,
+                 task: Callable[[Job, Settings], Result] = compile_job) -> None:
+        self.settings, self.jobs, self.warm_nlp, self.task = settings, max(1, jobs), warm_nlp, task
+        self.startup_seconds = 0.0
+        self._pool: ProcessPoolExecutor | None = None
+
+    def __enter__(self) -> LocalExecutor:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._close()
+
+    def _new_pool(self, workers: int) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method()),
+                                   initializer=init_worker, initargs=(self.settings, self.warm_nlp))
+
+    def start(self) -> None:
+        """Start every worker and wait for its initializer, so start-up is measured apart from work."""
+        t0 = time.perf_counter()
+        self._pool = self._new_pool(self.jobs)
+        # the pool spawns a worker per submission while none is idle; a worker that is ready
+        # first may answer several of these no-op tasks, so ask until every worker has answered
+        pids: set[int] = set()
+        while len(pids) < self.jobs and time.perf_counter() - t0 < 120:
+            pids |= {f.result() for f in [self._pool.submit(ready) for _ in range(self.jobs - len(pids))]}
+        self.startup_seconds = time.perf_counter() - t0
+
+    def map(self, jobs: Iterable[Job]) -> Iterator[Result]:
+        if self._pool is None:
+            self.start()
+        pending = iter(jobs)
+        window = 2 * self.jobs  # enough queued to keep every worker busy, few bytes held in memory
+        inflight: dict = {}
+        while True:
+            for job in _take(pending, window - len(inflight)):
+                inflight[self._pool.submit(self.task, job, self.settings)] = job
+            if not inflight:
+                return
+            done, _ = wait(inflight, return_when=FIRST_COMPLETED)
+            broken = False
+            for fut in done:
+                job = inflight.pop(fut)
+                try:
+                    yield fut.result()
+                except BrokenProcessPool:
+                    broken = True
+                    inflight[fut] = job  # a suspect, like every file still in flight
+                except Exception as exc:  # e.g. a job that cannot be pickled
+                    yield failed(job, f"internal error: {type(exc).__name__}: {exc}")
+            if broken:
+                suspects = []
+                wait(inflight)  # a broken pool fails every remaining future promptly
+                for fut, job in inflight.items():
+                    exc = fut.exception()
+                    if exc is None:  # finished before the pool broke: keep its result
+                        yield fut.result()
+                    elif isinstance(exc, BrokenProcessPool):
+                        suspects.append(job)
+                    else:
+                        yield failed(job, f"internal error: {type(exc).__name__}: {exc}")
+                inflight.clear()
+                self._close()
+                yield from self._isolate(suspects)
+                self._pool = self._new_pool(self.jobs)
+
+    def _isolate(self, suspects: list[Job]) -> Iterator[Result]:
+        pool = None
+        for job in suspects:
+            pool = pool or self._new_pool(1)
+            try:
+                result = pool.submit(self.task, job, self.settings).result()
+            except BrokenProcessPool:
+                result = failed(job, CRASHED)
+                pool.shutdown(wait=True, cancel_futures=True)
+                pool = None
+            yield result
+        if pool is not None:
+            pool.shutdown(wait=True)
+
+    def _close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+
+def _take(it: Iterator[Job], n: int) -> list[Job]:
+    out = []
+    for _ in range(max(0, n)):
+        job = next(it, None)
+        if job is None:
+            break
+        out.append(job)
+    return out

@@ -1,0 +1,93 @@
+"""Batch stage, step 3 (Ray): run the jobs as Ray tasks, on a cluster or on a local Ray instance.
+
+One task per file runs the same `work.compile_job` as a local worker; it gets the input's bytes
+and returns the outputs' bytes, so the driver writes everything and the cluster's nodes need no
+disk shared with it (they need avdt-compiler installed, like any Ray dependency). Ray reuses its
+worker processes, so each one builds its Context and loads spaCy once, on its first file. A task
+whose worker or node dies is retried once by Ray, then recorded as failed; the batch goes on.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Iterator
+
+from .work import Job, Result, Settings, compile_job, failed
+
+INSTALL_HINT = "--executor ray needs Ray: pip install 'avdt-compiler[ray]'"
+
+
+class RayUnavailable(Exception):
+    """Ray is not installed or the cluster cannot be reached; the message says which."""
+
+
+def import_ray():
+    try:
+        import ray
+    except ImportError:
+        raise RayUnavailable(INSTALL_HINT) from None
+    return ray
+
+
+class RayExecutor:
+    """`map(jobs)` yields one Result per job as tasks finish; Ray is started here unless already up."""
+
+    name = "ray"
+
+    def __init__(self, settings: Settings, address: str | None, jobs: int | None) -> None:
+        self.settings, self.address, self.jobs = settings, address, jobs
+        self.ray = import_ray()
+        self.startup_seconds = 0.0
+        self._owned = False  # shut Ray down at the end only if this executor started it
+
+    def __enter__(self) -> RayExecutor:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._owned:
+            self.ray.shutdown()
+            self._owned = False
+
+    def start(self) -> None:
+        t0 = time.perf_counter()
+        if not self.ray.is_initialized():
+            self._init()
+            self._owned = True
+        self.startup_seconds = time.perf_counter() - t0
+
+    def _init(self) -> None:
+        ray = self.ray
+        try:
+            if self.address:
+                ray.init(address=self.address, log_to_driver=False)
+            else:  # a private local instance: no dashboard, workers' output not echoed here
+                ray.init(num_cpus=self.jobs, include_dashboard=False, log_to_driver=False)
+        except Exception as exc:  # ConnectionError, a timeout, a bad address: say where and why
+            where = f"the Ray cluster at {self.address}" if self.address else "a local Ray instance"
+            raise RayUnavailable(f"cannot start or reach {where}: {type(exc).__name__}: {exc}") from None
+
+    def map(self, jobs: Iterable[Job]) -> Iterator[Result]:
+        ray = self.ray
+        if not ray.is_initialized():
+            self.start()
+        task = ray.remote(num_cpus=1, max_retries=1)(compile_job)
+        settings = ray.put(self.settings)
+        # a bounded window keeps the driver's memory and Ray's bookkeeping flat for huge batches
+        window = max(8, 2 * int(ray.cluster_resources().get("CPU", 1)))
+        pending = iter(jobs)
+        inflight: dict = {}
+        while True:
+            while len(inflight) < window and (job := next(pending, None)) is not None:
+                inflight[task.remote(job, settings)] = job
+            if not inflight:
+                return
+            done, _ = ray.wait(list(inflight), num_returns=1)
+            for ref in done:
+                yield self._result(ref, inflight.pop(ref))
+
+    def _result(self, ref, job: Job) -> Result:
+        try:
+            return self.ray.get(ref)
+        except self.ray.exceptions.RayError as exc:  # worker crashed, node lost, object lost
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            return failed(job, f"the Ray task failed: {type(exc).__name__}: {first}", tb=str(exc))

@@ -1,0 +1,156 @@
+"""Batch stage, step 2: compile one file inside a worker, returning a record instead of raising.
+
+The same `compile_job` runs in a local worker process and in a Ray task. It receives the input's
+bytes (read by the driver, which also hashed them) and returns the outputs' bytes, so neither
+executor needs a disk shared with the driver. One `Context` (relation registry, options) is
+built per process and reused; spaCy is loaded once per process by the front end's cached loader.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..diagnostics import CompileError, Sink, Source, render
+from ..options import Options
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What every job of one batch shares: the compile options and the formats to emit."""
+
+    options: Options
+    formats: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Job:
+    input: str  # display name: diagnostics and USD provenance name the file as the user gave it
+    language: str  # "text" or "scene"
+    data: bytes
+    sha256: str
+
+
+@dataclass
+class Result:
+    input: str
+    status: str  # "ok" or "failed"
+    diagnostics: str = ""  # rendered, `file:line:col: severity: message` with carets
+    errors: int = 0
+    warnings: int = 0
+    outputs: dict[str, bytes] = field(default_factory=dict)
+    seconds: float = 0.0
+    sha256: str = ""  # of the bytes compiled, which the manifest records
+    traceback: str = ""  # only for an internal error or a crashed worker
+
+
+def failed(job: Job, message: str, *, tb: str = "", seconds: float = 0.0) -> Result:
+    """A record for a file that never got a diagnostic of its own (a crash, an unwritable output)."""
+    return Result(job.input, "failed", f"{job.input}: error: {message}", errors=1, seconds=seconds,
+                  sha256=job.sha256, traceback=tb)
+
+
+# One Context per worker process: building the registry (entry points) and loading spaCy cost far
+# more than compiling a small scene, so a worker pays for them once, not once per file.
+_CONTEXT = None
+
+
+def _context(options: Options):
+    global _CONTEXT
+    if _CONTEXT is None or _CONTEXT.options != options:
+        from ..pipeline import Context
+
+        _CONTEXT = Context(options=options)
+    _CONTEXT.timings.clear()
+    return _CONTEXT
+
+
+def init_worker(settings: Settings, warm_nlp: bool) -> None:
+    """Process-pool initializer: ignore Ctrl-C (the driver handles it), build the Context, load spaCy."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _context(settings.options)
+    if warm_nlp:
+        warm_front_end()
+
+
+def warm_front_end() -> None:
+    """Load the spaCy model now rather than inside the first file's timing; a failure surfaces later."""
+    try:
+        from .. import nlp
+
+        loader = getattr(nlp, "load_nlp", None)
+        if loader is not None:
+            loader()
+    except Exception:  # the first English file will report the real problem as its own failure
+        pass
+
+
+def ready() -> int:
+    """A no-op task: answers, with the worker's pid, once the worker's initializer has finished."""
+    import os
+
+    time.sleep(0.02)  # hold this worker a moment so the next no-op reaches another one
+    return os.getpid()
+
+
+def compile_job(job: Job, settings: Settings) -> Result:
+    """Compile one input to every requested format; never raises."""
+    t0 = time.perf_counter()
+    sinks: list[Sink] = []
+    try:
+        outputs = _compile(job, settings, sinks)
+    except Exception as exc:  # a bug in avdtc must cost one file, not the batch
+        return failed(job, f"internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
+                      tb=traceback.format_exc(), seconds=time.perf_counter() - t0)
+    errors = sum(len(s.errors) for s in sinks)
+    return Result(
+        input=job.input,
+        status="failed" if errors or outputs is None else "ok",
+        diagnostics="\n".join(render(d, s.source) for s in sinks for d in s.items),
+        errors=errors,
+        warnings=sum(len(s.warnings) for s in sinks),
+        outputs=outputs or {},
+        seconds=time.perf_counter() - t0,
+        sha256=job.sha256,
+    )
+
+
+def _compile(job: Job, settings: Settings, sinks: list[Sink]) -> dict[str, bytes] | None:
+    from ..pipeline import compile_source
+
+    def sink_for(source: Source) -> Sink:
+        sinks.append(Sink(Source(job.input, source.text)))
+        return sinks[-1]
+
+    ctx = _context(settings.options)
+    source = decode(job, sink_for)
+    if source is None:
+        return None
+    sink = sink_for(source)
+    for problem in ctx.registry.problems:
+        sink.warning(problem, code="plugin")
+    try:
+        outputs = compile_source(source, job.language, list(settings.formats), sink, ctx)
+    except CompileError:
+        return None
+    return None if sink.has_errors() else outputs
+
+
+def decode(job: Job, sink_for) -> Source | None:
+    """Decode the bytes exactly as `avdtc FILE` would (BOM, invalid UTF-8, NUL bytes, CRLF).
+
+    `cli.read_source` reads a path, and a Ray worker may not see the driver's disk, so the bytes
+    are written to a private temporary file for it; the source keeps the input's own name.
+    """
+    from ..cli import read_source
+
+    with tempfile.TemporaryDirectory(prefix="avdtc-batch-") as tmp:
+        path = Path(tmp, "input")
+        path.write_bytes(job.data)
+        source = read_source(str(path), sink_for)
+    return None if source is None else Source(job.input, source.text)
