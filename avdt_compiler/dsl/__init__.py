@@ -1,0 +1,13 @@
+"""Stage dsl: the `.scene` language — `parse` (text → SceneIR), `check` (semantic errors), `format` (canonical text).
+
+    .scene text ──parse──▶ SceneIR ──check──▶ (diagnostics)      SceneIR ──format──▶ .scene text
+
+The grammar is `grammar/scene.lark`; relation names come from the registry, not the grammar.
+"""
+
+from .builder import parse
+from .checker import check, find_cycles
+from .printer import format
+from .values import fresh_id, implicit_noun
+
+__all__ = ["parse", "check", "format", "find_cycles", "fresh_id", "implicit_noun"]
