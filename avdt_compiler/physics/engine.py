@@ -1,0 +1,44 @@
+"""Stage physics: importing MuJoCo and the simulation settings measured for settling (DESIGN §9)."""
+
+from __future__ import annotations
+
+import os
+
+# Settings measured on these machines with mujoco 4.0.1 (see bench/settle.py and tests/physics):
+# a 4 ms step with the implicitfast integrator and elliptic cones is stable for 0.1–30 kg
+# household objects; sleep with a 1 cm/s tolerance puts a settled room to rest in 50–200 steps.
+TIMESTEP = 0.004
+SLEEP_TOLERANCE = 0.01
+MAX_SETTLE_TIME = 3.0  # seconds of simulated time; a scene that is not at rest by then is reported
+CHECK_EVERY = 10  # steps between two rest checks (one mj_step call of nstep=CHECK_EVERY in C)
+MIN_SETTLE_TIME = 0.12  # a body laid out 3 cm above its support needs ~80 ms to land
+SLOW_LINEAR = 0.01  # m/s
+SLOW_ANGULAR = 0.15  # rad/s
+TORSION = 0.005  # torsional friction (m), used with condim ≥ 4
+ROLLING = 0.002  # rolling friction (m) of round objects (condim 6): an apple stops within a few cm
+GROUND_FRICTION = 0.9
+COLLISION_GROUP = 3  # MuJoCo Menagerie convention: collision geoms hidden by default,
+VISUAL_GROUP = 2  # visual geoms in a visible group with contype = conaffinity = 0
+
+
+def load_mujoco():
+    """Import mujoco with an OpenGL backend chosen first: MUJOCO_GL is read once, at import.
+
+    Offscreen rendering on these CPU-only machines works with EGL (Mesa); the interactive viewer
+    sets MUJOCO_GL=glfw itself before anything imports mujoco.
+    """
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    import mujoco
+
+    return mujoco
+
+
+def apply_options(spec) -> None:
+    """The simulation options every avdtc model uses, MJCF output included."""
+    mujoco = load_mujoco()
+    opt = spec.option
+    opt.timestep = TIMESTEP
+    opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    opt.sleep_tolerance = SLEEP_TOLERANCE

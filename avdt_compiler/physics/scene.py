@@ -1,0 +1,159 @@
+"""Stage physics: build the MuJoCo model (an MjSpec) of a Layout — one body per instance.
+
+The same builder serves settling (collision geoms only), the MJCF output, the PNG preview and the
+interactive viewer (collision plus visual geoms and the stage dressing). A body's frame is the
+model's local frame (origin at the bottom centre, DESIGN §2), so its pose is the Placed pose.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..layout.model import Layout, Placed
+from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
+from .shapes import Shape, classify, mesh_key
+
+
+@dataclass
+class BuiltScene:
+    """An MjSpec of a layout and how its bodies map back to instances."""
+
+    spec: object  # mujoco.MjSpec
+    names: dict[str, str]  # instance key → body name, in layout order
+    dynamic: list[str] = field(default_factory=list)  # keys of bodies with a free joint, in qpos order
+
+
+def body_names(keys: list[str]) -> dict[str, str]:
+    """MuJoCo-friendly, unique names: "apple#2" → "apple_2" (a clash gets a numeric suffix)."""
+    out: dict[str, str] = {}
+    used = {"world", "ground"}
+    for key in keys:
+        base = re.sub(r"[^A-Za-z0-9_.-]+", "_", key).strip("_") or "object"
+        name, n = base, 2
+        while name in used:
+            name, n = f"{base}_{n}", n + 1
+        used.add(name)
+        out[key] = name
+    return out
+
+
+def srgb(c) -> list[float]:
+    """Linear RGB → sRGB-encoded: MuJoCo writes colours to the framebuffer without gamma."""
+    out = []
+    for v in c:
+        v = min(max(float(v), 0.0), 1.0)
+        out.append(12.92 * v if v <= 0.0031308 else 1.055 * v ** (1 / 2.4) - 0.055)
+    return out
+
+
+def pose_matrix(position, rotation) -> np.ndarray:
+    """4×4 world transform of a position and a unit quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in rotation)
+    n = w * w + x * x + y * y + z * z
+    s = 2.0 / n if n > 0 else 0.0
+    m = np.eye(4)
+    m[:3, :3] = [[1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+                 [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
+                 [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
+    m[:3, 3] = position
+    return m
+
+
+def collision_meshes(placed: Placed) -> list:
+    """The model's convex pieces; a model without any gets its bounding box (never no collider)."""
+    if placed.model.collision:
+        return list(placed.model.collision)
+    import trimesh
+
+    w, d, h = (max(v, 1e-3) for v in placed.model.dims)
+    box = trimesh.creation.box(extents=(w, d, h))
+    box.apply_translation((0.0, 0.0, h / 2.0))
+    return [box]
+
+
+class _Builder:
+    """Adds bodies to one spec, sharing mesh assets between geoms with equal content."""
+
+    def __init__(self, spec, visual: bool) -> None:
+        self.mujoco = load_mujoco()
+        self.spec, self.visual = spec, visual
+        self.assets: dict[str, str] = {}
+        self.shapes: dict[str, Shape] = {}
+        self.models: dict[int, tuple] = {}  # id(model) → (model kept alive, pieces)
+
+    def mesh_asset(self, mesh, role: str) -> str:
+        key = role + mesh_key(mesh)
+        if key not in self.assets:
+            name = f"{role}{len(self.assets)}"
+            asset = self.spec.add_mesh(name=name, uservert=np.asarray(mesh.vertices, dtype=np.float64).ravel().tolist(),
+                                       userface=np.asarray(mesh.faces, dtype=np.int64).ravel().tolist())
+            if role == "vis":  # open or non-convex surfaces: a shell inertia never fails on them
+                asset.inertia = self.mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+            self.assets[key] = name
+        return self.assets[key]
+
+    def add_body(self, placed: Placed, name: str, dynamic: bool) -> None:
+        body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
+        if dynamic:
+            body.add_freejoint(name=f"{name}_free")
+        for i, (mesh, shape, density) in enumerate(self._pieces(placed)):
+            self._collision_geom(body, f"{name}_c{i}", mesh, shape, placed, density)
+        if self.visual:
+            for i, part in enumerate(placed.model.parts):
+                g = body.add_geom(name=f"{name}_v{i}")
+                g.type, g.meshname = self.mujoco.mjtGeom.mjGEOM_MESH, self.mesh_asset(part.mesh, "vis")
+                g.contype, g.conaffinity, g.group, g.density = 0, 0, VISUAL_GROUP, 0.0
+                g.rgba = srgb(part.color) + [1.0]
+
+    def _pieces(self, placed: Placed) -> list[tuple]:
+        """(mesh, shape, density) per collision piece; computed once per model (instances share it)."""
+        key = id(placed.model)
+        if key not in self.models:
+            meshes = collision_meshes(placed)
+            shapes = [classify(m, self.shapes) for m in meshes]
+            density = placed.model.mass / max(sum(s.volume for s in shapes), 1e-9)
+            self.models[key] = (placed.model, [(m, s, density) for m, s in zip(meshes, shapes)])
+        return self.models[key][1]
+
+    def _collision_geom(self, body, name: str, mesh, shape: Shape, placed: Placed, density: float) -> None:
+        gt = self.mujoco.mjtGeom
+        g = body.add_geom(name=name)
+        g.group, g.density = COLLISION_GROUP, density
+        if shape.kind == "box":
+            g.type, g.size, g.pos, g.quat = gt.mjGEOM_BOX, list(shape.size), list(shape.pos), list(shape.quat)
+        elif shape.kind == "sphere":
+            g.type, g.size, g.pos = gt.mjGEOM_SPHERE, list(shape.size), list(shape.pos)
+        else:
+            g.type, g.meshname = gt.mjGEOM_MESH, self.mesh_asset(mesh, "col")
+        g.friction = [float(placed.model.friction), TORSION, ROLLING]
+        # Round objects roll: condim 6 adds torsional and rolling friction so they come to rest.
+        g.condim = 6 if placed.model.kind.rolls else 3
+        if self.visual:
+            g.rgba = srgb(placed.model.color) + [1.0]
+
+
+def build_spec(layout: Layout, *, visual: bool = False) -> BuiltScene:
+    """An MjSpec with a static ground plane and one body per Placed: static bodies (no joint) for
+    pinned and hanging instances, a free joint for every other one. `visual` adds the visual parts
+    as non-colliding geoms (MJCF, PNG, viewer); settling needs only the collision pieces."""
+    mujoco = load_mujoco()
+    spec = mujoco.MjSpec()
+    spec.modelname = re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
+    apply_options(spec)
+    # Visual geoms carry no mass: only the collision group counts for inertia.
+    spec.compiler.inertiagrouprange = [COLLISION_GROUP, COLLISION_GROUP]
+    gx, gy = layout.ground
+    spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[gx / 2.0, gy / 2.0, 0.05],
+                            friction=[GROUND_FRICTION, TORSION, ROLLING], rgba=[0.55, 0.55, 0.52, 1.0])
+    names = body_names([p.key for p in layout.placed])
+    builder = _Builder(spec, visual)
+    built = BuiltScene(spec, names)
+    for placed in layout.placed:
+        dynamic = not placed.static
+        builder.add_body(placed, names[placed.key], dynamic)
+        if dynamic:
+            built.dynamic.append(placed.key)
+    return built

@@ -1,0 +1,181 @@
+"""Stage physics: settle a Layout with MuJoCo — step until every body rests, read the poses back.
+
+Static bodies (pinned, hanging) keep their pose; every other instance has a free joint and falls
+onto what supports it. The result is a new Layout (`settled=True`); the input is not changed.
+An instance that moves far from its laid-out pose gets a warning naming its source span.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..diagnostics import Sink
+from ..layout.model import Layout, Placed
+from .engine import (CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco)
+from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix
+
+MOVED_FAR = 0.10  # m, horizontally: "it did not stay where the layout put it"
+FELL_FAR = 0.10  # m, downwards: it fell off its supporter
+DEPENETRATE = 0.003  # m: deeper initial overlaps are pushed apart gently before settling
+DEPEN_STEPS = 150
+DEPEN_MAX_SPEED = 0.2  # m/s, and ×10 in rad/s: overlaps separate without launching anything
+BELOW_GROUND = 0.002  # m of soft-contact sinking into the ground that is lifted away
+
+
+@dataclass
+class SettleReport:
+    """What one settle did, for `bench/settle.py` and tests."""
+
+    steps: int = 0
+    depenetration_steps: int = 0
+    reason: str = ""  # asleep | slow | cap | empty | static | diverged | error
+    build_s: float = 0.0
+    compile_s: float = 0.0
+    step_s: float = 0.0
+    readback_s: float = 0.0
+    moved: list[str] = field(default_factory=list)  # keys warned about
+
+
+def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None) -> Layout:
+    """The MuJoCo settler: a new, settled Layout; on a physics failure, the input with a warning."""
+    report = report if report is not None else SettleReport()
+    if not layout.placed or all(p.static for p in layout.placed):
+        report.reason = "empty" if not layout.placed else "static"
+        return replace(layout, settled=True)
+    mujoco = load_mujoco()
+    t0 = time.perf_counter()
+    built = build_spec(layout)
+    t1 = time.perf_counter()
+    try:
+        model = built.spec.compile()
+    except ValueError as exc:  # a mesh MuJoCo cannot use; the unsettled layout is still valid
+        report.reason = "error"
+        sink.warning(f"physics skipped: MuJoCo could not build the scene ({exc}); the stage is not settled",
+                     code="physics-failed")
+        return layout
+    data = mujoco.MjData(model)
+    t2 = time.perf_counter()
+    report.compile_s, report.build_s = t2 - t1, t1 - t0
+    report.depenetration_steps = _depenetrate(mujoco, model, data)
+    report.steps, report.reason = _run_to_rest(mujoco, model, data)
+    t3 = time.perf_counter()
+    report.step_s = t3 - t2
+    poses = None if report.reason == "diverged" else _read_poses(model, data, built)
+    if poses is None:
+        report.reason = "diverged"
+        sink.warning("physics diverged while settling; the stage is not settled", code="physics-failed")
+        return layout
+    placed = [_settled(p, poses.get(p.key)) for p in layout.placed]
+    report.moved = _warn_moved(layout.placed, placed, sink)
+    if report.reason == "cap":
+        _warn_unrest(model, data, built, layout, sink)
+    report.readback_s = time.perf_counter() - t3
+    return replace(layout, placed=placed, settled=True)
+
+
+def _depenetrate(mujoco, model, data) -> int:
+    """Push apart initial overlaps deeper than DEPENETRATE with capped speeds (measured: a 1 cm
+    overlap otherwise launches an apple out of its bowl), then start settling from rest."""
+    mujoco.mj_forward(model, data)
+    steps = 0
+    while steps < DEPEN_STEPS and _deepest(data) < -DEPENETRATE:
+        mujoco.mj_step(model, data)
+        _cap_speeds(data.qvel, DEPEN_MAX_SPEED)
+        steps += 1
+    if steps:
+        data.qvel[:] = 0.0
+        mujoco.mj_forward(model, data)
+    return steps
+
+
+def _deepest(data) -> float:
+    return float(data.contact.dist[: data.ncon].min()) if data.ncon else 0.0
+
+
+def _cap_speeds(qvel: np.ndarray, max_speed: float) -> None:
+    v = qvel.reshape(-1, 6)  # free joints only: 3 linear, 3 angular per body
+    for part, cap in ((v[:, :3], max_speed), (v[:, 3:], 10.0 * max_speed)):
+        speed = np.linalg.norm(part, axis=1)
+        over = speed > cap
+        part[over] *= (cap / speed[over])[:, None]
+
+
+def _run_to_rest(mujoco, model, data) -> tuple[int, str]:
+    """Step in chunks of CHECK_EVERY (one C call each) until all trees sleep or every body has been
+    slow for two checks in a row; stop at MAX_SETTLE_TIME of simulated time."""
+    max_steps = int(round(MAX_SETTLE_TIME / model.opt.timestep))
+    min_steps = int(round(MIN_SETTLE_TIME / model.opt.timestep))
+    steps, slow_checks = 0, 0
+    qvel = data.qvel.reshape(-1, 6)
+    bad_qacc = int(mujoco.mjtWarning.mjWARN_BADQACC)
+    while steps < max_steps:
+        mujoco.mj_step(model, data, nstep=CHECK_EVERY)
+        steps += CHECK_EVERY
+        # MuJoCo resets a diverged simulation to its initial state and counts a warning.
+        if data.warning[bad_qacc].number or not np.isfinite(data.qpos).all():
+            return steps, "diverged"
+        if data.ntree_awake == 0:
+            return steps, "asleep"
+        slow = np.abs(qvel[:, :3]).max() < SLOW_LINEAR and np.abs(qvel[:, 3:]).max() < SLOW_ANGULAR
+        slow_checks = slow_checks + 1 if slow else 0
+        if slow_checks >= 2 and steps >= min_steps:
+            return steps, "slow"
+    return steps, "cap"
+
+
+def _read_poses(model, data, built: BuiltScene) -> dict[str, tuple[tuple, tuple]] | None:
+    """Body frame poses of the dynamic instances, or None when anything is not finite."""
+    out = {}
+    for key in built.dynamic:
+        i = model.body(built.names[key]).id
+        pos, quat = data.xpos[i].copy(), data.xquat[i].copy()
+        if not (np.isfinite(pos).all() and np.isfinite(quat).all()):
+            return None
+        quat /= np.linalg.norm(quat)
+        out[key] = (tuple(float(v) for v in pos), tuple(float(v) for v in quat))
+    return out
+
+
+def _settled(placed: Placed, pose) -> Placed:
+    """The new Placed; a body sunk into the ground by soft contact is lifted to stand on it."""
+    if pose is None:
+        return placed
+    position, rotation = pose
+    low = _lowest_point(placed, position, rotation)
+    if low < -BELOW_GROUND:
+        position = (position[0], position[1], position[2] - low)
+    return replace(placed, position=position, rotation=rotation)
+
+
+def _lowest_point(placed: Placed, position, rotation) -> float:
+    m = pose_matrix(position, rotation)
+    return min(float((np.asarray(mesh.vertices) @ m[:3, :3].T + m[:3, 3])[:, 2].min())
+               for mesh in collision_meshes(placed))
+
+
+def _warn_moved(before: list[Placed], after: list[Placed], sink: Sink) -> list[str]:
+    moved = []
+    for a, b in zip(before, after):
+        dx, dy, dz = (b.position[i] - a.position[i] for i in range(3))
+        horizontal = float(np.hypot(dx, dy))
+        if horizontal > MOVED_FAR or -dz > FELL_FAR:
+            what = f"fell {-dz:.2f} m" if -dz > FELL_FAR else f"moved {horizontal:.2f} m"
+            sink.warning(f"'{a.instance.noun}' ({a.key}) {what} while settling: it did not stay where the "
+                         "layout put it", a.instance.source, code="settle-moved")
+            moved.append(a.key)
+    return moved
+
+
+def _warn_unrest(model, data, built: BuiltScene, layout: Layout, sink: Sink) -> None:
+    """Name the bodies still moving when the time cap ran out."""
+    by_key = layout.by_key()
+    qvel = data.qvel.reshape(-1, 6)
+    moving = [k for j, k in enumerate(built.dynamic)
+              if np.abs(qvel[j, :3]).max() >= SLOW_LINEAR or np.abs(qvel[j, 3:]).max() >= SLOW_ANGULAR]
+    for key in moving[:5]:
+        p = by_key[key]
+        sink.warning(f"'{p.instance.noun}' ({key}) was still moving after {MAX_SETTLE_TIME:g} s of simulated "
+                     "settling; its pose at that moment is used", p.instance.source, code="settle-unrest")

@@ -1,0 +1,121 @@
+"""Stage physics: recognise boxes and spheres among convex collision pieces, so MuJoCo can use its
+analytic colliders (exact, faster and steadier at rest than mesh–mesh contacts)."""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+
+import numpy as np
+
+_ORTHO_TOL = 1e-6  # |cos| between box edges
+_SPHERE_TOL = 0.02  # spread of vertex radii, relative to the mean radius
+_MIN_SPHERE_VERTS = 30  # fewer vertices: a polyhedron, keep it a mesh
+
+
+@dataclass(frozen=True)
+class Shape:
+    """One collision piece as MuJoCo will see it, in the model's local frame."""
+
+    kind: str  # "box" | "sphere" | "mesh"
+    pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    quat: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+    size: tuple[float, float, float] = (0.0, 0.0, 0.0)  # box half-extents, or (radius, 0, 0)
+    volume: float = 0.0
+    mesh_key: str = ""  # content hash of the mesh (meshes are shared between geoms by it)
+
+
+def mesh_key(mesh) -> str:
+    """A content hash of a trimesh's vertices and faces: equal meshes share one MuJoCo asset."""
+    h = hashlib.blake2b(digest_size=12)
+    h.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
+    h.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+    return h.hexdigest()
+
+
+def classify(mesh, cache: dict[str, Shape] | None = None) -> Shape:
+    """Box, sphere or general convex mesh; cached by content (many instances share pieces)."""
+    key = mesh_key(mesh)
+    if cache is not None and key in cache:
+        return cache[key]
+    verts = np.asarray(mesh.vertices, dtype=np.float64)
+    shape = _as_box(verts) or _as_sphere(verts)
+    if shape is None:
+        shape = Shape("mesh", volume=_volume(mesh, verts), mesh_key=key)
+    if cache is not None:
+        cache[key] = shape
+    return shape
+
+
+def _volume(mesh, verts: np.ndarray) -> float:
+    """The convex volume; a degenerate piece gets its bounding box volume (never zero)."""
+    try:
+        vol = float(abs(mesh.convex_hull.volume))
+    except Exception:  # qhull refuses flat or tiny point sets
+        vol = 0.0
+    if not np.isfinite(vol) or vol <= 0.0:
+        ext = np.maximum(verts.max(axis=0) - verts.min(axis=0), 1e-3)
+        vol = float(np.prod(ext))
+    return vol
+
+
+def _as_box(verts: np.ndarray) -> Shape | None:
+    """Eight corners spanned by three orthogonal edges from one corner: a (rotated) box."""
+    if len(verts) != 8:
+        return None
+    rel = verts - verts[0]
+    edges = _orthogonal_triple(rel[1:])
+    if edges is None:
+        return None
+    lengths = np.linalg.norm(edges, axis=1)
+    axes = edges / lengths[:, None]
+    corners = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)], dtype=np.float64) @ edges
+    scale = float(lengths.max())
+    for c in corners:  # every corner sum must be a vertex
+        if np.min(np.linalg.norm(rel - c, axis=1)) > 1e-6 * scale:
+            return None
+    if np.linalg.det(axes) < 0:  # keep a right-handed frame
+        axes[2] = -axes[2]
+    centre = verts.mean(axis=0)
+    return Shape("box", _floats(centre), _quat_of(axes.T), _floats(lengths / 2.0), float(np.prod(lengths)))
+
+
+def _orthogonal_triple(rel: np.ndarray) -> np.ndarray | None:
+    """Three mutually orthogonal vectors among a corner's seven neighbours: the box edges."""
+    from itertools import combinations
+
+    lengths = np.linalg.norm(rel, axis=1)
+    if lengths.min() <= 1e-9:
+        return None
+    unit = rel / lengths[:, None]
+    for i, j, k in combinations(range(len(rel)), 3):
+        if max(abs(unit[i] @ unit[j]), abs(unit[i] @ unit[k]), abs(unit[j] @ unit[k])) < _ORTHO_TOL:
+            return rel[[i, j, k]].copy()
+    return None
+
+
+def _as_sphere(verts: np.ndarray) -> Shape | None:
+    """Every vertex at the same distance from the bounding-box centre: a tessellated sphere."""
+    if len(verts) < _MIN_SPHERE_VERTS:
+        return None
+    centre = (verts.max(axis=0) + verts.min(axis=0)) / 2.0
+    radii = np.linalg.norm(verts - centre, axis=1)
+    mean = float(radii.mean())
+    if mean <= 0.0 or float(radii.max() - radii.min()) > _SPHERE_TOL * mean:
+        return None
+    return Shape("sphere", _floats(centre), size=(mean, 0.0, 0.0), volume=float(4.0 / 3.0 * np.pi * mean**3))
+
+
+def _floats(v) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def _quat_of(rot: np.ndarray) -> tuple[float, float, float, float]:
+    """Unit quaternion (w, x, y, z) of a rotation matrix, w ≥ 0."""
+    from .engine import load_mujoco
+
+    q = np.zeros(4)
+    load_mujoco().mju_mat2Quat(q, np.ascontiguousarray(rot, dtype=np.float64).reshape(9))
+    if q[0] < 0:
+        q = -q
+    return tuple(float(v) for v in q)
