@@ -3,7 +3,9 @@ material per friction value, created once and shared under /World/Looks."""
 
 from __future__ import annotations
 
-from pxr import Sdf, Tf, UsdPhysics, UsdShade
+from pxr import Gf, Sdf, Tf
+
+from .usd_sdf import T, apply_api, attr, connect, prim, rel
 
 # material word → (roughness, metallic, opacity) of UsdPreviewSurface; values in the spirit of the
 # physically based tables renderers ship (metals metallic 1, dielectrics 0; polish lowers roughness).
@@ -76,56 +78,54 @@ class Looks:
     """The material library of one stage: one Material per distinct look, named from its content
     so the same scene always gets the same names."""
 
-    def __init__(self, stage, root: str = "/World/Looks") -> None:
-        self.stage = stage
-        self.root = Sdf.Path(root)
-        self.stage.DefinePrim(self.root, "Scope")
-        self._visual: dict[tuple, UsdShade.Material] = {}
-        self._physics: dict[float, UsdShade.Material] = {}
+    def __init__(self, world: Sdf.PrimSpec) -> None:
+        self.scope = prim(world, "Looks", "Scope")
+        self._visual: dict[tuple, Sdf.Path] = {}
+        self._physics: dict[float, Sdf.Path] = {}
 
-    def visual(self, color, material: str | None) -> UsdShade.Material:
+    def visual(self, color, material: str | None) -> Sdf.Path:
         key = (_colour_key(color), (material or "").strip().lower())
         if key not in self._visual:
             self._visual[key] = self._preview_surface(*key)
         return self._visual[key]
 
-    def physics(self, friction: float) -> UsdShade.Material:
+    def physics(self, friction: float) -> Sdf.Path:
         key = round(float(friction), 3)
         if key not in self._physics:
             self._physics[key] = self._physics_material(key)
         return self._physics[key]
 
-    def _preview_surface(self, rgb: tuple[float, float, float], word: str) -> UsdShade.Material:
+    def _preview_surface(self, rgb: tuple[float, float, float], word: str) -> Sdf.Path:
         hexcode = "".join(f"{round(c * 255):02x}" for c in rgb)
-        name = Tf.MakeValidIdentifier(f"{word or 'default'}_{hexcode}")
-        material = UsdShade.Material.Define(self.stage, self.root.AppendChild(name))
-        shader = UsdShade.Shader.Define(self.stage, material.GetPath().AppendChild("PreviewSurface"))
-        shader.CreateIdAttr("UsdPreviewSurface")
+        material = prim(self.scope, Tf.MakeValidIdentifier(f"{word or 'default'}_{hexcode}"), "Material")
+        shader = prim(material, "PreviewSurface", "Shader")
+        attr(shader, "info:id", T.Token, "UsdPreviewSurface", uniform=True)
         roughness, metallic, opacity = surface_of(word)
-        shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(rgb)
-        shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(roughness)
-        shader.CreateInput("metallic", Sdf.ValueTypeNames.Float).Set(metallic)
+        attr(shader, "inputs:diffuseColor", T.Color3f, Gf.Vec3f(*rgb))
+        attr(shader, "inputs:roughness", T.Float, roughness)
+        attr(shader, "inputs:metallic", T.Float, metallic)
         if opacity < 1.0:  # only transparent looks say so: an opaque default stays unauthored
-            shader.CreateInput("opacity", Sdf.ValueTypeNames.Float).Set(opacity)
-            shader.CreateInput("ior", Sdf.ValueTypeNames.Float).Set(GLASS_IOR)
-        material.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
-        return material
+            attr(shader, "inputs:opacity", T.Float, opacity)
+            attr(shader, "inputs:ior", T.Float, GLASS_IOR)
+        attr(shader, "outputs:surface", T.Token)
+        connect(material, "outputs:surface", T.Token, shader.path.AppendProperty("outputs:surface"))
+        return material.path
 
-    def _physics_material(self, friction: float) -> UsdShade.Material:
+    def _physics_material(self, friction: float) -> Sdf.Path:
         name = Tf.MakeValidIdentifier(f"physics_friction_{friction:.3f}")
-        material = UsdShade.Material.Define(self.stage, self.root.AppendChild(name))
-        api = UsdPhysics.MaterialAPI.Apply(material.GetPrim())
-        api.CreateStaticFrictionAttr(friction)
-        api.CreateDynamicFrictionAttr(friction)
-        api.CreateRestitutionAttr(0.0)  # scenes settle; nothing should bounce
-        return material
+        material = prim(self.scope, name, "Material", apis=("PhysicsMaterialAPI",))
+        attr(material, "physics:staticFriction", T.Float, friction)
+        attr(material, "physics:dynamicFriction", T.Float, friction)
+        attr(material, "physics:restitution", T.Float, 0.0)  # scenes settle; nothing should bounce
+        return material.path
 
 
-def bind_visual(prim, material: UsdShade.Material) -> None:
-    UsdShade.MaterialBindingAPI.Apply(prim).Bind(material)
+def bind_visual(spec: Sdf.PrimSpec, material: Sdf.Path) -> None:
+    apply_api(spec, "MaterialBindingAPI")
+    rel(spec, "material:binding", material)
 
 
-def bind_physics(prim, material: UsdShade.Material) -> None:
-    """Physics-purpose binding: PhysX and other readers resolve it for the colliders below `prim`."""
-    UsdShade.MaterialBindingAPI.Apply(prim).Bind(
-        material, UsdShade.Tokens.weakerThanDescendants, "physics")
+def bind_physics(spec: Sdf.PrimSpec, material: Sdf.Path) -> None:
+    """Physics-purpose binding: PhysX and other readers resolve it for the colliders below `spec`."""
+    apply_api(spec, "MaterialBindingAPI")
+    rel(spec, "material:binding:physics", material, bindMaterialAs="weakerThanDescendants")
