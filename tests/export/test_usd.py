@@ -1,32 +1,27 @@
-"""Stage export (USD): stage shape, instance prims, boxes, physics APIs, validation, determinism,
-and a scene → USDA golden file (AVDTC_UPDATE_GOLDEN=1 rewrites it)."""
+"""Stage export (USD): stage shape, instance prims, world boxes, materials, colliders, physics APIs
+and camera, on a hand-built layout (the scene builders here are shared with test_usd_files.py)."""
 
 from __future__ import annotations
 
 import importlib.util
 import math
-import os
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 import trimesh
+from pxr import Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics
 
 from avdt_compiler.catalog.model import Kind, ObjectModel, Part
 from avdt_compiler.export import export
-from avdt_compiler.export.usd import build_stage, export_usd, prim_names
+from avdt_compiler.export.usd import export_usd, prim_names
 from avdt_compiler.export.usd_geometry import quat_matrix
-from avdt_compiler.export.usd_package import USDZ_ALIGN, validation_errors, validation_report
 from avdt_compiler.ir import Attributes, Settings, Span
 from avdt_compiler.layout.model import Layout, Placed
 from avdt_compiler.options import Options
 from avdt_compiler.resolve.graph import Instance
 
-pxr = pytest.importorskip("pxr")
-from pxr import Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics  # noqa: E402
 
-GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "usd" / "table_bowl_apples.usda"
 CHECK_GEOMETRY = Path("/work/shared/tools/check_geometry.py")
 PROVENANCE = {"generator": "avdtc test", "seed": 7, "input": "scene.txt", "input_sha256": "0" * 64}
 
@@ -232,45 +227,6 @@ def test_camera_looks_at_the_scene_from_the_viewer_side(stage, layout):
     assert stage.GetPrimAtPath("/World/Sun").GetTypeName() == "DistantLight"
 
 
-def test_zero_validation_errors_usda_and_usdz(stage, layout, tmp_path):
-    assert validation_errors(stage) == []
-    assert validation_report(stage) == []  # not even a warning
-    path = tmp_path / "scene.usdz"
-    path.write_bytes(export_usd(layout, PROVENANCE, "usdz"))
-    assert validation_report(Usd.Stage.Open(str(path))) == []
-    assert len(instance_prims(Usd.Stage.Open(str(path)))) == len(layout.placed)
-
-
-def test_validation_finds_a_planted_error(layout):
-    """Negative control: the validators do run and do report errors."""
-    from pxr import UsdShade
-
-    broken = build_stage(layout, PROVENANCE)
-    broken.GetPrimAtPath("/World/Objects/table_1").RemoveAPI(UsdShade.MaterialBindingAPI)
-    assert any("MissingMaterialBindingAPI" in e for e in validation_errors(broken))
-
-
-def test_usdz_is_stored_aligned_and_timeless(layout):
-    data = export_usd(layout, PROVENANCE, "usdz")
-    import io
-
-    with zipfile.ZipFile(io.BytesIO(data)) as zf:
-        infos = zf.infolist()
-        assert [i.filename for i in infos] == ["scene.usdc"]
-        for info in infos:
-            assert info.compress_type == zipfile.ZIP_STORED and info.date_time == (1980, 1, 1, 0, 0, 0)
-            start = info.header_offset + 30 + len(info.filename) + len(info.extra)
-            assert start % USDZ_ALIGN == 0
-            assert data[start:start + 8] == b"PXR-USDC"
-
-
-@pytest.mark.parametrize("fmt", ["usda", "usdc", "usdz"])
-def test_two_exports_give_identical_bytes(fmt):
-    a = export(fmt, scene_layout(), PROVENANCE, Options())
-    b = export(fmt, scene_layout(), PROVENANCE, Options())
-    assert isinstance(a, bytes) and a == b
-
-
 def test_prim_names_are_valid_unique_and_deterministic():
     keys = ["a_1#1", "a#1", "a#11", "a_1#1", "café#1", "3d printer#2", "chair#1"]
     names = prim_names(keys)
@@ -282,15 +238,6 @@ def test_prim_names_are_valid_unique_and_deterministic():
 def test_dispatcher_rejects_unknown_formats(layout):
     with pytest.raises(ValueError):
         export("obj", layout, PROVENANCE, Options())
-
-
-def test_scene_to_usda_golden(layout):
-    text = export_usd(layout, PROVENANCE, "usda")
-    if os.environ.get("AVDTC_UPDATE_GOLDEN"):
-        GOLDEN.parent.mkdir(parents=True, exist_ok=True)
-        GOLDEN.write_bytes(text)
-    assert GOLDEN.exists(), "run with AVDTC_UPDATE_GOLDEN=1 to create the golden file"
-    assert text == GOLDEN.read_bytes(), "USDA differs from the golden file (AVDTC_UPDATE_GOLDEN=1 rewrites it)"
 
 
 def test_shared_check_geometry_reads_the_boxes(layout, tmp_path):
