@@ -126,14 +126,13 @@ def _executor(args, settings, inputs):
             raise UsageError(str(exc)) from None
     from .local import LocalExecutor
 
-    return LocalExecutor(settings, min(args.jobs or available_cpus(), len(inputs)), warm_nlp)
+    return LocalExecutor(settings, args.jobs or available_cpus(), warm_nlp)
 
 
 def summary_line(s) -> str:
     c = s.counts
-    compiled = c["ok"] + c["failed"]
-    rate = f", {compiled / (s.seconds - s.startup_seconds):.1f} files/s after {s.startup_seconds:.1f} s start-up" \
-        if compiled and s.seconds > s.startup_seconds else ""
+    rate = f" ({s.compiled / (s.seconds - s.startup_seconds):.1f} files/s after {s.startup_seconds:.1f} s start-up)" \
+        if s.compiled and s.seconds > s.startup_seconds else ""
     warned = f" ({s.warned} with warnings)" if s.warned else ""
     return (f"avdtc batch: {c['ok']} ok{warned}, {c['failed']} failed, {c['skipped']} skipped in {s.seconds:.1f} s"
             f"{rate}; summary in {s.manifest_path}")

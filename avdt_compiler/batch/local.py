@@ -46,9 +46,11 @@ class LocalExecutor:
         return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method()),
                                    initializer=init_worker, initargs=(self.settings, self.warm_nlp))
 
-    def start(self) -> None:
-        """Start every worker and wait for its initializer, so start-up is measured apart from work."""
+    def start(self, files: int | None = None) -> None:
+        """Start the workers (no more than there are files) and wait for their initializers, so
+        start-up is measured apart from work."""
         t0 = time.perf_counter()
+        self.jobs = min(self.jobs, files or self.jobs)
         self._pool = self._new_pool(self.jobs)
         # the pool spawns a worker per submission while none is idle; a worker that is ready
         # first may answer several of these no-op tasks, so ask until every worker has answered

@@ -48,7 +48,7 @@ class RayExecutor:
             self.ray.shutdown()
             self._owned = False
 
-    def start(self) -> None:
+    def start(self, files: int | None = None) -> None:
         t0 = time.perf_counter()
         if not self.ray.is_initialized():
             self._init()

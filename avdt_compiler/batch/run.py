@@ -30,6 +30,7 @@ class Summary:
     seconds: float
     startup_seconds: float
     manifest_path: Path | None = None
+    compiled: int = 0
     counts: dict[str, int] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -46,6 +47,7 @@ class Batch:
     def __init__(self, inputs: list[Input], outdir: Path, settings: Settings, force: bool, progress: Progress) -> None:
         self.inputs, self.outdir, self.settings, self.force, self.progress = inputs, outdir, settings, force, progress
         self.records: dict[str, dict] = {}
+        self.compiled = 0  # files that went through the executor, for the files/s figure
         self.targets = {i.path: {f: i.stem + EXTENSIONS[f] for f in settings.formats} for i in inputs}
 
     # ── planning ──────────────────────────────────────────────────────────────────────────────
@@ -88,6 +90,7 @@ class Batch:
 
     def _fail(self, path: str, message: str, sha: str | None) -> None:
         self.records[path] = manifest.record(path, "failed", {}, sha, f"{path}: error: {message}", errors=1)
+        self.progress.write(self.records[path]["diagnostics"])
 
     # ── running ───────────────────────────────────────────────────────────────────────────────
 
@@ -104,6 +107,7 @@ class Batch:
 
     def accept(self, result: Result) -> None:
         """Write one file's outputs and record it; an unwritable output fails that file only."""
+        self.compiled += 1
         written: dict[str, str] = {}
         diagnostics, status = result.diagnostics, result.status
         for fmt, data in result.outputs.items() if status == "ok" else ():
@@ -146,7 +150,7 @@ def run_batch(batch: Batch, executor, executor_name: str) -> Summary:
 
     try:
         if todo:
-            executor.start()
+            executor.start(len(todo))
             startup = executor.startup_seconds
             for result in executor.map(batch.jobs(todo)):
                 batch.accept(result)
@@ -156,7 +160,7 @@ def run_batch(batch: Batch, executor, executor_name: str) -> Summary:
     finally:
         batch.progress.close()
         path = save()
-    return Summary(batch.ordered_records(), time.perf_counter() - t0, startup, path)
+    return Summary(batch.ordered_records(), time.perf_counter() - t0, startup, path, batch.compiled)
 
 
 def _sha256(data: bytes) -> str:

@@ -6,7 +6,7 @@ from avdt_compiler.batch.local import CRASHED, LocalExecutor
 from avdt_compiler.batch.work import Job, Settings, compile_job
 from avdt_compiler.options import Options
 
-import batch_tasks
+import batch_helpers
 
 SETTINGS = Settings(Options(), ("json",))
 
@@ -17,7 +17,7 @@ def _job(name: str, data: bytes) -> Job:
 
 def test_a_worker_that_dies_fails_only_its_own_file():
     jobs = [_job(f"f{i}.scene", b"DIE" if i == 3 else f"x{i}".encode()) for i in range(8)]
-    with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_tasks.echo_or_die) as ex:
+    with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_helpers.echo_or_die) as ex:
         results = {r.input: r for r in ex.map(jobs)}
     assert sorted(results) == sorted(j.input for j in jobs)
     assert results["f3.scene"].status == "failed" and CRASHED in results["f3.scene"].diagnostics
@@ -28,7 +28,7 @@ def test_a_worker_that_dies_fails_only_its_own_file():
 
 
 def test_start_up_brings_up_every_worker_before_work_starts():
-    with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_tasks.echo_or_die) as ex:
+    with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_helpers.echo_or_die) as ex:
         ex.start()
         assert ex.startup_seconds > 0
         assert [r.status for r in ex.map([_job("a.scene", b"a")])] == ["ok"]

@@ -1,0 +1,46 @@
+"""Batch stage test helpers: input trees, a runner, and a stand-in task a worker imports by name."""
+
+import contextlib
+import os
+from pathlib import Path
+
+from avdt_compiler.batch.cli import batch_command
+from avdt_compiler.batch.work import Job, Result, Settings
+
+
+def echo_or_die(job: Job, settings: Settings) -> Result:
+    """Echo the input back as its json output; a file reading DIE kills its worker outright."""
+    if job.data.strip() == b"DIE":
+        os._exit(3)  # what a segfault in a native library looks like to the pool
+    return Result(job.input, "ok", outputs={"json": job.data}, sha256=job.sha256)
+
+
+JUNK = b"\x89PNG\r\n\x1a\n" + bytes(range(128, 256))  # not UTF-8 from its first byte
+EMIT = ["--emit", "json,dsl", "--quiet"]
+
+
+def scene(i: int) -> str:
+    """Eleven small, different, valid scenes."""
+    extra = ["", "lamp color red  above table\n", "chair left_of table\n", "cat beside table\n"][i % 4]
+    return f"scene s{i} seed {i}\n\ntable\nbowl on table\napple x{1 + i % 3} in bowl\n{extra}"
+
+
+def make_tree(root: Path) -> list[str]:
+    names = [f"in/room_{i:02}.scene" for i in range(4)] + [f"in/kitchen/k_{i:02}.scene" for i in range(4, 8)] \
+        + [f"in/kitchen/deep/d_{i:02}.scene" for i in range(8, 11)]
+    for i, name in enumerate(names):
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(scene(i), encoding="utf-8")
+    (root / "in/bad").mkdir()
+    (root / "in/bad/junk.scene").write_bytes(JUNK)
+    return names + ["in/bad/junk.scene"]
+
+
+def run(root: Path, *argv: str) -> int:
+    with contextlib.chdir(root):
+        return batch_command(list(argv))
+
+
+def tree_bytes(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.name != "avdtc-batch.json"}
