@@ -92,7 +92,7 @@ def corner_normals(mesh: "trimesh.Trimesh", crease_deg: float = CREASE_DEG) -> n
     fn = np.asarray(mesh.face_normals, dtype=float)
     area = np.asarray(mesh.area_faces, dtype=float)
     own = np.repeat(np.arange(len(faces)), 3)
-    nb = np.asarray(mesh.vertex_faces)[faces.ravel()]  # (3F, K), padded with −1
+    nb = _vertex_faces(faces.ravel(), own, len(mesh.vertices))[faces.ravel()]  # (3F, K), padded with −1
     valid = nb >= 0
     nbi = np.where(valid, nb, 0)
     nbn = fn[nbi]
@@ -102,3 +102,15 @@ def corner_normals(mesh: "trimesh.Trimesh", crease_deg: float = CREASE_DEG) -> n
     length = np.linalg.norm(n, axis=1, keepdims=True)
     n = np.where(length > 1e-12, n / np.maximum(length, 1e-12), fn[own])
     return rounded(n, NORMAL_DECIMALS)
+
+
+def _vertex_faces(corner_vertex: np.ndarray, corner_face: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(V, K) table of the faces around each vertex, padded with −1. trimesh's own `vertex_faces`
+    logs a traceback and falls back to a slow loop on the degenerate faces some primitives have."""
+    order = np.argsort(corner_vertex, kind="stable")
+    vs, fs = corner_vertex[order], corner_face[order]
+    counts = np.bincount(vs, minlength=n_vertices)
+    starts = np.cumsum(counts) - counts
+    table = np.full((n_vertices, max(int(counts.max(initial=0)), 1)), -1, dtype=np.int64)
+    table[vs, np.arange(len(vs)) - starts[vs]] = fs
+    return table

@@ -265,3 +265,15 @@ def test_corner_normals_keep_box_edges_hard_and_spheres_smooth():
     ball = trimesh.creation.icosphere(subdivisions=2)
     radial = ball.vertices[ball.faces.ravel()]
     assert np.min(np.sum(corner_normals(ball) * radial, axis=1)) > 0.99
+
+
+def test_corner_normals_survive_degenerate_faces(caplog):
+    from avdt_compiler.export.usd_geometry import corner_normals
+
+    cube = trimesh.creation.box(extents=(1, 1, 1))
+    faces = np.vstack([cube.faces, [[0, 0, 1]]])  # a sliver that names one vertex twice
+    bad = trimesh.Trimesh(cube.vertices, faces, process=False)
+    n = corner_normals(bad)
+    assert n.shape == (3 * len(faces), 3) and np.all(np.isfinite(n))
+    np.testing.assert_allclose(n[:-3], np.repeat(cube.face_normals, 3, axis=0), atol=1e-4)
+    assert not [r for r in caplog.records if r.name.startswith("trimesh")]
