@@ -12,7 +12,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from ..diagnostics import Diagnostic, Note, Severity, Sink, did_you_mean
+from ..diagnostics import Diagnostic, Note, Severity, Sink
 from ..ir import MAX_COUNT, Relation, SceneIR, SceneObject, Span
 from ..relations import Registry
 from . import values
@@ -37,7 +37,7 @@ def check(ir: SceneIR, sink: Sink, registry: Registry) -> None:
     """Add every semantic error of `ir` to `sink`, in source order."""
     found: list[Diagnostic] = []
     text = sink.source.text if sink.source is not None else None
-    declared = _check_objects(ir.objects, registry, found)
+    declared = _check_objects(ir.objects, registry, text, found)
     _check_settings(ir, found)
     for r in ir.relations:
         _check_relation(r, declared, registry, text, found)
@@ -53,7 +53,8 @@ def _error(found: list, message: str, span: Span | None, code: str, notes=()) ->
 
 # ── objects ───────────────────────────────────────────────────────────────────────────────────
 
-def _check_objects(objects: list[SceneObject], registry: Registry, found: list) -> dict[str, SceneObject]:
+def _check_objects(objects: list[SceneObject], registry: Registry, text: str | None,
+                   found: list) -> dict[str, SceneObject]:
     declared: dict[str, SceneObject] = {}
     for obj in objects:
         where = obj.id_span or obj.source
@@ -75,10 +76,18 @@ def _check_objects(objects: list[SceneObject], registry: Registry, found: list) 
         if not obj.noun.strip():
             _error(found, f"'{obj.id}' has an empty noun", obj.noun_span or where, "empty-noun")
         if not 1 <= obj.count <= MAX_COUNT:
-            _error(found, f"count {obj.count} is out of range: a count is between 1 and {MAX_COUNT}",
+            _error(found, f"count {_written_count(obj, text)} is out of range: a count is between 1 and {MAX_COUNT}",
                    obj.count_span or where, "count")
         _check_numbers(obj, where, found)
     return declared
+
+
+def _written_count(obj: SceneObject, text: str | None) -> str:
+    """The count as the file wrote it (`x99999999999999999999` is more than the parser keeps)."""
+    span = obj.count_span
+    if text is not None and span is not None and text[span.start:span.start + 1] == "x":
+        return text[span.start + 1:span.end]
+    return str(obj.count)
 
 
 def _check_numbers(obj: SceneObject, where: Span | None, found: list) -> None:
@@ -138,17 +147,28 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
             _error(found, f"undefined id '{arg}'{did_you_mean(arg, declared)}", span, "undefined-id")
 
 
-def relation_like(word: str, registry: Registry) -> str | None:
-    """The relation `word` is probably a misspelling of (stricter than ids: `table` is not `above`)."""
+def suggest(word: str, choices) -> str | None:
+    """The closest choice, if close enough to be a likely misspelling (`tabel` → table, not `plate` → apple)."""
     import difflib
 
-    best = difflib.get_close_matches(word, registry.names(), n=1, cutoff=0.7)
+    best = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.7)
     return best[0] if best else None
+
+
+def did_you_mean(word: str, choices) -> str:
+    best = suggest(word, choices)
+    return f"; did you mean '{best}'?" if best else ""
+
+
+def relation_like(word: str, registry: Registry) -> str | None:
+    return suggest(word, registry.names())
 
 
 def _unknown_relation(word: str, declared: dict, registry: Registry) -> str:
     if (best := relation_like(word, registry)) is not None:
         return f"unknown relation '{word}'; did you mean '{best}'?"
+    if re.fullmatch(r"x[0-9]+", word):
+        return f"unknown relation '{word}': a count is written once, right after the id or the noun (apple x2)"
     if word in declared:
         return (f"unknown relation '{word}': '{word}' is an object; a relation names the relation first, "
                 f"then its supporters (on {word})")
