@@ -23,7 +23,8 @@ CREASE_DEG = 40.0  # edges sharper than this stay hard (a box's corners); softer
 FOCAL_MM = 35.0
 APERTURE_MM = (36.0, 20.25)
 ELEVATION_DEG = 25.0  # raised above the scene, looking slightly down
-MARGIN = 1.15  # room around the scene's bounding sphere
+FILL = 0.85  # the scene's box spans at most this fraction of the frame (a margin all round)
+MIN_DISTANCE = 0.5  # metres: a lone cup is not filmed from 5 cm
 
 
 def rounded(values, decimals: int = DECIMALS) -> np.ndarray:
@@ -70,16 +71,22 @@ def scene_bounds(layout: "Layout") -> tuple[np.ndarray, np.ndarray]:
 
 
 def camera_framing(lo: np.ndarray, hi: np.ndarray) -> dict:
-    """Eye, target and clipping range of a camera at −Y (the viewer's side), raised ELEVATION_DEG,
-    far enough that the scene's bounding sphere fits the narrower field of view."""
+    """Eye, target and clipping range of a camera at −Y (the viewer's side), raised ELEVATION_DEG and
+    looking at the box centre, as close as it can be while every corner of the box stays inside FILL
+    of the frame (solved per corner: depth ≥ lateral offset / (FILL · tan half-angle))."""
     centre = (lo + hi) / 2
-    radius = max(float(np.linalg.norm(hi - lo)) / 2, 0.25)
-    half_fov = math.atan(min(APERTURE_MM) / 2 / FOCAL_MM)
-    dist = MARGIN * radius / math.sin(half_fov)
     elev = math.radians(ELEVATION_DEG)
-    eye = centre + dist * np.array([0.0, -math.cos(elev), math.sin(elev)])
-    near = max(0.01, (dist - radius) * 0.1)
-    far = dist + 4 * radius + 10.0  # the ground reaches beyond the objects
+    forward = np.array([0.0, math.cos(elev), -math.sin(elev)])
+    right, up = np.array([1.0, 0.0, 0.0]), np.array([0.0, math.sin(elev), math.cos(elev)])
+    tan_w, tan_h = (a / 2 / FOCAL_MM for a in APERTURE_MM)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]) - centre
+    need = np.maximum(np.abs(corners @ right) / (FILL * tan_w), np.abs(corners @ up) / (FILL * tan_h))
+    dist = max(float(np.max(need - corners @ forward)), MIN_DISTANCE)
+    eye = centre - dist * forward
+    depths = dist + corners @ forward
+    radius = float(np.linalg.norm(hi - lo)) / 2
+    near = min(0.05, max(0.01, float(depths.min()) * 0.5))  # small: a user may fly the camera in
+    far = float(depths.max()) + 2 * radius + 10.0  # the ground reaches beyond the objects
     return {"eye": rounded(eye, 4), "target": rounded(centre, 4), "clip": (round(near, 4), round(far, 2))}
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
-from pxr import Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics
 
 from avdt_compiler.catalog.model import Kind, ObjectModel, Part
 from avdt_compiler.export import export
@@ -224,6 +224,13 @@ def test_camera_looks_at_the_scene_from_the_viewer_side(stage, layout):
     assert np.dot(forward, to_centre) > 0.999 and forward[2] < 0
     near, far = cam.GetClippingRangeAttr().Get()
     assert 0 < near < np.linalg.norm(centre - eye) < far
+    frustum = cam.GetCamera(Usd.TimeCode.Default()).frustum
+    to_ndc = frustum.ComputeViewMatrix() * frustum.ComputeProjectionMatrix()
+    lo, hi = np.min(los, 0), np.max(his, 0)
+    ndc = np.array([list(to_ndc.Transform(Gf.Vec3d(x, y, z)))[:2] for x in (lo[0], hi[0])
+                    for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    assert np.abs(ndc).max() <= 0.86  # the whole scene in frame, with a margin
+    assert np.abs(ndc).max() >= 0.8  # and filling it, not a speck in the middle
     assert stage.GetPrimAtPath("/World/Sun").GetTypeName() == "DistantLight"
 
 
