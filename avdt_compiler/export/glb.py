@@ -1,0 +1,103 @@
+"""Stage export: the stage as binary glTF (GLB) with trimesh, in glTF's Y-up frame (DESIGN §10).
+
+One node per instance, named after its key and carrying the instance's ids in its `extras`; under
+it one child node per visual part, whose mesh has a PBR material with the part's colour. Meshes are
+shared between instances of the same model. avdtc's Z-up frame (front −Y) becomes glTF's Y-up
+frame (front +Z) through the instance transforms: x → x, z → y, −y → z. The bytes depend only on
+the layout and the provenance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..layout.model import Layout
+
+# avdtc (Z up, viewer at −Y) → glTF (Y up, viewer at +Z): a −90° turn about X.
+Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0, 0.0],
+                         [0.0, 0.0, 1.0, 0.0],
+                         [0.0, -1.0, 0.0, 0.0],
+                         [0.0, 0.0, 0.0, 1.0]])
+SMOOTH_ANGLE = np.radians(35.0)  # edges sharper than this stay sharp (box corners), others smooth
+
+
+def _material(color, name: str):
+    from trimesh.visual.material import PBRMaterial
+
+    rgba = [float(np.clip(c, 0.0, 1.0)) for c in color] + [1.0]
+    return PBRMaterial(name=name, baseColorFactor=rgba, metallicFactor=0.0, roughnessFactor=0.8)
+
+
+def _shaded(mesh, color, name: str):
+    """A copy split at sharp edges (flat box faces, smooth spheres) with one PBR material."""
+    import trimesh
+
+    try:
+        out = trimesh.graph.smooth_shade(mesh, angle=SMOOTH_ANGLE)
+    except Exception:  # a degenerate piece: export it as it is
+        out = mesh.copy()
+    out = trimesh.Trimesh(vertices=out.vertices, faces=out.faces, vertex_normals=out.vertex_normals, process=False)
+    out.visual = trimesh.visual.TextureVisuals(material=_material(color, name))
+    return out
+
+
+def _instance_extras(placed) -> dict:
+    inst = placed.instance
+    extras = {"avdt:object": inst.object_id, "avdt:noun": inst.noun, "avdt:instance": inst.instance,
+              "avdt:kind": placed.model.kind.name, "avdt:static": bool(placed.static)}
+    if inst.sentence:
+        extras["avdt:source"] = inst.sentence
+    return extras
+
+
+def build_scene(layout: Layout):
+    """The trimesh Scene of the layout, already in glTF's Y-up frame."""
+    import trimesh
+
+    from ..physics.scene import pose_matrix
+
+    scene = trimesh.Scene(base_frame="world")
+    shared: dict[tuple[int, int], str] = {}  # (id(mesh), colour) → geometry name, one per model part
+    for placed in layout.placed:
+        key = placed.key
+        matrix = Z_UP_TO_Y_UP @ pose_matrix(placed.position, placed.rotation)
+        scene.graph.update(frame_from="world", frame_to=key, matrix=matrix, metadata=_instance_extras(placed))
+        used: set[str] = set()
+        for i, part in enumerate(placed.model.parts):
+            node = f"{key}/{part.name}" if f"{key}/{part.name}" not in used else f"{key}/{part.name}_{i}"
+            used.add(node)
+            ident = (id(part.mesh), hash(tuple(part.color)))
+            if ident in shared:
+                scene.graph.update(frame_from=key, frame_to=node, geometry=shared[ident])
+                continue
+            shared[ident] = f"{placed.model.kind.name}.{part.name}.{len(shared)}"
+            scene.add_geometry(_shaded(part.mesh, part.color, shared[ident]), geom_name=shared[ident],
+                               node_name=node, parent_node_name=key)
+    return scene
+
+
+def _set_view_targets(tree: dict) -> None:
+    """bufferView.target for vertex and index data (the Khronos validator's only remark on
+    trimesh's output): ARRAY_BUFFER for attributes, ELEMENT_ARRAY_BUFFER for indices."""
+    views, accessors = tree.get("bufferViews", []), tree.get("accessors", [])
+    for mesh in tree.get("meshes", []):
+        for prim in mesh.get("primitives", []):
+            for acc in prim.get("attributes", {}).values():
+                views[accessors[acc]["bufferView"]]["target"] = 34962
+            if "indices" in prim:
+                views[accessors[prim["indices"]]["bufferView"]]["target"] = 34963
+
+
+def export_glb(layout: Layout, provenance: dict) -> bytes:
+    """GLB bytes; provenance goes into `asset.extras` and the scene's `extras`."""
+    from trimesh.exchange.gltf import export_glb as trimesh_glb
+
+    scene = build_scene(layout)
+    scene.metadata["avdtc"] = {str(k): v for k, v in provenance.items()} | {"settled": bool(layout.settled)}
+
+    def stamp(tree: dict) -> None:
+        tree["asset"]["generator"] = str(provenance.get("generator", "avdtc"))
+        tree["asset"]["extras"] = {"avdt:upAxis": "Y", "avdt:metersPerUnit": 1.0}
+        _set_view_targets(tree)
+
+    return trimesh_glb(scene, include_normals=True, tree_postprocessor=stamp)

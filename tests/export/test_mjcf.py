@@ -1,0 +1,70 @@
+"""Stage export: the MJCF loads back in MuJoCo with a body per instance at its settled pose."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from avdt_compiler.diagnostics import Sink
+from avdt_compiler.export.mjcf import export_mjcf
+from avdt_compiler.physics import settle
+from avdt_compiler.physics.engine import COLLISION_GROUP, VISUAL_GROUP, load_mujoco
+from avdt_compiler.physics.scene import body_names
+from avdt_compiler.physics.testing import kitchen_layout
+
+PROVENANCE = {"generator": "avdtc test", "seed": 0}
+
+
+@pytest.fixture(scope="module")
+def layout():
+    return settle(kitchen_layout(gap=0.02), Sink())
+
+
+@pytest.fixture(scope="module")
+def model(layout):
+    mujoco = load_mujoco()
+    return mujoco.MjModel.from_xml_string(export_mjcf(layout, PROVENANCE).decode("utf-8"))
+
+
+def test_a_body_per_instance_with_free_joints_on_the_dynamic_ones(layout, model):
+    mujoco = load_mujoco()
+    names = body_names([p.key for p in layout.placed])
+    assert model.nbody == len(layout.placed) + 1  # and the world
+    for p in layout.placed:
+        body = model.body(names[p.key])
+        joints = [j for j in range(model.njnt) if model.jnt_bodyid[j] == body.id]
+        if p.static:
+            assert joints == [], p.key
+        else:
+            assert len(joints) == 1 and model.jnt_type[joints[0]] == mujoco.mjtJoint.mjJNT_FREE, p.key
+    assert names["lamp#1"] == "lamp_1" and names["apple#3"] == "apple_3"
+
+
+def test_geoms_per_collision_piece_and_visual_part(layout, model):
+    names = body_names([p.key for p in layout.placed])
+    for p in layout.placed:
+        bid = model.body(names[p.key]).id
+        groups = model.geom_group[model.geom_bodyid == bid]
+        assert (groups == COLLISION_GROUP).sum() == len(p.model.collision), p.key
+        assert (groups == VISUAL_GROUP).sum() == len(p.model.parts), p.key
+    visual = model.geom_group == VISUAL_GROUP
+    assert (model.geom_contype[visual] == 0).all() and (model.geom_conaffinity[visual] == 0).all()
+
+
+def test_bodies_sit_at_their_settled_poses_and_stay_there(layout, model):
+    mujoco = load_mujoco()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    names = body_names([p.key for p in layout.placed])
+    for p in layout.placed:
+        assert np.allclose(data.xpos[model.body(names[p.key]).id], p.position, atol=2e-5), p.key
+    start = data.xpos.copy()
+    mujoco.mj_step(model, data, nstep=100)  # a settled scene is at rest: nothing goes anywhere
+    assert np.abs(data.xpos - start).max() < 0.01
+
+
+def test_provenance_comment_and_stage_dressing(layout):
+    xml = export_mjcf(layout, PROVENANCE).decode("utf-8")
+    assert xml.startswith("<!-- generator: avdtc test; seed: 0; settled: yes -->")
+    assert '<camera name="front"' in xml and 'type="directional"' in xml and "<mesh " in xml
+    assert export_mjcf(layout, PROVENANCE).decode("utf-8") == xml

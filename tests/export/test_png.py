@@ -1,0 +1,59 @@
+"""Stage export: the PNG preview is a real picture of the scene at the requested size."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+from avdt_compiler.diagnostics import Sink
+from avdt_compiler.export.png import export_png
+from avdt_compiler.options import Options
+from avdt_compiler.physics import settle
+from avdt_compiler.physics.testing import kitchen_layout
+
+
+@pytest.fixture(scope="module")
+def layout():
+    return settle(kitchen_layout(), Sink())
+
+
+@pytest.fixture(scope="module")
+def png(layout):
+    return export_png(layout, {}, Options())
+
+
+def pixels(data: bytes) -> np.ndarray:
+    from PIL import Image
+
+    image = Image.open(io.BytesIO(data))
+    assert image.format == "PNG" and image.mode == "RGB"
+    return np.asarray(image)
+
+
+def test_default_size_is_1280_by_720(png):
+    assert pixels(png).shape == (720, 1280, 3)
+
+
+def test_it_is_a_picture_not_a_blank(png):
+    rgb = pixels(png).reshape(-1, 3).astype(int)
+    assert len(np.unique(rgb, axis=0)) > 500  # shading, shadows, checker, sky
+    red = (rgb[:, 0] > 120) & (rgb[:, 1] < 70) & (rgb[:, 2] < 70)  # apples and the red lamp
+    brown = (rgb[:, 0] > rgb[:, 1] + 30) & (rgb[:, 1] > rgb[:, 2] + 20)  # the wooden table and chair
+    assert red.sum() > 200 and brown.sum() > 20000
+
+
+def test_the_camera_frames_the_scene(png):
+    """The objects are in the middle of the frame, not cut off: the frame's rim is sky or ground."""
+    rgb = pixels(png).astype(int)
+    brown = (rgb[..., 0] > rgb[..., 1] + 30) & (rgb[..., 1] > rgb[..., 2] + 20)
+    rows, cols = np.nonzero(brown)
+    assert 0.3 * 1280 < cols.mean() < 0.7 * 1280 and 0.3 * 720 < rows.mean() < 0.9 * 720
+    assert not brown[:, :8].any() and not brown[:, -8:].any() and not brown[:8].any()
+
+
+def test_size_option_and_deterministic_bytes(layout):
+    small = export_png(layout, {}, Options(image_size=(320, 200)))
+    assert pixels(small).shape == (200, 320, 3)
+    assert export_png(layout, {"seed": 1}, Options(image_size=(320, 200))) == small
