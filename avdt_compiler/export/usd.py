@@ -100,7 +100,7 @@ def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, m
     _identity(spec, placed)
     set_pose(spec, *geo.pose(placed))
     model = placed.model
-    part_names = prim_names([part.name or "part" for part in model.parts] + ["collision"])[:-1]
+    part_names = prim_names(["collision"] + [part.name or "part" for part in model.parts])[1:]  # scope first
     for part_name, part in zip(part_names, model.parts):
         mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
         attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))

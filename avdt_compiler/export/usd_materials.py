@@ -82,6 +82,17 @@ class Looks:
         self.scope = prim(world, "Looks", "Scope")
         self._visual: dict[tuple, Sdf.Path] = {}
         self._physics: dict[float, Sdf.Path] = {}
+        self._names: set[str] = set()
+
+    def _name(self, text: str) -> str:
+        """A valid prim name from `text`, unique in the library ("stainless steel" and
+        "stainless_steel" would otherwise both be stainless_steel)."""
+        base = Tf.MakeValidIdentifier(text)
+        name, n = base, 2
+        while name in self._names:
+            name, n = f"{base}_{n}", n + 1
+        self._names.add(name)
+        return name
 
     def visual(self, color, material: str | None) -> Sdf.Path:
         key = (_colour_key(color), (material or "").strip().lower())
@@ -97,7 +108,7 @@ class Looks:
 
     def _preview_surface(self, rgb: tuple[float, float, float], word: str) -> Sdf.Path:
         hexcode = "".join(f"{round(c * 255):02x}" for c in rgb)
-        material = prim(self.scope, Tf.MakeValidIdentifier(f"{word or 'default'}_{hexcode}"), "Material")
+        material = prim(self.scope, self._name(f"{word or 'default'}_{hexcode}"), "Material")
         shader = prim(material, "PreviewSurface", "Shader")
         attr(shader, "info:id", T.Token, "UsdPreviewSurface", uniform=True)
         roughness, metallic, opacity = surface_of(word)
@@ -112,7 +123,7 @@ class Looks:
         return material.path
 
     def _physics_material(self, friction: float) -> Sdf.Path:
-        name = Tf.MakeValidIdentifier(f"physics_friction_{friction:.3f}")
+        name = self._name(f"physics_friction_{friction:.3f}")
         material = prim(self.scope, name, "Material", apis=("PhysicsMaterialAPI",))
         attr(material, "physics:staticFriction", T.Float, friction)
         attr(material, "physics:dynamicFriction", T.Float, friction)

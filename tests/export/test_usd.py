@@ -284,3 +284,24 @@ def test_corner_normals_survive_degenerate_faces(caplog):
     assert n.shape == (3 * len(faces), 3) and np.all(np.isfinite(n))
     np.testing.assert_allclose(n[:-3], np.repeat(cube.face_normals, 3, axis=0), atol=1e-4)
     assert not [r for r in caplog.records if r.name.startswith("trimesh")]
+
+
+def test_clashing_part_and_material_names_stay_distinct():
+    """A part called "collision" must not merge with the collision scope, and two material words
+    that sanitise to one name must give two materials."""
+    a = model("crate", [Part("collision", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))], [box((0.4, 0.4, 0.3))], 3.0,
+              material="stainless steel")
+    b = model("crate", [Part("lid", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))], [box((0.4, 0.4, 0.3))], 3.0,
+              material="stainless_steel")
+    layout = Layout(placed=[Placed(instance("crate", 1), a, (0, 0, 0)), Placed(instance("crate", 2), b, (1, 0, 0))],
+                    settings=Settings(), seed=0)
+    from avdt_compiler.export.usd import build_stage
+    from pxr import UsdShade
+
+    stage = build_stage(layout, PROVENANCE)
+    first = stage.GetPrimAtPath("/World/Objects/crate_1")
+    assert sorted(c.GetName() for c in first.GetChildren()) == ["collision", "collision_2"]
+    assert first.GetChild("collision_2").IsA(UsdGeom.Mesh) and first.GetChild("collision").GetTypeName() == "Scope"
+    bound = [UsdShade.MaterialBindingAPI(stage.GetPrimAtPath(p)).ComputeBoundMaterial()[0].GetPath()
+             for p in ("/World/Objects/crate_1/collision_2", "/World/Objects/crate_2/lid")]
+    assert bound[0] != bound[1]
