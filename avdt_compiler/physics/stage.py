@@ -87,6 +87,7 @@ def dress(spec, layout: Layout, aspect: float = 16 / 9) -> None:
     _lights(spec, lo, hi, mujoco)
     eye, _ = frame_camera(lo, hi, aspect)
     spec.worldbody.add_camera(name=CAMERA, pos=[float(v) for v in eye], quat=camera_quat(), fovy=FOVY)
+    spec.visual.global_.cameraid = len(spec.cameras) - 1  # MuJoCo's viewer opens looking through it
 
 
 def _statistic(spec, layout: Layout, lo, hi) -> None:
