@@ -9,10 +9,11 @@ whose worker or node dies is retried once by Ray, then recorded as failed; the b
 
 from __future__ import annotations
 
+import re
 import time
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 
-from .work import Job, Result, Settings, compile_job, failed
+from .work import Job, Result, Settings, compile_job, failed, version
 
 INSTALL_HINT = "--executor ray needs Ray: pip install 'avdt-compiler[ray]'"
 
@@ -34,8 +35,9 @@ class RayExecutor:
 
     name = "ray"
 
-    def __init__(self, settings: Settings, address: str | None, jobs: int | None) -> None:
-        self.settings, self.address, self.jobs = settings, address, jobs
+    def __init__(self, settings: Settings, address: str | None, jobs: int | None,
+                 task: Callable[[Job, Settings], Result] = compile_job) -> None:
+        self.settings, self.address, self.jobs, self.task = settings, address, jobs, task
         self.ray = import_ray()
         self.startup_seconds = 0.0
         self._owned = False  # shut Ray down at the end only if this executor started it
@@ -53,7 +55,21 @@ class RayExecutor:
         if not self.ray.is_initialized():
             self._init()
             self._owned = True
+        self._check_workers()
         self.startup_seconds = time.perf_counter() - t0
+
+    def _check_workers(self) -> None:
+        """One probe task first: a cluster without avdtc (or with another version) fails once, clearly."""
+        from .. import __version__
+
+        try:
+            theirs = self.ray.get(self.ray.remote(num_cpus=1)(version).remote())
+        except self.ray.exceptions.RayError as exc:
+            raise RayUnavailable("the Ray workers cannot run avdtc (install avdt-compiler on every node): "
+                                 f"{type(exc).__name__}: {_gist(exc)}") from None
+        if theirs != __version__:
+            raise RayUnavailable(f"the Ray workers run avdtc {theirs} and this driver avdtc {__version__}: "
+                                 "install the same version on every node")
 
     def _init(self) -> None:
         ray = self.ray
@@ -70,7 +86,7 @@ class RayExecutor:
         ray = self.ray
         if not ray.is_initialized():
             self.start()
-        task = ray.remote(num_cpus=1, max_retries=1)(compile_job)
+        task = ray.remote(num_cpus=1, max_retries=1)(self.task)
         settings = ray.put(self.settings)
         # a bounded window keeps the driver's memory and Ray's bookkeeping flat for huge batches
         window = max(8, 2 * int(ray.cluster_resources().get("CPU", 1)))
@@ -89,5 +105,11 @@ class RayExecutor:
         try:
             return self.ray.get(ref)
         except self.ray.exceptions.RayError as exc:  # worker crashed, node lost, object lost
-            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            return failed(job, f"the Ray task failed: {type(exc).__name__}: {first}", tb=str(exc))
+            return failed(job, f"the Ray task failed: {type(exc).__name__}: {_gist(exc)}", tb=str(exc))
+
+
+def _gist(exc: Exception) -> str:
+    """The line of a Ray error that says what went wrong: its last, without terminal colours
+    (the first names the task and the worker's pid)."""
+    lines = [line.strip() for line in re.sub(r"\x1b\[[0-9;]*m", "", str(exc)).splitlines() if line.strip()]
+    return lines[-1] if lines else type(exc).__name__

@@ -98,6 +98,13 @@ def ready() -> int:
     return os.getpid()
 
 
+def version() -> str:
+    """The avdtc version a worker runs; a cluster's nodes must run the driver's (outputs record it)."""
+    from .. import __version__
+
+    return __version__
+
+
 def compile_job(job: Job, settings: Settings) -> Result:
     """Compile one input to every requested format; never raises."""
     t0 = time.perf_counter()

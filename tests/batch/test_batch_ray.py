@@ -51,3 +51,20 @@ def test_another_driver_joins_the_instance_by_address(ray_instance, tmp_path):
     assert proc.returncode == 1, proc.stderr
     assert "11 ok, 1 failed, 0 skipped" in proc.stderr
     assert len(tree_bytes(tmp_path / "out")) == 22
+
+
+def test_a_ray_worker_that_dies_fails_only_its_own_file(ray_instance):
+    import hashlib
+
+    import batch_helpers
+    from avdt_compiler.batch.ray_executor import RayExecutor
+    from avdt_compiler.batch.work import Job, Settings
+    from avdt_compiler.options import Options
+
+    ray.cloudpickle.register_pickle_by_value(batch_helpers)  # Ray's workers do not see tests/ on sys.path
+    jobs = [Job(f"f{i}", "scene", d, hashlib.sha256(d).hexdigest()) for i, d in enumerate([b"a", b"DIE", b"c", b"d"])]
+    with RayExecutor(Settings(Options(), ("json",)), None, None, task=batch_helpers.echo_or_die) as ex:
+        results = {r.input: r for r in ex.map(jobs)}
+    assert results["f1"].status == "failed"
+    assert "the Ray task failed: WorkerCrashedError: The worker died" in results["f1"].diagnostics
+    assert [results[f].outputs["json"] for f in ("f0", "f2", "f3")] == [b"a", b"c", b"d"]

@@ -1,0 +1,87 @@
+"""Benchmark of the batch stage: files per second at --jobs 1 and --jobs 2, measured in one run.
+
+Generates ~40 English scene descriptions (seeded, so every run compiles the same texts), compiles
+them with `avdtc batch` once per job count, as a user would, and reads the timings back from the
+batch summary. Two rates are printed: end to end (including starting the workers, each of which
+loads spaCy), and after start-up (the steady rate a long batch runs at); the ratio of the second
+is the parallel speed-up (target ≥ 1.7× on 2 cores). Not a timed test.
+
+    .venv/bin/python bench/batch.py [--files 40] [--emit usda] [--jobs 1,2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+SURFACES = ["table", "desk", "shelf", "bench", "bed"]
+SMALL = ["bowl", "plate", "book", "vase", "cup", "laptop", "box"]
+BESIDE = ["chair", "lamp", "plant", "sofa", "cabinet", "dog", "cat"]
+SIDES = ["to the left of", "to the right of", "in front of", "behind", "next to"]
+
+
+def text(rng: random.Random) -> str:
+    """A short room: a carpet, a surface on it, things on and beside the surface, fruit in a bowl."""
+    surface = rng.choice(SURFACES)
+    lines = [f"A {surface} is standing on the carpet."]
+    for thing in rng.sample(SMALL, rng.randint(1, 3)):
+        lines.append(f"On the {surface} is a {thing}.")
+    if "bowl" in " ".join(lines):
+        lines.append(f"In the bowl lie {rng.randint(2, 4)} apples.")
+    for thing in rng.sample(BESIDE, rng.randint(1, 3)):
+        lines.append(f"A {thing} is {rng.choice(SIDES)} the {surface}.")
+    return " ".join(lines) + "\n"
+
+
+def generate(folder: Path, n: int) -> None:
+    rng = random.Random(2011)
+    for i in range(n):
+        path = folder / f"room_{i // 10}" / f"scene_{i:03}.txt"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text(rng), encoding="utf-8")
+
+
+def run_batch(inputs: Path, out: Path, emit: str, jobs: int) -> dict:
+    code = "import sys; from avdt_compiler.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
+    argv = [sys.executable, "-c", code, str(inputs), "-o", str(out), "--emit", emit, "--jobs", str(jobs),
+            "--force", "--quiet"]
+    proc = subprocess.run(argv, capture_output=True, text=True)
+    if proc.returncode not in (0, 1):
+        sys.exit(f"avdtc batch failed ({proc.returncode}):\n{proc.stderr}")
+    return json.loads((out / "avdtc-batch.json").read_text(encoding="utf-8"))
+
+
+def rates(doc: dict) -> tuple[float, float, int]:
+    n = doc["counts"]["ok"] + doc["counts"]["failed"]
+    return n / doc["seconds"], n / max(1e-9, doc["seconds"] - doc["startup_seconds"]), doc["counts"]["failed"]
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--files", type=int, default=40)
+    p.add_argument("--emit", default="usda")
+    p.add_argument("--jobs", default="1,2", help="job counts to compare, comma-separated (the first is the base)")
+    args = p.parse_args()
+    counts = [int(j) for j in args.jobs.split(",")]
+    with tempfile.TemporaryDirectory(prefix="avdtc-bench-") as tmp:
+        inputs = Path(tmp, "in")
+        generate(inputs, args.files)
+        print(f"avdtc batch: {args.files} generated English files, --emit {args.emit}")
+        print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'failed':>6}")
+        base = None
+        for jobs in counts:
+            doc = run_batch(inputs, Path(tmp, f"out{jobs}"), args.emit, jobs)
+            total, steady, failed = rates(doc)
+            base = base or (total, steady)
+            print(f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
+                  f"{failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
