@@ -10,12 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
-from pxr import Gf, Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics, UsdShade
 
 from avdt_compiler.catalog.model import Kind, ObjectModel, Part
 from avdt_compiler.export import export
-from avdt_compiler.export.usd import export_usd, prim_names
-from avdt_compiler.export.usd_geometry import quat_matrix
+from avdt_compiler.export.usd import build_stage, export_usd, prim_names
+from avdt_compiler.export.usd_geometry import corner_normals, quat_matrix
 from avdt_compiler.ir import Attributes, Settings, Span
 from avdt_compiler.layout.model import Layout, Placed
 from avdt_compiler.options import Options
@@ -186,7 +186,6 @@ def test_meshes_carry_extent_colour_material_and_no_subdivision(stage):
             assert m.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
             assert len(m.GetExtentAttr().Get()) == 2 and len(m.GetDisplayColorAttr().Get()) == 1
             assert len(m.GetNormalsAttr().Get()) == len(m.GetFaceVertexIndicesAttr().Get())
-            from pxr import UsdShade
             bound, _ = UsdShade.MaterialBindingAPI(m.GetPrim()).ComputeBoundMaterial()
             assert bound and bound.GetPrim().GetChild("PreviewSurface").IsValid()
 
@@ -265,8 +264,6 @@ def test_shared_check_geometry_reads_the_boxes(layout, tmp_path):
 
 
 def test_corner_normals_keep_box_edges_hard_and_spheres_smooth():
-    from avdt_compiler.export.usd_geometry import corner_normals
-
     cube = trimesh.creation.box(extents=(1, 1, 1))
     np.testing.assert_allclose(corner_normals(cube), np.repeat(cube.face_normals, 3, axis=0), atol=1e-4)
     ball = trimesh.creation.icosphere(subdivisions=2)
@@ -275,8 +272,6 @@ def test_corner_normals_keep_box_edges_hard_and_spheres_smooth():
 
 
 def test_corner_normals_survive_degenerate_faces(caplog):
-    from avdt_compiler.export.usd_geometry import corner_normals
-
     cube = trimesh.creation.box(extents=(1, 1, 1))
     faces = np.vstack([cube.faces, [[0, 0, 1]]])  # a sliver that names one vertex twice
     bad = trimesh.Trimesh(cube.vertices, faces, process=False)
@@ -295,9 +290,6 @@ def test_clashing_part_and_material_names_stay_distinct():
               material="stainless_steel")
     layout = Layout(placed=[Placed(instance("crate", 1), a, (0, 0, 0)), Placed(instance("crate", 2), b, (1, 0, 0))],
                     settings=Settings(), seed=0)
-    from avdt_compiler.export.usd import build_stage
-    from pxr import UsdShade
-
     stage = build_stage(layout, PROVENANCE)
     first = stage.GetPrimAtPath("/World/Objects/crate_1")
     assert sorted(c.GetName() for c in first.GetChildren()) == ["collision", "collision_2"]
