@@ -63,14 +63,15 @@ def _padding(header_offset: int, name: str) -> bytes:
 
 def validation_errors(stage: Usd.Stage) -> list[str]:
     """Every error (not warning) that the registered UsdValidation validators report on `stage`."""
-    validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
-    found = UsdValidation.ValidationContext(validators).Validate(stage)
-    return sorted(e.GetErrorAsString() for e in found
+    return sorted(e.GetErrorAsString() for e in _findings(stage)
                   if e.GetType() == UsdValidation.ValidationErrorType.Error)
 
 
 def validation_report(stage: Usd.Stage) -> list[str]:
     """Every finding (errors and warnings) of the registered validators, for tests and debugging."""
+    return sorted(e.GetErrorAsString() for e in _findings(stage))
+
+
+def _findings(stage: Usd.Stage):
     validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
-    return sorted(e.GetErrorAsString() for e in UsdValidation.ValidationContext(validators).Validate(stage)
-                  if not e.HasNoError())
+    return [e for e in UsdValidation.ValidationContext(validators).Validate(stage) if not e.HasNoError()]
