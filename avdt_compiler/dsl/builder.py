@@ -31,6 +31,12 @@ def parse(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     return builder.finish()
 
 
+def _span(start: int, end: int) -> Span:
+    # Offsets computed here are valid by construction; skipping validation saves a third of the
+    # IR-building time on a 10,000-object file.
+    return Span.model_construct(start=start, end=end)
+
+
 def comment_text(token: str) -> str:
     """`# text` → "text": the '#' and one space go, as does trailing white space."""
     text = token[1:]
@@ -62,7 +68,7 @@ class _Builder:
         try:
             tree = parse_line(line)
         except LineSyntaxError as exc:
-            self.sink.error(exc.message, Span(start=offset + exc.start, end=offset + max(exc.end, exc.start + 1)),
+            self.sink.error(exc.message, _span(offset + exc.start, offset + max(exc.end, exc.start + 1)),
                             code="syntax")
             self._recover(line, offset)
             return
@@ -79,16 +85,16 @@ class _Builder:
         end = len(line) if comment is None else comment.start_pos
         text = line[:end].rstrip(_BLANK)
         start = len(text) - len(text.lstrip(_BLANK))
-        return Span(start=offset + start, end=offset + len(text))
+        return _span(offset + start, offset + len(text))
 
     def _recover(self, line: str, offset: int) -> None:
         """Declare the id of a line that failed to parse, so that references to it still resolve."""
         m = _HEAD_RE.match(line)
         if m is None or m.group(1) == "scene":
             return
-        id_span = Span(start=offset + m.start(1), end=offset + m.end(1))
+        id_span = _span(offset + m.start(1), offset + m.end(1))
         self._add_object(SceneObject(id=m.group(1), noun=values.implicit_noun(m.group(1)), id_span=id_span,
-                                     source=Span(start=id_span.start, end=offset + len(line.rstrip(_BLANK)))))
+                                     source=_span(id_span.start, offset + len(line.rstrip(_BLANK)))))
 
     def _take_comments(self) -> list[str]:
         """The comments above a declaration; before the first one, those above a blank line are the header."""
@@ -117,7 +123,7 @@ class _Builder:
     # ── helpers ───────────────────────────────────────────────────────────────────────────────
 
     def span(self, token, offset: int) -> Span:
-        return Span(start=offset + token.start_pos, end=offset + token.end_pos)
+        return _span(offset + token.start_pos, offset + token.end_pos)
 
     def read(self, reader, token, offset: int, *args):
         """A value read from a token, or None after reporting why it cannot be used."""
@@ -230,7 +236,7 @@ class _Builder:
         if call:
             self.relations.append(Relation(dependent=obj.id, relation=str(call[0]),
                                            supporters=[str(t) for t in call[1:]],
-                                           source=Span(start=offset + call[0].start_pos, end=offset + call[-1].end_pos)))
+                                           source=_span(offset + call[0].start_pos, offset + call[-1].end_pos)))
 
     def feature(self, obj: SceneObject, tree, attrs: dict, offset: int) -> None:
         kind, args = tree.data, tree.children[1:]
