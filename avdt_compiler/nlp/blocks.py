@@ -1,0 +1,79 @@
+"""English front end, paper §3.1.2 "Blocks": cut a sentence at punctuation and coordinating conjunctions.
+
+A block is meant to hold one object-to-object relation. Three cuts would break a phrase and are
+not made: the "and" of "between X and Y" (a two-supporter relation), a conjunction or comma
+between adjectives of one noun ("a black and white cat", "a big, red ball"), and any token inside
+a relation phrase (the hyphen of "left-hand").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..ir import Span
+from ..relations import Registry
+from .phrases import RelationMark
+from .tokens import Word, span_of
+
+CUT_PUNCT = frozenset({",", ";", ":", ".", "!", "?", "(", ")", "[", "]", "{", "}", "—", "–", "…", "...",
+                       '"', "“", "”", "--", "/"})
+
+
+@dataclass
+class Block:
+    """A run of words between cuts; `words` keep their sentence-relative indices."""
+
+    words: list[Word]
+
+    @property
+    def span(self) -> Span:
+        return span_of(self.words)
+
+    @property
+    def has_verb(self) -> bool:
+        return any(w.is_verbish and w.relation is None for w in self.words)
+
+
+def is_cut(words: list[Word], k: int) -> bool:
+    """Whether token k ends a block (before the two-supporter exception)."""
+    w = words[k]
+    if w.relation is not None:
+        return False
+    if w.text in CUT_PUNCT or (w.text == "-" and w.space_after and k > 0 and words[k - 1].space_after):
+        return not (w.text == "," and _between_adjectives(words, k))
+    if w.pos == "CCONJ" or w.tag == "CC":
+        return not _between_adjectives(words, k)
+    return False
+
+
+def _between_adjectives(words: list[Word], k: int) -> bool:
+    """"black and white", "big, red": the cut would split the adjectives of one noun."""
+    if k == 0 or k + 1 >= len(words):
+        return False
+    return words[k - 1].pos == "ADJ" and words[k + 1].pos == "ADJ"
+
+
+def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry) -> list[Block]:
+    """The blocks of one sentence, in order; empty blocks are dropped."""
+    two_place = {m.first for m in marks if (spec := registry.get(m.name)) is not None and spec.arity >= 2}
+    blocks, current = [], []
+    between_at = None  # inside "between X": the next "and" joins the second supporter
+    for k, w in enumerate(words):
+        if w.phrase_start:
+            between_at = k if k in two_place else None
+        if between_at is not None and w.tag == "NNS":
+            between_at = None  # "between the two sofas": the plural names both supporters
+        if between_at is not None and (w.pos == "CCONJ" or w.tag == "CC"):
+            if any(x.is_nounish or x.pos == "PRON" for x in words[between_at:k]):
+                between_at = None
+                current.append(w)
+                continue
+        if is_cut(words, k):
+            if current:
+                blocks.append(Block(current))
+            current = []
+        else:
+            current.append(w)
+    if current:
+        blocks.append(Block(current))
+    return blocks

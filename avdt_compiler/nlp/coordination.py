@@ -1,0 +1,103 @@
+"""English front end: join the facts of one sentence that the block cuts separated.
+
+Cutting at every comma and "and" (paper §3.1.2) also cuts coordinated nouns and stacked relation
+phrases apart; this stage puts them back together, sentence by sentence:
+
+* nouns that are not objects (places, feelings, regions) leave their fact, with a warning;
+* a bare noun fragment joins its neighbour in the role of the neighbour's last noun: "a pen and
+  a notebook lie on the desk" (two dependents), "in front of the sofa and the armchair" (two
+  supporters);
+* relations without a dependent take the previous clause's dependent ("a lamp is on the desk,
+  behind the laptop"), or the next clause's when none comes before ("On the desk, behind the
+  laptop, is a lamp").
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Sink
+from .nounphrase import NounPosi
+from .posi import Fact
+
+_DROP_MESSAGES = {
+    "non-physical": "'{}' is not a physical object; it is left out of the scene",
+    "place": "'{}' is a place that sets the scene, not an object; it is left out",
+    "part": "'{}' names a part or side of something, not an object; it is left out",
+    "negated": "'{}' is negated ('no {}'); it is left out of the scene",
+}
+
+
+def join_sentence(facts: list[Fact], sink: Sink) -> list[Fact]:
+    """The facts of one sentence after dropping non-objects and joining fragments."""
+    for fact in facts:
+        _drop_non_objects(fact, sink)
+    joined: list[Fact] = []
+    waiting_nouns: list[NounPosi] = []
+    for fact in facts:
+        if _is_fragment(fact):
+            if joined:
+                _append_fragment(joined[-1], fact)
+            else:
+                waiting_nouns.extend(fact.dependents)
+            continue
+        if waiting_nouns:
+            fact.dependents[:0] = waiting_nouns
+            waiting_nouns = []
+        joined.append(fact)
+    if waiting_nouns:
+        joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+    return _share_dependents(joined, sink)
+
+
+def _drop_non_objects(fact: Fact, sink: Sink) -> None:
+    for np in fact.nouns:
+        if np.drop is not None:
+            template = _DROP_MESSAGES[np.drop]
+            sink.warning(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
+    fact.dependents = [np for np in fact.dependents if np.drop is None]
+    fact.standalone = [np for np in fact.standalone if np.drop is None]
+    kept = []
+    for r in fact.relations:
+        lost = any(s.drop is not None for s in r.supporters)
+        r.supporters = [s for s in r.supporters if s.drop is None]
+        if r.supporters:
+            kept.append(r)
+        elif not lost:
+            sink.warning(f"the relation '{r.name}' has no object after it; it is ignored", r.span,
+                         code="nlp-no-supporter")
+    fact.relations = kept
+
+
+def _is_fragment(fact: Fact) -> bool:
+    """A bare noun phrase between cuts: nouns, no relation, no verb of its own."""
+    return bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone
+
+
+def _append_fragment(previous: Fact, fragment: Fact) -> None:
+    if previous.relations and previous.last_role == "supporter":
+        previous.relations[-1].supporters.extend(fragment.dependents)
+        for np in fragment.dependents:
+            np.role = "supporter"
+    else:
+        previous.dependents.extend(fragment.dependents)
+
+
+def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
+    """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
+    out: list[Fact] = []
+    pending: list[Fact] = []
+    for fact in facts:
+        if fact.relations and not fact.dependents:
+            if out and out[-1].dependents and not pending:
+                out[-1].relations.extend(fact.relations)
+            else:
+                pending.append(fact)
+            continue
+        if pending and fact.dependents:
+            fact.relations[:0] = [r for p in pending for r in p.relations]
+            pending = []
+        out.append(fact)
+    for p in pending:
+        for r in p.relations:
+            sink.warning(f"the relation '{r.name}' has no dependent object; it is ignored", r.span,
+                         code="nlp-no-dependent")
+    return out

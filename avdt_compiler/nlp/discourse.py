@@ -1,0 +1,176 @@
+"""English front end: the discourse state that linking builds up — objects, relations, antecedents.
+
+It lives for one `extract` call and is carried across chunks of a long text, so a pronoun or
+an ordinal in chunk 7 still finds what chunk 6 introduced. Ids are readable and deterministic:
+the noun with `_` for spaces, then `_2`, `_3`, … for further objects of the same noun. Every
+relation added keeps the dependent → supporter graph acyclic (`would_cycle`), which is what lets
+the linker dissolve linguistic cycles (paper Table 1, rule 6) before the IR is written.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from ..ir import Span
+from ..relations import RESERVED, Registry
+
+
+@dataclass
+class Obj:
+    """An object being built: `count` instances of one noun."""
+
+    id: str
+    noun: str
+    count: int
+    attrs: dict[str, str]
+    span: Span
+    comment: str
+    last_seen: int = 0
+    dependent_of: set[tuple[str, tuple[str, ...]]] = field(default_factory=set)  # its relation keys
+    was_dependent: bool = False
+
+
+@dataclass
+class Rel:
+    dependent: str
+    name: str
+    supporters: tuple[str, ...]
+    span: Span
+
+    @property
+    def key(self) -> tuple[str, str, tuple[str, ...]]:
+        return self.dependent, self.name, self.supporters
+
+
+class Discourse:
+    """Objects in declaration order, relations, and what pronouns and ordinals can refer to."""
+
+    def __init__(self, registry: Registry) -> None:
+        self.registry = registry
+        self.objects: list[Obj] = []
+        self.by_id: dict[str, Obj] = {}
+        self.by_noun: dict[str, list[Obj]] = {}
+        self.relations: list[Rel] = []
+        self._keys: set[tuple[str, str, tuple[str, ...]]] = set()
+        self._supporters: dict[str, set[str]] = {}  # dependent id -> supporter ids (graph edges)
+        self._supported: set[str] = set()  # ids that support something
+        self.clock = 0
+        self.recent: list[list[Obj]] = []  # dependents of the latest facts, newest last
+        self.singled: dict[str, str] = {}  # noun -> id of the instance last picked by ordinal / "one"
+
+    # ── objects ──────────────────────────────────────────────────────────────────────────────
+    def new_object(self, noun: str, count: int, attrs: dict[str, str], span: Span, comment: str,
+                   after: Obj | None = None, number: int | None = None) -> Obj:
+        obj = Obj(self._fresh_id(noun, number), noun, count, dict(attrs), span, comment)
+        where = self.objects.index(after) + 1 if after is not None else len(self.objects)
+        self.objects.insert(where, obj)
+        self.by_id[obj.id] = obj
+        group = self.by_noun.setdefault(noun, [])
+        group.insert(group.index(after) + 1 if after is not None else len(group), obj)
+        self.touch(obj)
+        return obj
+
+    def _fresh_id(self, noun: str, number: int | None) -> str:
+        base = identifier(noun)
+        if base in RESERVED or base in self.registry:
+            base += "_1"
+        if number is not None and number >= 2 and f"{base}_{number}" not in self.by_id:
+            return f"{base}_{number}"
+        if base not in self.by_id:
+            return base
+        k = 2
+        while f"{base}_{k}" in self.by_id:
+            k += 1
+        return f"{base}_{k}"
+
+    def touch(self, obj: Obj) -> None:
+        self.clock += 1
+        obj.last_seen = self.clock
+
+    def of_noun(self, noun: str, attrs: dict[str, str]) -> list[Obj]:
+        """Objects of this noun whose attributes do not contradict `attrs`, in creation order."""
+        return [o for o in self.by_noun.get(noun, ()) if all(o.attrs.get(k, v) == v for k, v in attrs.items())]
+
+    def latest(self, noun: str, attrs: dict[str, str]) -> Obj | None:
+        candidates = self.of_noun(noun, attrs)
+        return max(candidates, key=lambda o: o.last_seen) if candidates else None
+
+    def instance(self, noun: str, attrs: dict[str, str], k: int) -> Obj | None:
+        """The k-th instance (1-based; -1 is the last) of a noun, split out of its group if needed."""
+        objs = self.of_noun(noun, attrs)
+        total = sum(o.count for o in objs)
+        k = total if k == -1 else k
+        if not 1 <= k <= total:
+            return None
+        seen = 0
+        for o in objs:
+            if k <= seen + o.count:
+                return self.split(o, k)
+            seen += o.count
+        return None
+
+    def split(self, group: Obj, number: int | None = None) -> Obj:
+        """One instance of `group` as an object of its own, with copies of the group's relations."""
+        if group.count == 1:
+            return group
+        group.count -= 1
+        obj = self.new_object(group.noun, 1, group.attrs, group.span, group.comment, after=group, number=number)
+        obj.was_dependent = group.was_dependent
+        for rel in [r for r in self.relations if r.dependent == group.id]:
+            self.add_relation(obj, rel.name, rel.supporters, rel.span)
+        return obj
+
+    # ── relations ────────────────────────────────────────────────────────────────────────────
+    def add_relation(self, dep: Obj, name: str, supporters: tuple[str, ...], span: Span) -> bool:
+        """Record `dep name supporters` unless it is already there; the caller checked cycles."""
+        rel = Rel(dep.id, name, supporters, span)
+        dep.was_dependent = True
+        dep.dependent_of.add((name, supporters))
+        if rel.key in self._keys:
+            return False
+        self._keys.add(rel.key)
+        self.relations.append(rel)
+        self._supporters.setdefault(dep.id, set()).update(supporters)
+        self._supported.update(supporters)
+        return True
+
+    def support_of(self, obj: Obj) -> tuple[str, tuple[str, ...]] | None:
+        """The support relation (on / in / under / above) that already holds `obj` up, if any."""
+        for name, sups in sorted(obj.dependent_of):
+            spec = self.registry.get(name)
+            if spec is not None and spec.support:
+                return name, sups
+        return None
+
+    def would_cycle(self, dep: Obj, supporters: tuple[str, ...]) -> bool:
+        """Whether dep → supporters closes a cycle (dep already supports a supporter, maybe indirectly)."""
+        if dep.id in supporters:
+            return True
+        if dep.id not in self._supported:
+            return False  # nothing rests on dep: the usual case, answered without a search
+        todo, seen = list(supporters), set()
+        while todo:
+            current = todo.pop()
+            if current == dep.id:
+                return True
+            if current not in seen:
+                seen.add(current)
+                todo.extend(self._supporters.get(current, ()))
+        return False
+
+    def remember(self, dependents: list[Obj]) -> None:
+        """The dependents of the fact just linked, for "it" and "they" later."""
+        if dependents:
+            self.recent.append(dependents)
+            del self.recent[:-8]
+
+
+def identifier(noun: str) -> str:
+    """A scene-language id from a noun: ASCII letters, digits and `_`, starting with a letter."""
+    ascii_ = unicodedata.normalize("NFKD", noun).encode("ascii", "ignore").decode().lower()
+    ident = re.sub(r"[^a-z0-9]+", "_", ascii_).strip("_")
+    if not ident:
+        return "object"
+    return ident if ident[0].isalpha() else f"n_{ident}"

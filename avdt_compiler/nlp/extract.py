@@ -1,0 +1,101 @@
+"""English front end: `extract`, the whole of paper §3 from English text to Scene IR.
+
+    text ──parse (spaCy, in chunks)──▶ sentences
+         ──mark_relations──▶ relation phrases retagged (Fig. 4)
+         ──cut_blocks──▶ blocks ──fix_position_verbs──▶ repaired tags
+         ──read_items──▶ noun POSIs ──read_facts──▶ roles, reordered facts (+ with/of/has facts)
+         ──join_sentence──▶ coordinated nouns and shared dependents rejoined
+         ──Linker.link──▶ objects and relations (Table 1) ──to_ir──▶ SceneIR
+
+The sentences stream through one `Discourse` state, so memory and time are linear in the text
+and a long text's later chunks still refer to objects of the earlier ones. User input never
+raises: problems are warnings in the sink, with spans into the English text.
+"""
+
+from __future__ import annotations
+
+import unicodedata
+
+from ..diagnostics import CompileError, Sink, Source
+from ..ir import SceneIR, Span
+from ..relations import Registry
+from .blocks import cut_blocks
+from .coordination import join_sentence
+from .discourse import Discourse
+from .emit import header_line, to_ir
+from .link import Linker
+from .model import ModelMissing, load_pipeline, parse
+from .nounphrase import read_items
+from .phrases import PhraseMatcher, mark_relations
+from .posi import Fact, read_facts
+from .retag import fix_position_verbs
+from .tokens import Sentence, Word
+
+MAX_FOREIGN_WARNINGS = 10
+
+
+def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
+    """English text → Scene IR. Warnings (dropped nouns, negations, …) go to `sink`."""
+    if not source.text.strip():
+        sink.warning("the text is empty; the scene has no objects", Span(start=0, end=len(source.text)),
+                     code="nlp-empty")
+        return SceneIR(header=[header_line(source.name)])
+    try:
+        nlp = load_pipeline()
+    except ModelMissing as exc:
+        sink.error(str(exc), code="nlp-model")
+        raise CompileError() from exc
+    matcher = PhraseMatcher(registry)
+    state = Discourse(registry)
+    linker = Linker(state, sink)
+    foreign = 0
+    for sentence in parse(source.text, nlp):
+        marks = mark_relations(sentence.words, matcher)
+        if not looks_english(sentence.words):
+            foreign += 1
+            _warn_foreign(sink, sentence, foreign)
+            continue
+        linker.start_sentence(sentence.comment)
+        for fact in analyse_sentence(sentence, marks, registry, sink):
+            linker.link(fact)
+    if not state.objects:
+        sink.warning("no objects found in the text; the scene is empty", Span(start=0, end=len(source.text)),
+                     code="nlp-no-objects")
+    return to_ir(state, source.name)
+
+
+def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink) -> list[Fact]:
+    """The facts of one sentence, joined across its blocks; construction facts come last."""
+    by_first = {m.first: m for m in marks}
+    mains, extras = [], []
+    for block in cut_blocks(sentence.words, marks, registry):
+        fix_position_verbs(block)
+        items = read_items(block.words, by_first)
+        main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
+        mains.append(main)
+        extras.extend(more)
+    return join_sentence(mains, sink) + extras
+
+
+def looks_english(words: list[Word]) -> bool:
+    """False for a sentence in another script, or with several words and no English function word."""
+    alpha = [w for w in words if any(c.isalpha() for c in w.text)]
+    if not alpha:
+        return True
+    latin = sum(1 for w in alpha if all(_is_latin(c) for c in w.text if c.isalpha()))
+    if 2 * latin < len(alpha):
+        return False
+    return len(alpha) < 4 or any(w.is_stop or w.relation for w in alpha)
+
+
+def _is_latin(ch: str) -> bool:
+    return ch.isascii() or unicodedata.name(ch, "").startswith("LATIN")
+
+
+def _warn_foreign(sink: Sink, sentence: Sentence, n: int) -> None:
+    if n < MAX_FOREIGN_WARNINGS:
+        sink.warning("this sentence does not look like English; it is skipped", sentence.span,
+                     code="nlp-not-english")
+    elif n == MAX_FOREIGN_WARNINGS:
+        sink.warning("this sentence does not look like English either; it and any further such "
+                     "sentences are skipped without more warnings", sentence.span, code="nlp-not-english")

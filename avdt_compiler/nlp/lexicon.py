@@ -1,0 +1,191 @@
+"""English front end: the small curated lexicon (noun classes, adjectives, number and function words).
+
+Everything the front end knows about English words beyond spaCy's tags lives here, behind a
+small interface (`is_physical`, `is_place`, `is_part`, `is_container`, `color_of`, `size_of`,
+`material_of`, `number_value`, `ordinal_value`), so that the open-vocabulary issue can replace
+the noun classes with WordNet without touching the stages. The relation phrases are *not*
+here: they live in the relation registry (stdlib_relations/*.py).
+"""
+
+from __future__ import annotations
+
+# ── noun classes ──────────────────────────────────────────────────────────────────────────────
+
+# Nouns that name no physical object: feelings, ideas, times, weather, sounds.
+NON_PHYSICAL = frozenset("""
+    joy hope idea love happiness sadness fear anger peace silence quiet calm thought dream memory
+    feeling mood sense spirit soul mind wish desire luck fortune beauty truth freedom faith belief
+    evening morning night day afternoon noon midnight dawn dusk twilight moment time while hour minute
+    second week month year season summer winter spring autumn fall weekend holiday today tonight
+    weather rain sunshine wind breeze fog mist heat cold warmth darkness brightness atmosphere air
+    sound noise music song voice smell scent odor odour taste view scene scenery
+    story history life death fun pleasure delight comfort anxiety worry surprise wonder curiosity
+    patience courage pride shame guilt boredom excitement interest attention care kindness loneliness
+    thing something anything nothing everything stuff way kind sort type lot number amount plenty
+    example reason fact problem question answer situation chance risk rest
+""".split())
+
+# Rooms and places set the scene; they are not objects to place (DESIGN §6).
+PLACES = frozenset("""
+    room kitchen bedroom bathroom livingroom hall hallway corridor office study attic basement cellar
+    garage garden yard backyard courtyard park street road square city town village forest woods
+    field meadow beach shore coast desert mountain hill valley landscape countryside world
+    area space place spot location scene
+    floor ground lobby foyer studio classroom library shop store restaurant cafe bar playground
+    porch terrace balcony patio lawn farm zoo campsite camp lounge nursery pantry
+    apartment flat home
+""".split())
+
+# Parts and regions of a thing ("the left of", "the edge of the desk"): not objects themselves.
+PARTS = frozenset("""
+    left right front back top bottom side middle center centre edge corner rear end surface part
+    inside outside interior exterior half foot head tip border rim
+""".split())
+
+# Nouns that hold things inside them: "with" / "of" on them means `in`, otherwise `on`.
+CONTAINERS = frozenset("""
+    basket bowl box vase cup mug glass jar bottle bucket pail crate carton drawer chest bin basin sink
+    bathtub tub bath pot pan saucepan bag sack pouch case suitcase backpack purse wallet cabinet
+    cupboard fridge refrigerator freezer wardrobe closet aquarium tank cage pitcher jug kettle teapot
+    barrel trough planter flowerpot wheelbarrow cart hamper envelope container vessel tin can
+    canister nest cradle oven microwave dishwasher dish trunk locker safe pool pond fountain
+    bookcase bookshelf shelving cauldron urn goblet thermos lunchbox toolbox
+""".split())
+
+# Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
+QUANTITY_NOUNS = {
+    "pair": 2, "couple": 2, "trio": 3, "dozen": 12, "stack": None, "pile": None, "heap": None,
+    "set": None, "group": None, "row": None, "bunch": None, "lot": None, "lots": None, "number": None,
+    "handful": None, "collection": None, "line": None, "cluster": None, "bundle": None, "few": None,
+}
+
+
+def is_physical(lemma: str) -> bool:
+    """False for feelings, ideas and times ("hope", "evening"); abstract suffixes count as such."""
+    head = lemma.split()[-1] if lemma else lemma
+    if head in NON_PHYSICAL:
+        return False
+    return not head.endswith(("ness", "ism"))
+
+
+def is_place(lemma: str) -> bool:
+    """Rooms and places that set the scene ("kitchen", "garden") rather than stand in it."""
+    # a compound is a place when its head is one ("living room", "front yard")
+    return bool(lemma) and lemma.split()[-1] in PLACES
+
+
+def is_part(lemma: str) -> bool:
+    """Regions of another thing ("the edge of the desk"), which name no object of their own."""
+    return lemma in PARTS
+
+
+def is_container(lemma: str) -> bool:
+    """Things that hold others inside (a basket, a vase): `with` on them reads as `in`."""
+    head = lemma.split()[-1] if lemma else lemma
+    return lemma in CONTAINERS or head in CONTAINERS
+
+
+# ── adjectives ────────────────────────────────────────────────────────────────────────────────
+
+COLORS = frozenset("""
+    red blue green yellow black white grey gray brown orange pink purple violet beige golden gold
+    silver turquoise cyan magenta maroon navy teal olive crimson scarlet ivory cream tan khaki
+    lilac lavender indigo amber bronze copper charcoal
+""".split())
+_COLOR_CANON = {"gray": "grey", "gold": "golden"}
+
+_SIZES = {
+    "big": "large", "large": "large", "huge": "large", "giant": "large", "enormous": "large",
+    "massive": "large", "gigantic": "large", "vast": "large", "oversized": "large", "great": "large",
+    "small": "small", "little": "small", "tiny": "small", "mini": "small", "miniature": "small",
+    "petite": "small", "compact": "small", "medium": "medium", "tall": "tall", "high": "tall",
+    "short": "short", "low": "short", "long": "long", "wide": "wide", "broad": "wide",
+    "narrow": "narrow", "thin": "narrow",
+}
+
+# Material adjectives, and material nouns when they modify another noun ("a glass vase").
+_MATERIALS = {
+    "wooden": "wood", "wood": "wood", "metal": "metal", "metallic": "metal", "plastic": "plastic",
+    "glass": "glass", "stone": "stone", "marble": "marble", "leather": "leather", "steel": "steel",
+    "iron": "iron", "ceramic": "ceramic", "porcelain": "porcelain", "wicker": "wicker",
+    "brass": "brass", "concrete": "concrete", "cardboard": "cardboard", "woolen": "wool",
+    "woollen": "wool", "cotton": "cotton", "velvet": "velvet", "rubber": "rubber", "clay": "clay",
+    "bamboo": "bamboo", "oak": "oak", "pine": "pine", "crystal": "crystal", "silk": "silk",
+}
+
+
+def color_of(word: str) -> str | None:
+    w = word.lower()
+    return _COLOR_CANON.get(w, w) if w in COLORS else None
+
+
+def size_of(word: str) -> str | None:
+    return _SIZES.get(word.lower())
+
+
+def material_of(word: str) -> str | None:
+    return _MATERIALS.get(word.lower())
+
+
+# ── numbers, ordinals, determiners ────────────────────────────────────────────────────────────
+
+_UNITS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+          "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",
+          "nineteen"]
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
+         "eighty": 80, "ninety": 90}
+NUMBER_WORDS = {w: i for i, w in enumerate(_UNITS)} | _TENS | {"a": 1, "an": 1, "single": 1}
+MULTIPLIERS = {"hundred": 100, "thousand": 1000, "dozen": 12, "score": 20}
+
+_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+             "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1}
+
+# Vague plural quantifiers; a bare plural gets DEFAULT_PLURAL too ("Flowers are in the vase").
+DEFAULT_PLURAL = 3
+VAGUE_QUANTIFIERS = {"some": DEFAULT_PLURAL, "several": DEFAULT_PLURAL, "few": DEFAULT_PLURAL,
+                     "many": 6, "numerous": 6, "lots": 6, "various": DEFAULT_PLURAL}
+
+DEFINITE_DETS = frozenset({"the", "this", "that", "these", "those", "my", "your", "his", "her", "its",
+                           "our", "their", "both", "all"})
+INDEFINITE_DETS = frozenset({"a", "an", "some", "several", "any", "many", "few", "numerous", "various"})
+DISTRIBUTIVE_DETS = frozenset({"each", "every"})
+NEGATIVE_DETS = frozenset({"no", "neither"})
+NEGATIONS = frozenset({"not", "n't", "never", "nowhere", "nor"})
+PRONOUNS_SINGULAR = frozenset({"it"})
+PRONOUNS_PLURAL = frozenset({"they", "them"})
+RELATIVE_PRONOUNS = frozenset({"which", "who", "that"})
+
+# Verbs of position the small model tags as nouns ("in the bowl lie 2 apples").
+POSITION_VERBS = frozenset("""
+    lie lies lay stand stands sit sits rest rests wait waits hang hangs lean leans sleep sleeps
+    float floats hover hovers perch perches grow grows stay stays remain remains lurk lurks
+    crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
+    stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
+    glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
+    stick sticks rest lean
+""".split())
+
+# Verbs whose subject holds their object: "The desk has a monitor (on it)".
+HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support"})
+
+# Adjectives and participles between a holder and "with"/"of": "a bowl filled with apples".
+FILLING_WORDS = frozenset({"full", "filled", "covered", "loaded", "stacked", "piled", "packed",
+                           "stuffed", "topped", "decorated", "laden", "crammed", "lined", "heaped"})
+
+
+def number_value(word: str) -> int | None:
+    """The value of a number word or numeral ("three", "12", "1,000"), else None."""
+    w = word.lower().replace(",", "")
+    if w.isdigit():
+        return int(w)
+    return NUMBER_WORDS.get(w)
+
+
+def ordinal_value(word: str) -> int | None:
+    """1 for "first" or "1st", ..., -1 for "last"; None for other words."""
+    w = word.lower()
+    if w in _ORDINALS:
+        return _ORDINALS[w]
+    if len(w) > 2 and w[:-2].isdigit() and w[-2:] in ("st", "nd", "rd", "th"):
+        return int(w[:-2])
+    return None

@@ -1,0 +1,275 @@
+"""English front end, paper §3.2 and Table 1: link noun POSIs to objects and record relations.
+
+Supporters are linked first, dependents second (DESIGN §6):
+
+* rules 1, 2, 4 — a supporter whose noun is already known is that object (the most recently
+  mentioned one whose colour/size/material fit); otherwise it is new;
+* rule 3 — an indefinite dependent whose noun is known as a dependent is a new object, unless the
+  relation and supporters are the same too: an exact repetition, dropped with a warning;
+* rule 5 — an indefinite dependent whose noun is so far only a supporter is that object;
+* rule 6 — a definite re-mention ("the flower", "it") that would get a second support relation
+  (on / in / under / above), or would close a cycle, is a second object; a side relation on a
+  re-mention is the same object;
+* "another" is always new; "the third box", "the other chair", "one of the chairs" pick an
+  instance and split it out of its group; "each desk" gives one dependent per desk instance;
+  "between the two sofas" names two instances.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Sink
+from ..ir import MAX_COUNT, Span
+from . import lexicon as lx
+from .discourse import Discourse, Obj
+from .nounphrase import NounPosi
+from .posi import Fact, RelationPosi
+
+_DEFINITE = ("def", "bare", "other", "one")
+
+
+@dataclass(frozen=True)
+class Target:
+    """A relation with its supporter objects; `each` targets get one dependent apiece."""
+
+    name: str
+    supporters: tuple[Obj, ...]
+    span: Span
+    each: bool = False
+
+    @property
+    def ids(self) -> tuple[str, ...]:
+        return tuple(o.id for o in self.supporters)
+
+
+class Linker:
+    """Applies Table 1 fact by fact; one per `extract` call, kept across sentences and chunks."""
+
+    def __init__(self, state: Discourse, sink: Sink) -> None:
+        self.state = state
+        self.sink = sink
+        self.comment = ""
+        self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
+
+    def start_sentence(self, comment: str) -> None:
+        self.comment = comment
+        self._sentence_objs = []
+
+    def link(self, fact: Fact) -> None:
+        """Link one fact: its supporters, then its dependents, then record the relations."""
+        targets: list[Target] = []
+        for r in fact.relations:
+            if r.negated:
+                self.sink.warning(f"negated relation '{r.name}' is left out of the scene", r.span,
+                                  code="nlp-negation")
+                for np in r.supporters:
+                    self._supporter(np)  # the objects still exist: "the cat is not on the sofa"
+            else:
+                targets.extend(self._targets(r))
+        dependents: list[Obj] = []
+        for np in fact.dependents:
+            dependents.extend(self._link_dependent(np, targets))
+        for np in fact.standalone:
+            dependents.extend(self._link_dependent(np, []))
+        self.state.remember(dependents)
+
+    # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
+    def _targets(self, r: RelationPosi) -> list[Target]:
+        """What a dependent of this relation is related to: one target per supporter object."""
+        spec = self.state.registry.get(r.name)
+        if spec is not None and spec.arity >= 2:
+            pair = self._pair(r.supporters)
+            if pair is None:
+                self.sink.warning(f"'{r.name}' needs two different objects; the relation is ignored", r.span,
+                                  code="nlp-arity")
+                return []
+            return [Target(r.name, tuple(pair), r.span)]
+        return [Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np)]
+
+    def _supporter(self, np: NounPosi) -> list[Obj]:
+        if np.pronoun:
+            return self._antecedent(np)
+        state = self.state
+        if np.det == "each":
+            found = state.of_noun(np.lemma, np.attrs)
+            objs = found or [self._new(np)]
+        elif np.det != "another" and (picked := self._pick(np)) is not None:
+            objs = [picked]
+        elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None:
+            objs = [known]
+        else:
+            objs = [self._new(np)]
+        for o in objs:
+            self._seen(o, np)
+        return objs
+
+    def _pair(self, nps: list[NounPosi]) -> list[Obj] | None:
+        """The two supporters of `between`: two phrases, or one plural naming two instances."""
+        if len(nps) >= 2:
+            a, b = self._supporter(nps[0]), self._supporter(nps[1])
+            return [a[0], b[0]] if a and b and a[0] is not b[0] else None
+        if not nps or not (nps[0].plural or (nps[0].count or 1) >= 2 or nps[0].pronoun in lx.PRONOUNS_PLURAL):
+            return None
+        np = nps[0]
+        if np.pronoun:
+            objs = self._antecedent(np)
+            return objs[:2] if len(objs) >= 2 else ([objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None)
+        known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
+        group = max(known, key=lambda o: o.last_seen) if known else None
+        if group is None:
+            group = self._new(np, count=max(np.quantity, 2))
+        if group.count >= 2:
+            pair = [group, self.state.split(group)]
+        elif len(known) >= 2:
+            pair = sorted(sorted(known, key=lambda o: o.last_seen)[-2:], key=known.index)
+        else:
+            pair = [group, self._new(np, count=1)]
+        for o in pair:
+            self._seen(o, np)
+        return pair
+
+    # ── dependents (rules 3, 5, 6) ───────────────────────────────────────────────────────────
+    def _link_dependent(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
+        each = [t for t in targets if t.each]
+        if each and not np.pronoun and np.det not in ("def", "other") and np.ordinal is None:
+            # "On each desk stands a lamp": one lamp per desk instance
+            others = [t for t in targets if not t.each]
+            objs = []
+            for t in each:
+                dep = self._new(np, count=np.quantity * sum(o.count for o in t.supporters))
+                self._relate(dep, np, [t] + others)
+                objs.append(dep)
+            return objs
+        objs = self._dependents(np, targets)
+        for dep in objs:
+            self._relate(dep, np, targets)
+        return objs
+
+    def _dependents(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
+        if np.pronoun:
+            if not targets:
+                return []  # "It was a quiet evening": nothing to place
+            return [self._fresh_if_conflict(o, np, targets) for o in self._antecedent(np)]
+        if np.det == "another":
+            return [self._new(np)]
+        picked = self._pick(np)
+        if picked is not None:
+            return [self._fresh_if_conflict(picked, np, targets)]
+        known = self.state.of_noun(np.lemma, np.attrs)
+        if not known:
+            return [self._new(np)]
+        if np.det in ("def", "other") or (np.det == "bare" and not np.plural):
+            latest = max(known, key=lambda o: o.last_seen)
+            return [self._fresh_if_conflict(latest, np, targets)]
+        return self._indefinite(np, known, targets)
+
+    def _indefinite(self, np: NounPosi, known: list[Obj], targets: list[Target]) -> list[Obj]:
+        keys = {(t.name, t.ids) for t in targets}
+        if keys and any(keys <= o.dependent_of and o.count == np.quantity and o.attrs == np.attrs for o in known):
+            self.sink.warning(f"this repeats an earlier '{np.lemma}' with the same relation; the repetition "
+                              "is ignored", np.span, code="nlp-repetition")
+            return []
+        only_supporting = [o for o in known if not o.was_dependent and o.count == np.quantity]
+        if only_supporting:  # rule 5: "On the table is a plate. A table stands on the rug."
+            latest = max(only_supporting, key=lambda o: o.last_seen)
+            if not self._conflicts(latest, targets):
+                self._seen(latest, np)
+                return [latest]
+        return [self._new(np)]
+
+    def _fresh_if_conflict(self, obj: Obj, np: NounPosi, targets: list[Target]) -> Obj:
+        """Rule 6: a re-mention that would get a second support relation or a cycle is a new object."""
+        if self._conflicts(obj, targets):
+            return self._new(np, like=obj)
+        self._seen(obj, np)
+        return obj
+
+    def _conflicts(self, obj: Obj, targets: list[Target]) -> bool:
+        support = self.state.support_of(obj)
+        for t in targets:
+            if self.state.would_cycle(obj, t.ids):
+                return True
+            spec = self.state.registry.get(t.name)
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+                return True
+        return False
+
+    def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
+        for t in targets:
+            span = Span(start=min(t.span.start, np.noun_span.start), end=max(t.span.end, np.noun_span.end))
+            if self.state.would_cycle(dep, t.ids):
+                self.sink.warning(f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored",
+                                  span, code="nlp-cycle")
+                continue
+            support = self.state.support_of(dep)
+            spec = self.state.registry.get(t.name)
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+                self.sink.warning(f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; "
+                                  f"'{t.name}' is ignored", span, code="nlp-second-support")
+                continue
+            self.state.add_relation(dep, t.name, t.ids, span)
+
+    # ── picking instances, pronouns, new objects ─────────────────────────────────────────────
+    def _pick(self, np: NounPosi) -> Obj | None:
+        """"the third box", "the other chair", "one chair" (of a known group): one instance."""
+        state, obj = self.state, None
+        if np.ordinal is not None:
+            obj = state.instance(np.lemma, np.attrs, np.ordinal)
+        elif np.det == "other":
+            obj = self._other(np)
+        elif np.det == "one" and sum(o.count for o in state.of_noun(np.lemma, np.attrs)) >= 2:
+            obj = state.instance(np.lemma, np.attrs, 1)
+        if obj is not None:
+            state.singled[np.lemma] = obj.id
+        return obj
+
+    def _other(self, np: NounPosi) -> Obj | None:
+        objs = self.state.of_noun(np.lemma, np.attrs)
+        if sum(o.count for o in objs) < 2:
+            return None
+        singled = self.state.singled.get(np.lemma)
+        rest = [o for o in objs if o.id != singled]
+        if singled is None or not rest:
+            # "a chair … another chair … the other chair": the later one
+            return self.state.instance(np.lemma, np.attrs, -1)
+        return self.state.split(rest[0])
+
+    def _antecedent(self, np: NounPosi) -> list[Obj]:
+        """"it": the latest single dependent; "they": the latest group; "which": the noun before it."""
+        if np.pronoun in lx.RELATIVE_PRONOUNS:
+            before = [o for pos, o in self._sentence_objs if pos < np.first]
+            found = before[-1:]
+        else:
+            plural = np.pronoun in lx.PRONOUNS_PLURAL
+            found = []
+            for group in reversed(self.state.recent):
+                fits = group if plural and (len(group) > 1 or group[0].count > 1) else \
+                    [o for o in group if o.count == 1] if not plural else []
+                if fits:
+                    found = fits if plural else fits[-1:]
+                    break
+        if not found:
+            self.sink.warning(f"cannot tell what '{np.pronoun}' refers to; it is left out", np.span,
+                              code="nlp-pronoun")
+        for o in found:
+            self._seen(o, np)
+        return found
+
+    def _new(self, np: NounPosi, count: int | None = None, like: Obj | None = None) -> Obj:
+        count = np.quantity if count is None else count
+        if count > MAX_COUNT:
+            self.sink.warning(f"{count} is more than the {MAX_COUNT} objects a scene may hold; using {MAX_COUNT}",
+                              np.span, code="nlp-count")
+            count = MAX_COUNT
+        attrs = {**(like.attrs if like else {}), **np.attrs}
+        noun = like.noun if like is not None else np.lemma
+        obj = self.state.new_object(noun, count, attrs, np.noun_span, self.comment)
+        self._sentence_objs.append((np.first, obj))
+        return obj
+
+    def _seen(self, obj: Obj, np: NounPosi) -> None:
+        self.state.touch(obj)
+        for key, value in np.attrs.items():
+            obj.attrs.setdefault(key, value)
+        self._sentence_objs.append((np.first, obj))

@@ -1,0 +1,260 @@
+"""English front end, paper §3.1.2 "Objects": read the noun phrases of a block into noun POSIs.
+
+A noun phrase is read linearly from the tags, not from dependency labels (the small model labels
+the same structure nsubj in one sentence and attr in the next, and merges "2 trees and 3 trees"):
+determiner, quantity (a numeral, a number word, "a dozen"), ordinal ("the third"), colour, size
+and material adjectives, compound modifiers and the head noun, whose lemma names the object
+("coffee tables" → "coffee table"). The block comes out as a list of items: `NounPosi`s,
+`RelationMark`s and the remaining `Word`s, in text order, for `posi` to assign roles.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..ir import Span
+from . import lexicon as lx
+from .phrases import RelationMark
+from .tokens import Word, span_of
+
+_DET_TAGS = frozenset({"DT", "PDT", "PRP$", "WP$"})
+_PRONOUNS = lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL | {"he", "she", "him", "her"}
+
+
+@dataclass
+class NounPosi:
+    """A noun POSI: what one noun phrase says about an object (role and block are set later)."""
+
+    lemma: str
+    span: Span  # the whole phrase, determiner included
+    noun_span: Span  # the noun itself ("coffee table")
+    first: int
+    last: int
+    det: str = "bare"  # indef | def | bare | another | other | each | one | none
+    count: int | None = None  # an explicit quantity; None means "not said"
+    plural: bool = False
+    ordinal: int | None = None  # 1-based; -1 for "last"
+    pronoun: str | None = None  # it, they, them, he, she, which
+    attrs: dict[str, str] = field(default_factory=dict)
+    drop: str | None = None  # why this is not an object: non-physical, place, part, negated
+    role: str = ""  # dependent | supporter, set by `posi`
+
+    @property
+    def quantity(self) -> int:
+        """How many objects the phrase introduces: said, or more than one for a bare plural."""
+        if self.count is not None:
+            return self.count
+        return lx.DEFAULT_PLURAL if self.plural else 1
+
+
+Item = NounPosi | RelationMark | Word
+
+
+def read_items(words: list[Word], marks: dict[int, RelationMark]) -> list[Item]:
+    """The items of one block: noun POSIs, relation marks and other words, in order."""
+    items: list[Item] = []
+    n = 0
+    while n < len(words):
+        w = words[n]
+        if w.phrase_start and w.i in marks:
+            mark = marks[w.i]
+            items.append(mark)
+            n += mark.last - mark.first + 1
+            continue
+        end = _phrase_end(words, n)
+        np = read_phrase(words[n:end]) if end > n else None
+        if np is None:
+            items.append(w)
+            n += 1
+        else:
+            items.append(np)
+            n = end
+    return items
+
+
+def _starts_phrase(w: Word) -> bool:
+    if w.relation is not None:
+        return False
+    return (w.pos in ("DET", "NUM", "ADJ", "NOUN", "PROPN") or w.tag in _DET_TAGS
+            or (w.pos == "PRON" and w.lower in _PRONOUNS) or lx.ordinal_value(w.text) is not None)
+
+
+def _phrase_end(words: list[Word], n: int) -> int:
+    """One past the last word of the noun phrase starting at n (n itself when none starts)."""
+    if not _starts_phrase(words[n]):
+        return n
+    if words[n].pos == "PRON" and words[n].lower in _PRONOUNS:
+        return n + 1
+    k, seen_noun = n, False
+    while k < len(words):
+        w = words[k]
+        if w.relation is not None:
+            break
+        if seen_noun:
+            joined = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
+            if not (w.is_nounish or w.tag == "POS" or joined or (words[k - 1].text == "-" and not words[k - 1].space_after)):
+                break
+        elif not _inside_phrase(words, k, n):
+            break
+        seen_noun = seen_noun or w.is_nounish
+        k += 1
+    return k
+
+
+def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
+    """Before the noun: determiners, numbers, adjectives, "very", "and" between adjectives."""
+    w = words[k]
+    prev = words[k - 1] if k > n else None
+    if w.pos == "DET" or w.tag in _DET_TAGS:
+        return prev is None or prev.pos == "DET" or prev.lower == "half"  # "all the", "half a"
+    if w.pos in ("NUM", "ADJ", "NOUN", "PROPN"):
+        return True
+    if w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"):
+        return True  # "a sleeping cat", "a folded towel"
+    nxt = words[k + 1] if k + 1 < len(words) else None
+    if nxt is None or nxt.pos not in ("ADJ", "NUM"):
+        return False
+    if w.pos == "ADV":
+        return True  # "very big", "about five"
+    return prev is not None and prev.pos == "ADJ" and (w.pos == "CCONJ" or w.text == ",")
+
+
+def read_phrase(words: list[Word]) -> NounPosi | None:
+    """One noun POSI from the words of a noun phrase, or None when it has no noun."""
+    if len(words) == 1 and words[0].pos == "PRON":
+        w = words[0]
+        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=w.lower)
+    poss = [k for k, w in enumerate(words) if w.tag == "POS"]
+    body = words[poss[-1] + 1:] if poss else words  # "the cat's bed" is the bed
+    head = _head_index(body)
+    if head is None:
+        return None
+    nouns = _noun_words(body, head)
+    np = NounPosi(lemma=_lemma(nouns, body[head]), span=span_of(words), noun_span=span_of(nouns),
+                  first=words[0].i, last=words[-1].i, plural=body[head].tag in ("NNS", "NNPS"))
+    _read_determiner(np, words, bool(poss))
+    _read_modifiers(np, body[: len(body) - len(nouns)])
+    np.drop = drop_reason(np)
+    return np
+
+
+def _head_index(words: list[Word]) -> int | None:
+    """The last noun; failing that, a word the model mis-tagged after a determiner ("a shelving")."""
+    for k in range(len(words) - 1, -1, -1):
+        if words[k].is_nounish and lx.ordinal_value(words[k].text) is None:
+            return k
+    last = words[-1]
+    if len(words) >= 2 and words[0].pos == "DET" and last.text.isalpha() and last.pos in ("VERB", "ADJ") \
+            and lx.size_of(last.text) is None and lx.color_of(last.text) is None and last.dep != "amod":
+        return len(words) - 1
+    return None
+
+
+def _noun_words(words: list[Word], head: int) -> list[Word]:
+    """The head and the compound modifiers right before it ("coffee table", "t-shirt")."""
+    k = head
+    while k > 0:
+        prev = words[k - 1]
+        joiner = prev.text == "-" and not prev.space_after
+        if not (joiner or (prev.is_nounish and _is_compound_part(prev))):
+            break
+        k -= 1
+    while k < head and words[k].text == "-":
+        k += 1
+    return words[k: head + 1]
+
+
+def _is_compound_part(w: Word) -> bool:
+    lower = w.lower
+    return not (lower in lx.MULTIPLIERS or lower in lx.QUANTITY_NOUNS or lx.material_of(lower)
+                or lx.color_of(lower) or lx.ordinal_value(lower) is not None)
+
+
+def _lemma(nouns: list[Word], head: Word) -> str:
+    parts, glue = [], False
+    for w in nouns:
+        text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
+        if w.text == "-":
+            glue = True
+            continue
+        if glue and parts:
+            parts[-1] += "-" + text
+        else:
+            parts.append(text)
+        glue = False
+    return " ".join(parts)
+
+
+def _read_determiner(np: NounPosi, words: list[Word], possessed: bool) -> None:
+    lowers = [w.lower for w in words]
+    first = lowers[0]
+    if possessed or first in lx.DEFINITE_DETS:
+        np.det = "def"
+    elif first in lx.INDEFINITE_DETS:
+        np.det = "indef"
+    elif first == "another":
+        np.det = "another"
+    elif first in lx.DISTRIBUTIVE_DETS:
+        np.det = "each"
+    elif first in lx.NEGATIVE_DETS:
+        np.det = "none"
+    if "other" in lowers and np.det == "def":
+        np.det = "other"
+    if first == "both":
+        np.count = 2
+
+
+def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
+    """Quantity, ordinal and attributes from the words before the noun (material compounds too)."""
+    quantity, half = None, False
+    for w in before_noun:
+        lower = w.lower
+        value = lx.number_value(lower) if w.pos == "NUM" or lower in lx.NUMBER_WORDS else None
+        if value is not None and not (lower in ("a", "an") and w.pos == "DET"):
+            quantity = _add_number(quantity, value)
+        elif lower in lx.MULTIPLIERS:
+            quantity = (quantity or 1) * lx.MULTIPLIERS[lower]
+        elif lower == "half":
+            half = True
+        elif lx.ordinal_value(lower) is not None:
+            np.ordinal = lx.ordinal_value(lower)
+        elif lower in lx.VAGUE_QUANTIFIERS and w.pos != "NOUN":
+            np.plural = True
+        else:
+            _read_attribute(np, w)
+    if quantity is not None:
+        np.count = max(1, quantity // 2) if half else quantity
+        if np.det == "bare" and quantity == 1 and before_noun[0].lower == "one":
+            np.det = "one"
+        elif np.det == "bare":
+            np.det = "indef"
+
+
+def _add_number(quantity: int | None, value: int) -> int:
+    """Combine number words: "twenty one" is 21; a new numeral otherwise replaces the old."""
+    if quantity is not None and quantity >= 20 and quantity % 10 == 0 and value < 10:
+        return quantity + value
+    return value
+
+
+def _read_attribute(np: NounPosi, w: Word) -> None:
+    for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
+        value = reader(w.text)
+        if value is not None and key not in np.attrs:
+            np.attrs[key] = value
+            return
+
+
+def drop_reason(np: NounPosi) -> str | None:
+    """Why a noun phrase names no object to place, or None when it does."""
+    if np.pronoun:
+        return None
+    if np.det == "none" or np.count == 0:
+        return "negated"
+    if not lx.is_physical(np.lemma):
+        return "non-physical"
+    if lx.is_place(np.lemma):
+        return "place"
+    if lx.is_part(np.lemma):
+        return "part"
+    return None

@@ -1,0 +1,94 @@
+"""English front end, paper Fig. 4: find relation phrases and retag them as one preposition.
+
+"on the left side of" is tagged IN DT JJ NN IN by spaCy; AVDT treats the whole compound as one
+preposition naming a relation. The phrases come only from the relation registry
+(`Registry.phrases()`, longest first), so a relation plugin's phrases work without a change
+here. Matching is on the token text (the small model tags "left" in "left to" as the verb
+*leave*, so tags cannot be trusted), plus the lemma of verbs ("surrounds" matches "surround").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..ir import Span
+from ..relations import Registry
+from .tokens import Word
+
+_PHRASE_TOKEN = re.compile(r"\w+|[^\w\s]")
+# A one-word phrase with one of these tags is not a preposition: "a round table", "the inside".
+_NOT_PREPOSITION = frozenset({"NOUN", "PROPN", "DET", "NUM", "PRON"})
+
+
+@dataclass(frozen=True)
+class RelationMark:
+    """One relation phrase found in a sentence: token range [first, last] and the relation name."""
+
+    first: int
+    last: int
+    name: str
+    span: Span
+
+
+class PhraseMatcher:
+    """A token trie over the registry's phrases; the longest phrase wins at each position."""
+
+    def __init__(self, registry: Registry) -> None:
+        self.trie: dict = {}
+        for phrase, name in registry.phrases():
+            node = self.trie
+            for token in _PHRASE_TOKEN.findall(phrase.lower()):
+                node = node.setdefault(token, {})
+            node.setdefault("", name)  # phrases() is longest first, so the first name stays
+
+    def find(self, words: list[Word]) -> list[RelationMark]:
+        marks, i = [], 0
+        while i < len(words):
+            match = self._longest_at(words, i)
+            if match is not None and _is_preposition(words, i, match[0]):
+                end, name = match
+                marks.append(RelationMark(i, end, name, Span(start=words[i].start, end=words[end].end)))
+                i = end + 1
+            else:
+                i += 1
+        return marks
+
+    def _longest_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
+        node, best = self.trie, None
+        for j in range(i, len(words)):
+            node = node.get(words[j].lower) or (node.get(words[j].lemma.lower()) if words[j].is_verbish else None)
+            if node is None:
+                break
+            if "" in node:
+                best = (j, node[""])
+        return best
+
+
+def _is_preposition(words: list[Word], first: int, last: int) -> bool:
+    """A one-word match must be used as a preposition (or a verb such as "surround")."""
+    if last > first:
+        return True
+    w = words[first]
+    if w.pos in _NOT_PREPOSITION:
+        return False
+    if w.pos == "ADJ" and w.dep == "amod":
+        return False
+    # "by" introducing the agent of a passive ("a painting by the window" stays spatial)
+    return not (w.lower == "by" and w.dep == "agent")
+
+
+def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMark]:
+    """Find the relation phrases of a sentence and retag their tokens (Fig. 4)."""
+    marks = matcher.find(words)
+    for mark in marks:
+        for k in range(mark.first, mark.last + 1):
+            words[k].relation = mark.name
+            words[k].pos = "ADP"
+        words[mark.first].phrase_start = True
+    return marks
+
+
+def is_passive(words: list[Word], mark: RelationMark) -> bool:
+    """"surrounded by", "flanked by": a participle + "by" phrase swaps dependent and supporter."""
+    return mark.last > mark.first and words[mark.first].tag.startswith("VB") and words[mark.last].lower == "by"

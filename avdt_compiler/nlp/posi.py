@@ -1,0 +1,244 @@
+"""English front end, paper §3.1.2 "Roles" and "Ordering": turn a block's items into reordered facts.
+
+The paper reads every block as Preposition → Supporter → Dependent, whatever order the text
+used: the supporter is the noun right after a relation phrase (two for "between X and Y"), the
+dependent is the other noun. So "On the table is a vase" and "The vase is on the table" give the
+same `Fact`. Three constructions relate nouns without a relation phrase and become facts of their
+own: "a basket with two loaves" / "a bowl full of apples" (`in` for a container, else `on`),
+"the desk has a monitor on it" (the subject holds the object), and "a vase of flowers" (a plural
+after "of"; "a pair of", "a dozen" quantify instead, "the edge of the desk" is the desk).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..ir import Span
+from ..relations import Registry
+from . import lexicon as lx
+from .nounphrase import Item, NounPosi
+from .phrases import RelationMark, is_passive
+from .tokens import Word
+
+
+@dataclass
+class RelationPosi:
+    """A relation POSI: the registry name, its supporters and the span of phrase and supporters."""
+
+    name: str
+    supporters: list[NounPosi]
+    span: Span
+    negated: bool = False  # "is not on the sofa": dropped with a warning when linked
+
+
+@dataclass
+class Fact:
+    """One reordered block: dependents stand in every relation to its supporters."""
+
+    dependents: list[NounPosi]
+    relations: list[RelationPosi]
+    span: Span
+    has_verb: bool = False
+    last_role: str = "dependent"  # role of the block's last noun, for coordinated fragments
+    standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
+
+    @property
+    def nouns(self) -> list[NounPosi]:
+        return self.dependents + [s for r in self.relations for s in r.supporters] + self.standalone
+
+
+def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word]) -> list[Fact]:
+    """The main fact of a block, then the facts of its with / of / has constructions."""
+    extra: list[Fact] = []
+    items = _of_constructions(items, extra, registry)
+    items = _with_constructions(items, extra, registry, words)
+    holder = _holding_subject(items)
+    main = _assign_roles(items, span, has_verb, registry, words, holder)
+    return [main] + extra
+
+
+def _nps(items: list[Item]) -> list[NounPosi]:
+    return [x for x in items if isinstance(x, NounPosi)]
+
+
+def _is_word(x: Item, *lowers: str) -> bool:
+    return isinstance(x, Word) and x.lower in lowers
+
+
+def default_holding(holder: NounPosi, registry: Registry) -> str | None:
+    """`in` for what a container holds, `on` for what anything else carries."""
+    name = "in" if lx.is_container(holder.lemma) else "on"
+    return name if name in registry else None
+
+
+def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fact:
+    held.role, holder.role = "dependent", "supporter"
+    return Fact([held], [RelationPosi(name, [holder], span)], span)
+
+
+def _of_constructions(items: list[Item], extra: list[Fact], registry: Registry) -> list[Item]:
+    """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        if k + 2 < len(items) and _is_word(items[k + 1], "of") and isinstance(items[k + 2], NounPosi):
+            inner = items[k + 2]
+            if isinstance(x, NounPosi) and not x.pronoun:
+                out.append(_of_pair(x, inner, extra, registry))
+                k += 3
+                continue
+            if isinstance(x, Word) and (x.pos == "NUM" or x.lower in lx.DISTRIBUTIVE_DETS):
+                out.append(_one_of(x, inner))  # "one of the chairs", "each of the lamps"
+                k += 3
+                continue
+        out.append(x)
+        k += 1
+    return out
+
+
+def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact], registry: Registry) -> NounPosi:
+    if outer.lemma in lx.QUANTITY_NOUNS:
+        per = lx.QUANTITY_NOUNS[outer.lemma]
+        if per is not None:
+            inner.count = per * (outer.count or 1)
+        elif inner.count is None:
+            inner.plural = True
+        inner.det = outer.det if outer.det != "bare" else "indef"
+        inner.span = Span(start=outer.span.start, end=inner.span.end)
+        return inner
+    if outer.drop == "part":
+        return inner
+    if inner.plural and inner.drop is None and (name := default_holding(outer, registry)):
+        extra.append(_holding_fact(inner, outer, name, Span(start=outer.span.start, end=inner.span.end)))
+    return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
+
+
+def _one_of(word: Word, inner: NounPosi) -> NounPosi:
+    value = lx.number_value(word.lower)
+    if word.lower in lx.DISTRIBUTIVE_DETS:
+        inner.det = "each"
+    elif value == 1:
+        inner.det, inner.count, inner.plural = "one", 1, False
+    elif value is not None:
+        inner.count = value
+    inner.span = Span(start=word.start, end=inner.span.end)
+    return inner
+
+
+def _with_constructions(items: list[Item], extra: list[Fact], registry: Registry, words: list[Word]) -> list[Item]:
+    """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
+        if not (_is_word(x, "with") or step == 2) or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
+            out.append(x)
+            k += 1
+            continue
+        held = items[k + step]
+        holder = _holder_before(out)
+        k += step + 1
+        if holder is None:
+            out.append(held)  # "a man stands with a dog beside the car": a co-dependent
+            continue
+        name, k = _held_relation(items, k, holder, registry)
+        if name is not None and held.drop is None:
+            extra.append(_holding_fact(held, holder, name, Span(start=holder.span.start, end=held.span.end)))
+    return out
+
+
+def _holder_before(out: list[Item]) -> NounPosi | None:
+    """The noun right before "with", allowing one filling word: "a bowl filled with"."""
+    tail = out[-2:]
+    if tail and isinstance(tail[-1], Word) and tail[-1].lower in lx.FILLING_WORDS:
+        tail = tail[:-1]
+    return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
+
+
+def _held_relation(items: list[Item], k: int, holder: NounPosi, registry: Registry) -> tuple[str | None, int]:
+    """"with a vase on it": the relation phrase before the pronoun; else the default holding."""
+    if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
+            and items[k + 1].pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL:
+        return items[k].name, k + 2
+    return default_holding(holder, registry), k
+
+
+def _holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
+    """"The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns."""
+    for k, x in enumerate(items):
+        if isinstance(x, Word) and x.lemma.lower() in lx.HOLDING_VERBS and x.dep != "aux" and x.is_verbish:
+            before = [y for y in items[:k] if isinstance(y, NounPosi)]
+            after = [y for y in items[k + 1:] if isinstance(y, NounPosi)]
+            if before and after and not isinstance(items[k - 1], RelationMark):
+                return before[-1], k
+    return None
+
+
+def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[NounPosi]:
+    """The noun right after the phrase; for a two-place relation also the one after "and"."""
+    sups = []
+    if k + 1 < len(items) and isinstance(items[k + 1], NounPosi):
+        sups.append(items[k + 1])
+        spec = registry.get(items[k].name)
+        if spec is not None and spec.arity >= 2 and k + 3 < len(items) and isinstance(items[k + 3], NounPosi) \
+                and isinstance(items[k + 2], Word) and (items[k + 2].pos == "CCONJ" or items[k + 2].tag == "CC"):
+            sups.append(items[k + 3])
+    return sups
+
+
+def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word],
+                  holder: tuple[NounPosi, int] | None) -> Fact:
+    """Supporters follow their relation phrase; the dependent is the noun that follows none."""
+    relations, taken, passive = [], set(), False
+    for k, x in enumerate(items):
+        if isinstance(x, RelationMark):
+            sups = _supporters_after(items, k, registry)
+            end = sups[-1].span.end if sups else x.span.end
+            relations.append(RelationPosi(x.name, sups, Span(start=x.span.start, end=end)))
+            taken.update(id(s) for s in sups)
+            passive = passive or is_passive(words, x)
+    candidates = [np for np in _nps(items) if id(np) not in taken]
+    if holder is not None:
+        relations = _bind_holder(holder[0], relations, candidates, registry)
+    dependents, standalone = _choose_dependents(items, candidates, relations)
+    if passive and len(relations) == 1 and dependents:
+        # "the table is surrounded by chairs": the chairs are around the table
+        relations[0].supporters, dependents = dependents, relations[0].supporters
+    for np in dependents + standalone:
+        np.role = "dependent"
+    for r in relations:
+        for s in r.supporters:
+            s.role = "supporter"
+    negated = any(isinstance(x, Word) and (x.lower in lx.NEGATIONS or x.dep == "neg") for x in items) \
+        or any(np.det == "none" for np in _nps(items))
+    for r in relations:
+        r.negated = negated
+    nps = _nps(items)
+    last_role = nps[-1].role if nps and nps[-1].role else "dependent"
+    return Fact(dependents, relations, span, has_verb, last_role, standalone)
+
+
+def _bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi],
+                 registry: Registry) -> list[RelationPosi]:
+    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
+    if holder in candidates:
+        candidates.remove(holder)
+    for r in relations:
+        r.supporters = [holder if s.pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL else s for s in r.supporters]
+    if not relations and (name := default_holding(holder, registry)):
+        relations = [RelationPosi(name, [holder], holder.span)]
+    return relations
+
+
+def _choose_dependents(items: list[Item], candidates: list[NounPosi], relations: list[RelationPosi]):
+    """One dependent per block: the noun nearest before the first relation phrase, else the first after."""
+    if len(candidates) <= 1 or not relations:
+        return candidates, []
+    first_mark = next((x.first for x in items if isinstance(x, RelationMark)), None)
+    if first_mark is None:
+        return candidates, []
+    before = [np for np in candidates if np.last < first_mark]
+    chosen = before[-1] if before else candidates[0]
+    return [chosen], [np for np in candidates if np is not chosen]

@@ -1,0 +1,42 @@
+"""English front end: repair the small model's known mis-tags before noun phrases are read (DESIGN §6).
+
+`en_core_web_sm` tags position verbs as nouns when the subject follows the verb or a compound
+looks plausible: "in the bowl **lie** 2 apples", "a notebook **lie** on the desk", "a tall lamp
+**leans** against the wall". Read as nouns they would glue onto the noun before them ("bowl lie").
+A block that has no verb at all but a position-verb word after a noun, followed by what can only
+be a noun phrase or a relation phrase, gets that word back as its verb. ("left" read as the verb
+*leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
+"""
+
+from __future__ import annotations
+
+from .blocks import Block
+from .lexicon import POSITION_VERBS
+from .tokens import Word
+
+_PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
+
+
+def fix_position_verbs(block: Block) -> None:
+    """Retag a position verb the model read as a noun, when the block has no verb otherwise."""
+    if block.has_verb:
+        return
+    words = block.words
+    for n, w in enumerate(words):
+        if n > 0 and _is_misread_verb(words, n):
+            w.pos = "VERB"
+            w.tag = "VBZ" if w.lower.endswith("s") else "VBP"
+            return
+
+
+def _is_misread_verb(words: list[Word], n: int) -> bool:
+    w, before = words[n], words[n - 1]
+    if w.pos != "NOUN" or w.lower not in POSITION_VERBS:
+        return False
+    if not (before.is_nounish or before.pos == "PRON"):
+        return False
+    if n + 1 == len(words):
+        # "A lamp leans." is a sentence; "On the music stand" (a fronted supporter) is not
+        return not any(x.relation for x in words[:n])
+    after = words[n + 1]
+    return after.relation is not None or after.pos in _PHRASE_STARTERS

@@ -1,0 +1,72 @@
+"""English front end: the token and sentence records the stages work on, decoupled from spaCy.
+
+spaCy's `Doc` is converted once into these plain records (offsets already shifted into the whole
+input), so every later stage is plain Python over small lists, can be unit-tested without a
+model, and no spaCy object outlives its chunk (memory stays linear on long texts).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..ir import Span
+
+
+@dataclass(slots=True)
+class Word:
+    """One token: text, tags, its head inside the sentence, and code-point offsets in the input."""
+
+    i: int  # index inside its sentence
+    text: str
+    lemma: str
+    pos: str  # universal POS (NOUN, VERB, ADP, ...), possibly retagged by `retag`
+    tag: str  # fine-grained Penn tag (NN, NNS, VBZ, ...)
+    dep: str
+    head: int  # sentence-relative index of the syntactic head
+    start: int
+    end: int
+    space_after: bool = True
+    is_stop: bool = False
+    relation: str | None = None  # set by `phrases.mark_relations` on every token of a relation phrase
+    phrase_start: bool = False  # first token of a relation phrase
+
+    @property
+    def lower(self) -> str:
+        return self.text.lower()
+
+    @property
+    def span(self) -> Span:
+        return Span(start=self.start, end=self.end)
+
+    @property
+    def is_nounish(self) -> bool:
+        return self.pos in ("NOUN", "PROPN")
+
+    @property
+    def is_verbish(self) -> bool:
+        return self.pos in ("VERB", "AUX")
+
+
+@dataclass(slots=True)
+class Sentence:
+    """The words of one sentence, its index in the whole text and its text (for comments)."""
+
+    index: int
+    words: list[Word]
+    text: str
+    start: int
+    end: int
+
+    @property
+    def span(self) -> Span:
+        return Span(start=self.start, end=self.end)
+
+    @property
+    def comment(self) -> str:
+        """The sentence as a one-line comment: stripped, whitespace collapsed."""
+        return " ".join(self.text.split())
+
+
+def span_of(words: list[Word]) -> Span:
+    """The span from the first to the last of `words` (which must not be empty)."""
+    return Span(start=min(w.start for w in words), end=max(w.end for w in words))
