@@ -139,9 +139,10 @@ def kitchen_layout(gap: float = 0.0, apples_at=None) -> Layout:
     return Layout(placed=placed, settings=Settings(name="kitchen"), seed=0, ground=(6.0, 6.0))
 
 
-def generated_layout(n: int, seed: int = 0) -> Layout:
-    """About `n` objects for the benchmark: tables with a bowl of 3 apples, and crates on the
-    ground, on a grid with room between them (no initial contact between groups)."""
+def generated_layout(n: int, seed: int = 0, gap: float = 0.0) -> Layout:
+    """`n` objects for the benchmark: tables with a bowl of 3 apples, and crates on the ground, on
+    a grid with room between them; `gap` lays bowls, apples and crates out that far above their
+    supports, so settling has falls to resolve."""
     rng = np.random.default_rng(seed)
     table, bowl, apple, crate = table_model(), bowl_model(), apple_model(), crate_model()
     placed: list[Placed] = []
@@ -152,11 +153,11 @@ def generated_layout(n: int, seed: int = 0) -> Layout:
         cx, cy = (i % cols) * cell, (i // cols) * cell
         if len(placed) + 5 <= n and i % 3 != 2:
             placed.append(place(instance("table", i + 1), table, cx, cy, 0.0, yaw=float(rng.uniform(-20, 20))))
-            placed.append(place(instance("bowl", i + 1), bowl, cx, cy, 0.75))
+            placed.append(place(instance("bowl", i + 1), bowl, cx, cy, 0.75 + gap))
             for k, (dx, dy) in enumerate([(0.0, -0.045), (0.05, 0.035), (-0.05, 0.035)]):
-                placed.append(place(instance("apple", 3 * i + k + 1), apple, cx + dx, cy + dy, floor))
+                placed.append(place(instance("apple", 3 * i + k + 1), apple, cx + dx, cy + dy, floor + 2 * gap))
         else:
-            placed.append(place(instance("box", i + 1), crate, cx, cy, 0.0, yaw=float(rng.uniform(0, 90))))
+            placed.append(place(instance("box", i + 1), crate, cx, cy, gap, yaw=float(rng.uniform(0, 90))))
         i += 1
     span = cols * cell + 2.0
     return Layout(placed=placed, settings=Settings(name=f"generated_{n}"), seed=seed, ground=(2 * span, 2 * span))
