@@ -4,6 +4,7 @@ from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
     "around", "round", "surrounding", "all around", "encircling",
+    "surround", "surrounded by", "encircle", "encircled by",
 )
 
 RELATION = RelationSpec(

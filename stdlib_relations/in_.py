@@ -4,6 +4,7 @@ from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
     "in", "inside", "inside of", "within", "into", "in the middle of", "in the inside of",
+    "in the center of", "in the centre of",
 )
 
 RELATION = RelationSpec(
