@@ -262,6 +262,8 @@ def cmd_fmt(argv: list[str]) -> int:
 
     registry = load_registry()
     rep = Reporter(args.diagnostics == "json", False)
+    for problem in registry.problems:  # a relation plugin that failed to load: once per run
+        rep.sink(None).warning(problem, code="plugin")
     status = 0
     for path in args.files:
         source = read_source(path, rep.sink)
@@ -301,6 +303,8 @@ def cmd_check(argv: list[str]) -> int:
 
     rep = Reporter(args.diagnostics == "json", args.werror)
     ctx = Context()
+    for problem in ctx.registry.problems:  # a relation plugin that failed to load: once per run
+        rep.sink(None).warning(problem, code="plugin")
     status = 0
     for path in args.files:
         if path != "-" and not Path(path).is_file():

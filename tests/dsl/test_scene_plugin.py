@@ -73,3 +73,7 @@ def test_a_broken_plugin_is_a_warning_and_werror_makes_it_fatal(tmp_path):
     assert proc.returncode == 0 and "warning: relation plugin 'facing'" in proc.stderr
     proc = avdtc(str(scene), "--emit", "json", "--Werror", plugin_path=plugin, cwd=tmp_path)
     assert proc.returncode == 1 and "error: relation plugin 'facing'" in proc.stderr and proc.stdout == ""
+    proc = avdtc("check", str(scene), str(scene), plugin_path=plugin, cwd=tmp_path)
+    assert proc.returncode == 0 and proc.stderr.count("warning: relation plugin 'facing'") == 1
+    proc = avdtc("check", "--Werror", str(scene), plugin_path=plugin, cwd=tmp_path)
+    assert proc.returncode == 1 and "error: relation plugin 'facing'" in proc.stderr
