@@ -1,0 +1,239 @@
+"""Open vocabulary: which nouns are physical objects, places or containers, decided by WordNet.
+
+Every decision weighs a lemma's senses by their tag counts (``Sense.weight``), so the common
+reading wins. WordNet's sense 1 of "table" *is* the data table (52 tagged uses against 30 for
+the furniture senses), but it is filed under noun.group (an arrangement), which counts for
+neither side, so "table" is physical; "hope" is not although one rare sense is a person (2
+tagged uses against 49 for the feeling and the cognition senses).
+
+Anchor synsets are named by (lemma, lexicographer file, nth sense of the lemma in that file),
+which is stable across table rebuilds, unlike dense ids.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from avdt_compiler.vocab.morphy import lookup_senses
+from avdt_compiler.vocab.table import Sense, WordNetTable, wordnet
+
+PHYSICAL = "physical"
+ABSTRACT = "abstract"
+NEUTRAL = "neutral"
+
+PHYSICAL_LEXNAMES = frozenset(
+    "noun." + name for name in ("artifact", "animal", "body", "food", "object", "person", "plant", "substance")
+)
+# Locations are where objects are, not objects: "the corner", "the field" (is_place covers them).
+ABSTRACT_LEXNAMES = frozenset(
+    "noun." + name
+    for name in (
+        "act", "attribute", "cognition", "communication", "event", "feeling", "location", "motive",
+        "phenomenon", "possession", "process", "quantity", "relation", "shape", "state", "time",
+    )
+)
+# noun.group (a crowd, a data table, a bunch) names a collection, not one object to place: its
+# senses count for neither side. noun.Tops holds the top synsets of both halves ("person",
+# "feeling"): those are classified by where they sit in the hierarchy (see _tops_class).
+
+# A noun is abstract only if its abstract senses outweigh its physical ones this many times.
+ABSTRACT_ODDS = 6.0
+PROMINENT = 0.25  # a tagged sense is a main reading if it weighs this share of the heaviest
+
+# A scene is mostly made of artifacts, plants, animals and food: untagged senses in this order.
+LEXNAME_PREFERENCE = {
+    "noun.artifact": 0, "noun.plant": 1, "noun.animal": 2, "noun.food": 3, "noun.object": 4,
+    "noun.person": 5, "noun.substance": 6, "noun.body": 7,
+}
+METAPHOR_LEXNAMES = frozenset({"noun.person", "noun.body"})
+
+ARTIFACT = ("artifact", "noun.Tops", 1)
+CONTAINERFUL = ("containerful", "noun.quantity", 1)  # mugful, cupful, basketful
+PHYSICAL_ENTITY = ("physical entity", "noun.Tops", 1)
+ABSTRACTION = ("abstraction", "noun.Tops", 1)
+# Filed under physical entity by WordNet, but where things are or what happens, not things.
+NOT_THINGS = (("location", "noun.Tops", 1), ("process", "noun.Tops", 1))
+
+PLACE_ROOTS = (
+    ("location", "noun.Tops", 1),  # regions, tracts, plots: garden, yard, park, field, lawn
+    ("room", "noun.artifact", 1),  # kitchen, bedroom, living room
+    ("courtyard", "noun.artifact", 1),
+    ("corridor", "noun.artifact", 1),  # hallway, hall
+    ("floor", "noun.artifact", 2),  # the storeys: attic, basement, ground floor
+    ("patio", "noun.artifact", 1),
+    ("dining area", "noun.artifact", 1),
+    ("breakfast area", "noun.artifact", 1),
+    ("balcony", "noun.artifact", 1),
+    ("balcony", "noun.artifact", 2),
+    ("porch", "noun.artifact", 1),
+    ("road", "noun.artifact", 1),  # street, avenue, alley, driveway
+    ("place of business", "noun.artifact", 1),  # shop, restaurant, market
+    ("land", "noun.object", 1),  # forest (as land), marsh, farmland
+    ("vegetation", "noun.group", 1),  # forest, jungle, grove (as plant communities)
+)
+# Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places.
+PLACE_EXCLUDED = (("compartment", "noun.artifact", 2),)
+
+CONTAINER_ROOTS = (
+    ("container", "noun.artifact", 1),  # cups, bowls, boxes, baskets, vases, bottles, bags
+    ("cooking utensil", "noun.artifact", 1),  # pots and pans hold food like vessels
+    ("sink", "noun.artifact", 1),
+)
+# WordNet files wheeled vehicles (cars, carts, prams) under container; they are not open vessels.
+# Spoons hold food only in passing: nothing is laid out in one.
+CONTAINER_EXCLUDED = (("wheeled vehicle", "noun.artifact", 1), ("spoon", "noun.artifact", 1))
+
+
+def is_physical(lemma: str) -> bool:
+    """Whether a noun names a physical thing that can be placed in a scene.
+
+    Physical senses (artifact, animal, body, food, object, person, plant, substance, and
+    publications, which WordNet files under communication but below artifact) are weighed
+    against abstract ones (feeling, cognition, state, time, location, …); group senses count
+    for neither. The scales lean towards physical (ABSTRACT_ODDS): dropping a real object loses
+    it from the scene, keeping an abstract noun only adds a labelled box; "light" (26 for the lamp
+    senses against 92, mostly the radiation) stays, "hope" (2 against 49) goes.
+
+    A noun WordNet does not know ("oldtimer", a brand name) is treated as physical, so that
+    the catalog can place a labelled placeholder for it rather than silently drop it.
+    A noun known only through group senses ("crowd", "bunch") is not physical.
+    """
+    senses = lookup_senses(lemma)
+    if not senses:
+        return True
+    weights = _class_weights(senses)
+    return weights[PHYSICAL] > 0 and weights[PHYSICAL] * ABSTRACT_ODDS >= weights[ABSTRACT]
+
+
+def is_place(lemma: str) -> bool:
+    """Whether a noun names a room or place that sets the scene (kitchen, garden, park, yard).
+
+    Place senses (locations, rooms, courtyards, patios, roads, shops, woodland) are weighed
+    against the senses that are physical objects; abstract senses do not count, so "yard" is a
+    place although its most frequent sense is the unit of length. "bed" (furniture, 52) stays an
+    object despite its flower-bed sense (3).
+    """
+    senses = lookup_senses(lemma)
+    place = obj = 0.0
+    for sense in senses:
+        if _in_subtree(sense.synset, "place"):
+            place += sense.weight
+        elif sense_class(sense) == PHYSICAL:
+            obj += sense.weight
+    return place > obj
+
+
+def is_container(lemma: str) -> bool:
+    """Whether a noun's main readings are mostly containers (cup, bowl, box, basket, vase, pot).
+
+    The main readings are those of ``readings``: "mug" is the drinking vessel, not the chump
+    or the face. Materials do not count, so "glass" is the drinking glass; "car" is not a
+    container although WordNet files wheeled vehicles under container.
+    """
+    main, _fallback = readings(lemma)
+    inside = outside = 0.0
+    for sense in main:
+        if sense.lexname == "noun.substance":
+            continue  # a mass noun's material, not the countable thing ("glass" the material)
+        if _in_subtree(sense.synset, "container"):
+            inside += sense.weight
+        else:
+            outside += sense.weight
+    return inside > outside
+
+
+def sense_class(sense: Sense) -> str:
+    """PHYSICAL, ABSTRACT or NEUTRAL for one sense."""
+    return _synset_class(sense.synset, sense.lexname)
+
+
+@functools.cache
+def _synset_class(synset: int, lexname: str) -> str:
+    if lexname in PHYSICAL_LEXNAMES:
+        return PHYSICAL
+    wn = wordnet()
+    lineage = wn.ancestors(synset)
+    if _anchor(wn, CONTAINERFUL) in lineage:
+        return NEUTRAL  # "a mugful" only restates the container sense of "mug"
+    if lexname in ABSTRACT_LEXNAMES:
+        # WordNet files publications under communication but places them below artifact
+        # ("dictionary" → reference book → book → publication → … → artifact): a thing you hold.
+        return PHYSICAL if _anchor(wn, ARTIFACT) in lineage and lexname != "noun.location" else ABSTRACT
+    if lexname == "noun.Tops":
+        return _tops_class(synset)
+    return NEUTRAL
+
+
+def physical_senses(lemma: str) -> list[Sense]:
+    """The physical senses of a noun, heaviest first (ties keep WordNet's order)."""
+    found = [s for s in lookup_senses(lemma) if sense_class(s) == PHYSICAL]
+    return sorted(found, key=lambda s: -s.weight)
+
+
+def readings(lemma: str) -> tuple[list[Sense], list[Sense]]:
+    """The physical senses a noun in a scene most likely means, then fallbacks to try after.
+
+    Tagged senses are the evidence: the main ones are those weighing at least PROMINENT of
+    the heaviest. Untagged senses carry only WordNet's order, which is weak ("mug": a mugful, a
+    chump, a face, then the vessel), so they are ordered by scene likelihood (artifacts first)
+    and used only where the noun is the synset's head word (a chump is rarely called a mug);
+    as fallbacks after tagged senses, people and body parts are left out too ("lamb" the young
+    sheep has a count; the untagged "a sweet innocent person" is a metaphor).
+    """
+    senses = physical_senses(lemma)
+    tagged = [s for s in senses if s.count > 0]
+    untagged = sorted((s for s in senses if s.count == 0), key=_scene_order)
+    heads = [s for s in untagged if s.head]
+    if not tagged:
+        return heads or untagged, []
+    main = [s for s in tagged if s.weight >= PROMINENT * tagged[0].weight]
+    rest = [s for s in tagged if s not in main]
+    return main, rest + [s for s in heads if s.lexname not in METAPHOR_LEXNAMES]
+
+
+def _scene_order(sense: Sense) -> tuple[int, int]:
+    return LEXNAME_PREFERENCE.get(sense.lexname, len(LEXNAME_PREFERENCE)), sense.rank
+
+
+def _class_weights(senses: tuple[Sense, ...]) -> dict[str, float]:
+    weights = {PHYSICAL: 0.0, ABSTRACT: 0.0, NEUTRAL: 0.0}
+    for sense in senses:
+        weights[sense_class(sense)] += sense.weight
+    return weights
+
+
+@functools.cache
+def _tops_class(synset: int) -> str:
+    """A top synset is physical below "physical entity", except locations and processes
+    (which WordNet also files there: "location" is a kind of physical object)."""
+    wn = wordnet()
+    lineage = wn.ancestors(synset) | {synset}
+    if lineage & _anchors(wn, NOT_THINGS):
+        return ABSTRACT
+    if _anchor(wn, PHYSICAL_ENTITY) in lineage:
+        # "object" and "thing" are too generic to be a kind of their own, but they still name
+        # something physical ("a thing on the table").
+        return PHYSICAL
+    return ABSTRACT if _anchor(wn, ABSTRACTION) in lineage else NEUTRAL
+
+
+@functools.cache
+def _in_subtree(synset: int, family: str) -> bool:
+    """Whether synset is (below) one of a family's roots and not (below) one of its exclusions."""
+    wn = wordnet()
+    roots, excluded = _FAMILIES[family]
+    lineage = wn.ancestors(synset) | {synset}
+    return bool(lineage & _anchors(wn, roots)) and not lineage & _anchors(wn, excluded)
+
+
+_FAMILIES = {"place": (PLACE_ROOTS, PLACE_EXCLUDED), "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED)}
+
+
+def _anchor(wn: WordNetTable, name: tuple[str, str, int]) -> int:
+    return wn.synset_of(*name)
+
+
+@functools.cache
+def _anchors(wn: WordNetTable, names: tuple[tuple[str, str, int], ...]) -> frozenset[int]:
+    return frozenset(_anchor(wn, name) for name in names)
+

@@ -1,0 +1,79 @@
+"""Open vocabulary: mapping nouns a catalog lacks to its nearest kind through WordNet."""
+
+from __future__ import annotations
+
+import pytest
+
+from avdt_compiler.vocab import nearest_kind
+from vocab_kinds import HELD_OUT, KINDS
+
+# The issue's own examples and the brief's: each must map exactly.
+NAMED = {
+    "loveseat": "sofa", "pine": "tree", "hatchback": "car", "terrier": "dog", "mansion": "house",
+    "armchair": "chair", "beagle": "dog", "tulip": "plant", "sedan": "car", "oak": "tree",
+    "recliner": "chair", "skyscraper": "building", "daisy": "flower", "kitten": "cat",
+}
+
+
+def test_kind_list_is_realistic_and_held_out_nouns_are_missing_from_it():
+    assert len(KINDS) >= 120 and len(set(KINDS)) == len(KINDS)
+    assert len(HELD_OUT) >= 25
+    assert not set(HELD_OUT) & set(KINDS)
+
+
+@pytest.mark.parametrize(("noun", "kind"), sorted(NAMED.items()))
+def test_named_examples(noun, kind):
+    assert nearest_kind(noun, KINDS) == (kind, "hypernym")
+
+
+def test_held_out_accuracy_at_least_90_percent():
+    wrong = {}
+    for noun, acceptable in HELD_OUT.items():
+        found = nearest_kind(noun, KINDS)
+        if found is None or found[0] not in acceptable:
+            wrong[noun] = found
+    right = len(HELD_OUT) - len(wrong)
+    assert right / len(HELD_OUT) >= 0.90, f"{right}/{len(HELD_OUT)} right; wrong: {wrong}"
+
+
+def test_exact_and_plural_names_are_exact():
+    assert nearest_kind("sofa", KINDS) == ("sofa", "exact")
+    assert nearest_kind("Chairs", KINDS) == ("chair", "exact")
+    assert nearest_kind("coffee tables", KINDS) == ("coffee table", "exact")
+
+
+def test_wordnet_synonyms_are_synonyms_and_names_come_back_as_given():
+    assert nearest_kind("couch", ["Sofa", "Chair"]) == ("Sofa", "synonym")
+    # "speaker" is mostly a person who talks; a catalog with loudspeakers means the device.
+    assert nearest_kind("speaker", KINDS) == ("loudspeaker", "synonym")
+
+
+def test_synonym_names_passed_by_the_caller_are_matched():
+    # The catalog passes kind names and synonyms; the caller maps a synonym back to its kind.
+    assert nearest_kind("recliner", ["seat", "table"]) == ("seat", "hypernym")
+
+
+def test_generic_ancestors_are_never_answers():
+    # Everything is an object or an artifact; a catalog naming those must not swallow all nouns.
+    assert nearest_kind("hatchback", ["object", "artifact", "whole", "entity"]) is None
+    assert nearest_kind("beagle", ["organism", "living thing"]) is None
+
+
+def test_abstract_and_unknown_nouns_have_no_kind():
+    assert nearest_kind("joy", KINDS) is None
+    assert nearest_kind("idea", KINDS) is None
+    assert nearest_kind("blorptron", KINDS) is None
+
+
+def test_marginal_senses_do_not_lead_astray():
+    # "mug" also names a chump and a face; it must not become a person.
+    assert nearest_kind("mug", KINDS) is None or nearest_kind("mug", KINDS)[0] != "person"
+    # "lamb": the young sheep, not the untagged "sweet innocent person".
+    assert nearest_kind("lamb", KINDS) == ("sheep", "hypernym")
+
+
+def test_cousins_through_a_small_shared_ancestor():
+    assert nearest_kind("ottoman", ["chair", "table", "person"]) == ("chair", "hypernym")
+    assert nearest_kind("bin", ["trash can", "table"]) == ("trash can", "hypernym")
+    # The shared ancestor of a canoe and a car is "conveyance": too broad to answer with.
+    assert nearest_kind("canoe", ["car", "truck"]) is None
