@@ -94,8 +94,8 @@ def _batch(argv: list[str]) -> int:
 
 def _run(args, inputs, outdir: Path, settings) -> int:
     from .progress import Progress, should_show
-    from .ray_executor import RayUnavailable
     from .run import Batch, run_batch
+    from .work import ExecutorError
 
     progress = Progress(should_show(args.quiet))
     batch = Batch(inputs, outdir, settings, args.force, progress)
@@ -108,7 +108,7 @@ def _run(args, inputs, outdir: Path, settings) -> int:
     except OSError as exc:  # OUTDIR itself cannot be written (the manifest)
         print(f"avdtc batch: error: cannot write to {outdir}: {exc.strerror or exc}", file=sys.stderr)
         return 1
-    except RayUnavailable as exc:  # the cluster could not be reached or started
+    except ExecutorError as exc:  # no worker could start, or the Ray cluster cannot be reached
         print(f"avdtc batch: error: {exc}", file=sys.stderr)
         return 1
     print(summary_line(summary), file=sys.stderr)

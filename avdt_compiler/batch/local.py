@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
-from .work import Job, Result, Settings, compile_job, failed, init_worker, ready
+from .work import ExecutorError, Job, Result, Settings, compile_job, failed, init_worker, ready
 
 CRASHED = "the worker process died while compiling this file (a crash in a native library, or killed, e.g. out of memory)"
 
@@ -55,8 +55,13 @@ class LocalExecutor:
         # the pool spawns a worker per submission while none is idle; a worker that is ready
         # first may answer several of these no-op tasks, so ask until every worker has answered
         pids: set[int] = set()
-        while len(pids) < self.jobs and time.perf_counter() - t0 < 120:
-            pids |= {f.result() for f in [self._pool.submit(ready) for _ in range(self.jobs - len(pids))]}
+        try:
+            while len(pids) < self.jobs and time.perf_counter() - t0 < 120:
+                pids |= {f.result() for f in [self._pool.submit(ready) for _ in range(self.jobs - len(pids))]}
+        except BrokenProcessPool:
+            self._close()
+            raise ExecutorError("the worker processes died while starting (loading the pipeline's libraries); "
+                                "try `avdtc` on one file to see why") from None
         self.startup_seconds = time.perf_counter() - t0
 
     def map(self, jobs: Iterable[Job]) -> Iterator[Result]:

@@ -13,12 +13,12 @@ import re
 import time
 from collections.abc import Callable, Iterable, Iterator
 
-from .work import Job, Result, Settings, compile_job, failed, version
+from .work import ExecutorError, Job, Result, Settings, compile_job, failed, version
 
 INSTALL_HINT = "--executor ray needs Ray: pip install 'avdt-compiler[ray]'"
 
 
-class RayUnavailable(Exception):
+class RayUnavailable(ExecutorError):
     """Ray is not installed or the cluster cannot be reached; the message says which."""
 
 

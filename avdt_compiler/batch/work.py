@@ -18,6 +18,10 @@ from ..diagnostics import CompileError, Sink, Source, render
 from ..options import Options
 
 
+class ExecutorError(Exception):
+    """The executor cannot run any file (workers die at start-up, no cluster); the message says why."""
+
+
 @dataclass(frozen=True)
 class Settings:
     """What every job of one batch shares: the compile options and the formats to emit."""
@@ -69,24 +73,26 @@ def _context(options: Options):
 
 
 def init_worker(settings: Settings, warm_nlp: bool) -> None:
-    """Process-pool initializer: ignore Ctrl-C (the driver handles it), build the Context, load spaCy."""
+    """Process-pool initializer: ignore Ctrl-C (the driver handles it), build the Context, warm up."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _context(settings.options)
-    if warm_nlp:
-        warm_front_end()
+    warm_up(settings, "text" if warm_nlp else "scene")
 
 
-def warm_front_end() -> None:
-    """Load the spaCy model now rather than inside the first file's timing; a failure surfaces later."""
+# A tiny scene compiled once per worker before any input: it loads spaCy (English only), imports
+# the stages' heavy libraries and fills their caches, so start-up is paid, and measured, apart from
+# the files; which modules that takes is the pipeline's business, not the batch's.
+WARM_UP = {"text": "A bowl is on a table.\n", "scene": "table\nbowl on table\n"}
+
+
+def warm_up(settings: Settings, language: str) -> None:
+    from ..pipeline import compile_source
+
+    ctx = _context(settings.options)
     try:
-        from .. import nlp
-
-        loader = getattr(nlp, "load_nlp", None)
-        if loader is not None:
-            loader()
-    except Exception:  # the first English file will report the real problem as its own failure
+        compile_source(Source("<warm-up>", WARM_UP[language]), language, list(settings.formats), Sink(), ctx)
+    except Exception:  # a broken stage is reported by the first real file that needs it
         pass
 
 
