@@ -57,9 +57,11 @@ NOT_THINGS = (("location", "noun.Tops", 1), ("process", "noun.Tops", 1))
 PLACE_ROOTS = (
     ("location", "noun.Tops", 1),  # regions, tracts, plots: garden, yard, park, field, lawn
     ("room", "noun.artifact", 1),  # kitchen, bedroom, living room
+    ("apartment", "noun.artifact", 1),  # a suite of rooms: an interior like a room
+    ("floor", "noun.artifact", 1),  # the floor a room's things stand on
+    ("floor", "noun.artifact", 2),  # the storeys: attic, basement, ground floor
     ("courtyard", "noun.artifact", 1),
     ("corridor", "noun.artifact", 1),  # hallway, hall
-    ("floor", "noun.artifact", 2),  # the storeys: attic, basement, ground floor
     ("patio", "noun.artifact", 1),
     ("dining area", "noun.artifact", 1),
     ("breakfast area", "noun.artifact", 1),
@@ -67,20 +69,35 @@ PLACE_ROOTS = (
     ("balcony", "noun.artifact", 2),
     ("porch", "noun.artifact", 1),
     ("road", "noun.artifact", 1),  # street, avenue, alley, driveway
-    ("place of business", "noun.artifact", 1),  # shop, restaurant, market
-    ("land", "noun.object", 1),  # forest (as land), marsh, farmland
+    ("place of business", "noun.artifact", 1),  # shop, store, market
+    ("land", "noun.object", 2),  # the ground itself, forest (as land), plain, marsh, island
+    ("geological formation", "noun.object", 1),  # hill, mountain, valley, beach, shore, cave
     ("vegetation", "noun.group", 1),  # forest, jungle, grove (as plant communities)
 )
 # Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places.
 PLACE_EXCLUDED = (("compartment", "noun.artifact", 2),)
 
+# What holds things inside it, so that "with" or "of" on it reads as "in" (the front end's use).
 CONTAINER_ROOTS = (
     ("container", "noun.artifact", 1),  # cups, bowls, boxes, baskets, vases, bottles, bags
     ("cooking utensil", "noun.artifact", 1),  # pots and pans hold food like vessels
     ("sink", "noun.artifact", 1),
+    ("storage space", "noun.artifact", 1),  # cupboard, closet, pantry
+    ("cabinet", "noun.artifact", 1),
+    ("wardrobe", "noun.artifact", 1),
+    ("bookcase", "noun.artifact", 1),
+    ("refrigerator", "noun.artifact", 1),  # fridge, freezer
+    ("oven", "noun.artifact", 1),
+    ("microwave", "noun.artifact", 1),
+    ("dishwasher", "noun.artifact", 1),
+    ("cage", "noun.artifact", 1),
+    ("vivarium", "noun.artifact", 1),  # aquarium, terrarium
+    ("cart", "noun.artifact", 1),  # open wagons, handcarts, wheelbarrows hold their load
+    ("handcart", "noun.artifact", 1),
 )
-# WordNet files wheeled vehicles (cars, carts, prams) under container; they are not open vessels.
-# Spoons hold food only in passing: nothing is laid out in one.
+# WordNet files wheeled vehicles (cars, bicycles, prams) under container; they are not vessels.
+# Spoons hold food only in passing: nothing is laid out in one. The nearest of a synset's
+# roots and exclusions decides, so a handcart (a root below wheeled vehicle) is a container.
 CONTAINER_EXCLUDED = (("wheeled vehicle", "noun.artifact", 1), ("spoon", "noun.artifact", 1))
 
 
@@ -219,11 +236,22 @@ def _tops_class(synset: int) -> str:
 
 @functools.cache
 def _in_subtree(synset: int, family: str) -> bool:
-    """Whether synset is (below) one of a family's roots and not (below) one of its exclusions."""
+    """Whether the nearest root or exclusion of a family at or above synset is a root.
+
+    Breadth-first up the hypernyms; an exclusion met at the same depth as a root wins.
+    """
     wn = wordnet()
     roots, excluded = _FAMILIES[family]
-    lineage = wn.ancestors(synset) | {synset}
-    return bool(lineage & _anchors(wn, roots)) and not lineage & _anchors(wn, excluded)
+    root_ids, excluded_ids = _anchors(wn, roots), _anchors(wn, excluded)
+    level, seen = {synset}, {synset}
+    while level:
+        if level & excluded_ids:
+            return False
+        if level & root_ids:
+            return True
+        level = {p for s in level for p in wn.hypernyms(s)} - seen
+        seen |= level
+    return False
 
 
 _FAMILIES = {"place": (PLACE_ROOTS, PLACE_EXCLUDED), "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED)}

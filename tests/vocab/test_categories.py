@@ -73,7 +73,8 @@ def test_sentence_nouns_from_spacy():
 @pytest.mark.parametrize(
     "noun",
     ["kitchen", "garden", "room", "park", "yard", "living room", "bedroom", "courtyard",
-     "hallway", "basement", "lawn", "street", "field", "forest", "patio"],
+     "hallway", "basement", "lawn", "street", "field", "forest", "patio", "floor", "ground",
+     "hill", "beach", "shop"],
 )
 def test_places(noun):
     assert is_place(noun)
@@ -90,14 +91,15 @@ def test_not_places(noun):
 
 @pytest.mark.parametrize(
     "noun", ["cup", "bowl", "box", "basket", "vase", "bucket", "mug", "glass", "jar", "bottle",
-             "pot", "pan", "bag", "crate", "tray", "sink", "bathtub", "drawer", "teapot"],
+             "pot", "pan", "bag", "crate", "tray", "sink", "bathtub", "drawer", "teapot",
+             "fridge", "wardrobe", "cupboard", "oven", "aquarium", "cage", "wheelbarrow", "cart"],
 )
 def test_containers(noun):
     assert is_container(noun)
 
 
 @pytest.mark.parametrize(
-    "noun", ["table", "chair", "apple", "dog", "car", "truck", "bicycle", "lamp", "bed", "sofa",
+    "noun", ["table", "chair", "apple", "dog", "car", "truck", "bicycle", "pram", "bus", "lamp", "bed", "sofa",
              "tree", "plate", "shelf", "knife", "spoon", "man", "house", "joy", "minifig"],
 )
 def test_not_containers(noun):
