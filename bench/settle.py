@@ -44,7 +44,7 @@ def bare_step_times(layout, steps: int) -> tuple[float, float]:
 
 def settle_once(layout):
     from avdt_compiler.diagnostics import Sink
-    from avdt_compiler.physics.settle import SettleReport, settle_mujoco
+    from avdt_compiler.physics.settler import SettleReport, settle_mujoco
 
     report, sink = SettleReport(), Sink()
     t0 = time.perf_counter()

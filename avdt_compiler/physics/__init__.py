@@ -25,7 +25,8 @@ class MujocoSettler:
     """Settles with MuJoCo 4.0.1 (free joints, static ground, convex collision pieces)."""
 
     def settle(self, layout: Layout, sink: Sink) -> Layout:
-        from .settle import settle_mujoco
+        # (the module is not called `settle`: importing it would shadow this package's function)
+        from .settler import settle_mujoco
 
         return settle_mujoco(layout, sink)
 

@@ -15,6 +15,7 @@ import numpy as np
 from ..layout.model import Layout, Placed
 from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
 from .shapes import Shape, classify, mesh_key
+from .stability import standing_inertial
 
 
 @dataclass
@@ -97,9 +98,13 @@ class _Builder:
 
     def add_body(self, placed: Placed, name: str, dynamic: bool) -> None:
         body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
+        pieces, inertial = self._pieces(placed)
         if dynamic:
             body.add_freejoint(name=f"{name}_free")
-        for i, (mesh, shape, density) in enumerate(self._pieces(placed)):
+            if inertial is not None:  # centre of mass over the footprint (stability.py)
+                body.explicitinertial = True
+                body.mass, body.ipos, body.inertia = inertial.mass, list(inertial.com), list(inertial.inertia)
+        for i, (mesh, shape, density) in enumerate(pieces):
             self._collision_geom(body, f"{name}_c{i}", mesh, shape, placed, density)
         if self.visual:
             for i, part in enumerate(placed.model.parts):
@@ -108,15 +113,17 @@ class _Builder:
                 g.contype, g.conaffinity, g.group, g.density = 0, 0, VISUAL_GROUP, 0.0
                 g.rgba = srgb(part.color) + [1.0]
 
-    def _pieces(self, placed: Placed) -> list[tuple]:
-        """(mesh, shape, density) per collision piece; computed once per model (instances share it)."""
+    def _pieces(self, placed: Placed) -> tuple[list[tuple], object]:
+        """(mesh, shape, density) per collision piece and the model's explicit inertial (or None);
+        computed once per model, which the instances of one object share."""
         key = id(placed.model)
         if key not in self.models:
             meshes = collision_meshes(placed)
             shapes = [classify(m, self.shapes) for m in meshes]
             density = placed.model.mass / max(sum(s.volume for s in shapes), 1e-9)
-            self.models[key] = (placed.model, [(m, s, density) for m, s in zip(meshes, shapes)])
-        return self.models[key][1]
+            pieces = [(m, s, density) for m, s in zip(meshes, shapes)]
+            self.models[key] = (placed.model, pieces, standing_inertial(meshes, placed.model.mass))
+        return self.models[key][1], self.models[key][2]
 
     def _collision_geom(self, body, name: str, mesh, shape: Shape, placed: Placed, density: float) -> None:
         gt = self.mujoco.mjtGeom

@@ -10,6 +10,7 @@ import numpy as np
 
 _ORTHO_TOL = 1e-6  # |cos| between box edges
 _SPHERE_TOL = 0.02  # spread of vertex radii, relative to the mean radius
+_SPHERE_EXTENT = 0.95  # every half-extent of a sphere's box is about its radius
 _MIN_SPHERE_VERTS = 30  # fewer vertices: a polyhedron, keep it a mesh
 
 
@@ -102,6 +103,10 @@ def _as_sphere(verts: np.ndarray) -> Shape | None:
     radii = np.linalg.norm(verts - centre, axis=1)
     mean = float(radii.mean())
     if mean <= 0.0 or float(radii.max() - radii.min()) > _SPHERE_TOL * mean:
+        return None
+    # A cylinder's rim vertices are equidistant from its centre too; a sphere's box is a cube of
+    # side 2r (measured: ≥ 0.97 r on every axis for icospheres and trimesh UV spheres).
+    if float(((verts.max(axis=0) - verts.min(axis=0)) / 2.0).min()) < _SPHERE_EXTENT * mean:
         return None
     return Shape("sphere", _floats(centre), size=(mean, 0.0, 0.0), volume=float(4.0 / 3.0 * np.pi * mean**3))
 

@@ -30,6 +30,10 @@ def test_spheres_and_general_meshes():
     s = classify(ico)
     assert s.kind == "sphere" and abs(s.size[0] - 0.04) < 1e-3 and np.allclose(s.pos, (0, 0, 0.04))
     assert classify(trimesh.creation.cylinder(radius=0.1, height=0.02)).kind == "mesh"
+    # a cylinder's rim vertices are all equidistant from its centre: still not a sphere
+    assert classify(trimesh.creation.cylinder(radius=0.3, height=0.06, sections=24)).kind == "mesh"
+    assert classify(trimesh.creation.cylinder(radius=0.1, height=0.2 * 2**0.5, sections=32)).kind == "mesh"
+    assert classify(trimesh.creation.uv_sphere(radius=0.1)).kind == "sphere"
     squashed = trimesh.creation.icosphere(subdivisions=2, radius=0.04)
     squashed.apply_scale((1.0, 1.0, 0.6))  # an ellipsoid is not a sphere
     assert classify(squashed).kind == "mesh"

@@ -1,0 +1,50 @@
+"""Stage physics: a model whose even mass spread overhangs its footprint still stands up."""
+
+from __future__ import annotations
+
+import math
+
+import trimesh
+
+from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.diagnostics import Sink
+from avdt_compiler.ir import Settings
+from avdt_compiler.layout.model import Layout
+from avdt_compiler.physics.settler import settle_mujoco
+from avdt_compiler.physics.stability import standing_inertial
+from avdt_compiler.physics.testing import apple_model, instance, place, table_model
+
+
+def box(extents, centre):
+    m = trimesh.creation.box(extents=extents)
+    m.apply_translation(centre)
+    return m
+
+
+def desk_lamp() -> ObjectModel:
+    """A small base and a long, heavy arm reaching forward: evenly spread, it tips over."""
+    base = box((0.12, 0.12, 0.02), (0, 0.15, 0.01))
+    arm = box((0.04, 0.40, 0.04), (0, -0.02, 0.30))
+    post = box((0.03, 0.03, 0.28), (0, 0.15, 0.16))
+    kind = Kind("desk lamp", (0.12, 0.42, 0.32))
+    return ObjectModel(kind, kind.dims, tuple(Part(f"p{i}", m, (0.2, 0.2, 0.2)) for i, m in enumerate((base, arm, post))),
+                       (base, arm, post), kind.color, "metal", 0.6, 1.2)
+
+
+def tilt_deg(q) -> float:
+    return math.degrees(2 * math.acos(min(1.0, math.sqrt(q[0] ** 2 + q[3] ** 2))))
+
+
+def test_an_overhanging_model_gets_its_centre_of_mass_over_its_foot_and_stands():
+    lamp = desk_lamp()
+    inertial = standing_inertial(list(lamp.collision), lamp.mass)
+    assert inertial is not None and abs(inertial.com[1] - 0.15) < 0.01 and inertial.mass == lamp.mass
+    out = settle_mujoco(Layout([place(instance("lamp"), lamp, 0, 0, 0.005)], Settings(), 0), Sink())
+    assert tilt_deg(out.placed[0].rotation) < 2.0
+
+
+def test_ordinary_and_rounded_models_keep_the_even_spread():
+    table = table_model()
+    assert standing_inertial(list(table.collision), table.mass) is None  # stands on four legs
+    apple = apple_model()
+    assert standing_inertial(list(apple.collision), apple.mass) is None  # a point of contact
