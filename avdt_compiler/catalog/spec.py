@@ -1,0 +1,46 @@
+"""Stage catalog: the row type of the kind tables and the helper that writes one row (no heavy imports)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .model import Kind
+from .words import MATERIALS, PALETTE
+
+# Where typical sizes come from (cited per row; "typical" means a common retail size).
+NEUFERT = "Neufert, Architects' Data (furniture and room dimensions)"
+IKEA = "IKEA catalogue typical"
+ISO5970 = "ISO 5970 / EN 1729 school furniture sizes"
+MAKER = "manufacturer typical (product data sheets)"
+ANTHRO = "anthropometric tables (Tilley, The Measure of Man and Woman; 50th percentile adult)"
+GROWTH = "WHO child growth standards (median height)"
+BREED = "breed standards typical (FCI / AKC)"
+PRODUCE = "produce size grades typical (UNECE marketing standards)"
+NURSERY = "young garden tree / nursery stock typical"
+VEHICLE = "manufacturer data typical (e.g. VW Golf, Ford Model A, MAN TGL)"
+STREET = "street furniture typical (EN 40 lighting columns, DIN street furniture)"
+HOUSE = "small detached house typical (Neufert)"
+
+
+@dataclass(frozen=True)
+class Spec:
+    """One catalog row: the kind, its mesh recipe with parameters, and its typical mass."""
+
+    kind: Kind
+    shape: str
+    params: tuple[tuple[str, object], ...] = ()
+    mass: float = 1.0  # kg at the typical dims; the density of the built mesh is derived from it
+
+
+def k(name: str, dims: tuple[float, float, float], shape: str, src: str, syn: str = "", *, cat: str = "misc",
+      mass: float, color: str | tuple[float, float, float] | None = None, material: str = "plastic",
+      p: dict | None = None, **flags) -> Spec:
+    """A row: `syn` is a comma-separated synonym list; `color` a PALETTE name; `flags` Kind fields."""
+    mat = MATERIALS[material]
+    rgb = PALETTE[color] if isinstance(color, str) else (color or mat.color)
+    flags.setdefault("friction", mat.friction)
+    if flags.get("surface") and flags.get("surface_height") is None:
+        flags["surface_height"] = 1.0
+    kind = Kind(name=name, dims=dims, synonyms=tuple(s.strip() for s in syn.split(",") if s.strip()),
+                category=cat, material=material, color=rgb, density=mat.density, size_source=src, **flags)
+    return Spec(kind, shape, tuple(sorted((p or {}).items())), mass)
