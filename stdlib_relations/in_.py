@@ -7,11 +7,44 @@ PHRASES = (
     "in the center of", "in the centre of",
 )
 
+
+def place(ctx, item, edge, rng):
+    """Random spots on the container's inner floor, in a random 3D rotation (smaller tilts when
+    that does not fit, upright for the packed lattice), settling onto earlier contents."""
+    from avdt_compiler.layout.placing import resting
+    from avdt_compiler.layout.rotation import multiply, random_quat, yaw_quat
+
+    key = edge.supporters[0]
+    base = yaw_quat(ctx.yaw(key))
+    tries = [0]
+
+    def rotate(r):
+        if item.instance.yaw is not None or r is None:
+            return ctx.orient(item, ctx.yaw(key))
+        tries[0] += 1
+        tilt = 180.0 if tries[0] <= 12 else 30.0 if tries[0] <= 28 else 0.0
+        return multiply(base, random_quat(r, tilt))
+
+    cavity, crowd = ctx.cavity(key), len(ctx.group(edge))
+    # The floor first; only when it is full, on top of what lies there already (up to the rim).
+    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd)
+    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, stack=True)
+
+
+def holds(d, sups, group=None, tol=0.02):
+    """Centre over the footprint; bottom between the container's bottom and its rim."""
+    from avdt_compiler.layout.predicates import inside
+
+    return inside(d, sups[0], tol)
+
+
 RELATION = RelationSpec(
     name="in",
     phrases=PHRASES,
     arity=1,
     support=True,
     doc="the dependent lies inside the supporter, on its inner bottom.",
+    place=place,
+    holds=holds,
     module=__name__,
 )

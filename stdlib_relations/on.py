@@ -6,11 +6,33 @@ PHRASES = (
     "on", "on top of", "onto", "upon", "atop", "on the top of", "at the top of",
 )
 
+
+def place(ctx, item, edge, rng):
+    """Random spots on the supporter's holding surface (a table top, a chair seat, a carpet),
+    the whole footprint inside it; turned like the supporter plus jitter."""
+    from avdt_compiler.layout.placing import resting
+
+    key = edge.supporters[0]
+    yaw = ctx.yaw(key)
+    return resting(ctx, item, ctx.surface(key), rng,
+                   lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)), crowd=len(ctx.group(edge)))
+
+
+def holds(d, sups, group=None, tol=0.02):
+    """Centre over the footprint; bottom at most 3 cm above the top and at least min(5 cm, h/2)
+    above the supporter's bottom (DESIGN §5)."""
+    from avdt_compiler.layout.predicates import on
+
+    return on(d, sups[0], tol)
+
+
 RELATION = RelationSpec(
     name="on",
     phrases=PHRASES,
     arity=1,
     support=True,
     doc="the dependent rests on the supporter's top.",
+    place=place,
+    holds=holds,
     module=__name__,
 )

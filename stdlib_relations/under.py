@@ -6,11 +6,50 @@ PHRASES = (
     "under", "underneath", "below", "beneath", "underneath of", "at the bottom of",
 )
 
+
+def place(ctx, item, edge, rng):
+    """Spots under the supporter, at the level it stands on, clear of its legs or trunk; when the
+    dependent is taller than the room there, the supporter (and what rests on it) is lifted."""
+    from avdt_compiler.layout.support import GROUND, under_spots
+
+    key = edge.supporters[0]
+    s = ctx.body(key)
+    q = ctx.orient(item, ctx.yaw(key) + ctx.jitter(rng))
+    lo, hi = ctx.extents(item, q, s.rot)
+    level = s.support or GROUND
+    raised = float(s.lo[2]) - level.z  # an earlier lift already made this much room
+    spots = under_spots(s, (hi[:2] - lo[:2]) / 2, float(hi[2] - lo[2]))
+    need = max(0.0, spots[0][1] - raised)
+    if need > 0:
+        ctx.lift(key, need, rests=bool(item.kind.flat))
+        s = ctx.body(key)
+    for xy, lift in spots:
+        if lift - raised > need + 1e-6:
+            break
+        w = s.rot[:2, :2] @ xy + s.pos[:2]
+        yield ctx.pose(item, q, float(w[0]), float(w[1]), level.z, level, pieces_of=(key,), stack=True)
+    box = s.box
+    for _ in range(24):
+        q = ctx.orient(item, ctx.yaw(key) + ctx.jitter(rng))
+        x = rng.uniform(box.lo[0], box.hi[0])
+        y = rng.uniform(box.lo[1], box.hi[1])
+        yield ctx.pose(item, q, x, y, level.z, level, pieces_of=(key,), stack=True)
+
+
+def holds(d, sups, group=None, tol=0.02):
+    """Centre under the footprint; top not above the supporter's top."""
+    from avdt_compiler.layout.predicates import under
+
+    return under(d, sups[0], tol)
+
+
 RELATION = RelationSpec(
     name="under",
     phrases=PHRASES,
     arity=1,
     support=True,
     doc="the dependent stands below the supporter; the supporter is lifted if needed.",
+    place=place,
+    holds=holds,
     module=__name__,
 )

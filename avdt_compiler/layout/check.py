@@ -1,0 +1,108 @@
+"""Stage layout: is a candidate pose admissible — above the ground, inside its support region,
+clear of the supporter's rising pieces (a backrest, a bowl's wall, a table's legs) and of every
+other placed box (through the spatial grid)? Flat things and a container's contents are stood on."""
+
+from __future__ import annotations
+
+from .geometry import EPS
+from .support import surface_of
+
+FLAT_LEVEL = 0.01  # a rug lying at the level a candidate stands on is stood on, not collided with
+MAX_STACK = 8
+MAX_BOX_OVERLAP = 0.2  # of the smaller box; well under the checker's 30 % even after settling
+
+
+class Checker:
+    def __init__(self, engine) -> None:
+        self.e = engine
+        self._pieces: dict[str, list] = {}  # world pieces of bodies, by key
+
+    def forget(self, key: str) -> None:
+        self._pieces.pop(key, None)
+
+    def world_pieces(self, key: str) -> list:
+        got = self._pieces.get(key)
+        if got is None:
+            b = self.e.bodies[key]
+            got = self._pieces[key] = [p.moved(b.rot, b.pos) for p in b.geom.pieces]
+        return got
+
+    def admit(self, item, cand, siblings_ok: bool = False):
+        """The candidate, possibly raised onto what it stands on, or None when it cannot be used."""
+        if cand.lo[2] < -1e-6:
+            return None
+        sup = cand.support
+        if sup is not None and sup.bounded and not sup.carries_pose(item.geom, cand.rot, cand.pos, cand.fit):
+            return None
+        if cand.stack:
+            cand = self.settle(cand, siblings_ok, item.geom)
+            if cand is None:
+                return None
+            sup = cand.support
+        mine = _Lazy(item.geom, cand)
+        if sup is not None and sup.blockers and mine.hit(sup.blockers):
+            return None
+        for key in cand.pieces_of:
+            if mine.hit(self.world_pieces(key)):
+                return None
+        ignore = set(cand.pieces_of)
+        if sup is not None and sup.host is not None:
+            ignore.add(sup.host)
+            if siblings_ok:
+                ignore.update(self.e.children.get(sup.host, ()))
+        for key in self.e.grid.overlapping(cand.lo, cand.hi, EPS, ignore):
+            if self._too_deep(key, cand) or mine.hit(self.world_pieces(key)):
+                return None
+        return cand
+
+    def _too_deep(self, key: str, cand) -> bool:
+        """Boxes that overlap a little may still be apart piece by piece (turned neighbours,
+        eggs in a carton); a big box overlap is refused outright (the checker's 30 % rule)."""
+        blo, bhi = self.e.grid.boxes[key]
+        vol = small_b = small_c = 1.0
+        for a in range(3):
+            lo, hi = float(cand.lo[a]), float(cand.hi[a])
+            vol *= max(0.0, min(bhi[a], hi) - max(blo[a], lo))
+            small_b *= bhi[a] - blo[a]
+            small_c *= hi - lo
+        return vol > MAX_BOX_OVERLAP * min(small_b, small_c)
+
+    def settle(self, cand, siblings_ok: bool = False, geom=None):
+        """Stand on a flat thing at this level (a rug), or, in a container, on its other contents
+        (unless it may share their space: flowers in a vase)."""
+        sup = cand.support
+        if sup is None:
+            return cand
+        bodies = self.e.bodies
+        if sup.mode == "in":
+            if siblings_ok:
+                return cand
+            for _ in range(MAX_STACK):
+                mine = _Lazy(geom, cand)
+                tops = [float(bodies[k].hi[2]) for k in self.e.grid.overlapping(cand.lo, cand.hi, EPS)
+                        if k != sup.host and bodies[k].support is not None and bodies[k].support.host == sup.host
+                        and mine.hit(self.world_pieces(k))]
+                if not tops:
+                    return cand if sup.rim is None or cand.lo[2] <= sup.rim else None
+                cand = cand.raised(max(tops) - cand.lo[2])
+            return None
+        flats = [k for k in self.e.grid.overlapping(cand.lo - [0, 0, FLAT_LEVEL], cand.hi, EPS)
+                 if k != sup.host and bodies[k].kind.flat and abs(bodies[k].lo[2] - cand.lo[2]) <= FLAT_LEVEL]
+        if not flats:
+            return cand
+        top = max(flats, key=lambda k: bodies[k].hi[2])
+        flat = surface_of(bodies[top])
+        flat.lo2 = None  # standing partly on a rug is fine: no region to stay inside
+        return cand.raised(float(bodies[top].hi[2]) - cand.lo[2], flat)
+
+
+class _Lazy:
+    """The candidate's own solid pieces in world space, moved only when a test needs them."""
+
+    def __init__(self, geom, cand) -> None:
+        self.geom, self.cand, self._pieces = geom, cand, None
+
+    def hit(self, others) -> bool:
+        if self._pieces is None:
+            self._pieces = [p.moved(self.cand.rot, self.cand.pos) for p in self.geom.pieces]
+        return any(a.hits_piece(b) for a in self._pieces for b in others)

@@ -1,0 +1,236 @@
+"""Stage layout: the values a relation's placement hook works with — the item being placed, the
+bodies already placed, candidate poses — and `PlaceContext`, the helpers a hook may call.
+
+A hook has the signature `place(ctx, item, edge, rng) -> Iterable[Candidate]`: it proposes
+poses, best first, for `item` (the dependent instance) standing in `edge.relation` to the placed
+bodies `edge.supporters`. The engine validates each candidate (ground, support region, collisions
+through the spatial grid, every relation's `holds`) and keeps the first that passes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .boxes import Box
+from .geometry import Geom
+from .rotation import Quat, is_upright, matrix, yaw_of, yaw_quat
+from .support import GROUND, Support, cavity_of, surface_of
+
+
+@dataclass
+class Item:
+    """An instance waiting to be placed: its model, geometry and relations."""
+
+    key: str
+    instance: object  # resolve.graph.Instance
+    model: object  # catalog.model.ObjectModel
+    geom: Geom
+    edges: list = field(default_factory=list)  # its Edges, the first one chooses candidates
+
+    @property
+    def kind(self):
+        return self.model.kind
+
+    @property
+    def slender(self) -> bool:
+        """Flowers, pens, spoons standing in a cup: taller than twice their width."""
+        return self.geom.size[2] > 2 * self.geom.footprint()
+
+
+@dataclass
+class Body:
+    """A placed instance: pose, world box, and what it rests on."""
+
+    item: Item
+    q: Quat
+    rot: np.ndarray
+    pos: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    support: Support | None  # None: in the air (hanging)
+    static: bool = False
+
+    @property
+    def key(self) -> str:
+        return self.item.key
+
+    @property
+    def geom(self) -> Geom:
+        return self.item.geom
+
+    @property
+    def kind(self):
+        return self.item.kind
+
+    @property
+    def upright(self) -> bool:
+        return is_upright(self.q)
+
+    @property
+    def box(self) -> Box:
+        return Box.of(self.lo, self.hi)
+
+    @property
+    def centre(self) -> np.ndarray:
+        return (self.lo + self.hi) / 2
+
+    @property
+    def base(self) -> float:
+        """The level it stands at (its support), which an `under` lift does not change."""
+        return self.support.z if self.support is not None else float(self.lo[2])
+
+
+@dataclass
+class Candidate:
+    """A proposed pose for an item, with what the engine must check about it."""
+
+    q: Quat
+    rot: np.ndarray
+    pos: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    support: Support | None  # what it rests on (None: hangs in the air)
+    fit: str = "full"  # on a bounded support: "full" footprint inside, or only its "centre"
+    pieces_of: tuple[str, ...] = ()  # bodies tested piece by piece instead of by box (under)
+    stack: bool = False  # may settle onto flat things and, in a container, onto its other contents
+    static: bool = False
+
+    @property
+    def box(self) -> Box:
+        return Box.of(self.lo, self.hi)
+
+    def centre_xy(self) -> np.ndarray:
+        return (self.lo[:2] + self.hi[:2]) / 2
+
+    def raised(self, dz: float, support: Support | None = None) -> "Candidate":
+        d = np.array([0.0, 0.0, dz])
+        return replace(self, pos=self.pos + d, lo=self.lo + d, hi=self.hi + d,
+                       support=self.support if support is None else support)
+
+
+class PlaceContext:
+    """Everything a placement hook may read or ask for; built by the engine per lay_out call."""
+
+    def __init__(self, settings, engine) -> None:
+        self.settings = settings
+        self._engine = engine
+        self.memo: dict = {}  # per-layout scratch space for hooks (e.g. an around circle's phase)
+
+    # --- what is placed -------------------------------------------------------------------
+    def body(self, key: str) -> Body:
+        return self._engine.bodies[key]
+
+    def box(self, key: str) -> Box:
+        return self._engine.bodies[key].box
+
+    def item(self, key: str) -> Item:
+        """Any instance of the scene, placed or not (its model and geometry)."""
+        return self._engine.items[key]
+
+    def placed_near(self, key: str) -> list[str]:
+        """Placed instances with a relation to `key` (what already occupies its sides)."""
+        bodies = self._engine.bodies
+        return [k for k in self._engine.dependents_of.get(key, ()) if k in bodies]
+
+    def yaw(self, key: str) -> float:
+        """Yaw in degrees of a placed body (0 for a tumbled one)."""
+        b = self.body(key)
+        return yaw_of(b.q) if b.upright else 0.0
+
+    @property
+    def ground(self) -> Support:
+        return GROUND
+
+    def surface(self, key: str) -> Support:
+        return surface_of(self.body(key))
+
+    def cavity(self, key: str) -> Support:
+        return cavity_of(self.body(key))
+
+    def levels(self, key: str, item: Item) -> list[Support]:
+        """Where a side-dependent of `key` may stand, best first: the support `key` stands on,
+        that support's own support, …, then the ground (the Fig. 14 fix). A hanging supporter
+        keeps a hanging dependent at its height."""
+        body = self.body(key)
+        if body.support is None:
+            if item.kind.hangs:
+                return [Support("air", float(body.lo[2]))]
+            return [GROUND]
+        out, seen = [], set()
+        sup = body.support
+        while sup is not None and sup.host is not None and sup.host not in seen:
+            seen.add(sup.host)
+            host = self.body(sup.host)
+            if host.kind.flat and host.support is not None and host.support.host is None:
+                break  # a rug on the floor: stand on the floor, settling onto the rug where it lies
+            out.append(sup)
+            sup = host.support
+        return out + [GROUND]
+
+    def group(self, edge) -> list[str]:
+        """Dependents that share `edge`'s relation and supporters (an around circle), in order."""
+        return self._engine.groups.get((edge.relation, edge.supporters), [edge.dependent])
+
+    # --- heuristics ---------------------------------------------------------------------------
+    @property
+    def c_d(self) -> float:
+        return self.settings.c_d
+
+    @property
+    def c_r(self) -> float:
+        return self.settings.c_r
+
+    def jitter(self, rng) -> float:
+        """ξ·c_r in degrees, ξ uniform in [−1, 1] (the paper's untidy look)."""
+        return rng.uniform(-1.0, 1.0) * self.c_r
+
+    def distance(self, dep: float, sup: float) -> float:
+        """H_dist = (dim_dep − dim_sup) / c_d when the dependent is bigger, else 0."""
+        return max(0.0, (dep - sup) / max(self.c_d, 1e-6))
+
+    def orient(self, item: Item, yaw_deg: float) -> Quat:
+        """The upright rotation of yaw `yaw_deg`, unless the user pinned the item's yaw."""
+        pinned = item.instance.yaw
+        return yaw_quat(pinned if pinned is not None else yaw_deg)
+
+    # --- building candidates ------------------------------------------------------------------
+    def extents(self, item: Item, q: Quat, frame: np.ndarray | None = None):
+        """(lo, hi) box offsets of `item` turned by `q`, in world axes or in `frame`'s axes."""
+        rot = matrix(q)
+        if frame is not None:
+            rot = frame.T @ rot
+        return item.geom.box(rot)
+
+    def half_in(self, item: Item, q: Quat, support: Support) -> np.ndarray:
+        """Half extents on XY of `item` turned by `q`, measured in `support`'s host frame."""
+        lo, hi = self.extents(item, q, support.rot if support.bounded else None)
+        return (hi[:2] - lo[:2]) / 2
+
+    def pose(self, item: Item, q: Quat, cx: float, cy: float, bottom: float, support: Support | None,
+             **flags) -> Candidate:
+        """A candidate whose box is centred at (cx, cy) on XY with its bottom at `bottom`."""
+        return self.poser(item, q)(cx, cy, bottom, support, **flags)
+
+    def poser(self, item: Item, q: Quat):
+        """`pose` for many spots of one rotation: the turned box is computed once."""
+        rot = matrix(q)
+        lo, hi = item.geom.box(rot)
+        mid = (lo + hi) / 2
+
+        def make(cx: float, cy: float, bottom: float, support: Support | None, **flags) -> Candidate:
+            pos = np.array([cx - mid[0], cy - mid[1], bottom - lo[2]])
+            return Candidate(q, rot, pos, pos + lo, pos + hi, support, **flags)
+
+        return make
+
+    def lift(self, key: str, dz: float, rests: bool) -> None:
+        """Raise `key` and everything resting on it by `dz` (an `under` dependent is taller than
+        the room under it); it is made static unless it can rest on what goes under it."""
+        self._engine.lift(key, dz, rests)
+
+    @staticmethod
+    def angle(v) -> float:
+        return math.atan2(v[1], v[0])

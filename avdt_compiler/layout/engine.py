@@ -1,0 +1,317 @@
+"""Stage layout: SceneGraph → Layout (paper §4, DESIGN §5, §7).
+
+Each connected component is laid out on its own: pinned instances first, then its first root,
+then dependents breadth-first (each from its supporters' final poses), and further roots next to
+what is already there once something waits for them. A dependent's first relation proposes
+candidate poses through its `place` hook; the engine keeps the first candidate that is
+admissible (collision-free through the spatial grid, inside its support region) and satisfies
+every relation's `holds`. Components are then set side by side without overlap (Fig. 7).
+"""
+
+from __future__ import annotations
+
+import heapq
+import random
+from itertools import islice
+
+import numpy as np
+
+from ..diagnostics import Sink
+from ..relations import Registry
+from ..resolve.graph import SceneGraph
+from . import fallback
+from .arrange import arrange, ground_size
+from .check import Checker
+from .context import Body, Candidate, Item, PlaceContext
+from .geometry import GeomCache
+from .grid import Grid
+from .model import Layout, Placed
+from .order import plan
+from .rotation import matrix, normalised, yaw_quat
+from .support import GROUND, cavity_of, surface_of
+from .warnings import Warnings
+
+MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
+BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
+
+
+def lay_out(graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> Layout:
+    """Poses for every instance of `graph`; warnings (no free spot, …) go to `sink`."""
+    return Engine(graph, catalog, seed, sink, registry).run()
+
+
+class Engine:
+    def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> None:
+        self.graph, self.registry, self.sink, self.seed = graph, registry, sink, seed
+        self.rng = random.Random(seed)  # the one generator every random choice draws from
+        self.items = _items(graph, catalog, sink)
+        self.plan = plan(graph, self.items, registry)
+        for key, edge in self.plan.implied.items():
+            self.items[key].edges = [edge]
+        self.ctx = PlaceContext(graph.settings, self)
+        self.bodies: dict[str, Body] = {}
+        self.children: dict[str, list[str]] = {}  # support host → what rests on or in it
+        self.groups: dict[tuple, list[str]] = {}
+        self.dependents_of: dict[str, list[str]] = {}
+        for e in graph.edges:
+            self.groups.setdefault((e.relation, e.supporters), []).append(e.dependent)
+        for item in self.items.values():
+            for e in item.edges:
+                for s in e.supporters:
+                    self.dependents_of.setdefault(s, []).append(item.key)
+        self.checker = Checker(self)
+        self.warnings = Warnings(graph)
+        self.grid = Grid(_cell_size(self.items))
+        self.order = {k: i for i, k in enumerate(graph.instances)}
+        self._full: set[tuple] = set()
+
+    # --- driver -----------------------------------------------------------------------------
+    def run(self) -> Layout:
+        frames = []
+        for comp in self.graph.components:
+            self.grid = Grid(self.grid.cell)
+            self._component(comp)
+            pinned = any(self.items[k].instance.at is not None for k in comp)
+            frames.append((comp, self.grid.extent(), pinned))
+        for comp, offset in arrange(frames):
+            if offset is not None and (offset[0] or offset[1]):
+                for k in comp:
+                    self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
+        self.warnings.flush(self.sink)
+        placed = [self._placed(k) for k in self.graph.instances]
+        ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
+        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground)
+
+    def _component(self, comp: list[str]) -> None:
+        todo = set(comp)
+        for k in comp:
+            if self.items[k].instance.at is not None:
+                self._pin(self.items[k])
+                todo.discard(k)
+        waiting = {k: {s for e in self.items[k].edges for s in e.supporters if s in todo} for k in todo}
+        depth: dict[str, int] = {}
+        heap: list[tuple] = []
+
+        def release(done: str) -> None:
+            for k in list(self._dependents.get(done, ())):
+                if k in waiting and done in waiting[k]:
+                    waiting[k].discard(done)
+                    if not waiting[k]:
+                        d = 1 + max((depth.get(s, 0) for e in self.items[k].edges for s in e.supporters), default=0)
+                        depth[k] = d
+                        heapq.heappush(heap, (d, self.plan.priority[k], self.order[k], k))
+
+        self._dependents = {}
+        for k in todo:
+            for e in self.items[k].edges:
+                for s in e.supporters:
+                    self._dependents.setdefault(s, []).append(k)
+        for k in sorted(todo, key=self.order.get):
+            if self.items[k].edges and not waiting[k]:  # everything it needs is pinned
+                depth[k] = 1
+                heapq.heappush(heap, (1, self.plan.priority[k], self.order[k], k))
+        while todo:
+            if heap:
+                _, _, _, key = heapq.heappop(heap)
+                if key not in todo:
+                    continue
+                self._place(self.items[key])
+            else:
+                key = self._next_root(todo, waiting)
+                self._place_root(self.items[key])
+            todo.discard(key)
+            waiting.pop(key, None)
+            release(key)
+
+    def _next_root(self, todo: set[str], waiting: dict[str, set[str]]) -> str:
+        """The root something already waits for, else the first root (declaration order); a root
+        implied onto a surface whose host cannot come first is placed as a plain root."""
+        roots = sorted((k for k in todo if not self.items[k].edges), key=self.order.get)
+        needed = {s for k, w in waiting.items() if len(w) == 1 for s in w}
+        for k in roots:
+            if k in needed:
+                return k
+        if roots:
+            return roots[0]
+        return min(todo, key=self.order.get)
+
+    # --- placing one item ---------------------------------------------------------------------
+    def _place(self, item: Item) -> None:
+        implied = item.key in self.plan.implied
+        # A sibling of the same object with the same relations found no spot at all: neither will
+        # this one (same model, nothing removed since), so skip straight to the fallback.
+        full = (item.instance.object_id, tuple((e.relation, e.supporters) for e in item.edges))
+        chosen = None if full in self._full else self._search(item, strict=implied)
+        if chosen is None and not implied:
+            self._full.add(full)
+        if chosen is None and implied:
+            self._place_root(item)  # it did not fit on that surface: an ordinary root after all
+            return
+        if chosen is None:
+            first = item.edges[0]
+            anchor = self.bodies[first.supporters[0]]
+            chosen = fallback.nearest_free(self, item, anchor)
+            self.warnings.add("no-free-spot", first, item.key)
+        self._accept(item, chosen)
+
+    def _search(self, item: Item, strict: bool) -> Candidate | None:
+        """Tiers: everything holds with room for its own dependents; everything holds; the
+        proposing relation holds; admissible at all. Lower tiers warn."""
+        best: list[tuple[Candidate, object] | None] = [None, None, None]
+        for rounds in (False, True):
+            for gen in item.edges:
+                spec = self.registry.get(gen.relation)
+                if spec is None or spec.place is None:
+                    continue
+                for cand in islice(spec.place(self.ctx, item, gen, self.rng), MAX_CANDIDATES):
+                    cand = self.checker.admit(item, cand, siblings_ok=rounds)
+                    if cand is None:
+                        continue
+                    held = [self._holds(e, cand) for e in item.edges]
+                    own = held[item.edges.index(gen)]
+                    if all(held):
+                        if self._room_ok(item, cand):
+                            return cand
+                        best[0] = best[0] or (cand, None)
+                    elif own and best[1] is None:
+                        best[1] = (cand, next(e for e, h in zip(item.edges, held) if not h))
+                    elif not own and best[2] is None:
+                        best[2] = (cand, gen)
+            if best[0] is not None or best[1] is not None or not (item.slender and _in_container(item)):
+                break  # a second round lets slender things share a container (flowers in a vase)
+        if best[0] is not None:
+            return best[0][0]
+        if strict:
+            return None
+        for tier, code in ((1, "relation-unmet"), (2, "relation-unmet")):
+            if best[tier] is not None:
+                cand, edge = best[tier]
+                self.warnings.add(code, edge, item.key)
+                return cand
+        if not any(self.registry.get(e.relation) and self.registry.get(e.relation).place for e in item.edges):
+            return self._search_root_like(item)
+        return None
+
+    def _search_root_like(self, item: Item) -> Candidate | None:
+        """A relation without a placement hook (a plugin's): near its supporter, at its level."""
+        anchor = self.bodies[item.edges[0].supporters[0]]
+        return fallback.nearest_free(self, item, anchor)
+
+    def _holds(self, edge, cand: Candidate) -> bool:
+        spec = self.registry.get(edge.relation)
+        if spec is None or spec.holds is None:
+            return True
+        sups = [self.bodies[s].box for s in edge.supporters]
+        return bool(spec.holds(cand.box, sups, group=None, tol=0.0))
+
+    def _room_ok(self, item: Item, cand: Candidate) -> bool:
+        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents (in
+        world axes, as the side hooks place them)."""
+        needs = self.plan.needs.get(item.key)
+        sup = cand.support
+        if not needs or sup is None or not sup.bounded:
+            return True
+        for axis, sign, length in needs:
+            sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
+            if not any(sup.carries(*_grown(cand, a, g, length)) for a, g in sides):
+                return False
+        return True
+
+    def _place_root(self, item: Item) -> None:
+        self._accept(item, fallback.root_spot(self, item))
+
+    def _pin(self, item: Item) -> None:
+        inst = item.instance
+        q = yaw_quat(inst.yaw or 0.0)
+        rot = matrix(q)
+        pos = np.array(inst.at, dtype=float)
+        lo, hi = item.geom.box(rot)
+        cand = Candidate(q, rot, pos, pos + lo, pos + hi, GROUND if abs(pos[2] + lo[2]) < 1e-6 else None,
+                         static=True)
+        if self.grid.overlapping(cand.lo, cand.hi, 1e-3):
+            self.warnings.add("pin-overlap", None, item.key)
+        self._accept(item, cand)
+
+    # --- bookkeeping --------------------------------------------------------------------------
+    def _accept(self, item: Item, cand: Candidate) -> None:
+        static = cand.static or item.instance.at is not None or item.instance.yaw is not None
+        if not item.edges and max(item.geom.size) >= BIG_ROOT:
+            static = True
+        body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static)
+        self.bodies[item.key] = body
+        self.grid.insert(item.key, body.lo, body.hi)
+        if cand.support is not None and cand.support.host is not None:
+            self.children.setdefault(cand.support.host, []).append(item.key)
+
+    def lift(self, key: str, dz: float, rests: bool) -> None:
+        body = self.bodies[key]
+        if dz <= 0 or body.item.instance.at is not None:
+            return
+        for k in self._resting_on(key):
+            self._shift(self.bodies[k], np.array([0.0, 0.0, dz]))
+        body.static = body.static or not rests
+
+    def _resting_on(self, key: str) -> list[str]:
+        out, stack = [], [key]
+        while stack:
+            k = stack.pop()
+            out.append(k)
+            stack.extend(self.children.get(k, ()))
+        return out
+
+    def _shift(self, body: Body, d: np.ndarray) -> None:
+        in_grid = body.key in self.grid.boxes
+        if in_grid:
+            self.grid.remove(body.key)
+        body.pos, body.lo, body.hi = body.pos + d, body.lo + d, body.hi + d
+        sup = body.support
+        if sup is not None and sup.host is not None and sup.host in self.bodies and sup.bounded:
+            host = self.bodies[sup.host]
+            body.support = cavity_of(host) if sup.mode == "in" else surface_of(host)
+        self.checker.forget(body.key)
+        if in_grid:
+            self.grid.insert(body.key, body.lo, body.hi)
+
+    def _placed(self, key: str) -> Placed:
+        b = self.bodies[key]
+        pos = tuple(float(v) + 0.0 for v in np.round(b.pos, 9))
+        return Placed(instance=b.item.instance, model=b.item.model, position=pos,
+                      rotation=tuple(float(v) for v in b.q), static=b.static)
+
+
+def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
+    """One model per IR object (its instances share it), one geometry per distinct model."""
+    geoms = GeomCache()
+    models: dict[str, object] = {}
+    edges: dict[str, list] = {}
+    for e in graph.edges:
+        edges.setdefault(e.dependent, []).append(e)
+    items = {}
+    for key, inst in graph.instances.items():
+        model = models.get(inst.object_id)
+        if model is None:
+            model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
+        items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
+    return items
+
+
+def _grown(cand: Candidate, axis: int, sign: int, length: float):
+    """The candidate's box extended by `length` on one side (where its side-dependent will go)."""
+    lo, hi = cand.lo.copy(), cand.hi.copy()
+    if sign < 0:
+        lo[axis] -= length
+    else:
+        hi[axis] += length
+    return lo, hi
+
+
+def _in_container(item: Item) -> bool:
+    return any(e.relation == "in" for e in item.edges)
+
+
+def _cell_size(items: dict[str, Item]) -> float:
+    """About twice the median footprint: most boxes touch one to four cells."""
+    sizes = sorted(it.geom.footprint() for it in items.values())
+    if not sizes:
+        return 1.0
+    return float(min(4.0, max(0.1, 2 * sizes[len(sizes) // 2])))

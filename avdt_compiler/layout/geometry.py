@@ -1,0 +1,154 @@
+"""Stage layout: the geometry of a model the layout needs — hull points, solid pieces, SAT tests.
+
+A model's tight box under any rotation is the box of its rotated visual vertices; the extreme
+points of a linear map lie on the convex hull, so the hull's vertices give the same tight box
+for a fraction of the cost. Solid pieces are the model's convex collision parts (a bowl's floor
+and wall slabs, a table's top and legs): they decide whether a dependent fits on a chair seat,
+inside a bowl or between a table's legs, where the model's box alone would say "no room".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+EPS = 1e-3  # 1 mm: boxes closer than this touch, they do not interpenetrate
+
+
+@dataclass
+class Piece:
+    """One convex solid: its points, its face planes (n·x + d ≤ 0 inside) and its box."""
+
+    points: np.ndarray
+    planes: np.ndarray  # (F, 4): unit normal, offset
+    lo: np.ndarray
+    hi: np.ndarray
+
+    def moved(self, rot: np.ndarray, pos: np.ndarray) -> "Piece":
+        pts = self.points @ rot.T + pos
+        normals = self.planes[:, :3] @ rot.T
+        offsets = self.planes[:, 3] - normals @ pos
+        return Piece(pts, np.column_stack([normals, offsets]), pts.min(0), pts.max(0))
+
+    def hits(self, lo, hi, eps: float = EPS) -> bool:
+        """Does the axis-aligned box [lo, hi] interpenetrate this piece by more than `eps`?
+
+        Separating-axis test on the box's axes and the piece's face normals (edge × edge axes
+        are left out: that can only report a hit that is not there, never miss one).
+        """
+        if np.any(lo >= self.hi - eps) or np.any(self.lo >= hi - eps):
+            return False
+        corners = _corners(lo, hi)
+        dist = corners @ self.planes[:, :3].T + self.planes[:, 3]
+        return not bool(np.any(dist.min(axis=0) >= -eps))
+
+
+    def hits_piece(self, other: "Piece", eps: float = EPS) -> bool:
+        """Do two convex pieces interpenetrate by more than `eps`? Separating-axis test on the
+        face normals of both (edge × edge axes left out: it may only err towards a hit)."""
+        if np.any(self.lo >= other.hi - eps) or np.any(other.lo >= self.hi - eps):
+            return False
+        if np.any((other.points @ self.planes[:, :3].T + self.planes[:, 3]).min(axis=0) >= -eps):
+            return False
+        return not bool(np.any((self.points @ other.planes[:, :3].T + other.planes[:, 3]).min(axis=0) >= -eps))
+
+
+def _corners(lo, hi) -> np.ndarray:
+    return np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+
+
+def _piece(points: np.ndarray) -> Piece | None:
+    pts = np.asarray(points, dtype=float)
+    if len(pts) < 4:
+        return None
+    try:
+        from scipy.spatial import ConvexHull
+
+        hull = ConvexHull(pts)
+        planes = np.unique(np.round(hull.equations, 9), axis=0)
+        pts = pts[hull.vertices]
+    except Exception:  # flat or degenerate: its box is the best convex stand-in
+        planes = _box_planes(pts.min(0), pts.max(0))
+    return Piece(pts, planes, pts.min(0), pts.max(0))
+
+
+def _box_planes(lo, hi) -> np.ndarray:
+    rows = []
+    for axis in range(3):
+        n = np.zeros(3)
+        n[axis] = 1.0
+        rows.append([*n, -hi[axis]])
+        rows.append([*(-n), lo[axis]])
+    return np.array(rows)
+
+
+class Geom:
+    """What the layout keeps of one model: hull points, local tight box, solid pieces."""
+
+    def __init__(self, model) -> None:
+        parts = [np.asarray(p.mesh.vertices, dtype=float) for p in model.parts if len(p.mesh.vertices)]
+        verts = np.vstack(parts) if parts else _corners(*_dims_box(model.dims))
+        self.points = _hull_points(verts)
+        self.lo, self.hi = verts.min(0), verts.max(0)
+        pieces = [_piece(np.asarray(m.vertices)) for m in model.collision]
+        pieces = [p for p in pieces if p is not None]
+        self.pieces = pieces or [_piece(self.points) or Piece(self.points, _box_planes(self.lo, self.hi),
+                                                              self.lo, self.hi)]
+        self.size = self.hi - self.lo
+
+    def box(self, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tight box offsets (lo, hi) of the model turned by `rot`, relative to its origin."""
+        pts = self.points @ rot.T
+        return pts.min(0), pts.max(0)
+
+    def footprint(self) -> float:
+        """Largest horizontal size at zero rotation."""
+        return float(max(self.size[0], self.size[1]))
+
+
+def _dims_box(dims) -> tuple[np.ndarray, np.ndarray]:
+    w, d, h = dims
+    return np.array([-w / 2, -d / 2, 0.0]), np.array([w / 2, d / 2, h])
+
+
+def _hull_points(verts: np.ndarray) -> np.ndarray:
+    if len(verts) <= 16:
+        return verts
+    try:
+        from scipy.spatial import ConvexHull
+
+        return verts[ConvexHull(verts).vertices]
+    except Exception:
+        return verts
+
+
+def fingerprint(model) -> tuple:
+    """A cheap key under which two models have the same geometry (colour and mass do not matter),
+    so a scene of 5,000 chairs computes one hull, not 5,000."""
+    out = []
+    for meshes in ([p.mesh for p in model.parts], list(model.collision)):
+        for m in meshes:
+            v = np.asarray(m.vertices)
+            out.append((len(v), *np.round(v.sum(0), 7), float(np.round(np.abs(v).sum(), 7))))
+        out.append(None)
+    return tuple(out) + tuple(model.dims)
+
+
+class GeomCache:
+    """Geometry per model for one lay_out call (no state between compiles)."""
+
+    def __init__(self) -> None:
+        self._by_id: dict[int, tuple[object, Geom]] = {}
+        self._by_print: dict[tuple, Geom] = {}
+
+    def get(self, model) -> Geom:
+        hit = self._by_id.get(id(model))
+        if hit is not None and hit[0] is model:
+            return hit[1]
+        key = fingerprint(model)
+        geom = self._by_print.get(key)
+        if geom is None:
+            geom = self._by_print[key] = Geom(model)
+        self._by_id[id(model)] = (model, geom)
+        return geom

@@ -1,0 +1,118 @@
+"""Stage layout: the plan before placing — implied supports, placement priority, and how much
+room each instance's side-dependents will need (root spacing and the on-surface look-ahead)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..resolve.graph import Edge
+
+SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
+GAP = 0.05  # nominal lateral gap the look-ahead reserves next to an object
+HOLDING = ("on", "in")  # support relations whose surface a side relation's reference may join
+
+
+@dataclass
+class Plan:
+    implied: dict[str, Edge] = field(default_factory=dict)  # root → the on/in edge it may take
+    needs: dict[str, list[tuple[int | None, int, float]]] = field(default_factory=dict)
+    reach: dict[str, float] = field(default_factory=dict)
+    priority: dict[str, int] = field(default_factory=dict)
+
+
+def plan(graph, items, registry) -> Plan:
+    out = Plan()
+    edges_of: dict[str, list[Edge]] = {}
+    for e in graph.edges:
+        edges_of.setdefault(e.dependent, []).append(e)
+    out.implied = _implied(graph, edges_of, registry)
+    out.priority = {k: _priority(edges_of.get(k) or ([out.implied[k]] if k in out.implied else []), registry)
+                    for k in graph.instances}
+    out.needs, out.reach = _room(graph, items, registry)
+    return out
+
+
+def is_side(relation: str, registry) -> bool:
+    spec = registry.get(relation)
+    return spec is not None and not spec.support
+
+
+def _implied(graph, edges_of, registry) -> dict[str, Edge]:
+    """"A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too."""
+    implied: dict[str, Edge] = {}
+    for dep, edges in edges_of.items():
+        holding = next((e for e in edges if e.relation in HOLDING), None)
+        if holding is None:
+            continue
+        host = holding.supporters[0]
+        for e in edges:
+            if not is_side(e.relation, registry):
+                continue
+            for ref in e.supporters:
+                if ref in implied or ref == host or edges_of.get(ref) or _reaches(host, ref, edges_of):
+                    continue
+                implied[ref] = Edge(ref, holding.relation, (host,), e.source)
+    return implied
+
+
+def _reaches(start: str, goal: str, edges_of) -> bool:
+    """Does `start` depend on `goal`, directly or through a chain (a cycle if `goal` joined it)?"""
+    stack, seen = [start], {start}
+    while stack:
+        k = stack.pop()
+        if k == goal:
+            return True
+        for e in edges_of.get(k, ()):
+            for s in e.supporters:
+                if s not in seen:
+                    seen.add(s)
+                    stack.append(s)
+    return False
+
+
+def _priority(edges, registry) -> int:
+    """Under first (a lift moves the supporter before anything rests on it; a rug goes down before
+    the chairs that stand on it), then what rests on or in something, then side relations."""
+    if not edges:
+        return 0
+    rel = edges[0].relation
+    if rel == "under":
+        return 0
+    return 1 if not is_side(rel, registry) else 2
+
+
+def _room(graph, items, registry):
+    """needs[k]: (axis or None for any side, sign, length) its side-dependents take next to it;
+    reach[k]: how far they stretch from it at most (for spacing roots apart)."""
+    deps: dict[str, list[Edge]] = {}
+    for e in graph.edges:
+        if is_side(e.relation, registry):
+            for s in e.supporters:
+                deps.setdefault(s, []).append(e)
+    needs: dict[str, list] = {}
+    reach: dict[str, float] = {}
+
+    def along(key: str, axis: int | None, sign: int, depth: int = 0) -> float:
+        if depth > 50:  # long chains: the look-ahead is a preference, not a proof
+            return 0.0
+        best = 0.0
+        for e in deps.get(key, ()):
+            side = SIDES.get(e.relation)
+            if side is not None and axis is not None and side == (axis, sign):
+                g = items[e.dependent].geom
+                best = max(best, float(min(g.size[0], g.size[1])) + GAP + along(e.dependent, axis, sign, depth + 1))
+        return best
+
+    for key, edges in deps.items():
+        out = []
+        for e in edges:
+            g = items[e.dependent].geom
+            size = float(min(g.size[0], g.size[1]))
+            side = SIDES.get(e.relation)
+            if side is not None:
+                out.append((side[0], side[1], size + GAP + along(e.dependent, *side)))
+            elif e.relation == "beside":
+                out.append((None, 0, size + GAP))
+        needs[key] = out
+        reach[key] = max([n[2] for n in out] + [float(items[e.dependent].geom.footprint()) + GAP for e in edges])
+    return needs, reach

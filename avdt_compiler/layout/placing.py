@@ -1,0 +1,128 @@
+"""Stage layout: candidate generators shared by the relation hooks — resting on a support region
+(on, in), beside a box at a fixed side (left_of … behind, beside), and on a circle (around)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .predicates import near_gap
+from .rotation import facing_yaw, multiply, yaw_quat
+
+RANDOM_TRIES = 40  # random spots before the dense lattice
+SIDE_TRIES = 24  # per side and level
+# Which way a fixed side lies from the supporter: (axis, sign).
+SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
+
+
+def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, **flags):
+    """Spots on `support` with the whole footprint inside: random ones, and a packed lattice
+    (first when `crowd` siblings will hardly fit: eggs in a carton); then, for an item bigger
+    than the region (a cat on a chair seat, a TV on a narrow shelf), spots with only its centre
+    over the region, also turned a quarter. `rotate(rng)` draws a rotation; `rotate(None)` is the
+    aligned one the lattice packs with."""
+    q0 = rotate(None)
+    half0 = ctx.half_in(item, q0, support)
+    area = float(np.prod(np.maximum(support.hi2 - support.lo2, 1e-6)))
+    fill = crowd * float(np.prod(2 * half0)) / area if crowd > 1 else 0.0
+    dense = fill > 0.1  # random spots would leave gaps the later siblings cannot use
+    lattice = support.lattice(half0)
+    rng.shuffle(lattice)
+    if dense:
+        for xy in lattice:
+            if fill < 0.5:  # room to spare: keep the random rotation where it fits
+                yield ctx.pose(item, rotate(rng), xy[0], xy[1], support.z, support, **flags)
+            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
+    for _ in range(tries):
+        q = rotate(rng)
+        xy = support.sample(rng, ctx.half_in(item, q, support))
+        if xy is not None:
+            yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
+    if not dense:
+        for xy in lattice:
+            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
+    turned = multiply(yaw_quat(90.0), q0)
+    for i in range(tries):
+        q = q0 if i % 2 == 0 else turned
+        local = [rng.uniform(support.lo2[0], support.hi2[0]), rng.uniform(support.lo2[1], support.hi2[1])]
+        if i < 2:
+            local = (support.lo2 + support.hi2) / 2
+        xy = support.to_world(local)
+        yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **{**flags, "fit": "centre"})
+
+
+def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries: int = SIDE_TRIES):
+    """Spots on one side of the supporter's box at `level`: facing it (plus jitter), at the
+    distance heuristic's gap, sliding along the side while the two still overlap."""
+    s = ctx.body(sup_key)
+    toward = [0.0, 0.0]
+    toward[axis] = -sign  # from the dependent to the supporter
+    sbox = s.box
+    other = 1 - axis
+    for i in range(tries):
+        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + ctx.jitter(rng))
+        lo, hi = ctx.extents(item, q)
+        ext = hi - lo
+        dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
+        limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
+        base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
+        gap = min(limit, base + ctx.distance(dep_dim, sup_dim))
+        if i >= tries // 2:  # further out when the near band is taken
+            gap = min(limit, gap + (limit - gap) * rng.random())
+        # Slide along the side: centred first, then anywhere the ranges still overlap by 30 %.
+        slide = min(ext[other], sbox.size(other)) * 0.3
+        span_lo = sbox.lo[other] - ext[other] / 2 + slide
+        span_hi = sbox.hi[other] + ext[other] / 2 - slide
+        mid = sbox.c[other]
+        if i == 0:
+            c_other = mid
+        elif i < tries // 3:
+            c_other = mid + rng.uniform(-0.25, 0.25) * (span_hi - span_lo)
+        else:
+            c_other = rng.uniform(min(span_lo, span_hi), max(span_lo, span_hi))
+        c_axis = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
+        c = [0.0, 0.0]
+        c[axis], c[other] = c_axis, c_other
+        yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
+
+
+def sides_in_order(ctx, item, sup_key: str, rng) -> list[tuple[int, int]]:
+    """Beside (paper Table 2): a random side, unused sides before used ones."""
+    sides = [(0, -1), (0, 1), (1, -1), (1, 1)]
+    rng.shuffle(sides)
+    s = ctx.body(sup_key).box
+    used = set()
+    for key in ctx.placed_near(sup_key):
+        b = ctx.box(key)
+        for axis, sign in sides:
+            gap = s.lo[axis] - b.hi[axis] if sign < 0 else b.lo[axis] - s.hi[axis]
+            if -0.02 <= gap <= near_gap(b, s) and b.overlap(s, 1 - axis) > 0:
+                used.add((axis, sign))
+    return [sd for sd in sides if sd not in used] + [sd for sd in sides if sd in used]
+
+
+def circle(ctx, item, edge, rng):
+    """Around: member i of n on a shared circle (random phase) around the supporter, facing it."""
+    sup = ctx.body(edge.supporters[0])
+    members = ctx.group(edge)
+    n, i = len(members), members.index(item.key)
+    memo = ctx.memo.setdefault(("around", edge.supporters), {})
+    if not memo:
+        sizes = [ctx.item(k).geom for k in members]
+        half = max(float(np.hypot(*g.size[:2])) / 2 for g in sizes)
+        dim = max(g.footprint() for g in sizes)
+        sbox = sup.box
+        r = math.hypot(sbox.size(0), sbox.size(1)) / 2 + half + 0.05
+        r += ctx.distance(dim, max(sbox.size(0), sbox.size(1)))
+        r = max(r, n * (dim + 0.05) / (2 * math.pi))
+        memo.update(phase=rng.uniform(0.0, 2 * math.pi), radius=r)
+    centre = sup.centre[:2]
+    step = 2 * math.pi / max(n, 1)
+    for level in ctx.levels(sup.key, item):
+        for t in range(SIDE_TRIES):
+            a = memo["phase"] + i * step + (0.0 if t == 0 else rng.uniform(-0.3, 0.3) * step)
+            rr = memo["radius"] * (1.0 + 0.04 * (t // 4))  # radii stay within the predicate's 25 %
+            x, y = centre[0] + rr * math.cos(a), centre[1] + rr * math.sin(a)
+            q = ctx.orient(item, facing_yaw((x, y), centre) + ctx.jitter(rng))
+            yield ctx.pose(item, q, x, y, level.z, level, stack=True)

@@ -1,0 +1,164 @@
+"""Stage layout: where a dependent can rest — the ground, a supporter's holding surface ("on": a
+table top, a chair seat, a mattress) or a container's inner floor ("in") — as a region in the
+supporter's own frame plus the solid pieces that rise above it (a backrest, a bowl's wall)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry import Piece
+
+INSET = 0.005  # keep resting footprints 5 mm inside the supporter's outline: no overhang, no fall
+SNAP = 0.025  # a collision piece whose top is this close to the nominal level is the real surface
+
+
+@dataclass
+class Support:
+    """A level that things rest on; `host` is the supporting body's key (None for the ground)."""
+
+    mode: str  # "ground" | "on" | "in"
+    z: float
+    host: str | None = None
+    rim: float | None = None  # "in": the container's top; contents start below it
+    rot: np.ndarray | None = None  # the host's frame
+    pos: np.ndarray | None = None
+    lo2: np.ndarray | None = None  # region in the host frame
+    hi2: np.ndarray | None = None
+    blockers: list[Piece] = field(default_factory=list)  # world pieces rising above the level
+
+    @property
+    def bounded(self) -> bool:
+        return self.lo2 is not None
+
+    def to_local(self, pts: np.ndarray) -> np.ndarray:
+        return (pts[:, :2] - self.pos[:2]) @ self.rot[:2, :2]
+
+    def to_world(self, xy) -> np.ndarray:
+        return self.rot[:2, :2] @ np.asarray(xy, dtype=float) + self.pos[:2]
+
+    def local_box(self, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+        """Box, in the host frame, of a world box's footprint."""
+        corners = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [lo[0], hi[1]], [hi[0], hi[1]]])
+        loc = (corners - self.pos[:2]) @ self.rot[:2, :2]
+        return loc.min(0), loc.max(0)
+
+    def carries_pose(self, geom, rot, pos, fit: str = "full") -> bool:
+        """`carries` for a model turned by `rot` at `pos`, measured exactly in the host frame (a
+        world box of a turned egg in a turned carton would be too large twice over)."""
+        if not self.bounded or fit == "none":
+            return True
+        lo, hi = geom.box(self.rot.T @ rot)
+        origin = self.rot.T @ (np.asarray(pos) - self.pos)
+        return self._inside(origin[:2] + lo[:2], origin[:2] + hi[:2], fit)
+
+    def carries(self, lo, hi, fit: str = "full") -> bool:
+        """Is a world box resting here inside the region (`full`), or its centre over it (`centre`)?"""
+        if not self.bounded or fit == "none":
+            return True
+        llo, lhi = self.local_box(lo, hi)
+        return self._inside(llo, lhi, fit)
+
+    def _inside(self, llo, lhi, fit: str) -> bool:
+        if fit == "centre":
+            c = (llo + lhi) / 2
+            return bool(np.all(c >= self.lo2) and np.all(c <= self.hi2))
+        return bool(np.all(llo >= self.lo2 - 1e-9) and np.all(lhi <= self.hi2 + 1e-9))
+
+    def room(self, lo, hi, axis_local: int, sign: int) -> float:
+        """Free length of the region beyond the box on one side (host frame), for look-ahead."""
+        if not self.bounded:
+            return float("inf")
+        llo, lhi = self.local_box(lo, hi)
+        return float(self.hi2[axis_local] - lhi[axis_local]) if sign > 0 else float(llo[axis_local] - self.lo2[axis_local])
+
+    def sample(self, rng, half) -> np.ndarray | None:
+        """A random world point for a box centre whose host-frame half extents are `half`, such that
+        the box stays inside the region; None when it cannot fit."""
+        lo, hi = self.lo2 + half, self.hi2 - half
+        if np.any(lo > hi + 1e-9):
+            return None
+        return self.to_world([rng.uniform(lo[0], max(lo[0], hi[0])), rng.uniform(lo[1], max(lo[1], hi[1]))])
+
+    def lattice(self, half, gap: float = 0.002) -> list[np.ndarray]:
+        """Box centres packed row by row over the region (dense fallback after random tries)."""
+        step = 2 * half + gap
+        lo, hi = self.lo2 + half, self.hi2 - half
+        if np.any(lo > hi + 1e-9):
+            return []
+        counts = np.floor((hi - lo) / step + 1e-9).astype(int) + 1
+        counts = np.minimum(counts, 64)
+        start = (lo + hi) / 2 - (counts - 1) * step / 2
+        return [self.to_world(start + step * np.array([i, j])) for j in range(counts[1]) for i in range(counts[0])]
+
+
+GROUND = Support("ground", 0.0)
+
+
+def _snap(level: float, pieces, centre) -> float:
+    """The top of the piece nearest the nominal level that lies under the region's centre (a seat
+    cushion, a bowl's floor); the nominal level when none is that close."""
+    tops = [float(p.hi[2]) for p in pieces if abs(p.hi[2] - level) <= SNAP and _covers(p, centre)]
+    return max(tops) if tops else level
+
+
+def _covers(piece, centre) -> bool:
+    return bool(piece.lo[0] <= centre[0] <= piece.hi[0] and piece.lo[1] <= centre[1] <= piece.hi[1])
+
+
+def _region(body, mode: str, level_local: float, rim_world: float | None) -> Support:
+    g = body.geom
+    centre = (g.lo[:2] + g.hi[:2]) / 2
+    level_local = _snap(level_local, g.pieces, centre)
+    # A piece over the region's centre that rises above the level is the body itself (a solid
+    # placeholder box, one merged hull): it cannot be a wall, so it does not block.
+    rising = [p for p in g.pieces if p.hi[2] > level_local + 0.01 and not _covers(p, centre)]
+    return Support(mode, float(body.pos[2] + level_local), body.key, rim_world, body.rot, body.pos,
+                   g.lo[:2] + INSET, g.hi[:2] - INSET, [p.moved(body.rot, body.pos) for p in rising])
+
+
+def surface_of(body) -> Support:
+    """The holding surface of `body` ("on"): Kind.surface_height × h, else its top."""
+    if not body.upright:
+        return _flat_top(body, "on")
+    g, frac = body.geom, body.kind.surface_height
+    level = g.hi[2] if frac is None else g.lo[2] + frac * g.size[2]
+    return _region(body, "on", float(level), None)
+
+
+def cavity_of(body) -> Support:
+    """The inner floor of `body` ("in"): Kind.inner_floor × h above its bottom, below its rim."""
+    if not body.upright:
+        return _flat_top(body, "in", floor=True)
+    g = body.geom
+    level = g.lo[2] + body.kind.inner_floor * g.size[2]
+    return _region(body, "in", float(level), float(body.hi[2]))
+
+
+def _flat_top(body, mode: str, floor: bool = False) -> Support:
+    """A tumbled body (an apple in a bowl) holds things on its world box, in world axes."""
+    eye = np.eye(3)
+    z = float(body.lo[2] if floor else body.hi[2])
+    return Support(mode, z, body.key, float(body.hi[2]) if floor else None, eye, np.zeros(3),
+                   np.asarray(body.lo[:2]) + INSET, np.asarray(body.hi[:2]) - INSET, [])
+
+
+def under_spots(body, dep_half, dep_height: float, n: int = 7):
+    """Spots under `body` for a dependent of host-frame half extents `dep_half` and height
+    `dep_height`, each with the lift `body` needs so nothing of it is in the way, least lift
+    first, central spots first among equals: [(local xy, lift)]."""
+    g = body.geom
+    centre = (g.lo[:2] + g.hi[:2]) / 2
+    spots = []
+    for fx in np.linspace(-0.5, 0.5, n):
+        for fy in np.linspace(-0.5, 0.5, n):
+            xy = centre + np.array([fx, fy]) * g.size[:2] * 0.9
+            lo, hi = xy - dep_half, xy + dep_half
+            lift = 0.0
+            for p in g.pieces:
+                if p.lo[0] < hi[0] and p.hi[0] > lo[0] and p.lo[1] < hi[1] and p.hi[1] > lo[1]:
+                    lift = max(lift, dep_height + 0.004 - float(p.lo[2] - g.lo[2]))
+            spots.append((round(lift, 4), abs(fx) + abs(fy), xy))
+    spots.sort(key=lambda s: (s[0], s[1]))
+    return [(xy, lift) for lift, _, xy in spots]

@@ -1,0 +1,43 @@
+"""Stage layout: warnings gathered while placing, one per object and relation (not one per apple)."""
+
+from __future__ import annotations
+
+MESSAGES = {
+    "no-free-spot": "no free spot for '{dep}' {rel} '{sup}'; placed at the nearest free spot instead",
+    "relation-unmet": "could not place '{dep}' {rel} '{sup}' without a collision; it stands nearby instead",
+    "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
+}
+
+
+class Warnings:
+    def __init__(self, graph) -> None:
+        self.graph = graph
+        self._groups: dict[tuple, list[str]] = {}
+        self._info: dict[tuple, tuple] = {}
+        self._counts: dict[str, int] = {}
+        for inst in graph.instances.values():
+            self._counts[inst.object_id] = self._counts.get(inst.object_id, 0) + 1
+
+    def add(self, code: str, edge, key: str) -> None:
+        inst = self.graph.instances[key]
+        if edge is None:
+            group = (code, inst.object_id, None, (), None)
+            info = (inst.source, "", ())
+        else:
+            sups = tuple(self.graph.instances[s].object_id for s in edge.supporters)
+            src = edge.source if edge.source is not None else inst.source
+            group = (code, inst.object_id, edge.relation, sups, (src.start, src.end) if src else None)
+            info = (src, edge.relation, sups)
+        self._groups.setdefault(group, []).append(key)
+        self._info[group] = info
+
+    def flush(self, sink) -> None:
+        for group, keys in self._groups.items():
+            code, obj = group[0], group[1]
+            span, rel, sups = self._info[group]
+            msg = MESSAGES[code].format(dep=obj, rel=rel.replace("_", " "), sup="' and '".join(sups))
+            total = self._counts.get(obj, 1)
+            if total > 1:
+                msg += f" ({len(keys)} of {total} instances)"
+            sink.warning(msg, span, code=f"layout-{code}")
+        self._groups.clear()
