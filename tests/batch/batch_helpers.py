@@ -25,12 +25,18 @@ def scene(i: int) -> str:
     return f"scene s{i} seed {i}\n\ntable\nbowl on table\napple x{1 + i % 3} in bowl\n{extra}"
 
 
+ENGLISH = ["A table is standing on the carpet. On the table stands a bowl and in the bowl lie 2 apples.\n",
+           "A chair is to the left of the desk. On the desk is a lamp.\n"]
+
+
 def make_tree(root: Path) -> list[str]:
+    """Twelve inputs in nested folders: nine scenes, two English texts and one junk file."""
     names = [f"in/room_{i:02}.scene" for i in range(4)] + [f"in/kitchen/k_{i:02}.scene" for i in range(4, 8)] \
-        + [f"in/kitchen/deep/d_{i:02}.scene" for i in range(8, 11)]
+        + ["in/kitchen/deep/d_08.scene", "in/kitchen/deep/d_09.txt", "in/text_10.txt"]
+    english = iter(ENGLISH)
     for i, name in enumerate(names):
         (root / name).parent.mkdir(parents=True, exist_ok=True)
-        (root / name).write_text(scene(i), encoding="utf-8")
+        (root / name).write_text(next(english) if name.endswith(".txt") else scene(i), encoding="utf-8")
     (root / "in/bad").mkdir()
     (root / "in/bad/junk.scene").write_bytes(JUNK)
     return names + ["in/bad/junk.scene"]

@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from batch_helpers import EMIT, make_tree, run, tree_bytes
+from batch_helpers import EMIT, run, scene, tree_bytes
 
 ray = pytest.importorskip("ray", reason="Ray is an optional extra: pip install 'avdt-compiler[ray]'")
 
@@ -18,39 +18,45 @@ def ray_instance():
     ray.shutdown()
 
 
-def test_ray_compiles_the_twelve_file_batch_to_the_local_executors_bytes(ray_instance, tmp_path):
-    make_tree(tmp_path)
-    assert run(tmp_path, "in", "-o", "local", "--jobs", "2", *EMIT) == 1
-    assert run(tmp_path, "in", "-o", "ray", "--executor", "ray", *EMIT) == 1
-    local, remote = tree_bytes(tmp_path / "local"), tree_bytes(tmp_path / "ray")
+def test_ray_compiles_the_twelve_file_batch_to_the_local_executors_bytes(ray_instance, twelve):
+    root, *_ = twelve
+    assert run(root, "in", "-o", "ray", "--executor", "ray", *EMIT) == 1
+    local, remote = tree_bytes(root / "out2"), tree_bytes(root / "ray")
     assert len(remote) == 22 and remote == local
-    doc = json.loads((tmp_path / "ray/avdtc-batch.json").read_text())
+    doc = json.loads((root / "ray/avdtc-batch.json").read_text())
     assert doc["executor"] == "ray" and doc["counts"] == {"ok": 11, "failed": 1, "skipped": 0}
     junk = next(r for r in doc["files"] if r["input"] == "in/bad/junk.scene")
     assert "invalid UTF-8" in junk["diagnostics"]
     assert ray.is_initialized()  # a Ray instance the batch did not start is left running
 
 
+def scenes(root, n=3):
+    (root / "in").mkdir()
+    for i in range(n):
+        (root / f"in/s{i}.scene").write_text(scene(i), encoding="utf-8")
+
+
 def test_a_rerun_on_ray_skips_what_is_up_to_date(ray_instance, tmp_path):
-    make_tree(tmp_path)
-    assert run(tmp_path, "in", "-o", "out", "--executor", "ray", *EMIT) == 1
-    assert run(tmp_path, "in", "-o", "out", "--executor", "ray", *EMIT) == 1
+    scenes(tmp_path)
+    assert run(tmp_path, "in", "-o", "out", "--executor", "ray", *EMIT) == 0
+    (tmp_path / "in/s1.scene").write_text(scene(1) + "plate on table\n", encoding="utf-8")
+    assert run(tmp_path, "in", "-o", "out", "--executor", "ray", *EMIT) == 0
     counts = json.loads((tmp_path / "out/avdtc-batch.json").read_text())["counts"]
-    assert counts == {"ok": 0, "failed": 1, "skipped": 11}
+    assert counts == {"ok": 1, "failed": 0, "skipped": 2}
 
 
 def test_another_driver_joins_the_instance_by_address(ray_instance, tmp_path):
     """What `avdtc batch … --executor ray --address HEAD:6379` does on a real cluster."""
     import subprocess
 
-    make_tree(tmp_path)
+    scenes(tmp_path)
     address = ray.get_runtime_context().gcs_address
     code = "import sys; from avdt_compiler.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
     proc = subprocess.run([sys.executable, "-c", code, "in", "-o", "out", "--executor", "ray", "--address", address,
                            *EMIT], cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 1, proc.stderr
-    assert "11 ok, 1 failed, 0 skipped" in proc.stderr
-    assert len(tree_bytes(tmp_path / "out")) == 22
+    assert proc.returncode == 0, proc.stderr
+    assert "3 ok, 0 failed, 0 skipped" in proc.stderr
+    assert len(tree_bytes(tmp_path / "out")) == 6
 
 
 def test_a_ray_worker_that_dies_fails_only_its_own_file(ray_instance):

@@ -10,16 +10,7 @@ import pytest
 
 from avdt_compiler.cli import main as avdtc
 
-from batch_helpers import EMIT, make_tree, run, scene, tree_bytes
-
-
-@pytest.fixture(scope="module")
-def twelve(tmp_path_factory):
-    root = tmp_path_factory.mktemp("twelve")
-    names = make_tree(root)
-    status1 = run(root, "in", "-o", "out1", "--jobs", "1", *EMIT)
-    status2 = run(root, "in", "-o", "out2", "--jobs", "2", *EMIT)
-    return root, names, status1, status2
+from batch_helpers import EMIT, run, scene, tree_bytes
 
 
 def test_twelve_files_with_one_junk_write_eleven_outputs_and_exit_1(twelve):
@@ -32,8 +23,9 @@ def test_twelve_files_with_one_junk_write_eleven_outputs_and_exit_1(twelve):
 
 def test_outputs_mirror_the_input_paths_with_each_formats_extension(twelve):
     root, names, *_ = twelve
-    expected = {n.removeprefix("in/").removesuffix(".scene") + ext for n in names if "junk" not in n
+    expected = {n.removeprefix("in/").rsplit(".", 1)[0] + ext for n in names if "junk" not in n
                 for ext in (".json", ".scene")}
+    assert "kitchen/deep/d_09.scene" in expected and "text_10.json" in expected
     assert set(tree_bytes(root / "out2")) == expected
 
 
@@ -42,11 +34,12 @@ def test_jobs_2_gives_the_same_bytes_as_jobs_1(twelve):
     assert tree_bytes(root / "out1") == tree_bytes(root / "out2")
 
 
-def test_outputs_are_what_a_single_file_compile_writes(twelve, tmp_path):
+@pytest.mark.parametrize("index", [5, 9])  # a scene and an English text
+def test_outputs_are_what_a_single_file_compile_writes(twelve, tmp_path, index):
     root, names, *_ = twelve
     with contextlib.chdir(root):
-        assert avdtc([names[5], "--emit", "json,dsl", "-o", str(tmp_path / "one")]) == 0
-    stem = root / "out2" / names[5].removeprefix("in/").removesuffix(".scene")
+        assert avdtc([names[index], "--emit", "json,dsl", "-o", str(tmp_path / "one")]) == 0
+    stem = root / "out2" / names[index].removeprefix("in/").rsplit(".", 1)[0]
     assert (tmp_path / "one.json").read_bytes() == Path(f"{stem}.json").read_bytes()
     assert (tmp_path / "one.scene").read_bytes() == Path(f"{stem}.scene").read_bytes()
 
