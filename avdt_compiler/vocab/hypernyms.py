@@ -15,7 +15,7 @@ import functools
 from collections.abc import Iterable
 
 from avdt_compiler.vocab.categories import PROMINENT, physical_senses, readings
-from avdt_compiler.vocab.morphy import lemmatize_noun, normalize
+from avdt_compiler.vocab.morphy import lemmatize_noun, normalize, wordnet_lemma
 from avdt_compiler.vocab.table import Sense, WordNetTable, wordnet
 
 MAX_DEPTH = 10  # WordNet's physical branches are at most ~18 deep; kinds sit far below the top
@@ -43,7 +43,7 @@ def nearest_kind(lemma: str, kinds: Iterable[str]) -> tuple[str, str] | None:
     the answer is one of those names, spelled as given, and how is "exact" (the noun or its
     singular is a name), "synonym" (a WordNet synonym is: couch → sofa) or "hypernym".
     """
-    names = {normalize(k): k for k in kinds}
+    names = _normalized(tuple(kinds))
     w = normalize(lemma)
     for form in (w, lemmatize_noun(w)):
         if form in names:
@@ -99,7 +99,7 @@ def _cousin(wn: WordNetTable, start: int, index: dict[int, str]) -> tuple[str, i
     """A kind below a close, specific ancestor of start (or below start itself: "bin" → trash
     can), with its distance; the most common kind wins among equally near ones."""
     generic = _generic(wn)
-    children = _children(wn)
+    children = wn.children
     level, seen = [start], {start}
     best: tuple[int, int, str] | None = None
     for up in range(COUSIN_UP + 1):
@@ -116,7 +116,7 @@ def _cousin(wn: WordNetTable, start: int, index: dict[int, str]) -> tuple[str, i
     return None if best is None else (best[2], best[0])
 
 
-def _descendants(children: dict[int, list[int]], root: int, limit: int) -> list[tuple[int, int]]:
+def _descendants(children: dict[int, tuple[int, ...]], root: int, limit: int) -> list[tuple[int, int]]:
     found, level = [], [root]
     for down in range(1, limit + 1):
         level = [c for s in level for c in children.get(s, ())]
@@ -132,21 +132,26 @@ def _name_index(wn: WordNetTable, names: tuple[str, ...]) -> dict[int, str]:
     of) that are tagged or weigh at least PROMINENT of the main one: kind "book" claims both
     the written work and the bound volume, kind "bowl" the dish but not the stadium WordNet
     also calls a bowl, kind "pot" the cooking pot but not the toilet ("toilet, …, pot, …").
-    A synset several names claim goes to a name WordNet knows itself (not only through its
-    head word: "wall shelf" is a shelf to WordNet), then to the one it is most prominent for.
+    A synset several names claim goes to the name it is the more prominent sense of. A name
+    WordNet lacks claims nothing: its senses would be its head word's, and "stuffed animal" is
+    not what every animal is nearest to.
     """
-    claims: dict[int, tuple[bool, float, str]] = {}
+    claims: dict[int, tuple[float, str]] = {}
     for name in names:
-        senses = physical_senses(name)
-        known = name in wn
+        lemma = wordnet_lemma(name)
+        senses = physical_senses(lemma) if lemma is not None else []
         for sense in senses:
             share = sense.weight / senses[0].weight
             if share < 1.0 and not (sense.head and (sense.count > 0 or share >= PROMINENT)):
                 continue
-            claim = (known, share, name)
-            if sense.synset not in claims or claim > claims[sense.synset]:
-                claims[sense.synset] = claim
-    return {synset: claim[2] for synset, claim in claims.items()}
+            if sense.synset not in claims or (share, name) > claims[sense.synset]:
+                claims[sense.synset] = (share, name)
+    return {synset: claim[1] for synset, claim in claims.items()}
+
+
+@functools.lru_cache(maxsize=64)
+def _normalized(kinds: tuple[str, ...]) -> dict[str, str]:
+    return {normalize(k): k for k in kinds}
 
 
 @functools.cache
@@ -154,20 +159,10 @@ def _generic(wn: WordNetTable) -> frozenset[int]:
     return frozenset(wn.synset_of(*name) for name in GENERIC)
 
 
-@functools.cache
-def _children(wn: WordNetTable) -> dict[int, list[int]]:
-    """The reverse of the hypernym relation, built once when a cousin is first needed."""
-    children: dict[int, list[int]] = {}
-    for synset in range(wn.synset_count):
-        for parent in wn.hypernyms(synset):
-            children.setdefault(parent, []).append(synset)
-    return children
-
-
 @functools.lru_cache(maxsize=4096)
 def _family_size(wn: WordNetTable, synset: int) -> int:
     """How many synsets lie below synset (one reached by two paths counts twice: a rough size)."""
-    return sum(1 + _family_size(wn, c) for c in _children(wn).get(synset, ()))
+    return sum(1 + _family_size(wn, c) for c in wn.children.get(synset, ()))
 
 
 def _tag_total(wn: WordNetTable, name: str) -> int:

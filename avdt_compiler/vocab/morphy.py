@@ -68,6 +68,18 @@ def _lookup(w: str) -> tuple[Sense, ...]:
     return _lookup(last) if head else ()
 
 
+def wordnet_lemma(noun: str) -> str | None:
+    """The table lemma a noun is itself, in some spelling or its singular ("wine glass" →
+    wineglass), or None; unlike lookup_senses, never its head word's."""
+    wn = wordnet()
+    w = normalize(noun)
+    w = SUPPLETIVE.get(w, w)
+    for spelling in (*_spellings(w), lemmatize_noun(w)):
+        if spelling in wn:
+            return spelling
+    return None
+
+
 def _spellings(w: str) -> tuple[str, ...]:
     variants = [w, w.replace("-", " "), w.replace(" ", "-"), w.replace("-", "").replace(" ", "")]
     return tuple(dict.fromkeys(variants))  # ordered, without repeats

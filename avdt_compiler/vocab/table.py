@@ -98,6 +98,16 @@ class WordNetTable:
             raise KeyError(f"WordNet table has no {lexname} sense {nth} of {lemma!r}")
         return found[nth - 1]
 
+    @functools.cached_property
+    def children(self) -> dict[int, tuple[int, ...]]:
+        """The reverse of the hypernym relation (built on first use, ~0.1 s)."""
+        found: dict[int, list[int]] = {}
+        for synset, encoded in enumerate(self._hyp):
+            if encoded:
+                for parent in encoded.split(","):
+                    found.setdefault(int(parent), []).append(synset)
+        return {parent: tuple(kids) for parent, kids in found.items()}
+
     @functools.lru_cache(maxsize=8192)
     def ancestors(self, synset: int) -> frozenset[int]:
         """Every hypernym above synset, transitively (excluding synset itself)."""

@@ -48,6 +48,14 @@ def test_wordnet_synonyms_are_synonyms_and_names_come_back_as_given():
     assert nearest_kind("speaker", KINDS) == ("loudspeaker", "synonym")
 
 
+def test_names_in_another_spelling_and_compounds_wordnet_lacks():
+    # WordNet spells it "wineglass"; the catalog's "wine glass" is the same synset.
+    assert nearest_kind("wineglass", ["wine glass", "cup"]) == ("wine glass", "synonym")
+    # "stuffed animal" is not in WordNet; its head must not make every animal a teddy bear.
+    assert nearest_kind("salmon", ["stuffed animal", "fish"]) == ("fish", "hypernym")
+    assert nearest_kind("wolf", ["stuffed animal"]) is None
+
+
 def test_synonym_names_passed_by_the_caller_are_matched():
     # The catalog passes kind names and synonyms; the caller maps a synonym back to its kind.
     assert nearest_kind("recliner", ["seat", "table"]) == ("seat", "hypernym")
