@@ -60,7 +60,7 @@ SPECS = [
       mass=45, material="wood", color="white", surface=True, p={"fronts": "drawers", "n": 3}),
     k("bookcase", (0.8, 0.3, 1.9), "shelving", IKEA, "bookshelf, bookshelves, book shelf, bookstand", cat=F,
       mass=35, material="wood", surface=True, p={"shelves": 6, "books": True}),
-    k("shelving", (1.2, 0.4, 1.1), "shelving", IKEA, "shelving unit, shelf unit, shelves, etagere, open shelf",
+    k("shelving", (1.2, 0.4, 1.1), "shelving", IKEA, "shelving unit, shelf unit, etagere, open shelf",
       cat=F, mass=30, material="wood", color="white", surface=True, p={"shelves": 3}),
     k("shelf", (0.8, 0.3, 0.8), "shelving", IKEA, "standing shelf, small shelf, cubby", cat=F, mass=15,
       material="wood", color="light wood", surface=True, p={"shelves": 3}),

@@ -74,8 +74,9 @@ def bench(w, d, h, kind, back=True):
     for i in range(3):  # seat slats
         y0 = -d / 2 + i * seat_d / 3
         gap0, gap1 = (0.0 if i == 0 else 0.005), 0.005
-        out.append(box("seat", -w / 2, w / 2, y0 + gap0, y0 + seat_d / 3 - gap1, s - 0.04, s))
+        out.append(box("seat", -w / 2, w / 2, y0 + gap0, y0 + seat_d / 3 - gap1, s - 0.04, s, collide=False))
     y_end = -d / 2 + seat_d
+    out.append(collider(-w / 2, w / 2, -d / 2, y_end, s - 0.04, s))  # the slats' gaps are only visual
     for x in (-w / 2, w / 2 - 0.06):
         out.append(box("frame", x, x + 0.06, -d / 2 + 0.02, y_end - 0.02, 0, s - 0.04, color="dark metal"))
     if back:
@@ -98,9 +99,11 @@ def sofa(w, d, h, kind, seats=3, arm=0.18):
            box("arms", w / 2 - a, w / 2, -d / 2, d / 2 - b, 0.04, min(h, s + 0.2)),
            *legs("feet", -w / 2 + 0.02, w / 2 - 0.02, -d / 2 + 0.03, d / 2 - 0.03, 0, 0.04, 0.05,
                  color="dark wood")]
-    for i in range(seats):
+    for i in range(seats):  # the seams between cushions are only visual: one seat box collides
         x0 = -w / 2 + a + i * inner / seats
-        out.append(box("seat cushions", x0 + 0.005, x0 + inner / seats - 0.005, -d / 2, d / 2 - b, s - cush, s))
+        out.append(box("seat cushions", x0 + 0.005, x0 + inner / seats - 0.005, -d / 2, d / 2 - b, s - cush, s,
+                       collide=False))
+    out.append(collider(-w / 2 + a, w / 2 - a, -d / 2, d / 2 - b, s - cush, s))
     return out
 
 
@@ -130,7 +133,7 @@ def cabinet(w, d, h, kind, fronts="doors", n=2, plinth=0.06, countertop=0.0, han
     fd = 0.018  # front panel thickness
     if burners:  # a cooker: four hot plates on top
         countertop = 0.0
-    top = h - countertop - (0.01 if burners else 0.0)
+    top = h - countertop - (0.002 if burners else 0.0)
     body_y0 = -d / 2 + hd + fd + (0.03 if countertop else 0.0)
     out = [box("body", -w / 2, w / 2, body_y0, d / 2, plinth, top)]
     if plinth:
@@ -143,7 +146,7 @@ def cabinet(w, d, h, kind, fronts="doors", n=2, plinth=0.06, countertop=0.0, han
         r = min(w, d) * 0.12
         for x in (-w * 0.22, w * 0.22):
             for y in (body_y0 + (d / 2 - body_y0) * 0.28, body_y0 + (d / 2 - body_y0) * 0.72):
-                out.append(cyl("burners", x - r, x + r, y - r, y + r, top, h, color="black", collide=False))
+                out.append(cyl("burners", x - r, x + r, y - r, y + r, top - 0.004, h, color="black", collide=False))
     return out
 
 
@@ -325,7 +328,7 @@ def toilet(w, d, h, kind):
                     color="white"),
             vessel("bowl", -w / 2, w / 2, -d / 2, d / 2 - 0.18, seat - 0.18, seat - 0.02,
                    profile=((0.7, 0), (1, 1)), wall=0.08, floor=0.3, color="white", sectors=6),
-            cyl("seat", -w / 2, w / 2, -d / 2, d / 2 - 0.18, seat - 0.02, seat, color="white", collide=False),
+            cyl("seat", -w / 2, w / 2, -d / 2, d / 2 - 0.18, seat - 0.02, seat, color="white"),  # a closed lid
             box("tank", -w / 2 + 0.02, w / 2 - 0.02, d / 2 - 0.18, d / 2, seat - 0.1, h, color="white")]
 
 
