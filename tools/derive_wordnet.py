@@ -31,6 +31,7 @@ from typing import NamedTuple
 
 FORMAT = 2
 DEFAULT_WORDNET = Path("/usr/share/wordnet")
+INPUTS = ("data.noun", "index.noun", "index.sense", "noun.exc")
 DEFAULT_OUTPUT = Path(__file__).resolve().parents[1] / "avdt_compiler/vocab/data/wordnet-nouns.json.gz"
 
 # WordNet 3.0's lexnames file (not shipped by Debian): lexicographer file number → name.
@@ -185,13 +186,14 @@ def build_table(wordnet: Path) -> dict:
     index = parse_index_noun(wordnet / "index.noun")
     counts = parse_index_sense(wordnet / "index.sense")
     young_of = young_animal_links(synsets, index)
-    dense = {offset: i for i, offset in enumerate(sorted(synsets))}
+    ordered = sorted(synsets)
+    dense = {offset: i for i, offset in enumerate(ordered)}
     hypernyms = {o: s.hypernyms + young_of.get(o, []) for o, s in synsets.items()}
     lemmas = {}
     for lemma, offsets in index.items():
-        senses = [f"{dense[o]},{counts.get((lemma, o), 0)},{position(lemma, synsets[o].words)}" for o in offsets]
+        senses = (f"{dense[o]},{counts.get((lemma, o), 0)},{position(lemma, synsets[o].words)}"
+                  for o in offsets)
         lemmas[spaced(lemma)] = ",".join(senses)
-    ordered = sorted(synsets)
     # Strings rather than nested lists: json.loads builds 200k fewer objects, which halves
     # the run-time load (~0.1 s); the run-time splits one entry when it is looked up.
     return {
@@ -216,12 +218,13 @@ def encode(table: dict) -> bytes:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--wordnet", type=Path, default=DEFAULT_WORDNET, help="folder holding data.noun etc.")
+    parser.add_argument("--wordnet", type=Path, default=DEFAULT_WORDNET, help="folder of data.noun etc.")
     parser.add_argument("-o", "--output", type=Path, default=DEFAULT_OUTPUT)
     args = parser.parse_args(argv)
-    missing = [n for n in ("data.noun", "index.noun", "index.sense", "noun.exc") if not (args.wordnet / n).is_file()]
+    missing = [name for name in INPUTS if not (args.wordnet / name).is_file()]
     if missing:
-        print(f"derive_wordnet: {args.wordnet} lacks {', '.join(missing)} (apt-get install wordnet-base)", file=sys.stderr)
+        print(f"derive_wordnet: {args.wordnet} lacks {', '.join(missing)} (apt-get install wordnet-base)",
+              file=sys.stderr)
         return 1
     data = encode(build_table(args.wordnet))
     args.output.parent.mkdir(parents=True, exist_ok=True)

@@ -22,7 +22,8 @@ ABSTRACT = "abstract"
 NEUTRAL = "neutral"
 
 PHYSICAL_LEXNAMES = frozenset(
-    "noun." + name for name in ("artifact", "animal", "body", "food", "object", "person", "plant", "substance")
+    "noun." + name
+    for name in ("artifact", "animal", "body", "food", "object", "person", "plant", "substance")
 )
 # Locations are where objects are, not objects: "the corner", "the field" (is_place covers them).
 ABSTRACT_LEXNAMES = frozenset(

@@ -99,8 +99,8 @@ def test_containers(noun):
 
 
 @pytest.mark.parametrize(
-    "noun", ["table", "chair", "apple", "dog", "car", "truck", "bicycle", "pram", "bus", "lamp", "bed", "sofa",
-             "tree", "plate", "shelf", "knife", "spoon", "man", "house", "joy", "minifig"],
+    "noun", ["table", "chair", "apple", "dog", "car", "truck", "bicycle", "pram", "bus", "lamp", "bed",
+             "sofa", "tree", "plate", "shelf", "knife", "spoon", "man", "house", "joy", "minifig"],
 )
 def test_not_containers(noun):
     assert not is_container(noun)
