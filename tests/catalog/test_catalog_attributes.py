@@ -32,8 +32,8 @@ def test_size_words_scale_the_bounds(catalog, built, word, factors):
 
 
 def test_size_scales_the_mass_with_the_volume(catalog, built):
-    big, _ = _model(catalog, "apple", size="large")  # a solid: mass grows with the cube
-    assert big.mass == pytest.approx(built["apple"].mass * 1.4 ** 3, rel=1e-3)
+    big, _ = _model(catalog, "egg", size="large")  # a solid: mass grows with the cube
+    assert big.mass == pytest.approx(built["egg"].mass * 1.4 ** 3, rel=1e-3)
     box, _ = _model(catalog, "box", size="large")  # a shell keeps its wall thickness
     assert built["box"].mass * 1.4 ** 2 * 0.95 < box.mass < built["box"].mass * 1.4 ** 3
 
