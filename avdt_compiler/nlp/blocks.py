@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
+from .lexicon import RELATIVE_PRONOUNS
 from .phrases import RelationMark
 from .tokens import Word, span_of
 
@@ -53,6 +54,15 @@ def _between_adjectives(words: list[Word], k: int) -> bool:
     return words[k - 1].pos == "ADJ" and words[k + 1].pos == "ADJ"
 
 
+def _opens_relative_clause(w: Word) -> bool:
+    return w.pos == "PRON" and w.tag in ("WDT", "WP") and w.lower in RELATIVE_PRONOUNS
+
+
+def _could_be_noun(w: Word) -> bool:
+    """A noun, a pronoun, or a word the model mis-tagged where a noun must be ("the oven" as ADJ)."""
+    return w.relation is None and (w.is_nounish or w.pos == "PRON" or (w.text.isalpha() and w.pos not in ("DET", "ADP")))
+
+
 def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry) -> list[Block]:
     """The blocks of one sentence, in order; empty blocks are dropped."""
     two_place = {m.first for m in marks if (spec := registry.get(m.name)) is not None and spec.arity >= 2}
@@ -64,10 +74,14 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
         if between_at is not None and w.tag == "NNS":
             between_at = None  # "between the two sofas": the plural names both supporters
         if between_at is not None and (w.pos == "CCONJ" or w.tag == "CC"):
-            if any(x.is_nounish or x.pos == "PRON" for x in words[between_at:k]):
+            if any(_could_be_noun(x) for x in words[between_at:k]):
                 between_at = None
                 current.append(w)
                 continue
+        if _opens_relative_clause(w) and current:
+            blocks.append(Block(current))  # "the box that is on the table": its own block
+            current = [w]
+            continue
         if is_cut(words, k):
             if current:
                 blocks.append(Block(current))

@@ -103,6 +103,10 @@ _SIZES = {
     "narrow": "narrow", "thin": "narrow",
 }
 
+# Shape words the model may read as compound nouns ("a round table"); not part of the noun.
+SHAPES = frozenset({"round", "square", "rectangular", "oval", "circular", "triangular", "hexagonal",
+                    "octagonal", "cylindrical", "flat"})
+
 # Material adjectives, and material nouns when they modify another noun ("a glass vase").
 _MATERIALS = {
     "wooden": "wood", "wood": "wood", "metal": "metal", "metallic": "metal", "plastic": "plastic",

@@ -17,14 +17,14 @@ Supporters are linked first, dependents second (DESIGN §6):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..diagnostics import Sink
 from ..ir import MAX_COUNT, Span
 from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .nounphrase import NounPosi
-from .posi import Fact, RelationPosi
+from .posi import HOLDING, Fact, RelationPosi
 
 _DEFINITE = ("def", "bare", "other", "one")
 
@@ -61,7 +61,8 @@ class Linker:
         targets: list[Target] = []
         for r in fact.relations:
             if r.negated:
-                self.sink.warning(f"negated relation '{r.name}' is left out of the scene", r.span,
+                name = "has" if r.name == HOLDING else r.name
+                self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span,
                                   code="nlp-negation")
                 for np in r.supporters:
                     self._supporter(np)  # the objects still exist: "the cat is not on the sofa"
@@ -85,7 +86,10 @@ class Linker:
                                   code="nlp-arity")
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        return [Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np)]
+        targets = [Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np)]
+        if r.name == HOLDING:  # "with", "has": in a container, on anything else
+            targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on") for t in targets]
+        return [t for t in targets if t.name in self.state.registry]
 
     def _supporter(self, np: NounPosi) -> list[Obj]:
         if np.pronoun:
@@ -238,8 +242,8 @@ class Linker:
     def _antecedent(self, np: NounPosi) -> list[Obj]:
         """"it": the latest single dependent; "they": the latest group; "which": the noun before it."""
         if np.pronoun in lx.RELATIVE_PRONOUNS:
-            before = [o for pos, o in self._sentence_objs if pos < np.first]
-            found = before[-1:]
+            before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
+            found = [max(before, key=lambda po: po[0])[1]] if before else []
         else:
             plural = np.pronoun in lx.PRONOUNS_PLURAL
             found = []

@@ -75,15 +75,20 @@ def read_items(words: list[Word], marks: dict[int, RelationMark]) -> list[Item]:
 def _starts_phrase(w: Word) -> bool:
     if w.relation is not None:
         return False
-    return (w.pos in ("DET", "NUM", "ADJ", "NOUN", "PROPN") or w.tag in _DET_TAGS
-            or (w.pos == "PRON" and w.lower in _PRONOUNS) or lx.ordinal_value(w.text) is not None)
+    return (w.pos in ("DET", "NUM", "ADJ", "NOUN", "PROPN") or w.tag in _DET_TAGS or _is_pronoun(w)
+            or lx.ordinal_value(w.text) is not None)
+
+
+def _is_pronoun(w: Word) -> bool:
+    """"it", "them", "she"; "which"/"that"/"who" opening a relative clause."""
+    return w.pos == "PRON" and (w.lower in _PRONOUNS or (w.tag in ("WDT", "WP") and w.lower in lx.RELATIVE_PRONOUNS))
 
 
 def _phrase_end(words: list[Word], n: int) -> int:
     """One past the last word of the noun phrase starting at n (n itself when none starts)."""
     if not _starts_phrase(words[n]):
         return n
-    if words[n].pos == "PRON" and words[n].lower in _PRONOUNS:
+    if _is_pronoun(words[n]):
         return n + 1
     k, seen_noun = n, False
     while k < len(words):
@@ -116,6 +121,8 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
         return False
     if w.pos == "ADV":
         return True  # "very big", "about five"
+    if w.text == "-" and prev is not None and not prev.space_after and not w.space_after:
+        return True  # "twenty-one"
     return prev is not None and prev.pos == "ADJ" and (w.pos == "CCONJ" or w.text == ",")
 
 
@@ -123,7 +130,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     """One noun POSI from the words of a noun phrase, or None when it has no noun."""
     if len(words) == 1 and words[0].pos == "PRON":
         w = words[0]
-        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=w.lower)
+        pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else w.lower
+        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun)
     poss = [k for k, w in enumerate(words) if w.tag == "POS"]
     body = words[poss[-1] + 1:] if poss else words  # "the cat's bed" is the bed
     head = _head_index(body)
@@ -166,8 +174,9 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
 
 def _is_compound_part(w: Word) -> bool:
     lower = w.lower
-    return not (lower in lx.MULTIPLIERS or lower in lx.QUANTITY_NOUNS or lx.material_of(lower)
-                or lx.color_of(lower) or lx.ordinal_value(lower) is not None)
+    return not (lower in lx.MULTIPLIERS or lower in lx.QUANTITY_NOUNS or lower in lx.SHAPES
+                or lx.material_of(lower) or lx.color_of(lower) or lx.size_of(lower)
+                or lx.ordinal_value(lower) is not None)
 
 
 def _lemma(nouns: list[Word], head: Word) -> str:

@@ -50,8 +50,8 @@ class Fact:
 def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word]) -> list[Fact]:
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
-    items = _of_constructions(items, extra, registry)
-    items = _with_constructions(items, extra, registry, words)
+    items = _of_constructions(items, extra)
+    items = _with_constructions(items, extra)
     holder = _holding_subject(items)
     main = _assign_roles(items, span, has_verb, registry, words, holder)
     return [main] + extra
@@ -65,10 +65,14 @@ def _is_word(x: Item, *lowers: str) -> bool:
     return isinstance(x, Word) and x.lower in lowers
 
 
-def default_holding(holder: NounPosi, registry: Registry) -> str | None:
-    """`in` for what a container holds, `on` for what anything else carries."""
-    name = "in" if lx.is_container(holder.lemma) else "on"
-    return name if name in registry else None
+# The relation of "with" / "has" / "of": `in` for what a container holds, `on` for what anything
+# else carries; decided by the linker once the holder's noun is known ("It contains pears").
+HOLDING = "<holding>"
+
+
+def is_mass(np: NounPosi) -> bool:
+    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"."""
+    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun
 
 
 def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fact:
@@ -76,7 +80,7 @@ def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fa
     return Fact([held], [RelationPosi(name, [holder], span)], span)
 
 
-def _of_constructions(items: list[Item], extra: list[Fact], registry: Registry) -> list[Item]:
+def _of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
     out: list[Item] = []
     k = 0
@@ -85,7 +89,7 @@ def _of_constructions(items: list[Item], extra: list[Fact], registry: Registry) 
         if k + 2 < len(items) and _is_word(items[k + 1], "of") and isinstance(items[k + 2], NounPosi):
             inner = items[k + 2]
             if isinstance(x, NounPosi) and not x.pronoun:
-                out.append(_of_pair(x, inner, extra, registry))
+                out.append(_of_pair(x, inner, extra))
                 k += 3
                 continue
             if isinstance(x, Word) and (x.pos == "NUM" or x.lower in lx.DISTRIBUTIVE_DETS):
@@ -97,7 +101,7 @@ def _of_constructions(items: list[Item], extra: list[Fact], registry: Registry) 
     return out
 
 
-def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact], registry: Registry) -> NounPosi:
+def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
     if outer.lemma in lx.QUANTITY_NOUNS:
         per = lx.QUANTITY_NOUNS[outer.lemma]
         if per is not None:
@@ -109,8 +113,8 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact], registry: Regi
         return inner
     if outer.drop == "part":
         return inner
-    if inner.plural and inner.drop is None and (name := default_holding(outer, registry)):
-        extra.append(_holding_fact(inner, outer, name, Span(start=outer.span.start, end=inner.span.end)))
+    if inner.plural and inner.drop is None:
+        extra.append(_holding_fact(inner, outer, HOLDING, Span(start=outer.span.start, end=inner.span.end)))
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
 
 
@@ -126,7 +130,7 @@ def _one_of(word: Word, inner: NounPosi) -> NounPosi:
     return inner
 
 
-def _with_constructions(items: list[Item], extra: list[Fact], registry: Registry, words: list[Word]) -> list[Item]:
+def _with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along."""
     out: list[Item] = []
     k = 0
@@ -143,26 +147,28 @@ def _with_constructions(items: list[Item], extra: list[Fact], registry: Registry
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
-        name, k = _held_relation(items, k, holder, registry)
-        if name is not None and held.drop is None:
+        name, k = _held_relation(items, k)
+        if held.drop is None and not is_mass(held):
             extra.append(_holding_fact(held, holder, name, Span(start=holder.span.start, end=held.span.end)))
     return out
 
 
 def _holder_before(out: list[Item]) -> NounPosi | None:
-    """The noun right before "with", allowing one filling word: "a bowl filled with"."""
-    tail = out[-2:]
+    """The noun right before "with", or before "[is] filled with" / "full of"."""
+    tail = list(out)
     if tail and isinstance(tail[-1], Word) and tail[-1].lower in lx.FILLING_WORDS:
-        tail = tail[:-1]
+        tail.pop()
+        while tail and isinstance(tail[-1], Word) and (tail[-1].is_verbish or tail[-1].pos == "ADV"):
+            tail.pop()  # "the glass is (completely) filled with"
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
 
 
-def _held_relation(items: list[Item], k: int, holder: NounPosi, registry: Registry) -> tuple[str | None, int]:
+def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
     """"with a vase on it": the relation phrase before the pronoun; else the default holding."""
     if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
             and items[k + 1].pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL:
         return items[k].name, k + 2
-    return default_holding(holder, registry), k
+    return HOLDING, k
 
 
 def _holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
@@ -201,7 +207,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             passive = passive or is_passive(words, x)
     candidates = [np for np in _nps(items) if id(np) not in taken]
     if holder is not None:
-        relations = _bind_holder(holder[0], relations, candidates, registry)
+        relations = _bind_holder(holder[0], relations, candidates)
     dependents, standalone = _choose_dependents(items, candidates, relations)
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table
@@ -215,20 +221,20 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
         or any(np.det == "none" for np in _nps(items))
     for r in relations:
         r.negated = negated
+    _predicative_attributes(items, dependents)
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     return Fact(dependents, relations, span, has_verb, last_role, standalone)
 
 
-def _bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi],
-                 registry: Registry) -> list[RelationPosi]:
+def _bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi]) -> list[RelationPosi]:
     """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:
         r.supporters = [holder if s.pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL else s for s in r.supporters]
-    if not relations and (name := default_holding(holder, registry)):
-        relations = [RelationPosi(name, [holder], holder.span)]
+    if not relations:
+        relations = [RelationPosi(HOLDING, [holder], holder.span)]
     return relations
 
 
@@ -242,3 +248,17 @@ def _choose_dependents(items: list[Item], candidates: list[NounPosi], relations:
     before = [np for np in candidates if np.last < first_mark]
     chosen = before[-1] if before else candidates[0]
     return [chosen], [np for np in candidates if np is not chosen]
+
+
+def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
+    """"The mouse is black": a colour or size after the verb describes the block's one dependent."""
+    if len(dependents) != 1:
+        return
+    after_verb = False
+    for x in items:
+        if isinstance(x, Word) and x.is_verbish:
+            after_verb = True
+        elif isinstance(x, Word) and after_verb and x.pos == "ADJ":
+            for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
+                if (value := reader(x.text)) is not None:
+                    dependents[0].attrs.setdefault(key, value)
