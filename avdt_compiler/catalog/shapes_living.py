@@ -44,18 +44,22 @@ def quadruped(w, d, h, kind, leg=0.5, body=0.3, head=0.25, head_z=0.65, tail=0.1
     z_top = z_leg + body * h
     y_front = -d / 2 + head * d * 0.6
     y_back = d / 2 - tail * d
-    lw = min(w * 0.26, (y_back - y_front) * 0.14)
+    length = y_back - y_front
+    lw = min(w * 0.22, length * 0.1)
     hz0, hz1 = head_z * h, h - ears * h
     hy1 = -d / 2 + head * d
-    out = [blob("body", -w / 2, w / 2, y_front, y_back, z_leg - 0.02 * h, z_top, roundness=0.6),
-           *[cyl("legs", x, x + lw, y, y + lw, 0, z_leg + 0.05 * h)
-             for x in (-w * 0.42, w * 0.42 - lw) for y in (y_front + lw * 0.3, y_back - lw * 1.3)],
+    leg_top = z_leg + body * h * 0.5  # legs reach into the body, whose rounded belly rises at the ends
+    out = [blob("body", -w / 2, w / 2, y_front, y_back, z_leg - 0.02 * h, z_top, roundness=0.75),
+           *[cyl("legs", x, x + lw, y, y + lw, 0, leg_top)
+             for x in (-w * 0.36, w * 0.36 - lw) for y in (y_front + length * 0.14, y_back - length * 0.14 - lw)],
            hull("neck", [(x, y, z) for x in (-w * 0.22, w * 0.22)
                          for y, z in ((y_front + 0.02 * d, z_top - 0.05 * h), (y_front + 0.12 * d, z_leg + 0.5 * body * h),
                                       (hy1 - 0.02 * d, (hz0 + hz1) / 2), (hy1 - 0.1 * head * d, hz1))]),
-           blob("head", -w * 0.3, w * 0.3, hy1 - head * d * (1 - snout), hy1, hz0, hz1, roundness=0.6),
+           blob("head", -w * 0.3, w * 0.3, hy1 - head * d * (1 - snout), hy1, hz0, hz1, roundness=0.8),
            blob("snout", -w * 0.17, w * 0.17, -d / 2, hy1 - head * d * (1 - snout) + 0.02 * d, hz0,
-                hz0 + (hz1 - hz0) * 0.55, roundness=0.7)]
+                hz0 + (hz1 - hz0) * 0.55, roundness=0.8),
+           sphere("nose", -w * 0.06, w * 0.06, -d / 2 - 0.0, -d / 2 + 0.02 * d, hz0 + (hz1 - hz0) * 0.35,
+                  hz0 + (hz1 - hz0) * 0.55, color="black", collide=False)]
     for x in (-w * 0.24, w * 0.12):
         out.append(hull("ears", [(x + dx, y, z) for dx in (0, w * 0.12) for y in (hy1 - 0.5 * head * d, hy1 - 0.35 * head * d)
                                  for z in (hz1 - 0.02 * h, h)], collide=False))

@@ -246,7 +246,7 @@ def grill(w, d, h, kind):
     return [vessel("bowl", -w / 2, w / 2, -d / 2, d / 2, z, h * 0.8, profile=((0.55, 0), (1, 1)), wall=0.05, floor=0.15,
                    color="black", sectors=6),
             sphere("lid", -w * 0.48, w * 0.48, -d * 0.48, d * 0.48, h * 0.72, h, color="black", collide=False),
-            *legs("legs", -w * 0.35, w * 0.35, -d * 0.35, d * 0.35, 0, z + 0.02, 0.03, color="dark metal", round_=True)]
+            *legs("legs", -w * 0.2, w * 0.2, -d * 0.2, d * 0.2, 0, z + 0.03, 0.03, color="dark metal", round_=True)]
 
 
 def wheelbarrow(w, d, h, kind):
