@@ -9,6 +9,7 @@ from .support import surface_of
 
 FLAT_LEVEL = 0.01  # a rug lying at the level a candidate stands on is stood on, not collided with
 MAX_STACK = 8
+SIDE_OVERLAP = 0.01  # a side relation's two boxes may overlap this much (the checker allows 2 cm)
 MAX_BOX_OVERLAP = 0.2  # of the smaller box; well under the checker's 30 % even after settling
 
 
@@ -16,6 +17,7 @@ class Checker:
     def __init__(self, engine) -> None:
         self.e = engine
         self._pieces: dict[str, list] = {}  # world pieces of bodies, by key
+        self._refs: dict[str, set[str]] = {}  # supporters of an item's side relations
 
     def forget(self, key: str) -> None:
         self._pieces.pop(key, None)
@@ -50,10 +52,24 @@ class Checker:
             ignore.add(sup.host)
             if siblings_ok:
                 ignore.update(self.e.children.get(sup.host, ()))
+        refs = self._side_refs(item)
         for key in self.e.grid.overlapping(cand.lo, cand.hi, EPS, ignore):
+            if key in refs and self._overlap_all(key, cand, SIDE_OVERLAP):
+                return None  # a side relation's two boxes must not interpenetrate (the checker's rule)
             if self._too_deep(key, cand) or mine.hit(self.world_pieces(key)):
                 return None
         return cand
+
+    def _side_refs(self, item) -> set[str]:
+        refs = self._refs.get(item.key)
+        if refs is None:
+            refs = self._refs[item.key] = {s for e in item.edges if not _holding(self.e.registry, e.relation)
+                                           for s in e.supporters}
+        return refs
+
+    def _overlap_all(self, key: str, cand, margin: float) -> bool:
+        blo, bhi = self.e.grid.boxes[key]
+        return all(min(bhi[a], float(cand.hi[a])) - max(blo[a], float(cand.lo[a])) > margin for a in range(3))
 
     def _too_deep(self, key: str, cand) -> bool:
         """Boxes that overlap a little may still be apart piece by piece (turned neighbours,
@@ -94,6 +110,11 @@ class Checker:
         flat = surface_of(bodies[top])
         flat.lo2 = None  # standing partly on a rug is fine: no region to stay inside
         return cand.raised(float(bodies[top].hi[2]) - cand.lo[2], flat)
+
+
+def _holding(registry, relation: str) -> bool:
+    spec = registry.get(relation)
+    return spec is not None and spec.support
 
 
 class _Lazy:

@@ -31,6 +31,7 @@ from .rotation import matrix, normalised, yaw_quat
 from .support import GROUND, cavity_of, surface_of
 from .warnings import Warnings
 
+VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
 MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
 BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
 
@@ -202,18 +203,22 @@ class Engine:
         if spec is None or spec.holds is None:
             return True
         sups = [self.bodies[s].box for s in edge.supporters]
-        return bool(spec.holds(cand.box, sups, group=None, tol=0.0))
+        return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
 
     def _room_ok(self, item: Item, cand: Candidate) -> bool:
-        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents (in
-        world axes, as the side hooks place them)."""
+        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents
+        (measured in the surface's frame, which a jittered table turns by at most c_r)."""
         needs = self.plan.needs.get(item.key)
         sup = cand.support
         if not needs or sup is None or not sup.bounded:
             return True
+        lo, hi = item.geom.box(sup.rot.T @ cand.rot)
+        origin = (sup.rot.T @ (cand.pos - sup.pos))[:2]
+        lo, hi = origin + lo[:2], origin + hi[:2]
         for axis, sign, length in needs:
             sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
-            if not any(sup.carries(*_grown(cand, a, g, length)) for a, g in sides):
+            room = [(hi[a] + length <= sup.hi2[a]) if g > 0 else (lo[a] - length >= sup.lo2[a]) for a, g in sides]
+            if not any(room):
                 return False
         return True
 
@@ -293,16 +298,6 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
     return items
-
-
-def _grown(cand: Candidate, axis: int, sign: int, length: float):
-    """The candidate's box extended by `length` on one side (where its side-dependent will go)."""
-    lo, hi = cand.lo.copy(), cand.hi.copy()
-    if sign < 0:
-        lo[axis] -= length
-    else:
-        hi[axis] += length
-    return lo, hi
 
 
 def _in_container(item: Item) -> bool:

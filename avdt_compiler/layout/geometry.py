@@ -70,7 +70,21 @@ def _piece(points: np.ndarray) -> Piece | None:
         pts = pts[hull.vertices]
     except Exception:  # flat or degenerate: its box is the best convex stand-in
         planes = _box_planes(pts.min(0), pts.max(0))
+    if len(planes) > len(_DOP):
+        # A sphere's 320 faces make every test slow; the 26 planes of its k-DOP enclose it, so
+        # a separation they prove is real (at worst a near miss counts as a touch).
+        offsets = (pts @ _DOP.T).max(axis=0)
+        planes = np.column_stack([_DOP, -offsets])
     return Piece(pts, planes, pts.min(0), pts.max(0))
+
+
+def _dop_directions() -> np.ndarray:
+    dirs = {tuple(v) for v in np.array(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1])).T.reshape(-1, 3) if any(v)}
+    d = np.array(sorted(dirs), dtype=float)
+    return d / np.linalg.norm(d, axis=1)[:, None]
+
+
+_DOP = _dop_directions()
 
 
 def _box_planes(lo, hi) -> np.ndarray:

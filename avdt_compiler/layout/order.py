@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from ..resolve.graph import Edge
 
 SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
-GAP = 0.05  # nominal lateral gap the look-ahead reserves next to an object
+GAP = 0.04  # lateral gap the look-ahead reserves next to an object (the smallest side_spots uses)
 HOLDING = ("on", "in")  # support relations whose surface a side relation's reference may join
 
 
@@ -99,15 +99,15 @@ def _room(graph, items, registry):
         for e in deps.get(key, ()):
             side = SIDES.get(e.relation)
             if side is not None and axis is not None and side == (axis, sign):
-                g = items[e.dependent].geom
-                best = max(best, float(min(g.size[0], g.size[1])) + GAP + along(e.dependent, axis, sign, depth + 1))
+                g = items[e.dependent].geom  # it faces its supporter: its depth lies along the axis
+                best = max(best, float(g.size[1]) + GAP + along(e.dependent, axis, sign, depth + 1))
         return best
 
     for key, edges in deps.items():
         out = []
         for e in edges:
             g = items[e.dependent].geom
-            size = float(min(g.size[0], g.size[1]))
+            size = float(g.size[1])
             side = SIDES.get(e.relation)
             if side is not None:
                 out.append((side[0], side[1], size + GAP + along(e.dependent, *side)))

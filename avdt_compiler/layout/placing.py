@@ -61,12 +61,17 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
     sbox = s.box
     other = 1 - axis
     for i in range(tries):
-        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + ctx.jitter(rng))
+        # Facing the supporter (the rotation heuristic); the last third turned a quarter, which
+        # lets a long spoon lie along the plate on a crowded table rather than fall to the floor.
+        turn = 90.0 if i >= tries - tries // 3 else 0.0
+        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + ctx.jitter(rng))
         lo, hi = ctx.extents(item, q)
         ext = hi - lo
         dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
         limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
         base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
+        if i >= tries // 3 and i < tries // 2:  # a crowded surface: as close as still reads "next to"
+            base = 0.01 + 0.05 * base
         gap = min(limit, base + ctx.distance(dep_dim, sup_dim))
         if i >= tries // 2:  # further out when the near band is taken
             gap = min(limit, gap + (limit - gap) * rng.random())

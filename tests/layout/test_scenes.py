@@ -1,0 +1,208 @@
+"""Stage layout: whole scenes — the paper's Fig. 14 fix, several relations on one object, the
+around circle, between, under lifting, unconnected graphs (Fig. 7), pins, the no-free-spot
+warning, determinism, and a mixed scene with nothing below ground and nothing interpenetrating."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from avdt_compiler.layout.boxes import box_of
+from fakes import assert_clean, lay, layout_warnings, real_catalog, report, scene
+
+FIG14 = ([("table", "table", 1), ("vase", "vase", 1), ("plate", "plate", 1), ("spoon", "spoon", 1)],
+         [("vase", "on", "table"), ("plate", "beside", "vase"), ("spoon", "left_of", "plate")])
+
+
+def boxes(layout):
+    return {p.key: box_of(p) for p in layout.placed}
+
+
+@pytest.mark.parametrize("real", [False, True])
+@pytest.mark.parametrize("seed", range(4))
+def test_fig14_plate_and_spoon_stay_on_the_table(seed, real):
+    layout, graph, sink = lay(scene(*FIG14), seed=seed, catalog=real_catalog() if real else None)
+    assert_clean(layout, graph, sink)
+    b = boxes(layout)
+    top = b["table#1"].hi[2]
+    for key in ("vase#1", "plate#1", "spoon#1"):
+        assert abs(b[key].lo[2] - top) < 0.02, key
+        assert b["table#1"].inside_xy(b[key].c, margin=0.0), key
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_root_referenced_from_a_surface_joins_it(seed):
+    """"A lamp is on the desk, behind the laptop": the laptop goes onto the desk too."""
+    ir = scene([("lamp", "lamp", 1), ("desk", "desk", 1), ("laptop", "laptop", 1)],
+               [("lamp", "on", "desk"), ("lamp", "behind", "laptop")])
+    for catalog in (None, real_catalog()):
+        layout, graph, sink = lay(ir, seed=seed, catalog=catalog)
+        assert_clean(layout, graph, sink)
+        b = boxes(layout)
+        assert abs(b["laptop#1"].lo[2] - b["desk#1"].hi[2]) < 0.02
+
+
+def test_several_relations_on_one_object_all_hold():
+    ir = scene([("desk", "desk", 1), ("chair", "chair", 1), ("box", "box", 1), ("lamp", "lamp", 1)],
+               [("chair", "in_front_of", "desk"), ("box", "right_of", "chair"), ("box", "in_front_of", "desk"),
+                ("lamp", "on", "desk"), ("lamp", "beside", "box")])
+    for seed in range(4):
+        layout, graph, sink = lay(ir, seed=seed)
+        rep = report(layout, graph)
+        # lamp beside box cannot hold (the lamp is on the desk, the box on the floor): it is the one
+        # relation allowed to fail, with a warning naming it.
+        assert rep.held >= rep.total - 1 and not rep.overlaps and not rep.below_ground, str(rep)
+        held = {f.split(" does not")[0] for f in rep.failures}
+        assert held <= {"lamp beside box"}
+        if held:
+            assert any("lamp" in d.message for d in layout_warnings(sink))
+
+
+@pytest.mark.parametrize("real", [False, True])
+def test_eight_stones_around_the_fire_pit(real):
+    ir = scene([("pit", "fire pit", 1), ("stone", "stone", 8)], [("stone", "around", "pit")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed, catalog=real_catalog() if real else None)
+        assert_clean(layout, graph, sink)
+        b = boxes(layout)
+        pit = b["pit#1"]
+        stones = [b[f"stone#{i}"] for i in range(1, 9)]
+        radii = [math.hypot(s.c[0] - pit.c[0], s.c[1] - pit.c[1]) for s in stones]
+        assert max(radii) - min(radii) <= 0.25 * sum(radii) / 8
+        angles = sorted(math.atan2(s.c[1] - pit.c[1], s.c[0] - pit.c[0]) for s in stones)
+        gaps = [b_ - a for a, b_ in zip(angles, angles[1:])] + [angles[0] + 2 * math.pi - angles[-1]]
+        assert max(gaps) <= 1.6 * 2 * math.pi / 8
+        for s in stones:  # outside the pit's footprint
+            assert s.overlap(pit, 0) <= 0.0 or s.overlap(pit, 1) <= 0.0
+
+
+def test_between_two_roots_and_between_two_instances():
+    for objs, rels in (([("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
+                        [("mirror", "between", "bed", "wardrobe")]),
+                       ([("sofa", "sofa", 2), ("side", "table", 1)], [("side", "between", "sofa", "sofa")]),
+                       ([("sofa", "sofa", 1), ("fp", "shelf", 1), ("rug", "rug", 1)], [("rug", "between", "sofa", "fp")])):
+        for seed in range(3):
+            layout, graph, sink = lay(scene(objs, rels), seed=seed)
+            assert_clean(layout, graph, sink)
+
+
+def test_under_lifts_a_supporter_too_low_and_makes_it_static():
+    """A 60 cm dog under a table whose top is 71 cm up fits; under a 45 cm sofa-like box it does not:
+    the supporter (and the plate on it) is lifted and made static."""
+    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("dog", "dog", 1)],
+               [("plate", "on", "table"), ("dog", "under", "table")])
+    layout, graph, sink = lay(ir)
+    assert_clean(layout, graph, sink)
+    by = layout.by_key()
+    assert box_of(by["table#1"]).lo[2] == pytest.approx(0.0, abs=1e-9) and not by["table#1"].static
+
+    ir = scene([("box", "box", 1), ("plate", "plate", 1), ("dog", "dog", 1)], [("plate", "on", "box"), ("dog", "under", "box")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        assert_clean(layout, graph, sink)
+        b, by = boxes(layout), layout.by_key()
+        assert b["box#1"].lo[2] >= b["dog#1"].hi[2] - 1e-6
+        assert by["box#1"].static
+        assert abs(b["plate#1"].lo[2] - b["box#1"].hi[2]) < 0.01  # it moved up with its supporter
+
+
+def test_a_rug_under_a_table_lifts_it_onto_the_rug_not_into_the_air():
+    ir = scene([("table", "table", 1), ("rug", "rug", 1), ("chair", "chair", 2)],
+               [("rug", "under", "table"), ("chair", "in_front_of", "table")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        assert_clean(layout, graph, sink)
+        b, by = boxes(layout), layout.by_key()
+        assert b["table#1"].lo[2] == pytest.approx(b["rug#1"].hi[2], abs=0.005)
+        assert not by["table#1"].static  # it rests on the rug
+
+
+def test_a_bench_under_a_tree_stands_clear_of_the_trunk():
+    ir = scene([("tree", "tree", 1), ("bench", "bench", 1)], [("bench", "under", "tree")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        assert_clean(layout, graph, sink)
+        b = boxes(layout)
+        assert b["tree#1"].lo[2] == pytest.approx(0.0, abs=1e-9)  # the crown is high enough: no lift
+
+
+def test_unconnected_graphs_stand_side_by_side_without_overlap():
+    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("man", "man", 1), ("chair", "chair", 1),
+                ("shelf", "shelf", 1), ("bowl", "bowl", 1)],
+               [("plate", "on", "table"), ("man", "behind", "chair"), ("bowl", "on", "shelf")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        assert_clean(layout, graph, sink)
+        b = boxes(layout)
+        groups = [[b[k] for k in comp] for comp in graph.components]
+        spans = [(min(x.lo[0] for x in g), max(x.hi[0] for x in g), min(x.lo[1] for x in g), max(x.hi[1] for x in g))
+                 for g in groups]
+        for i in range(len(spans)):
+            for j in range(i + 1, len(spans)):
+                a, c = spans[i], spans[j]
+                apart = a[1] <= c[0] or c[1] <= a[0] or a[3] <= c[2] or c[3] <= a[2]
+                assert apart, (i, j, spans)
+        gx, gy = layout.ground
+        for box in b.values():
+            assert abs(box.lo[0]) < gx / 2 and abs(box.hi[0]) < gx / 2 and abs(box.hi[1]) < gy / 2
+
+
+def test_pins_are_honoured_and_static():
+    extra = {"at": (2.0, 1.0, 0.0), "yaw": 30.0}
+    ir = scene([("table", "table", 1), ("chair", "chair", 1, extra), ("cup", "cup", 1)],
+               [("chair", "left_of", "table"), ("cup", "on", "chair")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        chair = layout.by_key()["chair#1"]
+        assert chair.position == pytest.approx((2.0, 1.0, 0.0))
+        w, _, _, z = chair.rotation
+        assert math.degrees(2 * math.atan2(z, w)) == pytest.approx(30.0)
+        assert chair.static
+        b = boxes(layout)
+        assert b["chair#1"].inside_xy(b["cup#1"].c)  # its dependents follow the pin
+        assert not report(layout, graph).overlaps
+
+
+def test_no_free_spot_warns_with_the_relation_span_and_places_the_rest_nearby():
+    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("apple", "apple", 50)],
+               [("plate", "on", "table"), ("apple", "on", "plate")])
+    layout, graph, sink = lay(ir, seed=1)
+    warns = layout_warnings(sink)
+    assert warns and all(w.span is not None for w in warns)
+    assert any(w.code == "layout-no-free-spot" and w.span.start == 101 and "of 50 instances" in w.message for w in warns)
+    rep = report(layout, graph)
+    assert not rep.below_ground and not rep.overlaps
+    b = boxes(layout)
+    on_plate = sum(1 for i in range(1, 51) if b["plate#1"].inside_xy(b[f"apple#{i}"].c, 0.0)
+                   and b[f"apple#{i}"].lo[2] >= b["plate#1"].hi[2] - 0.01)
+    assert on_plate >= 6  # the plate is filled before anything spills over
+
+
+def test_same_seed_same_layout_other_seed_other_layout():
+    objs, rels = FIG14
+
+    def poses(seed):
+        layout, _, _ = lay(scene(objs, rels), seed=seed)
+        return [(p.key, p.position, p.rotation, p.static) for p in layout.placed]
+
+    assert poses(5) == poses(5)
+    assert poses(5) != poses(6)
+
+
+def test_a_mixed_room_is_clean():
+    ir = scene([("carpet", "carpet", 1), ("table", "table", 1), ("sofa", "sofa", 1), ("shelf", "shelf", 1),
+                ("tv", "tv", 1), ("box", "box", 2), ("bowl", "bowl", 1), ("apple", "apple", 2),
+                ("lamp", "lamp", 1), ("chair", "chair", 2), ("cat", "cat", 1)],
+               [("table", "on", "carpet"), ("sofa", "left_of", "carpet"), ("shelf", "behind", "carpet"),
+                ("tv", "on", "shelf"), ("box", "beside", "shelf"), ("bowl", "on", "table"), ("apple", "in", "bowl"),
+                ("lamp", "above", "table"), ("chair", "in_front_of", "table"), ("cat", "under", "table")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        assert_clean(layout, graph, sink)
+        assert layout.by_key()["lamp#1"].static
+
+
+def test_an_empty_graph_gives_an_empty_layout():
+    layout, graph, sink = lay(scene([], []))
+    assert layout.placed == [] and not sink.items
