@@ -106,9 +106,29 @@ def _parts(visual: list[Piece], main_color, transform) -> tuple[Part, ...]:
 
 
 def geometry(spec: Spec | None, dims, main_color) -> Geometry:
-    """The geometry of a kind (or of a placeholder box when `spec` is None) at `dims`."""
-    pieces = placeholder_pieces(dims) if spec is None else pieces_for(spec, dims)
-    return assemble(pieces, dims, main_color)
+    """The geometry of a kind (or of a placeholder box when `spec` is None) at `dims`.
+
+    Recipes keep some sizes absolute (a 4 cm leg, a 0.9 m door), which is what makes a large
+    table look like a table; far from the typical proportions such a recipe may not fit (or not
+    build at all), and then the typical build is stretched onto `dims` instead.
+    """
+    if spec is None:
+        return assemble(placeholder_pieces(dims), dims, main_color)
+    try:
+        geo = assemble(pieces_for(spec, dims), dims, main_color)
+        if _faithful(geo, dims):
+            return geo
+    except Exception:  # noqa: BLE001 - any recipe failure at an odd size falls back to the typical build
+        pass
+    return assemble(pieces_for(spec, spec.kind.dims), dims, main_color)
+
+
+def _faithful(geo: Geometry, dims, tolerance=0.02) -> bool:
+    """Whether the recipe's own tight box is within `tolerance` × the smallest side of `dims`."""
+    w, d, h = dims
+    lo, hi = np.array(geo.raw_bounds[0]), np.array(geo.raw_bounds[1])
+    err = np.max(np.abs(np.r_[lo - (-w / 2, -d / 2, 0.0), hi - (w / 2, d / 2, h)]))
+    return bool(err <= tolerance * min(dims) + 1e-9)
 
 
 def placeholder_kind(noun: str, dims) -> Kind:

@@ -217,6 +217,8 @@ def open_box(name, x0, x1, y0, y1, z0, z1, wall, floor, color: Color = "main") -
     lo, hi = _box_args(x0, x1, y0, y1, z0, z1)
     (ax, ay, az), (bx, by, bz) = lo, hi
     ix0, iy0, ix1, iy1, iz = ax + wall, ay + wall, bx - wall, by - wall, az + floor
+    if ix1 - ix0 <= 1e-6 or iy1 - iy0 <= 1e-6 or bz - iz <= 1e-6:
+        raise ValueError(f"open box {lo}..{hi} has no cavity with wall {wall} and floor {floor}")
     outer = [(ax, ay, az), (bx, ay, az), (bx, by, az), (ax, by, az),
              (ax, ay, bz), (bx, ay, bz), (bx, by, bz), (ax, by, bz)]
     inner = [(ix0, iy0, iz), (ix1, iy0, iz), (ix1, iy1, iz), (ix0, iy1, iz),

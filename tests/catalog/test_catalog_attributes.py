@@ -130,3 +130,13 @@ def test_load_catalog_warns_once_about_asset_folders():
     quiet = Sink()
     load_catalog((), [], quiet)
     assert not quiet.items
+
+
+@pytest.mark.parametrize("name", ["truck", "van", "monitor", "television", "laptop", "fence", "jar", "tray",
+                                  "oldtimer", "sandbox"])
+@pytest.mark.parametrize("dims", [(0.02, 0.02, 0.02), (3.0, 3.0, 3.0), (0.1, 2.0, 0.05)])
+def test_odd_dimensions_still_give_exact_sound_meshes(catalog, name, dims):
+    model, sink = _model(catalog, name, dimensions=dims)
+    assert np.allclose(_size(model), dims, atol=1e-6) and not sink.items
+    assert all(p.mesh.is_watertight and p.mesh.volume > 0 for p in model.parts)
+    assert all(c.is_convex for c in model.collision) and model.mass > 0
