@@ -225,10 +225,8 @@ def shelving(w, d, h, kind, shelves=5, side=0.02, back=True, books=False):
 def rack(w, d, h, kind, shelves=4):
     post = 0.03
     out = legs("posts", -w / 2, w / 2, -d / 2, d / 2, 0, h, post, color="dark metal", round_=True)
-    step = (h - 0.02) / (shelves - 1)
-    for i in range(shelves):
-        z = min(0.08 + i * step, h - 0.02) if i else 0.08
-        z = h - 0.02 if i == shelves - 1 else z
+    for i in range(shelves):  # the bottom shelf 8 cm up, the top one flush with the posts
+        z = 0.08 + i * (h - 0.1) / (shelves - 1)
         out.append(box("shelves", -w / 2 + 0.005, w / 2 - 0.005, -d / 2 + 0.005, d / 2 - 0.005, z, z + 0.02))
     return out
 

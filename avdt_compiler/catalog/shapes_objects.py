@@ -39,9 +39,11 @@ def bowl_like(w, d, h, kind, profile=((0.6, 0), (1, 1)), wall=0.07, sectors=8, h
     x1 = w / 2 - hw
     out = [vessel("body", x0, x1, -d / 2, d / 2, 0, h, profile=profile, wall=wall, floor=kind.inner_floor,
                   sectors=sectors)]
-    if handle == "side":
-        out.append(box("handle", x1 - 0.004, w / 2, -0.006, 0.006, h * 0.25, h * 0.8, collide=False))
-        out.append(box("handle", x1 - 0.004, w / 2 - 0.012, -0.006, 0.006, h * 0.35, h * 0.7, collide=False))
+    if handle == "side":  # a bracket: two arms from the wall and a grip
+        bar = min(0.01, hw * 0.3)
+        for z0, z1 in ((h * 0.22, h * 0.22 + bar), (h * 0.8 - bar, h * 0.8)):
+            out.append(box("handle", x1 - 0.004, w / 2, -0.006, 0.006, z0, z1, collide=False))
+        out.append(box("handle", w / 2 - bar, w / 2, -0.006, 0.006, h * 0.22, h * 0.8, collide=False))
     elif handle == "two":
         for a, b in ((-w / 2, x0 + 0.01), (x1 - 0.01, w / 2)):
             out.append(box("handles", a, b, -d * 0.1, d * 0.1, h * 0.78, h * 0.86, color="dark metal"))
@@ -181,13 +183,17 @@ def speaker(w, d, h, kind, drivers=((0.8, 0.12),), grille=False, knobs=0):
 
 
 def appliance(w, d, h, kind, face="panel", top=None):
-    """Boxy devices: printers, scanners, microwaves, towers, routers; a detail on the front or top."""
+    """Boxy devices: printers, scanners, microwaves, towers, cameras; a front detail (panel, window,
+    slot, lens) and optionally a paper tray or a lid on top."""
     out = [box("body", -w / 2, w / 2, -d / 2 + 0.005, d / 2, 0, h * (0.8 if top == "tray" else 1.0))]
     if face == "window":
         out.append(box("window", -w / 2 + 0.03, w * 0.15, -d / 2, -d / 2 + 0.005, h * 0.15, h * 0.85,
                        color="screen", collide=False))
     elif face == "slot":
         out.append(box("slot", -w * 0.35, w * 0.35, -d / 2, -d / 2 + 0.005, h * 0.45, h * 0.55,
+                       color="charcoal", collide=False))
+    elif face == "lens":
+        out.append(cyl("lens", -w * 0.15, w * 0.15, -d / 2, -d / 2 + 0.005, h * 0.2, h * 0.8, axis="y",
                        color="charcoal", collide=False))
     else:
         out.append(box("panel", w * 0.1, w / 2 - 0.02, -d / 2, -d / 2 + 0.005, h * 0.6, h * 0.9,
@@ -198,9 +204,6 @@ def appliance(w, d, h, kind, face="panel", top=None):
     elif top == "lid":
         out[0] = box("body", -w / 2, w / 2, -d / 2 + 0.005, d / 2, 0, h * 0.8)
         out.append(box("lid", -w / 2, w / 2, -d / 2 + 0.005, d / 2, h * 0.8, h, color="charcoal"))
-    elif top == "lens":
-        out[-1] = cyl("lens", -w * 0.15, w * 0.15, -d / 2, -d / 2 + 0.005, h * 0.2, h * 0.8, axis="y",
-                      color="charcoal", collide=False)
     return out
 
 
@@ -247,7 +250,7 @@ def pendant(w, d, h, kind, shade=0.4):
 def clock(w, d, h, kind, stand=True):
     foot = 0.03 if stand else 0.0
     return [*([box("foot", -w * 0.3, w * 0.3, -d / 2, d / 2, 0, foot, color="dark wood")] if stand else []),
-            cyl("case", -w / 2, w / 2, -d / 2 + 0.005, d / 2 - (0.0 if not stand else d * 0.2), foot, h, axis="y"),
+            cyl("case", -w / 2, w / 2, -d / 2 + 0.005, d / 2 - (d * 0.2 if stand else 0.0), foot, h, axis="y"),
             cyl("face", -w * 0.42, w * 0.42, -d / 2, -d / 2 + 0.005, foot + (h - foot) * 0.08,
                 h - (h - foot) * 0.08, axis="y", color="white", collide=False),
             box("hands", -0.004, 0.004, -d / 2 - 0.0, -d / 2 + 0.004, (foot + h) / 2, (foot + h) / 2 + (h - foot) * 0.3,
@@ -271,7 +274,7 @@ def globe(w, d, h, kind):
             sphere("globe", -w / 2, w / 2, -d / 2, d / 2, h * 0.15, h, color="main")]
 
 
-def guitar(w, d, h, kind, amp_head=False):
+def guitar(w, d, h, kind):
     """An acoustic guitar standing on its bottom, top facing −Y."""
     return [cyl("lower bout", -w / 2, w / 2, -d / 2, d / 2, 0, w, axis="y"),
             cyl("upper bout", -w * 0.38, w * 0.38, -d / 2, d / 2, w * 0.62, w * 0.62 + w * 0.76, axis="y"),
