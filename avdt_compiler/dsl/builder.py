@@ -24,8 +24,11 @@ SEED_LIMIT = 2**64
 def parse(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     """The IR of everything readable in `source`; syntax errors go to `sink`, never raised."""
     builder = _Builder(sink, registry)
+    lines = source.text.split("\n")
+    if lines[-1] == "":  # what follows the last newline is not a (blank) line
+        lines.pop()
     offset = 0
-    for line in source.text.split("\n"):
+    for line in lines:
         builder.line(line, offset)
         offset += len(line) + 1
     return builder.finish()

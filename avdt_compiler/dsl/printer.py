@@ -8,6 +8,8 @@ attributes, relations, two spaces and `# comment`. Blocks are the runs of object
 
 from __future__ import annotations
 
+import re
+
 from ..ir import Attributes, Relation, SceneIR, SceneObject, Settings
 from . import values
 
@@ -30,6 +32,10 @@ def format(ir: SceneIR) -> str:  # noqa: A001 - the stage's verb, as in the pipe
 
 
 def _comment(text: str) -> str:
+    # A comment is one line; an IR from elsewhere (an English sentence that wrapped) may hold a
+    # line break, which must not end the comment and leave the rest as a broken declaration.
+    if "\n" in text:
+        text = re.sub(r"\r?\n", " ", text).rstrip()
     return "# " + text if text else "#"
 
 

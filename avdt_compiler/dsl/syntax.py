@@ -59,8 +59,12 @@ def parse_line(line: str):
         raise explain(exc, line) from None
 
 
-def terminals() -> set[str]:
-    return {t.name for t in _parser().terminals}
+def keywords() -> set[str]:
+    """The words the grammar reserves (kept equal to relations.RESERVED by a test)."""
+    from lark.lexer import PatternStr
+
+    return {t.pattern.value for t in _parser().terminals
+            if isinstance(t.pattern, PatternStr) and t.pattern.value.isalpha()}
 
 
 # ── error messages ────────────────────────────────────────────────────────────────────────────

@@ -112,3 +112,22 @@ def test_numbers_print_without_float_noise():
     line = format_scene(ir)
     assert line == "a  dims 1m 2.5m 1e+16m  at 0.30000000000000004m 1e-07m 0  yaw 1e+300deg\n"
     assert parse_clean(line) == ir
+
+
+def test_a_comment_with_a_line_break_stays_one_comment():
+    ir = SceneIR(objects=[SceneObject(id="table", noun="table", comment="A table is\nstanding here.\r\n",
+                                      comments_before=["two\nlines  "])])
+    assert format_scene(ir) == "# two lines\ntable  # A table is standing here.\n"
+
+
+@pytest.mark.parametrize("ir", [SceneIR(footer=[""]), SceneIR(header=["a"]), SceneIR(header=["a"], footer=["b"]),
+                                SceneIR(footer=["b"]), SceneIR()])
+def test_scenes_without_objects_round_trip(ir):
+    assert parse_clean(format_scene(ir)) == ir
+
+
+def test_grammar_keywords_are_the_reserved_words_relations_may_not_take():
+    from avdt_compiler.dsl.syntax import keywords
+    from avdt_compiler.relations import RESERVED
+
+    assert keywords() == set(RESERVED)
