@@ -1,5 +1,6 @@
 """The scene language docs stay true: their examples check clean and the vocabulary matches the registry."""
 
+import os
 import re
 from pathlib import Path
 
@@ -28,16 +29,30 @@ def test_the_first_example_is_canonical():
     assert format_scene(parse(Source("x", block), Sink(), REGISTRY)) == block
 
 
+def relations_table() -> str:
+    """The vocabulary table of docs/relations.md, from the standard library in the registry."""
+    rows = ["| relation | supporters | English phrases | meaning |", "|---|---|---|---|"]
+    for spec in sorted(REGISTRY, key=lambda s: STDLIB_ORDER.index(s.name) if s.name in STDLIB_ORDER else 99):
+        if spec.module.startswith("stdlib_relations"):
+            rows.append(f"| `{spec.name}` | {spec.arity} | {', '.join(spec.phrases)} | {spec.doc} |")
+    return "\n".join(rows)
+
+
+STDLIB_ORDER = ["on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside", "around",
+                "between"]
+TABLE_RE = re.compile(r"(<!-- generated from the registry[^\n]*-->\n)(.*?)(\n<!-- end of generated table -->)", re.S)
+
+
 def test_relations_doc_lists_every_registered_relation_with_its_phrases():
-    rows = {m.group(1): m.group(0) for m in re.finditer(r"^\| `(\w+)` \|.*$", (DOCS / "relations.md").read_text(), re.M)}
-    for spec in REGISTRY:
-        if not spec.module.startswith("stdlib_relations"):
-            continue
-        assert spec.name in rows, f"docs/relations.md has no table row for '{spec.name}'"
-        cells = [c.strip() for c in rows[spec.name].split("|")]
-        assert cells[2] == str(spec.arity), f"docs/relations.md: wrong arity for '{spec.name}'"
-        listed = {p.strip() for p in cells[3].split(",")}
-        assert listed == set(spec.phrases), f"docs/relations.md: phrases of '{spec.name}' differ from the registry"
+    path = DOCS / "relations.md"
+    text = path.read_text(encoding="utf-8")
+    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
+        text = TABLE_RE.sub(lambda m: m.group(1) + relations_table() + m.group(3), text)
+        path.write_text(text, encoding="utf-8")
+    m = TABLE_RE.search(text)
+    assert m, "docs/relations.md lost its generated-table markers"
+    assert m.group(2) == relations_table(), ("the relation registry changed: regenerate the table with "
+                                             "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py")
 
 
 def test_language_doc_names_every_keyword():
