@@ -15,7 +15,7 @@ from pathlib import Path
 from . import __version__
 from .diagnostics import CompileError, Sink, Source, render, to_json
 
-SUBCOMMANDS = ("fmt", "check", "schema", "kinds", "view")
+SUBCOMMANDS = ("fmt", "check", "schema", "kinds", "view", "batch")
 GENERATED_MARK = "# avdtc-generated sha256:"
 
 
@@ -354,7 +354,14 @@ def cmd_view(argv: list[str]) -> int:
     return view_command(args)
 
 
-COMMANDS = {"fmt": cmd_fmt, "check": cmd_check, "schema": cmd_schema, "kinds": cmd_kinds, "view": cmd_view}
+def cmd_batch(argv: list[str]) -> int:
+    from .batch.cli import batch_command
+
+    return batch_command(argv)
+
+
+COMMANDS = {"fmt": cmd_fmt, "check": cmd_check, "schema": cmd_schema, "kinds": cmd_kinds, "view": cmd_view,
+            "batch": cmd_batch}
 
 
 def main(argv: list[str] | None = None) -> int:
