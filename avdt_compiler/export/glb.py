@@ -18,7 +18,6 @@ Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0, 0.0],
                          [0.0, 0.0, 1.0, 0.0],
                          [0.0, -1.0, 0.0, 0.0],
                          [0.0, 0.0, 0.0, 1.0]])
-SMOOTH_ANGLE = np.radians(35.0)  # edges sharper than this stay sharp (box corners), others smooth
 
 
 def _material(color, name: str):
@@ -29,14 +28,26 @@ def _material(color, name: str):
 
 
 def _shaded(mesh, color, name: str):
-    """A copy split at sharp edges (flat box faces, smooth spheres) with one PBR material."""
+    """A copy with crease normals — flat box faces, smooth spheres; the USD writer's corner normals,
+    so both outputs shade alike — and one PBR material. Corners that share a position and a normal
+    are merged again (trimesh's smooth_shade did the same at ~30 ms a mesh, most of the export)."""
     import trimesh
 
-    try:
-        out = trimesh.graph.smooth_shade(mesh, angle=SMOOTH_ANGLE)
-    except Exception:  # a degenerate piece: export it as it is
-        out = mesh.copy()
-    out = trimesh.Trimesh(vertices=out.vertices, faces=out.faces, vertex_normals=out.vertex_normals, process=False)
+    from .usd_geometry import corner_normals
+
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    if len(faces) == 0:
+        out = trimesh.Trimesh(vertices=np.asarray(mesh.vertices), faces=faces, process=False)
+    else:
+        points = np.asarray(mesh.vertices, dtype=np.float64)[faces.ravel()]
+        normals = np.asarray(corner_normals(mesh), dtype=np.float64)
+        keys = np.hstack([np.round(points, 7), np.round(normals, 4)])
+        _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+        order = np.argsort(first)  # keep vertices in first-use order: stable, readable files
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        out = trimesh.Trimesh(vertices=points[first[order]], faces=rank[inverse.ravel()].reshape(-1, 3),
+                              vertex_normals=normals[first[order]], process=False)
     out.visual = trimesh.visual.TextureVisuals(material=_material(color, name))
     return out
 

@@ -122,7 +122,7 @@ class _Builder:
             shapes = [classify(m, self.shapes) for m in meshes]
             density = placed.model.mass / max(sum(s.volume for s in shapes), 1e-9)
             pieces = [(m, s, density) for m, s in zip(meshes, shapes)]
-            self.models[key] = (placed.model, pieces, standing_inertial(meshes, placed.model.mass))
+            self.models[key] = (placed.model, pieces, standing_inertial(meshes, shapes, placed.model.mass))
         return self.models[key][1], self.models[key][2]
 
     def _collision_geom(self, body, name: str, mesh, shape: Shape, placed: Placed, density: float) -> None:

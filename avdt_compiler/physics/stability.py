@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-FOOT_BAND = 0.01  # m: collision vertices this close to the lowest one touch the ground
+FOOT_BAND = 0.01  # m, and at most 2 % of the height: vertices this close to the lowest one touch the ground
 INSET = 0.15  # the centre of mass must lie inside the footprint shrunk by this fraction
 MIN_FOOT_AREA = 1e-6  # m²: smaller footprints are points or lines (rounded bottoms)
 
@@ -29,29 +29,49 @@ class Inertial:
     inertia: tuple[float, float, float]
 
 
-def even_com(pieces) -> np.ndarray:
-    """Centre of mass of convex pieces of equal density."""
-    vols = np.array([max(abs(float(p.volume)), 1e-12) for p in pieces])
-    centres = np.array([p.center_mass if p.is_watertight else p.bounds.mean(axis=0) for p in pieces])
+def even_com(shapes) -> np.ndarray:
+    """Centre of mass of convex pieces (`shapes.Shape`) of equal density."""
+    vols = np.array([max(s.volume, 1e-12) for s in shapes])
+    centres = np.array([s.centroid for s in shapes], dtype=np.float64)
     return (centres * vols[:, None]).sum(axis=0) / vols.sum()
 
 
 def footprint(pieces) -> np.ndarray | None:
     """XY corners (counter-clockwise) of the convex footprint the model stands on, or None when it
     touches the ground in a point or a line."""
-    from scipy.spatial import ConvexHull, QhullError
-
     verts = np.vstack([np.asarray(p.vertices, dtype=np.float64) for p in pieces])
-    low = verts[verts[:, 2] <= verts[:, 2].min() + FOOT_BAND][:, :2]
+    z0, z1 = verts[:, 2].min(), verts[:, 2].max()
+    low = verts[verts[:, 2] <= z0 + min(FOOT_BAND, 0.02 * (z1 - z0))][:, :2]
     if len(low) < 3:
         return None
-    try:
-        hull = ConvexHull(low)
-    except QhullError:  # collinear points: a line
+    hull = _hull_2d(np.unique(np.round(low, 9), axis=0))
+    if len(hull) < 3 or _area(hull) < MIN_FOOT_AREA:
         return None
-    if hull.volume < MIN_FOOT_AREA:  # in 2-D, qhull's "volume" is the area
-        return None
-    return low[hull.vertices]
+    return hull
+
+
+def _hull_2d(points: np.ndarray) -> np.ndarray:
+    """Andrew's monotone chain on sorted unique points (a few dozen: cheaper than scipy's qhull,
+    whose call overhead was most of this module's time)."""
+    pts = [tuple(p) for p in points]  # np.unique sorted them by x, then y
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and cross(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(pts) + half(reversed(pts)))
+
+
+def _area(poly: np.ndarray) -> float:
+    x, y = poly[:, 0], poly[:, 1]
+    return float(abs(x @ np.roll(y, -1) - y @ np.roll(x, -1)) / 2.0)
 
 
 def _inside(poly: np.ndarray, point: np.ndarray) -> bool:
@@ -61,12 +81,12 @@ def _inside(poly: np.ndarray, point: np.ndarray) -> bool:
     return bool((edges[:, 0] * rel[:, 1] - edges[:, 1] * rel[:, 0] >= 0).all())
 
 
-def standing_inertial(pieces, mass: float) -> Inertial | None:
+def standing_inertial(pieces, shapes, mass: float) -> Inertial | None:
     """An explicit inertial with the centre of mass over the footprint, or None when the even
-    spread already stands (the common case)."""
+    spread already stands (the common case). `shapes` are the pieces' `shapes.classify` results."""
     if not pieces or mass <= 0:
         return None
-    com = even_com(pieces)
+    com = even_com(shapes)
     foot = footprint(pieces)
     if foot is None:
         return None

@@ -54,3 +54,11 @@ def test_body_names_are_sanitised_and_unique():
     names = body_names(["apple#1", "apple#2", "apple_2#1", "coffee table#1", "world#1", "ground"])
     assert names["apple#2"] == "apple_2" and names["coffee table#1"] == "coffee_table_1"
     assert len(set(names.values())) == len(names) and "ground" not in names.values()
+
+
+def test_mesh_pieces_carry_their_volume_and_centre_of_mass():
+    cone = trimesh.creation.cone(radius=0.2, height=0.5, sections=32)
+    cone.apply_translation((0.1, -0.2, 0.3))
+    s = classify(cone)
+    assert s.kind == "mesh"
+    assert abs(s.volume - cone.volume) < 1e-9 and np.allclose(s.centroid, cone.center_mass, atol=1e-9)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import trimesh
 
 from avdt_compiler.catalog.model import Kind, ObjectModel, Part
@@ -11,6 +12,7 @@ from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Settings
 from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics.settler import settle_mujoco
+from avdt_compiler.physics.shapes import classify
 from avdt_compiler.physics.stability import standing_inertial
 from avdt_compiler.physics.testing import apple_model, instance, place, table_model
 
@@ -31,13 +33,18 @@ def desk_lamp() -> ObjectModel:
                        (base, arm, post), kind.color, "metal", 0.6, 1.2)
 
 
+def standing(model):
+    pieces = list(model.collision)
+    return standing_inertial(pieces, [classify(p) for p in pieces], model.mass)
+
+
 def tilt_deg(q) -> float:
     return math.degrees(2 * math.acos(min(1.0, math.sqrt(q[0] ** 2 + q[3] ** 2))))
 
 
 def test_an_overhanging_model_gets_its_centre_of_mass_over_its_foot_and_stands():
     lamp = desk_lamp()
-    inertial = standing_inertial(list(lamp.collision), lamp.mass)
+    inertial = standing(lamp)
     assert inertial is not None and abs(inertial.com[1] - 0.15) < 0.01 and inertial.mass == lamp.mass
     out = settle_mujoco(Layout([place(instance("lamp"), lamp, 0, 0, 0.005)], Settings(), 0), Sink())
     assert tilt_deg(out.placed[0].rotation) < 2.0
@@ -45,6 +52,17 @@ def test_an_overhanging_model_gets_its_centre_of_mass_over_its_foot_and_stands()
 
 def test_ordinary_and_rounded_models_keep_the_even_spread():
     table = table_model()
-    assert standing_inertial(list(table.collision), table.mass) is None  # stands on four legs
+    assert standing(table) is None  # stands on four legs
     apple = apple_model()
-    assert standing_inertial(list(apple.collision), apple.mass) is None  # a point of contact
+    assert standing(apple) is None  # a point of contact
+
+
+def test_footprint_is_the_convex_hull_of_the_lowest_points():
+    from avdt_compiler.physics.stability import footprint
+
+    legs = table_model().collision
+    foot = footprint(list(legs))
+    assert len(foot) == 4 and abs(abs(foot[:, 0]).max() - 0.575) < 1e-9  # the four outer leg corners
+    xs, ys = foot[:, 0], foot[:, 1]
+    assert (xs @ np.roll(ys, -1) - ys @ np.roll(xs, -1)) > 0  # counter-clockwise
+    assert footprint(list(apple_model().collision)) is None
