@@ -8,7 +8,6 @@ the files done so far are recorded.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
@@ -52,13 +51,6 @@ def parse_formats(text: str) -> tuple[str, ...]:
         raise UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
                          f"choose from {', '.join(ALL_FORMATS)}")
     return tuple(dict.fromkeys(formats))
-
-
-def available_cpus() -> int:
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        return os.cpu_count() or 1
 
 
 def batch_command(argv: list[str]) -> int:
@@ -124,7 +116,7 @@ def _executor(args, settings, inputs):
             return RayExecutor(settings, args.address, args.jobs)
         except RayUnavailable as exc:  # not installed: a usage problem the user fixes with pip
             raise UsageError(str(exc)) from None
-    from .local import LocalExecutor
+    from .local import LocalExecutor, available_cpus
 
     return LocalExecutor(settings, args.jobs or available_cpus(), warm_nlp)
 

@@ -11,6 +11,7 @@ its worker again is recorded as crashed and all the others get their real result
 from __future__ import annotations
 
 import multiprocessing
+import os
 import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -43,8 +44,9 @@ class LocalExecutor:
         self._close()
 
     def _new_pool(self, workers: int) -> ProcessPoolExecutor:
+        threads = max(1, available_cpus() // workers)
         return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method()),
-                                   initializer=init_worker, initargs=(self.settings, self.warm_nlp))
+                                   initializer=init_worker, initargs=(self.settings, self.warm_nlp, threads))
 
     def start(self, files: int | None = None) -> None:
         """Start the workers (no more than there are files) and wait for their initializers, so
@@ -120,6 +122,13 @@ class LocalExecutor:
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
+
+
+def available_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def _take(it: Iterator[Job], n: int) -> list[Job]:

@@ -52,7 +52,10 @@ class RayExecutor:
 
     def start(self, files: int | None = None) -> None:
         t0 = time.perf_counter()
-        if not self.ray.is_initialized():
+        if self.address and (why := unreachable(self.address)):
+            raise RayUnavailable(f"cannot reach the Ray cluster at {self.address}: {why} "
+                                 "(is `ray start --head` running there, and is the port open?)")
+        if not self.ray.is_initialized():  # else this process is already a Ray driver: use its cluster
             self._init()
             self._owned = True
         self._check_workers()
@@ -106,6 +109,22 @@ class RayExecutor:
             return self.ray.get(ref)
         except self.ray.exceptions.RayError as exc:  # worker crashed, node lost, object lost
             return failed(job, f"the Ray task failed: {type(exc).__name__}: {_gist(exc)}", tb=str(exc))
+
+
+def unreachable(address: str) -> str:
+    """Why nothing answers at HOST:PORT, or '' (also for 'auto' and ray:// addresses, left to Ray).
+
+    Ray itself keeps retrying a dead address for minutes; one TCP connection tells in seconds."""
+    import socket
+
+    host, _, port = address.rpartition(":")
+    if "://" in address or not host or not port.isdigit():
+        return ""
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=5).close()
+    except OSError as exc:
+        return exc.strerror or str(exc) or type(exc).__name__
+    return ""
 
 
 def _gist(exc: Exception) -> str:

@@ -72,11 +72,20 @@ def _context(options: Options):
     return _CONTEXT
 
 
-def init_worker(settings: Settings, warm_nlp: bool) -> None:
-    """Process-pool initializer: ignore Ctrl-C (the driver handles it), build the Context, warm up."""
+# Native thread pools (OpenBLAS under numpy and spaCy, OpenMP, USD's work pool) size themselves
+# to every CPU; with several workers that oversubscribes the machine, so each worker gets its share.
+THREAD_LIMITS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "PXR_WORK_THREAD_LIMIT")
+
+
+def init_worker(settings: Settings, warm_nlp: bool, threads: int) -> None:
+    """Process-pool initializer: ignore Ctrl-C (the driver handles it), cap native threads (read by
+    those libraries when they load, which is after this), build the Context, warm up."""
+    import os
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    for name in THREAD_LIMITS:
+        os.environ.setdefault(name, str(threads))  # a user's own setting wins
     warm_up(settings, "text" if warm_nlp else "scene")
 
 

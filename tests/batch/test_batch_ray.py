@@ -74,3 +74,14 @@ def test_a_ray_worker_that_dies_fails_only_its_own_file(ray_instance):
     assert results["f1"].status == "failed"
     assert "the Ray task failed: WorkerCrashedError: The worker died" in results["f1"].diagnostics
     assert [results[f].outputs["json"] for f in ("f0", "f2", "f3")] == [b"a", b"c", b"d"]
+
+
+def test_an_address_where_no_cluster_listens_fails_fast_and_clearly(tmp_path, capsys):
+    import socket
+
+    with socket.socket() as s:  # a port that was free a moment ago
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    scenes(tmp_path)
+    assert run(tmp_path, "in", "-o", "out", "--executor", "ray", "--address", f"127.0.0.1:{port}", *EMIT) == 1
+    assert f"cannot reach the Ray cluster at 127.0.0.1:{port}" in capsys.readouterr().err
