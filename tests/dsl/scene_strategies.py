@@ -24,23 +24,20 @@ _keywordish = st.sampled_from(sorted(KEYWORDS | set(RELATIONS) | {"x2", "x", "sc
 _word = st.one_of(_text, _keywordish)
 
 
-def _noun(id_: str):
-    return st.one_of(st.just(implicit_noun(id_)), _text.filter(lambda s: s.strip()), _keywordish)
-
-
-@st.composite
-def attributes(draw) -> Attributes:
-    maybe = lambda s: draw(st.one_of(st.none(), s))  # noqa: E731
-    return Attributes(color=maybe(_word), size=maybe(_word), material=maybe(_word), model=maybe(_word),
-                      dimensions=maybe(st.tuples(_positive, _positive, _positive)))
-
-
-@st.composite
-def settings(draw) -> Settings:
-    maybe = lambda s: draw(st.one_of(st.none(), s))  # noqa: E731
-    return Settings(name=maybe(st.one_of(_text, _keywordish, _ids)), seed=maybe(st.integers(0, 2**64 - 1)),
-                    distance=maybe(_positive), jitter=maybe(st.floats(min_value=0, allow_infinity=False)),
-                    ground=maybe(st.tuples(_positive, _positive)), assets=draw(st.lists(_text, max_size=2)))
+# Strategies are built once: hypothesis validates each new strategy object, which is costly per draw.
+_maybe_word = st.one_of(st.none(), _word)
+_maybe_dims = st.one_of(st.none(), st.tuples(_positive, _positive, _positive))
+_maybe_at = st.one_of(st.none(), st.tuples(_finite, _finite, _finite))
+_maybe_yaw = st.one_of(st.none(), _finite)
+_maybe_comment = st.one_of(st.none(), _comment)
+_written_noun = st.one_of(_text.filter(lambda s: s.strip()), _keywordish)
+_relation_lists = st.lists(st.sampled_from(sorted(RELATIONS)), max_size=3)
+_settings = st.builds(
+    Settings, name=st.one_of(st.none(), _text, _keywordish, _ids), seed=st.one_of(st.none(), st.integers(0, 2**64 - 1)),
+    distance=st.one_of(st.none(), _positive), jitter=st.one_of(st.none(), st.floats(min_value=0, allow_infinity=False)),
+    ground=st.one_of(st.none(), st.tuples(_positive, _positive)), assets=st.lists(_text, max_size=2))
+_attributes = st.builds(Attributes, color=_maybe_word, size=_maybe_word, material=_maybe_word, model=_maybe_word,
+                        dimensions=_maybe_dims)
 
 
 @st.composite
@@ -50,17 +47,16 @@ def scene_irs(draw, max_objects: int = 8) -> SceneIR:
     objects = []
     for id_ in ids:
         objects.append(SceneObject(
-            id=id_, noun=draw(_noun(id_)), count=draw(st.integers(1, MAX_COUNT)),
-            attributes=draw(attributes()),
-            at=draw(st.one_of(st.none(), st.tuples(_finite, _finite, _finite))),
-            yaw=draw(st.one_of(st.none(), _finite)),
-            comment=draw(st.one_of(st.none(), _comment)), comments_before=draw(_comments),
+            id=id_, noun=draw(_written_noun) if draw(st.booleans()) else implicit_noun(id_),
+            count=draw(st.integers(1, MAX_COUNT)), attributes=draw(_attributes), at=draw(_maybe_at),
+            yaw=draw(_maybe_yaw), comment=draw(_maybe_comment), comments_before=draw(_comments),
             blank_before=draw(st.booleans())))
     relations = []
     if ids:
+        pick = st.sampled_from(ids)
         for id_ in ids:
-            for name in draw(st.lists(st.sampled_from(sorted(RELATIONS)), max_size=3)):
-                supporters = draw(st.lists(st.sampled_from(ids), min_size=RELATIONS[name], max_size=RELATIONS[name]))
+            for name in draw(_relation_lists):
+                supporters = [draw(pick) for _ in range(RELATIONS[name])]
                 relations.append(Relation(dependent=id_, relation=name, supporters=supporters))
-    return SceneIR(settings=draw(settings()), objects=objects, relations=relations,
+    return SceneIR(settings=draw(_settings), objects=objects, relations=relations,
                    header=draw(_comments), footer=draw(_comments))

@@ -20,20 +20,28 @@ JUNK = ['"', "'", "#", ":", ",", "x", "x0", "\\", "\n", "\t", "\r", "\x00", "\x1
         "é", "°", "1e999", "-", ".", "_", "scene ", " on ", " between ", " color ", " dims 1 2", " at", "\ufffd"]
 
 
+# Built once: hypothesis validates every new strategy object, which would dominate the run.
+_ops = st.sampled_from(["insert", "delete", "replace", "bytes", "quote", "line"])
+_insert = st.one_of(st.sampled_from(JUNK), st.text(max_size=4))
+_lengths = st.integers(1, 8)
+_chars = st.characters()
+_bytes = st.binary(min_size=1, max_size=6)
+
+
 @st.composite
 def mutants(draw) -> str:
     text = draw(st.sampled_from(SEEDS))
     for _ in range(draw(st.integers(1, 6))):
         pos = draw(st.integers(0, len(text)))
-        op = draw(st.sampled_from(["insert", "delete", "replace", "bytes", "quote", "line"]))
+        op = draw(_ops)
         if op == "insert":
-            text = text[:pos] + draw(st.one_of(st.sampled_from(JUNK), st.text(max_size=4))) + text[pos:]
+            text = text[:pos] + draw(_insert) + text[pos:]
         elif op == "delete":
-            text = text[:pos] + text[pos + draw(st.integers(1, 8)):]
+            text = text[:pos] + text[pos + draw(_lengths):]
         elif op == "replace":
-            text = text[:pos] + draw(st.characters()) + text[pos + 1:]
+            text = text[:pos] + draw(_chars) + text[pos + 1:]
         elif op == "bytes":  # raw bytes, decoded as the CLI would after replacing what is not UTF-8
-            text = text[:pos] + draw(st.binary(min_size=1, max_size=6)).decode("utf-8", "replace") + text[pos:]
+            text = text[:pos] + draw(_bytes).decode("utf-8", "replace") + text[pos:]
         elif op == "quote":
             text = text[:pos] + '"' + text[pos:]
         else:  # duplicate or drop a whole line
