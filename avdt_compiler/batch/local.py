@@ -35,6 +35,7 @@ class LocalExecutor:
                  task: Callable[[Job, Settings], Result] = compile_job) -> None:
         self.settings, self.jobs, self.warm_nlp, self.task = settings, max(1, jobs), warm_nlp, task
         self.startup_seconds = 0.0
+        self.worker_pids: set[int] = set()  # of the workers that answered at start-up
         self._pool: ProcessPoolExecutor | None = None
 
     def __enter__(self) -> LocalExecutor:
@@ -56,7 +57,7 @@ class LocalExecutor:
         self._pool = self._new_pool(self.jobs)
         # the pool spawns a worker per submission while none is idle; a worker that is ready
         # first may answer several of these no-op tasks, so ask until every worker has answered
-        pids: set[int] = set()
+        pids = self.worker_pids
         try:
             while len(pids) < self.jobs and time.perf_counter() - t0 < 120:
                 pids |= {f.result() for f in [self._pool.submit(ready) for _ in range(self.jobs - len(pids))]}
@@ -74,6 +75,7 @@ class LocalExecutor:
         inflight: dict = {}
         while True:
             for job in _take(pending, window - len(inflight)):
+                self._pool = self._pool or self._new_pool(self.jobs)  # after a crash, only if work is left
                 inflight[self._pool.submit(self.task, job, self.settings)] = job
             if not inflight:
                 return
@@ -102,7 +104,6 @@ class LocalExecutor:
                 inflight.clear()
                 self._close()
                 yield from self._isolate(suspects)
-                self._pool = self._new_pool(self.jobs)
 
     def _isolate(self, suspects: list[Job]) -> Iterator[Result]:
         pool = None

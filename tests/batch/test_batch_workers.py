@@ -29,9 +29,12 @@ def test_a_worker_that_dies_fails_only_its_own_file():
 
 def test_start_up_brings_up_every_worker_before_work_starts():
     with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_helpers.echo_or_die) as ex:
-        ex.start()
-        assert ex.startup_seconds > 0
+        ex.start(files=5)
+        assert len(ex.worker_pids) == 2 and ex.startup_seconds > 0
         assert [r.status for r in ex.map([_job("a.scene", b"a")])] == ["ok"]
+    with LocalExecutor(SETTINGS, 4, warm_nlp=False, task=batch_helpers.echo_or_die) as ex:
+        ex.start(files=1)  # no more workers than files
+        assert len(ex.worker_pids) == 1
 
 
 def test_a_job_reports_undecodable_bytes_as_a_diagnostic_not_an_exception():
