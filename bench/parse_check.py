@@ -43,19 +43,20 @@ def time_parse_check(text: str, repeats: int = 3) -> tuple[float, float, int]:
     from avdt_compiler.relations import load_registry
 
     registry = load_registry()
-    parse_times, check_times = [], []
+    parse_times, check_times, cpu_times = [], [], []
     for _ in range(repeats):
         source = Source("bench.scene", text)
         sink = Sink(source)
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         ir = parse(source, sink, registry)
         t1 = time.perf_counter()
         check(ir, sink, registry)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         assert not sink.items, sink.items[:3]
         parse_times.append(t1 - t0)
         check_times.append(t2 - t1)
-    return min(parse_times), min(check_times), len(ir.objects)
+        cpu_times.append(c2 - c0)
+    return min(parse_times), min(check_times), min(cpu_times), len(ir.objects)
 
 
 def cold(cmd: list[str], runs: int = 5) -> float:
@@ -70,10 +71,11 @@ def cold(cmd: list[str], runs: int = 5) -> float:
 def main() -> int:
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
     text = generate(n)
-    t_parse, t_check, objects = time_parse_check(text)
+    t_parse, t_check, t_cpu, objects = time_parse_check(text)
     total = t_parse + t_check
+    # CPU time beside wall time: on a shared machine the wall clock also counts other processes.
     print(f"parse + check of {objects} objects ({len(text.splitlines())} lines, {len(text) / 1e6:.2f} MB): "
-          f"parse {t_parse:.3f} s, check {t_check:.3f} s, total {total:.3f} s "
+          f"parse {t_parse:.3f} s, check {t_check:.3f} s, total {total:.3f} s (CPU {t_cpu:.3f} s) "
           f"= {objects / total:,.0f} objects/s (target: under 2 s)")
     avdtc = Path(sys.executable).with_name("avdtc")
     t_bare = cold([sys.executable, "-c", "pass"])
