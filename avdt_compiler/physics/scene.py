@@ -65,14 +65,28 @@ def pose_matrix(position, rotation) -> np.ndarray:
 
 def collision_meshes(placed: Placed) -> list:
     """The model's convex pieces; a model without any gets its bounding box (never no collider)."""
-    if placed.model.collision:
-        return list(placed.model.collision)
+    pieces = [m for m in placed.model.collision if len(m.vertices)]
+    if pieces:
+        return pieces
     import trimesh
 
     w, d, h = (max(v, 1e-3) for v in placed.model.dims)
     box = trimesh.creation.box(extents=(w, d, h))
     box.apply_translation((0.0, 0.0, h / 2.0))
     return [box]
+
+
+def _renderable(verts: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
+    """Vertices MuJoCo accepts for a visual mesh: it wants four or more and some surface area. A
+    lone triangle gets its centroid as an unused fourth vertex; a mesh without area is dropped."""
+    if len(faces) == 0 or len(verts) == 0:
+        return None
+    tri = verts[faces]
+    if float(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()) < 1e-10:
+        return None
+    if len(verts) < 4:
+        verts = np.vstack([verts, verts.mean(axis=0)])
+    return verts
 
 
 class _Builder:
@@ -85,12 +99,20 @@ class _Builder:
         self.shapes: dict[str, Shape] = {}
         self.models: dict[int, tuple] = {}  # id(model) → (model kept alive, pieces)
 
-    def mesh_asset(self, mesh, role: str) -> str:
+    def mesh_asset(self, mesh, role: str) -> str | None:
+        """The name of the mesh asset for `mesh` (added once per content), or None for a visual
+        mesh MuJoCo refuses (no area)."""
         key = role + mesh_key(mesh)
         if key not in self.assets:
+            verts = np.asarray(mesh.vertices, dtype=np.float64)
+            faces = np.asarray(mesh.faces, dtype=np.int64)
+            if role == "vis":
+                verts = _renderable(verts, faces)
+            if verts is None:
+                self.assets[key] = None
+                return None
             name = f"{role}{len(self.assets)}"
-            asset = self.spec.add_mesh(name=name, uservert=np.asarray(mesh.vertices, dtype=np.float64).ravel().tolist(),
-                                       userface=np.asarray(mesh.faces, dtype=np.int64).ravel().tolist())
+            asset = self.spec.add_mesh(name=name, uservert=verts.ravel().tolist(), userface=faces.ravel().tolist())
             if role == "vis":  # open or non-convex surfaces: a shell inertia never fails on them
                 asset.inertia = self.mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
             self.assets[key] = name
@@ -108,8 +130,11 @@ class _Builder:
             self._collision_geom(body, f"{name}_c{i}", mesh, shape, placed, density)
         if self.visual:
             for i, part in enumerate(placed.model.parts):
+                asset = self.mesh_asset(part.mesh, "vis")
+                if asset is None:
+                    continue
                 g = body.add_geom(name=f"{name}_v{i}")
-                g.type, g.meshname = self.mujoco.mjtGeom.mjGEOM_MESH, self.mesh_asset(part.mesh, "vis")
+                g.type, g.meshname = self.mujoco.mjtGeom.mjGEOM_MESH, asset
                 g.contype, g.conaffinity, g.group, g.density = 0, 0, VISUAL_GROUP, 0.0
                 g.rgba = srgb(part.color) + [1.0]
 

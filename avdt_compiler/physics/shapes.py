@@ -12,6 +12,7 @@ _ORTHO_TOL = 1e-6  # |cos| between box edges
 _SPHERE_TOL = 0.02  # spread of vertex radii, relative to the mean radius
 _SPHERE_EXTENT = 0.95  # every half-extent of a sphere's box is about its radius
 _MIN_SPHERE_VERTS = 30  # fewer vertices: a polyhedron, keep it a mesh
+_MIN_THICKNESS = 1e-3  # m: a thinner collision piece is flat to qhull (a picture's canvas)
 
 
 @dataclass(frozen=True)
@@ -43,8 +44,12 @@ def classify(mesh, cache: dict[str, Shape] | None = None) -> Shape:
     verts = np.asarray(mesh.vertices, dtype=np.float64)
     shape = _as_box(verts) or _as_sphere(verts)
     if shape is None:
-        volume, centroid = convex_mass(verts, np.asarray(mesh.faces, dtype=np.int64))
-        shape = Shape("mesh", volume=volume, centroid=centroid, mesh_key=key)
+        faces = np.asarray(mesh.faces, dtype=np.int64)
+        if _flat(verts, faces):  # MuJoCo cannot hull coplanar or collinear points: a thin box
+            shape = _bounding_box(verts)
+        else:
+            volume, centroid = convex_mass(verts, faces)
+            shape = Shape("mesh", volume=volume, centroid=centroid, mesh_key=key)
     if cache is not None:
         cache[key] = shape
     return shape
@@ -67,6 +72,29 @@ def convex_mass(verts: np.ndarray, faces: np.ndarray) -> tuple[float, tuple[floa
         return fallback
     centres = tri.sum(axis=1) / 4.0 + inner
     return volume, _floats((centres * vols[:, None]).sum(axis=0) / volume)
+
+
+def _flat(verts: np.ndarray, faces: np.ndarray) -> bool:
+    """Coplanar or collinear within _MIN_THICKNESS: MuJoCo's qhull cannot hull it."""
+    if len(verts) < 4 or len(faces) < 4:
+        return True
+    centred = verts - verts.mean(axis=0)
+    return float(np.linalg.svd(centred, compute_uv=False)[-1]) < _MIN_THICKNESS  # spread along the thinnest axis
+
+
+def _bounding_box(verts: np.ndarray) -> Shape:
+    """The oriented box around a flat piece (principal axes), at least _MIN_THICKNESS thick: a
+    canvas becomes a thin slab, a wire a thin rod."""
+    mean = verts.mean(axis=0)
+    _, _, vt = np.linalg.svd(verts - mean)
+    axes = vt.T.copy()
+    if np.linalg.det(axes) < 0:
+        axes[:, 2] = -axes[:, 2]
+    local = (verts - mean) @ axes
+    lo, hi = local.min(axis=0), local.max(axis=0)
+    half = np.maximum((hi - lo) / 2.0, _MIN_THICKNESS / 2.0)
+    centre = mean + axes @ ((lo + hi) / 2.0)
+    return Shape("box", _floats(centre), _quat_of(axes), _floats(half), float(8 * half.prod()), _floats(centre))
 
 
 def _as_box(verts: np.ndarray) -> Shape | None:

@@ -68,3 +68,32 @@ def test_provenance_comment_and_stage_dressing(layout):
     assert xml.startswith("<!-- generator: avdtc test; seed: 0; settled: yes -->")
     assert '<camera name="front"' in xml and 'type="directional"' in xml and "<mesh " in xml
     assert export_mjcf(layout, PROVENANCE).decode("utf-8") == xml
+
+
+def test_meshes_mujoco_would_refuse_still_export():
+    """A lone-triangle visual part, a part without area and a flat collision piece (a canvas):
+    MuJoCo wants ≥ 4 vertices, some area, and volume for its hulls."""
+    import dataclasses
+
+    import trimesh
+
+    from avdt_compiler.catalog.model import Part
+    from avdt_compiler.ir import Settings
+    from avdt_compiler.layout.model import Layout
+    from avdt_compiler.physics.settler import settle_mujoco
+    from avdt_compiler.physics.testing import crate_model, instance, place
+
+    tri = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8]], faces=[[0, 1, 2]], process=False)
+    dot = trimesh.Trimesh(vertices=[[0, 0, 0]] * 3 + [[0, 0, 1e-9]], faces=[[0, 1, 2], [1, 2, 3]], process=False)
+    canvas = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]],
+                             faces=[[0, 1, 2], [0, 2, 3]], process=False)
+    crate = crate_model()
+    model = dataclasses.replace(crate, parts=crate.parts + (Part("tri", tri, (1, 0, 0)), Part("dot", dot, (0, 1, 0))),
+                                collision=crate.collision + (canvas,))
+    layout = Layout([place(instance("box"), model, 0, 0, 0)], Settings(), 0)
+    sink = Sink()
+    settle_mujoco(layout, sink)
+    assert not sink.items
+    mujoco = load_mujoco()
+    m = mujoco.MjModel.from_xml_string(export_mjcf(layout, PROVENANCE).decode("utf-8"))
+    assert (m.geom_group == VISUAL_GROUP).sum() == 2  # the body and the triangle; the dot has no area

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import trimesh
 
 from avdt_compiler.physics.scene import body_names, pose_matrix
@@ -62,3 +63,14 @@ def test_mesh_pieces_carry_their_volume_and_centre_of_mass():
     s = classify(cone)
     assert s.kind == "mesh"
     assert abs(s.volume - cone.volume) < 1e-9 and np.allclose(s.centroid, cone.center_mass, atol=1e-9)
+
+
+def test_flat_and_thin_pieces_become_thin_boxes_mujoco_can_use():
+    quad = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]],
+                           faces=[[0, 1, 2], [0, 2, 3]], process=False)  # a canvas in the XZ plane
+    s = classify(quad)
+    assert s.kind == "box" and np.allclose(sorted(s.size), (0.0005, 0.15, 0.15)) and np.allclose(s.pos, (0.15, 0, 0.65))
+    wire = trimesh.Trimesh(vertices=[[0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 1, 1]], faces=[[0, 1, 2], [0, 1, 3]],
+                           process=False)
+    rod = classify(wire)
+    assert rod.kind == "box" and max(rod.size) == pytest.approx(3**0.5 / 2) and min(rod.size) == pytest.approx(0.0005)
