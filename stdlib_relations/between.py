@@ -26,9 +26,11 @@ def place(ctx, item, edge, rng):
         normal = (-normal[0], -normal[1])
     levels = [lv for lv in ctx.levels(a.key, item) if lv.host is None or lv.host in _hosts(ctx, b.key)]
     for level in levels:
-        for i in range(30):
+        for i in range(40):
             t = t_mid if i == 0 else min(0.82, max(0.18, t_mid + rng.uniform(-0.15, 0.15)))
-            off = 0.0 if i == 0 else rng.uniform(-1.0, 1.0) * min(0.1 * length, 0.3)
+            # Near the segment first; later anywhere the predicate allows (half its length off it).
+            reach = min(0.1 * length, 0.3) if i < 15 else 0.45 * length
+            off = 0.0 if i == 0 else rng.uniform(-1.0, 1.0) * reach
             x = ca[0] + t * d[0] + off * normal[0]
             y = ca[1] + t * d[1] + off * normal[1]
             q = ctx.orient(item, facing_yaw((0.0, 0.0), normal) + ctx.jitter(rng))

@@ -4,7 +4,7 @@ other placed box (through the spatial grid)? Flat things and a container's conte
 
 from __future__ import annotations
 
-from .geometry import EPS
+from .geometry import EPS, boxes_meet
 from .support import surface_of
 
 FLAT_LEVEL = 0.01  # a rug lying at the level a candidate stands on is stood on, not collided with
@@ -124,6 +124,10 @@ class _Lazy:
         self.geom, self.cand, self._pieces = geom, cand, None
 
     def hit(self, others) -> bool:
+        box = (tuple(float(v) for v in self.cand.lo), tuple(float(v) for v in self.cand.hi))
+        near = [b for b in others if boxes_meet(box, b.box)]
+        if not near:
+            return False
         if self._pieces is None:
             self._pieces = [p.moved(self.cand.rot, self.cand.pos) for p in self.geom.pieces]
-        return any(a.hits_piece(b) for a in self._pieces for b in others)
+        return any(a.hits_piece(b) for a in self._pieces for b in near)

@@ -226,6 +226,11 @@ class PlaceContext:
 
         return make
 
+    def fits(self, item: Item, cand: Candidate) -> bool:
+        """Would the engine admit `cand` now (free, inside its support)? For hooks that plan
+        several dependents at once, like the around circle."""
+        return self._engine.checker.admit(item, cand) is not None
+
     def lift(self, key: str, dz: float, rests: bool) -> None:
         """Raise `key` and everything resting on it by `dz` (an `under` dependent is taller than
         the room under it); it is made static unless it can rest on what goes under it."""

@@ -240,8 +240,8 @@ class Engine:
     # --- bookkeeping --------------------------------------------------------------------------
     def _accept(self, item: Item, cand: Candidate) -> None:
         static = cand.static or item.instance.at is not None or item.instance.yaw is not None
-        if not item.edges and max(item.geom.size) >= BIG_ROOT:
-            static = True
+        if not item.edges and (max(item.geom.size) >= BIG_ROOT or item.kind.hangs):
+            static = True  # a house or a tree must not tip over; a wall shelf is fixed to its wall
         body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static)
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)

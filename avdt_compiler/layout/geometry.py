@@ -25,6 +25,9 @@ class Piece:
     lo: np.ndarray
     hi: np.ndarray
 
+    def __post_init__(self) -> None:
+        self.box = (tuple(float(v) for v in self.lo), tuple(float(v) for v in self.hi))  # fast reject
+
     def moved(self, rot: np.ndarray, pos: np.ndarray) -> "Piece":
         pts = self.points @ rot.T + pos
         normals = self.planes[:, :3] @ rot.T
@@ -47,11 +50,18 @@ class Piece:
     def hits_piece(self, other: "Piece", eps: float = EPS) -> bool:
         """Do two convex pieces interpenetrate by more than `eps`? Separating-axis test on the
         face normals of both (edge × edge axes left out: it may only err towards a hit)."""
-        if np.any(self.lo >= other.hi - eps) or np.any(other.lo >= self.hi - eps):
+        if not boxes_meet(self.box, other.box, eps):
             return False
         if np.any((other.points @ self.planes[:, :3].T + self.planes[:, 3]).min(axis=0) >= -eps):
             return False
         return not bool(np.any((self.points @ other.planes[:, :3].T + other.planes[:, 3]).min(axis=0) >= -eps))
+
+
+def boxes_meet(a, b, eps: float = EPS) -> bool:
+    """Do two (lo, hi) tuples of floats overlap by more than `eps` on every axis?"""
+    (a0, a1, a2), (b0, b1, b2) = a
+    (c0, c1, c2), (d0, d1, d2) = b
+    return a0 < d0 - eps and c0 < b0 - eps and a1 < d1 - eps and c1 < b1 - eps and a2 < d2 - eps and c2 < b2 - eps
 
 
 def _corners(lo, hi) -> np.ndarray:

@@ -108,26 +108,47 @@ def sides_in_order(ctx, item, sup_key: str, rng) -> list[tuple[int, int]]:
 
 
 def circle(ctx, item, edge, rng):
-    """Around: member i of n on a shared circle (random phase) around the supporter, facing it."""
+    """Around: member i of n on one circle around the supporter, facing it. The circle's phase and
+    radius are chosen once, for the first member, so that every member's slot is free."""
     sup = ctx.body(edge.supporters[0])
     members = ctx.group(edge)
     n, i = len(members), members.index(item.key)
+    levels = ctx.levels(sup.key, item)
     memo = ctx.memo.setdefault(("around", edge.supporters), {})
     if not memo:
-        sizes = [ctx.item(k).geom for k in members]
-        half = max(float(np.hypot(*g.size[:2])) / 2 for g in sizes)
-        dim = max(g.footprint() for g in sizes)
-        sbox = sup.box
-        r = math.hypot(sbox.size(0), sbox.size(1)) / 2 + half + 0.05
-        r += ctx.distance(dim, max(sbox.size(0), sbox.size(1)))
-        r = max(r, n * (dim + 0.05) / (2 * math.pi))
-        memo.update(phase=rng.uniform(0.0, 2 * math.pi), radius=r)
+        memo.update(_plan_circle(ctx, sup, members, levels[0], rng))
     centre = sup.centre[:2]
     step = 2 * math.pi / max(n, 1)
-    for level in ctx.levels(sup.key, item):
+    for level in levels:
         for t in range(SIDE_TRIES):
             a = memo["phase"] + i * step + (0.0 if t == 0 else rng.uniform(-0.3, 0.3) * step)
             rr = memo["radius"] * (1.0 + 0.04 * (t // 4))  # radii stay within the predicate's 25 %
             x, y = centre[0] + rr * math.cos(a), centre[1] + rr * math.sin(a)
             q = ctx.orient(item, facing_yaw((x, y), centre) + ctx.jitter(rng))
             yield ctx.pose(item, q, x, y, level.z, level, stack=True)
+
+
+def _plan_circle(ctx, sup, members, level, rng) -> dict:
+    geoms = [ctx.item(k).geom for k in members]
+    half = max(float(np.hypot(*g.size[:2])) / 2 for g in geoms)
+    dim = max(g.footprint() for g in geoms)
+    sbox = sup.box
+    r = math.hypot(sbox.size(0), sbox.size(1)) / 2 + half + 0.05  # clear of the box at any angle
+    r += ctx.distance(dim, max(sbox.size(0), sbox.size(1)))
+    r = max(r, len(members) * (dim + 0.05) / (2 * math.pi))  # room for all of them on the circle
+    phase0 = rng.uniform(0.0, 2 * math.pi)
+    step = 2 * math.pi / len(members)
+    centre = sup.centre[:2]
+    for grow in (1.0, 1.12, 1.3, 1.55, 1.85):
+        for k in range(8):
+            phase = phase0 + k * step / 8
+            if all(_slot_free(ctx, ctx.item(m), centre, r * grow, phase + j * step, level)
+                   for j, m in enumerate(members)):
+                return {"phase": phase, "radius": r * grow}
+    return {"phase": phase0, "radius": r}
+
+
+def _slot_free(ctx, item, centre, r, a, level) -> bool:
+    x, y = centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
+    q = ctx.orient(item, facing_yaw((x, y), centre))
+    return ctx.fits(item, ctx.pose(item, q, x, y, level.z, level, stack=True))
