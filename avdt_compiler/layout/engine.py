@@ -20,6 +20,7 @@ from ..diagnostics import Sink
 from ..relations import Registry
 from ..resolve.graph import SceneGraph
 from . import fallback
+from .roots import root_spot
 from .arrange import arrange, ground_size
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
@@ -156,39 +157,41 @@ class Engine:
         self._accept(item, chosen)
 
     def _search(self, item: Item, strict: bool) -> Candidate | None:
-        """Tiers: everything holds with room for its own dependents; everything holds; the
-        proposing relation holds; admissible at all. Lower tiers warn."""
-        best: list[tuple[Candidate, object] | None] = [None, None, None]
+        """The first candidate where every relation holds and its own side-dependents keep room;
+        else the first where everything holds; else (with a warning naming a relation that does
+        not hold) the one satisfying most relations, support relations (on, in, …) first: a lamp
+        that cannot be both on the stool and level with the sofa stands on the stool."""
+        fallback_all: Candidate | None = None
+        partial: tuple[tuple[int, int], Candidate, object] | None = None
         for rounds in (False, True):
             for gen in item.edges:
                 spec = self.registry.get(gen.relation)
                 if spec is None or spec.place is None:
                     continue
                 for cand in islice(spec.place(self.ctx, item, gen, self.rng), MAX_CANDIDATES):
+                    if strict and cand.fit != "full":
+                        continue  # an implied support holds only when the root fits on it whole
                     cand = self.checker.admit(item, cand, siblings_ok=rounds)
                     if cand is None:
                         continue
                     held = [self._holds(e, cand) for e in item.edges]
-                    own = held[item.edges.index(gen)]
                     if all(held):
                         if self._room_ok(item, cand):
                             return cand
-                        best[0] = best[0] or (cand, None)
-                    elif own and best[1] is None:
-                        best[1] = (cand, next(e for e, h in zip(item.edges, held) if not h))
-                    elif not own and best[2] is None:
-                        best[2] = (cand, gen)
-            if best[0] is not None or best[1] is not None or not (item.slender and _in_container(item)):
+                        fallback_all = fallback_all or cand
+                    elif fallback_all is None:
+                        score = (sum(h for e, h in zip(item.edges, held) if _is_support(self.registry, e)), sum(held))
+                        if partial is None or score > partial[0]:
+                            partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
+            if fallback_all is not None or partial is not None or not (item.slender and _in_container(item)):
                 break  # a second round lets slender things share a container (flowers in a vase)
-        if best[0] is not None:
-            return best[0][0]
+        if fallback_all is not None:
+            return fallback_all
         if strict:
             return None
-        for tier, code in ((1, "relation-unmet"), (2, "relation-unmet")):
-            if best[tier] is not None:
-                cand, edge = best[tier]
-                self.warnings.add(code, edge, item.key)
-                return cand
+        if partial is not None:
+            self.warnings.add("relation-unmet", partial[2], item.key)
+            return partial[1]
         if not any(self.registry.get(e.relation) and self.registry.get(e.relation).place for e in item.edges):
             return self._search_root_like(item)
         return None
@@ -223,7 +226,7 @@ class Engine:
         return True
 
     def _place_root(self, item: Item) -> None:
-        self._accept(item, fallback.root_spot(self, item))
+        self._accept(item, root_spot(self, item))
 
     def _pin(self, item: Item) -> None:
         inst = item.instance
@@ -298,6 +301,11 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
     return items
+
+
+def _is_support(registry, edge) -> bool:
+    spec = registry.get(edge.relation)
+    return spec is not None and spec.support
 
 
 def _in_container(item: Item) -> bool:

@@ -18,6 +18,7 @@ class Plan:
     needs: dict[str, list[tuple[int | None, int, float]]] = field(default_factory=dict)
     reach: dict[str, float] = field(default_factory=dict)
     priority: dict[str, int] = field(default_factory=dict)
+    max_reach: float = 0.0  # the largest reach of any instance
 
 
 def plan(graph, items, registry) -> Plan:
@@ -25,10 +26,11 @@ def plan(graph, items, registry) -> Plan:
     edges_of: dict[str, list[Edge]] = {}
     for e in graph.edges:
         edges_of.setdefault(e.dependent, []).append(e)
-    out.implied = _implied(graph, edges_of, registry)
+    out.implied = _implied(graph, edges_of, registry, items)
     out.priority = {k: _priority(edges_of.get(k) or ([out.implied[k]] if k in out.implied else []), registry)
                     for k in graph.instances}
     out.needs, out.reach = _room(graph, items, registry)
+    out.max_reach = max(out.reach.values(), default=0.0)
     return out
 
 
@@ -37,8 +39,9 @@ def is_side(relation: str, registry) -> bool:
     return spec is not None and not spec.support
 
 
-def _implied(graph, edges_of, registry) -> dict[str, Edge]:
-    """"A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too."""
+def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
+    """"A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too (when
+    its footprint is smaller than the desk's: a sofa does not go onto a stool)."""
     implied: dict[str, Edge] = {}
     for dep, edges in edges_of.items():
         holding = next((e for e in edges if e.relation in HOLDING), None)
@@ -51,8 +54,16 @@ def _implied(graph, edges_of, registry) -> dict[str, Edge]:
             for ref in e.supporters:
                 if ref in implied or ref == host or edges_of.get(ref) or _reaches(host, ref, edges_of):
                     continue
+                if not _smaller(items[ref].geom, items[host].geom):
+                    continue
                 implied[ref] = Edge(ref, holding.relation, (host,), e.source)
     return implied
+
+
+def _smaller(g, host) -> bool:
+    a, b = sorted(g.size[:2])
+    c, d = sorted(host.size[:2])
+    return a < c and b < d
 
 
 def _reaches(start: str, goal: str, edges_of) -> bool:

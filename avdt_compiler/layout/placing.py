@@ -42,6 +42,15 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
     if not dense:
         for xy in lattice:
             yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
+    # Against each edge and in each corner: leaves the most room on the other side (a laptop at
+    # the desk's front, so the lamp behind it still fits).
+    lo, hi = support.lo2 + half0, support.hi2 - half0
+    if np.all(lo <= hi + 1e-9):
+        mid = (lo + hi) / 2
+        for fx, fy in ((0, -1), (0, 1), (-1, 0), (1, 0), (-1, -1), (1, -1), (-1, 1), (1, 1)):
+            local = [(lo[0], mid[0], hi[0])[fx + 1], (lo[1], mid[1], hi[1])[fy + 1]]
+            xy = support.to_world(local)
+            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
     turned = multiply(yaw_quat(90.0), q0)
     for i in range(tries):
         q = q0 if i % 2 == 0 else turned

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 MESSAGES = {
     "no-free-spot": "no free spot for '{dep}' {rel} '{sup}'; placed at the nearest free spot instead",
-    "relation-unmet": "could not place '{dep}' {rel} '{sup}' without a collision; it stands nearby instead",
+    "relation-unmet": "could not place '{dep}' {rel} '{sup}' together with its other relations and "
+                      "without a collision; it stands nearby instead",
     "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
 }
 

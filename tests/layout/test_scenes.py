@@ -206,3 +206,28 @@ def test_a_mixed_room_is_clean():
 def test_an_empty_graph_gives_an_empty_layout():
     layout, graph, sink = lay(scene([], []))
     assert layout.placed == [] and not sink.items
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_second_root_goes_where_its_waiting_dependent_can_meet_both(seed):
+    """"The chair is left of the desk. The chair is in front of the window.": the window (a root)
+    is placed behind the chair's likely spot, so both relations hold."""
+    ir = scene([("desk", "desk", 1), ("window", "box", 1), ("chair", "chair", 1)],
+               [("chair", "left_of", "desk"), ("chair", "in_front_of", "window")])
+    for catalog in (None, real_catalog()):
+        layout, graph, sink = lay(ir, seed=seed, catalog=catalog)
+        assert_clean(layout, graph, sink)
+
+
+def test_a_root_too_big_for_the_surface_stays_on_the_floor_and_support_wins():
+    """A lamp on a stool, left of the sofa: the sofa is not put onto the stool; the lamp cannot be
+    on the stool and level with the sofa at once, so it stands on the stool (with a warning)."""
+    ir = scene([("sofa", "sofa", 1), ("stool", "box", 1), ("lamp", "lamp", 1)],
+               [("lamp", "left_of", "sofa"), ("lamp", "on", "stool")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        b = boxes(layout)
+        assert b["sofa#1"].lo[2] == pytest.approx(0.0, abs=1e-9)
+        assert abs(b["lamp#1"].lo[2] - b["stool#1"].hi[2]) < 0.01 and b["stool#1"].inside_xy(b["lamp#1"].c)
+        assert [f.split(" does not")[0] for f in report(layout, graph).failures] == ["lamp left_of sofa"]
+        assert any(w.code == "layout-relation-unmet" for w in layout_warnings(sink))
