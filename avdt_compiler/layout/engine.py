@@ -20,7 +20,6 @@ from ..diagnostics import Sink
 from ..relations import Registry
 from ..resolve.graph import SceneGraph
 from . import fallback
-from .roots import root_spot
 from .arrange import arrange, ground_size
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
@@ -28,6 +27,7 @@ from .geometry import GeomCache
 from .grid import Grid
 from .model import Layout, Placed
 from .order import plan
+from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .support import GROUND, cavity_of, surface_of
 from .warnings import Warnings
@@ -95,7 +95,7 @@ class Engine:
         heap: list[tuple] = []
 
         def release(done: str) -> None:
-            for k in list(self._dependents.get(done, ())):
+            for k in self.dependents_of.get(done, ()):
                 if k in waiting and done in waiting[k]:
                     waiting[k].discard(done)
                     if not waiting[k]:
@@ -103,11 +103,6 @@ class Engine:
                         depth[k] = d
                         heapq.heappush(heap, (d, self.plan.priority[k], self.order[k], k))
 
-        self._dependents = {}
-        for k in todo:
-            for e in self.items[k].edges:
-                for s in e.supporters:
-                    self._dependents.setdefault(s, []).append(k)
         for k in sorted(todo, key=self.order.get):
             if self.items[k].edges and not waiting[k]:  # everything it needs is pinned
                 depth[k] = 1
