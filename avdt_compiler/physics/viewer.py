@@ -20,6 +20,10 @@ def has_display() -> bool:
 def view_command(args) -> int:
     """Compile `args.input` and open the viewer on it; 0 when the window closes, 1 on an input
     error or when no display is available."""
+    from ..cli import UsageError
+
+    if args.input != "-" and not Path(args.input).is_file():  # a usage error (exit 2) comes first
+        raise UsageError(f"{args.input}: no such file")
     if not has_display():
         print("avdtc view: error: no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the interactive "
               "viewer cannot open a window; use `avdtc FILE --emit png` for a picture or `--emit mjcf` to open "
@@ -36,13 +40,11 @@ def view_command(args) -> int:
 def compile_for_view(args):
     """The (settled) Layout of `args.input`, or None after printing the diagnostics of a failure."""
     # cli and pipeline import this module's package lazily; importing them here avoids a cycle.
-    from ..cli import Reporter, UsageError, language_of, read_source
+    from ..cli import Reporter, language_of, read_source
     from ..diagnostics import CompileError
     from ..options import Options
     from ..pipeline import Context, to_ir, to_layout
 
-    if args.input != "-" and not Path(args.input).is_file():
-        raise UsageError(f"{args.input}: no such file")
     rep = Reporter(json_lines=False, werror=False)
     source = read_source(args.input, rep.sink)
     if source is None:
@@ -76,7 +78,8 @@ def view_layout(layout, launch=None) -> int:
         launch = mujoco.viewer.launch
     try:
         launch(model, data)
-    except Exception as exc:  # GLFW could not open a window on this display
-        print(f"avdtc view: error: the viewer could not open a window: {exc}", file=sys.stderr)
+    except (Exception, SystemExit) as exc:  # GLFW could not open a window (mujoco's viewer exits then)
+        why = f": {exc}" if str(exc) and not isinstance(exc, SystemExit) else f" on display {os.environ.get('DISPLAY') or os.environ.get('WAYLAND_DISPLAY')}"
+        print(f"avdtc view: error: the viewer could not open a window{why}", file=sys.stderr)
         return 1
     return 0
