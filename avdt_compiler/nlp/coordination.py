@@ -33,6 +33,8 @@ def join_sentence(facts: list[Fact], sink: Sink) -> list[Fact]:
     joined: list[Fact] = []
     waiting_nouns: list[NounPosi] = []
     for fact in facts:
+        if not (fact.dependents or fact.relations or fact.standalone):
+            continue  # "In the garden," once the place has left
         if _is_fragment(fact):
             if joined:
                 _append_fragment(joined[-1], fact)

@@ -51,7 +51,11 @@ class Discourse:
         self.registry = registry
         self.objects: list[Obj] = []
         self.by_id: dict[str, Obj] = {}
-        self.by_noun: dict[str, list[Obj]] = {}
+        self.by_noun: dict[str, list[Obj]] = {}  # creation order: what ordinals count
+        self._recent_by_noun: dict[str, dict[str, Obj]] = {}  # least recently mentioned first
+        self._only_supporting: dict[str, dict[str, Obj]] = {}  # never a dependent yet, same order
+        self._by_relation: dict[tuple[str, str, tuple[str, ...]], list[Obj]] = {}  # (noun, rel, sups)
+        self._next_index: dict[str, int] = {}
         self.relations: list[Rel] = []
         self._keys: set[tuple[str, str, tuple[str, ...]]] = set()
         self._supporters: dict[str, set[str]] = {}  # dependent id -> supporter ids (graph edges)
@@ -69,6 +73,7 @@ class Discourse:
         self.by_id[obj.id] = obj
         group = self.by_noun.setdefault(noun, [])
         group.insert(group.index(after) + 1 if after is not None else len(group), obj)
+        self._only_supporting.setdefault(noun, {})[obj.id] = obj
         self.touch(obj)
         return obj
 
@@ -80,22 +85,41 @@ class Discourse:
             return f"{base}_{number}"
         if base not in self.by_id:
             return base
-        k = 2
+        k = self._next_index.get(base, 2)
         while f"{base}_{k}" in self.by_id:
             k += 1
+        self._next_index[base] = k + 1
         return f"{base}_{k}"
 
     def touch(self, obj: Obj) -> None:
+        """`obj` was just mentioned: it becomes the most recent of its noun."""
         self.clock += 1
         obj.last_seen = self.clock
+        for index in (self._recent_by_noun, self._only_supporting):
+            group = index.setdefault(obj.noun, {})
+            if obj.id in group or index is self._recent_by_noun:
+                group.pop(obj.id, None)
+                group[obj.id] = obj
+
+    def mark_dependent(self, obj: Obj) -> None:
+        obj.was_dependent = True
+        self._only_supporting.get(obj.noun, {}).pop(obj.id, None)
 
     def of_noun(self, noun: str, attrs: dict[str, str]) -> list[Obj]:
         """Objects of this noun whose attributes do not contradict `attrs`, in creation order."""
         return [o for o in self.by_noun.get(noun, ()) if all(o.attrs.get(k, v) == v for k, v in attrs.items())]
 
-    def latest(self, noun: str, attrs: dict[str, str]) -> Obj | None:
-        candidates = self.of_noun(noun, attrs)
-        return max(candidates, key=lambda o: o.last_seen) if candidates else None
+    def latest(self, noun: str, attrs: dict[str, str], only_supporting: bool = False, count: int | None = None) -> Obj | None:
+        """The most recently mentioned object of this noun that fits `attrs` (and `count`)."""
+        index = self._only_supporting if only_supporting else self._recent_by_noun
+        for o in reversed(index.get(noun, {}).values()):
+            if all(o.attrs.get(k, v) == v for k, v in attrs.items()) and (count is None or o.count == count):
+                return o
+        return None
+
+    def with_relation(self, noun: str, name: str, supporters: tuple[str, ...]) -> list[Obj]:
+        """Objects of `noun` that are already the dependent of exactly this relation."""
+        return self._by_relation.get((noun, name, supporters), [])
 
     def instance(self, noun: str, attrs: dict[str, str], k: int) -> Obj | None:
         """The k-th instance (1-based; -1 is the last) of a noun, split out of its group if needed."""
@@ -117,7 +141,8 @@ class Discourse:
             return group
         group.count -= 1
         obj = self.new_object(group.noun, 1, group.attrs, group.span, group.comment, after=group, number=number)
-        obj.was_dependent = group.was_dependent
+        if group.was_dependent:
+            self.mark_dependent(obj)
         for rel in [r for r in self.relations if r.dependent == group.id]:
             self.add_relation(obj, rel.name, rel.supporters, rel.span)
         return obj
@@ -126,8 +151,10 @@ class Discourse:
     def add_relation(self, dep: Obj, name: str, supporters: tuple[str, ...], span: Span) -> bool:
         """Record `dep name supporters` unless it is already there; the caller checked cycles."""
         rel = Rel(dep.id, name, supporters, span)
-        dep.was_dependent = True
-        dep.dependent_of.add((name, supporters))
+        self.mark_dependent(dep)
+        if (name, supporters) not in dep.dependent_of:
+            dep.dependent_of.add((name, supporters))
+            self._by_relation.setdefault((dep.noun, name, supporters), []).append(dep)
         if rel.key in self._keys:
             return False
         self._keys.add(rel.key)

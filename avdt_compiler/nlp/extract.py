@@ -82,7 +82,7 @@ def looks_english(words: list[Word]) -> bool:
     alpha = [w for w in words if any(c.isalpha() for c in w.text)]
     if not alpha:
         return True
-    latin = sum(1 for w in alpha if all(_is_latin(c) for c in w.text if c.isalpha()))
+    latin = sum(1 for w in alpha if w.text.isascii() or all(_is_latin(c) for c in w.text if c.isalpha()))
     if 2 * latin < len(alpha):
         return False
     return len(alpha) < 4 or any(w.is_stop or w.relation for w in alpha)

@@ -25,6 +25,7 @@ from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .nounphrase import NounPosi
 from .posi import HOLDING, Fact, RelationPosi
+from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")
 
@@ -58,6 +59,8 @@ class Linker:
 
     def link(self, fact: Fact) -> None:
         """Link one fact: its supporters, then its dependents, then record the relations."""
+        for np in fact.nouns:
+            self._singular_of_known(np)
         targets: list[Target] = []
         for r in fact.relations:
             if r.negated:
@@ -120,7 +123,7 @@ class Linker:
             objs = self._antecedent(np)
             return objs[:2] if len(objs) >= 2 else ([objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None)
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
-        group = max(known, key=lambda o: o.last_seen) if known else None
+        group = self.state.latest(np.lemma, np.attrs) if known else None
         if group is None:
             group = self._new(np, count=max(np.quantity, 2))
         if group.count >= 2:
@@ -160,27 +163,32 @@ class Linker:
         picked = self._pick(np)
         if picked is not None:
             return [self._fresh_if_conflict(picked, np, targets)]
-        known = self.state.of_noun(np.lemma, np.attrs)
-        if not known:
+        latest = self.state.latest(np.lemma, np.attrs)
+        if latest is None:
             return [self._new(np)]
         if np.det in ("def", "other") or (np.det == "bare" and not np.plural):
-            latest = max(known, key=lambda o: o.last_seen)
             return [self._fresh_if_conflict(latest, np, targets)]
-        return self._indefinite(np, known, targets)
+        return self._indefinite(np, targets)
 
-    def _indefinite(self, np: NounPosi, known: list[Obj], targets: list[Target]) -> list[Obj]:
-        keys = {(t.name, t.ids) for t in targets}
-        if keys and any(keys <= o.dependent_of and o.count == np.quantity and o.attrs == np.attrs for o in known):
+    def _indefinite(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
+        if self._repeats(np, targets):
             self.sink.warning(f"this repeats an earlier '{np.lemma}' with the same relation; the repetition "
                               "is ignored", np.span, code="nlp-repetition")
             return []
-        only_supporting = [o for o in known if not o.was_dependent and o.count == np.quantity]
-        if only_supporting:  # rule 5: "On the table is a plate. A table stands on the rug."
-            latest = max(only_supporting, key=lambda o: o.last_seen)
-            if not self._conflicts(latest, targets):
-                self._seen(latest, np)
-                return [latest]
+        # rule 5: "On the table is a plate. A table stands on the rug." is the same table
+        latest = self.state.latest(np.lemma, np.attrs, only_supporting=True, count=np.quantity)
+        if latest is not None and not self._conflicts(latest, targets):
+            self._seen(latest, np)
+            return [latest]
         return [self._new(np)]
+
+    def _repeats(self, np: NounPosi, targets: list[Target]) -> bool:
+        """Rule 3's exception: the same noun, count, attributes, relations and supporters again."""
+        if not targets:
+            return False
+        keys = {(t.name, t.ids) for t in targets}
+        return any(keys <= o.dependent_of and o.count == np.quantity and o.attrs == np.attrs
+                   for o in self.state.with_relation(np.lemma, targets[0].name, targets[0].ids))
 
     def _fresh_if_conflict(self, obj: Obj, np: NounPosi, targets: list[Target]) -> Obj:
         """Rule 6: a re-mention that would get a second support relation or a cycle is a new object."""
@@ -201,7 +209,7 @@ class Linker:
 
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         for t in targets:
-            span = Span(start=min(t.span.start, np.noun_span.start), end=max(t.span.end, np.noun_span.end))
+            span = make_span(min(t.span.start, np.noun_span.start), max(t.span.end, np.noun_span.end))
             if self.state.would_cycle(dep, t.ids):
                 self.sink.warning(f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored",
                                   span, code="nlp-cycle")
@@ -272,8 +280,32 @@ class Linker:
         self._sentence_objs.append((np.first, obj))
         return obj
 
+    def _singular_of_known(self, np: NounPosi) -> None:
+        """The model sometimes tags a plural as singular ("the sofas", lemma "sofas"): when the
+        singular is a noun already in the scene, read it as that noun's plural."""
+        if np.plural or np.pronoun or not np.lemma.endswith("s") or np.lemma in self.state.by_noun:
+            return
+        head, _, last = np.lemma.rpartition(" ")
+        for singular in _singulars(last):
+            noun = f"{head} {singular}" if head else singular
+            if noun in self.state.by_noun:
+                np.lemma, np.plural = noun, True
+                return
+
     def _seen(self, obj: Obj, np: NounPosi) -> None:
         self.state.touch(obj)
         for key, value in np.attrs.items():
             obj.attrs.setdefault(key, value)
         self._sentence_objs.append((np.first, obj))
+
+
+def _singulars(word: str) -> list[str]:
+    """Candidate singulars of a word that looks plural: boxes → box, benches → bench, flies → fly."""
+    out = []
+    if word.endswith("ies"):
+        out.append(word[:-3] + "y")
+    if word.endswith("es"):
+        out.append(word[:-2])
+    if word.endswith("s") and not word.endswith("ss"):
+        out.append(word[:-1])
+    return out

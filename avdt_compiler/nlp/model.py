@@ -48,8 +48,10 @@ def load_pipeline():
     return spacy.load(name, exclude=list(UNUSED_COMPONENTS))
 
 
-def split_chunks(text: str, limit: int = CHUNK_CHARS) -> Iterator[tuple[int, str]]:
-    """(offset, piece) pieces of at most `limit` characters, cut at blank lines or sentence ends."""
+def split_chunks(text: str, limit: int | None = None) -> Iterator[tuple[int, str]]:
+    """(offset, piece) pieces of at most `limit` (default CHUNK_CHARS) characters, cut at blank lines
+    or sentence ends."""
+    limit = limit or CHUNK_CHARS
     pos, n = 0, len(text)
     while n - pos > limit:
         cut = _cut_point(text, pos, pos + limit)

@@ -149,7 +149,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
 def _head_index(words: list[Word]) -> int | None:
     """The last noun; failing that, a word the model mis-tagged after a determiner ("a shelving")."""
     for k in range(len(words) - 1, -1, -1):
-        if words[k].is_nounish and lx.ordinal_value(words[k].text) is None:
+        if words[k].is_nounish and _has_letters(words[k]) and lx.ordinal_value(words[k].text) is None:
             return k
     last = words[-1]
     if len(words) >= 2 and words[0].pos == "DET" and last.text.isalpha() and last.pos in ("VERB", "ADJ") \
@@ -164,12 +164,16 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     while k > 0:
         prev = words[k - 1]
         joiner = prev.text == "-" and not prev.space_after
-        if not (joiner or (prev.is_nounish and _is_compound_part(prev))):
+        if not (joiner or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))):
             break
         k -= 1
     while k < head and words[k].text == "-":
         k += 1
     return words[k: head + 1]
+
+
+def _has_letters(w: Word) -> bool:
+    return any(c.isalpha() for c in w.text)  # "@@@" or "#" tagged NOUN names nothing
 
 
 def _is_compound_part(w: Word) -> bool:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
-from .tokens import Word
+from .tokens import Word, make_span
 
 _PHRASE_TOKEN = re.compile(r"\w+|[^\w\s]")
 # A one-word phrase with one of these tags is not a preposition: "a round table", "the inside".
@@ -48,7 +48,7 @@ class PhraseMatcher:
             match = self._longest_at(words, i)
             if match is not None and _is_preposition(words, i, match[0]):
                 end, name = match
-                marks.append(RelationMark(i, end, name, Span(start=words[i].start, end=words[end].end)))
+                marks.append(RelationMark(i, end, name, make_span(words[i].start, words[end].end)))
                 i = end + 1
             else:
                 i += 1

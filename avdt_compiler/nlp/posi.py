@@ -18,7 +18,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive
-from .tokens import Word
+from .tokens import Word, make_span
 
 
 @dataclass
@@ -109,12 +109,12 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         elif inner.count is None:
             inner.plural = True
         inner.det = outer.det if outer.det != "bare" else "indef"
-        inner.span = Span(start=outer.span.start, end=inner.span.end)
+        inner.span = make_span(outer.span.start, inner.span.end)
         return inner
     if outer.drop == "part":
         return inner
     if inner.plural and inner.drop is None:
-        extra.append(_holding_fact(inner, outer, HOLDING, Span(start=outer.span.start, end=inner.span.end)))
+        extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
 
 
@@ -126,7 +126,7 @@ def _one_of(word: Word, inner: NounPosi) -> NounPosi:
         inner.det, inner.count, inner.plural = "one", 1, False
     elif value is not None:
         inner.count = value
-    inner.span = Span(start=word.start, end=inner.span.end)
+    inner.span = make_span(word.start, inner.span.end)
     return inner
 
 
@@ -149,7 +149,7 @@ def _with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
             continue
         name, k = _held_relation(items, k)
         if held.drop is None and not is_mass(held):
-            extra.append(_holding_fact(held, holder, name, Span(start=holder.span.start, end=held.span.end)))
+            extra.append(_holding_fact(held, holder, name, make_span(holder.span.start, held.span.end)))
     return out
 
 
@@ -202,7 +202,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
         if isinstance(x, RelationMark):
             sups = _supporters_after(items, k, registry)
             end = sups[-1].span.end if sups else x.span.end
-            relations.append(RelationPosi(x.name, sups, Span(start=x.span.start, end=end)))
+            relations.append(RelationPosi(x.name, sups, make_span(x.span.start, end)))
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x)
     candidates = [np for np in _nps(items) if id(np) not in taken]

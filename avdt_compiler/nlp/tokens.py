@@ -29,14 +29,14 @@ class Word:
     is_stop: bool = False
     relation: str | None = None  # set by `phrases.mark_relations` on every token of a relation phrase
     phrase_start: bool = False  # first token of a relation phrase
+    lower: str = ""  # the text in lower case, filled in from `text`
 
-    @property
-    def lower(self) -> str:
-        return self.text.lower()
+    def __post_init__(self) -> None:
+        self.lower = self.text.lower()
 
     @property
     def span(self) -> Span:
-        return Span(start=self.start, end=self.end)
+        return make_span(self.start, self.end)
 
     @property
     def is_nounish(self) -> bool:
@@ -59,7 +59,7 @@ class Sentence:
 
     @property
     def span(self) -> Span:
-        return Span(start=self.start, end=self.end)
+        return make_span(self.start, self.end)
 
     @property
     def comment(self) -> str:
@@ -67,6 +67,10 @@ class Sentence:
         return " ".join(self.text.split())
 
 
+def make_span(start: int, end: int) -> Span:
+    return Span(start=start, end=end)
+
+
 def span_of(words: list[Word]) -> Span:
-    """The span from the first to the last of `words` (which must not be empty)."""
-    return Span(start=min(w.start for w in words), end=max(w.end for w in words))
+    """The span from the first to the last of `words` (which must not be empty, in text order)."""
+    return make_span(words[0].start, words[-1].end)
