@@ -84,6 +84,8 @@ def init_worker(settings: Settings, warm_nlp: bool, threads: int) -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if "PXR_WORK_THREAD_LIMIT" not in os.environ:  # USD prints a banner for every overridden setting
+        os.environ.setdefault("TF_ENV_SETTING_ALERTS_ENABLED", "0")
     for name in THREAD_LIMITS:
         os.environ.setdefault(name, str(threads))  # a user's own setting wins
     warm_up(settings, "text" if warm_nlp else "scene")

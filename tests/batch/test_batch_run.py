@@ -12,6 +12,8 @@ from avdt_compiler.cli import main as avdtc
 
 from batch_helpers import EMIT, run, scene, tree_bytes
 
+ONE = [*EMIT, "--jobs", "1"]  # small batches: one worker starts faster than two
+
 
 def test_twelve_files_with_one_junk_write_eleven_outputs_and_exit_1(twelve):
     root, names, status1, status2 = twelve
@@ -69,7 +71,7 @@ def small(tmp_path):
     for i in range(3):
         (tmp_path / "in").mkdir(exist_ok=True)
         (tmp_path / f"in/s{i}.scene").write_text(scene(i), encoding="utf-8")
-    assert run(tmp_path, "in", "-o", "out", "-j", "2", *EMIT) == 0
+    assert run(tmp_path, "in", "-o", "out", *ONE) == 0
     return tmp_path
 
 
@@ -79,7 +81,7 @@ def counts(root: Path) -> dict:
 
 def test_a_rerun_skips_files_whose_input_and_options_are_unchanged(small):
     before = {p: p.stat().st_mtime_ns for p in (small / "out").glob("s*")}
-    assert run(small, "in", "-o", "out", *EMIT) == 0
+    assert run(small, "in", "-o", "out", *ONE) == 0
     assert counts(small) == {"ok": 0, "failed": 0, "skipped": 3}
     assert {p: p.stat().st_mtime_ns for p in (small / "out").glob("s*")} == before
 
@@ -87,25 +89,25 @@ def test_a_rerun_skips_files_whose_input_and_options_are_unchanged(small):
 def test_a_changed_input_or_a_lost_output_is_recompiled(small):
     (small / "in/s1.scene").write_text(scene(1) + "plate on table\n", encoding="utf-8")
     (small / "out/s2.json").unlink()
-    assert run(small, "in", "-o", "out", *EMIT) == 0
+    assert run(small, "in", "-o", "out", *ONE) == 0
     assert counts(small) == {"ok": 2, "failed": 0, "skipped": 1}
     assert "plate" in (small / "out/s1.json").read_text() and (small / "out/s2.json").is_file()
 
 
 def test_other_options_or_force_recompile_everything(small):
-    assert run(small, "in", "-o", "out", "--emit", "json", "--quiet") == 0
+    assert run(small, "in", "-o", "out", "--emit", "json", "--quiet", "-j", "1") == 0
     assert counts(small)["ok"] == 3
-    assert run(small, "in", "-o", "out", "--emit", "json", "--quiet", "--force") == 0
+    assert run(small, "in", "-o", "out", "--emit", "json", "--quiet", "-j", "1", "--force") == 0
     assert counts(small)["ok"] == 3
 
 
 def test_a_hand_edited_scene_output_is_not_overwritten_without_force(small, capsys):
     (small / "out/s0.scene").write_text("table  # mine\n", encoding="utf-8")
     (small / "in/s0.scene").write_text(scene(0) + "plate on table\n", encoding="utf-8")
-    assert run(small, "in", "-o", "out", *EMIT) == 1
+    assert run(small, "in", "-o", "out", *ONE) == 1
     assert "refusing to overwrite" in capsys.readouterr().err
     assert (small / "out/s0.scene").read_text() == "table  # mine\n"
-    assert run(small, "in", "-o", "out", *EMIT, "--force") == 0
+    assert run(small, "in", "-o", "out", *ONE, "--force") == 0
     assert "plate" in (small / "out/s0.scene").read_text()
 
 
@@ -114,14 +116,14 @@ def test_an_unwritable_output_fails_that_file_only(small, capsys):
     (small / "in/s2.scene").write_text(scene(2) + "plate on table\n", encoding="utf-8")
     (small / "out/s1.json").unlink()
     (small / "out/s1.json").mkdir()  # a folder where the file should go
-    assert run(small, "in", "-o", "out", *EMIT) == 1
+    assert run(small, "in", "-o", "out", *ONE) == 1
     assert counts(small) == {"ok": 1, "failed": 1, "skipped": 1}
     assert "cannot write" in capsys.readouterr().err
 
 
 def test_two_inputs_with_one_output_path_are_reported_not_clobbered(small, capsys):
     (small / "in/s0.txt").write_text("A bowl is on a table.\n", encoding="utf-8")
-    assert run(small, "in", "-o", "out", *EMIT) == 1
+    assert run(small, "in", "-o", "out", *ONE) == 1
     assert "would overwrite that of in/s0.scene" in capsys.readouterr().err
     assert json.loads((small / "out/s0.json").read_text())["objects"][0]["id"] == "table"
 
