@@ -19,10 +19,8 @@ test: $(STAMP)
 
 demo: $(STAMP)
 	mkdir -p examples/out
-	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit dsl -o examples/out/living_room.scene --force
-	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit usda,png -o examples/out/living_room
-	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit dsl -o examples/out/outdoor.scene --force
-	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit usda,png -o examples/out/outdoor
+	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit dsl,usda,png -o examples/out/living_room
+	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit dsl,usda,png -o examples/out/outdoor
 	@echo "wrote examples/out/living_room.{scene,usda,png} and examples/out/outdoor.{scene,usda,png}"
 
 bench: $(STAMP)
