@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from .. import __version__
-from ..cli import UsageError, _Parser, parse_size
+from .. import cli as avdtc_cli  # the module, not its names: avdtc's cli may import this file at its top
 
 EXECUTORS = ("local", "ray")
 
@@ -20,7 +20,7 @@ EXECUTORS = ("local", "ray")
 def batch_parser() -> argparse.ArgumentParser:
     from ..pipeline import ALL_FORMATS
 
-    p = _Parser(prog="avdtc batch", description="Compile every .txt and .scene file of folders or glob patterns "
+    p = avdtc_cli._Parser(prog="avdtc batch", description="Compile every .txt and .scene file of folders or glob patterns "
                 "into OUTDIR, mirroring their paths; files already up to date are skipped.",
                 epilog="the summary, also used to skip up-to-date files on a re-run, is OUTDIR/avdtc-batch.json")
     p.add_argument("inputs", nargs="+", metavar="DIR_OR_GLOB", help="a folder (its .txt and .scene files, "
@@ -48,7 +48,7 @@ def parse_formats(text: str) -> tuple[str, ...]:
     formats = [f.strip() for f in text.split(",") if f.strip()]
     bad = [f for f in formats if f not in ALL_FORMATS]
     if bad or not formats:
-        raise UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
+        raise avdtc_cli.UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
                          f"choose from {', '.join(ALL_FORMATS)}")
     return tuple(dict.fromkeys(formats))
 
@@ -56,7 +56,7 @@ def parse_formats(text: str) -> tuple[str, ...]:
 def batch_command(argv: list[str]) -> int:
     try:
         return _batch(argv)
-    except UsageError as exc:
+    except avdtc_cli.UsageError as exc:
         print(f"avdtc batch: error: {exc}", file=sys.stderr)
         return 2
 
@@ -69,18 +69,18 @@ def _batch(argv: list[str]) -> int:
     args = batch_parser().parse_args(argv)
     formats = parse_formats(args.emit)
     if args.jobs is not None and args.jobs < 1:
-        raise UsageError(f"--jobs {args.jobs}: must be at least 1")
+        raise avdtc_cli.UsageError(f"--jobs {args.jobs}: must be at least 1")
     if args.address and args.executor != "ray":
-        raise UsageError("--address needs --executor ray")
+        raise avdtc_cli.UsageError("--address needs --executor ray")
     outdir = Path(args.output)
     if outdir.exists() and not outdir.is_dir():
-        raise UsageError(f"-o {args.output}: not a folder")
+        raise avdtc_cli.UsageError(f"-o {args.output}: not a folder")
     inputs = discover(args.inputs, outdir)
     if not inputs:
-        raise UsageError(f"no .txt or .scene files in {' '.join(args.inputs)}")
+        raise avdtc_cli.UsageError(f"no .txt or .scene files in {' '.join(args.inputs)}")
     # asset folders become absolute so that workers (and a local Ray instance) find them
     assets = tuple(str(Path(a).resolve()) for a in args.assets)
-    options = Options(seed=args.seed, physics=not args.no_physics, image_size=parse_size(args.size), assets=assets)
+    options = Options(seed=args.seed, physics=not args.no_physics, image_size=avdtc_cli.parse_size(args.size), assets=assets)
     return _run(args, inputs, outdir, Settings(options, formats))
 
 
@@ -115,7 +115,7 @@ def _executor(args, settings, inputs):
         try:
             return RayExecutor(settings, args.address, args.jobs)
         except RayUnavailable as exc:  # not installed: a usage problem the user fixes with pip
-            raise UsageError(str(exc)) from None
+            raise avdtc_cli.UsageError(str(exc)) from None
     from .local import LocalExecutor, available_cpus
 
     return LocalExecutor(settings, args.jobs or available_cpus(), warm_nlp)
