@@ -15,6 +15,7 @@ import numpy as np
 from ..diagnostics import Sink
 from ..layout.model import Layout, Placed
 from .engine import (CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco)
+from .contacts import body_keys, meant_overlaps, pair_depths, touching
 from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix
 
 MOVED_FAR = 0.10  # m, horizontally: "it did not stay where the layout put it"
@@ -23,6 +24,7 @@ DEPENETRATE = 0.003  # m: deeper initial overlaps are pushed apart gently before
 DEPEN_STEPS = 150
 DEPEN_MAX_SPEED = 0.2  # m/s, and ×10 in rad/s: overlaps separate without launching anything
 BELOW_GROUND = 0.002  # m of soft-contact sinking into the ground that is lifted away
+NEAR = 0.02  # m: laid out this close to something, an instance counts as resting on it
 
 
 @dataclass
@@ -49,16 +51,16 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
     t0 = time.perf_counter()
     built = build_spec(layout)
     t1 = time.perf_counter()
+    report.build_s = t1 - t0
     try:
-        model = built.spec.compile()
+        model, data, keys, start = _prepare(mujoco, built, layout)
     except ValueError as exc:  # a mesh MuJoCo cannot use; the unsettled layout is still valid
         report.reason = "error"
         sink.warning(f"physics skipped: MuJoCo could not build the scene ({exc}); the stage is not settled",
                      code="physics-failed")
         return layout
-    data = mujoco.MjData(model)
     t2 = time.perf_counter()
-    report.compile_s, report.build_s = t2 - t1, t1 - t0
+    report.compile_s = t2 - t1
     report.depenetration_steps = _depenetrate(mujoco, model, data)
     report.steps, report.reason = _run_to_rest(mujoco, model, data)
     t3 = time.perf_counter()
@@ -69,17 +71,41 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
         sink.warning("physics diverged while settling; the stage is not settled", code="physics-failed")
         return layout
     placed = [_settled(p, poses.get(p.key)) for p in layout.placed]
-    report.moved = _warn_moved(layout.placed, placed, sink)
+    end = touching(pair_depths(model, data, keys))
+    report.moved = _warn_moved(layout.placed, placed, start, end, sink)
     if report.reason == "cap":
         _warn_unrest(model, data, built, layout, sink)
     report.readback_s = time.perf_counter() - t3
     return replace(layout, placed=placed, settled=True)
 
 
-def _depenetrate(mujoco, model, data) -> int:
-    """Push apart initial overlaps deeper than DEPENETRATE with capped speeds (measured: a 1 cm
-    overlap otherwise launches an apple out of its bowl), then start settling from rest."""
+def _prepare(mujoco, built: BuiltScene, layout: Layout):
+    """Compile, look at the laid-out contacts, and recompile without the overlaps the layout meant
+    (contacts.meant_overlaps). Returns the model, its data at the laid-out state, the instance key
+    per body id, and who touches whom at the start."""
+    model = built.spec.compile()
+    data = mujoco.MjData(model)
+    keys = body_keys(model, built)
+    # A layout leaves small gaps: with a 2 cm collision margin for this one look, MuJoCo reports
+    # the pairs that are near as well as those that touch or overlap.
+    model.geom_margin[:] = NEAR
     mujoco.mj_forward(model, data)
+    depths = pair_depths(model, data, keys)
+    model.geom_margin[:] = 0.0
+    mujoco.mj_forward(model, data)
+    meant = meant_overlaps(layout, depths, set(built.dynamic))
+    if meant:
+        for a, b in meant:
+            built.spec.add_exclude(bodyname1=built.names[a], bodyname2=built.names[b])
+        model = built.spec.compile()
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+    return model, data, keys, touching(depths, NEAR)
+
+
+def _depenetrate(mujoco, model, data) -> int:
+    """Push apart initial overlaps deeper than DEPENETRATE with capped speeds (measured: two crates
+    laid out 5 cm into each other otherwise fly 6 and 11 cm apart), then settle from rest."""
     steps = 0
     while steps < DEPEN_STEPS and _deepest(data) < -DEPENETRATE:
         mujoco.mj_step(model, data)
@@ -156,13 +182,17 @@ def _lowest_point(placed: Placed, position, rotation) -> float:
                for mesh in collision_meshes(placed))
 
 
-def _warn_moved(before: list[Placed], after: list[Placed], sink: Sink) -> list[str]:
+def _warn_moved(before: list[Placed], after: list[Placed], start: dict, end: dict, sink: Sink) -> list[str]:
+    """Warn about instances that went far sideways, or fell: dropped far and no longer touch
+    anything they touched as laid out (a cat whose legs slid down a small box's sides still
+    stands on it)."""
     moved = []
     for a, b in zip(before, after):
         dx, dy, dz = (b.position[i] - a.position[i] for i in range(3))
         horizontal = float(np.hypot(dx, dy))
-        if horizontal > MOVED_FAR or -dz > FELL_FAR:
-            what = f"fell {-dz:.2f} m" if -dz > FELL_FAR else f"moved {horizontal:.2f} m"
+        fell = -dz > FELL_FAR and not (start.get(a.key, set()) & end.get(a.key, set()))
+        if horizontal > MOVED_FAR or fell:
+            what = f"fell {-dz:.2f} m" if fell else f"moved {horizontal:.2f} m"
             sink.warning(f"'{a.instance.noun}' ({a.key}) {what} while settling: it did not stay where the "
                          "layout put it", a.instance.source, code="settle-moved")
             moved.append(a.key)

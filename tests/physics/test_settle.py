@@ -125,3 +125,30 @@ def test_the_public_entry_point_and_the_no_physics_backend():
     assert settle(layout, Sink(), NoPhysics()) is layout
     empty = Layout([], Settings(), 0)
     assert settle(empty, Sink()).settled
+
+
+def test_things_laid_out_into_each_other_in_one_container_stay_put():
+    """Two apples overlapping by 4 cm in the bowl (as a bunch of flowers in a vase is laid out):
+    pushed apart they would jump out; they are excluded from colliding with each other instead."""
+    floor = 0.758
+    layout = kitchen_layout(apples_at=[(0.0, -0.02, floor), (0.0, 0.02, floor)])
+    report = SettleReport()
+    out, sink = settled(layout, report)
+    was, by = layout.by_key(), out.by_key()
+    for k in ("apple#1", "apple#2"):
+        assert math.dist(was[k].position, by[k].position) < 0.01, k
+    assert report.depenetration_steps == 0 and not sink.items
+
+
+def test_a_fall_is_told_from_sinking_onto_the_support():
+    text = "On the table lies an apple."
+    table = table_model()
+    sink = Sink(Source("t.txt", text))
+    layout = Layout([place(instance("table", 1, text), table, 0, 0, 0),
+                     place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.76)], Settings(), 0)
+    settle_mujoco(layout, sink)
+    assert not sink.items  # 1 cm above the top: it lands there, no warning
+    floating = Layout([layout.placed[0], place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.95)],
+                      Settings(), 0)
+    settle_mujoco(floating, sink)
+    assert [d.code for d in sink.items] == ["settle-moved"] and "fell 0.20 m" in sink.items[0].message
