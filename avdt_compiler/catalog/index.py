@@ -1,10 +1,19 @@
-"""Stage catalog: noun → kind resolution (exact name, synonym, plural, compound head) over the kind tables.
+"""Stage catalog: noun → kind resolution over the kind tables (and the user's assets layered on top).
 
-Light on purpose: `avdtc check` imports it to warn about unknown nouns, so it imports the
-tables only (no trimesh, no numpy).
+Order: the name as written, without spaces, or with its last word singular (by suffix, then by
+WordNet's morphology: "cacti") → a compound's head ("garden table" → table) → WordNet (a
+hypernym, or a WordNet synonym: "beagle" → dog) → a placeholder. A compound WordNet knows as a
+whole ("hot dog", "fire engine") is WordNet's to answer, never its head's ("dog", "engine"). A
+noun WordNet files as abstract ("hope", "idea") is "not physical" and never climbs to a kind.
+
+Light on purpose: `avdtc check` and `avdtc kinds` import it, so it imports the tables and the
+light vocab package only (no trimesh, no numpy).
 """
 
 from __future__ import annotations
+
+import functools
+from typing import NamedTuple
 
 from .kinds_furniture import SPECS as _FURNITURE
 from .kinds_objects import SPECS as _OBJECTS
@@ -32,6 +41,33 @@ _IRREGULAR = {"men": "man", "women": "woman", "children": "child", "people": "pe
               "geese": "goose", "feet": "foot", "teeth": "tooth", "knives": "knife", "loaves": "loaf",
               "shelves": "shelf", "leaves": "leaf", "oxen": "ox", "cacti": "cactus", "dice": "die"}
 
+NOT_PHYSICAL = "not physical"  # the `how` of a noun WordNet files as abstract
+
+
+class Entry(NamedTuple):
+    """What one name in a name table stands for: a kind (or asset noun), how a hit on the name
+    counts (exact | synonym | asset), and whether the target is a user asset."""
+
+    target: str
+    how: str
+    asset: bool = False
+
+
+class NameTable:
+    """Names → entries, with the sorted name tuple WordNet's matcher is handed (and caches by)."""
+
+    def __init__(self, entries: dict[str, Entry]) -> None:
+        self.entries = entries
+        self.names = tuple(sorted(entries))
+
+    def over(self, layer: dict[str, Entry]) -> "NameTable":
+        """This table with `layer`'s names taking precedence (the user's assets over built-ins)."""
+        return NameTable({**self.entries, **layer}) if layer else self
+
+
+BUILTIN = NameTable({**{syn: Entry(kind, "synonym") for syn, kind in SYNONYMS.items()},
+                     **{name: Entry(name, "exact") for name in SPECS}})
+
 
 def normalize(noun: str) -> str:
     """Lower case, single spaces, hyphens and underscores as spaces ("TV-stand" → "tv stand")."""
@@ -51,50 +87,110 @@ def _singulars(word: str) -> list[str]:
     return out
 
 
-def _direct(noun: str) -> tuple[str | None, str]:
-    """Exact name or synonym, also written without spaces or as the singular of its last word."""
-    for cand in (noun, noun.replace(" ", "")):
-        if cand in SPECS:
-            return cand, "exact" if cand == noun else "synonym"
-        if cand in SYNONYMS:
-            return SYNONYMS[cand], "synonym"
+def _direct(noun: str, names: dict[str, Entry]) -> tuple[Entry, str] | None:
+    """The entry for a name as written, without spaces (a synonym), or with its last word singular."""
+    if noun in names:
+        return names[noun], names[noun].how
+    squeezed = noun.replace(" ", "")
+    if squeezed in names:
+        entry = names[squeezed]
+        return entry, "asset" if entry.asset else "synonym"
     words = noun.split()
     for sing in _singulars(words[-1]) if words else ():
-        kind, how = _direct_no_plural(" ".join(words[:-1] + [sing]))
-        if kind:
-            return kind, how
-    return None, "placeholder"
+        cand = " ".join(words[:-1] + [sing])
+        if cand in names:
+            return names[cand], names[cand].how
+    return None
 
 
-def _direct_no_plural(noun: str) -> tuple[str | None, str]:
-    if noun in SPECS:
-        return noun, "exact"
-    if noun in SYNONYMS:
-        return SYNONYMS[noun], "synonym"
-    return None, "placeholder"
-
-
-def lookup(noun: str) -> tuple[str | None, str]:
-    """The kind a noun names and how it was found: exact | synonym | head | placeholder.
-
-    A compound the table lacks falls back to its head, its last word(s): "garden table" →
-    table, "big oak tree" → tree.
-    """
+def resolve(noun: str, table: NameTable) -> tuple[Entry | None, str]:
+    """(entry, how) for a noun over a name table; how ∈ exact | synonym | asset | hypernym |
+    placeholder | not physical (the last two with no entry)."""
     noun = normalize(noun)
-    kind, how = _direct(noun)
-    if kind:
-        return kind, how
+    if not noun:
+        return None, "placeholder"
+    hit = _direct(noun, table.entries)
+    if hit:
+        return hit
+    from ..vocab import is_physical, lemmatize_noun
+    from ..vocab.morphy import wordnet_lemma
+
+    lemma = lemmatize_noun(noun)  # WordNet's plurals ("cacti", "geese") the suffix rules miss
+    hit = _direct(lemma, table.entries) if lemma != noun else None
+    if hit:
+        return hit
+
     words = noun.split()
+    if len(words) > 1 and wordnet_lemma(noun) is not None:  # "hot dog": WordNet knows it whole
+        return _wordnet(noun, table) if is_physical(noun) else (None, NOT_PHYSICAL)
     for i in range(1, len(words)):
-        kind, _ = _direct(" ".join(words[i:]))
-        if kind:
-            return kind, "head"
-    return None, "placeholder"
+        hit = _direct(" ".join(words[i:]), table.entries)
+        if hit:
+            return hit[0], "asset" if hit[0].asset else "hypernym"
+    if not is_physical(noun):
+        return None, NOT_PHYSICAL
+    return _wordnet(noun, table)
+
+
+def _wordnet(noun: str, table: NameTable) -> tuple[Entry | None, str]:
+    from ..vocab import nearest_kind
+
+    found = nearest_kind(noun, table.names)
+    if found is None:
+        return None, "placeholder"
+    name, how = found
+    entry = table.entries[name]
+    if how != "exact" and not _same_class(noun, (name, entry.target)):
+        return None, "placeholder"
+    return entry, entry.how if how == "exact" else how
+
+
+def _same_class(noun: str, names: tuple[str, ...]) -> bool:
+    """Whether WordNet files the noun's main readings in a class (food, animal, artifact, …)
+    that the matched name and its kind are also filed in.
+
+    The walk may reach a kind through a catalog synonym's other sense or a rare reading of the
+    noun: "salad" → dish → bowl (a dish of food is not a bowl), "frog" → pendant → pendant lamp
+    (a frog is also a braid fastener). Such an answer is worse than a labelled placeholder.
+    """
+    from ..vocab.categories import physical_senses, readings
+    from ..vocab.morphy import wordnet_lemma
+
+    main = {_class_of(s.synset, s.lexname) for s in readings(noun)[0]}
+    for name in dict.fromkeys(names):
+        lemma = wordnet_lemma(name)
+        found = {_class_of(s.synset, s.lexname) for s in physical_senses(lemma)} if lemma else set()
+        if main and found and not found & main:
+            return False
+    return True
+
+
+@functools.lru_cache(maxsize=4096)
+def _class_of(synset: int, lexname: str) -> str:
+    """A sense's lexicographer class; a top synset ("person", "plant") takes its hyponyms' class."""
+    if lexname != "noun.Tops":
+        return lexname
+    from collections import Counter
+
+    from ..vocab.table import wordnet
+
+    wn = wordnet()
+    kids = Counter(wn.lexname(c) for c in wn.children.get(synset, ()))
+    kids.pop("noun.Tops", None)
+    return kids.most_common(1)[0][0] if kids else lexname
+
+
+@functools.lru_cache(maxsize=4096)
+def lookup(noun: str) -> tuple[str | None, str]:
+    """The built-in kind a noun names and how it was found: exact | synonym | hypernym |
+    placeholder | not physical ("garden table" → table and "beagle" → dog are hypernyms)."""
+    entry, how = resolve(noun, BUILTIN)
+    return (entry.target if entry else None), how
 
 
 def names() -> list[str]:
     """Every kind name and synonym, sorted (for "did you mean" suggestions)."""
-    return sorted({*SPECS, *SYNONYMS})
+    return list(BUILTIN.names)
 
 
 def spec(name: str) -> Spec:

@@ -1,12 +1,22 @@
-"""Stage catalog: `avdtc kinds NOUN…` — which kind each noun maps to, or the whole catalog (no heavy imports)."""
+"""Stage catalog: `avdtc kinds NOUN…` — which kind each noun maps to, or the whole catalog (no heavy imports).
+
+Reading the user's manifests is light; their model files are not opened here (a listing of a
+large library must not read and decompose every mesh), so an asset row shows the sizes its
+manifest declares.
+"""
 
 from __future__ import annotations
 
 import sys
 
-from ..diagnostics import Sink, did_you_mean, render
-from .index import SPECS, lookup, names, normalize
+from ..diagnostics import Sink
+from .assets import AssetIndex, load_asset_folders
+from .catalog import Catalog
+from .index import NOT_PHYSICAL, SPECS, SYNONYMS, normalize
+from .manifest import AssetEntry
 from .model import Kind
+
+HEADER = f"{'kind':<16} {'width x depth x height':<28} {'category':<11} {'material':<10} {'flags':<22} synonyms"
 
 
 def _flags(kind: Kind) -> str:
@@ -19,32 +29,59 @@ def _flags(kind: Kind) -> str:
     return ",".join(out) or "-"
 
 
+def _synonyms(synonyms) -> str:
+    return ", ".join(synonyms[:4]) + (", …" if len(synonyms) > 4 else "")
+
+
 def _row(kind: Kind) -> str:
     w, d, h = kind.dims
-    syn = ", ".join(kind.synonyms[:4]) + (", …" if len(kind.synonyms) > 4 else "")
     return f"{kind.name:<16} {w:6.3f} x {d:6.3f} x {h:6.3f} m  {kind.category:<11} {kind.material:<10} " \
-           f"{_flags(kind):<22} {syn}"
+           f"{_flags(kind):<22} {_synonyms(kind.synonyms)}"
+
+
+def _asset_row(entry: AssetEntry) -> str:
+    sizes = " x ".join(f"{v:6.3f}" if v is not None else "     -" for v in entry.sizes)
+    flags = ",".join(f for f in ("container", "surface", "hangs", "flat", "rolls") if getattr(entry, f)) or "-"
+    return f"{entry.noun:<16} {sizes} m  {entry.category:<11} {entry.material or '-':<10} {flags:<22} " \
+           f"{_synonyms(entry.synonyms)}  [{entry.file}]"
+
+
+def describe(catalog: Catalog, noun: str) -> str:
+    """`NOUN -> KIND (how)`, `NOUN -> box (placeholder)` or `NOUN -> - (not physical)`."""
+    target, how = catalog.lookup(noun)
+    if how == NOT_PHYSICAL:
+        return f"{noun} -> - (not physical)"
+    if target is None:
+        from ..diagnostics import did_you_mean
+
+        return f"{noun} -> box (placeholder){did_you_mean(normalize(noun), catalog.names())}"
+    return f"{noun} -> {target} ({how})"
+
+
+def list_catalog(index: AssetIndex) -> None:
+    print(HEADER)
+    for name in sorted(SPECS):
+        replaced = " (replaced by an asset)" if index.entry(name) else ""
+        print(_row(SPECS[name].kind) + replaced)
+    for noun in sorted(index.entries):
+        print(_asset_row(index.entries[noun]))
+    assets = f", {len(index.entries)} assets" if index.entries else ""
+    print(f"{len(SPECS)} kinds, {len(SYNONYMS)} synonyms{assets}")
 
 
 def kinds_command(nouns: list[str], assets: tuple[str, ...]) -> int:
-    """Print `NOUN -> KIND (how)` per noun, or one row per kind (name, dims, category, material, flags)."""
-    if assets:
-        from .assets import load_asset_folders
-
-        sink = Sink()
-        load_asset_folders(list(assets), sink)
-        for diag in sink.items:
-            print(render(diag, None), file=sys.stderr)
+    """Print one line per noun (a multi-word noun is one argument), or the whole catalog; asset
+    folders (relative to the working directory) are laid over it. Exit 1 on a manifest error."""
+    sink = Sink()
+    index = load_asset_folders(list(assets), sink) if assets else AssetIndex()
+    for diag in sink.items:
+        print(f"avdtc kinds: {diag.severity.value}: {diag.message}", file=sys.stderr)
+    if sink.has_errors():
+        return 1
     if not nouns:
-        print(f"{'kind':<16} {'width x depth x height':<28} {'category':<11} {'material':<10} {'flags':<22} synonyms")
-        for name in sorted(SPECS):
-            print(_row(SPECS[name].kind))
-        print(f"{len(SPECS)} kinds, {len(names()) - len(SPECS)} synonyms")
+        list_catalog(index)
         return 0
+    catalog = Catalog(index)
     for noun in nouns:
-        kind, how = lookup(noun)
-        if kind is None:
-            print(f"{noun} -> placeholder box (placeholder{did_you_mean(normalize(noun), names())})")
-        else:
-            print(f"{noun} -> {kind} ({how})")
+        print(describe(catalog, noun))
     return 0

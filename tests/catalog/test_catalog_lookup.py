@@ -38,7 +38,7 @@ def _shared_nouns() -> set[str]:
 @pytest.mark.parametrize("noun", CASE_NOUNS)
 def test_every_case_noun_resolves_to_a_kind(noun):
     kind, how = lookup(noun)
-    assert kind is not None and how in ("exact", "synonym", "head"), (noun, how)
+    assert kind is not None and how in ("exact", "synonym", "hypernym"), (noun, how)
 
 
 def test_nouns_of_the_shared_cases_resolve():
@@ -61,12 +61,12 @@ def test_catalog_is_big_and_unambiguous():
 
 @pytest.mark.parametrize("noun, kind, how", [
     ("couch", "sofa", "synonym"), ("TV", "television", "synonym"), ("loudspeaker", "speaker", "synonym"),
-    ("sofa", "sofa", "exact"), ("dining table", "dining table", "exact"), ("garden table", "table", "head"),
+    ("sofa", "sofa", "exact"), ("dining table", "dining table", "exact"), ("garden table", "table", "hypernym"),
     ("fire pit", "fire pit", "exact"), ("firepit", "fire pit", "synonym"), ("oldtimer", "oldtimer", "exact"),
     ("vintage car", "oldtimer", "synonym"), ("apples", "apple", "exact"), ("loaves", "loaf", "exact"),
-    ("children", "child", "exact"), ("shelves", "shelf", "exact"), ("big oak tree", "tree", "head"),
+    ("children", "child", "exact"), ("shelves", "shelf", "exact"), ("big oak tree", "tree", "hypernym"),
     ("Desk-Lamp", "desk lamp", "exact"), ("kitchen sink", "sink", "synonym"), ("tv stand", "tv stand", "exact"),
-    ("book shelf", "bookcase", "synonym"), ("red brick wall", "wall", "head"),
+    ("book shelf", "bookcase", "synonym"), ("red brick wall", "wall", "hypernym"),
 ])
 def test_lookup_how(noun, kind, how):
     assert lookup(noun) == (kind, how)
@@ -86,18 +86,72 @@ def test_lookup_imports_nothing_heavy():
 
 
 def test_kinds_command_prints_one_line_per_noun(capsys):
-    assert kinds_command(["couch", "zorb", "dining table"], ()) == 0
-    out = capsys.readouterr().out.splitlines()
-    assert out[0] == "couch -> sofa (synonym)"
-    assert out[1].startswith("zorb -> placeholder box (placeholder")
-    assert out[2] == "dining table -> dining table (exact)"
+    nouns = ["couch", "zorb", "dining table", "beagle", "hope", "coffee tables", "garden table", "sofx"]
+    assert kinds_command(nouns, ()) == 0
+    assert capsys.readouterr().out.splitlines() == [
+        "couch -> sofa (synonym)", "zorb -> box (placeholder)", "dining table -> dining table (exact)",
+        "beagle -> dog (hypernym)", "hope -> - (not physical)", "coffee tables -> coffee table (exact)",
+        "garden table -> table (hypernym)", "sofx -> box (placeholder); did you mean 'sofa'?"]
 
 
 def test_kinds_command_lists_the_catalog(capsys):
-    assert kinds_command([], ("assets/",)) == 0
-    captured = capsys.readouterr()
-    rows = captured.out.splitlines()
-    assert len(rows) == len(SPECS) + 2
+    assert kinds_command([], ()) == 0
+    rows = capsys.readouterr().out.splitlines()
+    assert len(rows) == len(SPECS) + 2 and rows[-1] == f"{len(SPECS)} kinds, {len(SYNONYMS)} synonyms"
     sofa = next(r for r in rows if r.startswith("sofa "))
     assert "2.100 x  0.900 x  0.850 m" in sofa and "surface@0.52" in sofa and "couch" in sofa
-    assert "not supported yet" in captured.err
+
+
+def test_kinds_command_fails_on_a_bad_asset_folder(capsys, tmp_path):
+    assert kinds_command(["sofa"], (str(tmp_path / "none"),)) == 1
+    captured = capsys.readouterr()
+    assert captured.out == "" and f"avdtc kinds: error: asset folder '{tmp_path / 'none'}' not found" in captured.err
+
+
+# The and the brief's examples of nouns a catalog may lack, with the kind each must reach.
+NAMED = {"loveseat": "loveseat", "pine": "pine", "hatchback": "car", "terrier": "dog", "mansion": "house",
+         "recliner": "armchair", "beagle": "dog", "tulip": "flower", "sedan": "car", "oak": "tree"}
+
+# Nouns this catalog lacks (asserted below), each with the kinds a person would accept. Compiled
+# as a mix of furniture, buildings, vehicles, animals, plants, tableware, instruments, food and
+# office things; the known misses are kept in, not pruned, so the rate is an honest measure.
+HELD_OUT = {
+    "hammock": {"bed"}, "throne": {"chair", "armchair"}, "pew": {"bench"}, "crib": {"bed", "single bed"},
+    "futon": {"sofa", "bed", "single bed", "mattress"}, "skyscraper": {"house"}, "church": {"house"},
+    "castle": {"house"}, "garage": {"house", "shed"}, "lighthouse": {"house"}, "limousine": {"car"},
+    "ambulance": {"car", "van", "truck"}, "bulldozer": {"tractor", "truck"}, "ferry": {"boat"},
+    "canoe": {"boat"}, "beagle": {"dog"}, "collie": {"dog"}, "owl": {"bird"}, "eagle": {"bird"},
+    "penguin": {"bird"}, "frog": set(), "daffodil": {"flower", "plant"}, "ivy": {"plant", "bush"},
+    "platter": {"plate", "tray"}, "thermos": {"bottle"}, "spatula": {"spoon"}, "violin": {"guitar"},
+    "cello": {"guitar"}, "harp": {"guitar"}, "croissant": {"loaf", "bread"}, "muffin": {"loaf", "cake"},
+    "cookie": {"cake"}, "briefcase": {"suitcase", "bag", "backpack"}, "typewriter": {"printer", "keyboard"},
+    "microphone": set(), "spaniel": {"dog"}, "greyhound": {"dog"}, "rottweiler": {"dog"}, "tabby": {"cat"},
+    "heifer": {"cow"}, "rocker": {"armchair", "chair"}, "convertible": {"car"}, "decanter": {"pitcher", "bottle"},
+}
+
+
+@pytest.mark.parametrize(("noun", "kind"), sorted(NAMED.items()))
+def test_named_open_vocabulary_examples(noun, kind):
+    assert lookup(noun)[0] == kind
+
+
+def test_held_out_nouns_map_to_sensible_kinds():
+    assert len(HELD_OUT) >= 40 and not set(HELD_OUT) & set(names())
+    wrong = {noun: lookup(noun) for noun, ok in HELD_OUT.items() if lookup(noun)[0] not in ok}
+    right = len(HELD_OUT) - len(wrong)
+    assert right / len(HELD_OUT) >= 0.75, f"{right}/{len(HELD_OUT)}; wrong: {wrong}"
+    assert all(how in ("hypernym", "synonym", "placeholder") for _, how in map(lookup, HELD_OUT))
+
+
+def test_abstract_nouns_are_not_physical_and_unknown_words_are_placeholders():
+    for noun in ("joy", "idea", "silence", "hope"):
+        assert lookup(noun) == (None, "not physical")
+    assert lookup("blorptron") == (None, "placeholder")
+
+
+def test_wordnet_answers_are_checked_against_the_class_of_the_noun():
+    # "salad" reaches bowl through the catalog's synonym "dish" (a dish of food); "frog" reaches
+    # pendant lamp through a braid fastener: both are worse than a labelled box.
+    assert lookup("salad") == (None, "placeholder") and lookup("frog") == (None, "placeholder")
+    # A compound WordNet knows is never its head: a hot dog is not a dog.
+    assert lookup("hot dog")[0] != "dog" and lookup("fire engine") == ("truck", "synonym")
