@@ -1,35 +1,71 @@
-"""Stage catalog: the seam for user asset folders (glTF/OBJ/STL/USD files plus a manifest; issue 6).
+"""Stage catalog: the user's asset folders (issue 6) — manifests read in order, later folders first.
 
-`load_asset_folders` is where folders given with `--assets DIR` or the scene's `assets` setting
-become an `AssetIndex`; the catalog asks the index first, then its built-in table. Loading the
-files is not implemented yet: non-empty folders get one warning and an empty index.
+`load_asset_folders` reads each folder's `assets.toml` (light: no mesh is read yet) into an
+`AssetIndex`: the checked entries by noun, and a name layer (nouns and synonyms) that the
+catalog lays over its built-in names. A model file is read, normalised and decomposed the first
+time a scene uses it (`AssetIndex.geometry`).
 """
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 
 from ..diagnostics import Sink
-from .model import ObjectModel
+from .index import Entry
+from .manifest import AssetEntry, read_manifest
 
 
-@dataclass(frozen=True)
+@dataclass
 class AssetIndex:
-    """User models by noun; empty until asset loading lands."""
+    """User models by noun; `layer` maps every asset name (noun or synonym) to its noun."""
 
-    models: dict[str, ObjectModel] = field(default_factory=dict)
+    entries: dict[str, AssetEntry] = field(default_factory=dict)
+    layer: dict[str, Entry] = field(default_factory=dict)
+    folders: tuple[str, ...] = ()
+    _geometry: dict[str, object] = field(default_factory=dict, repr=False)
 
-    def find(self, noun: str) -> ObjectModel | None:
-        return self.models.get(noun)
+    def add(self, entry: AssetEntry) -> None:
+        """Add (or replace: a later folder overrides) the model for entry's noun."""
+        self.entries[entry.noun] = entry
+        for name in (*entry.synonyms, entry.noun):
+            self.layer[name] = Entry(entry.noun, "asset", True)
+
+    def entry(self, noun: str) -> AssetEntry | None:
+        return self.entries.get(noun)
 
     def names(self) -> list[str]:
-        return sorted(self.models)
+        return sorted(self.layer)
+
+    def geometry(self, noun: str):
+        """The normalised model (an `asset_model.AssetGeometry`) of an asset noun, built once;
+        raises `asset_mesh.AssetFileError` (every time) for a file that cannot be read."""
+        if noun not in self._geometry:
+            from .asset_mesh import AssetFileError
+            from .asset_model import build
+
+            try:
+                self._geometry[noun] = build(self.entries[noun])
+            except AssetFileError as exc:
+                self._geometry[noun] = exc
+        found = self._geometry[noun]
+        if isinstance(found, Exception):
+            raise found
+        return found
+
+
+def asset_folders(cli_assets, scene_assets, base_dir: str | None = None) -> list[str]:
+    """The folders in override order: the scene's (relative to its directory), then the command
+    line's (relative to the working directory), so `--assets` has the last word."""
+    scene = [a if base_dir is None or os.path.isabs(a) else os.path.normpath(os.path.join(base_dir, a))
+             for a in scene_assets]
+    return [*scene, *cli_assets]
 
 
 def load_asset_folders(folders: list[str], sink: Sink) -> AssetIndex:
-    """One warning for all given folders (they are not read yet), then an empty index."""
-    if folders:
-        listed = ", ".join(f"'{f}'" for f in folders)
-        sink.warning(f"asset folders are not supported yet: ignoring {listed}; using the built-in catalog",
-                     code="assets-unsupported")
-    return AssetIndex()
+    """Every folder's manifest, checked and layered in order; problems go to `sink`."""
+    index = AssetIndex(folders=tuple(folders))
+    for folder in folders:
+        for entry in read_manifest(folder, sink) or ():
+            index.add(entry)
+    return index

@@ -55,3 +55,10 @@ class ObjectModel:
     mass: float  # kg
     placeholder: bool = False  # an unknown noun shown as a labelled box
     how: str = "exact"  # exact | synonym | hypernym | asset | placeholder
+    # A user's asset (docs/assets.md): the file it came from, the prim a USD reference would
+    # target (USD files only), and the 4×4 matrix (row-major, column vectors) taking the file's
+    # coordinates to this model's local frame, so an exporter can reference the file instead
+    # of inlining `parts` (which hold the same triangles, already transformed).
+    asset_file: str | None = None
+    asset_prim: str | None = None
+    asset_transform: tuple[tuple[float, ...], ...] | None = None

@@ -108,7 +108,7 @@ def test_model_override_picks_another_kind(catalog):
 
 def test_how_is_recorded(catalog):
     assert _model(catalog, "couch")[0].how == "synonym"
-    assert _model(catalog, "garden table")[0].how == "head"
+    assert _model(catalog, "garden table")[0].how == "hypernym"
     assert _model(catalog, "sofa")[0].kind.name == "sofa"
 
 
@@ -121,15 +121,30 @@ def test_word_tables():
     assert all(0 <= c <= 1 for rgb in COLORS.values() for c in rgb)
 
 
-def test_load_catalog_warns_once_about_asset_folders():
+def test_load_catalog_reports_missing_asset_folders_and_stops():
+    from avdt_compiler.diagnostics import CompileError
+
     sink = Sink()
-    cat = load_catalog(("models/",), ["more/"], sink)
-    assert isinstance(cat, Catalog)
-    assert [d.code for d in sink.warnings] == ["assets-unsupported"]
-    assert "'models/', 'more/'" in sink.warnings[0].message
+    with pytest.raises(CompileError):
+        load_catalog(("models/",), ["more/"], sink)
+    assert [d.code for d in sink.errors] == ["asset-folder", "asset-folder"]
+    assert sink.errors[0].message == "asset folder 'more/' not found"  # the scene's first, --assets last
     quiet = Sink()
-    load_catalog((), [], quiet)
+    assert isinstance(load_catalog((), [], quiet), Catalog)
     assert not quiet.items
+
+
+def test_abstract_nouns_become_placeholders_with_their_own_warning(catalog):
+    model, sink = _model(catalog, "hope", span=Span(start=0, end=4))
+    assert model.placeholder and model.how == "placeholder"
+    (diag,) = sink.warnings
+    assert diag.code == "not-physical" and diag.message == "'hope' does not name a physical thing: placed as a 0.5 m box"
+
+
+def test_open_vocabulary_nouns_get_their_nearest_kind(catalog, built):
+    model, sink = _model(catalog, "beagle")
+    assert model.kind.name == "dog" and model.how == "hypernym" and not model.placeholder and not sink.items
+    assert model.dims == built["dog"].dims
 
 
 @pytest.mark.parametrize("name", ["truck", "van", "monitor", "television", "laptop", "fence", "jar", "tray",
