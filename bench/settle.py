@@ -59,7 +59,7 @@ def bench_size(n: int, repeat: int) -> None:
 
     layout = generated_layout(n, gap=0.02)
     runs, bare = [], []
-    for _ in range(repeat):
+    for _ in range(max(repeat, 200 // n)):  # small scenes take milliseconds: more runs against noise
         total, report, warnings = settle_once(layout)
         runs.append((report.step_s, total, report, warnings))
         bare.append(bare_step_times(layout, report.steps + report.depenetration_steps))
