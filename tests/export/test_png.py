@@ -38,7 +38,8 @@ def test_default_size_is_1280_by_720(png):
 
 def test_it_is_a_picture_not_a_blank(png):
     rgb = pixels(png).reshape(-1, 3).astype(int)
-    assert len(np.unique(rgb, axis=0)) > 500  # shading, shadows, checker, sky
+    packed = (rgb[:, 0] << 16) | (rgb[:, 1] << 8) | rgb[:, 2]
+    assert len(np.unique(packed)) > 500  # shading, shadows, checker, sky
     red = (rgb[:, 0] > 120) & (rgb[:, 1] < 70) & (rgb[:, 2] < 70)  # apples and the red lamp
     brown = (rgb[:, 0] > rgb[:, 1] + 30) & (rgb[:, 1] > rgb[:, 2] + 20)  # the wooden table and chair
     assert red.sum() > 200 and brown.sum() > 20000
