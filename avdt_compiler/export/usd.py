@@ -40,12 +40,14 @@ SEMANTIC_TAXONOMY = "class"
 
 
 def export_usd(layout: "Layout", provenance: dict, fmt: str = "usda") -> bytes:
-    """The stage of `layout` as `fmt` bytes ("usda", "usdc" or "usdz")."""
-    return stage_bytes(build_stage(layout, provenance), fmt)
+    """The stage of `layout` as `fmt` bytes ("usda", "usdc" or "usdz"). A usdz package must be
+    self-contained, so it inlines the users' USD models that usda/usdc reference."""
+    return stage_bytes(build_stage(layout, provenance, reference_assets=fmt != "usdz"), fmt)
 
 
-def build_stage(layout: "Layout", provenance: dict) -> Usd.Stage:
-    """An in-memory stage holding `layout` as DESIGN §10 describes."""
+def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = True) -> Usd.Stage:
+    """An in-memory stage holding `layout` as DESIGN §10 describes; with `reference_assets`, a
+    model from a user's USD file references that file (docs/assets.md) instead of inlining it."""
     layer = Sdf.Layer.CreateAnonymous("avdtc.usda")
     lo, hi = geo.scene_bounds(layout)
     with Sdf.ChangeBlock():
@@ -57,7 +59,7 @@ def build_stage(layout: "Layout", provenance: dict) -> Usd.Stage:
         objects = prim(world, "Objects", "Xform", kind="group")
         meshes = _MeshCache()
         for name, placed in zip(prim_names([p.key for p in layout.placed]), layout.placed):
-            _instance(objects, name, placed, looks, meshes)
+            _instance(objects, name, placed, looks, meshes, reference_assets)
         _camera(world, lo, hi)
         _lights(world)
     return Usd.Stage.Open(layer)
@@ -95,22 +97,43 @@ def _physics_scene(world: Sdf.PrimSpec) -> None:
     attr(scene, "physics:gravityMagnitude", T.Float, GRAVITY)
 
 
-def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, meshes: "_MeshCache") -> None:
+def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, meshes: "_MeshCache",
+              reference_assets: bool = True) -> None:
     spec = prim(parent, name, "Xform", kind="component")
     _identity(spec, placed)
     set_pose(spec, *geo.pose(placed))
     model = placed.model
-    part_names = prim_names(["collision"] + [part.name or "part" for part in model.parts])[1:]  # scope first
-    for part_name, part in zip(part_names, model.parts):
-        mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
-        attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))
-        bind_visual(mesh, looks.visual(part.color, model.material))
+    if reference_assets and getattr(model, "asset_prim", None):
+        _asset_reference(spec, model)
+    else:
+        _visual_parts(spec, model, looks, meshes)
     if model.collision:
         _colliders(prim(spec, "collision", "Scope"), model.collision, meshes)
         bind_physics(spec, looks.physics(model.friction))
     if not placed.static:  # static objects are colliders without a body: they never move
         apply_api(spec, "PhysicsRigidBodyAPI", "PhysicsMassAPI")
         attr(spec, "physics:mass", T.Float, round(float(model.mass), 6))
+
+
+def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: "_MeshCache") -> None:
+    part_names = prim_names(["collision"] + [part.name or "part" for part in model.parts])[1:]  # scope first
+    for part_name, part in zip(part_names, model.parts):
+        mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
+        attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))
+        bind_visual(mesh, looks.visual(part.color, model.material))
+
+
+def _asset_reference(spec: Sdf.PrimSpec, model) -> None:
+    """The user's USD file by reference, its looks and detail kept: `asset` carries the matrix from
+    the file's space to the model's frame; `file` references the file's prim, whose own transform
+    stays (a local opinion on the referencing prim would replace it). The collision pieces are
+    still authored here: they come from the same triangles."""
+    holder = prim(spec, "asset", "Xform")
+    matrix = np.array(model.asset_transform, dtype=float).T  # column vectors → USD's row vectors
+    attr(holder, "xformOp:transform", T.Matrix4d, Gf.Matrix4d(*matrix.ravel().tolist()))
+    attr(holder, "xformOpOrder", T.TokenArray, Vt.TokenArray(["xformOp:transform"]), uniform=True)
+    file = prim(holder, "file")
+    file.referenceList.Prepend(Sdf.Reference(model.asset_file, model.asset_prim))
 
 
 def _identity(spec: Sdf.PrimSpec, placed: "Placed") -> None:
