@@ -10,8 +10,11 @@ PHRASES = (
 
 def place(ctx, item, edge, rng):
     """Random spots on the container's inner floor, in a random 3D rotation (smaller tilts when
-    that does not fit, upright for the packed lattice), settling onto earlier contents."""
-    from avdt_compiler.layout.placing import resting
+    that does not fit, upright for the packed lattice), then raised against a sloped wall, then
+    settling onto earlier contents."""
+    from itertools import islice
+
+    from avdt_compiler.layout.placing import lowest_fit, resting
     from avdt_compiler.layout.rotation import multiply, random_quat, yaw_quat
 
     key = edge.supporters[0]
@@ -26,8 +29,14 @@ def place(ctx, item, edge, rng):
         return multiply(base, random_quat(r, tilt))
 
     cavity, crowd = ctx.cavity(key), len(ctx.group(edge))
-    # The floor first; only when it is full, on top of what lies there already (up to the rim).
+    # The floor first; then up a sloped wall (an orange in a bowl rests against its side), then on
+    # top of what lies there already — always with its centre below the rim.
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd)
+    top = cavity.rim - 0.5 * float(item.geom.size[2]) if cavity.rim is not None else cavity.z
+    for cand in islice(resting(ctx, item, cavity, rng, rotate, crowd=crowd), 48):
+        up = lowest_fit(ctx, item, cand, top)
+        if up is not None:
+            yield up
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, stack=True)
 
 

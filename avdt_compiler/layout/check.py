@@ -4,6 +4,8 @@ other placed box (through the spatial grid)? Flat things and a container's conte
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from .geometry import EPS, boxes_meet
 from .support import surface_of
 
@@ -41,6 +43,12 @@ class Checker:
             if cand is None:
                 return None
             sup = cand.support
+        if sup is not None and sup.host is not None:
+            # What stands on a bench under a tree is under the tree too: tested against its
+            # pieces (trunk, crown), not against the tree's box, which holds the whole scene below.
+            shelter = self.e.bodies[sup.host].shelter
+            if shelter:
+                cand = replace(cand, pieces_of=tuple(dict.fromkeys(cand.pieces_of + shelter)))
         mine = _Lazy(item.geom, cand)
         if sup is not None and sup.blockers and mine.hit(sup.blockers):
             return None

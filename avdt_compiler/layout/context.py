@@ -52,6 +52,7 @@ class Body:
     hi: np.ndarray
     support: Support | None  # None: in the air (hanging)
     static: bool = False
+    shelter: tuple[str, ...] = ()  # bodies it stands under (tested piece by piece, not by box)
 
     @property
     def key(self) -> str:
@@ -190,6 +191,10 @@ class PlaceContext:
     def distance(self, dep: float, sup: float) -> float:
         """H_dist = (dim_dep − dim_sup) / c_d when the dependent is bigger, else 0."""
         return max(0.0, (dep - sup) / max(self.c_d, 1e-6))
+
+    def min_gap(self, a: str, b: str) -> float:
+        """Room that must stay between `a` and `b` because something goes between them."""
+        return self._engine.plan.gaps.get(frozenset((a, b)), 0.0)
 
     def orient(self, item: Item, yaw_deg: float) -> Quat:
         """The upright rotation of yaw `yaw_deg`, unless the user pinned the item's yaw."""

@@ -180,10 +180,10 @@ class Engine:
                             partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
             if fallback_all is not None or partial is not None or not (item.slender and _in_container(item)):
                 break  # a second round lets slender things share a container (flowers in a vase)
+        if strict:
+            return None  # an implied support only when it fits with room for its dependents too
         if fallback_all is not None:
             return fallback_all
-        if strict:
-            return None
         if partial is not None:
             self.warnings.add("relation-unmet", partial[2], item.key)
             return partial[1]
@@ -204,8 +204,9 @@ class Engine:
         return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
 
     def _room_ok(self, item: Item, cand: Candidate) -> bool:
-        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents
-        (measured in the surface's frame, which a jittered table turns by at most c_r)."""
+        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents —
+        inside the surface (measured in its frame, which a jittered table turns by at most c_r)
+        and free of what already stands there (measured in world axes, as side hooks place)."""
         needs = self.plan.needs.get(item.key)
         sup = cand.support
         if not needs or sup is None or not sup.bounded:
@@ -215,10 +216,18 @@ class Engine:
         lo, hi = origin + lo[:2], origin + hi[:2]
         for axis, sign, length in needs:
             sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
-            room = [(hi[a] + length <= sup.hi2[a]) if g > 0 else (lo[a] - length >= sup.lo2[a]) for a, g in sides]
-            if not any(room):
+            if not any(((hi[a] + length <= sup.hi2[a]) if g > 0 else (lo[a] - length >= sup.lo2[a]))
+                       and self._strip_free(cand, a, g, length, sup.host) for a, g in sides):
                 return False
         return True
+
+    def _strip_free(self, cand: Candidate, axis: int, sign: int, length: float, host) -> bool:
+        lo, hi = cand.lo.copy(), cand.hi.copy()
+        if sign > 0:
+            lo[axis], hi[axis] = cand.hi[axis], cand.hi[axis] + length
+        else:
+            lo[axis], hi[axis] = cand.lo[axis] - length, cand.lo[axis]
+        return not self.grid.overlapping(lo, hi, 1e-3, {host})
 
     def _place_root(self, item: Item) -> None:
         self._accept(item, root_spot(self, item))
@@ -240,7 +249,8 @@ class Engine:
         static = cand.static or item.instance.at is not None or item.instance.yaw is not None
         if not item.edges and (max(item.geom.size) >= BIG_ROOT or item.kind.hangs):
             static = True  # a house or a tree must not tip over; a wall shelf is fixed to its wall
-        body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static)
+        body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static,
+                    cand.pieces_of)
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)
         if cand.support is not None and cand.support.host is not None:

@@ -19,6 +19,7 @@ class Plan:
     reach: dict[str, float] = field(default_factory=dict)
     priority: dict[str, int] = field(default_factory=dict)
     max_reach: float = 0.0  # the largest reach of any instance
+    gaps: dict[frozenset, float] = field(default_factory=dict)  # the two ends of a between → room for it
 
 
 def plan(graph, items, registry) -> Plan:
@@ -31,6 +32,10 @@ def plan(graph, items, registry) -> Plan:
                     for k in graph.instances}
     out.needs, out.reach = _room(graph, items, registry)
     out.max_reach = max(out.reach.values(), default=0.0)
+    for e in graph.edges:
+        if len(e.supporters) == 2 and e.relation == "between":
+            pair = frozenset(e.supporters)
+            out.gaps[pair] = max(out.gaps.get(pair, 0.0), items[e.dependent].geom.footprint() + 0.2)
     return out
 
 

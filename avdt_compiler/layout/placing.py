@@ -34,6 +34,11 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
             if fill < 0.5:  # room to spare: keep the random rotation where it fits
                 yield ctx.pose(item, rotate(rng), xy[0], xy[1], support.z, support, **flags)
             yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
+        q90 = multiply(yaw_quat(90.0), q0)  # books packed the other way round may fit one more
+        turned_lattice = support.lattice(ctx.half_in(item, q90, support))
+        rng.shuffle(turned_lattice)
+        for xy in turned_lattice:
+            yield ctx.pose(item, q90, xy[0], xy[1], support.z, support, **flags)
     for _ in range(tries):
         q = rotate(rng)
         xy = support.sample(rng, ctx.half_in(item, q, support))
@@ -61,6 +66,25 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
         yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **{**flags, "fit": "centre"})
 
 
+def lowest_fit(ctx, item, cand, top: float, steps: int = 7):
+    """`cand` raised to about the lowest height (up to `top` for its bottom) where it is free:
+    what a ball dropped there would rest on, a sloped wall or the things below. None if not even
+    `top` is free."""
+    if cand.lo[2] >= top:
+        return None
+    high = cand.raised(top - float(cand.lo[2]))
+    if not ctx.fits(item, high):
+        return None
+    lo_z, hi_z = float(cand.lo[2]), top
+    for _ in range(steps):
+        mid = (lo_z + hi_z) / 2
+        if ctx.fits(item, cand.raised(mid - float(cand.lo[2]))):
+            hi_z = mid
+        else:
+            lo_z = mid
+    return cand.raised(hi_z - float(cand.lo[2]))
+
+
 def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries: int = SIDE_TRIES):
     """Spots on one side of the supporter's box at `level`: facing it (plus jitter), at the
     distance heuristic's gap, sliding along the side while the two still overlap."""
@@ -81,7 +105,7 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
         if i >= tries // 3 and i < tries // 2:  # a crowded surface: as close as still reads "next to"
             base = 0.01 + 0.05 * base
-        gap = min(limit, base + ctx.distance(dep_dim, sup_dim))
+        gap = min(limit, max(base + ctx.distance(dep_dim, sup_dim), ctx.min_gap(item.key, sup_key)))
         if i >= tries // 2:  # further out when the near band is taken
             gap = min(limit, gap + (limit - gap) * rng.random())
         # Slide along the side: centred first, then anywhere the ranges still overlap by 30 %.

@@ -231,3 +231,22 @@ def test_a_root_too_big_for_the_surface_stays_on_the_floor_and_support_wins():
         assert abs(b["lamp#1"].lo[2] - b["stool#1"].hi[2]) < 0.01 and b["stool#1"].inside_xy(b["lamp#1"].c)
         assert [f.split(" does not")[0] for f in report(layout, graph).failures] == ["lamp left_of sofa"]
         assert any(w.code == "layout-relation-unmet" for w in layout_warnings(sink))
+
+
+def test_the_layout_does_not_depend_on_python_hash_seeds():
+    """Byte-identical outputs need a layout that never iterates a set or dict in hash order."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = ("import sys; sys.path.insert(0, %r)\n"
+            "from fakes import lay, scene\n"
+            "ir = scene([('carpet','carpet',1),('table','table',1),('bowl','bowl',1),('apple','apple',3),"
+            "('chair','chair',2),('stone','stone',5),('pit','fire pit',1),('sofa','sofa',2),('side','table',1)],"
+            "[('table','on','carpet'),('bowl','on','table'),('apple','in','bowl'),('chair','beside','table'),"
+            "('stone','around','pit'),('side','between','sofa','sofa')])\n"
+            "layout, _, _ = lay(ir, seed=3)\n"
+            "print([(p.key, p.position, p.rotation) for p in layout.placed])\n") % str(Path(__file__).parent)
+    outs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                           env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")]
+    assert outs[0] == outs[1] and outs[0].startswith("[('carpet#1'")
