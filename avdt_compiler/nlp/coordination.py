@@ -26,10 +26,16 @@ _DROP_MESSAGES = {
 }
 
 
-def join_sentence(facts: list[Fact], sink: Sink) -> list[Fact]:
-    """The facts of one sentence after dropping non-objects and joining fragments."""
-    for fact in facts:
-        _drop_non_objects(fact, sink)
+def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fact]:
+    """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
+    with / of / has constructions) are cleaned too and come last, unjoined."""
+    warned: set[int] = set()
+    for fact in facts + extras:
+        _drop_non_objects(fact, sink, warned)
+    return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
+
+
+def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
     joined: list[Fact] = []
     waiting_nouns: list[NounPosi] = []
     for fact in facts:
@@ -50,9 +56,16 @@ def join_sentence(facts: list[Fact], sink: Sink) -> list[Fact]:
     return _share_dependents(joined, sink)
 
 
-def _drop_non_objects(fact: Fact, sink: Sink) -> None:
+def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
+    for r in fact.relations:
+        for s in r.supporters:
+            if s.drop == "building":
+                s.drop = "place" if r.name == "in" else None  # "in the library" vs "behind the garage"
     for np in fact.nouns:
-        if np.drop is not None:
+        if np.drop == "building":
+            np.drop = None
+        if np.drop is not None and id(np) not in warned:
+            warned.add(id(np))
             template = _DROP_MESSAGES[np.drop]
             sink.warning(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     fact.dependents = [np for np in fact.dependents if np.drop is None]
@@ -95,7 +108,11 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 pending.append(fact)
             continue
         if pending and fact.dependents:
-            fact.relations[:0] = [r for p in pending for r in p.relations]
+            borrowed = [r for p in pending for r in p.relations]
+            if fact.holder is not None:  # "On the shelf, a box has two toys in it": the box is on it
+                out.append(Fact([fact.holder], borrowed, fact.span, fact.has_verb))
+            else:
+                fact.relations[:0] = borrowed
             pending = []
         out.append(fact)
     for p in pending:

@@ -74,7 +74,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink) 
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         mains.append(main)
         extras.extend(more)
-    return join_sentence(mains, sink) + extras
+    return join_sentence(mains, extras, sink)
 
 
 def looks_english(words: list[Word]) -> bool:

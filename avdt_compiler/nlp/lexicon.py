@@ -15,6 +15,7 @@ from __future__ import annotations
 NON_PHYSICAL = frozenset("""
     joy hope idea love happiness sadness fear anger peace silence quiet calm thought dream memory
     feeling mood sense spirit soul mind wish desire luck fortune beauty truth freedom faith belief
+    smile grin laugh laughter sigh glance gaze frown nod shrug ease effort help purpose
     evening morning night day afternoon noon midnight dawn dusk twilight moment time while hour minute
     second week month year season summer winter spring autumn fall weekend holiday today tonight
     weather rain sunshine wind breeze fog mist heat cold warmth darkness brightness atmosphere air
@@ -28,12 +29,19 @@ NON_PHYSICAL = frozenset("""
 # Rooms and places set the scene; they are not objects to place (DESIGN §6).
 PLACES = frozenset("""
     room kitchen bedroom bathroom livingroom hall hallway corridor office study attic basement cellar
-    garage garden yard backyard courtyard park street road square city town village forest woods
+    garden yard backyard courtyard park street road square city town village forest woods
     field meadow beach shore coast desert mountain hill valley landscape countryside world
     area space place spot location scene
-    floor ground lobby foyer studio classroom library shop store restaurant cafe bar playground
+    floor ground lobby foyer classroom playground
     porch terrace balcony patio lawn farm zoo campsite camp lounge nursery pantry
     apartment flat home
+""".split())
+
+# Buildings: a place when something is *in* them ("In the library, a man reads"), an object
+# otherwise ("A car stands in front of the garage").
+BUILDINGS = frozenset("""
+    garage shop store restaurant cafe bar library studio school church hotel station museum
+    barn shed cabin hut greenhouse gym theater theatre cinema hospital
 """.split())
 
 # Parts and regions of a thing ("the left of", "the edge of the desk"): not objects themselves.
@@ -49,7 +57,7 @@ CONTAINERS = frozenset("""
     cupboard fridge refrigerator freezer wardrobe closet aquarium tank cage pitcher jug kettle teapot
     barrel trough planter flowerpot wheelbarrow cart hamper envelope container vessel tin can
     canister nest cradle oven microwave dishwasher dish trunk locker safe pool pond fountain
-    bookcase bookshelf shelving cauldron urn goblet thermos lunchbox toolbox
+    cauldron urn goblet thermos lunchbox toolbox
 """.split())
 
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
@@ -72,6 +80,11 @@ def is_place(lemma: str) -> bool:
     """Rooms and places that set the scene ("kitchen", "garden") rather than stand in it."""
     # a compound is a place when its head is one ("living room", "front yard")
     return bool(lemma) and lemma.split()[-1] in PLACES
+
+
+def is_building(lemma: str) -> bool:
+    """Buildings, which are places to be in but objects to stand beside."""
+    return bool(lemma) and lemma.split()[-1] in BUILDINGS
 
 
 def is_part(lemma: str) -> bool:
@@ -106,6 +119,10 @@ _SIZES = {
 # Shape words the model may read as compound nouns ("a round table"); not part of the noun.
 SHAPES = frozenset({"round", "square", "rectangular", "oval", "circular", "triangular", "hexagonal",
                     "octagonal", "cylindrical", "flat"})
+
+# Adjectives that stand for a noun only with one implied ("the other", "the same").
+NOT_HEADS = frozenset({"other", "same", "next", "former", "latter", "left", "right", "whole", "only",
+                       "empty", "full", "new", "old"})
 
 # Material adjectives, and material nouns when they modify another noun ("a glass vase").
 _MATERIALS = {
@@ -166,8 +183,11 @@ POSITION_VERBS = frozenset("""
     crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
     stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
     glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
-    stick sticks rest lean
+    stick sticks rest lean swim swims graze grazes play plays
 """.split())
+
+# Participles before "of" that name a material: "a table made of oak".
+MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support"})

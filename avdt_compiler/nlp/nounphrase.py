@@ -147,15 +147,21 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
 
 
 def _head_index(words: list[Word]) -> int | None:
-    """The last noun; failing that, a word the model mis-tagged after a determiner ("a shelving")."""
+    """The last noun; failing that, a word the model mis-tagged after a determiner ("a shelving",
+    "the aquarium" read as an adjective): the phrase ends there, so it modifies nothing."""
     for k in range(len(words) - 1, -1, -1):
         if words[k].is_nounish and _has_letters(words[k]) and lx.ordinal_value(words[k].text) is None:
             return k
     last = words[-1]
     if len(words) >= 2 and words[0].pos == "DET" and last.text.isalpha() and last.pos in ("VERB", "ADJ") \
-            and lx.size_of(last.text) is None and lx.color_of(last.text) is None and last.dep != "amod":
+            and not _is_modifier_word(last.lower):
         return len(words) - 1
     return None
+
+
+def _is_modifier_word(lower: str) -> bool:
+    return bool(lx.size_of(lower) or lx.color_of(lower) or lx.material_of(lower) or lower in lx.SHAPES
+                or lx.ordinal_value(lower) is not None or lower in lx.NOT_HEADS)
 
 
 def _noun_words(words: list[Word], head: int) -> list[Word]:
@@ -268,6 +274,8 @@ def drop_reason(np: NounPosi) -> str | None:
         return "non-physical"
     if lx.is_place(np.lemma):
         return "place"
+    if lx.is_building(np.lemma):
+        return "building"  # decided once its role is known, see `coordination`
     if lx.is_part(np.lemma):
         return "part"
     return None

@@ -41,6 +41,7 @@ class Fact:
     has_verb: bool = False
     last_role: str = "dependent"  # role of the block's last noun, for coordinated fragments
     standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
+    holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
 
     @property
     def nouns(self) -> list[NounPosi]:
@@ -52,8 +53,15 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     extra: list[Fact] = []
     items = _of_constructions(items, extra)
     items = _with_constructions(items, extra)
-    holder = _holding_subject(items)
-    main = _assign_roles(items, span, has_verb, registry, words, holder)
+    holding = _holding_subject(items)
+    if holding is None:
+        return [_assign_roles(items, span, has_verb, registry, words, None, extra)] + extra
+    holder, verb = holding
+    own = items[:verb]  # "the bowl on the table (contains apples)": the holder's own relations
+    if any(isinstance(x, RelationMark) for x in own):
+        extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
+    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra)
+    main.holder = holder
     return [main] + extra
 
 
@@ -96,6 +104,10 @@ def _of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
                 out.append(_one_of(x, inner))  # "one of the chairs", "each of the lamps"
                 k += 3
                 continue
+            if isinstance(x, Word) and x.lower in lx.MADE_WORDS:
+                _made_of(out, inner)  # "made of wood": a material, not an object
+                k += 3
+                continue
         out.append(x)
         k += 1
     return out
@@ -116,6 +128,13 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
     if inner.plural and inner.drop is None:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
+
+
+def _made_of(out: list[Item], material: NounPosi) -> None:
+    nouns = [x for x in out if isinstance(x, NounPosi)]
+    value = lx.material_of(material.lemma)
+    if nouns and value is not None:
+        nouns[-1].attrs.setdefault("material", value)
 
 
 def _one_of(word: Word, inner: NounPosi) -> NounPosi:
@@ -172,10 +191,12 @@ def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
 
 
 def _holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
-    """"The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns."""
+    """"The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns.
+    The holder is the subject, not a supporter before the verb ("the bowl on the table contains")."""
     for k, x in enumerate(items):
         if isinstance(x, Word) and x.lemma.lower() in lx.HOLDING_VERBS and x.dep != "aux" and x.is_verbish:
-            before = [y for y in items[:k] if isinstance(y, NounPosi)]
+            before = [y for n, y in enumerate(items[:k]) if isinstance(y, NounPosi)
+                      and not (n > 0 and isinstance(items[n - 1], RelationMark))]
             after = [y for y in items[k + 1:] if isinstance(y, NounPosi)]
             if before and after and not isinstance(items[k - 1], RelationMark):
                 return before[-1], k
@@ -195,19 +216,25 @@ def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[Nou
 
 
 def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word],
-                  holder: tuple[NounPosi, int] | None) -> Fact:
+                  holder: NounPosi | None, extra: list[Fact]) -> Fact:
     """Supporters follow their relation phrase; the dependent is the noun that follows none."""
-    relations, taken, passive = [], set(), False
+    relations, taken, passive, last_supporter = [], set(), False, None
     for k, x in enumerate(items):
         if isinstance(x, RelationMark):
             sups = _supporters_after(items, k, registry)
             end = sups[-1].span.end if sups else x.span.end
-            relations.append(RelationPosi(x.name, sups, make_span(x.span.start, end)))
+            rel = RelationPosi(x.name, sups, make_span(x.span.start, end))
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x)
+            if last_supporter is not None and last_supporter[0] == k - 1 and _both_support(registry, last_supporter[1], rel):
+                # "on the shelf above the desk": the second phrase places the shelf, not the books
+                extra.append(Fact([items[k - 1]], [rel], rel.span))
+            else:
+                relations.append(rel)
+            last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
     candidates = [np for np in _nps(items) if id(np) not in taken]
     if holder is not None:
-        relations = _bind_holder(holder[0], relations, candidates)
+        relations = _bind_holder(holder, relations, candidates)
     dependents, standalone = _choose_dependents(items, candidates, relations)
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table
@@ -225,6 +252,11 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     return Fact(dependents, relations, span, has_verb, last_role, standalone)
+
+
+def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    specs = registry.get(first.name), registry.get(second.name)
+    return all(spec is not None and spec.support for spec in specs) and len(first.supporters) == 1
 
 
 def _bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi]) -> list[RelationPosi]:

@@ -41,7 +41,7 @@ def facts_of(text, sink=None):
         main, *more = read_facts(read_items(b.words, by_first), b.span, b.has_verb, registry(), sentence.words)
         mains.append(main)
         extras.extend(more)
-    return join_sentence(mains, sink or Sink()) + extras
+    return join_sentence(mains, extras, sink or Sink())
 
 
 def summary(facts):
