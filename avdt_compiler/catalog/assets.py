@@ -25,11 +25,32 @@ class AssetIndex:
     folders: tuple[str, ...] = ()
     _geometry: dict[str, object] = field(default_factory=dict, repr=False)
 
+    by_file: dict[str, str] = field(default_factory=dict)  # `file` as a manifest writes it → noun
+
     def add(self, entry: AssetEntry) -> None:
         """Add (or replace: a later folder overrides) the model for entry's noun."""
         self.entries[entry.noun] = entry
         for name in (*entry.synonyms, entry.noun):
             self.layer[name] = Entry(entry.noun, "asset", True)
+        relative = os.path.relpath(entry.file, os.path.dirname(entry.manifest) or ".")
+        self.by_file[relative.replace(os.sep, "/")] = entry.noun
+
+    def file_entry(self, path: str, base_dir: str | None) -> Entry | None:
+        """The asset a `model "path"` attribute names: a file some manifest lists (as it writes
+        it), else a model file next to the scene, read with its format's conventions (metres)."""
+        from .index import normalize
+        from .manifest import MESH_SUFFIXES, USD_SUFFIXES
+
+        if path.replace("\\", "/") in self.by_file:
+            return Entry(self.by_file[path.replace("\\", "/")], "asset", True)
+        full = os.path.normpath(path if os.path.isabs(path) or base_dir is None else os.path.join(base_dir, path))
+        if not full.lower().endswith(MESH_SUFFIXES + USD_SUFFIXES) or not os.path.isfile(full):
+            return None
+        key = f"file:{full}"
+        if key not in self.entries:
+            stem = normalize(os.path.splitext(os.path.basename(full))[0])
+            self.entries[key] = AssetEntry(noun=stem or "model", file=full, manifest="")
+        return Entry(key, "asset", True)
 
     def entry(self, noun: str) -> AssetEntry | None:
         return self.entries.get(noun)

@@ -31,8 +31,9 @@ ASSET_DENSITY = 500.0  # kg/m³ of an asset whose manifest names neither mass, d
 class Catalog:
     """The embedded catalog plus any user assets; models are built once per (noun, attributes)."""
 
-    def __init__(self, assets: AssetIndex | None = None) -> None:
+    def __init__(self, assets: AssetIndex | None = None, base_dir: str | None = None) -> None:
         self.assets = assets or AssetIndex()
+        self.base_dir = base_dir  # where `model "path"` attributes are read from (the .scene's directory)
         # A built-in's own names reach the asset that replaces it: with a user's "sofa", a couch
         # is that sofa too (still found as a synonym).
         replaced = {name: Entry(e.target, e.how, True) for name, e in BUILTIN.entries.items()
@@ -114,6 +115,9 @@ class Catalog:
 
     def _resolve(self, noun: str, override: str | None, notes) -> tuple[Entry | None, str]:
         if override:
+            entry = self.assets.file_entry(override, self.base_dir)
+            if entry is not None:
+                return entry, "asset"
             entry, how = self.resolve(override)
             if entry is not None:
                 return entry, how
@@ -133,11 +137,14 @@ class Catalog:
         except AssetFileError as exc:
             if ("asset-error", noun) not in self._warned:
                 self._warned.add(("asset-error", noun))
-                file = os.path.relpath(entry.file, os.path.dirname(entry.manifest) or ".")
-                sink.error(f"{entry.manifest}: model '{noun}': file '{file}': {exc}", code="asset-file")
+                if entry.manifest:
+                    file = os.path.relpath(entry.file, os.path.dirname(entry.manifest) or ".")
+                    sink.error(f"{entry.manifest}: model '{noun}': file '{file}': {exc}", code="asset-file")
+                else:
+                    sink.error(f"model file '{entry.file}': {exc}", code="asset-file")
             return None
         for warning in base.warnings:
-            notes.append((f"{entry.manifest}: model '{noun}': {warning}", "asset-collision"))
+            notes.append((f"{entry.manifest or entry.file}: model '{entry.noun}': {warning}", "asset-collision"))
         kind = _asset_kind(entry, base)
         geo = resized(base, _dims(base.dims, a, notes))
         mat_name, friction, density_factor, mat_color = _material(kind, a, notes)
@@ -181,7 +188,7 @@ def _asset_kind(entry, base) -> Kind:
                 hangs=entry.hangs, flat=entry.flat, rolls=entry.rolls, density=density,
                 friction=entry.friction if entry.friction is not None else (mat.friction if mat else 0.6),
                 material=entry.material or "plastic", color=tuple(main),
-                size_source=f"asset: {entry.manifest}")
+                size_source=f"asset: {entry.manifest or entry.file}")
 
 
 def _recolored(parts, rgb):
@@ -241,7 +248,7 @@ def load_catalog(cli_assets: tuple[str, ...], scene_assets: list[str], sink: Sin
     from .assets import asset_folders, load_asset_folders
 
     before = len(sink.errors)
-    catalog = Catalog(load_asset_folders(asset_folders(cli_assets, scene_assets, base_dir), sink))
+    catalog = Catalog(load_asset_folders(asset_folders(cli_assets, scene_assets, base_dir), sink), base_dir)
     if len(sink.errors) > before:
         raise CompileError()
     return catalog

@@ -221,3 +221,18 @@ def test_assets_are_listed_by_avdtc_kinds(tmp_path, capsys):
     assert any(r.startswith("teapot ") and "0.250 m" in r and "teapot.obj]" in r for r in out)
     assert out[-1].endswith(", 1 assets")
     assert isinstance(Catalog(), Catalog)
+
+
+def test_a_model_attribute_names_an_asset_by_its_file_or_a_file_next_to_the_scene(tmp_path, decomposer):
+    teapot_folder(tmp_path / "lib")
+    write_box_obj(tmp_path / "scene" / "props", "crate.obj", extents=(0.5, 0.4, 0.3))
+    sink = Sink()
+    catalog = load_catalog((str(tmp_path / "lib"),), [], sink, base_dir=str(tmp_path / "scene"))
+    by_file = catalog.model_for("thing", Attributes(model="teapot.obj"), sink)
+    assert by_file.how == "asset" and by_file.kind.name == "teapot" and by_file.dims[2] == pytest.approx(0.25)
+    loose = catalog.model_for("box", Attributes(model="props/crate.obj"), sink)
+    # no manifest: OBJ conventions (Y up, front +Z), metres, the file's stem as the kind
+    assert loose.how == "asset" and loose.kind.name == "crate" and np.allclose(loose.dims, (0.5, 0.4, 0.3))
+    assert not sink.items
+    missing = catalog.model_for("box", Attributes(model="props/none.obj"), sink)
+    assert missing.kind.name == "box" and [d.code for d in sink.warnings] == ["unknown-model"]
