@@ -43,9 +43,10 @@ class Checker:
             if cand is None:
                 return None
             sup = cand.support
-        if sup is not None and sup.host is not None:
-            # What stands on a bench under a tree is under the tree too: tested against its
-            # pieces (trunk, crown), not against the tree's box, which holds the whole scene below.
+        if sup is not None and sup.host is not None and self._rests_on(item, sup.host):
+            # What the text puts on a bench under a tree is under the tree too: tested against its
+            # pieces (trunk, crown), not its box, which holds the whole scene below. Only through
+            # the text's own support relations: the checker exempts those chains and no others.
             shelter = self.e.bodies[sup.host].shelter
             if shelter:
                 cand = replace(cand, pieces_of=tuple(dict.fromkeys(cand.pieces_of + shelter)))
@@ -67,6 +68,9 @@ class Checker:
             if self._too_deep(key, cand) or mine.hit(self.world_pieces(key)):
                 return None
         return cand
+
+    def _rests_on(self, item, host: str) -> bool:
+        return any(host in e.supporters and _holding(self.e.registry, e.relation) for e in item.edges)
 
     def _side_refs(self, item) -> set[str]:
         refs = self._refs.get(item.key)

@@ -250,3 +250,19 @@ def test_the_layout_does_not_depend_on_python_hash_seeds():
     outs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                            env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")]
     assert outs[0] == outs[1] and outs[0].startswith("[('carpet#1'")
+
+
+def test_what_overflows_onto_a_rug_under_a_table_does_not_go_under_the_table():
+    """The rug is under the table, so the table's box is not tested against it; spoons that find
+    no room on the table and land on the rug are not under the table and must keep clear of it."""
+    ir = scene([("table", "table", 1), ("rug", "rug", 1), ("plate", "plate", 1), ("spoon", "spoon", 12)],
+               [("rug", "under", "table"), ("plate", "on", "table"), ("spoon", "left_of", "plate")])
+    for seed in range(3):
+        layout, graph, sink = lay(ir, seed=seed)
+        rep = report(layout, graph)
+        assert not rep.overlaps and not rep.below_ground, str(rep)
+        b = boxes(layout)
+        for i in range(1, 13):
+            s = b[f"spoon#{i}"]
+            if s.lo[2] < 0.5:  # on the floor or the rug: not under the table top
+                assert not all(s.overlap(b["table#1"], k) > 0.0 for k in range(3)), i
