@@ -81,7 +81,9 @@ class Catalog:
             model = self._asset_model(entry.target, how, a, notes, sink)
             if model is not None:
                 return model, notes
-            entry, how = None, "placeholder"
+            # The unreadable file is an error already: stand in the built-in kind, else a box.
+            entry, how = resolve(noun, BUILTIN)
+            entry, how = (entry, how) if entry is not None else (None, "asset-error")
         spec = SPECS[entry.target] if entry else None
         base = spec.kind if spec else None
         typical = base.dims if base else (PLACEHOLDER_SIZE,) * 3
@@ -94,7 +96,8 @@ class Catalog:
         if spec is not None and dims == tuple(spec.kind.dims) and spec.kind.name not in self._density:
             self._density[spec.kind.name] = spec.mass / geo.volume  # the typical build: no second one
         if spec is None:
-            notes.append(self._placeholder_note(noun, how))
+            if how != "asset-error":
+                notes.append(self._placeholder_note(noun, how))
             kind = placeholder_kind(noun, typical)
             density = kind.density
         else:

@@ -183,19 +183,21 @@ def test_size_words_and_dimensions_apply_to_assets(tmp_path, decomposer):
     assert steel.material == "steel" and steel.mass > base.mass
 
 
-def test_a_broken_file_is_an_error_once_and_a_placeholder(tmp_path):
+def test_a_broken_file_is_an_error_once_and_the_built_in_or_a_box_stands_in(tmp_path):
     (tmp_path / "junk.obj").write_bytes(b"\x00\x01 this is not an obj")
     (tmp_path / "empty.stl").write_bytes(b"")
-    write_manifest(tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n[[model]]\nnoun = "cup"\nfile = "empty.stl"\n')
+    write_manifest(tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n[[model]]\nnoun = "zorblet"\nfile = "empty.stl"\n')
     sink = Sink()
     catalog = load_catalog((str(tmp_path),), [], sink)
-    a = catalog.model_for("teapot", Attributes(), sink)
+    teapot = catalog.model_for("teapot", Attributes(), sink)
     catalog.model_for("teapot", Attributes(color="red"), sink)
-    cup = catalog.model_for("cup", Attributes(), sink)
-    assert a.placeholder and cup.placeholder
+    zorblet = catalog.model_for("zorblet", Attributes(), sink)
+    assert teapot.kind.name == "teapot" and teapot.asset_file is None and zorblet.placeholder
+    assert not sink.warnings  # the error says it all: no "unknown noun" on top
     messages = [d.message for d in sink.errors]
     assert len(messages) == 2 and all(d.code == "asset-file" for d in sink.errors)
     assert messages[0].startswith(f"{tmp_path}/assets.toml: model 'teapot': file 'junk.obj': ")
+    assert messages[1] == f"{tmp_path}/assets.toml: model 'zorblet': file 'empty.stl': it holds no triangles"
 
 
 def test_surface_heights_are_measured_at_the_footprint_centre():
