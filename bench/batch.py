@@ -4,7 +4,9 @@ Generates ~40 English scene descriptions (seeded, so every run compiles the same
 them with `avdtc batch` once per job count, as a user would, and reads the timings back from the
 batch summary. Two rates are printed: end to end (including starting the workers, each of which
 loads spaCy), and after start-up (the steady rate a long batch runs at); the ratio of the second
-is the parallel speed-up (target ≥ 1.7× on 2 cores). Not a timed test.
+is the parallel speed-up (target ≥ 1.7× on 2 cores). s/file is the mean time one file took inside
+its worker: if it grows with the job count, the workers compete for something (cores, memory
+bandwidth, another program). Not a timed test.
 
     .venv/bin/python bench/batch.py [--files 40] [--emit usda] [--jobs 1,2]
 """
@@ -72,14 +74,18 @@ def main() -> int:
         inputs = Path(tmp, "in")
         generate(inputs, args.files)
         print(f"avdtc batch: {args.files} generated English files, --emit {args.emit}")
-        print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'failed':>6}")
+        print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'s/file':>7} {'failed':>6}")
         base = None
         for jobs in counts:
             doc = run_batch(inputs, Path(tmp, f"out{jobs}"), args.emit, jobs)
             total, steady, failed = rates(doc)
             base = base or (total, steady)
+            per_file = sum(r["seconds"] for r in doc["files"]) / max(1, len(doc["files"]))
             print(f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
-                  f"{failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
+                  f"{per_file:>7.3f} {failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
+            if failed:  # a rate over failed files means little: show why the first one failed
+                first = next(r for r in doc["files"] if r["status"] == "failed")
+                print(f"     first failure: {first['diagnostics'].splitlines()[0]}")
     return 0
 
 
