@@ -142,4 +142,5 @@ class _Lazy:
             return False
         if self._pieces is None:
             self._pieces = [p.moved(self.cand.rot, self.cand.pos) for p in self.geom.pieces]
-        return any(a.hits_piece(b) for a in self._pieces for b in near)
+        # The placed piece first: its planes are ready, the candidate's turn only if needed.
+        return any(b.hits_piece(a) for a in self._pieces for b in near)

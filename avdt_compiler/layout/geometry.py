@@ -9,43 +9,35 @@ inside a bowl or between a table's legs, where the model's box alone would say "
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 EPS = 1e-3  # 1 mm: boxes closer than this touch, they do not interpenetrate
 
 
-@dataclass
 class Piece:
-    """One convex solid: its points, its face planes (n·x + d ≤ 0 inside) and its box."""
+    """One convex solid: its points, its face planes (n·x + d ≤ 0 inside) and its box. A moved
+    piece turns its planes only when a test needs them (most tests end at the points)."""
 
-    points: np.ndarray
-    planes: np.ndarray  # (F, 4): unit normal, offset
-    lo: np.ndarray
-    hi: np.ndarray
+    __slots__ = ("points", "_planes", "_frame", "lo", "hi", "box")
 
-    def __post_init__(self) -> None:
+    def __init__(self, points: np.ndarray, planes: np.ndarray | None, lo=None, hi=None, frame=None) -> None:
+        self.points = points
+        self._planes = planes  # (F, 4): unit normal, offset; None until turned from `frame`
+        self._frame = frame  # (local planes, rotation, position) of a moved piece
+        self.lo = points.min(0) if lo is None else lo
+        self.hi = points.max(0) if hi is None else hi
         self.box = (tuple(float(v) for v in self.lo), tuple(float(v) for v in self.hi))  # fast reject
 
+    @property
+    def planes(self) -> np.ndarray:
+        if self._planes is None:
+            local, rot, pos = self._frame
+            normals = local[:, :3] @ rot.T
+            self._planes = np.column_stack([normals, local[:, 3] - normals @ pos])
+        return self._planes
+
     def moved(self, rot: np.ndarray, pos: np.ndarray) -> "Piece":
-        pts = self.points @ rot.T + pos
-        normals = self.planes[:, :3] @ rot.T
-        offsets = self.planes[:, 3] - normals @ pos
-        return Piece(pts, np.column_stack([normals, offsets]), pts.min(0), pts.max(0))
-
-    def hits(self, lo, hi, eps: float = EPS) -> bool:
-        """Does the axis-aligned box [lo, hi] interpenetrate this piece by more than `eps`?
-
-        Separating-axis test on the box's axes and the piece's face normals (edge × edge axes
-        are left out: that can only report a hit that is not there, never miss one).
-        """
-        if np.any(lo >= self.hi - eps) or np.any(self.lo >= hi - eps):
-            return False
-        corners = _corners(lo, hi)
-        dist = corners @ self.planes[:, :3].T + self.planes[:, 3]
-        return not bool(np.any(dist.min(axis=0) >= -eps))
-
+        return Piece(self.points @ rot.T + pos, None, frame=(self.planes, rot, pos))
 
     def hits_piece(self, other: "Piece", eps: float = EPS) -> bool:
         """Do two convex pieces interpenetrate by more than `eps`? Separating-axis test on the
