@@ -25,6 +25,7 @@ class Block:
     """A run of words between cuts; `words` keep their sentence-relative indices."""
 
     words: list[Word]
+    after_and: bool = False  # the cut before it was a conjunction: "..., and two pears in the basket"
 
     @property
     def span(self) -> Span:
@@ -68,6 +69,7 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
     two_place = {m.first for m in marks if (spec := registry.get(m.name)) is not None and spec.arity >= 2}
     blocks, current = [], []
     between_at = None  # inside "between X": the next "and" joins the second supporter
+    after_and = False
     for k, w in enumerate(words):
         if w.phrase_start:
             between_at = k if k in two_place else None
@@ -79,15 +81,17 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
                 current.append(w)
                 continue
         if _opens_relative_clause(w) and current:
-            blocks.append(Block(current))  # "the box that is on the table": its own block
+            blocks.append(Block(current, after_and))  # "the box that is on the table": its own block
+            after_and = False
             current = [w]
             continue
         if is_cut(words, k):
             if current:
-                blocks.append(Block(current))
+                blocks.append(Block(current, after_and))
             current = []
+            after_and = w.pos == "CCONJ" or w.tag == "CC" or (after_and and w.text == ",")
         else:
             current.append(w)
     if current:
-        blocks.append(Block(current))
+        blocks.append(Block(current, after_and))
     return blocks

@@ -50,6 +50,11 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
         if waiting_nouns:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
+        if _completes_previous(joined, fact):
+            # "There are three apples and two pears in the basket": both are in the basket
+            joined[-1].dependents.extend(fact.dependents)
+            joined[-1].relations = fact.relations
+            continue
         joined.append(fact)
     if waiting_nouns:
         joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
@@ -85,6 +90,14 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
 def _is_fragment(fact: Fact) -> bool:
     """A bare noun phrase between cuts: nouns, no relation, no verb of its own."""
     return bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone
+
+
+def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
+    """A verbless "and NP REL NP" after a clause with nouns but no relation shares its relation."""
+    if not (joined and fact.after_and and fact.relations and fact.dependents and not fact.has_verb):
+        return False
+    previous = joined[-1]
+    return bool(previous.dependents) and not previous.relations and previous.has_verb
 
 
 def _append_fragment(previous: Fact, fragment: Fact) -> None:

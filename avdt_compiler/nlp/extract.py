@@ -72,6 +72,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink) 
         fix_position_verbs(block)
         items = read_items(block.words, by_first)
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
+        main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
     return join_sentence(mains, extras, sink)

@@ -125,7 +125,7 @@ class Linker:
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
         group = self.state.latest(np.lemma, np.attrs) if known else None
         if group is None:
-            group = self._new(np, count=max(np.quantity, 2))
+            group = self._new(np, count=max(np.count or 2, 2))  # "between the houses": two
         if group.count >= 2:
             pair = [group, self.state.split(group)]
         elif len(known) >= 2:

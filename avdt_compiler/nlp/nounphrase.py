@@ -185,6 +185,7 @@ def _has_letters(w: Word) -> bool:
 def _is_compound_part(w: Word) -> bool:
     lower = w.lower
     return not (lower in lx.MULTIPLIERS or lower in lx.QUANTITY_NOUNS or lower in lx.SHAPES
+                or lx.number_value(lower) is not None
                 or lx.material_of(lower) or lx.color_of(lower) or lx.size_of(lower)
                 or lx.ordinal_value(lower) is not None)
 

@@ -42,6 +42,7 @@ class Fact:
     last_role: str = "dependent"  # role of the block's last noun, for coordinated fragments
     standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
     holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
+    after_and: bool = False  # its block followed "and"
 
     @property
     def nouns(self) -> list[NounPosi]:
