@@ -50,7 +50,8 @@ def pieces(mesh: trimesh.Trimesh, method: str) -> tuple[list[trimesh.Trimesh], s
     try:
         found = _run_vhacd(mesh)
     except ImportError:
-        return [hull], "convex decomposition needs the 'vhacdx' package (pip install vhacdx): colliding as the convex hull"
+        return [hull], ("convex decomposition needs the 'vhacdx' package (pip install vhacdx): "
+                        "colliding as the convex hull")
     found = [p for p in found if len(p.faces) >= 4 and p.volume > 0] or [hull]
     _write(path, found)
     return found, None

@@ -179,10 +179,13 @@ def _number(raw: dict, key: str, low: float | None = None, high: float | None = 
     return float(value)
 
 
+UNITS = {"mass": "kg", "density": "kg/m³", "scale": "a factor", **{size: "metres" for size in SIZES}}
+
+
 def _positive(raw: dict, key: str) -> float | None:
     value = _number(raw, key)
     if value is not None and value <= 0:
-        raise EntryError(f"'{key}' = {value:g} must be positive ({'kg' if key == 'mass' else 'kg/m³' if key == 'density' else 'metres' if key in SIZES else 'a factor'})")
+        raise EntryError(f"'{key}' = {value:g} must be positive ({UNITS[key]})")
     return value
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from asset_files import teapot_folder, teapot_mesh, write_box_obj, write_manifest, write_usd_box
-from avdt_compiler.catalog import Catalog, load_catalog
+from avdt_compiler.catalog import load_catalog
 from avdt_compiler.catalog import decompose
 from avdt_compiler.catalog.asset_model import axes_rotation, first_hit_from_above
 from avdt_compiler.diagnostics import Sink
@@ -186,7 +186,8 @@ def test_size_words_and_dimensions_apply_to_assets(tmp_path, decomposer):
 def test_a_broken_file_is_an_error_once_and_the_built_in_or_a_box_stands_in(tmp_path):
     (tmp_path / "junk.obj").write_bytes(b"\x00\x01 this is not an obj")
     (tmp_path / "empty.stl").write_bytes(b"")
-    write_manifest(tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n[[model]]\nnoun = "zorblet"\nfile = "empty.stl"\n')
+    write_manifest(tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n'
+                             '[[model]]\nnoun = "zorblet"\nfile = "empty.stl"\n')
     sink = Sink()
     catalog = load_catalog((str(tmp_path),), [], sink)
     teapot = catalog.model_for("teapot", Attributes(), sink)
@@ -222,7 +223,6 @@ def test_assets_are_listed_by_avdtc_kinds(tmp_path, capsys):
     assert any(r.startswith("teapot ") and "(replaced by an asset)" in r for r in out)
     assert any(r.startswith("teapot ") and "0.250 m" in r and "teapot.obj]" in r for r in out)
     assert out[-1].endswith(", 1 assets")
-    assert isinstance(Catalog(), Catalog)
 
 
 def test_a_model_attribute_names_an_asset_by_its_file_or_a_file_next_to_the_scene(tmp_path, decomposer):
