@@ -90,6 +90,8 @@ SPECS = [
       material="wool", color="burgundy", flat=True, surface=True),
     k("rug", (1.6, 1.0, 0.012), "flat", IKEA, "runner, persian rug, throw rug", cat=F, mass=4, material="wool",
       color="navy", flat=True, surface=True),
+    k("mattress", (0.9, 2.0, 0.2), "cushion", IKEA, "air mattress, foam mattress, camping mattress", cat=F,
+      mass=20, material="foam", color="white", surface=True, p={"roundness": 0.15}),
     k("mat", (0.8, 0.5, 0.01), "flat", MAKER, "doormat, door mat, bath mat, floor mat, yoga mat", cat=F, mass=1.5,
       material="rubber", color="brown", flat=True, surface=True, p={"border": False}),
     # Wall and room elements (hangs: static when placed above something).

@@ -94,6 +94,10 @@ SPECS = [
       mass=180, material="metal", color="red"),
     k("tractor", (2.0, 3.8, 2.7), "tractor", VEHICLE, "farm tractor", cat=V, mass=3500, material="metal",
       color="green"),
+    # An open hull, long along y: things (and people) go in it; canoes, ferries, yachts reach it via WordNet.
+    k("boat", (1.4, 3.6, 0.6), "bowl_like", MAKER, "rowboat, rowing boat, dinghy, small boat", cat=V, mass=90,
+      material="wood", color="light wood", container=True, inner_floor=0.12,
+      p={"profile": ((0.55, 0), (1, 1)), "wall": 0.03, "sectors": 10}),
     k("wheelbarrow", (0.65, 1.4, 0.6), "wheelbarrow", MAKER, "barrow, handcart, wheel barrow", cat=G, mass=20,
       material="metal", color="green"),
     # Buildings (Neufert; a cottage of 7 × 6 m with 3 m walls under a 45° roof).

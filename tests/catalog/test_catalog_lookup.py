@@ -139,7 +139,7 @@ def test_held_out_nouns_map_to_sensible_kinds():
     assert len(HELD_OUT) >= 40 and not set(HELD_OUT) & set(names())
     wrong = {noun: lookup(noun) for noun, ok in HELD_OUT.items() if lookup(noun)[0] not in ok}
     right = len(HELD_OUT) - len(wrong)
-    assert right / len(HELD_OUT) >= 0.75, f"{right}/{len(HELD_OUT)}; wrong: {wrong}"
+    assert right / len(HELD_OUT) >= 0.8, f"{right}/{len(HELD_OUT)}; wrong: {wrong}"
     assert all(how in ("hypernym", "synonym", "placeholder") for _, how in map(lookup, HELD_OUT))
 
 
