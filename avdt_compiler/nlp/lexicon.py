@@ -197,6 +197,26 @@ FILLING_WORDS = frozenset({"full", "filled", "covered", "loaded", "stacked", "pi
                            "stuffed", "topped", "decorated", "laden", "crammed", "lined", "heaped"})
 
 
+# Plurals the model lemmatises wrongly ("leaves" → "leave").
+IRREGULAR_PLURALS = {"leaves": "leaf", "thieves": "thief", "scarves": "scarf", "wolves": "wolf",
+                      "calves": "calf", "halves": "half", "elves": "elf", "hooves": "hoof", "loaves": "loaf",
+                      "knives": "knife", "wives": "wife", "shelves": "shelf", "dwarves": "dwarf"}
+
+
+def singular(plural: str) -> str:
+    """The singular of an English plural noun, by rule: boxes → box, flies → fly, pianos → piano."""
+    w = plural.lower()
+    if w in IRREGULAR_PLURALS:
+        return IRREGULAR_PLURALS[w]
+    if w.endswith("ies") and len(w) > 4:
+        return w[:-3] + "y"
+    if w.endswith(("sses", "xes", "zes", "ches", "shes")):
+        return w[:-2]
+    if w.endswith("s") and not w.endswith(("ss", "us", "is")):
+        return w[:-1]
+    return w
+
+
 def number_value(word: str) -> int | None:
     """The value of a number word or numeral ("three", "12", "1,000"), else None."""
     w = word.lower().replace(",", "")

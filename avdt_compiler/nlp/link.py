@@ -286,11 +286,9 @@ class Linker:
         if np.plural or np.pronoun or not np.lemma.endswith("s") or np.lemma in self.state.by_noun:
             return
         head, _, last = np.lemma.rpartition(" ")
-        for singular in _singulars(last):
-            noun = f"{head} {singular}" if head else singular
-            if noun in self.state.by_noun:
-                np.lemma, np.plural = noun, True
-                return
+        noun = f"{head} {lx.singular(last)}" if head else lx.singular(last)
+        if noun in self.state.by_noun:
+            np.lemma, np.plural = noun, True
 
     def _seen(self, obj: Obj, np: NounPosi) -> None:
         self.state.touch(obj)
@@ -298,14 +296,3 @@ class Linker:
             obj.attrs.setdefault(key, value)
         self._sentence_objs.append((np.first, obj))
 
-
-def _singulars(word: str) -> list[str]:
-    """Candidate singulars of a word that looks plural: boxes → box, benches → bench, flies → fly."""
-    out = []
-    if word.endswith("ies"):
-        out.append(word[:-3] + "y")
-    if word.endswith("es"):
-        out.append(word[:-2])
-    if word.endswith("s") and not word.endswith("ss"):
-        out.append(word[:-1])
-    return out

@@ -138,10 +138,13 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if head is None:
         return None
     nouns = _noun_words(body, head)
-    np = NounPosi(lemma=_lemma(nouns, body[head]), span=span_of(words), noun_span=span_of(nouns),
+    np = NounPosi(lemma="", span=span_of(words), noun_span=span_of(nouns),
                   first=words[0].i, last=words[-1].i, plural=body[head].tag in ("NNS", "NNPS"))
     _read_determiner(np, words, bool(poss))
     _read_modifiers(np, body[: len(body) - len(nouns)])
+    # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
+    looks_plural = np.plural or ((np.count or 1) > 1 and body[head].lower.endswith("s"))
+    np.lemma = _lemma(nouns, body[head], looks_plural)
     np.drop = drop_reason(np)
     return np
 
@@ -190,10 +193,12 @@ def _is_compound_part(w: Word) -> bool:
                 or lx.ordinal_value(lower) is not None)
 
 
-def _lemma(nouns: list[Word], head: Word) -> str:
+def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:
     parts, glue = [], False
     for w in nouns:
         text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
+        if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS):
+            text = lx.singular(w.lower)  # the model left the plural ("pianos") or erred ("leaves")
         if w.text == "-":
             glue = True
             continue
