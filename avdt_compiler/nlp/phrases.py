@@ -45,14 +45,26 @@ class PhraseMatcher:
     def find(self, words: list[Word]) -> list[RelationMark]:
         marks, i = [], 0
         while i < len(words):
-            match = self._longest_at(words, i)
-            if match is not None and _is_preposition(words, i, match[0]):
+            match = self._match_at(words, i)
+            if match is not None and not self._overlapped(words, i, match[0]):
                 end, name = match
                 marks.append(RelationMark(i, end, name, make_span(words[i].start, words[end].end)))
                 i = end + 1
             else:
                 i += 1
         return marks
+
+    def _match_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
+        match = self._longest_at(words, i)
+        return match if match is not None and _is_preposition(words, i, match[0]) else None
+
+    def _overlapped(self, words: list[Word], i: int, end: int) -> bool:
+        """A longer phrase starting inside this one wins: "(was) left to the rear of" is `behind`."""
+        for j in range(i + 1, end + 1):
+            other = self._match_at(words, j)
+            if other is not None and other[0] > end and other[0] - j > end - i:
+                return True
+        return False
 
     def _longest_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
         node, best = self.trie, None
@@ -74,8 +86,8 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
         return False
     if w.pos == "ADJ" and w.dep == "amod":
         return False
-    # "by" introducing the agent of a passive ("a painting by the window" stays spatial)
-    return not (w.lower == "by" and w.dep == "agent")
+    # "a painting by Picasso" names a painter; "placed by the window" stays spatial
+    return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
 
 
 def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMark]:

@@ -60,3 +60,25 @@ def test_templates_with_other_nouns(noun):
         if counts(ir) != want_objects or triples(ir) != want:
             failures.append((text, counts(ir), sorted(triples(ir))))
     assert not failures
+
+
+_VERB_PHRASES = ("surround", "surrounded", "encircle", "encircled", "surrounding", "encircling", "round")
+
+
+def _one_place_phrases():
+    from nlp_helpers import registry
+
+    return [(spec.name, phrase) for spec in registry() if spec.arity == 1 for phrase in spec.phrases
+            if phrase.split()[0] not in _VERB_PHRASES]
+
+
+@pytest.mark.parametrize("form", ["A vase {v} {r} the box.", "{R} the box {v} a vase.", "The vase {v} {r} the box."])
+@pytest.mark.parametrize("verb", ["stands", "is placed", "was left"])
+def test_every_registry_phrase_in_both_word_orders(form, verb):
+    failures = []
+    for name, phrase in _one_place_phrases():
+        text = form.format(v=verb, r=phrase, R=phrase[0].upper() + phrase[1:])
+        ir, _ = compile_text(text)
+        if triples(ir) != {("vase", name, ("box",))} or counts(ir) != {"vase": 1, "box": 1}:
+            failures.append((text, sorted(triples(ir))))
+    assert not failures
