@@ -1,5 +1,7 @@
 """Relation `in` (stage: relation library): the dependent lies inside the supporter, on its inner bottom."""
 
+import math
+
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
@@ -29,6 +31,8 @@ def place(ctx, item, edge, rng):
         return multiply(base, random_quat(r, tilt))
 
     cavity, crowd = ctx.cavity(key), len(ctx.group(edge))
+    if item.slender and crowd > 1:
+        yield from _bouquet(ctx, item, cavity, rng, base)
     # The floor first; then up a sloped wall (an orange in a bowl rests against its side), then on
     # top of what lies there already — always with its centre below the rim.
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd)
@@ -38,6 +42,23 @@ def place(ctx, item, edge, rng):
         if up is not None:
             yield up
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, stack=True)
+
+
+def _bouquet(ctx, item, cavity, rng, base, tries: int = 16):
+    """Flowers in a vase fan out: stems near the middle of the floor, each leaning a little its
+    own way (they may share the vase's room with each other, the layout's last resort for them)."""
+    import numpy as np
+
+    from avdt_compiler.layout.rotation import axis_angle, multiply, yaw_quat
+
+    centre = (cavity.lo2 + cavity.hi2) / 2
+    half = (cavity.hi2 - cavity.lo2) / 2
+    for _ in range(tries):
+        phi = rng.uniform(0.0, 6.283185307179586)
+        lean = axis_angle((-math.sin(phi), math.cos(phi), 0.0), math.radians(rng.uniform(4.0, 14.0)))
+        q = multiply(base, multiply(lean, yaw_quat(rng.uniform(-180.0, 180.0))))
+        xy = cavity.to_world(centre + half * 0.25 * np.array([math.cos(phi), math.sin(phi)]))
+        yield ctx.pose(item, q, float(xy[0]), float(xy[1]), cavity.z, cavity, fit="centre")
 
 
 def holds(d, sups, group=None, tol=0.02):

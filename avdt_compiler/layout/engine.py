@@ -178,7 +178,7 @@ class Engine:
                         score = (sum(h for e, h in zip(item.edges, held) if _is_support(self.registry, e)), sum(held))
                         if partial is None or score > partial[0]:
                             partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
-            if fallback_all is not None or partial is not None or not (item.slender and _in_container(item)):
+            if fallback_all is not None or not (item.slender and _in_container(item)):
                 break  # a second round lets slender things share a container (flowers in a vase)
         if strict:
             return None  # an implied support only when it fits with room for its dependents too
@@ -207,6 +207,9 @@ class Engine:
         """Look-ahead: on a bounded surface, leave room for this item's own side-dependents —
         inside the surface (measured in its frame, which a jittered table turns by at most c_r)
         and free of what already stands there (measured in world axes, as side hooks place)."""
+        for other, gap in self.plan.gap_of.get(item.key, ()):
+            if other in self.bodies and _plan_gap(cand, self.bodies[other]) < gap:
+                return False  # something goes between the two: "a small table between the armchairs"
         needs = self.plan.needs.get(item.key)
         sup = cand.support
         if not needs or sup is None or not sup.bounded:
@@ -216,10 +219,21 @@ class Engine:
         lo, hi = origin + lo[:2], origin + hi[:2]
         for axis, sign, length in needs:
             sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
-            if not any(((hi[a] + length <= sup.hi2[a]) if g > 0 else (lo[a] - length >= sup.lo2[a]))
-                       and self._strip_free(cand, a, g, length, sup.host) for a, g in sides):
+            if not any(self._inside_room(sup, lo, hi, a, g, length) and self._strip_free(cand, a, g, length, sup.host)
+                       for a, g in sides):
                 return False
         return True
+
+    @staticmethod
+    def _inside_room(sup, lo, hi, axis: int, sign: int, length: float) -> bool:
+        """Is there `length` of the surface beyond the box on world side (axis, sign)? The side is
+        turned into the surface's frame: a desk facing a window is turned half round."""
+        d = np.zeros(2)
+        d[axis] = sign
+        local = sup.rot[:2, :2].T @ d
+        a = int(np.argmax(np.abs(local)))
+        g = 1 if local[a] > 0 else -1
+        return bool(hi[a] + length <= sup.hi2[a]) if g > 0 else bool(lo[a] - length >= sup.lo2[a])
 
     def _strip_free(self, cand: Candidate, axis: int, sign: int, length: float, host) -> bool:
         lo, hi = cand.lo.copy(), cand.hi.copy()
@@ -306,6 +320,13 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
     return items
+
+
+def _plan_gap(cand: Candidate, body: Body) -> float:
+    """Distance in plan between two boxes (0 when they overlap on XY)."""
+    dx = max(0.0, float(body.lo[0] - cand.hi[0]), float(cand.lo[0] - body.hi[0]))
+    dy = max(0.0, float(body.lo[1] - cand.hi[1]), float(cand.lo[1] - body.hi[1]))
+    return float(np.hypot(dx, dy))
 
 
 def _is_support(registry, edge) -> bool:

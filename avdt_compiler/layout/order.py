@@ -3,6 +3,7 @@ room each instance's side-dependents will need (root spacing and the on-surface 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from ..resolve.graph import Edge
@@ -20,6 +21,7 @@ class Plan:
     priority: dict[str, int] = field(default_factory=dict)
     max_reach: float = 0.0  # the largest reach of any instance
     gaps: dict[frozenset, float] = field(default_factory=dict)  # the two ends of a between → room for it
+    gap_of: dict[str, list[tuple[str, float]]] = field(default_factory=dict)  # the same, by either end
 
 
 def plan(graph, items, registry) -> Plan:
@@ -30,12 +32,16 @@ def plan(graph, items, registry) -> Plan:
     out.implied = _implied(graph, edges_of, registry, items)
     out.priority = {k: _priority(edges_of.get(k) or ([out.implied[k]] if k in out.implied else []), registry)
                     for k in graph.instances}
-    out.needs, out.reach = _room(graph, items, registry)
+    out.needs, out.reach = _room(graph, items, registry, graph.settings.c_r)
     out.max_reach = max(out.reach.values(), default=0.0)
     for e in graph.edges:
         if len(e.supporters) == 2 and e.relation == "between":
             pair = frozenset(e.supporters)
             out.gaps[pair] = max(out.gaps.get(pair, 0.0), items[e.dependent].geom.footprint() + 0.2)
+    for pair, gap in out.gaps.items():
+        a, b = sorted(pair)
+        out.gap_of.setdefault(a, []).append((b, gap))
+        out.gap_of.setdefault(b, []).append((a, gap))
     return out
 
 
@@ -97,7 +103,24 @@ def _priority(edges, registry) -> int:
     return 1 if not is_side(rel, registry) else 2
 
 
-def _room(graph, items, registry):
+FACING = {(0, -1): 90.0, (0, 1): -90.0, (1, -1): 180.0, (1, 1): 0.0}  # yaw that faces the supporter
+
+
+def _depth(g, c_r: float, side=None) -> float:
+    """Extent along the axis towards its supporter of a dependent facing it, turned by up to c_r
+    either way (a round lamp stays as deep as it is, a box grows)."""
+    from .rotation import matrix, yaw_quat
+
+    sides = [side] if side is not None else list(FACING)
+    best = 0.0
+    for axis, sign in sides:
+        for f in (-1.0, -0.5, 0.0, 0.5, 1.0):
+            lo, hi = g.box(matrix(yaw_quat(FACING[(axis, sign)] + f * c_r)))
+            best = max(best, float(hi[axis] - lo[axis]))
+    return best
+
+
+def _room(graph, items, registry, c_r: float):
     """needs[k]: (axis or None for any side, sign, length) its side-dependents take next to it;
     reach[k]: how far they stretch from it at most (for spacing roots apart)."""
     deps: dict[str, list[Edge]] = {}
@@ -116,19 +139,18 @@ def _room(graph, items, registry):
             side = SIDES.get(e.relation)
             if side is not None and axis is not None and side == (axis, sign):
                 g = items[e.dependent].geom  # it faces its supporter: its depth lies along the axis
-                best = max(best, float(g.size[1]) + GAP + along(e.dependent, axis, sign, depth + 1))
+                best = max(best, _depth(g, c_r, side) + GAP + along(e.dependent, axis, sign, depth + 1))
         return best
 
     for key, edges in deps.items():
         out = []
         for e in edges:
             g = items[e.dependent].geom
-            size = float(g.size[1])
             side = SIDES.get(e.relation)
             if side is not None:
-                out.append((side[0], side[1], size + GAP + along(e.dependent, *side)))
+                out.append((side[0], side[1], _depth(g, c_r, side) + GAP + along(e.dependent, *side)))
             elif e.relation == "beside":
-                out.append((None, 0, size + GAP))
+                out.append((None, 0, _depth(g, c_r) + GAP))
         needs[key] = out
         reach[key] = max([n[2] for n in out] + [float(items[e.dependent].geom.footprint()) + GAP for e in edges])
     return needs, reach

@@ -108,8 +108,9 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         gap = min(limit, max(base + ctx.distance(dep_dim, sup_dim), ctx.min_gap(item.key, sup_key)))
         if i >= tries // 2:  # further out when the near band is taken
             gap = min(limit, gap + (limit - gap) * rng.random())
-        # Slide along the side: centred first, then anywhere the ranges still overlap by 30 %.
-        slide = min(ext[other], sbox.size(other)) * 0.3
+        # Slide along the side: centred first, then anywhere the ranges still overlap by 30 %
+        # (at the end by 5 %: the predicate only asks for some overlap).
+        slide = min(ext[other], sbox.size(other)) * (0.3 if i < tries - tries // 3 else 0.05)
         span_lo = sbox.lo[other] - ext[other] / 2 + slide
         span_hi = sbox.hi[other] + ext[other] / 2 - slide
         mid = sbox.c[other]
