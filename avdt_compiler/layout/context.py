@@ -9,7 +9,6 @@ through the spatial grid, every relation's `holds`) and keeps the first that pas
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -77,11 +76,6 @@ class Body:
     @property
     def centre(self) -> np.ndarray:
         return (self.lo + self.hi) / 2
-
-    @property
-    def base(self) -> float:
-        """The level it stands at (its support), which an `under` lift does not change."""
-        return self.support.z if self.support is not None else float(self.lo[2])
 
 
 @dataclass
@@ -240,7 +234,3 @@ class PlaceContext:
         """Raise `key` and everything resting on it by `dz` (an `under` dependent is taller than
         the room under it); it is made static unless it can rest on what goes under it."""
         self._engine.lift(key, dz, rests)
-
-    @staticmethod
-    def angle(v) -> float:
-        return math.atan2(v[1], v[0])

@@ -32,46 +32,24 @@ class Support:
     def bounded(self) -> bool:
         return self.lo2 is not None
 
-    def to_local(self, pts: np.ndarray) -> np.ndarray:
-        return (pts[:, :2] - self.pos[:2]) @ self.rot[:2, :2]
-
     def to_world(self, xy) -> np.ndarray:
         return self.rot[:2, :2] @ np.asarray(xy, dtype=float) + self.pos[:2]
 
-    def local_box(self, lo, hi) -> tuple[np.ndarray, np.ndarray]:
-        """Box, in the host frame, of a world box's footprint."""
-        corners = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [lo[0], hi[1]], [hi[0], hi[1]]])
-        loc = (corners - self.pos[:2]) @ self.rot[:2, :2]
-        return loc.min(0), loc.max(0)
-
     def carries_pose(self, geom, rot, pos, fit: str = "full") -> bool:
-        """`carries` for a model turned by `rot` at `pos`, measured exactly in the host frame (a
-        world box of a turned egg in a turned carton would be too large twice over)."""
+        """Does a model turned by `rot` at `pos` rest inside the region (`full`), or its centre over
+        it (`centre`)? Measured exactly in the host frame: the world box of a turned egg in a turned
+        carton would be too large twice over."""
         if not self.bounded or fit == "none":
             return True
         lo, hi = geom.box(self.rot.T @ rot)
         origin = self.rot.T @ (np.asarray(pos) - self.pos)
         return self._inside(origin[:2] + lo[:2], origin[:2] + hi[:2], fit)
 
-    def carries(self, lo, hi, fit: str = "full") -> bool:
-        """Is a world box resting here inside the region (`full`), or its centre over it (`centre`)?"""
-        if not self.bounded or fit == "none":
-            return True
-        llo, lhi = self.local_box(lo, hi)
-        return self._inside(llo, lhi, fit)
-
     def _inside(self, llo, lhi, fit: str) -> bool:
         if fit == "centre":
             c = (llo + lhi) / 2
             return bool(np.all(c >= self.lo2) and np.all(c <= self.hi2))
         return bool(np.all(llo >= self.lo2 - 1e-9) and np.all(lhi <= self.hi2 + 1e-9))
-
-    def room(self, lo, hi, axis_local: int, sign: int) -> float:
-        """Free length of the region beyond the box on one side (host frame), for look-ahead."""
-        if not self.bounded:
-            return float("inf")
-        llo, lhi = self.local_box(lo, hi)
-        return float(self.hi2[axis_local] - lhi[axis_local]) if sign > 0 else float(llo[axis_local] - self.lo2[axis_local])
 
     def sample(self, rng, half) -> np.ndarray | None:
         """A random world point for a box centre whose host-frame half extents are `half`, such that
