@@ -266,3 +266,16 @@ def test_what_overflows_onto_a_rug_under_a_table_does_not_go_under_the_table():
             s = b[f"spoon#{i}"]
             if s.lo[2] < 0.5:  # on the floor or the rug: not under the table top
                 assert not all(s.overlap(b["table#1"], k) > 0.0 for k in range(3)), i
+
+
+def test_static_bodies_and_the_ground_setting():
+    ir = scene([("house", "house", 1), ("box", "box", 1), ("lamp", "lamp", 1), ("cup", "cup", 1)],
+               [("box", "in_front_of", "house"), ("lamp", "above", "box")], ground=(4.0, 4.0))
+    layout, graph, sink = lay(ir)
+    by = layout.by_key()
+    assert by["house#1"].static and by["lamp#1"].static and not by["box#1"].static and not by["cup#1"].static
+    assert layout.ground == (4.0, 4.0)
+    assert any(w.code == "layout-ground" for w in sink.warnings)  # an 8 m house does not fit on it
+    layout, _, sink = lay(scene([("cup", "cup", 1)], []))
+    gx, gy = layout.ground
+    assert gx > 0.08 and gy > 0.08 and not sink.items
