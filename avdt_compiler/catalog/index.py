@@ -120,16 +120,31 @@ def resolve(noun: str, table: NameTable) -> tuple[Entry | None, str]:
     if hit:
         return hit
 
+    head = _head(noun, table)
+    if " " in noun and wordnet_lemma(noun) is not None:  # "hot dog": WordNet knows it whole
+        if not is_physical(noun):
+            return None, NOT_PHYSICAL
+        found = _wordnet(noun, table)
+        # WordNet may know it without reaching a kind ("baby bed" is just furniture there): the
+        # head then serves if WordNet files both alike (a bed is furniture; a dog is no food).
+        if found[0] is None and head[0] is not None and _same_class(noun, (head[0].target,)):
+            return head
+        return found
+    if head[0] is not None:
+        return head
+    if not is_physical(noun):
+        return None, NOT_PHYSICAL
+    return _wordnet(noun, table)
+
+
+def _head(noun: str, table: NameTable) -> tuple[Entry | None, str]:
+    """The longest tail of a compound that names something: "big oak tree" → tree."""
     words = noun.split()
-    if len(words) > 1 and wordnet_lemma(noun) is not None:  # "hot dog": WordNet knows it whole
-        return _wordnet(noun, table) if is_physical(noun) else (None, NOT_PHYSICAL)
     for i in range(1, len(words)):
         hit = _direct(" ".join(words[i:]), table.entries)
         if hit:
             return hit[0], "asset" if hit[0].asset else "hypernym"
-    if not is_physical(noun):
-        return None, NOT_PHYSICAL
-    return _wordnet(noun, table)
+    return None, "placeholder"
 
 
 def _wordnet(noun: str, table: NameTable) -> tuple[Entry | None, str]:
@@ -147,19 +162,19 @@ def _wordnet(noun: str, table: NameTable) -> tuple[Entry | None, str]:
 
 def _same_class(noun: str, names: tuple[str, ...]) -> bool:
     """Whether WordNet files the noun's main readings in a class (food, animal, artifact, …)
-    that the matched name and its kind are also filed in.
+    that the main readings of the matched name and of its kind are also filed in.
 
     The walk may reach a kind through a catalog synonym's other sense or a rare reading of the
     noun: "salad" → dish → bowl (a dish of food is not a bowl), "frog" → pendant → pendant lamp
     (a frog is also a braid fastener). Such an answer is worse than a labelled placeholder.
     """
-    from ..vocab.categories import physical_senses, readings
+    from ..vocab.categories import readings
     from ..vocab.morphy import wordnet_lemma
 
     main = {_class_of(s.synset, s.lexname) for s in readings(noun)[0]}
     for name in dict.fromkeys(names):
         lemma = wordnet_lemma(name)
-        found = {_class_of(s.synset, s.lexname) for s in physical_senses(lemma)} if lemma else set()
+        found = {_class_of(s.synset, s.lexname) for s in sum(readings(lemma), [])} if lemma else set()
         if main and found and not found & main:
             return False
     return True

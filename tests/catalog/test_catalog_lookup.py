@@ -153,5 +153,7 @@ def test_wordnet_answers_are_checked_against_the_class_of_the_noun():
     # "salad" reaches bowl through the catalog's synonym "dish" (a dish of food); "frog" reaches
     # pendant lamp through a braid fastener: both are worse than a labelled box.
     assert lookup("salad") == (None, "placeholder") and lookup("frog") == (None, "placeholder")
-    # A compound WordNet knows is never its head: a hot dog is not a dog.
+    # A compound WordNet knows is WordNet's to answer: a hot dog is not a dog; where WordNet
+    # reaches no kind, the head serves if WordNet files both alike (a baby bed is furniture).
     assert lookup("hot dog")[0] != "dog" and lookup("fire engine") == ("truck", "synonym")
+    assert lookup("baby bed") == ("bed", "hypernym")
