@@ -8,7 +8,8 @@ pipeline:
 * avdtc: `nlp.extract` (the same spaCy work, plus phrase marking, blocks, POSIs, linking, IR).
 
 It prints sentences per second for both and the ratio spaCy time / avdtc time (target ≥ 0.7:
-the analysis after spaCy adds at most 43 % to spaCy's own time). Not a timed test.
+the analysis after spaCy adds at most 43 % to spaCy's own time), in CPU time of the process
+(robust on a shared machine) and in wall time. Not a timed test.
 
     .venv/bin/python bench/nlp_throughput.py [--sentences 2000] [--repeat 3]
 """
@@ -52,7 +53,8 @@ def sentence(rng: random.Random) -> str:
     elif form == 1:
         s = f"{rel} {_np(rng, True)} {verb} {_np(rng, False)}."
     elif form == 2:
-        s = f"{rng.choice(NUMBERS)} {_plural(rng.choice(NOUNS))} {rng.choice(PLURAL_VERBS)} {rel} {_np(rng, True)}."
+        things = f"{rng.choice(NUMBERS)} {_plural(rng.choice(NOUNS))}"
+        s = f"{things} {rng.choice(PLURAL_VERBS)} {rel} {_np(rng, True)}."
     elif form == 3:
         s = f"{_np(rng, False)} and {_np(rng, False)} {rng.choice(PLURAL_VERBS)} {rel} {_np(rng, True)}."
     elif form == 4:
@@ -106,17 +108,23 @@ def main() -> None:
     def front_end() -> None:
         extract(Source("bench.txt", text), Sink(), registry)
 
-    best = {"spacy": float("inf"), "avdtc": float("inf")}
-    for _ in range(args.repeat):  # alternate, keep the best of each: least disturbed by the machine
+    # Alternate the two and keep the best of each, in CPU time of this process (what other jobs on
+    # a shared machine disturb least) and in wall time.
+    cpu = {"spacy": float("inf"), "avdtc": float("inf")}
+    wall = dict(cpu)
+    for _ in range(args.repeat):
         for name, fn in (("spacy", spacy_only), ("avdtc", front_end)):
-            t0 = time.perf_counter()
+            c0, w0 = time.process_time(), time.perf_counter()
             fn()
-            best[name] = min(best[name], time.perf_counter() - t0)
+            cpu[name] = min(cpu[name], time.process_time() - c0)
+            wall[name] = min(wall[name], time.perf_counter() - w0)
     n = counted[0]
-    print(f"text: {len(text):,} characters, {n:,} sentences (spaCy's count)")
-    print(f"spaCy nlp.pipe : {n / best['spacy']:8.1f} sentences/s  ({best['spacy']:.2f} s)")
-    print(f"avdtc extract  : {n / best['avdtc']:8.1f} sentences/s  ({best['avdtc']:.2f} s)")
-    print(f"ratio spaCy/avdtc time: {best['spacy'] / best['avdtc']:.2f}  (target >= 0.70)")
+    print(f"text: {len(text):,} characters, {n:,} sentences (spaCy's count), best of {args.repeat}")
+    for label, name in (("spaCy nlp.pipe", "spacy"), ("avdtc extract ", "avdtc")):
+        print(f"{label}: {n / cpu[name]:7.1f} sentences/s CPU ({cpu[name]:.2f} s), "
+              f"{n / wall[name]:7.1f} sentences/s wall ({wall[name]:.2f} s)")
+    print(f"ratio spaCy/avdtc: CPU {cpu['spacy'] / cpu['avdtc']:.2f}, wall {wall['spacy'] / wall['avdtc']:.2f}"
+          "  (target >= 0.70)")
 
 
 if __name__ == "__main__":

@@ -61,7 +61,9 @@ def _opens_relative_clause(w: Word) -> bool:
 
 def _could_be_noun(w: Word) -> bool:
     """A noun, a pronoun, or a word the model mis-tagged where a noun must be ("the oven" as ADJ)."""
-    return w.relation is None and (w.is_nounish or w.pos == "PRON" or (w.text.isalpha() and w.pos not in ("DET", "ADP")))
+    if w.relation is not None:
+        return False
+    return w.is_nounish or w.pos == "PRON" or (w.text.isalpha() and w.pos not in ("DET", "ADP"))
 
 
 def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry) -> list[Block]:

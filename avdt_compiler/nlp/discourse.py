@@ -109,7 +109,8 @@ class Discourse:
         """Objects of this noun whose attributes do not contradict `attrs`, in creation order."""
         return [o for o in self.by_noun.get(noun, ()) if all(o.attrs.get(k, v) == v for k, v in attrs.items())]
 
-    def latest(self, noun: str, attrs: dict[str, str], only_supporting: bool = False, count: int | None = None) -> Obj | None:
+    def latest(self, noun: str, attrs: dict[str, str], only_supporting: bool = False,
+               count: int | None = None) -> Obj | None:
         """The most recently mentioned object of this noun that fits `attrs` (and `count`)."""
         index = self._only_supporting if only_supporting else self._recent_by_noun
         for o in reversed(index.get(noun, {}).values()):

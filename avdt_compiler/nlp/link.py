@@ -38,10 +38,10 @@ class Target:
     supporters: tuple[Obj, ...]
     span: Span
     each: bool = False
+    ids: tuple[str, ...] = ()
 
-    @property
-    def ids(self) -> tuple[str, ...]:
-        return tuple(o.id for o in self.supporters)
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "ids", tuple(o.id for o in self.supporters))
 
 
 class Linker:
@@ -89,7 +89,8 @@ class Linker:
                                   code="nlp-arity")
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        targets = [Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np)]
+        targets = [Target(r.name, (o,), r.span, np.det == "each")
+                   for np in r.supporters for o in self._supporter(np)]
         if r.name == HOLDING:  # "with", "has": in a container, on anything else
             targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on") for t in targets]
         return [t for t in targets if t.name in self.state.registry]
@@ -119,9 +120,11 @@ class Linker:
         if not nps or not (nps[0].plural or (nps[0].count or 1) >= 2 or nps[0].pronoun in lx.PRONOUNS_PLURAL):
             return None
         np = nps[0]
-        if np.pronoun:
+        if np.pronoun:  # "between them"
             objs = self._antecedent(np)
-            return objs[:2] if len(objs) >= 2 else ([objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None)
+            if len(objs) >= 2:
+                return objs[:2]
+            return [objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
         group = self.state.latest(np.lemma, np.attrs) if known else None
         if group is None:

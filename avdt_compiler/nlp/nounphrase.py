@@ -81,7 +81,9 @@ def _starts_phrase(w: Word) -> bool:
 
 def _is_pronoun(w: Word) -> bool:
     """"it", "them", "she"; "which"/"that"/"who" opening a relative clause."""
-    return w.pos == "PRON" and (w.lower in _PRONOUNS or (w.tag in ("WDT", "WP") and w.lower in lx.RELATIVE_PRONOUNS))
+    if w.pos != "PRON":
+        return False
+    return w.lower in _PRONOUNS or (w.tag in ("WDT", "WP") and w.lower in lx.RELATIVE_PRONOUNS)
 
 
 def _phrase_end(words: list[Word], n: int) -> int:
@@ -96,8 +98,9 @@ def _phrase_end(words: list[Word], n: int) -> int:
         if w.relation is not None:
             break
         if seen_noun:
-            joined = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
-            if not (w.is_nounish or w.tag == "POS" or joined or (words[k - 1].text == "-" and not words[k - 1].space_after)):
+            joins = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
+            joined = words[k - 1].text == "-" and not words[k - 1].space_after  # "t-shirt"
+            if not (w.is_nounish or w.tag == "POS" or joins or joined):
                 break
         elif not _inside_phrase(words, k, n):
             break

@@ -77,6 +77,7 @@ def _is_word(x: Item, *lowers: str) -> bool:
 # The relation of "with" / "has" / "of": `in` for what a container holds, `on` for what anything
 # else carries; decided by the linker once the holder's noun is known ("It contains pears").
 HOLDING = "<holding>"
+_IT = lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL  # "on it", "in them"
 
 
 def is_mass(np: NounPosi) -> bool:
@@ -157,7 +158,8 @@ def _with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     while k < len(items):
         x = items[k]
         step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
-        if not (_is_word(x, "with") or step == 2) or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
+        opens = _is_word(x, "with") or step == 2
+        if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
             out.append(x)
             k += 1
             continue
@@ -186,7 +188,7 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
 def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
     """"with a vase on it": the relation phrase before the pronoun; else the default holding."""
     if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
-            and items[k + 1].pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL:
+            and items[k + 1].pronoun in _IT:
         return items[k].name, k + 2
     return HOLDING, k
 
@@ -227,7 +229,8 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             rel = RelationPosi(x.name, sups, make_span(x.span.start, end))
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x)
-            if last_supporter is not None and last_supporter[0] == k - 1 and _both_support(registry, last_supporter[1], rel):
+            stacked = last_supporter is not None and last_supporter[0] == k - 1
+            if stacked and _both_support(registry, last_supporter[1], rel):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
@@ -260,12 +263,13 @@ def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi)
     return all(spec is not None and spec.support for spec in specs) and len(first.supporters) == 1
 
 
-def _bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi]) -> list[RelationPosi]:
+def _bind_holder(holder: NounPosi, relations: list[RelationPosi],
+                 candidates: list[NounPosi]) -> list[RelationPosi]:
     """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:
-        r.supporters = [holder if s.pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL else s for s in r.supporters]
+        r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
     if not relations:
         relations = [RelationPosi(HOLDING, [holder], holder.span)]
     return relations

@@ -33,8 +33,10 @@ def _is_misread_verb(words: list[Word], n: int) -> bool:
     w, before = words[n], words[n - 1]
     if w.pos != "NOUN" or w.lower not in POSITION_VERBS:
         return False
-    if not (before.is_nounish or before.pos == "PRON" or (before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET")):
-        return False  # it must follow a noun phrase; "the aquarium" may itself be read as ADJ
+    # it must follow a noun phrase; "the aquarium" may itself be read as an adjective
+    misread_noun = before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET"
+    if not (before.is_nounish or before.pos == "PRON" or misread_noun):
+        return False
     if n + 1 == len(words):
         # "A lamp leans." is a sentence; "On the music stand" (a fronted supporter) is not
         return not any(x.relation for x in words[:n])
