@@ -14,6 +14,7 @@ raises: problems are warnings in the sink, with spans into the English text.
 
 from __future__ import annotations
 
+import itertools
 import unicodedata
 
 from ..diagnostics import CompileError, Sink, Source
@@ -37,8 +38,7 @@ MAX_FOREIGN_WARNINGS = 10
 def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     """English text → Scene IR. Warnings (dropped nouns, negations, …) go to `sink`."""
     if not source.text.strip():
-        sink.warning("the text is empty; the scene has no objects", Span(start=0, end=len(source.text)),
-                     code="nlp-empty")
+        sink.warning("the text is empty; the scene has no objects", None, code="nlp-empty")  # nothing to point at
         return SceneIR(header=[header_line(source.name)])
     try:
         nlp = load_pipeline()
@@ -48,7 +48,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     matcher = PhraseMatcher(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
-    foreign = 0
+    foreign, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
         marks = mark_relations(sentence.words, matcher)
         if not looks_english(sentence.words):
@@ -56,7 +56,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
             _warn_foreign(sink, sentence, foreign)
             continue
         linker.start_sentence(sentence.comment)
-        for fact in analyse_sentence(sentence, marks, registry, sink):
+        for fact in analyse_sentence(sentence, marks, registry, sink, blocks):
             linker.link(fact)
     if not state.objects:
         sink.warning("no objects found in the text; the scene is empty", Span(start=0, end=len(source.text)),
@@ -64,13 +64,15 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     return to_ir(state, source.name)
 
 
-def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink) -> list[Fact]:
-    """The facts of one sentence, joined across its blocks; construction facts come last."""
+def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, blocks=None) -> list[Fact]:
+    """The facts of one sentence, joined across its blocks; construction facts come last.
+    `blocks` numbers the blocks through the whole text."""
     by_first = {m.first: m for m in marks}
+    blocks = blocks if blocks is not None else itertools.count()
     mains, extras = [], []
     for block in cut_blocks(sentence.words, marks, registry):
         fix_position_verbs(block)
-        items = read_items(block.words, by_first)
+        items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         main.after_and = block.after_and
         mains.append(main)

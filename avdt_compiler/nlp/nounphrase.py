@@ -37,6 +37,7 @@ class NounPosi:
     pronoun: str | None = None  # it, they, them, he, she, which
     attrs: dict[str, str] = field(default_factory=dict)
     drop: str | None = None  # why this is not an object: non-physical, place, part, negated
+    block: int = 0  # index of its block in the text (paper Fig. 3)
     role: str = ""  # dependent | supporter, set by `posi`
 
     @property
@@ -50,8 +51,9 @@ class NounPosi:
 Item = NounPosi | RelationMark | Word
 
 
-def read_items(words: list[Word], marks: dict[int, RelationMark]) -> list[Item]:
-    """The items of one block: noun POSIs, relation marks and other words, in order."""
+def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0) -> list[Item]:
+    """The items of one block (the `block`-th of the text): noun POSIs, relation marks and other
+    words, in order."""
     items: list[Item] = []
     n = 0
     while n < len(words):
@@ -67,6 +69,7 @@ def read_items(words: list[Word], marks: dict[int, RelationMark]) -> list[Item]:
             items.append(w)
             n += 1
         else:
+            np.block = block
             items.append(np)
             n = end
     return items

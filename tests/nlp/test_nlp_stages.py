@@ -30,15 +30,15 @@ def block_texts(text):
 def nouns_of(text) -> list[NounPosi]:
     sentence, marks, blocks = blocks_of(text)
     by_first = {m.first: m for m in marks}
-    return [x for b in blocks for x in read_items(b.words, by_first) if isinstance(x, NounPosi)]
+    return [x for k, b in enumerate(blocks) for x in read_items(b.words, by_first, k) if isinstance(x, NounPosi)]
 
 
 def facts_of(text, sink=None):
     sentence, marks, blocks = blocks_of(text)
     by_first = {m.first: m for m in marks}
     mains, extras = [], []
-    for b in blocks:
-        main, *more = read_facts(read_items(b.words, by_first), b.span, b.has_verb, registry(), sentence.words)
+    for k, b in enumerate(blocks):
+        main, *more = read_facts(read_items(b.words, by_first, k), b.span, b.has_verb, registry(), sentence.words)
         mains.append(main)
         extras.extend(more)
     return join_sentence(mains, extras, sink or Sink())
@@ -161,6 +161,15 @@ def test_determiners_and_ordinals(text, det, ordinal):
 def test_non_objects_are_marked(text, lemma, reason):
     np = next(n for n in nouns_of(text) if n.lemma == lemma)
     assert np.drop == reason
+
+
+def test_posis_carry_lemma_quantity_block_position_and_role():
+    """Paper Fig. 3: every noun POSI knows its lemma, quantity, block index, position and role."""
+    facts = facts_of("On the table stands a bowl and in the bowl lie 2 apples.")
+    posis = sorted((n for f in facts for n in f.nouns), key=lambda n: n.first)
+    assert [(n.lemma, n.quantity, n.block, n.first, n.role) for n in posis] == [
+        ("table", 1, 0, 1, "supporter"), ("bowl", 1, 0, 4, "dependent"),
+        ("bowl", 1, 1, 8, "supporter"), ("apple", 2, 1, 11, "dependent")]
 
 
 # ── roles and reordering ─────────────────────────────────────────────────────────────────────────
