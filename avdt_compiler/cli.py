@@ -302,6 +302,7 @@ def cmd_check(argv: list[str]) -> int:
     p.add_argument("--diagnostics", choices=("text", "json"), default="text")
     p.add_argument("--Werror", action="store_true", dest="werror")
     args = p.parse_args(argv)
+    from .dsl import check_nouns
     from .pipeline import Context, to_ir
 
     rep = Reporter(args.diagnostics == "json", args.werror)
@@ -318,9 +319,10 @@ def cmd_check(argv: list[str]) -> int:
             continue
         sink = rep.sink(source)
         try:
-            to_ir(source, language_of(path, args.from_ or ("scene" if path == "-" else None)), sink, ctx)
+            ir = to_ir(source, language_of(path, args.from_ or ("scene" if path == "-" else None)), sink, ctx)
         except CompileError:
-            pass
+            continue
+        check_nouns(ir, sink)
     return max(status, int(rep.flush()))
 
 

@@ -12,6 +12,7 @@ that needs them, so `avdtc fmt` and `avdtc check` stay light.
 from __future__ import annotations
 
 import hashlib
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -75,9 +76,16 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     graph = ctx.timed("resolve", resolve, ir, sink, ctx.registry)
     if sink.has_errors():
         raise CompileError()
-    catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink)
+    # `assets "dir"` and `model "file"` in a .scene file are relative to that file.
+    name = sink.source.name if sink.source is not None else "<stdin>"
+    base_dir = None if name.startswith("<") else (os.path.dirname(name) or ".")
+    catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink, base_dir)
+    if sink.has_errors():  # a broken asset manifest stops the compile before any work
+        raise CompileError()
     seed = ctx.options.seed_for(ir.settings.seed)
     layout = ctx.timed("layout", lay_out, graph, catalog, seed, sink, ctx.registry)
+    if sink.has_errors():  # e.g. an unreadable model file found when the layout first needs it
+        raise CompileError()
     if ctx.options.physics:
         from .physics import settle
 

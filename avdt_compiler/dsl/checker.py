@@ -286,3 +286,19 @@ def _cycle_error(cycle: list[Edge], text: str | None) -> Diagnostic:
     return Diagnostic(Severity.ERROR, f"cycle in the relations: {names} (every object must rest on something "
                       "that does not depend on it; remove or change one of these relations)",
                       notes[0].span, tuple(notes), "cycle")
+
+
+def check_nouns(ir: SceneIR, sink: Sink) -> None:
+    """Warn about nouns the catalog has no kind for (they become placeholder boxes), with "did you
+    mean". `avdtc check` runs this; a compile gets the same warning from the catalog when it builds
+    the model, so the two never both fire for one run."""
+    from ..catalog import lookup, names
+
+    for obj in ir.objects:
+        if obj.attributes.model is not None:
+            continue  # an explicit model override names the model; the catalog judges it later
+        kind, how = lookup(obj.noun)
+        if kind is None:
+            what = "is not a physical object" if how == "not physical" else "is not in the catalog"
+            sink.warning(f"unknown noun '{obj.noun}': it {what}; it will be placed as a placeholder box"
+                         f"{did_you_mean(obj.noun, names())}", obj.noun_span or obj.source, code="unknown-noun")
