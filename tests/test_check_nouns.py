@@ -1,0 +1,22 @@
+"""`avdtc check` warns about nouns the catalog lacks, with a position and "did you mean"; exit 0 unless --Werror."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+AVDTC = [sys.executable, "-m", "avdt_compiler"]
+
+
+def run(*args):
+    return subprocess.run([*AVDTC, *args], capture_output=True, text=True)
+
+
+def test_unknown_noun_is_a_warning_with_position_and_suggestion(tmp_path: Path):
+    f = tmp_path / "u.scene"
+    f.write_text("table\nsofaa left_of table\nloveseat right_of table\n")
+    p = run("check", str(f))
+    assert p.returncode == 0, p.stderr
+    assert f"{f}:2:1: warning: unknown noun 'sofaa'" in p.stderr
+    assert "did you mean 'sofa'?" in p.stderr
+    assert "loveseat" not in p.stderr  # WordNet maps it to a kind: not unknown
+    assert run("check", "--Werror", str(f)).returncode == 1
