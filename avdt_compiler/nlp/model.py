@@ -81,25 +81,42 @@ def parse(text: str, nlp=None) -> Iterator[Sentence]:
     nlp = nlp or load_pipeline()
     index = 0
     pieces = ((piece, offset) for offset, piece in split_chunks(text))
-    docs = nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH)
-    for doc, offset in docs:
-        for sent in doc.sents:
-            sentence = to_sentence(sent, offset, index)
-            if sentence.words:
-                yield sentence
-                index += 1
+    for doc, offset in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
+        for sentence in doc_sentences(doc, offset, index):
+            yield sentence
+            index += 1
 
 
-def to_sentence(sent, offset: int, index: int) -> Sentence:
-    """Convert one spaCy sentence `Span` into a `Sentence`, dropping whitespace tokens."""
-    keep = [t for t in sent if not t.is_space]
-    position = {t.i: k for k, t in enumerate(keep)}
-    words = []
-    for k, t in enumerate(keep):
-        start = offset + t.idx
-        words.append(Word(i=k, text=t.text, lemma=t.lemma_, pos=t.pos_, tag=t.tag_, dep=t.dep_,
-                          head=position.get(t.head.i, k), start=start, end=start + len(t.text),
-                          space_after=bool(t.whitespace_), is_stop=t.is_stop))
-    start = words[0].start if words else offset + sent.start_char
-    end = words[-1].end if words else start
-    return Sentence(index=index, words=words, text=sent.text, start=start, end=end)
+_ATTRS = ["ORTH", "LEMMA", "POS", "TAG", "DEP", "HEAD", "IDX", "IS_STOP", "IS_SPACE", "SPACY"]
+
+
+def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
+    """The `Sentence`s of one spaCy `Doc` whose text starts at `offset`, whitespace tokens dropped.
+
+    Reads the doc as one array (`Doc.to_array`) rather than token by token: a spaCy `Token` is
+    built on every access, which made this conversion a fifth of the front end's own time."""
+    array = doc.to_array(_ATTRS)
+    rows, heads = array.tolist(), array[:, 5].astype("int64").tolist()
+    strings, names = doc.vocab.strings, {}
+
+    def name(h: int) -> str:
+        value = names.get(h)
+        if value is None:
+            value = names[h] = strings[h]
+        return value
+
+    for sent in doc.sents:
+        keep = [i for i in range(sent.start, sent.end) if not rows[i][8]]
+        if not keep:
+            continue
+        position = {i: k for k, i in enumerate(keep)}
+        words = []
+        for k, i in enumerate(keep):
+            orth, lemma, pos, tag, dep, _, idx, stop, _, space = rows[i]
+            text = name(orth)
+            start = offset + idx
+            words.append(Word(i=k, text=text, lemma=name(lemma), pos=name(pos), tag=name(tag), dep=name(dep),
+                              head=position.get(i + heads[i], k), start=start, end=start + len(text),
+                              space_after=bool(space), is_stop=bool(stop)))
+        yield Sentence(index=index, words=words, text=sent.text, start=words[0].start, end=words[-1].end)
+        index += 1
