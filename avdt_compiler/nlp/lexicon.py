@@ -15,6 +15,7 @@ from __future__ import annotations
 NON_PHYSICAL = frozenset("""
     joy hope idea love happiness sadness fear anger peace silence quiet calm thought dream memory
     feeling mood sense spirit soul mind wish desire luck fortune beauty truth freedom faith belief
+    row line circle cluster formation pattern arrangement
     smile grin laugh laughter sigh glance gaze frown nod shrug ease effort help purpose
     evening morning night day afternoon noon midnight dawn dusk twilight moment time while hour minute
     second week month year season summer winter spring autumn fall weekend holiday today tonight
@@ -65,6 +66,7 @@ QUANTITY_NOUNS = {
     "pair": 2, "couple": 2, "trio": 3, "dozen": 12, "stack": None, "pile": None, "heap": None,
     "set": None, "group": None, "row": None, "bunch": None, "lot": None, "lots": None, "number": None,
     "handful": None, "collection": None, "line": None, "cluster": None, "bundle": None, "few": None,
+    "circle": None,
 }
 
 

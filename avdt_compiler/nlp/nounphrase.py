@@ -134,7 +134,7 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
 
 def read_phrase(words: list[Word]) -> NounPosi | None:
     """One noun POSI from the words of a noun phrase, or None when it has no noun."""
-    if len(words) == 1 and words[0].pos == "PRON":
+    if len(words) == 1 and _is_pronoun(words[0]):
         w = words[0]
         pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else w.lower
         return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun)
