@@ -65,9 +65,16 @@ class Checker:
         for key in self.e.grid.overlapping(cand.lo, cand.hi, EPS, ignore):
             if key in refs and self._overlap_all(key, cand, SIDE_OVERLAP):
                 return None  # a side relation's two boxes must not interpenetrate (the checker's rule)
-            if self._too_deep(key, cand) or mine.hit(self.world_pieces(key)):
+            # Contents of one container may share its room where their pieces stay apart (the
+            # stems and blooms of a bouquet); anything else must not overlap much even by box.
+            if (not self._same_container(key, sup) and self._too_deep(key, cand)) or mine.hit(self.world_pieces(key)):
                 return None
         return cand
+
+    def _same_container(self, key: str, sup) -> bool:
+        other = self.e.bodies[key].support
+        return sup is not None and sup.mode == "in" and other is not None and other.mode == "in" \
+            and other.host == sup.host
 
     def _rests_on(self, item, host: str) -> bool:
         return any(host in e.supporters and _holding(self.e.registry, e.relation) for e in item.edges)

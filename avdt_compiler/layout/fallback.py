@@ -9,11 +9,14 @@ import numpy as np
 
 from .support import GROUND
 
-def spiral(engine, item, q, centre, r0: float, step: float, support, r_max: float, prefer_x: bool = False):
-    """Candidates on rings of growing radius around `centre` at `support`'s level, nearest first.
-    With `prefer_x`, each ring is walked from ±X inwards (side by side, as the viewer sees it)."""
+def spiral(engine, item, q, centre, r0: float, step: float, support, r_max: float, prefer_x: bool = False,
+           phase: float | None = None):
+    """Candidates on rings of growing radius around `centre` at `support`'s level, nearest first,
+    each ring walked from angle `phase` (random when None). With `prefer_x`, each ring is walked
+    from ±X inwards (side by side, as the viewer sees it)."""
     make = engine.ctx.poser(item, q)
-    phase = engine.rng.uniform(0.0, 2 * math.pi)
+    if phase is None:
+        phase = engine.rng.uniform(0.0, 2 * math.pi)
     r = r0
     while r <= r_max + 1e-9:
         n = 1 if r < 1e-9 else max(6, int(math.ceil(2 * math.pi * r / step)))
@@ -46,19 +49,24 @@ def nearest_free(engine, item, anchor):
     """The free spot nearest `anchor`: on the levels a side-dependent of it could use (its
     table top), then on the ground, where a spot always exists."""
     ctx = engine.ctx
-    q = ctx.orient(item, ctx.jitter(engine.rng))
     step = max(0.03, 0.5 * item.geom.footprint())
     centre = anchor.centre[:2]
     for level in ctx.levels(anchor.key, item):
         if level.mode == "air":
             continue
-        # Later overflow of the same anchor starts where the last one found room: the rings
-        # inside are full, and searching them again would make a pile of 50 apples quadratic.
-        memo = engine.ctx.memo.setdefault(("nearest", anchor.key, level.host), {})
-        r0 = max(0.0, memo.get(item.model.kind.name, 0.0) - step)
-        r_max = float(np.hypot(*(level.hi2 - level.lo2))) if level.bounded else bound(engine, centre, item)
-        got = first_free(engine, item, spiral(engine, item, q, centre, r0, step, level, r_max))
+        # Later overflow of the same anchor goes on along the same spiral: the spots before are
+        # taken, and searching them again would make a pile of 1,000 apples quadratic.
+        memo = ctx.memo.setdefault(("nearest", anchor.key, level.host), {})
+        walk = memo.get(id(item.geom))
+        if walk == "full":
+            continue  # this table top had no room left for one of these: it has none now
+        if walk is None:
+            q = ctx.orient(item, ctx.jitter(engine.rng))
+            r_max = float(np.hypot(*(level.hi2 - level.lo2))) if level.bounded else 1e9
+            walk = memo[id(item.geom)] = spiral(engine, item, q, centre, 0.0, step, level, r_max)
+        got = first_free(engine, item, walk)
         if got is not None:
-            memo[item.model.kind.name] = float(np.hypot(*(got.centre_xy() - centre)))
             return got
+        memo[id(item.geom)] = "full"
+    q = ctx.orient(item, ctx.jitter(engine.rng))
     return first_free(engine, item, spiral(engine, item, q, centre, 0.0, step, GROUND, bound(engine, centre, item) * 2))
