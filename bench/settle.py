@@ -30,7 +30,7 @@ def bare_step_times(layout, steps: int) -> tuple[float, float]:
     from avdt_compiler.physics.scene import build_spec
 
     mujoco = load_mujoco()
-    model = build_spec(layout).spec.compile()
+    model = build_spec(layout, settling=True).spec.compile()  # the model settle_mujoco steps
     data = mujoco.MjData(model)
     t0 = time.perf_counter()
     mujoco.mj_step(model, data, nstep=steps)

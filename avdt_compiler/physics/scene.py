@@ -15,7 +15,7 @@ import numpy as np
 from ..layout.model import Layout, Placed
 from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
 from .shapes import Shape, classify, mesh_key
-from .stability import standing_inertial
+from .stability import even_com, keep_standing, standing_inertial
 
 
 @dataclass
@@ -118,11 +118,14 @@ class _Builder:
             self.assets[key] = name
         return self.assets[key]
 
-    def add_body(self, placed: Placed, name: str, dynamic: bool) -> None:
+    def add_body(self, placed: Placed, name: str, dynamic: bool, standing: bool = False) -> None:
         body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
-        pieces, inertial = self._pieces(placed)
+        pieces, inertial, height = self._pieces(placed)
         if dynamic:
-            body.add_freejoint(name=f"{name}_free")
+            if standing:
+                keep_standing(body, name, placed.model.mass, height)
+            else:
+                body.add_freejoint(name=f"{name}_free")
             if inertial is not None:  # centre of mass over the footprint (stability.py)
                 body.explicitinertial = True
                 body.mass, body.ipos, body.inertia = inertial.mass, list(inertial.com), list(inertial.inertia)
@@ -138,17 +141,20 @@ class _Builder:
                 g.contype, g.conaffinity, g.group, g.density = 0, 0, VISUAL_GROUP, 0.0
                 g.rgba = srgb(part.color) + [1.0]
 
-    def _pieces(self, placed: Placed) -> tuple[list[tuple], object]:
-        """(mesh, shape, density) per collision piece and the model's explicit inertial (or None);
-        computed once per model, which the instances of one object share."""
+    def _pieces(self, placed: Placed) -> tuple[list[tuple], object, float]:
+        """(mesh, shape, density) per collision piece, the model's explicit inertial (or None) and
+        the height of its centre of mass; computed once per model, which the instances of one
+        object share."""
         key = id(placed.model)
         if key not in self.models:
             meshes = collision_meshes(placed)
             shapes = [classify(m, self.shapes) for m in meshes]
             density = placed.model.mass / max(sum(s.volume for s in shapes), 1e-9)
             pieces = [(m, s, density) for m, s in zip(meshes, shapes)]
-            self.models[key] = (placed.model, pieces, standing_inertial(meshes, shapes, placed.model.mass))
-        return self.models[key][1], self.models[key][2]
+            inertial = standing_inertial(meshes, shapes, placed.model.mass)
+            height = inertial.com[2] if inertial is not None else float(even_com(shapes)[2])
+            self.models[key] = (placed.model, pieces, inertial, height)
+        return self.models[key][1:]
 
     def _collision_geom(self, body, name: str, mesh, shape: Shape, placed: Placed, density: float) -> None:
         gt = self.mujoco.mjtGeom
@@ -167,10 +173,18 @@ class _Builder:
             g.rgba = srgb(placed.model.color) + [1.0]
 
 
-def build_spec(layout: Layout, *, visual: bool = False) -> BuiltScene:
+def standing(placed: Placed) -> bool:
+    """Laid out upright (turned about Z only) and not a round object that rolls."""
+    w, x, y, z = placed.rotation
+    return abs(x) < 1e-6 and abs(y) < 1e-6 and not placed.model.kind.rolls
+
+
+def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) -> BuiltScene:
     """An MjSpec with a static ground plane and one body per Placed: static bodies (no joint) for
     pinned and hanging instances, a free joint for every other one. `visual` adds the visual parts
-    as non-colliding geoms (MJCF, PNG, viewer); settling needs only the collision pieces."""
+    as non-colliding geoms (MJCF, PNG, viewer); settling needs only the collision pieces.
+    `settling` gives a body laid out upright joints that keep it standing instead
+    (stability.keep_standing); an exported model keeps free joints, for the user's own simulation."""
     mujoco = load_mujoco()
     spec = mujoco.MjSpec()
     spec.modelname = re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
@@ -185,7 +199,7 @@ def build_spec(layout: Layout, *, visual: bool = False) -> BuiltScene:
     built = BuiltScene(spec, names)
     for placed in layout.placed:
         dynamic = not placed.static
-        builder.add_body(placed, names[placed.key], dynamic)
+        builder.add_body(placed, names[placed.key], dynamic, settling and standing(placed))
         if dynamic:
             built.dynamic.append(placed.key)
     return built

@@ -1,7 +1,8 @@
 """Stage physics: settle a Layout with MuJoCo — step until every body rests, read the poses back.
 
-Static bodies (pinned, hanging) keep their pose; every other instance has a free joint and falls
-onto what supports it. The result is a new Layout (`settled=True`); the input is not changed.
+Static bodies (pinned, hanging) keep their pose; every other instance falls onto what supports
+it: freely when the layout tumbled it (`in`) or it rolls, kept standing (a bounded, righted tilt)
+when the layout stood it upright. The result is a new Layout (`settled=True`); the input is not changed.
 An instance that moves far from its laid-out pose gets a warning naming its source span.
 """
 
@@ -49,7 +50,7 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
         return replace(layout, settled=True)
     mujoco = load_mujoco()
     t0 = time.perf_counter()
-    built = build_spec(layout)
+    built = build_spec(layout, settling=True)
     t1 = time.perf_counter()
     report.build_s = t1 - t0
     try:
@@ -122,7 +123,7 @@ def _deepest(data) -> float:
 
 
 def _cap_speeds(qvel: np.ndarray, max_speed: float) -> None:
-    v = qvel.reshape(-1, 6)  # free joints only: 3 linear, 3 angular per body
+    v = qvel.reshape(-1, 6)  # six dofs a body (free or standing joints): 3 linear, then 3 angular
     for part, cap in ((v[:, :3], max_speed), (v[:, 3:], 10.0 * max_speed)):
         speed = np.linalg.norm(part, axis=1)
         over = speed > cap
@@ -166,7 +167,9 @@ def _read_poses(model, data, built: BuiltScene) -> dict[str, tuple[tuple, tuple]
 
 
 def _settled(placed: Placed, pose) -> Placed:
-    """The new Placed; a body sunk into the ground by soft contact is lifted to stand on it."""
+    """The new Placed; a body sunk into the ground is lifted to stand on it: sunk by soft contact,
+    or resting on its collision pieces with a visible part that does not collide (a duck on its
+    back has its beak and tail in the ground)."""
     if pose is None:
         return placed
     position, rotation = pose
@@ -177,9 +180,10 @@ def _settled(placed: Placed, pose) -> Placed:
 
 
 def _lowest_point(placed: Placed, position, rotation) -> float:
+    """World height of the lowest point of the collision pieces and the visible parts."""
     m = pose_matrix(position, rotation)
-    return min(float((np.asarray(mesh.vertices) @ m[:3, :3].T + m[:3, 3])[:, 2].min())
-               for mesh in collision_meshes(placed))
+    meshes = [*collision_meshes(placed), *(part.mesh for part in placed.model.parts)]
+    return min(float((np.asarray(mesh.vertices) @ m[2, :3] + m[2, 3]).min()) for mesh in meshes if len(mesh.vertices))
 
 
 def _warn_moved(before: list[Placed], after: list[Placed], start: dict, end: dict, sink: Sink) -> list[str]:

@@ -7,6 +7,11 @@ reaches beyond its base, a toilet's tank overhangs its pedestal, a bird stands o
 those kinds stand by themselves (heavy bases, bolts, balance), so such a model gets its centre of
 mass over the middle of its footprint, at the same height. Models with a rounded bottom (a
 single lowest point) keep the even spread: they rock until they rest, as a real one would.
+
+A centre of mass over the footprint is not enough for a model that stands on a point or a thin
+line (the catalog's backpack is a rounded blob, its rabbit a ball of fur: measured, both fall over
+alone on the ground). So while settling, a body the layout stood upright gets `keep_standing`
+joints: it moves, falls and turns as freely as before but cannot tip over.
 """
 
 from __future__ import annotations
@@ -18,6 +23,9 @@ import numpy as np
 FOOT_BAND = 0.01  # m, and at most 2 % of the height: vertices this close to the lowest one touch the ground
 INSET = 0.15  # the centre of mass must lie inside the footprint shrunk by this fraction
 MIN_FOOT_AREA = 1e-6  # m²: smaller footprints are points or lines (rounded bottoms)
+TILT_LIMIT = 10.0  # degrees a body laid out upright may lean while it settles
+UPRIGHT_SPRING = 1.0  # × m·g·h: the righting spring's stiffness, per radian of tilt
+GRAVITY = 9.81
 
 
 @dataclass(frozen=True)
@@ -99,3 +107,27 @@ def standing_inertial(pieces, shapes, mass: float) -> Inertial | None:
     dx, dy, dz = np.maximum(hi - lo, 1e-3)
     moments = (mass / 12.0 * (dy * dy + dz * dz), mass / 12.0 * (dx * dx + dz * dz), mass / 12.0 * (dx * dx + dy * dy))
     return Inertial(float(mass), (float(centre[0]), float(centre[1]), float(com[2])), tuple(float(v) for v in moments))
+
+
+def keep_standing(body, name: str, mass: float, com_height: float) -> None:
+    """Six joints in place of a free one for a body laid out upright: three slides and a yaw
+    hinge move it as freely as before, two hinges about its own x and y axes tilt it by at most
+    TILT_LIMIT, against a spring that rights it. The spring's stiffness m·g·h makes the upright
+    pose stable even on a single point of contact (gravity's tipping torque about it is
+    m·g·h·sin θ ≤ m·g·h·θ), so a catalog model with a rounded bottom (a backpack, a rabbit) stands
+    as its real counterpart does; the damping is critical for a rod pivoting at its foot."""
+    from .engine import load_mujoco
+
+    mujoco = load_mujoco()
+    jt = mujoco.mjtJoint
+    for axis, label in (((1, 0, 0), "x"), ((0, 1, 0), "y"), ((0, 0, 1), "z")):
+        body.add_joint(name=f"{name}_slide{label}", type=jt.mjJNT_SLIDE, axis=list(axis))
+    body.add_joint(name=f"{name}_yaw", type=jt.mjJNT_HINGE, axis=[0.0, 0.0, 1.0])
+    h = max(com_height, 0.01)
+    stiffness = UPRIGHT_SPRING * mass * GRAVITY * h
+    damping = 2.0 * (stiffness * mass * h * h * 4.0 / 3.0) ** 0.5
+    for axis, label in (((1, 0, 0), "x"), ((0, 1, 0), "y")):
+        j = body.add_joint(name=f"{name}_tilt{label}", type=jt.mjJNT_HINGE, axis=list(axis),
+                           range=[-TILT_LIMIT, TILT_LIMIT], stiffness=[stiffness, 0.0, 0.0],
+                           damping=[damping, 0.0, 0.0])
+        j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
