@@ -61,7 +61,7 @@ class Discourse:
         self._supporters: dict[str, set[str]] = {}  # dependent id -> supporter ids (graph edges)
         self._supported: set[str] = set()  # ids that support something
         self.clock = 0
-        self.recent: list[list[Obj]] = []  # dependents of the latest facts, newest last
+        self.recent: list[tuple[list[Obj], list[Obj]]] = []  # (dependents, supporters) of the latest facts
         self.singled: dict[str, str] = {}  # noun -> id of the instance last picked by ordinal / "one"
 
     # ── objects ──────────────────────────────────────────────────────────────────────────────
@@ -188,10 +188,10 @@ class Discourse:
                 todo.extend(self._supporters.get(current, ()))
         return False
 
-    def remember(self, dependents: list[Obj]) -> None:
-        """The dependents of the fact just linked, for "it" and "they" later."""
-        if dependents:
-            self.recent.append(dependents)
+    def remember(self, dependents: list[Obj], supporters: list[Obj]) -> None:
+        """The dependents and supporters of the fact just linked, for "it" and "they" later."""
+        if dependents or supporters:
+            self.recent.append((dependents, supporters))
             del self.recent[:-8]
 
 

@@ -76,7 +76,8 @@ class Linker:
             dependents.extend(self._link_dependent(np, targets))
         for np in fact.standalone:
             dependents.extend(self._link_dependent(np, []))
-        self.state.remember(dependents)
+        supporters = list({o.id: o for t in targets for o in t.supporters}.values())
+        self.state.remember(dependents, supporters)
 
     # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
     def _targets(self, r: RelationPosi) -> list[Target]:
@@ -251,18 +252,17 @@ class Linker:
         return self.state.split(rest[0])
 
     def _antecedent(self, np: NounPosi) -> list[Obj]:
-        """"it": the latest single dependent; "they": the latest group; "which": the noun before it."""
+        """"it": the latest single dependent; "they": the latest group; "which": the noun before it.
+        A fact whose dependents do not fit offers its supporters ("Two cats sleep on the sofa.
+        Next to it …" is next to the sofa) before older facts are searched."""
         if np.pronoun in lx.RELATIVE_PRONOUNS:
             before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
             found = [max(before, key=lambda po: po[0])[1]] if before else []
         else:
-            plural = np.pronoun in lx.PRONOUNS_PLURAL
             found = []
-            for group in reversed(self.state.recent):
-                fits = group if plural and (len(group) > 1 or group[0].count > 1) else \
-                    [o for o in group if o.count == 1] if not plural else []
-                if fits:
-                    found = fits if plural else fits[-1:]
+            for dependents, supporters in reversed(self.state.recent):
+                found = _fitting(dependents, np.pronoun) or _fitting(supporters, np.pronoun)
+                if found:
                     break
         if not found:
             self.sink.warning(f"cannot tell what '{np.pronoun}' refers to; it is left out", np.span,
@@ -299,3 +299,11 @@ class Linker:
             obj.attrs.setdefault(key, value)
         self._sentence_objs.append((np.first, obj))
 
+
+
+def _fitting(objs: list[Obj], pronoun: str | None) -> list[Obj]:
+    """What "it" (the last single object) or "they" (a group, or several objects) can be in `objs`."""
+    if pronoun in lx.PRONOUNS_PLURAL:
+        return objs if len(objs) > 1 or (objs and objs[0].count > 1) else []
+    singles = [o for o in objs if o.count == 1]
+    return singles[-1:]

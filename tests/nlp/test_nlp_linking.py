@@ -82,6 +82,8 @@ def test_pronouns():
     assert ("blanket", "on", ["box"]) in rels(ir)
     ir, _ = compile_text("A lamp stands on the desk, which is next to the window.")
     assert ("desk", "beside", ["window"]) in rels(ir)
+    ir, _ = compile_text("Two cats sleep on the sofa. Next to it stands a lamp.")  # not the cats: the sofa
+    assert ("lamp", "beside", ["sofa"]) in rels(ir)
     ir, sink = compile_text("On it lies a tarp.")
     assert "nlp-pronoun" in codes(sink) and counts(ir) == {"tarp": 1}
 
