@@ -279,3 +279,22 @@ def test_static_bodies_and_the_ground_setting():
     layout, _, sink = lay(scene([("cup", "cup", 1)], []))
     gx, gy = layout.ground
     assert gx > 0.08 and gy > 0.08 and not sink.items
+
+
+def test_overflow_stays_near_linear(monkeypatch):
+    """300 apples for one bowl: the ones that do not fit go on along one spiral instead of
+    searching the full rings again (counted in candidate tests, not in seconds)."""
+    from avdt_compiler.layout import check
+
+    calls = {"n": 0}
+    admit = check.Checker.admit
+
+    def counting(self, item, cand, siblings_ok=False):
+        calls["n"] += 1
+        return admit(self, item, cand, siblings_ok)
+
+    monkeypatch.setattr(check.Checker, "admit", counting)
+    layout, graph, sink = lay(scene([("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 300)],
+                                    [("bowl", "on", "table"), ("apple", "in", "bowl")]))
+    assert len(layout.placed) == 302 and not report(layout, graph).overlaps
+    assert calls["n"] < 40 * 300, calls
