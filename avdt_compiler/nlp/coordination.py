@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from .nounphrase import NounPosi
-from .posi import Fact
+from .facts import Fact
 
 _DROP_MESSAGES = {
     "non-physical": "'{}' is not a physical object; it is left out of the scene",

@@ -3,7 +3,8 @@
     text ──parse (spaCy, in chunks)──▶ sentences
          ──mark_relations──▶ relation phrases retagged (Fig. 4)
          ──cut_blocks──▶ blocks ──fix_position_verbs──▶ repaired tags
-         ──read_items──▶ noun POSIs ──read_facts──▶ roles, reordered facts (+ with/of/has facts)
+         ──read_items──▶ noun POSIs (nounphrase)
+         ──read_facts──▶ with / of / has facts (constructions), roles and reordering (posi)
          ──join_sentence──▶ coordinated nouns and shared dependents rejoined
          ──Linker.link──▶ objects and relations (Table 1) ──to_ir──▶ SceneIR
 
@@ -28,7 +29,8 @@ from .link import Linker
 from .model import ModelMissing, load_pipeline, parse
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
-from .posi import Fact, read_facts
+from .facts import Fact
+from .posi import read_facts
 from .retag import fix_position_verbs
 from .tokens import Sentence, Word
 

@@ -24,7 +24,7 @@ from ..ir import MAX_COUNT, Span
 from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .nounphrase import NounPosi
-from .posi import HOLDING, Fact, RelationPosi
+from .facts import HOLDING, Fact, RelationPosi
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")

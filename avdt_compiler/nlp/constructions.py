@@ -1,0 +1,164 @@
+"""English front end: constructions that relate nouns without a relation phrase.
+
+* "a basket with two loaves", "a bowl full of apples", "a glass filled with …": what follows is
+  held (`in` a container, `on` anything else; a bare singular such as "water" is a substance);
+* "the desk has a monitor (on it)", "the bowl contains apples": the subject holds the object;
+* NP1 of NP2: a quantity ("a pair of shoes", "a dozen"), a part ("the edge of the desk" is the
+  desk), contents ("a vase of flowers"), a material ("made of oak"), or just the outer noun
+  ("two loaves of bread").
+
+Each becomes a `Fact` of its own next to the block's main fact.
+"""
+
+from __future__ import annotations
+
+from ..ir import Span
+from . import lexicon as lx
+from .facts import HOLDING, Fact, RelationPosi
+from .nounphrase import Item, NounPosi
+from .phrases import RelationMark
+from .tokens import Word, make_span
+
+_IT = lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL  # "on it", "in them"
+
+
+def _is_word(x: Item, *lowers: str) -> bool:
+    return isinstance(x, Word) and x.lower in lowers
+
+
+def is_mass(np: NounPosi) -> bool:
+    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"."""
+    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun
+
+
+def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fact:
+    held.role, holder.role = "dependent", "supporter"
+    return Fact([held], [RelationPosi(name, [holder], span)], span)
+
+
+def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
+    """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        if k + 2 < len(items) and _is_word(items[k + 1], "of") and isinstance(items[k + 2], NounPosi):
+            inner = items[k + 2]
+            if isinstance(x, NounPosi) and not x.pronoun:
+                out.append(_of_pair(x, inner, extra))
+                k += 3
+                continue
+            if isinstance(x, Word) and (x.pos == "NUM" or x.lower in lx.DISTRIBUTIVE_DETS):
+                out.append(_one_of(x, inner))  # "one of the chairs", "each of the lamps"
+                k += 3
+                continue
+            if isinstance(x, Word) and x.lower in lx.MADE_WORDS:
+                _made_of(out, inner)  # "made of wood": a material, not an object
+                k += 3
+                continue
+        out.append(x)
+        k += 1
+    return out
+
+
+def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
+    if outer.lemma in lx.QUANTITY_NOUNS:
+        per = lx.QUANTITY_NOUNS[outer.lemma]
+        if per is not None:
+            inner.count = per * (outer.count or 1)
+        elif inner.count is None:
+            inner.plural = True
+        inner.det = outer.det if outer.det != "bare" else "indef"
+        inner.span = make_span(outer.span.start, inner.span.end)
+        return inner
+    if outer.drop == "part":
+        return inner
+    if inner.plural and inner.drop is None:
+        extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
+    return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
+
+
+def _made_of(out: list[Item], material: NounPosi) -> None:
+    nouns = [x for x in out if isinstance(x, NounPosi)]
+    value = lx.material_of(material.lemma)
+    if nouns and value is not None:
+        nouns[-1].attrs.setdefault("material", value)
+
+
+def _one_of(word: Word, inner: NounPosi) -> NounPosi:
+    value = lx.number_value(word.lower)
+    if word.lower in lx.DISTRIBUTIVE_DETS:
+        inner.det = "each"
+    elif value == 1:
+        inner.det, inner.count, inner.plural = "one", 1, False
+    elif value is not None:
+        inner.count = value
+    inner.span = make_span(word.start, inner.span.end)
+    return inner
+
+
+def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
+    """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
+        opens = _is_word(x, "with") or step == 2
+        if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
+            out.append(x)
+            k += 1
+            continue
+        held = items[k + step]
+        holder = _holder_before(out)
+        k += step + 1
+        if holder is None:
+            out.append(held)  # "a man stands with a dog beside the car": a co-dependent
+            continue
+        name, k = _held_relation(items, k)
+        if held.drop is None and not is_mass(held):
+            extra.append(_holding_fact(held, holder, name, make_span(holder.span.start, held.span.end)))
+    return out
+
+
+def _holder_before(out: list[Item]) -> NounPosi | None:
+    """The noun right before "with", or before "[is] filled with" / "full of"."""
+    tail = list(out)
+    if tail and isinstance(tail[-1], Word) and tail[-1].lower in lx.FILLING_WORDS:
+        tail.pop()
+        while tail and isinstance(tail[-1], Word) and (tail[-1].is_verbish or tail[-1].pos == "ADV"):
+            tail.pop()  # "the glass is (completely) filled with"
+    return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
+
+
+def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
+    """"with a vase on it": the relation phrase before the pronoun; else the default holding."""
+    if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
+            and items[k + 1].pronoun in _IT:
+        return items[k].name, k + 2
+    return HOLDING, k
+
+
+def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
+    """"The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns.
+    The holder is the subject, not a supporter before the verb ("the bowl on the table contains")."""
+    for k, x in enumerate(items):
+        if isinstance(x, Word) and x.lemma.lower() in lx.HOLDING_VERBS and x.dep != "aux" and x.is_verbish:
+            before = [y for n, y in enumerate(items[:k]) if isinstance(y, NounPosi)
+                      and not (n > 0 and isinstance(items[n - 1], RelationMark))]
+            after = [y for y in items[k + 1:] if isinstance(y, NounPosi)]
+            if before and after and not isinstance(items[k - 1], RelationMark):
+                return before[-1], k
+    return None
+
+
+def bind_holder(holder: NounPosi, relations: list[RelationPosi],
+                 candidates: list[NounPosi]) -> list[RelationPosi]:
+    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
+    if holder in candidates:
+        candidates.remove(holder)
+    for r in relations:
+        r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
+    if not relations:
+        relations = [RelationPosi(HOLDING, [holder], holder.span)]
+    return relations

@@ -1,0 +1,44 @@
+"""English front end: the values that carry one block's meaning from `posi` to `link`.
+
+A `Fact` is a reordered block (paper §3.1.2 "Ordering"): its dependents stand in each of its
+relations to that relation's supporters, whatever order the sentence used.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..ir import Span
+from .nounphrase import NounPosi
+
+# The relation of "with" / "has" / "of": `in` for what a container holds, `on` for what anything
+# else carries; decided by the linker once the holder's noun is known ("It contains pears").
+HOLDING = "<holding>"
+
+
+@dataclass
+class RelationPosi:
+    """A relation POSI: the registry name, its supporters and the span of phrase and supporters."""
+
+    name: str
+    supporters: list[NounPosi]
+    span: Span
+    negated: bool = False  # "is not on the sofa": dropped with a warning when linked
+
+
+@dataclass
+class Fact:
+    """One reordered block: dependents stand in every relation to its supporters."""
+
+    dependents: list[NounPosi]
+    relations: list[RelationPosi]
+    span: Span
+    has_verb: bool = False
+    last_role: str = "dependent"  # role of the block's last noun, for coordinated fragments
+    standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
+    holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
+    after_and: bool = False  # its block followed "and"
+
+    @property
+    def nouns(self) -> list[NounPosi]:
+        return self.dependents + [s for r in self.relations for s in r.supporters] + self.standalone
