@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import heapq
 import random
-from itertools import islice
 
 import numpy as np
 
@@ -29,11 +28,10 @@ from .model import Layout, Placed
 from .order import plan
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
+from .search import search
 from .support import GROUND, cavity_of, surface_of
 from .warnings import Warnings
 
-VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
-MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
 BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
 
 
@@ -138,7 +136,11 @@ class Engine:
         # A sibling of the same object with the same relations found no spot at all: neither will
         # this one (same model, nothing removed since), so skip straight to the fallback.
         full = (item.instance.object_id, tuple((e.relation, e.supporters) for e in item.edges))
-        chosen = None if full in self._full else self._search(item, strict=implied)
+        if not implied and not any(_hooked(self.registry, e) for e in item.edges):
+            # Only plugin relations without a placement hook: near the supporter, at its level.
+            self._accept(item, fallback.nearest_free(self, item, self.bodies[item.edges[0].supporters[0]]))
+            return
+        chosen = None if full in self._full else search(self, item, strict=implied)
         if chosen is None and not implied:
             self._full.add(full)
         if chosen is None and implied:
@@ -150,98 +152,6 @@ class Engine:
             chosen = fallback.nearest_free(self, item, anchor)
             self.warnings.add("no-free-spot", first, item.key)
         self._accept(item, chosen)
-
-    def _search(self, item: Item, strict: bool) -> Candidate | None:
-        """The first candidate where every relation holds and its own side-dependents keep room;
-        else the first where everything holds; else (with a warning naming a relation that does
-        not hold) the one satisfying most relations, support relations (on, in, …) first: a lamp
-        that cannot be both on the stool and level with the sofa stands on the stool."""
-        fallback_all: Candidate | None = None
-        partial: tuple[tuple[int, int], Candidate, object] | None = None
-        for rounds in (False, True):
-            for gen in item.edges:
-                spec = self.registry.get(gen.relation)
-                if spec is None or spec.place is None:
-                    continue
-                for cand in islice(spec.place(self.ctx, item, gen, self.rng), MAX_CANDIDATES):
-                    if strict and cand.fit != "full":
-                        continue  # an implied support holds only when the root fits on it whole
-                    cand = self.checker.admit(item, cand, siblings_ok=rounds)
-                    if cand is None:
-                        continue
-                    held = [self._holds(e, cand) for e in item.edges]
-                    if all(held):
-                        if self._room_ok(item, cand):
-                            return cand
-                        fallback_all = fallback_all or cand
-                    elif fallback_all is None:
-                        score = (sum(h for e, h in zip(item.edges, held) if _is_support(self.registry, e)), sum(held))
-                        if partial is None or score > partial[0]:
-                            partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
-            if fallback_all is not None or not (item.slender and _in_container(item)):
-                break  # a second round lets slender things share a container (flowers in a vase)
-        if strict:
-            return None  # an implied support only when it fits with room for its dependents too
-        if fallback_all is not None:
-            return fallback_all
-        if partial is not None:
-            self.warnings.add("relation-unmet", partial[2], item.key)
-            return partial[1]
-        if not any(self.registry.get(e.relation) and self.registry.get(e.relation).place for e in item.edges):
-            return self._search_root_like(item)
-        return None
-
-    def _search_root_like(self, item: Item) -> Candidate | None:
-        """A relation without a placement hook (a plugin's): near its supporter, at its level."""
-        anchor = self.bodies[item.edges[0].supporters[0]]
-        return fallback.nearest_free(self, item, anchor)
-
-    def _holds(self, edge, cand: Candidate) -> bool:
-        spec = self.registry.get(edge.relation)
-        if spec is None or spec.holds is None:
-            return True
-        sups = [self.bodies[s].box for s in edge.supporters]
-        return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
-
-    def _room_ok(self, item: Item, cand: Candidate) -> bool:
-        """Look-ahead: on a bounded surface, leave room for this item's own side-dependents —
-        inside the surface (measured in its frame, which a jittered table turns by at most c_r)
-        and free of what already stands there (measured in world axes, as side hooks place)."""
-        for other, gap in self.plan.gap_of.get(item.key, ()):
-            if other in self.bodies and _plan_gap(cand, self.bodies[other]) < gap:
-                return False  # something goes between the two: "a small table between the armchairs"
-        needs = self.plan.needs.get(item.key)
-        sup = cand.support
-        if not needs or sup is None or not sup.bounded:
-            return True
-        lo, hi = item.geom.box(sup.rot.T @ cand.rot)
-        origin = (sup.rot.T @ (cand.pos - sup.pos))[:2]
-        lo, hi = origin + lo[:2], origin + hi[:2]
-        for axis, sign, length in needs:
-            sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
-            if not any(self._inside_room(sup, lo, hi, a, g, length) and self._strip_free(cand, a, g, length, sup.host)
-                       for a, g in sides):
-                return False
-        return True
-
-    @staticmethod
-    def _inside_room(sup, lo, hi, axis: int, sign: int, length: float) -> bool:
-        """Is there `length` of the surface beyond the box on world side (axis, sign)? The side is
-        turned into the surface's frame: a desk facing a window is turned half round."""
-        d = np.zeros(2)
-        d[axis] = sign
-        local = sup.rot[:2, :2].T @ d
-        a = int(np.argmax(np.abs(local)))
-        g = 1 if local[a] > 0 else -1
-        return bool(hi[a] + length <= sup.hi2[a]) if g > 0 else bool(lo[a] - length >= sup.lo2[a])
-
-    def _strip_free(self, cand: Candidate, axis: int, sign: int, length: float, host) -> bool:
-        lo, hi = cand.lo.copy(), cand.hi.copy()
-        if sign > 0:
-            lo[axis], hi[axis] = cand.hi[axis], cand.hi[axis] + length
-        else:
-            lo[axis], hi[axis] = cand.lo[axis] - length, cand.lo[axis]
-        return not self.grid.overlapping(lo, hi, 1e-3, {host})
 
     def _place_root(self, item: Item) -> None:
         self._accept(item, root_spot(self, item))
@@ -322,20 +232,9 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
     return items
 
 
-def _plan_gap(cand: Candidate, body: Body) -> float:
-    """Distance in plan between two boxes (0 when they overlap on XY)."""
-    dx = max(0.0, float(body.lo[0] - cand.hi[0]), float(cand.lo[0] - body.hi[0]))
-    dy = max(0.0, float(body.lo[1] - cand.hi[1]), float(cand.lo[1] - body.hi[1]))
-    return float(np.hypot(dx, dy))
-
-
-def _is_support(registry, edge) -> bool:
+def _hooked(registry, edge) -> bool:
     spec = registry.get(edge.relation)
-    return spec is not None and spec.support
-
-
-def _in_container(item: Item) -> bool:
-    return any(e.relation == "in" for e in item.edges)
+    return spec is not None and spec.place is not None
 
 
 def _cell_size(items: dict[str, Item]) -> float:

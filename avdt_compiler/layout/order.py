@@ -3,7 +3,6 @@ room each instance's side-dependents will need (root spacing and the on-surface 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 from ..resolve.graph import Edge

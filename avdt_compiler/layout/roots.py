@@ -19,6 +19,7 @@ import numpy as np
 from ..resolve.graph import Edge
 from .context import Body
 from .fallback import bound, first_free, spiral
+from .search import holds
 from .support import GROUND
 
 ROOT_GAP = 0.3  # between a new root's own reach and what stands there already
@@ -114,7 +115,7 @@ def _likely_spot(engine, dep, spec, edge):
     """The first candidate the dependent's own placement would accept now."""
     for cand in islice(spec.place(engine.ctx, dep, edge, engine.rng), TENTATIVE):
         cand = engine.checker.admit(dep, cand)
-        if cand is not None and all(engine._holds(e, cand) for e in dep.edges
+        if cand is not None and all(holds(engine, e, cand) for e in dep.edges
                                     if all(s in engine.bodies for s in e.supporters)):
             return cand
     return None

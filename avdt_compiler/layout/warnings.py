@@ -15,6 +15,7 @@ class Warnings:
         self.graph = graph
         self._groups: dict[tuple, list[str]] = {}
         self._info: dict[tuple, tuple] = {}
+        self._plugin_errors: dict[str, tuple] = {}
         self._counts: dict[str, int] = {}
         for inst in graph.instances.values():
             self._counts[inst.object_id] = self._counts.get(inst.object_id, 0) + 1
@@ -32,7 +33,15 @@ class Warnings:
         self._groups.setdefault(group, []).append(key)
         self._info[group] = info
 
+    def add_plugin(self, spec, exc: Exception, edge) -> None:
+        """A relation hook raised: said once per relation, with the first edge's span."""
+        if spec.name not in self._plugin_errors:
+            self._plugin_errors[spec.name] = (f"the layout hooks of relation '{spec.name}' ({spec.module or '?'}) "
+                                              f"failed: {type(exc).__name__}: {exc}", edge.source)
+
     def flush(self, sink) -> None:
+        for msg, span in self._plugin_errors.values():
+            sink.warning(msg, span, code="layout-plugin")
         for group, keys in self._groups.items():
             code, obj = group[0], group[1]
             span, rel, sups = self._info[group]

@@ -298,3 +298,25 @@ def test_overflow_stays_near_linear(monkeypatch):
                                     [("bowl", "on", "table"), ("apple", "in", "bowl")]))
     assert len(layout.placed) == 302 and not report(layout, graph).overlaps
     assert calls["n"] < 40 * 300, calls
+
+
+def test_plugin_relations_without_hooks_or_with_failing_hooks_do_not_crash():
+    from avdt_compiler.diagnostics import Sink
+    from avdt_compiler.layout import lay_out
+    from avdt_compiler.relations import RelationSpec, load_registry
+    from avdt_compiler.resolve import resolve
+    from fakes import FakeCatalog
+
+    def broken(ctx, item, edge, rng):
+        raise RuntimeError("boom")
+        yield  # a generator, like the standard hooks
+
+    reg = load_registry(extra=[RelationSpec("leaning_on", ("leaning on",), module="plugin.lean"),
+                               RelationSpec("glued_to", ("glued to",), place=broken, module="plugin.glue")])
+    ir = scene([("wall", "box", 1), ("ladder", "box", 1), ("poster", "box", 1)],
+               [("ladder", "leaning_on", "wall"), ("poster", "glued_to", "wall")])
+    sink = Sink()
+    layout = lay_out(resolve(ir, sink, reg), FakeCatalog(), 0, sink, reg)
+    assert len(layout.placed) == 3
+    codes = [w.code for w in sink.warnings]
+    assert "layout-plugin" in codes and any("boom" in w.message for w in sink.warnings)

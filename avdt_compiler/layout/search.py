@@ -1,0 +1,128 @@
+"""Stage layout: choosing one item's pose among its relations' candidates — every relation's
+`holds`, the look-ahead that keeps room for the item's own side-dependents, and the graded
+fallbacks (with a warning) when not everything can hold at once."""
+
+from __future__ import annotations
+
+from itertools import islice
+
+import numpy as np
+
+VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
+MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
+
+
+def search(engine, item, strict: bool):
+    """The first candidate where every relation holds and its own side-dependents keep room;
+    else the first where everything holds; else (with a warning naming a relation that does not
+    hold) the one satisfying most relations, support relations (on, in, …) first: a lamp that
+    cannot be both on the stool and level with the sofa stands on the stool. `strict` (an implied
+    support) accepts only the first kind. None when no candidate is admissible at all."""
+    registry = engine.registry
+    fallback_all = None
+    partial = None
+    for rounds in (False, True):
+        for gen in item.edges:
+            spec = registry.get(gen.relation)
+            if spec is None or spec.place is None:
+                continue
+            for cand in islice(_proposals(engine, spec, item, gen), MAX_CANDIDATES):
+                if strict and cand.fit != "full":
+                    continue  # an implied support holds only when the root fits on it whole
+                cand = engine.checker.admit(item, cand, siblings_ok=rounds)
+                if cand is None:
+                    continue
+                held = [holds(engine, e, cand) for e in item.edges]
+                if all(held):
+                    if room_ok(engine, item, cand):
+                        return cand
+                    fallback_all = fallback_all or cand
+                elif fallback_all is None:
+                    score = (sum(h for e, h in zip(item.edges, held) if _is_support(registry, e)), sum(held))
+                    if partial is None or score > partial[0]:
+                        partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
+        if fallback_all is not None or not (item.slender and any(e.relation == "in" for e in item.edges)):
+            break  # a second round lets slender things share a container's room (flowers in a vase)
+    if strict:
+        return None  # an implied support only when it fits with room for its dependents too
+    if fallback_all is not None:
+        return fallback_all
+    if partial is not None:
+        engine.warnings.add("relation-unmet", partial[2], item.key)
+        return partial[1]
+    return None
+
+
+def _proposals(engine, spec, item, edge):
+    """The hook's candidates; a failing plugin hook is a warning, not a crash."""
+    try:
+        yield from spec.place(engine.ctx, item, edge, engine.rng)
+    except Exception as exc:  # noqa: BLE001 - third-party code must not take the compiler down
+        engine.warnings.add_plugin(spec, exc, edge)
+
+
+def holds(engine, edge, cand) -> bool:
+    spec = engine.registry.get(edge.relation)
+    if spec is None or spec.holds is None:
+        return True
+    sups = [engine.bodies[s].box for s in edge.supporters]
+    try:
+        return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
+    except Exception as exc:  # noqa: BLE001
+        engine.warnings.add_plugin(spec, exc, edge)
+        return True
+
+
+def room_ok(engine, item, cand) -> bool:
+    """Look-ahead: leave room for this item's own side-dependents on a bounded surface — inside
+    the surface (in its frame) and free of what already stands there (in world axes, as the side
+    hooks place) — and between it and the other end of a `between`."""
+    for other, gap in engine.plan.gap_of.get(item.key, ()):
+        if other in engine.bodies and _plan_gap(cand, engine.bodies[other]) < gap:
+            return False  # something goes between the two: "a small table between the armchairs"
+    needs = engine.plan.needs.get(item.key)
+    sup = cand.support
+    if not needs or sup is None or not sup.bounded:
+        return True
+    lo, hi = item.geom.box(sup.rot.T @ cand.rot)
+    origin = (sup.rot.T @ (cand.pos - sup.pos))[:2]
+    lo, hi = origin + lo[:2], origin + hi[:2]
+    for axis, sign, length in needs:
+        sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
+        if not any(_inside_room(sup, lo, hi, a, g, length) and _strip_free(engine, cand, a, g, length, sup.host)
+                   for a, g in sides):
+            return False
+    return True
+
+
+def _inside_room(sup, lo, hi, axis: int, sign: int, length: float) -> bool:
+    """Is there `length` of the surface beyond the box on world side (axis, sign)? The side is
+    turned into the surface's frame: a desk facing a window is turned half round."""
+    d = np.zeros(2)
+    d[axis] = sign
+    local = sup.rot[:2, :2].T @ d
+    a = int(np.argmax(np.abs(local)))
+    if local[a] > 0:
+        return bool(hi[a] + length <= sup.hi2[a])
+    return bool(lo[a] - length >= sup.lo2[a])
+
+
+def _strip_free(engine, cand, axis: int, sign: int, length: float, host) -> bool:
+    lo, hi = cand.lo.copy(), cand.hi.copy()
+    if sign > 0:
+        lo[axis], hi[axis] = cand.hi[axis], cand.hi[axis] + length
+    else:
+        lo[axis], hi[axis] = cand.lo[axis] - length, cand.lo[axis]
+    return not engine.grid.overlapping(lo, hi, 1e-3, {host})
+
+
+def _plan_gap(cand, body) -> float:
+    """Distance in plan between two boxes (0 when they overlap on XY)."""
+    dx = max(0.0, float(body.lo[0] - cand.hi[0]), float(cand.lo[0] - body.hi[0]))
+    dy = max(0.0, float(body.lo[1] - cand.hi[1]), float(cand.lo[1] - body.hi[1]))
+    return float(np.hypot(dx, dy))
+
+
+def _is_support(registry, edge) -> bool:
+    spec = registry.get(edge.relation)
+    return spec is not None and spec.support
