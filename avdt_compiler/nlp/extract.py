@@ -2,7 +2,7 @@
 
     text ──parse (spaCy, in chunks)──▶ sentences
          ──mark_relations──▶ relation phrases retagged (Fig. 4)
-         ──cut_blocks──▶ blocks ──fix_position_verbs──▶ repaired tags
+         ──cut_blocks──▶ blocks ──repair_tags──▶ the model's known mis-tags undone
          ──read_items──▶ noun POSIs (nounphrase)
          ──read_facts──▶ with / of / has facts (constructions), roles and reordering (posi)
          ──join_sentence──▶ coordinated nouns and shared dependents rejoined
@@ -31,7 +31,7 @@ from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
 from .facts import Fact
 from .posi import read_facts
-from .retag import fix_position_verbs
+from .retag import repair_tags
 from .tokens import Sentence, Word
 
 MAX_FOREIGN_WARNINGS = 10
@@ -73,7 +73,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
     blocks = blocks if blocks is not None else itertools.count()
     mains, extras = [], []
     for block in cut_blocks(sentence.words, marks, registry):
-        fix_position_verbs(block)
+        repair_tags(block)
         items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         main.after_and = block.after_and

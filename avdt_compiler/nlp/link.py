@@ -170,8 +170,8 @@ class Linker:
         latest = self.state.latest(np.lemma, np.attrs)
         if latest is None:
             return [self._new(np)]
-        if np.det in ("def", "other") or (np.det == "bare" and not np.plural):
-            return [self._fresh_if_conflict(latest, np, targets)]
+        if np.det in ("def", "other", "each") or (np.det == "bare" and not np.plural):
+            return [self._fresh_if_conflict(latest, np, targets)]  # "the lamp", "each lamp": known
         return self._indefinite(np, targets)
 
     def _indefinite(self, np: NounPosi, targets: list[Target]) -> list[Obj]:

@@ -4,7 +4,9 @@
 looks plausible: "in the bowl **lie** 2 apples", "a notebook **lie** on the desk", "a tall lamp
 **leans** against the wall". Read as nouns they would glue onto the noun before them ("bowl lie").
 A block that has no verb at all but a position-verb word after a noun, followed by what can only
-be a noun phrase or a relation phrase, gets that word back as its verb. ("left" read as the verb
+be a noun phrase or a relation phrase, gets that word back as its verb. The opposite trap: "a
+trash **can** is behind the mailbox", "a **can** of paint" read as the modal verb; a modal is
+followed by a verb in its base form, so a "can" that is not is the noun. ("left" read as the verb
 *leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
 """
 
@@ -15,6 +17,22 @@ from .lexicon import POSITION_VERBS
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
+
+
+def fix_modal_nouns(block: Block) -> None:
+    """"a trash can is …": a modal "can" not followed by a base-form verb is a noun."""
+    words = block.words
+    for n, w in enumerate(words):
+        if w.lower == "can" and w.tag == "MD":
+            after = next((x for x in words[n + 1:] if x.pos not in ("ADV", "PART")), None)
+            if after is None or after.tag != "VB":
+                w.pos, w.tag, w.lemma = "NOUN", "NN", "can"
+
+
+def repair_tags(block: Block) -> None:
+    """Undo the small model's known mis-tags in one block."""
+    fix_modal_nouns(block)
+    fix_position_verbs(block)
 
 
 def fix_position_verbs(block: Block) -> None:

@@ -11,7 +11,7 @@ from avdt_compiler.nlp.nounphrase import NounPosi, read_items
 from avdt_compiler.nlp.phrases import PhraseMatcher
 from avdt_compiler.nlp.facts import HOLDING
 from avdt_compiler.nlp.posi import read_facts
-from avdt_compiler.nlp.retag import fix_position_verbs
+from avdt_compiler.nlp.retag import repair_tags
 from avdt_compiler.relations import Registry, RelationSpec
 from nlp_helpers import registry, sentence_of
 
@@ -20,7 +20,7 @@ def blocks_of(text):
     sentence, marks = sentence_of(text)
     blocks = cut_blocks(sentence.words, marks, registry())
     for b in blocks:
-        fix_position_verbs(b)
+        repair_tags(b)
     return sentence, marks, blocks
 
 
