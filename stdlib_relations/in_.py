@@ -35,13 +35,13 @@ def place(ctx, item, edge, rng):
         yield from _bouquet(ctx, item, cavity, rng, base)
     # The floor first; then up a sloped wall (an orange in a bowl rests against its side), then on
     # top of what lies there already — always with its centre below the rim.
-    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd)
+    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="floor")
     top = cavity.rim - 0.5 * float(item.geom.size[2]) if cavity.rim is not None else cavity.z
-    for cand in islice(resting(ctx, item, cavity, rng, rotate, crowd=crowd), 48):
+    for cand in islice(resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="raised"), 48):
         up = lowest_fit(ctx, item, cand, top)
         if up is not None:
             yield up
-    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, stack=True)
+    yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="stacked", stack=True)
 
 
 def _bouquet(ctx, item, cavity, rng, base, tries: int = 16):

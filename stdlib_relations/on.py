@@ -15,7 +15,8 @@ def place(ctx, item, edge, rng):
     key = edge.supporters[0]
     yaw = ctx.yaw(key)
     return resting(ctx, item, ctx.surface(key), rng,
-                   lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)), crowd=len(ctx.group(edge)))
+                   lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)), crowd=len(ctx.group(edge)),
+                   cursor="on")
 
 
 def holds(d, sups, group=None, tol=0.02):

@@ -16,46 +16,63 @@ SIDE_TRIES = 24  # per side and level
 SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
 
 
-def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, **flags):
-    """Spots on `support` with the whole footprint inside: random ones, and a packed lattice
-    (first when `crowd` siblings will hardly fit: eggs in a carton); then, for an item bigger
-    than the region (a cat on a chair seat, a TV on a narrow shelf), spots with only its centre
-    over the region, also turned a quarter. `rotate(rng)` draws a rotation; `rotate(None)` is the
-    aligned one the lattice packs with."""
+def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, cursor: str = "", **flags):
+    """Spots on `support` with the whole footprint inside: random ones and a packed lattice (the
+    lattice first when `crowd` siblings will hardly fit: eggs in a carton); then against its edges
+    (most room left on the other side); then, for an item bigger than the region (a cat on a chair
+    seat, a TV on a narrow shelf), spots with only its centre over the region. `rotate(rng)` draws
+    a rotation, `rotate(None)` is the aligned one the lattice packs with. Siblings placed one after
+    another share a lattice under the name `cursor` and go on where the previous one stopped."""
     q0 = rotate(None)
     half0 = ctx.half_in(item, q0, support)
     area = float(np.prod(np.maximum(support.hi2 - support.lo2, 1e-6)))
     fill = crowd * float(np.prod(2 * half0)) / area if crowd > 1 else 0.0
     dense = fill > 0.1  # random spots would leave gaps the later siblings cannot use
-    lattice = support.lattice(half0)
-    rng.shuffle(lattice)
     if dense:
-        for xy in lattice:
-            if fill < 0.5:  # room to spare: keep the random rotation where it fits
-                yield ctx.pose(item, rotate(rng), xy[0], xy[1], support.z, support, **flags)
-            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
-        q90 = multiply(yaw_quat(90.0), q0)  # books packed the other way round may fit one more
-        turned_lattice = support.lattice(ctx.half_in(item, q90, support))
-        rng.shuffle(turned_lattice)
-        for xy in turned_lattice:
-            yield ctx.pose(item, q90, xy[0], xy[1], support.z, support, **flags)
+        yield from _lattice(ctx, item, support, rng, q0, cursor, flags, rotate if fill < 0.5 else None)
+        yield from _lattice(ctx, item, support, rng, multiply(yaw_quat(90.0), q0), cursor + "/turned", flags)
     for _ in range(tries):
         q = rotate(rng)
         xy = support.sample(rng, ctx.half_in(item, q, support))
         if xy is not None:
             yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
     if not dense:
-        for xy in lattice:
-            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
-    # Against each edge and in each corner: leaves the most room on the other side (a laptop at
-    # the desk's front, so the lamp behind it still fits).
-    lo, hi = support.lo2 + half0, support.hi2 - half0
-    if np.all(lo <= hi + 1e-9):
-        mid = (lo + hi) / 2
-        for fx, fy in ((0, -1), (0, 1), (-1, 0), (1, 0), (-1, -1), (1, -1), (-1, 1), (1, 1)):
-            local = [(lo[0], mid[0], hi[0])[fx + 1], (lo[1], mid[1], hi[1])[fy + 1]]
-            xy = support.to_world(local)
-            yield ctx.pose(item, q0, xy[0], xy[1], support.z, support, **flags)
+        yield from _lattice(ctx, item, support, rng, q0, cursor, flags)
+    yield from _edge_spots(ctx, item, support, q0, half0, flags)
+    yield from _overhanging(ctx, item, support, rng, q0, tries, flags)
+
+
+def _lattice(ctx, item, support, rng, q, cursor: str, flags, rotate=None):
+    """The packed lattice in a shuffled order shared by the siblings that fill it one by one (a
+    spot handed out once is taken or useless: the 50th apple does not try the 49 spots before)."""
+    key = ("lattice", cursor, support.host, support.mode, id(item.geom), q)
+    memo = ctx.memo.get(key)
+    if memo is None:
+        spots = support.lattice(ctx.half_in(item, q, support))
+        rng.shuffle(spots)
+        memo = ctx.memo[key] = {"spots": spots, "next": 0}
+    while memo["next"] < len(memo["spots"]):
+        xy = memo["spots"][memo["next"]]
+        memo["next"] += 1
+        if rotate is not None:  # room to spare: keep the random rotation where it fits
+            yield ctx.pose(item, rotate(rng), xy[0], xy[1], support.z, support, **flags)
+        yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
+
+
+def _edge_spots(ctx, item, support, q, half, flags):
+    """Against each edge and in each corner: the most room on the other side (a laptop at the
+    desk's front, so that the lamp behind it still fits)."""
+    lo, hi = support.lo2 + half, support.hi2 - half
+    if np.any(lo > hi + 1e-9):
+        return
+    mid = (lo + hi) / 2
+    for fx, fy in ((0, -1), (0, 1), (-1, 0), (1, 0), (-1, -1), (1, -1), (-1, 1), (1, 1)):
+        xy = support.to_world([(lo[0], mid[0], hi[0])[fx + 1], (lo[1], mid[1], hi[1])[fy + 1]])
+        yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
+
+
+def _overhanging(ctx, item, support, rng, q0, tries: int, flags):
+    """Only the centre over the region, aligned or turned a quarter: the centre first."""
     turned = multiply(yaw_quat(90.0), q0)
     for i in range(tries):
         q = q0 if i % 2 == 0 else turned
