@@ -48,15 +48,26 @@ def touching(depths: dict[tuple[str, str], float], within: float = TOUCH) -> dic
 
 
 def meant_overlaps(layout: Layout, depths: dict[tuple[str, str], float], dynamic: set[str]) -> list[tuple[str, str]]:
-    """Pairs of dynamic instances laid out deep inside each other within one container (a bunch of
-    flowers in a vase): physics would push them apart and out of it (measured: flowers overlapping
-    by 7 cm rose 9 cm out of the vase), so they are excluded from colliding with each other."""
-    deep = [(a, b) for (a, b), d in depths.items() if d < -MEANT_OVERLAP and a in dynamic and b in dynamic]
+    """Pairs laid out deep inside each other on purpose, which are excluded from colliding with
+    each other: physics would push them apart and out of place.
+
+    * two things within one container (a bunch of flowers in a vase; measured: flowers overlapping
+      by 7 cm rose 9 cm out of the vase);
+    * one thing held inside another that is solid to the physics (a duck in a pond, a dog in its
+      kennel: measured, the kennel and the dog flew 1.3 and 2.6 m apart). Without the pair's
+      contacts the inner one can sink no lower than the outer one's own support, so it stays in.
+    """
+    deep = [(a, b) for (a, b), d in depths.items() if d < -MEANT_OVERLAP and (a in dynamic or b in dynamic)
+            and GROUND not in (a, b)]
     if not deep:
         return []
     boxes = {p.key: _world_box(p) for p in layout.placed}
     containers = [boxes[p.key] for p in layout.placed if p.model.kind.container]
-    return [(a, b) for a, b in deep if any(_holds(c, boxes[a]) and _holds(c, boxes[b]) for c in containers)]
+
+    def siblings(a, b) -> bool:
+        return a in dynamic and b in dynamic and any(_holds(c, boxes[a]) and _holds(c, boxes[b]) for c in containers)
+
+    return [(a, b) for a, b in deep if siblings(a, b) or _holds(boxes[a], boxes[b]) or _holds(boxes[b], boxes[a])]
 
 
 def _world_box(placed) -> tuple[np.ndarray, np.ndarray]:

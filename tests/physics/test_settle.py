@@ -152,3 +152,18 @@ def test_a_fall_is_told_from_sinking_onto_the_support():
                       Settings(), 0)
     settle_mujoco(floating, sink)
     assert [d.code for d in sink.items] == ["settle-moved"] and "fell 0.20 m" in sink.items[0].message
+
+
+def test_a_thing_laid_out_inside_a_solid_one_stays_inside():
+    """A crate laid out within a solid 1 m block (a duck in a pond, a dog in a kennel whose model
+    is solid): pushing it out would launch both; the pair is excluded from colliding instead, and
+    the crate still rests on the ground."""
+    block = crate_model(1.0)
+    layout = Layout([place(instance("kennel", 1), block, 0, 0, 0),
+                     place(instance("dog", 1), crate_model(0.4), 0.1, 0.0, 0.02)], Settings(), 0)
+    out, sink = settled(layout)
+    was, by = layout.by_key(), out.by_key()
+    assert math.dist(was["kennel#1"].position, by["kennel#1"].position) < 0.01
+    dog = by["dog#1"].position
+    assert abs(dog[0] - 0.1) < 0.01 and abs(dog[1]) < 0.01 and abs(dog[2]) < 0.003
+    assert not sink.items
