@@ -18,7 +18,7 @@ NON_PHYSICAL = frozenset("""
     row line circle cluster formation pattern arrangement
     smile grin laugh laughter sigh glance gaze frown nod shrug ease effort help purpose
     evening morning night day afternoon noon midnight dawn dusk twilight moment time while hour minute
-    second week month year season summer winter spring autumn fall weekend holiday today tonight
+    second week month year season summer winter autumn weekend holiday today tonight
     weather rain sunshine wind breeze fog mist heat cold warmth darkness brightness atmosphere air
     sound noise music song voice smell scent odor odour taste view scene scenery
     story history life death fun pleasure delight comfort anxiety worry surprise wonder curiosity

@@ -13,7 +13,7 @@ followed by a verb in its base form, so a "can" that is not is the noun. ("left"
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import POSITION_VERBS
+from .lexicon import POSITION_VERBS, singular
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -32,7 +32,26 @@ def fix_modal_nouns(block: Block) -> None:
 def repair_tags(block: Block) -> None:
     """Undo the small model's known mis-tags in one block."""
     fix_modal_nouns(block)
+    fix_nouns_read_as_verbs(block)
     fix_position_verbs(block)
+
+
+# Words after which a verb cannot follow: articles, quantifiers, and numbers.
+_NOUN_BEFORE = frozenset({"a", "an", "the", "another", "each", "every", "no", "some", "several", "many",
+                          "both", "few"})
+
+
+def fix_nouns_read_as_verbs(block: Block) -> None:
+    """"two rakes lie", "three stands are", "a saw": after an article or a number comes a noun."""
+    words = block.words
+    for n in range(1, len(words)):
+        w, before = words[n], words[n - 1]
+        if w.relation is None and w.pos == "VERB" and w.tag in ("VBZ", "VBP", "VB", "VBD") \
+                and (before.pos == "NUM" or before.lower in _NOUN_BEFORE):
+            plural = w.lower.endswith("s") and (before.pos == "NUM" or before.lower in ("some", "several", "many",
+                                                                                     "both", "few"))
+            w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
+            w.lemma = singular(w.lower) if plural else w.lower
 
 
 def fix_position_verbs(block: Block) -> None:

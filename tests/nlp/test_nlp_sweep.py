@@ -1,6 +1,7 @@
 """English front end: the phenomenon templates filled with many other nouns, so that no mechanism
 depends on the nouns of the shared cases (the small model tags some nouns as verbs or adjectives,
-or leaves a plural unlemmatised: "the oven" as ADJ, "pianos" as NN, "leaves" as "leave")."""
+or leaves a plural unlemmatised: "the oven" as ADJ, "pianos" as NN, "leaves" as "leave", "rakes"
+after a number as a verb)."""
 
 from __future__ import annotations
 
@@ -10,8 +11,10 @@ from nlp_helpers import compile_text, counts, triples
 
 NOUNS = ["apple", "barrel", "bicycle", "blanket", "bucket", "camera", "chest", "cooler", "drawer", "dresser",
          "easel", "fan", "globe", "guitar", "heater", "jug", "kettle", "ladder", "lantern", "leaf", "mailbox",
-         "oven", "piano", "pumpkin", "radio", "skateboard", "stove", "suitcase", "toaster", "trumpet"]
-_PLURALS = {"leaf": "leaves"}
+         "oven", "piano", "pumpkin", "radio", "skateboard", "stove", "suitcase", "toaster", "trumpet",
+         # nouns that are verbs too: "two rakes lie", "three stands are", "a saw"
+         "rake", "stand", "spring", "saw", "watch", "drill"]
+_PLURALS = {"leaf": "leaves", "watch": "watches"}
 
 
 def plural(noun: str) -> str:
