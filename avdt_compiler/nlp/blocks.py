@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
-from .lexicon import RELATIVE_PRONOUNS
+from .lexicon import RELATIVE_PRONOUNS, describes
 from .phrases import RelationMark
 from .tokens import Word, span_of
 
@@ -52,7 +52,12 @@ def _between_adjectives(words: list[Word], k: int) -> bool:
     """"black and white", "big, red": the cut would split the adjectives of one noun."""
     if k == 0 or k + 1 >= len(words):
         return False
-    return words[k - 1].pos == "ADJ" and words[k + 1].pos == "ADJ"
+    return _is_adjective(words[k - 1]) and _is_adjective(words[k + 1])
+
+
+def _is_adjective(w: Word) -> bool:
+    """An adjective, or a colour / size / material word the model tagged otherwise ("amber")."""
+    return w.pos == "ADJ" or describes(w.text)
 
 
 def _opens_relative_clause(w: Word) -> bool:

@@ -137,6 +137,11 @@ _MATERIALS = {
 }
 
 
+def describes(word: str) -> bool:
+    """A colour, size or material word ("amber", "giant", "wooden"), whatever its tag."""
+    return bool(color_of(word) or size_of(word) or material_of(word))
+
+
 def color_of(word: str) -> str | None:
     w = word.lower()
     return _COLOR_CANON.get(w, w) if w in COLORS else None

@@ -107,7 +107,8 @@ def _phrase_end(words: list[Word], n: int) -> int:
                 break
         elif not _inside_phrase(words, k, n):
             break
-        seen_noun = seen_noun or w.is_nounish
+        # a size or colour word tagged as a noun ("a giant cyan vase") does not end the phrase
+        seen_noun = seen_noun or (w.is_nounish and not _is_modifier_word(w.lower))
         k += 1
     return k
 
@@ -123,13 +124,18 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
     if w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"):
         return True  # "a sleeping cat", "a folded towel"
     nxt = words[k + 1] if k + 1 < len(words) else None
-    if nxt is None or nxt.pos not in ("ADJ", "NUM"):
+    if nxt is None or not (nxt.pos == "NUM" or _adjective_like(nxt)):
         return False
     if w.pos == "ADV":
         return True  # "very big", "about five"
     if w.text == "-" and prev is not None and not prev.space_after and not w.space_after:
         return True  # "twenty-one"
-    return prev is not None and prev.pos == "ADJ" and (w.pos == "CCONJ" or w.text == ",")
+    # "a big, amber vase", "a black and white cat"
+    return prev is not None and _adjective_like(prev) and (w.pos == "CCONJ" or w.text == ",")
+
+
+def _adjective_like(w: Word) -> bool:
+    return w.pos == "ADJ" or lx.describes(w.text)
 
 
 def read_phrase(words: list[Word]) -> NounPosi | None:

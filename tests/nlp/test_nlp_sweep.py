@@ -85,3 +85,20 @@ def test_every_registry_phrase_in_both_word_orders(form, verb):
         if triples(ir) != {("vase", name, ("box",))} or counts(ir) != {"vase": 1, "box": 1}:
             failures.append((text, sorted(triples(ir))))
     assert not failures
+
+
+@pytest.mark.parametrize("form", ["A {s} {c} vase is on the table.", "On the table is a {s}, {c} vase.",
+                                  "A {c} and white vase stands next to the {s} chair."])
+def test_every_colour_with_a_size(form):
+    from avdt_compiler.nlp import lexicon as lx
+
+    sizes = ["big", "huge", "small", "little", "tiny", "tall", "giant", "miniature"]
+    failures = []
+    for i, colour in enumerate(sorted(lx.COLORS)):
+        size = sizes[i % len(sizes)]
+        ir, _ = compile_text(form.format(s=size, c=colour))
+        vase = next((o for o in ir.objects if o.noun == "vase"), None)
+        if vase is None or vase.attributes.color != lx.color_of(colour) or \
+                ("{s} {c}" in form or "{s}, {c}" in form) and vase.attributes.size != lx.size_of(size):
+            failures.append((colour, size, [(o.noun, o.attributes) for o in ir.objects]))
+    assert not failures
