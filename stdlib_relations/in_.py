@@ -31,8 +31,9 @@ def place(ctx, item, edge, rng):
         return multiply(base, random_quat(r, tilt))
 
     cavity, crowd = ctx.cavity(key), len(ctx.group(edge))
-    if item.slender and crowd > 1:
-        yield from _bouquet(ctx, item, cavity, rng, base)
+    standing = _standing(item, cavity)
+    if standing is not None or (item.slender and crowd > 1):
+        yield from _bouquet(ctx, item, cavity, rng, base, standing or (1.0, 0.0, 0.0, 0.0))
     # The floor first; then up a sloped wall (an orange in a bowl rests against its side), then on
     # top of what lies there already — always with its centre below the rim.
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="floor")
@@ -44,9 +45,24 @@ def place(ctx, item, edge, rng):
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="stacked", stack=True)
 
 
-def _bouquet(ctx, item, cavity, rng, base, tries: int = 16):
-    """Flowers in a vase fan out: stems near the middle of the floor, each leaning a little its
-    own way (they may share the vase's room with each other, the layout's last resort for them)."""
+def _standing(item, cavity):
+    """A spoon in a jar stands on its end: the rotation that turns its longest side up, when lying
+    it would not fit on the floor but standing it would (None otherwise)."""
+    from avdt_compiler.layout.rotation import axis_angle
+
+    w, d, h = (float(v) for v in item.geom.size)
+    room = cavity.hi2 - cavity.lo2
+    if not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
+        return None
+    if d >= w:
+        return axis_angle((1.0, 0.0, 0.0), math.pi / 2)  # its depth (Y) becomes its height
+    return axis_angle((0.0, 1.0, 0.0), -math.pi / 2)  # its width (X) becomes its height
+
+
+def _bouquet(ctx, item, cavity, rng, base, upright, tries: int = 16):
+    """Flowers in a vase fan out, spoons in a jar stand: bottoms near the middle of the floor,
+    each leaning a little its own way (flowers may share the vase's room with each other, the
+    layout's last resort for them). `upright` stands the item on its end first."""
     import numpy as np
 
     from avdt_compiler.layout.rotation import axis_angle, multiply, yaw_quat
@@ -56,7 +72,7 @@ def _bouquet(ctx, item, cavity, rng, base, tries: int = 16):
     for _ in range(tries):
         phi = rng.uniform(0.0, 6.283185307179586)
         lean = axis_angle((-math.sin(phi), math.cos(phi), 0.0), math.radians(rng.uniform(4.0, 14.0)))
-        q = multiply(base, multiply(lean, yaw_quat(rng.uniform(-180.0, 180.0))))
+        q = multiply(base, multiply(lean, multiply(yaw_quat(rng.uniform(-180.0, 180.0)), upright)))
         xy = cavity.to_world(centre + half * 0.25 * np.array([math.cos(phi), math.sin(phi)]))
         yield ctx.pose(item, q, float(xy[0]), float(xy[1]), cavity.z, cavity, fit="centre")
 
