@@ -67,7 +67,7 @@ MODELS = {
     "bowl": lambda: container("bowl", 0.24, 0.24, 0.08),
     "vase": lambda: container("vase", 0.14, 0.14, 0.3),
     "carton": lambda: container("carton", 0.3, 0.11, 0.07, wall=0.004, floor=0.004),
-    "basket": lambda: container("basket", 0.4, 0.3, 0.2),
+    "basket": lambda: container("basket", 0.4, 0.3, 0.2), "jar": lambda: container("jar", 0.1, 0.1, 0.15),
     "apple": lambda: solid("apple", 0.08, 0.08, 0.08, rolls=True),
     "egg": lambda: solid("egg", 0.045, 0.045, 0.06),
     "plate": lambda: solid("plate", 0.27, 0.27, 0.02, surface=True),

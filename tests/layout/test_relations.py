@@ -82,3 +82,11 @@ def test_in_gets_a_random_3d_rotation_when_there_is_room():
     assert_clean(layout, graph, sink)
     w, x, y, z = layout.by_key()["apple#1"].rotation
     assert abs(x) + abs(y) > 1e-3  # tilted, not only turned about Z
+
+
+def test_a_spoon_too_long_to_lie_in_a_jar_stands_in_it():
+    for seed in SEEDS:
+        layout, graph, sink = lay(scene([("jar", "jar", 1), ("spoon", "spoon", 1)], [("spoon", "in", "jar")]), seed=seed)
+        assert_clean(layout, graph, sink)
+        box = box_of(layout.by_key()["spoon#1"])
+        assert box.size(2) > 0.15  # on its end, not lying across the rim
