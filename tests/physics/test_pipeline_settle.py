@@ -16,13 +16,8 @@ TEXT = ("A lamp hangs above the table. On the table stands a bowl and in the bow
 
 
 def _pipeline():
-    try:  # the front end, catalog and layout stages are written alongside this one
-        from avdt_compiler.pipeline import Context, compile_source, to_ir, to_layout
-        from avdt_compiler.catalog import load_catalog  # noqa: F401
-        from avdt_compiler.layout import lay_out  # noqa: F401
-        from avdt_compiler.nlp import extract  # noqa: F401
-    except ImportError as exc:
-        pytest.skip(f"the pipeline is not complete in this checkout yet: {exc}")
+    from avdt_compiler.pipeline import Context, compile_source, to_ir, to_layout
+
     return Context, compile_source, to_ir, to_layout
 
 

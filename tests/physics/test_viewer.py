@@ -48,13 +48,6 @@ def test_a_window_that_cannot_open_is_an_error_not_a_traceback(capsys):
 
 
 def test_view_compiles_the_input_through_the_pipeline(monkeypatch, tmp_path):
-    try:  # the front end, catalog and layout stages are written alongside this one
-        from avdt_compiler.catalog import load_catalog  # noqa: F401
-        from avdt_compiler.layout import lay_out  # noqa: F401
-        from avdt_compiler.nlp import extract  # noqa: F401
-    except ImportError as exc:
-        pytest.skip(f"the pipeline is not complete in this checkout yet: {exc}")
-
     monkeypatch.setenv("DISPLAY", ":99")
     seen = []
     monkeypatch.setattr("avdt_compiler.physics.viewer.view_layout", lambda layout: seen.append(layout) or 0)
