@@ -105,42 +105,81 @@ def lowest_fit(ctx, item, cand, top: float, steps: int = 7):
 def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries: int = SIDE_TRIES):
     """Spots on one side of the supporter's box at `level`: facing it (plus jitter), at the
     distance heuristic's gap, sliding along the side while the two still overlap."""
-    s = ctx.body(sup_key)
+    sbox = ctx.body(sup_key).box
     toward = [0.0, 0.0]
     toward[axis] = -sign  # from the dependent to the supporter
-    sbox = s.box
     other = 1 - axis
     for i in range(tries):
         # Facing the supporter (the rotation heuristic); the last third turned a quarter, which
         # lets a long spoon lie along the plate on a crowded table rather than fall to the floor.
         turn = 90.0 if i >= tries - tries // 3 else 0.0
-        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + ctx.jitter(rng))
+        calm = 1.0 if i < tries // 2 else 0.25  # less untidiness where it is tight (a pan by the pot)
+        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + calm * ctx.jitter(rng))
         lo, hi = ctx.extents(item, q)
         ext = hi - lo
-        dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
-        limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
-        base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
-        if i >= tries // 3 and i < tries // 2:  # a crowded surface: as close as still reads "next to"
-            base = 0.01 + 0.05 * base
-        gap = min(limit, max(base + ctx.distance(dep_dim, sup_dim), ctx.min_gap(item.key, sup_key)))
-        if i >= tries // 2:  # further out when the near band is taken
-            gap = min(limit, gap + (limit - gap) * rng.random())
-        # Slide along the side: centred first, then anywhere the ranges still overlap by 30 %
-        # (at the end by 5 %: the predicate only asks for some overlap).
-        slide = min(ext[other], sbox.size(other)) * (0.3 if i < tries - tries // 3 else 0.05)
-        span_lo = sbox.lo[other] - ext[other] / 2 + slide
-        span_hi = sbox.hi[other] + ext[other] / 2 - slide
-        mid = sbox.c[other]
-        if i == 0:
-            c_other = mid
-        elif i < tries // 3:
-            c_other = mid + rng.uniform(-0.25, 0.25) * (span_hi - span_lo)
-        else:
-            c_other = rng.uniform(min(span_lo, span_hi), max(span_lo, span_hi))
-        c_axis = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
+        gap = _side_gap(ctx, item, sup_key, sbox, ext, i, tries, rng)
         c = [0.0, 0.0]
-        c[axis], c[other] = c_axis, c_other
+        c[axis] = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
+        c[other] = _slide(sbox, ext, other, _feasible(level, c[axis], axis, ext), i, tries, rng)
         yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
+
+
+def _side_gap(ctx, item, sup_key, sbox, ext, i: int, tries: int, rng) -> float:
+    """The gap: a small random one plus H_dist (at least the room a `between` needs), tighter on
+    a crowded surface, further out when the near band is taken, never beyond the predicate's
+    reach."""
+    dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
+    limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
+    base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
+    if tries // 3 <= i < tries // 2:  # as close as still reads "next to"
+        base = 0.01 + 0.05 * base
+    gap = min(limit, max(base + ctx.distance(dep_dim, sup_dim), ctx.min_gap(item.key, sup_key)))
+    if i >= tries // 2:
+        gap = min(limit, gap + (limit - gap) * rng.random())
+    return gap
+
+
+def _slide(sbox, ext, other: int, region, i: int, tries: int, rng) -> float:
+    """Where along the side: centred first, then anywhere the two ranges still overlap by 30 %
+    (at the end by 5 %: the predicate only asks for some overlap) — within the surface it stands
+    on when that leaves a choice (a microwave beside the toaster, on the counter's depth)."""
+    slide = min(ext[other], sbox.size(other)) * (0.3 if i < tries - tries // 3 else 0.05)
+    span_lo = sbox.lo[other] - ext[other] / 2 + slide
+    span_hi = sbox.hi[other] + ext[other] / 2 - slide
+    if region is not None:
+        lo, hi = max(span_lo, region[0]), min(span_hi, region[1])
+        if lo <= hi:
+            span_lo, span_hi = lo, hi
+    mid = min(max(sbox.c[other], span_lo), span_hi)
+    if i == 0:
+        return mid
+    if i < tries // 3:
+        return min(max(mid + rng.uniform(-0.25, 0.25) * (span_hi - span_lo), span_lo), span_hi)
+    return rng.uniform(min(span_lo, span_hi), max(span_lo, span_hi))
+
+
+def _feasible(level, c_axis: float, axis: int, ext):
+    """On a bounded level, the range of the other coordinate of a box centre at `c_axis` whose
+    box (world extents `ext`) stays inside the level's region — solved in the region's own frame,
+    where a turned counter is a plain rectangle. None on the ground or when nothing fits."""
+    if not level.bounded:
+        return None
+    rot = level.rot[:2, :2]
+    half = np.abs(rot.T) @ (np.asarray(ext[:2]) / 2)  # the box's half extents seen in that frame
+    e_axis, e_other = np.zeros(2), np.zeros(2)
+    e_axis[axis], e_other[1 - axis] = c_axis, 1.0
+    base = rot.T @ (e_axis - level.pos[:2])
+    step = rot.T @ e_other  # local = base + t·step
+    lo_t, hi_t = -np.inf, np.inf
+    for k in (0, 1):
+        a, b = level.lo2[k] + half[k] - base[k], level.hi2[k] - half[k] - base[k]
+        if abs(step[k]) < 1e-12:
+            if a > 0 or b < 0:
+                return None
+            continue
+        t0, t1 = sorted((a / step[k], b / step[k]))
+        lo_t, hi_t = max(lo_t, t0), min(hi_t, t1)
+    return (float(lo_t), float(hi_t)) if lo_t <= hi_t else None
 
 
 def sides_in_order(ctx, item, sup_key: str, rng) -> list[tuple[int, int]]:

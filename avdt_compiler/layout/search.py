@@ -82,17 +82,24 @@ def room_ok(engine, item, cand) -> bool:
             return False  # something goes between the two: "a small table between the armchairs"
     needs = engine.plan.needs.get(item.key)
     sup = cand.support
-    if not needs or sup is None or not sup.bounded:
+    if not needs or sup is None:
         return True
+    host = sup.host
+    if not sup.bounded:  # on the ground: only nothing in the way (a car not parked against the house)
+        return all(any(_strip_free(engine, cand, a, g, length, host) for a, g in _sides(axis, sign))
+                   for axis, sign, length in needs)
     lo, hi = item.geom.box(sup.rot.T @ cand.rot)
     origin = (sup.rot.T @ (cand.pos - sup.pos))[:2]
     lo, hi = origin + lo[:2], origin + hi[:2]
     for axis, sign, length in needs:
-        sides = [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
-        if not any(_inside_room(sup, lo, hi, a, g, length) and _strip_free(engine, cand, a, g, length, sup.host)
-                   for a, g in sides):
+        if not any(_inside_room(sup, lo, hi, a, g, length) and _strip_free(engine, cand, a, g, length, host)
+                   for a, g in _sides(axis, sign)):
             return False
     return True
+
+
+def _sides(axis, sign):
+    return [(a, g) for a in (0, 1) for g in (-1, 1)] if axis is None else [(axis, sign)]
 
 
 def _inside_room(sup, lo, hi, axis: int, sign: int, length: float) -> bool:

@@ -60,15 +60,17 @@ class Support:
         return self.to_world([rng.uniform(lo[0], max(lo[0], hi[0])), rng.uniform(lo[1], max(lo[1], hi[1]))])
 
     def lattice(self, half, gap: float = 0.002) -> list[np.ndarray]:
-        """Box centres packed row by row over the region (dense fallback after random tries)."""
+        """Box centres packed row by row over the region, spread out to its edges (dense fallback
+        after random tries). Where only one fits across, the middle and both edges are offered:
+        an armchair at one end of a rug leaves the other end for the second one."""
         step = 2 * half + gap
         lo, hi = self.lo2 + half, self.hi2 - half
         if np.any(lo > hi + 1e-9):
             return []
-        counts = np.floor((hi - lo) / step + 1e-9).astype(int) + 1
-        counts = np.minimum(counts, 64)
-        start = (lo + hi) / 2 - (counts - 1) * step / 2
-        return [self.to_world(start + step * np.array([i, j])) for j in range(counts[1]) for i in range(counts[0])]
+        counts = np.minimum(np.floor((hi - lo) / step + 1e-9).astype(int) + 1, 64)
+        axes = [np.linspace(lo[k], hi[k], counts[k]) if counts[k] > 1 else
+                np.array(sorted({float((lo[k] + hi[k]) / 2), float(lo[k]), float(hi[k])})) for k in (0, 1)]
+        return [self.to_world([x, y]) for y in axes[1] for x in axes[0]]
 
 
 GROUND = Support("ground", 0.0)

@@ -263,9 +263,11 @@ def test_what_overflows_onto_a_rug_under_a_table_does_not_go_under_the_table():
         assert not rep.overlaps and not rep.below_ground, str(rep)
         b = boxes(layout)
         for i in range(1, 13):
-            s = b[f"spoon#{i}"]
-            if s.lo[2] < 0.5:  # on the floor or the rug: not under the table top
-                assert not all(s.overlap(b["table#1"], k) > 0.0 for k in range(3)), i
+            s, t = b[f"spoon#{i}"], b["table#1"]
+            if s.lo[2] < 0.5:  # on the floor or the rug: not under the table top (a corner of a
+                # turned table's box, where the table is not, may reach over it a little)
+                vol = math.prod(max(0.0, s.overlap(t, k)) for k in range(3))
+                assert vol <= 0.2 * s.volume(), i
 
 
 def test_static_bodies_and_the_ground_setting():
