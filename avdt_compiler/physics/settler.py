@@ -17,7 +17,8 @@ from ..diagnostics import Sink
 from ..layout.model import Layout, Placed
 from .engine import (CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco)
 from .contacts import body_keys, meant_overlaps, pair_depths, touching
-from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix
+from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix, standing
+from .stability import TILT_LIMIT
 
 MOVED_FAR = 0.10  # m, horizontally: "it did not stay where the layout put it"
 FELL_FAR = 0.10  # m, downwards: it fell off its supporter
@@ -26,6 +27,7 @@ DEPEN_STEPS = 150
 DEPEN_MAX_SPEED = 0.2  # m/s, and ×10 in rad/s: overlaps separate without launching anything
 BELOW_GROUND = 0.002  # m of soft-contact sinking into the ground that is lifted away
 NEAR = 0.02  # m: laid out this close to something, an instance counts as resting on it
+LEAN_MARGIN = 1.0  # degrees: a standing body tilted this close to its limit leans on it
 
 
 @dataclass
@@ -40,6 +42,7 @@ class SettleReport:
     step_s: float = 0.0
     readback_s: float = 0.0
     moved: list[str] = field(default_factory=list)  # keys warned about
+    leaning: list[str] = field(default_factory=list)  # standing keys that ended at their tilt limit
 
 
 def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None) -> Layout:
@@ -74,6 +77,7 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
     placed = [_settled(p, poses.get(p.key)) for p in layout.placed]
     end = touching(pair_depths(model, data, keys))
     report.moved = _warn_moved(layout.placed, placed, start, end, sink)
+    report.leaning = _warn_leaning(layout.placed, placed, set(report.moved), sink)
     if report.reason == "cap":
         _warn_unrest(model, data, built, layout, sink)
     report.readback_s = time.perf_counter() - t3
@@ -201,6 +205,22 @@ def _warn_moved(before: list[Placed], after: list[Placed], start: dict, end: dic
                          "layout put it", a.instance.source, code="settle-moved")
             moved.append(a.key)
     return moved
+
+
+def _warn_leaning(before: list[Placed], after: list[Placed], warned: set[str], sink: Sink) -> list[str]:
+    """Warn about standing bodies that ended leaning against their tilt limit: what holds them is
+    the limit, not their support (the layout put them half over an edge or a gap)."""
+    leaning = []
+    for a, b in zip(before, after):
+        if a.static or not standing(a) or a.key in warned:
+            continue
+        w, x, y, z = b.rotation
+        tilt = np.degrees(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0)))
+        if tilt > TILT_LIMIT - LEAN_MARGIN:
+            sink.warning(f"'{a.instance.noun}' ({a.key}) leans {tilt:.0f}° after settling: it is not fully supported "
+                         "where the layout put it", a.instance.source, code="settle-leaning")
+            leaning.append(a.key)
+    return leaning
 
 
 def _warn_unrest(model, data, built: BuiltScene, layout: Layout, sink: Sink) -> None:

@@ -121,3 +121,21 @@ def test_catalog_models_that_stand_in_real_life_stand_after_settling(noun):
     m = Catalog().model_for(noun, Attributes(), Sink())
     p, _ = settle_one(m)
     assert tilt_deg(p.rotation) < 6.0, noun
+
+
+def test_a_standing_body_half_over_an_edge_leans_on_its_limit_and_is_warned_about():
+    """The layout put a crate's centre 2 cm beyond the table's edge: free, it would fall off; kept
+    standing, it leans against its tilt limit on the edge, which is named in a warning."""
+    from avdt_compiler.physics.settler import SettleReport
+    from avdt_compiler.physics.testing import table_model
+
+    layout = Layout([place(instance("table"), table_model(), 0, 0, 0),
+                     place(instance("box"), crate_model(0.3), 0.62, 0.0, 0.75)], Settings(), 0)
+    sink, report = Sink(), SettleReport()
+    out = settle_mujoco(layout, sink, report)
+    box = out.by_key()["box#1"]
+    assert box.position[2] > 0.7 and 5.0 < tilt_deg(box.rotation) < 11.0
+    assert report.leaning == ["box#1"] and [d.code for d in sink.items] == ["settle-leaning"]
+    settled_on_top = settle_mujoco(Layout([layout.placed[0], place(instance("box"), crate_model(0.3), 0.3, 0.0, 0.75)],
+                                          Settings(), 0), Sink(), report)
+    assert tilt_deg(settled_on_top.placed[1].rotation) < 1.0 and report.leaning == []
