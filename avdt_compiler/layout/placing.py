@@ -113,7 +113,7 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         # Facing the supporter (the rotation heuristic); the last third turned a quarter, which
         # lets a long spoon lie along the plate on a crowded table rather than fall to the floor.
         turn = 90.0 if i >= tries - tries // 3 else 0.0
-        calm = 1.0 if i < tries // 2 else 0.25  # less untidiness where it is tight (a pan by the pot)
+        calm = 1.0 if i < tries // 3 else 0.25  # less untidiness where it is tight (a pan by the pot)
         q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + calm * ctx.jitter(rng))
         lo, hi = ctx.extents(item, q)
         ext = hi - lo
@@ -131,9 +131,10 @@ def _side_gap(ctx, item, sup_key, sbox, ext, i: int, tries: int, rng) -> float:
     dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
     limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
     base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
-    if tries // 3 <= i < tries // 2:  # as close as still reads "next to"
-        base = 0.01 + 0.05 * base
-    gap = min(limit, max(base + ctx.distance(dep_dim, sup_dim), ctx.min_gap(item.key, sup_key)))
+    spread = ctx.distance(dep_dim, sup_dim)
+    if tries // 3 <= i < tries // 2:  # a crowded surface: as close as still reads "next to"
+        base, spread = 0.01 + 0.05 * base, 0.0
+    gap = min(limit, max(base + spread, ctx.min_gap(item.key, sup_key)))
     if i >= tries // 2:
         gap = min(limit, gap + (limit - gap) * rng.random())
     return gap
