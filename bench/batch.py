@@ -8,7 +8,7 @@ is the parallel speed-up (target ≥ 1.7× on 2 cores). s/file is the mean time 
 its worker: if it grows with the job count, the workers compete for something (cores, memory
 bandwidth, another program). Not a timed test.
 
-    .venv/bin/python bench/batch.py [--files 40] [--emit usda] [--jobs 1,2]
+    .venv/bin/python bench/batch.py [--files 40] [--emit usda] [--jobs 1,2] [--rounds 1]
 """
 
 from __future__ import annotations
@@ -68,24 +68,38 @@ def main() -> int:
     p.add_argument("--files", type=int, default=40)
     p.add_argument("--emit", default="usda")
     p.add_argument("--jobs", default="1,2", help="job counts to compare, comma-separated (the first is the base)")
+    p.add_argument("--rounds", type=int, default=1, help="run the job counts in turn this many times and keep "
+                   "each one's fastest run (on a machine shared with other work)")
     args = p.parse_args()
     counts = [int(j) for j in args.jobs.split(",")]
     with tempfile.TemporaryDirectory(prefix="avdtc-bench-") as tmp:
         inputs = Path(tmp, "in")
         generate(inputs, args.files)
-        print(f"avdtc batch: {args.files} generated English files, --emit {args.emit}")
-        print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'s/file':>7} {'failed':>6}")
-        base = None
-        for jobs in counts:
-            doc = run_batch(inputs, Path(tmp, f"out{jobs}"), args.emit, jobs)
-            total, steady, failed = rates(doc)
-            base = base or (total, steady)
-            per_file = sum(r["seconds"] for r in doc["files"]) / max(1, len(doc["files"]))
-            print(f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
-                  f"{per_file:>7.3f} {failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
-            if failed:  # a rate over failed files means little: show why the first one failed
-                first = next(r for r in doc["files"] if r["status"] == "failed")
-                print(f"     first failure: {first['diagnostics'].splitlines()[0]}")
+        best: dict[int, dict] = {}
+        for _ in range(max(1, args.rounds)):  # interleaved, so a burst of other load hits both alike
+            for jobs in counts:
+                doc = run_batch(inputs, Path(tmp, f"out{jobs}"), args.emit, jobs)
+                if jobs not in best or doc["seconds"] - doc["startup_seconds"] < \
+                        best[jobs]["seconds"] - best[jobs]["startup_seconds"]:
+                    best[jobs] = doc
+        report(args, counts, best)
+    return 0
+
+
+def report(args, counts: list[int], best: dict[int, dict]) -> None:
+    rounds = f", fastest of {args.rounds} rounds" if args.rounds > 1 else ""
+    print(f"avdtc batch: {args.files} generated English files, --emit {args.emit}{rounds}")
+    print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'s/file':>7} {'failed':>6}")
+    base = rates(best[counts[0]])
+    for jobs in counts:
+        doc = best[jobs]
+        total, steady, failed = rates(doc)
+        per_file = sum(r["seconds"] for r in doc["files"]) / max(1, len(doc["files"]))
+        print(f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
+              f"{per_file:>7.3f} {failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
+        if failed:  # a rate over failed files means little: show why the first one failed
+            first = next(r for r in doc["files"] if r["status"] == "failed")
+            print(f"     first failure: {first['diagnostics'].splitlines()[0]}")
     return 0
 
 
