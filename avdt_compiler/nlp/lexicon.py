@@ -11,32 +11,9 @@ from __future__ import annotations
 
 # ── noun classes ──────────────────────────────────────────────────────────────────────────────
 
-# Nouns that name no physical object: feelings, ideas, times, weather, sounds.
-NON_PHYSICAL = frozenset("""
-    joy hope idea love happiness sadness fear anger peace silence quiet calm thought dream memory
-    feeling mood sense spirit soul mind wish desire luck fortune beauty truth freedom faith belief
-    row line circle cluster formation pattern arrangement
-    smile grin laugh laughter sigh glance gaze frown nod shrug ease effort help purpose
-    evening morning night day afternoon noon midnight dawn dusk twilight moment time while hour minute
-    second week month year season summer winter autumn weekend holiday today tonight
-    weather rain sunshine wind breeze fog mist heat cold warmth darkness brightness atmosphere air
-    sound noise music song voice smell scent odor odour taste view scene scenery
-    story history life death fun pleasure delight comfort anxiety worry surprise wonder curiosity
-    patience courage pride shame guilt boredom excitement interest attention care kindness loneliness
-    thing something anything nothing everything stuff way kind sort type lot number amount plenty
-    example reason fact problem question answer situation chance risk rest
-""".split())
-
-# Rooms and places set the scene; they are not objects to place (DESIGN §6).
-PLACES = frozenset("""
-    room kitchen bedroom bathroom livingroom hall hallway corridor office study attic basement cellar
-    garden yard backyard courtyard park street road square city town village forest woods
-    field meadow beach shore coast desert mountain hill valley landscape countryside world
-    area space place spot location scene
-    floor ground lobby foyer classroom playground
-    porch terrace balcony patio lawn farm zoo campsite camp lounge nursery pantry
-    apartment flat home
-""".split())
+# Which nouns are physical objects, places or containers is WordNet's call (avdt_compiler.vocab:
+# lexicographer categories weighted by sense frequency, a table derived from Debian's WordNet 3.0
+# and shipped in the package). Only the scene-grammar word classes below stay curated.
 
 # Buildings: a place when something is *in* them ("In the library, a man reads"), an object
 # otherwise ("A car stands in front of the garage").
@@ -51,16 +28,6 @@ PARTS = frozenset("""
     inside outside interior exterior half foot head tip border rim
 """.split())
 
-# Nouns that hold things inside them: "with" / "of" on them means `in`, otherwise `on`.
-CONTAINERS = frozenset("""
-    basket bowl box vase cup mug glass jar bottle bucket pail crate carton drawer chest bin basin sink
-    bathtub tub bath pot pan saucepan bag sack pouch case suitcase backpack purse wallet cabinet
-    cupboard fridge refrigerator freezer wardrobe closet aquarium tank cage pitcher jug kettle teapot
-    barrel trough planter flowerpot wheelbarrow cart hamper envelope container vessel tin can
-    canister nest cradle oven microwave dishwasher dish trunk locker safe pool pond fountain
-    cauldron urn goblet thermos lunchbox toolbox
-""".split())
-
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
 QUANTITY_NOUNS = {
     "pair": 2, "couple": 2, "trio": 3, "dozen": 12, "stack": None, "pile": None, "heap": None,
@@ -70,18 +37,25 @@ QUANTITY_NOUNS = {
 }
 
 
+def _modelled(lemma: str) -> bool:
+    """The catalog has a model of this very noun (not one found through a hypernym)."""
+    from ..catalog import lookup
+
+    return lookup(lemma)[1] in ("exact", "synonym")
+
+
 def is_physical(lemma: str) -> bool:
-    """False for feelings, ideas and times ("hope", "evening"); abstract suffixes count as such."""
-    head = lemma.split()[-1] if lemma else lemma
-    if head in NON_PHYSICAL:
-        return False
-    return not head.endswith(("ness", "ism"))
+    # A noun the catalog models is an object whatever WordNet's commonest sense ("a sign").
+    from ..vocab import is_physical as wordnet_physical
+
+    return bool(lemma) and (_modelled(lemma) or wordnet_physical(lemma))
 
 
 def is_place(lemma: str) -> bool:
-    """Rooms and places that set the scene ("kitchen", "garden") rather than stand in it."""
-    # a compound is a place when its head is one ("living room", "front yard")
-    return bool(lemma) and lemma.split()[-1] in PLACES
+    # WordNet files "fire pit" and "bar" as locations; a noun the catalog models is an object.
+    from ..vocab import is_place as wordnet_place
+
+    return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
 
 
 def is_building(lemma: str) -> bool:
@@ -94,10 +68,23 @@ def is_part(lemma: str) -> bool:
     return lemma in PARTS
 
 
+SHALLOW = 0.04  # metres of wall: a tray's rim holds things *on* it, a bowl's wall *in* it
+
+
 def is_container(lemma: str) -> bool:
-    """Things that hold others inside (a basket, a vase): `with` on them reads as `in`."""
-    head = lemma.split()[-1] if lemma else lemma
-    return lemma in CONTAINERS or head in CONTAINERS
+    """"with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
+    and deeper than a tray's rim); any other noun is WordNet's call (containers, storage)."""
+    from ..catalog import lookup
+    from ..catalog.index import spec
+    from ..vocab import is_container as wordnet_container
+
+    if not lemma:
+        return False
+    kind, how = lookup(lemma)
+    if kind is not None and how in ("exact", "synonym"):
+        k = spec(kind).kind
+        return k.container and k.dims[2] * (1.0 - k.inner_floor) >= SHALLOW
+    return wordnet_container(lemma)
 
 
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────

@@ -288,12 +288,12 @@ def drop_reason(np: NounPosi) -> str | None:
         return None
     if np.det == "none" or np.count == 0:
         return "negated"
+    if lx.is_part(np.lemma):  # "the edge of", "the left of": grammar words before WordNet's reading
+        return "part"
     if not lx.is_physical(np.lemma):
         return "non-physical"
     if lx.is_place(np.lemma):
         return "place"
     if lx.is_building(np.lemma):
         return "building"  # decided once its role is known, see `coordination`
-    if lx.is_part(np.lemma):
-        return "part"
     return None
