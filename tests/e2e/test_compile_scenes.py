@@ -24,7 +24,13 @@ def compile_case(text: str, physics: bool = True, seed: int = 1):
     return ir, graph, to_layout(ir, sink, ctx), ctx, sink
 
 
-@pytest.mark.parametrize("case", CASES + PAPER, ids=lambda c: c["id"])
+def _marked(case):
+    if case.get("xfail"):  # a known defect stays visible in the report (not strict: settled poses vary by CPU)
+        return pytest.param(case, marks=pytest.mark.xfail(reason=case["xfail"], strict=False), id=case["id"])
+    return pytest.param(case, id=case["id"])
+
+
+@pytest.mark.parametrize("case", [_marked(c) for c in CASES + PAPER])
 def test_settled_scene_keeps_every_relation(case):
     ir, graph, layout, ctx, sink = compile_case(case["text"])
     assert layout.settled
