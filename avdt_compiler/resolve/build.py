@@ -11,7 +11,7 @@ from __future__ import annotations
 from ..diagnostics import Note, Sink
 from ..ir import Relation, SceneIR, SceneObject
 from ..relations import Registry
-from .cycles import find_cycles
+from ..dsl.checker import find_cycles
 from .graph import Edge, Instance, SceneGraph
 
 GROUP_RELATIONS = frozenset({"around"})  # all dependents gather round one supporter instance
@@ -58,8 +58,18 @@ def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: 
     return True
 
 
+def _cycles(ir: SceneIR, relations: list[Relation]) -> list[list[Relation]]:
+    """The checker's cycle finder over the usable relations, plus self-relations (which the
+    checker reports on their own), in declaration order of their first dependent."""
+    order = {o.id: i for i, o in enumerate(ir.objects)}
+    usable = ir.model_copy(update={"relations": relations})
+    cycles = [[e.relation for e in c] for c in find_cycles(usable)]
+    cycles += [[r] for r in relations if r.dependent in r.supporters]
+    return sorted(cycles, key=lambda c: order.get(c[0].dependent, len(order)))
+
+
 def _report_cycles(ir: SceneIR, relations: list[Relation], sink: Sink) -> None:
-    for cycle in find_cycles([o.id for o in ir.objects], relations):
+    for cycle in _cycles(ir, relations):
         chain = ", ".join(f"{r.dependent} {r.relation} {' '.join(r.supporters)}" for r in cycle)
         notes = [Note(f"edge {r.dependent} {r.relation} {' '.join(r.supporters)}", r.source) for r in cycle]
         sink.error(f"cycle of relations: {chain}; placement needs an order, so remove or change one of them",
