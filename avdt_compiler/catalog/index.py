@@ -150,7 +150,7 @@ def _head(noun: str, table: NameTable) -> tuple[Entry | None, str]:
 def _wordnet(noun: str, table: NameTable) -> tuple[Entry | None, str]:
     from ..vocab import nearest_kind
 
-    found = nearest_kind(noun, table.names)
+    found = nearest_kind(noun, {name: entry.target for name, entry in table.entries.items()})
     if found is None:
         return None, "placeholder"
     name, how = found

@@ -12,7 +12,8 @@ plate are both dishes) or that lies just below the noun ("bin" → trash can).
 from __future__ import annotations
 
 import functools
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+from typing import NamedTuple
 
 from avdt_compiler.vocab.categories import PROMINENT, physical_senses, readings
 from avdt_compiler.vocab.morphy import lemmatize_noun, normalize, wordnet_lemma
@@ -22,7 +23,7 @@ MAX_DEPTH = 10  # WordNet's physical branches are at most ~18 deep; kinds sit fa
 COUSIN_UP = 2  # how far above the noun a shared ancestor may be
 COUSIN_REACH = 3  # steps up to the shared ancestor plus steps down to the kind, at most
 COUSIN_PENALTY = 1  # a cousin counts as this much farther than an ancestor as many steps away
-COUSIN_MAX_FAMILY = 120  # a shared ancestor with more descendants than this is too broad
+COUSIN_MAX_FAMILY = 200  # a shared ancestor with more descendants than this is too broad
 
 # Too generic to answer "what does it look like"; the walk stops there.
 GENERIC = (
@@ -36,35 +37,49 @@ GENERIC = (
 )
 
 
-def nearest_kind(lemma: str, kinds: Iterable[str]) -> tuple[str, str] | None:
+def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[str, str] | None:
     """The catalog kind nearest to lemma, with how it was found, or None.
 
-    ``kinds`` holds the names a catalog answers to (kind names and synonyms, spaces in compounds);
-    the answer is one of those names, spelled as given, and how is "exact" (the noun or its
-    singular is a name), "synonym" (a WordNet synonym is: couch → sofa) or "hypernym".
+    ``kinds`` holds the names a catalog answers to (kind names and synonyms, spaces in compounds),
+    or maps each such name to the kind it stands for; the answer is one of those names, spelled
+    as given, and how is "exact" (the noun or its singular is a name), "synonym" (a WordNet
+    synonym is: couch → sofa) or "hypernym". With a mapping, a catalog synonym claims only the
+    WordNet senses that are related to its kind's: "tower" naming the computer case must not
+    make every lighthouse and silo a computer.
     """
-    names = _normalized(tuple(kinds))
+    given = dict(kinds) if isinstance(kinds, Mapping) else {name: name for name in kinds}
+    names = _normalized(tuple(given))
     w = normalize(lemma)
     for form in (w, lemmatize_noun(w)):
         if form in names:
             return names[form], "exact"
     wn = wordnet()
-    index = _name_index(wn, tuple(sorted(names)))
+    keys = tuple(sorted(names))
+    index = _name_index(wn, keys, tuple(normalize(given[names[key]]) for key in keys))
     main, fallback = readings(w)
-    # A WordNet synonym of any reading beats a hypernym of the main one: "speaker" is mostly a
-    # person who talks, but a catalog that has "loudspeaker" means the device.
-    for sense in main + fallback:
-        if sense.synset in index:
-            return names[index[sense.synset]], "synonym"
-    for senses in (main, fallback):
-        found = _nearest(wn, senses, index)
-        if found is not None:
-            return names[found], "hypernym"
-    return None
+    synonym = {"main": _synonym(main, index), "fallback": _synonym(fallback, index)}
+    if synonym["main"] is not None:
+        return names[synonym["main"]], "synonym"
+    near = _nearest(wn, main, index)
+    # A direct hypernym of the main reading beats a synonym of a rarer one: a convertible is a
+    # car before it is a sofa bed. A far one does not: "speaker" is mostly a person who talks
+    # (talker → communicator → person), but a catalog that has "loudspeaker" means the device.
+    if near is not None and near[1] <= 1:
+        return names[near[0]], "hypernym"
+    if synonym["fallback"] is not None:
+        return names[synonym["fallback"]], "synonym"
+    if near is None:
+        near = _nearest(wn, fallback, index)
+    return None if near is None else (names[near[0]], "hypernym")
 
 
-def _nearest(wn: WordNetTable, senses: list[Sense], index: dict[int, str]) -> str | None:
-    """The kind at the least distance from any of senses; ties go to the earlier sense.
+def _synonym(senses: list[Sense], index: NameIndex) -> str | None:
+    return next((index.claims[s.synset] for s in senses if s.synset in index.claims), None)
+
+
+def _nearest(wn: WordNetTable, senses: list[Sense], index: NameIndex) -> tuple[str, int] | None:
+    """The kind at the least distance from any of senses, with that distance; ties go to the
+    earlier sense.
 
     An ancestor's distance is its depth; a cousin's is the steps up to the shared ancestor and
     down to the kind plus COUSIN_PENALTY (so an ancestor wins a tie). A near cousin ("ottoman"
@@ -79,23 +94,69 @@ def _nearest(wn: WordNetTable, senses: list[Sense], index: dict[int, str]) -> st
             found = find(wn, sense.synset, index)
             if found is not None and (best is None or (found[1], cousin, order) < best[:3]):
                 best = (found[1], cousin, order, found[0])
-    return None if best is None else best[3]
+    return None if best is None else (best[3], best[0])
 
 
-def _climb(wn: WordNetTable, start: int, index: dict[int, str]) -> tuple[str, int] | None:
-    """Breadth-first up the hypernyms: the kind named by the nearest ancestor (or start itself)."""
+def _climb(wn: WordNetTable, start: int, index: NameIndex) -> tuple[str, int] | None:
+    """Breadth-first up the hypernyms: the kind named by the nearest ancestor (or start itself).
+
+    A synset no kind names may still be called by a compound whose head is a kind of the same
+    family ("crib" → baby bed, and a bed is furniture too): that answer counts COUSIN_PENALTY
+    farther, like a cousin, so a kind naming an ancestor as near wins.
+    """
     generic = _generic(wn)
     level, seen = [start], {start}
+    best: tuple[str, int] | None = None
     for depth in range(MAX_DEPTH + 1):
+        if best is not None and best[1] <= depth:
+            return best
         for synset in level:
-            if synset in index:
-                return index[synset], depth
+            if synset in index.claims:
+                return index.claims[synset], depth
+        if best is None:
+            for synset in level:
+                head = _compound_head(wn, synset, index)
+                if head is not None:
+                    best = (head, depth + COUSIN_PENALTY)
+                    break
         level = [p for s in level for p in wn.hypernyms(s) if p not in seen and p not in generic]
         seen.update(level)
+        if not level:
+            break
+    return best
+
+
+def _compound_head(wn: WordNetTable, synset: int, index: NameIndex) -> str | None:
+    """A kind that heads one of synset's compound lemmas and shares a small, specific ancestor
+    with it ("baby bed" → bed: both furniture; "hot dog" → dog fails: a sandwich is no canine)."""
+    for compound in wn.compounds.get(synset, ()):
+        words = compound.split()
+        for i in range(1, len(words)):
+            head = " ".join(words[i:])
+            for claimed in index.senses.get(head, ()):
+                if _kin(wn, synset, claimed):
+                    return head
     return None
 
 
-def _cousin(wn: WordNetTable, start: int, index: dict[int, str]) -> tuple[str, int] | None:
+def _kin(wn: WordNetTable, a: int, b: int) -> bool:
+    """Whether two synsets meet at a specific ancestor (not generic, a family of at most
+    COUSIN_MAX_FAMILY) within COUSIN_UP steps of each."""
+    shared = _near_ancestors(wn, a) & _near_ancestors(wn, b)
+    return any(_family_size(wn, s) <= COUSIN_MAX_FAMILY for s in shared)
+
+
+@functools.lru_cache(maxsize=8192)
+def _near_ancestors(wn: WordNetTable, synset: int) -> frozenset[int]:
+    generic = _generic(wn)
+    level, found = {synset}, {synset}
+    for _ in range(COUSIN_UP):
+        level = {p for s in level for p in wn.hypernyms(s)} - generic
+        found |= level
+    return frozenset(found)
+
+
+def _cousin(wn: WordNetTable, start: int, index: NameIndex) -> tuple[str, int] | None:
     """A kind below a close, specific ancestor of start (or below start itself: "bin" → trash
     can), with its distance; the most common kind wins among equally near ones."""
     generic = _generic(wn)
@@ -110,8 +171,9 @@ def _cousin(wn: WordNetTable, start: int, index: dict[int, str]) -> tuple[str, i
             if _family_size(wn, ancestor) > COUSIN_MAX_FAMILY:
                 continue
             for down, synset in _descendants(children, ancestor, COUSIN_REACH - up):
-                if synset in index:
-                    candidate = (up + down + COUSIN_PENALTY, -_tag_total(wn, index[synset]), index[synset])
+                if synset in index.claims:
+                    name = index.claims[synset]
+                    candidate = (up + down + COUSIN_PENALTY, -_tag_total(wn, name), name)
                     best = candidate if best is None or candidate < best else best
     return None if best is None else (best[2], best[0])
 
@@ -124,29 +186,58 @@ def _descendants(children: dict[int, tuple[int, ...]], root: int, limit: int) ->
     return found
 
 
+class NameIndex(NamedTuple):
+    """Which catalog name each WordNet synset realises, and the reverse."""
+
+    claims: dict[int, str]  # synset → name
+    senses: dict[str, tuple[int, ...]]  # name → the synsets it claims
+
+
 @functools.lru_cache(maxsize=64)
-def _name_index(wn: WordNetTable, names: tuple[str, ...]) -> dict[int, str]:
+def _name_index(wn: WordNetTable, names: tuple[str, ...], kinds: tuple[str, ...]) -> NameIndex:
     """Synset → the kind name it realises, from each name's prominent physical senses.
 
     A name claims its main physical sense and the senses it heads (is the synset's first word
     of) that are tagged or weigh at least PROMINENT of the main one: kind "book" claims both
     the written work and the bound volume, kind "bowl" the dish but not the stadium WordNet
     also calls a bowl, kind "pot" the cooking pot but not the toilet ("toilet, …, pot, …").
-    A synset several names claim goes to the name it is the more prominent sense of. A name
-    WordNet lacks claims nothing: its senses would be its head word's, and "stuffed animal" is
-    not what every animal is nearest to.
+    A synonym (``kinds[i]`` differs from ``names[i]``) claims only senses akin to its kind's
+    (see _kin): the catalog means its own thing by it. A synset several names claim goes to
+    the name it is the more prominent sense of. A name WordNet lacks claims nothing: its senses
+    would be its head word's, and "stuffed animal" is not what every animal is nearest to.
     """
     claims: dict[int, tuple[float, str]] = {}
-    for name in names:
+    for name, kind in zip(names, kinds):
         lemma = wordnet_lemma(name)
         senses = physical_senses(lemma) if lemma is not None else []
+        own = _kind_senses(kind) if kind != name else ()
         for sense in senses:
             share = sense.weight / senses[0].weight
             if share < 1.0 and not (sense.head and (sense.count > 0 or share >= PROMINENT)):
                 continue
+            if own and not _akin_to_kind(wn, sense.synset, own):
+                continue
             if sense.synset not in claims or (share, name) > claims[sense.synset]:
                 claims[sense.synset] = (share, name)
-    return {synset: claim[1] for synset, claim in claims.items()}
+    by_name: dict[str, list[int]] = {}
+    for synset, (_share, name) in claims.items():
+        by_name.setdefault(name, []).append(synset)
+    return NameIndex({synset: claim[1] for synset, claim in claims.items()},
+                     {name: tuple(synsets) for name, synsets in by_name.items()})
+
+
+@functools.lru_cache(maxsize=1024)
+def _kind_senses(kind: str) -> tuple[int, ...]:
+    """The physical synsets of a kind's own name, or of its head word if WordNet lacks the
+    name ("traffic cone" → cone); none if WordNet knows neither."""
+    return tuple(s.synset for s in physical_senses(kind))
+
+
+def _akin_to_kind(wn: WordNetTable, synset: int, own: tuple[int, ...]) -> bool:
+    """Whether a synonym's sense means the kind's thing: the same synset, one above or below it
+    (the catalog's house answering to "building"), or a near cousin (see _kin)."""
+    lineage = wn.ancestors(synset)
+    return any(k == synset or k in lineage or synset in wn.ancestors(k) or _kin(wn, synset, k) for k in own)
 
 
 @functools.lru_cache(maxsize=64)

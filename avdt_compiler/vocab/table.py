@@ -108,6 +108,17 @@ class WordNetTable:
                     found.setdefault(int(parent), []).append(synset)
         return {parent: tuple(kids) for parent, kids in found.items()}
 
+    @functools.cached_property
+    def compounds(self) -> dict[int, tuple[str, ...]]:
+        """Synset → its multi-word lemmas ("baby bed"), built on first use (~0.1 s): the open
+        vocabulary reads a compound's head word when no kind names the synset itself."""
+        found: dict[int, list[str]] = {}
+        for lemma, encoded in self._lemmas.items():
+            if " " in lemma:
+                for synset in encoded.split(",")[0::3]:
+                    found.setdefault(int(synset), []).append(lemma)
+        return {synset: tuple(lemmas) for synset, lemmas in found.items()}
+
     @functools.lru_cache(maxsize=8192)
     def ancestors(self, synset: int) -> frozenset[int]:
         """Every hypernym above synset, transitively (excluding synset itself)."""

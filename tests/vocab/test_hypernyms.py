@@ -85,3 +85,29 @@ def test_cousins_through_a_small_shared_ancestor():
     assert nearest_kind("bin", ["trash can", "table"]) == ("trash can", "hypernym")
     # The shared ancestor of a canoe and a car is "conveyance": too broad to answer with.
     assert nearest_kind("canoe", ["car", "truck"]) is None
+
+
+def test_a_catalog_synonym_claims_only_senses_akin_to_its_kind():
+    # A catalog that calls its computer case a "tower" does not mean lighthouses and silos.
+    assert nearest_kind("lighthouse", {"computer": "computer", "tower": "computer"}) is None
+    assert nearest_kind("lighthouse", {"tower": "tower", "computer": "computer"}) == ("tower", "hypernym")
+    # A synonym one step above its kind still claims: the catalog's house answers to "building".
+    assert nearest_kind("skyscraper", {"house": "house", "building": "house"}) == ("building", "hypernym")
+
+
+def test_a_compound_on_the_way_up_lends_its_head():
+    # crib → baby bed → furniture: no kind names "baby bed", but its head is a kind of furniture too.
+    assert nearest_kind("crib", ["bed", "trash can"]) == ("bed", "hypernym")
+    # The head must be kin: a hot dog's "dog" is a sandwich's word, not an animal's.
+    assert nearest_kind("hot dog", ["dog"]) is None
+
+
+def test_a_direct_hypernym_beats_the_synonym_of_a_rarer_reading():
+    # Mostly a car with a folding roof; rarely a sofa bed.
+    assert nearest_kind("convertible", ["car", "sofa bed"]) == ("car", "hypernym")
+
+
+def test_siblings_under_a_mid_sized_family():
+    # vessel and equine hold more than a hundred synsets each, yet are specific enough.
+    assert nearest_kind("yacht", ["boat", "car"]) == ("boat", "hypernym")
+    assert nearest_kind("donkey", ["horse", "dog"]) == ("horse", "hypernym")
