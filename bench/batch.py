@@ -1,14 +1,16 @@
 """Benchmark of the batch stage: files per second at --jobs 1 and --jobs 2, measured in one run.
 
-Generates ~40 English scene descriptions (seeded, so every run compiles the same texts), compiles
+Generates 200 English scene descriptions (seeded, so every run compiles the same texts), compiles
 them with `avdtc batch` once per job count, as a user would, and reads the timings back from the
-batch summary. Two rates are printed: end to end (including starting the workers, each of which
-loads spaCy), and after start-up (the steady rate a long batch runs at); the ratio of the second
-is the parallel speed-up (target ≥ 1.7× on 2 cores). s/file is the mean time one file took inside
+batch summary. Two rates are printed: end to end (including start-up: the forkserver loading
+spaCy and the native libraries once, and the workers forking from it), and after start-up (the
+steady rate a long batch runs at); the target is ≥ 1.7× on 2 cores. Start-up is a fixed cost of
+~3 s whatever the job count, so the end-to-end ratio depends on the batch's length: 200 files
+(~40 s at one job) is short for a dataset run, long enough that start-up is not the measurement. s/file is the mean time one file took inside
 its worker: if it grows with the job count, the workers compete for something (cores, memory
 bandwidth, another program). Not a timed test.
 
-    .venv/bin/python bench/batch.py [--files 40] [--emit usda] [--jobs 1,2] [--rounds 1]
+    .venv/bin/python bench/batch.py [--files 200] [--emit usda] [--jobs 1,2] [--rounds 1]
 """
 
 from __future__ import annotations
@@ -65,7 +67,7 @@ def rates(doc: dict) -> tuple[float, float, int]:
 
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--files", type=int, default=40)
+    p.add_argument("--files", type=int, default=200)
     p.add_argument("--emit", default="usda")
     p.add_argument("--jobs", default="1,2", help="job counts to compare, comma-separated (the first is the base)")
     p.add_argument("--rounds", type=int, default=1, help="run the job counts in turn this many times and keep "

@@ -1,8 +1,10 @@
 """Batch stage, step 3 (local): run the jobs on a pool of worker processes on this machine.
 
 Workers start with 'forkserver' (or 'spawn' where there is none), never 'fork': a fork of a
-driver that has loaded spaCy, MuJoCo or usd-core threads is not safe. Each worker builds its
-Context and loads spaCy once (`work.init_worker`). A worker that dies (a segfault in a native
+driver that has loaded spaCy, MuJoCo or usd-core threads is not safe. The forkserver itself
+preloads spaCy's model and the native libraries (`preload`), so a worker is a cheap fork of a
+process that has never run a thread; each worker then builds its Context once
+(`work.init_worker`). A worker that dies (a segfault in a native
 library, the kernel's out-of-memory killer) breaks the whole pool and every file then in flight;
 those files are re-run one at a time in a fresh single-worker pool, so only the file that kills
 its worker again is recorded as crashed and all the others get their real results.
@@ -17,7 +19,7 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
-from .work import ExecutorError, Job, Result, Settings, compile_job, failed, init_worker, ready
+from .work import ExecutorError, Job, Result, Settings, compile_job, failed, init_worker, ready, worker_environment
 
 CRASHED = "the worker process died while compiling this file (a crash in a native library, or killed, e.g. out of memory)"
 
@@ -46,7 +48,10 @@ class LocalExecutor:
 
     def _new_pool(self, workers: int) -> ProcessPoolExecutor:
         threads = max(1, available_cpus() // workers)
-        return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context(start_method()),
+        context = multiprocessing.get_context(start_method())
+        if start_method() == "forkserver":
+            _start_forkserver(context, threads, self.warm_nlp)
+        return ProcessPoolExecutor(max_workers=workers, mp_context=context,
                                    initializer=init_worker, initargs=(self.settings, self.warm_nlp, threads))
 
     def start(self, files: int | None = None) -> None:
@@ -123,6 +128,23 @@ class LocalExecutor:
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
+
+
+def _start_forkserver(context, threads: int, warm_nlp: bool) -> None:
+    """Start this process's forkserver (once; later calls find it running) with the preload and
+    with native thread pools capped to each worker's share: those libraries read the limits when
+    the forkserver loads them, and a fork inherits them. The driver's environment is restored."""
+    from multiprocessing import forkserver
+
+    if warm_nlp:
+        context.set_forkserver_preload([f"{__package__}.preload"])
+    settings = worker_environment(threads, os.environ)
+    os.environ.update(settings)
+    try:
+        forkserver.ensure_running()
+    finally:
+        for name in settings:
+            os.environ.pop(name, None)
 
 
 def available_cpus() -> int:

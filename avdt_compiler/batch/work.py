@@ -84,11 +84,17 @@ def init_worker(settings: Settings, warm_nlp: bool, threads: int) -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if "PXR_WORK_THREAD_LIMIT" not in os.environ:  # USD prints a banner for every overridden setting
-        os.environ.setdefault("TF_ENV_SETTING_ALERTS_ENABLED", "0")
-    for name in THREAD_LIMITS:
-        os.environ.setdefault(name, str(threads))  # a user's own setting wins
+    os.environ.update(worker_environment(threads, os.environ))
     warm_up(settings, "text" if warm_nlp else "scene")
+
+
+def worker_environment(threads: int, environ) -> dict[str, str]:
+    """The variables a worker process sets: each native thread pool capped to `threads`, unless
+    the user set its limit (theirs wins)."""
+    found = {name: str(threads) for name in THREAD_LIMITS if name not in environ}
+    if "PXR_WORK_THREAD_LIMIT" in found:  # USD prints a banner for every overridden setting
+        found.setdefault("TF_ENV_SETTING_ALERTS_ENABLED", environ.get("TF_ENV_SETTING_ALERTS_ENABLED", "0"))
+    return found
 
 
 # A tiny scene compiled once per worker before any input: it loads spaCy (English only), imports

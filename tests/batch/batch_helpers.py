@@ -50,3 +50,14 @@ def run(root: Path, *argv: str) -> int:
 def tree_bytes(folder: Path) -> dict[str, bytes]:
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
             if p.is_file() and p.name != "avdtc-batch.json"}
+
+
+def forkserver_libraries(job: Job, settings: Settings) -> Result:
+    """Report which heavy libraries the worker's parent (the forkserver) has mapped, and whether
+    this worker had to load spaCy's pipeline itself (it finds it loaded if it forked with it)."""
+    from avdt_compiler.nlp.model import load_pipeline
+
+    maps = Path(f"/proc/{os.getppid()}/maps").read_text(encoding="utf-8", errors="replace")
+    found = [name for name in ("libmujoco", "libusd_", "_multiarray_umath") if name in maps]
+    return Result(job.input, "ok", outputs={"json": " ".join(found).encode(),
+                                            "loaded": str(load_pipeline.cache_info().currsize).encode()})
