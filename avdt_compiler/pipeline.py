@@ -31,11 +31,15 @@ EXTENSIONS = {"dsl": ".scene", "json": ".json", "usda": ".usda", "usdc": ".usdc"
 
 @dataclass
 class Context:
-    """What one compile carries besides the values: options, registry, timings."""
+    """What one compile carries besides the values: options, registry, timings, and the files
+    besides the input that the outputs were made from (asset manifests and models, path →
+    sha256), so that `avdtc batch` can tell when a re-run must recompile."""
 
     options: Options = field(default_factory=Options)
     registry: Registry = field(default_factory=load_registry)
     timings: dict[str, float] = field(default_factory=dict)
+    dependencies: dict[str, str] = field(default_factory=dict)
+    base_dir: str | None = None  # where a .scene's relative paths point; None: beside the source's name
 
     def timed(self, stage: str, fn, *args, **kwargs):
         t0 = time.perf_counter()
@@ -47,6 +51,23 @@ class Context:
 
 def input_hash(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+_FILE_HASHES: dict[tuple[str, int, int], str] = {}
+
+
+def file_hash(path: str) -> str:
+    """sha256 of a file's bytes, remembered per (path, size, mtime) so that a batch worker reads
+    a shared model once, not once per scene that uses it; "" if it cannot be read."""
+    try:
+        st = os.stat(path)
+        key = (path, st.st_size, st.st_mtime_ns)
+        if key not in _FILE_HASHES:
+            with open(path, "rb") as f:
+                _FILE_HASHES[key] = hashlib.file_digest(f, "sha256").hexdigest()
+        return _FILE_HASHES[key]
+    except OSError:
+        return ""
 
 
 def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
@@ -78,12 +99,13 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
         raise CompileError()
     # `assets "dir"` and `model "file"` in a .scene file are relative to that file.
     name = sink.source.name if sink.source is not None else "<stdin>"
-    base_dir = None if name.startswith("<") else (os.path.dirname(name) or ".")
+    base_dir = ctx.base_dir or (None if name.startswith("<") else (os.path.dirname(name) or "."))
     catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink, base_dir)
     if sink.has_errors():  # a broken asset manifest stops the compile before any work
         raise CompileError()
     seed = ctx.options.seed_for(ir.settings.seed)
     layout = ctx.timed("layout", lay_out, graph, catalog, seed, sink, ctx.registry)
+    ctx.dependencies.update({path: file_hash(path) for path in catalog.assets.dependencies()})
     if sink.has_errors():  # e.g. an unreadable model file found when the layout first needs it
         raise CompileError()
     if ctx.options.physics:

@@ -1,9 +1,11 @@
 """Batch stage, step 4: the summary file OUTDIR/avdtc-batch.json, which is also the re-run manifest.
 
 It records, for the last run, avdtc's version, the options that change outputs, and per file its
-input, outputs (relative to OUTDIR), status, diagnostics, input sha256 and seconds. A re-run skips
-a file whose previous record was successful, whose input bytes hash the same, whose options and
-avdtc version are unchanged, and whose outputs all still exist.
+input, outputs (relative to OUTDIR), status, diagnostics, input sha256, seconds, and the files
+the outputs were made from besides the input ("depends": asset manifests and the model files
+read, path → sha256). A re-run skips a file whose previous record was successful, whose input
+bytes and every dependency hash the same, whose options and avdtc version are unchanged, and
+whose outputs all still exist.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..cli import atomic_write
+from ..pipeline import file_hash
 from .work import Settings
 
 MANIFEST = "avdtc-batch.json"
@@ -55,6 +58,9 @@ class Previous:
         outputs = rec.get("outputs") or {}
         if not outputs or not all((self.outdir / p).is_file() for p in outputs.values()):
             return None
+        depends = rec.get("depends") or {}
+        if not isinstance(depends, dict) or any(file_hash(p) != h for p, h in depends.items()):
+            return None  # an asset manifest or model changed (or is gone) since
         return rec
 
 

@@ -67,7 +67,8 @@ class Batch:
                 continue
             if previous is not None and (prev := previous.fresh(inp.path, sha)):
                 self.records[inp.path] = manifest.record(inp.path, "skipped", prev["outputs"], sha,
-                                                         prev.get("diagnostics", ""), warnings=prev.get("warnings", 0))
+                                                         prev.get("diagnostics", ""), warnings=prev.get("warnings", 0),
+                                                         depends=prev.get("depends"))
             elif why := self._edited_scene(inp):
                 self._fail(inp.path, why, sha)
             else:
@@ -103,7 +104,7 @@ class Batch:
                 self._fail(inp.path, f"cannot read: {exc.strerror or exc}", None)
                 self.progress.advance(inp.path, "failed")
                 continue
-            yield Job(inp.path, inp.language, data, _sha256(data))
+            yield Job(inp.path, inp.language, data, _sha256(data), str(Path(inp.path).resolve().parent))
 
     def accept(self, result: Result) -> None:
         """Write one file's outputs and record it; an unwritable output fails that file only."""
@@ -124,7 +125,8 @@ class Batch:
             written[fmt] = target
         self.records[result.input] = manifest.record(
             result.input, status, written, result.sha256, diagnostics, result.seconds,
-            errors=result.errors + (status != result.status), warnings=result.warnings, traceback=result.traceback)
+            errors=result.errors + (status != result.status), warnings=result.warnings, traceback=result.traceback,
+            depends=result.dependencies if status == "ok" else None)
         if status == "failed" and diagnostics:
             self.progress.write(diagnostics)
         self.progress.advance(result.input, status)

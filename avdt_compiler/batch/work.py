@@ -36,6 +36,9 @@ class Job:
     language: str  # "text" or "scene"
     data: bytes
     sha256: str
+    # the input's folder, absolute: a .scene file's `assets`/`model` paths are relative to it, and
+    # a worker's working directory is its forkserver's (or a cluster node's), not the driver's
+    directory: str = ""
 
 
 @dataclass
@@ -49,6 +52,7 @@ class Result:
     seconds: float = 0.0
     sha256: str = ""  # of the bytes compiled, which the manifest records
     traceback: str = ""  # only for an internal error or a crashed worker
+    dependencies: dict[str, str] = field(default_factory=dict)  # asset files read: path → sha256
 
 
 def failed(job: Job, message: str, *, tb: str = "", seconds: float = 0.0) -> Result:
@@ -69,6 +73,7 @@ def _context(options: Options):
 
         _CONTEXT = Context(options=options)
     _CONTEXT.timings.clear()
+    _CONTEXT.dependencies.clear()
     return _CONTEXT
 
 
@@ -147,6 +152,7 @@ def compile_job(job: Job, settings: Settings) -> Result:
         outputs=outputs or {},
         seconds=time.perf_counter() - t0,
         sha256=job.sha256,
+        dependencies=dict(_CONTEXT.dependencies) if _CONTEXT is not None else {},
     )
 
 
@@ -158,6 +164,7 @@ def _compile(job: Job, settings: Settings, sinks: list[Sink]) -> dict[str, bytes
         return sinks[-1]
 
     ctx = _context(settings.options)
+    ctx.base_dir = job.directory or None
     source = decode(job, sink_for)
     if source is None:
         return None

@@ -58,6 +58,15 @@ class AssetIndex:
     def names(self) -> list[str]:
         return sorted(self.layer)
 
+    def dependencies(self) -> list[str]:
+        """The files this index's compiles depend on: every folder's manifest and the model files
+        read so far (an unused model cannot change an output), as absolute paths."""
+        from .manifest import MANIFEST
+
+        manifests = [os.path.join(folder, MANIFEST) for folder in self.folders]
+        models = [self.entries[noun].file for noun in self._geometry if noun in self.entries]
+        return sorted({os.path.abspath(p) for p in (*manifests, *models) if os.path.isfile(p)})
+
     def geometry(self, noun: str):
         """The normalised model (an `asset_model.AssetGeometry`) of an asset noun, built once;
         raises `asset_mesh.AssetFileError` (every time) for a file that cannot be read."""
