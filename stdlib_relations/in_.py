@@ -33,7 +33,11 @@ def place(ctx, item, edge, rng):
     cavity, crowd = ctx.cavity(key), len(ctx.group(edge))
     standing = _standing(item, cavity)
     if standing is not None or (item.slender and crowd > 1):
-        yield from _bouquet(ctx, item, cavity, rng, base, standing or (1.0, 0.0, 0.0, 0.0))
+        yield from _bouquet(ctx, item, cavity, rng, base, standing or (1.0, 0.0, 0.0, 0.0), tries=48)
+        if cavity.bounded and item.slender:
+            # No fallback onto the floor's edges: a flower stood there has its foot outside the
+            # vase's opening; the search's second round lets the bouquet share the vase instead.
+            return
     # The floor first; then up a sloped wall (an orange in a bowl rests against its side), then on
     # top of what lies there already — always with its centre below the rim.
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="floor")
@@ -60,21 +64,31 @@ def _standing(item, cavity):
 
 
 def _bouquet(ctx, item, cavity, rng, base, upright, tries: int = 16):
-    """Flowers in a vase fan out, spoons in a jar stand: bottoms near the middle of the floor,
-    each leaning a little its own way (flowers may share the vase's room with each other, the
-    layout's last resort for them). `upright` stands the item on its end first."""
+    """Flowers in a vase fan out, spoons in a jar stand: feet near the middle of the floor, each
+    leaning a little its own way, away from its foot's side, so that its stem crosses the rim's
+    plane inside the opening (flowers may share the vase's room with each other, the layout's last
+    resort for them). `upright` stands the item on its end first."""
+    from dataclasses import replace
+
     import numpy as np
 
     from avdt_compiler.layout.rotation import axis_angle, multiply, yaw_quat
 
     centre = (cavity.lo2 + cavity.hi2) / 2
-    half = (cavity.hi2 - cavity.lo2) / 2
+    room = float(min(cavity.hi2 - cavity.lo2)) / 2
+    depth = (cavity.rim - cavity.z) if cavity.rim is not None else float(item.geom.size[2])
     for _ in range(tries):
-        phi = rng.uniform(0.0, 6.283185307179586)
-        lean = axis_angle((-math.sin(phi), math.cos(phi), 0.0), math.radians(rng.uniform(4.0, 14.0)))
+        phi = rng.uniform(0.0, 2 * math.pi)
+        reach = rng.uniform(0.0, 0.25) * room  # the foot, this far from the middle, opposite the lean
+        steepest = math.degrees(math.atan2(0.5 * room + reach, max(depth, 1e-3)))
+        tilt = rng.uniform(min(4.0, steepest), min(14.0, steepest))
+        lean = axis_angle((-math.sin(phi), math.cos(phi), 0.0), math.radians(tilt))
         q = multiply(base, multiply(lean, multiply(yaw_quat(rng.uniform(-180.0, 180.0)), upright)))
-        xy = cavity.to_world(centre + half * 0.25 * np.array([math.cos(phi), math.sin(phi)]))
-        yield ctx.pose(item, q, float(xy[0]), float(xy[1]), cavity.z, cavity, fit="centre")
+        foot = cavity.to_world(centre - reach * np.array([math.cos(phi), math.sin(phi)]))
+        cand = ctx.pose(item, q, float(foot[0]), float(foot[1]), cavity.z, cavity, fit="centre", keep=True)
+        # `pose` centres the turned box; the model's origin (the stem's foot) is what goes there
+        shift = np.array([foot[0] - cand.pos[0], foot[1] - cand.pos[1], 0.0])
+        yield replace(cand, pos=cand.pos + shift, lo=cand.lo + shift, hi=cand.hi + shift)
 
 
 def holds(d, sups, group=None, tol=0.02):

@@ -52,6 +52,7 @@ class Body:
     support: Support | None  # None: in the air (hanging)
     static: bool = False
     shelter: tuple[str, ...] = ()  # bodies it stands under (tested piece by piece, not by box)
+    keep: bool = False  # its pose is deliberate although not upright (see Candidate.keep)
 
     @property
     def key(self) -> str:
@@ -92,6 +93,9 @@ class Candidate:
     pieces_of: tuple[str, ...] = ()  # bodies tested piece by piece instead of by box (under)
     stack: bool = False  # may settle onto flat things and, in a container, onto its other contents
     static: bool = False
+    # A deliberate pose that is not upright (a flower leaning in a vase): physics keeps the body
+    # near it, as it keeps an upright one standing, instead of letting it fall against the rim.
+    keep: bool = False
 
     @property
     def box(self) -> Box:

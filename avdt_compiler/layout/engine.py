@@ -174,7 +174,7 @@ class Engine:
         if not item.edges and (max(item.geom.size) >= BIG_ROOT or item.kind.hangs):
             static = True  # a house or a tree must not tip over; a wall shelf is fixed to its wall
         body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static,
-                    cand.pieces_of)
+                    cand.pieces_of, cand.keep)
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)
         if cand.support is not None and cand.support.host is not None:
@@ -213,7 +213,7 @@ class Engine:
         b = self.bodies[key]
         pos = tuple(float(v) + 0.0 for v in np.round(b.pos, 9))
         return Placed(instance=b.item.instance, model=b.item.model, position=pos,
-                      rotation=tuple(float(v) for v in b.q), static=b.static)
+                      rotation=tuple(float(v) for v in b.q), static=b.static, keep_pose=b.keep)
 
 
 def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:

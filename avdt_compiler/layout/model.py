@@ -18,6 +18,7 @@ class Placed:
     position: tuple[float, float, float]
     rotation: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # unit quaternion w, x, y, z
     static: bool = False  # pinned, hanging (`above`) or ground-fixed: no free joint in physics
+    keep_pose: bool = False  # a deliberate lean (flowers in a vase): settling keeps it near this pose
 
     @property
     def key(self) -> str:

@@ -15,7 +15,7 @@ import numpy as np
 from ..layout.model import Layout, Placed
 from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
 from .shapes import Shape, classify, mesh_key
-from .stability import even_com, keep_standing, standing_inertial
+from .stability import KEPT_TILT, TILT_LIMIT, even_com, keep_standing, standing_inertial
 
 
 @dataclass
@@ -118,12 +118,13 @@ class _Builder:
             self.assets[key] = name
         return self.assets[key]
 
-    def add_body(self, placed: Placed, name: str, dynamic: bool, standing: bool = False) -> None:
+    def add_body(self, placed: Placed, name: str, dynamic: bool, standing: bool = False,
+                 tilt: float = TILT_LIMIT) -> None:
         body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
         pieces, inertial, height = self._pieces(placed)
         if dynamic:
             if standing:
-                keep_standing(body, name, placed.model.mass, height)
+                keep_standing(body, name, placed.model.mass, height, tilt)
             else:
                 body.add_freejoint(name=f"{name}_free")
             if inertial is not None:  # centre of mass over the footprint (stability.py)
@@ -199,7 +200,8 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) 
     built = BuiltScene(spec, names)
     for placed in layout.placed:
         dynamic = not placed.static
-        builder.add_body(placed, names[placed.key], dynamic, settling and standing(placed))
+        builder.add_body(placed, names[placed.key], dynamic, settling and (standing(placed) or placed.keep_pose),
+                         KEPT_TILT if placed.keep_pose and not standing(placed) else TILT_LIMIT)
         if dynamic:
             built.dynamic.append(placed.key)
     return built

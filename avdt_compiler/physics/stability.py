@@ -24,6 +24,9 @@ FOOT_BAND = 0.01  # m, and at most 2 % of the height: vertices this close to the
 INSET = 0.15  # the centre of mass must lie inside the footprint shrunk by this fraction
 MIN_FOOT_AREA = 1e-6  # m²: smaller footprints are points or lines (rounded bottoms)
 TILT_LIMIT = 10.0  # degrees a body laid out upright may lean while it settles
+# degrees a body laid out in a deliberate lean (Placed.keep_pose: flowers fanned out in a vase)
+# may turn from it: their lean is already the look the layout chose, and a narrow vase holds them
+KEPT_TILT = 4.0
 UPRIGHT_SPRING = 1.0  # × m·g·h: the righting spring's stiffness, per radian of tilt
 GRAVITY = 9.81
 
@@ -109,10 +112,11 @@ def standing_inertial(pieces, shapes, mass: float) -> Inertial | None:
     return Inertial(float(mass), (float(centre[0]), float(centre[1]), float(com[2])), tuple(float(v) for v in moments))
 
 
-def keep_standing(body, name: str, mass: float, com_height: float) -> None:
+def keep_standing(body, name: str, mass: float, com_height: float, tilt: float = TILT_LIMIT) -> None:
     """Six joints in place of a free one for a body laid out upright: three slides and a yaw
     hinge move it as freely as before, two hinges about its own x and y axes tilt it by at most
-    TILT_LIMIT, against a spring that rights it. The spring's stiffness m·g·h makes the upright
+    `tilt` (TILT_LIMIT), against a spring that rights it (to the pose it was laid out in: the
+    joints are in its own frame, so a body laid out leaning is kept near that lean). The spring's stiffness m·g·h makes the upright
     pose stable even on a single point of contact (gravity's tipping torque about it is
     m·g·h·sin θ ≤ m·g·h·θ), so a catalog model with a rounded bottom (a backpack, a rabbit) stands
     as its real counterpart does; the damping is critical for a rod pivoting at its foot."""
@@ -128,6 +132,6 @@ def keep_standing(body, name: str, mass: float, com_height: float) -> None:
     damping = 2.0 * (stiffness * mass * h * h * 4.0 / 3.0) ** 0.5
     for axis, label in (((1, 0, 0), "x"), ((0, 1, 0), "y")):
         j = body.add_joint(name=f"{name}_tilt{label}", type=jt.mjJNT_HINGE, axis=list(axis),
-                           range=[-TILT_LIMIT, TILT_LIMIT], stiffness=[stiffness, 0.0, 0.0],
+                           range=[-tilt, tilt], stiffness=[stiffness, 0.0, 0.0],
                            damping=[damping, 0.0, 0.0])
         j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
