@@ -91,6 +91,36 @@ def rabbit(w, d, h, kind):
             blob("ears", w * 0.04, w * 0.2, -d * 0.3, -d * 0.2, h * 0.65, h, roundness=0.8, collide=False)]
 
 
+def fish(w, d, h, kind):
+    """A fish upright on its belly, head at −Y: a spindle body, a forked tail fin at +Y, a dorsal
+    fin on the back (the top of the box) and eyes on both sides of the head."""
+    zb = h * 0.78  # the back; the dorsal fin rises above it
+    tail = [(x, y, z) for x in (-w * 0.08, w * 0.08) for y, z in ((d * 0.14, zb * 0.38), (d * 0.14, zb * 0.62))]
+    tail += [(x, d / 2, z) for x in (-w * 0.03, w * 0.03) for z in (h * 0.02, zb * 0.98)]
+    dorsal = [(x, y, z) for x in (-w * 0.06, w * 0.06) for y, z in ((-d * 0.12, zb * 0.9), (d * 0.08, zb * 0.9),
+                                                                    (-d * 0.02, h), (d * 0.04, h))]
+    return [sphere("body", -w / 2, w / 2, -d / 2, d * 0.22, 0, zb),
+            hull("tail", tail),
+            hull("fins", dorsal, collide=False),
+            *[sphere("eyes", x0, x0 + w * 0.14, -d * 0.4, -d * 0.36, zb * 0.55, zb * 0.67, color="black",
+                     collide=False) for x0 in (-w * 0.44, w * 0.3)]]
+
+
+def rodent(w, d, h, kind):
+    """A squirrel on all fours, head at −Y: a crouched body on haunches, a round head with ears,
+    and a bushy tail rising behind it to the top of the box."""
+    return [blob("body", -w * 0.4, w * 0.4, -d * 0.32, d * 0.14, h * 0.06, h * 0.46, roundness=0.8),
+            *[sphere("haunches", x0, x0 + w * 0.35, -d * 0.02, d * 0.18, 0, h * 0.32) for x0 in (-w * 0.45, w * 0.1)],
+            *[cyl("legs", x0, x0 + w * 0.16, -d * 0.3, -d * 0.24, 0, h * 0.22) for x0 in (-w * 0.3, w * 0.14)],
+            sphere("head", -w * 0.34, w * 0.34, -d / 2, -d * 0.2, h * 0.28, h * 0.62),
+            sphere("nose", -w * 0.06, w * 0.06, -d / 2, -d * 0.47, h * 0.4, h * 0.46, color="black", collide=False),
+            *[hull("ears", [(x0, -d * 0.3, h * 0.58), (x0 + w * 0.1, -d * 0.3, h * 0.58),
+                            (x0 + w * 0.05, -d * 0.3, h * 0.7), (x0 + w * 0.05, -d * 0.27, h * 0.58)], collide=False)
+              for x0 in (-w * 0.25, w * 0.15)],
+            blob("tail", -w / 2, w / 2, d * 0.22, d / 2, h * 0.05, h * 0.82, roundness=0.7),
+            blob("tail", -w * 0.42, w * 0.42, d * 0.02, d * 0.42, h * 0.7, h, roundness=0.7, collide=False)]
+
+
 def tree(w, d, h, kind, trunk=0.1, crown=0.38):
     """A deciduous tree: a trunk and a crown of three overlapping spheres."""
     tw = min(w * trunk, 0.5)
@@ -164,5 +194,5 @@ def flower(w, d, h, kind, blossom=0.22):
                    collide=False)]
 
 
-RECIPES = {f.__name__: f for f in (person, quadruped, bird, rabbit, tree, conifer, palm, bush, hedge, potted_plant,
-                                    flower)}
+RECIPES = {f.__name__: f for f in (person, quadruped, bird, rabbit, fish, rodent, tree, conifer, palm, bush, hedge,
+                                    potted_plant, flower)}

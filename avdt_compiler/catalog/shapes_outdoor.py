@@ -138,6 +138,28 @@ def house(w, d, h, kind, walls=0.5, overhang=0.3, chimney=True, floors=1, window
     return out
 
 
+def tower(w, d, h, kind, taper=0.75, lantern=True):
+    """A round tower (lighthouse, silo, water or watch tower): a plinth, a tapering shaft with a
+    door at −Y, a gallery, a glazed lantern room (or none) and a conical roof."""
+    zp, zg = min(0.6, h * 0.05), h * 0.78  # plinth top, gallery
+    zl = zg + h * 0.02
+    zroof = zl + (h * 0.1 if lantern else 0.0)
+    r0 = 0.42  # the shaft's radius at the bottom, as a fraction of the width
+    out = [cyl("plinth", -w / 2, w / 2, -d / 2, d / 2, 0, zp, color="stone"),
+           frustum("shaft", -w * r0, w * r0, -d * r0, d * r0, zp, zg, top=taper),
+           cyl("gallery", -w * 0.45, w * 0.45, -d * 0.45, d * 0.45, zg, zl, color="dark metal"),
+           frustum("roof", -w * 0.3, w * 0.3, -d * 0.3, d * 0.3, zroof, h, top=0.0, color="roof"),
+           box("door", -min(0.5, w * 0.1), min(0.5, w * 0.1), -d * r0 - 0.02, -d * r0 + 0.1, zp,
+               zp + min(2.1, h * 0.15), color="dark wood", collide=False)]
+    if lantern:
+        out.append(cyl("lantern", -w * 0.25, w * 0.25, -d * 0.25, d * 0.25, zl, zroof, color="light"))
+    for z in (h * 0.35, h * 0.6):  # small windows up the −Y side, on the tapering wall
+        r = r0 * (1 - (1 - taper) * (z - zp) / (zg - zp))
+        out.append(box("windows", -w * 0.04, w * 0.04, -d * r - 0.02, -d * r + 0.1, z, z + h * 0.04, color="glass",
+                       collide=False))
+    return out
+
+
 def tent(w, d, h, kind):
     return [hull("canvas", [(x, y, 0) for x in (-w / 2, w / 2) for y in (-d / 2, d / 2)] + [(0, -d / 2, h), (0, d / 2, h)]),
             hull("door", [(-w * 0.2, -d / 2 - 0.0, 0), (w * 0.2, -d / 2, 0), (0, -d / 2, h * 0.7),
@@ -308,6 +330,6 @@ def deck_chair(w, d, h, kind):
             box("back legs", -w / 2, w / 2, d / 2 - 0.25, d / 2, 0, 0.04, color="light wood")]
 
 
-RECIPES = {f.__name__: f for f in (car, oldtimer, truck, bicycle, motorcycle, tractor, house, tent, fence, garden_wall,
-                                    post_lamp, traffic_light, sign, mailbox, hydrant, fire_pit, rock, log, parasol, grill,
-                                    wheelbarrow, ladder, birdbath, fountain, gnome, deck_chair)}
+RECIPES = {f.__name__: f for f in (car, oldtimer, truck, bicycle, motorcycle, tractor, house, tower, tent, fence,
+                                    garden_wall, post_lamp, traffic_light, sign, mailbox, hydrant, fire_pit, rock, log,
+                                    parasol, grill, wheelbarrow, ladder, birdbath, fountain, gnome, deck_chair)}
