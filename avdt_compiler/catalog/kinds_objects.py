@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from .spec import IKEA, MAKER, PRODUCE, k
 
-C, K, FD, O, E, D = "container", "kitchen", "food", "office", "electronics", "decor"
+C, K, FD, O, E, D, W = "container", "kitchen", "food", "office", "electronics", "decor", "clothing"
 ISO216 = "ISO 216 paper sizes (A4, A5)"
 
 SPECS = [
@@ -148,7 +148,7 @@ SPECS = [
       cat=O, mass=8, material="plastic", color="white", surface=True, surface_height=0.8, p={"top": "tray"}),
     k("scanner", (0.45, 0.3, 0.08), "appliance", MAKER, "flatbed scanner, document scanner", cat=O, mass=3,
       material="plastic", color="grey", surface=True, p={"top": "lid"}),
-    k("computer", (0.2, 0.45, 0.45), "appliance", MAKER, "pc, desktop computer, tower, computer tower, server",
+    k("computer", (0.2, 0.45, 0.45), "appliance", MAKER, "pc, desktop computer, computer tower, server",
       cat=E, mass=9, material="metal", color="black"),
     k("phone", (0.2, 0.2, 0.12), "telephone", MAKER, "telephone, desk phone, landline, office phone", cat=O,
       mass=0.8, material="plastic", color="black"),
@@ -211,8 +211,27 @@ SPECS = [
       material="wood", color="red"),
     k("suitcase", (0.45, 0.25, 0.7), "luggage", MAKER, "luggage, trolley case, travel case", cat=D, mass=4,
       material="plastic", color="navy"),
-    k("backpack", (0.32, 0.2, 0.45), "luggage", MAKER, "rucksack, schoolbag, school bag, bag, knapsack", cat=D,
+    k("backpack", (0.32, 0.2, 0.45), "luggage", MAKER, "rucksack, schoolbag, school bag, knapsack", cat=D,
       mass=1, material="fabric", color="orange", p={"handle": "back"}),
+    # A tote or handbag, open at the top; purses, totes and shopping bags reach it through WordNet.
+    k("bag", (0.36, 0.16, 0.42), "bag", MAKER, "tote bag, shoulder bag, shopping bag, carrier bag", cat=C,
+      mass=0.6, material="leather", color="tan", container=True, inner_floor=0.03),
+    # Wearables (a men's EU 42 shoe: 0.29 m long, 0.11 m wide; a fedora's brim about 0.32 × 0.28 m).
+    k("shoe", (0.11, 0.29, 0.11), "footwear", MAKER, "footwear, dress shoe, leather shoe", cat=W, mass=0.4,
+      material="leather", color="brown"),
+    k("boot", (0.11, 0.3, 0.32), "footwear", MAKER, "wellington, wellington boot, wellies, rain boot, rubber boot,"
+      " gumboot, ankle boot, hiking boot, work boot", cat=W, mass=0.9, material="leather", color="black",
+      p={"shaft": True, "heel": 0.03}),
+    k("hat", (0.32, 0.28, 0.13), "hat", MAKER, "sun hat, straw hat, cowboy hat, top hat", cat=W, mass=0.15,
+      material="fabric", color="brown"),
+    # Wind instruments lying on their side (a B♭ trumpet 0.5 m with a 12 cm bell; a concert flute 0.67 m).
+    k("trumpet", (0.12, 0.5, 0.18), "trumpet", MAKER, "cornet, bugle, brass instrument", cat=D, mass=1.1,
+      material="brass", color="gold"),
+    k("flute", (0.022, 0.67, 0.025), "flute", MAKER, "transverse flute, woodwind, woodwind instrument", cat=D,
+      mass=0.6, material="silver", color="silver"),
+    # A 60-litre tank (60 × 30 × 36 cm) whose inner floor sits on a 3 cm base of glass and gravel.
+    k("aquarium", (0.6, 0.3, 0.36), "crate", MAKER, "fish tank", cat=C, mass=12, material="glass",
+      container=True, inner_floor=0.08, p={"wall": 0.006}),
     k("chest", (0.9, 0.5, 0.55), "chest", MAKER, "trunk, treasure chest, toy chest, hope chest, coffer", cat=D,
       mass=25, material="wood", surface=True),
 ]

@@ -6,7 +6,7 @@ measured nose to tail (Y) and to the top of the head (Z).
 
 from __future__ import annotations
 
-from .spec import ANTHRO, BREED, GROWTH, HOUSE, MAKER, NURSERY, STREET, VEHICLE, k
+from .spec import AIRCRAFT, ANTHRO, BREED, FIELD, GROWTH, HOUSE, MAKER, NURSERY, RAIL, SHIP, STREET, VEHICLE, k
 
 P, A, PL, V, B, S, G = "person", "animal", "plant", "vehicle", "building", "street", "garden"
 
@@ -49,6 +49,15 @@ SPECS = [
                                             "ears": 0.08}),
     k("rabbit", (0.2, 0.35, 0.32), "rabbit", BREED, "bunny, hare", cat=A, mass=2, material="flesh",
       color="grey"),
+    # A standard donkey stands 1.0–1.2 m at the withers; its long ears top the head.
+    k("donkey", (0.5, 2.0, 1.6), "quadruped", BREED, "burro, jackass, jenny", cat=A, mass=250,
+      material="flesh", color="grey", p={"leg": 0.42, "body": 0.28, "head": 0.24, "head_z": 0.62, "tail": 0.1,
+                                          "ears": 0.12, "snout": 0.5}),
+    # Grey squirrel: 0.25 m head and body, a 0.2 m bushy tail held up behind.
+    k("squirrel", (0.1, 0.42, 0.28), "rodent", FIELD, "red squirrel, grey squirrel", cat=A, mass=0.5,
+      material="flesh", color="brown"),
+    # A 35 cm fish (a trout's or a carp's common length); trout, salmon, carp reach it through WordNet.
+    k("fish", (0.06, 0.35, 0.12), "fish", FIELD, "", cat=A, mass=0.5, material="flesh", color="silver"),
     k("bird", (0.08, 0.2, 0.14), "bird", BREED, "sparrow, robin, pigeon, dove, parrot, songbird, crow, blackbird",
       cat=A, mass=0.1, material="flesh", color="brown"),
     k("duck", (0.2, 0.4, 0.35), "bird", BREED, "goose, swan, duckling, mallard", cat=A, mass=1.2,
@@ -85,7 +94,7 @@ SPECS = [
     k("van", (2.0, 5.3, 2.5), "car", VEHICLE, "minivan, minibus, camper, campervan, transporter, delivery van",
       cat=V, mass=2100, material="metal", color="white",
       p={"wheel": 0.35, "body": 0.45, "cabin": (0.12, 0.02), "top": (0.2, 0.02)}),
-    k("bus", (2.55, 12.0, 3.2), "car", VEHICLE, "coach, school bus, city bus, tram, streetcar", cat=V,
+    k("bus", (2.55, 12.0, 3.2), "car", VEHICLE, "coach, school bus, city bus", cat=V,
       mass=12000, material="metal", color="yellow",
       p={"wheel": 0.5, "body": 0.4, "cabin": (0.01, 0.01), "top": (0.01, 0.01)}),
     k("bicycle", (0.6, 1.75, 1.05), "bicycle", VEHICLE, "bike, cycle, mountain bike, push bike, racing bike",
@@ -94,10 +103,20 @@ SPECS = [
       mass=180, material="metal", color="red"),
     k("tractor", (2.0, 3.8, 2.7), "tractor", VEHICLE, "farm tractor", cat=V, mass=3500, material="metal",
       color="green"),
-    # An open hull, long along y: things (and people) go in it; canoes, ferries, yachts reach it via WordNet.
+    # An open hull, long along y: things (and people) go in it; canoes, ferries, sailboats reach it via WordNet.
     k("boat", (1.4, 3.6, 0.6), "bowl_like", MAKER, "rowboat, rowing boat, dinghy, small boat", cat=V, mass=90,
       material="wood", color="light wood", container=True, inner_floor=0.12,
       p={"profile": ((0.55, 0), (1, 1)), "wall": 0.03, "sectors": 10}),
+    # Aircraft, rail and ships: jets, gliders, tankers, submarines reach these through WordNet.
+    k("airplane", (11.0, 8.28, 2.72), "airplane", AIRCRAFT, "plane, aeroplane, aircraft, light aircraft,"
+      " propeller plane, prop plane", cat=V, mass=770, material="aluminium", color="white"),
+    k("helicopter", (10.06, 11.66, 3.28), "helicopter", AIRCRAFT, "chopper, copter, whirlybird", cat=V, mass=680,
+      material="aluminium", color="red"),
+    k("train", (3.0, 19.0, 4.25), "train", RAIL, "railway train, railroad train, passenger train, freight train,"
+      " railcar, railway car, railroad car, tram, streetcar, tramcar", cat=V, mass=87000, material="steel",
+      color="red"),
+    k("ship", (10.0, 50.0, 14.0), "ship", SHIP, "cargo ship, freighter, steamship, ocean liner,"
+      " cruise ship", cat=V, mass=900000, material="steel", color="navy"),
     k("wheelbarrow", (0.65, 1.4, 0.6), "wheelbarrow", MAKER, "barrow, handcart, wheel barrow", cat=G, mass=20,
       material="metal", color="green"),
     # Buildings (Neufert; a cottage of 7 × 6 m with 3 m walls under a 45° roof).
@@ -109,6 +128,10 @@ SPECS = [
       material="wood", color="wood", p={"walls": 0.7, "overhang": 0.1, "chimney": False}),
     k("doghouse", (0.8, 1.0, 0.8), "house", MAKER, "kennel, dog house, dog kennel", cat=B, mass=25,
       material="wood", color="red", p={"walls": 0.6, "overhang": 0.05, "chimney": False, "windows": False}),
+    # A round tower the size of a small lighthouse or a farm silo (Ø 4–6 m, 15–25 m high).
+    k("tower", (5.0, 5.0, 20.0), "tower", "small lighthouse / farm silo typical (Ø 4–6 m, 15–25 m high)",
+      "watchtower, watch tower, water tower, bell tower, clock tower, round tower, turret", cat=B, mass=300000,
+      material="stone", color="white"),
     k("tent", (2.2, 2.5, 1.4), "tent", MAKER, "camping tent, marquee", cat=B, mass=5, material="fabric",
       color="orange"),
     # Street furniture.

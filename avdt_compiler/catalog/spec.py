@@ -20,6 +20,11 @@ NURSERY = "young garden tree / nursery stock typical"
 VEHICLE = "manufacturer data typical (e.g. VW Golf, Ford Model A, MAN TGL)"
 STREET = "street furniture typical (EN 40 lighting columns, DIN street furniture)"
 HOUSE = "small detached house typical (Neufert)"
+FIELD = "field guide typical (head-and-body and tail lengths; FishBase common length for fish)"
+AIRCRAFT = ("type certificate data typical (Cessna 172: 11.0 m span, 8.28 m long, 2.72 m high; "
+            "Robinson R44: 10.06 m rotor, 11.66 m long, 3.28 m high)")
+RAIL = "locomotive data typical (Siemens Vectron: 19.0 m over buffers, 3.0 m wide, 4.25 m high)"
+SHIP = "short-sea coaster typical (50–90 m long, 10–13 m beam)"
 
 
 @dataclass(frozen=True)

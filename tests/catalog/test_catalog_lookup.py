@@ -118,7 +118,7 @@ NAMED = {"loveseat": "loveseat", "pine": "pine", "hatchback": "car", "terrier": 
 HELD_OUT = {
     "hammock": {"bed"}, "throne": {"chair", "armchair"}, "pew": {"bench"}, "crib": {"bed", "single bed"},
     "futon": {"sofa", "bed", "single bed", "mattress"}, "skyscraper": {"house"}, "church": {"house"},
-    "castle": {"house"}, "garage": {"house", "shed"}, "lighthouse": {"house"}, "limousine": {"car"},
+    "castle": {"house"}, "garage": {"house", "shed"}, "lighthouse": {"house", "tower"}, "limousine": {"car"},
     "ambulance": {"car", "van", "truck"}, "bulldozer": {"tractor", "truck"}, "ferry": {"boat"},
     "canoe": {"boat"}, "beagle": {"dog"}, "collie": {"dog"}, "owl": {"bird"}, "eagle": {"bird"},
     "penguin": {"bird"}, "frog": set(), "daffodil": {"flower", "plant"}, "ivy": {"plant", "bush"},
