@@ -33,7 +33,9 @@ class Block:
 
     @property
     def has_verb(self) -> bool:
-        return any(w.is_verbish and w.relation is None for w in self.words)
+        # a participle modifying a noun ("a rocking chair", "a folded towel") is no verb
+        return any(w.is_verbish and w.relation is None and not (w.tag in ("VBG", "VBN") and w.dep == "amod")
+                   for w in self.words)
 
 
 def is_cut(words: list[Word], k: int) -> bool:

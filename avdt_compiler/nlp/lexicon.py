@@ -44,6 +44,13 @@ def _modelled(lemma: str) -> bool:
     return lookup(lemma)[1] in ("exact", "synonym")
 
 
+def names_kind(phrase: str) -> bool:
+    """A multi-word name of a catalog kind or synonym, as written ("pendant lamp", "rocking chair")."""
+    from ..catalog.index import BUILTIN
+
+    return " " in phrase and phrase in BUILTIN.entries
+
+
 def is_physical(lemma: str) -> bool:
     # A noun the catalog models is an object whatever WordNet's commonest sense ("a sign").
     from ..vocab import is_physical as wordnet_physical

@@ -180,17 +180,26 @@ def _is_modifier_word(lower: str) -> bool:
 
 
 def _noun_words(words: list[Word], head: int) -> list[Word]:
-    """The head and the compound modifiers right before it ("coffee table", "t-shirt")."""
+    """The head and the compound modifiers right before it ("coffee table", "t-shirt"), and an
+    adjective-tagged word the catalog names a kind with ("pendant lamp": spaCy reads "pendant" as
+    an adjective, but the catalog's pendant lamp is not a lamp that happens to be pendant)."""
     k = head
     while k > 0:
         prev = words[k - 1]
         joiner = prev.text == "-" and not prev.space_after
-        if not (joiner or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))):
+        if not (joiner or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))
+                or _names_a_kind(prev, words[k: head + 1])):
             break
         k -= 1
     while k < head and words[k].text == "-":
         k += 1
     return words[k: head + 1]
+
+
+def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
+    if prev.pos not in ("ADJ", "VERB") or not prev.text.isalpha() or any(w.text == "-" for w in rest):
+        return False
+    return lx.names_kind(" ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()]))
 
 
 def _has_letters(w: Word) -> bool:
