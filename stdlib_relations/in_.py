@@ -9,6 +9,11 @@ PHRASES = (
     "in the center of", "in the centre of",
 )
 
+# Kinds that have an upright and keep it in a container, a pond or a shed: a duck swims, a boat
+# floats, a chair stands in a room. Loose small things (fruit, toys, books, cutlery) tumble.
+UPRIGHT = frozenset({"person", "animal", "plant", "vehicle", "building", "furniture", "street", "garden",
+                     "bathroom", "lighting"})
+
 
 def place(ctx, item, edge, rng):
     """Random spots on the container's inner floor, in a random 3D rotation (smaller tilts when
@@ -24,7 +29,7 @@ def place(ctx, item, edge, rng):
     tries = [0]
 
     def rotate(r):
-        if item.instance.yaw is not None or r is None:
+        if item.instance.yaw is not None or r is None or item.kind.category in UPRIGHT:
             return ctx.orient(item, ctx.yaw(key))
         tries[0] += 1
         tilt = 180.0 if tries[0] <= 12 else 30.0 if tries[0] <= 28 else 0.0
@@ -51,12 +56,13 @@ def place(ctx, item, edge, rng):
 
 def _standing(item, cavity):
     """A spoon in a jar stands on its end: the rotation that turns its longest side up, when lying
-    it would not fit on the floor but standing it would (None otherwise)."""
+    it would not fit on the floor but standing it would (None otherwise; never for a kind that
+    has an upright: a boat too long for the pond is not stood on its stern)."""
     from avdt_compiler.layout.rotation import axis_angle
 
     w, d, h = (float(v) for v in item.geom.size)
     room = cavity.hi2 - cavity.lo2
-    if not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
+    if item.kind.category in UPRIGHT or not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
         return None
     if d >= w:
         return axis_angle((1.0, 0.0, 0.0), math.pi / 2)  # its depth (Y) becomes its height
