@@ -56,7 +56,8 @@ def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[
     wn = wordnet()
     keys = tuple(sorted(names))
     index = _name_index(wn, keys, tuple(normalize(given[names[key]]) for key in keys))
-    main, fallback = readings(w)
+    main, demoted, fallback = _fruit_first(*readings(w))
+    fallback = demoted + fallback
     synonym = {"main": _synonym(main, index), "fallback": _synonym(fallback, index)}
     if synonym["main"] is not None:
         return names[synonym["main"]], "synonym"
@@ -64,13 +65,24 @@ def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[
     # A direct hypernym of the main reading beats a synonym of a rarer one: a convertible is a
     # car before it is a sofa bed. A far one does not: "speaker" is mostly a person who talks
     # (talker → communicator → person), but a catalog that has "loudspeaker" means the device.
-    if near is not None and near[1] <= 1:
+    # A fruit beats its tree at any distance (see _fruit_first).
+    if near is not None and (near[1] <= 1 or demoted):
         return names[near[0]], "hypernym"
     if synonym["fallback"] is not None:
         return names[synonym["fallback"]], "synonym"
     if near is None:
         near = _nearest(wn, fallback, index)
     return None if near is None else (names[near[0]], "hypernym")
+
+
+def _fruit_first(main: list[Sense], fallback: list[Sense]) -> tuple[list[Sense], list[Sense], list[Sense]]:
+    """(main, demoted, fallback): WordNet names every fruit after its tree too ("peach", "plum",
+    "lime": the fruit and the tree, neither tagged); where nothing tells them apart, a scene's
+    peach is the fruit in a bowl, and a peach tree says so. The plant readings are demoted."""
+    if any(s.count for s in main) or not any(s.lexname == "noun.food" for s in main):
+        return main, [], fallback
+    plants = [s for s in main if s.lexname == "noun.plant"]
+    return [s for s in main if s.lexname != "noun.plant"], plants, fallback
 
 
 def _synonym(senses: list[Sense], index: NameIndex) -> str | None:

@@ -111,3 +111,11 @@ def test_siblings_under_a_mid_sized_family():
     # vessel and equine hold more than a hundred synsets each, yet are specific enough.
     assert nearest_kind("yacht", ["boat", "car"]) == ("boat", "hypernym")
     assert nearest_kind("donkey", ["horse", "dog"]) == ("horse", "hypernym")
+
+
+def test_a_fruit_named_like_its_tree_is_the_fruit_unless_the_tree_is_said():
+    fruit = ("apple", "pear", "orange", "lemon")
+    assert nearest_kind("peach", ("tree", *fruit))[0] in fruit
+    assert nearest_kind("lime", ("tree", *fruit))[0] in ("orange", "lemon")
+    assert nearest_kind("oak", ("tree", *fruit)) == ("tree", "hypernym")  # no fruit reading at all
+    assert nearest_kind("peach tree", ("tree", *fruit)) == ("tree", "hypernym")
