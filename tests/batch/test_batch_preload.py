@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.skipif("forkserver" not in multiprocessing.get_all_start_methods(),
+                                reason="no forkserver here")
 # The forkserver is one per process and keeps the preload it started with, so the check runs in
 # a fresh interpreter: earlier tests in this session may have started one without it.
 SCRIPT = """
@@ -32,20 +34,18 @@ def _run(warm: bool) -> list[str]:
     return p.stdout.splitlines()
 
 
-@pytest.mark.skipif("forkserver" not in multiprocessing.get_all_start_methods(), reason="no forkserver here")
+def _workers(warm: bool) -> list[tuple[list[str], str]]:
+    """Per job: the heavy libraries its worker's forkserver has mapped, and whether the worker
+    held spaCy's pipeline ("1") or not ("0")."""
+    lines = _run(warm)
+    assert len(lines) == 4
+    return [(libraries.split(), loaded.strip()) for libraries, loaded in (line.split("|") for line in lines)]
+
+
 def test_workers_fork_from_a_forkserver_that_loaded_the_libraries_once():
-    lines = _run(True)
-    assert len(lines) == 4
-    for line in lines:
-        libraries, loaded = line.split("|")
-        assert libraries.split() == ["libmujoco", "libusd_", "_multiarray_umath"]
-        assert loaded.strip() == "1"
+    assert _workers(True) == [(["libmujoco", "libusd_", "_multiarray_umath"], "1")] * 4
 
 
-@pytest.mark.skipif("forkserver" not in multiprocessing.get_all_start_methods(), reason="no forkserver here")
 def test_a_scene_only_batch_does_not_preload_the_english_model():
-    lines = _run(False)
-    assert len(lines) == 4
-    for line in lines:
-        libraries, loaded = line.split("|")
-        assert "libmujoco" not in libraries and loaded.strip() == "0"  # spaCy never loaded at all
+    for libraries, loaded in _workers(False):
+        assert "libmujoco" not in libraries and loaded == "0"  # spaCy never loaded at all
