@@ -9,12 +9,6 @@ PHRASES = (
     "in the center of", "in the centre of",
 )
 
-# Kinds that have an upright and keep it in a container, a pond or a shed: a duck swims, a boat
-# floats, a chair stands in a room. Loose small things (fruit, toys, books, cutlery) tumble.
-UPRIGHT = frozenset({"person", "animal", "plant", "vehicle", "building", "furniture", "street", "garden",
-                     "bathroom", "lighting"})
-
-
 def place(ctx, item, edge, rng):
     """Random spots on the container's inner floor, in a random 3D rotation (smaller tilts when
     that does not fit, upright for the packed lattice), then raised against a sloped wall, then
@@ -29,7 +23,7 @@ def place(ctx, item, edge, rng):
     tries = [0]
 
     def rotate(r):
-        if item.instance.yaw is not None or r is None or item.kind.category in UPRIGHT:
+        if item.instance.yaw is not None or r is None or item.kind.keeps_upright:
             return ctx.orient(item, ctx.yaw(key))
         tries[0] += 1
         tilt = 180.0 if tries[0] <= 12 else 30.0 if tries[0] <= 28 else 0.0
@@ -62,7 +56,7 @@ def _standing(item, cavity):
 
     w, d, h = (float(v) for v in item.geom.size)
     room = cavity.hi2 - cavity.lo2
-    if item.kind.category in UPRIGHT or not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
+    if item.kind.keeps_upright or not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
         return None
     if d >= w:
         return axis_angle((1.0, 0.0, 0.0), math.pi / 2)  # its depth (Y) becomes its height

@@ -19,6 +19,12 @@ class Part:
     color: tuple[float, float, float]  # linear RGB in 0..1
 
 
+# Categories of kinds that have an upright and keep it in a container, a pond or a shed (a duck
+# swims, a boat floats, a chair stands); loose small things (fruit, toys, books) lie any way.
+UPRIGHT_CATEGORIES = frozenset({"person", "animal", "plant", "vehicle", "building", "furniture", "street",
+                                "garden", "bathroom", "lighting"})
+
+
 @dataclass(frozen=True)
 class Kind:
     """One catalog entry: what a noun becomes."""
@@ -39,6 +45,10 @@ class Kind:
     material: str = "plastic"
     color: tuple[float, float, float] = (0.7, 0.7, 0.7)
     size_source: str = ""  # where the typical size comes from
+
+    @property
+    def keeps_upright(self) -> bool:
+        return self.category in UPRIGHT_CATEGORIES
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from ..relations import Registry
 from ..resolve.graph import SceneGraph
 from . import fallback
 from .arrange import arrange, ground_size
+from .capacity import grow_containers
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
 from .geometry import GeomCache
@@ -229,6 +230,13 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
         if model is None:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
+
+    def rebuild(key: str, model) -> None:
+        for k, it in items.items():
+            if it.instance.object_id == items[key].instance.object_id:
+                items[k] = Item(k, it.instance, model, geoms.get(model), it.edges)
+
+    grow_containers(items, catalog, sink, rebuild)
     return items
 
 

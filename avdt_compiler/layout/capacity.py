@@ -1,0 +1,80 @@
+"""Stage layout: a container the text fills beyond its typical size grows to hold its contents.
+
+"A box of toys … a teddy bear sits in the box" asks for a box that holds three toys and a bear;
+the catalog's typical cardboard box (0.4 × 0.3 m) does not, and the layout would have to put
+them beside it with "no free spot" warnings. A container whose size the text leaves open (no
+size word, no dimensions, no asset or explicit model) is therefore scaled up, uniformly and at
+most MAX_GROWTH times (when it needs MIN_GROWTH or more), until the floor area its contents need fits and its opening takes the
+widest of them; a warning says so. A size the user gave is never changed.
+"""
+
+from __future__ import annotations
+
+import math
+
+MAX_GROWTH = 2.0  # a fruit bowl may become a big bowl, not a bathtub
+MIN_GROWTH = 1.15  # below this the layout's own packing copes (and the model keeps its typical size)
+PACKING = 0.6  # share of a floor that loose things of mixed shapes cover in practice
+FLOOR = 0.8  # inner floor over the bounding footprint: walls, and round containers (π/4)
+OPENING = 0.85  # inner width over the outer one
+MAX_LAYERS = 3  # contents may pile up in a deep container (the layout stacks them), this high
+
+
+def growth(container, contents) -> float:
+    """The uniform scale (≥ 1) at which `container` (an ObjectModel) holds `contents` (models)."""
+    w, d, h = container.dims
+    if not contents or w <= 0 or d <= 0:
+        return 1.0
+    depth = h * (1.0 - container.kind.inner_floor)
+    resting = [_resting(model) for model in contents]
+    area = sum(base for base, _, _ in resting)
+    widest = max(narrow for _, _, narrow in resting)
+    tallest = max(height for _, height, _ in resting)
+    layers = max(1, min(MAX_LAYERS, int(depth // tallest))) if tallest > 0 else 1
+    need = area / PACKING / layers
+    scale = math.sqrt(need / (FLOOR * w * d)) if need > FLOOR * w * d else 1.0
+    scale = max(scale, widest / (OPENING * min(w, d)))
+    return min(MAX_GROWTH, max(1.0, scale))
+
+
+def _resting(model) -> tuple[float, float, float]:
+    """(floor area, height, narrower floor side) of a model as it lies in a container: upright
+    kinds on their base, loose things on their largest face."""
+    w, d, h = model.dims if model.kind.keeps_upright else sorted(model.dims, reverse=True)
+    return w * d, h, min(w, d)
+
+
+def grow_containers(items: dict, catalog, sink, rebuild) -> None:
+    """Scale every container whose contents need more room (see the module docstring);
+    `rebuild(key, model)` swaps the model of the instance `key` and its object's other instances."""
+    contents: dict[str, list] = {}
+    for it in items.values():
+        for e in it.edges:
+            if e.relation == "in" and e.supporters and e.supporters[0] in items:
+                contents.setdefault(e.supporters[0], []).append(it.model)
+    done: set[str] = set()
+    for key, inside in contents.items():
+        item = items[key]
+        inst, model = item.instance, item.model
+        a = inst.attributes
+        if inst.object_id in done or not model.kind.container or model.placeholder or model.how == "asset" \
+                or a.size is not None or a.dimensions is not None or a.model is not None:
+            continue
+        # the fullest instance of the object decides (each instance of "2 boxes" gets its own contents)
+        scale = max(growth(model, group) for group in _per_instance(items, inst.object_id, contents))
+        if scale < MIN_GROWTH:
+            continue
+        done.add(inst.object_id)
+        dims = tuple(round(v * scale, 4) for v in model.dims)
+        grown = catalog.model_for(inst.noun, a.model_copy(update={"dimensions": dims}), sink, inst.source)
+        rebuild(key, grown)
+        sink.warning(f"'{inst.noun}' made {scale:.2f}× its typical size ({_size(model.dims)} → {_size(dims)}) "
+                     f"to hold what the text puts in it", inst.source, code="container-grown")
+
+
+def _per_instance(items: dict, object_id: str, contents: dict[str, list]) -> list[list]:
+    return [contents.get(k, []) for k, it in items.items() if it.instance.object_id == object_id]
+
+
+def _size(dims) -> str:
+    return " × ".join(f"{v:.2f}" for v in dims) + " m"
