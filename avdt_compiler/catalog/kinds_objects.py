@@ -198,7 +198,7 @@ SPECS = [
     k("cushion", (0.45, 0.45, 0.15), "cushion", IKEA, "pillow, throw pillow, scatter cushion, bolster", cat=D,
       mass=0.5, material="fabric", color="red"),
     k("blanket", (1.5, 2.0, 0.02), "cushion", IKEA, "quilt, duvet, throw, bedspread, towel", cat=D, mass=1.5,
-      material="wool", color="beige", flat=True, p={"roundness": 0.1}),
+      material="wool", color="beige", flat=True, folds=True, p={"roundness": 0.1}),
     k("globe", (0.3, 0.3, 0.42), "globe", MAKER, "world globe, terrestrial globe", cat=D, mass=1.5,
       material="plastic", color="blue"),
     k("teddy bear", (0.25, 0.2, 0.35), "teddy", MAKER, "teddy, stuffed animal, plush toy, soft toy, toy", cat=D,

@@ -40,6 +40,7 @@ class Kind:
     hangs: bool = False  # lamps, pictures: static when above something
     flat: bool = False  # carpets and rugs: lie flat, others stand on them
     rolls: bool = False  # round objects: rolling friction in physics
+    folds: bool = False  # textiles: folded to fit the top they lie on (a towel on a stool, layout/folding.py)
     density: float = 500.0  # kg/m³ of the solid material (the mesh volume times this is the mass)
     friction: float = 0.6
     material: str = "plastic"
