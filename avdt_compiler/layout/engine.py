@@ -21,6 +21,7 @@ from ..resolve.graph import SceneGraph
 from . import fallback
 from .arrange import arrange, ground_size
 from .capacity import grow_containers
+from .folding import fold_textiles
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
 from .geometry import GeomCache
@@ -236,6 +237,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             if it.instance.object_id == items[key].instance.object_id:
                 items[k] = Item(k, it.instance, model, geoms.get(model), it.edges)
 
+    fold_textiles(items, catalog, sink, rebuild)  # first: a folded towel takes less room in a basket
     grow_containers(items, catalog, sink, rebuild)
     return items
 
