@@ -1,11 +1,13 @@
-"""Stage layout: a container the text fills beyond its typical size grows to hold its contents.
+"""Stage layout: a container or a rug the text fills beyond its typical size grows to hold it all.
 
 "A box of toys … a teddy bear sits in the box" asks for a box that holds three toys and a bear;
 the catalog's typical cardboard box (0.4 × 0.3 m) does not, and the layout would have to put
 them beside it with "no free spot" warnings. A container whose size the text leaves open (no
 size word, no dimensions, no asset or explicit model) is therefore scaled up, uniformly and at
 most MAX_GROWTH times (when it needs MIN_GROWTH or more), until the floor area its contents need fits and its opening takes the
-widest of them; a warning says so. A size the user gave is never changed.
+widest of them; a warning says so. A size the user gave is never changed. A floor covering (a rug, a
+carpet: a flat kind with a surface) grows the same way for what stands `on` it ("two armchairs
+stand on the rug"), one layer deep, its whole footprint usable.
 """
 
 from __future__ import annotations
@@ -21,19 +23,22 @@ MAX_LAYERS = 3  # contents may pile up in a deep container (the layout stacks th
 
 
 def growth(container, contents) -> float:
-    """The uniform scale (≥ 1) at which `container` (an ObjectModel) holds `contents` (models)."""
+    """The uniform scale (≥ 1) at which `container` (an ObjectModel) holds `contents` (models);
+    a flat container (a rug) carries them side by side on its whole footprint."""
     w, d, h = container.dims
     if not contents or w <= 0 or d <= 0:
         return 1.0
-    depth = h * (1.0 - container.kind.inner_floor)
+    flat = container.kind.flat
+    floor, opening = (1.0, 1.0) if flat else (FLOOR, OPENING)
+    depth = 0.0 if flat else h * (1.0 - container.kind.inner_floor)
     resting = [_resting(model) for model in contents]
     area = sum(base for base, _, _ in resting)
     widest = max(narrow for _, _, narrow in resting)
     tallest = max(height for _, height, _ in resting)
     layers = max(1, min(MAX_LAYERS, int(depth // tallest))) if tallest > 0 else 1
     need = area / PACKING / layers
-    scale = math.sqrt(need / (FLOOR * w * d)) if need > FLOOR * w * d else 1.0
-    scale = max(scale, widest / (OPENING * min(w, d)))
+    scale = math.sqrt(need / (floor * w * d)) if need > floor * w * d else 1.0
+    scale = max(scale, widest / (opening * min(w, d)))
     return min(MAX_GROWTH, max(1.0, scale))
 
 
@@ -50,14 +55,16 @@ def grow_containers(items: dict, catalog, sink, rebuild) -> None:
     contents: dict[str, list] = {}
     for it in items.values():
         for e in it.edges:
-            if e.relation == "in" and e.supporters and e.supporters[0] in items:
+            host = items.get(e.supporters[0]) if e.supporters else None
+            if host is not None and e.relation == ("on" if _covering(host.model.kind) else "in"):
                 contents.setdefault(e.supporters[0], []).append(it.model)
     done: set[str] = set()
     for key, inside in contents.items():
         item = items[key]
         inst, model = item.instance, item.model
         a = inst.attributes
-        if inst.object_id in done or not model.kind.container or model.placeholder or model.how == "asset" \
+        if inst.object_id in done or not (model.kind.container or _covering(model.kind)) or model.placeholder \
+                or model.how == "asset" \
                 or a.size is not None or a.dimensions is not None or a.model is not None:
             continue
         # the fullest instance of the object decides (each instance of "2 boxes" gets its own contents)
@@ -70,6 +77,11 @@ def grow_containers(items: dict, catalog, sink, rebuild) -> None:
         rebuild(key, grown)
         sink.warning(f"'{inst.noun}' made {scale:.2f}× its typical size ({_size(model.dims)} → {_size(dims)}) "
                      f"to hold what the text puts in it", inst.source, code="container-grown")
+
+
+def _covering(kind) -> bool:
+    """A floor covering: flat, and things stand on it (a rug, a carpet, a mat; not a blanket)."""
+    return kind.flat and kind.surface
 
 
 def _per_instance(items: dict, object_id: str, contents: dict[str, list]) -> list[list]:
