@@ -29,6 +29,7 @@ from .link import Linker
 from .model import ModelMissing, load_pipeline, parse
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
+from .possessive import expand_possessive_sides
 from .facts import Fact
 from .posi import read_facts
 from .retag import repair_tags
@@ -52,6 +53,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     linker = Linker(state, sink)
     foreign, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
+        expand_possessive_sides(sentence.words)
         marks = mark_relations(sentence.words, matcher)
         if not looks_english(sentence.words):
             foreign += 1

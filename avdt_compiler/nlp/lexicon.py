@@ -94,6 +94,29 @@ def is_container(lemma: str) -> bool:
     return wordnet_container(lemma)
 
 
+def names_species(phrase: str) -> bool:
+    """A compound WordNet knows as a plant or an animal ("oak tree", "cherry tree", "silver birch")."""
+    from ..vocab.categories import readings
+    from ..vocab.morphy import wordnet_lemma
+
+    lemma = wordnet_lemma(phrase) if " " in phrase else None
+    main = readings(lemma)[0] if lemma is not None else []
+    return bool(main) and all(s.lexname in ("noun.plant", "noun.animal") for s in main)
+
+
+def holds_on_top(lemma: str) -> bool:
+    """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
+    armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it."""
+    from ..catalog import lookup
+    from ..catalog.index import spec
+
+    kind, how = lookup(lemma) if lemma else (None, "")
+    if kind is None or how not in ("exact", "synonym"):
+        return False
+    k = spec(kind).kind
+    return k.surface and not k.container
+
+
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────
 
 COLORS = frozenset("""

@@ -94,6 +94,8 @@ class Linker:
                    for np in r.supporters for o in self._supporter(np)]
         if r.name == HOLDING:  # "with", "has": in a container, on anything else
             targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on") for t in targets]
+        elif r.name == "in":  # "in the middle of the table", "a cat in the armchair": on its top
+            targets = [replace(t, name="on") if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
         return [t for t in targets if t.name in self.state.registry]
 
     def _supporter(self, np: NounPosi) -> list[Obj]:

@@ -188,7 +188,7 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
         prev = words[k - 1]
         joiner = prev.text == "-" and not prev.space_after
         if not (joiner or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))
-                or _names_a_kind(prev, words[k: head + 1])):
+                or _names_a_kind(prev, words[k: head + 1]) or _names_a_species(prev, words[k: head + 1])):
             break
         k -= 1
     while k < head and words[k].text == "-":
@@ -197,9 +197,18 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
-    if prev.pos not in ("ADJ", "VERB") or not prev.text.isalpha() or any(w.text == "-" for w in rest):
+    if prev.pos not in ("ADJ", "VERB") or not prev.text.isalpha() or any(w.text == "-" for w in rest) \
+            or _is_modifier_word(prev.lower):  # "wooden chair": a chair of wood, not a kind of its own
         return False
     return lx.names_kind(" ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()]))
+
+
+def _names_a_species(prev: Word, rest: list[Word]) -> bool:
+    """"an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
+    the species WordNet names with the compound, not what the thing is made of."""
+    if not prev.text.isalpha() or not lx.material_of(prev.lower) or any(w.text == "-" for w in rest):
+        return False
+    return lx.names_species(" ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()]))
 
 
 def _has_letters(w: Word) -> bool:
