@@ -61,7 +61,8 @@ class Discourse:
         self._supporters: dict[str, set[str]] = {}  # dependent id -> supporter ids (graph edges)
         self._supported: set[str] = set()  # ids that support something
         self.clock = 0
-        self.recent: list[tuple[list[Obj], list[Obj]]] = []  # (dependents, supporters) of the latest facts
+        # (dependents, supporters, the relations that placed them) of the latest facts
+        self.recent: list[tuple[list[Obj], list[Obj], frozenset[str]]] = []
         self.singled: dict[str, str] = {}  # noun -> id of the instance last picked by ordinal / "one"
 
     # ── objects ──────────────────────────────────────────────────────────────────────────────
@@ -188,10 +189,11 @@ class Discourse:
                 todo.extend(self._supporters.get(current, ()))
         return False
 
-    def remember(self, dependents: list[Obj], supporters: list[Obj]) -> None:
-        """The dependents and supporters of the fact just linked, for "it" and "they" later."""
+    def remember(self, dependents: list[Obj], supporters: list[Obj], relations: frozenset[str] = frozenset()) -> None:
+        """The dependents and supporters of the fact just linked, and its relation names, for
+        "it" and "they" later."""
         if dependents or supporters:
-            self.recent.append((dependents, supporters))
+            self.recent.append((dependents, supporters, relations))
             del self.recent[:-8]
 
 

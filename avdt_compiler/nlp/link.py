@@ -30,6 +30,10 @@ from .tokens import make_span
 _DEFINITE = ("def", "bare", "other", "one")
 
 
+# The other side of the same reference: "on the left side of the sofa … on its right side".
+OPPOSITE = {"left_of": "right_of", "right_of": "left_of", "in_front_of": "behind", "behind": "in_front_of"}
+
+
 @dataclass(frozen=True)
 class Target:
     """A relation with its supporter objects; `each` targets get one dependent apiece."""
@@ -52,6 +56,7 @@ class Linker:
         self.sink = sink
         self.comment = ""
         self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
+        self._relation = ""  # the relation whose supporters are being linked
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
@@ -77,7 +82,7 @@ class Linker:
         for np in fact.standalone:
             dependents.extend(self._link_dependent(np, []))
         supporters = list({o.id: o for t in targets for o in t.supporters}.values())
-        self.state.remember(dependents, supporters)
+        self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
 
     # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
     def _targets(self, r: RelationPosi) -> list[Target]:
@@ -90,6 +95,7 @@ class Linker:
                                   code="nlp-arity")
                 return []
             return [Target(r.name, tuple(pair), r.span)]
+        self._relation = r.name  # what a possessive pronoun among the supporters is read against
         targets = [Target(r.name, (o,), r.span, np.det == "each")
                    for np in r.supporters for o in self._supporter(np)]
         if r.name == HOLDING:  # "with", "has": in a container, on anything else
@@ -256,14 +262,18 @@ class Linker:
     def _antecedent(self, np: NounPosi) -> list[Obj]:
         """"it": the latest single dependent; "they": the latest group; "which": the noun before it.
         A fact whose dependents do not fit offers its supporters ("Two cats sleep on the sofa.
-        Next to it …" is next to the sofa) before older facts are searched."""
+        Next to it …" is next to the sofa) before older facts are searched. "its" in a side ("on
+        its right side") after a fact that placed something by the opposite side of its supporter
+        is that supporter: "a lamp on the left side of the sofa and a plant on its right side"."""
         if np.pronoun in lx.RELATIVE_PRONOUNS:
             before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
             found = [max(before, key=lambda po: po[0])[1]] if before else []
         else:
             found = []
-            for dependents, supporters in reversed(self.state.recent):
-                found = _fitting(dependents, np.pronoun) or _fitting(supporters, np.pronoun)
+            for dependents, supporters, relations in reversed(self.state.recent):
+                opposite = np.pronoun == "its" and OPPOSITE.get(self._relation, "") in relations
+                first, then = (supporters, dependents) if opposite else (dependents, supporters)
+                found = _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
                 if found:
                     break
         if not found:

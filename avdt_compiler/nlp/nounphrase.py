@@ -142,7 +142,9 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     """One noun POSI from the words of a noun phrase, or None when it has no noun."""
     if len(words) == 1 and _is_pronoun(words[0]):
         w = words[0]
-        pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else w.lower
+        # "its" where the possessive of a side was expanded ("to its left": the thing that has it)
+        pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else "its" if w.dep == "poss" and w.lower == "it" \
+            else w.lower
         return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun)
     poss = [k for k, w in enumerate(words) if w.tag == "POS"]
     body = words[poss[-1] + 1:] if poss else words  # "the cat's bed" is the bed

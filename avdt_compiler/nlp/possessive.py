@@ -40,7 +40,8 @@ def expand_possessive_sides(words: list[Word]) -> None:
         owner.text, owner.lemma, owner.pos, owner.tag, owner.lower = "the", "the", "DET", "DT", "the"
         last = words[end]
         glue = Word(-1, "of", "of", "ADP", "IN", "prep", last.i, last.end, last.end)
-        ref = Word(-2, pronoun, pronoun, "PRON", "PRP", "pobj", -1, owner.start, owner.end)
+        # dep "poss" tells the linker it was a possessive: the owner of the side ("its left")
+        ref = Word(-2, pronoun, pronoun, "PRON", "PRP", "poss", -1, owner.start, owner.end)
         out += [glue, ref]
         ref.head = len(out) - 2  # the added "of" (already a new index)
         k = end + 1
