@@ -104,6 +104,27 @@ def names_species(phrase: str) -> bool:
     return bool(main) and all(s.lexname in ("noun.plant", "noun.animal") for s in main)
 
 
+def is_being(lemma: str) -> bool:
+    """A person or an animal (the catalog's kind, else WordNet's main readings)."""
+    from ..catalog import lookup
+    from ..catalog.index import spec
+    from ..vocab.categories import readings
+
+    kind, _how = lookup(lemma) if lemma else (None, "")
+    if kind is not None:
+        return spec(kind).kind.category in ("person", "animal")
+    main = readings(lemma)[0] if lemma else []
+    return bool(main) and all(s.lexname in ("noun.person", "noun.animal") for s in main)
+
+
+def is_worn(lemma: str) -> bool:
+    """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
+    top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
+    from ..catalog import lookup
+
+    return bool(lemma) and lookup(lemma)[0] == "hat"
+
+
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
     armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it."""

@@ -43,6 +43,7 @@ class Target:
     span: Span
     each: bool = False
     ids: tuple[str, ...] = ()
+    held: bool = False  # from "with" / "has": the relation was chosen by the supporter's kind
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ids", tuple(o.id for o in self.supporters))
@@ -99,7 +100,8 @@ class Linker:
         targets = [Target(r.name, (o,), r.span, np.det == "each")
                    for np in r.supporters for o in self._supporter(np)]
         if r.name == HOLDING:  # "with", "has": in a container, on anything else
-            targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on") for t in targets]
+            targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on", held=True)
+                       for t in targets]
         elif r.name == "in":  # "in the middle of the table", "a cat in the armchair": on its top
             targets = [replace(t, name="on") if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
         return [t for t in targets if t.name in self.state.registry]
@@ -221,6 +223,9 @@ class Linker:
 
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         for t in targets:
+            if t.held and t.name == "on" and lx.is_being(t.supporters[0].noun) and not lx.is_worn(dep.noun):
+                # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
+                t = replace(t, name="beside")
             span = make_span(min(t.span.start, np.noun_span.start), max(t.span.end, np.noun_span.end))
             if self.state.would_cycle(dep, t.ids):
                 self.sink.warning(f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored",
