@@ -115,6 +115,12 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
+        person = _person_after(items, k)
+        if person is not None:  # "… under a tree with her dog beside her": beside the person she is
+            k += 2
+            if held.drop is None and not is_mass(held):
+                extra.append(_holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end)))
+            continue
         name, k = _held_relation(items, k)
         if held.drop is None and not is_mass(held):
             extra.append(_holding_fact(held, holder, name, make_span(holder.span.start, held.span.end)))
@@ -129,6 +135,14 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
         while tail and isinstance(tail[-1], Word) and (tail[-1].is_verbish or tail[-1].pos == "ADV"):
             tail.pop()  # "the glass is (completely) filled with"
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
+
+
+def _person_after(items: list[Item], k: int) -> NounPosi | None:
+    """The personal pronoun of "with a dog beside her" (a relation phrase, then he/she/him/her)."""
+    if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
+            and items[k + 1].pronoun in lx.PERSONAL_PRONOUNS:
+        return items[k + 1]
+    return None
 
 
 def _held_relation(items: list[Item], k: int) -> tuple[str, int]:

@@ -117,6 +117,18 @@ def is_being(lemma: str) -> bool:
     return bool(main) and all(s.lexname in ("noun.person", "noun.animal") for s in main)
 
 
+def is_person(lemma: str) -> bool:
+    from ..catalog import lookup
+    from ..catalog.index import spec
+    from ..vocab.categories import readings
+
+    kind, _how = lookup(lemma) if lemma else (None, "")
+    if kind is not None:
+        return spec(kind).kind.category == "person"
+    main = readings(lemma)[0] if lemma else []
+    return bool(main) and all(s.lexname == "noun.person" for s in main)
+
+
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
@@ -218,6 +230,7 @@ DISTRIBUTIVE_DETS = frozenset({"each", "every"})
 NEGATIVE_DETS = frozenset({"no", "neither"})
 NEGATIONS = frozenset({"not", "n't", "never", "nowhere", "nor"})
 PRONOUNS_SINGULAR = frozenset({"it"})
+PERSONAL_PRONOUNS = frozenset({"he", "she", "him", "her"})
 PRONOUNS_PLURAL = frozenset({"they", "them"})
 RELATIVE_PRONOUNS = frozenset({"which", "who", "that"})
 

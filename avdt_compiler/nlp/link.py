@@ -273,6 +273,13 @@ class Linker:
         if np.pronoun in lx.RELATIVE_PRONOUNS:
             before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
             found = [max(before, key=lambda po: po[0])[1]] if before else []
+        elif np.pronoun in lx.PERSONAL_PRONOUNS:  # "her", "him": the latest person, this sentence first
+            def people(objs):
+                return [o for o in objs if o.count == 1 and lx.is_person(o.noun)]
+
+            found = people([o for pos, o in sorted(self._sentence_objs, key=lambda po: po[0]) if pos < np.first])[-1:]
+            for dependents, supporters, _ in reversed(self.state.recent):
+                found = found or people(dependents + supporters)[:1]
         else:
             found = []
             for dependents, supporters, relations in reversed(self.state.recent):

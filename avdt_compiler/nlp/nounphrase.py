@@ -84,7 +84,7 @@ def _starts_phrase(w: Word) -> bool:
 
 def _is_pronoun(w: Word) -> bool:
     """"it", "them", "she"; "which"/"that"/"who" opening a relative clause."""
-    if w.pos != "PRON":
+    if w.pos != "PRON" or w.tag == "PRP$":  # "her dog": a possessive determines a noun phrase
         return False
     return w.lower in _PRONOUNS or (w.tag in ("WDT", "WP") and w.lower in lx.RELATIVE_PRONOUNS)
 
