@@ -73,8 +73,15 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
             warned.add(id(np))
             template = _DROP_MESSAGES[np.drop]
             sink.warning(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
+    had_dependents = bool(fact.dependents)
     fact.dependents = [np for np in fact.dependents if np.drop is None]
     fact.standalone = [np for np in fact.standalone if np.drop is None]
+    if had_dependents and not fact.dependents and fact.standalone and fact.relations:
+        # "A lamp hangs from the ceiling above the table": with the place gone, the relation is
+        # the lamp's (the thing the clause is about), not lost with the place
+        np = fact.standalone.pop()
+        np.role = "dependent"
+        fact.dependents = [np]
     kept = []
     for r in fact.relations:
         lost = any(s.drop is not None for s in r.supporters)

@@ -286,6 +286,8 @@ class Linker:
                 opposite = np.pronoun == "its" and OPPOSITE.get(self._relation, "") in relations
                 first, then = (supporters, dependents) if opposite else (dependents, supporters)
                 found = _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
+                if not found and np.pronoun in lx.PRONOUNS_PLURAL:  # "a car next to a truck … behind them"
+                    found = _fitting(dependents + [o for o in supporters if o not in dependents], np.pronoun)
                 if found:
                     break
         if not found:

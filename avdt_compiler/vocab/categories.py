@@ -60,6 +60,7 @@ PLACE_ROOTS = (
     ("room", "noun.artifact", 1),  # kitchen, bedroom, living room
     ("apartment", "noun.artifact", 1),  # a suite of rooms: an interior like a room
     ("floor", "noun.artifact", 1),  # the floor a room's things stand on
+    ("ceiling", "noun.artifact", 1),  # what a lamp hangs from: the room's top, not an object
     ("floor", "noun.artifact", 2),  # the storeys: attic, basement, ground floor
     ("courtyard", "noun.artifact", 1),
     ("corridor", "noun.artifact", 1),  # hallway, hall
