@@ -6,6 +6,7 @@ fraction of the height); plates and trays hold things at their inner floor (surf
 
 from __future__ import annotations
 
+from .kinds_textiles import SPECS as TEXTILES
 from .spec import IKEA, MAKER, PRODUCE, k
 
 C, K, FD, O, E, D, W = "container", "kitchen", "food", "office", "electronics", "decor", "clothing"
@@ -197,7 +198,7 @@ SPECS = [
       mass=5, material="marble"),
     k("cushion", (0.45, 0.45, 0.15), "cushion", IKEA, "pillow, throw pillow, scatter cushion, bolster", cat=D,
       mass=0.5, material="fabric", color="red"),
-    k("blanket", (1.5, 2.0, 0.02), "cushion", IKEA, "quilt, duvet, throw, bedspread, towel", cat=D, mass=1.5,
+    k("blanket", (1.5, 2.0, 0.02), "cushion", IKEA, "quilt, duvet, throw, bedspread", cat=D, mass=1.5,
       material="wool", color="beige", flat=True, folds=True, p={"roundness": 0.1}),
     k("globe", (0.3, 0.3, 0.42), "globe", MAKER, "world globe, terrestrial globe", cat=D, mass=1.5,
       material="plastic", color="blue"),
@@ -235,3 +236,6 @@ SPECS = [
     k("chest", (0.9, 0.5, 0.55), "chest", MAKER, "trunk, treasure chest, toy chest, hope chest, coffer", cat=D,
       mass=25, material="wood", surface=True),
 ]
+
+# Towels, table and bed linen, curtains and clothes have their own table; the index reads them from here.
+SPECS += TEXTILES
