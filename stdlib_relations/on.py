@@ -14,9 +14,10 @@ def place(ctx, item, edge, rng):
 
     key = edge.supporters[0]
     yaw = ctx.yaw(key)
+    # stack: a vase stands on the tablecloth or the napkin that already lies on the table top
     return resting(ctx, item, ctx.surface(key), rng,
                    lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)), crowd=len(ctx.group(edge)),
-                   cursor="on")
+                   cursor="on", stack=True)
 
 
 def holds(d, sups, group=None, tol=0.02):
