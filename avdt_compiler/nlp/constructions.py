@@ -64,6 +64,8 @@ def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
 def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
     if outer.lemma in lx.QUANTITY_NOUNS:
         per = lx.QUANTITY_NOUNS[outer.lemma]
+        if outer.lemma == "pair" and lx.plural_only(inner.lemma):
+            per = 1  # "a pair of jeans" is one pair of jeans; "a pair of shoes" two shoes
         if per is not None:
             inner.count = per * (outer.count or 1)
         elif inner.count is None:

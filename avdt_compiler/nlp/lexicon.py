@@ -44,6 +44,14 @@ def _modelled(lemma: str) -> bool:
     return lookup(lemma)[1] in ("exact", "synonym")
 
 
+def plural_only(noun: str) -> bool:
+    """A catalog name written in the plural whose singular names nothing ("trousers", "jeans",
+    "pants"): one garment, not several."""
+    from ..catalog.index import BUILTIN
+
+    return noun.endswith("s") and noun in BUILTIN.entries and singular(noun) not in BUILTIN.entries
+
+
 def names_kind(phrase: str) -> bool:
     """A multi-word name of a catalog kind or synonym, as written ("pendant lamp", "rocking chair")."""
     from ..catalog.index import BUILTIN

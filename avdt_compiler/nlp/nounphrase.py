@@ -156,6 +156,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
                   first=words[0].i, last=words[-1].i, plural=body[head].tag in ("NNS", "NNPS"))
     _read_determiner(np, words, bool(poss))
     _read_modifiers(np, body[: len(body) - len(nouns)])
+    if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
+        np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
     looks_plural = np.plural or ((np.count or 1) > 1 and body[head].lower.endswith("s"))
     np.lemma = _lemma(nouns, body[head], looks_plural)
@@ -227,6 +229,9 @@ def _is_compound_part(w: Word) -> bool:
 
 def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:
     parts, glue = [], False
+    whole = " ".join(w.lower for w in nouns)
+    if not plural and lx.plural_only(whole):
+        return whole  # "trousers", not "trouser"
     for w in nouns:
         text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
         if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS):
