@@ -30,6 +30,7 @@ class Obj:
     last_seen: int = 0
     dependent_of: set[tuple[str, tuple[str, ...]]] = field(default_factory=set)  # its relation keys
     was_dependent: bool = False
+    worn_by: str | None = None  # clothing a person wears ("a man in a red dress"): not an object
 
 
 @dataclass

@@ -137,6 +137,14 @@ def is_person(lemma: str) -> bool:
     return bool(main) and all(s.lexname == "noun.person" for s in main)
 
 
+def is_clothing(lemma: str) -> bool:
+    from ..catalog import lookup
+    from ..catalog.index import spec
+
+    kind, _how = lookup(lemma) if lemma else (None, "")
+    return kind is not None and spec(kind).kind.category == "clothing"
+
+
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""

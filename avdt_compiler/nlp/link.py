@@ -226,6 +226,10 @@ class Linker:
             if t.held and t.name == "on" and lx.is_being(t.supporters[0].noun) and not lx.is_worn(dep.noun):
                 # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
                 t = replace(t, name="beside")
+            if t.name == "in" and len(t.supporters) == 1 and lx.is_person(dep.noun) \
+                    and lx.is_clothing(t.supporters[0].noun) and not t.supporters[0].was_dependent:
+                self._wear(dep, t.supporters[0], np)
+                continue
             span = make_span(min(t.span.start, np.noun_span.start), max(t.span.end, np.noun_span.end))
             if self.state.would_cycle(dep, t.ids):
                 self.sink.warning(f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored",
@@ -238,6 +242,16 @@ class Linker:
                                   f"'{t.name}' is ignored", span, code="nlp-second-support")
                 continue
             self.state.add_relation(dep, t.name, t.ids, span)
+
+    def _wear(self, person: Obj, clothes: Obj, np: NounPosi) -> None:
+        """"a man in a red dress": he wears it; a person's colour is their clothes' (the catalog's
+        people are one figure), and the dress is no object of its own."""
+        clothes.worn_by = person.id
+        if "color" in clothes.attrs:
+            person.attrs.setdefault("color", clothes.attrs["color"])
+        self.sink.warning(f"'{clothes.noun}' is worn by '{person.id}': clothes people wear are not modelled"
+                          + (f"; '{person.id}' takes its colour" if "color" in clothes.attrs else ""),
+                          clothes.span, code="nlp-worn")
 
     # ── picking instances, pronouns, new objects ─────────────────────────────────────────────
     def _pick(self, np: NounPosi) -> Obj | None:
