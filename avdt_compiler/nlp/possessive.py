@@ -22,6 +22,8 @@ SIDE_TAIL = ("hand", "side")  # "to its left-hand side", "on its right side"
 
 def expand_possessive_sides(words: list[Word]) -> None:
     """Rewrite every "P its SIDE [side]" run in place (words are re-indexed, heads kept)."""
+    if not any(w.lower in POSSESSIVES for w in words):
+        return  # most sentences: nothing to rebuild
     out: list[Word] = []
     remap: dict[int, int] = {}
     k = 0
