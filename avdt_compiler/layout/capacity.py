@@ -44,7 +44,11 @@ def growth(container, contents) -> float:
 
 def _resting(model) -> tuple[float, float, float]:
     """(floor area, height, narrower floor side) of a model as it lies in a container: upright
-    kinds on their base, loose things on their largest face."""
+    kinds on their base, loose things on their largest face; a slender plant stands on its stem
+    (flowers in a vase: the blooms spread above the rim), so it needs no floor."""
+    w0, d0, h0 = model.dims
+    if model.kind.category == "plant" and h0 > 2 * max(w0, d0):
+        return 0.0, float(h0), 0.0
     w, d, h = model.dims if model.kind.keeps_upright else sorted(model.dims, reverse=True)
     return w * d, h, min(w, d)
 

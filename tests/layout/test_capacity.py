@@ -14,7 +14,7 @@ from test_compile_scenes import compile_case  # noqa: E402
 
 
 def model(dims, category="toy", inner_floor=0.05, flat=False):
-    return SimpleNamespace(dims=dims, kind=SimpleNamespace(inner_floor=inner_floor, flat=flat, surface=flat,
+    return SimpleNamespace(dims=dims, kind=SimpleNamespace(inner_floor=inner_floor, flat=flat, surface=flat, category=category,
                                                            keeps_upright=category in ("animal", "furniture")))
 
 
@@ -59,3 +59,9 @@ def test_a_rug_grows_for_the_furniture_that_stands_on_it():
     _, _, layout, _, sink = compile_case("A rug lies in front of the fireplace. Two armchairs stand on the rug.",
                                          physics=False)
     assert layout.by_key()["rug#1"].model.dims[0] > 1.6 and not [d for d in sink.warnings if "free spot" in d.message]
+
+
+def test_flowers_stand_on_their_stems_and_do_not_grow_the_vase():
+    _, _, layout, _, sink = compile_case("A vase with 7 flowers stands on the table.", physics=False)
+    assert layout.by_key()["vase#1"].model.dims == (0.16, 0.16, 0.3)
+    assert not any(d.code == "container-grown" for d in sink.warnings)
