@@ -22,6 +22,7 @@ from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
 from ..relations import Registry
 from .blocks import cut_blocks
+from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
 from .emit import header_line, to_ir
@@ -81,7 +82,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    return join_sentence(mains, extras, sink)
+    return split_both_sides(join_sentence(mains, extras, sink), both_sides_starts(sentence.words, marks))
 
 
 def looks_english(words: list[Word]) -> bool:

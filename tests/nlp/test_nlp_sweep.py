@@ -69,10 +69,21 @@ _VERB_PHRASES = ("surround", "surrounded", "encircle", "encircled", "surrounding
 
 
 def _one_place_phrases():
+    """Every one-place phrase but the verbs and "on either side of" (one thing on each side,
+    tested below)."""
     from nlp_helpers import registry
 
+    from avdt_compiler.nlp.both_sides import BOTH
+
     return [(spec.name, phrase) for spec in registry() if spec.arity == 1 for phrase in spec.phrases
-            if phrase.split()[0] not in _VERB_PHRASES]
+            if phrase.split()[0] not in _VERB_PHRASES and phrase not in BOTH]
+
+
+@pytest.mark.parametrize("phrase", ["on either side of", "on each side of", "on both sides of"])
+def test_both_sides_put_one_thing_on_each_side(phrase):
+    ir, _ = compile_text(f"A vase stands {phrase} the box.")
+    assert triples(ir) == {("vase", "left_of", ("box",)), ("vase", "right_of", ("box",))}
+    assert counts(ir) == {"vase": 2, "box": 1} and len(ir.objects) == 3  # two vases, one per side
 
 
 @pytest.mark.parametrize("form", ["A vase {v} {r} the box.", "{R} the box {v} a vase.", "The vase {v} {r} the box."])

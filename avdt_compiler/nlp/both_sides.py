@@ -1,0 +1,54 @@
+"""English front end: "on either side of the bed stands a nightstand" — one on each side.
+
+The registry reads "on either side of" and "on both sides of" as `beside`, which would put one
+nightstand (or two, on the same side) next to the bed. A fact whose only relation is such a phrase
+and whose one dependent names one or two things becomes two facts: one thing left of the
+supporters, another (a new object) right of them. Anything else keeps `beside`.
+"""
+
+from __future__ import annotations
+
+import copy
+
+from .facts import Fact, RelationPosi
+from .tokens import Word
+
+BOTH = ("on either side of", "on both sides of", "on each side of", "at either side of", "at both sides of",
+        "at each side of", "on either side", "on both sides")
+
+
+def both_sides_starts(words: list[Word], marks) -> set[int]:
+    """Start offsets of the relation phrases that mean both sides."""
+    return {m.span.start for m in marks
+            if " ".join(w.lower for w in words[m.first: m.last + 1]) in BOTH}
+
+
+def split_both_sides(facts: list[Fact], starts: set[int]) -> list[Fact]:
+    if not starts:
+        return facts
+    out: list[Fact] = []
+    for fact in facts:
+        pair = _pair(fact, starts)
+        out.extend(pair if pair is not None else [fact])
+    return out
+
+
+def _pair(fact: Fact, starts: set[int]) -> list[Fact] | None:
+    if len(fact.relations) != 1 or len(fact.dependents) != 1 or fact.relations[0].span.start not in starts:
+        return None
+    r, np = fact.relations[0], fact.dependents[0]
+    if np.pronoun or np.quantity not in (1, 2):
+        return None
+    left, right = copy.copy(np), copy.copy(np)
+    left.count = right.count = 1
+    left.plural = right.plural = False
+    right.det = "another"  # a second object, not a re-mention of the first
+    right.attrs = dict(np.attrs)
+    return [replace_fact(fact, [left], RelationPosi("left_of", r.supporters, r.span, r.negated)),
+            replace_fact(fact, [right], RelationPosi("right_of", r.supporters, r.span, r.negated))]
+
+
+def replace_fact(fact: Fact, dependents, relation: RelationPosi) -> Fact:
+    new = copy.copy(fact)
+    new.dependents, new.relations, new.standalone = dependents, [relation], []
+    return new
