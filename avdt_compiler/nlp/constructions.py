@@ -124,6 +124,8 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
                 extra.append(_holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end)))
             continue
         name, k = _held_relation(items, k)
+        if name != HOLDING:
+            holder = _subject_for_it(out, holder)
         if held.drop is None and not is_mass(held):
             extra.append(_holding_fact(held, holder, name, make_span(holder.span.start, held.span.end)))
     return out
@@ -139,6 +141,20 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
 
 
+def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
+    """"A coat rack stands by the door with two jackets hanging on it": where the noun before
+    "with" is the object of a relation phrase, "it" is the clause's subject (the coat rack), not
+    that object; "a vase with flowers in it" keeps the vase."""
+    at = next((n for n, x in enumerate(out) if x is holder), None)
+    if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
+        return holder
+    for n, x in enumerate(out[:at]):
+        if isinstance(x, NounPosi) and not x.pronoun and x.drop is None \
+                and not (n > 0 and isinstance(out[n - 1], RelationMark)):
+            return x
+    return holder
+
+
 def _person_after(items: list[Item], k: int) -> NounPosi | None:
     """The personal pronoun of "with a dog beside her" (a relation phrase, then he/she/him/her)."""
     if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
@@ -148,10 +164,14 @@ def _person_after(items: list[Item], k: int) -> NounPosi | None:
 
 
 def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
-    """"with a vase on it": the relation phrase before the pronoun; else the default holding."""
-    if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
-            and items[k + 1].pronoun in _IT:
-        return items[k].name, k + 2
+    """"with a vase on it", "with jackets hanging on it": the relation phrase before the pronoun
+    (a participle may come between); else the default holding."""
+    j = k
+    while j < len(items) and isinstance(items[j], Word) and items[j].tag in ("VBG", "VBN"):
+        j += 1
+    if j + 1 < len(items) and isinstance(items[j], RelationMark) and isinstance(items[j + 1], NounPosi) \
+            and items[j + 1].pronoun in _IT:
+        return items[j].name, j + 2
     return HOLDING, k
 
 

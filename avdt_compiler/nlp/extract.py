@@ -82,7 +82,13 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    return split_both_sides(join_sentence(mains, extras, sink), both_sides_starts(sentence.words, marks))
+    facts = split_both_sides(join_sentence(mains, extras, sink), both_sides_starts(sentence.words, marks))
+    lowers = {w.lower for w in sentence.words}
+    if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."
+        for fact in facts:
+            for r in fact.relations:
+                r.negated = True
+    return facts
 
 
 def looks_english(words: list[Word]) -> bool:
