@@ -39,9 +39,7 @@ QUANTITY_NOUNS = {
 
 def _modelled(lemma: str) -> bool:
     """The catalog has a model of this very noun (not one found through a hypernym)."""
-    from ..catalog import lookup
-
-    return lookup(lemma)[1] in ("exact", "synonym")
+    return _kind(lemma, modelled=True) is not None
 
 
 def plural_only(noun: str) -> bool:
@@ -86,84 +84,75 @@ def is_part(lemma: str) -> bool:
 SHALLOW = 0.04  # metres of wall: a tray's rim holds things *on* it, a bowl's wall *in* it
 
 
+def _kind(lemma: str, modelled: bool = False):
+    """The catalog Kind a noun becomes (None for a placeholder or an abstract noun); `modelled`:
+    only a kind the catalog has of this very noun (exact or synonym, not through a hypernym)."""
+    from ..catalog import lookup
+    from ..catalog.index import spec
+
+    kind, how = lookup(lemma) if lemma else (None, "")
+    if kind is None or (modelled and how not in ("exact", "synonym")):
+        return None
+    return spec(kind).kind
+
+
+def _wordnet_is(lemma: str, lexnames: tuple[str, ...]) -> bool:
+    """Whether every main WordNet reading of a noun is filed under one of `lexnames`."""
+    from ..vocab.categories import readings
+
+    main = readings(lemma)[0] if lemma else []
+    return bool(main) and all(s.lexname in lexnames for s in main)
+
+
 def is_container(lemma: str) -> bool:
     """"with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
     and deeper than a tray's rim); any other noun is WordNet's call (containers, storage)."""
-    from ..catalog import lookup
-    from ..catalog.index import spec
     from ..vocab import is_container as wordnet_container
 
     if not lemma:
         return False
-    kind, how = lookup(lemma)
-    if kind is not None and how in ("exact", "synonym"):
-        k = spec(kind).kind
+    k = _kind(lemma, modelled=True)
+    if k is not None:
         return k.container and k.dims[2] * (1.0 - k.inner_floor) >= SHALLOW
     return wordnet_container(lemma)
 
 
 def names_species(phrase: str) -> bool:
     """A compound WordNet knows as a plant or an animal ("oak tree", "cherry tree", "silver birch")."""
-    from ..vocab.categories import readings
     from ..vocab.morphy import wordnet_lemma
 
     lemma = wordnet_lemma(phrase) if " " in phrase else None
-    main = readings(lemma)[0] if lemma is not None else []
-    return bool(main) and all(s.lexname in ("noun.plant", "noun.animal") for s in main)
+    return lemma is not None and _wordnet_is(lemma, ("noun.plant", "noun.animal"))
 
 
 def is_being(lemma: str) -> bool:
     """A person or an animal (the catalog's kind, else WordNet's main readings)."""
-    from ..catalog import lookup
-    from ..catalog.index import spec
-    from ..vocab.categories import readings
-
-    kind, _how = lookup(lemma) if lemma else (None, "")
-    if kind is not None:
-        return spec(kind).kind.category in ("person", "animal")
-    main = readings(lemma)[0] if lemma else []
-    return bool(main) and all(s.lexname in ("noun.person", "noun.animal") for s in main)
+    k = _kind(lemma)
+    return k.category in ("person", "animal") if k is not None else _wordnet_is(lemma, ("noun.person", "noun.animal"))
 
 
 def is_person(lemma: str) -> bool:
-    from ..catalog import lookup
-    from ..catalog.index import spec
-    from ..vocab.categories import readings
-
-    kind, _how = lookup(lemma) if lemma else (None, "")
-    if kind is not None:
-        return spec(kind).kind.category == "person"
-    main = readings(lemma)[0] if lemma else []
-    return bool(main) and all(s.lexname == "noun.person" for s in main)
+    k = _kind(lemma)
+    return k.category == "person" if k is not None else _wordnet_is(lemma, ("noun.person",))
 
 
 def is_clothing(lemma: str) -> bool:
-    from ..catalog import lookup
-    from ..catalog.index import spec
-
-    kind, _how = lookup(lemma) if lemma else (None, "")
-    return kind is not None and spec(kind).kind.category == "clothing"
+    k = _kind(lemma)
+    return k is not None and k.category == "clothing"
 
 
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
-    from ..catalog import lookup
-
-    return bool(lemma) and lookup(lemma)[0] == "hat"
+    k = _kind(lemma)
+    return k is not None and k.name == "hat"
 
 
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
     armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it."""
-    from ..catalog import lookup
-    from ..catalog.index import spec
-
-    kind, how = lookup(lemma) if lemma else (None, "")
-    if kind is None or how not in ("exact", "synonym"):
-        return False
-    k = spec(kind).kind
-    return k.surface and not k.container
+    k = _kind(lemma, modelled=True)
+    return k is not None and k.surface and not k.container
 
 
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────

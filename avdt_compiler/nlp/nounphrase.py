@@ -201,18 +201,27 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
-    if prev.pos not in ("ADJ", "VERB") or not prev.text.isalpha() or any(w.text == "-" for w in rest) \
-            or _is_modifier_word(prev.lower):  # "wooden chair": a chair of wood, not a kind of its own
+    if prev.pos not in ("ADJ", "VERB") or _is_modifier_word(prev.lower):  # "wooden chair": wood, no kind
         return False
-    return lx.names_kind(" ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()]))
+    compound = _compound_with(prev, rest)
+    return compound is not None and lx.names_kind(compound)
 
 
 def _names_a_species(prev: Word, rest: list[Word]) -> bool:
     """"an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
     the species WordNet names with the compound, not what the thing is made of."""
-    if not prev.text.isalpha() or not lx.material_of(prev.lower) or any(w.text == "-" for w in rest):
+    if not lx.material_of(prev.lower):
         return False
-    return lx.names_species(" ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()]))
+    compound = _compound_with(prev, rest)
+    return compound is not None and lx.names_species(compound)
+
+
+def _compound_with(prev: Word, rest: list[Word]) -> str | None:
+    """`prev` and the noun words after it as one lemma ("pendant lamps" → "pendant lamp"); None
+    for a word with other characters or a hyphenated noun."""
+    if not prev.text.isalpha() or any(w.text == "-" for w in rest):
+        return None
+    return " ".join([prev.lower, *(w.lower for w in rest[:-1]), rest[-1].lemma.lower()])
 
 
 def _has_letters(w: Word) -> bool:

@@ -50,9 +50,7 @@ def expand_possessive_sides(words: list[Word]) -> None:
     if len(out) == len(words):
         return
     for n, w in enumerate(out):
-        if w.i >= 0:
-            w.head = remap.get(w.head, w.head)
-        elif w.i == -1:
+        if w.i != -2:  # the added pronoun's head is already its new index
             w.head = remap.get(w.head, w.head)
         w.i = n
     words[:] = out
