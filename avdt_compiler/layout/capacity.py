@@ -53,9 +53,9 @@ def _resting(model) -> tuple[float, float, float]:
     return w * d, h, min(w, d)
 
 
-def grow_containers(items: dict, catalog, sink, rebuild) -> None:
-    """Scale every container whose contents need more room (see the module docstring);
-    `rebuild(key, model)` swaps the model of the instance `key` and its object's other instances."""
+def grow_containers(resizer) -> None:
+    """Scale every container whose contents need more room (see the module docstring)."""
+    items = resizer.items
     contents: dict[str, list] = {}
     for it in items.values():
         for e in it.edges:
@@ -63,34 +63,19 @@ def grow_containers(items: dict, catalog, sink, rebuild) -> None:
             if host is not None and e.relation == ("on" if _covering(host.model.kind) else "in"):
                 contents.setdefault(e.supporters[0], []).append(it.model)
     done: set[str] = set()
-    for key, inside in contents.items():
+    for key in contents:
         item = items[key]
-        inst, model = item.instance, item.model
-        a = inst.attributes
-        if inst.object_id in done or not (model.kind.container or _covering(model.kind)) or model.placeholder \
-                or model.how == "asset" \
-                or a.size is not None or a.dimensions is not None or a.model is not None:
+        oid, model = item.instance.object_id, item.model
+        if oid in done or not (model.kind.container or _covering(model.kind)) or resizer.fixed(item, True):
             continue
+        done.add(oid)
         # the fullest instance of the object decides (each instance of "2 boxes" gets its own contents)
-        scale = max(growth(model, group) for group in _per_instance(items, inst.object_id, contents))
-        if scale < MIN_GROWTH:
-            continue
-        done.add(inst.object_id)
-        dims = tuple(round(v * scale, 4) for v in model.dims)
-        grown = catalog.model_for(inst.noun, a.model_copy(update={"dimensions": dims}), sink, inst.source)
-        rebuild(key, grown)
-        sink.warning(f"'{inst.noun}' made {scale:.2f}× its typical size ({_size(model.dims)} → {_size(dims)}) "
-                     f"to hold what the text puts in it", inst.source, code="container-grown")
+        scale = max(growth(model, contents.get(k, [])) for k in resizer.by_object[oid])
+        if scale >= MIN_GROWTH:
+            resizer.resize(key, tuple(round(v * scale, 4) for v in model.dims),
+                           f"made {scale:.2f}× its typical size to hold what the text puts in it", "container-grown")
 
 
 def _covering(kind) -> bool:
     """A floor covering: flat, and things stand on it (a rug, a carpet, a mat; not a blanket)."""
     return kind.flat and kind.surface
-
-
-def _per_instance(items: dict, object_id: str, contents: dict[str, list]) -> list[list]:
-    return [contents.get(k, []) for k, it in items.items() if it.instance.object_id == object_id]
-
-
-def _size(dims) -> str:
-    return " × ".join(f"{v:.2f}" for v in dims) + " m"

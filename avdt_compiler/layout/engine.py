@@ -22,6 +22,7 @@ from . import fallback
 from .arrange import arrange, ground_size
 from .capacity import grow_containers
 from .folding import fold_textiles
+from .resize import Resizer
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
 from .geometry import GeomCache
@@ -232,13 +233,9 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
 
-    def rebuild(key: str, model) -> None:
-        for k, it in items.items():
-            if it.instance.object_id == items[key].instance.object_id:
-                items[k] = Item(k, it.instance, model, geoms.get(model), it.edges)
-
-    fold_textiles(items, catalog, sink, rebuild)  # first: a folded towel takes less room in a basket
-    grow_containers(items, catalog, sink, rebuild)
+    resizer = Resizer(items, catalog, sink, geoms)
+    fold_textiles(resizer)  # first: a folded towel takes less room in a basket
+    grow_containers(resizer)
     return items
 
 

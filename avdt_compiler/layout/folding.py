@@ -9,6 +9,8 @@ MAX_FOLDS times); a warning says so. A size the user gave as dimensions is never
 
 from __future__ import annotations
 
+from .resize import size_text
+
 MAX_FOLDS = 4  # a bath towel folded four times is a 18 × 35 cm stack: any stool takes that
 MARGIN = 1.0  # of the top's width and depth the cloth may take (a blanket may cover the whole bed)
 
@@ -33,14 +35,12 @@ def _fits(w: float, d: float, top: tuple[float, float]) -> bool:
     return (w <= tw and d <= td) or (w <= td and d <= tw)
 
 
-def fold_textiles(items: dict, catalog, sink, rebuild) -> None:
-    """Fold every foldable object to the smallest top one of its instances lies on; `rebuild(key,
-    model)` swaps the model of the instance `key` and its object's other instances."""
+def fold_textiles(resizer) -> None:
+    """Fold every foldable object to the smallest top one of its instances lies on."""
+    items = resizer.items
     smallest: dict[str, tuple[str, tuple[float, float]]] = {}  # object id → (an instance key, top)
     for key, it in items.items():
-        a = it.instance.attributes
-        if not it.model.kind.folds or it.model.placeholder or it.model.how == "asset" \
-                or a.dimensions is not None or a.model is not None:
+        if not it.model.kind.folds or resizer.fixed(it):
             continue
         for e in it.edges:
             if e.relation == "on" and e.supporters and e.supporters[0] in items:
@@ -49,17 +49,7 @@ def fold_textiles(items: dict, catalog, sink, rebuild) -> None:
                 if best is None or top[0] * top[1] < best[1][0] * best[1][1]:
                     smallest[it.instance.object_id] = (key, top)
     for key, top in smallest.values():
-        inst, model = items[key].instance, items[key].model
-        dims, folds = folded(model.dims, top)
-        if not folds:
-            continue
-        grown = catalog.model_for(inst.noun, inst.attributes.model_copy(update={"dimensions": dims}), sink,
-                                  inst.source)
-        rebuild(key, grown)
-        sink.warning(f"'{inst.noun}' folded {folds} {'time' if folds == 1 else 'times'} "
-                     f"({_size(model.dims)} → {_size(dims)}) to lie on a {_size(top)} top",
-                     inst.source, code="folded")
-
-
-def _size(dims) -> str:
-    return " × ".join(f"{v:.2f}" for v in dims) + " m"
+        dims, folds = folded(items[key].model.dims, top)
+        if folds:
+            resizer.resize(key, dims, f"folded {folds} {'time' if folds == 1 else 'times'} to lie on a "
+                           f"{size_text(top)} top", "folded")
