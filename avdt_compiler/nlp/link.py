@@ -57,7 +57,6 @@ class Linker:
         self.sink = sink
         self.comment = ""
         self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
-        self._relation = ""  # the relation whose supporters are being linked
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
@@ -96,9 +95,8 @@ class Linker:
                                   code="nlp-arity")
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        self._relation = r.name  # what a possessive pronoun among the supporters is read against
         targets = [Target(r.name, (o,), r.span, np.det == "each")
-                   for np in r.supporters for o in self._supporter(np)]
+                   for np in r.supporters for o in self._supporter(np, r.name)]
         if r.name == HOLDING:  # "with", "has": in a container, on anything else
             targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on", held=True)
                        for t in targets]
@@ -106,9 +104,9 @@ class Linker:
             targets = [replace(t, name="on") if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
         return [t for t in targets if t.name in self.state.registry]
 
-    def _supporter(self, np: NounPosi) -> list[Obj]:
+    def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
         if np.pronoun:
-            return self._antecedent(np)
+            return self._antecedent(np, relation)
         state = self.state
         if np.det == "each":
             found = state.of_noun(np.lemma, np.attrs)
@@ -278,12 +276,13 @@ class Linker:
             return self.state.instance(np.lemma, np.attrs, -1)
         return self.state.split(rest[0])
 
-    def _antecedent(self, np: NounPosi) -> list[Obj]:
+    def _antecedent(self, np: NounPosi, relation: str = "") -> list[Obj]:
         """"it": the latest single dependent; "they": the latest group; "which": the noun before it.
         A fact whose dependents do not fit offers its supporters ("Two cats sleep on the sofa.
         Next to it …" is next to the sofa) before older facts are searched. "its" in a side ("on
         its right side") after a fact that placed something by the opposite side of its supporter
-        is that supporter: "a lamp on the left side of the sofa and a plant on its right side"."""
+        is that supporter: "a lamp on the left side of the sofa and a plant on its right side"
+        (`relation` is the one the pronoun is a supporter of)."""
         if np.pronoun in lx.RELATIVE_PRONOUNS:
             before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
             found = [max(before, key=lambda po: po[0])[1]] if before else []
@@ -297,7 +296,7 @@ class Linker:
         else:
             found = []
             for dependents, supporters, relations in reversed(self.state.recent):
-                opposite = np.pronoun == "its" and OPPOSITE.get(self._relation, "") in relations
+                opposite = np.pronoun == "its" and OPPOSITE.get(relation, "") in relations
                 first, then = (supporters, dependents) if opposite else (dependents, supporters)
                 found = _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
                 if not found and np.pronoun in lx.PRONOUNS_PLURAL:  # "a car next to a truck … behind them"
