@@ -118,11 +118,29 @@ class Settings(Node):
         return DEFAULT_JITTER_DEG if self.jitter is None else self.jitter
 
 
+# The room's reserved part ids (a room's walls, corners, floor and ceiling, in the viewer frame):
+# they may be named as supporters without a declaration, and naming one gives the scene a room.
+# `wall` and `corner` are unspecific: the layout picks one, the same for relations naming it together.
+WALLS = ("wall_back", "wall_left", "wall_right", "wall_front")
+CORNERS = ("corner_back_left", "corner_back_right", "corner_front_left", "corner_front_right")
+ROOM_PARTS = frozenset(WALLS + CORNERS + ("wall", "corner", "floor", "ceiling", "room"))
+
+
+class Room(Node):
+    """The scene's one room: its kind (the room noun: bedroom, kitchen, ...) and interior size
+    W (x) × D (y) × H (z) in metres, `None` for the kind's default size."""
+
+    noun: str
+    dims: tuple[float, float, float] | None = None
+    source: Span | None = None
+
+
 class SceneIR(Node):
     """A whole scene: settings, objects in declaration order, relations grouped by dependent."""
 
     version: int = IR_VERSION
     settings: Settings = Field(default_factory=Settings)
+    room: Room | None = None  # None: no room, the endless ground of an outdoor scene
     objects: list[SceneObject] = Field(default_factory=list)
     relations: list[Relation] = Field(default_factory=list)
     header: list[str] = Field(default_factory=list)  # comment lines before the first declaration
@@ -148,6 +166,7 @@ class SceneIR(Node):
         doc: dict[str, Any] = {"version": self.version}
         if not self.settings.is_default():
             doc["settings"] = self.settings.model_dump(exclude={"source"}, exclude_defaults=True)
+        doc["room"] = None if self.room is None else _room_json(self.room)
         doc["objects"] = [_object_json(o) for o in self.objects]
         doc["relations"] = [_relation_json(r) for r in self.relations]
         return doc
@@ -155,6 +174,10 @@ class SceneIR(Node):
 
 def _span_json(span: Span | None) -> dict[str, int] | None:
     return None if span is None else {"start": span.start, "end": span.end}
+
+
+def _room_json(r: Room) -> dict[str, Any]:
+    return {"noun": r.noun, "dims": None if r.dims is None else list(r.dims), "source": _span_json(r.source)}
 
 
 def _object_json(o: SceneObject) -> dict[str, Any]:
