@@ -70,7 +70,18 @@ class Sink:
         self.items.append(Diagnostic(Severity.ERROR, message, span, tuple(notes), code))
 
     def warning(self, message: str, span: Span | None = None, *, code: str = "", notes=()) -> None:
+        """Something avdtc recovered from, and says how (`--Werror` makes it an error)."""
         self.items.append(Diagnostic(Severity.WARNING, message, span, tuple(notes), code))
+
+    def note(self, message: str, span: Span | None = None, *, code: str = "", notes=()) -> None:
+        """Information only: how avdtc read the input (a place noun that set the scene), nothing to
+        fix; `--Werror` leaves notes alone."""
+        self.items.append(Diagnostic(Severity.NOTE, message, span, tuple(notes), code))
+
+    def in_order(self) -> list[Diagnostic]:
+        """The diagnostics by position in the source (those without a span first), so a reader meets
+        them line by line whichever stage found them; equal positions keep the order reported."""
+        return sorted(self.items, key=lambda d: -1 if d.span is None else d.span.start)
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -95,13 +106,30 @@ class CompileError(Exception):
     """Raised by a stage that cannot go on; its diagnostics are already in the sink."""
 
 
+CARET_WINDOW = 120  # columns of a source line echoed under a diagnostic; a longer line is cut around the span
+ELLIPSIS = "…"
+
+
 def _caret_block(source: Source, span: Span) -> list[str]:
     line, col = source.line_col(span.start)
     text = source.line_text(line).replace("\t", " ")
     end_line, end_col = source.line_col(max(span.start, span.end - 1) if span.end > span.start else span.start)
     width = (end_col - col + 1) if end_line == line and span.end > span.start else 1
     width = max(1, min(width, max(1, len(text) - col + 1)))
+    text, col, width = _window(text, col, width)
     return [f"  {text}", "  " + " " * (col - 1) + "^" + "~" * (width - 1)]
+
+
+def _window(text: str, col: int, width: int) -> tuple[str, int, int]:
+    """At most CARET_WINDOW columns of `text` around the span (1-based `col`, `width` columns), with
+    `…` where the line was cut: a 200 KB one-line text must not echo the whole line per diagnostic."""
+    if len(text) <= CARET_WINDOW:
+        return text, col, width
+    width = min(width, CARET_WINDOW - 2)
+    start = max(0, min(col - 1 - (CARET_WINDOW - width) // 2, len(text) - CARET_WINDOW))
+    end = start + CARET_WINDOW
+    head, tail = (ELLIPSIS if start > 0 else ""), (ELLIPSIS if end < len(text) else "")
+    return head + text[start:end] + tail, col - start + len(head), width
 
 
 def render(diag: Diagnostic, source: Source | None) -> str:

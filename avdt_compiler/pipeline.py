@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from . import __version__
 from .diagnostics import CompileError, Sink, Source
-from .ir import SceneIR
+from .ir import SceneIR, Span
 from .options import Options
 from .relations import Registry, load_registry
 
@@ -70,16 +70,32 @@ def file_hash(path: str) -> str:
         return ""
 
 
-def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
-    """Front half: English or `.scene` text → checked SceneIR. Raises CompileError on errors."""
+def read_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
+    """The front end alone: English (`text`), the scene language (`scene`) or avdtc's own IR JSON
+    (`json`) → an unchecked SceneIR (what `avdtc fmt` needs). Raises CompileError when nothing usable came out."""
     if language == "text":
         from .nlp import extract
 
-        ir = ctx.timed("extract", extract, source, sink, ctx.registry)
+        return ctx.timed("extract", extract, source, sink, ctx.registry)
+    if language == "json":
+        from .ir_json import load_ir
+
+        ir = ctx.timed("read json", load_ir, source, sink)
+        if ir is None:
+            raise CompileError()
     else:
         from .dsl import parse
 
         ir = ctx.timed("parse", parse, source, sink, ctx.registry)
+    if not ir.objects and ir.room is None and not sink.has_errors():  # as an empty English text warns
+        span = Span(start=0, end=len(source.text)) if source.text.strip() else None
+        sink.warning("the scene declares no objects; the stage is empty", span, code="scene-empty")
+    return ir
+
+
+def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
+    """Front half: English, `.scene` or IR JSON text → checked SceneIR. Raises CompileError on errors."""
+    ir = read_ir(source, language, sink, ctx)
     from .dsl import check
 
     ctx.timed("check", check, ir, sink, ctx.registry)
@@ -124,7 +140,12 @@ def provenance(source: Source, seed: int) -> dict[str, str | int]:
 
 def compile_source(source: Source, language: str, formats: list[str], sink: Sink, ctx: Context) -> dict[str, bytes]:
     """Compile one input to every requested format; returns format → bytes (nothing is written)."""
-    ir = to_ir(source, language, sink, ctx)
+    return emit(to_ir(source, language, sink, ctx), source, formats, sink, ctx)
+
+
+def emit(ir: SceneIR, source: Source, formats, sink: Sink, ctx: Context, layout=None) -> dict[str, bytes]:
+    """The requested outputs of a checked IR; the stage is laid out (and settled) only when a
+    stage format needs it, unless `layout` is given already."""
     out: dict[str, bytes] = {}
     if "dsl" in formats:
         from .dsl import format as format_scene
@@ -138,8 +159,75 @@ def compile_source(source: Source, language: str, formats: list[str], sink: Sink
     if stage_formats:
         from .export import export
 
-        layout = to_layout(ir, sink, ctx)
+        layout = layout if layout is not None else to_layout(ir, sink, ctx)
         prov = provenance(source, layout.seed)
         for fmt in stage_formats:
             out[fmt] = ctx.timed(f"export {fmt}", export, fmt, layout, prov, ctx.options)
     return out
+
+
+@dataclass
+class Compiled:
+    """What one in-memory compile gives back; nothing is printed or written. `sinks` hold every
+    diagnostic (one sink per source: the decoding's, then the compile's), `source` is None when the
+    bytes could not be decoded, and `ir` / `layout` are what the stages got to."""
+
+    source: Source | None
+    sinks: list[Sink]
+    ctx: Context
+    outputs: dict[str, bytes] = field(default_factory=dict)
+    ir: SceneIR | None = None
+    layout: object | None = None
+
+    @property
+    def failed(self) -> bool:
+        return self.source is None or any(s.has_errors() for s in self.sinks)
+
+    @property
+    def warnings(self) -> int:
+        return sum(len(s.warnings) for s in self.sinks)
+
+
+def compile_text(name: str, text: str | bytes, language: str, formats=("usda",), options: Options | None = None, *,
+                 ctx: Context | None = None, checked: bool = True, layout: bool = False,
+                 report_plugins: bool = True) -> Compiled:
+    """The one entry point of every face (the CLI, batch, the viewer, servers): decode `text` (bytes
+    by the input rules of `sources.decode`), report the relation plug-ins that failed to load
+    (unless `report_plugins` is False, for a caller that reported them once already), compile it
+    in `language` (text, scene or json) and return the outputs of `formats` with the diagnostics.
+
+    `checked=False` stops after the front end (`avdtc fmt` rewrites a file whose references are not
+    right yet); `layout=True` lays out and settles even when no stage format is asked for (the viewer).
+    """
+    from .sources import decode
+
+    ctx = ctx if ctx is not None else Context(options=options or Options())
+    sinks: list[Sink] = []
+
+    def sink_for(source: Source) -> Sink:
+        sinks.append(Sink(source))
+        return sinks[-1]
+
+    source = decode(name, text, sink_for)
+    result = Compiled(source, sinks, ctx)
+    if source is None:
+        return result
+    sink = sink_for(source)
+    if report_plugins:
+        for problem in ctx.registry.problems:
+            sink.warning(problem, code="plugin")
+    try:
+        if not checked:
+            result.ir = read_ir(source, language, sink, ctx)
+            if not sink.has_errors():
+                result.outputs = emit(result.ir, source, [f for f in formats if f in SCENE_FORMATS], sink, ctx)
+            return result
+        result.ir = to_ir(source, language, sink, ctx)
+        if layout or any(f in STAGE_FORMATS for f in formats):
+            result.layout = to_layout(result.ir, sink, ctx)
+        result.outputs = emit(result.ir, source, formats, sink, ctx, result.layout)
+    except CompileError:
+        pass
+    if sink.has_errors():
+        result.outputs = {}
+    return result

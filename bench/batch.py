@@ -59,7 +59,7 @@ def generate(folder: Path, n: int) -> None:
 
 
 def run_batch(inputs: Path, out: Path, emit: str, jobs: int) -> dict:
-    code = "import sys; from avdt_compiler.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
+    code = "import sys; from avdt_compiler.commands.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
     argv = [sys.executable, "-c", code, str(inputs), "-o", str(out), "--emit", emit, "--jobs", str(jobs),
             "--force", "--quiet"]
     proc = subprocess.run(argv, capture_output=True, text=True)

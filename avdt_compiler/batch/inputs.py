@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
-from ..cli import UsageError, language_of
+from ..sources import UsageError, language_of
 
 SUFFIXES = (".txt", ".scene")
 _MAGIC = set("*?[")

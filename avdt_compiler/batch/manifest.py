@@ -14,8 +14,8 @@ import json
 from pathlib import Path
 
 from .. import __version__
-from ..cli import atomic_write
 from ..pipeline import file_hash
+from ..sources import atomic_write
 from .work import Settings
 
 MANIFEST = "avdtc-batch.json"

@@ -15,6 +15,9 @@ from __future__ import annotations
 
 def _preload() -> None:
     try:
+        from ..physics.engine import choose_gl_backend
+
+        choose_gl_backend()  # before mujoco's import reads MUJOCO_GL (a worker inherits what it chose)
         import mujoco  # noqa: F401
         import numpy  # noqa: F401
         import trimesh  # noqa: F401

@@ -14,8 +14,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..cli import atomic_write, mark_generated, scene_edited
 from ..pipeline import EXTENSIONS
+from ..sources import atomic_write, mark_generated, scene_edited
 from . import manifest
 from .inputs import Input
 from .progress import Progress

@@ -8,13 +8,11 @@ built per process and reused; spaCy is loaded once per process by the front end'
 
 from __future__ import annotations
 
-import tempfile
 import time
 import traceback
 from dataclasses import dataclass, field
-from pathlib import Path
 
-from ..diagnostics import CompileError, Sink, Source, render
+from ..diagnostics import render
 from ..options import Options
 
 
@@ -109,11 +107,11 @@ WARM_UP = {"text": "A bowl is on a table.\n", "scene": "table\nbowl on table\n"}
 
 
 def warm_up(settings: Settings, language: str) -> None:
-    from ..pipeline import compile_source
+    from ..pipeline import compile_text
 
     ctx = _context(settings.options)
     try:
-        compile_source(Source("<warm-up>", WARM_UP[language]), language, list(settings.formats), Sink(), ctx)
+        compile_text("<warm-up>", WARM_UP[language], language, list(settings.formats), ctx=ctx, report_plugins=False)
     except Exception:  # a broken stage is reported by the first real file that needs it
         pass
 
@@ -135,59 +133,24 @@ def version() -> str:
 
 def compile_job(job: Job, settings: Settings) -> Result:
     """Compile one input to every requested format; never raises."""
+    from ..pipeline import compile_text
+
     t0 = time.perf_counter()
-    sinks: list[Sink] = []
     try:
-        outputs = _compile(job, settings, sinks)
+        ctx = _context(settings.options)
+        ctx.base_dir = job.directory or None
+        result = compile_text(job.input, job.data, job.language, list(settings.formats), ctx=ctx)
     except Exception as exc:  # a bug in avdtc must cost one file, not the batch
         return failed(job, f"internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
                       tb=traceback.format_exc(), seconds=time.perf_counter() - t0)
-    errors = sum(len(s.errors) for s in sinks)
     return Result(
         input=job.input,
-        status="failed" if errors or outputs is None else "ok",
-        diagnostics="\n".join(render(d, s.source) for s in sinks for d in s.items),
-        errors=errors,
-        warnings=sum(len(s.warnings) for s in sinks),
-        outputs=outputs or {},
+        status="failed" if result.failed else "ok",
+        diagnostics="\n".join(render(d, s.source) for s in result.sinks for d in s.in_order()),
+        errors=sum(len(s.errors) for s in result.sinks),
+        warnings=result.warnings,
+        outputs=result.outputs,
         seconds=time.perf_counter() - t0,
         sha256=job.sha256,
-        dependencies=dict(_CONTEXT.dependencies) if _CONTEXT is not None else {},
+        dependencies=dict(ctx.dependencies),
     )
-
-
-def _compile(job: Job, settings: Settings, sinks: list[Sink]) -> dict[str, bytes] | None:
-    from ..pipeline import compile_source
-
-    def sink_for(source: Source) -> Sink:
-        sinks.append(Sink(Source(job.input, source.text)))
-        return sinks[-1]
-
-    ctx = _context(settings.options)
-    ctx.base_dir = job.directory or None
-    source = decode(job, sink_for)
-    if source is None:
-        return None
-    sink = sink_for(source)
-    for problem in ctx.registry.problems:
-        sink.warning(problem, code="plugin")
-    try:
-        outputs = compile_source(source, job.language, list(settings.formats), sink, ctx)
-    except CompileError:
-        return None
-    return None if sink.has_errors() else outputs
-
-
-def decode(job: Job, sink_for) -> Source | None:
-    """Decode the bytes exactly as `avdtc FILE` would (BOM, invalid UTF-8, NUL bytes, CRLF).
-
-    `cli.read_source` reads a path, and a Ray worker may not see the driver's disk, so the bytes
-    are written to a private temporary file for it; the source keeps the input's own name.
-    """
-    from ..cli import read_source
-
-    with tempfile.TemporaryDirectory(prefix="avdtc-batch-") as tmp:
-        path = Path(tmp, "input")
-        path.write_bytes(job.data)
-        source = read_source(str(path), sink_for)
-    return None if source is None else Source(job.input, source.text)

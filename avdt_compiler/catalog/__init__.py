@@ -1,14 +1,13 @@
 """Stage catalog: what each noun becomes — dims, meshes, collision pieces, physical properties (DESIGN §8).
 
-Light on import: `lookup`/`names` (used by `avdtc check`) and `kinds_command` touch only the
+Light on import: `lookup`/`names` (used by `avdtc check`) and the `listing` touch only the
 kind tables; trimesh is imported when `Catalog.model_for` first builds a mesh.
 """
 
 from __future__ import annotations
 
 from .catalog import Catalog, load_catalog
-from .listing import kinds_command
 from .index import lookup, names
 from .model import Kind, ObjectModel, Part
 
-__all__ = ["Catalog", "Kind", "ObjectModel", "Part", "kinds_command", "load_catalog", "lookup", "names"]
+__all__ = ["Catalog", "Kind", "ObjectModel", "Part", "load_catalog", "lookup", "names"]

@@ -1,4 +1,4 @@
-"""Stage catalog: `avdtc kinds NOUN…` — which kind each noun maps to, or the whole catalog (no heavy imports).
+"""Stage catalog: the listing `avdtc kinds` prints — which kind each noun maps to, or the whole catalog (no heavy imports).
 
 Reading the user's manifests is light; their model files are not opened here (a listing of a
 large library must not read and decompose every mesh), so an asset row shows the sizes its
@@ -7,10 +7,7 @@ manifest declares.
 
 from __future__ import annotations
 
-import sys
-
-from ..diagnostics import Sink
-from .assets import AssetIndex, load_asset_folders
+from .assets import AssetIndex
 from .catalog import Catalog
 from .index import NOT_PHYSICAL, SPECS, SYNONYMS, normalize
 from .manifest import AssetEntry
@@ -67,21 +64,3 @@ def list_catalog(index: AssetIndex) -> None:
         print(_asset_row(index.entries[noun]))
     assets = f", {len(index.entries)} assets" if index.entries else ""
     print(f"{len(SPECS)} kinds, {len(SYNONYMS)} synonyms{assets}")
-
-
-def kinds_command(nouns: list[str], assets: tuple[str, ...]) -> int:
-    """Print one line per noun (a multi-word noun is one argument), or the whole catalog; asset
-    folders (relative to the working directory) are laid over it. Exit 1 on a manifest error."""
-    sink = Sink()
-    index = load_asset_folders(list(assets), sink) if assets else AssetIndex()
-    for diag in sink.items:
-        print(f"avdtc kinds: {diag.severity.value}: {diag.message}", file=sys.stderr)
-    if sink.has_errors():
-        return 1
-    if not nouns:
-        list_catalog(index)
-        return 0
-    catalog = Catalog(index)
-    for noun in nouns:
-        print(describe(catalog, noun))
-    return 0

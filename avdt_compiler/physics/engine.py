@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 
 # Settings measured on these machines with mujoco 4.0.1 (see bench/settle.py and tests/physics):
 # a 4 ms step with the implicitfast integrator and elliptic cones is stable for 0.1–30 kg
@@ -21,13 +22,22 @@ COLLISION_GROUP = 3  # MuJoCo Menagerie convention: collision geoms hidden by de
 VISUAL_GROUP = 2  # visual geoms in a visible group with contype = conaffinity = 0
 
 
-def load_mujoco():
-    """Import mujoco with an OpenGL backend chosen first: MUJOCO_GL is read once, at import.
+def choose_gl_backend(window: bool = False) -> None:
+    """The one place that picks MuJoCo's OpenGL backend; it must run before mujoco is imported,
+    which reads MUJOCO_GL once. The viewer's window needs GLFW. Everything else renders offscreen
+    with EGL (Mesa), which works with or without a display, whereas mujoco's own default tries GLFW
+    and aborts without DISPLAY (a batch worker on a server did). A MUJOCO_GL the user set wins."""
+    if "mujoco" in sys.modules:
+        return
+    if window:
+        os.environ["MUJOCO_GL"] = "glfw"
+    else:
+        os.environ.setdefault("MUJOCO_GL", "egl")
 
-    Offscreen rendering on these CPU-only machines works with EGL (Mesa); the interactive viewer
-    sets MUJOCO_GL=glfw itself before anything imports mujoco.
-    """
-    os.environ.setdefault("MUJOCO_GL", "egl")
+
+def load_mujoco():
+    """Import mujoco with its OpenGL backend chosen first (`choose_gl_backend`)."""
+    choose_gl_backend()
     import mujoco
 
     return mujoco

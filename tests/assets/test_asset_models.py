@@ -7,10 +7,9 @@ import stat
 
 import numpy as np
 import pytest
-
 from asset_files import teapot_folder, teapot_mesh, write_box_obj, write_manifest, write_usd_box
-from avdt_compiler.catalog import load_catalog
-from avdt_compiler.catalog import decompose
+
+from avdt_compiler.catalog import decompose, load_catalog
 from avdt_compiler.catalog.asset_model import axes_rotation, first_hit_from_above
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Attributes
@@ -211,7 +210,7 @@ def test_surface_heights_are_measured_at_the_footprint_centre():
 
 
 def test_assets_are_listed_by_avdtc_kinds(tmp_path, capsys):
-    from avdt_compiler.catalog import kinds_command
+    from avdt_compiler.commands.kinds import kinds as kinds_command
 
     teapot_folder(tmp_path)
     assert kinds_command(["kettle", "teapots", "china teapot", "sofa"], (str(tmp_path),)) == 0

@@ -4,8 +4,8 @@ import contextlib
 import os
 from pathlib import Path
 
-from avdt_compiler.batch.cli import batch_command
 from avdt_compiler.batch.work import Job, Result, Settings
+from avdt_compiler.commands.batch import batch_command
 
 
 def echo_or_die(job: Job, settings: Settings) -> Result:

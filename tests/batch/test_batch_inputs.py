@@ -4,9 +4,9 @@ from pathlib import Path, PurePosixPath
 
 import pytest
 
-from avdt_compiler.batch.cli import batch_command, parse_formats
 from avdt_compiler.batch.inputs import discover, glob_root
-from avdt_compiler.cli import UsageError
+from avdt_compiler.commands.batch import batch_command, parse_formats
+from avdt_compiler.sources import UsageError
 
 
 def _tree(root: Path, names: list[str]) -> None:

@@ -4,7 +4,6 @@ import json
 import sys
 
 import pytest
-
 from batch_helpers import EMIT, run, scene, tree_bytes
 
 ray = pytest.importorskip("ray", reason="Ray is an optional extra: pip install 'avdt-compiler[ray]'")
@@ -51,7 +50,7 @@ def test_another_driver_joins_the_instance_by_address(ray_instance, tmp_path):
 
     scenes(tmp_path)
     address = ray.get_runtime_context().gcs_address
-    code = "import sys; from avdt_compiler.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
+    code = "import sys; from avdt_compiler.commands.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
     proc = subprocess.run([sys.executable, "-c", code, "in", "-o", "out", "--executor", "ray", "--address", address,
                            *EMIT], cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
@@ -63,6 +62,7 @@ def test_a_ray_worker_that_dies_fails_only_its_own_file(ray_instance):
     import hashlib
 
     import batch_helpers
+
     from avdt_compiler.batch.ray_executor import RayExecutor
     from avdt_compiler.batch.work import Job, Settings
     from avdt_compiler.options import Options

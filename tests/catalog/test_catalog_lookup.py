@@ -9,8 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from avdt_compiler.catalog import kinds_command, lookup, names
+from avdt_compiler.catalog import lookup, names
 from avdt_compiler.catalog.index import DUPLICATES, SPECS, SYNONYMS
+from avdt_compiler.commands.kinds import kinds as kinds_command
 
 SHARED_CASES = Path(__file__).resolve().parents[2].parent / "shared" / "cases"
 # The nouns of the shared cases at the time of writing, so the test stands without shared/ too.
@@ -79,7 +80,7 @@ def test_unknown_noun_is_a_placeholder():
 
 def test_lookup_imports_nothing_heavy():
     code = ("import sys, avdt_compiler.catalog as c; c.lookup('couch'); c.names(); "
-            "c.kinds_command(['tv'], ()); heavy = [m for m in ('trimesh', 'numpy', 'scipy') if m in sys.modules]; "
+            "from avdt_compiler.commands.kinds import kinds; kinds(['tv'], ()); heavy = [m for m in ('trimesh', 'numpy', 'scipy') if m in sys.modules]; "
             "print(heavy); sys.exit(1 if heavy else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr

@@ -5,12 +5,12 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
-import pytest
 
+from avdt_compiler.commands.view import view as view_command
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.physics import settle
 from avdt_compiler.physics.testing import kitchen_layout
-from avdt_compiler.physics.viewer import view_command, view_layout
+from avdt_compiler.physics.viewer import view_layout
 
 
 def args(path: str, no_physics: bool = False) -> argparse.Namespace:

@@ -1,4 +1,4 @@
-"""Batch stage, command line: `avdtc batch DIR_OR_GLOB… -o OUTDIR --emit FMT[,…] [--jobs N] …`.
+"""Command line: `avdtc batch DIR_OR_GLOB… -o OUTDIR --emit FMT[,…] [--jobs N] …` (the batch stage's face).
 
 Exit status: 0 when every file compiled (or was up to date), 1 when any file failed or the
 summary could not be written, 2 on a usage error (as every avdtc command), 130 on Ctrl-C after
@@ -12,7 +12,9 @@ import sys
 from pathlib import Path
 
 from .. import __version__
-from .. import cli as avdtc_cli  # the module, not its names: avdtc's cli may import this file at its top
+from ..sources import UsageError
+from .common import Parser, parse_size
+from .common import parse_formats as _formats
 
 EXECUTORS = ("local", "ray")
 
@@ -20,7 +22,7 @@ EXECUTORS = ("local", "ray")
 def batch_parser() -> argparse.ArgumentParser:
     from ..pipeline import ALL_FORMATS
 
-    p = avdtc_cli._Parser(prog="avdtc batch", description="Compile every .txt and .scene file of folders or glob patterns "
+    p = Parser(prog="avdtc batch", description="Compile every .txt and .scene file of folders or glob patterns "
                 "into OUTDIR, mirroring their paths; files already up to date are skipped.",
                 epilog="the summary, also used to skip up-to-date files on a re-run, is OUTDIR/avdtc-batch.json")
     p.add_argument("inputs", nargs="+", metavar="DIR_OR_GLOB", help="a folder (its .txt and .scene files, "
@@ -43,51 +45,48 @@ def batch_parser() -> argparse.ArgumentParser:
 
 
 def parse_formats(text: str) -> tuple[str, ...]:
-    from ..pipeline import ALL_FORMATS
+    return tuple(_formats(text))
 
-    formats = [f.strip() for f in text.split(",") if f.strip()]
-    bad = [f for f in formats if f not in ALL_FORMATS]
-    if bad or not formats:
-        raise avdtc_cli.UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
-                         f"choose from {', '.join(ALL_FORMATS)}")
-    return tuple(dict.fromkeys(formats))
+
+def run(argv: list[str]) -> int:
+    return batch_command(argv)
 
 
 def batch_command(argv: list[str]) -> int:
     try:
         return _batch(argv)
-    except avdtc_cli.UsageError as exc:
+    except UsageError as exc:
         print(f"avdtc batch: error: {exc}", file=sys.stderr)
         return 2
 
 
 def _batch(argv: list[str]) -> int:
+    from ..batch.inputs import discover
+    from ..batch.work import Settings
     from ..options import Options
-    from .inputs import discover
-    from .work import Settings
 
     args = batch_parser().parse_args(argv)
     formats = parse_formats(args.emit)
     if args.jobs is not None and args.jobs < 1:
-        raise avdtc_cli.UsageError(f"--jobs {args.jobs}: must be at least 1")
+        raise UsageError(f"--jobs {args.jobs}: must be at least 1")
     if args.address and args.executor != "ray":
-        raise avdtc_cli.UsageError("--address needs --executor ray")
+        raise UsageError("--address needs --executor ray")
     outdir = Path(args.output)
     if outdir.exists() and not outdir.is_dir():
-        raise avdtc_cli.UsageError(f"-o {args.output}: not a folder")
+        raise UsageError(f"-o {args.output}: not a folder")
     inputs = discover(args.inputs, outdir)
     if not inputs:
-        raise avdtc_cli.UsageError(f"no .txt or .scene files in {' '.join(args.inputs)}")
+        raise UsageError(f"no .txt or .scene files in {' '.join(args.inputs)}")
     # asset folders become absolute so that workers (and a local Ray instance) find them
     assets = tuple(str(Path(a).resolve()) for a in args.assets)
-    options = Options(seed=args.seed, physics=not args.no_physics, image_size=avdtc_cli.parse_size(args.size), assets=assets)
+    options = Options(seed=args.seed, physics=not args.no_physics, image_size=parse_size(args.size), assets=assets)
     return _run(args, inputs, outdir, Settings(options, formats))
 
 
 def _run(args, inputs, outdir: Path, settings) -> int:
-    from .progress import Progress, should_show
-    from .run import Batch, run_batch
-    from .work import ExecutorError
+    from ..batch.progress import Progress, should_show
+    from ..batch.run import Batch, run_batch
+    from ..batch.work import ExecutorError
 
     progress = Progress(should_show(args.quiet))
     batch = Batch(inputs, outdir, settings, args.force, progress)
@@ -110,13 +109,13 @@ def _run(args, inputs, outdir: Path, settings) -> int:
 def _executor(args, settings, inputs):
     warm_nlp = any(i.language == "text" for i in inputs)
     if args.executor == "ray":
-        from .ray_executor import RayExecutor, RayUnavailable
+        from ..batch.ray_executor import RayExecutor, RayUnavailable
 
         try:
             return RayExecutor(settings, args.address, args.jobs)
         except RayUnavailable as exc:  # not installed: a usage problem the user fixes with pip
-            raise avdtc_cli.UsageError(str(exc)) from None
-    from .local import LocalExecutor, available_cpus
+            raise UsageError(str(exc)) from None
+    from ..batch.local import LocalExecutor, available_cpus
 
     return LocalExecutor(settings, args.jobs or available_cpus(), warm_nlp)
 

@@ -1,0 +1,66 @@
+"""Command line: what several commands share — the argument parser's error style, printing diagnostics, --size."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..diagnostics import Sink, Source, render, to_json
+from ..sources import UsageError
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse exits 2 itself; keep its wording and status
+        self.print_usage(sys.stderr)
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+class Reporter:
+    """Prints every sink's diagnostics to standard error, as text or JSON lines, in source order."""
+
+    def __init__(self, json_lines: bool, werror: bool) -> None:
+        self.json_lines, self.werror = json_lines, werror
+        self.sinks: list[Sink] = []
+
+    def sink(self, source: Source | None) -> Sink:
+        s = Sink(source)
+        self.sinks.append(s)
+        return s
+
+    def add(self, sinks: list[Sink]) -> None:
+        self.sinks.extend(sinks)
+
+    def flush(self) -> bool:
+        """Print and forget; True if any error was reported."""
+        failed = False
+        for s in self.sinks:
+            if self.werror:
+                s.promote_warnings()
+            for d in s.in_order():
+                print(to_json(d, s.source) if self.json_lines else render(d, s.source), file=sys.stderr)
+            failed |= s.has_errors()
+        self.sinks.clear()
+        return failed
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise UsageError(f"--size {text!r}: expected WxH, e.g. 1280x720") from None
+    if not (16 <= w <= 8192 and 16 <= h <= 8192):
+        raise UsageError(f"--size {text!r}: width and height must be between 16 and 8192")
+    return w, h
+
+
+def parse_formats(text: str) -> list[str]:
+    """The formats of `--emit a,b`, in order, each once; an unknown one is a usage error."""
+    from ..pipeline import ALL_FORMATS
+
+    formats = [f.strip() for f in text.split(",") if f.strip()]
+    bad = [f for f in formats if f not in ALL_FORMATS]
+    if bad or not formats:
+        raise UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
+                         f"choose from {', '.join(ALL_FORMATS)}")
+    return list(dict.fromkeys(formats))
