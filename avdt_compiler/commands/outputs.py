@@ -84,8 +84,8 @@ def write_outputs(outputs: dict[str, bytes], paths: dict[str, Path | None], *, q
     """Write each output (a `.scene` file gets the generated-file marker) and say where it went on
     standard error unless `quiet` (`unnamed`: standard input without -o, written as ./scene.*);
     False after an unwritable output (already reported)."""
-    for fmt, data in outputs.items():
-        path = paths[fmt]
+    for fmt, path in paths.items():  # in --emit order
+        data = outputs[fmt]
         if path is None:
             sys.stdout.buffer.write(data)
             sys.stdout.flush()

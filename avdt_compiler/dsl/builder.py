@@ -17,6 +17,7 @@ from . import values
 from .syntax import LineSyntaxError, parse_line
 
 _BLANK = " \t\f\v\r"
+_PREFIX_TRIES = 4  # words dropped at most before a syntax error to find a line that parses
 _HEAD_RE = re.compile(r"[ \t\f\v\r]*([^\W\d_]\w*)")
 SEED_LIMIT = 2**64
 
@@ -57,6 +58,7 @@ class _Builder:
         self.pending: list[str] = []  # full-line comments waiting for the next declaration
         self.split = 0  # pending[:split] came before the last blank line
         self.blank = False  # a blank line since the last declaration
+        self.partial = False  # the line being built is the part before its syntax error
 
     # ── lines ─────────────────────────────────────────────────────────────────────────────────
 
@@ -68,13 +70,18 @@ class _Builder:
         if stripped.startswith("#"):
             self.pending.append(comment_text(stripped))
             return
+        partial = False  # only the part before a syntax error was parsed
         try:
             tree = parse_line(line)
         except LineSyntaxError as exc:
             self.sink.error(exc.message, _span(offset + exc.start, offset + max(exc.end, exc.start + 1)),
                             code="syntax")
-            self._recover(line, offset)
-            return
+            tree = self._prefix(line, exc.start)
+            if tree is None:
+                self._recover(line, offset)
+                return
+            partial = True
+        self.partial = partial
         body, comment = tree.children
         span = self._line_span(line, offset, comment)
         comment = None if comment is None else comment_text(str(comment))
@@ -89,6 +96,24 @@ class _Builder:
         text = line[:end].rstrip(_BLANK)
         start = len(text) - len(text.lstrip(_BLANK))
         return _span(offset + start, offset + len(text))
+
+    @staticmethod
+    def _prefix(line: str, error_at: int):
+        """The parse of the line up to its syntax error, when that much is a whole line (`bed on rugg
+        color` → `bed on rugg`): its declaration then still gets its other errors, such as an
+        undefined `rugg`, instead of hiding them behind the syntax error."""
+        cut = error_at
+        for _ in range(_PREFIX_TRIES):  # drop the words before the error one by one: `color` wants a value
+            cut = len(line[:cut].rstrip(_BLANK))
+            if cut <= 0:
+                return None
+            try:
+                tree = parse_line(line[:cut])
+            except LineSyntaxError:
+                cut = max(line.rfind(ch, 0, cut) for ch in _BLANK)
+                continue
+            return tree if tree.children[0] is not None else None
+        return None
 
     def _recover(self, line: str, offset: int) -> None:
         """Declare the id of a line that failed to parse, so that references to it still resolve."""
@@ -231,9 +256,14 @@ class _Builder:
                 call = []
                 if self.once(seen, item.children[0], offset):
                     self.feature(obj, item, attrs, offset)
-        self.end_call(obj, call, offset)
+        if not (self.partial and self._incomplete(call)):  # cut short by the line's syntax error
+            self.end_call(obj, call, offset)
         if attrs:
             obj.attributes = Attributes(**attrs)
+
+    def _incomplete(self, call: list) -> bool:
+        spec = self.registry.get(str(call[0])) if call else None
+        return spec is not None and len(call) - 1 < spec.arity
 
     def end_call(self, obj: SceneObject, call: list, offset: int) -> None:
         if call:

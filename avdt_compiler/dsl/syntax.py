@@ -7,6 +7,7 @@ turns it into what a user can act on: what was expected where, with an example.
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from importlib import resources
 
@@ -125,6 +126,9 @@ def explain(exc, line: str) -> LineSyntaxError:
 
 
 def _message(token, accepted: set[str], keyword: str | None) -> str:
+    if token.type == "QUANTITY" and accepted & {"NAME", "STRING"} and (word := _digit_word(str(token))):
+        return (f"'{word}' is not a name: names start with a letter; a noun that starts with a digit "
+                f'goes in quotes (: "{word}")')
     found = _found(token)
     if accepted <= {"QUANTITY", "NAME", "STRING"} and keyword in USAGE:
         problem = "the line ends too early" if token.type == "$END" else f"{found}, expected {_list(accepted)}"
@@ -140,6 +144,15 @@ def _message(token, accepted: set[str], keyword: str | None) -> str:
     if "YAW" in accepted:
         return f"{found}: {_declaration_hint(token)}"
     return f"{found}; expected {_list(accepted)}"
+
+
+def _digit_word(text: str) -> str | None:
+    """`3d_printer`, lexed as the number 3 with the unit `d_printer`, when its letters are no unit
+    (`2m` stays a number): what the user meant as a word."""
+    from .values import ANGLE_UNITS, LENGTH_UNITS
+
+    m = re.fullmatch(r"[-+]?[\d.]+([^\W\d]\w*)", text)
+    return text if m and m.group(1) not in LENGTH_UNITS and m.group(1) not in ANGLE_UNITS else None
 
 
 def _declaration_hint(token) -> str:

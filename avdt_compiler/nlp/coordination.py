@@ -15,8 +15,8 @@ phrases apart; this stage puts them back together, sentence by sentence:
 from __future__ import annotations
 
 from ..diagnostics import Sink
-from .nounphrase import NounPosi
 from .facts import Fact
+from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
     "non-physical": "'{}' is not a physical object; it is left out of the scene",
@@ -24,6 +24,9 @@ _DROP_MESSAGES = {
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
 }
+
+
+_INFORMATIONAL = {"place"}
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fact]:
@@ -72,7 +75,10 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
         if np.drop is not None and id(np) not in warned:
             warned.add(id(np))
             template = _DROP_MESSAGES[np.drop]
-            sink.warning(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
+            # a place that sets the scene is how the text was read, not a loss: a note, which
+            # --Werror leaves alone; the other drops lose something the user wrote
+            report = sink.note if np.drop in _INFORMATIONAL else sink.warning
+            report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     had_dependents = bool(fact.dependents)
     fact.dependents = [np for np in fact.dependents if np.drop is None]
     fact.standalone = [np for np in fact.standalone if np.drop is None]

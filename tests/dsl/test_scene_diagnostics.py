@@ -21,7 +21,7 @@ def diagnose(name: str, text: str) -> tuple[str, Sink]:
     sink = Sink(source)
     ir = parse(source, sink, REGISTRY)
     check(ir, sink, REGISTRY)
-    return "".join(render(d, source) + "\n" for d in sink.items), sink
+    return "".join(render(d, source) + "\n" for d in sink.in_order()), sink
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda p: p.stem)
