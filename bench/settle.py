@@ -22,6 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))  # layout_fixtures: the tests' hand-made layouts
 
 
 def bare_step_times(layout, steps: int) -> tuple[float, float]:
@@ -55,7 +56,7 @@ def settle_once(layout):
 def bench_size(n: int, repeat: int) -> None:
     """Settle and bare stepping alternate `repeat` times; the best of each is compared (the
     machine is shared, so single timings are noisy)."""
-    from avdt_compiler.physics.testing import generated_layout
+    from layout_fixtures import generated_layout
 
     layout = generated_layout(n, gap=0.02)
     runs, bare = [], []
@@ -103,7 +104,7 @@ def main() -> None:
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--no-text", action="store_true")
     args = p.parse_args()
-    from avdt_compiler.physics.testing import generated_layout
+    from layout_fixtures import generated_layout
 
     settle_once(generated_layout(5))  # warm-up: imports and MuJoCo's first model
     for n in (int(v) for v in args.sizes.split(",")):

@@ -68,7 +68,7 @@ def test_they_rest_level_where_they_are_put(name, built):
     from avdt_compiler.ir import Settings
     from avdt_compiler.layout.model import Layout
     from avdt_compiler.physics.settler import settle_mujoco
-    from avdt_compiler.physics.testing import instance, place
+    from layout_fixtures import instance, place
 
     p = place(instance("x", noun=name), built[name], 0.0, 0.0, 0.0, yaw=25.0)
     out = settle_mujoco(Layout([p], Settings(), 0, ground=(20.0, 20.0)), Sink()).placed[0]

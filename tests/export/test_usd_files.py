@@ -1,5 +1,5 @@
 """Stage export (USD): the file formats — zero UsdValidation findings for usda and usdz, usdz
-packaging, byte-identical repeated exports, and a scene → USDA golden (AVDTC_UPDATE_GOLDEN=1 rewrites it)."""
+packaging, byte-identical repeated exports, and a scene → USDA golden (AVDTC_UPDATE_GOLDENS=1 rewrites it)."""
 
 from __future__ import annotations
 
@@ -79,11 +79,11 @@ def test_two_exports_give_identical_bytes(fmt):
 
 def test_scene_to_usda_golden(layout):
     text = export_usd(layout, PROVENANCE, "usda")
-    if os.environ.get("AVDTC_UPDATE_GOLDEN"):
+    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
         GOLDEN.parent.mkdir(parents=True, exist_ok=True)
         GOLDEN.write_bytes(text)
-    assert GOLDEN.exists(), "run with AVDTC_UPDATE_GOLDEN=1 to create the golden file"
-    assert text == GOLDEN.read_bytes(), "USDA differs from the golden file (AVDTC_UPDATE_GOLDEN=1 rewrites it)"
+    assert GOLDEN.exists(), "run with AVDTC_UPDATE_GOLDENS=1 to create the golden file"
+    assert text == GOLDEN.read_bytes(), "USDA differs from the golden file (AVDTC_UPDATE_GOLDENS=1 rewrites it)"
 
 
 def test_unaligned_usdz_is_reported(layout, tmp_path):

@@ -14,7 +14,7 @@ from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics.settler import settle_mujoco
 from avdt_compiler.physics.shapes import classify
 from avdt_compiler.physics.stability import standing_inertial
-from avdt_compiler.physics.testing import apple_model, instance, place, table_model
+from layout_fixtures import apple_model, instance, place, table_model
 
 
 def box(extents, centre):

@@ -9,7 +9,7 @@ import numpy as np
 from avdt_compiler.commands.view import view as view_command
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.physics import settle
-from avdt_compiler.physics.testing import kitchen_layout
+from layout_fixtures import kitchen_layout
 from avdt_compiler.physics.viewer import view_layout
 
 

@@ -1,4 +1,4 @@
-"""Stage physics: hand-made layouts for tests and `bench/settle.py`, independent of the catalog.
+"""Test fixtures: hand-made layouts for the tests and `bench/settle.py`, independent of the catalog.
 
 A table of box parts, a hollow bowl of several convex pieces, apples as spheres, a chair and a
 hanging lamp — the objects of the issue's kitchen sentence — built from trimesh primitives in the
@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 
-from ..catalog.model import Kind, ObjectModel, Part
-from ..ir import Attributes, Settings, Span
-from ..layout.model import Layout, Placed
-from ..resolve.graph import Instance
+from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.ir import Attributes, Settings, Span
+from avdt_compiler.layout.model import Layout, Placed
+from avdt_compiler.resolve.graph import Instance
 
 KITCHEN = ("A lamp hangs above the table. On the table stands a bowl and in the bowl lie 3 apples. "
            "A chair is in front of the table.")

@@ -1,0 +1,6 @@
+"""Makes the tests' shared fixture modules (`layout_fixtures`) importable from every test folder."""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
