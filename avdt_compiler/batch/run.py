@@ -38,7 +38,8 @@ class Summary:
 
     @property
     def warned(self) -> int:
-        return sum(bool(r.get("warnings")) for r in self.records if r["status"] != "failed")
+        """Files compiled in this run with warnings (counted apart from the clean ones)."""
+        return sum(bool(r.get("warnings")) for r in self.records if r["status"] == "ok")
 
 
 class Batch:

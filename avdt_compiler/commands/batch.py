@@ -121,9 +121,11 @@ def _executor(args, settings, inputs):
 
 
 def summary_line(s) -> str:
+    """`N ok, M with warnings, F failed, S skipped in T s (R files/s …)`: each file in one count,
+    the rate over the files compiled in this run (skipped ones cost nothing)."""
     c = s.counts
-    rate = f" ({s.compiled / (s.seconds - s.startup_seconds):.1f} files/s after {s.startup_seconds:.1f} s start-up)" \
-        if s.compiled and s.seconds > s.startup_seconds else ""
-    warned = f" ({s.warned} with warnings)" if s.warned else ""
-    return (f"avdtc batch: {c['ok']} ok{warned}, {c['failed']} failed, {c['skipped']} skipped in {s.seconds:.1f} s"
-            f"{rate}; summary in {s.manifest_path}")
+    busy = s.seconds - s.startup_seconds
+    rate = f" ({s.compiled / busy:.1f} files/s after {s.startup_seconds:.1f} s start-up)" \
+        if s.compiled and busy > 0 else ""
+    return (f"avdtc batch: {c['ok'] - s.warned} ok, {s.warned} with warnings, {c['failed']} failed, "
+            f"{c['skipped']} skipped in {s.seconds:.1f} s{rate}; summary in {s.manifest_path}")

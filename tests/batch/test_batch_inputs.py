@@ -84,3 +84,14 @@ def test_usage_errors_exit_2_before_anything_is_written(tmp_path, monkeypatch, c
 
 def test_formats_are_deduplicated_in_order():
     assert parse_formats("json, dsl,json") == ("json", "dsl")
+
+
+def test_the_summary_counts_each_file_once_and_rates_only_compiled_files():
+    from avdt_compiler.batch.run import Summary
+    from avdt_compiler.commands.batch import summary_line
+
+    records = [{"status": "ok"}, {"status": "ok", "warnings": 2}, {"status": "failed", "warnings": 1}] + \
+        [{"status": "skipped", "warnings": 1}] * 3
+    line = summary_line(Summary(records, seconds=4.0, startup_seconds=1.0, manifest_path="out/m.json", compiled=3))
+    assert line == ("avdtc batch: 1 ok, 1 with warnings, 1 failed, 3 skipped in 4.0 s "
+                    "(1.0 files/s after 1.0 s start-up); summary in out/m.json")
