@@ -7,12 +7,13 @@ import stat
 
 import numpy as np
 import pytest
-from asset_files import teapot_folder, teapot_mesh, write_box_obj, write_manifest, write_usd_box
 
 from avdt_compiler.catalog import decompose, load_catalog
 from avdt_compiler.catalog.asset_model import axes_rotation, first_hit_from_above
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Attributes
+
+from asset_files import teapot_folder, teapot_mesh, write_box_obj, write_manifest, write_usd_box
 
 
 def _load(folder, noun="teapot", **attrs):

@@ -1,6 +1,7 @@
 """Batch stage tests: the twelve-file batch, compiled once per session at --jobs 1 and --jobs 2."""
 
 import pytest
+
 from batch_helpers import EMIT, make_tree, run
 
 

@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import pytest
+
 from batch_helpers import run
 
 MANIFEST = '[[model]]\nnoun = "{noun}"\nfile = "{noun}.obj"\nheight = {height}\ncollision = "hull"\n'

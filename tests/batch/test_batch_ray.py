@@ -4,6 +4,7 @@ import json
 import sys
 
 import pytest
+
 from batch_helpers import EMIT, run, scene, tree_bytes
 
 ray = pytest.importorskip("ray", reason="Ray is an optional extra: pip install 'avdt-compiler[ray]'")
@@ -61,11 +62,11 @@ def test_another_driver_joins_the_instance_by_address(ray_instance, tmp_path):
 def test_a_ray_worker_that_dies_fails_only_its_own_file(ray_instance):
     import hashlib
 
-    import batch_helpers
-
     from avdt_compiler.batch.ray_executor import RayExecutor
     from avdt_compiler.batch.work import Job, Settings
     from avdt_compiler.options import Options
+
+    import batch_helpers
 
     ray.cloudpickle.register_pickle_by_value(batch_helpers)  # Ray's workers do not see tests/ on sys.path
     jobs = [Job(f"f{i}", "scene", d, hashlib.sha256(d).hexdigest()) for i, d in enumerate([b"a", b"DIE", b"c", b"d"])]

@@ -7,9 +7,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from batch_helpers import EMIT, run, scene, tree_bytes
 
 from avdt_compiler.cli import main as avdtc
+
+from batch_helpers import EMIT, run, scene, tree_bytes
 
 ONE = [*EMIT, "--jobs", "1"]  # small batches: one worker starts faster than two
 

@@ -2,11 +2,11 @@
 
 import hashlib
 
-import batch_helpers
-
 from avdt_compiler.batch.local import CRASHED, LocalExecutor
 from avdt_compiler.batch.work import Job, Settings, compile_job
 from avdt_compiler.options import Options
+
+import batch_helpers
 
 SETTINGS = Settings(Options(), ("json",))
 

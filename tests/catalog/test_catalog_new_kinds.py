@@ -68,6 +68,7 @@ def test_they_rest_level_where_they_are_put(name, built):
     from avdt_compiler.ir import Settings
     from avdt_compiler.layout.model import Layout
     from avdt_compiler.physics.settler import settle_mujoco
+
     from layout_fixtures import instance, place
 
     p = place(instance("x", noun=name), built[name], 0.0, 0.0, 0.0, yaw=25.0)

@@ -11,6 +11,7 @@ import pytest
 from avdt_compiler.diagnostics import Sink, Source, render
 from avdt_compiler.dsl import check, parse
 from avdt_compiler.ir import Relation, SceneIR, SceneObject, Span
+
 from scene_strategies import REGISTRY
 
 CASES = sorted((Path(__file__).parent / "diagnostics").glob("*.scene"))

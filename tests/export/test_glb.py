@@ -15,6 +15,7 @@ import pytest
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.export.glb import export_glb
 from avdt_compiler.physics import settle
+
 from layout_fixtures import kitchen_layout
 
 PROVENANCE = {"generator": "avdtc test", "seed": 0, "input": "kitchen.txt"}

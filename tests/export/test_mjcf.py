@@ -10,6 +10,7 @@ from avdt_compiler.export.mjcf import export_mjcf
 from avdt_compiler.physics import settle
 from avdt_compiler.physics.engine import COLLISION_GROUP, VISUAL_GROUP, load_mujoco
 from avdt_compiler.physics.scene import body_names
+
 from layout_fixtures import kitchen_layout
 
 PROVENANCE = {"generator": "avdtc test", "seed": 0}
@@ -81,6 +82,7 @@ def test_meshes_mujoco_would_refuse_still_export():
     from avdt_compiler.ir import Settings
     from avdt_compiler.layout.model import Layout
     from avdt_compiler.physics.settler import settle_mujoco
+
     from layout_fixtures import crate_model, instance, place
 
     tri = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8]], faces=[[0, 1, 2]], process=False)

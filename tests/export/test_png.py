@@ -11,6 +11,7 @@ from avdt_compiler.diagnostics import Sink
 from avdt_compiler.export.png import export_png
 from avdt_compiler.options import Options
 from avdt_compiler.physics import settle
+
 from layout_fixtures import kitchen_layout
 
 

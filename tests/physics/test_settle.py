@@ -13,8 +13,8 @@ from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics import NoPhysics, settle
 from avdt_compiler.physics.scene import pose_matrix
 from avdt_compiler.physics.settler import SettleReport, settle_mujoco
-from layout_fixtures import (KITCHEN, apple_model, crate_model, instance, kitchen_layout, place,
-                                           table_model)
+
+from layout_fixtures import KITCHEN, apple_model, crate_model, instance, kitchen_layout, place, table_model
 
 
 def bounds(p):

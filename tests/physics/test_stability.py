@@ -14,6 +14,7 @@ from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics.settler import settle_mujoco
 from avdt_compiler.physics.shapes import classify
 from avdt_compiler.physics.stability import standing_inertial
+
 from layout_fixtures import apple_model, instance, place, table_model
 
 

@@ -14,6 +14,7 @@ from avdt_compiler.ir import Settings
 from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics.scene import build_spec
 from avdt_compiler.physics.settler import settle_mujoco
+
 from layout_fixtures import crate_model, instance, place
 
 
@@ -127,6 +128,7 @@ def test_a_standing_body_half_over_an_edge_leans_on_its_limit_and_is_warned_abou
     """The layout put a crate's centre 2 cm beyond the table's edge: free, it would fall off; kept
     standing, it leans against its tilt limit on the edge, which is named in a warning."""
     from avdt_compiler.physics.settler import SettleReport
+
     from layout_fixtures import table_model
 
     layout = Layout([place(instance("table"), table_model(), 0, 0, 0),

@@ -9,8 +9,9 @@ import numpy as np
 from avdt_compiler.commands.view import view as view_command
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.physics import settle
-from layout_fixtures import kitchen_layout
 from avdt_compiler.physics.viewer import view_layout
+
+from layout_fixtures import kitchen_layout
 
 
 def args(path: str, no_physics: bool = False) -> argparse.Namespace:
