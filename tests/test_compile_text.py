@@ -1,0 +1,37 @@
+"""`pipeline.compile_text`, the in-memory entry point every face calls (docs/architecture.md §1)."""
+
+from avdt_compiler.options import Options
+from avdt_compiler.pipeline import Context, compile_text
+
+
+def test_bytes_are_decoded_by_the_input_rules_and_compiled_in_memory():
+    result = compile_text("mem.scene", b"\xef\xbb\xbftable\r\nbowl on   table\r\n", "scene", ["dsl", "json"])
+    assert not result.failed and result.outputs["dsl"] == b"table\nbowl  on table\n"
+    assert [o.id for o in result.ir.objects] == ["table", "bowl"] and b'"version": 1' in result.outputs["json"]
+    assert result.source.name == "mem.scene" and result.layout is None  # no stage format: no layout
+
+
+def test_undecodable_bytes_give_no_source_and_a_positioned_error():
+    result = compile_text("bad.scene", b"table\nbowl \xff on table\n", "scene", ["dsl"])
+    assert result.failed and result.source is None and result.outputs == {}
+    (diag,) = result.sinks[0].items
+    assert diag.code == "invalid-utf8" and diag.span.start == 11
+
+
+def test_plugin_problems_are_reported_once_where_asked():
+    ctx = Context()
+    ctx.registry.problems.append("relation plugin 'facing' failed to load: boom")
+    first = compile_text("a.scene", "table\n", "scene", [], ctx=ctx)
+    again = compile_text("b.scene", "table\n", "scene", [], ctx=ctx, report_plugins=False)
+    assert [d.code for s in first.sinks for d in s.items] == ["plugin"]
+    assert [d for s in again.sinks for d in s.items] == []
+
+
+def test_unchecked_compiles_stop_after_the_front_end_and_layout_runs_on_request():
+    text = "bowl on tabel\n"
+    assert compile_text("f.scene", text, "scene", ["dsl"]).failed
+    unchecked = compile_text("f.scene", text, "scene", ["dsl"], checked=False)
+    assert not unchecked.failed and unchecked.outputs["dsl"] == b"bowl  on tabel\n"
+    staged = compile_text("g.scene", "table\nbowl on table\n", "scene", [], layout=True,
+                          options=Options(physics=False))
+    assert staged.layout is not None and {p.instance.noun for p in staged.layout.placed} == {"table", "bowl"}
