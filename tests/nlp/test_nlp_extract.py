@@ -34,11 +34,11 @@ def test_comment_is_one_line():
     assert {o.comment for o in ir.objects} == {"A lamp stands on the desk."}
 
 
-def test_warnings_render_with_line_column_and_caret():
+def test_diagnostics_render_with_line_column_and_caret():
     ir, sink = compile_text("A sofa stands here.\nIn the garden, a bench stands under the tree.", name="scene.txt")
     (diag,) = sink.items
     text = render(diag, sink.source)
-    assert text.splitlines()[0].startswith("scene.txt:2:8: warning: 'garden' is a place")
+    assert text.splitlines()[0].startswith("scene.txt:2:8: note: 'garden' is a place")  # a note: nothing lost
     assert text.splitlines()[2].strip() == "^~~~~~"
 
 
