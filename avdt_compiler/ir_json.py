@@ -19,6 +19,9 @@ from pydantic import ValidationError
 from .diagnostics import Sink, Source
 from .ir import IR_VERSION, SceneIR, Span
 
+# Fields a writer derives from the catalog rather than from the input (DESIGN §4 allows a `kind`);
+# they are dropped on reading, since the compile derives them again.
+DERIVED_OBJECT_FIELDS = ("kind",)
 _WS = re.compile(r"[ \t\n\r]*")
 _LITERAL = re.compile(r"true|false|null|NaN|-?Infinity")
 Path = tuple[str | int, ...]
@@ -52,12 +55,15 @@ def load_ir(source: Source, sink: Sink) -> SceneIR | None:
 
 
 def _locate(doc: dict, spans: dict[Path, Span]) -> None:
-    """Point every node's spans into this JSON text (see the module docstring)."""
+    """Drop the derived fields and point every node's spans into this JSON text (see the module docstring)."""
     for key, fields in (("objects", ("id", "noun", "count")), ("relations", ())):
         items = doc.get(key)
         for i, node in enumerate(items if isinstance(items, list) else []):
             if not isinstance(node, dict):
                 continue
+            if key == "objects":
+                for name in DERIVED_OBJECT_FIELDS:
+                    node.pop(name, None)
             node["source"] = _span_dict(spans[(key, i)])
             for name in fields:
                 if (key, i, name) in spans:

@@ -52,6 +52,9 @@ def test_bad_json_and_bad_ir_are_errors_at_their_position(tmp_path):
     wrong.write_text('{"version": 1,\n "objects": [{"id": "cup", "noun": "cup", "count": "two"}]}\n')
     proc = avdtc("check", wrong)
     assert proc.returncode == 1 and f"{wrong}:2:52: error: not avdtc's scene IR: objects.0.count" in proc.err
+    derived = tmp_path / "derived.json"  # a catalog kind the writer may add is not an input field
+    derived.write_text('{"version": 1, "objects": [{"id": "cup", "noun": "cup", "kind": "mug"}]}')
+    assert avdtc("check", derived).returncode == 0
     english = tmp_path / "notes.json"
     english.write_text('["A bowl is on the table."]')
     proc = avdtc("check", english)
