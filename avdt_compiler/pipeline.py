@@ -104,6 +104,12 @@ def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
     return ir
 
 
+def base_dir_of(source: Source | None, ctx: Context) -> str | None:
+    """Where a .scene's relative paths (`assets "dir"`, `model "file"`) point: beside the file."""
+    name = source.name if source is not None else "<stdin>"
+    return ctx.base_dir or (None if name.startswith("<") else (os.path.dirname(name) or "."))
+
+
 def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     """Back half up to the stage: SceneIR → SceneGraph → Layout → settled Layout."""
     from .catalog import load_catalog
@@ -113,11 +119,12 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     graph = ctx.timed("resolve", resolve, ir, sink, ctx.registry)
     if sink.has_errors():
         raise CompileError()
-    # `assets "dir"` and `model "file"` in a .scene file are relative to that file.
-    name = sink.source.name if sink.source is not None else "<stdin>"
-    base_dir = ctx.base_dir or (None if name.startswith("<") else (os.path.dirname(name) or "."))
+    base_dir = base_dir_of(sink.source, ctx)
     catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink, base_dir)
-    if sink.has_errors():  # a broken asset manifest stops the compile before any work
+    from .dsl.checker import check_model_files
+
+    check_model_files(ir, sink, catalog, base_dir)
+    if sink.has_errors():  # a broken asset manifest or a missing model file stops the compile before any work
         raise CompileError()
     seed = ctx.options.seed_for(ir.settings.seed)
     layout = ctx.timed("layout", lay_out, graph, catalog, seed, sink, ctx.registry)
@@ -230,4 +237,19 @@ def compile_text(name: str, text: str | bytes, language: str, formats=("usda",),
         pass
     if sink.has_errors():
         result.outputs = {}
+    return result
+
+
+def check_text(name: str, text: str | bytes, language: str, *, ctx: Context | None = None,
+               report_plugins: bool = True) -> Compiled:
+    """What `avdtc check` and `avdtc lsp` report, all of it even when some of it is an error: the
+    front end's diagnostics, the semantic checks, and what the catalog would say about nouns and
+    attribute values (unknown colours, missing model files, …). Nothing is laid out or written."""
+    result = compile_text(name, text, language, [], ctx=ctx, checked=False, report_plugins=report_plugins)
+    if result.ir is not None:
+        from .dsl import check, check_catalog
+
+        sink, ctx = result.sinks[-1], result.ctx
+        ctx.timed("check", check, result.ir, sink, ctx.registry)
+        ctx.timed("check catalog", check_catalog, result.ir, sink, base_dir_of(result.source, ctx))
     return result

@@ -6,8 +6,8 @@ The grammar is `grammar/scene.lark`; relation names come from the registry, not 
 """
 
 from .builder import parse
-from .checker import check, check_nouns, find_cycles
+from .checker import check, check_catalog, check_nouns, check_values, find_cycles
 from .printer import format
 from .values import fresh_id, implicit_noun
 
-__all__ = ["parse", "check", "check_nouns", "format", "find_cycles", "fresh_id", "implicit_noun"]
+__all__ = ["parse", "check", "check_catalog", "check_nouns", "check_values", "format", "find_cycles", "fresh_id", "implicit_noun"]

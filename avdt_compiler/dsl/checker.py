@@ -288,17 +288,135 @@ def _cycle_error(cycle: list[Edge], text: str | None) -> Diagnostic:
                       notes[0].span, tuple(notes), "cycle")
 
 
-def check_nouns(ir: SceneIR, sink: Sink) -> None:
+def check_nouns(ir: SceneIR, sink: Sink, catalog=None) -> None:
     """Warn about nouns the catalog has no kind for (they become placeholder boxes), with "did you
     mean". `avdtc check` runs this; a compile gets the same warning from the catalog when it builds
-    the model, so the two never both fire for one run."""
-    from ..catalog import lookup, names
+    the model, so the two never both fire for one run. `catalog` (a `catalog.Catalog`, light to
+    build) lays the scene's assets over the built-in kinds; without it, the built-ins only."""
+    if catalog is None:
+        from ..catalog import Catalog
 
+        catalog = Catalog()
     for obj in ir.objects:
         if obj.attributes.model is not None:
-            continue  # an explicit model override names the model; the catalog judges it later
-        kind, how = lookup(obj.noun)
+            continue  # an explicit model override names the model; check_values judges it
+        kind, how = catalog.lookup(obj.noun)
         if kind is None:
             what = "is not a physical object" if how == "not physical" else "is not in the catalog"
+            # an implied noun is the id's doing: underline the id, not the whole line
             sink.warning(f"unknown noun '{obj.noun}': it {what}; it will be placed as a placeholder box"
-                         f"{did_you_mean(obj.noun, names())}", obj.noun_span or obj.source, code="unknown-noun")
+                         f"{did_you_mean(obj.noun, catalog.names())}", obj.noun_span or obj.id_span or obj.source,
+                         code="unknown-noun")
+
+
+# ── attribute values (colour, size, material, model) ─────────────────────────────────────────
+
+VALUE_KEYWORDS = {"color": "color", "colour": "color", "size": "size", "material": "material", "model": "model"}
+_FILE_SUFFIX_RE = re.compile(r"\.[A-Za-z0-9]{1,5}$")
+_TOKEN_RE = re.compile(r'"(?:[^"\\\n]|\\.)*"|[:,]|[^\s,:"#]+')
+
+
+def value_spans(obj: SceneObject, text: str | None) -> dict[str, Span]:
+    """The span of each attribute value (`color lightblu` → the span of `lightblu`) in obj's line,
+    when obj comes from a `.scene` text; {} otherwise (an English sentence has no such words)."""
+    if text is None or obj.source is None or obj.id_span is None:
+        return {}
+    tokens = list(_TOKEN_RE.finditer(text, obj.id_span.end, obj.source.end))
+    i = 2 if tokens and tokens[0].group() == ":" else 0  # `: noun` may itself be a keyword word
+    found: dict[str, Span] = {}
+    while i < len(tokens) - 1:
+        key = VALUE_KEYWORDS.get(tokens[i].group())
+        if key is not None:
+            found.setdefault(key, Span(start=tokens[i + 1].start(), end=tokens[i + 1].end()))
+            i += 1
+        i += 1
+    return found
+
+
+def _color_names() -> list[str]:
+    from ..catalog.words import COLORS
+
+    mods = ("light", "dark", "pale", "bright", "deep", "pastel")
+    return [*COLORS, *(f"{m} {c}" for m in mods for c in COLORS)]
+
+
+def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = None) -> None:
+    """What a compile would say about attribute values, said before it: an unknown colour, size
+    word or material is a warning with "did you mean" (the compile falls back to a default), a
+    `model "file"` that does not exist or cannot be read as a model is an error, an unknown model
+    name a warning. Each points at the value itself. Light: word tables and the asset manifests."""
+    from ..catalog import Catalog
+    from ..catalog.words import MATERIAL_SYNONYMS, MATERIALS, SIZE_WORDS, color_rgb, material, size_factors
+
+    catalog = catalog if catalog is not None else Catalog()
+    text = sink.source.text if sink.source is not None else None
+    for obj in ir.objects:
+        a, spans = obj.attributes, value_spans(obj, text)
+        where = lambda key: spans.get(key) or obj.source  # noqa: E731
+        if a.color and color_rgb(a.color) is None:
+            sink.warning(f"unknown colour '{a.color}': using the default colour{did_you_mean(a.color, _color_names())}",
+                         where("color"), code="unknown-color")
+        if a.size and size_factors(a.size) is None:
+            sink.warning(f"unknown size word '{a.size}': using the typical size{did_you_mean(a.size, SIZE_WORDS)}",
+                         where("size"), code="unknown-size")
+        if a.material and material(a.material) is None:
+            sink.warning(f"unknown material '{a.material}': using the default material"
+                         f"{did_you_mean(a.material, [*MATERIALS, *MATERIAL_SYNONYMS])}", where("material"),
+                         code="unknown-material")
+        if a.model and not model_file(a.model):
+            _check_model_name(obj, catalog, where("model"), sink)
+    check_model_files(ir, sink, catalog, base_dir)
+
+
+def model_file(value: str) -> bool:
+    """Whether a `model` value names a file (a path or a model-file name), not a catalog kind."""
+    return "/" in value or "\\" in value or _FILE_SUFFIX_RE.search(value) is not None  # kinds have no dots
+
+
+def check_model_files(ir: SceneIR, sink: Sink, catalog, base_dir: str | None = None) -> None:
+    """An error for each `model "file"` that is missing or not a model format (a compile runs
+    this too, before the layout: a scene must not silently lose the model its author named)."""
+    text = sink.source.text if sink.source is not None else None
+    for obj in ir.objects:
+        if obj.attributes.model and model_file(obj.attributes.model):
+            problem = _model_file_problem(obj.attributes.model, catalog, base_dir)
+            if problem:
+                sink.error(problem, value_spans(obj, text).get("model") or obj.source, code="model-file")
+
+
+def _model_file_problem(value: str, catalog, base_dir: str | None) -> str | None:
+    import os
+
+    from ..catalog.manifest import MESH_SUFFIXES, USD_SUFFIXES
+
+    if catalog.assets.file_entry(value, base_dir) is not None:
+        return None
+    full = os.path.normpath(value if os.path.isabs(value) or base_dir is None else os.path.join(base_dir, value))
+    if os.path.isfile(full):
+        return f"model file '{value}' is not a format avdtc reads ({', '.join(MESH_SUFFIXES + USD_SUFFIXES)})"
+    at = "" if full == os.path.normpath(value) else f" (no file {full})"
+    return f"model file '{value}' not found{at}"
+
+
+def _check_model_name(obj: SceneObject, catalog, span: Span | None, sink: Sink) -> None:
+    value = obj.attributes.model
+    if catalog.assets.file_entry(value, None) is not None or catalog.lookup(value)[0] is not None:
+        return
+    sink.warning(f"unknown model '{value}': using the noun '{obj.noun}'{did_you_mean(value, catalog.names())}",
+                 span, code="unknown-model")
+
+
+def check_catalog(ir: SceneIR, sink: Sink, base_dir: str | None = None) -> None:
+    """`check_nouns` and `check_values` against the catalog a compile of `ir` would use: the
+    scene's asset folders (relative to `base_dir`) over the built-in kinds. A broken manifest is
+    reported as a compile reports it; the built-ins then stand alone."""
+    from ..catalog import Catalog, load_catalog
+    from ..diagnostics import CompileError
+
+    try:
+        catalog = load_catalog((), ir.settings.assets, sink, base_dir) if ir.settings.assets else Catalog(
+            base_dir=base_dir)
+    except CompileError:
+        catalog = Catalog(base_dir=base_dir)
+    check_nouns(ir, sink, catalog)
+    check_values(ir, sink, catalog, base_dir)
