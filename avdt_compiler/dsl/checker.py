@@ -121,7 +121,7 @@ def word_spans(r: Relation, text: str | None) -> list[Span | None]:
     words = list(_WORD_RE.finditer(text, r.source.start, r.source.end))
     if [m.group() for m in words] != [r.relation, *r.supporters]:
         return fallback  # an English sentence, say: every caret points at the whole span
-    return [Span(start=m.start(), end=m.end()) for m in words]
+    return [Span.model_construct(start=m.start(), end=m.end()) for m in words]  # valid by construction
 
 
 def _check_relation(r: Relation, declared: dict, registry: Registry, text: str | None, found: list) -> None:
@@ -351,8 +351,10 @@ def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = N
     catalog = catalog if catalog is not None else Catalog()
     text = sink.source.text if sink.source is not None else None
     for obj in ir.objects:
-        a, spans = obj.attributes, value_spans(obj, text)
-        where = lambda key: spans.get(key) or obj.source  # noqa: E731
+        a = obj.attributes
+        if a.is_empty():
+            continue
+        where = lambda key: value_spans(obj, text).get(key) or obj.source  # noqa: E731 - only for a problem
         if a.color and color_rgb(a.color) is None:
             sink.warning(f"unknown colour '{a.color}': using the default colour{did_you_mean(a.color, _color_names())}",
                          where("color"), code="unknown-color")
@@ -364,7 +366,7 @@ def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = N
                          f"{did_you_mean(a.material, [*MATERIALS, *MATERIAL_SYNONYMS])}", where("material"),
                          code="unknown-material")
         if a.model and not model_file(a.model):
-            _check_model_name(obj, catalog, where("model"), sink)
+            _check_model_name(obj, catalog, where("model"), sink)  # noqa: B023 - called at once
     check_model_files(ir, sink, catalog, base_dir)
 
 

@@ -52,12 +52,22 @@ def _parser():
 
 def parse_line(line: str):
     """The lark tree of one line (no newline in it); raises LineSyntaxError."""
+    found = _parsed(line)
+    if isinstance(found, LineSyntaxError):
+        raise LineSyntaxError(found.start, found.end, found.message)
+    return found
+
+
+@lru_cache(maxsize=50_000)
+def _parsed(line: str):
+    """Remembered per line text (a tree's positions are relative to its line), so that an editor
+    re-reading a 2,000-line file after one keystroke parses one line, not all of them."""
     from lark.exceptions import UnexpectedInput
 
     try:
         return _parser().parse(line)
     except UnexpectedInput as exc:
-        raise explain(exc, line) from None
+        return explain(exc, line)
 
 
 def keywords() -> set[str]:

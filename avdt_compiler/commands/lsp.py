@@ -1,0 +1,9 @@
+"""Command line: `avdtc lsp` — the language server for `.scene` files over stdio (avdt_compiler/lsp/, DESIGN §16)."""
+
+from __future__ import annotations
+
+
+def run(argv: list[str]) -> int:
+    from ..lsp import lsp_command
+
+    return lsp_command(argv)
