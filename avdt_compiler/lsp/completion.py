@@ -141,6 +141,7 @@ def _candidates(ctx: Context, analysis: Analysis, offset: int, registry, catalog
         yield from (Item(values.word_repr(s), "value", f"material: {m}") for s, m in MATERIAL_SYNONYMS.items())
     elif ctx.what == "model":
         yield from (Item(name, "noun", "catalog kind") for name in sorted(SPECS))
+        yield from (Item(name, "noun", "asset", values.word_repr(name)) for name in catalog.assets.names())
         for path in model_files(analysis.base_dir):
             yield Item(path, "file", "model file", values.quote(path))
 

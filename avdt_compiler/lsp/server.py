@@ -51,7 +51,8 @@ class SceneServer(LanguageServer):
         doc = self.workspace.get_text_document(uri)
         cached = self._analyses.get(uri)
         if cached is None or cached[0] != doc.version or cached[1].text != doc.source:
-            encoding = str(self.workspace.position_encoding or "utf-16")
+            negotiated = self.workspace.position_encoding
+            encoding = str(getattr(negotiated, "value", negotiated) or "utf-16")
             self._analyses[uri] = (doc.version, analyse(doc.source, _path(doc), self.ctx, encoding))
         return self._analyses[uri][1]
 

@@ -61,3 +61,15 @@ def test_the_pygments_lexer_reads_every_scene_block_in_the_docs():
     assert kinds["lamp"] in Name.Variable and kinds['"desk lamp"'] in Name.Class and kinds["color"] in Keyword
     assert kinds["on"] in Name.Function and kinds["between"] in Name.Function and kinds["table"] in Name.Variable
     assert kinds["red"] in Name.Constant and pygments.__version__
+
+
+def test_positions_count_utf16_units_by_default_and_code_points_in_utf32():
+    from avdt_compiler.lsp.document import Lines
+
+    text = 'lamp : "\U0001fa94 lamp"  on tabel\nbed\n'
+    at = text.index("tabel")
+    utf16, utf32 = Lines(text), Lines(text, "utf-32")
+    assert utf16.position(at) == (0, at + 1) and utf32.position(at) == (0, at)  # the lamp emoji is 2 UTF-16 units
+    assert utf16.offset(0, at + 1) == at and utf32.offset(0, at) == at
+    assert Lines(text, "utf-8").position(at) == (0, at + 3)
+    assert utf16.position(text.index("bed")) == (1, 0) and utf16.offset(5, 0) == len(text)
