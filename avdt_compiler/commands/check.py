@@ -16,8 +16,7 @@ def run(argv: list[str]) -> int:
     p.add_argument("--diagnostics", choices=("text", "json"), default="text")
     p.add_argument("--Werror", action="store_true", dest="werror")
     args = p.parse_args(argv)
-    from ..dsl import check_nouns
-    from ..pipeline import Context, compile_text
+    from ..pipeline import Context, check_text
 
     rep = Reporter(args.diagnostics == "json", args.werror)
     ctx = Context()
@@ -25,9 +24,7 @@ def run(argv: list[str]) -> int:
         if path != "-" and not Path(path).is_file():
             raise UsageError(f"{path}: no such file")
         language = language_of(path, args.from_ or ("scene" if path == "-" else None))
-        result = compile_text(display_name(path), read_bytes(path), language, [], ctx=ctx,
-                              report_plugins=i == 0)  # a plug-in that failed to load: once per run
-        if result.ir is not None and not result.failed:
-            check_nouns(result.ir, result.sinks[-1])
+        result = check_text(display_name(path), read_bytes(path), language, ctx=ctx,
+                            report_plugins=i == 0)  # a plug-in that failed to load: once per run
         rep.add(result.sinks)
     return int(rep.flush())

@@ -354,7 +354,7 @@ def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = N
         a = obj.attributes
         if a.is_empty():
             continue
-        where = lambda key: value_spans(obj, text).get(key) or obj.source  # noqa: E731 - only for a problem
+        where = lambda key, obj=obj: value_spans(obj, text).get(key) or obj.source  # spans only for a problem
         if a.color and color_rgb(a.color) is None:
             sink.warning(f"unknown colour '{a.color}': using the default colour{did_you_mean(a.color, _color_names())}",
                          where("color"), code="unknown-color")
@@ -366,7 +366,7 @@ def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = N
                          f"{did_you_mean(a.material, [*MATERIALS, *MATERIAL_SYNONYMS])}", where("material"),
                          code="unknown-material")
         if a.model and not model_file(a.model):
-            _check_model_name(obj, catalog, where("model"), sink)  # noqa: B023 - called at once
+            _check_model_name(obj, catalog, where("model"), sink)
     check_model_files(ir, sink, catalog, base_dir)
 
 

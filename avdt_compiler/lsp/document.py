@@ -1,6 +1,6 @@
 """Stage lsp: one open document analysed by the code `avdtc check` runs — its IR, diagnostics and where each id is.
 
-`analyse` calls `pipeline.check_source` (parse, check, the catalog's noun and value checks), so
+`analyse` calls `pipeline.check_text` (parse, check, the catalog's noun and value checks), so
 what the editor shows and what `avdtc check` prints cannot differ. It adds only an index of the
 words an editor points at: declarations, references to ids, relation names and nouns, by offset.
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 import bisect
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostic, Sink, Source
+from ..diagnostics import Diagnostic, Source
 from ..ir import ROOM_PARTS, SceneIR, SceneObject, Span
 
 
@@ -94,14 +94,18 @@ class Analysis:
 
 
 def analyse(text: str, path: str, ctx, encoding: str = "utf-16") -> Analysis:
-    """Analyse one document as `avdtc check` would a file of that name (`ctx`: a pipeline.Context)."""
-    from ..pipeline import base_dir_of, check_source
+    """Analyse one document as `avdtc check` would a file of that name (`ctx`: a pipeline.Context).
 
-    source = Source(path, text)
-    sink = Sink(source)
-    ir = check_source(source, "scene", sink, ctx) or SceneIR()
-    analysis = Analysis(text, path, ir, list(sink.items), Lines(text, encoding), base_dir=base_dir_of(source, ctx))
-    analysis.words = _index(ir, text)
+    The checker reads CRLF as LF; lines and columns are the same either way (a '\r' only ends a
+    line), so positions are computed on the text as the checker read it."""
+    from ..pipeline import base_dir_of, check_text
+
+    result = check_text(path, text, "scene", ctx=ctx)
+    source = result.source or Source(path, text.replace("\r\n", "\n"))
+    diagnostics = [d for sink in result.sinks for d in sink.items]
+    analysis = Analysis(source.text, path, result.ir or SceneIR(), diagnostics, Lines(source.text, encoding),
+                        base_dir=base_dir_of(source, ctx))
+    analysis.words = _index(analysis.ir, analysis.text)
     return analysis
 
 

@@ -6,7 +6,6 @@ import difflib
 import re
 from dataclasses import dataclass
 
-from ..diagnostics import Sink, Source
 from ..dsl import values
 from .document import Analysis
 from .navigation import Edit, RenameRefused, rename
@@ -14,13 +13,13 @@ from .navigation import Edit, RenameRefused, rename
 _SUGGESTION_RE = re.compile(r"did you mean '([^']+)'\?")
 
 
-def formatted(text: str, path: str, registry) -> str | None:
-    """What `avdtc fmt` would write for this text, or None when it would refuse (a syntax error)."""
-    from ..dsl import format as format_scene, parse
+def formatted(text: str, path: str, ctx) -> str | None:
+    """What `avdtc fmt` would write for this text (the same call: the front end and the printer),
+    or None when it would refuse (a syntax error). `ctx`: a pipeline.Context."""
+    from ..pipeline import compile_text
 
-    sink = Sink(Source(path, text))
-    ir = parse(sink.source, sink, registry)
-    return None if sink.has_errors() else format_scene(ir)
+    result = compile_text(path, text, "scene", ["dsl"], ctx=ctx, checked=False, report_plugins=False)
+    return None if result.failed else result.outputs["dsl"].decode("utf-8")
 
 
 def formatting_edits(text: str, new: str, lines_of) -> list[Edit]:

@@ -43,18 +43,18 @@ class SceneServer(LanguageServer):
         from ..pipeline import Context
 
         self.ctx = Context()
-        self._analyses: dict[str, tuple[int | None, Analysis]] = {}
+        self._analyses: dict[str, tuple[int | None, str, Analysis]] = {}  # uri → (version, text, analysis)
         self._pending: dict[str, asyncio.TimerHandle] = {}
         self._catalogs: dict[tuple, object] = {}
 
     def analysis(self, uri: str) -> Analysis:
         doc = self.workspace.get_text_document(uri)
         cached = self._analyses.get(uri)
-        if cached is None or cached[0] != doc.version or cached[1].text != doc.source:
+        if cached is None or cached[0] != doc.version or cached[1] != doc.source:
             negotiated = self.workspace.position_encoding
             encoding = str(getattr(negotiated, "value", negotiated) or "utf-16")
-            self._analyses[uri] = (doc.version, analyse(doc.source, _path(doc), self.ctx, encoding))
-        return self._analyses[uri][1]
+            self._analyses[uri] = (doc.version, doc.source, analyse(doc.source, _path(doc), self.ctx, encoding))
+        return self._analyses[uri][2]
 
     def catalog(self, analysis: Analysis):
         """The catalog a compile would use (the scene's asset folders over the built-ins), cached."""
@@ -215,7 +215,7 @@ def on_symbols(ls: SceneServer, params: t.DocumentSymbolParams) -> list[t.Docume
 @server.feature(t.TEXT_DOCUMENT_FORMATTING)
 def on_formatting(ls: SceneServer, params: t.DocumentFormattingParams) -> list[t.TextEdit] | None:
     a = ls.analysis(params.text_document.uri)
-    new = edits.formatted(a.text, a.path, ls.ctx.registry)
+    new = edits.formatted(a.text, a.path, ls.ctx)
     if new is None:  # like `avdtc fmt`: a file with a syntax error is never rewritten
         return None
     return [edit(a, e) for e in edits.formatting_edits(a.text, new, a.lines)]

@@ -25,7 +25,7 @@ assert any(d.code == "unknown-color" for d in a.diagnostics)
 completion.items(a, len(text) - 1, server.server.ctx.registry, cat)
 hover.hover_text(a, text.index("table"), server.server.ctx.registry, cat)
 navigation.rename(a, text.index("carpet"), "rug_1", server.server.ctx.registry)
-edits.formatted(text, "living.scene", server.server.ctx.registry)
+assert edits.formatted(text, "living.scene", server.server.ctx).startswith("# The paper")
 print(sorted({{m.split('.')[0] for m in sys.modules}} & set({HEAVY!r})))
 """
     proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT, timeout=120)
