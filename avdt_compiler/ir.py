@@ -130,9 +130,20 @@ class Room(Node):
     """The scene's one room: its kind (the room noun: bedroom, kitchen, ...) and interior size
     W (x) × D (y) × H (z) in metres, `None` for the kind's default size."""
 
-    noun: str
+    noun: str = "room"  # "room" itself: a room of no particular kind (a part id named, no room noun)
     dims: tuple[float, float, float] | None = None
+    comment: str | None = None  # trailing comment of the `room` line, without '#'
+    comments_before: list[str] = Field(default_factory=list)  # full-line comments above it
     source: Span | None = None
+
+    def is_implied(self) -> bool:
+        """What naming a part id alone gives: no kind, no size, nothing a `room` line must say."""
+        return self == Room()
+
+
+def names_part(relations: list["Relation"]) -> bool:
+    """Whether a relation names one of the room's part ids, which gives the scene a room."""
+    return any(s in ROOM_PARTS for r in relations for s in r.supporters)
 
 
 class SceneIR(Node):
@@ -153,6 +164,15 @@ class SceneIR(Node):
         # equal to ir whatever order a producer appended relations in.
         order = {o.id: i for i, o in enumerate(self.objects)}
         self.relations.sort(key=lambda r: order.get(r.dependent, len(order)))
+        return self
+
+    @model_validator(mode="after")
+    def _room_of_parts(self) -> "SceneIR":
+        # DESIGN §13: naming a part id (`on wall`) gives the scene a room, declared or not; every
+        # producer (the parser, the English front end, a JSON reader) gets the same IR that way.
+        if self.room is None and names_part(self.relations):
+            first = next(r for r in self.relations if any(s in ROOM_PARTS for s in r.supporters))
+            self.room = Room(source=first.source)  # diagnostics about the room point at what made it
         return self
 
     def object(self, id_: str) -> SceneObject | None:

@@ -17,7 +17,7 @@ ENTRY_POINT_GROUP = "avdtc.relations"
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 
 # Words the scene language uses as keywords; a relation may not take one of these names.
-RESERVED = frozenset({"scene", "seed", "distance", "jitter", "ground", "assets",
+RESERVED = frozenset({"scene", "room", "seed", "distance", "jitter", "ground", "assets",
                       "color", "colour", "size", "dims", "material", "model", "at", "yaw"})
 
 

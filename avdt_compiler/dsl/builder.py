@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 
 from ..diagnostics import Note, Sink, Source
-from ..ir import Attributes, Relation, SceneIR, SceneObject, Settings, Span
+from ..ir import Attributes, Relation, Room, SceneIR, SceneObject, Settings, Span
 from ..relations import Registry
 from . import values
 from .syntax import LineSyntaxError, parse_line
@@ -55,6 +55,7 @@ class _Builder:
         self.header: list[str] = []
         self.settings = Settings()
         self.scene_span: Span | None = None
+        self.room: Room | None = None
         self.pending: list[str] = []  # full-line comments waiting for the next declaration
         self.split = 0  # pending[:split] came before the last blank line
         self.blank = False  # a blank line since the last declaration
@@ -87,6 +88,8 @@ class _Builder:
         comment = None if comment is None else comment_text(str(comment))
         if body.data == "scene_line":
             self.scene_line(body, span, comment, offset)
+        elif body.data == "room_line":
+            self.room_line(body, span, comment, offset)
         else:
             self.declaration(body, span, comment, offset)
 
@@ -118,7 +121,7 @@ class _Builder:
     def _recover(self, line: str, offset: int) -> None:
         """Declare the id of a line that failed to parse, so that references to it still resolve."""
         m = _HEAD_RE.match(line)
-        if m is None or m.group(1) == "scene":
+        if m is None or m.group(1) in ("scene", "room"):
             return
         id_span = _span(offset + m.start(1), offset + m.end(1))
         self._add_object(SceneObject(id=m.group(1), noun=values.implicit_noun(m.group(1)), id_span=id_span,
@@ -126,7 +129,7 @@ class _Builder:
 
     def _take_comments(self) -> list[str]:
         """The comments above a declaration; before the first one, those above a blank line are the header."""
-        if not self.objects and self.scene_span is None:
+        if not self.objects and self.scene_span is None and self.room is None:
             self.header = self.pending[: self.split]
             taken = self.pending[self.split:]
         else:
@@ -141,11 +144,11 @@ class _Builder:
         self.objects.append(obj)
 
     def finish(self) -> SceneIR:
-        if self.objects or self.scene_span is not None:
+        if self.objects or self.scene_span is not None or self.room is not None:
             footer = self.pending
         else:
             self.header, footer = self.pending[: self.split], self.pending[self.split:]
-        return SceneIR(settings=self.settings, objects=self.objects, relations=self.relations,
+        return SceneIR(settings=self.settings, room=self.room, objects=self.objects, relations=self.relations,
                        header=self.header, footer=footer)
 
     # ── helpers ───────────────────────────────────────────────────────────────────────────────
@@ -188,7 +191,7 @@ class _Builder:
         if self.objects:  # its settings still apply; the comments above it stay with the next object
             self.sink.error("the scene line must come before the first object", span, code="scene-line")
         else:
-            self.header = self.pending + ([comment] if comment is not None else [])
+            self.header += self.pending + ([comment] if comment is not None else [])
             self.pending, self.split, self.blank = [], 0, False
         self.scene_span = span
         keyword, name, *settings = tree.children
@@ -221,6 +224,25 @@ class _Builder:
             fields["ground"] = None if None in xy else tuple(xy)
         else:
             fields["assets"].extend(values.unquote(str(a)) for a in args)
+
+    # ── the room line ─────────────────────────────────────────────────────────────────────────
+
+    def room_line(self, tree, span: Span, comment: str | None, offset: int) -> None:
+        """`room bedroom 4m 3.5m 2.6m`: the kind (default "room") and the interior size, once per file."""
+        if self.room is not None:
+            self.sink.error("a second room line: a scene has one room", span, code="room-line",
+                            notes=[Note("the first room line", self.room.source)])
+            return
+        _, kind, *dims = tree.children
+        room = Room(comment=comment, comments_before=self._take_comments(), source=span)
+        if kind is not None:
+            room.noun = values.read_word(kind.type, str(kind))
+        if dims[0] is not None:
+            sizes = [self.positive(self.read(values.read_length, d, offset), d, offset, "a room dimension")
+                     for d in dims]
+            if None not in sizes:
+                room.dims = tuple(sizes)
+        self.room = room
 
     # ── declarations ──────────────────────────────────────────────────────────────────────────
 

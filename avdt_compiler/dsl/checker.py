@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass
 
 from ..diagnostics import Diagnostic, Note, Severity, Sink
-from ..ir import MAX_COUNT, Relation, SceneIR, SceneObject, Span
+from ..ir import MAX_COUNT, ROOM_PARTS, Relation, SceneIR, SceneObject, Span
 from ..relations import Registry
 from . import values
 
@@ -39,6 +39,7 @@ def check(ir: SceneIR, sink: Sink, registry: Registry) -> None:
     text = sink.source.text if sink.source is not None else None
     declared = _check_objects(ir.objects, registry, text, found)
     _check_settings(ir, found)
+    _check_room(ir, found)
     for r in ir.relations:
         _check_relation(r, declared, registry, text, found)
     for cycle in find_cycles(ir):
@@ -61,6 +62,10 @@ def _check_objects(objects: list[SceneObject], registry: Registry, text: str | N
         if not values.is_name(obj.id):
             _error(found, f"'{obj.id}' is not a valid id: an id is a letter followed by letters, digits or '_'",
                    where, "invalid-id")
+        elif obj.id in ROOM_PARTS:
+            _error(found, f"'{obj.id}' is a part of the room and cannot be an id: the room's parts need no "
+                   f"declaration ({_part_example(obj.id)}); an object of its own needs another id "
+                   f"({obj.id}_1 : {values.word_repr(obj.noun)})", where, "reserved-id")
         elif obj.id in values.KEYWORDS:
             _error(found, f"'{obj.id}' is a keyword of the scene language and cannot be an id "
                    f"(write {obj.id}_1, or {obj.id}_1 : {obj.id})", where, "reserved-id")
@@ -82,6 +87,13 @@ def _check_objects(objects: list[SceneObject], registry: Registry, text: str | N
     return declared
 
 
+def _part_example(part: str) -> str:
+    if part == "room":
+        return "the room itself is declared with a 'room' line: room bedroom 4m 3.5m 2.6m"
+    example = {"corner": "plant in", "floor": "rug on", "ceiling": "lamp on"}.get(part.split("_")[0], "picture on")
+    return f"write '{example} {part}'"
+
+
 def _written_count(obj: SceneObject, text: str | None) -> str:
     """The count as the file wrote it (`x99999999999999999999` is more than the parser keeps)."""
     span = obj.count_span
@@ -98,6 +110,17 @@ def _check_numbers(obj: SceneObject, where: Span | None, found: list) -> None:
     numbers = list(obj.at or ()) + ([obj.yaw] if obj.yaw is not None else [])
     if not all(math.isfinite(v) for v in numbers):
         _error(found, f"'{obj.id}': a pinned position or yaw is not a finite number", where, "bad-value")
+
+
+def _check_room(ir: SceneIR, found: list) -> None:
+    """Values the parser already vets (a positive size); an IR from elsewhere may still carry them."""
+    room = ir.room
+    if room is None:
+        return
+    if not room.noun.strip():
+        _error(found, "the room has an empty kind", room.source, "empty-noun")
+    if room.dims is not None and not all(math.isfinite(v) and v > 0 for v in room.dims):
+        _error(found, "the room's dimensions must be finite and greater than 0", room.source, "bad-value")
 
 
 def _check_settings(ir: SceneIR, found: list) -> None:
@@ -133,7 +156,8 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
     if r.dependent not in declared:
         _error(found, f"relation '{r.relation}' of an undeclared object '{r.dependent}'", r.source, "undefined-id")
     args = r.supporters
-    if len(args) > spec.arity and args[spec.arity] not in declared and relation_like(args[spec.arity], registry):
+    if len(args) > spec.arity and args[spec.arity] not in declared and args[spec.arity] not in ROOM_PARTS \
+            and relation_like(args[spec.arity], registry):
         # `on desk bheind laptop`: the extra word is a misspelt relation, not a supporter
         word = args[spec.arity]
         _error(found, _unknown_relation(word, declared, registry), spans[1 + spec.arity], "unknown-relation")
@@ -143,8 +167,9 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
     for arg, span in zip(args, spans[1:]):
         if arg == r.dependent:
             _error(found, f"'{arg}' is related to itself ({r.relation} {arg})", span, "self-relation")
-        elif arg not in declared:
-            _error(found, f"undefined id '{arg}'{did_you_mean(arg, declared)}", span, "undefined-id")
+        elif arg not in declared and arg not in ROOM_PARTS:  # the room's parts need no declaration
+            _error(found, f"undefined id '{arg}'{did_you_mean(arg, [*declared, *sorted(ROOM_PARTS)])}", span,
+                   "undefined-id")
 
 
 def suggest(word: str, choices) -> str | None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from ..ir import Attributes, Relation, SceneIR, SceneObject, Settings
+from ..ir import Attributes, Relation, Room, SceneIR, SceneObject, Settings, names_part
 from . import values
 
 HEAD_CAP = 24  # wider heads are not padded, so one long id does not push every line right
@@ -19,12 +19,14 @@ GAP = "  "
 
 def format(ir: SceneIR) -> str:  # noqa: A001 - the stage's verb, as in the pipeline
     lines = [_comment(c) for c in ir.header]
-    scene = not ir.settings.is_default()
-    if scene:
-        lines.append(scene_line(ir.settings))
-    if ir.objects and (scene or ir.header):
+    top = [scene_line(ir.settings)] if not ir.settings.is_default() else []
+    room = _room_lines(ir)
+    if ir.header and room and not top:  # the header stays apart from the room's own comments
         lines.append("")
-    elif ir.header and not scene:  # a blank line is what makes leading comments the header
+    lines += top + room
+    if ir.objects and (top or room or ir.header):
+        lines.append("")
+    elif ir.header and not (top or room):  # a blank line is what makes leading comments the header
         lines.append("")
     lines += _object_lines(ir)
     lines += [_comment(c) for c in ir.footer]
@@ -53,6 +55,25 @@ def scene_line(s: Settings) -> str:
         parts.append("ground " + " ".join(values.length(v) for v in s.ground))
     if s.assets:
         parts.append("assets " + " ".join(values.quote(a) for a in s.assets))
+    return " ".join(parts)
+
+
+def _room_lines(ir: SceneIR) -> list[str]:
+    """The room's comments and line; none for the room that the part ids imply anyway."""
+    if ir.room is None or (ir.room.is_implied() and names_part(ir.relations)):
+        return []
+    text = room_line(ir.room)
+    if ir.room.comment is not None:
+        text += GAP + _comment(ir.room.comment)
+    return [_comment(c) for c in ir.room.comments_before] + [text]
+
+
+def room_line(room: Room) -> str:
+    parts = ["room"]
+    if room.noun != Room().noun:
+        parts.append(values.word_repr(room.noun))
+    if room.dims is not None:
+        parts += [values.length(v) for v in room.dims]
     return " ".join(parts)
 
 

@@ -27,6 +27,7 @@ USAGE = {
     "AT": "at takes three lengths (x y z), e.g. at 1.2m 0.5m 0",
     "YAW": "yaw takes an angle, e.g. yaw 30deg",
     "COLON": "':' is followed by the noun, e.g. loudspeaker_2 : loudspeaker",
+    "ROOM": "room takes a kind and, optionally, three lengths (width depth height), e.g. room bedroom 4m 3.5m 2.6m",
 }
 _WHAT = {"NAME": "a name", "STRING": "a quoted string", "QUANTITY": "a number", "COUNT": "a count such as x2",
          "COMMENT": "a comment", "$END": "the end of the line", "COLON": "':'", "COMMA": "','"}
@@ -83,11 +84,15 @@ def _open_keyword(exc) -> str | None:
     from lark import Token
 
     state = getattr(exc, "state", None)
-    for value in reversed(state.value_stack if state is not None else ()):
+    stack = list(state.value_stack if state is not None else ())
+    for n in range(len(stack) - 1, -1, -1):
+        value = stack[n]
         if not isinstance(value, Token):  # a finished construct: no keyword is open
             return None
         if value.type in USAGE:
             return value.type
+        if value.type == "NAME" and n == 1 and stack[0].type == "ROOM":
+            continue  # `room bedroom 4m`: the kind is one of the room line's arguments
         if value.type not in ("QUANTITY", "STRING"):  # the arguments read so far
             return None
     return None
@@ -130,6 +135,9 @@ def _message(token, accepted: set[str], keyword: str | None) -> str:
         return (f"'{word}' is not a name: names start with a letter; a noun that starts with a digit "
                 f'goes in quotes (: "{word}")')
     found = _found(token)
+    if keyword == "ROOM" and token.type in ("COLON", "COUNT"):
+        return (f"{found}: 'room' is the room itself, a part id, and cannot be declared as an object; "
+                f"{USAGE['ROOM']}; an object needs an id of its own")
     if accepted <= {"QUANTITY", "NAME", "STRING"} and keyword in USAGE:
         problem = "the line ends too early" if token.type == "$END" else f"{found}, expected {_list(accepted)}"
         return f"{problem}: {USAGE[keyword]}"

@@ -39,7 +39,7 @@ def relations_table() -> str:
 
 
 STDLIB_ORDER = ["on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside", "around",
-                "between"]
+                "between", "against", "facing"]
 TABLE_RE = re.compile(r"(<!-- generated from the registry[^\n]*-->\n)(.*?)(\n<!-- end of generated table -->)", re.S)
 
 
@@ -53,6 +53,33 @@ def test_relations_doc_lists_every_registered_relation_with_its_phrases():
     assert m, "docs/relations.md lost its generated-table markers"
     assert m.group(2) == relations_table(), ("the relation registry changed: regenerate the table with "
                                              "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py")
+
+
+def room_kinds_table() -> str:
+    """The room kinds table of docs/scene-language.md, from the catalog's room kinds."""
+    from avdt_compiler.catalog.rooms import ROOM_KINDS
+
+    rows = ["| kind | width × depth × height | also read as |", "|---|---|---|"]
+    for kind in ROOM_KINDS:
+        size = " × ".join(f"{v:g}" for v in kind.dims)
+        also = ", ".join(kind.synonyms) + (" (only with something in it)" if kind.building else "")
+        rows.append(f"| `{kind.noun.replace(' ', '_')}` | {size} | {also} |")
+    return "\n".join(rows)
+
+
+ROOMS_RE = re.compile(r"(<!-- generated from the room kinds[^\n]*-->\n)(.*?)(<!-- end of generated table -->)", re.S)
+
+
+def test_language_doc_lists_every_room_kind_with_its_size():
+    path = DOCS / "scene-language.md"
+    text = path.read_text(encoding="utf-8")
+    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
+        text = ROOMS_RE.sub(lambda m: m.group(1) + room_kinds_table() + "\n" + m.group(3), text)
+        path.write_text(text, encoding="utf-8")
+    m = ROOMS_RE.search(text)
+    assert m, "docs/scene-language.md lost its generated room-kinds markers"
+    assert m.group(2) == room_kinds_table() + "\n", ("the room kinds changed: regenerate the table with "
+                                                    "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py")
 
 
 def test_language_doc_names_every_keyword():

@@ -15,22 +15,22 @@ from pathlib import Path
 AVDTC = Path(sys.executable).with_name("avdtc")
 ROOT = Path(__file__).resolve().parents[2]
 
-PLUGIN = '''"""Relation `facing` (a third-party plugin): the dependent stands in front of the supporter, facing it."""
+PLUGIN = '''"""Relation `aligned` (a third-party plugin): the dependent stands in line with the supporter."""
 from avdt_compiler.relations import RelationSpec
 
-RELATION = RelationSpec(name="facing", phrases=("facing", "opposite"), arity=1,
-                        doc="stands in front of the supporter, facing it", module=__name__)
+RELATION = RelationSpec(name="aligned", phrases=("aligned with", "in line with"), arity=1,
+                        doc="stands in line with the supporter", module=__name__)
 '''
-SCENE = "tv\nsofa      facing tv\narmchair  facing sofa  left_of sofa\n"  # canonical
+SCENE = "tv\nsofa      aligned tv\narmchair  aligned sofa  left_of sofa\n"  # canonical
 
 
-def install_plugin(where: Path, module: str = "avdtc_facing", source: str = PLUGIN) -> Path:
+def install_plugin(where: Path, module: str = "avdtc_aligned", source: str = PLUGIN) -> Path:
     (where / module).mkdir(parents=True)
     (where / module / "__init__.py").write_text(source)
     info = where / f"{module}-0.1.dist-info"
     info.mkdir()
     (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {module.replace('_', '-')}\nVersion: 0.1\n")
-    (info / "entry_points.txt").write_text(f"[avdtc.relations]\nfacing = {module}:RELATION\n")
+    (info / "entry_points.txt").write_text(f"[avdtc.relations]\naligned = {module}:RELATION\n")
     return where
 
 
@@ -44,7 +44,7 @@ def avdtc(*args, plugin_path: Path | None = None, cwd: Path):
 
 
 def test_a_plugin_relation_is_usable_without_a_grammar_change(tmp_path):
-    assert "facing" not in (ROOT / "grammar" / "scene.lark").read_text()
+    assert "aligned" not in (ROOT / "grammar" / "scene.lark").read_text()
     plugin = install_plugin(tmp_path / "site")
     scene = tmp_path / "room.scene"
     scene.write_text(SCENE)
@@ -53,7 +53,7 @@ def test_a_plugin_relation_is_usable_without_a_grammar_change(tmp_path):
     proc = avdtc(str(scene), "--emit", "json", plugin_path=plugin, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     rels = [(r["dependent"], r["relation"], r["supporters"]) for r in json.loads(proc.stdout)["relations"]]
-    assert rels == [("sofa", "facing", ["tv"]), ("armchair", "facing", ["sofa"]), ("armchair", "left_of", ["sofa"])]
+    assert rels == [("sofa", "aligned", ["tv"]), ("armchair", "aligned", ["sofa"]), ("armchair", "left_of", ["sofa"])]
     assert avdtc("fmt", "--check", str(scene), plugin_path=plugin, cwd=tmp_path).returncode == 0
 
 
@@ -62,7 +62,7 @@ def test_without_the_plugin_the_relation_is_unknown(tmp_path):
     scene.write_text(SCENE)
     proc = avdtc("check", str(scene), cwd=tmp_path)
     assert proc.returncode == 1
-    assert "room.scene:2:11: error: unknown relation 'facing'" in proc.stderr
+    assert "room.scene:2:11: error: unknown relation 'aligned'" in proc.stderr
 
 
 def test_a_broken_plugin_is_a_warning_and_werror_makes_it_fatal(tmp_path):
@@ -70,10 +70,10 @@ def test_a_broken_plugin_is_a_warning_and_werror_makes_it_fatal(tmp_path):
     scene = tmp_path / "room.scene"
     scene.write_text("tv\nsofa  in_front_of tv\n")
     proc = avdtc(str(scene), "--emit", "json", plugin_path=plugin, cwd=tmp_path)
-    assert proc.returncode == 0 and "warning: relation plugin 'facing'" in proc.stderr
+    assert proc.returncode == 0 and "warning: relation plugin 'aligned'" in proc.stderr
     proc = avdtc(str(scene), "--emit", "json", "--Werror", plugin_path=plugin, cwd=tmp_path)
-    assert proc.returncode == 1 and "error: relation plugin 'facing'" in proc.stderr and proc.stdout == ""
+    assert proc.returncode == 1 and "error: relation plugin 'aligned'" in proc.stderr and proc.stdout == ""
     proc = avdtc("check", str(scene), str(scene), plugin_path=plugin, cwd=tmp_path)
-    assert proc.returncode == 0 and proc.stderr.count("warning: relation plugin 'facing'") == 1
+    assert proc.returncode == 0 and proc.stderr.count("warning: relation plugin 'aligned'") == 1
     proc = avdtc("check", "--Werror", str(scene), plugin_path=plugin, cwd=tmp_path)
-    assert proc.returncode == 1 and "error: relation plugin 'facing'" in proc.stderr
+    assert proc.returncode == 1 and "error: relation plugin 'aligned'" in proc.stderr
