@@ -73,8 +73,10 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.det = outer.det if outer.det != "bare" else "indef"
         inner.span = make_span(outer.span.start, inner.span.end)
         return inner
-    if outer.drop == "part":
-        return inner
+    if outer.drop == "part" or (outer.part and inner.drop != "room"):
+        return inner  # "the edge of the desk", "the wall of the house": the desk, the house
+    if outer.part:
+        return outer  # "the corner of the bedroom": the room's corner
     if inner.plural and inner.drop is None:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object

@@ -23,6 +23,7 @@ _DROP_MESSAGES = {
     "place": "'{}' is a place that sets the scene, not an object; it is left out",
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
+    "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
 }
 
 
@@ -72,7 +73,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
     for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
-        if np.drop is not None and id(np) not in warned:
+        if np.drop is not None and id(np) not in warned and _DROP_MESSAGES[np.drop] is not None:
             warned.add(id(np))
             template = _DROP_MESSAGES[np.drop]
             # a place that sets the scene is how the text was read, not a loss: a note, which
@@ -80,8 +81,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
             report = sink.note if np.drop in _INFORMATIONAL else sink.warning
             report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     had_dependents = bool(fact.dependents)
-    fact.dependents = [np for np in fact.dependents if np.drop is None]
-    fact.standalone = [np for np in fact.standalone if np.drop is None]
+    # a wall or a corner is never an object: only a supporter
+    fact.dependents = [np for np in fact.dependents if np.drop is None and not np.part]
+    fact.standalone = [np for np in fact.standalone if np.drop is None and not np.part]
     if had_dependents and not fact.dependents and fact.standalone and fact.relations:
         # "A lamp hangs from the ceiling above the table": with the place gone, the relation is
         # the lamp's (the thing the clause is about), not lost with the place

@@ -31,6 +31,7 @@ class Obj:
     dependent_of: set[tuple[str, tuple[str, ...]]] = field(default_factory=set)  # its relation keys
     was_dependent: bool = False
     worn_by: str | None = None  # clothing a person wears ("a man in a red dress"): not an object
+    part: bool = False  # a part of the room (`wall_back`): a supporter only, never written as an object
 
 
 @dataclass
@@ -65,6 +66,7 @@ class Discourse:
         # (dependents, supporters, the relations that placed them) of the latest facts
         self.recent: list[tuple[list[Obj], list[Obj], frozenset[str]]] = []
         self.singled: dict[str, str] = {}  # noun -> id of the instance last picked by ordinal / "one"
+        self.parts: dict[str, Obj] = {}  # part id -> the room part as a supporter
 
     # ── objects ──────────────────────────────────────────────────────────────────────────────
     def new_object(self, noun: str, count: int, attrs: dict[str, str], span: Span, comment: str,
@@ -92,6 +94,12 @@ class Discourse:
             k += 1
         self._next_index[base] = k + 1
         return f"{base}_{k}"
+
+    def part(self, part_id: str) -> Obj:
+        """The room part `part_id` as a supporter: not in `objects`, so never written out as one."""
+        if part_id not in self.parts:
+            self.parts[part_id] = Obj(part_id, part_id, 1, {}, Span(start=0, end=0), "", part=True)
+        return self.parts[part_id]
 
     def touch(self, obj: Obj) -> None:
         """`obj` was just mentioned: it becomes the most recent of its noun."""
@@ -170,8 +178,8 @@ class Discourse:
         """The support relation (on / in / under / above) that already holds `obj` up, if any."""
         for name, sups in sorted(obj.dependent_of):
             spec = self.registry.get(name)
-            if spec is not None and spec.support:
-                return name, sups
+            if spec is not None and spec.support and not all(s in self.parts for s in sups):
+                return name, sups  # mounted on a wall, it may still be above the bed
         return None
 
     def would_cycle(self, dep: Obj, supporters: tuple[str, ...]) -> bool:
@@ -193,6 +201,7 @@ class Discourse:
     def remember(self, dependents: list[Obj], supporters: list[Obj], relations: frozenset[str] = frozenset()) -> None:
         """The dependents and supporters of the fact just linked, and its relation names, for
         "it" and "they" later."""
+        supporters = [o for o in supporters if not o.part]  # "it" is never a wall
         if dependents or supporters:
             self.recent.append((dependents, supporters, relations))
             del self.recent[:-8]

@@ -34,6 +34,7 @@ from .possessive import expand_possessive_sides
 from .facts import Fact
 from .posi import read_facts
 from .retag import repair_tags
+from .room import RoomReader
 from .tokens import Sentence, Word
 
 MAX_FOREIGN_WARNINGS = 10
@@ -52,10 +53,12 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     matcher = PhraseMatcher(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
+    rooms = RoomReader(sink)
     foreign, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
         expand_possessive_sides(sentence.words)
-        marks = mark_relations(sentence.words, matcher)
+        rooms.read(sentence)
+        marks = rooms.mark_mounting(sentence.words, mark_relations(sentence.words, matcher), registry)
         if not looks_english(sentence.words):
             foreign += 1
             _warn_foreign(sink, sentence, foreign)
@@ -66,7 +69,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     if not state.objects:
         sink.warning("no objects found in the text; the scene is empty", Span(start=0, end=len(source.text)),
                      code="nlp-no-objects")
-    return to_ir(state, source.name)
+    return rooms.finish(to_ir(state, source.name))
 
 
 def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, blocks=None) -> list[Fact]:

@@ -105,6 +105,8 @@ class Linker:
         return [t for t in targets if t.name in self.state.registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
+        if np.part:
+            return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
             return self._antecedent(np, relation)
         state = self.state

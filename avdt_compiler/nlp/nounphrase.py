@@ -36,7 +36,8 @@ class NounPosi:
     ordinal: int | None = None  # 1-based; -1 for "last"
     pronoun: str | None = None  # it, they, them, he, she, which
     attrs: dict[str, str] = field(default_factory=dict)
-    drop: str | None = None  # why this is not an object: non-physical, place, part, negated
+    drop: str | None = None  # why this is not an object: non-physical, place, part, negated, room
+    part: str | None = None  # the room part it names (`wall_back`, `ceiling`; `room` for a room noun)
     block: int = 0  # index of its block in the text (paper Fig. 3)
     role: str = ""  # dependent | supporter, set by `posi`
 
@@ -145,7 +146,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         # "its" where the possessive of a side was expanded ("to its left": the thing that has it)
         pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else "its" if w.dep == "poss" and w.lower == "it" \
             else w.lower
-        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun)
+        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun,
+                        part=w.part, drop="room" if w.part == "room" else None)  # "it": the room just named
     poss = [k for k, w in enumerate(words) if w.tag == "POS"]
     body = words[poss[-1] + 1:] if poss else words  # "the cat's bed" is the bed
     head = _head_index(body)
@@ -161,7 +163,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
     looks_plural = np.plural or ((np.count or 1) > 1 and body[head].lower.endswith("s"))
     np.lemma = _lemma(nouns, body[head], looks_plural)
-    np.drop = drop_reason(np)
+    np.part = body[head].part
+    np.drop = "room" if np.part == "room" else drop_reason(np)
     return np
 
 
@@ -318,7 +321,7 @@ def _read_attribute(np: NounPosi, w: Word) -> None:
 
 def drop_reason(np: NounPosi) -> str | None:
     """Why a noun phrase names no object to place, or None when it does."""
-    if np.pronoun:
+    if np.pronoun or np.part:  # a part of the room is a supporter, never an object
         return None
     if np.det == "none" or np.count == 0:
         return "negated"

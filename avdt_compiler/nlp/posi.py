@@ -17,6 +17,7 @@ from .constructions import bind_holder, holding_subject, of_constructions, with_
 from .facts import Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive
+from .room import places_dependent
 from .tokens import Word, make_span
 
 
@@ -65,7 +66,8 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x)
             stacked = last_supporter is not None and last_supporter[0] == k - 1
-            if stacked and _both_support(registry, last_supporter[1], rel):
+            if stacked and _both_support(registry, last_supporter[1], rel) \
+                    and not places_dependent(last_supporter[1], rel):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:

@@ -30,6 +30,7 @@ class Word:
     relation: str | None = None  # set by `phrases.mark_relations` on every token of a relation phrase
     phrase_start: bool = False  # first token of a relation phrase
     lower: str = ""  # the text in lower case, filled in from `text`
+    part: str | None = None  # the room part id this word heads ("wall_back"), "room" for a room noun (nlp/room.py)
 
     def __post_init__(self) -> None:
         self.lower = self.text.lower()

@@ -49,9 +49,10 @@ def counts(ir) -> dict[str, int]:
 
 
 def triples(ir) -> set[tuple[str, str, tuple[str, ...]]]:
-    """Noun-level relation triples (dependent noun, relation, sorted supporter nouns)."""
+    """Noun-level relation triples (dependent noun, relation, sorted supporter nouns); a room part
+    (`wall_back`) stands for itself, as in the shared scorer."""
     noun = {o.id: o.noun for o in ir.objects}
-    return {(noun[r.dependent], r.relation, tuple(sorted(noun[s] for s in r.supporters))) for r in ir.relations}
+    return {(noun[r.dependent], r.relation, tuple(sorted(noun.get(s, s) for s in r.supporters))) for r in ir.relations}
 
 
 def load_cases(path: Path) -> list[dict]:

@@ -23,7 +23,7 @@ def plural(noun: str) -> str:
 
 TEMPLATES = [
     ("On the table is a {n}.", {"table": 1, "{n}": 1}, [("{n}", "on", "table")]),
-    ("A {n} stands beside the wall.", {"wall": 1, "{n}": 1}, [("{n}", "beside", "wall")]),
+    ("A {n} stands beside the wall.", {"{n}": 1}, [("{n}", "beside", "wall")]),
     ("Two {p} lie under the bed.", {"bed": 1, "{n}": 2}, [("{n}", "under", "bed")]),
     ("In front of the {n} sits a girl.", {"girl": 1, "{n}": 1}, [("girl", "in_front_of", "{n}")]),
     ("Between the {n} and the sofa stands a lamp.", {"lamp": 1, "sofa": 1, "{n}": 1},

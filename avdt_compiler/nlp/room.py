@@ -1,0 +1,521 @@
+"""English front end: the room (DESIGN §13) — room nouns, their size, the room's parts, doors and windows.
+
+Runs on each sentence's words before the relation phrases are matched, and annotates them:
+
+* a room noun ("bedroom", "hotel room", "in the bar") heads a noun phrase that sets the room: its
+  head word gets `part = "room"`, so the phrase is no object and "in the bedroom" gives no relation;
+* a room part ("the wall", "the back wall", "the far left corner", "the ceiling") heads a phrase
+  whose head word gets its part id (`wall_back`, `corner_back_left`, …): a supporter, never an object;
+* the room's size ("a 5 by 4 metre room", "five metres wide and four deep", "a small kitchen") is
+  read and its words removed, so "metres" is no object and "by" no relation;
+* a door or window that is not part of something else ("the door of the house") makes a room.
+
+`mark_mounting` reads "hangs from the ceiling" and "mounted to the wall" as `on`; `finish` writes
+the room into the IR. The room kinds and their sizes are the catalog's (`catalog/rooms.py`).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+
+from ..catalog.rooms import LONGEST, default_dims, room_kind, sized
+from ..diagnostics import Sink
+from ..ir import ROOM_PARTS, WALLS, Room, SceneIR, Span
+from ..relations import Registry
+from . import lexicon as lx
+from .phrases import RelationMark
+from .tokens import Sentence, Word, make_span
+
+PART_NOUNS = {"wall": "wall", "walls": "wall", "corner": "corner", "corners": "corner", "ceiling": "ceiling",
+              "ceilings": "ceiling", "floor": "floor", "floors": "floor"}
+# Side words of a wall or corner, in the viewer's frame: the far wall is the one the viewer faces.
+SIDE_WORDS = {"back": "back", "far": "back", "rear": "back", "opposite": "back", "facing": "back", "end": "back",
+              "front": "front", "near": "front", "nearest": "front", "entrance": "front",
+              "left": "left", "lefthand": "left", "right": "right", "righthand": "right"}
+_SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side wall"
+# Prepositions after which a building is a room: "in the bar", "the corner of the studio" (but
+# "in front of the garage" is beside the building).
+_INSIDE = frozenset({"in", "inside", "into", "within"})
+_INSIDE_OF = frozenset(PART_NOUNS) | {"middle", "centre", "center", "inside", "interior"}
+_NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
+
+# Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
+_MOUNT_VERBS = {"from": frozenset({"hang", "suspend", "dangle", "swing", "hung"}),
+                "to": frozenset({"mount", "attach", "fix", "fasten", "nail", "pin", "screw", "tape", "glue", "bolt",
+                                 "stick", "affix", "hang", "clip", "tack"})}
+_OPENINGS = frozenset({"door", "window"})  # catalog kinds that make a room when they belong to nothing else
+
+# ── lengths ───────────────────────────────────────────────────────────────────────────────────
+_UNITS = {"m": 1.0, "metre": 1.0, "metres": 1.0, "meter": 1.0, "meters": 1.0, "cm": 0.01, "centimetre": 0.01,
+          "centimetres": 0.01, "centimeter": 0.01, "centimeters": 0.01, "mm": 0.001, "ft": 0.3048, "foot": 0.3048,
+          "feet": 0.3048, "'": 0.3048, "yard": 0.9144, "yards": 0.9144}
+_AXES = {"wide": 0, "width": 0, "across": 0, "broad": 0, "deep": 1, "depth": 1, "long": 1, "length": 1,
+         "high": 2, "tall": 2, "height": 2}
+_BY = frozenset({"by", "x", "×", "*", "times"})
+_SQUARE = frozenset({"square", "sq", "sq.", "m2", "m²", "sqm"})
+_GLUED = re.compile(r"^(\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?(?:[x×](\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?)?$")
+
+
+@dataclass
+class _Measure:
+    """A size said in one sentence: the token indices it covers and the lengths per axis."""
+
+    tokens: list[int]
+    dims: dict[int, float] = field(default_factory=dict)  # axis (0 W, 1 D, 2 H) -> metres
+    area: float | None = None
+
+
+@dataclass
+class RoomReader:
+    """What the text says about its room, sentence by sentence; one per `extract` call."""
+
+    sink: Sink
+    noun: str | None = None
+    span: Span | None = None
+    comment: str | None = None
+    size_words: list[str] = field(default_factory=list)
+    dims: dict[int, float] = field(default_factory=dict)
+    area: float | None = None
+    free_openings: set[int] = field(default_factory=set)  # start offsets of door/window words of no owner
+    _last_only_room: bool = False  # the previous sentence named the room and nothing else ("It is 4 m wide")
+
+    # ── one sentence ──────────────────────────────────────────────────────────────────────────
+    def read(self, sentence: Sentence) -> None:
+        """Annotate the room nouns and parts of one sentence and take out the words of its size."""
+        words = sentence.words
+        self._split_glued(words)
+        rooms = self._room_nouns(words, sentence)
+        for k in self._part_heads(words):
+            words[k].part = self._part_id(words, k)
+        self._openings(words)
+        if self._last_only_room:  # "A bedroom. It is 4 m wide; in it stands a bed": "it" is the room
+            for w in words:
+                if w.lower == "it" and w.pos == "PRON":
+                    w.part = "room"
+        about_room = bool(rooms) or (self._last_only_room and words and words[0].lower == "it")
+        measures = [m for m in _measures(words) if about_room and self._owner_is_room(words, m)]
+        for m in measures:
+            self.dims.update(m.dims)
+            self.area = m.area if m.area is not None else self.area
+        if measures:
+            _remove(words, sorted({k for m in measures for k in m.tokens}))
+        nouns = [w for w in words if w.is_nounish and w.part != "room"]
+        self._last_only_room = bool(rooms) and not nouns
+
+    def _room_nouns(self, words: list[Word], sentence: Sentence) -> list[int]:
+        found = []
+        k = 0
+        while k < len(words):
+            n = _room_name_at(words, k)
+            if n == 0:
+                k += 1
+                continue
+            head = k + n - 1
+            name = _joined(words[k: head + 1])
+            kind = room_kind(name)
+            if kind is not None and (_heads_phrase(words, head) or _names_part_of_it(words, head)) and (not kind.building or _after_inside(words, k)) \
+                    and (name != "room" or _determined(words, k)):
+                words[head].part = "room"
+                found.append(head)
+                self._set_room(name, words, k, head, sentence)
+            k = head + 1
+        return found
+
+    def _set_room(self, name: str, words: list[Word], first: int, head: int, sentence: Sentence) -> None:
+        noun = lx.singular(name) if words[head].tag in ("NNS", "NNPS") else name
+        span = make_span(words[first].start, words[head].end)
+        if self.noun is None or (self.noun == "room" and noun != "room"):
+            self.noun, self.span, self.comment = noun, span, sentence.comment
+        elif noun not in ("room", self.noun) and room_kind(noun) is not room_kind(self.noun):
+            self.sink.warning(f"a second room, '{noun}': a scene has one room, so everything is placed in the "
+                              f"{self.noun}", span, code="nlp-second-room")
+            return
+        self.size_words += [w.lower for w in _premodifiers(words, first)] + [w.lower for w in words[first:head]]
+
+    def _part_heads(self, words: list[Word]) -> list[int]:
+        return [k for k, w in enumerate(words) if w.lower in PART_NOUNS and w.is_nounish and _heads_phrase(words, k)
+                and not any(m.is_nounish and m.part != "room" and m.lower not in SIDE_WORDS and m.lower not in
+                            _SIDE_GLUE and not lx.material_of(m.lower) for m in _premodifiers(words, k))]
+
+    def _part_id(self, words: list[Word], k: int) -> str:
+        """`wall_back` for "the far wall", `corner_front_left` for "the front left corner"."""
+        base = PART_NOUNS[words[k].lower]
+        sides = {SIDE_WORDS[m.lower] for m in _premodifiers(words, k) if m.lower in SIDE_WORDS}
+        sides |= _sides_after(words, k)
+        lr = next((s for s in ("left", "right") if s in sides), None)
+        bf = next((s for s in ("back", "front") if s in sides), None)
+        if base == "wall":
+            side = lr or bf
+            return f"wall_{side}" if side else "wall"
+        if base == "corner":
+            if lr:
+                return f"corner_{bf or 'back'}_{lr}"
+            return "corner"
+        return base
+
+    def _openings(self, words: list[Word]) -> None:
+        """Door and window words that belong to nothing else: "the door of the house", "the car's
+        window", "a garage door" belong to the house, the car, the garage."""
+        for k, w in enumerate(words):
+            if not (w.is_nounish and _heads_phrase(words, k) and _opening_kind(w)):
+                continue
+            owner = _owner_after(words, k) or _possessor(words, k) or _compound_owner(words, k)
+            if owner is None:
+                self.free_openings.add(w.start)
+
+    def _owner_is_room(self, words: list[Word], m: _Measure) -> bool:
+        """A size before a noun is that noun's ("a 2 m tall wardrobe"); after the verb, the subject's."""
+        last = max(m.tokens)
+        after = next((w for w in words[last + 1:] if w.is_nounish), None)
+        if after is not None and all(x.pos in ("ADJ", "NOUN", "PROPN", "PUNCT") for x in words[last + 1: after.i]):
+            if after.i == last + 1 or words[after.i - 1].pos != "PUNCT":
+                return after.part in ("room", "ceiling", "wall")
+        before = next((w for w in reversed(words[: min(m.tokens)]) if w.is_nounish or w.lower == "it"), None)
+        return before is None or before.part in ("room", "ceiling", "wall") or before.lower == "it"
+
+    @staticmethod
+    def _split_glued(words: list[Word]) -> None:
+        """"5m" and "4x3m" are tokens spaCy may keep whole: their numbers and units are read by
+        `_measures`, which sees the token text, so nothing is rebuilt here but the tags."""
+        for w in words:
+            if _GLUED.match(w.lower) and not w.lower.isdigit():
+                w.pos, w.tag = "NUM", "CD"
+
+    # ── after the relation phrases ────────────────────────────────────────────────────────────
+    def mark_mounting(self, words: list[Word], marks: list[RelationMark], registry: Registry) -> list[RelationMark]:
+        """"hangs from the ceiling", "a TV mounted to the wall": the `from` / `to` of such a verb
+        is the relation "on" names."""
+        name = _relation_of(registry, "on")
+        if name is None:
+            return marks
+        added = []
+        for k, w in enumerate(words):
+            verbs = _MOUNT_VERBS.get(w.lower)
+            if verbs is None or w.relation is not None or k + 1 >= len(words):
+                continue
+            head = words[w.head] if 0 <= w.head < len(words) else None
+            if head is not None and head.lemma.lower() in verbs or (k > 0 and words[k - 1].lemma.lower() in verbs):
+                w.relation, w.pos, w.phrase_start = name, "ADP", True
+                added.append(RelationMark(k, k, name, w.span))
+        return sorted(marks + added, key=lambda m: m.first) if added else marks
+
+    # ── the whole text ────────────────────────────────────────────────────────────────────────
+    def finish(self, ir: SceneIR) -> SceneIR:
+        """The IR with the room the text described, and "a window in the wall" read as on it."""
+        for r in ir.relations:
+            if r.relation == "in" and len(r.supporters) == 1 and r.supporters[0] in WALLS + ("wall", "ceiling", "floor"):
+                r.relation = "on"  # a window *in* the wall is set into it: on it, in DESIGN §13's terms
+        if self.noun is not None:
+            ir.room = Room(noun=self.noun, dims=self._dims(), comment=self.comment, source=self.span)
+        elif ir.room is None and self._has_free_opening(ir):
+            ir.room = Room(source=next(o.source for o in ir.objects if o.source and o.source.start in self.free_openings))
+        elif ir.room is not None and self.dims:
+            ir.room = Room(dims=self._dims(), source=ir.room.source)
+        return ir
+
+    def _dims(self) -> tuple[float, float, float] | None:
+        noun = self.noun or "room"
+        if not self.dims and self.area is None:
+            return sized(noun, self.size_words)
+        w, d, h = default_dims(noun)
+        if self.area is not None and not ({0, 1} & set(self.dims)):
+            w, d = math.sqrt(self.area * w / d), math.sqrt(self.area * d / w)
+        got = [self.dims.get(0, w), self.dims.get(1, d), self.dims.get(2, h)]
+        if self.area is not None and len({0, 1} & set(self.dims)) == 1:
+            axis = 0 if 0 in self.dims else 1
+            got[1 - axis] = self.area / got[axis]
+        return tuple(round(v, 3) for v in got)
+
+    def _has_free_opening(self, ir: SceneIR) -> bool:
+        held = {r.dependent for r in ir.relations if r.relation in ("on", "in")
+                and not all(s in ROOM_PARTS for s in r.supporters)}
+        return any(o.source is not None and o.source.start in self.free_openings and o.id not in held
+                   for o in ir.objects)
+
+
+# ── helpers on words ──────────────────────────────────────────────────────────────────────────
+
+def _joined(words: list[Word]) -> str:
+    """The lower-case text of a run of words, the last as its lemma ("hotel rooms" → "hotel room")."""
+    texts = [w.lower for w in words[:-1]] + [words[-1].lemma.lower() if words[-1].is_nounish else words[-1].lower]
+    out = ""
+    for t in texts:
+        out += t if (t.startswith("'") or not out) else " " + t
+    return out
+
+
+def _room_name_at(words: list[Word], k: int) -> int:
+    """How many words from k name a room kind (the longest), 0 if none."""
+    for n in range(min(LONGEST + 1, len(words) - k), 0, -1):
+        run = words[k: k + n]
+        if run[-1].is_nounish and room_kind(_joined(run)) is not None:
+            return n
+    return 0
+
+
+def _heads_phrase(words: list[Word], k: int) -> bool:
+    """The word ends its noun phrase: "the kitchen" and "the kitchen's door", not "the kitchen table"."""
+    if k + 1 >= len(words):
+        return True
+    nxt = words[k + 1]
+    if nxt.tag == "POS":
+        return True
+    return not (nxt.is_nounish or nxt.text == "-") or nxt.lower in lx.POSITION_VERBS
+
+
+def _names_part_of_it(words: list[Word], k: int) -> bool:
+    """"the kitchen wall", "the bathroom window": a room noun before one of its parts names the room."""
+    nxt = words[k + 1] if k + 1 < len(words) else None
+    return nxt is not None and (nxt.lower in PART_NOUNS or nxt.lemma.lower() in _OPENINGS)
+
+
+def _premodifiers(words: list[Word], k: int) -> list[Word]:
+    """The words of the noun phrase before its head at k: determiners, numbers, adjectives, compounds."""
+    j = k
+    while j > 0:
+        w = words[j - 1]
+        if not (w.pos in _NP_WORDS or w.tag in ("PRP$", "DT") or w.lower in SIDE_WORDS or w.text == "-"
+                or w.lower in _SIDE_GLUE):
+            break
+        if w.relation is not None:
+            break
+        j -= 1
+    return words[j:k]
+
+
+def _after_inside(words: list[Word], k: int) -> bool:
+    mods = _premodifiers(words, k)
+    at = k - len(mods) - 1
+    if at >= 1 and words[at].lower == "of":
+        return words[at - 1].lower in _INSIDE_OF
+    return at >= 0 and words[at].lower in _INSIDE
+
+
+def _determined(words: list[Word], k: int) -> bool:
+    """"a room", "the room", "my room", "a large room"; not "there is room for"."""
+    return bool(_premodifiers(words, k))
+
+
+def _sides_after(words: list[Word], k: int) -> set[str]:
+    """"the wall on the left", "the corner to the right" (without "of", which makes a relation)."""
+    run = [w.lower for w in words[k + 1: k + 5]]
+    if len(run) >= 3 and run[0] in ("on", "to", "at") and run[1] in ("the", "your", "its") \
+            and run[2] in ("left", "right", "back", "front") and (len(run) < 4 or run[3] != "of"):
+        return {run[2]}
+    return set()
+
+
+def _opening_kind(w: Word) -> bool:
+    from ..catalog import lookup
+
+    kind, _ = lookup(w.lemma.lower())
+    return kind in _OPENINGS
+
+
+def _owner_after(words: list[Word], k: int) -> Word | None:
+    """"the door of the house": the house (a room owns nothing: "the door of the kitchen")."""
+    if k + 1 < len(words) and words[k + 1].lower == "of":
+        for w in words[k + 2: k + 7]:
+            if w.is_nounish and _heads_phrase(words, w.i):
+                return None if w.part == "room" or room_kind(w.lemma.lower()) else w
+    return None
+
+
+def _possessor(words: list[Word], k: int) -> Word | None:
+    for w in _premodifiers(words, k):
+        if w.tag == "POS" and w.i > 0:
+            owner = words[w.i - 1]
+            return None if owner.part == "room" else owner
+    mods = _premodifiers(words, k)
+    at = k - len(mods) - 1
+    if at >= 1 and words[at].tag == "POS" and words[at - 1].part != "room":
+        return words[at - 1]
+    return None
+
+
+def _compound_owner(words: list[Word], k: int) -> Word | None:
+    """"a car door", "the garage door": a building or a thing that is not a room noun."""
+    if k == 0 or not words[k - 1].is_nounish:
+        return None
+    mod = words[k - 1]
+    if room_kind(mod.lemma.lower()) is not None and not room_kind(mod.lemma.lower()).building:
+        return None  # "the kitchen door", "the bathroom window": the room's own
+    if mod.lower in SIDE_WORDS or mod.lower in ("glass", "wooden", "sliding", "french", "patio", "bay", "screen"):
+        return None
+    return mod
+
+
+def _relation_of(registry: Registry, phrase: str) -> str | None:
+    return next((name for p, name in registry.phrases() if p == phrase), None)
+
+
+def _remove(words: list[Word], drop: list[int]) -> None:
+    """Take the words at `drop` out of the sentence, re-indexing the rest (heads kept where they can be)."""
+    gone = set(drop)
+    remap = {}
+    out = []
+    for w in words:
+        if w.i in gone:
+            continue
+        remap[w.i] = len(out)
+        out.append(w)
+    for n, w in enumerate(out):
+        w.head = remap.get(w.head, n)
+        w.i = n
+    words[:] = out
+
+
+# ── reading sizes ─────────────────────────────────────────────────────────────────────────────
+
+def _number(words: list[Word], k: int) -> tuple[float, int] | None:
+    """(value, words used) of a number at k: "5", "4.5", "2,5", "five", "four and a half"."""
+    w = words[k]
+    m = _GLUED.match(w.lower)
+    if m is not None and m.group(2) is None and m.group(3) is None:
+        value = float(m.group(1).replace(",", "."))
+    elif w.lower in lx.NUMBER_WORDS and w.lower not in ("a", "an", "single"):
+        value = float(lx.NUMBER_WORDS[w.lower])
+    else:
+        return None
+    used = 1
+    rest = [x.lower for x in words[k + 1: k + 4]]
+    if rest[:3] == ["and", "a", "half"]:
+        value, used = value + 0.5, 4
+    return value, used
+
+
+def _unit(words: list[Word], k: int) -> tuple[float, int] | None:
+    if k >= len(words):
+        return None
+    text = words[k].lower.rstrip(".") if words[k].lower != "." else "."
+    if text in _UNITS:
+        return _UNITS[text], 1
+    if text in _SQUARE:
+        return None
+    return None
+
+
+def _length(words: list[Word], k: int) -> tuple[float, float | None, int] | None:
+    """(number, unit factor or None, words used) of "5", "5 m", "5m", "5 metres"."""
+    m = _GLUED.match(words[k].lower)
+    if m is not None and m.group(2) is not None and m.group(3) is None:
+        return float(m.group(1).replace(",", ".")), _UNITS[m.group(2)], 1
+    num = _number(words, k)
+    if num is None:
+        return None
+    value, used = num
+    unit = _unit(words, k + used)
+    if unit is not None:
+        return value, unit[0], used + unit[1]
+    if k + used < len(words) and words[k + used].text == "-":  # "5-metre"
+        unit = _unit(words, k + used + 1)
+        if unit is not None:
+            return value, unit[0], used + 1 + unit[1]
+    return value, None, used
+
+
+def _measures(words: list[Word]) -> list[_Measure]:
+    """Every size said in the sentence: "5 by 4 metres", "4m x 3m", "five metres wide and four deep",
+    "12 square metres", "3 metres high"."""
+    out, k = [], 0
+    while k < len(words):
+        m = _measure_at(words, k)
+        if m is None:
+            k += 1
+            continue
+        out.append(m)
+        k = max(m.tokens) + 1
+    return out
+
+
+def _measure_at(words: list[Word], k: int) -> _Measure | None:
+    glued = _GLUED.match(words[k].lower)
+    if glued is not None and glued.group(3) is not None:  # "4x3m"
+        unit = _UNITS.get(glued.group(4) or glued.group(2) or "", None)
+        used, unit2 = 1, _unit(words, k + 1)
+        unit = unit or (unit2[0] if unit2 else None)
+        if unit is None:
+            return None
+        m = _Measure(list(range(k, k + used + (1 if unit2 else 0))))
+        m.dims = {0: float(glued.group(1).replace(",", ".")) * unit, 1: float(glued.group(3).replace(",", ".")) * unit}
+        return m
+    first = _length(words, k)
+    if first is None:
+        return None
+    values, units, j = [first[0]], [first[1]], k + first[2]
+    while j < len(words) and words[j].lower in _BY and len(values) < 3:
+        nxt = _length(words, j + 1) if j + 1 < len(words) else None
+        if nxt is None:
+            break
+        values.append(nxt[0])
+        units.append(nxt[1])
+        j = j + 1 + nxt[2]
+    if len(values) >= 2:  # "5 by 4 metres", "5m x 4m x 2.5m": width, depth (height)
+        unit = next((u for u in reversed(units) if u is not None), None)
+        if unit is None:
+            return None
+        m = _Measure(list(range(k, j)))
+        m.dims = {axis: v * (u or unit) for axis, (v, u) in enumerate(zip(values, units))}
+        _eat(words, m, j, ("in", "size", "large", "big"))
+        return m
+    if j < len(words) and words[j].lower in _SQUARE:  # "12 square metres", "20 m2"
+        unit = _unit(words, j + 1)
+        factor = unit[0] if unit else (1.0 if words[j].lower in ("m2", "m²", "sqm") else None)
+        if factor is None:
+            return None
+        m = _Measure(list(range(k, j + 1 + (1 if unit else 0))))
+        m.area = first[0] * factor * factor
+        return m
+    return _axis_measures(words, k)
+
+
+def _axis_measures(words: list[Word], k: int) -> _Measure | None:
+    """"five metres wide and four (metres) deep", "4 m wide, 3 m long and 2.5 m high"."""
+    m, j, unit = _Measure([]), k, None
+    while j < len(words):
+        got = _length(words, j)
+        if got is None:
+            break
+        value, factor, used = got
+        axis_at = j + used
+        if axis_at >= len(words) or words[axis_at].lower not in _AXES:
+            break
+        unit = factor or unit
+        if unit is None:
+            return None if not m.dims else m
+        m.dims[_AXES[words[axis_at].lower]] = value * unit
+        m.tokens += list(range(j, axis_at + 1))
+        j = axis_at + 1
+        if j < len(words) and words[j].lower in (",", "and") and j + 1 < len(words) and _length(words, j + 1):
+            nxt = _length(words, j + 1)
+            if j + 1 + nxt[2] < len(words) and words[j + 1 + nxt[2]].lower in _AXES:
+                m.tokens.append(j)
+                j += 1
+                if j < len(words) and words[j].lower == "and":
+                    m.tokens.append(j)
+                    j += 1
+                continue
+        break
+    return m if m.dims else None
+
+
+def _eat(words: list[Word], m: _Measure, j: int, tail: tuple[str, ...]) -> None:
+    """Words that only finish the size ("5 by 4 metres in size") go with it."""
+    while j < len(words) and words[j].lower in tail:
+        m.tokens.append(j)
+        j += 1
+
+
+# ── stacked relation phrases ──────────────────────────────────────────────────────────────────
+
+def places_dependent(first, second) -> bool:
+    """Whether a relation phrase right after another's supporter places the clause's dependent
+    rather than that supporter. "books on the shelf above the desk": the shelf is above the desk;
+    but "a picture on the wall above the bed" (a room part is placed by nothing) and "a mirror
+    above the sink on the wall" (what is above a thing does not rest on it) are the picture's and
+    the mirror's. `first`, `second`: the two RelationPosi."""
+    if any(s.part for s in first.supporters):
+        return True
+    return any(s.part for s in second.supporters) and first.name not in ("on", "in")
