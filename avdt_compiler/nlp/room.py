@@ -86,16 +86,18 @@ class RoomReader:
         """Annotate the room nouns and parts of one sentence and take out the words of its size."""
         words = sentence.words
         self._split_glued(words)
+        _merge_hands(words)
         rooms = self._room_nouns(words, sentence)
         for k in self._part_heads(words):
             words[k].part = self._part_id(words, k)
         self._openings(words)
         if self._last_only_room:  # "A bedroom. It is 4 m wide; in it stands a bed": "it" is the room
             for w in words:
+                if w.is_nounish:
+                    break  # "… the bed, and a lamp is to its left": the bed's
                 if w.lower == "it" and w.pos == "PRON":
                     w.part = "room"
-        about_room = bool(rooms) or (self._last_only_room and words and words[0].lower == "it")
-        measures = [m for m in _measures(words) if about_room and self._owner_is_room(words, m)]
+        measures = [m for m in _measures(words) if self._owner_is_room(words, m)]
         for m in measures:
             self.dims.update(m.dims)
             self.area = m.area if m.area is not None else self.area
@@ -166,14 +168,16 @@ class RoomReader:
                 self.free_openings.add(w.start)
 
     def _owner_is_room(self, words: list[Word], m: _Measure) -> bool:
-        """A size before a noun is that noun's ("a 2 m tall wardrobe"); after the verb, the subject's."""
+        """A size before a noun is that noun's ("a 2 m tall wardrobe", "a 5 by 4 metre room");
+        after the verb, the subject's ("the kitchen is 4 m wide", "the ceiling is 3 m high")."""
         last = max(m.tokens)
         after = next((w for w in words[last + 1:] if w.is_nounish), None)
-        if after is not None and all(x.pos in ("ADJ", "NOUN", "PROPN", "PUNCT") for x in words[last + 1: after.i]):
-            if after.i == last + 1 or words[after.i - 1].pos != "PUNCT":
-                return after.part in ("room", "ceiling", "wall")
-        before = next((w for w in reversed(words[: min(m.tokens)]) if w.is_nounish or w.lower == "it"), None)
-        return before is None or before.part in ("room", "ceiling", "wall") or before.lower == "it"
+        if after is not None and all(x.pos in ("ADJ", "NOUN", "PROPN") for x in words[last + 1: after.i]):
+            return after.part == "room" or (after.part == "ceiling" and set(m.dims) == {2})
+        before = next((w for w in reversed(words[: min(m.tokens)]) if w.is_nounish or w.part == "room"), None)
+        if before is not None and before.part == "ceiling":
+            return set(m.dims) <= {2}  # "the ceiling is 3 m high": the room's height
+        return before is not None and before.part == "room"
 
     @staticmethod
     def _split_glued(words: list[Word]) -> None:
@@ -282,6 +286,8 @@ def _premodifiers(words: list[Word], k: int) -> list[Word]:
         if w.relation is not None:
             break
         j -= 1
+        if w.pos == "DET" or w.tag in ("PRP$", "DT"):
+            break  # the determiner opens the phrase
     return words[j:k]
 
 
@@ -345,6 +351,14 @@ def _compound_owner(words: list[Word], k: int) -> Word | None:
     if mod.lower in SIDE_WORDS or mod.lower in ("glass", "wooden", "sliding", "french", "patio", "bay", "screen"):
         return None
     return mod
+
+
+def _merge_hands(words: list[Word]) -> None:
+    """"the right-hand wall" → "the right wall" (the noun-phrase reader stops at the hyphen)."""
+    drop = [k for k in range(1, len(words) - 2) if words[k].text == "-" and words[k - 1].lower in ("left", "right")
+            and words[k + 1].lower == "hand" and words[k + 2].lower in PART_NOUNS]
+    if drop:
+        _remove(words, [i for k in drop for i in (k, k + 1)])
 
 
 def _relation_of(registry: Registry, phrase: str) -> str | None:
