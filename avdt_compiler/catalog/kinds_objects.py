@@ -160,22 +160,33 @@ SPECS = [
     k("calculator", (0.08, 0.15, 0.015), "slab_device", MAKER, "pocket calculator", cat=O, mass=0.1,
       material="plastic", color="charcoal", p={"face": "grey"}),
     k("clock", (0.3, 0.1, 0.33), "clock", MAKER, "alarm clock, mantel clock, table clock, desk clock", cat=D,
-      mass=1.2, material="wood", hangs=True),
+      mass=1.2, material="wood", hangs=True, mountable=True, wall_variant="wall clock"),
     k("wall clock", (0.35, 0.05, 0.35), "clock", MAKER, "kitchen clock, station clock", cat=D, mass=1,
-      material="plastic", color="black", hangs=True, p={"stand": False}),
+      material="plastic", color="black", hangs=True, p={"stand": False}, wall_mount=True, mount_z=1.9),
     # Lamps (hanging lamps and those "over" things stay where they are placed).
     k("lamp", (0.35, 0.35, 0.55), "lamp", IKEA, "table lamp, bedside lamp, light, lampshade", cat=D, mass=2.5,
-      material="ceramic", color="cream", hangs=True),
+      material="ceramic", color="cream", hangs=True, mountable=True, wall_variant="wall lamp",
+      ceiling_variant="pendant lamp"),
+    k("wall lamp", (0.15, 0.22, 0.3), "sconce", IKEA, "sconce, wall light, wall sconce, reading light", cat=D,
+      mass=0.8, material="metal", color="cream", hangs=True, wall_mount=True, mount_z=1.8),
     k("desk lamp", (0.18, 0.45, 0.45), "desk_lamp", MAKER, "reading lamp, task lamp, anglepoise, work lamp", cat=O,
       mass=1.5, material="metal", color="black", hangs=True),
     k("floor lamp", (0.45, 0.45, 1.6), "lamp", IKEA, "standing lamp, standard lamp, floor light, torchiere",
       cat=D, mass=5, material="metal", color="white", p={"shade": 0.22, "base": 0.7}),
-    k("pendant lamp", (0.4, 0.4, 0.6), "pendant", IKEA, "ceiling lamp, hanging lamp, chandelier, ceiling light,"
-      " pendant light, pendant", cat=D, mass=1.5, material="metal", color="dark metal", hangs=True),
+    k("pendant lamp", (0.4, 0.4, 0.6), "pendant", IKEA, "ceiling lamp, hanging lamp, ceiling light,"
+      " pendant light, pendant", cat=D, mass=1.5, material="metal", color="dark metal", hangs=True,
+      ceiling_mount=True),
+    k("chandelier", (0.7, 0.7, 0.75), "chandelier", IKEA, "candelabra, crystal chandelier", cat=D, mass=6,
+      material="brass", color="golden", hangs=True, ceiling_mount=True),
+    k("ceiling fan", (1.3, 1.3, 0.45), "ceiling_fan", MAKER, "overhead fan, ceiling ventilator", cat=D,
+      mass=6, material="metal", color="white", hangs=True, ceiling_mount=True),
     # Electronics (a 55-inch TV: 1.23 × 0.71 m panel; floor-standing speakers about 1 m).
     k("television", (1.23, 0.26, 0.78), "screen", MAKER, "tv, telly, tv set, television set, flatscreen,"
       " flat screen, flat-screen tv", cat=E, mass=15, material="plastic", color="black",
-      p={"stand": 0.07, "panel": 0.06}),
+      p={"stand": 0.07, "panel": 0.06}, mountable=True, wall_variant="wall tv"),
+    k("wall tv", (1.23, 0.06, 0.72), "wall_screen", MAKER, "wall-mounted tv, mounted tv, wall television,"
+      " wall-mounted television", cat=E, mass=13, material="plastic", color="black", hangs=True, wall_mount=True,
+      mount_z=1.2),
     k("speaker", (0.25, 0.3, 1.0), "speaker", MAKER, "loudspeaker, loud speaker, tower speaker, floor speaker,"
       " stereo speaker, speaker box, hifi speaker", cat=E, mass=20, material="wood", color="black",
       surface=True, p={"drivers": ((0.88, 0.3), (0.62, 0.75), (0.3, 0.75))}),

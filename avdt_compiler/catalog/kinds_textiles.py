@@ -20,9 +20,13 @@ LAID_FLAT = "EN 13402 / ISO 8559 size charts, adult M laid flat (chest 100 cm, w
 SPECS = [
     # Bath and kitchen towels (a bath towel 70 × 140 cm, about 500 g/m²; a hand towel 50 × 100 cm).
     k("towel", (0.7, 1.4, 0.01), "towel", RETAIL, "bath towel, beach towel, bath sheet", cat=D, mass=0.55,
-      material="cotton", color="teal", flat=True, folds=True),
+      material="cotton", color="teal", flat=True, folds=True, mountable=True, wall_variant="hanging towel"),
     k("hand towel", (0.5, 1.0, 0.008), "towel", RETAIL, "guest towel, tea towel, dish towel", cat=D, mass=0.25,
-      material="cotton", color="white", flat=True, folds=True, p={"band_color": "navy"}),
+      material="cotton", color="white", flat=True, folds=True, p={"band_color": "navy"}, mountable=True,
+      wall_variant="hanging towel"),
+    # A bath towel folded lengthwise over a towel rail (0.6 m rail, Neufert bathroom fittings).
+    k("hanging towel", (0.6, 0.08, 0.75), "hanging_towel", RETAIL, "towel rail, towel bar, towel rack", cat=D,
+      mass=0.6, material="cotton", color="teal", hangs=True, wall_mount=True, mount_z=1.2),
     # Table linen: a 40 × 40 cm dinner napkin folded in quarters and across (a triangle); a cloth
     # the size of the catalog's 1.2 × 0.8 m four-seat table top (its overhang would need draping).
     k("napkin", (0.28, 0.14, 0.006), "napkin", RETAIL, "cloth napkin, dinner napkin, paper napkin", cat=K,
@@ -35,7 +39,7 @@ SPECS = [
       material="cotton", color="white", flat=True, folds=True),
     # One curtain panel, 145 × 250 cm, on its rod (static where it hangs, like a window).
     k("curtain", (1.45, 0.12, 2.5), "curtain", RETAIL, "curtain panel", cat=D, mass=1.5, material="fabric",
-      color="beige", hangs=True),
+      color="beige", hangs=True, wall_mount=True, mount_z=1.32),
     # Folded garments (collar at +Y): a shirt on a folding board, a knit sweater, a terry bathrobe.
     k("shirt", (0.25, 0.3, 0.04), "folded_garment", FOLDING, "t shirt, tshirt", cat=W, mass=0.2,
       material="cotton", color="blue", folds=True, p={"neck": "collar"}),

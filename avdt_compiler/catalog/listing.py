@@ -23,6 +23,8 @@ def _flags(kind: Kind) -> str:
     if kind.surface:
         out.append(f"surface@{kind.surface_height:g}")
     out += [f for f in ("hangs", "flat", "rolls", "folds") if getattr(kind, f)]
+    out += [word for f, word in (("wall_mount", "wall"), ("mountable", "mountable"), ("ceiling_mount", "ceiling"),
+                                 ("backs_to_wall", "back"), ("opening", "opening")) if getattr(kind, f)]
     return ",".join(out) or "-"
 
 

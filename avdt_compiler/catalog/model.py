@@ -41,6 +41,17 @@ class Kind:
     flat: bool = False  # carpets and rugs: lie flat, others stand on them
     rolls: bool = False  # round objects: rolling friction in physics
     folds: bool = False  # textiles: folded to fit the top they lie on (a towel on a stool, layout/folding.py)
+    # Rooms (DESIGN §13): how the kind meets the walls and the ceiling of a room.
+    wall_mount: bool = False  # hangs on a wall by default (a picture, a whiteboard), its back to the wall
+    mountable: bool = False  # stands by default but may hang on a wall when the text puts it there (a TV)
+    ceiling_mount: bool = False  # hangs from the ceiling, its top touching it (a pendant lamp, a ceiling fan)
+    backs_to_wall: bool = False  # has a back that stands against a free wall by default (a bed, a sofa, a desk)
+    opening: bool = False  # a window or a door: set into a wall, where it cuts its opening
+    mount_z: float | None = None  # natural height of its centre on a wall (m); None: the layout's default
+    sill: float | None = None  # an opening's bottom above the floor: a window's sill, a door's 0
+    swing: str = ""  # a door's hinge side seen from inside the room ("left", "right"): the leaf opens inwards
+    wall_variant: str = ""  # the kind it becomes on a wall (a TV without its stand, a clock without its foot)
+    ceiling_variant: str = ""  # the kind it becomes hanging from the ceiling (a lamp: a pendant lamp)
     density: float = 500.0  # kg/m³ of the solid material (the mesh volume times this is the mass)
     friction: float = 0.6
     material: str = "plastic"

@@ -40,7 +40,7 @@ ROOM_KINDS: tuple[RoomKind, ...] = (
                                      "front room, tv room"),
     _r("dining room", 4.5, 3.8, 2.6, "breakfast room"),
     _r("kitchen", 4.0, 3.0, 2.6, "kitchenette, galley"),
-    _r("bathroom", 3.0, 2.5, 2.5, "washroom, restroom, shower room, wc, lavatory, powder room"),
+    _r("bathroom", 3.0, 2.5, 2.5, "washroom, restroom, shower room, lavatory, powder room"),
     _r("laundry room", 2.5, 2.2, 2.5, "utility room, wash room"),
     _r("hotel room", 4.0, 5.0, 2.7, "guestroom, motel room, hotel bedroom, suite", src=HOTEL),
     _r("office", 4.0, 3.5, 2.7, "home office, study, workroom"),

@@ -267,14 +267,33 @@ def picture(w, d, h, kind, frame=0.03):
                 collide=False)]
 
 
-def door(w, d, h, kind):
+def door(w, d, h, kind, hinge="left"):
+    """A frame, a leaf, hinges on the `hinge` side (seen from the room, −Y) and the handle on the other:
+    the leaf swings into the room about its hinges."""
     j = 0.07  # jamb width
-    return [box("frame", -w / 2, -w / 2 + j, -d / 2, d / 2, 0, h, color="white"),
-            box("frame", w / 2 - j, w / 2, -d / 2, d / 2, 0, h, color="white"),
-            box("frame", -w / 2 + j, w / 2 - j, -d / 2, d / 2, h - j, h, color="white"),
-            box("leaf", -w / 2 + j, w / 2 - j, -0.02, 0.02, 0, h - j),
-            cyl("handle", w / 2 - j - 0.12, w / 2 - j - 0.06, -d / 2 + 0.01, -0.02, h * 0.48 - 0.03,
-                h * 0.48 + 0.03, axis="y", color="metal", collide=False)]
+    s = -1 if hinge == "left" else 1  # the hinge side's sign on x
+    hx = s * (w / 2 - j)  # the leaf's hinged edge
+    knob = -s * (w / 2 - j - 0.09)
+    out = [box("frame", -w / 2, -w / 2 + j, -d / 2, d / 2, 0, h, color="white"),
+           box("frame", w / 2 - j, w / 2, -d / 2, d / 2, 0, h, color="white"),
+           box("frame", -w / 2 + j, w / 2 - j, -d / 2, d / 2, h - j, h, color="white"),
+           box("leaf", -w / 2 + j, w / 2 - j, -0.02, 0.02, 0, h - j),
+           cyl("handle", knob - 0.03, knob + 0.03, -d / 2 + 0.01, -0.02, h * 0.48 - 0.03, h * 0.48 + 0.03,
+               axis="y", color="metal", collide=False)]
+    for z in (0.2, h - j - 0.3):
+        out.append(cyl("hinges", hx - 0.012, hx + 0.012, -0.035, -0.02, z, z + 0.1, color="metal", collide=False))
+    return out
+
+
+def hooks(w, d, h, kind, n=3):
+    """A rail on the wall (+Y) with `n` pegs reaching into the room (−Y)."""
+    rail = 0.02
+    out = [box("rail", -w / 2, w / 2, d / 2 - rail, d / 2, 0, h)]
+    for i in range(n):
+        x = -w / 2 + (i + 0.5) * w / n
+        out.append(cyl("pegs", x - 0.012, x + 0.012, -d / 2, d / 2 - rail, h * 0.35, h * 0.65, axis="y",
+                       color="metal"))
+    return out
 
 
 def window(w, d, h, kind):
@@ -342,4 +361,4 @@ def piano(w, d, h, kind):
 
 RECIPES = {f.__name__: f for f in (table, round_table, desk, chair, office_chair, stool, bench, sofa, bed,
                                     cabinet, sink, appliance_round_door, shelving, rack, wall_shelf, flat, mirror,
-                                    picture, door, window, fireplace, radiator, bathtub, toilet, piano)}
+                                    picture, door, hooks, window, fireplace, radiator, bathtub, toilet, piano)}

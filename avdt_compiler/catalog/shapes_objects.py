@@ -247,6 +247,60 @@ def pendant(w, d, h, kind, shade=0.4):
                    collide=False)]
 
 
+def wall_screen(w, d, h, kind):
+    """A TV on a wall: the panel and its bracket (+Y, the wall side), the screen facing −Y."""
+    return [box("bracket", -w * 0.15, w * 0.15, d / 2 - 0.02, d / 2, h * 0.3, h * 0.7, color="dark metal"),
+            box("panel", -w / 2, w / 2, -d / 2 + 0.003, d / 2 - 0.02, 0, h, color="black"),
+            box("screen", -w / 2 + 0.01, w / 2 - 0.01, -d / 2, -d / 2 + 0.003, 0.01, h - 0.01, color="screen",
+                collide=False)]
+
+
+def sconce(w, d, h, kind):
+    """A wall lamp: a back plate on the wall (+Y), an arm, a shade opening up."""
+    return [box("plate", -w * 0.25, w * 0.25, d / 2 - 0.02, d / 2, 0, h * 0.5, color="dark metal"),
+            cyl("arm", -0.01, 0.01, -d * 0.1, d / 2 - 0.02, h * 0.25, h * 0.3, axis="y", color="dark metal"),
+            frustum("shade", -w / 2, w / 2, -d / 2, -d / 2 + w, h * 0.25, h, top=1.5, color="main"),
+            sphere("bulb", -w * 0.15, w * 0.15, -d / 2 + w * 0.35, -d / 2 + w * 0.65, h * 0.35, h * 0.55,
+                   color="light", collide=False)]
+
+
+def chandelier(w, d, h, kind, arms=8):
+    """A chain from the ceiling (the top), a body, arms in a ring with a candle bulb on each."""
+    out = [cyl("chain", -0.01, 0.01, -0.01, 0.01, h * 0.55, h, color="main", collide=False),
+           sphere("body", -w * 0.12, w * 0.12, -d * 0.12, d * 0.12, h * 0.15, h * 0.55)]
+    import math
+
+    for i in range(arms):
+        a = 2 * math.pi * i / arms
+        x, y = (w / 2 - 0.025) * math.cos(a), (d / 2 - 0.025) * math.sin(a)
+        out.append(box("arms", min(0, x) - 0.01, max(0, x) + 0.01, min(0, y) - 0.01, max(0, y) + 0.01,
+                       h * 0.2, h * 0.24, collide=False))
+        out.append(cyl("candles", x - 0.02, x + 0.02, y - 0.02, y + 0.02, h * 0.24, h * 0.36, color="white",
+                       collide=False))
+        out.append(sphere("bulbs", x - 0.025, x + 0.025, y - 0.025, y + 0.025, h * 0.36, h * 0.44, color="light",
+                          collide=False))
+    out.append(cyl("drop", -0.03, 0.03, -0.03, 0.03, 0, h * 0.15, color="glass", collide=False))
+    return out
+
+
+def ceiling_fan(w, d, h, kind, blades=4):
+    """A downrod from the ceiling (the top), a motor housing, four blades and a light under it."""
+    import math
+
+    out = [cyl("downrod", -0.015, 0.015, -0.015, 0.015, h * 0.55, h, color="main"),
+           cyl("motor", -0.12, 0.12, -0.12, 0.12, h * 0.3, h * 0.55),
+           sphere("light", -0.09, 0.09, -0.09, 0.09, 0, h * 0.32, color="light", collide=False)]
+    for i in range(blades):
+        a = 2 * math.pi * i / blades
+        cx, cy = (w / 4) * math.cos(a), (d / 4) * math.sin(a)
+        half_l, half_w = w / 4, 0.06
+        dx = abs(math.cos(a)) * half_l + abs(math.sin(a)) * half_w
+        dy = abs(math.sin(a)) * half_l + abs(math.cos(a)) * half_w
+        out.append(box("blades", cx - dx, cx + dx, cy - dy, cy + dy, h * 0.38, h * 0.42, color="wood",
+                       collide=False))
+    return out
+
+
 def clock(w, d, h, kind, stand=True):
     foot = 0.03 if stand else 0.0
     return [*([box("foot", -w * 0.3, w * 0.3, -d / 2, d / 2, 0, foot, color="dark wood")] if stand else []),
@@ -334,4 +388,4 @@ def kettle(w, d, h, kind):
 RECIPES = {f.__name__: f for f in (crate, basket, bowl_like, wine_glass, lathe_solid, fruit, banana, loaf, cake,
                                     cutlery, book, pen, screen, laptop, speaker, appliance, telephone, slab_device,
                                     lamp, desk_lamp, pendant, clock, statue, globe, guitar, drum, teddy, luggage,
-                                    chest, cushion, kettle)}
+                                    chest, cushion, kettle, wall_screen, sconce, chandelier, ceiling_fan)}

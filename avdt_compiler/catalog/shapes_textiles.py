@@ -256,5 +256,14 @@ def gloves(w, d, h, kind, gap=0.08):
     return out
 
 
+def hanging_towel(w, d, h, kind, rail=0.02):
+    """A towel folded over a rail on the wall (+Y): two layers hanging, the front one a little shorter."""
+    return [cyl("rail", -w / 2, w / 2, d / 2 - rail, d / 2, h - rail, h, axis="x", color="metal"),
+            box("back", -w / 2 + 0.02, w / 2 - 0.02, d / 2 - rail - 0.012, d / 2 - rail, 0, h - rail / 2),
+            box("front", -w / 2 + 0.02, w / 2 - 0.02, -d / 2, -d / 2 + 0.012, h * 0.25, h - rail / 2),
+            box("fold", -w / 2 + 0.02, w / 2 - 0.02, -d / 2, d / 2 - rail, h - rail / 2 - 0.01, h - rail / 2,
+                collide=False)]
+
+
 RECIPES = {f.__name__: f for f in (towel, tablecloth, bed_sheet, napkin, scarf, curtain, folded_garment, flat_garment,
-                                   sock, gloves)}
+                                   sock, gloves, hanging_towel)}
