@@ -101,6 +101,10 @@ class Discourse:
             self.parts[part_id] = Obj(part_id, part_id, 1, {}, Span(start=0, end=0), "", part=True)
         return self.parts[part_id]
 
+    def all_parts(self, ids: tuple[str, ...]) -> bool:
+        """Whether these supporters are all room parts: resting on a wall is no rival to other supports."""
+        return bool(ids) and all(i in self.parts for i in ids)
+
     def touch(self, obj: Obj) -> None:
         """`obj` was just mentioned: it becomes the most recent of its noun."""
         self.clock += 1
@@ -178,7 +182,7 @@ class Discourse:
         """The support relation (on / in / under / above) that already holds `obj` up, if any."""
         for name, sups in sorted(obj.dependent_of):
             spec = self.registry.get(name)
-            if spec is not None and spec.support and not all(s in self.parts for s in sups):
+            if spec is not None and spec.support and not self.all_parts(sups):
                 return name, sups  # mounted on a wall, it may still be above the bed
         return None
 

@@ -217,7 +217,8 @@ class Linker:
             if self.state.would_cycle(obj, t.ids):
                 return True
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
+                    and not self.state.all_parts(t.ids):
                 return True
         return False
 
@@ -237,7 +238,8 @@ class Linker:
                 continue
             support = self.state.support_of(dep)
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
+                    and not self.state.all_parts(t.ids):
                 self.sink.warning(f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; "
                                   f"'{t.name}' is ignored", span, code="nlp-second-support")
                 continue
