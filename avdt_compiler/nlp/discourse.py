@@ -132,6 +132,12 @@ class Discourse:
                 return o
         return None
 
+    def latest_of_head(self, noun: str, attrs: dict[str, str]) -> Obj | None:
+        """"the bed" after "a double bed": the latest object whose compound noun has this head, when
+        exactly one noun of the scene does (then nothing else can be meant)."""
+        nouns = [n for n in self.by_noun if n.endswith(" " + noun)]
+        return self.latest(nouns[0], attrs) if len(nouns) == 1 else None
+
     def with_relation(self, noun: str, name: str, supporters: tuple[str, ...]) -> list[Obj]:
         """Objects of `noun` that are already the dependent of exactly this relation."""
         return self._by_relation.get((noun, name, supporters), [])

@@ -117,6 +117,8 @@ class Linker:
             objs = [picked]
         elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None:
             objs = [known]
+        elif np.det == "def" and (known := state.latest_of_head(np.lemma, np.attrs)) is not None:
+            objs = [known]  # "the bed" after "a double bed"
         else:
             objs = [self._new(np)]
         for o in objs:
@@ -178,6 +180,8 @@ class Linker:
         if picked is not None:
             return [self._fresh_if_conflict(picked, np, targets)]
         latest = self.state.latest(np.lemma, np.attrs)
+        if latest is None and np.det == "def":
+            latest = self.state.latest_of_head(np.lemma, np.attrs)  # "the bed" after "a double bed"
         if latest is None:
             return [self._new(np)]
         if np.det in ("def", "other", "each") or (np.det == "bare" and not np.plural):
