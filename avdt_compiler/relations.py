@@ -37,6 +37,9 @@ class RelationSpec:
     doc: str = ""
     place: Callable[..., Any] | None = field(default=None, compare=False)
     holds: Callable[..., Any] | None = field(default=None, compare=False)
+    # An explicit turn (facing, against): orient(ctx, item, edge, centre_xy) -> yaw in degrees or
+    # None; it wins over the rotation heuristic of whichever relation proposed the spot (DESIGN §14).
+    orient: Callable[..., Any] | None = field(default=None, compare=False)
     module: str = ""
 
     def __post_init__(self) -> None:

@@ -5,7 +5,7 @@ from avdt_compiler.relations import RelationSpec
 PHRASES = (
     "beside", "next to", "near", "by", "nearby", "close to", "alongside", "alongside of", "along",
     "adjacent to", "at the side of", "by the side of", "on the side of", "near to",
-    "against", "on either side of", "on each side of", "on both sides of", "to the side of",
+    "on either side of", "on each side of", "on both sides of", "to the side of",
 )
 
 

@@ -13,6 +13,9 @@ def place(ctx, item, edge, rng):
     from avdt_compiler.layout.support import GROUND, under_spots
 
     key = edge.supporters[0]
+    if ctx.room is not None and ctx.on_wall(key):  # under the window: on the floor by its wall
+        yield from ctx.below_on_wall(item, key)
+        return
     s = ctx.body(key)
     q = ctx.orient(item, ctx.yaw(key) + ctx.jitter(rng))
     lo, hi = ctx.extents(item, q, s.rot)
@@ -37,10 +40,11 @@ def place(ctx, item, edge, rng):
 
 
 def holds(d, sups, group=None, tol=0.02):
-    """Centre under the footprint; top not above the supporter's top."""
-    from avdt_compiler.layout.predicates import under
+    """Centre under the footprint, top not above the supporter's top; or, under a thin thing
+    high on a wall (a window, a picture), below it, along it and within 0.6 m of it (DESIGN §13)."""
+    from avdt_compiler.layout.predicates import under, under_thin
 
-    return under(d, sups[0], tol)
+    return under(d, sups[0], tol) or under_thin(d, sups[0], tol)
 
 
 RELATION = RelationSpec(

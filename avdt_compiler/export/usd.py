@@ -26,6 +26,7 @@ from pxr import Gf, Sdf, Tf, Usd, UsdGeom, Vt
 from . import usd_geometry as geo
 from .usd_materials import Looks, bind_physics, bind_visual
 from .usd_package import stage_bytes
+from .usd_room import author_room
 from .usd_sdf import T, apply_api, attr, prim, set_pose
 
 if TYPE_CHECKING:
@@ -56,6 +57,7 @@ def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = Tru
         _physics_scene(world)
         looks = Looks(world)
         _ground(world, layout, lo, hi, looks)
+        author_room(world, layout, looks)
         objects = prim(world, "Objects", "Xform", kind="group")
         meshes = _MeshCache()
         for name, placed in zip(prim_names([p.key for p in layout.placed]), layout.placed):

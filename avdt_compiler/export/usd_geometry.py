@@ -64,6 +64,9 @@ def scene_bounds(layout: "Layout") -> tuple[np.ndarray, np.ndarray]:
     """World box (lo, hi) of every visual mesh; a 1 m cube on the origin for an empty scene."""
     pts = [world_points(p) for p in layout.placed]
     pts = [p for p in pts if len(p)]
+    if getattr(layout, "room", None) is not None:  # the whole interior, empty corners too
+        W, D, H = layout.room.dims
+        pts.append(np.array([[-W / 2, -D / 2, 0.0], [W / 2, D / 2, H]]))
     if not pts:
         return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
     allp = np.vstack(pts)

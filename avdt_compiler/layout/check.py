@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .geometry import EPS, boxes_meet
+from .room_rules import admissible
 from .support import surface_of
 
 FLAT_LEVEL = 0.01  # a rug lying at the level a candidate stands on is stood on, not collided with
@@ -43,6 +44,8 @@ class Checker:
             if cand is None:
                 return None
             sup = cand.support
+        if self.e.room is not None and self.e.room_check and not admissible(self.e, item, cand):
+            return None  # outside the room, in a door's clear zone or a window's opening
         if sup is not None and sup.host is not None and self._rests_on(item, sup.host):
             # What the text puts on a bench under a tree is under the tree too: tested against its
             # pieces (trunk, crown), not its box, which holds the whole scene below. Only through

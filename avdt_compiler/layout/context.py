@@ -173,6 +173,25 @@ class PlaceContext:
         """Dependents that share `edge`'s relation and supporters (an around circle), in order."""
         return self._engine.groups.get((edge.relation, edge.supporters), [edge.dependent])
 
+    # --- the room (DESIGN §13) ------------------------------------------------------------------
+    @property
+    def room(self):
+        """The room's frame (layout.room.RoomFrame), or None outdoors."""
+        return self._engine.room
+
+    def on_wall(self, key: str) -> bool:
+        """Is the placed `key` mounted on a wall or set into one (a picture, a window)?"""
+        from .search import _on_wall
+
+        return _on_wall(self._engine, key)
+
+    def below_on_wall(self, item: Item, key: str):
+        """Floor spots under something on a wall (a desk under the window): against that wall,
+        along the thing, its front into the room."""
+        from .room_place import below_wall_spots
+
+        return below_wall_spots(self._engine, item, key)
+
     # --- heuristics ---------------------------------------------------------------------------
     @property
     def c_d(self) -> float:

@@ -29,6 +29,8 @@ from .geometry import GeomCache
 from .grid import Grid
 from .model import Layout, Placed
 from .order import plan
+from .room import frame_for, is_opening, is_part
+from .room_rules import record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import search
@@ -38,14 +40,26 @@ from .warnings import Warnings
 BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
 
 
+GROWTH_STEP = 1.25  # a room too small for its contents grows by this per try, up to room.MAX_GROWTH
+
+
 def lay_out(graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> Layout:
-    """Poses for every instance of `graph`; warnings (no free spot, …) go to `sink`."""
-    return Engine(graph, catalog, seed, sink, registry).run()
+    """Poses for every instance of `graph`; warnings (no free spot, …) go to `sink`. In a room
+    whose contents do not fit, the layout is redone in a larger room (DESIGN §13)."""
+    frame = frame_for(graph.room, graph.uses_parts)
+    if frame is None:
+        return Engine(graph, catalog, seed, sink, registry).run()
+    from .room_grow import grown_layout
+
+    return grown_layout(lambda f, s: Engine(graph, catalog, seed, s, registry, f), frame, sink, GROWTH_STEP)
 
 
 class Engine:
-    def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> None:
+    def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry, room=None) -> None:
         self.graph, self.registry, self.sink, self.seed = graph, registry, sink, seed
+        self.room = room  # layout.room.RoomFrame, or None for the endless ground
+        self.room_check = True  # off only while a spot is sought for what no longer fits the room
+        self.overflow: list[str] = []  # instances that found no spot inside the room
         self.rng = random.Random(seed)  # the one generator every random choice draws from
         self.items = _items(graph, catalog, sink)
         self.plan = plan(graph, self.items, registry)
@@ -72,18 +86,19 @@ class Engine:
     def run(self) -> Layout:
         frames = []
         for comp in self.graph.components:
-            self.grid = Grid(self.grid.cell)
+            if self.room is None:  # in a room, every group shares the one floor
+                self.grid = Grid(self.grid.cell)
             self._component(comp)
             pinned = any(self.items[k].instance.at is not None for k in comp)
             frames.append((comp, self.grid.extent(), pinned))
-        for comp, offset in arrange(frames):
+        for comp, offset in (arrange(frames) if self.room is None else ()):
             if offset is not None and (offset[0] or offset[1]):
                 for k in comp:
                     self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
-        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground)
+        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground, room=self.room)
 
     def _component(self, comp: list[str]) -> None:
         todo = set(comp)
@@ -106,8 +121,9 @@ class Engine:
 
         for k in sorted(todo, key=self.order.get):
             if self.items[k].edges and not waiting[k]:  # everything it needs is pinned
-                depth[k] = 1
-                heapq.heappush(heap, (1, self.plan.priority[k], self.order[k], k))
+                # In a room, windows and doors go in first: the furniture keeps clear of them.
+                depth[k] = 0 if self.room is not None and is_opening(self.items[k].kind) else 1
+                heapq.heappush(heap, (depth[k], self.plan.priority[k], self.order[k], k))
         while todo:
             if heap:
                 _, _, _, key = heapq.heappop(heap)
@@ -151,13 +167,38 @@ class Engine:
             return
         if chosen is None:
             first = item.edges[0]
-            anchor = self.bodies[first.supporters[0]]
-            chosen = fallback.nearest_free(self, item, anchor)
+            anchor = next((self.bodies[s] for e in item.edges for s in e.supporters if not is_part(s)), None)
+            chosen = self._free_spot(item, lambda: fallback.nearest_free(self, item, anchor)
+                                     if anchor is not None else self._room_root(item))
             self.warnings.add("no-free-spot", first, item.key)
         self._accept(item, chosen)
 
     def _place_root(self, item: Item) -> None:
-        self._accept(item, root_spot(self, item))
+        if self.room is None:
+            self._accept(item, root_spot(self, item))
+        else:
+            self._accept(item, self._free_spot(item, lambda: self._room_root(item)))
+
+    def _room_root(self, item: Item):
+        """A free root in the room: what waits for it first (as outdoors), then the room's own
+        defaults (against a wall, on a wall, from the ceiling, on the floor)."""
+        from .fallback import first_free
+
+        got = root_spot(self, item, waiting_only=True)
+        return got if got is not None else first_free(self, item, root_spots(self, item))
+
+    def _free_spot(self, item: Item, find):
+        """`find()`, else — the room is full — the same search outside the room's walls, noted as
+        overflow so that the room grows."""
+        got = find()
+        if got is None and self.room is not None:
+            self.overflow.append(item.key)
+            self.room_check = False
+            try:
+                got = find() or root_spot(self, item)
+            finally:
+                self.room_check = True
+        return got
 
     def _pin(self, item: Item) -> None:
         inst = item.instance
@@ -180,6 +221,8 @@ class Engine:
                     cand.pieces_of, cand.keep)
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)
+        if self.room is not None:
+            record_opening(self, body)
         if cand.support is not None and cand.support.host is not None:
             self.children.setdefault(cand.support.host, []).append(item.key)
 
@@ -240,6 +283,8 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
 
 
 def _hooked(registry, edge) -> bool:
+    if edge.supporters and is_part(edge.supporters[0]):
+        return True  # the room places against its parts (layout.room_place)
     spec = registry.get(edge.relation)
     return spec is not None and spec.place is not None
 

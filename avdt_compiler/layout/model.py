@@ -32,6 +32,7 @@ class Layout:
     seed: int
     ground: tuple[float, float] = (10.0, 10.0)  # ground size x, y in metres, centred on the origin
     settled: bool = False
+    room: object | None = None  # layout.room.RoomFrame: the room's size and openings, None outdoors
 
     def by_key(self) -> dict[str, Placed]:
         return {p.key: p for p in self.placed}

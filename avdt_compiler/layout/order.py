@@ -58,6 +58,8 @@ def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
         if holding is None:
             continue
         host = holding.supporters[0]
+        if host not in items:  # on a wall: a room part, no surface to share
+            continue
         for e in edges:
             if not is_side(e.relation, registry):
                 continue

@@ -243,3 +243,66 @@ def _slot_free(ctx, item, centre, r, a, level) -> bool:
     x, y = centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
     q = ctx.orient(item, facing_yaw((x, y), centre))
     return ctx.fits(item, ctx.pose(item, q, x, y, level.z, level, stack=True))
+
+
+def against_spots(ctx, item, sup_key: str, rng, level, tries: int = 12):
+    """Touching a side of the supporter's box, its back to it (`against`): the long sides first,
+    centred first, then sliding along while the two still overlap."""
+    sbox = ctx.box(sup_key)
+    sides = [(0, -1), (0, 1), (1, -1), (1, 1)]
+    rng.shuffle(sides)
+    sides.sort(key=lambda sd: -sbox.size(1 - sd[0]))  # along the longer side there is more room
+    for axis, sign in sides:
+        away = [0.0, 0.0]
+        away[axis] = sign
+        yaw = facing_yaw((0.0, 0.0), away)
+        other = 1 - axis
+        for i in range(tries):
+            q = ctx.orient(item, yaw + (0.0 if i == 0 else rng.uniform(-5.0, 5.0)))
+            lo, hi = ctx.extents(item, q)
+            ext = hi - lo
+            gap = 0.003 if i == 0 else rng.uniform(0.003, 0.03)
+            c = [0.0, 0.0]
+            c[axis] = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
+            span = max(0.0, (sbox.size(other) - ext[other]) / 2)
+            c[other] = sbox.c[other] + (0.0 if i == 0 else rng.uniform(-1.0, 1.0) * max(span, 0.3 * ext[other]))
+            yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
+
+
+def away_yaw(sbox, centre_xy) -> float:
+    """The yaw whose front points away from the side of `sbox` that `centre_xy` lies beyond."""
+    d = [0.0, 0.0]
+    rel = [(centre_xy[a] - sbox.c[a]) / max(sbox.size(a) / 2, 1e-6) for a in (0, 1)]
+    axis = 0 if abs(rel[0]) >= abs(rel[1]) else 1
+    d[axis] = 1.0 if rel[axis] >= 0 else -1.0
+    return facing_yaw((0.0, 0.0), d)
+
+
+FACING_TRIES = 40
+
+
+def facing_spots(ctx, item, sup_key: str, rng, tries: int = FACING_TRIES):
+    """In front of the supporter, by its own front, at a distance natural for the two sizes (a sofa
+    about 2–2.5 m from a TV, a chair half a metre from a desk), turned to its centre; then round it."""
+    body = ctx.body(sup_key)
+    sbox = body.box
+    front = (body.rot[:2, :2] @ np.array([0.0, -1.0])) if body.upright else np.array([0.0, -1.0])
+    base = math.atan2(front[1], front[0])
+    dep_dim = max(item.geom.size[0], item.geom.size[1])
+    sup_dim = max(sbox.size(0), sbox.size(1))
+    gap0 = min(2.2, max(0.4, 0.75 * max(dep_dim, sup_dim)))
+    centre = np.array(sbox.c[:2])
+    for level in ctx.levels(sup_key, item):
+        for i in range(tries):
+            if i < tries // 2:
+                a = base + (0.0 if i == 0 else rng.uniform(-1.0, 1.0) * math.radians(35))
+            else:
+                a = base + (i - tries // 2) * 2 * math.pi / (tries - tries // 2)
+            u = np.array([math.cos(a), math.sin(a)])
+            gap = gap0 if i == 0 else gap0 * rng.uniform(0.6, 1.3)
+            reach = abs(u[0]) * sbox.size(0) / 2 + abs(u[1]) * sbox.size(1) / 2
+            half = 0.5 * (abs(u[0]) * item.geom.size[0] + abs(u[1]) * item.geom.size[1])
+            xy = centre + u * (reach + gap + half)
+            q = ctx.orient(item, facing_yaw(xy, centre))
+            yield ctx.pose(item, q, float(xy[0]), float(xy[1]), level.z, level, stack=True,
+                           static=level.mode == "air")

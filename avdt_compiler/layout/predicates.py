@@ -29,6 +29,15 @@ def side(d, s, axis: int, sign: int, tol: float = TOL) -> bool:
     return gap >= -tol and gap <= near_gap(d, s) and d.overlap(s, other) > -tol and level
 
 
+def touching(d, s, reach: float, tol: float = TOL) -> bool:
+    """`d` touches one side of `s` (gap at most `reach`), overlapping it along that side."""
+    for axis in (0, 1):
+        for gap in (s.lo[axis] - d.hi[axis], d.lo[axis] - s.hi[axis]):
+            if -tol <= gap <= reach and d.overlap(s, 1 - axis) > -tol:
+                return True
+    return False
+
+
 def any_side(d, s, tol: float = TOL) -> bool:
     return any(side(d, s, a, g, tol) for a in (0, 1) for g in (-1, 1))
 
@@ -44,6 +53,17 @@ def inside(d, s, tol: float = TOL) -> bool:
 
 def under(d, s, tol: float = TOL) -> bool:
     return s.inside_xy(d.c, margin=0.05) and d.hi[2] <= s.hi[2] + tol
+
+
+def under_thin(d, s, tol: float = TOL) -> bool:
+    """Under a thin thing high on a wall (a window, a picture): top below its bottom, overlapping
+    it along the wall, within 0.6 m of it in plan."""
+    if min(s.size(0), s.size(1)) >= 0.2 or s.lo[2] < 0.3:
+        return False
+    along = 0 if s.size(0) >= s.size(1) else 1
+    dx = max(s.lo[0] - d.hi[0], d.lo[0] - s.hi[0], 0.0)
+    dy = max(s.lo[1] - d.hi[1], d.lo[1] - s.hi[1], 0.0)
+    return d.hi[2] <= s.lo[2] + tol and d.overlap(s, along) > 0 and math.hypot(dx, dy) <= 0.6 - tol
 
 
 def above(d, s, tol: float = TOL) -> bool:

@@ -19,6 +19,7 @@ import numpy as np
 from ..resolve.graph import Edge
 from .context import Body
 from .fallback import bound, first_free, spiral
+from .room import is_part
 from .search import holds
 from .support import GROUND
 
@@ -28,11 +29,14 @@ INVERSE = {"left_of": "right_of", "right_of": "left_of", "in_front_of": "behind"
 TENTATIVE = 60  # candidates looked at for the waiting dependent's likely spot
 
 
-def root_spot(engine, item):
+def root_spot(engine, item, waiting_only: bool = False):
+    """With `waiting_only`, only the spots that serve a waiting dependent (None if none is free)."""
     ctx = engine.ctx
     q = ctx.orient(item, ctx.jitter(engine.rng))
     step = max(0.05, 0.5 * item.geom.footprint())
     ext = engine.grid.extent()
+    if ext is None and waiting_only:
+        return None
     if ext is None:
         return first_free(engine, item, spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND,
                                                bound(engine, (0, 0), item)))
@@ -40,6 +44,8 @@ def root_spot(engine, item):
         got = first_free(engine, item, spots)
         if got is not None:
             return got
+    if waiting_only:
+        return None
     (x0, y0), (x1, y1) = ext
     centre = ((x0 + x1) / 2, (y0 + y1) / 2)
     half = float(np.hypot(*item.geom.size[:2])) / 2
@@ -85,6 +91,8 @@ def _for_waiting(engine, item):
     ctx, registry = engine.ctx, engine.registry
     for dep, edge in _waiting_edges(engine, item):
         first = next((e for e in dep.edges if item.key not in e.supporters), None)
+        if first is not None and any(is_part(s) for s in first.supporters):
+            continue  # a mirror on the wall above the desk: the desk does not go onto the wall
         spec = registry.get(first.relation) if first is not None else None
         if spec is None or spec.place is None:
             continue

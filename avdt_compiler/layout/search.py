@@ -8,6 +8,11 @@ from itertools import islice
 
 import numpy as np
 
+from . import room_place
+from .boxes import Box
+from .room import is_opening
+from .room_place import names_part
+
 VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
 MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
 
@@ -24,11 +29,12 @@ def search(engine, item, strict: bool):
     for rounds in (False, True):
         for gen in item.edges:
             spec = registry.get(gen.relation)
-            if spec is None or spec.place is None:
+            if not names_part(gen) and (spec is None or spec.place is None):
                 continue
             for cand in islice(_proposals(engine, spec, item, gen), MAX_CANDIDATES):
                 if strict and cand.fit != "full":
                     continue  # an implied support holds only when the root fits on it whole
+                cand = _oriented(engine, item, gen, cand)
                 cand = engine.checker.admit(item, cand, siblings_ok=rounds)
                 if cand is None:
                     continue
@@ -54,7 +60,11 @@ def search(engine, item, strict: bool):
 
 
 def _proposals(engine, spec, item, edge):
-    """The hook's candidates; a failing plugin hook is a warning, not a crash."""
+    """The hook's candidates; a failing plugin hook is a warning, not a crash. An edge to a room
+    part (a wall, a corner, the ceiling) is placed by the room itself."""
+    if names_part(edge):
+        yield from room_place.propose(engine, item, edge)
+        return
     try:
         yield from spec.place(engine.ctx, item, edge, engine.rng)
     except Exception as exc:  # noqa: BLE001 - third-party code must not take the compiler down
@@ -62,15 +72,57 @@ def _proposals(engine, spec, item, edge):
 
 
 def holds(engine, edge, cand) -> bool:
+    if names_part(edge):
+        return room_place.holds(engine, edge, cand)
     spec = engine.registry.get(edge.relation)
     if spec is None or spec.holds is None:
         return True
     sups = [engine.bodies[s].box for s in edge.supporters]
+    box = cand.box
+    if not spec.support and sups and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
+        # DESIGN §14: beside a window or a picture holds along its wall, at any height
+        box = Box.of((box.lo[0], box.lo[1], sups[0].lo[2]), (box.hi[0], box.hi[1], sups[0].lo[2] + box.size(2)))
     try:
-        return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
+        return bool(spec.holds(box, sups, group=None, tol=VALIDATE_TOL))
     except Exception as exc:  # noqa: BLE001
         engine.warnings.add_plugin(spec, exc, edge)
         return True
+
+
+def _on_wall(engine, key: str, cand=None) -> bool:
+    """Is `key` mounted on a wall or set into it (a picture, a window, a door)?"""
+    if engine.room is None:
+        return False
+    body = cand if cand is not None else engine.bodies.get(key)
+    item = engine.items.get(key)
+    if body is None or item is None:
+        return False
+    w = engine.room.nearest_wall(body.lo, body.hi)
+    return room_place.mounted_on(engine.room, w, body.lo, body.hi, is_opening(item.kind), item.kind.name == "door") \
+        and (is_opening(item.kind) or body.lo[2] >= 0.3)
+
+
+def _oriented(engine, item, gen, cand):
+    """An explicit turn (`facing X`, DESIGN §14) wins over the rotation heuristic of the relation
+    that proposed the spot: the candidate is turned in place. A proposer that fixes the turn itself
+    (against, a wall mount) keeps it."""
+    spec = engine.registry.get(gen.relation)
+    if (names_part(gen) and room_place.orients(gen)) or (spec is not None and spec.orient is not None):
+        return cand
+    for e in item.edges:
+        other = engine.registry.get(e.relation)
+        if e is gen or other is None or other.orient is None or names_part(e) or item.instance.yaw is not None:
+            continue
+        if not all(s in engine.bodies for s in e.supporters):
+            continue
+        yaw = other.orient(engine.ctx, item, e, cand.centre_xy())
+        if yaw is None:
+            continue
+        q = engine.ctx.orient(item, yaw)
+        return engine.ctx.pose(item, q, float(cand.centre_xy()[0]), float(cand.centre_xy()[1]), float(cand.lo[2]),
+                               cand.support, fit=cand.fit, pieces_of=cand.pieces_of, stack=cand.stack,
+                               static=cand.static)
+    return cand
 
 
 def room_ok(engine, item, cand) -> bool:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..ir import ROOM_PARTS
 from .boxes import Box, box_of
 from .predicates import TOL
 
@@ -36,7 +37,7 @@ def object_relations(graph) -> list[tuple[str, str, tuple[str, ...]]]:
     seen: dict[tuple, None] = {}
     for e in graph.edges:
         dep = graph.instances[e.dependent].object_id
-        sups = tuple(graph.instances[s].object_id for s in e.supporters)
+        sups = tuple(graph.instances[s].object_id if s in graph.instances else s for s in e.supporters)
         seen.setdefault((dep, e.relation, sups))
     return list(seen)
 
@@ -51,6 +52,9 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
         if spec is None or spec.holds is None:
             continue
         rep.total += 1
+        if any(s not in boxes and s in ROOM_PARTS for s in sups):
+            rep.total -= 1  # a room part: layout.room_place judges it, and check_rooms.py on the stage
+            continue
         ds, ss = boxes.get(dep, []), [boxes.get(s, []) for s in sups]
         if rel == "around":
             good = any(spec.holds(ds[0], [s], group=ds, tol=tol) for s in ss[0]) if ds else False

@@ -26,7 +26,7 @@ class Warnings:
             group = (code, inst.object_id, None, (), None)
             info = (inst.source, "", ())
         else:
-            sups = tuple(self.graph.instances[s].object_id for s in edge.supporters)
+            sups = tuple(_object_id(self.graph, s) for s in edge.supporters)
             src = edge.source if edge.source is not None else inst.source
             group = (code, inst.object_id, edge.relation, sups, (src.start, src.end) if src else None)
             info = (src, edge.relation, sups)
@@ -51,3 +51,9 @@ class Warnings:
                 msg += f" ({len(keys)} of {total} instances)"
             sink.warning(msg, span, code=f"layout-{code}")
         self._groups.clear()
+
+
+def _object_id(graph, key: str) -> str:
+    """The IR id of an instance key; a room part id (wall_back) is its own id."""
+    inst = graph.instances.get(key)
+    return inst.object_id if inst is not None else key

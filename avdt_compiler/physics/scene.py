@@ -14,6 +14,7 @@ import numpy as np
 
 from ..layout.model import Layout, Placed
 from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
+from .room_walls import add_room
 from .shapes import Shape, classify, mesh_key
 from .stability import KEPT_TILT, TILT_LIMIT, even_com, keep_standing, standing_inertial
 
@@ -195,6 +196,7 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) 
     gx, gy = layout.ground
     spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[gx / 2.0, gy / 2.0, 0.05],
                             friction=[GROUND_FRICTION, TORSION, ROLLING], rgba=[0.55, 0.55, 0.52, 1.0])
+    add_room(spec, layout, mujoco, visual)
     names = body_names([p.key for p in layout.placed])
     builder = _Builder(spec, visual)
     built = BuiltScene(spec, names)

@@ -34,6 +34,9 @@ def scene_bounds(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
             if len(v):
                 w = v @ m[:3, :3].T + m[:3, 3]
                 pts.append(np.vstack([w.min(axis=0), w.max(axis=0)]))
+    if getattr(layout, "room", None) is not None:  # the cut-away view shows the whole interior
+        W, D, H = layout.room.dims
+        pts.append(np.array([[-W / 2, -D / 2, 0.0], [W / 2, D / 2, H]]))
     if not pts:
         return np.array([-0.5, -0.5, 0.0]), np.array([0.5, 0.5, 1.0])
     allp = np.vstack(pts)

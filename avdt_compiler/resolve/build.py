@@ -9,7 +9,7 @@ otherwise round-robin. `between x x` on one object names two different instances
 from __future__ import annotations
 
 from ..diagnostics import Note, Sink
-from ..ir import Relation, SceneIR, SceneObject
+from ..ir import ROOM_PARTS, Relation, SceneIR, SceneObject
 from ..relations import Registry
 from ..dsl.checker import find_cycles
 from .graph import Edge, Instance, SceneGraph
@@ -24,7 +24,8 @@ def resolve(ir: SceneIR, sink: Sink, registry: Registry) -> SceneGraph:
     relations = [r for r in ir.relations if _usable(r, objects, sink, registry)]
     _report_cycles(ir, relations, sink)
     edges = [e for r in relations for e in _edges_of(r, objects, sink)]
-    graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings)
+    graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings, room=ir.room,
+                       uses_parts=any(s in ROOM_PARTS for r in relations for s in r.supporters))
     graph.roots = roots_of(graph)
     graph.components = components_of(graph)
     return graph
@@ -43,7 +44,7 @@ def _instances_of(o: SceneObject) -> list[Instance]:
 
 def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: Registry) -> bool:
     """The checker rejects these before resolve runs; resolve stays safe on an unchecked IR."""
-    missing = [i for i in [r.dependent, *r.supporters] if i not in objects]
+    missing = [i for i in [r.dependent, *r.supporters] if i not in objects and not _part(i, objects)]
     if missing:
         sink.error(f"relation '{r.relation}' names undeclared object '{missing[0]}'", r.source, code="undefined-id")
         return False
@@ -56,6 +57,11 @@ def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: 
                    r.source, code="arity")
         return False
     return True
+
+
+def _part(id_: str, objects: dict[str, SceneObject]) -> bool:
+    """A room part id (DESIGN §13) names the room's wall, corner, floor or ceiling, never an instance."""
+    return id_ in ROOM_PARTS and id_ not in objects
 
 
 def _cycles(ir: SceneIR, relations: list[Relation]) -> list[list[Relation]]:
@@ -87,7 +93,7 @@ def pick(i: int, n_dep: int, n_sup: int) -> int:
 
 def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink) -> list[Edge]:
     n_dep = objects[r.dependent].count
-    counts = [objects[s].count for s in r.supporters]
+    counts = [1 if _part(s, objects) else objects[s].count for s in r.supporters]
     if len(r.supporters) == 2 and r.supporters[0] == r.supporters[1]:
         if counts[0] < 2:
             sink.error(f"'{r.relation} {r.supporters[0]} {r.supporters[1]}' needs two different objects, "
@@ -103,7 +109,9 @@ def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink) -> list[
         if r.relation in GROUP_RELATIONS:
             sups = tuple(key_of(s, 1) for s in r.supporters)
         else:
-            sups = tuple(key_of(s, pick(i, n_dep, m) + 1) for s, m in zip(r.supporters, counts))
+            # A part id stays as it is: the layout places against the room's frame, not an instance.
+            sups = tuple(s if _part(s, objects) else key_of(s, pick(i, n_dep, m) + 1)
+                         for s, m in zip(r.supporters, counts))
         out.append(Edge(key_of(r.dependent, i + 1), r.relation, sups, r.source))
     return out
 
@@ -127,6 +135,8 @@ def components_of(graph: SceneGraph) -> list[list[str]]:
     position = {k: i for i, k in enumerate(graph.instances)}
     for e in graph.edges:
         for s in e.supporters:
+            if s not in parent:  # a room part joins nothing: the room holds every component
+                continue
             a, b = find(e.dependent), find(s)
             if a != b:
                 # The earlier-declared instance stays the representative: stable component order.

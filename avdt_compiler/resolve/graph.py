@@ -39,6 +39,12 @@ class SceneGraph:
     settings: Settings
     roots: list[str] = field(default_factory=list)  # instances with no support/side edge of their own
     components: list[list[str]] = field(default_factory=list)  # weakly connected, in declaration order
+    room: object | None = None  # the IR's Room (DESIGN §13), None outdoors
+    uses_parts: bool = False  # a relation names a room part id: the scene has a room even without a Room
+
+    @property
+    def has_room(self) -> bool:
+        return self.room is not None or self.uses_parts
 
     def edges_of(self, key: str) -> list[Edge]:
         return [e for e in self.edges if e.dependent == key]

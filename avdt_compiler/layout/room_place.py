@@ -1,0 +1,331 @@
+"""Stage layout: placing against the room's parts (DESIGN §13) — mounted on a wall or set into it,
+against it, beside or facing it, in a corner, hanging from the ceiling, free on the floor — and
+whether such a relation holds for a candidate pose (its box and its front)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..ir import CORNERS, WALLS
+from .room import (CORNER_PREFERENCE, CORNER_WALLS, MOUNT_CENTRE, SILL, WALL_AXES, WALL_PREFERENCE, along_axis,
+                   corners_of, inward_yaw, is_opening, is_part, walls_of)
+from .rotation import facing_yaw
+from .support import GROUND
+
+TRIES = 36  # random spots along a wall, per wall
+CORNER_REACH = 0.3  # "in the corner": within this of both walls
+MOUNT_GAP = 0.002  # a picture's back off its wall
+OPENING_INSET = 0.03  # how far a window's or door's frame stands into the room
+HOLDING = ("on", "in")  # "on the wall", "in the left wall": mounted on it or set into it
+HANGING = ("on", "in", "under", "from", "above")  # "hangs from the ceiling", "under the ceiling"
+NEAR = 0.6  # "beside the wall": within this of it
+AGAINST = 0.05
+FACING_DEG = 25.0
+AGAINST_DEG = 35.0
+# Relations whose placement here fixes the dependent's turn (so a `facing` co-relation does not re-turn it).
+ORIENTING = frozenset({"on", "in", "against", "facing", "opposite"})
+
+
+def names_part(edge) -> bool:
+    return bool(edge.supporters) and is_part(edge.supporters[0])
+
+
+def orients(edge) -> bool:
+    return edge.relation in ORIENTING and not edge.supporters[0] in ("floor", "room", "ceiling")
+
+
+# --- proposals ------------------------------------------------------------------------------
+def propose(engine, item, edge):
+    """Candidate poses, best first, for `item` standing in `edge.relation` to a room part."""
+    part, rel = edge.supporters[0], edge.relation
+    if walls_of(part):
+        walls = wall_order(engine, item, part)
+        if rel in HOLDING or is_opening(item.kind):
+            for w in walls:
+                yield from mount_spots(engine, item, w)
+        elif rel == "against":
+            for w in walls:
+                yield from floor_wall_spots(engine, item, w, (0.002, 0.02), inward_yaw(w), 3.0)
+        elif rel in ("facing", "opposite"):
+            for w in walls:
+                yield from floor_wall_spots(engine, item, w, (0.6, 2.2), inward_yaw(w) + 180.0, 6.0)
+        else:  # beside, near, left of … a wall: close to it, the front into the room
+            for w in walls:
+                yield from floor_wall_spots(engine, item, w, (0.05, 0.45), inward_yaw(w), engine.ctx.c_r)
+    elif corners_of(part):
+        for c in corner_order(engine, item, part):
+            yield from corner_spots(engine, item, c)
+    elif part == "ceiling":
+        yield from ceiling_spots(engine, item)
+    else:  # the floor or the room itself: anywhere inside
+        yield from floor_spots(engine, item)
+
+
+def _memo_order(engine, item, name: str, preference: tuple[str, ...]) -> list[str]:
+    """The unspecific `wall` / `corner`: a seeded order per object (its instances and relations
+    share it), the viewer's side last; walls near what it also relates to first."""
+    memo = engine.ctx.memo
+    key = (name, item.instance.object_id)
+    order = memo.get(key)
+    if order is None:
+        back = list(preference[:-1] if name == "walls" else preference[:2])
+        engine.rng.shuffle(back)
+        order = memo[key] = back + [p for p in preference if p not in back]
+    return list(order)
+
+
+def wall_order(engine, item, part: str) -> list[str]:
+    if part != "wall":
+        return [part]
+    order = _memo_order(engine, item, "walls", WALL_PREFERENCE)
+    targets = co_boxes(engine, item)
+    frame = engine.room
+    if targets:  # a mirror above the sink goes on the sink's wall
+        order.sort(key=lambda w: min(abs(frame.wall_gap(w, lo, hi)) for lo, hi in targets))
+    return order
+
+
+def corner_order(engine, item, part: str) -> list[str]:
+    return [part] if part != "corner" else _memo_order(engine, item, "corners", CORNER_PREFERENCE)
+
+
+def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:
+    """World boxes of the placed objects the item's other relations name."""
+    out = []
+    for e in item.edges:
+        for s in e.supporters:
+            if not is_part(s) and s in engine.bodies:
+                out.append((engine.bodies[s].lo, engine.bodies[s].hi))
+    return out
+
+
+def _along_targets(engine, item, w: str, half: float, span: tuple[float, float], rng) -> list[float]:
+    """Where along the wall: at the things the item also relates to (above the sink, beside the
+    bed, under the window), then random spots; all inside `span`."""
+    a = along_axis(w)
+    lo_s, hi_s = span[0] + half, span[1] - half
+    if lo_s > hi_s:
+        return []
+    out = []
+    for e in item.edges:
+        for s in e.supporters:
+            if is_part(s) or s not in engine.bodies:
+                continue
+            b = engine.bodies[s]
+            c = float(b.lo[a] + b.hi[a]) / 2
+            out.append(c)
+            if e.relation not in ("above", "under", "on", "in", "facing", "against"):
+                for g in (0.05, 0.15, 0.3):
+                    out += [float(b.lo[a]) - g - half, float(b.hi[a]) + g + half]
+    for e in item.edges:  # between two things: the middle of their centres
+        if len(e.supporters) == 2 and all(s in engine.bodies for s in e.supporters):
+            out.insert(0, sum(float(engine.bodies[s].centre[a]) for s in e.supporters) / 2)
+    out += [rng.uniform(lo_s, hi_s) for _ in range(TRIES)]
+    return [min(max(v, lo_s), hi_s) for v in out]
+
+
+def _wall_span(engine, w: str, margin: float) -> tuple[float, float]:
+    length = engine.room.dims[along_axis(w)]
+    return (-length / 2 + margin, length / 2 - margin)
+
+
+def _centre(engine, w: str, gap: float, ext_axis: float, along: float) -> tuple[float, float]:
+    """The box centre whose wall-side face lies `gap` off the wall's inner plane (negative: into it)."""
+    axis, sign = WALL_AXES[w]
+    c = [0.0, 0.0]
+    c[axis] = engine.room.plane(w) - sign * (gap + ext_axis / 2)
+    c[along_axis(w)] = along
+    return c[0], c[1]
+
+
+def mount_height(engine, item, h: float) -> float:
+    """The bottom of a mounted thing: a door on the floor, a window's sill, above what it is also
+    above, else a picture's centre at about 1.5 m; always inside the wall's height."""
+    H = engine.room.H
+    kind = item.kind.name
+    if kind == "door" or (is_opening(item.kind) and h > 0.7 * H):
+        return 0.0
+    if is_opening(item.kind):
+        return max(0.3, min(SILL, H - 0.2 - h))
+    bottom = MOUNT_CENTRE - h / 2
+    tops = [float(engine.bodies[s].hi[2]) for e in item.edges if e.relation == "above"
+            for s in e.supporters if s in engine.bodies]
+    if tops:
+        bottom = max(tops) + 0.15
+    return max(0.3, min(bottom, H - 0.05 - h))
+
+
+def mount_spots(engine, item, w: str):
+    """On wall `w`, its back to it, its front into the room: a picture at its height, a window
+    or a door set into the wall."""
+    ctx = engine.ctx
+    q = ctx.orient(item, inward_yaw(w))
+    lo, hi = ctx.extents(item, q)
+    ext = hi - lo
+    axis = WALL_AXES[w][0]
+    opening = is_opening(item.kind)
+    gap = -(ext[axis] - min(OPENING_INSET, ext[axis] / 2)) if opening else MOUNT_GAP
+    bottom = mount_height(engine, item, float(ext[2]))
+    margin = 0.25 if opening else 0.02
+    for along in _along_targets(engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin),
+                                engine.rng):
+        cx, cy = _centre(engine, w, gap, float(ext[axis]), along)
+        yield ctx.pose(item, q, cx, cy, bottom, None, static=True)
+
+
+def floor_wall_spots(engine, item, w: str, gaps: tuple[float, float], yaw: float, jitter: float,
+                     first: float | None = None):
+    """On the floor by wall `w`: its wall-side face `gaps` off the wall, turned `yaw` (± jitter);
+    `first`: a spot along the wall to try before the others."""
+    ctx, rng = engine.ctx, engine.rng
+    q0 = ctx.orient(item, yaw)
+    lo, hi = ctx.extents(item, q0)
+    ext = hi - lo
+    axis = WALL_AXES[w][0]
+    half = float(ext[along_axis(w)]) / 2 + 0.01
+    span = _wall_span(engine, w, 0.0)
+    alongs = _along_targets(engine, item, w, half, span, rng)
+    if first is not None and span[0] + half <= span[1] - half:
+        alongs.insert(0, min(max(first, span[0] + half), span[1] - half))
+    for i, along in enumerate(alongs):
+        q = q0 if i == 0 else ctx.orient(item, yaw + rng.uniform(-1.0, 1.0) * jitter)
+        lo, hi = ctx.extents(item, q)
+        ext = hi - lo
+        gap = gaps[0] if i == 0 else rng.uniform(*gaps)
+        cx, cy = _centre(engine, w, gap, float(ext[axis]), along)
+        yield ctx.pose(item, q, cx, cy, GROUND.z, GROUND, stack=True)
+
+
+def below_wall_spots(engine, item, key: str):
+    """Under a window or a picture: on the floor by its wall, centred under it first, its top
+    below the thing's bottom (a desk under the window, a bench under the picture)."""
+    frame, body = engine.room, engine.bodies[key]
+    w = frame.nearest_wall(body.lo, body.hi)
+    gap0 = max(0.002, -frame.wall_gap(w, body.lo, body.hi)) if is_opening(body.kind) else 0.002
+    a = along_axis(w)
+    centre = float(body.lo[a] + body.hi[a]) / 2
+    for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.2), inward_yaw(w), 3.0, first=centre):
+        if cand.hi[2] <= body.lo[2] - 0.005 and min(cand.hi[a], body.hi[a]) - max(cand.lo[a], body.lo[a]) > 0.05:
+            yield cand
+
+
+def corner_spots(engine, item, corner: str):
+    """In `corner`: close to both of its walls, its front into the room (a plant turned to the
+    room's middle, a wardrobe along one wall)."""
+    ctx, rng = engine.ctx, engine.rng
+    w1, w2 = CORNER_WALLS[corner]
+    diagonal = facing_yaw(_corner_xy(engine, corner), (0.0, 0.0))
+    yaws = [inward_yaw(w1), inward_yaw(w2), diagonal]
+    if item.kind.name not in ("wardrobe", "bookcase", "shelving", "cabinet", "fridge", "dresser"):
+        yaws = [diagonal] + yaws[:2]
+    for i in range(TRIES):
+        yaw = yaws[i % 3] + (0.0 if i < 3 else rng.uniform(-1.0, 1.0) * 5.0)
+        q = ctx.orient(item, yaw)
+        lo, hi = ctx.extents(item, q)
+        ext = hi - lo
+        g1, g2 = (0.01, 0.01) if i < 3 else (rng.uniform(0.005, 0.2), rng.uniform(0.005, 0.2))
+        x1, y1 = _centre(engine, w1, g1, float(ext[WALL_AXES[w1][0]]), 0.0)
+        x2, y2 = _centre(engine, w2, g2, float(ext[WALL_AXES[w2][0]]), 0.0)
+        cx = x2 if WALL_AXES[w2][0] == 0 else x1
+        cy = y1 if WALL_AXES[w1][0] == 1 else y2
+        yield ctx.pose(item, q, cx, cy, GROUND.z, GROUND, stack=True)
+
+
+def _corner_xy(engine, corner: str) -> tuple[float, float]:
+    w1, w2 = CORNER_WALLS[corner]
+    xy = [0.0, 0.0]
+    for w in (w1, w2):
+        axis, sign = WALL_AXES[w]
+        xy[axis] = sign * engine.room.dims[axis] / 2
+    return xy[0], xy[1]
+
+
+def ceiling_spots(engine, item):
+    """Hanging from the ceiling, its top touching it: over what it is also above, else the
+    middle of the room, then anywhere."""
+    ctx, rng = engine.ctx, engine.rng
+    frame = engine.room
+    q = ctx.orient(item, ctx.jitter(rng))
+    lo, hi = ctx.extents(item, q)
+    bottom = frame.H - 0.002 - float(hi[2] - lo[2])
+    spots = [((b_lo[0] + b_hi[0]) / 2, (b_lo[1] + b_hi[1]) / 2) for b_lo, b_hi in co_boxes(engine, item)]
+    spots.append((0.0, 0.0))
+    half = (hi[:2] - lo[:2]) / 2
+    spots += [(rng.uniform(-frame.W / 2 + half[0], frame.W / 2 - half[0]),
+               rng.uniform(-frame.D / 2 + half[1], frame.D / 2 - half[1])) for _ in range(TRIES)]
+    for x, y in spots:
+        yield ctx.pose(item, q, float(x), float(y), bottom, None, static=True)
+
+
+def floor_spots(engine, item, yaw: float | None = None):
+    """Free on the floor inside the room: rings out from the middle."""
+    from .fallback import spiral
+
+    ctx = engine.ctx
+    q = ctx.orient(item, ctx.jitter(engine.rng) if yaw is None else yaw)
+    step = max(0.1, 0.5 * item.geom.footprint())
+    r_max = math.hypot(engine.room.W, engine.room.D) / 2
+    yield from spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND, r_max)
+
+
+# --- predicates -----------------------------------------------------------------------------
+def front_of(cand) -> np.ndarray:
+    f = cand.rot[:2, :2] @ np.array([0.0, -1.0])
+    n = float(np.hypot(*f)) or 1.0
+    return f / n
+
+
+def _inward(w: str) -> np.ndarray:
+    axis, sign = WALL_AXES[w]
+    n = np.zeros(2)
+    n[axis] = -sign
+    return n
+
+
+def mounted_on(frame, w: str, lo, hi, opening: bool, door: bool, tol: float = 0.0) -> bool:
+    g = frame.wall_gap(w, lo, hi)
+    high = float(lo[2]) <= 0.05 if door else float(lo[2]) >= 0.3 - tol
+    return abs(g) <= (0.2 if opening else 0.05) + tol and high
+
+
+def holds(engine, edge, cand, tol: float = 0.01) -> bool:
+    """Does `edge` (to a room part) hold for `cand`? The predicates of DESIGN §13, a little
+    stricter than the checker's so that settling keeps them."""
+    frame, part, rel = engine.room, edge.supporters[0], edge.relation
+    lo, hi = cand.lo, cand.hi
+    walls = walls_of(part)
+    if walls:
+        front = front_of(cand)
+        opening = is_opening(cand_kind(engine, edge))
+        door = cand_kind(engine, edge).name == "door"
+        for w in walls:
+            g = frame.wall_gap(w, lo, hi)
+            if rel in HOLDING or opening:
+                ok = mounted_on(frame, w, lo, hi, opening, door)
+            elif rel == "against":
+                ok = -tol <= g <= AGAINST - tol and front @ _inward(w) >= math.cos(math.radians(AGAINST_DEG - 5))
+            elif rel in ("facing", "opposite"):
+                ok = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5)) and (rel == "facing" or g >= 0.3)
+            else:
+                ok = -tol <= g <= NEAR - tol
+            if ok:
+                return True
+        return False
+    corners = corners_of(part)
+    if corners:
+        return any(all(-tol <= frame.wall_gap(w, lo, hi) <= CORNER_REACH - tol for w in CORNER_WALLS[c])
+                   for c in corners)
+    if part == "ceiling":
+        return abs(frame.H - float(hi[2])) <= 0.04
+    if part == "floor" and rel == "on":
+        return float(lo[2]) <= 0.05
+    return True
+
+
+def cand_kind(engine, edge):
+    return engine.items[edge.dependent].kind
+
+
+__all__ = ["propose", "holds", "names_part", "orients", "WALLS", "CORNERS"]

@@ -1,0 +1,45 @@
+"""Stage physics: the room's walls, floor and ceiling as static geoms of the world body (DESIGN §13).
+
+Each rectangle of the shell (layout.room_shell: walls built around the openings of windows and
+doors) is a box collider; with `visual`, a coloured box in the visible group too — except the front
+wall and the ceiling, which go into a hidden group so that the preview and the viewer look into
+the room from the viewer's side (MuJoCo's viewer shows them with group 4 switched on).
+"""
+
+from __future__ import annotations
+
+from ..layout.room_shell import PART_LOOK, shell
+from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP
+
+CUT_AWAY_GROUP = 4  # hidden by default in MuJoCo's renderers
+CUT_AWAY = ("wall_front", "ceiling")
+FLOOR_LIFT = 0.002  # the floor's visual top sits just above the ground plane (no z-fighting)
+
+
+def add_room(spec, layout, mujoco, visual: bool) -> None:
+    """Static box geoms for the layout's room; nothing outdoors."""
+    frame = getattr(layout, "room", None)
+    if frame is None:
+        return
+    from .scene import srgb
+
+    box = mujoco.mjtGeom.mjGEOM_BOX
+    for part, boxes in shell(frame).items():
+        for i, b in enumerate(boxes):
+            size = [max((h - lo) / 2, 1e-4) for lo, h in zip(b.lo, b.hi)]
+            pos = [(lo + h) / 2 for lo, h in zip(b.lo, b.hi)]
+            g = spec.worldbody.add_geom(name=f"room_{part}_{i}", type=box, size=size, pos=pos)
+            g.group = COLLISION_GROUP
+            g.friction = [GROUND_FRICTION, TORSION, ROLLING]
+            if not visual:
+                continue
+            color = srgb(PART_LOOK[b.label][0]) + [1.0]
+            g.rgba = color
+            if part == "floor":
+                size, pos = list(size), list(pos)
+                pos[2] += FLOOR_LIFT / 2
+                size[2] += FLOOR_LIFT / 2
+            v = spec.worldbody.add_geom(name=f"room_{part}_{i}_visual", type=box, size=size, pos=pos)
+            v.contype, v.conaffinity, v.density = 0, 0, 0.0
+            v.group = CUT_AWAY_GROUP if part in CUT_AWAY else VISUAL_GROUP
+            v.rgba = color

@@ -1,0 +1,43 @@
+"""Relation `facing` (stage: relation library): the dependent's front points at the supporter's centre (DESIGN §14)."""
+
+from avdt_compiler.relations import RelationSpec
+
+PHRASES = (
+    "facing", "faces", "facing towards", "facing toward", "turned towards", "turned toward",
+    "turned to", "looks at", "looking at", "looks towards", "looking towards", "pointed at",
+    "pointing at", "oriented towards", "directed at",
+)
+
+
+def place(ctx, item, edge, rng):
+    """In front of the supporter (its own front) at a natural viewing distance, turned to it."""
+    from avdt_compiler.layout.placing import facing_spots
+
+    yield from facing_spots(ctx, item, edge.supporters[0], rng)
+
+
+def holds(d, sups, group=None, tol=0.02):
+    """Not inside the supporter; the turn itself is set by `orient` (boxes carry no front)."""
+    from avdt_compiler.layout.predicates import outside_xy
+
+    return outside_xy(d, sups[0], tol)
+
+
+def orient(ctx, item, edge, centre_xy):
+    """The yaw that points the front at the supporter's centre."""
+    from avdt_compiler.layout.rotation import facing_yaw
+
+    return facing_yaw(centre_xy, ctx.box(edge.supporters[0]).c[:2])
+
+
+RELATION = RelationSpec(
+    name="facing",
+    phrases=PHRASES,
+    arity=1,
+    support=False,
+    doc="the dependent's front points at the supporter's centre (DESIGN §14).",
+    place=place,
+    holds=holds,
+    orient=orient,
+    module=__name__,
+)
