@@ -40,11 +40,11 @@ def place(ctx, item, edge, rng):
 
 
 def holds(d, sups, group=None, tol=0.02):
-    """Centre under the footprint, top not above the supporter's top; or, under a thin thing
-    high on a wall (a window, a picture), below it, along it and within 0.6 m of it (DESIGN §13)."""
-    from avdt_compiler.layout.predicates import under, under_thin
+    """Centre under the footprint; top not above the supporter's top (under a window or a picture
+    on a wall, layout.room_place reads it along the wall instead)."""
+    from avdt_compiler.layout.predicates import under
 
-    return under(d, sups[0], tol) or under_thin(d, sups[0], tol)
+    return under(d, sups[0], tol)
 
 
 RELATION = RelationSpec(

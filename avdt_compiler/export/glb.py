@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..layout.model import Layout
+from .glb_room import add_room
 
 # avdtc (Z up, viewer at −Y) → glTF (Y up, viewer at +Z): a −90° turn about X.
 Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0, 0.0],
@@ -84,6 +85,7 @@ def build_scene(layout: Layout):
             shared[ident] = f"{placed.model.kind.name}.{part.name}.{len(shared)}"
             scene.add_geometry(_shaded(part.mesh, part.color, shared[ident]), geom_name=shared[ident],
                                node_name=node, parent_node_name=key)
+    add_room(scene, layout, Z_UP_TO_Y_UP, _shaded)
     return scene
 
 

@@ -85,8 +85,11 @@ class Engine:
     # --- driver -----------------------------------------------------------------------------
     def run(self) -> Layout:
         frames = []
-        for comp in self.graph.components:
-            if self.room is None:  # in a room, every group shares the one floor
+        components = self.graph.components
+        if self.room is not None:  # in a room, every group shares the one floor: windows and doors first
+            components = [sorted((k for c in components for k in c), key=self.order.get)]
+        for comp in components:
+            if self.room is None:
                 self.grid = Grid(self.grid.cell)
             self._component(comp)
             pinned = any(self.items[k].instance.at is not None for k in comp)

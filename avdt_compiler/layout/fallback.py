@@ -62,7 +62,7 @@ def nearest_free(engine, item, anchor):
             continue  # this table top had no room left for one of these: it has none now
         if walk is None:
             q = ctx.orient(item, ctx.jitter(engine.rng))
-            r_max = float(np.hypot(*(level.hi2 - level.lo2))) if level.bounded else 1e9
+            r_max = float(np.hypot(*(level.hi2 - level.lo2))) if level.bounded else _floor_reach(engine, centre)
             walk = memo[id(item.geom)] = spiral(engine, item, q, centre, 0.0, step, level, r_max)
         got = first_free(engine, item, walk)
         if got is not None:
@@ -70,3 +70,11 @@ def nearest_free(engine, item, anchor):
         memo[id(item.geom)] = "full"
     q = ctx.orient(item, ctx.jitter(engine.rng))
     return first_free(engine, item, spiral(engine, item, q, centre, 0.0, step, GROUND, bound(engine, centre, item) * 2))
+
+
+def _floor_reach(engine, centre) -> float:
+    """How far out a spot on the floor may be: anywhere outdoors, within the walls in a room
+    (else a full room would be searched for ever)."""
+    if engine.room is None or not engine.room_check:
+        return 1e9
+    return float(np.hypot(engine.room.W, engine.room.D)) + float(np.hypot(*centre))

@@ -11,6 +11,7 @@ import numpy as np
 from ..ir import CORNERS, WALLS
 from .room import (CORNER_PREFERENCE, CORNER_WALLS, MOUNT_CENTRE, SILL, WALL_AXES, WALL_PREFERENCE, along_axis,
                    corners_of, inward_yaw, is_opening, is_part, walls_of)
+from .predicates import under_thin
 from .rotation import facing_yaw
 from .support import GROUND
 
@@ -24,6 +25,8 @@ NEAR = 0.6  # "beside the wall": within this of it
 AGAINST = 0.05
 FACING_DEG = 25.0
 AGAINST_DEG = 35.0
+# How a relation reads when its supporter is mounted on a wall (DESIGN §13: "a desk under the window").
+WALL_READINGS = {"under": under_thin}
 # Relations whose placement here fixes the dependent's turn (so a `facing` co-relation does not re-turn it).
 ORIENTING = frozenset({"on", "in", "against", "facing", "opposite"})
 
@@ -80,6 +83,8 @@ def wall_order(engine, item, part: str) -> list[str]:
     if part != "wall":
         return [part]
     order = _memo_order(engine, item, "walls", WALL_PREFERENCE)
+    claims = _claims(engine)
+    order.sort(key=lambda w: claims.get(w, 0))  # walls the text gives to other things come later
     targets = co_boxes(engine, item)
     frame = engine.room
     if targets:  # a mirror above the sink goes on the sink's wall
@@ -87,8 +92,26 @@ def wall_order(engine, item, part: str) -> list[str]:
     return order
 
 
+def _claims(engine) -> dict[str, int]:
+    """How many relations of the text name each wall or corner explicitly (computed once)."""
+    memo = engine.ctx.memo
+    if "claims" not in memo:
+        out: dict[str, int] = {}
+        for e in engine.graph.edges:
+            for s in e.supporters:
+                if s in WALL_AXES or s in CORNER_WALLS:
+                    out[s] = out.get(s, 0) + 1
+                    for w in CORNER_WALLS.get(s, ()):
+                        out[w] = out.get(w, 0) + 1
+        memo["claims"] = out
+    return memo["claims"]
+
+
 def corner_order(engine, item, part: str) -> list[str]:
-    return [part] if part != "corner" else _memo_order(engine, item, "corners", CORNER_PREFERENCE)
+    if part != "corner":
+        return [part]
+    claims = _claims(engine)
+    return sorted(_memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: claims.get(c, 0))
 
 
 def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:

@@ -79,6 +79,9 @@ def holds(engine, edge, cand) -> bool:
         return True
     sups = [engine.bodies[s].box for s in edge.supporters]
     box = cand.box
+    wall_reading = room_place.WALL_READINGS.get(edge.relation)
+    if wall_reading is not None and _on_wall(engine, edge.supporters[0]):
+        return wall_reading(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
     if not spec.support and sups and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
         # DESIGN §14: beside a window or a picture holds along its wall, at any height
         box = Box.of((box.lo[0], box.lo[1], sups[0].lo[2]), (box.hi[0], box.hi[1], sups[0].lo[2] + box.size(2)))

@@ -25,7 +25,7 @@ def resolve(ir: SceneIR, sink: Sink, registry: Registry) -> SceneGraph:
     _report_cycles(ir, relations, sink)
     edges = [e for r in relations for e in _edges_of(r, objects, sink)]
     graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings, room=ir.room,
-                       uses_parts=any(s in ROOM_PARTS for r in relations for s in r.supporters))
+                       uses_parts=any(_part(s, objects) for r in relations for s in r.supporters))
     graph.roots = roots_of(graph)
     graph.components = components_of(graph)
     return graph
