@@ -25,7 +25,8 @@ demo: $(STAMP)
 	mkdir -p examples/out
 	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit dsl,usda,png -o examples/out/living_room
 	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit dsl,usda,png -o examples/out/outdoor
-	@echo "wrote examples/out/living_room.{scene,usda,png} and examples/out/outdoor.{scene,usda,png}"
+	MUJOCO_GL=egl $(BIN)/avdtc examples/hotel_room.txt --emit dsl,usda,png -o examples/out/hotel_room
+	@echo "wrote examples/out/{living_room,outdoor,hotel_room}.{scene,usda,png}"
 
 bench: $(STAMP)
 	for b in bench/*.py; do $(BIN)/python $$b || exit 1; done

@@ -124,9 +124,11 @@ def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:
     return out
 
 
-def _along_targets(engine, item, w: str, half: float, span: tuple[float, float], rng) -> list[float]:
+def _along_targets(engine, item, w: str, half: float, span: tuple[float, float], rng,
+                   ends: bool = False) -> list[float]:
     """Where along the wall: at the things the item also relates to (above the sink, beside the
-    bed, under the window), then random spots; all inside `span`."""
+    bed, under the window), then (with `ends`: furniture, which packs from the corners and leaves
+    the middle for the next piece) flush with either end, then random spots; all inside `span`."""
     a = along_axis(w)
     lo_s, hi_s = span[0] + half, span[1] - half
     if lo_s > hi_s:
@@ -145,6 +147,12 @@ def _along_targets(engine, item, w: str, half: float, span: tuple[float, float],
     for e in item.edges:  # between two things: the middle of their centres
         if len(e.supporters) == 2 and all(s in engine.bodies for s in e.supporters):
             out.insert(0, sum(float(engine.bodies[s].centre[a]) for s in e.supporters) / 2)
+    if ends:  # from both ends inwards, a step at a time: the first free spot packs to a corner
+        n = min(40, int((hi_s - lo_s) / 0.1) + 1)
+        first = rng.random() < 0.5
+        for i in range(n):
+            pair = [lo_s + 0.1 * i, hi_s - 0.1 * i]
+            out += pair if first else pair[::-1]
     out += [rng.uniform(lo_s, hi_s) for _ in range(TRIES)]
     return [min(max(v, lo_s), hi_s) for v in out]
 
@@ -209,7 +217,7 @@ def floor_wall_spots(engine, item, w: str, gaps: tuple[float, float], yaw: float
     axis = WALL_AXES[w][0]
     half = float(ext[along_axis(w)]) / 2 + 0.01
     span = _wall_span(engine, w, 0.0)
-    alongs = _along_targets(engine, item, w, half, span, rng)
+    alongs = _along_targets(engine, item, w, half, span, rng, ends=gaps[1] <= 0.05)
     if first is not None and span[0] + half <= span[1] - half:
         alongs.insert(0, min(max(first, span[0] + half), span[1] - half))
     for i, along in enumerate(alongs):
@@ -288,7 +296,7 @@ def floor_spots(engine, item, yaw: float | None = None):
 
     ctx = engine.ctx
     q = ctx.orient(item, ctx.jitter(engine.rng) if yaw is None else yaw)
-    step = max(0.1, 0.5 * item.geom.footprint())
+    step = max(0.1, min(0.25, 0.5 * item.geom.footprint()))  # fine: a room has few free spots
     r_max = math.hypot(engine.room.W, engine.room.D) / 2
     yield from spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND, r_max)
 
