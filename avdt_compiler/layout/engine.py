@@ -60,6 +60,7 @@ class Engine:
         self.room = room  # layout.room.RoomFrame, or None for the endless ground
         self.room_check = True  # off only while a spot is sought for what no longer fits the room
         self.overflow: list[str] = []  # instances that found no spot inside the room
+        self.cramped: list[str] = []  # instances whose wall or corner had no room left for them
         self.rng = random.Random(seed)  # the one generator every random choice draws from
         self.items = _items(graph, catalog, sink)
         self.plan = plan(graph, self.items, registry)
@@ -171,6 +172,8 @@ class Engine:
         if chosen is None:
             first = item.edges[0]
             anchor = next((self.bodies[s] for e in item.edges for s in e.supporters if not is_part(s)), None)
+            if all(is_part(s) for e in item.edges for s in e.supporters):
+                self.cramped.append(item.key)  # only the room's walls asked for: the room is too small
             chosen = self._free_spot(item, lambda: fallback.nearest_free(self, item, anchor)
                                      if anchor is not None else self._room_root(item))
             self.warnings.add("no-free-spot", first, item.key)

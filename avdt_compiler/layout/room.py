@@ -55,10 +55,10 @@ def _kind_flag(kind, name: str) -> bool:
 def default_dims(noun: str) -> tuple[float, float, float]:
     """The interior size of a room noun: the catalog's table of room kinds when it has one."""
     try:
-        from ..catalog.rooms import room_dims  # the table the scene-language side adds
+        from ..catalog.rooms import default_dims as kind_dims  # the table of room kinds
     except ImportError:
         return FALLBACK_DIMS
-    dims = room_dims(noun)
+    dims = kind_dims(noun)
     return tuple(float(v) for v in dims) if dims else FALLBACK_DIMS
 
 
