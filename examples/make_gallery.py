@@ -1,4 +1,4 @@
-"""Gallery: compile every paper case (../shared/cases/paper.jsonl, or the copy in examples/cases) to a PNG preview.
+"""Gallery: compile every paper case (../shared/cases/paper.jsonl, or the copy in examples/cases) and the indoor examples to a PNG preview.
 
 Usage: .venv/bin/python examples/make_gallery.py [CASES.jsonl]
 Writes examples/gallery/<id>.png and examples/gallery/README.md (text beside picture).
@@ -13,6 +13,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 AVDTC = Path(sys.executable).with_name("avdtc")
+INDOOR = ("hotel_room",)
 
 
 def main() -> int:
@@ -20,6 +21,9 @@ def main() -> int:
     out = HERE / "gallery"
     out.mkdir(exist_ok=True)
     cases = [json.loads(l) for l in cases_path.read_text().splitlines() if l.strip()]
+    # the indoor examples beside the paper's cases: rooms with walls, a window, a door (DESIGN §13)
+    cases += [{"id": name, "source": f"indoor example ({name}.txt)", "text": (HERE / f"{name}.txt").read_text().strip()}
+              for name in INDOOR]
     rows = ["# Gallery: the paper's scenes", "",
             "Each scene is the paper's text compiled by `avdtc TEXT --emit png` (seed 0, settled with MuJoCo).",
             "Regenerate with `.venv/bin/python examples/make_gallery.py`.", ""]

@@ -99,6 +99,11 @@ class Engine:
             if offset is not None and (offset[0] or offset[1]):
                 for k in comp:
                     self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
+        if self.room is not None:
+            from .room_reach import ensure_reachable
+
+            for key in ensure_reachable(self):
+                self.warnings.add("unreachable", None, key)
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)

@@ -7,6 +7,7 @@ MESSAGES = {
     "relation-unmet": "could not place '{dep}' {rel} '{sup}' together with its other relations and "
                       "without a collision; it stands nearby instead",
     "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
+    "unreachable": "no path 0.6 m wide leads to '{dep}' from the door (or the room's front side)",
 }
 
 

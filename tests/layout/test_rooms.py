@@ -215,3 +215,25 @@ def test_the_layout_never_leaves_the_interior(dims, things, door, seed):
         relations.append(("door", "on", ["wall"]))
     layout, _ = lay(scene(objects, relations, room=("room", dims), seed=seed))
     assert all(inside(layout, p) for p in layout.placed)
+
+
+def test_everything_on_the_floor_is_reachable_from_the_door(bedroom):
+    from avdt_compiler.layout.room_reach import reachable, reached
+
+    layout, sink = bedroom
+    assert not any(d.code == "layout-unreachable" for d in sink.warnings)
+
+
+def test_a_boxed_in_root_is_reported_or_moved():
+    """Six wardrobes fill a small room's walls; a free armchair must still be reachable, and what is
+    not is a warning (never silence)."""
+    ir = scene([("door", "door", 1), ("wardrobe", "wardrobe", 6), ("armchair", "armchair", 1)],
+               [("door", "on", ["wall_front"]), ("wardrobe", "against", ["wall"])], room=("room", (3.5, 3.5, 2.5)))
+    layout, sink = lay(ir)
+    from avdt_compiler.layout.room_reach import PATH
+
+    assert PATH == 0.6
+    blocked = [d for d in sink.warnings if d.code == "layout-unreachable"]
+    (chair,) = placed(layout, "armchair")
+    assert inside(layout, chair)
+    assert not any("armchair" in d.message for d in blocked)
