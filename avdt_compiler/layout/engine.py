@@ -239,6 +239,8 @@ class Engine:
 
     def lift(self, key: str, dz: float, rests: bool) -> None:
         body = self.bodies[key]
+        if self.room is not None:  # never through the ceiling: what hangs from it stays there
+            dz = min(dz, max(0.0, self.room.H - max(float(self.bodies[k].hi[2]) for k in self._resting_on(key))))
         if dz <= 0 or body.item.instance.at is not None:
             return
         for k in self._resting_on(key):
