@@ -13,6 +13,9 @@ def place(ctx, item, edge, rng):
     from avdt_compiler.layout.support import GROUND, under_spots
 
     key = edge.supporters[0]
+    if ctx.room is not None and ctx.on_wall(key):  # under the window: on the floor by its wall
+        yield from ctx.below_on_wall(item, key)
+        return
     s = ctx.body(key)
     q = ctx.orient(item, ctx.yaw(key) + ctx.jitter(rng))
     lo, hi = ctx.extents(item, q, s.rot)
@@ -37,7 +40,8 @@ def place(ctx, item, edge, rng):
 
 
 def holds(d, sups, group=None, tol=0.02):
-    """Centre under the footprint; top not above the supporter's top."""
+    """Centre under the footprint; top not above the supporter's top (under a window or a picture
+    on a wall, layout.room_place reads it along the wall instead)."""
     from avdt_compiler.layout.predicates import under
 
     return under(d, sups[0], tol)
