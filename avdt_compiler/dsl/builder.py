@@ -84,6 +84,8 @@ class _Builder:
             partial = True
         self.partial = partial
         body, comment = tree.children
+        if partial and body.data == "room_line":
+            return  # half a room line would declare a room the user did not finish writing
         span = self._line_span(line, offset, comment)
         comment = None if comment is None else comment_text(str(comment))
         if body.data == "scene_line":

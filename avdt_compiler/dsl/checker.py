@@ -325,6 +325,8 @@ def check_nouns(ir: SceneIR, sink: Sink, catalog=None) -> None:
     for obj in ir.objects:
         if obj.attributes.model is not None:
             continue  # an explicit model override names the model; check_values judges it
+        if obj.id in ROOM_PARTS:
+            continue  # declaring a part id is already an error; its noun is no second finding
         kind, how = catalog.lookup(obj.noun)
         if kind is None:
             what = "is not a physical object" if how == "not physical" else "is not in the catalog"
