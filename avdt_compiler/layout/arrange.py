@@ -1,45 +1,75 @@
-"""Stage layout: unconnected components side by side without overlap (paper Fig. 7), and a
-ground that holds everything."""
+"""Stage layout: unconnected components set down one by one without overlap (paper Fig. 7), and a
+ground that holds everything.
+
+Edit stability (DESIGN §16): where a group goes depends only on the groups declared before it,
+never on those after it or on the total, so adding an object or pinning one leaves the other
+groups where they were. The first group keeps its own frame (its first root at the origin); each
+later one takes the first free spot of a fixed lattice, row by row from the viewer's side
+backwards and left to right. The lattice step gives slack: a group that grows by a few
+centimetres does not push its neighbours.
+"""
 
 from __future__ import annotations
 
 import math
 
+from .grid import Grid
+
 COMPONENT_GAP = 1.0  # metres between the footprints of two unconnected groups
 GROUND_MARGIN = 2.0
+STEP = 0.5  # the lattice a group's corner snaps to
+ROW_WIDTH = 16.0  # a row of groups is this wide (a wider group gets a row of its own)
 
 
-def arrange(frames):
-    """[(component, (dx, dy) or None)]: pinned components stay where their pins put them; the
-    others are packed in rows from the viewer's side backwards, left to right in declaration
-    order, the whole packing centred on the origin (or set to the right of the pinned ones)."""
-    loose = [(c, ext) for c, ext, pinned in frames if not pinned and ext is not None]
-    fixed = [ext for c, ext, pinned in frames if pinned and ext is not None]
-    out = [(c, None) for c, ext, pinned in frames if pinned or ext is None]
-    if not loose:
-        return out
-    sizes = [(ext[1][0] - ext[0][0], ext[1][1] - ext[0][1]) for _, ext in loose]
-    area = sum((w + COMPONENT_GAP) * (d + COMPONENT_GAP) for w, d in sizes)
-    width = max(max(w for w, _ in sizes), 2.0 * math.sqrt(area))
-    slots, x, y, row_depth = [], 0.0, 0.0, 0.0
-    for w, d in sizes:
-        if x > 0 and x + w > width:
-            x, y, row_depth = 0.0, y + row_depth + COMPONENT_GAP, 0.0
-        slots.append((x, y))
-        x += w + COMPONENT_GAP
-        row_depth = max(row_depth, d)
-    lo_x = 0.0
-    hi_x = max(sx + w for (sx, _), (w, _) in zip(slots, sizes))
-    hi_y = max(sy + d for (_, sy), (_, d) in zip(slots, sizes))
-    if fixed:
-        fx1 = max(e[1][0] for e in fixed)
-        fy0 = min(e[0][1] for e in fixed)
-        shift = (fx1 + COMPONENT_GAP - lo_x, fy0)
-    else:
-        shift = (-(lo_x + hi_x) / 2, -hi_y / 2)
-    for (comp, ext), (sx, sy) in zip(loose, slots):
-        out.append((comp, (sx + shift[0] - ext[0][0], sy + shift[1] - ext[0][1])))
-    return out
+class Arranger:
+    """Offsets for components, given one at a time in declaration order."""
+
+    def __init__(self) -> None:
+        self.taken = Grid(4.0)  # slots of earlier groups, and the bodies of their pins
+        self.origin: tuple[float, float] | None = None  # the lattice's corner: the first group's
+        # Lattice rows known to have no room for a (width, depth): a larger group has none either,
+        # and rows only fill up, so a scene of a thousand groups does not rescan every row.
+        self._full: dict[int, list[tuple[float, float]]] = {}
+
+    def offset(self, ext) -> tuple[float, float]:
+        """Where the component whose own extent is `ext` goes: (dx, dy) to add to it."""
+        (x0, y0), (x1, y1) = ext
+        if self.origin is None:
+            self.origin = (math.floor(x0 / STEP) * STEP, math.floor(y0 / STEP) * STEP)
+            return (0.0, 0.0)
+        w, d = x1 - x0, y1 - y0
+        ox, oy = self.origin
+        row = 0
+        while True:
+            if any(fw <= w + 1e-9 and fd <= d + 1e-9 for fw, fd in self._full.get(row, ())):
+                row += 1
+                continue
+            cy = oy + row * STEP
+            cx = ox
+            while cx == ox or cx + w <= ox + ROW_WIDTH:
+                blocker = self._blocker((cx, cy), (cx + w, cy + d))
+                if blocker is None:
+                    return (cx - x0, cy - y0)
+                # Jump past what is in the way, onto the lattice.
+                cx = ox + math.ceil((blocker + COMPONENT_GAP - ox) / STEP - 1e-9) * STEP
+            fails = self._full.setdefault(row, [])
+            if len(fails) < 8:
+                fails.append((w, d))
+            row += 1
+
+    def _blocker(self, lo, hi) -> float | None:
+        """The right edge of the rightmost box within COMPONENT_GAP of [lo, hi], or None."""
+        g = COMPONENT_GAP - 1e-9
+        best = None
+        for k in self.taken.near((lo[0] - g, lo[1] - g), (hi[0] + g, hi[1] + g)):
+            (a0, b0, _), (a1, b1, _) = self.taken.boxes[k]
+            if a0 < hi[0] + g and lo[0] - g < a1 and b0 < hi[1] + g and lo[1] - g < b1:
+                best = a1 if best is None else max(best, a1)
+        return best
+
+    def occupy(self, key: str, lo, hi) -> None:
+        """Nothing placed later comes within COMPONENT_GAP of this box."""
+        self.taken.insert(key, (float(lo[0]), float(lo[1]), 0.0), (float(hi[0]), float(hi[1]), 0.0))
 
 
 def ground_size(bodies, settings, sink) -> tuple[float, float]:

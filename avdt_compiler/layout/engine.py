@@ -5,11 +5,17 @@ then dependents breadth-first (each from its supporters' final poses), and furth
 what is already there once something waits for them. A dependent's first relation proposes
 candidate poses through its `place` hook; the engine keeps the first candidate that is
 admissible (collision-free through the spatial grid, inside its support region) and satisfies
-every relation's `holds`. Components are then set side by side without overlap (Fig. 7).
+every relation's `holds`. Components are then set down one by one without overlap (Fig. 7).
+
+Edit stability (DESIGN §16): every instance draws from its own generator, seeded from the scene's
+seed and its key, so its choices do not depend on how many draws the objects before it made; a
+component with pins takes the place it would have without them (laid out once without its pins to
+measure it), so pinning an object moves that object and what depends on it, nothing else.
 """
 
 from __future__ import annotations
 
+import hashlib
 import heapq
 import random
 
@@ -19,7 +25,7 @@ from ..diagnostics import Sink
 from ..relations import Registry
 from ..resolve.graph import SceneGraph
 from . import fallback
-from .arrange import arrange, ground_size
+from .arrange import Arranger, ground_size
 from .capacity import grow_containers
 from .folding import fold_textiles
 from .resize import Resizer
@@ -31,7 +37,7 @@ from .model import Layout, Placed
 from .order import plan
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
-from .search import search
+from .search import holds, search
 from .support import GROUND, cavity_of, surface_of
 from .warnings import Warnings
 
@@ -46,7 +52,7 @@ def lay_out(graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registr
 class Engine:
     def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> None:
         self.graph, self.registry, self.sink, self.seed = graph, registry, sink, seed
-        self.rng = random.Random(seed)  # the one generator every random choice draws from
+        self.rng = random.Random(seed)  # the generator of the instance being placed (see _rng_for)
         self.items = _items(graph, catalog, sink)
         self.plan = plan(graph, self.items, registry)
         for key, edge in self.plan.implied.items():
@@ -67,28 +73,100 @@ class Engine:
         self.grid = Grid(_cell_size(self.items))
         self.order = {k: i for i, k in enumerate(graph.instances)}
         self._full: set[tuple] = set()
+        self.use_pins = True  # False while a pinned component is measured without its pins
+        self.frame = (0.0, 0.0)  # the offset its component will get: pins are placed at pin − frame
+        self._frame_ext: list[float] | None = None  # XY bound of the component's unpinned bodies
+        self._anchored: set[str] = set()  # its pins and their dependents
 
     # --- driver -----------------------------------------------------------------------------
     def run(self) -> Layout:
-        frames = []
-        for comp in self.graph.components:
-            self.grid = Grid(self.grid.cell)
-            self._component(comp)
+        arranger = Arranger()
+        for n, comp in enumerate(self.graph.components):
             pinned = any(self.items[k].instance.at is not None for k in comp)
-            frames.append((comp, self.grid.extent(), pinned))
-        for comp, offset in arrange(frames):
-            if offset is not None and (offset[0] or offset[1]):
+            slot = self._measure(comp) if pinned else None
+            self._fresh(comp, (0.0, 0.0))
+            if not pinned:
+                self._component(comp)
+                slot = self.grid.extent()
+            if slot is None:
+                continue
+            offset = arranger.offset(slot)
+            if pinned:  # laid out for real, its pins placed where the offset will bring them back
+                self._fresh(comp, offset)
+                self._component(comp)
+            d = np.array([offset[0], offset[1], 0.0])
+            if offset[0] or offset[1]:
                 for k in comp:
-                    self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
+                    self._shift(self.bodies[k], d)
+            arranger.occupy(f"#slot{n}", np.asarray(slot[0]) + d[:2], np.asarray(slot[1]) + d[:2])
+            for k in comp:  # a pin may stand outside its slot: groups declared later keep clear of it
+                if self.items[k].instance.at is not None:
+                    arranger.occupy(k, self.bodies[k].lo, self.bodies[k].hi)
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
         return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground)
 
+    def _fresh(self, comp: list[str], frame: tuple[float, float]) -> None:
+        self.grid = Grid(self.grid.cell)
+        self.frame, self._frame_ext = frame, None
+        # The pins and what depends on them, directly or not: they are not the component's frame.
+        stack = [k for k in comp if self.pin_of(k) is not None]
+        self._anchored = set()
+        while stack:
+            k = stack.pop()
+            if k not in self._anchored:
+                self._anchored.add(k)
+                stack.extend(self.dependents_of.get(k, ()))
+
+    def _measure(self, comp: list[str]):
+        """The extent `comp` has without its pins; everything that trial left behind is undone."""
+        memo, full, children = dict(self.ctx.memo), set(self._full), {k: list(v) for k, v in self.children.items()}
+        saved = self.warnings.snapshot()
+        self.use_pins = False
+        self._fresh(comp, (0.0, 0.0))
+        try:
+            self._component(comp)
+        finally:
+            self.use_pins = True
+        ext = self.grid.extent()
+        for k in comp:
+            self.bodies.pop(k, None)
+            self.checker.forget(k)
+        self.ctx.memo.clear()
+        self.ctx.memo.update(memo)
+        self._full, self.children = full, children
+        self.warnings.restore(saved)
+        return ext
+
+    def frame_extent(self):
+        """((x0, y0), (x1, y1)) of the component's unpinned bodies so far, or None: a component's
+        first root stands at the origin of its frame even when pins were placed before it."""
+        e = self._frame_ext
+        return None if e is None else ((e[0], e[1]), (e[2], e[3]))
+
+    def pin_of(self, key: str):
+        """The instance's `at` pin, unless its component is being measured without pins."""
+        return self.items[key].instance.at if self.use_pins else None
+
+    def _rng_for(self, key: str) -> random.Random:
+        """The instance's own generator: the same seed and key give the same draws, whatever was
+        placed before (so an edit elsewhere does not reshuffle it)."""
+        digest = hashlib.blake2b(f"{self.seed}\x00{key}".encode(), digest_size=8).digest()
+        return random.Random(int.from_bytes(digest, "big"))
+
+    def _support_edge(self, item: Item):
+        """The relation that holds `item` up and can propose where (on, in, …), or None."""
+        for e in item.edges:
+            spec = self.registry.get(e.relation)
+            if spec is not None and spec.support and spec.place is not None:
+                return e
+        return None
+
     def _component(self, comp: list[str]) -> None:
         todo = set(comp)
-        for k in comp:
-            if self.items[k].instance.at is not None:
+        for k in comp:  # pins first, except those that rest on something: after their support
+            if self.pin_of(k) is not None and self._support_edge(self.items[k]) is None:
                 self._pin(self.items[k])
                 todo.discard(k)
         waiting = {k: {s for e in self.items[k].edges for s in e.supporters if s in todo} for k in todo}
@@ -135,6 +213,10 @@ class Engine:
 
     # --- placing one item ---------------------------------------------------------------------
     def _place(self, item: Item) -> None:
+        self.rng = self._rng_for(item.key)
+        if self.pin_of(item.key) is not None:
+            self._pin(item, self._support_edge(item))
+            return
         implied = item.key in self.plan.implied
         # A sibling of the same object with the same relations found no spot at all: neither will
         # this one (same model, nothing removed since), so skip straight to the fallback.
@@ -157,19 +239,56 @@ class Engine:
         self._accept(item, chosen)
 
     def _place_root(self, item: Item) -> None:
+        self.rng = self._rng_for(item.key)
         self._accept(item, root_spot(self, item))
 
-    def _pin(self, item: Item) -> None:
+    def _pin(self, item: Item, edge=None) -> None:
+        """At its pin (in the component's frame); with a support relation, the pin gives x, y and
+        the relation the height (`chair at 1m 1m 0 on bed` stands on the bed), or a warning says
+        that the pin won because the relation cannot hold there."""
+        self.rng = self._rng_for(item.key)
         inst = item.instance
         q = yaw_quat(inst.yaw or 0.0)
         rot = matrix(q)
-        pos = np.array(inst.at, dtype=float)
+        x, y, z = inst.at
+        pos = np.array([x - self.frame[0], y - self.frame[1], z], dtype=float)
         lo, hi = item.geom.box(rot)
         cand = Candidate(q, rot, pos, pos + lo, pos + hi, GROUND if abs(pos[2] + lo[2]) < 1e-6 else None,
                          static=True)
-        if self.grid.overlapping(cand.lo, cand.hi, 1e-3):
+        if edge is not None:
+            on = self._on_support(item, edge, cand)
+            if on is None:
+                self.warnings.add("pin-off-support", edge, item.key)
+            else:
+                cand = on
+        if self.grid.overlapping(cand.lo, cand.hi, 1e-3, ignore=self._hosts(cand)):
             self.warnings.add("pin-overlap", None, item.key)
         self._accept(item, cand)
+
+    def _on_support(self, item: Item, edge, cand: Candidate) -> Candidate | None:
+        """`cand` moved to the height its support relation gives (the level of the relation's
+        own first proposal), if every relation of `item` holds there; else None."""
+        spec = self.registry.get(edge.relation)
+        try:
+            first = next(iter(spec.place(self.ctx, item, edge, self.rng)), None)
+        except Exception as exc:  # a plugin hook that fails leaves the pin as written
+            self.warnings.add_plugin(spec, exc, edge)
+            return None
+        if first is None:
+            return None
+        d = np.array([0.0, 0.0, float(first.lo[2] - cand.lo[2])])
+        moved = Candidate(cand.q, cand.rot, cand.pos + d, cand.lo + d, cand.hi + d, first.support, static=cand.static)
+        if first.support is not None and first.support.bounded and not first.support.carries_pose(
+                item.geom, moved.rot, moved.pos, "centre"):
+            return None
+        if not all(holds(self, e, moved) for e in item.edges if all(s in self.bodies for s in e.supporters)):
+            return None
+        return moved
+
+    @staticmethod
+    def _hosts(cand: Candidate) -> tuple[str, ...]:
+        sup = cand.support
+        return () if sup is None or sup.host is None else (sup.host,)
 
     # --- bookkeeping --------------------------------------------------------------------------
     def _accept(self, item: Item, cand: Candidate) -> None:
@@ -180,6 +299,10 @@ class Engine:
                     cand.pieces_of, cand.keep)
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)
+        if item.key not in self._anchored:
+            e, lo, hi = self._frame_ext, body.lo, body.hi
+            self._frame_ext = [float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])] if e is None else [
+                min(e[0], float(lo[0])), min(e[1], float(lo[1])), max(e[2], float(hi[0])), max(e[3], float(hi[1]))]
         if cand.support is not None and cand.support.host is not None:
             self.children.setdefault(cand.support.host, []).append(item.key)
 

@@ -32,7 +32,7 @@ def root_spot(engine, item):
     ctx = engine.ctx
     q = ctx.orient(item, ctx.jitter(engine.rng))
     step = max(0.05, 0.5 * item.geom.footprint())
-    ext = engine.grid.extent()
+    ext = engine.frame_extent()
     if ext is None:
         return first_free(engine, item, spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND,
                                                bound(engine, (0, 0), item)))

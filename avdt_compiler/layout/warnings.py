@@ -6,7 +6,8 @@ MESSAGES = {
     "no-free-spot": "no free spot for '{dep}' {rel} '{sup}'; placed at the nearest free spot instead",
     "relation-unmet": "could not place '{dep}' {rel} '{sup}' together with its other relations and "
                       "without a collision; it stands nearby instead",
-    "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
+    "pin-overlap": "pinned '{dep}' overlaps what was placed before it",
+    "pin-off-support": "pinned '{dep}' cannot be {rel} '{sup}' at its pin's x, y; the pin wins, its height too",
 }
 
 
@@ -38,6 +39,13 @@ class Warnings:
         if spec.name not in self._plugin_errors:
             self._plugin_errors[spec.name] = (f"the layout hooks of relation '{spec.name}' ({spec.module or '?'}) "
                                               f"failed: {type(exc).__name__}: {exc}", edge.source)
+
+    def snapshot(self):
+        return ({k: list(v) for k, v in self._groups.items()}, dict(self._info), dict(self._plugin_errors))
+
+    def restore(self, saved) -> None:
+        groups, info, plugin = saved
+        self._groups, self._info, self._plugin_errors = {k: list(v) for k, v in groups.items()}, dict(info), dict(plugin)
 
     def flush(self, sink) -> None:
         for msg, span in self._plugin_errors.values():
