@@ -40,6 +40,9 @@ class Context:
     timings: dict[str, float] = field(default_factory=dict)
     dependencies: dict[str, str] = field(default_factory=dict)
     base_dir: str | None = None  # where a .scene's relative paths point; None: beside the source's name
+    # A warm caller (`avdtc serve`) passes a dict here to keep the catalog, and the models it built,
+    # from one compile to the next while the asset folders and files are unchanged.
+    catalogs: dict | None = None
 
     def timed(self, stage: str, fn, *args, **kwargs):
         t0 = time.perf_counter()
@@ -106,7 +109,6 @@ def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
 
 def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     """Back half up to the stage: SceneIR → SceneGraph → Layout → settled Layout."""
-    from .catalog import load_catalog
     from .layout import lay_out
     from .resolve import resolve
 
@@ -116,7 +118,7 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     # `assets "dir"` and `model "file"` in a .scene file are relative to that file.
     name = sink.source.name if sink.source is not None else "<stdin>"
     base_dir = ctx.base_dir or (None if name.startswith("<") else (os.path.dirname(name) or "."))
-    catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink, base_dir)
+    catalog = ctx.timed("catalog", _catalog, ctx, ir, sink, base_dir)
     if sink.has_errors():  # a broken asset manifest stops the compile before any work
         raise CompileError()
     seed = ctx.options.seed_for(ir.settings.seed)
@@ -131,6 +133,24 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     if sink.has_errors():
         raise CompileError()
     return layout
+
+
+def _catalog(ctx: Context, ir: SceneIR, sink: Sink, base_dir: str | None):
+    from .catalog import load_catalog
+
+    if ctx.catalogs is None:
+        return load_catalog(ctx.options.assets, ir.settings.assets, sink, base_dir)
+    key = (ctx.options.assets, tuple(ir.settings.assets), base_dir)
+    kept = ctx.catalogs.get(key)
+    if kept is not None:  # files first read by the last compile are checked from now on
+        kept[1].update({p: file_hash(p) for p in kept[0].assets.dependencies() if p not in kept[1]})
+    if kept is not None and all(file_hash(p) == h for p, h in kept[1].items()):
+        kept[0].begin()
+        return kept[0]
+    catalog = load_catalog(ctx.options.assets, ir.settings.assets, sink, base_dir)
+    ctx.catalogs.clear()  # one warm catalog: a scene switching its asset folders starts afresh
+    ctx.catalogs[key] = (catalog, {p: file_hash(p) for p in catalog.assets.dependencies()})
+    return catalog
 
 
 def provenance(source: Source, seed: int) -> dict[str, str | int]:

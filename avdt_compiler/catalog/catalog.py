@@ -43,6 +43,13 @@ class Catalog:
         self._density: dict[str, float] = {}
         self._warned: set[tuple] = set()
         self._resolved: dict[str, tuple[Entry | None, str]] = {}
+        # What later stages derive from these models (the layout's geometry), for a caller that
+        # keeps one catalog warm across compiles (`avdtc serve`); it lives and dies with the models.
+        self.derived: dict[str, object] = {}
+
+    def begin(self) -> None:
+        """A new compile with this catalog: its notes (an unknown noun, …) are said again."""
+        self._warned.clear()
 
     def kind(self, name: str) -> Kind:
         return SPECS[name].kind

@@ -67,6 +67,9 @@ def build_scene(layout: Layout):
 
     from ..physics.scene import pose_matrix
 
+    # A warm caller's layout keeps the shaded parts (pure functions of mesh, colour and name).
+    kept = {} if layout.cache is None else layout.cache.setdefault("glb.shaded", {})
+
     scene = trimesh.Scene(base_frame="world")
     shared: dict[tuple[int, int], str] = {}  # (id(mesh), colour) → geometry name, one per model part
     for placed in layout.placed:
@@ -82,8 +85,10 @@ def build_scene(layout: Layout):
                 scene.graph.update(frame_from=key, frame_to=node, geometry=shared[ident])
                 continue
             shared[ident] = f"{placed.model.kind.name}.{part.name}.{len(shared)}"
-            scene.add_geometry(_shaded(part.mesh, part.color, shared[ident]), geom_name=shared[ident],
-                               node_name=node, parent_node_name=key)
+            memo = (id(part.mesh), tuple(part.color), shared[ident])
+            if memo not in kept or kept[memo][0] is not part.mesh:
+                kept[memo] = (part.mesh, _shaded(part.mesh, part.color, shared[ident]))
+            scene.add_geometry(kept[memo][1], geom_name=shared[ident], node_name=node, parent_node_name=key)
     return scene
 
 

@@ -52,6 +52,7 @@ def lay_out(graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registr
 class Engine:
     def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> None:
         self.graph, self.registry, self.sink, self.seed = graph, registry, sink, seed
+        self.catalog = catalog
         self.rng = random.Random(seed)  # the generator of the instance being placed (see _rng_for)
         self.items = _items(graph, catalog, sink)
         self.plan = plan(graph, self.items, registry)
@@ -105,7 +106,8 @@ class Engine:
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
-        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground)
+        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground,
+                      cache=getattr(self.catalog, "derived", None))
 
     def _fresh(self, comp: list[str], frame: tuple[float, float]) -> None:
         self.grid = Grid(self.grid.cell)
@@ -344,7 +346,7 @@ class Engine:
 
 def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
     """One model per IR object (its instances share it), one geometry per distinct model."""
-    geoms = GeomCache()
+    geoms = catalog.derived.setdefault("layout.geoms", GeomCache()) if hasattr(catalog, "derived") else GeomCache()
     models: dict[str, object] = {}
     edges: dict[str, list] = {}
     for e in graph.edges:

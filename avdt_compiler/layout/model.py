@@ -32,6 +32,9 @@ class Layout:
     seed: int
     ground: tuple[float, float] = (10.0, 10.0)  # ground size x, y in metres, centred on the origin
     settled: bool = False
+    # Derived data of the models (collision pieces, shaded meshes) that a warm caller keeps from one
+    # compile to the next (the catalog's `derived`); None: nothing outlives this compile.
+    cache: dict | None = field(default=None, repr=False, compare=False)
 
     def by_key(self) -> dict[str, Placed]:
         return {p.key: p for p in self.placed}

@@ -92,12 +92,14 @@ def _renderable(verts: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
 class _Builder:
     """Adds bodies to one spec, sharing mesh assets between geoms with equal content."""
 
-    def __init__(self, spec, visual: bool) -> None:
+    def __init__(self, spec, visual: bool, cache: dict | None = None) -> None:
         self.mujoco = load_mujoco()
         self.spec, self.visual = spec, visual
         self.assets: dict[str, str] = {}
-        self.shapes: dict[str, Shape] = {}
-        self.models: dict[int, tuple] = {}  # id(model) → (model kept alive, pieces)
+        # Pure functions of a model, kept across compiles when the layout carries a warm cache.
+        self.shapes: dict[str, Shape] = {} if cache is None else cache.setdefault("physics.shapes", {})
+        self.models: dict[int, tuple] = {} if cache is None else cache.setdefault("physics.pieces", {})
+        # id(model) → (model kept alive, pieces): a kept model's id is never reused
 
     def mesh_asset(self, mesh, role: str) -> str | None:
         """The name of the mesh asset for `mesh` (added once per content), or None for a visual
@@ -196,7 +198,7 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) 
     spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[gx / 2.0, gy / 2.0, 0.05],
                             friction=[GROUND_FRICTION, TORSION, ROLLING], rgba=[0.55, 0.55, 0.52, 1.0])
     names = body_names([p.key for p in layout.placed])
-    builder = _Builder(spec, visual)
+    builder = _Builder(spec, visual, layout.cache)
     built = BuiltScene(spec, names)
     for placed in layout.placed:
         dynamic = not placed.static
