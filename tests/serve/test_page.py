@@ -1,0 +1,89 @@
+"""`avdtc serve` in a real browser (Debian's chromium driven by playwright): the page draws the
+stage, an edit typed in the editor shows its new object, clicking an object selects its line,
+dragging an object writes its pin into the file; a screenshot is kept in the test's tmp folder."""
+
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import LIVING, Server, wait_for
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--no-first-run"]
+
+
+@pytest.fixture(scope="module")
+def browser():
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    if not CHROMIUM.exists():
+        pytest.skip("Debian's chromium is not installed (apt-get install chromium)")
+    with sync_api.sync_playwright() as p:
+        try:
+            b = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        except Exception as exc:  # noqa: BLE001 - a browser that cannot start is a skip, with the reason
+            pytest.skip(f"chromium cannot be started: {exc}")
+        yield b
+        b.close()
+
+
+def drawn(png: bytes) -> float:
+    """The share of canvas pixels that differ from its most common colour (the background)."""
+    import io
+
+    from PIL import Image
+
+    img = Image.open(io.BytesIO(png)).convert("RGB").resize((200, 120))
+    colours = img.getcolors(200 * 120)
+    top = max(colours)[0]
+    return 1 - top / (200 * 120)
+
+
+def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
+    path = tmp_path / "living_room.scene"
+    shutil.copy(LIVING, path)
+    server = Server(path)
+    page = browser.new_page(viewport={"width": 1400, "height": 820})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        page.goto(f"http://127.0.0.1:{server.port}/")
+        page.wait_for_function("document.body.dataset.stage", timeout=60000)
+        canvas = page.locator("#stage")
+        assert wait_for(lambda: drawn(canvas.screenshot()) > 0.2, timeout=20), "the canvas stays blank"
+
+        # type a new object at the end of the text: it appears in the view after the pause
+        page.locator(".cm-content").click()
+        page.keyboard.press("Control+End")
+        page.keyboard.type("vase  color blue  on table\n")
+        page.wait_for_function("window.avdtc.view.keys().includes('vase#1')", timeout=60000)
+        assert "vase  color blue  on table" in path.read_text()
+
+        # clicking an object selects its line
+        xy = page.evaluate("window.avdtc.view.screenOf('tv#1')")
+        page.mouse.click(xy["x"], xy["y"])
+        page.wait_for_function("document.querySelector('.cm-picked')", timeout=10000)
+        assert page.locator(".cm-picked").inner_text().startswith("tv ")
+
+        # dragging the sofa over the floor pins it where it was dropped
+        version = page.evaluate("window.avdtc.state.version")
+        xy = page.evaluate("window.avdtc.view.screenOf('sofa#1')")
+        page.mouse.move(xy["x"], xy["y"])
+        page.mouse.down()
+        for i in range(1, 11):
+            page.mouse.move(xy["x"] - 6 * i, xy["y"] + 3 * i)
+            time.sleep(0.02)
+        page.mouse.up()
+        page.wait_for_function(f"window.avdtc.state.version > {version}", timeout=60000)
+        sofa = next(l for l in path.read_text().splitlines() if l.startswith("sofa "))
+        assert " at " in sofa and "left_of carpet" in sofa and sofa.endswith("# On the left side of the carpet is a sofa.")
+        page.wait_for_timeout(800)
+        shot = tmp_path / "page.png"
+        page.screenshot(path=str(shot))
+        assert shot.stat().st_size > 10000
+        assert not errors, errors
+    finally:
+        page.close()
+        server.stop()
