@@ -2,7 +2,7 @@
 
     avdtc INPUT …        compile.py    avdtc fmt …     fmt.py       avdtc check …   check.py
     avdtc schema         schema.py     avdtc kinds …   kinds.py     avdtc view …    view.py
-    avdtc batch …        batch.py
+    avdtc batch …        batch.py      avdtc serve …   serve.py
 
 A new command is one file here with a `run(argv)` and one line in `COMMANDS`. Commands call the
 stages through `pipeline.compile_text` and read and write through `sources`; nothing below this
@@ -27,6 +27,7 @@ COMMANDS = {
     "kinds": "kinds",
     "view": "view",
     "batch": "batch",
+    "serve": "serve",
 }
 
 

@@ -121,7 +121,7 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
                 while True:
                     try:
                         version = await asyncio.wait_for(queue.get(), KEEPALIVE_SECONDS)
-                    except asyncio.TimeoutError:
+                    except TimeoutError:
                         yield ": keep-alive\n\n"
                         continue
                     yield f"data: {json.dumps({'version': version})}\n\n"
@@ -207,7 +207,7 @@ async def _json_body(request: Request) -> dict:
     try:
         body = json.loads(data or b"null")
     except (ValueError, UnicodeDecodeError):
-        raise HTTPException(400, "the request body is not JSON")
+        raise HTTPException(400, "the request body is not JSON") from None
     if not isinstance(body, dict):
         raise HTTPException(400, "the request body must be a JSON object")
     return body

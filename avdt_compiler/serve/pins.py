@@ -12,7 +12,8 @@ from __future__ import annotations
 import math
 
 from ..diagnostics import Sink, Source
-from ..dsl import format as format_scene, fresh_id, parse
+from ..dsl import format as format_scene
+from ..dsl import fresh_id, parse
 from ..ir import Relation, SceneIR
 
 POSITION_DIGITS = 3  # millimetres: a drag is not more precise than that

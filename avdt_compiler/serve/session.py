@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..diagnostics import CompileError, Diagnostic, Sink, Source
+from ..diagnostics import Diagnostic, Sink, Source
 from ..options import Options
 from ..relations import load_registry
 
@@ -105,7 +105,7 @@ class Session:
         return (st.st_mtime_ns, st.st_size, hashlib.sha256(text.encode("utf-8")).hexdigest())
 
     def _write(self, text: str) -> None:
-        from ..cli import atomic_write
+        from ..sources import atomic_write
 
         atomic_write(self.path, text.encode("utf-8"))
         self._disk = self._stamp(text)
@@ -122,28 +122,28 @@ class Session:
 
     # ── compiling ─────────────────────────────────────────────────────────────────────────────
     def compile(self, text: str, version: int) -> Compiled:
-        from ..export import export
-        from ..pipeline import Context, provenance, to_ir, to_layout
+        from ..pipeline import Context, compile_text
 
         t0 = time.perf_counter()
-        source = Source(self.path.name, text)
-        sink = Sink(source)
         out = Compiled(version, text)
         ctx = Context(options=self.options, registry=self.registry, base_dir=str(self.path.parent),
                       catalogs=self.catalogs)
+        result = None
         try:
-            ir = to_ir(source, "scene", sink, ctx)
-            layout = to_layout(ir, sink, ctx)
-            out.glb = export("glb", layout, provenance(source, layout.seed), ctx.options)
-            out.objects = _objects(layout, ir, source)
-            out.ground = tuple(float(v) for v in layout.ground)
-        except CompileError:
-            pass
+            result = compile_text(self.path.name, text, "scene", ("glb",), ctx=ctx, report_plugins=version == 1)
+            if not result.failed and "glb" in result.outputs:
+                out.glb = result.outputs["glb"]
+                out.objects = _objects(result.layout, result.ir, result.source)
+                out.ground = tuple(float(v) for v in result.layout.ground)
+            sinks = result.sinks
         except Exception as exc:  # noqa: BLE001 - a bug in a stage must not take the server down
-            sink.error(f"internal error while compiling: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
-                       code="internal")
+            sinks = list(result.sinks) if result else []
+            crash = Sink(Source(self.path.name, text))
+            crash.error(f"internal error while compiling: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
+                        code="internal")
+            sinks.append(crash)
             out.glb = None
-        out.diagnostics = [_diagnostic(d, source) for d in sink.items]
+        out.diagnostics = [_diagnostic(d, s.source) for s in sinks for d in s.in_order()]
         out.millis = (time.perf_counter() - t0) * 1000
         return out
 
@@ -160,9 +160,9 @@ class Session:
                 "compile_ms": round(cur.millis, 1)}
 
 
-def _diagnostic(d: Diagnostic, source: Source) -> dict:
+def _diagnostic(d: Diagnostic, source: Source | None) -> dict:
     out = {"severity": d.severity.value, "message": d.message, "code": d.code}
-    if d.span is not None:
+    if d.span is not None and source is not None:
         out["start"], out["end"] = d.span.start, d.span.end
         out["line"], out["column"] = source.line_col(d.span.start)
     return out

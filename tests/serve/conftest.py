@@ -1,68 +1,13 @@
-"""`avdtc serve` tests: a real server in a subprocess on a copy of the living room, and a plain HTTP client."""
+"""`avdtc serve` tests: one server per module on a copy of examples/living_room.scene."""
 
-import http.client
-import json
-import os
 import shutil
-import signal
-import socket
-import subprocess
-import sys
-import time
-from pathlib import Path
 
 import pytest
 
 pytest.importorskip("starlette")
 pytest.importorskip("uvicorn")
 
-ROOT = Path(__file__).resolve().parents[2]
-AVDTC = Path(sys.executable).with_name("avdtc")
-LIVING = ROOT / "examples" / "living_room.scene"
-
-
-class Server:
-    """One `avdtc serve FILE --port 0 --no-open` process; `request` speaks plain HTTP/1.1 to it."""
-
-    def __init__(self, path: Path, *extra: str) -> None:
-        self.path = path
-        env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
-        self.proc = subprocess.Popen([str(AVDTC), "serve", str(path), "--port", "0", "--no-open", *extra],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
-        line = self.proc.stdout.readline().decode()
-        assert line.startswith("serving http://127.0.0.1:"), (line, self.proc.stderr.read().decode())
-        self.first_line = line
-        self.port = int(line.rsplit(":", 1)[1].strip().rstrip("/"))
-
-    def request(self, method: str, path: str, body=None, headers=None, timeout: float = 60):
-        conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=timeout)
-        data = None if body is None else (body if isinstance(body, bytes) else json.dumps(body).encode())
-        conn.request(method, path, body=data, headers=headers or {})
-        resp = conn.getresponse()
-        raw = resp.read()
-        conn.close()
-        resp.raw = raw
-        ctype = resp.getheader("Content-Type") or ""
-        resp.json = json.loads(raw) if ctype.startswith("application/json") else None
-        return resp
-
-    def raw(self, request_bytes: bytes) -> bytes:
-        """A hand-written request (paths that http.client would not send as they are)."""
-        with socket.create_connection(("127.0.0.1", self.port), timeout=30) as s:
-            s.sendall(request_bytes)
-            out = b""
-            while chunk := s.recv(65536):
-                out += chunk
-        return out
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
-            try:
-                self.proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+from serve_helpers import LIVING, Server  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -73,13 +18,3 @@ def server(tmp_path_factory):
     srv = Server(path)
     yield srv
     srv.stop()
-
-
-def wait_for(predicate, timeout: float = 20.0, step: float = 0.05):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        got = predicate()
-        if got:
-            return got
-        time.sleep(step)
-    return predicate()

@@ -9,7 +9,8 @@ import threading
 import time
 
 import pytest
-from conftest import LIVING, wait_for
+
+from serve_helpers import LIVING, wait_for
 
 
 def current(server):

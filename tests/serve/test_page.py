@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import LIVING, Server, wait_for
+from serve_helpers import LIVING, Server, wait_for
 
 CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",

@@ -7,12 +7,12 @@ import subprocess
 
 import pytest
 
-from conftest import AVDTC, LIVING, Server
-
 from avdt_compiler.relations import load_registry
 from avdt_compiler.serve import app as serve_app
 from avdt_compiler.serve.pins import PinError, pin
 from avdt_compiler.serve.session import Session, Stale
+
+from serve_helpers import AVDTC, LIVING, Server
 
 
 @pytest.fixture
