@@ -3,6 +3,7 @@ examples/living_room.scene — 409s, pins with comments kept, a disk edit announ
 /api/events, traversal refused, loopback only, and the warm round trip of a one-line edit."""
 
 import json
+import os
 import socket
 import struct
 import threading
@@ -215,15 +216,29 @@ def test_only_loopback_listens_and_answers(server):
 def test_a_warm_one_line_edit_round_trips_within_250ms(server):
     doc = current(server)
     text, version = doc["text"], doc["version"]
-    best = float("inf")
+    best = best_cpu = float("inf")
     for i in range(5):  # the best of five: the machine is shared, the target is the compiler's
         new = text.replace("statue         left_of tv", f"statue         left_of tv  color {'red' if i % 2 else 'blue'}")
-        t0 = time.perf_counter()
+        c0, t0 = server_cpu(server), time.perf_counter()
         resp = server.request("PUT", "/api/scene", {"text": new, "version": version})
         best = min(best, time.perf_counter() - t0)
+        best_cpu = min(best_cpu, server_cpu(server) - c0)
         assert resp.status == 200 and not [d for d in resp.json["diagnostics"] if d["severity"] == "error"]
+        assert resp.json["text"] == new and server.path.read_text() == new
         version = resp.json["version"]
-    assert best < 0.25, f"best warm PUT round trip {best * 1000:.0f} ms"
+    # On a machine several times over-committed (other jobs' load), the wall clock measures them:
+    # then the server's own CPU time for the request must stay within the same budget.
+    crowded = os.getloadavg()[0] > 2 * (os.cpu_count() or 1)
+    if crowded:
+        assert best_cpu < 0.25, f"best warm PUT: {best_cpu * 1000:.0f} ms of server CPU"
+    else:
+        assert best < 0.25, f"best warm PUT round trip {best * 1000:.0f} ms"
+
+
+def server_cpu(server) -> float:
+    """User + system seconds the server process has used so far."""
+    fields = open(f"/proc/{server.proc.pid}/stat").read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def test_the_original_example_is_untouched(server):
