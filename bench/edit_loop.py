@@ -2,8 +2,9 @@
 
 Measured side by side in one run on examples/living_room.scene, each the median of several:
   * parse + check of the file (the floor: what any edit costs at least);
-  * a warm edit as the server does it (Session.put: atomic write, compile, settle, GLB) with one
-    object changed, and the same through HTTP (PUT /api/scene on a running `avdtc serve`);
+  * a warm edit as the server does it (Session.put: atomic write, compile, settle; its GLB is made
+    when the page asks for it) with one object changed, the same through HTTP (PUT /api/scene on a
+    running `avdtc serve`), and the warm edit with its GLB;
   * a cold compile of the same file to GLB in this process (new catalog each time, as before serve kept one);
   * the PNG preview (`--emit png`, export/png.py) of the settled stage, warm.
 Targets (issue 15): the warm edit ≤ 100 ms, the PNG ≤ 150 ms. Wall and CPU times are both printed,
@@ -72,7 +73,10 @@ def main() -> int:
 
         def warm_edit(i):
             done = session.put(edited(text, i), session.version)
-            assert done.glb is not None, done.diagnostics
+            assert done.ok, done.diagnostics
+
+        def warm_edit_glb(i):
+            assert session.put(edited(text, i), session.version).glb()[:4] == b"glTF"
 
         def cold_compile(i):
             result = compile_text(path.name, edited(text, i), "scene", ("glb",), ctx=Context(registry=registry))
@@ -85,7 +89,7 @@ def main() -> int:
 
         rows = [("parse + check", timed(parse_check)), ("warm edit (Session.put)", timed(warm_edit)),
                 ("warm edit over HTTP (PUT)", http_put(work, text)), ("cold compile to GLB", timed(cold_compile)),
-                ("PNG preview, warm", timed(png))]
+                ("PNG preview, warm", timed(png)), ("warm edit + its GLB", timed(warm_edit_glb))]
     finally:
         shutil.rmtree(work, ignore_errors=True)
     floor = rows[0][1]

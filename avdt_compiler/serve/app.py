@@ -70,9 +70,10 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
 
     async def get_glb(request: Request) -> Response:
         good = session.last_good
-        if good is None or good.glb is None:
+        data = None if good is None else await run_in_threadpool(good.glb)
+        if data is None:
             raise HTTPException(404, "no version of this scene has compiled yet")
-        return Response(good.glb, media_type="model/gltf-binary",
+        return Response(data, media_type="model/gltf-binary",
                         headers=NO_STORE | {"X-Avdt-Version": str(good.version)})
 
     async def put_scene(request: Request) -> Response:

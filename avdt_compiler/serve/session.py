@@ -28,15 +28,36 @@ class Stale(Exception):
 
 @dataclass
 class Compiled:
-    """What one version compiled to: diagnostics, the objects' poses, the stage as GLB."""
+    """What one version compiled to: diagnostics, the objects' poses, the settled stage. Its GLB is
+    made when first asked for (GET /api/scene.glb), so a version superseded before the page
+    fetches it, or a PUT from a script that wants the diagnostics only, costs no export."""
 
     version: int
     text: str
     diagnostics: list[dict] = field(default_factory=list)
     objects: list[dict] = field(default_factory=list)
-    glb: bytes | None = None  # None: this version did not compile; the last good stage is kept
+    layout: object | None = None  # None: this version did not compile; the last good stage is kept
+    provenance: dict = field(default_factory=dict)
+    options: Options | None = None
     ground: tuple[float, float] | None = None
     millis: float = 0.0
+    _glb: bytes | None = None
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+
+    @property
+    def ok(self) -> bool:
+        return self.layout is not None
+
+    def glb(self) -> bytes | None:
+        """The stage as GLB (`--emit glb`'s bytes), exported once."""
+        from ..export import export
+
+        if self.layout is None:
+            return None
+        with self._lock:
+            if self._glb is None:
+                self._glb = export("glb", self.layout, self.provenance, self.options)
+            return self._glb
 
 
 class Session:
@@ -113,7 +134,7 @@ class Session:
     def _new_version(self, text: str) -> Compiled:
         compiled = self.compile(text, self.version + 1)
         # One assignment publishes the version: a GET never sees a new number with an old stage.
-        self.last_good = compiled if compiled.glb is not None else self.last_good
+        self.last_good = compiled if compiled.ok else self.last_good
         self.current = compiled
         self.version, self.text = compiled.version, text
         for tell in list(self.listeners):
@@ -122,7 +143,7 @@ class Session:
 
     # ── compiling ─────────────────────────────────────────────────────────────────────────────
     def compile(self, text: str, version: int) -> Compiled:
-        from ..pipeline import Context, compile_text
+        from ..pipeline import Context, compile_text, provenance
 
         t0 = time.perf_counter()
         out = Compiled(version, text)
@@ -130,9 +151,11 @@ class Session:
                       catalogs=self.catalogs)
         result = None
         try:
-            result = compile_text(self.path.name, text, "scene", ("glb",), ctx=ctx, report_plugins=version == 1)
-            if not result.failed and "glb" in result.outputs:
-                out.glb = result.outputs["glb"]
+            result = compile_text(self.path.name, text, "scene", (), ctx=ctx, layout=True,
+                                  report_plugins=version == 1)
+            if not result.failed and result.layout is not None:
+                out.layout, out.options = result.layout, self.options
+                out.provenance = provenance(result.source, result.layout.seed)
                 out.objects = _objects(result.layout, result.ir, result.source)
                 out.ground = tuple(float(v) for v in result.layout.ground)
             sinks = result.sinks
@@ -142,7 +165,7 @@ class Session:
             crash.error(f"internal error while compiling: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
                         code="internal")
             sinks.append(crash)
-            out.glb = None
+            out.layout = None
         out.diagnostics = [_diagnostic(d, s.source) for s in sinks for d in s.in_order()]
         out.millis = (time.perf_counter() - t0) * 1000
         return out
@@ -152,7 +175,7 @@ class Session:
         cur, good = cur or self.current, self.last_good
         if cur is None:
             return {"version": 0, "text": "", "diagnostics": [], "objects": []}
-        shown = cur if cur.glb is not None or good is None or good.version > cur.version else good
+        shown = cur if cur.ok or good is None or good.version > cur.version else good
         return {"version": cur.version, "text": cur.text, "diagnostics": cur.diagnostics,
                 "objects": shown.objects if shown else [],
                 "stage_version": shown.version if shown else None,  # < version: the text has errors

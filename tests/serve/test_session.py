@@ -52,9 +52,9 @@ def test_a_crash_inside_a_compile_is_a_diagnostic_and_the_session_goes_on(sessio
     got = session.put(session.text + "cup  on table\n", 1)
     (diag,) = got.diagnostics
     assert diag["severity"] == "error" and diag["code"] == "internal" and "a bug in a stage" in diag["message"]
-    assert got.glb is None and session.last_good.version == 1
+    assert not got.ok and got.glb() is None and session.last_good.version == 1
     monkeypatch.undo()
-    assert session.put(session.text, 2).glb is not None
+    assert session.put(session.text, 2).glb()[:4] == b"glTF"
 
 
 def test_the_page_assets_are_a_fixed_list_without_symlinks(tmp_path, monkeypatch):
