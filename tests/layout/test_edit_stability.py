@@ -102,3 +102,30 @@ def test_a_pin_off_its_support_says_the_pin_won():
     assert after["chair#1"][0] == (6.0, 6.0, 0.0)
     (warning,) = [d for d in sink.items if d.code == "layout-pin-off-support"]
     assert "'chair'" in warning.message and "'bed'" in warning.message and "pin wins" in warning.message
+
+
+def test_groups_never_overlap_and_a_later_group_growing_moves_only_those_after_it():
+    from avdt_compiler.layout.arrange import COMPONENT_GAP, Arranger
+
+    rng = __import__("random").Random(4)
+    sizes = [(rng.uniform(0.3, 5.0), rng.uniform(0.3, 4.0)) for _ in range(60)]
+
+    def arrange(sizes):
+        a, out = Arranger(), []
+        for n, (w, d) in enumerate(sizes):
+            ext = ((-w / 2, -d / 2), (w / 2, d / 2))
+            dx, dy = a.offset(ext)
+            box = ((ext[0][0] + dx, ext[0][1] + dy), (ext[1][0] + dx, ext[1][1] + dy))
+            a.occupy(f"g{n}", box[0], box[1])
+            out.append(box)
+        return out
+
+    boxes = arrange(sizes)
+    for i, (lo, hi) in enumerate(boxes):
+        for lo2, hi2 in boxes[:i]:
+            apart = (lo[0] >= hi2[0] + COMPONENT_GAP - 1e-9 or lo2[0] >= hi[0] + COMPONENT_GAP - 1e-9
+                     or lo[1] >= hi2[1] + COMPONENT_GAP - 1e-9 or lo2[1] >= hi[1] + COMPONENT_GAP - 1e-9)
+            assert apart
+    grown = sizes[:30] + [(sizes[30][0] + 0.02, sizes[30][1])] + sizes[31:]
+    assert arrange(grown)[:30] == boxes[:30]  # nothing declared before it moves
+    assert arrange(sizes + [(2.0, 2.0)])[:60] == boxes  # adding a group at the end moves none
