@@ -131,6 +131,14 @@ document.getElementById("reroll").onclick = () => {
   send(text);
 };
 
+const modeButton = document.getElementById("mode");
+modeButton.onclick = () => {
+  const next = modeButton.dataset.mode === "rotate" ? "translate" : "rotate";
+  modeButton.dataset.mode = next;
+  modeButton.textContent = next === "rotate" ? "Gizmo: turn" : "Gizmo: move";
+  view.setMode(next);
+};
+
 document.getElementById("unselect").onclick = () => {
   view.select(null);
   editor.selectLine(null);

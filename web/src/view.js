@@ -37,9 +37,15 @@ export function createView(canvas, { onPick, onPin }) {
   const orbit = new OrbitControls(camera, canvas);
   orbit.enableDamping = false;
   const gizmo = new TransformControls(camera, canvas);
-  gizmo.setMode("rotate");
-  gizmo.showX = false;
-  gizmo.showZ = false;
+  // The gizmo turns about the vertical (glTF's Y) or moves over the floor plane (X and Z); a pin
+  // moves an object on its support, so the height is the support's, not the gizmo's.
+  function setMode(mode) {
+    gizmo.setMode(mode);
+    gizmo.showX = mode === "translate";
+    gizmo.showY = mode !== "translate";
+    gizmo.showZ = mode === "translate";
+  }
+  setMode("rotate");
   gizmo.setSpace("world");
   scene.add(gizmo.getHelper ? gizmo.getHelper() : gizmo);
   gizmo.addEventListener("dragging-changed", (e) => {
@@ -196,6 +202,7 @@ export function createView(canvas, { onPick, onPin }) {
       });
     },
     select,
+    setMode,
     keys: () => [...nodes.keys()],
     // Where an instance appears on the canvas, in CSS pixels of the page (for tests and tools).
     screenOf(key) {
