@@ -51,8 +51,9 @@ def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
     try:
         page.goto(f"http://127.0.0.1:{server.port}/")
         page.wait_for_function("document.body.dataset.stage", timeout=60000)
-        canvas = page.locator("#stage")
-        assert wait_for(lambda: drawn(canvas.screenshot()) > 0.2, timeout=20), "the canvas stays blank"
+        box = page.locator("#stage").bounding_box()
+        clip = {"x": box["x"], "y": box["y"], "width": box["width"], "height": box["height"]}
+        assert wait_for(lambda: drawn(page.screenshot(clip=clip)) > 0.2, timeout=30), "the canvas stays blank"
 
         # type a new object at the end of the text: it appears in the view after the pause
         page.locator(".cm-content").click()

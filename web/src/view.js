@@ -114,6 +114,7 @@ export function createView(canvas, { onPick, onPin }) {
       box.visible = false;
       gizmo.detach();
     }
+    redraw();
   }
 
   function pin(node) {
@@ -152,6 +153,7 @@ export function createView(canvas, { onPick, onPin }) {
     drag.node.position.set(next.x, drag.start.y, next.z);
     drag.moved = drag.moved || next.distanceTo(drag.start) > 0.005;
     box.setFromObject(drag.node);
+    redraw();
   });
   const endDrag = (e) => {
     if (!drag) return;
@@ -164,13 +166,26 @@ export function createView(canvas, { onPick, onPin }) {
   canvas.addEventListener("pointerup", endDrag);
   canvas.addEventListener("pointercancel", endDrag);
 
+  // Drawn on demand, not in a loop: an idle page costs nothing (on a machine without a GPU a
+  // frame is a few tens of milliseconds of CPU).
+  let queued = false;
   function render() {
+    queued = false;
     resize();
     if (selected) box.setFromObject(selected);
     renderer.render(scene, camera);
-    requestAnimationFrame(render);
   }
-  requestAnimationFrame(render);
+  function redraw() {
+    if (!queued) {
+      queued = true;
+      requestAnimationFrame(render);
+    }
+  }
+  orbit.addEventListener("change", redraw);
+  gizmo.addEventListener("change", redraw);
+  window.addEventListener("resize", redraw);
+  new ResizeObserver(redraw).observe(canvas);
+  redraw();
 
   return {
     // Load the GLB of a version; the previous stage stays until the new one is ready.
@@ -197,6 +212,7 @@ export function createView(canvas, { onPick, onPin }) {
             framed = true;
           }
           select(keep && nodes.has(keep) ? keep : null);
+          redraw();
           resolve(nodes.size);
         }, undefined, reject);
       });
