@@ -40,6 +40,9 @@ class Context:
     timings: dict[str, float] = field(default_factory=dict)
     dependencies: dict[str, str] = field(default_factory=dict)
     base_dir: str | None = None  # where a .scene's relative paths point; None: beside the source's name
+    # A warm caller (`avdtc serve`) passes a dict here to keep the catalog, and the models it built,
+    # from one compile to the next while the asset folders and files are unchanged.
+    catalogs: dict | None = None
 
     def timed(self, stage: str, fn, *args, **kwargs):
         t0 = time.perf_counter()
@@ -112,7 +115,6 @@ def base_dir_of(source: Source | None, ctx: Context) -> str | None:
 
 def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     """Back half up to the stage: SceneIR → SceneGraph → Layout → settled Layout."""
-    from .catalog import load_catalog
     from .layout import lay_out
     from .resolve import resolve
 
@@ -120,7 +122,7 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     if sink.has_errors():
         raise CompileError()
     base_dir = base_dir_of(sink.source, ctx)
-    catalog = ctx.timed("catalog", load_catalog, ctx.options.assets, ir.settings.assets, sink, base_dir)
+    catalog = ctx.timed("catalog", _catalog, ctx, ir, sink, base_dir)
     from .dsl.checker import check_model_files
 
     check_model_files(ir, sink, catalog, base_dir)
@@ -138,6 +140,24 @@ def to_layout(ir: SceneIR, sink: Sink, ctx: Context):
     if sink.has_errors():
         raise CompileError()
     return layout
+
+
+def _catalog(ctx: Context, ir: SceneIR, sink: Sink, base_dir: str | None):
+    from .catalog import load_catalog
+
+    if ctx.catalogs is None:
+        return load_catalog(ctx.options.assets, ir.settings.assets, sink, base_dir)
+    key = (ctx.options.assets, tuple(ir.settings.assets), base_dir)
+    kept = ctx.catalogs.get(key)
+    if kept is not None:  # files first read by the last compile are checked from now on
+        kept[1].update({p: file_hash(p) for p in kept[0].assets.dependencies() if p not in kept[1]})
+    if kept is not None and all(file_hash(p) == h for p, h in kept[1].items()):
+        kept[0].begin()
+        return kept[0]
+    catalog = load_catalog(ctx.options.assets, ir.settings.assets, sink, base_dir)
+    ctx.catalogs.clear()  # one warm catalog: a scene switching its asset folders starts afresh
+    ctx.catalogs[key] = (catalog, {p: file_hash(p) for p in catalog.assets.dependencies()})
+    return catalog
 
 
 def provenance(source: Source, seed: int) -> dict[str, str | int]:

@@ -34,7 +34,7 @@ def root_spot(engine, item, waiting_only: bool = False):
     ctx = engine.ctx
     q = ctx.orient(item, ctx.jitter(engine.rng))
     step = max(0.05, 0.5 * item.geom.footprint())
-    ext = engine.grid.extent()
+    ext = engine.frame_extent()
     if ext is None and waiting_only:
         return None
     if ext is None:
