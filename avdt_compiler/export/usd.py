@@ -4,11 +4,16 @@
       PhysicsScene            gravity −Z 9.81 m/s²
       Looks/…                 UsdPreviewSurface and physics materials, shared
       Ground                  thin box mesh, top at z = 0, static collider
-      Objects/<key>           one Xform per instance, siblings (never nested under supporters):
-                                avdt:object, avdt:noun, avdt:instance, avdt:source, semantic labels,
-                                translate + orient, RigidBodyAPI + MassAPI when dynamic
-        <part>                visual Mesh per catalog part, displayColor, bound material
-        collision/hull_<i>    guide-purpose convex Mesh, CollisionAPI (convexHull)
+      Prototypes              a `class` prim: abstract, so neither traversed nor rendered by itself
+        <model>               Xform, one per distinct model (prototypes.py), in the model's frame:
+          <part>              visual Mesh per catalog part, displayColor, bound material
+          collision/hull_<i>  guide-purpose convex Mesh, CollisionAPI (convexHull)
+      Objects/<name>          one Xform per instance, siblings (never nested under supporters):
+                                avdt:object, avdt:noun, avdt:kind, avdt:instance, avdt:source,
+                                semantic labels, translate + orient, RigidBodyAPI + MassAPI when
+                                dynamic, the physics material
+        model                 instanceable, references </World/Prototypes/<model>>: USD native
+                              instancing, so the stage holds one prototype per distinct model
       Camera, Sun, Sky        a preview camera at −Y, a distant light and a dome light
 
 Everything is written in layout order with rounded numbers and names derived from content, so the
@@ -21,9 +26,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-from pxr import Gf, Sdf, Tf, Usd, UsdGeom, Vt
+from pxr import Gf, Sdf, Usd, UsdGeom, Vt
 
 from . import usd_geometry as geo
+from .names import safe_names
+from .prototypes import ModelKeys, Prototypes
 from .usd_materials import Looks, bind_physics, bind_visual
 from .usd_package import stage_bytes
 from .usd_sdf import T, apply_api, attr, prim, set_pose
@@ -56,10 +63,10 @@ def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = Tru
         _physics_scene(world)
         looks = Looks(world)
         _ground(world, layout, lo, hi, looks)
+        library = _Library(world, looks, reference_assets)
         objects = prim(world, "Objects", "Xform", kind="group")
-        meshes = _MeshCache()
-        for name, placed in zip(prim_names([p.key for p in layout.placed]), layout.placed):
-            _instance(objects, name, placed, looks, meshes, reference_assets)
+        for name, placed in zip(safe_names([p.key for p in layout.placed]), layout.placed):
+            _instance(objects, name, placed, looks, library)
         _camera(world, lo, hi)
         _lights(world)
     return Usd.Stage.Open(layer)
@@ -77,18 +84,8 @@ def _layer_metadata(layer: Sdf.Layer, provenance: dict, layout: "Layout") -> Non
 
 
 def prim_names(keys: list[str]) -> list[str]:
-    """A valid, unique prim name per instance key ("apple#2" → apple_2), in order; a key whose name
-    is taken (ids "a_1" and "a" with instances give "a_1_1" twice) gets a numbered suffix."""
-    taken: set[str] = set()
-    names = []
-    for key in keys:
-        base = Tf.MakeValidIdentifier(key.replace("#", "_")) or "object"
-        name, n = base, 2
-        while name in taken:
-            name, n = f"{base}_{n}", n + 1
-        taken.add(name)
-        names.append(name)
-    return names
+    """A valid, unique prim name per instance key, in order: the mangling every output shares (names.py)."""
+    return safe_names(keys)
 
 
 def _physics_scene(world: Sdf.PrimSpec) -> None:
@@ -97,26 +94,47 @@ def _physics_scene(world: Sdf.PrimSpec) -> None:
     attr(scene, "physics:gravityMagnitude", T.Float, GRAVITY)
 
 
-def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, meshes: "_MeshCache",
-              reference_assets: bool = True) -> None:
+def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, library: "_Library") -> None:
+    """The instance's own Xform (identity, pose, body) and its instanceable reference to the model."""
     spec = prim(parent, name, "Xform", kind="component")
     _identity(spec, placed)
     set_pose(spec, *geo.pose(placed))
     model = placed.model
-    if reference_assets and getattr(model, "asset_prim", None):
-        _asset_reference(spec, model)
-    else:
-        _visual_parts(spec, model, looks, meshes)
-    if model.collision:
-        _colliders(prim(spec, "collision", "Scope"), model.collision, meshes)
+    holder = Sdf.PrimSpec(spec, "model", Sdf.SpecifierDef)
+    holder.referenceList.Prepend(Sdf.Reference(primPath=library.prototype(model)))
+    holder.instanceable = True
+    if model.collision:  # binds the colliders inside the prototype, which inherit it through `model`
         bind_physics(spec, looks.physics(model.friction))
     if not placed.static:  # static objects are colliders without a body: they never move
         apply_api(spec, "PhysicsRigidBodyAPI", "PhysicsMassAPI")
         attr(spec, "physics:mass", T.Float, round(float(model.mass), 6))
 
 
+class _Library:
+    """The prototypes of one stage under /World/Prototypes, authored on first use."""
+
+    def __init__(self, world: Sdf.PrimSpec, looks: Looks, reference_assets: bool) -> None:
+        self.scope = Sdf.PrimSpec(world, "Prototypes", Sdf.SpecifierClass)
+        self.looks, self.reference_assets = looks, reference_assets
+        self.protos = Prototypes(ModelKeys(reference_assets))
+        self.meshes = _MeshCache()
+
+    def prototype(self, model) -> Sdf.Path:
+        name, new = self.protos.name_of(model)
+        path = self.scope.path.AppendChild(name)
+        if new:
+            spec = prim(self.scope, name, "Xform")
+            if self.reference_assets and getattr(model, "asset_prim", None):
+                _asset_reference(spec, model)
+            else:
+                _visual_parts(spec, model, self.looks, self.meshes)
+            if model.collision:
+                _colliders(prim(spec, "collision", "Scope"), model.collision, self.meshes)
+        return path
+
+
 def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: "_MeshCache") -> None:
-    part_names = prim_names(["collision"] + [part.name or "part" for part in model.parts])[1:]  # scope first
+    part_names = safe_names(["collision"] + [part.name or "part" for part in model.parts], frozenset())[1:]  # scope first
     for part_name, part in zip(part_names, model.parts):
         mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
         attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))

@@ -110,7 +110,7 @@ def expected_box(p: Placed):
 
 def usd_box(prim):
     lo = hi = None
-    for sub in Usd.PrimRange(prim):
+    for sub in Usd.PrimRange(prim, Usd.TraverseInstanceProxies()):
         if not sub.IsA(UsdGeom.Mesh):
             continue
         if UsdGeom.Imageable(sub).ComputePurpose() not in (UsdGeom.Tokens.default_, UsdGeom.Tokens.render):
@@ -136,6 +136,18 @@ def stage(layout, tmp_path_factory):
 
 def instance_prims(stage):
     return [p for p in stage.Traverse() if p.HasAttribute("avdt:object")]
+
+
+def model_of(prim):
+    """The instanceable child that carries an instance's geometry (its children are instance proxies)."""
+    child = prim.GetChild("model")
+    assert child.IsInstance()
+    return child
+
+
+def children(prim):
+    """Children of a prim, instance proxies included (GetChildren stops at an instance)."""
+    return prim.GetFilteredChildren(Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate))
 
 
 def test_stage_metadata_and_provenance(stage):
@@ -180,7 +192,7 @@ def test_visual_world_boxes_match_the_layout(stage, layout):
 
 def test_meshes_carry_extent_colour_material_and_no_subdivision(stage):
     for prim in instance_prims(stage):
-        visual = [c for c in prim.GetChildren() if c.IsA(UsdGeom.Mesh)]
+        visual = [c for c in children(model_of(prim)) if c.IsA(UsdGeom.Mesh)]
         assert visual
         for m in map(UsdGeom.Mesh, visual):
             assert m.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
@@ -192,7 +204,7 @@ def test_meshes_carry_extent_colour_material_and_no_subdivision(stage):
 
 def test_collision_meshes_are_guide_purpose_convex_colliders(stage, layout):
     for prim, placed in zip(instance_prims(stage), layout.placed):
-        hulls = [p for p in Usd.PrimRange(prim) if p.HasAPI(UsdPhysics.CollisionAPI)]
+        hulls = [p for p in Usd.PrimRange(prim, Usd.TraverseInstanceProxies()) if p.HasAPI(UsdPhysics.CollisionAPI)]
         assert len(hulls) == len(placed.model.collision)
         for h in hulls:
             assert UsdGeom.Imageable(h).ComputePurpose() == UsdGeom.Tokens.guide
@@ -291,9 +303,46 @@ def test_clashing_part_and_material_names_stay_distinct():
     layout = Layout(placed=[Placed(instance("crate", 1), a, (0, 0, 0)), Placed(instance("crate", 2), b, (1, 0, 0))],
                     settings=Settings(), seed=0)
     stage = build_stage(layout, PROVENANCE)
-    first = stage.GetPrimAtPath("/World/Objects/crate_1")
-    assert sorted(c.GetName() for c in first.GetChildren()) == ["collision", "collision_2"]
+    first = model_of(stage.GetPrimAtPath("/World/Objects/crate_1"))
+    assert sorted(c.GetName() for c in children(first)) == ["collision", "collision_2"]
     assert first.GetChild("collision_2").IsA(UsdGeom.Mesh) and first.GetChild("collision").GetTypeName() == "Scope"
     bound = [UsdShade.MaterialBindingAPI(stage.GetPrimAtPath(p)).ComputeBoundMaterial()[0].GetPath()
-             for p in ("/World/Objects/crate_1/collision_2", "/World/Objects/crate_2/lid")]
+             for p in ("/World/Objects/crate_1/model/collision_2", "/World/Objects/crate_2/model/lid")]
     assert bound[0] != bound[1]
+
+
+def test_each_distinct_model_is_one_prototype(stage, layout):
+    """Native instancing: the two apples (two model objects with equal content) share one prototype,
+    every other model has its own; the prototype library is abstract, so it is neither traversed
+    nor rendered, and every instance's geometry is an instance of one of the prototypes."""
+    assert len(stage.GetPrototypes()) == 5  # table, bowl, apple, lamp, placeholder
+    library = stage.GetPrimAtPath("/World/Prototypes")
+    assert library.IsAbstract() and library.GetSpecifier() == Sdf.SpecifierClass
+    assert not any(p.GetPath().HasPrefix(library.GetPath()) for p in stage.Traverse())
+    protos = {str(model_of(p).GetPrototype().GetPath()) for p in instance_prims(stage)}
+    assert protos == {str(p.GetPath()) for p in stage.GetPrototypes()}
+    apples = [model_of(p) for p in instance_prims(stage) if p.GetAttribute("avdt:object").Get() == "apple"]
+    assert len(apples) == 2 and apples[0].GetPrototype() == apples[1].GetPrototype()
+    layer = stage.GetRootLayer()
+    assert len(layer.GetPrimAtPath("/World/Prototypes").nameChildren) == 5
+    assert not any(c.IsA(UsdGeom.Mesh) for p in instance_prims(stage) for c in p.GetChildren())
+
+
+def test_colliders_inside_prototypes_belong_to_the_instance_body(stage, layout):
+    """UsdPhysics allows collision prims inside instanceable prototypes: each instance proxy's
+    collider finds its rigid body at the instance Xform above it (the body is never inside the
+    prototype), and a static instance's colliders have no body."""
+    for prim, placed in zip(instance_prims(stage), layout.placed):
+        hulls = [p for p in Usd.PrimRange(prim, Usd.TraverseInstanceProxies()) if p.HasAPI(UsdPhysics.CollisionAPI)]
+        assert hulls and all(h.IsInstanceProxy() for h in hulls)
+        for h in hulls:
+            bodies = [a for a in _ancestors(h) if a.HasAPI(UsdPhysics.RigidBodyAPI)]
+            assert bodies == ([prim] if not placed.static else [])
+    for proto in stage.GetPrototypes():
+        assert not any(p.HasAPI(UsdPhysics.RigidBodyAPI) for p in Usd.PrimRange(proto))
+
+
+def _ancestors(prim):
+    while prim.GetPath() != Sdf.Path.absoluteRootPath:
+        prim = prim.GetParent()
+        yield prim
