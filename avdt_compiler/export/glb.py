@@ -1,8 +1,9 @@
 """Stage export: the stage as binary glTF (GLB) with trimesh, in glTF's Y-up frame (DESIGN §10).
 
-One node per instance, named after its key and carrying the instance's ids in its `extras`; under
-it one child node per visual part, whose mesh has a PBR material with the part's colour. Meshes are
-shared between instances of the same model. avdtc's Z-up frame (front −Y) becomes glTF's Y-up
+One node per instance, named with the mangling every output shares (names.py: "télé#1" → "tele_1")
+and carrying the instance's ids, the original id among them, in its `extras`; under it one child
+node per visual part, whose mesh has a PBR material with the part's colour. Each distinct part is
+one glTF mesh that every instance of its model uses (one mesh, many nodes). avdtc's Z-up frame (front −Y) becomes glTF's Y-up
 frame (front +Z) through the instance transforms: x → x, z → y, −y → z. The bytes depend only on
 the layout and the provenance.
 """
@@ -62,28 +63,30 @@ def _instance_extras(placed) -> dict:
 
 
 def build_scene(layout: Layout):
-    """The trimesh Scene of the layout, already in glTF's Y-up frame."""
+    """The trimesh Scene of the layout, already in glTF's Y-up frame. Each distinct part (mesh and
+    colour, by content: prototypes.py) is one glTF mesh, which every instance's part node uses."""
     import trimesh
 
     from ..physics.scene import pose_matrix
+    from .names import safe_names
+    from .prototypes import ModelKeys
 
     scene = trimesh.Scene(base_frame="world")
-    shared: dict[tuple[int, int], str] = {}  # (id(mesh), colour) → geometry name, one per model part
-    for placed in layout.placed:
-        key = placed.key
+    keys = ModelKeys()
+    shared: dict[tuple[str, tuple], str] = {}  # (mesh content, colour) → geometry name
+    for name, placed in zip(safe_names([p.key for p in layout.placed]), layout.placed):
         matrix = Z_UP_TO_Y_UP @ pose_matrix(placed.position, placed.rotation)
-        scene.graph.update(frame_from="world", frame_to=key, matrix=matrix, metadata=_instance_extras(placed))
-        used: set[str] = set()
-        for i, part in enumerate(placed.model.parts):
-            node = f"{key}/{part.name}" if f"{key}/{part.name}" not in used else f"{key}/{part.name}_{i}"
-            used.add(node)
-            ident = (id(part.mesh), hash(tuple(part.color)))
+        scene.graph.update(frame_from="world", frame_to=name, matrix=matrix, metadata=_instance_extras(placed))
+        part_names = safe_names([part.name or "part" for part in placed.model.parts], frozenset())
+        for part_name, part in zip(part_names, placed.model.parts):
+            node = f"{name}/{part_name}"
+            ident = (keys.mesh(part.mesh), tuple(round(float(c), 6) for c in part.color))
             if ident in shared:
-                scene.graph.update(frame_from=key, frame_to=node, geometry=shared[ident])
+                scene.graph.update(frame_from=name, frame_to=node, geometry=shared[ident])
                 continue
             shared[ident] = f"{placed.model.kind.name}.{part.name}.{len(shared)}"
             scene.add_geometry(_shaded(part.mesh, part.color, shared[ident]), geom_name=shared[ident],
-                               node_name=node, parent_node_name=key)
+                               node_name=node, parent_node_name=name)
     return scene
 
 

@@ -28,17 +28,11 @@ class BuiltScene:
 
 
 def body_names(keys: list[str]) -> dict[str, str]:
-    """MuJoCo-friendly, unique names: "apple#2" → "apple_2" (a clash gets a numeric suffix)."""
-    out: dict[str, str] = {}
-    used = {"world", "ground"}
-    for key in keys:
-        base = re.sub(r"[^A-Za-z0-9_.-]+", "_", key).strip("_") or "object"
-        name, n = base, 2
-        while name in used:
-            name, n = f"{base}_{n}", n + 1
-        used.add(name)
-        out[key] = name
-    return out
+    """Unique body names, the mangling every output shares ("apple#2" → "apple_2", "télé#1" →
+    "tele_1"; export/names.py), so a tool finds one instance under one name in USD, MJCF and glTF."""
+    from ..export.names import safe_names
+
+    return dict(zip(keys, safe_names(keys)))
 
 
 def srgb(c) -> list[float]:

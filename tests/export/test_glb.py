@@ -15,6 +15,7 @@ import pytest
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.export.glb import export_glb
 from avdt_compiler.physics import settle
+from avdt_compiler.physics.scene import body_names
 from layout_fixtures import kitchen_layout
 
 PROVENANCE = {"generator": "avdtc test", "seed": 0, "input": "kitchen.txt"}
@@ -42,15 +43,25 @@ def test_a_node_per_instance_named_after_its_key(layout, glb):
     import trimesh
 
     scene = trimesh.load(io.BytesIO(glb), file_type="glb")
-    keys = [p.key for p in layout.placed]
-    assert set(keys) <= set(scene.graph.nodes)
+    names = body_names([p.key for p in layout.placed])
+    assert set(names.values()) <= set(scene.graph.nodes)
     for p in layout.placed:
-        children = scene.graph.transforms.children.get(p.key, [])
+        children = scene.graph.transforms.children.get(names[p.key], [])
         geoms = [c for c in children if scene.graph[c][1] is not None]
         assert len(geoms) == len(p.model.parts), p.key
     tree = gltf_json(glb)
     extras = {n["name"]: n.get("extras", {}) for n in tree["nodes"]}
-    assert extras["apple#2"]["avdt:object"] == "apple" and extras["apple#2"]["avdt:instance"] == 2
+    assert extras["apple_2"]["avdt:object"] == "apple" and extras["apple_2"]["avdt:instance"] == 2
+
+
+def test_one_mesh_per_distinct_part_many_nodes(layout, glb):
+    """Instances of one model share their glTF meshes: the file holds as many meshes as there are
+    distinct (part mesh, colour) pairs, and more nodes than meshes use them."""
+    tree = gltf_json(glb)
+    distinct = {(p.model.kind.name, part.name, tuple(part.color)) for p in layout.placed for part in p.model.parts}
+    using = [n for n in tree["nodes"] if "mesh" in n]
+    assert len(tree["meshes"]) == len(distinct)
+    assert len(using) == sum(len(p.model.parts) for p in layout.placed) > len(tree["meshes"])
     assert tree["scenes"][0]["extras"]["avdtc"]["settled"] is True
 
 
@@ -61,7 +72,7 @@ def test_the_scene_is_y_up_with_the_front_at_plus_z(layout, glb):
     by = layout.by_key()
     for key in ("lamp#1", "chair#1", "apple#1"):
         x, y, z = by[key].position
-        matrix, _ = scene.graph[key]
+        matrix, _ = scene.graph[key.replace("#", "_")]
         assert np.allclose(matrix[:3, 3], [x, z, -y], atol=1e-6), key
     lo, hi = scene.bounds
     assert lo[1] > -0.01 and hi[1] == pytest.approx(2.0, abs=0.01)  # the lamp top is the highest point
