@@ -23,10 +23,10 @@ from .options import Options
 from .relations import Registry, load_registry
 
 SCENE_FORMATS = ("dsl", "json")
-STAGE_FORMATS = ("usda", "usdc", "usdz", "glb", "mjcf", "png")
+STAGE_FORMATS = ("usda", "usdc", "usdz", "glb", "mjcf", "png", "layout")
 ALL_FORMATS = SCENE_FORMATS + STAGE_FORMATS
 EXTENSIONS = {"dsl": ".scene", "json": ".json", "usda": ".usda", "usdc": ".usdc", "usdz": ".usdz",
-              "glb": ".glb", "mjcf": ".xml", "png": ".png"}
+              "glb": ".glb", "mjcf": ".xml", "png": ".png", "layout": ".layout.json"}
 
 
 @dataclass
@@ -157,12 +157,15 @@ def emit(ir: SceneIR, source: Source, formats, sink: Sink, ctx: Context, layout=
         out["json"] = (json.dumps(ir.to_json_dict(), indent=2, ensure_ascii=False) + "\n").encode("utf-8")
     stage_formats = [f for f in formats if f in STAGE_FORMATS]
     if stage_formats:
-        from .export import export
+        from .export import OutputSkipped, export
 
         layout = layout if layout is not None else to_layout(ir, sink, ctx)
         prov = provenance(source, layout.seed)
         for fmt in stage_formats:
-            out[fmt] = ctx.timed(f"export {fmt}", export, fmt, layout, prov, ctx.options)
+            try:
+                out[fmt] = ctx.timed(f"export {fmt}", export, fmt, layout, prov, ctx.options)
+            except OutputSkipped as exc:  # the other outputs are still written
+                sink.warning(f"{exc}; it is not written", code="output-skipped")
     return out
 
 

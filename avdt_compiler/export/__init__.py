@@ -14,7 +14,23 @@ if TYPE_CHECKING:
     from ..options import Options
 
 USD_FORMATS = ("usda", "usdc", "usdz")
-FORMATS = USD_FORMATS + ("glb", "mjcf", "png")
+
+
+class OutputSkipped(Exception):
+    """An output the engine behind it could not make (MuJoCo out of memory for the PNG or the
+    MJCF): the compile warns and writes every other output (issue 16 item 2)."""
+
+
+def _engine_call(fmt: str, fn, *args):
+    """`fn(*args)`, with MuJoCo's resource errors turned into OutputSkipped; other errors are bugs."""
+    try:
+        return fn(*args)
+    except Exception as exc:  # mujoco raises ValueError or FatalError, both with the engine's text
+        text = str(exc)
+        if "memory" in text.lower() or "allocate" in text.lower():
+            raise OutputSkipped(f"MuJoCo could not make the {fmt} output ({text.strip()})") from exc
+        raise
+FORMATS = USD_FORMATS + ("glb", "mjcf", "png", "layout")
 
 
 def export(fmt: str, layout: "Layout", provenance: dict, options: "Options") -> bytes:
@@ -31,9 +47,13 @@ def export(fmt: str, layout: "Layout", provenance: dict, options: "Options") -> 
     if fmt == "mjcf":
         from .mjcf import export_mjcf
 
-        return export_mjcf(layout, provenance)
+        return _engine_call("mjcf", export_mjcf, layout, provenance)
     if fmt == "png":
         from .png import export_png
 
-        return export_png(layout, provenance, options)
+        return _engine_call("png", export_png, layout, provenance, options)
+    if fmt == "layout":
+        from .layout_json import export_layout
+
+        return export_layout(layout, provenance)
     raise ValueError(f"unknown output format {fmt!r}; expected one of {', '.join(FORMATS)}")

@@ -21,7 +21,7 @@ def render_rgb(layout: Layout, size: tuple[int, int]):
 
     mujoco = load_mujoco()
     width, height = size
-    built = build_spec(layout, visual=True)
+    built = build_spec(layout, visual=True, frozen=True)  # poses only: no joints to compile
     dress(built.spec, layout, aspect=width / height)
     built.spec.visual.global_.offwidth = max(width, 640)
     built.spec.visual.global_.offheight = max(height, 480)

@@ -92,6 +92,7 @@ class _Builder:
         self.assets: dict[str, str] = {}
         self.shapes: dict[str, Shape] = {}
         self.models: dict[int, tuple] = {}  # id(model) → (model kept alive, pieces)
+        self.geoms = 0
 
     def mesh_asset(self, mesh, role: str) -> str | None:
         """The name of the mesh asset for `mesh` (added once per content), or None for a visual
@@ -124,6 +125,7 @@ class _Builder:
             if inertial is not None:  # centre of mass over the footprint (stability.py)
                 body.explicitinertial = True
                 body.mass, body.ipos, body.inertia = inertial.mass, list(inertial.com), list(inertial.inertia)
+        self.geoms += len(pieces) + (len(placed.model.parts) if self.visual else 0)
         for i, (mesh, shape, density) in enumerate(pieces):
             self._collision_geom(body, f"{name}_c{i}", mesh, shape, placed, density)
         if self.visual:
@@ -174,12 +176,14 @@ def standing(placed: Placed) -> bool:
     return abs(x) < 1e-6 and abs(y) < 1e-6 and not placed.model.kind.rolls
 
 
-def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) -> BuiltScene:
+def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, frozen: bool = False) -> BuiltScene:
     """An MjSpec with a static ground plane and one body per Placed: static bodies (no joint) for
     pinned and hanging instances, a free joint for every other one. `visual` adds the visual parts
     as non-colliding geoms (MJCF, PNG, viewer); settling needs only the collision pieces.
     `settling` gives a body laid out upright joints that keep it standing instead
-    (stability.keep_standing); an exported model keeps free joints, for the user's own simulation."""
+    (stability.keep_standing); an exported model keeps free joints, for the user's own simulation.
+    `frozen` makes every body static (a picture of the poses: the PNG preview, which needs no
+    degrees of freedom and so compiles in linear time)."""
     mujoco = load_mujoco()
     spec = mujoco.MjSpec()
     spec.modelname = re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
@@ -193,9 +197,19 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False) 
     builder = _Builder(spec, visual)
     built = BuiltScene(spec, names)
     for placed in layout.placed:
-        dynamic = not placed.static
+        dynamic = not placed.static and not frozen
         builder.add_body(placed, names[placed.key], dynamic, settling and (standing(placed) or placed.keep_pose),
                          KEPT_TILT if placed.keep_pose and not standing(placed) else TILT_LIMIT)
         if dynamic:
             built.dynamic.append(placed.key)
+    spec.memory = arena_bytes(len(built.dynamic), builder.geoms)
     return built
+
+
+def arena_bytes(bodies: int, geoms: int) -> int:
+    """MuJoCo's arena for a model with `bodies` free bodies and `geoms` geoms, sized from the scene:
+    4.0.1's default grows with the square of the degrees of freedom (measured: 190 MB for 256
+    bodies, 6.4 GB for 2,000, past what a 5,000-body scene can allocate), while what a settling
+    scene uses is island discovery's dense tree × tree tables (5 bytes a pair) plus contacts and
+    constraint rows that grow with the bodies (measured use: under 2 MB for 256 resting crates)."""
+    return int(16 * 2**20 + 6 * bodies * bodies + 48 * 2**10 * bodies + 8 * 2**10 * geoms)

@@ -16,6 +16,7 @@ import numpy as np
 from ..diagnostics import Sink
 from ..layout.model import Layout, Placed
 from .engine import (CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco)
+from .groups import MAX_CLUSTER, plan
 from .contacts import body_keys, meant_overlaps, pair_depths, touching
 from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix, standing
 from .stability import TILT_LIMIT
@@ -43,11 +44,55 @@ class SettleReport:
     readback_s: float = 0.0
     moved: list[str] = field(default_factory=list)  # keys warned about
     leaning: list[str] = field(default_factory=list)  # standing keys that ended at their tilt limit
+    groups: int = 1  # MuJoCo models the scene settled in (groups.py)
 
 
 def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None) -> Layout:
-    """The MuJoCo settler: a new, settled Layout; on a physics failure, the input with a warning."""
+    """The MuJoCo settler: a new, settled Layout; on a physics failure, the input with a warning.
+    A big scene settles in groups that cannot touch (groups.py), each its own MuJoCo model."""
     report = report if report is not None else SettleReport()
+    grouping = plan(layout)
+    if len(grouping.groups) == 1 and not grouping.held:
+        return _settle_model(layout, sink, report)
+    _warn_held(layout, grouping, sink)
+    placed = list(layout.placed)
+    settled = True
+    for idx in grouping.groups:
+        sub = replace(layout, placed=[replace(layout.placed[i], static=True) if i in grouping.held
+                                      else layout.placed[i] for i in idx])
+        part = SettleReport()
+        out = _settle_model(sub, sink, part)
+        settled = settled and out.settled
+        for i, p in zip(idx, out.placed):
+            if not layout.placed[i].static and i not in grouping.held:
+                placed[i] = replace(p, static=False)
+        report.steps = max(report.steps, part.steps)
+        report.depenetration_steps = max(report.depenetration_steps, part.depenetration_steps)
+        report.reason = part.reason if part.reason in ("cap", "diverged", "error") else (report.reason or part.reason)
+        for name in ("build_s", "compile_s", "step_s", "readback_s"):
+            setattr(report, name, getattr(report, name) + getattr(part, name))
+        report.moved += part.moved
+        report.leaning += part.leaning
+    report.groups = len(grouping.groups)
+    return replace(layout, placed=placed, settled=settled)
+
+
+def _warn_held(layout: Layout, grouping, sink: Sink) -> None:
+    """Say which bodies did not settle because the scene is too big for one MuJoCo model."""
+    for i in grouping.hubs:
+        p = layout.placed[i]
+        sink.warning(f"'{p.instance.noun}' ({p.key}) was held in place while settling: too many bodies rest on or "
+                     f"against it to settle in one MuJoCo model (at most {MAX_CLUSTER}); the rest settled in groups",
+                     p.instance.source, code="physics-too-big")
+    if grouping.overflow:
+        first = layout.placed[grouping.overflow[0]]
+        sink.warning(f"{len(grouping.overflow)} bodies were too many to settle together (one MuJoCo model takes at "
+                     f"most {MAX_CLUSTER} touching bodies): they keep their laid-out poses, the first "
+                     f"{MAX_CLUSTER} settled", first.instance.source, code="physics-too-big")
+
+
+def _settle_model(layout: Layout, sink: Sink, report: SettleReport) -> Layout:
+    """Settle `layout` as one MuJoCo model."""
     if not layout.placed or all(p.static for p in layout.placed):
         report.reason = "empty" if not layout.placed else "static"
         return replace(layout, settled=True)
@@ -65,8 +110,16 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
         return layout
     t2 = time.perf_counter()
     report.compile_s = t2 - t1
-    report.depenetration_steps = _depenetrate(mujoco, model, data)
-    report.steps, report.reason = _run_to_rest(mujoco, model, data)
+    try:
+        report.depenetration_steps = _depenetrate(mujoco, model, data)
+        report.steps, report.reason = _run_to_rest(mujoco, model, data)
+    except Exception as exc:  # MuJoCo's arena ran out (FatalError or ValueError, with the engine's text)
+        if "memory" not in str(exc).lower() and "allocate" not in str(exc).lower():
+            raise
+        report.reason = "error"
+        sink.warning(f"physics skipped: MuJoCo ran out of memory settling {len(built.dynamic)} bodies ({exc}); "
+                     "the stage is not settled", code="physics-failed")
+        return layout
     t3 = time.perf_counter()
     report.step_s = t3 - t2
     poses = None if report.reason == "diverged" else _read_poses(model, data, built)
@@ -74,7 +127,8 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
         report.reason = "diverged"
         sink.warning("physics diverged while settling; the stage is not settled", code="physics-failed")
         return layout
-    placed = [_settled(p, poses.get(p.key)) for p in layout.placed]
+    points: dict = {}
+    placed = [_settled(p, poses.get(p.key), points) for p in layout.placed]
     end = touching(pair_depths(model, data, keys))
     report.moved = _warn_moved(layout.placed, placed, start, end, sink)
     report.leaning = _warn_leaning(layout.placed, placed, set(report.moved), sink)
@@ -170,24 +224,29 @@ def _read_poses(model, data, built: BuiltScene) -> dict[str, tuple[tuple, tuple]
     return out
 
 
-def _settled(placed: Placed, pose) -> Placed:
+def _settled(placed: Placed, pose, points: dict) -> Placed:
     """The new Placed; a body sunk into the ground is lifted to stand on it: sunk by soft contact,
     or resting on its collision pieces with a visible part that does not collide (a duck on its
     back has its beak and tail in the ground)."""
     if pose is None:
         return placed
     position, rotation = pose
-    low = _lowest_point(placed, position, rotation)
+    low = _lowest_point(placed, position, rotation, points)
     if low < -BELOW_GROUND:
         position = (position[0], position[1], position[2] - low)
     return replace(placed, position=position, rotation=rotation)
 
 
-def _lowest_point(placed: Placed, position, rotation) -> float:
-    """World height of the lowest point of the collision pieces and the visible parts."""
+def _lowest_point(placed: Placed, position, rotation, points: dict) -> float:
+    """World height of the lowest point of the collision pieces and the visible parts; `points`
+    keeps each model's stacked vertices for the instances that share it (id → (model, array))."""
     m = pose_matrix(position, rotation)
-    meshes = [*collision_meshes(placed), *(part.mesh for part in placed.model.parts)]
-    return min(float((np.asarray(mesh.vertices) @ m[2, :3] + m[2, 3]).min()) for mesh in meshes if len(mesh.vertices))
+    hit = points.get(id(placed.model))
+    if hit is None:
+        meshes = [*collision_meshes(placed), *(part.mesh for part in placed.model.parts)]
+        pts = np.vstack([np.asarray(mesh.vertices, dtype=float) for mesh in meshes if len(mesh.vertices)])
+        hit = points[id(placed.model)] = (placed.model, pts)
+    return float((hit[1] @ m[2, :3] + m[2, 3]).min())
 
 
 def _warn_moved(before: list[Placed], after: list[Placed], start: dict, end: dict, sink: Sink) -> list[str]:
