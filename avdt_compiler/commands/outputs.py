@@ -85,6 +85,8 @@ def write_outputs(outputs: dict[str, bytes], paths: dict[str, Path | None], *, q
     standard error unless `quiet` (`unnamed`: standard input without -o, written as ./scene.*);
     False after an unwritable output (already reported)."""
     for fmt, path in paths.items():  # in --emit order
+        if fmt not in outputs:  # an output its engine could not make, already warned about
+            continue
         data = outputs[fmt]
         if path is None:
             sys.stdout.buffer.write(data)

@@ -19,7 +19,7 @@ def visible_box(stage, path: str):
     from pxr import Usd, UsdGeom
 
     lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-    for p in Usd.PrimRange(stage.GetPrimAtPath(path)):
+    for p in Usd.PrimRange(stage.GetPrimAtPath(path), Usd.TraverseInstanceProxies()):
         if p.IsA(UsdGeom.Mesh) and UsdGeom.Imageable(p).ComputePurpose() in ("default", "render"):
             m = np.array(UsdGeom.Xformable(p).ComputeLocalToWorldTransform(Usd.TimeCode.Default()))
             pts = np.asarray(UsdGeom.Mesh(p).GetPointsAttr().Get(), float) @ m[:3, :3] + m[3, :3]
@@ -53,9 +53,13 @@ def test_usda_references_the_users_file_at_the_model_frame(outputs, tmp_path):
     folder, out = outputs
     stage = _open(out["usda"], tmp_path, "x.usda")
     crate = stage.GetPrimAtPath("/World/Objects/crate_1")
-    refs = stage.GetRootLayer().GetPrimAtPath("/World/Objects/crate_1/asset/file").referenceList.prependedItems
-    assert [(r.assetPath, str(r.primPath)) for r in refs] == [(str(folder / "crate.usda"), "/Model")]
-    assert not any(c.IsA(__import__("pxr").UsdGeom.Mesh) for c in crate.GetChildren())  # nothing inlined
+    proto = crate.GetChild("model").IsInstance()  # the instance references its prototype, which references the file
+    layer = stage.GetRootLayer()
+    (target,) = layer.GetPrimAtPath("/World/Objects/crate_1/model").referenceList.prependedItems
+    refs = layer.GetPrimAtPath(target.primPath.AppendPath("asset/file")).referenceList.prependedItems
+    assert proto and [(r.assetPath, str(r.primPath)) for r in refs] == [(str(folder / "crate.usda"), "/Model")]
+    prototype = layer.GetPrimAtPath(target.primPath)
+    assert not any(c.typeName == "Mesh" for c in prototype.nameChildren)  # nothing inlined
     lo, hi = visible_box(stage, str(crate.GetPath()))
     table_lo, table_hi = visible_box(stage, "/World/Objects/table_1")
     assert hi[2] - lo[2] == pytest.approx(0.3, abs=1e-3) and lo[2] == pytest.approx(table_hi[2], abs=0.03)

@@ -31,7 +31,14 @@ for o in bpy.data.objects:
     props = {k: (o[k] if isinstance(o[k], (str, int, float, bool)) else str(o[k])) for k in o.keys()}
     objects[o.name] = {"type": o.type, "location": list(o.matrix_world.translation), "props": props,
                        "parent": o.parent.name if o.parent else None}
-json.dump({"objects": objects, "usd_import": hasattr(bpy.ops.wm, "usd_import")}, open(out, "w"))
+def has_operator(group, name):  # bpy.ops makes a wrapper for any name: ask for its RNA type
+    try:
+        getattr(getattr(bpy.ops, group), name).get_rna_type()
+        return True
+    except KeyError:
+        return False
+json.dump({"objects": objects, "usd_import": has_operator("wm", "usd_import"),
+           "obj_import": has_operator("wm", "obj_import")}, open(out, "w"))
 """
 
 
@@ -62,4 +69,5 @@ def test_blender_imports_one_object_per_instance_at_its_position(tmp_path):
         assert o["location"] == pytest.approx(inst["position"], abs=1e-4), inst["key"]  # Blender is Z-up too
         parts = [c for c in objects.values() if c["parent"] == inst["name"] and c["type"] == "MESH"]
         assert parts, inst["key"]
-    assert got["usd_import"] is False  # Debian's build has no USD importer (docs/usd.md says so)
+    # Debian's build has no USD importer (docs/usd.md says so); the probe itself sees one that exists
+    assert got["usd_import"] is False and got["obj_import"] is True
