@@ -1,0 +1,71 @@
+"""Stage physics: big scenes settle in groups of bodies that cannot touch; an oversize cluster is split
+at its hub or capped, with warnings; MuJoCo's arena is sized from the scene."""
+
+from __future__ import annotations
+
+from layout_fixtures import crate_model, instance, place
+
+from avdt_compiler.diagnostics import Sink
+from avdt_compiler.ir import Settings
+from avdt_compiler.layout.model import Layout
+from avdt_compiler.physics import groups
+from avdt_compiler.physics.scene import arena_bytes, build_spec
+from avdt_compiler.physics.settler import SettleReport, settle_mujoco
+
+
+def grid(n: int, spacing: float = 1.0, size: float = 0.2, z: float = 0.0, static_every: int = 0) -> Layout:
+    model = crate_model(size)
+    side = int(n ** 0.5) + 1
+    placed = [place(instance("crate", i + 1), model, (i % side) * spacing, (i // side) * spacing, z,
+                    static=bool(static_every and i % static_every == 0)) for i in range(n)]
+    return Layout(placed=placed, settings=Settings(), seed=0, ground=(side * spacing + 2, side * spacing + 2))
+
+
+def test_a_small_scene_is_one_group():
+    layout = grid(20)
+    plan = groups.plan(layout)
+    assert plan.groups == [list(range(20))] and not plan.held
+
+
+def test_apart_bodies_are_packed_into_groups_of_bounded_size():
+    layout = grid(300, spacing=1.0)
+    plan = groups.plan(layout, group_bodies=64)
+    assert len(plan.groups) == 5 and max(len(g) for g in plan.groups) <= 64
+    assert sorted(i for g in plan.groups for i in g) == list(range(300)) and not plan.held
+
+
+def test_touching_bodies_stay_together_and_static_ones_join_every_group_they_touch():
+    layout = grid(200, spacing=0.25, size=0.2, static_every=7)  # 5 cm gaps: all one cluster through the grid
+    plan = groups.plan(layout, group_bodies=64, max_cluster=1000)
+    dynamic = [i for i, p in enumerate(layout.placed) if not p.static]
+    assert len(plan.groups) == 1 and set(dynamic) <= set(plan.groups[0])
+
+
+def test_an_oversize_cluster_is_split_at_its_hub_then_capped():
+    import dataclasses
+
+    layout = grid(150, spacing=0.5, size=0.2, z=0.05)
+    rug = dataclasses.replace(place(instance("rug", 1), crate_model(8.0), 3.0, 3.0, -7.95), static=False)
+    hub = Layout(placed=[rug, *layout.placed], settings=Settings(), seed=0, ground=(12, 12))
+    plan = groups.plan(hub, group_bodies=32, max_cluster=100)
+    assert plan.hubs == [0] and not plan.overflow  # the rug touches every crate: held, the crates apart
+    assert all(0 in g for g in plan.groups)  # the held rug is an obstacle in every group
+    dense = grid(150, spacing=0.21, size=0.2)  # 1 cm gaps, no hub: one cluster past the cap
+    capped = groups.plan(dense, group_bodies=32, max_cluster=100)
+    assert len(capped.overflow) == 50 and not capped.hubs
+
+
+def test_grouped_settle_rests_every_body_and_warns_about_what_was_held():
+    layout = grid(140, spacing=0.6, size=0.2, z=0.02)  # 2 cm above the ground: they must come down
+    sink, report = Sink(), SettleReport()
+    out = settle_mujoco(layout, sink, report)
+    assert report.groups == 2 and out.settled and not sink.warnings
+    assert all(abs(p.position[2]) < 0.005 for p in out.placed)
+    assert [p.key for p in out.placed] == [p.key for p in layout.placed]
+
+
+def test_the_arena_is_sized_from_the_scene_not_mujocos_quadratic_default():
+    built = build_spec(grid(200, spacing=0.6), settling=True)
+    assert built.spec.memory == arena_bytes(200, 200) < 64 * 2**20
+    model = built.spec.compile()
+    assert model.narena == built.spec.memory
