@@ -97,3 +97,21 @@ def test_meshes_mujoco_would_refuse_still_export():
     mujoco = load_mujoco()
     m = mujoco.MjModel.from_xml_string(export_mjcf(layout, PROVENANCE).decode("utf-8"))
     assert (m.geom_group == VISUAL_GROUP).sum() == 2  # the body and the triangle; the dot has no area
+
+
+def test_one_mesh_asset_many_geoms(layout, model):
+    """Instances of one model share their mesh assets: as many assets as distinct meshes, and the
+    apples' visual geoms all use one; the arena is sized from the scene (`<size memory=…>`)."""
+    from avdt_compiler.export.prototypes import ModelKeys
+
+    keys = ModelKeys()
+    meshes = {keys.mesh(part.mesh) for p in layout.placed for part in p.model.parts}
+    mesh_geoms = model.geom_dataid[model.geom_type == load_mujoco().mjtGeom.mjGEOM_MESH]
+    assert model.nmesh <= len(meshes) + sum(len(p.model.collision) for p in layout.placed)
+    assert len(mesh_geoms) > model.nmesh  # shared: more mesh geoms than mesh assets
+    names = body_names([p.key for p in layout.placed])
+    apples = {int(model.geom_dataid[g]) for p in layout.placed if p.model.kind.name == "apple"
+              for g in np.flatnonzero((model.geom_bodyid == model.body(names[p.key]).id)
+                                      & (model.geom_group == VISUAL_GROUP))}
+    assert len(apples) == 1
+    assert "memory=" in export_mjcf(layout, PROVENANCE).decode("utf-8")
