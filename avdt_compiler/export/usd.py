@@ -6,7 +6,8 @@
       Ground                  thin box mesh, top at z = 0, static collider
       Prototypes              a `class` prim: abstract, so neither traversed nor rendered by itself
         <model>               Xform, one per distinct model (prototypes.py), in the model's frame:
-          <part>              visual Mesh per catalog part, displayColor, bound material
+          <part>              visual Mesh per catalog part: indexed face-varying primvars:normals,
+                              displayColor, bound material
           collision/hull_<i>  guide-purpose convex Mesh, CollisionAPI (convexHull)
       Objects/<name>          one Xform per instance, siblings (never nested under supporters):
                                 avdt:object, avdt:noun, avdt:kind, avdt:instance, avdt:source,
@@ -185,8 +186,10 @@ class _MeshCache:
         attr(spec, "faceVertexIndices", T.IntArray, indices)
         attr(spec, "extent", T.Float3Array, extent)
         attr(spec, "subdivisionScheme", T.Token, UsdGeom.Tokens.none, uniform=True)
-        if corner_normals is not None:
-            attr(spec, "normals", T.Normal3fArray, corner_normals, interpolation=UsdGeom.Tokens.faceVarying)
+        if corner_normals is not None:  # indexed: a box's 36 corners share 6 normals
+            values, indices = corner_normals
+            attr(spec, "primvars:normals", T.Normal3fArray, values, interpolation=UsdGeom.Tokens.faceVarying)
+            attr(spec, "primvars:normals:indices", T.IntArray, indices)
         return spec
 
 
@@ -199,17 +202,18 @@ def _mesh_arrays(tm, normals: bool):
     extent = UsdGeom.Mesh.ComputeExtent(points)
     corner = None
     if normals and len(faces):
-        corner = Vt.Vec3fArray.FromNumpy(geo.corner_normals(tm).astype(np.float32))
+        unique, inverse = np.unique(geo.corner_normals(tm).astype(np.float32), axis=0, return_inverse=True)
+        corner = (Vt.Vec3fArray.FromNumpy(unique), Vt.IntArray.FromNumpy(inverse.ravel().astype(np.int32)))
     return points, counts, indices, extent, corner
 
 
 def _colliders(scope: Sdf.PrimSpec, pieces, meshes: _MeshCache) -> None:
     """Guide-purpose convex meshes: invisible in renders and in the visual boxes, solid in physics.
     Several pieces keep a container hollow, so each is its own convex hull."""
+    attr(scope, "purpose", T.Token, UsdGeom.Tokens.guide, uniform=True)  # inherited by every hull below
     for i, piece in enumerate(pieces):
         mesh = meshes.author(prim(scope, f"hull_{i}", "Mesh"), piece, normals=False)
         _convex_collider(mesh)
-        attr(mesh, "purpose", T.Token, UsdGeom.Tokens.guide, uniform=True)
 
 
 def _convex_collider(mesh: Sdf.PrimSpec) -> None:

@@ -197,7 +197,11 @@ def test_meshes_carry_extent_colour_material_and_no_subdivision(stage):
         for m in map(UsdGeom.Mesh, visual):
             assert m.GetSubdivisionSchemeAttr().Get() == UsdGeom.Tokens.none
             assert len(m.GetExtentAttr().Get()) == 2 and len(m.GetDisplayColorAttr().Get()) == 1
-            assert len(m.GetNormalsAttr().Get()) == len(m.GetFaceVertexIndicesAttr().Get())
+            normals = UsdGeom.PrimvarsAPI(m).GetPrimvar("normals")  # indexed face-varying: one per corner
+            assert normals.GetInterpolation() == UsdGeom.Tokens.faceVarying and normals.IsIndexed()
+            flat = np.asarray(normals.ComputeFlattened(), dtype=float)
+            assert len(flat) == len(m.GetFaceVertexIndicesAttr().Get()) > len(normals.Get())
+            np.testing.assert_allclose(np.linalg.norm(flat, axis=1), 1.0, atol=1e-3)
             bound, _ = UsdShade.MaterialBindingAPI(m.GetPrim()).ComputeBoundMaterial()
             assert bound and bound.GetPrim().GetChild("PreviewSurface").IsValid()
 
