@@ -59,7 +59,7 @@ def render_rgb(layout: Layout, size: tuple[int, int]):
 
     mujoco = load_mujoco()
     width, height = size
-    built = build_spec(layout, visual=True)
+    built = build_spec(layout, visual=True, frozen=True)  # poses only: no joints to compile
     dress(built.spec, layout, aspect=width / height)
     vis = built.spec.visual
     vis.global_.offwidth, vis.global_.offheight = max(width, 640), max(height, 480)
