@@ -47,9 +47,10 @@ def test_get_scene_has_the_text_and_every_object_with_its_line(server):
 def test_glb_is_the_settled_stage_named_by_object_ids(server):
     resp = server.request("GET", "/api/scene.glb")
     assert resp.status == 200 and resp.getheader("Content-Type") == "model/gltf-binary"
-    names = {n.get("name") for n in glb_nodes(resp.raw)}
+    extras = [n.get("extras", {}) for n in glb_nodes(resp.raw)]
+    named = {f"{e['avdt:object']}#{e['avdt:instance']}" for e in extras if "avdt:object" in e}
     ids = {o["key"] for o in current(server)["objects"]}
-    assert ids <= names, ids - names
+    assert ids == named, ids ^ named
 
 
 def test_put_writes_recompiles_and_answers_the_new_version(server):

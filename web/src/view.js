@@ -201,7 +201,12 @@ export function createView(canvas, { onPick, onPin }) {
               o.castShadow = true;
               o.receiveShadow = true;
             }
-            if (o.userData && o.userData["avdt:object"] !== undefined) nodes.set(o.name, o); // an instance node
+            if (o.userData && o.userData["avdt:object"] !== undefined) {
+              // an instance node: its glTF name is the mangled id (export/names.py); the page keys it
+              // by the exact object id and instance number that its extras carry
+              o.name = `${o.userData["avdt:object"]}#${o.userData["avdt:instance"]}`;
+              nodes.set(o.name, o);
+            }
           });
           scene.add(stage);
           const bounds = new THREE.Box3().setFromObject(stage);
