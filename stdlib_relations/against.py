@@ -3,9 +3,21 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "against", "with its back against", "with its back to", "leaning against", "leans against", "leant against",
-    "pushed against", "up against", "touching", "flush against", "right against", "lean against", "push against",
-    "backed against", "back against",
+    "against",
+    "with its back against",
+    "with its back to",
+    "leaning against",
+    "leans against",
+    "leant against",
+    "pushed against",
+    "up against",
+    "touching",
+    "flush against",
+    "right against",
+    "lean against",
+    "push against",
+    "backed against",
+    "back against",
 )
 TOUCH = 0.05  # the largest gap still read as touching
 TRIES = 12  # per side and level

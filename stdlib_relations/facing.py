@@ -3,10 +3,30 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "facing", "faces", "facing towards", "facing toward", "turned towards", "turned toward", "turned to",
-    "looks at", "looking at", "looks towards", "looking towards", "pointed at", "pointing at", "oriented towards",
-    "directed at", "face", "face towards", "face toward", "turn towards", "turn toward", "look at",
-    "looking toward", "pointed towards", "facing to",
+    "facing",
+    "faces",
+    "facing towards",
+    "facing toward",
+    "turned towards",
+    "turned toward",
+    "turned to",
+    "looks at",
+    "looking at",
+    "looks towards",
+    "looking towards",
+    "pointed at",
+    "pointing at",
+    "oriented towards",
+    "directed at",
+    "face",
+    "face towards",
+    "face toward",
+    "turn towards",
+    "turn toward",
+    "look at",
+    "looking toward",
+    "pointed towards",
+    "facing to",
 )
 
 

@@ -19,5 +19,10 @@ def add_room(scene, layout, to_y_up, shaded) -> None:
             continue
         color, _ = PART_LOOK[boxes[0].label]
         name = f"room.{part}"
-        scene.add_geometry(shaded(box_mesh(boxes), color, name), geom_name=name, node_name=f"Room/{part}",
-                           parent_node_name="Room", metadata={"avdt:part": part, "avdt:semantic": boxes[0].label})
+        scene.add_geometry(
+            shaded(box_mesh(boxes), color, name),
+            geom_name=name,
+            node_name=f"Room/{part}",
+            parent_node_name="Room",
+            metadata={"avdt:part": part, "avdt:semantic": boxes[0].label},
+        )

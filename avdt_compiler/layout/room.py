@@ -19,8 +19,12 @@ MAX_GROWTH = 2.0  # a room grows at most to twice its size per side when its con
 
 # (axis, sign) of each wall's outward normal: wall_back lies at y = +D/2.
 WALL_AXES = {"wall_back": (1, 1), "wall_front": (1, -1), "wall_left": (0, -1), "wall_right": (0, 1)}
-CORNER_WALLS = {"corner_back_left": ("wall_back", "wall_left"), "corner_back_right": ("wall_back", "wall_right"),
-                "corner_front_left": ("wall_front", "wall_left"), "corner_front_right": ("wall_front", "wall_right")}
+CORNER_WALLS = {
+    "corner_back_left": ("wall_back", "wall_left"),
+    "corner_back_right": ("wall_back", "wall_right"),
+    "corner_front_left": ("wall_front", "wall_left"),
+    "corner_front_right": ("wall_front", "wall_right"),
+}
 # The unspecific `wall` and `corner`: the viewer's side comes last (the preview cuts it away).
 WALL_PREFERENCE = ("wall_back", "wall_left", "wall_right", "wall_front")
 CORNER_PREFERENCE = ("corner_back_left", "corner_back_right", "corner_front_left", "corner_front_right")
@@ -28,10 +32,35 @@ CORNER_PREFERENCE = ("corner_back_left", "corner_back_right", "corner_front_left
 # Kinds set into a wall (an opening in it) and kinds whose back belongs against a wall when the
 # text leaves them free. The catalog's flags replace these lists once it has them.
 OPENING_KINDS = frozenset({"window", "door"})
-BACKED_KINDS = frozenset({"bed", "single bed", "sofa", "loveseat", "wardrobe", "bookcase", "shelving", "desk",
-                          "dresser", "cabinet", "filing cabinet", "piano", "tv stand", "counter", "fridge", "stove",
-                          "dishwasher", "washing machine", "fireplace", "heater", "toilet", "sink", "bathtub",
-                          "whiteboard", "mirror"})
+BACKED_KINDS = frozenset(
+    {
+        "bed",
+        "single bed",
+        "sofa",
+        "loveseat",
+        "wardrobe",
+        "bookcase",
+        "shelving",
+        "desk",
+        "dresser",
+        "cabinet",
+        "filing cabinet",
+        "piano",
+        "tv stand",
+        "counter",
+        "fridge",
+        "stove",
+        "dishwasher",
+        "washing machine",
+        "fireplace",
+        "heater",
+        "toilet",
+        "sink",
+        "bathtub",
+        "whiteboard",
+        "mirror",
+    }
+)
 SILL = 0.9  # a window's bottom above the floor
 MOUNT_CENTRE = 1.5  # a picture's or a mirror's centre above the floor
 
@@ -108,8 +137,14 @@ class RoomFrame:
 
     def inside(self, lo, hi, sunk: float = 0.0, eps: float = 1e-6) -> bool:
         """Is the box inside the interior? `sunk`: how far a window or door may reach into a wall."""
-        return all(float(lo[a]) >= -self.dims[a] / 2 - sunk - eps and float(hi[a]) <= self.dims[a] / 2 + sunk + eps
-                   for a in (0, 1)) and float(lo[2]) >= -eps and float(hi[2]) <= self.H + eps
+        return (
+            all(
+                float(lo[a]) >= -self.dims[a] / 2 - sunk - eps and float(hi[a]) <= self.dims[a] / 2 + sunk + eps
+                for a in (0, 1)
+            )
+            and float(lo[2]) >= -eps
+            and float(hi[2]) <= self.H + eps
+        )
 
     def nearest_wall(self, lo, hi) -> str:
         return min(WALLS, key=lambda w: abs(self.wall_gap(w, lo, hi)))

@@ -16,8 +16,9 @@ def grown_layout(make_engine, frame: RoomFrame, sink: Sink, step: float):
     instance found a spot inside; the warnings of the tries that were given up are dropped."""
     scale = [1.0, 1.0]
     while True:
-        trial = replace(frame, dims=(frame.W * scale[0], frame.D * scale[1], frame.H), openings=[],
-                        grown=max(scale) > 1.0)
+        trial = replace(
+            frame, dims=(frame.W * scale[0], frame.D * scale[1], frame.H), openings=[], grown=max(scale) > 1.0
+        )
         local = Sink(sink.source)
         engine = make_engine(trial, local)
         layout = engine.run()
@@ -27,8 +28,10 @@ def grown_layout(make_engine, frame: RoomFrame, sink: Sink, step: float):
         for a in axes:
             scale[a] = min(MAX_GROWTH, scale[a] * step)
     if max(scale) > 1.0:
-        msg = (f"the {frame.noun} ({frame.W:g} m × {frame.D:g} m) is too small for what the text puts in it; "
-               f"it grew to {trial.W:.2f} m × {trial.D:.2f} m")
+        msg = (
+            f"the {frame.noun} ({frame.W:g} m × {frame.D:g} m) is too small for what the text puts in it; "
+            f"it grew to {trial.W:.2f} m × {trial.D:.2f} m"
+        )
         if engine.overflow:
             msg += f" and still holds not everything ({len(engine.overflow)} instance(s) stand outside it)"
         room = getattr(engine.graph, "room", None)

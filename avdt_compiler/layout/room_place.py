@@ -9,9 +9,21 @@ import math
 import numpy as np
 
 from ..ir import CORNERS, WALLS
-from .room import (CORNER_PREFERENCE, CORNER_WALLS, MOUNT_CENTRE, SILL, WALL_AXES, WALL_PREFERENCE, along_axis,
-                   corners_of, inward_yaw, is_opening, is_part, walls_of)
 from .predicates import under_thin
+from .room import (
+    CORNER_PREFERENCE,
+    CORNER_WALLS,
+    MOUNT_CENTRE,
+    SILL,
+    WALL_AXES,
+    WALL_PREFERENCE,
+    along_axis,
+    corners_of,
+    inward_yaw,
+    is_opening,
+    is_part,
+    walls_of,
+)
 from .rotation import facing_yaw
 from .support import GROUND
 
@@ -36,7 +48,7 @@ def names_part(edge) -> bool:
 
 
 def orients(edge) -> bool:
-    return edge.relation in ORIENTING and not edge.supporters[0] in ("floor", "room", "ceiling")
+    return edge.relation in ORIENTING and edge.supporters[0] not in ("floor", "room", "ceiling")
 
 
 # --- proposals ------------------------------------------------------------------------------
@@ -124,8 +136,9 @@ def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:
     return out
 
 
-def _along_targets(engine, item, w: str, half: float, span: tuple[float, float], rng,
-                   ends: bool = False) -> list[float]:
+def _along_targets(
+    engine, item, w: str, half: float, span: tuple[float, float], rng, ends: bool = False
+) -> list[float]:
     """Where along the wall: at the things the item also relates to (above the sink, beside the
     bed, under the window), then (with `ends`: furniture, which packs from the corners and leaves
     the middle for the next piece) flush with either end, then random spots; all inside `span`."""
@@ -181,8 +194,13 @@ def mount_height(engine, item, h: float) -> float:
     if is_opening(item.kind):
         return max(0.3, min(SILL, H - 0.2 - h))
     bottom = MOUNT_CENTRE - h / 2
-    tops = [float(engine.bodies[s].hi[2]) for e in item.edges if e.relation == "above"
-            for s in e.supporters if s in engine.bodies]
+    tops = [
+        float(engine.bodies[s].hi[2])
+        for e in item.edges
+        if e.relation == "above"
+        for s in e.supporters
+        if s in engine.bodies
+    ]
     if tops:
         bottom = max(tops) + 0.15
     return max(0.3, min(bottom, H - 0.05 - h))
@@ -200,14 +218,16 @@ def mount_spots(engine, item, w: str):
     gap = -(ext[axis] - min(OPENING_INSET, ext[axis] / 2)) if opening else MOUNT_GAP
     bottom = mount_height(engine, item, float(ext[2]))
     margin = 0.25 if opening else 0.02
-    for along in _along_targets(engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin),
-                                engine.rng):
+    for along in _along_targets(
+        engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin), engine.rng
+    ):
         cx, cy = _centre(engine, w, gap, float(ext[axis]), along)
         yield ctx.pose(item, q, cx, cy, bottom, None, static=True)
 
 
-def floor_wall_spots(engine, item, w: str, gaps: tuple[float, float], yaw: float, jitter: float,
-                     first: float | None = None):
+def floor_wall_spots(
+    engine, item, w: str, gaps: tuple[float, float], yaw: float, jitter: float, first: float | None = None
+):
     """On the floor by wall `w`: its wall-side face `gaps` off the wall, turned `yaw` (± jitter);
     `first`: a spot along the wall to try before the others."""
     ctx, rng = engine.ctx, engine.rng
@@ -284,8 +304,13 @@ def ceiling_spots(engine, item):
     spots = [((b_lo[0] + b_hi[0]) / 2, (b_lo[1] + b_hi[1]) / 2) for b_lo, b_hi in co_boxes(engine, item)]
     spots.append((0.0, 0.0))
     half = (hi[:2] - lo[:2]) / 2
-    spots += [(rng.uniform(-frame.W / 2 + half[0], frame.W / 2 - half[0]),
-               rng.uniform(-frame.D / 2 + half[1], frame.D / 2 - half[1])) for _ in range(TRIES)]
+    spots += [
+        (
+            rng.uniform(-frame.W / 2 + half[0], frame.W / 2 - half[0]),
+            rng.uniform(-frame.D / 2 + half[1], frame.D / 2 - half[1]),
+        )
+        for _ in range(TRIES)
+    ]
     for x, y in spots:
         yield ctx.pose(item, q, float(x), float(y), bottom, None, static=True)
 
@@ -346,8 +371,9 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         return False
     corners = corners_of(part)
     if corners:
-        return any(all(-tol <= frame.wall_gap(w, lo, hi) <= CORNER_REACH - tol for w in CORNER_WALLS[c])
-                   for c in corners)
+        return any(
+            all(-tol <= frame.wall_gap(w, lo, hi) <= CORNER_REACH - tol for w in CORNER_WALLS[c]) for c in corners
+        )
     if part == "ceiling":
         return abs(frame.H - float(hi[2])) <= 0.04
     if part == "floor" and rel == "on":

@@ -85,7 +85,7 @@ def reachable(engine, seen: np.ndarray, b) -> bool:
     lo = ((np.asarray(b.lo[:2]) - reach + [frame.W / 2, frame.D / 2]) / CELL).astype(int)
     hi = ((np.asarray(b.hi[:2]) + reach + [frame.W / 2, frame.D / 2]) / CELL).astype(int)
     lo, hi = np.maximum(lo, 0), np.minimum(hi, np.array(seen.shape) - 1)
-    return bool(seen[lo[0]:hi[0] + 1, lo[1]:hi[1] + 1].any())
+    return bool(seen[lo[0] : hi[0] + 1, lo[1] : hi[1] + 1].any())
 
 
 def unreachable(engine) -> list[str]:

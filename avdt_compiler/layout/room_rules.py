@@ -6,9 +6,8 @@ from __future__ import annotations
 
 from itertools import chain
 
-from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, is_backed, is_opening
+from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, inward_yaw, is_backed, is_opening
 from .room_place import ceiling_spots, floor_spots, floor_wall_spots, mount_spots
-from .room import inward_yaw
 
 DOOR_ZONE = 0.9  # the clear depth in front of a door
 WINDOW_ZONE = 0.35  # the depth in front of a window that nothing taller than its sill covers
@@ -76,8 +75,9 @@ def record_opening(engine, body) -> None:
     w = frame.nearest_wall(body.lo, body.hi)
     a = along_axis(w)
     kind = "door" if body.kind.name == "door" or float(body.lo[2]) <= 0.05 else "window"
-    frame.openings.append(Opening(w, float(body.lo[a]), float(body.hi[a]), float(body.lo[2]), float(body.hi[2]),
-                                  kind, body.key))
+    frame.openings.append(
+        Opening(w, float(body.lo[a]), float(body.hi[a]), float(body.lo[2]), float(body.hi[2]), kind, body.key)
+    )
 
 
 def mounts(item) -> str | None:
@@ -101,8 +101,10 @@ def root_spots(engine, item):
     if place == "ceiling":
         return ceiling_spots(engine, item)
     if is_backed(item.kind) and item.instance.yaw is None:
-        return chain(chain.from_iterable(floor_wall_spots(engine, item, w, (0.002, 0.02), inward_yaw(w), 3.0)
-                                         for w in walls), floor_spots(engine, item))
+        return chain(
+            chain.from_iterable(floor_wall_spots(engine, item, w, (0.002, 0.02), inward_yaw(w), 3.0) for w in walls),
+            floor_spots(engine, item),
+        )
     return floor_spots(engine, item)
 
 

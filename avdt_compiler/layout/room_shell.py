@@ -11,8 +11,11 @@ from .room import WALL_AXES, WALL_THICKNESS, RoomFrame, along_axis
 MIN_PIECE = 1e-3  # slivers thinner than this are left out
 
 # Colours (linear RGB) and material words of the shell: warm white walls, a wooden floor.
-PART_LOOK = {"wall": ((0.78, 0.75, 0.7), "plaster"), "floor": ((0.45, 0.3, 0.18), "wood"),
-             "ceiling": ((0.85, 0.85, 0.84), "plaster")}
+PART_LOOK = {
+    "wall": ((0.78, 0.75, 0.7), "plaster"),
+    "floor": ((0.45, 0.3, 0.18), "wood"),
+    "ceiling": ((0.85, 0.85, 0.84), "plaster"),
+}
 
 
 @dataclass(frozen=True)
@@ -39,8 +42,11 @@ def shell(frame: RoomFrame, t: float = WALL_THICKNESS) -> dict[str, list[ShellBo
         half = frame.dims[a] / 2 + (t if a == 0 else 0.0)  # back/front walls cover the corners
         plane = frame.plane(wall)
         across = sorted((plane, plane + sign * t))
-        holes = [(max(-half, o.lo), min(half, o.hi), max(0.0, o.bottom), min(H, o.top))
-                 for o in frame.openings if o.wall == wall]
+        holes = [
+            (max(-half, o.lo), min(half, o.hi), max(0.0, o.bottom), min(H, o.top))
+            for o in frame.openings
+            if o.wall == wall
+        ]
         out[wall] = [_box(wall, axis, across, a, span, z) for span, z in _rectangles(-half, half, H, holes)]
     lo_xy, hi_xy = (-W / 2 - t, -D / 2 - t), (W / 2 + t, D / 2 + t)
     out["floor"] = [ShellBox("floor", (*lo_xy, -t), (*hi_xy, 0.0))]

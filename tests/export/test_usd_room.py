@@ -78,8 +78,10 @@ def test_the_mjcf_has_static_walls_floor_and_ceiling(layout):
 def test_an_outdoor_scene_has_no_room(tmp_path):
     from avdt_compiler.ir import Relation, SceneIR, SceneObject
 
-    ir = SceneIR(objects=[SceneObject(id="table", noun="table"), SceneObject(id="cup", noun="cup")],
-                 relations=[Relation(dependent="cup", relation="on", supporters=["table"])])
+    ir = SceneIR(
+        objects=[SceneObject(id="table", noun="table"), SceneObject(id="cup", noun="cup")],
+        relations=[Relation(dependent="cup", relation="on", supporters=["table"])],
+    )
     layout = to_layout(ir, Sink(Source("t", "")), Context(options=Options(physics=False)))
     path = tmp_path / "t.usda"
     path.write_bytes(export_usd(layout, PROVENANCE, "usda"))

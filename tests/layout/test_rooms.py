@@ -23,9 +23,12 @@ OPENINGS = ("window", "door")
 
 
 def scene(objects, relations, room=("bedroom", None), seed=1) -> SceneIR:
-    return SceneIR(settings=Settings(seed=seed), room=None if room is None else Room(noun=room[0], dims=room[1]),
-                   objects=[SceneObject(id=i, noun=n, count=c) for i, n, c in objects],
-                   relations=[Relation(dependent=d, relation=r, supporters=s) for d, r, s in relations])
+    return SceneIR(
+        settings=Settings(seed=seed),
+        room=None if room is None else Room(noun=room[0], dims=room[1]),
+        objects=[SceneObject(id=i, noun=n, count=c) for i, n, c in objects],
+        relations=[Relation(dependent=d, relation=r, supporters=s) for d, r, s in relations],
+    )
 
 
 def lay(ir: SceneIR, physics: bool = False):
@@ -60,18 +63,42 @@ def inside(layout, p) -> bool:
     b = box_of(p)
     W, D, H = layout.room.dims
     sunk = 0.25 if p.model.kind.name in OPENINGS else 0.0
-    return (b.lo[0] >= -W / 2 - sunk - 1e-6 and b.hi[0] <= W / 2 + sunk + 1e-6 and b.lo[1] >= -D / 2 - sunk - 1e-6
-            and b.hi[1] <= D / 2 + sunk + 1e-6 and b.lo[2] >= -1e-6 and b.hi[2] <= H + 1e-6)
+    return (
+        b.lo[0] >= -W / 2 - sunk - 1e-6
+        and b.hi[0] <= W / 2 + sunk + 1e-6
+        and b.lo[1] >= -D / 2 - sunk - 1e-6
+        and b.hi[1] <= D / 2 + sunk + 1e-6
+        and b.lo[2] >= -1e-6
+        and b.hi[2] <= H + 1e-6
+    )
 
 
 BEDROOM = scene(
-    [("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("window", "window", 1), ("door", "door", 1),
-     ("picture", "picture", 1), ("lamp", "pendant lamp", 1), ("plant", "plant", 1), ("desk", "desk", 1),
-     ("chair", "chair", 1), ("sofa", "sofa", 1)],
-    [("bed", "against", ["wall_back"]), ("wardrobe", "against", ["wall_left"]), ("window", "on", ["wall_right"]),
-     ("door", "on", ["wall"]), ("picture", "on", ["wall"]), ("picture", "above", ["bed"]),
-     ("lamp", "on", ["ceiling"]), ("plant", "in", ["corner"]), ("desk", "under", ["window"]),
-     ("chair", "facing", ["desk"])])
+    [
+        ("bed", "bed", 1),
+        ("wardrobe", "wardrobe", 1),
+        ("window", "window", 1),
+        ("door", "door", 1),
+        ("picture", "picture", 1),
+        ("lamp", "pendant lamp", 1),
+        ("plant", "plant", 1),
+        ("desk", "desk", 1),
+        ("chair", "chair", 1),
+        ("sofa", "sofa", 1),
+    ],
+    [
+        ("bed", "against", ["wall_back"]),
+        ("wardrobe", "against", ["wall_left"]),
+        ("window", "on", ["wall_right"]),
+        ("door", "on", ["wall"]),
+        ("picture", "on", ["wall"]),
+        ("picture", "above", ["bed"]),
+        ("lamp", "on", ["ceiling"]),
+        ("plant", "in", ["corner"]),
+        ("desk", "under", ["window"]),
+        ("chair", "facing", ["desk"]),
+    ],
+)
 
 
 @pytest.fixture(scope="module")
@@ -114,9 +141,15 @@ def test_ceiling_corner_and_under_the_window(bedroom):
     assert abs(box_of(lamp).hi[2] - 2.7) <= 0.05 and lamp.static
     (plant,) = placed(layout, "plant")
     pb = box_of(plant)
-    assert any(all(0 <= gap(layout, w, pb) <= 0.3 for w in pair) for pair in
-               (("wall_back", "wall_left"), ("wall_back", "wall_right"), ("wall_front", "wall_left"),
-                ("wall_front", "wall_right")))
+    assert any(
+        all(0 <= gap(layout, w, pb) <= 0.3 for w in pair)
+        for pair in (
+            ("wall_back", "wall_left"),
+            ("wall_back", "wall_right"),
+            ("wall_front", "wall_left"),
+            ("wall_front", "wall_right"),
+        )
+    )
     (desk,), (window,) = placed(layout, "desk"), placed(layout, "window")
     db, wb = box_of(desk), box_of(window)
     assert db.hi[2] <= wb.lo[2] and db.overlap(wb, 1) > 0 and gap(layout, "wall_right", db) <= 0.6
@@ -160,14 +193,18 @@ def test_an_unspecific_wall_is_the_same_for_every_instance_and_depends_on_the_se
 
 
 def test_against_and_facing_between_objects_outdoors():
-    ir = scene([("fence", "fence", 1), ("bicycle", "bicycle", 1), ("tv", "television", 1), ("sofa", "sofa", 1)],
-               [("bicycle", "against", ["fence"]), ("sofa", "facing", ["tv"])], room=None)
+    ir = scene(
+        [("fence", "fence", 1), ("bicycle", "bicycle", 1), ("tv", "television", 1), ("sofa", "sofa", 1)],
+        [("bicycle", "against", ["fence"]), ("sofa", "facing", ["tv"])],
+        room=None,
+    )
     layout, _ = lay(ir)
     assert layout.room is None
     (fence,), (bike,) = placed(layout, "fence"), placed(layout, "bicycle")
     fb, bb = box_of(fence), box_of(bike)
-    touching = any(-0.02 <= g <= 0.05 for g in (fb.lo[0] - bb.hi[0], bb.lo[0] - fb.hi[0], fb.lo[1] - bb.hi[1],
-                                                bb.lo[1] - fb.hi[1]))
+    touching = any(
+        -0.02 <= g <= 0.05 for g in (fb.lo[0] - bb.hi[0], bb.lo[0] - fb.hi[0], fb.lo[1] - bb.hi[1], bb.lo[1] - fb.hi[1])
+    )
     away = np.array(bb.c[:2]) - np.array(fb.c[:2])
     assert touching and front(bike) @ (away / np.linalg.norm(away)) >= math.cos(math.radians(60))
     (tv,), (sofa,) = placed(layout, "tv"), placed(layout, "sofa")
@@ -203,10 +240,14 @@ RELS = ["against", "beside", "in", "on"]
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(dims=st.tuples(st.floats(2.5, 6.0), st.floats(2.5, 6.0), st.floats(2.4, 3.2)),
-       things=st.lists(st.tuples(st.sampled_from(KINDS), st.sampled_from(RELS), st.sampled_from(PARTS)),
-                       min_size=1, max_size=7),
-       door=st.booleans(), seed=st.integers(0, 50))
+@given(
+    dims=st.tuples(st.floats(2.5, 6.0), st.floats(2.5, 6.0), st.floats(2.4, 3.2)),
+    things=st.lists(
+        st.tuples(st.sampled_from(KINDS), st.sampled_from(RELS), st.sampled_from(PARTS)), min_size=1, max_size=7
+    ),
+    door=st.booleans(),
+    seed=st.integers(0, 50),
+)
 def test_the_layout_never_leaves_the_interior(dims, things, door, seed):
     objects = [(f"o{i}", k, 1) for i, (k, _, _) in enumerate(things)]
     relations = [(f"o{i}", r if not p.startswith("corner") else "in", [p]) for i, (_, r, p) in enumerate(things)]
@@ -218,17 +259,20 @@ def test_the_layout_never_leaves_the_interior(dims, things, door, seed):
 
 
 def test_everything_on_the_floor_is_reachable_from_the_door(bedroom):
-    from avdt_compiler.layout.room_reach import reachable, reached
-
     layout, sink = bedroom
     assert not any(d.code == "layout-unreachable" for d in sink.warnings)
+    (door_op,) = [o for o in layout.room.openings if o.kind == "door"]
+    assert door_op.wall in WALL_AXES  # the flood started from a real door
 
 
 def test_a_boxed_in_root_is_reported_or_moved():
     """Six wardrobes fill a small room's walls; a free armchair must still be reachable, and what is
     not is a warning (never silence)."""
-    ir = scene([("door", "door", 1), ("wardrobe", "wardrobe", 6), ("armchair", "armchair", 1)],
-               [("door", "on", ["wall_front"]), ("wardrobe", "against", ["wall"])], room=("room", (3.5, 3.5, 2.5)))
+    ir = scene(
+        [("door", "door", 1), ("wardrobe", "wardrobe", 6), ("armchair", "armchair", 1)],
+        [("door", "on", ["wall_front"]), ("wardrobe", "against", ["wall"])],
+        room=("room", (3.5, 3.5, 2.5)),
+    )
     layout, sink = lay(ir)
     from avdt_compiler.layout.room_reach import PATH
 
