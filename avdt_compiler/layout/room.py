@@ -30,7 +30,8 @@ WALL_PREFERENCE = ("wall_back", "wall_left", "wall_right", "wall_front")
 CORNER_PREFERENCE = ("corner_back_left", "corner_back_right", "corner_front_left", "corner_front_right")
 
 # Kinds set into a wall (an opening in it) and kinds whose back belongs against a wall when the
-# text leaves them free. The catalog's flags replace these lists once it has them.
+# text leaves them free, for catalogs (users' manifests) whose kinds lack the flags `opening` and
+# `backs_to_wall`.
 OPENING_KINDS = frozenset({"window", "door"})
 BACKED_KINDS = frozenset(
     {
@@ -74,7 +75,7 @@ def is_opening(kind) -> bool:
 
 
 def is_backed(kind) -> bool:
-    return _kind_flag(kind, "backed") or kind.name in BACKED_KINDS
+    return _kind_flag(kind, "backs_to_wall") or kind.name in BACKED_KINDS
 
 
 def _kind_flag(kind, name: str) -> bool:

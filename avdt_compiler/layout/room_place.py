@@ -192,8 +192,12 @@ def mount_height(engine, item, h: float) -> float:
     if kind == "door" or (is_opening(item.kind) and h > 0.7 * H):
         return 0.0
     if is_opening(item.kind):
-        return max(0.3, min(SILL, H - 0.2 - h))
-    bottom = MOUNT_CENTRE - h / 2
+        sill = getattr(item.kind, "sill", None)
+        if sill is not None and sill <= 0.05:
+            return 0.0
+        return max(0.3, min(SILL if sill is None else sill, H - 0.2 - h))
+    centre = getattr(item.kind, "mount_z", None)
+    bottom = (MOUNT_CENTRE if centre is None else centre) - h / 2
     tops = [
         float(engine.bodies[s].hi[2])
         for e in item.edges

@@ -84,8 +84,10 @@ def mounts(item) -> str | None:
     """Where a free thing of this kind belongs in a room: "wall" (thin hanging things: pictures,
     mirrors, a wall clock), "ceiling" (pendant lamps), or None (the floor)."""
     kind = item.kind
-    if is_opening(kind):
+    if is_opening(kind) or getattr(kind, "wall_mount", False):
         return "wall"
+    if getattr(kind, "ceiling_mount", False):
+        return "ceiling"
     if not kind.hangs:
         return None
     thin = min(item.geom.size[0], item.geom.size[1]) < 0.2

@@ -98,6 +98,7 @@ BEDROOM = scene(
         ("desk", "under", ["window"]),
         ("chair", "facing", ["desk"]),
     ],
+    room=("bedroom", (4.0, 4.0, 2.7)),
 )
 
 
