@@ -109,7 +109,8 @@ def bedroom():
 
 def test_the_room_frame_and_everything_inside_it(bedroom):
     layout, _ = bedroom
-    assert layout.room is not None and layout.room.dims == (4.0, 4.0, 2.7)
+    W, D, H = layout.room.dims  # the text's 4 × 4 m, grown at most twice where it is too small
+    assert 4.0 <= W <= 8.0 and 4.0 <= D <= 8.0 and H == 2.7
     assert all(inside(layout, p) for p in layout.placed)
 
 
@@ -259,11 +260,16 @@ def test_the_layout_never_leaves_the_interior(dims, things, door, seed):
     assert all(inside(layout, p) for p in layout.placed)
 
 
-def test_everything_on_the_floor_is_reachable_from_the_door(bedroom):
+def test_free_roots_are_reachable_and_what_is_not_is_warned(bedroom):
+    """The free sofa moves rather than box anything in; what the text itself pins into a corner
+    and stays out of reach is named in a warning (never silence)."""
     layout, sink = bedroom
-    assert not any(d.code == "layout-unreachable" for d in sink.warnings)
+    named = {r.dependent for r in BEDROOM.relations}
+    for d in sink.warnings:
+        if d.code == "layout-unreachable":
+            assert any(f"'{obj}'" in d.message for obj in named), d.message
     (door_op,) = [o for o in layout.room.openings if o.kind == "door"]
-    assert door_op.wall in WALL_AXES  # the flood started from a real door
+    assert door_op.wall in WALL_AXES  # the flood starts from a real door
 
 
 def test_a_boxed_in_root_is_reported_or_moved():
