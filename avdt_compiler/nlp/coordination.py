@@ -46,7 +46,9 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
         if _is_fragment(fact):
-            if joined:
+            if joined and _after_part(joined[-1], fact):
+                joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it
+            elif joined:
                 _append_fragment(joined[-1], fact)
             else:
                 waiting_nouns.extend(fact.dependents)
@@ -113,6 +115,13 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
         return False
     previous = joined[-1]
     return bool(previous.dependents) and not previous.relations and previous.has_verb
+
+
+def _after_part(previous: Fact, fragment: Fact) -> bool:
+    """A fragment after a room part that names no part is no second wall: a thing of its own."""
+    return bool(previous.relations and previous.last_role == "supporter"
+                and all(s.part for s in previous.relations[-1].supporters)
+                and not any(np.part for np in fragment.dependents))
 
 
 def _append_fragment(previous: Fact, fragment: Fact) -> None:
