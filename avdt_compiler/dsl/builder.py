@@ -231,8 +231,6 @@ class _Builder:
 
     def room_line(self, tree, span: Span, comment: str | None, offset: int) -> None:
         """`room bedroom 4m 3.5m 2.6m`: the kind (default "room") and the interior size, once per file."""
-        if self.room is not None and self.partial:
-            return  # a broken line that only starts like a room line: its syntax error says enough
         if self.room is not None:
             self.sink.error("a second room line: a scene has one room", span, code="room-line",
                             notes=[Note("the first room line", self.room.source)])
