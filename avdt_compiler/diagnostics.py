@@ -161,9 +161,22 @@ def to_json(diag: Diagnostic, source: Source | None) -> str:
     return json.dumps(d, ensure_ascii=False)
 
 
-def did_you_mean(word: str, choices) -> str:
-    """' (did you mean 'x'?)' for the closest choice, or ''."""
+# How alike (difflib's ratio) a choice must be to be suggested. Nouns and keys: 0.6. Ids and
+# relation names are short and many look alike, so they need 0.7 (`tabel` → table, but no
+# `plate` → apple when both are ids).
+NEAR = 0.6
+NEARER = 0.7
+
+
+def suggest(word: str, choices, cutoff: float = NEAR) -> str | None:
+    """The closest choice, if close enough to be a likely misspelling; else None."""
     import difflib
 
-    best = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return f"; did you mean '{best[0]}'?" if best else ""
+    best = difflib.get_close_matches(word, list(choices), n=1, cutoff=cutoff)
+    return best[0] if best else None
+
+
+def did_you_mean(word: str, choices, cutoff: float = NEAR) -> str:
+    """"; did you mean 'x'?" for the closest choice, or ''."""
+    best = suggest(word, choices, cutoff)
+    return f"; did you mean '{best}'?" if best else ""

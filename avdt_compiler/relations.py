@@ -4,52 +4,221 @@ The grammar has one generic relation form; names are looked up here (DESIGN §3,
 standard library in `stdlib_relations/` registers itself through the same entry-point group a
 third-party package uses. Relation modules import nothing heavy at module level, so loading the
 registry keeps `avdtc check` fast.
+
+A relation describes itself: what the layout, the resolver and the English front end need to
+know about it is a field of `RelationSpec` (its side, inverse, how it supports, whether its
+dependents form one group, whether it orients them), never a test of its name in the core.
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
-from typing import Any, Callable, Iterable
+from typing import TYPE_CHECKING, Any, Literal, Protocol
+
+if TYPE_CHECKING:  # only for the type checker: the registry loads without numpy or the layout
+    import random
+
+    import numpy as np
+
+    from .layout.boxes import Box
+    from .layout.context import Body, Candidate, Item
+    from .layout.rotation import Quat
+    from .layout.support import Support
+    from .resolve.graph import Edge
 
 ENTRY_POINT_GROUP = "avdtc.relations"
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 
 # Words the scene language uses as keywords; a relation may not take one of these names.
-RESERVED = frozenset({"scene", "seed", "distance", "jitter", "ground", "assets",
-                      "color", "colour", "size", "dims", "material", "model", "at", "yaw"})
+RESERVED = frozenset(
+    {
+        "scene",
+        "seed",
+        "distance",
+        "jitter",
+        "ground",
+        "assets",
+        "color",
+        "colour",
+        "size",
+        "dims",
+        "material",
+        "model",
+        "at",
+        "yaw",
+    }
+)
+
+SupportKind = Literal["top", "inside", "below", "hanging"]
+SUPPORT_KINDS: tuple[str, ...] = ("top", "inside", "below", "hanging")
+Side = tuple[int, int]  # (axis, sign): axis 0 is X (left −, right +), 1 is Y (front −, back +)
+ANY_SIDE = "any"  # `side` of a relation that takes whichever side of its supporter is free (beside)
+SideSpec = Side | Literal["any"]
+
+
+class PlacementContext(Protocol):
+    """What a `place` hook may call on its `ctx` (implemented by `layout.context.PlaceContext`)."""
+
+    settings: Any
+    memo: dict
+
+    def body(self, key: str) -> Body: ...
+    def box(self, key: str) -> Box: ...
+    def item(self, key: str) -> Item: ...
+    def placed_near(self, key: str) -> list[str]: ...
+    def yaw(self, key: str) -> float: ...
+    @property
+    def ground(self) -> Support: ...
+    def surface(self, key: str) -> Support: ...
+    def cavity(self, key: str) -> Support: ...
+    def levels(self, key: str, item: Item) -> list[Support]: ...
+    def group(self, edge: Edge) -> list[str]: ...
+    def spec(self, relation: str) -> RelationSpec | None: ...
+    def side_of(self, edge: Edge) -> Side | None: ...
+    def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None: ...
+    def room_interior(self) -> tuple[tuple[float, float], tuple[float, float]] | None: ...
+    @property
+    def c_d(self) -> float: ...
+    @property
+    def c_r(self) -> float: ...
+    def jitter(self, rng: random.Random) -> float: ...
+    def distance(self, dep: float, sup: float) -> float: ...
+    def min_gap(self, a: str, b: str) -> float: ...
+    def orient(self, item: Item, yaw_deg: float) -> Quat: ...
+    def extents(self, item: Item, q: Quat, frame: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]: ...
+    def half_in(self, item: Item, q: Quat, support: Support) -> np.ndarray: ...
+    def pose(
+        self, item: Item, q: Quat, cx: float, cy: float, bottom: float, support: Support | None, **flags: Any
+    ) -> Candidate: ...
+    def poser(self, item: Item, q: Quat) -> Callable[..., Candidate]: ...
+    def fits(self, item: Item, cand: Candidate) -> bool: ...
+    def lift(self, key: str, dz: float, rests: bool) -> None: ...
+
+
+class PlaceHook(Protocol):
+    """`place(ctx, item, edge, rng)`: candidate poses for `item` standing in `edge.relation` to the
+    placed bodies `edge.supporters`, best first; the engine keeps the first admissible one."""
+
+    def __call__(self, ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterable[Candidate]: ...
+
+
+class HoldsHook(Protocol):
+    """`holds(d, sups, group=None, tol=0.02)`: the geometric predicate on world boxes. `sups` are the
+    supporters' boxes (for a relation of arity 0, the one box of the stage it is read against);
+    `group` holds every dependent's box for a grouping relation (around), None for one candidate."""
+
+    def __call__(self, d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool: ...
 
 
 @dataclass(frozen=True)
 class RelationSpec:
-    """One spatial relation: its name, English phrases, arity and the hooks of later stages.
+    """One spatial relation: its name, English phrases, arity, what it means to the core, its hooks.
 
-    `support` marks the relations that hold a dependent up (on, in, under, above): an object has
-    at most one, which is what makes a linguistic cycle (DESIGN §6). `place` and `holds` are the
-    layout's placement hook and the geometric predicate on world boxes (DESIGN §5, §7).
+    * `arity` — number of supporters: 1, 2 (the dependent stands between the two: the layout keeps
+      room between them), or 0 (a scene region, read against the stage: DESIGN §15).
+    * `support` — how it holds the dependent up, or None: "top" (on a surface), "inside" (on a
+      container's inner floor), "below" (under it: the supporter may be lifted), "hanging" (in the
+      air above it). An object has at most one supporting relation (DESIGN §6's linguistic cycle),
+      and supporting relations are the chains along which boxes may overlap (DESIGN §5).
+    * `side` — a side relation's side of the supporter's box, (axis, sign): left_of is (0, −1),
+      right_of (0, +1), in_front_of (1, −1), behind (1, +1); `ANY_SIDE` for whichever side is free
+      (beside). A side relation without hooks gets the standard side placement and predicate.
+    * `inverse` — the relation the supporter then stands in to the dependent (left_of ↔ right_of;
+      beside ↔ beside); the layout places a root that way when a dependent waits for it, and the
+      front end reads "its right" after "left of" as the other side of the same reference.
+    * `own_frame` — a fixed side read in the supporter's own frame, not the viewer's, when the
+      supporter's orientation is explicit (DESIGN §14: in_front_of and behind).
+    * `orients` — it turns the dependent explicitly (facing, against, opposite): the dependent's
+      orientation is then explicit, so `own_frame` relations to it are read in its frame.
+    * `groups` — all dependents of one supporter object form one group around its first instance,
+      placed together and judged together (around).
+    * `place`, `holds` — the layout's placement hook and the geometric predicate (DESIGN §5, §7).
     """
 
     name: str
     phrases: tuple[str, ...]
     arity: int = 1
-    support: bool = False
+    support: SupportKind | None = None
     doc: str = ""
-    place: Callable[..., Any] | None = field(default=None, compare=False)
-    holds: Callable[..., Any] | None = field(default=None, compare=False)
+    place: PlaceHook | None = field(default=None, compare=False)
+    holds: HoldsHook | None = field(default=None, compare=False)
     module: str = ""
+    side: SideSpec | None = None
+    inverse: str | None = None
+    own_frame: bool = False
+    orients: bool = False
+    groups: bool = False
 
     def __post_init__(self) -> None:
         if not NAME_RE.match(self.name):
             raise ValueError(f"relation name {self.name!r} must match {NAME_RE.pattern}")
         if self.name in RESERVED:
             raise ValueError(f"relation name {self.name!r} is a keyword of the scene language")
-        if self.arity < 1:
-            raise ValueError(f"relation {self.name!r}: arity must be at least 1")
+        if self.arity < 0:
+            raise ValueError(f"relation {self.name!r}: arity must not be negative")
+        if self.support is False:  # plug-ins written before `support` said how: False meant none
+            object.__setattr__(self, "support", None)
+        if self.support is not None and self.support not in SUPPORT_KINDS:
+            raise ValueError(
+                f"relation {self.name!r}: support must be one of {', '.join(SUPPORT_KINDS)} or None, "
+                f"not {self.support!r}"
+            )
+        if self.side is not None and self.side != ANY_SIDE and not _is_side(self.side):
+            raise ValueError(
+                f"relation {self.name!r}: side must be (axis, sign) with axis 0 or 1 and sign -1 or 1, "
+                f"or {ANY_SIDE!r}, not {self.side!r}"
+            )
+        if self.side is not None and (self.arity != 1 or self.support is not None):
+            raise ValueError(f"relation {self.name!r}: a side relation has one supporter and does not support it")
+        if self.inverse is not None and not NAME_RE.match(self.inverse):
+            raise ValueError(f"relation {self.name!r}: inverse {self.inverse!r} is not a relation name")
+        if self.side is not None:
+            object.__setattr__(
+                self, "side", self.side if self.side == ANY_SIDE else (int(self.side[0]), int(self.side[1]))
+            )
+            if self.place is None:
+                object.__setattr__(self, "place", _side_place)
+            if self.holds is None:
+                object.__setattr__(self, "holds", _SideHolds(self.side, self.own_frame))
+
+    @property
+    def fixed_side(self) -> Side | None:
+        """The side of a fixed-side relation (left_of …), None for beside and non-side relations."""
+        return self.side if isinstance(self.side, tuple) else None
+
+
+def _is_side(side: object) -> bool:
+    return isinstance(side, tuple) and len(side) == 2 and side[0] in (0, 1) and side[1] in (-1, 1)
+
+
+def _side_place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterable[Candidate]:
+    """The default `place` of a side relation: the standard side placement (layout.placing)."""
+    from .layout.placing import side_place
+
+    return side_place(ctx, item, edge, rng)
+
+
+@dataclass(frozen=True)
+class _SideHolds:
+    """The default `holds` of a side relation: the standard side predicate for its spec's side."""
+
+    side: SideSpec
+    own_frame: bool
+
+    def __call__(self, d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
+        from .layout.predicates import side_holds
+
+        return side_holds(self.side, self.own_frame, d, sups[0], tol)
 
 
 class RegistryError(Exception):
     """A plugin that cannot be loaded or that clashes with another."""
+
+
+STDLIB_PACKAGE = "stdlib_relations"
 
 
 class Registry:
@@ -63,8 +232,10 @@ class Registry:
 
     def register(self, spec: RelationSpec) -> None:
         if spec.name in self._specs and self._specs[spec.name] is not spec:
-            raise RegistryError(f"relation {spec.name!r} is registered twice "
-                                f"({self._specs[spec.name].module or '?'} and {spec.module or '?'})")
+            raise RegistryError(
+                f"relation {spec.name!r} is registered twice "
+                f"({self._specs[spec.name].module or '?'} and {spec.module or '?'})"
+            )
         self._specs[spec.name] = spec
 
     def get(self, name: str) -> RelationSpec | None:
@@ -73,29 +244,48 @@ class Registry:
     def __contains__(self, name: object) -> bool:
         return name in self._specs
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[RelationSpec]:
         return iter(self._specs.values())
 
     def names(self) -> list[str]:
         return sorted(self._specs)
 
     def phrases(self) -> list[tuple[str, str]]:
-        """(phrase, relation name) pairs, longest phrase first, so "on the left side of" wins over "on"."""
+        """(phrase, relation name) pairs, longest phrase first, so "on the left side of" wins over `on`."""
         pairs = [(p.lower(), s.name) for s in self._specs.values() for p in s.phrases]
         return sorted(set(pairs), key=lambda pr: (-len(pr[0].split()), -len(pr[0]), pr[0]))
+
+    def first(self, test: Callable[[RelationSpec], bool]) -> RelationSpec | None:
+        """The relation that passes `test` — the standard library's before a plug-in's, then by name —
+        for the front end's choices by meaning: what holds a thing inside, which relation is left."""
+        hits = [s for s in self._specs.values() if test(s)]
+        hits.sort(key=lambda s: (not s.module.startswith(STDLIB_PACKAGE), s.name))
+        return hits[0] if hits else None
+
+    def supporting(self, how: str) -> RelationSpec | None:
+        """The relation that holds its dependent `how` (top, inside, below, hanging)."""
+        return self.first(lambda s: s.support == how)
+
+    def at_side(self, side: SideSpec) -> RelationSpec | None:
+        """The relation on `side` of its supporter ((axis, sign), or ANY_SIDE)."""
+        return self.first(lambda s: s.side == side)
+
+    def is_support(self, name: str) -> bool:
+        spec = self._specs.get(name)
+        return spec is not None and spec.support is not None
 
 
 def load_registry(extra: Iterable[RelationSpec] = ()) -> Registry:
     """Build a registry from every installed `avdtc.relations` entry point (the stdlib included)."""
     reg = Registry()
-    seen: set[str] = set()
+    seen: set[tuple[str, str]] = set()
     for ep in sorted(metadata.entry_points(group=ENTRY_POINT_GROUP), key=lambda e: (e.name, e.value)):
         if (ep.name, ep.value) in seen:  # the same distribution found twice on sys.path
             continue
         seen.add((ep.name, ep.value))
         try:
             spec = ep.load()
-        except Exception as exc:  # a broken plugin must not take the compiler down
+        except Exception as exc:  # noqa: BLE001 - a broken plugin must not take the compiler down
             reg.problems.append(f"relation plugin {ep.name!r} ({ep.value}) failed to load: {exc}")
             continue
         if not isinstance(spec, RelationSpec):
@@ -105,9 +295,11 @@ def load_registry(extra: Iterable[RelationSpec] = ()) -> Registry:
             reg.register(spec)
         except RegistryError as exc:
             reg.problems.append(str(exc))
-    if "on" not in reg:
-        reg.problems.append("the standard relation library is not registered: reinstall avdtc "
-                            "(pip install .) so its 'avdtc.relations' entry points exist")
+    if not any(s.module.startswith(STDLIB_PACKAGE) for s in reg):
+        reg.problems.append(
+            "the standard relation library is not registered: reinstall avdtc "
+            "(pip install .) so its 'avdtc.relations' entry points exist"
+        )
     for spec in extra:
         reg.register(spec)
     return reg

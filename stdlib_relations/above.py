@@ -1,6 +1,19 @@
 """Relation `above` (stage: relation library): the dependent hangs in the air above the supporter's centre."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from avdt_compiler.relations import RelationSpec
+
+if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load time
+    import random
+    from collections.abc import Iterator, Sequence
+
+    from avdt_compiler.layout.boxes import Box
+    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.relations import PlacementContext
+    from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
     "above", "over", "overhead of", "high above",
@@ -10,7 +23,7 @@ PHRASES = (
 CLEARANCE = 0.5  # a pendant lamp hangs about half a metre over a table; never less than 5 cm
 
 
-def place(ctx, item, edge, rng):
+def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """In the air over the supporter's centre (then elsewhere over its footprint, then higher),
     no contact; static, it hangs there."""
     key = edge.supporters[0]
@@ -27,7 +40,7 @@ def place(ctx, item, edge, rng):
             yield ctx.pose(item, q, x, y, box.hi[2] + gap, None, static=True)
 
 
-def holds(d, sups, group=None, tol=0.02):
+def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Bottom at least 5 cm over the supporter's top; centre over its footprint."""
     from avdt_compiler.layout.predicates import above
 
@@ -38,7 +51,7 @@ RELATION = RelationSpec(
     name="above",
     phrases=PHRASES,
     arity=1,
-    support=True,
+    support="hanging",
     doc="the dependent hangs in the air above the supporter's centre.",
     place=place,
     holds=holds,

@@ -1,13 +1,26 @@
 """Relation `between` (stage: relation library): the dependent stands on the segment between two supporters."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from avdt_compiler.relations import RelationSpec
+
+if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load time
+    import random
+    from collections.abc import Iterator, Sequence
+
+    from avdt_compiler.layout.boxes import Box
+    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.relations import PlacementContext
+    from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
     "between", "in between",
 )
 
 
-def place(ctx, item, edge, rng):
+def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """On the segment between the two supporters' centres, in the middle of the free gap
     between their boxes, facing the viewer's side of the segment."""
     import math
@@ -48,7 +61,7 @@ def _hosts(ctx, key):
     return {lv.host for lv in ctx.levels(key, ctx.item(key))}
 
 
-def holds(d, sups, group=None, tol=0.02):
+def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Centre projects onto the middle 70 % of the segment, within half its length (+10 cm)."""
     from avdt_compiler.layout.predicates import between
 
@@ -59,7 +72,6 @@ RELATION = RelationSpec(
     name="between",
     phrases=PHRASES,
     arity=2,
-    support=False,
     doc="the dependent stands on the segment between two supporters.",
     place=place,
     holds=holds,

@@ -1,15 +1,28 @@
 """Relation `in` (stage: relation library): the dependent lies inside the supporter, on its inner bottom."""
 
+from __future__ import annotations
+
 import math
+from typing import TYPE_CHECKING
 
 from avdt_compiler.relations import RelationSpec
+
+if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load time
+    import random
+    from collections.abc import Iterator, Sequence
+
+    from avdt_compiler.layout.boxes import Box
+    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.relations import PlacementContext
+    from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
     "in", "inside", "inside of", "within", "into", "in the middle of", "in the inside of",
     "in the center of", "in the centre of",
 )
 
-def place(ctx, item, edge, rng):
+
+def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """Random spots on the container's inner floor, in a random 3D rotation (smaller tilts when
     that does not fit, upright for the packed lattice), then raised against a sloped wall, then
     settling onto earlier contents."""
@@ -48,7 +61,7 @@ def place(ctx, item, edge, rng):
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="stacked", stack=True)
 
 
-def _standing(item, cavity):
+def _standing(item: Item, cavity):
     """A spoon in a jar stands on its end: the rotation that turns its longest side up, when lying
     it would not fit on the floor but standing it would (None otherwise; never for a kind that
     has an upright: a boat too long for the pond is not stood on its stern)."""
@@ -91,7 +104,7 @@ def _bouquet(ctx, item, cavity, rng, base, upright, tries: int = 16):
         yield replace(cand, pos=cand.pos + shift, lo=cand.lo + shift, hi=cand.hi + shift)
 
 
-def holds(d, sups, group=None, tol=0.02):
+def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Centre over the footprint; bottom between the container's bottom and its rim."""
     from avdt_compiler.layout.predicates import inside
 
@@ -102,7 +115,7 @@ RELATION = RelationSpec(
     name="in",
     phrases=PHRASES,
     arity=1,
-    support=True,
+    support="inside",
     doc="the dependent lies inside the supporter, on its inner bottom.",
     place=place,
     holds=holds,

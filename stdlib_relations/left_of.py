@@ -9,29 +9,12 @@ PHRASES = (
 )
 
 
-def place(ctx, item, edge, rng):
-    """On the supporter's fixed side, facing it: on the surface the supporter stands on when it
-    fits there (a spoon beside a plate on the table), else one level down."""
-    from avdt_compiler.layout.placing import side_spots
-
-    for level in ctx.levels(edge.supporters[0], item):
-        yield from side_spots(ctx, item, edge.supporters[0], 0, -1, rng, level)
-
-
-def holds(d, sups, group=None, tol=0.02):
-    """On that side, within reach, overlapping on the other axis, at the same level."""
-    from avdt_compiler.layout.predicates import side
-
-    return side(d, sups[0], 0, -1, tol)
-
-
 RELATION = RelationSpec(
     name="left_of",
     phrases=PHRASES,
     arity=1,
-    support=False,
+    side=(0, -1),  # no place/holds hooks: the standard side placement and predicate read this
+    inverse="right_of",
     doc="the dependent is on the viewer's left (-X) of the supporter.",
-    place=place,
-    holds=holds,
     module=__name__,
 )

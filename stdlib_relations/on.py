@@ -1,13 +1,26 @@
 """Relation `on` (stage: relation library): the dependent rests on the supporter's top."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from avdt_compiler.relations import RelationSpec
+
+if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load time
+    import random
+    from collections.abc import Iterator, Sequence
+
+    from avdt_compiler.layout.boxes import Box
+    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.relations import PlacementContext
+    from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
     "on", "on top of", "onto", "upon", "atop", "on the top of", "at the top of",
 )
 
 
-def place(ctx, item, edge, rng):
+def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """Random spots on the supporter's holding surface (a table top, a chair seat, a carpet),
     the whole footprint inside it; turned like the supporter plus jitter."""
     from avdt_compiler.layout.placing import resting
@@ -20,7 +33,7 @@ def place(ctx, item, edge, rng):
                    cursor="on", stack=True)
 
 
-def holds(d, sups, group=None, tol=0.02):
+def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Centre over the footprint; bottom at most 3 cm above the top and at least min(5 cm, h/2)
     above the supporter's bottom (DESIGN §5)."""
     from avdt_compiler.layout.predicates import on
@@ -32,7 +45,7 @@ RELATION = RelationSpec(
     name="on",
     phrases=PHRASES,
     arity=1,
-    support=True,
+    support="top",
     doc="the dependent rests on the supporter's top.",
     place=place,
     holds=holds,

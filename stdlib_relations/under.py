@@ -1,13 +1,26 @@
 """Relation `under` (stage: relation library): the dependent stands below the supporter; the supporter is lifted if needed."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from avdt_compiler.relations import RelationSpec
+
+if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load time
+    import random
+    from collections.abc import Iterator, Sequence
+
+    from avdt_compiler.layout.boxes import Box
+    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.relations import PlacementContext
+    from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
     "under", "underneath", "below", "beneath", "underneath of", "at the bottom of",
 )
 
 
-def place(ctx, item, edge, rng):
+def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """Spots under the supporter, at the level it stands on, clear of its legs or trunk; when the
     dependent is taller than the room there, the supporter (and what rests on it) is lifted."""
     from avdt_compiler.layout.support import GROUND, under_spots
@@ -36,7 +49,7 @@ def place(ctx, item, edge, rng):
         yield ctx.pose(item, q, x, y, level.z, level, pieces_of=(key,), stack=True)
 
 
-def holds(d, sups, group=None, tol=0.02):
+def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Centre under the footprint; top not above the supporter's top."""
     from avdt_compiler.layout.predicates import under
 
@@ -47,7 +60,7 @@ RELATION = RelationSpec(
     name="under",
     phrases=PHRASES,
     arity=1,
-    support=True,
+    support="below",
     doc="the dependent stands below the supporter; the supporter is lifted if needed.",
     place=place,
     holds=holds,

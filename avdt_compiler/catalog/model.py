@@ -33,8 +33,8 @@ class Kind:
     dims: tuple[float, float, float]  # typical width (x), depth (y), height (z) in metres
     synonyms: tuple[str, ...] = ()
     category: str = "misc"
-    container: bool = False  # open top, things go "in" it
-    surface: bool = False  # has a top that holds things ("on")
+    container: bool = False  # open top, things go `in` it
+    surface: bool = False  # has a top that holds things (`on` it)
     surface_height: float | None = None  # height of the holding surface as a fraction of dims[2] (a chair seat: 0.5)
     inner_floor: float = 0.0  # container inner bottom as a fraction of dims[2]
     hangs: bool = False  # lamps, pictures: static when above something

@@ -1,8 +1,8 @@
 """Stage dsl: `check` — the semantic errors of a SceneIR, from a `.scene` file or from English.
 
 Ids (valid, not keywords or relation names, declared once), counts, relation names and arity,
-undefined supporters, self-relations and cycles of dependent → supporter edges. `find_cycles`
-is reusable by later stages. Spans point wherever the IR came from; when a relation's span is a
+undefined supporters, self-relations and cycles of dependent → supporter edges (found by
+`avdt_compiler.cycles`, which the resolver uses too). Spans point wherever the IR came from; when a relation's span is a
 `.scene` call (`between bed wardrobe`), each supporter word gets its own caret.
 """
 
@@ -10,27 +10,14 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 
-from ..diagnostics import Diagnostic, Note, Severity, Sink
+from ..diagnostics import NEARER, Diagnostic, Note, Severity, Sink, did_you_mean, suggest
 from ..ir import MAX_COUNT, Relation, SceneIR, SceneObject, Span
+from ..cycles import RelationEdge, find_cycles
 from ..relations import Registry
 from . import values
 
-MAX_CYCLES = 100  # a file with more is reported up to this many; fixing them shows the rest
 _WORD_RE = re.compile(r"[^\s,]+")
-
-
-@dataclass(frozen=True, eq=False)  # identity: two equal relations are still two edges
-class Edge:
-    """One dependent → supporter edge of a relation (`between` gives two)."""
-
-    relation: Relation
-    supporter: str
-
-    @property
-    def dependent(self) -> str:
-        return self.relation.dependent
 
 
 def check(ir: SceneIR, sink: Sink, registry: Registry) -> None:
@@ -144,24 +131,11 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
         if arg == r.dependent:
             _error(found, f"'{arg}' is related to itself ({r.relation} {arg})", span, "self-relation")
         elif arg not in declared:
-            _error(found, f"undefined id '{arg}'{did_you_mean(arg, declared)}", span, "undefined-id")
-
-
-def suggest(word: str, choices) -> str | None:
-    """The closest choice, if close enough to be a likely misspelling (`tabel` → table, not `plate` → apple)."""
-    import difflib
-
-    best = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.7)
-    return best[0] if best else None
-
-
-def did_you_mean(word: str, choices) -> str:
-    best = suggest(word, choices)
-    return f"; did you mean '{best}'?" if best else ""
+            _error(found, f"undefined id '{arg}'{did_you_mean(arg, declared, NEARER)}", span, "undefined-id")
 
 
 def relation_like(word: str, registry: Registry) -> str | None:
-    return suggest(word, registry.names())
+    return suggest(word, registry.names(), NEARER)
 
 
 def _unknown_relation(word: str, declared: dict, registry: Registry) -> str:
@@ -186,96 +160,7 @@ def _arity_message(name: str, arity: int, got: int) -> str:
 
 # ── cycles ────────────────────────────────────────────────────────────────────────────────────
 
-def find_cycles(ir: SceneIR, limit: int = MAX_CYCLES) -> list[list[Edge]]:
-    """Cycles of dependent → supporter edges over all relations (self-relations excluded).
-
-    One cycle per strongly connected component and round; its closing edge is then set aside,
-    so a component that holds several cycles yields them in later rounds. Each cycle starts at
-    its earliest-declared object and is a shortest one through it, so reports are deterministic.
-    """
-    order = {o.id: i for i, o in reversed(list(enumerate(ir.objects)))}
-    graph: dict[str, list[Edge]] = {id_: [] for id_ in order}
-    for r in ir.relations:
-        for s in dict.fromkeys(r.supporters):
-            if s != r.dependent and s in graph and r.dependent in graph:
-                graph[r.dependent].append(Edge(r, s))
-    cycles: list[list[Edge]] = []
-    while len(cycles) < limit:
-        components = [c for c in strongly_connected(graph) if len(c) > 1]
-        if not components:
-            break
-        for comp in components[: limit - len(cycles)]:
-            cycle = _shortest_cycle(min(comp, key=order.__getitem__), set(comp), graph)
-            cycles.append(cycle)
-            graph[cycle[-1].dependent].remove(cycle[-1])
-    cycles.sort(key=lambda c: order[c[0].dependent])
-    return cycles
-
-
-def strongly_connected(graph: dict[str, list[Edge]]) -> list[list[str]]:
-    """Tarjan's algorithm, iterative (a 10,000-object chain must not hit the recursion limit)."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    on_stack: set[str] = set()
-    stack: list[str] = []
-    out: list[list[str]] = []
-    for root in graph:
-        if root in index:
-            continue
-        work = [(root, 0)]
-        while work:
-            node, i = work.pop()
-            if i == 0:
-                index[node] = low[node] = len(index)
-                stack.append(node)
-                on_stack.add(node)
-            edges = graph[node]
-            while i < len(edges) and edges[i].supporter in index:
-                nxt = edges[i].supporter
-                if nxt in on_stack:
-                    low[node] = min(low[node], index[nxt])
-                i += 1
-            if i < len(edges):
-                work.append((node, i + 1))
-                work.append((edges[i].supporter, 0))
-                continue
-            if low[node] == index[node]:
-                comp = []
-                while True:
-                    top = stack.pop()
-                    on_stack.discard(top)
-                    comp.append(top)
-                    if top == node:
-                        break
-                out.append(comp)
-            if work:
-                parent = work[-1][0]
-                low[parent] = min(low[parent], low[node])
-    return out
-
-
-def _shortest_cycle(start: str, comp: set[str], graph: dict[str, list[Edge]]) -> list[Edge]:
-    """Breadth-first from `start` back to it, inside one strongly connected component."""
-    via: dict[str, Edge] = {}
-    frontier = [start]
-    while frontier:
-        nxt = []
-        for node in frontier:
-            for edge in graph[node]:
-                s = edge.supporter
-                if s == start:
-                    path = [edge]
-                    while path[0].dependent != start:
-                        path.insert(0, via[path[0].dependent])
-                    return path
-                if s in comp and s not in via:
-                    via[s] = edge
-                    nxt.append(s)
-        frontier = nxt
-    raise AssertionError("a strongly connected component always has a cycle")
-
-
-def _cycle_error(cycle: list[Edge], text: str | None) -> Diagnostic:
+def _cycle_error(cycle: list[RelationEdge], text: str | None) -> Diagnostic:
     names = " → ".join([e.dependent for e in cycle] + [cycle[0].dependent])
     notes = []
     for e in cycle:

@@ -8,10 +8,17 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Box:
-    """An axis-aligned world box; the predicates of `stdlib_relations` take these."""
+    """An axis-aligned world box; the predicates of `stdlib_relations` take these.
+
+    `front` is the instance's front direction on XY (its model's −Y turned by its pose), when
+    known; `oriented` says its orientation is explicit (DESIGN §14: it has a relation that orients
+    it, or it stands against or hangs on a wall), so `own_frame` relations to it read its front.
+    """
 
     lo: tuple[float, float, float]
     hi: tuple[float, float, float]
+    front: tuple[float, float] | None = None
+    oriented: bool = False
 
     @property
     def c(self) -> tuple[float, float, float]:
@@ -30,9 +37,23 @@ class Box:
     def volume(self) -> float:
         return max(0.0, self.size(0)) * max(0.0, self.size(1)) * max(0.0, self.size(2))
 
+    def gap_xy(self, other: "Box") -> float:
+        """Distance in plan between the two boxes (0 when they overlap on XY)."""
+        dx = max(other.lo[0] - self.hi[0], self.lo[0] - other.hi[0], 0.0)
+        dy = max(other.lo[1] - self.hi[1], self.lo[1] - other.hi[1], 0.0)
+        return (dx * dx + dy * dy) ** 0.5
+
     @staticmethod
-    def of(lo, hi) -> "Box":
-        return Box(tuple(float(v) for v in lo), tuple(float(v) for v in hi))
+    def of(lo, hi, front=None, oriented: bool = False) -> "Box":
+        f = None if front is None else (float(front[0]), float(front[1]))
+        return Box(tuple(float(v) for v in lo), tuple(float(v) for v in hi), f, oriented)
+
+
+def front_of(rot) -> tuple[float, float]:
+    """The unit front on XY of a rotation matrix (the model's −Y turned), (0, −1) when it points up."""
+    fx, fy = -float(rot[0][1]), -float(rot[1][1])
+    n = (fx * fx + fy * fy) ** 0.5
+    return (fx / n, fy / n) if n > 1e-9 else (0.0, -1.0)
 
 
 def world_points(placed):
@@ -57,9 +78,11 @@ def world_box(placed) -> tuple[tuple[float, float, float], tuple[float, float, f
     return tuple(float(v) for v in pts.min(0)), tuple(float(v) for v in pts.max(0))
 
 
-def box_of(placed) -> Box:
+def box_of(placed, oriented: bool = False) -> Box:
+    from .rotation import matrix
+
     lo, hi = world_box(placed)
-    return Box(lo, hi)
+    return Box(lo, hi, front_of(matrix(_unit(placed.rotation))), oriented)
 
 
 def _unit(q):

@@ -60,7 +60,8 @@ def grow_containers(resizer) -> None:
     for it in items.values():
         for e in it.edges:
             host = items.get(e.supporters[0]) if e.supporters else None
-            if host is not None and e.relation == ("on" if _covering(host.model.kind) else "in"):
+            spec = resizer.registry.get(e.relation) if resizer.registry is not None else None
+            if host is not None and spec is not None and spec.support == ("top" if _covering(host.model.kind) else "inside"):
                 contents.setdefault(e.supporters[0], []).append(it.model)
     done: set[str] = set()
     for key in contents:

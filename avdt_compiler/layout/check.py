@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from .geometry import EPS, boxes_meet
-from .support import surface_of
+from .support import INSIDE, surface_of
 
 FLAT_LEVEL = 0.01  # a rug lying at the level a candidate stands on is stood on, not collided with
 MAX_STACK = 8
@@ -73,7 +73,7 @@ class Checker:
 
     def _same_container(self, key: str, sup) -> bool:
         other = self.e.bodies[key].support
-        return sup is not None and sup.mode == "in" and other is not None and other.mode == "in" \
+        return sup is not None and sup.mode == INSIDE and other is not None and other.mode == INSIDE \
             and other.host == sup.host
 
     def _rests_on(self, item, host: str) -> bool:
@@ -109,7 +109,7 @@ class Checker:
         if sup is None:
             return cand
         bodies = self.e.bodies
-        if sup.mode == "in":
+        if sup.mode == INSIDE:
             if siblings_ok:
                 return cand
             for _ in range(MAX_STACK):

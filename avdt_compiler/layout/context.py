@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .boxes import Box
+from .boxes import Box, front_of
 from .geometry import Geom
 from .rotation import Quat, is_upright, matrix, yaw_of, yaw_quat
 from .support import GROUND, Support, cavity_of, surface_of
@@ -28,6 +28,7 @@ class Item:
     model: object  # catalog.model.ObjectModel
     geom: Geom
     edges: list = field(default_factory=list)  # its Edges, the first one chooses candidates
+    oriented: bool = False  # its orientation is explicit (DESIGN §14): set by the engine from its relations
 
     @property
     def kind(self):
@@ -72,7 +73,7 @@ class Body:
 
     @property
     def box(self) -> Box:
-        return Box.of(self.lo, self.hi)
+        return Box.of(self.lo, self.hi, front_of(self.rot), self.item.oriented)
 
     @property
     def centre(self) -> np.ndarray:
@@ -99,7 +100,7 @@ class Candidate:
 
     @property
     def box(self) -> Box:
-        return Box.of(self.lo, self.hi)
+        return Box.of(self.lo, self.hi, front_of(self.rot))
 
     def centre_xy(self) -> np.ndarray:
         return (self.lo[:2] + self.hi[:2]) / 2
@@ -172,6 +173,38 @@ class PlaceContext:
     def group(self, edge) -> list[str]:
         """Dependents that share `edge`'s relation and supporters (an around circle), in order."""
         return self._engine.groups.get((edge.relation, edge.supporters), [edge.dependent])
+
+    # --- what relations mean ------------------------------------------------------------------
+    def spec(self, relation: str):
+        """The registry's RelationSpec of `relation` (None for an unknown name)."""
+        return self._engine.registry.get(relation)
+
+    def side_of(self, edge) -> tuple[int, int] | None:
+        """The world side (axis, sign) of the supporter a fixed-side relation puts its dependent
+        on: the spec's `side`, turned into the supporter's own frame when the spec reads it there
+        and the supporter's orientation is explicit (DESIGN §14), snapped to the nearest box side."""
+        from .predicates import snapped_side
+
+        spec = self.spec(edge.relation)
+        side = spec.fixed_side if spec is not None else None
+        if side is None or not spec.own_frame or not edge.supporters:
+            return side
+        sup = self.body(edge.supporters[0])
+        if not sup.item.oriented:
+            return side
+        return snapped_side(side, front_of(sup.rot))
+
+    def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """((x0, y0), (x1, y1)): what a scene region (arity 0, DESIGN §15) is read against — the
+        room's interior when the scene has one, else the extent of what stands on the ground now
+        (None when nothing does)."""
+        return self._engine.stage()
+
+    def room_interior(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """The room's interior on XY when the scene has a room of known size (DESIGN §13), else None."""
+        from .regions import room_interior
+
+        return room_interior(self._engine.graph)
 
     # --- heuristics ---------------------------------------------------------------------------
     @property

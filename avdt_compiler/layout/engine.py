@@ -32,7 +32,8 @@ from .order import plan
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import search
-from .support import GROUND, cavity_of, surface_of
+from .regions import oriented, stage_extent
+from .support import GROUND, INSIDE, cavity_of, surface_of
 from .warnings import Warnings
 
 BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
@@ -47,10 +48,12 @@ class Engine:
     def __init__(self, graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> None:
         self.graph, self.registry, self.sink, self.seed = graph, registry, sink, seed
         self.rng = random.Random(seed)  # the one generator every random choice draws from
-        self.items = _items(graph, catalog, sink)
+        self.items = _items(graph, catalog, sink, registry)
         self.plan = plan(graph, self.items, registry)
         for key, edge in self.plan.implied.items():
             self.items[key].edges = [edge]
+        for item in self.items.values():
+            item.oriented = oriented(item, registry, graph)
         self.ctx = PlaceContext(graph.settings, self)
         self.bodies: dict[str, Body] = {}
         self.children: dict[str, list[str]] = {}  # support host → what rests on or in it
@@ -71,7 +74,10 @@ class Engine:
     # --- driver -----------------------------------------------------------------------------
     def run(self) -> Layout:
         frames = []
+        regional = [c for c in self.graph.components if any(self._regional(k) for k in c)]
         for comp in self.graph.components:
+            if comp in regional:
+                continue
             self.grid = Grid(self.grid.cell)
             self._component(comp)
             pinned = any(self.items[k].instance.at is not None for k in comp)
@@ -80,6 +86,14 @@ class Engine:
             if offset is not None and (offset[0] or offset[1]):
                 for k in comp:
                     self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
+        if regional:
+            # A scene region is read against the whole stage (DESIGN §15): what has one is laid
+            # out after the rest is arranged, in one grid with everything, and not moved again.
+            self.grid = Grid(self.grid.cell)
+            for key, body in self.bodies.items():
+                self.grid.insert(key, body.lo, body.hi)
+            for comp in regional:
+                self._component(comp)
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
@@ -121,6 +135,15 @@ class Engine:
             waiting.pop(key, None)
             release(key)
 
+    def _regional(self, key: str) -> bool:
+        """Does `key` have a relation to the scene itself (arity 0: a scene region)?"""
+        return any(not e.supporters for e in self.items[key].edges)
+
+    def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """What scene regions are read against: the room's interior, else the extent of what
+        stands on the ground (see layout.regions)."""
+        return stage_extent(self.graph, (b.box for b in self.bodies.values()))
+
     def _next_root(self, todo: set[str], waiting: dict[str, set[str]]) -> str:
         """The root something already waits for, else the first root (declaration order); a root
         implied onto a surface whose host cannot come first is placed as a plain root."""
@@ -139,9 +162,14 @@ class Engine:
         # A sibling of the same object with the same relations found no spot at all: neither will
         # this one (same model, nothing removed since), so skip straight to the fallback.
         full = (item.instance.object_id, tuple((e.relation, e.supporters) for e in item.edges))
+        anchor_key = next((s for e in item.edges for s in e.supporters), None)
         if not implied and not any(_hooked(self.registry, e) for e in item.edges):
-            # Only plugin relations without a placement hook: near the supporter, at its level.
-            self._accept(item, fallback.nearest_free(self, item, self.bodies[item.edges[0].supporters[0]]))
+            # Only plugin relations without a placement hook: near the supporter, at its level
+            # (a relation to the scene alone, arity 0: where a root would go).
+            if anchor_key is None:
+                self._place_root(item)
+            else:
+                self._accept(item, fallback.nearest_free(self, item, self.bodies[anchor_key]))
             return
         chosen = None if full in self._full else search(self, item, strict=implied)
         if chosen is None and not implied:
@@ -151,8 +179,10 @@ class Engine:
             return
         if chosen is None:
             first = item.edges[0]
-            anchor = self.bodies[first.supporters[0]]
-            chosen = fallback.nearest_free(self, item, anchor)
+            if anchor_key is None:
+                chosen = root_spot(self, item)
+            else:
+                chosen = fallback.nearest_free(self, item, self.bodies[anchor_key])
             self.warnings.add("no-free-spot", first, item.key)
         self._accept(item, chosen)
 
@@ -207,7 +237,7 @@ class Engine:
         sup = body.support
         if sup is not None and sup.host is not None and sup.host in self.bodies and sup.bounded:
             host = self.bodies[sup.host]
-            body.support = cavity_of(host) if sup.mode == "in" else surface_of(host)
+            body.support = cavity_of(host) if sup.mode == INSIDE else surface_of(host)
         self.checker.forget(body.key)
         if in_grid:
             self.grid.insert(body.key, body.lo, body.hi)
@@ -219,7 +249,7 @@ class Engine:
                       rotation=tuple(float(v) for v in b.q), static=b.static, keep_pose=b.keep)
 
 
-def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
+def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[str, Item]:
     """One model per IR object (its instances share it), one geometry per distinct model."""
     geoms = GeomCache()
     models: dict[str, object] = {}
@@ -233,7 +263,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
 
-    resizer = Resizer(items, catalog, sink, geoms)
+    resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
     grow_containers(resizer)
     return items

@@ -43,7 +43,8 @@ def fold_textiles(resizer) -> None:
         if not it.model.kind.folds or resizer.fixed(it):
             continue
         for e in it.edges:
-            if e.relation == "on" and e.supporters and e.supporters[0] in items:
+            spec = resizer.registry.get(e.relation) if resizer.registry is not None else None
+            if spec is not None and spec.support == "top" and e.supporters and e.supporters[0] in items:
                 top = tuple(items[e.supporters[0]].model.dims[:2])
                 best = smallest.get(it.instance.object_id)
                 if best is None or top[0] * top[1] < best[1][0] * best[1][1]:

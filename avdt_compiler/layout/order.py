@@ -7,9 +7,8 @@ from dataclasses import dataclass, field
 
 from ..resolve.graph import Edge
 
-SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
 GAP = 0.04  # lateral gap the look-ahead reserves next to an object (the smallest side_spots uses)
-HOLDING = ("on", "in")  # support relations whose surface a side relation's reference may join
+SURFACES = ("top", "inside")  # support kinds whose surface a side relation's reference may join
 
 
 @dataclass
@@ -34,7 +33,7 @@ def plan(graph, items, registry) -> Plan:
     out.needs, out.reach = _room(graph, items, registry, graph.settings.c_r)
     out.max_reach = max(out.reach.values(), default=0.0)
     for e in graph.edges:
-        if len(e.supporters) == 2 and e.relation == "between":
+        if len(e.supporters) == 2 and _arity(registry, e.relation) == 2:  # it stands between the two
             pair = frozenset(e.supporters)
             out.gaps[pair] = max(out.gaps.get(pair, 0.0), items[e.dependent].geom.footprint() + 0.2)
     for pair, gap in out.gaps.items():
@@ -45,8 +44,24 @@ def plan(graph, items, registry) -> Plan:
 
 
 def is_side(relation: str, registry) -> bool:
+    """Not a supporting relation (side, group, between, ...): what the look-ahead keeps room for."""
     spec = registry.get(relation)
     return spec is not None and not spec.support
+
+
+def _arity(registry, relation: str) -> int:
+    spec = registry.get(relation)
+    return spec.arity if spec is not None else -1
+
+
+def _support(registry, relation: str) -> str | None:
+    spec = registry.get(relation)
+    return spec.support if spec is not None else None
+
+
+def _side(registry, relation: str):
+    spec = registry.get(relation)
+    return spec.side if spec is not None else None
 
 
 def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
@@ -54,7 +69,7 @@ def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
     its footprint is smaller than the desk's: a sofa does not go onto a stool)."""
     implied: dict[str, Edge] = {}
     for dep, edges in edges_of.items():
-        holding = next((e for e in edges if e.relation in HOLDING), None)
+        holding = next((e for e in edges if _support(registry, e.relation) in SURFACES), None)
         if holding is None:
             continue
         host = holding.supporters[0]
@@ -97,7 +112,7 @@ def _priority(edges, registry) -> int:
     if not edges:
         return 0
     rel = edges[0].relation
-    if rel == "under":
+    if _support(registry, rel) == "below":
         return 0
     return 1 if not is_side(rel, registry) else 2
 
@@ -135,8 +150,8 @@ def _room(graph, items, registry, c_r: float):
             return 0.0
         best = 0.0
         for e in deps.get(key, ()):
-            side = SIDES.get(e.relation)
-            if side is not None and axis is not None and side == (axis, sign):
+            side = _side(registry, e.relation)
+            if isinstance(side, tuple) and axis is not None and side == (axis, sign):
                 g = items[e.dependent].geom  # it faces its supporter: its depth lies along the axis
                 best = max(best, _depth(g, c_r, side) + GAP + along(e.dependent, axis, sign, depth + 1))
         return best
@@ -145,10 +160,10 @@ def _room(graph, items, registry, c_r: float):
         out = []
         for e in edges:
             g = items[e.dependent].geom
-            side = SIDES.get(e.relation)
-            if side is not None:
+            side = _side(registry, e.relation)
+            if isinstance(side, tuple):
                 out.append((side[0], side[1], _depth(g, c_r, side) + GAP + along(e.dependent, *side)))
-            elif e.relation == "beside":
+            elif side is not None:  # any free side (beside)
                 out.append((None, 0, _depth(g, c_r) + GAP))
         needs[key] = out
         reach[key] = max([n[2] for n in out] + [float(items[e.dependent].geom.footprint()) + GAP for e in edges])

@@ -1,5 +1,6 @@
 """Stage layout: candidate generators shared by the relation hooks — resting on a support region
-(on, in), beside a box at a fixed side (left_of … behind, beside), and on a circle (around)."""
+(on a top, inside), beside a box at a fixed side or a free one (the side relations), and on a
+circle (a grouping relation such as around)."""
 
 from __future__ import annotations
 
@@ -12,8 +13,6 @@ from .rotation import facing_yaw, multiply, yaw_quat
 
 RANDOM_TRIES = 40  # random spots before the dense lattice
 SIDE_TRIES = 24  # per side and level
-# Which way a fixed side lies from the supporter: (axis, sign).
-SIDES = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (1, -1), "behind": (1, 1)}
 
 
 def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, cursor: str = "", **flags):
@@ -183,6 +182,21 @@ def _feasible(level, c_axis: float, axis: int, ext):
     return (float(lo_t), float(hi_t)) if lo_t <= hi_t else None
 
 
+def side_place(ctx, item, edge, rng):
+    """The standard placement of a side relation (its spec's `side`): on the supporter's fixed
+    side, facing it, on the surface the supporter stands on when it fits there (a spoon beside a
+    plate on the table), else one level down; for `ANY_SIDE` a random side, unused sides first
+    (paper Table 2)."""
+    key = edge.supporters[0]
+    side = ctx.side_of(edge)
+    for level in ctx.levels(key, item):
+        if side is not None:
+            yield from side_spots(ctx, item, key, side[0], side[1], rng, level)
+            continue
+        for axis, sign in sides_in_order(ctx, item, key, rng):
+            yield from side_spots(ctx, item, key, axis, sign, rng, level, tries=12)
+
+
 def sides_in_order(ctx, item, sup_key: str, rng) -> list[tuple[int, int]]:
     """Beside (paper Table 2): a random side, unused sides before used ones."""
     sides = [(0, -1), (0, 1), (1, -1), (1, 1)]
@@ -205,7 +219,7 @@ def circle(ctx, item, edge, rng):
     members = ctx.group(edge)
     n, i = len(members), members.index(item.key)
     levels = ctx.levels(sup.key, item)
-    memo = ctx.memo.setdefault(("around", edge.supporters), {})
+    memo = ctx.memo.setdefault(("circle", edge.relation, edge.supporters), {})
     if not memo:
         memo.update(_plan_circle(ctx, sup, members, levels[0], rng))
     centre = sup.centre[:2]

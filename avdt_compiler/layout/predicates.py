@@ -79,3 +79,47 @@ def around(ds, s, tol: float = TOL) -> bool:
     even = max(radii) - min(radii) <= 0.25 * mean + 0.05
     spread = max(gaps) <= 1.6 * 2 * math.pi / len(ds)
     return even and spread and all(outside_xy(d, s, tol) for d in ds)
+
+
+def side_direction(side, front) -> tuple[float, float]:
+    """The world direction of side (axis, sign) in the frame of a supporter whose front is `front`:
+    in_front_of's (1, −1) is the front itself, the others turn with it (DESIGN §14)."""
+    axis, sign = side
+    vx, vy = (float(sign), 0.0) if axis == 0 else (0.0, float(sign))
+    # the yaw that turns the model's front (0, −1) onto `front`: (sin θ, −cos θ) = front
+    s, c = front[0], -front[1]
+    return (vx * c - vy * s, vx * s + vy * c)
+
+
+def angle_between(u, src, dst) -> float:
+    """Degrees between direction `u` and the direction from point `src` to point `dst` on XY."""
+    dx, dy = dst[0] - src[0], dst[1] - src[1]
+    length = math.hypot(dx, dy)
+    if length < 1e-9:
+        return 0.0
+    cos = max(-1.0, min(1.0, (u[0] * dx + u[1] * dy) / (length * (math.hypot(*u) or 1.0))))
+    return math.degrees(math.acos(cos))
+
+
+OWN_FRAME_CONE = 45.0  # degrees off the supporter's own side still read as that side
+
+
+def side_holds(which, own_frame: bool, d, s, tol: float = TOL) -> bool:
+    """The predicate of a side relation of side `which` ((axis, sign) or "any"): in the viewer frame the
+    fixed side of `s`'s box (`side` above); an `own_frame` side of a supporter whose orientation is
+    explicit is read in its frame: `d`'s centre within 45° of that side's direction from `s`'s
+    centre, within reach, at the same level."""
+    if not isinstance(which, tuple):
+        return any_side(d, s, tol)
+    if own_frame and getattr(s, "oriented", False) and getattr(s, "front", None) is not None:
+        level = abs(d.lo[2] - s.lo[2]) <= LEVEL - max(0.0, TOL - tol)
+        u = side_direction(which, s.front)
+        return angle_between(u, s.c, d.c) <= OWN_FRAME_CONE and d.gap_xy(s) <= near_gap(d, s) and level
+    return side(d, s, which[0], which[1], tol)
+
+
+def snapped_side(side, front) -> tuple[int, int]:
+    """The world (axis, sign) nearest to `side` turned into the frame of `front` (what the box-side
+    placement can aim at; exact for a supporter turned by a multiple of 90°, e.g. against a wall)."""
+    ux, uy = side_direction(side, front)
+    return (0, 1 if ux > 0 else -1) if abs(ux) >= abs(uy) else (1, 1 if uy > 0 else -1)

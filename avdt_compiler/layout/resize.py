@@ -13,8 +13,9 @@ from .context import Item
 class Resizer:
     """The items of one layout, by object, and the way to give an object new dimensions."""
 
-    def __init__(self, items: dict[str, Item], catalog, sink, geoms) -> None:
+    def __init__(self, items: dict[str, Item], catalog, sink, geoms, registry=None) -> None:
         self.items, self.catalog, self.sink, self.geoms = items, catalog, sink, geoms
+        self.registry = registry  # what each relation means: which ones rest a thing on a top or inside
         self.by_object: dict[str, list[str]] = {}
         for key, it in items.items():
             self.by_object.setdefault(it.instance.object_id, []).append(key)

@@ -23,8 +23,6 @@ from .search import holds
 from .support import GROUND
 
 ROOT_GAP = 0.3  # between a new root's own reach and what stands there already
-INVERSE = {"left_of": "right_of", "right_of": "left_of", "in_front_of": "behind", "behind": "in_front_of",
-           "beside": "beside", "around": "beside"}
 TENTATIVE = 60  # candidates looked at for the waiting dependent's likely spot
 
 
@@ -69,7 +67,8 @@ def _between_spots(engine, item, q):
     """The second end of a `between`: across from the first end along X, with the gap the
     in-between object needs, so that it lands in the middle 70 % of the segment."""
     for dep, edge in _waiting_edges(engine, item):
-        if edge.relation != "between":
+        spec = engine.registry.get(edge.relation)
+        if spec is None or spec.arity != 2:  # the second end of a relation that stands between two
             continue
         a = engine.bodies[next(s for s in edge.supporters if s != item.key)]
         lo, hi = engine.ctx.extents(item, q)
@@ -94,7 +93,7 @@ def _for_waiting(engine, item):
             yield from islice(spec.place(ctx, item, Edge(item.key, first.relation, first.supporters, first.source),
                                          engine.rng), TENTATIVE)
             continue
-        inverse = registry.get(INVERSE.get(edge.relation, ""))
+        inverse = registry.get(rel.inverse) if rel is not None and rel.inverse else None
         if inverse is None or inverse.place is None:
             continue
         spot = _likely_spot(engine, dep, spec, first)

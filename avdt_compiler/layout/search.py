@@ -41,7 +41,7 @@ def search(engine, item, strict: bool):
                     score = (sum(h for e, h in zip(item.edges, held) if _is_support(registry, e)), sum(held))
                     if partial is None or score > partial[0]:
                         partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
-        if fallback_all is not None or not (item.slender and any(e.relation == "in" for e in item.edges)):
+        if fallback_all is not None or not (item.slender and any(_inside(registry, e) for e in item.edges)):
             break  # a second round lets slender things share a container's room (flowers in a vase)
     if strict:
         return None  # an implied support only when it fits with room for its dependents too
@@ -65,7 +65,13 @@ def holds(engine, edge, cand) -> bool:
     spec = engine.registry.get(edge.relation)
     if spec is None or spec.holds is None:
         return True
-    sups = [engine.bodies[s].box for s in edge.supporters]
+    if spec.arity == 0:  # a scene region: judged against the stage as it is with the candidate in it
+        from .regions import stage_box, stage_extent
+
+        extent = stage_extent(engine.graph, [*(b.box for b in engine.bodies.values()), cand.box])
+        sups = [stage_box(extent)] if extent is not None else []
+    else:
+        sups = [engine.bodies[s].box for s in edge.supporters]
     try:
         return bool(spec.holds(cand.box, sups, group=None, tol=VALIDATE_TOL))
     except Exception as exc:  # noqa: BLE001
@@ -131,5 +137,9 @@ def _plan_gap(cand, body) -> float:
 
 
 def _is_support(registry, edge) -> bool:
+    return registry.is_support(edge.relation)
+
+
+def _inside(registry, edge) -> bool:
     spec = registry.get(edge.relation)
-    return spec is not None and spec.support
+    return spec is not None and spec.support == "inside"

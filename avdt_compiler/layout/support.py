@@ -1,5 +1,5 @@
-"""Stage layout: where a dependent can rest — the ground, a supporter's holding surface ("on": a
-table top, a chair seat, a mattress) or a container's inner floor ("in") — as a region in the
+"""Stage layout: where a dependent can rest — the ground, a supporter's holding surface (its top:
+a table top, a chair seat, a mattress) or a container's inner floor (inside) — as a region in the
 supporter's own frame plus the solid pieces that rise above it (a backrest, a bowl's wall)."""
 
 from __future__ import annotations
@@ -12,16 +12,18 @@ from .geometry import Piece
 
 INSET = 0.005  # keep resting footprints 5 mm inside the supporter's outline: no overhang, no fall
 SNAP = 0.025  # a collision piece whose top is this close to the nominal level is the real surface
+# Support modes; TOP and INSIDE are the `support` kinds of RelationSpec that rest on these regions.
+TOP, INSIDE = "top", "inside"
 
 
 @dataclass
 class Support:
     """A level that things rest on; `host` is the supporting body's key (None for the ground)."""
 
-    mode: str  # "ground" | "on" | "in"
+    mode: str  # "ground" | TOP | INSIDE | "air"
     z: float
     host: str | None = None
-    rim: float | None = None  # "in": the container's top; contents start below it
+    rim: float | None = None  # INSIDE: the container's top; contents start below it
     rot: np.ndarray | None = None  # the host's frame
     pos: np.ndarray | None = None
     lo2: np.ndarray | None = None  # region in the host frame
@@ -99,21 +101,21 @@ def _region(body, mode: str, level_local: float, rim_world: float | None) -> Sup
 
 
 def surface_of(body) -> Support:
-    """The holding surface of `body` ("on"): Kind.surface_height × h, else its top."""
+    """The holding surface of `body` (TOP): Kind.surface_height × h, else its top."""
     if not body.upright:
-        return _flat_top(body, "on")
+        return _flat_top(body, TOP)
     g, frac = body.geom, body.kind.surface_height
     level = g.hi[2] if frac is None else g.lo[2] + frac * g.size[2]
-    return _region(body, "on", float(level), None)
+    return _region(body, TOP, float(level), None)
 
 
 def cavity_of(body) -> Support:
-    """The inner floor of `body` ("in"): Kind.inner_floor × h above its bottom, below its rim."""
+    """The inner floor of `body` (INSIDE): Kind.inner_floor × h above its bottom, below its rim."""
     if not body.upright:
-        return _flat_top(body, "in", floor=True)
+        return _flat_top(body, INSIDE, floor=True)
     g = body.geom
     level = g.lo[2] + body.kind.inner_floor * g.size[2]
-    return _region(body, "in", float(level), float(body.hi[2]))
+    return _region(body, INSIDE, float(level), float(body.hi[2]))
 
 
 def _flat_top(body, mode: str, floor: bool = False) -> Support:

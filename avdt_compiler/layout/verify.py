@@ -9,8 +9,7 @@ from dataclasses import dataclass, field
 
 from .boxes import Box, box_of
 from .predicates import TOL
-
-SUPPORT_CHAIN = ("on", "in", "under", "above")
+from .regions import oriented, stage_box, stage_extent
 
 
 @dataclass
@@ -41,10 +40,27 @@ def object_relations(graph) -> list[tuple[str, str, tuple[str, ...]]]:
     return list(seen)
 
 
+def oriented_objects(graph, registry) -> set[str]:
+    """Object ids whose orientation is explicit (DESIGN §14), from their relations."""
+    from .context import Item
+
+    edges: dict[str, list] = {}
+    for e in graph.edges:
+        edges.setdefault(e.dependent, []).append(e)
+    out = set()
+    for key, inst in graph.instances.items():
+        item = Item(key, inst, None, None, edges.get(key, []))
+        if oriented(item, registry, graph):
+            out.add(inst.object_id)
+    return out
+
+
 def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
     boxes: dict[str, list[Box]] = {}
+    explicit = oriented_objects(graph, registry)
     for p in layout.placed:
-        boxes.setdefault(p.instance.object_id, []).append(box_of(p))
+        boxes.setdefault(p.instance.object_id, []).append(box_of(p, p.instance.object_id in explicit))
+    extent = stage_extent(graph, [b for bs in boxes.values() for b in bs])
     rep = Report()
     for dep, rel, sups in object_relations(graph):
         spec = registry.get(rel)
@@ -52,7 +68,10 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
             continue
         rep.total += 1
         ds, ss = boxes.get(dep, []), [boxes.get(s, []) for s in sups]
-        if rel == "around":
+        if spec.arity == 0:  # a scene region: against the stage (the room's interior or the ground's extent)
+            stage = [stage_box(extent)] if extent is not None else []
+            good = bool(ds) and all(spec.holds(d, stage, tol=tol) for d in ds)
+        elif spec.groups:
             good = any(spec.holds(ds[0], [s], group=ds, tol=tol) for s in ss[0]) if ds else False
         elif len(sups) == 2:
             good = all(any(spec.holds(d, [a, b], tol=tol) for a in ss[0] for b in ss[1] if a is not b) for d in ds)
@@ -66,10 +85,10 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
         rep.held += bool(good)
         if not good:
             rep.failures.append(f"{dep} {rel} {' '.join(sups)} does not hold: "
-                                f"dep {[_fmt(b) for b in ds]} sup {[_fmt(b) for b in ss[0]]}")
+                                f"dep {[_fmt(b) for b in ds]} sup {[_fmt(b) for b in (ss[0] if ss else [])]}")
     for oid, bs in boxes.items():
         rep.below_ground += [f"{oid}[{i}] is below the ground ({b.lo[2]:.3f})" for i, b in enumerate(bs) if b.lo[2] < -tol]
-    rep.overlaps += _collisions(graph, boxes)
+    rep.overlaps += _collisions(graph, boxes, registry)
     return rep
 
 
@@ -77,16 +96,18 @@ def _fmt(b: Box) -> list[float]:
     return [round(v, 3) for v in b.lo + b.hi]
 
 
-def _collisions(graph, boxes: dict[str, list[Box]]) -> list[str]:
+def _collisions(graph, boxes: dict[str, list[Box]], registry) -> list[str]:
     """Pairs overlapping by more than 30 % of the smaller box, unless one stands on/in/under/above
     the other (directly or through a chain) or both are in the same container. All pairs, like
     the checker: meant for test scenes, not for the 5,000-object benchmark."""
     up: dict[str, set[str]] = {}
     inside: dict[str, set[str]] = {}
     for dep, rel, sups in object_relations(graph):
-        if rel in SUPPORT_CHAIN:
+        spec = registry.get(rel)
+        how = spec.support if spec is not None else None
+        if how is not None:
             up.setdefault(dep, set()).update(sups)
-        if rel == "in":
+        if how == "inside":
             inside.setdefault(dep, set()).update(sups)
 
     def ancestors(o: str) -> set[str]:

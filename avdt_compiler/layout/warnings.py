@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 MESSAGES = {
-    "no-free-spot": "no free spot for '{dep}' {rel} '{sup}'; placed at the nearest free spot instead",
-    "relation-unmet": "could not place '{dep}' {rel} '{sup}' together with its other relations and "
+    "no-free-spot": "no free spot for '{dep}' {rel}{sup}; placed at the nearest free spot instead",
+    "relation-unmet": "could not place '{dep}' {rel}{sup} together with its other relations and "
                       "without a collision; it stands nearby instead",
     "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
 }
@@ -45,7 +45,7 @@ class Warnings:
         for group, keys in self._groups.items():
             code, obj = group[0], group[1]
             span, rel, sups = self._info[group]
-            msg = MESSAGES[code].format(dep=obj, rel=rel.replace("_", " "), sup="' and '".join(sups))
+            msg = MESSAGES[code].format(dep=obj, rel=rel.replace("_", " "), sup=" '" + "' and '".join(sups) + "'" if sups else "")
             total = self._counts.get(obj, 1)
             if total > 1:
                 msg += f" ({len(keys)} of {total} instances)"

@@ -3,13 +3,15 @@
 The registry reads "on either side of" and "on both sides of" as `beside`, which would put one
 nightstand (or two, on the same side) next to the bed. A fact whose only relation is such a phrase
 and whose one dependent names one or two things becomes two facts: one thing left of the
-supporters, another (a new object) right of them. Anything else keeps `beside`.
+supporters, another (a new object) right of them (the registry's relations on those sides).
+Anything else keeps `beside`.
 """
 
 from __future__ import annotations
 
 import copy
 
+from ..relations import Registry
 from .facts import Fact, RelationPosi
 from .tokens import Word
 
@@ -23,17 +25,18 @@ def both_sides_starts(words: list[Word], marks) -> set[int]:
             if " ".join(w.lower for w in words[m.first: m.last + 1]) in BOTH}
 
 
-def split_both_sides(facts: list[Fact], starts: set[int]) -> list[Fact]:
-    if not starts:
+def split_both_sides(facts: list[Fact], starts: set[int], registry: Registry) -> list[Fact]:
+    left, right = registry.at_side((0, -1)), registry.at_side((0, 1))  # the viewer's two sides
+    if not starts or left is None or right is None:
         return facts
     out: list[Fact] = []
     for fact in facts:
-        pair = _pair(fact, starts)
+        pair = _pair(fact, starts, left.name, right.name)
         out.extend(pair if pair is not None else [fact])
     return out
 
 
-def _pair(fact: Fact, starts: set[int]) -> list[Fact] | None:
+def _pair(fact: Fact, starts: set[int], left_name: str, right_name: str) -> list[Fact] | None:
     if len(fact.relations) != 1 or len(fact.dependents) != 1 or fact.relations[0].span.start not in starts:
         return None
     r, np = fact.relations[0], fact.dependents[0]
@@ -44,8 +47,8 @@ def _pair(fact: Fact, starts: set[int]) -> list[Fact] | None:
     left.plural = right.plural = False
     right.det = "another"  # a second object, not a re-mention of the first
     right.attrs = dict(np.attrs)
-    return [replace_fact(fact, [left], RelationPosi("left_of", r.supporters, r.span, r.negated)),
-            replace_fact(fact, [right], RelationPosi("right_of", r.supporters, r.span, r.negated))]
+    return [replace_fact(fact, [left], RelationPosi(left_name, r.supporters, r.span, r.negated)),
+            replace_fact(fact, [right], RelationPosi(right_name, r.supporters, r.span, r.negated))]
 
 
 def replace_fact(fact: Fact, dependents, relation: RelationPosi) -> Fact:

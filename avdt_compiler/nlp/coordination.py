@@ -15,6 +15,7 @@ phrases apart; this stage puts them back together, sentence by sentence:
 from __future__ import annotations
 
 from ..diagnostics import Sink
+from ..relations import Registry
 from .facts import Fact
 from .nounphrase import NounPosi
 
@@ -29,12 +30,12 @@ _DROP_MESSAGES = {
 _INFORMATIONAL = {"place"}
 
 
-def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fact]:
+def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
     with / of / has constructions) are cleaned too and come last, unjoined."""
     warned: set[int] = set()
     for fact in facts + extras:
-        _drop_non_objects(fact, sink, warned)
+        _drop_non_objects(fact, sink, warned, registry)
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
@@ -64,11 +65,13 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
     return _share_dependents(joined, sink)
 
 
-def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
+def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry) -> None:
     for r in fact.relations:
+        spec = registry.get(r.name)
+        inside = spec is not None and spec.support == "inside"
         for s in r.supporters:
             if s.drop == "building":
-                s.drop = "place" if r.name == "in" else None  # "in the library" vs "behind the garage"
+                s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
     for np in fact.nouns:
         if np.drop == "building":
             np.drop = None

@@ -54,7 +54,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     linker = Linker(state, sink)
     foreign, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
-        expand_possessive_sides(sentence.words)
+        expand_possessive_sides(sentence.words, matcher.phrase_set)
         marks = mark_relations(sentence.words, matcher)
         if not looks_english(sentence.words):
             foreign += 1
@@ -82,7 +82,8 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    facts = split_both_sides(join_sentence(mains, extras, sink), both_sides_starts(sentence.words, marks))
+    facts = split_both_sides(join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks),
+                             registry)
     lowers = {w.lower for w in sentence.words}
     if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."
         for fact in facts:

@@ -21,6 +21,7 @@ from dataclasses import dataclass, replace
 
 from ..diagnostics import Sink
 from ..ir import MAX_COUNT, Span
+from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .nounphrase import NounPosi
@@ -28,10 +29,6 @@ from .facts import HOLDING, Fact, RelationPosi
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")
-
-
-# The other side of the same reference: "on the left side of the sofa … on its right side".
-OPPOSITE = {"left_of": "right_of", "right_of": "left_of", "in_front_of": "behind", "behind": "in_front_of"}
 
 
 @dataclass(frozen=True)
@@ -97,12 +94,16 @@ class Linker:
             return [Target(r.name, tuple(pair), r.span)]
         targets = [Target(r.name, (o,), r.span, np.det == "each")
                    for np in r.supporters for o in self._supporter(np, r.name)]
-        if r.name == HOLDING:  # "with", "has": in a container, on anything else
-            targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on", held=True)
+        registry = self.state.registry
+        on_top, inside = registry.supporting("top"), registry.supporting("inside")
+        if r.name == HOLDING and on_top is not None and inside is not None:
+            # "with", "has": in a container, on anything else
+            targets = [replace(t, name=(inside if lx.is_container(t.supporters[0].noun) else on_top).name, held=True)
                        for t in targets]
-        elif r.name == "in":  # "in the middle of the table", "a cat in the armchair": on its top
-            targets = [replace(t, name="on") if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
-        return [t for t in targets if t.name in self.state.registry]
+        elif spec is not None and spec.support == "inside" and on_top is not None:
+            # "in the middle of the table", "a cat in the armchair": on its top
+            targets = [replace(t, name=on_top.name) if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
+        return [t for t in targets if t.name in registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
         if np.pronoun:
@@ -220,11 +221,16 @@ class Linker:
         return False
 
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
+        registry = self.state.registry
+        beside = registry.at_side(ANY_SIDE)
         for t in targets:
-            if t.held and t.name == "on" and lx.is_being(t.supporters[0].noun) and not lx.is_worn(dep.noun):
+            how = getattr(registry.get(t.name), "support", None)
+            if t.held and how == "top" and beside is not None and lx.is_being(t.supporters[0].noun) \
+                    and not lx.is_worn(dep.noun):
                 # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
-                t = replace(t, name="beside")
-            if t.name == "in" and len(t.supporters) == 1 and lx.is_person(dep.noun) \
+                t = replace(t, name=beside.name)
+                how = None
+            if how == "inside" and len(t.supporters) == 1 and lx.is_person(dep.noun) \
                     and lx.is_clothing(t.supporters[0].noun) and not t.supporters[0].was_dependent:
                 self._wear(dep, t.supporters[0], np)
                 continue
@@ -296,7 +302,7 @@ class Linker:
         else:
             found = []
             for dependents, supporters, relations in reversed(self.state.recent):
-                opposite = np.pronoun == "its" and OPPOSITE.get(relation, "") in relations
+                opposite = np.pronoun == "its" and _other_side(self.state.registry, relation) in relations
                 first, then = (supporters, dependents) if opposite else (dependents, supporters)
                 found = _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
                 if not found and np.pronoun in lx.PRONOUNS_PLURAL:  # "a car next to a truck … behind them"
@@ -346,3 +352,9 @@ def _fitting(objs: list[Obj], pronoun: str | None) -> list[Obj]:
         return objs if len(objs) > 1 or (objs and objs[0].count > 1) else []
     singles = [o for o in objs if o.count == 1]
     return singles[-1:]
+
+
+def _other_side(registry: Registry, relation: str) -> str | None:
+    """The other side of the same reference: "on the left side of the sofa … on its right side"."""
+    spec = registry.get(relation)
+    return spec.inverse if spec is not None and spec.fixed_side is not None else None

@@ -36,6 +36,7 @@ class PhraseMatcher:
 
     def __init__(self, registry: Registry) -> None:
         self.trie: dict = {}
+        self.phrase_set = frozenset(" ".join(_PHRASE_TOKEN.findall(p.lower())) for p, _ in registry.phrases())
         for phrase, name in registry.phrases():
             node = self.trie
             for token in _PHRASE_TOKEN.findall(phrase.lower()):

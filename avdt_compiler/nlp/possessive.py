@@ -5,30 +5,30 @@ is the pronoun inside the phrase ("a bench is to its left": left of the tree). B
 matched, such a run is rewritten into the phrase's own form — "to its left" → "to the left of
 it" — with "its" read as "the" and an "of" plus the pronoun added after the side word; the added
 pronoun points at "its" in the text, so a diagnostic about it shows where the user wrote it.
+Which prepositions go with a side word is the registry's: "P its SIDE" is rewritten only when
+"P the SIDE of" is one of its phrases.
 """
 
 from __future__ import annotations
 
 from .tokens import Word
 
-PREPOSITIONS = frozenset({"to", "on", "at", "in"})
 POSSESSIVES = {"its": "it", "their": "them"}
-SIDES = {
-    "left": ("to", "on", "at"), "right": ("to", "on", "at"),
-    "middle": ("in",), "centre": ("in",), "center": ("in",), "front": ("in",), "foot": ("at",),
-}
+# Side words of a possessive run; not "side", "top", "back": "it lies on its side" is a pose.
+SIDES = frozenset({"left", "right", "middle", "centre", "center", "front", "foot"})
 SIDE_TAIL = ("hand", "side")  # "to its left-hand side", "on its right side"
 
 
-def expand_possessive_sides(words: list[Word]) -> None:
-    """Rewrite every "P its SIDE [side]" run in place (words are re-indexed, heads kept)."""
+def expand_possessive_sides(words: list[Word], phrases: frozenset[str]) -> None:
+    """Rewrite every "P its SIDE [side]" run in place (words are re-indexed, heads kept);
+    `phrases` are the registry's relation phrases (PhraseMatcher.phrase_set)."""
     if not any(w.lower in POSSESSIVES for w in words):
         return  # most sentences: nothing to rebuild
     out: list[Word] = []
     remap: dict[int, int] = {}
     k = 0
     while k < len(words):
-        end = _run_end(words, k)
+        end = _run_end(words, k, phrases)
         if end is None:
             remap[words[k].i] = len(out)
             out.append(words[k])
@@ -56,12 +56,12 @@ def expand_possessive_sides(words: list[Word]) -> None:
     words[:] = out
 
 
-def _run_end(words: list[Word], k: int) -> int | None:
+def _run_end(words: list[Word], k: int, phrases: frozenset[str]) -> int | None:
     """The index of the run's last word if words[k] starts "P its SIDE [side]", else None."""
-    if k + 2 >= len(words) or words[k].lower not in PREPOSITIONS or words[k + 1].lower not in POSSESSIVES:
+    if k + 2 >= len(words) or words[k + 1].lower not in POSSESSIVES:
         return None
     side = words[k + 2].lower
-    if side not in SIDES or words[k].lower not in SIDES[side]:
+    if side not in SIDES or f"{words[k].lower} the {side} of" not in phrases:
         return None
     end = k + 2
     for tail in SIDE_TAIL:

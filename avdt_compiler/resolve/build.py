@@ -2,8 +2,9 @@
 
 Mapping a relation between multi-count objects onto instances (dependent count N, supporter
 count M): N == M pairs them index-wise ("on each desk a lamp"); M == 1 sends all to it;
-otherwise round-robin. `between x x` on one object names two different instances of it;
-`around` keeps every dependent on the supporter's first instance, so the circle is one circle.
+otherwise round-robin. `between x x` on one object names two different instances of it; a
+grouping relation (`groups`: around) keeps every dependent on the supporter's first instance, so
+the circle is one circle. A relation of arity 0 (a scene region) gives an edge with no supporters.
 """
 
 from __future__ import annotations
@@ -11,10 +12,8 @@ from __future__ import annotations
 from ..diagnostics import Note, Sink
 from ..ir import Relation, SceneIR, SceneObject
 from ..relations import Registry
-from ..dsl.checker import find_cycles
+from ..cycles import find_cycles
 from .graph import Edge, Instance, SceneGraph
-
-GROUP_RELATIONS = frozenset({"around"})  # all dependents gather round one supporter instance
 
 
 def resolve(ir: SceneIR, sink: Sink, registry: Registry) -> SceneGraph:
@@ -23,8 +22,8 @@ def resolve(ir: SceneIR, sink: Sink, registry: Registry) -> SceneGraph:
     instances = {inst.key: inst for o in ir.objects for inst in _instances_of(o)}
     relations = [r for r in ir.relations if _usable(r, objects, sink, registry)]
     _report_cycles(ir, relations, sink)
-    edges = [e for r in relations for e in _edges_of(r, objects, sink)]
-    graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings)
+    edges = [e for r in relations for e in _edges_of(r, objects, sink, registry)]
+    graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings, room=ir.room)
     graph.roots = roots_of(graph)
     graph.components = components_of(graph)
     return graph
@@ -85,7 +84,7 @@ def pick(i: int, n_dep: int, n_sup: int) -> int:
     return i % n_sup
 
 
-def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink) -> list[Edge]:
+def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: Registry) -> list[Edge]:
     n_dep = objects[r.dependent].count
     counts = [objects[s].count for s in r.supporters]
     if len(r.supporters) == 2 and r.supporters[0] == r.supporters[1]:
@@ -98,9 +97,11 @@ def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink) -> list[
         return [Edge(key_of(r.dependent, i + 1), r.relation,
                      (key_of(r.supporters[0], a + 1), key_of(r.supporters[0], b + 1)), r.source)
                 for i, (a, b) in enumerate(pairs)]
+    spec = registry.get(r.relation)
+    grouped = spec is not None and spec.groups  # all dependents gather round one supporter instance
     out = []
     for i in range(n_dep):
-        if r.relation in GROUP_RELATIONS:
+        if grouped:
             sups = tuple(key_of(s, 1) for s in r.supporters)
         else:
             sups = tuple(key_of(s, pick(i, n_dep, m) + 1) for s, m in zip(r.supporters, counts))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..ir import Attributes, Settings, Span
+from ..ir import Attributes, Room, Settings, Span
 
 
 @dataclass(frozen=True)
@@ -24,7 +24,8 @@ class Instance:
 
 @dataclass(frozen=True)
 class Edge:
-    """`dependent` (an instance key) stands in `relation` to `supporters` (instance keys)."""
+    """`dependent` (an instance key) stands in `relation` to `supporters` (instance keys; none for a
+    scene region). The instance-level edge; `cycles.RelationEdge` is one IR relation's edge."""
 
     dependent: str
     relation: str
@@ -39,6 +40,7 @@ class SceneGraph:
     settings: Settings
     roots: list[str] = field(default_factory=list)  # instances with no support/side edge of their own
     components: list[list[str]] = field(default_factory=list)  # weakly connected, in declaration order
+    room: Room | None = None  # the IR's room (DESIGN §13), None for the endless ground
 
     def edges_of(self, key: str) -> list[Edge]:
         return [e for e in self.edges if e.dependent == key]

@@ -79,7 +79,7 @@ PLACE_ROOTS = (
 # Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places.
 PLACE_EXCLUDED = (("compartment", "noun.artifact", 2),)
 
-# What holds things inside it, so that "with" or "of" on it reads as "in" (the front end's use).
+# What holds things inside it, so that "with" or "of" on it reads as `in` (the front end's use).
 CONTAINER_ROOTS = (
     ("container", "noun.artifact", 1),  # cups, bowls, boxes, baskets, vases, bottles, bags
     ("cooking utensil", "noun.artifact", 1),  # pots and pans hold food like vessels

@@ -42,7 +42,7 @@ def facts_of(text, sink=None):
         main, *more = read_facts(read_items(b.words, by_first, k), b.span, b.has_verb, registry(), sentence.words)
         mains.append(main)
         extras.extend(more)
-    return join_sentence(mains, extras, sink or Sink())
+    return join_sentence(mains, extras, sink or Sink(), registry())
 
 
 def summary(facts):

@@ -1,7 +1,11 @@
 """English front end: "to its left" is read as "to the left of it", with the pronoun pointing at "its"."""
 
+from avdt_compiler.nlp.phrases import PhraseMatcher
 from avdt_compiler.nlp.possessive import expand_possessive_sides
 from avdt_compiler.nlp.tokens import Word
+from avdt_compiler.relations import RelationSpec, load_registry
+
+PHRASES = PhraseMatcher(load_registry()).phrase_set
 
 
 def words(text: str) -> list[Word]:
@@ -15,7 +19,7 @@ def words(text: str) -> list[Word]:
 
 def test_to_its_left_becomes_the_phrase_with_a_pronoun_after_it():
     ws = words("a bench is to its left .")
-    expand_possessive_sides(ws)
+    expand_possessive_sides(ws, PHRASES)
     assert [w.text for w in ws] == ["a", "bench", "is", "to", "the", "left", "of", "it", "."]
     assert [w.i for w in ws] == list(range(9))
     it = ws[7]
@@ -25,7 +29,7 @@ def test_to_its_left_becomes_the_phrase_with_a_pronoun_after_it():
 
 def test_their_and_a_side_tail():
     ws = words("lamps stand on their right side")
-    expand_possessive_sides(ws)
+    expand_possessive_sides(ws, PHRASES)
     assert [w.text for w in ws] == ["lamps", "stand", "on", "the", "right", "side", "of", "them"]
 
 
@@ -33,5 +37,17 @@ def test_other_uses_are_left_alone():
     for text in ("the dog wags its tail", "to its left of the door", "in its box", "on its own"):
         ws = words(text)
         before = [(w.text, w.i) for w in ws]
-        expand_possessive_sides(ws)
+        expand_possessive_sides(ws, PHRASES)
         assert [(w.text, w.i) for w in ws] == before
+
+
+def test_the_prepositions_come_from_the_registry():
+    """"at its foot" is rewritten because "at the foot of" is a relation phrase; "under its left" is
+    not, until a relation registers "under the left of"."""
+    ws = words("a bench stands under its left")
+    expand_possessive_sides(ws, PHRASES)
+    assert "of" not in [w.text for w in ws]
+    extra = RelationSpec(name="under_left", phrases=("under the left of",), module="test")
+    ws = words("a bench stands under its left")
+    expand_possessive_sides(ws, PhraseMatcher(load_registry([extra])).phrase_set)
+    assert [w.text for w in ws][3:] == ["under", "the", "left", "of", "it"]
