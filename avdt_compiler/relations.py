@@ -57,6 +57,7 @@ SUPPORT_KINDS: tuple[str, ...] = ("top", "inside", "below", "hanging")
 Side = tuple[int, int]  # (axis, sign): axis 0 is X (left −, right +), 1 is Y (front −, back +)
 ANY_SIDE = "any"  # `side` of a relation that takes whichever side of its supporter is free (beside)
 SideSpec = Side | Literal["any"]
+Cell = tuple[int | None, int | None]  # a scene region's thirds: (0 left, 1 middle, 2 right | None, 0 front … 2 back | None)
 
 
 class PlacementContext(Protocol):
@@ -135,6 +136,11 @@ class RelationSpec:
       orientation is then explicit, so `own_frame` relations to it are read in its frame.
     * `groups` — all dependents of one supporter object form one group around its first instance,
       placed together and judged together (around).
+    * `region` — for a scene region (arity 0): the third of the stage its dependent's centre is in,
+      (column, row): column 0, 1, 2 is the left, middle, right third along X, row 0, 1, 2 the
+      front, middle, back third along Y, None either way (on_left is (0, None), in_centre (1, 1)).
+      The stage is the room's interior, else the extent of what stands on the ground (DESIGN §15).
+      A region without hooks gets the standard region placement and predicate.
     * `place`, `holds` — the layout's placement hook and the geometric predicate (DESIGN §5, §7).
     """
 
@@ -151,6 +157,7 @@ class RelationSpec:
     own_frame: bool = False
     orients: bool = False
     groups: bool = False
+    region: Cell | None = None
 
     def __post_init__(self) -> None:
         if not NAME_RE.match(self.name):
@@ -175,6 +182,15 @@ class RelationSpec:
             raise ValueError(f"relation {self.name!r}: a side relation has one supporter and does not support it")
         if self.inverse is not None and not NAME_RE.match(self.inverse):
             raise ValueError(f"relation {self.name!r}: inverse {self.inverse!r} is not a relation name")
+        if self.region is not None:
+            if self.arity != 0 or len(self.region) != 2 or not all(t in (None, 0, 1, 2) for t in self.region):
+                raise ValueError(f"relation {self.name!r}: region must be (column, row) of 0, 1, 2 or None, "
+                                 f"on a relation of arity 0, not {self.region!r}")
+            object.__setattr__(self, "region", tuple(self.region))
+            if self.place is None:
+                object.__setattr__(self, "place", _region_place)
+            if self.holds is None:
+                object.__setattr__(self, "holds", _RegionHolds(self.region))
         if self.side is not None:
             object.__setattr__(
                 self, "side", self.side if self.side == ANY_SIDE else (int(self.side[0]), int(self.side[1]))
@@ -212,6 +228,26 @@ class _SideHolds:
         from .layout.predicates import side_holds
 
         return side_holds(self.side, self.own_frame, d, sups[0], tol)
+
+
+def _region_place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterable[Candidate]:
+    """The default `place` of a scene region: spots in its third of the stage (layout.regions)."""
+    from .layout.regions import region_spots
+
+    spec = ctx.spec(edge.relation)
+    return region_spots(ctx, item, spec.region if spec is not None else (None, None), rng)
+
+
+@dataclass(frozen=True)
+class _RegionHolds:
+    """The default `holds` of a scene region: the centre in its third of the stage box `sups[0]`."""
+
+    region: Cell
+
+    def __call__(self, d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
+        from .layout.regions import in_thirds
+
+        return not sups or in_thirds(d, sups[0], self.region, tol)
 
 
 class RegistryError(Exception):

@@ -151,7 +151,7 @@ def _unknown_relation(word: str, declared: dict, registry: Registry) -> str:
 
 def _arity_message(name: str, arity: int, got: int) -> str:
     example = " ".join([name, *("A", "B", "C", "D")[:arity]]) if arity <= 4 else name
-    takes = "one supporter" if arity == 1 else f"{arity} supporters"
+    takes = "no supporter" if arity == 0 else "one supporter" if arity == 1 else f"{arity} supporters"
     if got == 0:
         return f"'{name}' needs {takes} ({example})"
     hint = " (each relation starts with its name: on desk behind laptop)" if got > arity else ""

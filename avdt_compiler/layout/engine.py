@@ -32,7 +32,7 @@ from .order import plan
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import search
-from .regions import oriented, stage_extent
+from .regions import oriented, plan_stage, room_interior, stage_extent
 from .support import GROUND, INSIDE, cavity_of, surface_of
 from .warnings import Warnings
 
@@ -70,6 +70,7 @@ class Engine:
         self.grid = Grid(_cell_size(self.items))
         self.order = {k: i for i, k in enumerate(graph.instances)}
         self._full: set[tuple] = set()
+        self._planned = None  # the stage of the scene regions, once planned (layout.regions.plan_stage)
 
     # --- driver -----------------------------------------------------------------------------
     def run(self) -> Layout:
@@ -88,10 +89,13 @@ class Engine:
                     self._shift(self.bodies[k], np.array([offset[0], offset[1], 0.0]))
         if regional:
             # A scene region is read against the whole stage (DESIGN §15): what has one is laid
-            # out after the rest is arranged, in one grid with everything, and not moved again.
+            # out after the rest is arranged, in one grid with everything, and not moved again;
+            # without a room, against a stage planned once with room for every region's objects.
             self.grid = Grid(self.grid.cell)
             for key, body in self.bodies.items():
                 self.grid.insert(key, body.lo, body.hi)
+            members = [self.items[k] for comp in regional for k in comp]
+            self._planned = plan_stage(self.graph, self.registry, members, [b.box for b in self.bodies.values()])
             for comp in regional:
                 self._component(comp)
         self.warnings.flush(self.sink)
@@ -140,9 +144,9 @@ class Engine:
         return any(not e.supporters for e in self.items[key].edges)
 
     def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
-        """What scene regions are read against: the room's interior, else the extent of what
-        stands on the ground (see layout.regions)."""
-        return stage_extent(self.graph, (b.box for b in self.bodies.values()))
+        """What scene regions are read against: the room's interior, else the stage planned for
+        them, else the extent of what stands on the ground (see layout.regions)."""
+        return room_interior(self.graph) or self._planned or stage_extent(self.graph, (b.box for b in self.bodies.values()))
 
     def _next_root(self, todo: set[str], waiting: dict[str, set[str]]) -> str:
         """The root something already waits for, else the first root (declaration order); a root

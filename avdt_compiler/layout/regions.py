@@ -53,11 +53,6 @@ def stage_box(extent: Extent):
     return Box((float(x0), float(y0), 0.0), (float(x1), float(y1), 0.0))
 
 
-def with_candidate(graph, boxes: list, cand_box) -> Extent | None:
-    """The stage once `cand_box` stands there too (the ground extent grows with it)."""
-    return stage_extent(graph, [*boxes, cand_box])
-
-
 def in_thirds(d, stage, cell: tuple[int | None, int | None], tol: float = 0.02) -> bool:
     """Is `d`'s centre in third cell[0] (0 left, 1 middle, 2 right) along X and cell[1] (0 front,
     1 middle, 2 back) along Y of the `stage` box? None: any along that axis."""
@@ -72,36 +67,84 @@ def in_thirds(d, stage, cell: tuple[int | None, int | None], tol: float = 0.02) 
     return True
 
 
+STAGE_GAP = 0.5  # between the scene's other things and a region's object set beside them
+
+
+def plan_stage(graph, registry, items, placed_boxes) -> Extent | None:
+    """The stage the scene regions are laid out against when there is no room: the ground extent of
+    what is placed (None: nothing), grown on each side that a region's object will take, by that
+    object's size plus a gap, and to at least three such objects across, so that an object set
+    against that side of it is in its third once it stands there (the ground extent then ends
+    with it)."""
+    extent = ground_extent(placed_boxes)
+    (x0, y0), (x1, y1) = extent if extent is not None else ((0.0, 0.0), (0.0, 0.0))
+    lo, hi = [x0, y0], [x1, y1]
+    need = {}  # (axis, third) → the largest object's size along that axis
+    for item in items:
+        for e in item.edges:
+            spec = registry.get(e.relation)
+            cell = spec.region if spec is not None and spec.arity == 0 else None
+            if cell is None:
+                continue
+            for axis, third in enumerate(cell):
+                if third is not None:
+                    size = float(max(item.geom.size[0], item.geom.size[1]))
+                    need[(axis, third)] = max(need.get((axis, third), 0.0), size)
+    for axis in (0, 1):
+        if (axis, 0) in need:
+            lo[axis] -= need[(axis, 0)] + STAGE_GAP
+        if (axis, 2) in need:
+            hi[axis] += need[(axis, 2)] + STAGE_GAP
+        widest = max((v for (a, _), v in need.items() if a == axis), default=0.0)
+        short = 3 * (widest + STAGE_GAP) - (hi[axis] - lo[axis])
+        if short > 0:  # room for a third on each side: grow both ways
+            lo[axis] -= short / 2
+            hi[axis] += short / 2
+    return ((lo[0], lo[1]), (hi[0], hi[1]))
+
+
 def region_spots(ctx, item, cell: tuple[int | None, int | None], rng, tries: int = 60):
-    """Spots on the ground with the item's centre in `cell` of the stage (room interior or ground
-    extent), the middle of the cell first, then random ones; without a room then further out on
-    the cell's side of everything (the far left for `on_left`), where the grown extent still has
-    it in its third. The item faces the viewer, with the usual jitter."""
+    """Ground spots with the item's centre in `cell` of the stage (the room's interior, or the
+    planned stage of `plan_stage`): an outer third from its outer edge inwards (the object that
+    stands against the stage's edge is the one the ground extent ends with), the middle third
+    from its centre; then random ones in the cell; without a room then further out on the cell's
+    side. The item faces the viewer, with the usual jitter."""
     ground = ctx.ground
     extent = ctx.stage()
     if extent is None:  # nothing stands yet: the stage is what this item makes of it
-        extent = ((-0.5, -0.5), (0.5, 0.5))
+        extent = ((0.0, 0.0), (0.0, 0.0))
     (x0, y0), (x1, y1) = extent
     lo, size = (x0, y0), (x1 - x0, y1 - y0)
-    ranges = []
+    room = ctx.room_interior()
+    q0 = ctx.orient(item, 0.0)
+    e_lo, e_hi = ctx.extents(item, q0)
+    half = (e_hi - e_lo) / 2
+    ranges, starts = [], []
     for axis in (0, 1):
         third = cell[axis]
-        if third is None:
-            ranges.append((lo[axis], lo[axis] + size[axis]))
-        else:
-            ranges.append((lo[axis] + third * size[axis] / 3, lo[axis] + (third + 1) * size[axis] / 3))
-    room = ctx.room_interior()
+        a, b = (lo[axis], lo[axis] + size[axis]) if third is None else \
+            (lo[axis] + third * size[axis] / 3, lo[axis] + (third + 1) * size[axis] / 3)
+        h = float(half[axis])
+        inner = (lo[axis] + h, lo[axis] + size[axis] - h)  # the whole box on the stage
+        a2, b2 = max(a, inner[0]), min(b, inner[1])
+        if a2 <= b2:
+            a, b = a2, b2
+        ranges.append((a, b))
+        starts.append(a if third == 0 else b if third == 2 else (a + b) / 2)
     for i in range(tries):
         q = ctx.orient(item, ctx.jitter(rng))
         if i == 0:
-            x, y = ((a + b) / 2 for a, b in ranges)
+            x, y = starts
+        elif i < tries // 3:  # near the preferred edge or centre first
+            x, y = (s + rng.uniform(-0.25, 0.25) * (b - a) for s, (a, b) in zip(starts, ranges))
+            x, y = (_clamp(v, a, b) for v, (a, b) in zip((x, y), ranges))
         else:
             x, y = (rng.uniform(a, b) for a, b in ranges)
-        if room is not None:  # the whole box inside the interior, where the room leaves a choice
-            e_lo, e_hi = ctx.extents(item, q)
-            half = (e_hi - e_lo) / 2
-            x = _clamp(x, room[0][0] + float(half[0]), room[1][0] - float(half[0]))
-            y = _clamp(y, room[0][1] + float(half[1]), room[1][1] - float(half[1]))
+        if room is not None:  # the whole turned box inside the interior, where the room leaves a choice
+            t_lo, t_hi = ctx.extents(item, q)
+            hx, hy = (float(t_hi[k] - t_lo[k]) / 2 for k in (0, 1))
+            x = _clamp(x, room[0][0] + hx, room[1][0] - hx)
+            y = _clamp(y, room[0][1] + hy, room[1][1] - hy)
         yield ctx.pose(item, q, x, y, ground.z, ground, stack=True)
     if room is not None:
         return
@@ -112,7 +155,7 @@ def region_spots(ctx, item, cell: tuple[int | None, int | None], rng, tries: int
             q = ctx.orient(item, ctx.jitter(rng))
             c = [0.0, 0.0]
             edge = lo[axis] if sign < 0 else lo[axis] + size[axis]
-            c[axis] = edge + sign * (0.3 * step + reach / 2)
+            c[axis] = edge + sign * (0.3 * step - reach / 2)
             other = 1 - axis
             a, b = ranges[other]
             c[other] = (a + b) / 2 if step == 1 else rng.uniform(a, b)

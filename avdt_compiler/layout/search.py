@@ -65,10 +65,10 @@ def holds(engine, edge, cand) -> bool:
     spec = engine.registry.get(edge.relation)
     if spec is None or spec.holds is None:
         return True
-    if spec.arity == 0:  # a scene region: judged against the stage as it is with the candidate in it
-        from .regions import stage_box, stage_extent
+    if spec.arity == 0:  # a scene region: judged against the stage it is laid out on
+        from .regions import stage_box
 
-        extent = stage_extent(engine.graph, [*(b.box for b in engine.bodies.values()), cand.box])
+        extent = engine.stage()
         sups = [stage_box(extent)] if extent is not None else []
     else:
         sups = [engine.bodies[s].box for s in edge.supporters]

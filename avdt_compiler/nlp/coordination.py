@@ -95,12 +95,30 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
     for r in fact.relations:
         lost = any(s.drop is not None for s in r.supporters)
         r.supporters = [s for s in r.supporters if s.drop is None]
-        if r.supporters:
+        spec = registry.get(r.name)
+        if lost and not r.supporters and (region := _region_of_place(registry, r.phrase)) is not None:
+            # "in the middle of the room", "at the back of the garden": the scene's own region
+            r.name = region
+            kept.append(r)
+        elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
         elif not lost:
             sink.warning(f"the relation '{r.name}' has no object after it; it is ignored", r.span,
                          code="nlp-no-supporter")
     fact.relations = kept
+
+
+def _region_of_place(registry: Registry, phrase: str) -> str | None:
+    """The scene region (arity 0) whose phrase is `phrase` without its "of" ("in the middle of" →
+    in_centre), when the place it names is the scene itself; None otherwise."""
+    if not phrase.endswith(" of"):
+        return None
+    bare = phrase[: -len(" of")]
+    for candidate, name in registry.phrases():
+        spec = registry.get(name)
+        if candidate == bare and spec is not None and spec.arity == 0:
+            return name
+    return None
 
 
 def _is_fragment(fact: Fact) -> bool:

@@ -24,6 +24,7 @@ class RelationPosi:
     supporters: list[NounPosi]
     span: Span
     negated: bool = False  # "is not on the sofa": dropped with a warning when linked
+    phrase: str = ""  # the relation phrase as matched ("in the middle of"), lower case
 
 
 @dataclass

@@ -85,6 +85,8 @@ class Linker:
     def _targets(self, r: RelationPosi) -> list[Target]:
         """What a dependent of this relation is related to: one target per supporter object."""
         spec = self.state.registry.get(r.name)
+        if spec is not None and spec.arity == 0:  # a scene region: related to the scene itself
+            return [Target(r.name, (), r.span)]
         if spec is not None and spec.arity >= 2:
             pair = self._pair(r.supporters)
             if pair is None:

@@ -44,6 +44,9 @@ def _nps(items: list[Item]) -> list[NounPosi]:
 def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[NounPosi]:
     """The noun right after the phrase; for a two-place relation also the one after "and"."""
     sups = []
+    spec = registry.get(items[k].name)
+    if spec is not None and spec.arity == 0:  # a scene region: "in the background a house"
+        return sups
     if k + 1 < len(items) and isinstance(items[k + 1], NounPosi):
         sups.append(items[k + 1])
         spec = registry.get(items[k].name)
@@ -61,7 +64,8 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
         if isinstance(x, RelationMark):
             sups = _supporters_after(items, k, registry)
             end = sups[-1].span.end if sups else x.span.end
-            rel = RelationPosi(x.name, sups, make_span(x.span.start, end))
+            rel = RelationPosi(x.name, sups, make_span(x.span.start, end),
+                               phrase=" ".join(w.lower for w in words[x.first:x.last + 1]))
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x)
             stacked = last_supporter is not None and last_supporter[0] == k - 1
