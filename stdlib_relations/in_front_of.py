@@ -5,7 +5,7 @@ from avdt_compiler.relations import RelationSpec
 PHRASES = (
     "in front of", "before", "at the front of", "on the front side of", "in the front of",
     "ahead of",
-    "opposite", "opposite of", "opposite to", "across from", "at the foot of",
+    "at the foot of",
 )
 
 

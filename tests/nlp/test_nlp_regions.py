@@ -16,6 +16,11 @@ CASES = [
     ("On the right stands a tall cupboard.", {("cupboard", "on_right", ())}),
     ("A carpet lies in the centre of the room.", {("carpet", "in_centre", ())}),
     ("A vase stands in the middle of the table.", {("vase", "on", ("table",))}),  # still on the table
+    ("The bookcase is opposite the sofa.", {("bookcase", "opposite", ("sofa",))}),
+    ("An armchair stands across from the fireplace.", {("armchair", "opposite", ("fireplace",))}),
+    ("The two players sit face to face with the chessboard.", {("player", "opposite", ("chessboard",))}),
+    ("A caravan is parked far from the river.", {("caravan", "far_from", ("river",))}),
+    ("A shed stands away from the house.", {("shed", "far_from", ("house",))}),
 ]
 
 
