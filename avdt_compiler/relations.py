@@ -57,7 +57,9 @@ SUPPORT_KINDS: tuple[str, ...] = ("top", "inside", "below", "hanging")
 Side = tuple[int, int]  # (axis, sign): axis 0 is X (left −, right +), 1 is Y (front −, back +)
 ANY_SIDE = "any"  # `side` of a relation that takes whichever side of its supporter is free (beside)
 SideSpec = Side | Literal["any"]
-Cell = tuple[int | None, int | None]  # a scene region's thirds: (0 left, 1 middle, 2 right | None, 0 front … 2 back | None)
+Cell = tuple[
+    int | None, int | None
+]  # a scene region's thirds: (0 left, 1 middle, 2 right | None, 0 front … 2 back | None)
 
 
 class PlacementContext(Protocol):
@@ -184,8 +186,10 @@ class RelationSpec:
             raise ValueError(f"relation {self.name!r}: inverse {self.inverse!r} is not a relation name")
         if self.region is not None:
             if self.arity != 0 or len(self.region) != 2 or not all(t in (None, 0, 1, 2) for t in self.region):
-                raise ValueError(f"relation {self.name!r}: region must be (column, row) of 0, 1, 2 or None, "
-                                 f"on a relation of arity 0, not {self.region!r}")
+                raise ValueError(
+                    f"relation {self.name!r}: region must be (column, row) of 0, 1, 2 or None, "
+                    f"on a relation of arity 0, not {self.region!r}"
+                )
             object.__setattr__(self, "region", tuple(self.region))
             if self.place is None:
                 object.__setattr__(self, "place", _region_place)

@@ -17,8 +17,14 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "far from", "far away from", "away from", "a long way from", "distant from", "at a distance from",
-    "well away from", "far off from",
+    "far from",
+    "far away from",
+    "away from",
+    "a long way from",
+    "distant from",
+    "at a distance from",
+    "well away from",
+    "far off from",
 )
 FAR = 3.0  # metres between the two boxes, at least
 TRIES = 48

@@ -17,7 +17,12 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "opposite", "opposite of", "opposite to", "across from", "straight across from", "face to face with",
+    "opposite",
+    "opposite of",
+    "opposite to",
+    "across from",
+    "straight across from",
+    "face to face with",
     "across the room from",
 )
 MIN_GAP = 0.3  # metres between the two boxes, at least (DESIGN §14)
@@ -29,8 +34,8 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
     """Across from the supporter, turned to face its centre: before its own front when its
     orientation is explicit (a window, a bed against a wall), else on the viewer's side first,
     then the others; a natural distance away (a sofa a couple of metres from what it faces)."""
-    from avdt_compiler.layout.predicates import snapped_side
     from avdt_compiler.layout.boxes import front_of
+    from avdt_compiler.layout.predicates import snapped_side
     from avdt_compiler.layout.rotation import facing_yaw
 
     key = edge.supporters[0]

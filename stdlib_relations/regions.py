@@ -8,8 +8,14 @@ from avdt_compiler.relations import RelationSpec
 
 ON_LEFT = RelationSpec(
     name="on_left",
-    phrases=("on the left", "to the left", "at the left", "on the left side", "on the left-hand side",
-             "at the left side"),
+    phrases=(
+        "on the left",
+        "to the left",
+        "at the left",
+        "on the left side",
+        "on the left-hand side",
+        "at the left side",
+    ),
     arity=0,
     region=(0, None),
     doc="the dependent stands in the left third of the scene (no supporter).",
@@ -17,8 +23,14 @@ ON_LEFT = RelationSpec(
 )
 ON_RIGHT = RelationSpec(
     name="on_right",
-    phrases=("on the right", "to the right", "at the right", "on the right side", "on the right-hand side",
-             "at the right side"),
+    phrases=(
+        "on the right",
+        "to the right",
+        "at the right",
+        "on the right side",
+        "on the right-hand side",
+        "at the right side",
+    ),
     arity=0,
     region=(2, None),
     doc="the dependent stands in the right third of the scene (no supporter).",
@@ -42,8 +54,7 @@ IN_FOREGROUND = RelationSpec(
 )
 IN_CENTRE = RelationSpec(
     name="in_centre",
-    phrases=("in the middle", "in the centre", "in the center", "at the centre", "at the center",
-             "in the very middle"),
+    phrases=("in the middle", "in the centre", "in the center", "at the centre", "at the center", "in the very middle"),
     arity=0,
     region=(1, 1),
     doc="the dependent stands in the middle third of the scene on both axes (no supporter).",

@@ -5,8 +5,9 @@
 The grammar is `grammar/scene.lark`; relation names come from the registry, not the grammar.
 """
 
+from ..cycles import find_cycles
 from .builder import parse
-from .checker import check, check_nouns, find_cycles
+from .checker import check, check_nouns
 from .printer import format
 from .values import fresh_id, implicit_noun
 

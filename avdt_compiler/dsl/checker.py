@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 import re
 
+from ..cycles import RelationEdge, find_cycles
 from ..diagnostics import NEARER, Diagnostic, Note, Severity, Sink, did_you_mean, suggest
 from ..ir import MAX_COUNT, Relation, SceneIR, SceneObject, Span
-from ..cycles import RelationEdge, find_cycles
 from ..relations import Registry
 from . import values
 

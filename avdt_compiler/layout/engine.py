@@ -21,18 +21,18 @@ from ..resolve.graph import SceneGraph
 from . import fallback
 from .arrange import arrange, ground_size
 from .capacity import grow_containers
-from .folding import fold_textiles
-from .resize import Resizer
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
+from .folding import fold_textiles
 from .geometry import GeomCache
 from .grid import Grid
 from .model import Layout, Placed
 from .order import plan
+from .regions import oriented, plan_stage, room_interior, stage_extent
+from .resize import Resizer
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import search
-from .regions import oriented, plan_stage, room_interior, stage_extent
 from .support import GROUND, INSIDE, cavity_of, surface_of
 from .warnings import Warnings
 

@@ -68,7 +68,7 @@ def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
     """"A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too (when
     its footprint is smaller than the desk's: a sofa does not go onto a stool)."""
     implied: dict[str, Edge] = {}
-    for dep, edges in edges_of.items():
+    for edges in edges_of.values():
         holding = next((e for e in edges if _support(registry, e.relation) in SURFACES), None)
         if holding is None:
             continue

@@ -122,8 +122,11 @@ def region_spots(ctx, item, cell: tuple[int | None, int | None], rng, tries: int
     ranges, starts = [], []
     for axis in (0, 1):
         third = cell[axis]
-        a, b = (lo[axis], lo[axis] + size[axis]) if third is None else \
-            (lo[axis] + third * size[axis] / 3, lo[axis] + (third + 1) * size[axis] / 3)
+        a, b = (
+            (lo[axis], lo[axis] + size[axis])
+            if third is None
+            else (lo[axis] + third * size[axis] / 3, lo[axis] + (third + 1) * size[axis] / 3)
+        )
         h = float(half[axis])
         inner = (lo[axis] + h, lo[axis] + size[axis] - h)  # the whole box on the stage
         a2, b2 = max(a, inner[0]), min(b, inner[1])

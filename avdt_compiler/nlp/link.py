@@ -24,8 +24,8 @@ from ..ir import MAX_COUNT, Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .discourse import Discourse, Obj
-from .nounphrase import NounPosi
 from .facts import HOLDING, Fact, RelationPosi
+from .nounphrase import NounPosi
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")

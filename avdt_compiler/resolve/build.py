@@ -9,10 +9,10 @@ the circle is one circle. A relation of arity 0 (a scene region) gives an edge w
 
 from __future__ import annotations
 
+from ..cycles import find_cycles
 from ..diagnostics import Note, Sink
 from ..ir import Relation, SceneIR, SceneObject
 from ..relations import Registry
-from ..cycles import find_cycles
 from .graph import Edge, Instance, SceneGraph
 
 

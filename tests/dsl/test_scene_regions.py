@@ -4,8 +4,10 @@ printed back the same, checked for arity, and round-trips like any other relatio
 from __future__ import annotations
 
 from avdt_compiler.diagnostics import Sink, Source
-from avdt_compiler.dsl import check, format as format_scene, parse
-from scene_strategies import RELATIONS, REGISTRY
+from avdt_compiler.dsl import check, parse
+from avdt_compiler.dsl import format as format_scene
+
+from scene_strategies import REGISTRY, RELATIONS
 
 
 def _parse(text: str):
@@ -17,16 +19,25 @@ def _parse(text: str):
 
 
 def test_the_round_trip_strategy_draws_regions_too():
-    assert {n for n, arity in RELATIONS.items() if arity == 0} >= {"on_left", "on_right", "in_background",
-                                                                    "in_foreground", "in_centre"}
+    assert {n for n, arity in RELATIONS.items() if arity == 0} >= {
+        "on_left",
+        "on_right",
+        "in_background",
+        "in_foreground",
+        "in_centre",
+    }
 
 
 def test_a_region_after_another_relation_and_before_a_feature():
     ir, sink = _parse("table\nlamp on table in_background color red\nsofa on_left, in_foreground\n")
     assert not sink.items
     got = [(r.dependent, r.relation, r.supporters) for r in ir.relations]
-    assert got == [("lamp", "on", ["table"]), ("lamp", "in_background", []),
-                   ("sofa", "on_left", []), ("sofa", "in_foreground", [])]
+    assert got == [
+        ("lamp", "on", ["table"]),
+        ("lamp", "in_background", []),
+        ("sofa", "on_left", []),
+        ("sofa", "in_foreground", []),
+    ]
     text = format_scene(ir)
     assert text == "table\nlamp  color red  on table  in_background\nsofa  on_left  in_foreground\n"
     back, sink = _parse(text)

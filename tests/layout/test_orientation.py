@@ -9,6 +9,7 @@ import pytest
 
 from avdt_compiler.layout.boxes import box_of
 from avdt_compiler.layout.predicates import angle_between
+
 from fakes import assert_clean, lay, scene
 
 SEEDS = (0, 1, 2)
@@ -30,8 +31,9 @@ def test_opposite_stands_apart_and_faces_the_supporter(seed):
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_far_from_is_three_metres_box_to_box(seed):
-    layout, graph, sink = lay(scene([("pond", "pond", 1), ("tent", "tent", 2)], [("tent", "far_from", "pond")]),
-                              seed=seed)
+    layout, graph, sink = lay(
+        scene([("pond", "pond", 1), ("tent", "tent", 2)], [("tent", "far_from", "pond")]), seed=seed
+    )
     assert_clean(layout, graph, sink)
     b = _boxes(layout)
     assert all(b[f"tent#{i}"].gap_xy(b["pond#1"]) >= 3.0 for i in (1, 2))
@@ -52,8 +54,10 @@ def test_in_front_of_an_oriented_supporter_is_read_in_its_own_frame(seed):
 
 
 def test_without_an_explicit_orientation_in_front_of_is_the_viewers_side():
-    layout, graph, sink = lay(scene([("armchair", "armchair", 1), ("footstool", "footstool", 1)],
-                                    [("footstool", "in_front_of", "armchair")]), seed=0)
+    layout, graph, sink = lay(
+        scene([("armchair", "armchair", 1), ("footstool", "footstool", 1)], [("footstool", "in_front_of", "armchair")]),
+        seed=0,
+    )
     assert_clean(layout, graph, sink)
     b = _boxes(layout)
     assert b["footstool#1"].hi[1] <= b["armchair#1"].lo[1] + 0.02  # towards the viewer (−Y)

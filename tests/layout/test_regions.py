@@ -7,6 +7,7 @@ import pytest
 
 from avdt_compiler.ir import Room
 from avdt_compiler.layout.boxes import box_of
+
 from fakes import assert_clean, lay, scene
 
 SEEDS = (0, 1, 2)
@@ -33,10 +34,20 @@ def _ground_extent(boxes):
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_regions_against_everything_on_the_ground(seed):
-    objs = GROUND + [("sofa", "sofa", 1), ("lamp", "lamp", 1), ("tree", "tree", 1), ("crate", "crate", 1),
-                     ("rug", "rug", 1)]
-    rels = GROUND_RELS + [("sofa", "on_left"), ("lamp", "on_right"), ("tree", "in_background"),
-                          ("crate", "in_foreground"), ("rug", "in_centre")]
+    objs = GROUND + [
+        ("sofa", "sofa", 1),
+        ("lamp", "lamp", 1),
+        ("tree", "tree", 1),
+        ("crate", "crate", 1),
+        ("rug", "rug", 1),
+    ]
+    rels = GROUND_RELS + [
+        ("sofa", "on_left"),
+        ("lamp", "on_right"),
+        ("tree", "in_background"),
+        ("crate", "in_foreground"),
+        ("rug", "in_centre"),
+    ]
     layout, graph, sink = lay(scene(objs, rels), seed=seed)
     assert_clean(layout, graph, sink)
     boxes = _boxes(layout)

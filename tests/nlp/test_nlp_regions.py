@@ -8,10 +8,14 @@ import pytest
 from nlp_helpers import codes, compile_text, triples
 
 CASES = [
-    ("A bench stands on the left and a fountain on the right.",
-     {("bench", "on_left", ()), ("fountain", "on_right", ())}),
-    ("Bushes in the background, a wagon in the foreground.",
-     {("bush", "in_background", ()), ("wagon", "in_foreground", ())}),
+    (
+        "A bench stands on the left and a fountain on the right.",
+        {("bench", "on_left", ()), ("fountain", "on_right", ())},
+    ),
+    (
+        "Bushes in the background, a wagon in the foreground.",
+        {("bush", "in_background", ()), ("wagon", "in_foreground", ())},
+    ),
     ("In the background there is a windmill.", {("windmill", "in_background", ())}),
     ("On the right stands a tall cupboard.", {("cupboard", "on_right", ())}),
     ("A carpet lies in the centre of the room.", {("carpet", "in_centre", ())}),

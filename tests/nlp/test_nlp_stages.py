@@ -156,7 +156,7 @@ def test_determiners_and_ordinals(text, det, ordinal):
     ("Full of hope, a girl stands in front of the door.", "hope", "non-physical"),
     ("In the garden, a bench stands under the tree.", "garden", "place"),
     ("A sofa is in the living room.", "living room", "place"),
-    ("A cat sits on the left.", "left", "part"),
+    ("A cat sits on the edge.", "edge", "part"),  # "on the left" is a scene region (on_left)
     ("There is no lamp on the desk.", "lamp", "negated"),
 ])
 def test_non_objects_are_marked(text, lemma, reason):
