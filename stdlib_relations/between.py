@@ -10,8 +10,10 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     import random
     from collections.abc import Iterator, Sequence
 
+    import numpy as np
+
     from avdt_compiler.layout.boxes import Box
-    from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.layout.context import Body, Candidate, Item
     from avdt_compiler.relations import PlacementContext
     from avdt_compiler.resolve.graph import Edge
 
@@ -50,14 +52,14 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
             yield ctx.pose(item, q, x, y, level.z, level, stack=True)
 
 
-def _exit(body, c, d) -> float:
+def _exit(body: Body, c: np.ndarray, d: np.ndarray) -> float:
     """Segment parameter where the ray c + t·d leaves the body's box on XY."""
     ts = [(body.hi[i] - c[i]) / d[i] if d[i] > 0 else (body.lo[i] - c[i]) / d[i]
           for i in (0, 1) if abs(d[i]) > 1e-12]
     return float(min(ts)) if ts else 0.0
 
 
-def _hosts(ctx, key):
+def _hosts(ctx: PlacementContext, key: str) -> set[str | None]:
     return {lv.host for lv in ctx.levels(key, ctx.item(key))}
 
 

@@ -13,6 +13,8 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
 
     from avdt_compiler.layout.boxes import Box
     from avdt_compiler.layout.context import Candidate, Item
+    from avdt_compiler.layout.rotation import Quat
+    from avdt_compiler.layout.support import Support
     from avdt_compiler.relations import PlacementContext
     from avdt_compiler.resolve.graph import Edge
 
@@ -61,7 +63,7 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="stacked", stack=True)
 
 
-def _standing(item: Item, cavity):
+def _standing(item: Item, cavity: Support) -> Quat | None:
     """A spoon in a jar stands on its end: the rotation that turns its longest side up, when lying
     it would not fit on the floor but standing it would (None otherwise; never for a kind that
     has an upright: a boat too long for the pond is not stood on its stern)."""
@@ -76,7 +78,8 @@ def _standing(item: Item, cavity):
     return axis_angle((0.0, 1.0, 0.0), -math.pi / 2)  # its width (X) becomes its height
 
 
-def _bouquet(ctx, item, cavity, rng, base, upright, tries: int = 16):
+def _bouquet(ctx: PlacementContext, item: Item, cavity: Support, rng: random.Random, base: Quat, upright: Quat,
+             tries: int = 16) -> Iterator[Candidate]:
     """Flowers in a vase fan out, spoons in a jar stand: feet near the middle of the floor, each
     leaning a little its own way, away from its foot's side, so that its stem crosses the rim's
     plane inside the opening (flowers may share the vase's room with each other, the layout's last
