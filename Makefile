@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench clean venv
+.PHONY: demo test lint bench clean venv web
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -25,10 +25,16 @@ demo: $(STAMP)
 	mkdir -p examples/out
 	MUJOCO_GL=egl $(BIN)/avdtc examples/living_room.txt --emit dsl,usda,png -o examples/out/living_room
 	MUJOCO_GL=egl $(BIN)/avdtc examples/outdoor.txt --emit dsl,usda,png -o examples/out/outdoor
-	@echo "wrote examples/out/living_room.{scene,usda,png} and examples/out/outdoor.{scene,usda,png}"
+	MUJOCO_GL=egl $(BIN)/avdtc examples/hotel_room.txt --emit dsl,usda,png -o examples/out/hotel_room
+	@echo "wrote examples/out/{living_room,outdoor,hotel_room}.{scene,usda,png}"
 
 bench: $(STAMP)
 	for b in bench/*.py; do $(BIN)/python $$b || exit 1; done
+
+# The page of `avdtc serve`: three.js and CodeMirror from npm, bundled with esbuild into package
+# data (the built bundle is committed, so a clone works without npm; this target rebuilds it).
+web:
+	cd web && npm ci --no-audit --no-fund && node build.mjs
 
 clean:
 	rm -rf $(VENV) build *.egg-info examples/out

@@ -36,6 +36,7 @@ NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 RESERVED = frozenset(
     {
         "scene",
+        "room",
         "seed",
         "distance",
         "jitter",
@@ -153,6 +154,9 @@ class RelationSpec:
     doc: str = ""
     place: PlaceHook | None = field(default=None, compare=False)
     holds: HoldsHook | None = field(default=None, compare=False)
+    # An explicit turn (facing, against): orient(ctx, item, edge, centre_xy) -> yaw in degrees or
+    # None; it wins over the rotation heuristic of whichever relation proposed the spot (DESIGN §14).
+    orient: Callable[..., Any] | None = field(default=None, compare=False)
     module: str = ""
     side: SideSpec | None = None
     inverse: str | None = None

@@ -202,9 +202,31 @@ class PlaceContext:
 
     def room_interior(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
         """The room's interior on XY when the scene has a room of known size (DESIGN §13), else None."""
+        room = self._engine.room
+        if room is not None:
+            return ((-room.W / 2, -room.D / 2), (room.W / 2, room.D / 2))
         from .regions import room_interior
 
         return room_interior(self._engine.graph)
+
+    # --- the room (DESIGN §13) ------------------------------------------------------------------
+    @property
+    def room(self):
+        """The room's frame (layout.room.RoomFrame), or None outdoors."""
+        return self._engine.room
+
+    def on_wall(self, key: str) -> bool:
+        """Is the placed `key` mounted on a wall or set into one (a picture, a window)?"""
+        from .search import _on_wall
+
+        return _on_wall(self._engine, key)
+
+    def below_on_wall(self, item: Item, key: str):
+        """Floor spots under something on a wall (a desk under the window): against that wall,
+        along the thing, its front into the room."""
+        from .room_place import below_wall_spots
+
+        return below_wall_spots(self._engine, item, key)
 
     # --- heuristics ---------------------------------------------------------------------------
     @property

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..ir import ROOM_PARTS
 from .boxes import Box, box_of
 from .predicates import TOL
 from .regions import oriented, stage_box, stage_extent
@@ -35,7 +36,7 @@ def object_relations(graph) -> list[tuple[str, str, tuple[str, ...]]]:
     seen: dict[tuple, None] = {}
     for e in graph.edges:
         dep = graph.instances[e.dependent].object_id
-        sups = tuple(graph.instances[s].object_id for s in e.supporters)
+        sups = tuple(graph.instances[s].object_id if s in graph.instances else s for s in e.supporters)
         seen.setdefault((dep, e.relation, sups))
     return list(seen)
 
@@ -60,13 +61,18 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
     explicit = oriented_objects(graph, registry)
     for p in layout.placed:
         boxes.setdefault(p.instance.object_id, []).append(box_of(p, p.instance.object_id in explicit))
-    extent = stage_extent(graph, [b for bs in boxes.values() for b in bs])
+    room = getattr(layout, "room", None)  # the room as laid out (it may have grown)
+    extent = ((-room.W / 2, -room.D / 2), (room.W / 2, room.D / 2)) if room is not None else \
+        stage_extent(graph, [b for bs in boxes.values() for b in bs])
     rep = Report()
     for dep, rel, sups in object_relations(graph):
         spec = registry.get(rel)
         if spec is None or spec.holds is None:
             continue
         rep.total += 1
+        if any(s not in boxes and s in ROOM_PARTS for s in sups):
+            rep.total -= 1  # a room part: layout.room_place judges it, and check_rooms.py on the stage
+            continue
         ds, ss = boxes.get(dep, []), [boxes.get(s, []) for s in sups]
         if spec.arity == 0:  # a scene region: against the stage (the room's interior or the ground's extent)
             stage = [stage_box(extent)] if extent is not None else []

@@ -6,7 +6,9 @@ MESSAGES = {
     "no-free-spot": "no free spot for '{dep}' {rel}{sup}; placed at the nearest free spot instead",
     "relation-unmet": "could not place '{dep}' {rel}{sup} together with its other relations and "
                       "without a collision; it stands nearby instead",
-    "pin-overlap": "pinned '{dep}' overlaps an object pinned before it",
+    "pin-overlap": "pinned '{dep}' overlaps what was placed before it",
+    "pin-off-support": "pinned '{dep}' cannot be {rel} '{sup}' at its pin's x, y; the pin wins, its height too",
+    "unreachable": "no path 0.6 m wide leads to '{dep}' from the door (or the room's front side)",
 }
 
 
@@ -26,7 +28,7 @@ class Warnings:
             group = (code, inst.object_id, None, (), None)
             info = (inst.source, "", ())
         else:
-            sups = tuple(self.graph.instances[s].object_id for s in edge.supporters)
+            sups = tuple(_object_id(self.graph, s) for s in edge.supporters)
             src = edge.source if edge.source is not None else inst.source
             group = (code, inst.object_id, edge.relation, sups, (src.start, src.end) if src else None)
             info = (src, edge.relation, sups)
@@ -38,6 +40,13 @@ class Warnings:
         if spec.name not in self._plugin_errors:
             self._plugin_errors[spec.name] = (f"the layout hooks of relation '{spec.name}' ({spec.module or '?'}) "
                                               f"failed: {type(exc).__name__}: {exc}", edge.source)
+
+    def snapshot(self):
+        return ({k: list(v) for k, v in self._groups.items()}, dict(self._info), dict(self._plugin_errors))
+
+    def restore(self, saved) -> None:
+        groups, info, plugin = saved
+        self._groups, self._info, self._plugin_errors = {k: list(v) for k, v in groups.items()}, dict(info), dict(plugin)
 
     def flush(self, sink) -> None:
         for msg, span in self._plugin_errors.values():
@@ -51,3 +60,9 @@ class Warnings:
                 msg += f" ({len(keys)} of {total} instances)"
             sink.warning(msg, span, code=f"layout-{code}")
         self._groups.clear()
+
+
+def _object_id(graph, key: str) -> str:
+    """The IR id of an instance key; a room part id (wall_back) is its own id."""
+    inst = graph.instances.get(key)
+    return inst.object_id if inst is not None else key

@@ -108,6 +108,8 @@ class Linker:
         return [t for t in targets if t.name in registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
+        if np.part:
+            return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
             return self._antecedent(np, relation)
         state = self.state
@@ -118,6 +120,8 @@ class Linker:
             objs = [picked]
         elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None:
             objs = [known]
+        elif np.det == "def" and (known := state.latest_of_head(np.lemma, np.attrs)) is not None:
+            objs = [known]  # "the bed" after "a double bed"
         else:
             objs = [self._new(np)]
         for o in objs:
@@ -179,6 +183,8 @@ class Linker:
         if picked is not None:
             return [self._fresh_if_conflict(picked, np, targets)]
         latest = self.state.latest(np.lemma, np.attrs)
+        if latest is None and np.det == "def":
+            latest = self.state.latest_of_head(np.lemma, np.attrs)  # "the bed" after "a double bed"
         if latest is None:
             return [self._new(np)]
         if np.det in ("def", "other", "each") or (np.det == "bare" and not np.plural):
@@ -218,7 +224,8 @@ class Linker:
             if self.state.would_cycle(obj, t.ids):
                 return True
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
+                    and not self.state.all_parts(t.ids):
                 return True
         return False
 
@@ -243,7 +250,8 @@ class Linker:
                 continue
             support = self.state.support_of(dep)
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids):
+            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
+                    and not self.state.all_parts(t.ids):
                 self.sink.warning(f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; "
                                   f"'{t.name}' is ignored", span, code="nlp-second-support")
                 continue
