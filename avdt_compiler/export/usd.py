@@ -4,11 +4,17 @@
       PhysicsScene            gravity −Z 9.81 m/s²
       Looks/…                 UsdPreviewSurface and physics materials, shared
       Ground                  thin box mesh, top at z = 0, static collider
-      Objects/<key>           one Xform per instance, siblings (never nested under supporters):
-                                avdt:object, avdt:noun, avdt:instance, avdt:source, semantic labels,
-                                translate + orient, RigidBodyAPI + MassAPI when dynamic
-        <part>                visual Mesh per catalog part, displayColor, bound material
-        collision/hull_<i>    guide-purpose convex Mesh, CollisionAPI (convexHull)
+      Prototypes              a `class` prim: abstract, so neither traversed nor rendered by itself
+        <model>               Xform, one per distinct model (prototypes.py), in the model's frame:
+          <part>              visual Mesh per catalog part: indexed face-varying primvars:normals,
+                              displayColor, bound material
+          collision/hull_<i>  guide-purpose convex Mesh, CollisionAPI (convexHull)
+      Objects/<name>          one Xform per instance, siblings (never nested under supporters):
+                                avdt:object, avdt:noun, avdt:kind, avdt:instance, avdt:source,
+                                semantic labels, translate + orient, RigidBodyAPI + MassAPI when
+                                dynamic, the physics material
+        model                 instanceable, references </World/Prototypes/<model>>: USD native
+                              instancing, so the stage holds one prototype per distinct model
       Camera, Sun, Sky        a preview camera at −Y, a distant light and a dome light
 
 Everything is written in layout order with rounded numbers and names derived from content, so the
@@ -21,9 +27,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-from pxr import Gf, Sdf, Tf, Usd, UsdGeom, Vt
+from pxr import Gf, Sdf, Usd, UsdGeom, Vt
 
 from . import usd_geometry as geo
+from .names import safe_names
+from .prototypes import ModelKeys, Prototypes
 from .usd_materials import Looks, bind_physics, bind_visual
 from .usd_package import stage_bytes
 from .usd_room import author_room
@@ -58,10 +66,10 @@ def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = Tru
         looks = Looks(world)
         _ground(world, layout, lo, hi, looks)
         author_room(world, layout, looks)
+        library = _Library(world, looks, reference_assets)
         objects = prim(world, "Objects", "Xform", kind="group")
-        meshes = _MeshCache()
-        for name, placed in zip(prim_names([p.key for p in layout.placed]), layout.placed):
-            _instance(objects, name, placed, looks, meshes, reference_assets)
+        for name, placed in zip(safe_names([p.key for p in layout.placed]), layout.placed):
+            _instance(objects, name, placed, looks, library)
         _camera(world, lo, hi)
         _lights(world)
     return Usd.Stage.Open(layer)
@@ -79,18 +87,8 @@ def _layer_metadata(layer: Sdf.Layer, provenance: dict, layout: "Layout") -> Non
 
 
 def prim_names(keys: list[str]) -> list[str]:
-    """A valid, unique prim name per instance key ("apple#2" → apple_2), in order; a key whose name
-    is taken (ids "a_1" and "a" with instances give "a_1_1" twice) gets a numbered suffix."""
-    taken: set[str] = set()
-    names = []
-    for key in keys:
-        base = Tf.MakeValidIdentifier(key.replace("#", "_")) or "object"
-        name, n = base, 2
-        while name in taken:
-            name, n = f"{base}_{n}", n + 1
-        taken.add(name)
-        names.append(name)
-    return names
+    """A valid, unique prim name per instance key, in order: the mangling every output shares (names.py)."""
+    return safe_names(keys)
 
 
 def _physics_scene(world: Sdf.PrimSpec) -> None:
@@ -99,26 +97,47 @@ def _physics_scene(world: Sdf.PrimSpec) -> None:
     attr(scene, "physics:gravityMagnitude", T.Float, GRAVITY)
 
 
-def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, meshes: "_MeshCache",
-              reference_assets: bool = True) -> None:
+def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, library: "_Library") -> None:
+    """The instance's own Xform (identity, pose, body) and its instanceable reference to the model."""
     spec = prim(parent, name, "Xform", kind="component")
     _identity(spec, placed)
     set_pose(spec, *geo.pose(placed))
     model = placed.model
-    if reference_assets and getattr(model, "asset_prim", None):
-        _asset_reference(spec, model)
-    else:
-        _visual_parts(spec, model, looks, meshes)
-    if model.collision:
-        _colliders(prim(spec, "collision", "Scope"), model.collision, meshes)
+    holder = Sdf.PrimSpec(spec, "model", Sdf.SpecifierDef)
+    holder.referenceList.Prepend(Sdf.Reference(primPath=library.prototype(model)))
+    holder.instanceable = True
+    if model.collision:  # binds the colliders inside the prototype, which inherit it through `model`
         bind_physics(spec, looks.physics(model.friction))
     if not placed.static:  # static objects are colliders without a body: they never move
         apply_api(spec, "PhysicsRigidBodyAPI", "PhysicsMassAPI")
         attr(spec, "physics:mass", T.Float, round(float(model.mass), 6))
 
 
+class _Library:
+    """The prototypes of one stage under /World/Prototypes, authored on first use."""
+
+    def __init__(self, world: Sdf.PrimSpec, looks: Looks, reference_assets: bool) -> None:
+        self.scope = Sdf.PrimSpec(world, "Prototypes", Sdf.SpecifierClass)
+        self.looks, self.reference_assets = looks, reference_assets
+        self.protos = Prototypes(ModelKeys(reference_assets))
+        self.meshes = _MeshCache()
+
+    def prototype(self, model) -> Sdf.Path:
+        name, new = self.protos.name_of(model)
+        path = self.scope.path.AppendChild(name)
+        if new:
+            spec = prim(self.scope, name, "Xform")
+            if self.reference_assets and getattr(model, "asset_prim", None):
+                _asset_reference(spec, model)
+            else:
+                _visual_parts(spec, model, self.looks, self.meshes)
+            if model.collision:
+                _colliders(prim(spec, "collision", "Scope"), model.collision, self.meshes)
+        return path
+
+
 def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: "_MeshCache") -> None:
-    part_names = prim_names(["collision"] + [part.name or "part" for part in model.parts])[1:]  # scope first
+    part_names = safe_names(["collision"] + [part.name or "part" for part in model.parts], frozenset())[1:]  # scope first
     for part_name, part in zip(part_names, model.parts):
         mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
         attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))
@@ -169,8 +188,10 @@ class _MeshCache:
         attr(spec, "faceVertexIndices", T.IntArray, indices)
         attr(spec, "extent", T.Float3Array, extent)
         attr(spec, "subdivisionScheme", T.Token, UsdGeom.Tokens.none, uniform=True)
-        if corner_normals is not None:
-            attr(spec, "normals", T.Normal3fArray, corner_normals, interpolation=UsdGeom.Tokens.faceVarying)
+        if corner_normals is not None:  # indexed: a box's 36 corners share 6 normals
+            values, indices = corner_normals
+            attr(spec, "primvars:normals", T.Normal3fArray, values, interpolation=UsdGeom.Tokens.faceVarying)
+            attr(spec, "primvars:normals:indices", T.IntArray, indices)
         return spec
 
 
@@ -183,17 +204,18 @@ def _mesh_arrays(tm, normals: bool):
     extent = UsdGeom.Mesh.ComputeExtent(points)
     corner = None
     if normals and len(faces):
-        corner = Vt.Vec3fArray.FromNumpy(geo.corner_normals(tm).astype(np.float32))
+        unique, inverse = np.unique(geo.corner_normals(tm).astype(np.float32), axis=0, return_inverse=True)
+        corner = (Vt.Vec3fArray.FromNumpy(unique), Vt.IntArray.FromNumpy(inverse.ravel().astype(np.int32)))
     return points, counts, indices, extent, corner
 
 
 def _colliders(scope: Sdf.PrimSpec, pieces, meshes: _MeshCache) -> None:
     """Guide-purpose convex meshes: invisible in renders and in the visual boxes, solid in physics.
     Several pieces keep a container hollow, so each is its own convex hull."""
+    attr(scope, "purpose", T.Token, UsdGeom.Tokens.guide, uniform=True)  # inherited by every hull below
     for i, piece in enumerate(pieces):
         mesh = meshes.author(prim(scope, f"hull_{i}", "Mesh"), piece, normals=False)
         _convex_collider(mesh)
-        attr(mesh, "purpose", T.Token, UsdGeom.Tokens.guide, uniform=True)
 
 
 def _convex_collider(mesh: Sdf.PrimSpec) -> None:
