@@ -34,13 +34,14 @@ from .geometry import GeomCache
 from .grid import Grid
 from .model import Layout, Placed
 from .order import plan
+from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part
 from .room_rules import record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
-from .support import GROUND, cavity_of, surface_of
+from .support import GROUND, INSIDE, cavity_of, surface_of
 from .warnings import Warnings
 
 BIG_ROOT = 3.0  # a root this large (a house, a tree) is static: nothing should push it over
@@ -69,10 +70,12 @@ class Engine:
         self.overflow: list[str] = []  # instances that found no spot inside the room
         self.cramped: list[str] = []  # instances whose wall or corner had no room left for them
         self.rng = random.Random(seed)  # the generator of the instance being placed (see _rng_for)
-        self.items = _items(graph, catalog, sink)
+        self.items = _items(graph, catalog, sink, registry)
         self.plan = plan(graph, self.items, registry)
         for key, edge in self.plan.implied.items():
             self.items[key].edges = [edge]
+        for item in self.items.values():
+            item.oriented = oriented(item, registry, graph)
         self.ctx = PlaceContext(graph.settings, self)
         self.bodies: dict[str, Body] = {}
         self.children: dict[str, list[str]] = {}  # support host → what rests on or in it
@@ -89,6 +92,7 @@ class Engine:
         self.grid = Grid(_cell_size(self.items))
         self.order = {k: i for i, k in enumerate(graph.instances)}
         self._full: set[tuple] = set()
+        self._planned = None  # the stage of the scene regions, once planned (layout.regions.plan_stage)
         self.use_pins = True  # False while a pinned component is measured without its pins
         self.frame = (0.0, 0.0)  # the offset its component will get: pins are placed at pin − frame
         self._frame_ext: list[float] | None = None  # XY bound of the component's unpinned bodies
@@ -119,7 +123,10 @@ class Engine:
     def _arrange_components(self) -> None:
         """Outdoors, each component in its own frame, then set down beside the others (Fig. 7)."""
         arranger = Arranger()
+        regional = [c for c in self.graph.components if any(self._regional(k) for k in c)]
         for n, comp in enumerate(self.graph.components):
+            if comp in regional:
+                continue
             pinned = any(self.items[k].instance.at is not None for k in comp)
             slot = self._measure(comp) if pinned else None
             self._fresh(comp, (0.0, 0.0))
@@ -140,6 +147,17 @@ class Engine:
             for k in comp:  # a pin may stand outside its slot: groups declared later keep clear of it
                 if self.items[k].instance.at is not None:
                     arranger.occupy(k, self.bodies[k].lo, self.bodies[k].hi)
+        if regional:
+            # A scene region is read against the whole stage (DESIGN §15): what has one is laid
+            # out after the rest is arranged, in one grid with everything, and not moved again;
+            # against a stage planned once with room for every region's objects.
+            self._fresh([k for c in regional for k in c], (0.0, 0.0))
+            for key, body in self.bodies.items():
+                self.grid.insert(key, body.lo, body.hi)
+            members = [self.items[k] for comp in regional for k in comp]
+            self._planned = plan_stage(self.graph, self.registry, members, [b.box for b in self.bodies.values()])
+            for comp in regional:
+                self._component(comp)
 
     def _fresh(self, comp: list[str], frame: tuple[float, float]) -> None:
         self.grid = Grid(self.grid.cell)
@@ -234,6 +252,17 @@ class Engine:
             waiting.pop(key, None)
             release(key)
 
+    def _regional(self, key: str) -> bool:
+        """Does `key` have a relation to the scene itself (arity 0: a scene region)?"""
+        return any(not e.supporters for e in self.items[key].edges)
+
+    def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """What scene regions are read against: the room's interior, else the stage planned for
+        them, else the extent of what stands on the ground (see layout.regions)."""
+        if self.room is not None:  # the room as laid out (it may have grown)
+            return ((-self.room.W / 2, -self.room.D / 2), (self.room.W / 2, self.room.D / 2))
+        return room_interior(self.graph) or self._planned or stage_extent(self.graph, (b.box for b in self.bodies.values()))
+
     def _next_root(self, todo: set[str], waiting: dict[str, set[str]]) -> str:
         """The root something already waits for, else the first root (declaration order); a root
         implied onto a surface whose host cannot come first is placed as a plain root."""
@@ -256,9 +285,14 @@ class Engine:
         # A sibling of the same object with the same relations found no spot at all: neither will
         # this one (same model, nothing removed since), so skip straight to the fallback.
         full = (item.instance.object_id, tuple((e.relation, e.supporters) for e in item.edges))
+        anchor_key = next((s for e in item.edges for s in e.supporters if not is_part(s)), None)
         if not implied and not any(_hooked(self.registry, e) for e in item.edges):
-            # Only plugin relations without a placement hook: near the supporter, at its level.
-            self._accept(item, fallback.nearest_free(self, item, self.bodies[item.edges[0].supporters[0]]))
+            # Only plugin relations without a placement hook: near the supporter, at its level
+            # (a relation to the scene alone, arity 0: where a root would go).
+            if anchor_key is None:
+                self._place_root(item)
+            else:
+                self._accept(item, fallback.nearest_free(self, item, self.bodies[anchor_key]))
             return
         chosen = None if full in self._full else search(self, item, strict=implied)
         if chosen is None and not implied:
@@ -269,10 +303,14 @@ class Engine:
         if chosen is None:
             first = item.edges[0]
             anchor = next((self.bodies[s] for e in item.edges for s in e.supporters if not is_part(s)), None)
-            if all(is_part(s) for e in item.edges for s in e.supporters):
+            sups = [s for e in item.edges for s in e.supporters]
+            if sups and all(is_part(s) for s in sups):
                 self.cramped.append(item.key)  # only the room's walls asked for: the room is too small
-            chosen = self._free_spot(item, lambda: fallback.nearest_free(self, item, anchor)
-                                     if anchor is not None else self._room_root(item))
+            if anchor is None and self.room is None:  # a scene region alone (arity 0): where a root goes
+                chosen = root_spot(self, item)
+            else:
+                chosen = self._free_spot(item, lambda: fallback.nearest_free(self, item, anchor)
+                                         if anchor is not None else self._room_root(item))
             self.warnings.add("no-free-spot", first, item.key)
         self._accept(item, chosen)
 
@@ -396,7 +434,7 @@ class Engine:
         sup = body.support
         if sup is not None and sup.host is not None and sup.host in self.bodies and sup.bounded:
             host = self.bodies[sup.host]
-            body.support = cavity_of(host) if sup.mode == "in" else surface_of(host)
+            body.support = cavity_of(host) if sup.mode == INSIDE else surface_of(host)
         self.checker.forget(body.key)
         if in_grid:
             self.grid.insert(body.key, body.lo, body.hi)
@@ -408,7 +446,7 @@ class Engine:
                       rotation=tuple(float(v) for v in b.q), static=b.static, keep_pose=b.keep)
 
 
-def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
+def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[str, Item]:
     """One model per IR object (its instances share it), one geometry per distinct model."""
     geoms = catalog.derived.setdefault("layout.geoms", GeomCache()) if hasattr(catalog, "derived") else GeomCache()
     models: dict[str, object] = {}
@@ -422,7 +460,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink) -> dict[str, Item]:
             model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
 
-    resizer = Resizer(items, catalog, sink, geoms)
+    resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
     grow_containers(resizer)
     return items

@@ -47,7 +47,7 @@ def search(engine, item, strict: bool):
                     score = (sum(h for e, h in zip(item.edges, held) if _is_support(registry, e)), sum(held))
                     if partial is None or score > partial[0]:
                         partial = (score, cand, next(e for e, h in zip(item.edges, held) if not h))
-        if fallback_all is not None or not (item.slender and any(e.relation == "in" for e in item.edges)):
+        if fallback_all is not None or not (item.slender and any(_inside(registry, e) for e in item.edges)):
             break  # a second round lets slender things share a container's room (flowers in a vase)
     if strict:
         return None  # an implied support only when it fits with room for its dependents too
@@ -77,12 +77,18 @@ def holds(engine, edge, cand) -> bool:
     spec = engine.registry.get(edge.relation)
     if spec is None or spec.holds is None:
         return True
-    sups = [engine.bodies[s].box for s in edge.supporters]
+    if spec.arity == 0:  # a scene region: judged against the stage it is laid out on
+        from .regions import stage_box
+
+        extent = engine.stage()
+        sups = [stage_box(extent)] if extent is not None else []
+    else:
+        sups = [engine.bodies[s].box for s in edge.supporters]
     box = cand.box
     wall_reading = room_place.WALL_READINGS.get(edge.relation)
-    if wall_reading is not None and _on_wall(engine, edge.supporters[0]):
+    if wall_reading is not None and edge.supporters and _on_wall(engine, edge.supporters[0]):
         return wall_reading(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
-    if not spec.support and sups and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
+    if not spec.support and sups and edge.supporters and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
         # DESIGN §14: beside a window or a picture holds along its wall, at any height
         box = Box.of((box.lo[0], box.lo[1], sups[0].lo[2]), (box.hi[0], box.hi[1], sups[0].lo[2] + box.size(2)))
     try:
@@ -186,5 +192,9 @@ def _plan_gap(cand, body) -> float:
 
 
 def _is_support(registry, edge) -> bool:
+    return registry.is_support(edge.relation)
+
+
+def _inside(registry, edge) -> bool:
     spec = registry.get(edge.relation)
-    return spec is not None and spec.support
+    return spec is not None and spec.support == "inside"

@@ -15,6 +15,7 @@ phrases apart; this stage puts them back together, sentence by sentence:
 from __future__ import annotations
 
 from ..diagnostics import Sink
+from ..relations import Registry
 from .facts import Fact
 from .nounphrase import NounPosi
 
@@ -30,12 +31,12 @@ _DROP_MESSAGES = {
 _INFORMATIONAL = {"place"}
 
 
-def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fact]:
+def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
     with / of / has constructions) are cleaned too and come last, unjoined."""
     warned: set[int] = set()
     for fact in facts + extras:
-        _drop_non_objects(fact, sink, warned)
+        _drop_non_objects(fact, sink, warned, registry)
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
@@ -67,11 +68,13 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
     return _share_dependents(joined, sink)
 
 
-def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
+def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry) -> None:
     for r in fact.relations:
+        spec = registry.get(r.name)
+        inside = spec is not None and spec.support == "inside"
         for s in r.supporters:
             if s.drop == "building":
-                s.drop = "place" if r.name == "in" else None  # "in the library" vs "behind the garage"
+                s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
     for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
@@ -96,12 +99,30 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
     for r in fact.relations:
         lost = any(s.drop is not None for s in r.supporters)
         r.supporters = [s for s in r.supporters if s.drop is None]
-        if r.supporters:
+        spec = registry.get(r.name)
+        if lost and not r.supporters and (region := _region_of_place(registry, r.phrase)) is not None:
+            # "in the middle of the room", "at the back of the garden": the scene's own region
+            r.name = region
+            kept.append(r)
+        elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
         elif not lost:
             sink.warning(f"the relation '{r.name}' has no object after it; it is ignored", r.span,
                          code="nlp-no-supporter")
     fact.relations = kept
+
+
+def _region_of_place(registry: Registry, phrase: str) -> str | None:
+    """The scene region (arity 0) whose phrase is `phrase` without its "of" ("in the middle of" →
+    in_centre), when the place it names is the scene itself; None otherwise."""
+    if not phrase.endswith(" of"):
+        return None
+    bare = phrase[: -len(" of")]
+    for candidate, name in registry.phrases():
+        spec = registry.get(name)
+        if candidate == bare and spec is not None and spec.arity == 0:
+            return name
+    return None
 
 
 def _is_fragment(fact: Fact) -> bool:
