@@ -4,6 +4,7 @@ from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
     "between", "in between",
+    "among", "amongst", "amid", "amidst",
 )
 
 

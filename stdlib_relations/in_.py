@@ -7,6 +7,7 @@ from avdt_compiler.relations import RelationSpec
 PHRASES = (
     "in", "inside", "inside of", "within", "into", "in the middle of", "in the inside of",
     "in the center of", "in the centre of",
+    "enclosed by", "enclosed in", "contained in",
 )
 
 def place(ctx, item, edge, rng):

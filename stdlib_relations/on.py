@@ -4,6 +4,7 @@ from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
     "on", "on top of", "onto", "upon", "atop", "on the top of", "at the top of",
+    "attached to", "connected to", "fixed to", "fastened to",
 )
 
 

@@ -4,6 +4,7 @@ from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
     "under", "underneath", "below", "beneath", "underneath of", "at the bottom of",
+    "down from",
 )
 
 

@@ -190,13 +190,14 @@ def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
     return None
 
 
-def bind_holder(holder: NounPosi, relations: list[RelationPosi],
-                 candidates: list[NounPosi]) -> list[RelationPosi]:
-    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
+def bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi],
+                held: str = HOLDING) -> list[RelationPosi]:
+    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
+    (`held`: "in" for "the suitcase contains a cat", else the holding the linker decides)."""
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:
         r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
     if not relations:
-        relations = [RelationPosi(HOLDING, [holder], holder.span)]
+        relations = [RelationPosi(held, [holder], holder.span)]
     return relations

@@ -253,7 +253,9 @@ POSITION_VERBS = frozenset("""
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
-HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support"})
+HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
+# Of those, the verbs that say the object is inside the subject, whatever the subject's model.
+CONTAINING_VERBS = frozenset({"contain", "enclose"})
 
 # Adjectives and participles between a holder and "with"/"of": "a bowl filled with apples".
 FILLING_WORDS = frozenset({"full", "filled", "covered", "loaded", "stacked", "piled", "packed",

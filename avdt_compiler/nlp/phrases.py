@@ -101,6 +101,13 @@ def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMa
     return marks
 
 
-def is_passive(words: list[Word], mark: RelationMark) -> bool:
-    """"surrounded by", "flanked by": a participle + "by" phrase swaps dependent and supporter."""
-    return mark.last > mark.first and words[mark.first].tag.startswith("VB") and words[mark.last].lower == "by"
+def is_passive(words: list[Word], mark: RelationMark, registry: Registry) -> bool:
+    """"surrounded by": a participle + "by" phrase swaps dependent and supporter when the active
+    verb ("surround") is a phrase of the same relation; "enclosed by" (`in`) already reads the
+    dependent first, and "the truck encloses …" is not one of its phrases."""
+    first = words[mark.first]
+    if not (mark.last > mark.first and first.tag.startswith("VB") and words[mark.last].lower == "by"):
+        return False
+    spec = registry.get(mark.name)
+    active = {first.lemma.lower(), first.lower.removesuffix("ed"), first.lower.removesuffix("d")}
+    return spec is not None and bool(active & {p.lower() for p in spec.phrases})

@@ -14,7 +14,7 @@ from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
-from .facts import Fact, RelationPosi
+from .facts import HOLDING, Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive
 from .room import places_dependent
@@ -33,7 +33,9 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     own = items[:verb]  # "the bowl on the table (contains apples)": the holder's own relations
     if any(isinstance(x, RelationMark) for x in own):
         extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
-    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra)
+    inside = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.CONTAINING_VERBS
+    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra,
+                         "in" if inside else HOLDING)
     main.holder = holder
     return [main] + extra
 
@@ -55,7 +57,7 @@ def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[Nou
 
 
 def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word],
-                  holder: NounPosi | None, extra: list[Fact]) -> Fact:
+                  holder: NounPosi | None, extra: list[Fact], held: str = HOLDING) -> Fact:
     """Supporters follow their relation phrase; the dependent is the noun that follows none."""
     relations, taken, passive, last_supporter = [], set(), False, None
     for k, x in enumerate(items):
@@ -64,7 +66,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             end = sups[-1].span.end if sups else x.span.end
             rel = RelationPosi(x.name, sups, make_span(x.span.start, end))
             taken.update(id(s) for s in sups)
-            passive = passive or is_passive(words, x)
+            passive = passive or is_passive(words, x, registry)
             stacked = last_supporter is not None and last_supporter[0] == k - 1
             if stacked and _both_support(registry, last_supporter[1], rel) \
                     and not places_dependent(last_supporter[1], rel):
@@ -75,7 +77,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
     candidates = [np for np in _nps(items) if id(np) not in taken]
     if holder is not None:
-        relations = bind_holder(holder, relations, candidates)
+        relations = bind_holder(holder, relations, candidates, held)
     dependents, standalone = _choose_dependents(items, candidates, relations)
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table

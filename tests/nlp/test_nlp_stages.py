@@ -189,7 +189,8 @@ def test_with_has_and_of_constructions():
     assert summary(facts_of("A basket with two loaves of bread stands on the table.")) == [
         (["basket"], [("on", ["table"])]), (["loaf"], [(HOLDING, ["basket"])])]
     assert summary(facts_of("The desk has a monitor on it.")) == [(["monitor"], [("on", ["desk"])])]
-    assert summary(facts_of("The bowl contains four eggs.")) == [(["egg"], [(HOLDING, ["bowl"])])]
+    # "contain" says inside, whatever the holder's model ("the suitcase contains a cat")
+    assert summary(facts_of("The bowl contains four eggs.")) == [(["egg"], [("in", ["bowl"])])]
     assert summary(facts_of("A vase of flowers is on the table.")) == [
         (["vase"], [("on", ["table"])]), (["flower"], [(HOLDING, ["vase"])])]
     assert summary(facts_of("A cat sleeps on the edge of the desk.")) == [(["cat"], [("on", ["desk"])])]

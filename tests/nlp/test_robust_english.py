@@ -1,0 +1,28 @@
+"""English front end on descriptions as people write them (issue 13 item 3): own sentences of the
+kinds the external sets show, each a mechanism that failed before."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlp_helpers import codes, compile_text, counts, triples
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the verb "contain" says inside, whatever the holder's model
+    ("The backpack contains a laptop.", ("laptop", "in", ("backpack",))),
+    # a passive whose active verb is no phrase of the relation keeps the roles
+    ("The hamster is enclosed by the cage.", ("hamster", "in", ("cage",))),
+    ("The fence is beyond the barn.", ("fence", "behind", ("barn",))),
+    ("The lantern is attached to the tent.", ("lantern", "on", ("tent",))),
+    ("The bucket is down from the shelf.", ("bucket", "under", ("shelf",))),
+    ("A goat stands among the trees.", ("goat", "between", ("tree", "tree"))),
+])
+def test_phrases_people_use_for_the_relations(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+def test_surrounded_by_still_swaps_the_roles():
+    ir, _ = compile_text("A round table surrounded by four stools.")
+    assert triples(ir) == {("stool", "around", ("table",))}
