@@ -25,6 +25,7 @@ from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
+from .dress import continue_outfits
 from .emit import header_line, to_ir
 from .link import Linker
 from .model import ModelMissing, load_pipeline, parse
@@ -85,6 +86,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
+    mains = continue_outfits(mains)
     facts = split_both_sides(join_sentence(mains, extras, sink), both_sides_starts(sentence.words, marks))
     lowers = {w.lower for w in sentence.words}
     if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."

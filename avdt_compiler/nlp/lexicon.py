@@ -137,8 +137,11 @@ def is_person(lemma: str) -> bool:
 
 
 def is_clothing(lemma: str) -> bool:
-    k = _kind(lemma)
-    return k is not None and k.category == "clothing"
+    """Something people wear: the catalog's clothing, else WordNet's ("a red vest", "a tee-shirt")."""
+    from ..vocab.categories import is_clothing as wordnet_clothing
+
+    k = _kind(lemma, modelled=True)
+    return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
 
 
 def is_worn(lemma: str) -> bool:

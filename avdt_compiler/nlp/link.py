@@ -228,6 +228,10 @@ class Linker:
 
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         for t in targets:
+            if t.held and len(t.supporters) == 1 and lx.is_person(t.supporters[0].noun) and not lx.is_worn(dep.noun) \
+                    and lx.is_clothing(dep.noun):
+                self._wear(t.supporters[0], dep, np)  # "a boy with a grey shirt" wears it
+                continue
             if t.held and t.name == "on" and lx.is_being(t.supporters[0].noun) and not lx.is_worn(dep.noun):
                 # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
                 t = replace(t, name="beside")

@@ -102,6 +102,13 @@ CONTAINER_ROOTS = (
 # roots and exclusions decides, so a handcart (a root below wheeled vehicle) is a container.
 CONTAINER_EXCLUDED = (("wheeled vehicle", "noun.artifact", 1), ("spoon", "noun.artifact", 1))
 
+# What people wear: "a girl in a red vest", "a boy wearing a cap and a pullover".
+CLOTHING_ROOTS = (
+    ("clothing", "noun.artifact", 1),  # garments, headdress (hats, caps), neckwear
+    ("footwear", "noun.artifact", 1),
+    ("footwear", "noun.artifact", 2),  # shoes, boots, sandals
+)
+
 
 def is_physical(lemma: str) -> bool:
     """Whether a noun names a physical thing that can be placed in a scene.
@@ -159,6 +166,13 @@ def is_container(lemma: str) -> bool:
         else:
             outside += sense.weight
     return inside > outside
+
+
+def is_clothing(lemma: str) -> bool:
+    """Whether a noun's main readings are mostly things people wear (vest, tee-shirt, cap, boots)."""
+    main, _fallback = readings(lemma)
+    worn = sum(s.weight for s in main if _in_subtree(s.synset, "clothing"))
+    return worn > sum(s.weight for s in main) / 2
 
 
 def sense_class(sense: Sense) -> str:
@@ -256,7 +270,8 @@ def _in_subtree(synset: int, family: str) -> bool:
     return False
 
 
-_FAMILIES = {"place": (PLACE_ROOTS, PLACE_EXCLUDED), "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED)}
+_FAMILIES = {"place": (PLACE_ROOTS, PLACE_EXCLUDED), "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
+             "clothing": (CLOTHING_ROOTS, ())}
 
 
 def _anchor(wn: WordNetTable, name: tuple[str, str, int]) -> int:

@@ -26,3 +26,16 @@ def test_phrases_people_use_for_the_relations(text, expected):
 def test_surrounded_by_still_swaps_the_roles():
     ir, _ = compile_text("A round table surrounded by four stools.")
     assert triples(ir) == {("stool", "around", ("table",))}
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("A woman in a yellow raincoat and green boots waits in front of the lamppost.",
+     {("woman", "in_front_of", ("lamppost",))}),
+    ("A man wearing a cap and a striped scarf is sitting on the bench.", {("man", "on", ("bench",))}),
+    ("A boy with a blue sweater stands beside the bicycle.", {("boy", "beside", ("bicycle",))}),
+])
+def test_clothes_people_wear_are_not_objects_and_the_relation_is_the_wearers(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert not any(o.noun in ("raincoat", "boot", "cap", "scarf", "sweater") for o in ir.objects)
+    assert "nlp-worn" in codes(sink)
