@@ -109,6 +109,9 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         x = items[k]
         step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
         opens = _is_word(x, "with") or step == 2
+        while opens and k + step < len(items) and isinstance(items[k + step], Word) \
+                and items[k + step].tag in ("VBN", "VBG", "JJ"):
+            step += 1  # "with outstretched arms": a participle the noun phrase did not take in
         if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
             out.append(x)
             k += 1

@@ -28,6 +28,25 @@ PARTS = frozenset("""
     inside outside interior exterior half foot head tip border rim
 """.split())
 
+# Components of the thing they come "with" ("a house with a red roof", "a mug with a handle"): a
+# part of their holder, not a companion to place beside it. Body parts are WordNet's (noun.body).
+COMPONENTS = frozenset("""
+    roof window door column pillar balcony chimney handle wheel drawer lid leg arm collar sleeve
+    pocket button zip zipper hood pinnacle spire steeple dome arch porch facade gable tower turret
+    wall roofs shutter frame knob spout rim brim sole heel strap buckle stripe pattern trim
+""".split())
+
+
+def is_component(lemma: str) -> bool:
+    """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
+    return lemma in COMPONENTS or _wordnet_is(lemma, ("noun.body",))
+
+
+def kind_of(lemma: str):
+    """The catalog Kind of a noun the catalog models itself (exact or synonym), else None."""
+    return _kind(lemma, modelled=True)
+
+
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
 QUANTITY_NOUNS = {
     "pair": 2, "couple": 2, "trio": 3, "dozen": 12, "stack": None, "pile": None, "heap": None,

@@ -25,6 +25,7 @@ from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .nounphrase import NounPosi
 from .facts import HOLDING, Fact, RelationPosi
+from .holding import WEAR, held_relation
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")
@@ -97,12 +98,11 @@ class Linker:
             return [Target(r.name, tuple(pair), r.span)]
         targets = [Target(r.name, (o,), r.span, np.det == "each")
                    for np in r.supporters for o in self._supporter(np, r.name)]
-        if r.name == HOLDING:  # "with", "has": in a container, on anything else
-            targets = [replace(t, name="in" if lx.is_container(t.supporters[0].noun) else "on", held=True)
-                       for t in targets]
+        if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
+            targets = [replace(t, held=True) for t in targets]
         elif r.name == "in":  # "in the middle of the table", "a cat in the armchair": on its top
             targets = [replace(t, name="on") if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
-        return [t for t in targets if t.name in self.state.registry]
+        return [t for t in targets if t.held or t.name in self.state.registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
         if np.part:
@@ -154,6 +154,10 @@ class Linker:
 
     # ── dependents (rules 3, 5, 6) ───────────────────────────────────────────────────────────
     def _link_dependent(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
+        held = self._held_targets(np, targets)
+        if held is None:
+            return []
+        targets = held
         each = [t for t in targets if t.each]
         if each and not np.pronoun and np.det not in ("def", "other") and np.ordinal is None:
             # "On each desk stands a lamp": one lamp per desk instance
@@ -226,15 +230,32 @@ class Linker:
                 return True
         return False
 
+    def _held_targets(self, np: NounPosi, targets: list[Target]) -> list[Target] | None:
+        """"with" / "has" targets for this held noun, their relation chosen by holder and held
+        (`holding.held_relation`); None when the noun is a part of its holder ("with a red roof")."""
+        out = []
+        for t in targets:
+            if not (t.held and t.name == HOLDING):
+                out.append(t)
+                continue
+            holder = t.supporters[0]
+            name = held_relation(holder.noun, np.lemma, np.quantity) if not np.pronoun \
+                else "in" if lx.is_container(holder.noun) else "on"
+            if name is None:
+                self.sink.warning(f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; "
+                                  "it is left out", np.noun_span, code="nlp-part")
+                return None
+            if name == "around" and name not in self.state.registry:
+                name = "beside"
+            if name == WEAR or name in self.state.registry:
+                out.append(replace(t, name=name))
+        return out
+
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         for t in targets:
-            if t.held and len(t.supporters) == 1 and lx.is_person(t.supporters[0].noun) and not lx.is_worn(dep.noun) \
-                    and lx.is_clothing(dep.noun):
+            if t.name == WEAR:
                 self._wear(t.supporters[0], dep, np)  # "a boy with a grey shirt" wears it
                 continue
-            if t.held and t.name == "on" and lx.is_being(t.supporters[0].noun) and not lx.is_worn(dep.noun):
-                # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
-                t = replace(t, name="beside")
             if t.name == "in" and len(t.supporters) == 1 and lx.is_person(dep.noun) \
                     and lx.is_clothing(t.supporters[0].noun) and not t.supporters[0].was_dependent:
                 self._wear(dep, t.supporters[0], np)

@@ -39,3 +39,26 @@ def test_clothes_people_wear_are_not_objects_and_the_relation_is_the_wearers(tex
     assert triples(ir) == expected
     assert not any(o.noun in ("raincoat", "boot", "cap", "scarf", "sweater") for o in ir.objects)
     assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("A bedside table with a small lamp.", {("lamp", "on", ("bedside table",))}),
+    ("A dining table with six chairs.", {("chair", "around", ("dining table",))}),
+    ("A writing desk with a stool.", {("stool", "beside", ("writing desk",))}),
+    ("A basket with three oranges.", {("orange", "in", ("basket",))}),
+])
+def test_with_companions_stand_on_top_only_when_they_fit(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+
+
+@pytest.mark.parametrize("text, part", [
+    ("A cottage with a thatched roof stands by the pond.", "roof"),
+    ("A teapot with a broken handle is on the shelf.", "handle"),
+    ("A scarecrow with outstretched arms stands in the field.", "arm"),
+])
+def test_with_parts_are_not_objects(text, part):
+    ir, sink = compile_text(text)
+    assert part not in counts(ir)
+    assert "nlp-part" in codes(sink)
+    assert len(ir.relations) <= 1 and all(r.relation != "on" or part not in r.dependent for r in ir.relations)

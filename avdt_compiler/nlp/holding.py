@@ -1,0 +1,46 @@
+"""English front end: what "with" (and "has", "holds") makes of the noun it adds to its holder.
+
+* a companion stands on the holder when it is small enough for its top ("a nightstand with a
+  lamp"), in it when the holder is a container ("a vase with flowers"), and beside it otherwise
+  ("a table with a chair"), around it when there are several ("a table with four chairs");
+* a person or an animal has its companions beside it ("a boy with a dog"), a hat on its head,
+  and the clothes it wears on it (`WEAR`: "a girl with a red scarf");
+* a part of the holder ("a house with a red roof", "a statue with spread arms", "a mug with a
+  handle") is no object of its own: None, and the linker leaves it out with a note.
+"""
+
+from __future__ import annotations
+
+from . import lexicon as lx
+
+WEAR = "<wear>"  # the held noun is clothing its holder wears: not an object (see Linker._wear)
+
+ON_TOP_SHARE = 1.0  # a companion no wider (both ways) than the holder's top stands on it
+NOT_ON_TOP = frozenset({"furniture", "person", "animal", "vehicle", "building"})
+
+
+def held_relation(holder: str, held: str, count: int) -> str | None:
+    """The relation of `count` `held` things to their `holder`; WEAR for clothes, None for a part."""
+    if lx.is_component(held):
+        return None
+    if lx.is_being(holder):
+        if lx.is_person(holder) and lx.is_clothing(held) and not lx.is_worn(held):
+            return WEAR
+        return "on" if lx.is_worn(held) else "beside"
+    if lx.is_container(holder):
+        return "in"
+    base = lx.kind_of(holder)
+    if base is None or not base.surface or _fits_on_top(base, lx.kind_of(held)):
+        return "on"  # an unknown holder keeps the old reading: the thing is on it
+    return "around" if count >= 2 else "beside"
+
+
+def _fits_on_top(base, kind) -> bool:
+    """Whether a thing of `kind` (None: unknown, a small placeholder) stands on the top of `base`."""
+    if kind is None:
+        return True
+    if kind.category in NOT_ON_TOP:
+        return False
+    w, d = sorted(kind.dims[:2])
+    bw, bd = sorted(base.dims[:2])
+    return w <= ON_TOP_SHARE * bw and d <= ON_TOP_SHARE * bd
