@@ -73,6 +73,9 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.det = outer.det if outer.det != "bare" else "indef"
         inner.span = make_span(outer.span.start, inner.span.end)
         return inner
+    if outer.drop == "frame":
+        extra.append(Fact([outer], [], outer.span))  # only for its note: the sentence drops it
+        return inner  # "a photo of a room": the room
     if outer.drop == "part" or (outer.part and inner.drop != "room"):
         return inner  # "the edge of the desk", "the wall of the house": the desk, the house
     if outer.part:

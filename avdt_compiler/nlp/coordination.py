@@ -24,6 +24,7 @@ _DROP_MESSAGES = {
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
+    "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
 }
 
 

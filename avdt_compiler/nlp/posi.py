@@ -15,6 +15,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
 from .dress import wear_marks
+from .framing import mark_frames
 from .facts import HOLDING, Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive
@@ -25,6 +26,7 @@ from .tokens import Word, make_span
 def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word]) -> list[Fact]:
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
+    mark_frames(items, words)
     items = wear_marks(items)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)

@@ -62,3 +62,22 @@ def test_with_parts_are_not_objects(text, part):
     assert part not in counts(ir)
     assert "nlp-part" in codes(sink)
     assert len(ir.relations) <= 1 and all(r.relation != "on" or part not in r.dependent for r in ir.relations)
+
+
+@pytest.mark.parametrize("text, frame", [
+    ("Close-up photo of a workbench with a vice.", "photo"),
+    ("Wide view of a garage with a car and a bicycle beside it.", "view"),
+    ("Two children on a sofa are waving at the camera.", "camera"),
+])
+def test_framing_nouns_are_not_objects(text, frame):
+    ir, sink = compile_text(text)
+    assert frame not in {o.noun.split()[-1] for o in ir.objects}
+    assert not any(frame in r.supporters for r in ir.relations)
+    assert "nlp-frame" in codes(sink)
+    assert ir.objects  # what the frame shows is still there
+
+
+def test_a_picture_in_the_scene_is_an_object():
+    ir, sink = compile_text("A picture of a horse hangs above the fireplace.")
+    assert ("picture", "above", ("fireplace",)) in triples(ir)
+    assert "nlp-frame" not in codes(sink)
