@@ -37,6 +37,9 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fac
     warned: set[int] = set()
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned)
+        for phrase, span in fact.unknown:
+            sink.warning(f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
+                         span, code="nlp-unknown-relation")
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 

@@ -38,6 +38,7 @@ class Fact:
     standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
     holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
     after_and: bool = False  # its block followed "and"
+    unknown: list[tuple[str, Span]] = field(default_factory=list)  # spatial phrases with no relation
 
     @property
     def nouns(self) -> list[NounPosi]:

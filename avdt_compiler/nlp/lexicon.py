@@ -271,6 +271,12 @@ POSITION_VERBS = frozenset("""
     stick sticks rest lean swim swims graze grazes play plays
 """.split())
 
+# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently.
+SPATIAL_PREPOSITIONS = frozenset({"at", "through", "across", "along", "towards", "toward", "past", "from",
+                                  "throughout", "alongside", "beyond", "amid", "out", "off", "up", "down",
+                                  "onto", "into", "inside", "outside", "around", "over", "under", "behind",
+                                  "beside", "near", "opposite", "against", "between", "among", "within"})
+
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 

@@ -98,7 +98,20 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
     _predicative_attributes(items, dependents)
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
-    return Fact(dependents, relations, span, has_verb, last_role, standalone)
+    fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
+    fact.unknown = _unknown_phrases(items)
+    return fact
+
+
+def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
+    """"through the ring", "across the river": a spatial preposition that names no relation, with
+    its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
+    unknown = []
+    for before, np in zip(items, items[1:]):
+        if isinstance(np, NounPosi) and not np.pronoun and isinstance(before, Word) and before.relation is None \
+                and before.pos == "ADP" and before.lower in lx.SPATIAL_PREPOSITIONS:
+            unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
+    return unknown
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

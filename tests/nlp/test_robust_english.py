@@ -81,3 +81,13 @@ def test_a_picture_in_the_scene_is_an_object():
     ir, sink = compile_text("A picture of a horse hangs above the fireplace.")
     assert ("picture", "above", ("fireplace",)) in triples(ir)
     assert "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize("text, phrase", [
+    ("The marble rolls through the tunnel.", "through the tunnel"),
+    ("A ferry crosses slowly across the lake.", "across the lake"),
+])
+def test_a_spatial_phrase_without_a_relation_is_a_warning_that_names_it(text, phrase):
+    ir, sink = compile_text(text)
+    messages = [d.message for d in sink.items if d.code == "nlp-unknown-relation"]
+    assert len(messages) == 1 and phrase in messages[0]
