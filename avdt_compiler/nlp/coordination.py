@@ -75,6 +75,11 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int]) -> None:
             if s.drop == "building":
                 s.drop = "place" if r.name == "in" else None  # "in the library" vs "behind the garage"
     for np in fact.nouns:
+        if np.drop == "abstract":
+            # a noun with a physical reading that stands in a spatial relation means that reading
+            related = bool(fact.relations) and (np in fact.dependents or np.role == "supporter")
+            np.drop = None if related else "non-physical"
+    for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
         if np.drop is not None and id(np) not in warned and _DROP_MESSAGES[np.drop] is not None:
@@ -151,4 +156,6 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
         for r in p.relations:
             sink.warning(f"the relation '{r.name}' has no dependent object; it is ignored", r.span,
                          code="nlp-no-dependent")
+            # "Hope is on the table": the relation goes, the table stays in the scene
+            out.append(Fact([], [], r.span, standalone=[s for s in r.supporters if not s.pronoun]))
     return out

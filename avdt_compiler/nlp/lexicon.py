@@ -83,6 +83,17 @@ def is_physical(lemma: str) -> bool:
     return bool(lemma) and (_modelled(lemma) or wordnet_physical(lemma))
 
 
+THING_LEXNAMES = ("noun.artifact", "noun.object", "noun.plant", "noun.animal", "noun.food")
+
+
+def has_physical_sense(lemma: str) -> bool:
+    """Whether some WordNet reading of a noun is a thing to place (a wrench the tool, a kite the
+    toy); a rare person reading of an abstract noun ("hope") is a metaphor, not a thing."""
+    from ..vocab.categories import physical_senses
+
+    return bool(lemma) and any(s.lexname in THING_LEXNAMES for s in physical_senses(lemma))
+
+
 def is_place(lemma: str) -> bool:
     # WordNet files "fire pit" and "bar" as locations; a noun the catalog models is an object.
     from ..vocab import is_place as wordnet_place

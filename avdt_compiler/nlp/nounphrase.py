@@ -328,7 +328,9 @@ def drop_reason(np: NounPosi) -> str | None:
     if lx.is_part(np.lemma):  # "the edge of", "the left of": grammar words before WordNet's reading
         return "part"
     if not lx.is_physical(np.lemma):
-        return "non-physical"
+        # "a wrench" is mostly a twist in WordNet, but a tool too: decided once its role is known
+        thing = lx.has_physical_sense(np.lemma) and not lx.is_place(np.lemma) and not lx.is_part(np.lemma)
+        return "abstract" if thing else "non-physical"
     if lx.is_place(np.lemma):
         return "place"
     if lx.is_building(np.lemma):

@@ -91,3 +91,24 @@ def test_a_spatial_phrase_without_a_relation_is_a_warning_that_names_it(text, ph
     ir, sink = compile_text(text)
     messages = [d.message for d in sink.items if d.code == "nlp-unknown-relation"]
     assert len(messages) == 1 and phrase in messages[0]
+
+
+@pytest.mark.parametrize("text, noun", [
+    ("A wrench lies on the workbench.", "wrench"),  # WordNet's commonest wrench is a twist
+    ("A kite hangs above the bed.", "kite"),
+])
+def test_a_noun_in_a_spatial_relation_takes_its_physical_reading(text, noun):
+    ir, sink = compile_text(text)
+    assert noun in counts(ir) and len(ir.relations) == 1
+    assert "nlp-non-physical" not in codes(sink)
+
+
+def test_a_non_physical_dependent_leaves_its_supporter_in_the_scene():
+    ir, sink = compile_text("Hope is on the table.")
+    assert counts(ir) == {"table": 1} and not ir.relations
+    assert "nlp-non-physical" in codes(sink) and "nlp-no-objects" not in codes(sink)
+
+
+def test_an_empty_result_from_a_non_empty_text_is_a_warning():
+    ir, sink = compile_text("Joy and hope.")
+    assert not ir.objects and "nlp-no-objects" in codes(sink)
