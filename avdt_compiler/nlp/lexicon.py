@@ -25,7 +25,7 @@ BUILDINGS = frozenset("""
 # Parts and regions of a thing ("the left of", "the edge of the desk"): not objects themselves.
 PARTS = frozenset("""
     left right front back top bottom side middle center centre edge corner rear end surface part
-    inside outside interior exterior half foot head tip border rim
+    inside outside interior exterior half foot head tip border rim background foreground distance
 """.split())
 
 # Components of the thing they come "with" ("a house with a red roof", "a mug with a handle"): a
