@@ -28,7 +28,7 @@ _DROP_MESSAGES = {
 }
 
 
-_INFORMATIONAL = {"place"}
+_INFORMATIONAL = {"place", "frame"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink) -> list[Fact]:
