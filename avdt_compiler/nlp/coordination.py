@@ -157,5 +157,5 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
             sink.warning(f"the relation '{r.name}' has no dependent object; it is ignored", r.span,
                          code="nlp-no-dependent")
             # "Hope is on the table": the relation goes, the table stays in the scene
-            out.append(Fact([], [], r.span, standalone=[s for s in r.supporters if not s.pronoun]))
+            out.append(Fact([], [], r.span, standalone=[s for s in r.supporters if not (s.pronoun or s.part)]))
     return out
