@@ -19,6 +19,7 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
 
 PHRASES = (
     "between", "in between",
+    "among", "amongst", "amid", "amidst",
 )
 
 

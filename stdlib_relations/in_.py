@@ -21,6 +21,7 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
 PHRASES = (
     "in", "inside", "inside of", "within", "into", "in the middle of", "in the inside of",
     "in the center of", "in the centre of",
+    "enclosed by", "enclosed in", "contained in",
 )
 
 

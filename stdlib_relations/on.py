@@ -17,6 +17,7 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
 
 PHRASES = (
     "on", "on top of", "onto", "upon", "atop", "on the top of", "at the top of",
+    "attached to", "connected to", "fixed to", "fastened to",
 )
 
 

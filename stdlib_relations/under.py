@@ -17,6 +17,7 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
 
 PHRASES = (
     "under", "underneath", "below", "beneath", "underneath of", "at the bottom of",
+    "down from",
 )
 
 

@@ -73,6 +73,9 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.det = outer.det if outer.det != "bare" else "indef"
         inner.span = make_span(outer.span.start, inner.span.end)
         return inner
+    if outer.drop == "frame":
+        extra.append(Fact([outer], [], outer.span))  # only for its note: the sentence drops it
+        return inner  # "a photo of a room": the room
     if outer.drop == "part" or (outer.part and inner.drop != "room"):
         return inner  # "the edge of the desk", "the wall of the house": the desk, the house
     if outer.part:
@@ -109,6 +112,9 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         x = items[k]
         step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
         opens = _is_word(x, "with") or step == 2
+        while opens and k + step < len(items) and isinstance(items[k + step], Word) \
+                and items[k + step].tag in ("VBN", "VBG", "JJ"):
+            step += 1  # "with outstretched arms": a participle the noun phrase did not take in
         if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
             out.append(x)
             k += 1
@@ -190,13 +196,14 @@ def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
     return None
 
 
-def bind_holder(holder: NounPosi, relations: list[RelationPosi],
-                 candidates: list[NounPosi]) -> list[RelationPosi]:
-    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation."""
+def bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi],
+                held: str = HOLDING) -> list[RelationPosi]:
+    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
+    (`held`: "in" for "the suitcase contains a cat", else the holding the linker decides)."""
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:
         r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
     if not relations:
-        relations = [RelationPosi(HOLDING, [holder], holder.span)]
+        relations = [RelationPosi(held, [holder], holder.span)]
     return relations

@@ -25,10 +25,11 @@ _DROP_MESSAGES = {
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
+    "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
 }
 
 
-_INFORMATIONAL = {"place"}
+_INFORMATIONAL = {"place", "frame"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
@@ -37,6 +38,9 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     warned: set[int] = set()
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned, registry)
+        for phrase, span in fact.unknown:
+            sink.warning(f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
+                         span, code="nlp-unknown-relation")
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
@@ -75,6 +79,11 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         for s in r.supporters:
             if s.drop == "building":
                 s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
+    for np in fact.nouns:
+        if np.drop == "abstract":
+            # a noun with a physical reading that stands in a spatial relation means that reading
+            related = bool(fact.relations) and (np in fact.dependents or np.role == "supporter")
+            np.drop = None if related else "non-physical"
     for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
@@ -177,4 +186,6 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
         for r in p.relations:
             sink.warning(f"the relation '{r.name}' has no dependent object; it is ignored", r.span,
                          code="nlp-no-dependent")
+            # "Hope is on the table": the relation goes, the table stays in the scene
+            out.append(Fact([], [], r.span, standalone=[s for s in r.supporters if not (s.pronoun or s.part)]))
     return out

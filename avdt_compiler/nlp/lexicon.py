@@ -25,8 +25,28 @@ BUILDINGS = frozenset("""
 # Parts and regions of a thing ("the left of", "the edge of the desk"): not objects themselves.
 PARTS = frozenset("""
     left right front back top bottom side middle center centre edge corner rear end surface part
-    inside outside interior exterior half foot head tip border rim
+    inside outside interior exterior half foot head tip border rim background foreground distance
 """.split())
+
+# Components of the thing they come "with" ("a house with a red roof", "a mug with a handle"): a
+# part of their holder, not a companion to place beside it. Body parts are WordNet's (noun.body).
+# Windows and doors are objects set into what holds them (DESIGN §13), not listed here.
+COMPONENTS = frozenset("""
+    roof column pillar balcony chimney handle wheel drawer lid leg arm collar sleeve
+    pocket button zip zipper hood pinnacle spire steeple dome arch porch facade gable tower turret
+    wall roofs shutter frame knob spout rim brim sole heel strap buckle stripe pattern trim
+""".split())
+
+
+def is_component(lemma: str) -> bool:
+    """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
+    return lemma in COMPONENTS or _wordnet_is(lemma, ("noun.body",))
+
+
+def kind_of(lemma: str):
+    """The catalog Kind of a noun the catalog models itself (exact or synonym), else None."""
+    return _kind(lemma, modelled=True)
+
 
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
 QUANTITY_NOUNS = {
@@ -62,6 +82,17 @@ def is_physical(lemma: str) -> bool:
     from ..vocab import is_physical as wordnet_physical
 
     return bool(lemma) and (_modelled(lemma) or wordnet_physical(lemma))
+
+
+THING_LEXNAMES = ("noun.artifact", "noun.object", "noun.plant", "noun.animal", "noun.food")
+
+
+def has_physical_sense(lemma: str) -> bool:
+    """Whether some WordNet reading of a noun is a thing to place (a wrench the tool, a kite the
+    toy); a rare person reading of an abstract noun ("hope") is a metaphor, not a thing."""
+    from ..vocab.categories import physical_senses
+
+    return bool(lemma) and any(s.lexname in THING_LEXNAMES for s in physical_senses(lemma))
 
 
 def is_place(lemma: str) -> bool:
@@ -137,8 +168,11 @@ def is_person(lemma: str) -> bool:
 
 
 def is_clothing(lemma: str) -> bool:
-    k = _kind(lemma)
-    return k is not None and k.category == "clothing"
+    """Something people wear: the catalog's clothing, else WordNet's ("a red vest", "a tee-shirt")."""
+    from ..vocab.categories import is_clothing as wordnet_clothing
+
+    k = _kind(lemma, modelled=True)
+    return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
 
 
 def is_worn(lemma: str) -> bool:
@@ -249,11 +283,19 @@ POSITION_VERBS = frozenset("""
     stick sticks rest lean swim swims graze grazes play plays
 """.split())
 
+# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently.
+SPATIAL_PREPOSITIONS = frozenset({"at", "through", "across", "along", "towards", "toward", "past", "from",
+                                  "throughout", "alongside", "beyond", "amid", "out", "off", "up", "down",
+                                  "onto", "into", "inside", "outside", "around", "over", "under", "behind",
+                                  "beside", "near", "opposite", "against", "between", "among", "within"})
+
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
-HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support"})
+HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
+# Of those, the verbs that say the object is inside the subject, whatever the subject's model.
+CONTAINING_VERBS = frozenset({"contain", "enclose"})
 
 # Adjectives and participles between a holder and "with"/"of": "a bowl filled with apples".
 FILLING_WORDS = frozenset({"full", "filled", "covered", "loaded", "stacked", "piled", "packed",

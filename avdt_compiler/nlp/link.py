@@ -26,6 +26,7 @@ from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .facts import HOLDING, Fact, RelationPosi
 from .nounphrase import NounPosi
+from .holding import WEAR, held_relation
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")
@@ -97,15 +98,13 @@ class Linker:
         targets = [Target(r.name, (o,), r.span, np.det == "each")
                    for np in r.supporters for o in self._supporter(np, r.name)]
         registry = self.state.registry
-        on_top, inside = registry.supporting("top"), registry.supporting("inside")
-        if r.name == HOLDING and on_top is not None and inside is not None:
-            # "with", "has": in a container, on anything else
-            targets = [replace(t, name=(inside if lx.is_container(t.supporters[0].noun) else on_top).name, held=True)
-                       for t in targets]
+        on_top = registry.supporting("top")
+        if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
+            targets = [replace(t, held=True) for t in targets]
         elif spec is not None and spec.support == "inside" and on_top is not None:
             # "in the middle of the table", "a cat in the armchair": on its top
             targets = [replace(t, name=on_top.name) if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
-        return [t for t in targets if t.name in registry]
+        return [t for t in targets if t.held or t.name in registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
         if np.part:
@@ -157,6 +156,10 @@ class Linker:
 
     # ── dependents (rules 3, 5, 6) ───────────────────────────────────────────────────────────
     def _link_dependent(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
+        held = self._held_targets(np, targets)
+        if held is None:
+            return []
+        targets = held
         each = [t for t in targets if t.each]
         if each and not np.pronoun and np.det not in ("def", "other") and np.ordinal is None:
             # "On each desk stands a lamp": one lamp per desk instance
@@ -229,10 +232,34 @@ class Linker:
                 return True
         return False
 
+    def _held_targets(self, np: NounPosi, targets: list[Target]) -> list[Target] | None:
+        """"with" / "has" targets for this held noun, their relation chosen by holder and held
+        (`holding.held_relation`); None when the noun is a part of its holder ("with a red roof")."""
+        out = []
+        for t in targets:
+            if not (t.held and t.name == HOLDING):
+                out.append(t)
+                continue
+            holder = t.supporters[0]
+            name = held_relation(holder.noun, np.lemma, np.quantity) if not np.pronoun \
+                else "in" if lx.is_container(holder.noun) else "on"
+            if name is None:
+                self.sink.warning(f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; "
+                                  "it is left out", np.noun_span, code="nlp-part")
+                return None
+            if name == "around" and name not in self.state.registry:
+                name = "beside"
+            if name == WEAR or name in self.state.registry:
+                out.append(replace(t, name=name))
+        return out
+
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         registry = self.state.registry
         beside = registry.at_side(ANY_SIDE)
         for t in targets:
+            if t.name == WEAR:
+                self._wear(t.supporters[0], dep, np)  # "a boy with a grey shirt" wears it
+                continue
             how = getattr(registry.get(t.name), "support", None)
             if t.held and how == "top" and beside is not None and lx.is_being(t.supporters[0].noun) \
                     and not lx.is_worn(dep.noun):

@@ -14,7 +14,9 @@ from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
-from .facts import Fact, RelationPosi
+from .dress import wear_marks
+from .framing import mark_frames
+from .facts import HOLDING, Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive
 from .room import places_dependent
@@ -24,6 +26,8 @@ from .tokens import Word, make_span
 def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word]) -> list[Fact]:
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
+    mark_frames(items, words)
+    items = wear_marks(items)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)
     holding = holding_subject(items)
@@ -33,7 +37,9 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     own = items[:verb]  # "the bowl on the table (contains apples)": the holder's own relations
     if any(isinstance(x, RelationMark) for x in own):
         extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
-    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra)
+    inside = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.CONTAINING_VERBS
+    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra,
+                         "in" if inside else HOLDING)
     main.holder = holder
     return [main] + extra
 
@@ -58,7 +64,7 @@ def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[Nou
 
 
 def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word],
-                  holder: NounPosi | None, extra: list[Fact]) -> Fact:
+                  holder: NounPosi | None, extra: list[Fact], held: str = HOLDING) -> Fact:
     """Supporters follow their relation phrase; the dependent is the noun that follows none."""
     relations, taken, passive, last_supporter = [], set(), False, None
     for k, x in enumerate(items):
@@ -68,7 +74,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             rel = RelationPosi(x.name, sups, make_span(x.span.start, end),
                                phrase=" ".join(w.lower for w in words[x.first:x.last + 1]))
             taken.update(id(s) for s in sups)
-            passive = passive or is_passive(words, x)
+            passive = passive or is_passive(words, x, registry)
             stacked = last_supporter is not None and last_supporter[0] == k - 1
             if stacked and _both_support(registry, last_supporter[1], rel) \
                     and not places_dependent(last_supporter[1], rel):
@@ -79,7 +85,7 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
     candidates = [np for np in _nps(items) if id(np) not in taken]
     if holder is not None:
-        relations = bind_holder(holder, relations, candidates)
+        relations = bind_holder(holder, relations, candidates, held)
     dependents, standalone = _choose_dependents(items, candidates, relations)
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table
@@ -96,7 +102,20 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
     _predicative_attributes(items, dependents)
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
-    return Fact(dependents, relations, span, has_verb, last_role, standalone)
+    fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
+    fact.unknown = _unknown_phrases(items)
+    return fact
+
+
+def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
+    """"through the ring", "across the river": a spatial preposition that names no relation, with
+    its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
+    unknown = []
+    for before, np in zip(items, items[1:]):
+        if isinstance(np, NounPosi) and not np.pronoun and isinstance(before, Word) and before.relation is None \
+                and before.pos == "ADP" and before.lower in lx.SPATIAL_PREPOSITIONS:
+            unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
+    return unknown
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
