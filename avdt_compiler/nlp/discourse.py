@@ -13,7 +13,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, field
 
-from ..ir import Span
+from ..ir import ROOM_PARTS, Span
 from ..relations import RESERVED, Registry
 
 
@@ -83,8 +83,8 @@ class Discourse:
 
     def _fresh_id(self, noun: str, number: int | None) -> str:
         base = identifier(noun)
-        if base in RESERVED or base in self.registry:
-            base += "_1"
+        if base in RESERVED or base in self.registry or base in ROOM_PARTS:
+            base += "_1"  # a keyword, a relation or a room part id cannot name an object ("the wall of a house")
         if number is not None and number >= 2 and f"{base}_{number}" not in self.by_id:
             return f"{base}_{number}"
         if base not in self.by_id:
