@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+from avdt_compiler.ir import ROOM_PARTS
+
 from avdt_compiler.catalog import lookup, names
 from avdt_compiler.catalog.index import DUPLICATES, SPECS, SYNONYMS
 from avdt_compiler.commands.kinds import kinds as kinds_command
@@ -33,7 +35,8 @@ def _shared_nouns() -> set[str]:
             for rel in case.get("relations", []):
                 for n in (rel[0], rel[2]):
                     nouns.update(n if isinstance(n, list) else [n])
-    return nouns
+    # a region's missing supporter (None) and the room's part ids (wall, corner_back_left, …) are not nouns
+    return {n for n in nouns if n is not None and n not in ROOM_PARTS}
 
 
 @pytest.mark.parametrize("noun", CASE_NOUNS)
