@@ -1,4 +1,4 @@
-"""Command line entry point (`avdtc`, the console script): the commands live in `commands/` (DESIGN §11)."""
+"""Command line entry point (`avdtc`, the console script): the commands live in `commands/` (docs/architecture.md §11)."""
 
 from __future__ import annotations
 

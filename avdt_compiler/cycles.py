@@ -1,6 +1,6 @@
 """Graph algorithms on the IR's relations (stages dsl and resolve): the dependent → supporter
 graph and its cycles, which the checker reports in a `.scene` file and the resolver refuses
-to place (DESIGN §1: placement needs an order)."""
+to place (docs/architecture.md §1: placement needs an order)."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 Stages never print and never raise for user errors: they add `Diagnostic`s to the `Sink` they
 were handed. The CLI renders them (`file:line:col: error: message`, the line, a caret) or as JSON
-lines, and decides the exit status (DESIGN §11: errors exit 1, warnings exit 0).
+lines, and decides the exit status (docs/architecture.md §11: errors exit 1, warnings exit 0).
 """
 
 from __future__ import annotations

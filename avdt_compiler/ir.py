@@ -1,4 +1,4 @@
-"""Scene IR: the typed contract between the English front end and the scene compiler (DESIGN §1, §4).
+"""Scene IR: the typed contract between the English front end and the scene compiler (docs/architecture.md §1, §4).
 
 Both `nlp.extract` and `dsl.parse` produce a `SceneIR`; `dsl.format` prints it as canonical
 `.scene` text. Equality compares content only: source spans say where a node came from (an
@@ -30,7 +30,7 @@ class Span(BaseModel):
 
 
 class Node(BaseModel):
-    """Base of IR nodes: equality ignores location fields (DESIGN §1)."""
+    """Base of IR nodes: equality ignores location fields (docs/architecture.md §1)."""
 
     model_config = ConfigDict(extra="forbid", validate_assignment=False)
 
@@ -141,7 +141,7 @@ class Room(Node):
         return self == Room()
 
 
-def names_part(relations: list["Relation"]) -> bool:
+def names_part(relations: list[Relation]) -> bool:
     """Whether a relation names one of the room's part ids, which gives the scene a room."""
     return any(s in ROOM_PARTS for r in relations for s in r.supporters)
 
@@ -158,7 +158,7 @@ class SceneIR(Node):
     footer: list[str] = Field(default_factory=list)  # comment lines after the last declaration
 
     @model_validator(mode="after")
-    def _canonical_relation_order(self) -> "SceneIR":
+    def _canonical_relation_order(self) -> SceneIR:
         # A .scene file writes relations on their dependent's line, so the canonical order is
         # "by dependent in declaration order, then as given": a stable sort keeps parse(format(ir))
         # equal to ir whatever order a producer appended relations in.
@@ -167,8 +167,8 @@ class SceneIR(Node):
         return self
 
     @model_validator(mode="after")
-    def _room_of_parts(self) -> "SceneIR":
-        # DESIGN §13: naming a part id (`on wall`) gives the scene a room, declared or not; every
+    def _room_of_parts(self) -> SceneIR:
+        # docs/architecture.md §13: naming a part id (`on wall`) gives the scene a room, declared or not; every
         # producer (the parser, the English front end, a JSON reader) gets the same IR that way.
         if self.room is None and names_part(self.relations):
             first = next(r for r in self.relations if any(s in ROOM_PARTS for s in r.supporters))
@@ -182,7 +182,7 @@ class SceneIR(Node):
         return [r for r in self.relations if r.dependent == id_]
 
     def to_json_dict(self) -> dict[str, Any]:
-        """The JSON document of DESIGN §4 (`--emit json`)."""
+        """The JSON document of docs/architecture.md §4 (`--emit json`)."""
         doc: dict[str, Any] = {"version": self.version}
         if not self.settings.is_default():
             doc["settings"] = self.settings.model_dump(exclude={"source"}, exclude_defaults=True)

@@ -1,4 +1,4 @@
-"""Front end for avdtc's own IR JSON (`--emit json`, DESIGN §4): read it back through the pydantic model.
+"""Front end for avdtc's own IR JSON (`--emit json`, docs/architecture.md §4): read it back through the pydantic model.
 
 A pipeline that edits the JSON and compiles it again gets the same diagnostics as a `.scene`
 file: a syntax error or a field the model refuses is an error at its position in the JSON text.
@@ -19,7 +19,7 @@ from pydantic import ValidationError
 from .diagnostics import Sink, Source
 from .ir import IR_VERSION, SceneIR, Span
 
-# Fields a writer derives from the catalog rather than from the input (DESIGN §4 allows a `kind`);
+# Fields a writer derives from the catalog rather than from the input (docs/architecture.md §4 allows a `kind`);
 # they are dropped on reading, since the compile derives them again.
 DERIVED_OBJECT_FIELDS = ("kind",)
 _WS = re.compile(r"[ \t\n\r]*")

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
 class Options:
-    seed: int | None = None  # --seed; else the scene's seed setting; else 0 (DESIGN §2)
+    seed: int | None = None  # --seed; else the scene's seed setting; else 0 (docs/architecture.md §2)
     physics: bool = True  # --no-physics emits the unsettled layout
     image_size: tuple[int, int] = (1280, 720)  # --size WxH for the PNG preview
     assets: tuple[str, ...] = ()  # --assets DIR (repeatable), relative to the working directory

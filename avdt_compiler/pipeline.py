@@ -1,4 +1,4 @@
-"""The one place where the stages are chained (DESIGN §1).
+"""The one place where the stages are chained (docs/architecture.md §1).
 
     English .txt ──extract──▶ SceneIR ──format──▶ .scene text
     .scene text ──parse──▶ SceneIR ──check──▶ ──resolve──▶ SceneGraph ──lay_out──▶ Layout

@@ -1,6 +1,6 @@
 """Relation registry: the vocabulary of spatial relations, loaded from the `avdtc.relations` entry points.
 
-The grammar has one generic relation form; names are looked up here (DESIGN §3, §5). The
+The grammar has one generic relation form; names are looked up here (docs/architecture.md §3, §5). The
 standard library in `stdlib_relations/` registers itself through the same entry-point group a
 third-party package uses. Relation modules import nothing heavy at module level, so loading the
 registry keeps `avdtc check` fast.
@@ -122,11 +122,11 @@ class RelationSpec:
     """One spatial relation: its name, English phrases, arity, what it means to the core, its hooks.
 
     * `arity` — number of supporters: 1, 2 (the dependent stands between the two: the layout keeps
-      room between them), or 0 (a scene region, read against the stage: DESIGN §15).
+      room between them), or 0 (a scene region, read against the stage: docs/architecture.md §15).
     * `support` — how it holds the dependent up, or None: "top" (on a surface), "inside" (on a
       container's inner floor), "below" (under it: the supporter may be lifted), "hanging" (in the
-      air above it). An object has at most one supporting relation (DESIGN §6's linguistic cycle),
-      and supporting relations are the chains along which boxes may overlap (DESIGN §5).
+      air above it). An object has at most one supporting relation (docs/architecture.md §6's linguistic cycle),
+      and supporting relations are the chains along which boxes may overlap (docs/architecture.md §5).
     * `side` — a side relation's side of the supporter's box, (axis, sign): left_of is (0, −1),
       right_of (0, +1), in_front_of (1, −1), behind (1, +1); `ANY_SIDE` for whichever side is free
       (beside). A side relation without hooks gets the standard side placement and predicate.
@@ -134,7 +134,7 @@ class RelationSpec:
       beside ↔ beside); the layout places a root that way when a dependent waits for it, and the
       front end reads "its right" after "left of" as the other side of the same reference.
     * `own_frame` — a fixed side read in the supporter's own frame, not the viewer's, when the
-      supporter's orientation is explicit (DESIGN §14: in_front_of and behind).
+      supporter's orientation is explicit (docs/architecture.md §14: in_front_of and behind).
     * `orients` — it turns the dependent explicitly (facing, against, opposite): the dependent's
       orientation is then explicit, so `own_frame` relations to it are read in its frame.
     * `groups` — all dependents of one supporter object form one group around its first instance,
@@ -142,9 +142,9 @@ class RelationSpec:
     * `region` — for a scene region (arity 0): the third of the stage its dependent's centre is in,
       (column, row): column 0, 1, 2 is the left, middle, right third along X, row 0, 1, 2 the
       front, middle, back third along Y, None either way (on_left is (0, None), in_centre (1, 1)).
-      The stage is the room's interior, else the extent of what stands on the ground (DESIGN §15).
+      The stage is the room's interior, else the extent of what stands on the ground (docs/architecture.md §15).
       A region without hooks gets the standard region placement and predicate.
-    * `place`, `holds` — the layout's placement hook and the geometric predicate (DESIGN §5, §7).
+    * `place`, `holds` — the layout's placement hook and the geometric predicate (docs/architecture.md §5, §7).
     """
 
     name: str
@@ -155,7 +155,7 @@ class RelationSpec:
     place: PlaceHook | None = field(default=None, compare=False)
     holds: HoldsHook | None = field(default=None, compare=False)
     # An explicit turn (facing, against): orient(ctx, item, edge, centre_xy) -> yaw in degrees or
-    # None; it wins over the rotation heuristic of whichever relation proposed the spot (DESIGN §14).
+    # None; it wins over the rotation heuristic of whichever relation proposed the spot (docs/architecture.md §14).
     orient: Callable[..., Any] | None = field(default=None, compare=False)
     module: str = ""
     side: SideSpec | None = None

@@ -23,7 +23,7 @@ LANGUAGES = ("text", "scene", "json")
 
 
 class UsageError(Exception):
-    """The command was called wrongly (a missing file, a bad flag value): exit 2, DESIGN §11."""
+    """The command was called wrongly (a missing file, a bad flag value): exit 2, docs/architecture.md §11."""
 
 
 # ── reading inputs ────────────────────────────────────────────────────────────────────────────

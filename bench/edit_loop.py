@@ -1,4 +1,4 @@
-"""Benchmark of `avdtc serve`'s edit loop (issue 15): a warm edit of the living room, and the PNG preview.
+"""Benchmark of `avdtc serve`'s edit loop: a warm edit of the living room, and the PNG preview.
 
 Measured side by side in one run on examples/living_room.scene, each the median of several:
   * parse + check of the file (the floor: what any edit costs at least);
@@ -7,7 +7,7 @@ Measured side by side in one run on examples/living_room.scene, each the median 
     running `avdtc serve`), and the warm edit with its GLB;
   * a cold compile of the same file to GLB in this process (new catalog each time, as before serve kept one);
   * the PNG preview (`--emit png`, export/png.py) of the settled stage, warm.
-Targets (issue 15): the warm edit ≤ 100 ms, the PNG ≤ 150 ms. Wall and CPU times are both printed,
+Targets: the warm edit ≤ 100 ms, the PNG ≤ 150 ms. Wall and CPU times are both printed,
 because on a shared machine the wall time says as much about the neighbours as about avdtc;
 the ratios compare runs made under the same load. Not a timed test: `make bench` runs it.
 """

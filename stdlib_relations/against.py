@@ -1,4 +1,4 @@
-"""Relation `against` (stage: relation library): the dependent stands with its back to the supporter, touching it (DESIGN §14)."""
+"""Relation `against` (stage: relation library): the dependent stands with its back to the supporter, touching it (docs/architecture.md §14)."""
 
 from avdt_compiler.relations import RelationSpec
 
@@ -51,8 +51,8 @@ RELATION = RelationSpec(
     name="against",
     phrases=PHRASES,
     arity=1,
-    orients=True,  # it turns its dependent: an explicit orientation (DESIGN §14 frame rule)
-    doc="the dependent stands with its back to the supporter, touching it (DESIGN §14).",
+    orients=True,  # it turns its dependent: an explicit orientation (docs/architecture.md §14 frame rule)
+    doc="the dependent stands with its back to the supporter, touching it (docs/architecture.md §14).",
     place=place,
     holds=holds,
     orient=orient,

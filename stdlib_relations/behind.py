@@ -15,7 +15,7 @@ RELATION = RelationSpec(
     arity=1,
     side=(1, 1),  # no place/holds hooks: the standard side placement and predicate read this
     inverse="in_front_of",
-    own_frame=True,  # DESIGN §14: in the supporter's own frame when its orientation is explicit
+    own_frame=True,  # docs/architecture.md §14: in the supporter's own frame when its orientation is explicit
     doc="the dependent is on the far side (+Y) of the supporter from the viewer.",
     module=__name__,
 )

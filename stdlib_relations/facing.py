@@ -1,4 +1,4 @@
-"""Relation `facing` (stage: relation library): the dependent's front points at the supporter's centre (DESIGN §14)."""
+"""Relation `facing` (stage: relation library): the dependent's front points at the supporter's centre (docs/architecture.md §14)."""
 
 from avdt_compiler.relations import RelationSpec
 
@@ -55,8 +55,8 @@ RELATION = RelationSpec(
     name="facing",
     phrases=PHRASES,
     arity=1,
-    orients=True,  # it turns its dependent: an explicit orientation (DESIGN §14 frame rule)
-    doc="the dependent's front points at the supporter's centre (DESIGN §14).",
+    orients=True,  # it turns its dependent: an explicit orientation (docs/architecture.md §14 frame rule)
+    doc="the dependent's front points at the supporter's centre (docs/architecture.md §14).",
     place=place,
     holds=holds,
     orient=orient,

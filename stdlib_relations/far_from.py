@@ -1,5 +1,5 @@
 """Relation `far_from` (stage: relation library): the dependent stands at least 3 m from the
-supporter, box to box (DESIGN §14: "a tent far from the lake")."""
+supporter, box to box (docs/architecture.md §14: "a tent far from the lake")."""
 
 from __future__ import annotations
 

@@ -36,7 +36,7 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
 
 def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
     """Centre over the footprint; bottom at most 3 cm above the top and at least min(5 cm, h/2)
-    above the supporter's bottom (DESIGN §5)."""
+    above the supporter's bottom (docs/architecture.md §5)."""
     from avdt_compiler.layout.predicates import on
 
     return on(d, sups[0], tol)

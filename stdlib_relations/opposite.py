@@ -1,5 +1,5 @@
 """Relation `opposite` (stage: relation library): the dependent stands across from the supporter and
-faces it, at least 0.3 m away (DESIGN §14: "the desk is opposite the door")."""
+faces it, at least 0.3 m away (docs/architecture.md §14: "the desk is opposite the door")."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ PHRASES = (
     "face to face with",
     "across the room from",
 )
-MIN_GAP = 0.3  # metres between the two boxes, at least (DESIGN §14)
+MIN_GAP = 0.3  # metres between the two boxes, at least (docs/architecture.md §14)
 FACES = 25.0  # degrees: its front points at the supporter's centre within this (the checker's facing cone)
 TRIES = 16  # per side and level
 
@@ -77,7 +77,7 @@ RELATION = RelationSpec(
     name="opposite",
     phrases=PHRASES,
     arity=1,
-    orients=True,  # it turns the dependent to face the supporter: its own frame is explicit (DESIGN §14)
+    orients=True,  # it turns the dependent to face the supporter: its own frame is explicit (docs/architecture.md §14)
     doc="the dependent stands across from the supporter, at least 0.3 m away, and faces it.",
     place=place,
     holds=holds,

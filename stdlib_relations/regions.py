@@ -1,5 +1,5 @@
 """Relations `on_left`, `on_right`, `in_background`, `in_foreground`, `in_centre` (stage: relation
-library): scene regions, arity 0 (DESIGN §15). They take no supporter: the dependent stands in a
+library): scene regions, arity 0 (docs/architecture.md §15). They take no supporter: the dependent stands in a
 third of the stage, read in the viewer frame against the room's interior, or without a room
 against the extent of everything on the ground. Each only declares its `region`; the standard
 region placement and predicate read it."""

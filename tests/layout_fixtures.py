@@ -2,7 +2,7 @@
 
 A table of box parts, a hollow bowl of several convex pieces, apples as spheres, a chair and a
 hanging lamp — the objects of the issue's kitchen sentence — built from trimesh primitives in the
-model-frame conventions of DESIGN §2, plus a generator of large scenes for the benchmark.
+model-frame conventions of docs/architecture.md §2, plus a generator of large scenes for the benchmark.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""`avdtc check` reports what a compile would about attribute values (issue 16 item 9): unknown
+"""`avdtc check` reports what a compile would about attribute values: unknown
 colours, sizes and materials are warnings with "did you mean", a missing model file an error,
 each underlining the value itself."""
 

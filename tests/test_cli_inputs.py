@@ -1,4 +1,4 @@
-"""The command line on what a new user feeds it: avdtc's own JSON, wrong files, long lines, notes (DESIGN §11)."""
+"""The command line on what a new user feeds it: avdtc's own JSON, wrong files, long lines, notes (docs/architecture.md §11)."""
 
 import json
 import os

@@ -1,4 +1,4 @@
-"""The command line's output rules (DESIGN §11): the format follows -o, where each file went, -q."""
+"""The command line's output rules (docs/architecture.md §11): the format follows -o, where each file went, -q."""
 
 import json
 import subprocess

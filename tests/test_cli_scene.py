@@ -1,4 +1,4 @@
-"""The command line on `.scene` files, through subprocesses of the installed `avdtc` (DESIGN §11)."""
+"""The command line on `.scene` files, through subprocesses of the installed `avdtc` (docs/architecture.md §11)."""
 
 import json
 import subprocess

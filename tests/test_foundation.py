@@ -6,7 +6,7 @@ import pytest
 
 from avdt_compiler.diagnostics import Sink, Source, render, to_json
 from avdt_compiler.ir import Attributes, Relation, SceneIR, SceneObject, Span
-from avdt_compiler.relations import RESERVED, RegistryError, Registry, RelationSpec, load_registry
+from avdt_compiler.relations import RESERVED, Registry, RegistryError, RelationSpec, load_registry
 
 STDLIB = {"on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside", "around", "between"}
 

@@ -1,4 +1,4 @@
-"""Stage catalog: what each noun becomes — dims, meshes, collision pieces, physical properties (DESIGN §8).
+"""Stage catalog: what each noun becomes — dims, meshes, collision pieces, physical properties (docs/architecture.md §8).
 
 Light on import: `lookup`/`names` (used by `avdtc check`) and the `listing` touch only the
 kind tables; trimesh is imported when `Catalog.model_for` first builds a mesh.

@@ -3,7 +3,7 @@
 The file's up axis turns to +Z and its front to −Y, its units become metres (a USD stage's
 metersPerUnit, then the manifest's scale or sizes), and the tight box of its triangles is moved
 so that its bottom centre is the origin: the box is then exactly [−w/2, w/2] × [−d/2, d/2] × [0, h]
-(DESIGN §2). One visual part per colour the file gives (else the manifest's colour, else grey);
+(docs/architecture.md §2). One visual part per colour the file gives (else the manifest's colour, else grey);
 collision from `decompose`. Imported lazily (numpy, trimesh).
 """
 

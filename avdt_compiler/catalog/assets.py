@@ -1,4 +1,4 @@
-"""Stage catalog: the user's asset folders (issue 6) — manifests read in order, later folders first.
+"""Stage catalog: the user's asset folders — manifests read in order, later folders first.
 
 `load_asset_folders` reads each folder's `assets.toml` (light: no mesh is read yet) into an
 `AssetIndex`: the checked entries by noun, and a name layer (nouns and synonyms) that the

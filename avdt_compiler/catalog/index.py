@@ -60,7 +60,7 @@ class NameTable:
         self.entries = entries
         self.names = tuple(sorted(entries))
 
-    def over(self, layer: dict[str, Entry]) -> "NameTable":
+    def over(self, layer: dict[str, Entry]) -> NameTable:
         """This table with `layer`'s names taking precedence (the user's assets over built-ins)."""
         return NameTable({**self.entries, **layer}) if layer else self
 

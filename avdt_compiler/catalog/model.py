@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # trimesh is heavy; the catalog imports it only when meshes are built
     import trimesh
@@ -12,10 +12,10 @@ if TYPE_CHECKING:  # trimesh is heavy; the catalog imports it only when meshes a
 @dataclass(frozen=True)
 class Part:
     """A visual part in the model's local frame: metres, Z up, origin at the bottom centre,
-    front facing −Y (DESIGN §2)."""
+    front facing −Y (docs/architecture.md §2)."""
 
     name: str
-    mesh: "trimesh.Trimesh"
+    mesh: trimesh.Trimesh
     color: tuple[float, float, float]  # linear RGB in 0..1
 
 
@@ -41,7 +41,7 @@ class Kind:
     flat: bool = False  # carpets and rugs: lie flat, others stand on them
     rolls: bool = False  # round objects: rolling friction in physics
     folds: bool = False  # textiles: folded to fit the top they lie on (a towel on a stool, layout/folding.py)
-    # Rooms (DESIGN §13): how the kind meets the walls and the ceiling of a room.
+    # Rooms (docs/architecture.md §13): how the kind meets the walls and the ceiling of a room.
     wall_mount: bool = False  # hangs on a wall by default (a picture, a whiteboard), its back to the wall
     mountable: bool = False  # stands by default but may hang on a wall when the text puts it there (a TV)
     ceiling_mount: bool = False  # hangs from the ceiling, its top touching it (a pendant lamp, a ceiling fan)
@@ -70,7 +70,7 @@ class ObjectModel:
     kind: Kind
     dims: tuple[float, float, float]  # actual size after size words / explicit dimensions
     parts: tuple[Part, ...]  # visual meshes, local frame
-    collision: tuple["trimesh.Trimesh", ...]  # convex pieces, local frame (containers stay hollow)
+    collision: tuple[trimesh.Trimesh, ...]  # convex pieces, local frame (containers stay hollow)
     color: tuple[float, float, float]
     material: str
     friction: float

@@ -1,4 +1,4 @@
-"""Stage catalog: the room kinds — what a room noun is and its typical interior size (DESIGN §13).
+"""Stage catalog: the room kinds — what a room noun is and its typical interior size (docs/architecture.md §13).
 
 The English front end reads a room noun ("a small kitchen") into the IR's `room`; the layout
 asks `room_dims` for the size of a room whose text gave none. Sizes are interiors, width (x,

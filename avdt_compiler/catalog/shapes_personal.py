@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from .prims import box, collider, cyl, frustum, hull, lathe, open_box, rod
 
-
 # The foot's outline from the toe (0) to the heel (1): half-width fractions of the width, and
 # the upper's height there as a fraction of the collar's (a low toe rising to the instep).
 _OUTLINE = ((0.0, 0.35, 0.4), (0.06, 0.7, 0.48), (0.18, 0.92, 0.58), (0.32, 1.0, 0.66), (0.5, 0.9, 0.8),

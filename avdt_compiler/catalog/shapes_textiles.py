@@ -243,7 +243,7 @@ def gloves(w, d, h, kind, gap=0.08):
     yp, z1 = -d / 2 + d * 0.58, h * 0.8  # the knuckles; the top of the glove's body
     out = []
     for s in (-1, 1):
-        x = lambda u: s * (g + u * gw)  # noqa: E731 - 0 at the thumb side, 1 at the little finger
+        x = lambda u: s * (g + u * gw)  # noqa: E731, B023 - called within this iteration; 0 at the thumb side, 1 at the little finger
         out += [collider(*sorted((x(0.0), x(1.0))), -d / 2, d / 2, 0, h),
                 box("cuffs", *sorted((x(0.25), x(0.97))), -d / 2, -d / 2 + d * 0.22, 0, h, collide=False),
                 box("body", *sorted((x(0.22), x(1.0))), -d / 2 + d * 0.22, yp, 0, z1, collide=False),

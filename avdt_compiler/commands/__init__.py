@@ -1,4 +1,4 @@
-"""Command line (DESIGN §11): the top floor. One module per command, each with `run(argv) -> int`.
+"""Command line (docs/architecture.md §11): the top floor. One module per command, each with `run(argv) -> int`.
 
     avdtc INPUT …        compile.py    avdtc fmt …     fmt.py       avdtc check …   check.py
     avdtc schema         schema.py     avdtc kinds …   kinds.py     avdtc view …    view.py

@@ -1,4 +1,4 @@
-"""Command line: `avdtc INPUT [--emit FMT[,…]] [-o OUTPUT] …` — compile one input (DESIGN §11)."""
+"""Command line: `avdtc INPUT [--emit FMT[,…]] [-o OUTPUT] …` — compile one input (docs/architecture.md §11)."""
 
 from __future__ import annotations
 

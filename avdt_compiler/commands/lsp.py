@@ -1,4 +1,4 @@
-"""Command line: `avdtc lsp` — the language server for `.scene` files over stdio (avdt_compiler/lsp/, DESIGN §16)."""
+"""Command line: `avdtc lsp` — the language server for `.scene` files over stdio (avdt_compiler/lsp/, docs/architecture.md §16)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Command line: where each output goes — the format follows `-o` (DESIGN §11) — and writing it.
+"""Command line: where each output goes — the format follows `-o` (docs/architecture.md §11) — and writing it.
 
 Without `--emit`, the extension of `-o` picks the format; with one `--emit` format, `-o` names the
 file and an extension that means another format is a usage error; with several, `-o` is the path

@@ -1,4 +1,4 @@
-"""Command line: `avdtc schema` — print the JSON Schema of the scene IR (`--emit json`, DESIGN §4),
+"""Command line: `avdtc schema` — print the JSON Schema of the scene IR (`--emit json`, docs/architecture.md §4),
 or with `--layout` that of the settled poses (`--emit layout`, docs/usd.md)."""
 
 from __future__ import annotations

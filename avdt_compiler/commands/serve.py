@@ -1,7 +1,7 @@
-"""Command line: `avdtc serve FILE [--host H] [--port N] [--no-open]` — the local page of DESIGN §16.
+"""Command line: `avdtc serve FILE [--host H] [--port N] [--no-open]` — the local page of docs/architecture.md §16.
 
 An English `room.txt` is served as the `room.scene` generated beside it (the no-clobber rule of
-DESIGN §11: a `room.scene` edited by hand is served as it is, never regenerated).
+docs/architecture.md §11: a `room.scene` edited by hand is served as it is, never regenerated).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Stage export: dispatch a Layout to the writer of one output format (DESIGN §10).
+"""Stage export: dispatch a Layout to the writer of one output format (docs/architecture.md §10).
 
 Every writer returns bytes and writes nothing itself (the CLI writes files atomically). The writer
 modules import usd-core, trimesh or MuJoCo, so they are imported here only when their format is
@@ -18,7 +18,7 @@ USD_FORMATS = ("usda", "usdc", "usdz")
 
 class OutputSkipped(Exception):
     """An output the engine behind it could not make (MuJoCo out of memory for the PNG or the
-    MJCF): the compile warns and writes every other output (issue 16 item 2)."""
+    MJCF): the compile warns and writes every other output."""
 
 
 def _engine_call(fmt: str, fn, *args):
@@ -33,7 +33,7 @@ def _engine_call(fmt: str, fn, *args):
 FORMATS = USD_FORMATS + ("glb", "mjcf", "png", "layout")
 
 
-def export(fmt: str, layout: "Layout", provenance: dict, options: "Options") -> bytes:
+def export(fmt: str, layout: Layout, provenance: dict, options: Options) -> bytes:
     """The bytes of `layout` in format `fmt` (one of FORMATS); `provenance` goes into the file's
     metadata where the format has a place for it."""
     if fmt in USD_FORMATS:

@@ -1,4 +1,4 @@
-"""Stage export: the stage as binary glTF (GLB) with trimesh, in glTF's Y-up frame (DESIGN §10).
+"""Stage export: the stage as binary glTF (GLB) with trimesh, in glTF's Y-up frame (docs/architecture.md §10).
 
 One node per instance, named with the mangling every output shares (names.py: "télé#1" → "tele_1")
 and carrying the instance's ids, the original id among them, in its `extras`; under it one child

@@ -1,4 +1,4 @@
-"""Stage export: the room in glTF (DESIGN §13) — a "Room" node carrying `avdt:room` and `avdt:interior`
+"""Stage export: the room in glTF (docs/architecture.md §13) — a "Room" node carrying `avdt:room` and `avdt:interior`
 in its extras, one child node per part (walls with their openings left out, floor, ceiling)."""
 
 from __future__ import annotations

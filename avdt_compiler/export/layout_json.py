@@ -5,7 +5,7 @@ Every instance in layout order: its key and the name it has in USD, MJCF and glT
 IR id, instance number, noun and catalog kind, the settled position (metres) and rotation (a unit
 quaternion in w, x, y, z order), the world box of its visible parts, its scale against the catalog
 kind's typical size and whether it is static (pinned or hanging: no rigid body). Frames are
-DESIGN §2's: Z up, the viewer at −Y. Numbers are rounded like the USD stage's, so equal layouts give
+docs/architecture.md §2's: Z up, the viewer at −Y. Numbers are rounded like the USD stage's, so equal layouts give
 equal bytes and the values match the stage's.
 """
 
@@ -73,12 +73,12 @@ def layout_schema() -> dict:
     return schema
 
 
-def _scale(placed: "Placed") -> Vec3:
+def _scale(placed: Placed) -> Vec3:
     typical = placed.model.kind.dims
     return tuple(round(float(a) / float(b), 6) if b else 1.0 for a, b in zip(placed.model.dims, typical))
 
 
-def _pose(placed: "Placed", name: str) -> InstancePose:
+def _pose(placed: Placed, name: str) -> InstancePose:
     t, q = geo.pose(placed)
     pts = geo.world_points(placed)
     lo, hi = (pts.min(0), pts.max(0)) if len(pts) else (t, t)
@@ -89,7 +89,7 @@ def _pose(placed: "Placed", name: str) -> InstancePose:
                         scale=_scale(placed), static=bool(placed.static), placeholder=bool(placed.model.placeholder))
 
 
-def export_layout(layout: "Layout", provenance: dict) -> bytes:
+def export_layout(layout: Layout, provenance: dict) -> bytes:
     """The `.layout.json` bytes of `layout`."""
     names = safe_names([p.key for p in layout.placed])
     prov = {str(k): v if isinstance(v, (bool, int, float)) else str(v) for k, v in provenance.items()}

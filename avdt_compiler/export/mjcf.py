@@ -1,4 +1,4 @@
-"""Stage export: the settled scene as MuJoCo XML (MJCF), loadable on its own (DESIGN §10).
+"""Stage export: the settled scene as MuJoCo XML (MJCF), loadable on its own (docs/architecture.md §10).
 
 One body per instance, named after its key ("apple#2" → "apple_2"), at its settled pose; a free
 joint on each dynamic body, none on pinned and hanging ones; a geom per convex collision piece

@@ -1,4 +1,4 @@
-"""Stage export: a PNG preview of the (settled) stage from MuJoCo's offscreen renderer (DESIGN §10).
+"""Stage export: a PNG preview of the (settled) stage from MuJoCo's offscreen renderer (docs/architecture.md §10).
 
 The render model is the physics model plus the visual parts as non-colliding geoms, dressed with a
 checkered ground, sky, a sun with shadows and the "front" camera that frames the whole scene from

@@ -38,7 +38,7 @@ class ModelKeys:
             hit = self._mesh[id(tm)] = (tm, h.hexdigest())
         return hit[1]
 
-    def model(self, model: "ObjectModel") -> str:
+    def model(self, model: ObjectModel) -> str:
         """The content key of everything a writer puts into a model's prototype."""
         hit = self._model.get(id(model))
         if hit is None:
@@ -65,7 +65,7 @@ class Prototypes:
         self.names: dict[str, str] = {}  # content key → prototype name
         self._taken: set[str] = set()
 
-    def name_of(self, model: "ObjectModel") -> tuple[str, bool]:
+    def name_of(self, model: ObjectModel) -> tuple[str, bool]:
         """(prototype name, whether it is new) for `model`."""
         key = self.keys.model(model)
         if key in self.names:

@@ -1,4 +1,4 @@
-"""Stage export: a Layout as a physics-ready USD stage (DESIGN §10), as usda, usdc or usdz bytes.
+"""Stage export: a Layout as a physics-ready USD stage (docs/architecture.md §10), as usda, usdc or usdz bytes.
 
     /World                    Xform, kind assembly, the default prim
       PhysicsScene            gravity −Z 9.81 m/s²
@@ -48,14 +48,14 @@ GROUND_FRICTION = 0.8
 SEMANTIC_TAXONOMY = "class"
 
 
-def export_usd(layout: "Layout", provenance: dict, fmt: str = "usda") -> bytes:
+def export_usd(layout: Layout, provenance: dict, fmt: str = "usda") -> bytes:
     """The stage of `layout` as `fmt` bytes ("usda", "usdc" or "usdz"). A usdz package must be
     self-contained, so it inlines the users' USD models that usda/usdc reference."""
     return stage_bytes(build_stage(layout, provenance, reference_assets=fmt != "usdz"), fmt)
 
 
-def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = True) -> Usd.Stage:
-    """An in-memory stage holding `layout` as DESIGN §10 describes; with `reference_assets`, a
+def build_stage(layout: Layout, provenance: dict, reference_assets: bool = True) -> Usd.Stage:
+    """An in-memory stage holding `layout` as docs/architecture.md §10 describes; with `reference_assets`, a
     model from a user's USD file references that file (docs/assets.md) instead of inlining it."""
     layer = Sdf.Layer.CreateAnonymous("avdtc.usda")
     lo, hi = geo.scene_bounds(layout)
@@ -75,7 +75,7 @@ def build_stage(layout: "Layout", provenance: dict, reference_assets: bool = Tru
     return Usd.Stage.Open(layer)
 
 
-def _layer_metadata(layer: Sdf.Layer, provenance: dict, layout: "Layout") -> None:
+def _layer_metadata(layer: Sdf.Layer, provenance: dict, layout: Layout) -> None:
     root = layer.pseudoRoot
     root.SetInfo("upAxis", UsdGeom.Tokens.z)
     root.SetInfo("metersPerUnit", 1.0)
@@ -97,7 +97,7 @@ def _physics_scene(world: Sdf.PrimSpec) -> None:
     attr(scene, "physics:gravityMagnitude", T.Float, GRAVITY)
 
 
-def _instance(parent: Sdf.PrimSpec, name: str, placed: "Placed", looks: Looks, library: "_Library") -> None:
+def _instance(parent: Sdf.PrimSpec, name: str, placed: Placed, looks: Looks, library: _Library) -> None:
     """The instance's own Xform (identity, pose, body) and its instanceable reference to the model."""
     spec = prim(parent, name, "Xform", kind="component")
     _identity(spec, placed)
@@ -136,7 +136,7 @@ class _Library:
         return path
 
 
-def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: "_MeshCache") -> None:
+def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: _MeshCache) -> None:
     part_names = safe_names(["collision"] + [part.name or "part" for part in model.parts], frozenset())[1:]  # scope first
     for part_name, part in zip(part_names, model.parts):
         mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
@@ -157,7 +157,7 @@ def _asset_reference(spec: Sdf.PrimSpec, model) -> None:
     file.referenceList.Prepend(Sdf.Reference(model.asset_file, model.asset_prim))
 
 
-def _identity(spec: Sdf.PrimSpec, placed: "Placed") -> None:
+def _identity(spec: Sdf.PrimSpec, placed: Placed) -> None:
     """The avdt: attributes and semantic labels that tie the prim back to the scene IR."""
     inst = placed.instance
     for name, value in (("avdt:object", inst.object_id), ("avdt:noun", inst.noun),
@@ -223,7 +223,7 @@ def _convex_collider(mesh: Sdf.PrimSpec) -> None:
     attr(mesh, "physics:approximation", T.Token, "convexHull", uniform=True)
 
 
-def _ground(world: Sdf.PrimSpec, layout: "Layout", lo, hi, looks: Looks) -> None:
+def _ground(world: Sdf.PrimSpec, layout: Layout, lo, hi, looks: Looks) -> None:
     """A thin box with its top at z = 0, covering the layout's ground and every object (plus a margin).
     It carries no avdt: attributes, so tools that collect instances skip it."""
     gx, gy = layout.ground

@@ -42,7 +42,7 @@ def quat_matrix(q: tuple[float, float, float, float]) -> np.ndarray:
     ])
 
 
-def pose(placed: "Placed") -> tuple[np.ndarray, np.ndarray]:
+def pose(placed: Placed) -> tuple[np.ndarray, np.ndarray]:
     """The rounded translation and unit quaternion (w, x, y, z) the stage will carry for `placed`."""
     q = np.asarray(placed.rotation, dtype=float)
     q = q / (np.linalg.norm(q) or 1.0)
@@ -51,7 +51,7 @@ def pose(placed: "Placed") -> tuple[np.ndarray, np.ndarray]:
     return rounded(placed.position), rounded(q, 8)
 
 
-def world_points(placed: "Placed") -> np.ndarray:
+def world_points(placed: Placed) -> np.ndarray:
     """The visual vertices of `placed` in world space, computed from the rounded values the stage holds."""
     t, q = pose(placed)
     pts = [rounded(part.mesh.vertices) for part in placed.model.parts]
@@ -60,7 +60,7 @@ def world_points(placed: "Placed") -> np.ndarray:
     return np.vstack(pts) @ quat_matrix(q).T + t
 
 
-def scene_bounds(layout: "Layout") -> tuple[np.ndarray, np.ndarray]:
+def scene_bounds(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     """World box (lo, hi) of every visual mesh; a 1 m cube on the origin for an empty scene."""
     pts = [world_points(p) for p in layout.placed]
     pts = [p for p in pts if len(p)]
@@ -93,7 +93,7 @@ def camera_framing(lo: np.ndarray, hi: np.ndarray) -> dict:
     return {"eye": rounded(eye, 4), "target": rounded(centre, 4), "clip": (round(near, 4), round(far, 2))}
 
 
-def corner_normals(mesh: "trimesh.Trimesh", crease_deg: float = CREASE_DEG) -> np.ndarray:
+def corner_normals(mesh: trimesh.Trimesh, crease_deg: float = CREASE_DEG) -> np.ndarray:
     """Face-varying normals (one per face corner, in face order): each corner averages the normals of
     the faces around its vertex that meet its own face at less than `crease_deg`, weighted by area.
     Shared-vertex boxes from trimesh would look like blobs with plain vertex normals, and cylinders

@@ -12,7 +12,7 @@ from pathlib import Path
 from pxr import Usd, UsdValidation
 
 USDZ_ALIGN = 64  # the USDZ spec: every file's data starts at a multiple of 64 bytes from the archive start
-ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # the zip epoch: no wall-clock time in the bytes (DESIGN §10)
+ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # the zip epoch: no wall-clock time in the bytes (docs/architecture.md §10)
 PAD_HEADER_ID = 0x1986  # the extra-field id Pixar's own usdz writer uses for its alignment padding
 ROOT_LAYER = "scene.usdc"
 

@@ -1,4 +1,4 @@
-"""Stage export: the room as USD (DESIGN §13) — /World/Room with `avdt:room` and `avdt:interior`, one
+"""Stage export: the room as USD (docs/architecture.md §13) — /World/Room with `avdt:room` and `avdt:interior`, one
 child per part (walls, floor, ceiling) with `avdt:part`, a visual mesh with the openings of windows
 and doors left out, box colliders and semantic labels.
 

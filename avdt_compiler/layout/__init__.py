@@ -1,4 +1,4 @@
-"""Stage layout: SceneGraph → Layout — collision-free placement per relation (paper §4, DESIGN §5, §7).
+"""Stage layout: SceneGraph → Layout — collision-free placement per relation (paper §4, docs/architecture.md §5, §7).
 
 This package module stays light (the relation library imports `layout.predicates` while the
 registry loads): the engine, numpy and trimesh load when `lay_out` is first called.

@@ -1,7 +1,7 @@
 """Stage layout: unconnected components set down one by one without overlap (paper Fig. 7), and a
 ground that holds everything.
 
-Edit stability (DESIGN §16): where a group goes depends only on the groups declared before it,
+Edit stability (docs/architecture.md §16): where a group goes depends only on the groups declared before it,
 never on those after it or on the total, so adding an object or pinning one leaves the other
 groups where they were. The first group keeps its own frame (its first root at the origin); each
 later one takes the first free spot of a fixed lattice, row by row from the viewer's side

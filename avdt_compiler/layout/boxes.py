@@ -1,5 +1,5 @@
 """Stage layout: world-space boxes — the tight box of a placed instance and the Box value the
-geometric predicates read (DESIGN §5: boxes are the transformed points of the visible meshes)."""
+geometric predicates read (docs/architecture.md §5: boxes are the transformed points of the visible meshes)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ class Box:
     """An axis-aligned world box; the predicates of `stdlib_relations` take these.
 
     `front` is the instance's front direction on XY (its model's −Y turned by its pose), when
-    known; `oriented` says its orientation is explicit (DESIGN §14: it has a relation that orients
+    known; `oriented` says its orientation is explicit (docs/architecture.md §14: it has a relation that orients
     it, or it stands against or hangs on a wall), so `own_frame` relations to it read its front.
     """
 
@@ -30,21 +30,21 @@ class Box:
     def inside_xy(self, p, margin: float = 0.01) -> bool:
         return all(self.lo[i] - margin <= p[i] <= self.hi[i] + margin for i in (0, 1))
 
-    def overlap(self, other: "Box", axis: int) -> float:
+    def overlap(self, other: Box, axis: int) -> float:
         """Length of the overlap of the two ranges on `axis` (negative: the gap between them)."""
         return min(self.hi[axis], other.hi[axis]) - max(self.lo[axis], other.lo[axis])
 
     def volume(self) -> float:
         return max(0.0, self.size(0)) * max(0.0, self.size(1)) * max(0.0, self.size(2))
 
-    def gap_xy(self, other: "Box") -> float:
+    def gap_xy(self, other: Box) -> float:
         """Distance in plan between the two boxes (0 when they overlap on XY)."""
         dx = max(other.lo[0] - self.hi[0], self.lo[0] - other.hi[0], 0.0)
         dy = max(other.lo[1] - self.hi[1], self.lo[1] - other.hi[1], 0.0)
         return (dx * dx + dy * dy) ** 0.5
 
     @staticmethod
-    def of(lo, hi, front=None, oriented: bool = False) -> "Box":
+    def of(lo, hi, front=None, oriented: bool = False) -> Box:
         f = None if front is None else (float(front[0]), float(front[1]))
         return Box(tuple(float(v) for v in lo), tuple(float(v) for v in hi), f, oriented)
 

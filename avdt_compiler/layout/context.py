@@ -28,7 +28,7 @@ class Item:
     model: object  # catalog.model.ObjectModel
     geom: Geom
     edges: list = field(default_factory=list)  # its Edges, the first one chooses candidates
-    oriented: bool = False  # its orientation is explicit (DESIGN §14): set by the engine from its relations
+    oriented: bool = False  # its orientation is explicit (docs/architecture.md §14): set by the engine from its relations
 
     @property
     def kind(self):
@@ -105,7 +105,7 @@ class Candidate:
     def centre_xy(self) -> np.ndarray:
         return (self.lo[:2] + self.hi[:2]) / 2
 
-    def raised(self, dz: float, support: Support | None = None) -> "Candidate":
+    def raised(self, dz: float, support: Support | None = None) -> Candidate:
         d = np.array([0.0, 0.0, dz])
         return replace(self, pos=self.pos + d, lo=self.lo + d, hi=self.hi + d,
                        support=self.support if support is None else support)
@@ -182,7 +182,7 @@ class PlaceContext:
     def side_of(self, edge) -> tuple[int, int] | None:
         """The world side (axis, sign) of the supporter a fixed-side relation puts its dependent
         on: the spec's `side`, turned into the supporter's own frame when the spec reads it there
-        and the supporter's orientation is explicit (DESIGN §14), snapped to the nearest box side."""
+        and the supporter's orientation is explicit (docs/architecture.md §14), snapped to the nearest box side."""
         from .predicates import snapped_side
 
         spec = self.spec(edge.relation)
@@ -195,13 +195,13 @@ class PlaceContext:
         return snapped_side(side, front_of(sup.rot))
 
     def stage(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
-        """((x0, y0), (x1, y1)): what a scene region (arity 0, DESIGN §15) is read against — the
+        """((x0, y0), (x1, y1)): what a scene region (arity 0, docs/architecture.md §15) is read against — the
         room's interior when the scene has one, else the extent of what stands on the ground now
         (None when nothing does)."""
         return self._engine.stage()
 
     def room_interior(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
-        """The room's interior on XY when the scene has a room of known size (DESIGN §13), else None."""
+        """The room's interior on XY when the scene has a room of known size (docs/architecture.md §13), else None."""
         room = self._engine.room
         if room is not None:
             return ((-room.W / 2, -room.D / 2), (room.W / 2, room.D / 2))
@@ -209,7 +209,7 @@ class PlaceContext:
 
         return room_interior(self._engine.graph)
 
-    # --- the room (DESIGN §13) ------------------------------------------------------------------
+    # --- the room (docs/architecture.md §13) ------------------------------------------------------------------
     @property
     def room(self):
         """The room's frame (layout.room.RoomFrame), or None outdoors."""

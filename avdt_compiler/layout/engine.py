@@ -1,4 +1,4 @@
-"""Stage layout: SceneGraph → Layout (paper §4, DESIGN §5, §7).
+"""Stage layout: SceneGraph → Layout (paper §4, docs/architecture.md §5, §7).
 
 Each connected component is laid out on its own: pinned instances first, then its first root,
 then dependents breadth-first (each from its supporters' final poses), and further roots next to
@@ -7,7 +7,7 @@ candidate poses through its `place` hook; the engine keeps the first candidate t
 admissible (collision-free through the spatial grid, inside its support region) and satisfies
 every relation's `holds`. Components are then set down one by one without overlap (Fig. 7).
 
-Edit stability (DESIGN §16): every instance draws from its own generator, seeded from the scene's
+Edit stability (docs/architecture.md §16): every instance draws from its own generator, seeded from the scene's
 seed and its key, so its choices do not depend on how many draws the objects before it made; a
 component with pins takes the place it would have without them (laid out once without its pins to
 measure it), so pinning an object moves that object and what depends on it, nothing else.
@@ -52,7 +52,7 @@ GROWTH_STEP = 1.25  # a room too small for its contents grows by this per try, u
 
 def lay_out(graph: SceneGraph, catalog, seed: int, sink: Sink, registry: Registry) -> Layout:
     """Poses for every instance of `graph`; warnings (no free spot, …) go to `sink`. In a room
-    whose contents do not fit, the layout is redone in a larger room (DESIGN §13)."""
+    whose contents do not fit, the layout is redone in a larger room (docs/architecture.md §13)."""
     frame = frame_for(graph.room, graph.uses_parts)
     if frame is None:
         return Engine(graph, catalog, seed, sink, registry).run()
@@ -148,7 +148,7 @@ class Engine:
                 if self.items[k].instance.at is not None:
                     arranger.occupy(k, self.bodies[k].lo, self.bodies[k].hi)
         if regional:
-            # A scene region is read against the whole stage (DESIGN §15): what has one is laid
+            # A scene region is read against the whole stage (docs/architecture.md §15): what has one is laid
             # out after the rest is arranged, in one grid with everything, and not moved again;
             # against a stage planned once with room for every region's objects.
             self._fresh([k for c in regional for k in c], (0.0, 0.0))

@@ -9,6 +9,7 @@ import numpy as np
 
 from .support import GROUND
 
+
 def spiral(engine, item, q, centre, r0: float, step: float, support, r_max: float, prefer_x: bool = False,
            phase: float | None = None):
     """Candidates on rings of growing radius around `centre` at `support`'s level, nearest first,

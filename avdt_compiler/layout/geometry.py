@@ -36,10 +36,10 @@ class Piece:
             self._planes = np.column_stack([normals, local[:, 3] - normals @ pos])
         return self._planes
 
-    def moved(self, rot: np.ndarray, pos: np.ndarray) -> "Piece":
+    def moved(self, rot: np.ndarray, pos: np.ndarray) -> Piece:
         return Piece(self.points @ rot.T + pos, None, frame=(self.planes, rot, pos))
 
-    def hits_piece(self, other: "Piece", eps: float = EPS) -> bool:
+    def hits_piece(self, other: Piece, eps: float = EPS) -> bool:
         """Do two convex pieces interpenetrate by more than `eps`? Separating-axis test on the
         face normals of both (edge × edge axes left out: it may only err towards a hit)."""
         if not boxes_meet(self.box, other.box, eps):

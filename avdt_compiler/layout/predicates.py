@@ -1,4 +1,4 @@
-"""Stage layout: the shared math of the geometric predicates (DESIGN §5), pure Python.
+"""Stage layout: the shared math of the geometric predicates (docs/architecture.md §5), pure Python.
 
 The relation modules in `stdlib_relations/` build their `holds` hooks from these, and
 `../shared/tools/check_geometry.py` computes the same numbers on the exported stage. `tol` is
@@ -103,7 +103,7 @@ def around(ds, s, tol: float = TOL) -> bool:
 
 def side_direction(side, front) -> tuple[float, float]:
     """The world direction of side (axis, sign) in the frame of a supporter whose front is `front`:
-    in_front_of's (1, −1) is the front itself, the others turn with it (DESIGN §14)."""
+    in_front_of's (1, −1) is the front itself, the others turn with it (docs/architecture.md §14)."""
     axis, sign = side
     vx, vy = (float(sign), 0.0) if axis == 0 else (0.0, float(sign))
     # the yaw that turns the model's front (0, −1) onto `front`: (sin θ, −cos θ) = front

@@ -1,6 +1,6 @@
 """Stage layout: what the scene itself offers as a landmark — the stage that scene regions (arity 0,
-DESIGN §15) are read against, their thirds, candidate spots in them — and which instances have an
-explicit orientation (DESIGN §14's frame rule)."""
+docs/architecture.md §15) are read against, their thirds, candidate spots in them — and which instances have an
+explicit orientation (docs/architecture.md §14's frame rule)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ Extent = tuple[tuple[float, float], tuple[float, float]]  # ((x0, y0), (x1, y1))
 
 
 def room_interior(graph) -> Extent | None:
-    """The room's interior on XY, centred on the origin (DESIGN §13), when the scene has a room of
+    """The room's interior on XY, centred on the origin (docs/architecture.md §13), when the scene has a room of
     known size; None otherwise. The one place the layout asks for the room's floor plan: a room
     layout that sizes a room without `dims` (or grows it) answers here."""
     room = getattr(graph, "room", None)
@@ -170,7 +170,7 @@ def _clamp(v: float, lo: float, hi: float) -> float:
 
 
 def oriented(item, registry, graph) -> bool:
-    """Is the item's orientation explicit (DESIGN §14)? It has a relation that orients it (facing,
+    """Is the item's orientation explicit (docs/architecture.md §14)? It has a relation that orients it (facing,
     against, opposite: the spec's `orients`), or it is mounted on (supported by) a wall."""
     for e in item.edges:
         spec = registry.get(e.relation)

@@ -2,7 +2,7 @@
 
 Both `capacity` and `folding` decide a new size for an object before anything is placed; this is
 where it is applied: the catalog builds the model at those dimensions and every instance of the
-object gets it, with a warning that says what was done (DESIGN §11: a recovery is a warning).
+object gets it, with a warning that says what was done (docs/architecture.md §11: a recovery is a warning).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Stage layout: the room's frame (DESIGN §13) — interior size, walls in the viewer frame, what the
+"""Stage layout: the room's frame (docs/architecture.md §13) — interior size, walls in the viewer frame, what the
 kinds of the catalog do in a room (mount on a wall, set into it, stand with their back to one).
 
 The interior is x ∈ [−W/2, W/2], y ∈ [−D/2, D/2], z ∈ [0, H], centred at the origin; `wall_back`

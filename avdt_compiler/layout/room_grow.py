@@ -1,4 +1,4 @@
-"""Stage layout: a room too small for what the text puts in it grows (DESIGN §13) — the layout is
+"""Stage layout: a room too small for what the text puts in it grows (docs/architecture.md §13) — the layout is
 redone in a room larger by a step per side, centred at the origin, at most twice the size, with a
 warning that says so. Too small means: something found no spot inside at all, or something that
 only asks for a wall or a corner found none free there ("two beds against the back wall")."""

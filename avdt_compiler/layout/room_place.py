@@ -1,4 +1,4 @@
-"""Stage layout: placing against the room's parts (DESIGN §13) — mounted on a wall or set into it,
+"""Stage layout: placing against the room's parts (docs/architecture.md §13) — mounted on a wall or set into it,
 against it, beside or facing it, in a corner, hanging from the ceiling, free on the floor — and
 whether such a relation holds for a candidate pose (its box and its front)."""
 
@@ -37,7 +37,7 @@ NEAR = 0.6  # "beside the wall": within this of it
 AGAINST = 0.05
 FACING_DEG = 25.0
 AGAINST_DEG = 35.0
-# How a relation reads when its supporter is mounted on a wall (DESIGN §13: "a desk under the window").
+# How a relation reads when its supporter is mounted on a wall (docs/architecture.md §13: "a desk under the window").
 WALL_READINGS = {"under": under_thin}
 # Relations whose placement here fixes the dependent's turn (so a `facing` co-relation does not re-turn it).
 ORIENTING = frozenset({"on", "in", "against", "facing", "opposite"})
@@ -351,7 +351,7 @@ def mounted_on(frame, w: str, lo, hi, opening: bool, door: bool, tol: float = 0.
 
 
 def holds(engine, edge, cand, tol: float = 0.01) -> bool:
-    """Does `edge` (to a room part) hold for `cand`? The predicates of DESIGN §13, a little
+    """Does `edge` (to a room part) hold for `cand`? The predicates of docs/architecture.md §13, a little
     stricter than the checker's so that settling keeps them."""
     frame, part, rel = engine.room, edge.supporters[0], edge.relation
     lo, hi = cand.lo, cand.hi

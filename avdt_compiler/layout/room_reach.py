@@ -1,4 +1,4 @@
-"""Stage layout: can a person reach everything on the floor (DESIGN §13)? A flood fill over the
+"""Stage layout: can a person reach everything on the floor (docs/architecture.md §13)? A flood fill over the
 floor plan from the door (or from the viewer's side when there is none) through cells where a
 0.6 m wide path fits; a free root that cannot be reached is moved to a spot that can, and what
 still cannot be reached is a warning."""

@@ -1,4 +1,4 @@
-"""Stage layout: the room's house rules (DESIGN §13) — everything inside the interior, a door's clear
+"""Stage layout: the room's house rules (docs/architecture.md §13) — everything inside the interior, a door's clear
 zone kept free, a window's opening not covered — and where a root goes when the text leaves it free
 (furniture with a back against a free wall, a picture on a wall, a pendant lamp on the ceiling)."""
 

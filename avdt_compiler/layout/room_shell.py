@@ -1,6 +1,6 @@
 """Stage layout: the room's shell as boxes — walls (built from rectangles around the openings of
 windows and doors: no booleans), floor and ceiling — the one description of the room that physics
-and every exporter build their geometry from (DESIGN §13)."""
+and every exporter build their geometry from (docs/architecture.md §13)."""
 
 from __future__ import annotations
 

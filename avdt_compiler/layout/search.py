@@ -89,7 +89,7 @@ def holds(engine, edge, cand) -> bool:
     if wall_reading is not None and edge.supporters and _on_wall(engine, edge.supporters[0]):
         return wall_reading(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
     if not spec.support and sups and edge.supporters and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
-        # DESIGN §14: beside a window or a picture holds along its wall, at any height
+        # docs/architecture.md §14: beside a window or a picture holds along its wall, at any height
         box = Box.of((box.lo[0], box.lo[1], sups[0].lo[2]), (box.hi[0], box.hi[1], sups[0].lo[2] + box.size(2)))
     try:
         return bool(spec.holds(box, sups, group=None, tol=VALIDATE_TOL))
@@ -112,7 +112,7 @@ def _on_wall(engine, key: str, cand=None) -> bool:
 
 
 def _oriented(engine, item, gen, cand):
-    """An explicit turn (`facing X`, DESIGN §14) wins over the rotation heuristic of the relation
+    """An explicit turn (`facing X`, docs/architecture.md §14) wins over the rotation heuristic of the relation
     that proposed the spot: the candidate is turned in place. A proposer that fixes the turn itself
     (against, a wall mount) keeps it."""
     spec = engine.registry.get(gen.relation)

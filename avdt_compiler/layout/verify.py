@@ -1,4 +1,4 @@
-"""Stage layout: evaluate DESIGN §5 on a Layout — every relation's `holds` hook on the tight world
+"""Stage layout: evaluate docs/architecture.md §5 on a Layout — every relation's `holds` hook on the tight world
 boxes, nothing below the ground, no interpenetration — with the same math and the same per-object
 reading as `../shared/tools/check_geometry.py` (all dependent instances hold against some
 supporter instance). Tests and benchmarks use it; the compiler itself does not."""
@@ -42,7 +42,7 @@ def object_relations(graph) -> list[tuple[str, str, tuple[str, ...]]]:
 
 
 def oriented_objects(graph, registry) -> set[str]:
-    """Object ids whose orientation is explicit (DESIGN §14), from their relations."""
+    """Object ids whose orientation is explicit (docs/architecture.md §14), from their relations."""
     from .context import Item
 
     edges: dict[str, list] = {}

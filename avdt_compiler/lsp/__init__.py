@@ -1,4 +1,4 @@
-"""Stage lsp: `avdtc lsp`, a language server for `.scene` files over stdio (DESIGN §16).
+"""Stage lsp: `avdtc lsp`, a language server for `.scene` files over stdio (docs/architecture.md §16).
 
     editor ──LSP──▶ server ──▶ document.analyse (= `avdtc check`) ──▶ diagnostics, completion,
                                 hover, definition, references, rename, symbols, formatting, fixes

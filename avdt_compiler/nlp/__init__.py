@@ -1,4 +1,4 @@
-"""English front end (paper §3, DESIGN §6): `extract(source, sink, registry) -> SceneIR`.
+"""English front end (paper §3, docs/architecture.md §6): `extract(source, sink, registry) -> SceneIR`.
 
 spaCy is imported only when `extract` runs, so importing this package stays light.
 """

@@ -1,4 +1,4 @@
-"""English front end: write the discourse state out as the Scene IR (DESIGN §4)."""
+"""English front end: write the discourse state out as the Scene IR (docs/architecture.md §4)."""
 
 from __future__ import annotations
 

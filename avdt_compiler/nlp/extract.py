@@ -27,13 +27,13 @@ from .coordination import join_sentence
 from .discourse import Discourse
 from .dress import continue_outfits
 from .emit import header_line, to_ir
+from .facts import Fact
 from .link import Linker
 from .model import ModelMissing, load_pipeline, parse
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
-from .possessive import expand_possessive_sides
-from .facts import Fact
 from .posi import read_facts
+from .possessive import expand_possessive_sides
 from .retag import repair_tags
 from .room import RoomReader
 from .tokens import Sentence, Word

@@ -30,7 +30,7 @@ PARTS = frozenset("""
 
 # Components of the thing they come "with" ("a house with a red roof", "a mug with a handle"): a
 # part of their holder, not a companion to place beside it. Body parts are WordNet's (noun.body).
-# Windows and doors are objects set into what holds them (DESIGN §13), not listed here.
+# Windows and doors are objects set into what holds them (docs/architecture.md §13), not listed here.
 COMPONENTS = frozenset("""
     roof column pillar balcony chimney handle wheel drawer lid leg arm collar sleeve
     pocket button zip zipper hood pinnacle spire steeple dome arch porch facade gable tower turret

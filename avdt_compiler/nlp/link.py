@@ -1,6 +1,6 @@
 """English front end, paper §3.2 and Table 1: link noun POSIs to objects and record relations.
 
-Supporters are linked first, dependents second (DESIGN §6):
+Supporters are linked first, dependents second (docs/architecture.md §6):
 
 * rules 1, 2, 4 — a supporter whose noun is already known is that object (the most recently
   mentioned one whose colour/size/material fit); otherwise it is new;
@@ -25,8 +25,8 @@ from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .discourse import Discourse, Obj
 from .facts import HOLDING, Fact, RelationPosi
-from .nounphrase import NounPosi
 from .holding import WEAR, held_relation
+from .nounphrase import NounPosi
 from .tokens import make_span
 
 _DEFINITE = ("def", "bare", "other", "one")

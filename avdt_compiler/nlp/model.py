@@ -13,7 +13,7 @@ from __future__ import annotations
 import functools
 import importlib.util
 import re
-from typing import Iterator
+from collections.abc import Iterator
 
 from .tokens import Sentence, Word
 
@@ -68,7 +68,7 @@ def _cut_point(text: str, lo: int, hi: int) -> int:
     if blank > len(window) // 4:
         return lo + blank + 2
     last = None
-    for last in _SENTENCE_END.finditer(window):
+    for last in _SENTENCE_END.finditer(window):  # noqa: B007 - the loop keeps the last match
         pass
     if last is not None and last.end() > len(window) // 4:
         return lo + last.end()

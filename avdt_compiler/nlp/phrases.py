@@ -42,6 +42,8 @@ class PhraseMatcher:
             for token in _PHRASE_TOKEN.findall(phrase.lower()):
                 node = node.setdefault(token, {})
             node.setdefault("", name)  # phrases() is longest first, so the first name stays
+        # Scene regions take no supporter: their phrase ends on its own noun ("in the background").
+        self.regions = frozenset(s.name for s in registry if s.arity == 0)
 
     def find(self, words: list[Word]) -> list[RelationMark]:
         marks, i = [], 0
@@ -73,9 +75,16 @@ class PhraseMatcher:
             node = node.get(words[j].lower) or (node.get(words[j].lemma.lower()) if words[j].is_verbish else None)
             if node is None:
                 break
-            if "" in node:
+            if "" in node and not (node[""] in self.regions and _modifies_a_later_noun(words, j)):
                 best = (j, node[""])
         return best
+
+
+def _modifies_a_later_noun(words: list[Word], j: int) -> bool:
+    """The phrase's last word modifies a noun after it ("in the front right corner", "on the left
+    wall"): the noun phrase goes on, so this is no scene region but a preposition and a landmark."""
+    w = words[j]
+    return w.head > j and w.dep in ("compound", "amod", "nmod") and words[w.head].pos in ("NOUN", "PROPN")
 
 
 def _is_preposition(words: list[Word], first: int, last: int) -> bool:

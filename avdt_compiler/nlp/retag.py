@@ -1,4 +1,4 @@
-"""English front end: repair the small model's known mis-tags before noun phrases are read (DESIGN §6).
+"""English front end: repair the small model's known mis-tags before noun phrases are read (docs/architecture.md §6).
 
 `en_core_web_sm` tags position verbs as nouns when the subject follows the verb or a compound
 looks plausible: "in the bowl **lie** 2 apples", "a notebook **lie** on the desk", "a tall lamp

@@ -1,4 +1,4 @@
-"""English front end: the room (DESIGN §13) — room nouns, their size, the room's parts, doors and windows.
+"""English front end: the room (docs/architecture.md §13) — room nouns, their size, the room's parts, doors and windows.
 
 Runs on each sentence's words before the relation phrases are matched, and annotates them:
 
@@ -210,7 +210,7 @@ class RoomReader:
         """The IR with the room the text described, and "a window in the wall" read as on it."""
         for r in ir.relations:
             if r.relation == "in" and len(r.supporters) == 1 and r.supporters[0] in WALLS + ("wall", "ceiling", "floor"):
-                r.relation = "on"  # a window *in* the wall is set into it: on it, in DESIGN §13's terms
+                r.relation = "on"  # a window *in* the wall is set into it: on it, in docs/architecture.md §13's terms
         if self.noun is not None:
             ir.room = Room(noun=self.noun, dims=self._dims(), comment=self.comment, source=self.span)
         elif ir.room is None and self._has_free_opening(ir):

@@ -1,4 +1,4 @@
-"""Stage physics: settle a Layout so that everything rests on what supports it (DESIGN §9).
+"""Stage physics: settle a Layout so that everything rests on what supports it (docs/architecture.md §9).
 
     settle(layout, sink) -> Layout        # the pipeline's entry point (MuJoCo)
 

@@ -1,4 +1,4 @@
-"""Stage physics: importing MuJoCo and the simulation settings measured for settling (DESIGN §9)."""
+"""Stage physics: importing MuJoCo and the simulation settings measured for settling (docs/architecture.md §9)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stage physics: the room's walls, floor and ceiling as static geoms of the world body (DESIGN §13).
+"""Stage physics: the room's walls, floor and ceiling as static geoms of the world body (docs/architecture.md §13).
 
 Each rectangle of the shell (layout.room_shell: walls built around the openings of windows and
 doors) is a box collider; with `visual`, a coloured box in the visible group too — except the front

@@ -2,7 +2,7 @@
 
 The same builder serves settling (collision geoms only), the MJCF output, the PNG preview and the
 interactive viewer (collision plus visual geoms and the stage dressing). A body's frame is the
-model's local frame (origin at the bottom centre, DESIGN §2), so its pose is the Placed pose.
+model's local frame (origin at the bottom centre, docs/architecture.md §2), so its pose is the Placed pose.
 """
 
 from __future__ import annotations

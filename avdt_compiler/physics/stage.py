@@ -2,7 +2,7 @@
 
 Shared by the MJCF output, the PNG preview and the interactive viewer, so they show the same
 stage: a checkered ground, a sun with shadows plus MuJoCo's headlight, and a camera named
-"front" that frames the whole scene from the viewer's side (−Y, raised, looking down, DESIGN §2).
+"front" that frames the whole scene from the viewer's side (−Y, raised, looking down, docs/architecture.md §2).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Stage physics: MuJoCo's interactive viewer on the settled scene (`avdtc view FILE`, DESIGN §11).
+"""Stage physics: MuJoCo's interactive viewer on the settled scene (`avdtc view FILE`, docs/architecture.md §11).
 
 The paper's interactive stage: fly around, double-click an object and drag it with Ctrl + the
 mouse; the simulation runs live. The scene is compiled like any other input (English or `.scene`),

@@ -59,7 +59,7 @@ def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: 
 
 
 def _part(id_: str, objects: dict[str, SceneObject]) -> bool:
-    """A room part id (DESIGN §13) names the room's wall, corner, floor or ceiling, never an instance."""
+    """A room part id (docs/architecture.md §13) names the room's wall, corner, floor or ceiling, never an instance."""
     return id_ in ROOM_PARTS and id_ not in objects
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..ir import Attributes, Room, Settings, Span
+from ..ir import Attributes, Settings, Span
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,7 @@ class SceneGraph:
     settings: Settings
     roots: list[str] = field(default_factory=list)  # instances with no support/side edge of their own
     components: list[list[str]] = field(default_factory=list)  # weakly connected, in declaration order
-    room: object | None = None  # the IR's Room (DESIGN §13), None outdoors
+    room: object | None = None  # the IR's Room (docs/architecture.md §13), None outdoors
     uses_parts: bool = False  # a relation names a room part id: the scene has a room even without a Room
 
     @property

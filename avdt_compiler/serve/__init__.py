@@ -1,4 +1,4 @@
-"""Serve: `avdtc serve FILE` — a local page that shows the settled scene beside its `.scene` text (DESIGN §16).
+"""Serve: `avdtc serve FILE` — a local page that shows the settled scene beside its `.scene` text (docs/architecture.md §16).
 
     FILE.scene ──Session (warm compiler, versions, watch)──▶ app (HTTP + SSE) ──▶ the page (three.js, CodeMirror)
 

@@ -1,4 +1,4 @@
-"""Serve: the HTTP face of a Session — the page, its assets and the API of DESIGN §16 (issue 15).
+"""Serve: the HTTP face of a Session — the page, its assets and the API of docs/architecture.md §16.
 
     GET  /                 the page            GET /assets/NAME   its bundled scripts and styles
     GET  /api/scene        text, version, diagnostics, objects

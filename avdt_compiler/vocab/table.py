@@ -63,7 +63,7 @@ class WordNetTable:
     def synset_count(self) -> int:
         return len(self._lex)
 
-    @functools.lru_cache(maxsize=4096)
+    @functools.lru_cache(maxsize=4096)  # noqa: B019 - one table per process, alive as long as it
     def senses(self, lemma: str) -> tuple[Sense, ...]:
         """The noun senses of an exact table lemma, in WordNet's (frequency) order; () if absent."""
         encoded = self._lemmas.get(lemma)
@@ -119,7 +119,7 @@ class WordNetTable:
                     found.setdefault(int(synset), []).append(lemma)
         return {synset: tuple(lemmas) for synset, lemmas in found.items()}
 
-    @functools.lru_cache(maxsize=8192)
+    @functools.lru_cache(maxsize=8192)  # noqa: B019 - one table per process, alive as long as it
     def ancestors(self, synset: int) -> frozenset[int]:
         """Every hypernym above synset, transitively (excluding synset itself)."""
         found: set[int] = set()

@@ -79,7 +79,7 @@ def write_usd_box(path: Path, meters_per_unit: float = 0.01, up: str = "Y", colo
     """A USD stage: a default prim Xform (translated, scaled ×2) holding a 30 × 10 × 20-unit box
     mesh (x × up × front depth) with a displayColor, plus a second prim outside the default prim
     that must be ignored."""
-    from pxr import Gf, Usd, UsdGeom, Vt
+    from pxr import Gf, Usd, UsdGeom
 
     stage = Usd.Stage.CreateNew(str(path))
     UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y if up == "Y" else UsdGeom.Tokens.z)

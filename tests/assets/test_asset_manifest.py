@@ -6,12 +6,13 @@ import os
 
 import pytest
 
-from asset_files import TEAPOT_ENTRY, teapot_folder, write_box_obj, write_manifest, write_teapot_obj
 from avdt_compiler.catalog import Catalog, load_catalog
 from avdt_compiler.catalog.assets import asset_folders, load_asset_folders
 from avdt_compiler.catalog.manifest import AXES, read_manifest
 from avdt_compiler.diagnostics import CompileError, Sink
 from avdt_compiler.ir import Attributes
+
+from asset_files import TEAPOT_ENTRY, teapot_folder, write_box_obj, write_manifest, write_teapot_obj
 
 
 def _errors(folder) -> list[str]:

@@ -8,10 +8,11 @@ import zipfile
 import numpy as np
 import pytest
 
-from asset_files import write_manifest, write_usd_box
 from avdt_compiler.diagnostics import Sink, Source
 from avdt_compiler.options import Options
 from avdt_compiler.pipeline import Context, compile_source
+
+from asset_files import write_manifest, write_usd_box
 
 
 def visible_box(stage, path: str):

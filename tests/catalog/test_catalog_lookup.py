@@ -9,11 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from avdt_compiler.ir import ROOM_PARTS
-
 from avdt_compiler.catalog import lookup, names
 from avdt_compiler.catalog.index import DUPLICATES, SPECS, SYNONYMS
 from avdt_compiler.commands.kinds import kinds as kinds_command
+from avdt_compiler.ir import ROOM_PARTS
 
 SHARED_CASES = Path(__file__).resolve().parents[2].parent / "shared" / "cases"
 # The nouns of the shared cases at the time of writing, so the test stands without shared/ too.

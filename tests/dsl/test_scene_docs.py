@@ -7,8 +7,10 @@ from pathlib import Path
 import pytest
 
 from avdt_compiler.diagnostics import Sink, Source, render
-from avdt_compiler.dsl import check, format as format_scene, parse
+from avdt_compiler.dsl import check, parse
+from avdt_compiler.dsl import format as format_scene
 from avdt_compiler.dsl.values import KEYWORDS
+
 from scene_strategies import REGISTRY
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"

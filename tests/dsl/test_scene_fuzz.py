@@ -7,10 +7,13 @@ round-trip through the printer.
 
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from avdt_compiler.diagnostics import CompileError, Sink, Source, render
-from avdt_compiler.dsl import check, format as format_scene, parse
+from avdt_compiler.dsl import check, parse
+from avdt_compiler.dsl import format as format_scene
+
 from scene_strategies import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -1,4 +1,4 @@
-"""The scene language and relations of arity 0 (DESIGN §15): a region is written with no supporter,
+"""The scene language and relations of arity 0 (docs/architecture.md §15): a region is written with no supporter,
 printed back the same, checked for arity, and round-trips like any other relation."""
 
 from __future__ import annotations

@@ -3,8 +3,10 @@
 import json
 
 from avdt_compiler.diagnostics import Sink, Source
-from avdt_compiler.dsl import check, format as format_scene, parse
+from avdt_compiler.dsl import check, parse
+from avdt_compiler.dsl import format as format_scene
 from avdt_compiler.ir import ROOM_PARTS, Relation, Room, SceneIR, SceneObject
+
 from scene_strategies import REGISTRY
 
 

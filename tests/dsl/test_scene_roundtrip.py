@@ -6,8 +6,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from avdt_compiler.diagnostics import Sink, Source, render
-from avdt_compiler.dsl import format as format_scene, parse
+from avdt_compiler.dsl import format as format_scene
+from avdt_compiler.dsl import parse
 from avdt_compiler.ir import Attributes, SceneIR, SceneObject
+
 from scene_strategies import REGISTRY, scene_irs
 
 HERE = Path(__file__).parent

@@ -1,4 +1,4 @@
-"""End to end: English → settled Layout → USD for whole scenes; DESIGN §5 predicates on the result."""
+"""End to end: English → settled Layout → USD for whole scenes; docs/architecture.md §5 predicates on the result."""
 
 import json
 from pathlib import Path

@@ -1,5 +1,5 @@
 """End to end: a stress corpus of everyday scenes (stress_scenes.jsonl), laid out, then settled —
-settling keeps what the layout got right, and the settled scenes meet DESIGN §5.
+settling keeps what the layout got right, and the settled scenes meet docs/architecture.md §5.
 
 Each scene is compiled once without physics and then settled in process, so the two layouts
 compared are the very same. The default run takes a representative subset (every relation,

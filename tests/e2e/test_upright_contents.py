@@ -3,7 +3,6 @@
 import math
 
 import pytest
-
 from test_compile_scenes import compile_case
 
 

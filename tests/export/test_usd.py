@@ -21,7 +21,6 @@ from avdt_compiler.layout.model import Layout, Placed
 from avdt_compiler.options import Options
 from avdt_compiler.resolve.graph import Instance
 
-
 CHECK_GEOMETRY = Path("/work/shared/tools/check_geometry.py")
 PROVENANCE = {"generator": "avdtc test", "seed": 7, "input": "scene.txt", "input_sha256": "0" * 64}
 

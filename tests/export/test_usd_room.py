@@ -1,4 +1,4 @@
-"""Stage export of a room (DESIGN §13): /World/Room with avdt:room, avdt:interior and one prim per
+"""Stage export of a room (docs/architecture.md §13): /World/Room with avdt:room, avdt:interior and one prim per
 part (avdt:part, semantic labels, a visual mesh with the openings left out, box colliders), MuJoCo's
 static walls, and an IR → USDA golden (AVDTC_UPDATE_GOLDENS=1 rewrites it; review the diff)."""
 

@@ -1,6 +1,6 @@
-"""Stage layout: an edit changes what it touches and nothing else (DESIGN §16) — pinning or adding
+"""Stage layout: an edit changes what it touches and nothing else (docs/architecture.md §16) — pinning or adding
 one object leaves every object that does not depend on it where it was, to the millimetre; and a
-pin with a support relation keeps the pin's x, y and takes the relation's height (issue 16 item 8)."""
+pin with a support relation keeps the pin's x, y and takes the relation's height."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Stage layout: `opposite` and `far_from` (DESIGN §14), and the frame rule — in_front_of / behind a
+"""Stage layout: `opposite` and `far_from` (docs/architecture.md §14), and the frame rule — in_front_of / behind a
 supporter whose orientation is explicit are read in its own frame, not the viewer's."""
 
 from __future__ import annotations

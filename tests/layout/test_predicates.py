@@ -16,6 +16,7 @@ from avdt_compiler.layout.geometry import Geom
 from avdt_compiler.layout.grid import Grid
 from avdt_compiler.layout.model import Placed
 from avdt_compiler.layout.rotation import facing_yaw, matrix, random_quat, yaw_quat
+
 from fakes import FakeCatalog, registry
 
 CHECKER = Path("/work/shared/tools/check_geometry.py")
@@ -64,7 +65,7 @@ def test_around_matches_the_shared_checker():
     cg = _checker()
     rng = random.Random(9)
     around = registry().get("around").holds
-    for n in range(60):
+    for _ in range(60):
         s = ([-0.5, -0.5, 0.0], [0.5, 0.5, 0.4])
         k = rng.randint(1, 8)
         r = rng.uniform(0.6, 1.2)
@@ -82,8 +83,8 @@ def test_around_matches_the_shared_checker():
 def test_world_box_is_the_box_of_the_turned_vertices():
     cat = FakeCatalog()
     from avdt_compiler.diagnostics import Sink
-    from avdt_compiler.resolve.graph import Instance
     from avdt_compiler.ir import Attributes
+    from avdt_compiler.resolve.graph import Instance
 
     model = cat.model_for("chair", Attributes(), Sink(), None)
     q = yaw_quat(30.0)

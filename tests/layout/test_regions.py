@@ -1,4 +1,4 @@
-"""Stage layout: the scene regions of DESIGN §15 (arity 0) — the dependent's centre in its third of
+"""Stage layout: the scene regions of docs/architecture.md §15 (arity 0) — the dependent's centre in its third of
 the stage, read against the ground's extent without a room and against the room's interior with one."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Stage layout: each relation's DESIGN §5 predicate holds on the laid-out tight boxes, for several
+"""Stage layout: each relation's docs/architecture.md §5 predicate holds on the laid-out tight boxes, for several
 seeds, with the fake catalog and with the embedded one; nothing below ground, no interpenetration."""
 
 from __future__ import annotations
@@ -8,6 +8,7 @@ import math
 import pytest
 
 from avdt_compiler.layout.boxes import box_of
+
 from fakes import assert_clean, lay, real_catalog, scene
 
 SEEDS = (0, 1, 2, 3)

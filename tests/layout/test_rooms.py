@@ -1,4 +1,4 @@
-"""Stage layout in a room (DESIGN §13, §14): part ids as supporters, inside the interior, the
+"""Stage layout in a room (docs/architecture.md §13, §14): part ids as supporters, inside the interior, the
 door's clear zone, window openings, furniture with a back against a free wall, growth, and the
 against / facing relations. Scenes are IR objects (the .scene and English sides produce the same IR)."""
 

@@ -9,6 +9,7 @@ import math
 import pytest
 
 from avdt_compiler.layout.boxes import box_of
+
 from fakes import assert_clean, lay, layout_warnings, real_catalog, report, scene
 
 FIG14 = ([("table", "table", 1), ("vase", "vase", 1), ("plate", "plate", 1), ("spoon", "spoon", 1)],
@@ -239,7 +240,7 @@ def test_the_layout_does_not_depend_on_python_hash_seeds():
     import sys
     from pathlib import Path
 
-    code = ("import sys; sys.path.insert(0, %r)\n"
+    code = ("import sys; sys.path.insert(0, %r)\n"  # noqa: UP031 - a script built with %r quoting
             "from fakes import lay, scene\n"
             "ir = scene([('carpet','carpet',1),('table','table',1),('bowl','bowl',1),('apple','apple',3),"
             "('chair','chair',2),('stone','stone',5),('pit','fire pit',1),('sofa','sofa',2),('side','table',1)],"
@@ -307,6 +308,7 @@ def test_plugin_relations_without_hooks_or_with_failing_hooks_do_not_crash():
     from avdt_compiler.layout import lay_out
     from avdt_compiler.relations import RelationSpec, load_registry
     from avdt_compiler.resolve import resolve
+
     from fakes import FakeCatalog
 
     def broken(ctx, item, edge, rng):

@@ -10,6 +10,7 @@ import pytest
 
 from avdt_compiler.diagnostics import render
 from avdt_compiler.nlp import model
+
 from nlp_helpers import codes, compile_text, counts
 
 LIVING_ROOM = ("A table is standing on the carpet. On the left side of the carpet is a sofa. "

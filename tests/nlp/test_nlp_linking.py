@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from avdt_compiler.ir import Span
 from avdt_compiler.nlp.discourse import Discourse, identifier
+
 from nlp_helpers import codes, compile_text, counts, registry, triples
 
 

@@ -1,4 +1,4 @@
-"""English front end: scene regions (DESIGN §15) and the relations of §14 come from the registry's
+"""English front end: scene regions (docs/architecture.md §15) and the relations of §14 come from the registry's
 phrases; a region takes no supporter, and "in the middle of the room" is the scene's own middle."""
 
 from __future__ import annotations

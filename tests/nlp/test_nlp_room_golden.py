@@ -1,4 +1,4 @@
-"""English → .scene golden for a room text (DESIGN §13): the whole canonical scene, room line included.
+"""English → .scene golden for a room text (docs/architecture.md §13): the whole canonical scene, room line included.
 
 Rewrite after a reviewed change with AVDTC_UPDATE_GOLDENS=1.
 """
@@ -8,6 +8,7 @@ from __future__ import annotations
 import os
 
 from avdt_compiler.dsl import format as format_scene
+
 from nlp_helpers import HERE, compile_text
 
 GOLDEN = HERE / "golden"

@@ -1,4 +1,4 @@
-"""English front end, rooms (DESIGN §13): room nouns and sizes, part ids as supporters, doors and windows.
+"""English front end, rooms (docs/architecture.md §13): room nouns and sizes, part ids as supporters, doors and windows.
 
 Our own sentences (tests/nlp/rooms_cases.jsonl), compared exactly: the room's noun (`null`: no
 room) and, where the text gives them, its width, depth (and height); noun counts; relation

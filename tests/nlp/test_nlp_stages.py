@@ -7,12 +7,13 @@ import pytest
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.nlp.blocks import cut_blocks
 from avdt_compiler.nlp.coordination import join_sentence
+from avdt_compiler.nlp.facts import HOLDING
 from avdt_compiler.nlp.nounphrase import NounPosi, read_items
 from avdt_compiler.nlp.phrases import PhraseMatcher
-from avdt_compiler.nlp.facts import HOLDING
 from avdt_compiler.nlp.posi import read_facts
 from avdt_compiler.nlp.retag import repair_tags
 from avdt_compiler.relations import Registry, RelationSpec
+
 from nlp_helpers import registry, sentence_of
 
 

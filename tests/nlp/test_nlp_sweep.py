@@ -71,9 +71,9 @@ _VERB_PHRASES = ("surround", "surrounded", "encircle", "encircled", "surrounding
 def _one_place_phrases():
     """Every one-place phrase but the verbs and "on either side of" (one thing on each side,
     tested below)."""
-    from nlp_helpers import registry
-
     from avdt_compiler.nlp.both_sides import BOTH
+
+    from nlp_helpers import registry
 
     return [(spec.name, phrase) for spec in registry() if spec.arity == 1 for phrase in spec.phrases
             if phrase.split()[0] not in _VERB_PHRASES and phrase not in BOTH]

@@ -1,4 +1,4 @@
-"""English front end on descriptions as people write them (issue 13 item 3): own sentences of the
+"""English front end on descriptions as people write them: own sentences of the
 kinds the external sets show, each a mechanism that failed before."""
 
 from __future__ import annotations

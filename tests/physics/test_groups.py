@@ -3,14 +3,14 @@ at its hub or capped, with warnings; MuJoCo's arena is sized from the scene."""
 
 from __future__ import annotations
 
-from layout_fixtures import crate_model, instance, place
-
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Settings
 from avdt_compiler.layout.model import Layout
 from avdt_compiler.physics import groups
 from avdt_compiler.physics.scene import arena_bytes, build_spec
 from avdt_compiler.physics.settler import SettleReport, settle_mujoco
+
+from layout_fixtures import crate_model, instance, place
 
 
 def grid(n: int, spacing: float = 1.0, size: float = 0.2, z: float = 0.0, static_every: int = 0) -> Layout:

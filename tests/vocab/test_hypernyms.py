@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from avdt_compiler.vocab import nearest_kind
+
 from vocab_kinds import HELD_OUT, KINDS
 
 # The issue's own examples and the brief's: each must map exactly.
