@@ -103,12 +103,12 @@ def test_an_empty_scene_warns_like_an_empty_text(tmp_path):
 
 
 def test_a_place_that_sets_the_scene_is_a_note_that_werror_leaves_alone(tmp_path):
-    text = tmp_path / "garage.txt"
-    text.write_text("In the garage a bicycle stands beside the car.\n")
+    text = tmp_path / "park.txt"
+    text.write_text("In the park a bicycle stands beside the bench.\n")
     proc = avdtc(text, "--emit", "json", "--Werror")
     assert proc.returncode == 0, proc.err
-    assert ": note: 'garage' is a place" in proc.err and ": warning:" not in proc.err
-    assert {o["noun"] for o in json.loads(proc.out)["objects"]} == {"bicycle", "car"}
+    assert ": note: 'park' is a place" in proc.err and ": warning:" not in proc.err
+    assert {o["noun"] for o in json.loads(proc.out)["objects"]} == {"bicycle", "bench"}
 
 
 # ── rendering ─────────────────────────────────────────────────────────────────────────────────

@@ -327,12 +327,12 @@ def drop_reason(np: NounPosi) -> str | None:
         return "negated"
     if lx.is_part(np.lemma):  # "the edge of", "the left of": grammar words before WordNet's reading
         return "part"
+    if lx.is_place(np.lemma):  # a park or a street sets the scene, whatever WordNet's first reading
+        return "place"
     if not lx.is_physical(np.lemma):
         # "a wrench" is mostly a twist in WordNet, but a tool too: decided once its role is known
-        thing = lx.has_physical_sense(np.lemma) and not lx.is_place(np.lemma) and not lx.is_part(np.lemma)
+        thing = lx.has_physical_sense(np.lemma) and not lx.is_part(np.lemma)
         return "abstract" if thing else "non-physical"
-    if lx.is_place(np.lemma):
-        return "place"
     if lx.is_building(np.lemma):
         return "building"  # decided once its role is known, see `coordination`
     return None
