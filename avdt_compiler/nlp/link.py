@@ -241,15 +241,19 @@ class Linker:
                 out.append(t)
                 continue
             holder = t.supporters[0]
-            name = held_relation(holder.noun, np.lemma, np.quantity) if not np.pronoun \
-                else "in" if lx.is_container(holder.noun) else "on"
+            registry = self.state.registry
+            if np.pronoun:  # "has a lamp on it": in a container, on anything else
+                spec = registry.supporting("inside" if lx.is_container(holder.noun) else "top")
+                name = None if spec is None else spec.name
+            else:
+                name = held_relation(holder.noun, np.lemma, np.quantity)
             if name is None:
                 self.sink.warning(f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; "
                                   "it is left out", np.noun_span, code="nlp-part")
                 return None
-            if name == "around" and name not in self.state.registry:
-                name = "beside"
-            if name == WEAR or name in self.state.registry:
+            if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
+                name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
+            if name == WEAR or name in registry:
                 out.append(replace(t, name=name))
         return out
 

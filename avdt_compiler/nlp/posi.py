@@ -38,8 +38,9 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     if any(isinstance(x, RelationMark) for x in own):
         extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
     inside = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.CONTAINING_VERBS
+    contains = registry.supporting("inside") if inside else None  # "the suitcase contains a cat": in it
     main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra,
-                         "in" if inside else HOLDING)
+                         contains.name if contains is not None else HOLDING)
     main.holder = holder
     return [main] + extra
 
