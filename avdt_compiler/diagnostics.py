@@ -134,8 +134,10 @@ def _window(text: str, col: int, width: int) -> tuple[str, int, int]:
 
 def render(diag: Diagnostic, source: Source | None) -> str:
     """`file:line:col: severity: message`, the source line and a caret, then notes likewise."""
-    return "\n".join(_render_one(diag.severity.value, diag.message, diag.span, source)
-                     + [l for n in diag.notes for l in _render_one("note", n.message, n.span, source)])
+    return "\n".join(
+        _render_one(diag.severity.value, diag.message, diag.span, source)
+        + [l for n in diag.notes for l in _render_one("note", n.message, n.span, source)]
+    )
 
 
 def _render_one(severity: str, message: str, span: Span | None, source: Source | None) -> list[str]:
@@ -148,16 +150,32 @@ def _render_one(severity: str, message: str, span: Span | None, source: Source |
 
 def to_json(diag: Diagnostic, source: Source | None) -> str:
     """One JSON line per diagnostic (`--diagnostics json`)."""
-    d: dict = {"severity": diag.severity.value, "message": diag.message, "code": diag.code,
-               "file": source.name if source is not None else None}
+    d: dict = {
+        "severity": diag.severity.value,
+        "message": diag.message,
+        "code": diag.code,
+        "file": source.name if source is not None else None,
+    }
     if diag.span is not None:
         d["start"], d["end"] = diag.span.start, diag.span.end
         if source is not None:
             d["line"], d["column"] = source.line_col(diag.span.start)
     if diag.notes:
-        d["notes"] = [{"message": n.message, **({} if n.span is None else {"start": n.span.start, "end": n.span.end,
-                       **dict(zip(("line", "column"), source.line_col(n.span.start) if source else (None, None)))})}
-                      for n in diag.notes]
+        d["notes"] = [
+            {
+                "message": n.message,
+                **(
+                    {}
+                    if n.span is None
+                    else {
+                        "start": n.span.start,
+                        "end": n.span.end,
+                        **dict(zip(("line", "column"), source.line_col(n.span.start) if source else (None, None))),
+                    }
+                ),
+            }
+            for n in diag.notes
+        ]
     return json.dumps(d, ensure_ascii=False)
 
 
@@ -177,6 +195,6 @@ def suggest(word: str, choices, cutoff: float = NEAR) -> str | None:
 
 
 def did_you_mean(word: str, choices, cutoff: float = NEAR) -> str:
-    """"; did you mean 'x'?" for the closest choice, or ''."""
+    """ "; did you mean 'x'?" for the closest choice, or ''."""
     best = suggest(word, choices, cutoff)
     return f"; did you mean '{best}'?" if best else ""

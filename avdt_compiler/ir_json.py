@@ -36,12 +36,18 @@ def load_ir(source: Source, sink: Sink) -> SceneIR | None:
         return None
     spans = value_spans(source.text)
     if not isinstance(doc, dict):
-        sink.error("not avdtc's scene IR: the document must be a JSON object (see `avdtc schema`)", spans[()],
-                   code="invalid-ir")
+        sink.error(
+            "not avdtc's scene IR: the document must be a JSON object (see `avdtc schema`)",
+            spans[()],
+            code="invalid-ir",
+        )
         return None
     if doc.get("version", IR_VERSION) != IR_VERSION:
-        sink.error(f"IR version {doc.get('version')!r} is not supported; this avdtc reads version {IR_VERSION}",
-                   spans.get(("version",)), code="invalid-ir")
+        sink.error(
+            f"IR version {doc.get('version')!r} is not supported; this avdtc reads version {IR_VERSION}",
+            spans.get(("version",)),
+            code="invalid-ir",
+        )
         return None
     _locate(doc, spans)
     try:

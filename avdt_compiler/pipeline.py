@@ -25,8 +25,17 @@ from .relations import Registry, load_registry
 SCENE_FORMATS = ("dsl", "json")
 STAGE_FORMATS = ("usda", "usdc", "usdz", "glb", "mjcf", "png", "layout")
 ALL_FORMATS = SCENE_FORMATS + STAGE_FORMATS
-EXTENSIONS = {"dsl": ".scene", "json": ".json", "usda": ".usda", "usdc": ".usdc", "usdz": ".usdz",
-              "glb": ".glb", "mjcf": ".xml", "png": ".png", "layout": ".layout.json"}
+EXTENSIONS = {
+    "dsl": ".scene",
+    "json": ".json",
+    "usda": ".usda",
+    "usdc": ".usdc",
+    "usdz": ".usdz",
+    "glb": ".glb",
+    "mjcf": ".xml",
+    "png": ".png",
+    "layout": ".layout.json",
+}
 
 
 @dataclass
@@ -161,8 +170,12 @@ def _catalog(ctx: Context, ir: SceneIR, sink: Sink, base_dir: str | None):
 
 
 def provenance(source: Source, seed: int) -> dict[str, str | int]:
-    return {"generator": f"avdtc {__version__}", "seed": seed, "input": source.name,
-            "input_sha256": input_hash(source.text)}
+    return {
+        "generator": f"avdtc {__version__}",
+        "seed": seed,
+        "input": source.name,
+        "input_sha256": input_hash(source.text),
+    }
 
 
 def compile_source(source: Source, language: str, formats: list[str], sink: Sink, ctx: Context) -> dict[str, bytes]:
@@ -218,9 +231,18 @@ class Compiled:
         return sum(len(s.warnings) for s in self.sinks)
 
 
-def compile_text(name: str, text: str | bytes, language: str, formats=("usda",), options: Options | None = None, *,
-                 ctx: Context | None = None, checked: bool = True, layout: bool = False,
-                 report_plugins: bool = True) -> Compiled:
+def compile_text(
+    name: str,
+    text: str | bytes,
+    language: str,
+    formats=("usda",),
+    options: Options | None = None,
+    *,
+    ctx: Context | None = None,
+    checked: bool = True,
+    layout: bool = False,
+    report_plugins: bool = True,
+) -> Compiled:
     """The one entry point of every face (the CLI, batch, the viewer, servers): decode `text` (bytes
     by the input rules of `sources.decode`), report the relation plug-ins that failed to load
     (unless `report_plugins` is False, for a caller that reported them once already), compile it
@@ -263,8 +285,9 @@ def compile_text(name: str, text: str | bytes, language: str, formats=("usda",),
     return result
 
 
-def check_text(name: str, text: str | bytes, language: str, *, ctx: Context | None = None,
-               report_plugins: bool = True) -> Compiled:
+def check_text(
+    name: str, text: str | bytes, language: str, *, ctx: Context | None = None, report_plugins: bool = True
+) -> Compiled:
     """What `avdtc check` and `avdtc lsp` report, all of it even when some of it is an error: the
     front end's diagnostics, the semantic checks, and what the catalog would say about nouns and
     attribute values (unknown colours, missing model files, …). Nothing is laid out or written."""

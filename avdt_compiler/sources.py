@@ -59,12 +59,16 @@ def decode(name: str, data: bytes | str, sink_for: Callable[[Source], Sink]) -> 
             good = data[: exc.start].decode("utf-8")
             sink_for(Source(name, good + "\ufffd")).error(
                 f"invalid UTF-8: byte 0x{data[exc.start]:02x} at byte offset {exc.start} cannot be decoded "
-                "(save the file as UTF-8)", Span(start=len(good), end=len(good) + 1), code="invalid-utf8")
+                "(save the file as UTF-8)",
+                Span(start=len(good), end=len(good) + 1),
+                code="invalid-utf8",
+            )
             return None
     if "\x00" in text:
         i = text.index("\x00")
-        sink_for(Source(name, text)).error("NUL byte in input: this is not a text file", Span(start=i, end=i + 1),
-                                           code="binary-input")
+        sink_for(Source(name, text)).error(
+            "NUL byte in input: this is not a text file", Span(start=i, end=i + 1), code="binary-input"
+        )
         return None
     return Source(name, text.replace("\r\n", "\n"))
 

@@ -60,8 +60,20 @@ def generate(folder: Path, n: int) -> None:
 
 def run_batch(inputs: Path, out: Path, emit: str, jobs: int) -> dict:
     code = "import sys; from avdt_compiler.commands.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
-    argv = [sys.executable, "-c", code, str(inputs), "-o", str(out), "--emit", emit, "--jobs", str(jobs),
-            "--force", "--quiet"]
+    argv = [
+        sys.executable,
+        "-c",
+        code,
+        str(inputs),
+        "-o",
+        str(out),
+        "--emit",
+        emit,
+        "--jobs",
+        str(jobs),
+        "--force",
+        "--quiet",
+    ]
     proc = subprocess.run(argv, capture_output=True, text=True)
     if proc.returncode not in (0, 1):
         sys.exit(f"avdtc batch failed ({proc.returncode}):\n{proc.stderr}")
@@ -113,8 +125,13 @@ def main() -> int:
     p.add_argument("--files", type=int, default=200)
     p.add_argument("--emit", default="usda")
     p.add_argument("--jobs", default="1,2", help="job counts to compare, comma-separated (the first is the base)")
-    p.add_argument("--rounds", type=int, default=1, help="run the job counts in turn this many times and keep "
-                   "each one's fastest run (on a machine shared with other work)")
+    p.add_argument(
+        "--rounds",
+        type=int,
+        default=1,
+        help="run the job counts in turn this many times and keep "
+        "each one's fastest run (on a machine shared with other work)",
+    )
     args = p.parse_args()
     counts = [int(j) for j in args.jobs.split(",")]
     with tempfile.TemporaryDirectory(prefix="avdtc-bench-") as tmp:
@@ -126,8 +143,10 @@ def main() -> int:
                 before = cpu_times()
                 doc = run_batch(inputs, Path(tmp, f"out{jobs}"), args.emit, jobs)
                 doc["steal"] = steal_share(before, cpu_times())
-                if jobs not in best or doc["seconds"] - doc["startup_seconds"] < \
-                        best[jobs]["seconds"] - best[jobs]["startup_seconds"]:
+                if (
+                    jobs not in best
+                    or doc["seconds"] - doc["startup_seconds"] < best[jobs]["seconds"] - best[jobs]["startup_seconds"]
+                ):
                     best[jobs] = doc
         machine = {jobs: spin_ratio(jobs) for jobs in counts if jobs > 1}  # right after the batches
         report(args, counts, best, machine)
@@ -137,25 +156,33 @@ def main() -> int:
 def report(args, counts: list[int], best: dict[int, dict], machine: dict[int, float]) -> None:
     rounds = f", fastest of {args.rounds} rounds" if args.rounds > 1 else ""
     print(f"avdtc batch: {args.files} generated English files, --emit {args.emit}{rounds}")
-    print(f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'s/file':>7} {'failed':>6}")
+    print(
+        f"{'jobs':>4} {'seconds':>8} {'start-up':>8} {'files/s':>8} {'after start-up':>15} {'s/file':>7} {'failed':>6}"
+    )
     base = rates(best[counts[0]])
     for jobs in counts:
         doc = best[jobs]
         total, steady, failed = rates(doc)
         per_file = sum(r["seconds"] for r in doc["files"]) / max(1, len(doc["files"]))
-        print(f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
-              f"{per_file:>7.3f} {failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up")
+        print(
+            f"{jobs:>4} {doc['seconds']:>8.2f} {doc['startup_seconds']:>8.2f} {total:>8.2f} {steady:>15.2f} "
+            f"{per_file:>7.3f} {failed:>6}   ratio {total / base[0]:.2f}x end to end, {steady / base[1]:.2f}x after start-up"
+        )
         if doc.get("steal") is not None:
             adjusted = ""
             if jobs != counts[0] and best[counts[0]].get("steal") is not None:
                 gain = (1 - best[counts[0]]["steal"]) / max(1e-9, 1 - doc["steal"])
-                adjusted = f"; steal-adjusted ratio {total / base[0] * gain:.2f}x end to end, " \
-                           f"{steady / base[1] * gain:.2f}x after start-up (an estimate for dedicated cores)"
+                adjusted = (
+                    f"; steal-adjusted ratio {total / base[0] * gain:.2f}x end to end, "
+                    f"{steady / base[1] * gain:.2f}x after start-up (an estimate for dedicated cores)"
+                )
             print(f"     CPU steal during this run: {100 * doc['steal']:.0f} % of busy time{adjusted}")
         if jobs in machine:
-            print(f"     this machine now: {jobs} CPU-bound processes give {machine[jobs]:.2f}x one; batch efficiency "
-                  f"{100 * total / base[0] / machine[jobs]:.0f} % end to end, {100 * steady / base[1] / machine[jobs]:.0f} % "
-                  "after start-up")
+            print(
+                f"     this machine now: {jobs} CPU-bound processes give {machine[jobs]:.2f}x one; batch efficiency "
+                f"{100 * total / base[0] / machine[jobs]:.0f} % end to end, {100 * steady / base[1] / machine[jobs]:.0f} % "
+                "after start-up"
+            )
         if failed:  # a rate over failed files means little: show why the first one failed
             first = next(r for r in doc["files"] if r["status"] == "failed")
             print(f"     first failure: {first['diagnostics'].splitlines()[0]}")

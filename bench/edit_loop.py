@@ -87,9 +87,14 @@ def main() -> int:
         def png(i):
             export_png(layout, {}, Options())
 
-        rows = [("parse + check", timed(parse_check)), ("warm edit (Session.put)", timed(warm_edit)),
-                ("warm edit over HTTP (PUT)", http_put(work, text)), ("cold compile to GLB", timed(cold_compile)),
-                ("PNG preview, warm", timed(png)), ("warm edit + its GLB", timed(warm_edit_glb))]
+        rows = [
+            ("parse + check", timed(parse_check)),
+            ("warm edit (Session.put)", timed(warm_edit)),
+            ("warm edit over HTTP (PUT)", http_put(work, text)),
+            ("cold compile to GLB", timed(cold_compile)),
+            ("PNG preview, warm", timed(png)),
+            ("warm edit + its GLB", timed(warm_edit_glb)),
+        ]
     finally:
         shutil.rmtree(work, ignore_errors=True)
     floor = rows[0][1]
@@ -98,8 +103,10 @@ def main() -> int:
         print(f"  {name:<28} {wall:8.1f} / {cpu:7.1f} ms   ×{wall / floor[0]:7.1f} wall  ×{cpu / floor[1]:7.1f} cpu")
     edit, cold, picture = rows[1][1], rows[3][1], rows[4][1]
     print(f"  warm edit vs cold compile: ×{cold[0] / edit[0]:.2f} faster (wall), ×{cold[1] / edit[1]:.2f} (CPU)")
-    print(f"  targets: warm edit ≤ 100 ms → {edit[0]:.0f} ms wall, {edit[1]:.0f} ms CPU; "
-          f"PNG ≤ 150 ms → {picture[0]:.0f} ms wall, {picture[1]:.0f} ms CPU")
+    print(
+        f"  targets: warm edit ≤ 100 ms → {edit[0]:.0f} ms wall, {edit[1]:.0f} ms CPU; "
+        f"PNG ≤ 150 ms → {picture[0]:.0f} ms wall, {picture[1]:.0f} ms CPU"
+    )
     return 0
 
 
@@ -110,8 +117,9 @@ def http_put(work: Path, text: str) -> tuple[float, float]:
     path = work / "served.scene"
     path.write_text(text)
     avdtc = Path(sys.executable).with_name("avdtc")
-    proc = subprocess.Popen([str(avdtc), "serve", str(path), "--port", "0", "--no-open"], stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [str(avdtc), "serve", str(path), "--port", "0", "--no-open"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL
+    )
     try:
         port = int(proc.stdout.readline().decode().rsplit(":", 1)[1].strip().rstrip("/"))
 

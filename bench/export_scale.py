@@ -50,7 +50,7 @@ def main(argv: list[str]) -> int:
     if "--formats" in argv:
         i = argv.index("--formats")
         formats = argv[i + 1].split(",")
-        argv = argv[:i] + argv[i + 2:]
+        argv = argv[:i] + argv[i + 2 :]
     sizes = [int(a) for a in argv] or list(SIZES)
     from avdt_compiler.export import export
     from avdt_compiler.options import Options
@@ -67,16 +67,21 @@ def main(argv: list[str]) -> int:
             data = export(fmt, layout, {"generator": "bench"}, Options())
             secs = time.process_time() - t0
             results[fmt].append((count, len(data), secs))
-            print(f"{fmt:<7} {count:>6} instances  {len(data):>11,} B  {len(data) / count:>9.1f} B/inst  "
-                  f"{secs:>8.2f} s  {secs / count * 1000:>7.3f} ms/inst", flush=True)
+            print(
+                f"{fmt:<7} {count:>6} instances  {len(data):>11,} B  {len(data) / count:>9.1f} B/inst  "
+                f"{secs:>8.2f} s  {secs / count * 1000:>7.3f} ms/inst",
+                flush=True,
+            )
     print("\nlog-log slope against instances (1.0 = linear; CPU seconds, so other load does not count)")
     for fmt, rows in results.items():
         if len(rows) > 1:
             xs = [r[0] for r in rows]
             tail = rows[-2:]  # the largest two sizes: what the per-instance cost tends to
-            print(f"{fmt:<7} bytes {slope(xs, [r[1] for r in rows]):5.2f}   seconds {slope(xs, [r[2] for r in rows]):5.2f}"
-                  f"   (largest two sizes: bytes {slope([r[0] for r in tail], [r[1] for r in tail]):5.2f}, "
-                  f"seconds {slope([r[0] for r in tail], [r[2] for r in tail]):5.2f})")
+            print(
+                f"{fmt:<7} bytes {slope(xs, [r[1] for r in rows]):5.2f}   seconds {slope(xs, [r[2] for r in rows]):5.2f}"
+                f"   (largest two sizes: bytes {slope([r[0] for r in tail], [r[1] for r in tail]):5.2f}, "
+                f"seconds {slope([r[0] for r in tail], [r[2] for r in tail]):5.2f})"
+            )
     return 0
 
 

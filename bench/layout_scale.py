@@ -56,11 +56,23 @@ def generate(n: int):
             total += count
             for rel, *sups in rels:
                 if all(any(o.id == s + sfx for o in objects) for s in sups):
-                    relations.append(Relation(dependent=oid + sfx, relation=rel, supporters=[s + sfx for s in sups],
-                                              source=Span(start=0, end=1)))
+                    relations.append(
+                        Relation(
+                            dependent=oid + sfx,
+                            relation=rel,
+                            supporters=[s + sfx for s in sups],
+                            source=Span(start=0, end=1),
+                        )
+                    )
         if room % ROOMS_PER_HOUSE and any(o.id == f"table{sfx}" for o in objects):
-            relations.append(Relation(dependent=f"table{sfx}", relation="right_of",
-                                      supporters=[f"bench_{room - 1}"], source=Span(start=0, end=1)))
+            relations.append(
+                Relation(
+                    dependent=f"table{sfx}",
+                    relation="right_of",
+                    supporters=[f"bench_{room - 1}"],
+                    source=Span(start=0, end=1),
+                )
+            )
         room += 1
     return SceneIR(objects=objects, relations=relations)
 
@@ -120,14 +132,21 @@ def main(argv: list[str]) -> int:
         dt, cpu, placed, rep, warns = run(n, cat, registry, check=n <= 1000)
         points.append((placed, cpu))
         walls[placed] = dt
-        held = f"relations {rep.held}/{rep.total}, overlaps {len(rep.overlaps)}, below ground {len(rep.below_ground)}" \
-            if rep else "relations not checked (all-pairs check)"
-        print(f"{placed:6d} objects  wall {dt:8.3f} s  cpu {cpu:8.3f} s  {1000 * cpu / placed:7.3f} ms/object  "
-              f"{warns} warnings  {held}")
+        held = (
+            f"relations {rep.held}/{rep.total}, overlaps {len(rep.overlaps)}, below ground {len(rep.below_ground)}"
+            if rep
+            else "relations not checked (all-pairs check)"
+        )
+        print(
+            f"{placed:6d} objects  wall {dt:8.3f} s  cpu {cpu:8.3f} s  {1000 * cpu / placed:7.3f} ms/object  "
+            f"{warns} warnings  {held}"
+        )
     if len(points) >= 2:
         big = [p for p in points if p[0] >= 100] or points
-        print(f"log-log slope of cpu time against size: {slope(points):.2f} over all sizes, "
-              f"{slope(big) if len(big) >= 2 else float('nan'):.2f} from 100 objects up (target ≤ 1.2)")
+        print(
+            f"log-log slope of cpu time against size: {slope(points):.2f} over all sizes, "
+            f"{slope(big) if len(big) >= 2 else float('nan'):.2f} from 100 objects up (target ≤ 1.2)"
+        )
     t1000 = next((t for n, t in points if n == 1000), None)
     if t1000 is not None:
         print(f"1,000 objects in {t1000:.2f} s cpu, {walls[1000]:.2f} s wall (target < 5 s)")

@@ -78,14 +78,20 @@ class Session:
         """Wait for the diagnostics of `version` of `uri`."""
         for msg in self.notifications:
             p = msg.get("params", {})
-            if msg.get("method") == "textDocument/publishDiagnostics" and p.get("uri") == uri and \
-                    p.get("version") == version:
+            if (
+                msg.get("method") == "textDocument/publishDiagnostics"
+                and p.get("uri") == uri
+                and p.get("version") == version
+            ):
                 return p["diagnostics"]
         while True:
             msg = self.read()
             p = msg.get("params", {})
-            if msg.get("method") == "textDocument/publishDiagnostics" and p.get("uri") == uri and \
-                    p.get("version") == version:
+            if (
+                msg.get("method") == "textDocument/publishDiagnostics"
+                and p.get("uri") == uri
+                and p.get("version") == version
+            ):
                 return p["diagnostics"]
 
     def close(self) -> None:
@@ -113,8 +119,7 @@ def main(lines: int = 2000) -> None:
     timed("initialize", s.request, "initialize", {"processId": os.getpid(), "rootUri": None, "capabilities": {}})
     s.notify("initialized", {})
     t0 = time.perf_counter()
-    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "scene", "version": 1,
-                                                       "text": text}})
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "scene", "version": 1, "text": text}})
     first = s.diagnostics(uri, 1)
     print(f"  {'open → diagnostics':<34} {1000 * (time.perf_counter() - t0):8.1f} ms  ({len(first)} diagnostics)")
     line = lines // 2
@@ -122,23 +127,36 @@ def main(lines: int = 2000) -> None:
     for version, change in ((2, "x"), (3, "")):
         edit = {"range": {"start": at, "end": {"line": line, "character": 1 if version == 3 else 0}}, "text": change}
         t0 = time.perf_counter()
-        s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": version},
-                                            "contentChanges": [edit]})
+        s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": version}, "contentChanges": [edit]})
         got = s.diagnostics(uri, version)
-        print(f"  {f'change {version - 1} → diagnostics':<34} {1000 * (time.perf_counter() - t0):8.1f} ms  "
-              f"({len(got)} diagnostics)")
+        print(
+            f"  {f'change {version - 1} → diagnostics':<34} {1000 * (time.perf_counter() - t0):8.1f} ms  "
+            f"({len(got)} diagnostics)"
+        )
     doc = {"uri": uri}
     pos = {"line": line, "character": 1}
-    timed("completion (after a relation)", s.request, "textDocument/completion",
-          {"textDocument": doc, "position": {"line": line, "character": len(text.splitlines()[line])}})
+    timed(
+        "completion (after a relation)",
+        s.request,
+        "textDocument/completion",
+        {"textDocument": doc, "position": {"line": line, "character": len(text.splitlines()[line])}},
+    )
     timed("hover", s.request, "textDocument/hover", {"textDocument": doc, "position": pos})
     timed("definition", s.request, "textDocument/definition", {"textDocument": doc, "position": pos})
-    timed("references", s.request, "textDocument/references",
-          {"textDocument": doc, "position": pos, "context": {"includeDeclaration": True}})
+    timed(
+        "references",
+        s.request,
+        "textDocument/references",
+        {"textDocument": doc, "position": pos, "context": {"includeDeclaration": True}},
+    )
     timed("rename", s.request, "textDocument/rename", {"textDocument": doc, "position": pos, "newName": "renamed"})
     timed("document symbols", s.request, "textDocument/documentSymbol", {"textDocument": doc})
-    timed("formatting", s.request, "textDocument/formatting",
-          {"textDocument": doc, "options": {"tabSize": 4, "insertSpaces": True}})
+    timed(
+        "formatting",
+        s.request,
+        "textDocument/formatting",
+        {"textDocument": doc, "options": {"tabSize": 4, "insertSpaces": True}},
+    )
     s.close()
 
 

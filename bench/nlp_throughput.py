@@ -20,13 +20,53 @@ import argparse
 import random
 import time
 
-NOUNS = ["table", "chair", "lamp", "vase", "bowl", "box", "book", "cup", "plate", "sofa", "rug", "desk",
-         "shelf", "bench", "tree", "bottle", "basket", "clock", "mirror", "cushion", "stool", "crate",
-         "coffee table", "desk lamp", "flower pot", "teapot", "laptop", "monitor", "guitar", "candle"]
+NOUNS = [
+    "table",
+    "chair",
+    "lamp",
+    "vase",
+    "bowl",
+    "box",
+    "book",
+    "cup",
+    "plate",
+    "sofa",
+    "rug",
+    "desk",
+    "shelf",
+    "bench",
+    "tree",
+    "bottle",
+    "basket",
+    "clock",
+    "mirror",
+    "cushion",
+    "stool",
+    "crate",
+    "coffee table",
+    "desk lamp",
+    "flower pot",
+    "teapot",
+    "laptop",
+    "monitor",
+    "guitar",
+    "candle",
+]
 ADJECTIVES = ["", "", "", "red ", "blue ", "small ", "big ", "green ", "tall ", "wooden ", "little white "]
 NUMBERS = ["two", "three", "four", "2", "5", "a dozen", "several"]
-RELATIONS = ["on", "under", "beside", "next to", "behind", "in front of", "on the left side of",
-             "to the right of", "above", "near", "in"]
+RELATIONS = [
+    "on",
+    "under",
+    "beside",
+    "next to",
+    "behind",
+    "in front of",
+    "on the left side of",
+    "to the right of",
+    "above",
+    "near",
+    "in",
+]
 VERBS = ["is", "stands", "lies", "sits", "rests", "is placed", "waits", "hangs"]
 PLURAL_VERBS = ["are", "stand", "lie", "sit", "rest"]
 
@@ -121,10 +161,14 @@ def main() -> None:
     n = counted[0]
     print(f"text: {len(text):,} characters, {n:,} sentences (spaCy's count), best of {args.repeat}")
     for label, name in (("spaCy nlp.pipe", "spacy"), ("avdtc extract ", "avdtc")):
-        print(f"{label}: {n / cpu[name]:7.1f} sentences/s CPU ({cpu[name]:.2f} s), "
-              f"{n / wall[name]:7.1f} sentences/s wall ({wall[name]:.2f} s)")
-    print(f"ratio spaCy/avdtc: CPU {cpu['spacy'] / cpu['avdtc']:.2f}, wall {wall['spacy'] / wall['avdtc']:.2f}"
-          "  (target >= 0.70)")
+        print(
+            f"{label}: {n / cpu[name]:7.1f} sentences/s CPU ({cpu[name]:.2f} s), "
+            f"{n / wall[name]:7.1f} sentences/s wall ({wall[name]:.2f} s)"
+        )
+    print(
+        f"ratio spaCy/avdtc: CPU {cpu['spacy'] / cpu['avdtc']:.2f}, wall {wall['spacy'] / wall['avdtc']:.2f}"
+        "  (target >= 0.70)"
+    )
 
 
 if __name__ == "__main__":

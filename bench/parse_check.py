@@ -16,7 +16,16 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOUNS = ["table", "chair", "lamp", "bowl", "apple", "sofa", "shelf", "vase", "plate", "book", "rug", "bench"]
-ATTRS = ["", "", "", "  color red", "  size large", "  dims 1.2m 60cm 75cm", "  material wood", "  at 1m 2m 0  yaw 30deg"]
+ATTRS = [
+    "",
+    "",
+    "",
+    "  color red",
+    "  size large",
+    "  dims 1.2m 60cm 75cm",
+    "  material wood",
+    "  at 1m 2m 0  yaw 30deg",
+]
 
 
 def generate(n: int, seed: int = 0) -> str:
@@ -29,7 +38,9 @@ def generate(n: int, seed: int = 0) -> str:
         rels = ""
         if ids:
             rel = rng.choice(["on", "left_of", "behind", "beside", "in", "between"])
-            rels = f"  between {rng.choice(ids)} {rng.choice(ids)}" if rel == "between" else f"  {rel} {rng.choice(ids)}"
+            rels = (
+                f"  between {rng.choice(ids)} {rng.choice(ids)}" if rel == "between" else f"  {rel} {rng.choice(ids)}"
+            )
         count = f" x{rng.randint(2, 5)}" if rng.random() < 0.1 else ""
         comment = "  # the sentence it came from" if rng.random() < 0.3 else ""
         lines.append(f"{id_}{count}{rng.choice(ATTRS)}{rels}{comment}")
@@ -74,15 +85,19 @@ def main() -> int:
     t_parse, t_check, t_cpu, objects = time_parse_check(text)
     total = t_parse + t_check
     # CPU time beside wall time: on a shared machine the wall clock also counts other processes.
-    print(f"parse + check of {objects} objects ({len(text.splitlines())} lines, {len(text) / 1e6:.2f} MB): "
-          f"parse {t_parse:.3f} s, check {t_check:.3f} s, total {total:.3f} s (CPU {t_cpu:.3f} s) "
-          f"= {objects / total:,.0f} objects/s (target: under 2 s)")
+    print(
+        f"parse + check of {objects} objects ({len(text.splitlines())} lines, {len(text) / 1e6:.2f} MB): "
+        f"parse {t_parse:.3f} s, check {t_check:.3f} s, total {total:.3f} s (CPU {t_cpu:.3f} s) "
+        f"= {objects / total:,.0f} objects/s (target: under 2 s)"
+    )
     avdtc = Path(sys.executable).with_name("avdtc")
     t_bare = cold([sys.executable, "-c", "pass"])
     t_check_cli = cold([str(avdtc), "check", "examples/living_room.scene"])
-    print(f"cold start, median of 5: python -c pass {t_bare * 1000:.0f} ms; "
-          f"avdtc check examples/living_room.scene {t_check_cli * 1000:.0f} ms "
-          f"({t_check_cli / t_bare:.1f}x the bare interpreter)")
+    print(
+        f"cold start, median of 5: python -c pass {t_bare * 1000:.0f} ms; "
+        f"avdtc check examples/living_room.scene {t_check_cli * 1000:.0f} ms "
+        f"({t_check_cli / t_bare:.1f}x the bare interpreter)"
+    )
     if total >= 2.0:
         print("parse + check missed the 2 s target")
     return 0

@@ -67,10 +67,12 @@ def bench_size(n: int, repeat: int) -> None:
     step_s, total, r, warnings = min(runs, key=lambda row: row[0])
     one_call, py_loop = min(b[0] for b in bare), min(b[1] for b in bare)
     steps = r.steps + r.depenetration_steps
-    print(f"{n:>5} objects  {steps:>4} steps ({r.reason:<6})  settle {total * 1e3:8.1f} ms  "
-          f"[build {r.build_s * 1e3:7.1f}  compile {r.compile_s * 1e3:7.1f}  step+checks {step_s * 1e3:7.1f}  "
-          f"readback {r.readback_s * 1e3:6.1f}]  bare: nstep {one_call * 1e3:7.1f} ms, loop {py_loop * 1e3:7.1f} ms  "
-          f"ratio {one_call / step_s:4.2f} (vs loop {py_loop / step_s:4.2f})  warnings {warnings}")
+    print(
+        f"{n:>5} objects  {steps:>4} steps ({r.reason:<6})  settle {total * 1e3:8.1f} ms  "
+        f"[build {r.build_s * 1e3:7.1f}  compile {r.compile_s * 1e3:7.1f}  step+checks {step_s * 1e3:7.1f}  "
+        f"readback {r.readback_s * 1e3:6.1f}]  bare: nstep {one_call * 1e3:7.1f} ms, loop {py_loop * 1e3:7.1f} ms  "
+        f"ratio {one_call / step_s:4.2f} (vs loop {py_loop / step_s:4.2f})  warnings {warnings}"
+    )
 
 
 def bench_text(path: Path) -> None:
@@ -92,8 +94,10 @@ def bench_text(path: Path) -> None:
     except ImportError as exc:  # another stage of the pipeline is not in this checkout yet
         print(f"{path.name}: skipped, the pipeline is incomplete: {exc}")
         return
-    print(f"{path.name} end to end: {total * 1e3:.1f} ms, usda {len(out['usda'])} B, png {len(out['png'])} B, "
-          f"{len(sink.items)} diagnostics")
+    print(
+        f"{path.name} end to end: {total * 1e3:.1f} ms, usda {len(out['usda'])} B, png {len(out['png'])} B, "
+        f"{len(sink.items)} diagnostics"
+    )
     for stage, secs in ctx.timings.items():
         print(f"  {stage:<14} {secs * 1e3:9.1f} ms")
 

@@ -22,23 +22,40 @@ def main() -> int:
     out.mkdir(exist_ok=True)
     cases = [json.loads(l) for l in cases_path.read_text().splitlines() if l.strip()]
     # the indoor examples beside the paper's cases: rooms with walls, a window, a door (DESIGN §13)
-    cases += [{"id": name, "source": f"indoor example ({name}.txt)", "text": (HERE / f"{name}.txt").read_text().strip()}
-              for name in INDOOR]
-    rows = ["# Gallery: the paper's scenes", "",
-            "Each scene is the paper's text compiled by `avdtc TEXT --emit png` (seed 0, settled with MuJoCo).",
-            "Regenerate with `.venv/bin/python examples/make_gallery.py`.", ""]
+    cases += [
+        {"id": name, "source": f"indoor example ({name}.txt)", "text": (HERE / f"{name}.txt").read_text().strip()}
+        for name in INDOOR
+    ]
+    rows = [
+        "# Gallery: the paper's scenes",
+        "",
+        "Each scene is the paper's text compiled by `avdtc TEXT --emit png` (seed 0, settled with MuJoCo).",
+        "Regenerate with `.venv/bin/python examples/make_gallery.py`.",
+        "",
+    ]
     env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
     with tempfile.TemporaryDirectory() as tmp:
         for case in cases:
             txt = Path(tmp) / f"{case['id']}.txt"
             txt.write_text(case["text"] + "\n")
             png = out / f"{case['id']}.png"
-            proc = subprocess.run([str(AVDTC), str(txt), "--emit", "png", "--size", "960x540", "-o", str(png)],
-                                  capture_output=True, text=True, env=env)
+            proc = subprocess.run(
+                [str(AVDTC), str(txt), "--emit", "png", "--size", "960x540", "-o", str(png)],
+                capture_output=True,
+                text=True,
+                env=env,
+            )
             if proc.returncode != 0:
                 print(f"{case['id']}: failed\n{proc.stderr}", file=sys.stderr)
                 return 1
-            rows += [f"## {case.get('source', case['id'])}", "", f"> {case['text']}", "", f"![{case['id']}]({png.name})", ""]
+            rows += [
+                f"## {case.get('source', case['id'])}",
+                "",
+                f"> {case['text']}",
+                "",
+                f"![{case['id']}]({png.name})",
+                "",
+            ]
             print(f"wrote {png}")
     (out / "README.md").write_text("\n".join(rows))
     return 0

@@ -16,7 +16,10 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "above", "over", "overhead of", "high above",
+    "above",
+    "over",
+    "overhead of",
+    "high above",
 )
 
 

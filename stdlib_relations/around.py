@@ -16,8 +16,15 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "around", "round", "surrounding", "all around", "encircling",
-    "surround", "surrounded by", "encircle", "encircled by",
+    "around",
+    "round",
+    "surrounding",
+    "all around",
+    "encircling",
+    "surround",
+    "surrounded by",
+    "encircle",
+    "encircled by",
 )
 
 

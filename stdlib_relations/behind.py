@@ -3,8 +3,15 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "behind", "at the back of", "in back of", "on the back side of", "at the rear of", "in the rear of",
-    "to the rear of", "on the far side of", "back of",
+    "behind",
+    "at the back of",
+    "in back of",
+    "on the back side of",
+    "at the rear of",
+    "in the rear of",
+    "to the rear of",
+    "on the far side of",
+    "back of",
     "beyond",
 )
 

@@ -3,9 +3,24 @@
 from avdt_compiler.relations import ANY_SIDE, RelationSpec
 
 PHRASES = (
-    "beside", "next to", "near", "by", "nearby", "close to", "alongside", "alongside of", "along",
-    "adjacent to", "at the side of", "by the side of", "on the side of", "near to",
-    "on either side of", "on each side of", "on both sides of", "to the side of",
+    "beside",
+    "next to",
+    "near",
+    "by",
+    "nearby",
+    "close to",
+    "alongside",
+    "alongside of",
+    "along",
+    "adjacent to",
+    "at the side of",
+    "by the side of",
+    "on the side of",
+    "near to",
+    "on either side of",
+    "on each side of",
+    "on both sides of",
+    "to the side of",
 )
 
 

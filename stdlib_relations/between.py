@@ -18,8 +18,12 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "between", "in between",
-    "among", "amongst", "amid", "amidst",
+    "between",
+    "in between",
+    "among",
+    "amongst",
+    "amid",
+    "amidst",
 )
 
 
@@ -55,8 +59,7 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
 
 def _exit(body: Body, c: np.ndarray, d: np.ndarray) -> float:
     """Segment parameter where the ray c + t·d leaves the body's box on XY."""
-    ts = [(body.hi[i] - c[i]) / d[i] if d[i] > 0 else (body.lo[i] - c[i]) / d[i]
-          for i in (0, 1) if abs(d[i]) > 1e-12]
+    ts = [(body.hi[i] - c[i]) / d[i] if d[i] > 0 else (body.lo[i] - c[i]) / d[i] for i in (0, 1) if abs(d[i]) > 1e-12]
     return float(min(ts)) if ts else 0.0
 
 

@@ -19,9 +19,18 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "in", "inside", "inside of", "within", "into", "in the middle of", "in the inside of",
-    "in the center of", "in the centre of",
-    "enclosed by", "enclosed in", "contained in",
+    "in",
+    "inside",
+    "inside of",
+    "within",
+    "into",
+    "in the middle of",
+    "in the inside of",
+    "in the center of",
+    "in the centre of",
+    "enclosed by",
+    "enclosed in",
+    "contained in",
 )
 
 
@@ -72,15 +81,21 @@ def _standing(item: Item, cavity: Support) -> Quat | None:
 
     w, d, h = (float(v) for v in item.geom.size)
     room = cavity.hi2 - cavity.lo2
-    if item.kind.keeps_upright or not cavity.bounded or (max(w, d) <= max(room) and min(w, d) <= min(room)) or h >= max(w, d):
+    if (
+        item.kind.keeps_upright
+        or not cavity.bounded
+        or (max(w, d) <= max(room) and min(w, d) <= min(room))
+        or h >= max(w, d)
+    ):
         return None
     if d >= w:
         return axis_angle((1.0, 0.0, 0.0), math.pi / 2)  # its depth (Y) becomes its height
     return axis_angle((0.0, 1.0, 0.0), -math.pi / 2)  # its width (X) becomes its height
 
 
-def _bouquet(ctx: PlacementContext, item: Item, cavity: Support, rng: random.Random, base: Quat, upright: Quat,
-             tries: int = 16) -> Iterator[Candidate]:
+def _bouquet(
+    ctx: PlacementContext, item: Item, cavity: Support, rng: random.Random, base: Quat, upright: Quat, tries: int = 16
+) -> Iterator[Candidate]:
     """Flowers in a vase fan out, spoons in a jar stand: feet near the middle of the floor, each
     leaning a little its own way, away from its foot's side, so that its stem crosses the rim's
     plane inside the opening (flowers may share the vase's room with each other, the layout's last

@@ -3,7 +3,11 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "in front of", "before", "at the front of", "on the front side of", "in the front of",
+    "in front of",
+    "before",
+    "at the front of",
+    "on the front side of",
+    "in the front of",
     "ahead of",
     "at the foot of",
 )

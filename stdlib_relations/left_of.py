@@ -3,8 +3,16 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "left of", "to the left of", "on the left of", "on the left side of", "at the left side of",
-    "to the left side of", "on the left-hand side of", "left to", "left from", "at the left of",
+    "left of",
+    "to the left of",
+    "on the left of",
+    "on the left side of",
+    "at the left side of",
+    "to the left side of",
+    "on the left-hand side of",
+    "left to",
+    "left from",
+    "at the left of",
     "leftward of",
 )
 

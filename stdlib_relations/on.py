@@ -16,8 +16,17 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "on", "on top of", "onto", "upon", "atop", "on the top of", "at the top of",
-    "attached to", "connected to", "fixed to", "fastened to",
+    "on",
+    "on top of",
+    "onto",
+    "upon",
+    "atop",
+    "on the top of",
+    "at the top of",
+    "attached to",
+    "connected to",
+    "fixed to",
+    "fastened to",
 )
 
 
@@ -29,9 +38,16 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
     key = edge.supporters[0]
     yaw = ctx.yaw(key)
     # stack: a vase stands on the tablecloth or the napkin that already lies on the table top
-    return resting(ctx, item, ctx.surface(key), rng,
-                   lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)), crowd=len(ctx.group(edge)),
-                   cursor="on", stack=True)
+    return resting(
+        ctx,
+        item,
+        ctx.surface(key),
+        rng,
+        lambda r: ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0)),
+        crowd=len(ctx.group(edge)),
+        cursor="on",
+        stack=True,
+    )
 
 
 def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:

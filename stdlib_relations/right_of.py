@@ -3,8 +3,16 @@
 from avdt_compiler.relations import RelationSpec
 
 PHRASES = (
-    "right of", "to the right of", "on the right of", "on the right side of", "at the right side of",
-    "to the right side of", "on the right-hand side of", "right to", "right from", "at the right of",
+    "right of",
+    "to the right of",
+    "on the right of",
+    "on the right side of",
+    "at the right side of",
+    "to the right side of",
+    "on the right-hand side of",
+    "right to",
+    "right from",
+    "at the right of",
     "rightward of",
 )
 

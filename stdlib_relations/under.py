@@ -16,7 +16,12 @@ if TYPE_CHECKING:  # hints only: a relation module imports nothing heavy at load
     from avdt_compiler.resolve.graph import Edge
 
 PHRASES = (
-    "under", "underneath", "below", "beneath", "underneath of", "at the bottom of",
+    "under",
+    "underneath",
+    "below",
+    "beneath",
+    "underneath of",
+    "at the bottom of",
     "down from",
 )
 

@@ -18,8 +18,10 @@ def test_unknown_values_are_warnings_on_the_value(tmp_path: Path):
     f.write_text("table color lightblu\nlamp material unobtainium  on table\nbox size hugee\nvase model vaase\n")
     p = run("check", f)
     assert p.returncode == 0, p.stderr
-    assert f"{f}:1:13: warning: unknown colour 'lightblu': using the default colour; did you mean 'light blue'?" \
+    assert (
+        f"{f}:1:13: warning: unknown colour 'lightblu': using the default colour; did you mean 'light blue'?"
         in p.stderr
+    )
     assert "  table color lightblu\n              ^~~~~~~~\n" in p.stderr  # the value, not the line
     assert f"{f}:2:15: warning: unknown material 'unobtainium'" in p.stderr
     assert f"{f}:3:10: warning: unknown size word 'hugee': using the typical size; did you mean 'huge'?" in p.stderr
@@ -39,8 +41,10 @@ def test_missing_model_file_is_an_error_in_check_and_in_a_compile(tmp_path: Path
     f.write_text('chair model "props/nothere.glb"\n')
     p = run("check", f)
     assert p.returncode == 1
-    assert f"{f}:1:13: error: model file 'props/nothere.glb' not found (no file {tmp_path / 'props/nothere.glb'})" \
+    assert (
+        f"{f}:1:13: error: model file 'props/nothere.glb' not found (no file {tmp_path / 'props/nothere.glb'})"
         in p.stderr
+    )
     assert '  chair model "props/nothere.glb"\n              ^~~~~~~~~~~~~~~~~~~\n' in p.stderr
     compiled = run(f, "--no-physics", "-o", tmp_path / "m.usda")
     assert compiled.returncode == 1 and "model file 'props/nothere.glb' not found" in compiled.stderr

@@ -31,6 +31,7 @@ def without_spans(doc):
 
 # ── avdtc's own IR JSON read back ─────────────────────────────────────────────────────────────
 
+
 def test_the_ir_json_compiles_back_to_the_same_scene(tmp_path):
     kit = tmp_path / "kit.json"
     assert avdtc(LIVING, "-o", kit).returncode == 0
@@ -38,7 +39,9 @@ def test_the_ir_json_compiles_back_to_the_same_scene(tmp_path):
     assert back.returncode == 0 and back.err == ""
     assert without_spans(json.loads(back.out)) == without_spans(json.loads(kit.read_text()))
     piped = avdtc("-", "--from", "json", "--emit", "dsl", stdin=kit.read_bytes())
-    assert piped.returncode == 0 and any(line.split()[:4] == ["apple", "x2", "in", "bowl"] for line in piped.out.splitlines())
+    assert piped.returncode == 0 and any(
+        line.split()[:4] == ["apple", "x2", "in", "bowl"] for line in piped.out.splitlines()
+    )
     stage = avdtc(kit, "--no-physics", "-o", tmp_path / "kit.usda")
     assert stage.returncode == 0 and b'avdt:noun = "apple"' in (tmp_path / "kit.usda").read_bytes()
 
@@ -62,19 +65,27 @@ def test_bad_json_and_bad_ir_are_errors_at_their_position(tmp_path):
 
 
 def test_json_diagnostics_point_into_the_json_file(tmp_path):
-    doc = {"version": 1, "objects": [{"id": "bowl", "noun": "bowl"}, {"id": "table", "noun": "table"}],
-           "relations": [{"dependent": "bowl", "relation": "on", "supporters": ["tabel"],
-                          "source": {"start": 900, "end": 950}}]}
+    doc = {
+        "version": 1,
+        "objects": [{"id": "bowl", "noun": "bowl"}, {"id": "table", "noun": "table"}],
+        "relations": [
+            {"dependent": "bowl", "relation": "on", "supporters": ["tabel"], "source": {"start": 900, "end": 950}}
+        ],
+    }
     path = tmp_path / "k.json"
     path.write_text(json.dumps(doc, indent=1))
     proc = avdtc("check", "--diagnostics", "json", path)
     (diag,) = [json.loads(line) for line in proc.err.splitlines()]
     text = path.read_text()
-    assert diag["code"] == "undefined-id" and text[diag["start"]:diag["end"]].startswith("{") and \
-        '"tabel"' in text[diag["start"]:diag["end"]]
+    assert (
+        diag["code"] == "undefined-id"
+        and text[diag["start"] : diag["end"]].startswith("{")
+        and '"tabel"' in text[diag["start"] : diag["end"]]
+    )
 
 
 # ── wrong files, order, wording ───────────────────────────────────────────────────────────────
+
 
 def test_fmt_of_an_english_file_says_fmt_takes_scene_files(tmp_path):
     txt = tmp_path / "room.txt"
@@ -113,6 +124,7 @@ def test_a_place_that_sets_the_scene_is_a_note_that_werror_leaves_alone(tmp_path
 
 # ── rendering ─────────────────────────────────────────────────────────────────────────────────
 
+
 def test_carets_show_a_window_of_a_long_line():
     text = "word " * 40000 + "zorb " + "word " * 100
     start = text.index("zorb")
@@ -122,7 +134,7 @@ def test_carets_show_a_window_of_a_long_line():
     head, line, caret = out.splitlines()
     assert head.startswith("long.txt:1:200001: warning:") and len(line) < 140 and len(caret) < 140
     assert line.startswith("  …") and line.endswith("…")
-    assert line[caret.index("^"):caret.index("^") + 4] == "zorb" and caret.endswith("^~~~")
+    assert line[caret.index("^") : caret.index("^") + 4] == "zorb" and caret.endswith("^~~~")
     short = render(Diagnostic_for("a zorb here", 2, 6), Source("s.txt", "a zorb here"))
     assert short.splitlines()[1:] == ["  a zorb here", "    ^~~~"]
 
@@ -134,6 +146,7 @@ def Diagnostic_for(text, start, end):
 
 
 # ── batch workers without a display ───────────────────────────────────────────────────────────
+
 
 def test_the_batch_preload_chooses_egl_before_mujoco_without_a_display():
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "MUJOCO_GL")}

@@ -63,7 +63,10 @@ def test_several_formats_take_o_as_the_stem_and_say_where_each_went(scene, tmp_p
     proc = avdtc(scene, "--no-physics", "--emit", "usda,json", "-o", tmp_path / "multi.usda")
     assert proc.returncode == 0, proc.err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["multi.json", "multi.usda", "room.scene"]
-    assert proc.err.splitlines() == [f"avdtc: wrote {tmp_path / 'multi.usda'}", f"avdtc: wrote {tmp_path / 'multi.json'}"]
+    assert proc.err.splitlines() == [
+        f"avdtc: wrote {tmp_path / 'multi.usda'}",
+        f"avdtc: wrote {tmp_path / 'multi.json'}",
+    ]
     quiet = avdtc(scene, "--no-physics", "--emit", "usda,json", "-o", tmp_path / "multi", "-q")
     assert quiet.returncode == 0 and quiet.err == ""
 

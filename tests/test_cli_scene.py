@@ -58,8 +58,9 @@ def test_fmt_rewrites_in_place_keeping_comments_and_check_reports(tmp_path):
     proc = avdtc("fmt", "--check", scene)
     assert proc.returncode == 1 and "would reformat" in proc.err
     assert avdtc("fmt", scene).returncode == 0
-    assert scene.read_text() == ("# my room\ntable  # the table\nbowl  on table  # a bowl\n\n"
-                                 "lamp  color red  above table\n")
+    assert scene.read_text() == (
+        "# my room\ntable  # the table\nbowl  on table  # a bowl\n\nlamp  color red  above table\n"
+    )
     assert avdtc("fmt", "--check", scene).returncode == 0
     assert avdtc("fmt", "--check", *sorted((ROOT / "examples").glob("*.scene"))).returncode == 0
 
@@ -123,8 +124,18 @@ def test_junk_bytes_are_errors_with_a_position(tmp_path):
     assert [(tmp_path / n).read_bytes() for n in names] == [d for d, _ in JUNK]
 
 
-@pytest.mark.parametrize("args", [("--bogus", "x.scene"), ("missing.scene", "--emit", "json"), ("check", "missing.scene"),
-                                  ("fmt",), ("check",), (str(LIVING), "--emit", "nope"), ("schema", "extra")])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("--bogus", "x.scene"),
+        ("missing.scene", "--emit", "json"),
+        ("check", "missing.scene"),
+        ("fmt",),
+        ("check",),
+        (str(LIVING), "--emit", "nope"),
+        ("schema", "extra"),
+    ],
+)
 def test_usage_errors_exit_2(args):
     proc = avdtc(*args)
     assert proc.returncode == 2 and proc.err, proc.err
@@ -140,10 +151,12 @@ def test_schema_and_version():
 
 
 def test_check_and_fmt_do_not_import_heavy_modules():
-    probe = ("import sys; from avdt_compiler.cli import main\n"
-             f"assert main(['check', {str(LIVING)!r}]) == 0\n"
-             f"assert main(['fmt', '--check', {str(LIVING)!r}]) == 0\n"
-             f"print(sorted({{m.split('.')[0] for m in sys.modules}} & set({HEAVY!r})))")
+    probe = (
+        "import sys; from avdt_compiler.cli import main\n"
+        f"assert main(['check', {str(LIVING)!r}]) == 0\n"
+        f"assert main(['fmt', '--check', {str(LIVING)!r}]) == 0\n"
+        f"print(sorted({{m.split('.')[0] for m in sys.modules}} & set({HEAVY!r})))"
+    )
     proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "[]"

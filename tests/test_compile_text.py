@@ -32,6 +32,5 @@ def test_unchecked_compiles_stop_after_the_front_end_and_layout_runs_on_request(
     assert compile_text("f.scene", text, "scene", ["dsl"]).failed
     unchecked = compile_text("f.scene", text, "scene", ["dsl"], checked=False)
     assert not unchecked.failed and unchecked.outputs["dsl"] == b"bowl  on tabel\n"
-    staged = compile_text("g.scene", "table\nbowl on table\n", "scene", [], layout=True,
-                          options=Options(physics=False))
+    staged = compile_text("g.scene", "table\nbowl on table\n", "scene", [], layout=True, options=Options(physics=False))
     assert staged.layout is not None and {p.instance.noun for p in staged.layout.placed} == {"table", "bowl"}

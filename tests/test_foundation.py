@@ -22,22 +22,32 @@ def test_ir_equality_ignores_spans_but_not_content():
 def test_ir_relations_are_kept_in_dependent_declaration_order():
     ir = SceneIR(
         objects=[SceneObject(id="table", noun="table"), SceneObject(id="bowl", noun="bowl")],
-        relations=[Relation(dependent="bowl", relation="on", supporters=["table"]),
-                   Relation(dependent="table", relation="on", supporters=["bowl"])],
+        relations=[
+            Relation(dependent="bowl", relation="on", supporters=["table"]),
+            Relation(dependent="table", relation="on", supporters=["bowl"]),
+        ],
     )
     assert [r.dependent for r in ir.relations] == ["table", "bowl"]
 
 
 def test_json_document_has_the_design_shape():
     ir = SceneIR(
-        objects=[SceneObject(id="apple", noun="apple", count=2, attributes=Attributes(color="red"),
-                             source=Span(start=1, end=6))],
+        objects=[
+            SceneObject(
+                id="apple", noun="apple", count=2, attributes=Attributes(color="red"), source=Span(start=1, end=6)
+            )
+        ],
         relations=[Relation(dependent="apple", relation="in", supporters=["bowl"], source=Span(start=0, end=3))],
     )
     doc = json.loads(json.dumps(ir.to_json_dict()))
     assert doc["version"] == 1
-    assert doc["objects"][0] == {"id": "apple", "noun": "apple", "count": 2, "attributes": {"color": "red"},
-                                 "source": {"start": 1, "end": 6}}
+    assert doc["objects"][0] == {
+        "id": "apple",
+        "noun": "apple",
+        "count": 2,
+        "attributes": {"color": "red"},
+        "source": {"start": 1, "end": 6},
+    }
     assert doc["relations"][0]["supporters"] == ["bowl"]
 
 

@@ -51,4 +51,6 @@ def test_the_walk_sees_relative_and_late_imports(tmp_path):
     tree = imported(probe)
     assert "avdt_compiler.pipeline" in tree and "avdt_compiler.diagnostics.render" in tree
     assert upward("x", {"avdt_compiler.commands.batch", "avdt_compiler.cli", "avdt_compiler.pipeline"}) == [
-        "avdt_compiler.cli", "avdt_compiler.commands.batch"]
+        "avdt_compiler.cli",
+        "avdt_compiler.commands.batch",
+    ]

@@ -27,8 +27,11 @@ def test_a_noun_the_catalog_models_is_an_object_even_if_wordnet_reads_it_as_a_pl
 
 
 def test_kinds_command_maps_nouns_through_hypernyms():
-    p = subprocess.run([sys.executable, "-m", "avdt_compiler", "kinds", "beagles", "skyscraper", "hope", "coffee table"],
-                       capture_output=True, text=True)
+    p = subprocess.run(
+        [sys.executable, "-m", "avdt_compiler", "kinds", "beagles", "skyscraper", "hope", "coffee table"],
+        capture_output=True,
+        text=True,
+    )
     assert p.returncode == 0, p.stderr
     lines = p.stdout.splitlines()
     assert lines[0] == "beagles -> dog (hypernym)"

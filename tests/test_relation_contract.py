@@ -17,8 +17,14 @@ NAMES = re.compile(r'"(on|in|under|above|left_of|right_of|in_front_of|behind|bes
 
 # Modules merged from the room and English branches that still test relation names: known debt, to
 # be converted to fields (the test keeps every other module at the bar, and fails on a new one).
-NOT_YET = {"layout/room_place.py", "nlp/room.py", "nlp/holding.py", "nlp/dress.py", "nlp/constructions.py",
-           "nlp/lexicon.py"}
+NOT_YET = {
+    "layout/room_place.py",
+    "nlp/room.py",
+    "nlp/holding.py",
+    "nlp/dress.py",
+    "nlp/constructions.py",
+    "nlp/lexicon.py",
+}
 
 
 def test_the_core_quotes_almost_no_relation_name():

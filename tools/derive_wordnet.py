@@ -191,8 +191,7 @@ def build_table(wordnet: Path) -> dict:
     hypernyms = {o: s.hypernyms + young_of.get(o, []) for o, s in synsets.items()}
     lemmas = {}
     for lemma, offsets in index.items():
-        senses = (f"{dense[o]},{counts.get((lemma, o), 0)},{position(lemma, synsets[o].words)}"
-                  for o in offsets)
+        senses = (f"{dense[o]},{counts.get((lemma, o), 0)},{position(lemma, synsets[o].words)}" for o in offsets)
         lemmas[spaced(lemma)] = ",".join(senses)
     # Strings rather than nested lists: json.loads builds 200k fewer objects, which halves
     # the run-time load (~0.1 s); the run-time splits one entry when it is looked up.
@@ -223,8 +222,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     missing = [name for name in INPUTS if not (args.wordnet / name).is_file()]
     if missing:
-        print(f"derive_wordnet: {args.wordnet} lacks {', '.join(missing)} (apt-get install wordnet-base)",
-              file=sys.stderr)
+        print(
+            f"derive_wordnet: {args.wordnet} lacks {', '.join(missing)} (apt-get install wordnet-base)", file=sys.stderr
+        )
         return 1
     data = encode(build_table(args.wordnet))
     args.output.parent.mkdir(parents=True, exist_ok=True)

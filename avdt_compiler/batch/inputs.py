@@ -81,8 +81,7 @@ def _walk(folder: Path) -> list[Path]:
     files = []
     for dirpath, dirnames, filenames in os.walk(folder):
         dirnames[:] = sorted(d for d in dirnames if not d.startswith("."))
-        files += [Path(dirpath, f) for f in sorted(filenames)
-                  if f.endswith(SUFFIXES) and not f.startswith(".")]
+        files += [Path(dirpath, f) for f in sorted(filenames) if f.endswith(SUFFIXES) and not f.startswith(".")]
     return sorted(files)  # by path components: a/b.txt before a_b.txt, the same on every OS
 
 

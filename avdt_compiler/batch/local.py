@@ -21,7 +21,9 @@ from concurrent.futures.process import BrokenProcessPool
 
 from .work import ExecutorError, Job, Result, Settings, compile_job, failed, init_worker, ready, worker_environment
 
-CRASHED = "the worker process died while compiling this file (a crash in a native library, or killed, e.g. out of memory)"
+CRASHED = (
+    "the worker process died while compiling this file (a crash in a native library, or killed, e.g. out of memory)"
+)
 
 
 def start_method() -> str:
@@ -33,8 +35,9 @@ class LocalExecutor:
 
     name = "local"
 
-    def __init__(self, settings: Settings, jobs: int, warm_nlp: bool,
-                 task: Callable[[Job, Settings], Result] = compile_job) -> None:
+    def __init__(
+        self, settings: Settings, jobs: int, warm_nlp: bool, task: Callable[[Job, Settings], Result] = compile_job
+    ) -> None:
         self.settings, self.jobs, self.warm_nlp, self.task = settings, max(1, jobs), warm_nlp, task
         self.startup_seconds = 0.0
         self.worker_pids: set[int] = set()  # of the workers that answered at start-up
@@ -51,8 +54,12 @@ class LocalExecutor:
         context = multiprocessing.get_context(start_method())
         if start_method() == "forkserver":
             _start_forkserver(context, threads, self.warm_nlp)
-        return ProcessPoolExecutor(max_workers=workers, mp_context=context,
-                                   initializer=init_worker, initargs=(self.settings, self.warm_nlp, threads))
+        return ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=context,
+            initializer=init_worker,
+            initargs=(self.settings, self.warm_nlp, threads),
+        )
 
     def start(self, files: int | None = None) -> None:
         """Start the workers (no more than there are files) and wait for their initializers, so
@@ -68,8 +75,10 @@ class LocalExecutor:
                 pids |= {f.result() for f in [self._pool.submit(ready) for _ in range(self.jobs - len(pids))]}
         except BrokenProcessPool:
             self._close()
-            raise ExecutorError("the worker processes died while starting (loading the pipeline's libraries); "
-                                "try `avdtc` on one file to see why") from None
+            raise ExecutorError(
+                "the worker processes died while starting (loading the pipeline's libraries); "
+                "try `avdtc` on one file to see why"
+            ) from None
         self.startup_seconds = time.perf_counter() - t0
 
     def map(self, jobs: Iterable[Job]) -> Iterator[Result]:

@@ -25,8 +25,13 @@ MANIFEST_VERSION = 1
 def fingerprint(settings: Settings) -> dict:
     """The options a file's outputs depend on (the order of --emit does not matter)."""
     o = settings.options
-    return {"formats": sorted(settings.formats), "seed": o.seed, "physics": o.physics,
-            "assets": list(o.assets), "size": list(o.image_size) if "png" in settings.formats else None}
+    return {
+        "formats": sorted(settings.formats),
+        "seed": o.seed,
+        "physics": o.physics,
+        "assets": list(o.assets),
+        "size": list(o.image_size) if "png" in settings.formats else None,
+    }
 
 
 class Previous:
@@ -64,20 +69,39 @@ class Previous:
         return rec
 
 
-def record(input_path: str, status: str, outputs: dict[str, str], sha256: str | None,
-           diagnostics: str = "", seconds: float = 0.0, **extra) -> dict:
-    rec = {"input": input_path, "outputs": outputs, "status": status, "diagnostics": diagnostics,
-           "input_sha256": sha256, "seconds": round(seconds, 4)}
+def record(
+    input_path: str,
+    status: str,
+    outputs: dict[str, str],
+    sha256: str | None,
+    diagnostics: str = "",
+    seconds: float = 0.0,
+    **extra,
+) -> dict:
+    rec = {
+        "input": input_path,
+        "outputs": outputs,
+        "status": status,
+        "diagnostics": diagnostics,
+        "input_sha256": sha256,
+        "seconds": round(seconds, 4),
+    }
     rec.update({k: v for k, v in extra.items() if v})
     return rec
 
 
-def write(outdir: Path, settings: Settings, records: list[dict], seconds: float, startup: float,
-          executor: str) -> Path:
+def write(outdir: Path, settings: Settings, records: list[dict], seconds: float, startup: float, executor: str) -> Path:
     counts = {s: sum(r["status"] == s for r in records) for s in ("ok", "failed", "skipped")}
-    doc = {"manifest": MANIFEST_VERSION, "avdtc": __version__, "options": fingerprint(settings),
-           "executor": executor, "counts": counts, "seconds": round(seconds, 3),
-           "startup_seconds": round(startup, 3), "files": records}
+    doc = {
+        "manifest": MANIFEST_VERSION,
+        "avdtc": __version__,
+        "options": fingerprint(settings),
+        "executor": executor,
+        "counts": counts,
+        "seconds": round(seconds, 3),
+        "startup_seconds": round(startup, 3),
+        "files": records,
+    }
     path = outdir / MANIFEST
     atomic_write(path, (json.dumps(doc, indent=1, ensure_ascii=False) + "\n").encode("utf-8"))
     return path

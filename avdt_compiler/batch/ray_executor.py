@@ -35,8 +35,13 @@ class RayExecutor:
 
     name = "ray"
 
-    def __init__(self, settings: Settings, address: str | None, jobs: int | None,
-                 task: Callable[[Job, Settings], Result] = compile_job) -> None:
+    def __init__(
+        self,
+        settings: Settings,
+        address: str | None,
+        jobs: int | None,
+        task: Callable[[Job, Settings], Result] = compile_job,
+    ) -> None:
         self.settings, self.address, self.jobs, self.task = settings, address, jobs, task
         self.ray = import_ray()
         self.startup_seconds = 0.0
@@ -53,8 +58,10 @@ class RayExecutor:
     def start(self, files: int | None = None) -> None:
         t0 = time.perf_counter()
         if self.address and (why := unreachable(self.address)):
-            raise RayUnavailable(f"cannot reach the Ray cluster at {self.address}: {why} "
-                                 "(is `ray start --head` running there, and is the port open?)")
+            raise RayUnavailable(
+                f"cannot reach the Ray cluster at {self.address}: {why} "
+                "(is `ray start --head` running there, and is the port open?)"
+            )
         if not self.ray.is_initialized():  # else this process is already a Ray driver: use its cluster
             self._init()
             self._owned = True
@@ -68,11 +75,15 @@ class RayExecutor:
         try:
             theirs = self.ray.get(self.ray.remote(num_cpus=1)(version).remote())
         except self.ray.exceptions.RayError as exc:
-            raise RayUnavailable("the Ray workers cannot run avdtc (install avdt-compiler on every node): "
-                                 f"{type(exc).__name__}: {_gist(exc)}") from None
+            raise RayUnavailable(
+                "the Ray workers cannot run avdtc (install avdt-compiler on every node): "
+                f"{type(exc).__name__}: {_gist(exc)}"
+            ) from None
         if theirs != __version__:
-            raise RayUnavailable(f"the Ray workers run avdtc {theirs} and this driver avdtc {__version__}: "
-                                 "install the same version on every node")
+            raise RayUnavailable(
+                f"the Ray workers run avdtc {theirs} and this driver avdtc {__version__}: "
+                "install the same version on every node"
+            )
 
     def _init(self) -> None:
         ray = self.ray

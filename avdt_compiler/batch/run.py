@@ -67,9 +67,15 @@ class Batch:
                 self._fail(inp.path, f"cannot read: {exc.strerror or exc}", None)
                 continue
             if previous is not None and (prev := previous.fresh(inp.path, sha)):
-                self.records[inp.path] = manifest.record(inp.path, "skipped", prev["outputs"], sha,
-                                                         prev.get("diagnostics", ""), warnings=prev.get("warnings", 0),
-                                                         depends=prev.get("depends"))
+                self.records[inp.path] = manifest.record(
+                    inp.path,
+                    "skipped",
+                    prev["outputs"],
+                    sha,
+                    prev.get("diagnostics", ""),
+                    warnings=prev.get("warnings", 0),
+                    depends=prev.get("depends"),
+                )
             elif why := self._edited_scene(inp):
                 self._fail(inp.path, why, sha)
             else:
@@ -79,7 +85,9 @@ class Batch:
     def _collision(self, inp: Input, claimed: dict[str, str]) -> str:
         for target in self.targets[inp.path].values():
             if target in claimed:
-                return f"its output {self.outdir / target} would overwrite that of {claimed[target]}; rename one of them"
+                return (
+                    f"its output {self.outdir / target} would overwrite that of {claimed[target]}; rename one of them"
+                )
         claimed.update({t: inp.path for t in self.targets[inp.path].values()})
         return ""
 
@@ -120,14 +128,29 @@ class Batch:
                 atomic_write(self.outdir / target, data)
             except OSError as exc:
                 status = "failed"
-                diagnostics = "\n".join(filter(None, [diagnostics, f"{result.input}: error: cannot write "
-                                                      f"{self.outdir / target}: {exc.strerror or exc}"]))
+                diagnostics = "\n".join(
+                    filter(
+                        None,
+                        [
+                            diagnostics,
+                            f"{result.input}: error: cannot write {self.outdir / target}: {exc.strerror or exc}",
+                        ],
+                    )
+                )
                 break
             written[fmt] = target
         self.records[result.input] = manifest.record(
-            result.input, status, written, result.sha256, diagnostics, result.seconds,
-            errors=result.errors + (status != result.status), warnings=result.warnings, traceback=result.traceback,
-            depends=result.dependencies if status == "ok" else None)
+            result.input,
+            status,
+            written,
+            result.sha256,
+            diagnostics,
+            result.seconds,
+            errors=result.errors + (status != result.status),
+            warnings=result.warnings,
+            traceback=result.traceback,
+            depends=result.dependencies if status == "ok" else None,
+        )
         if status == "failed" and diagnostics:
             self.progress.write(diagnostics)
         self.progress.advance(result.input, status)
@@ -148,8 +171,9 @@ def run_batch(batch: Batch, executor, executor_name: str) -> Summary:
     startup = 0.0
 
     def save() -> Path:
-        return manifest.write(batch.outdir, batch.settings, batch.ordered_records(),
-                              time.perf_counter() - t0, startup, executor_name)
+        return manifest.write(
+            batch.outdir, batch.settings, batch.ordered_records(), time.perf_counter() - t0, startup, executor_name
+        )
 
     try:
         if todo:

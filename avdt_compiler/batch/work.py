@@ -55,8 +55,15 @@ class Result:
 
 def failed(job: Job, message: str, *, tb: str = "", seconds: float = 0.0) -> Result:
     """A record for a file that never got a diagnostic of its own (a crash, an unwritable output)."""
-    return Result(job.input, "failed", f"{job.input}: error: {message}", errors=1, seconds=seconds,
-                  sha256=job.sha256, traceback=tb)
+    return Result(
+        job.input,
+        "failed",
+        f"{job.input}: error: {message}",
+        errors=1,
+        seconds=seconds,
+        sha256=job.sha256,
+        traceback=tb,
+    )
 
 
 # One Context per worker process: building the registry (entry points) and loading spaCy cost far
@@ -141,8 +148,12 @@ def compile_job(job: Job, settings: Settings) -> Result:
         ctx.base_dir = job.directory or None
         result = compile_text(job.input, job.data, job.language, list(settings.formats), ctx=ctx)
     except Exception as exc:  # a bug in avdtc must cost one file, not the batch
-        return failed(job, f"internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
-                      tb=traceback.format_exc(), seconds=time.perf_counter() - t0)
+        return failed(
+            job,
+            f"internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
+            tb=traceback.format_exc(),
+            seconds=time.perf_counter() - t0,
+        )
     return Result(
         input=job.input,
         status="failed" if result.failed else "ok",

@@ -44,13 +44,19 @@ class AssetFileError(Exception):
 
 # Conventions when the manifest does not say: glTF is Y-up with the front at +Z (its spec); OBJ
 # exporters (Blender, Maya) write Y-up with the front at +Z too; STL/PLY/OFF usually come Z-up.
-FORMAT_AXES = {".glb": ((0, 1, 0), (0, 0, 1)), ".gltf": ((0, 1, 0), (0, 0, 1)), ".obj": ((0, 1, 0), (0, 0, 1)),
-               ".stl": ((0, 0, 1), (0, -1, 0)), ".ply": ((0, 0, 1), (0, -1, 0)), ".off": ((0, 0, 1), (0, -1, 0))}
+FORMAT_AXES = {
+    ".glb": ((0, 1, 0), (0, 0, 1)),
+    ".gltf": ((0, 1, 0), (0, 0, 1)),
+    ".obj": ((0, 1, 0), (0, 0, 1)),
+    ".stl": ((0, 0, 1), (0, -1, 0)),
+    ".ply": ((0, 0, 1), (0, -1, 0)),
+    ".off": ((0, 0, 1), (0, -1, 0)),
+}
 
 
 def read_model(path: str) -> FileModel:
     """The meshes of `path`; raises AssetFileError for a file that holds no readable triangles."""
-    suffix = path[path.rfind("."):].lower()
+    suffix = path[path.rfind(".") :].lower()
     try:
         model = _read_usd(path) if suffix.startswith(".usd") else _read_trimesh(path, suffix)
     except AssetFileError:
@@ -167,7 +173,7 @@ def _triangulate(counts: np.ndarray, indices: np.ndarray) -> np.ndarray:
     tris = []
     start = 0
     for n in counts:
-        poly = indices[start:start + n]
+        poly = indices[start : start + n]
         start += n
         tris.extend((poly[0], poly[i], poly[i + 1]) for i in range(1, n - 1))
     return np.asarray(tris, np.int64).reshape(-1, 3)

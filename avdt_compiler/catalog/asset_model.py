@@ -84,16 +84,22 @@ def _assemble(entry: AssetEntry, model: FileModel, transform: np.ndarray) -> Ass
     verts = np.vstack([p.mesh.vertices for p in parts])
     lo, hi = verts.min(axis=0), verts.max(axis=0)
     dims = tuple(float(v) for v in hi - lo)
-    raw = trimesh.Trimesh(np.vstack([m.vertices for m in model.meshes]),
-                          _stacked_faces(model), process=True)
+    raw = trimesh.Trimesh(np.vstack([m.vertices for m in model.meshes]), _stacked_faces(model), process=True)
     raw_pieces, warning = decompose.pieces(raw, entry.collision)
     collision = tuple(p for p in (_clipped(piece, transform, lo, hi) for piece in raw_pieces) if p is not None)
     whole = trimesh.util.concatenate([p.mesh for p in parts])
     volume = abs(float(whole.volume)) if whole.is_watertight else float(sum(p.volume for p in collision))
     top = first_hit_from_above(whole)
-    return AssetGeometry(parts, collision, dims, volume, transform,
-                         (top / dims[2]) if top is not None else 1.0, model.usd_prim,
-                         (warning,) if warning else ())
+    return AssetGeometry(
+        parts,
+        collision,
+        dims,
+        volume,
+        transform,
+        (top / dims[2]) if top is not None else 1.0,
+        model.usd_prim,
+        (warning,) if warning else (),
+    )
 
 
 def _stacked_faces(model: FileModel) -> np.ndarray:
@@ -168,6 +174,13 @@ def resized(geo: AssetGeometry, dims: tuple[float, float, float]) -> AssetGeomet
         return out
 
     parts = tuple(Part(p.name, moved(p.mesh), p.color) for p in geo.parts)
-    return AssetGeometry(parts, tuple(moved(c) for c in geo.collision), tuple(float(v) for v in dims),
-                         geo.volume * float(np.prod(k)), scale @ geo.transform, geo.surface_height,
-                         geo.usd_prim, geo.warnings)
+    return AssetGeometry(
+        parts,
+        tuple(moved(c) for c in geo.collision),
+        tuple(float(v) for v in dims),
+        geo.volume * float(np.prod(k)),
+        scale @ geo.transform,
+        geo.surface_height,
+        geo.usd_prim,
+        geo.warnings,
+    )

@@ -87,8 +87,9 @@ class AssetIndex:
 def asset_folders(cli_assets, scene_assets, base_dir: str | None = None) -> list[str]:
     """The folders in override order: the scene's (relative to its directory), then the command
     line's (relative to the working directory), so `--assets` has the last word."""
-    scene = [a if base_dir is None or os.path.isabs(a) else os.path.normpath(os.path.join(base_dir, a))
-             for a in scene_assets]
+    scene = [
+        a if base_dir is None or os.path.isabs(a) else os.path.normpath(os.path.join(base_dir, a)) for a in scene_assets
+    ]
     return [*scene, *cli_assets]
 
 

@@ -135,5 +135,10 @@ def _faithful(geo: Geometry, dims, tolerance=0.02) -> bool:
 
 
 def placeholder_kind(noun: str, dims) -> Kind:
-    return Kind(name=noun, dims=tuple(dims), category="placeholder", color=PLACEHOLDER_COLOR,
-                size_source="placeholder: unknown noun")
+    return Kind(
+        name=noun,
+        dims=tuple(dims),
+        category="placeholder",
+        color=PLACEHOLDER_COLOR,
+        size_source="placeholder: unknown noun",
+    )

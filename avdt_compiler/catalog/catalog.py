@@ -36,8 +36,9 @@ class Catalog:
         self.base_dir = base_dir  # where `model "path"` attributes are read from (the .scene's directory)
         # A built-in's own names reach the asset that replaces it: with a user's "sofa", a couch
         # is that sofa too (still found as a synonym).
-        replaced = {name: Entry(e.target, e.how, True) for name, e in BUILTIN.entries.items()
-                    if e.target in self.assets.entries}
+        replaced = {
+            name: Entry(e.target, e.how, True) for name, e in BUILTIN.entries.items() if e.target in self.assets.entries
+        }
         self.table = BUILTIN.over({**replaced, **self.assets.layer})
         self._models: dict[tuple, tuple[ObjectModel, list[tuple[str, str]]]] = {}
         self._density: dict[str, float] = {}
@@ -110,11 +111,18 @@ class Catalog:
         else:
             density = self._effective_density(spec) * density_factor
             kind = replace(spec.kind, density=density)
-        model = ObjectModel(kind=kind, dims=dims, parts=geo.parts, collision=geo.collision,
-                            color=tuple(rgb or PLACEHOLDER_COLOR), material=mat_name or kind.material,
-                            friction=friction if friction is not None else kind.friction,
-                            mass=round(density * geo.volume, 6), placeholder=spec is None,
-                            how="placeholder" if spec is None else how)
+        model = ObjectModel(
+            kind=kind,
+            dims=dims,
+            parts=geo.parts,
+            collision=geo.collision,
+            color=tuple(rgb or PLACEHOLDER_COLOR),
+            material=mat_name or kind.material,
+            friction=friction if friction is not None else kind.friction,
+            mass=round(density * geo.volume, 6),
+            placeholder=spec is None,
+            how="placeholder" if spec is None else how,
+        )
         return model, notes
 
     def _placeholder_note(self, noun: str, how: str) -> tuple[str, str]:
@@ -131,8 +139,13 @@ class Catalog:
             entry, how = self.resolve(override)
             if entry is not None:
                 return entry, how
-            notes.append((f"unknown model '{override}': using the noun '{noun}'"
-                          f"{did_you_mean(normalize(override), self.table.names)}", "unknown-model"))
+            notes.append(
+                (
+                    f"unknown model '{override}': using the noun '{noun}'"
+                    f"{did_you_mean(normalize(override), self.table.names)}",
+                    "unknown-model",
+                )
+            )
         return self.resolve(noun)
 
     def _asset_model(self, noun: str, how: str, a: Attributes, notes, sink: Sink) -> ObjectModel | None:
@@ -164,12 +177,20 @@ class Catalog:
             mass = entry.mass * geo.volume / max(base.volume, 1e-12) * density_factor
         else:
             mass = kind.density * geo.volume * density_factor
-        return ObjectModel(kind=kind, dims=geo.dims, parts=parts, collision=geo.collision,
-                           color=tuple(rgb or kind.color), material=mat_name or kind.material,
-                           friction=friction if friction is not None else kind.friction, mass=round(mass, 6),
-                           how=how, asset_file=os.path.abspath(entry.file),
-                           asset_prim=geo.usd_prim if entry.is_usd else None,
-                           asset_transform=tuple(tuple(float(v) for v in row) for row in geo.transform))
+        return ObjectModel(
+            kind=kind,
+            dims=geo.dims,
+            parts=parts,
+            collision=geo.collision,
+            color=tuple(rgb or kind.color),
+            material=mat_name or kind.material,
+            friction=friction if friction is not None else kind.friction,
+            mass=round(mass, 6),
+            how=how,
+            asset_file=os.path.abspath(entry.file),
+            asset_prim=geo.usd_prim if entry.is_usd else None,
+            asset_transform=tuple(tuple(float(v) for v in row) for row in geo.transform),
+        )
 
     def _effective_density(self, spec: Spec) -> float:
         """kg/m³ that gives the kind's typical mass at its typical dims (recipes are mostly solid)."""
@@ -186,19 +207,32 @@ def _asset_kind(entry, base) -> Kind:
     """The Kind an asset entry defines, at the file's normalised size."""
     mat = MATERIALS.get(entry.material or "")
     main = max(base.parts, key=lambda p: p.mesh.area).color
-    density = entry.mass / max(base.volume, 1e-12) if entry.mass is not None else (
-        entry.density or (mat.density if mat else ASSET_DENSITY))
+    density = (
+        entry.mass / max(base.volume, 1e-12)
+        if entry.mass is not None
+        else (entry.density or (mat.density if mat else ASSET_DENSITY))
+    )
     measured = base.surface_height
-    return Kind(name=entry.noun, dims=base.dims, synonyms=entry.synonyms, category=entry.category,
-                container=entry.container, surface=entry.surface,
-                surface_height=(entry.surface_height if entry.surface_height is not None else measured)
-                if entry.surface else None,
-                inner_floor=(entry.inner_floor if entry.inner_floor is not None else measured)
-                if entry.container else 0.0,
-                hangs=entry.hangs, flat=entry.flat, rolls=entry.rolls, density=density,
-                friction=entry.friction if entry.friction is not None else (mat.friction if mat else 0.6),
-                material=entry.material or "plastic", color=tuple(main),
-                size_source=f"asset: {entry.manifest or entry.file}")
+    return Kind(
+        name=entry.noun,
+        dims=base.dims,
+        synonyms=entry.synonyms,
+        category=entry.category,
+        container=entry.container,
+        surface=entry.surface,
+        surface_height=(entry.surface_height if entry.surface_height is not None else measured)
+        if entry.surface
+        else None,
+        inner_floor=(entry.inner_floor if entry.inner_floor is not None else measured) if entry.container else 0.0,
+        hangs=entry.hangs,
+        flat=entry.flat,
+        rolls=entry.rolls,
+        density=density,
+        friction=entry.friction if entry.friction is not None else (mat.friction if mat else 0.6),
+        material=entry.material or "plastic",
+        color=tuple(main),
+        size_source=f"asset: {entry.manifest or entry.file}",
+    )
 
 
 def _recolored(parts, rgb):
@@ -246,8 +280,9 @@ def _material(base: Kind | None, a: Attributes, notes):
     return mat.name, mat.friction, factor, mat.color
 
 
-def load_catalog(cli_assets: tuple[str, ...], scene_assets: list[str], sink: Sink,
-                 base_dir: str | None = None) -> Catalog:
+def load_catalog(
+    cli_assets: tuple[str, ...], scene_assets: list[str], sink: Sink, base_dir: str | None = None
+) -> Catalog:
     """The catalog for one compile: the user's asset folders over the built-in table.
 
     Folders in override order: the scene's `assets` (relative to `base_dir`, the .scene file's

@@ -50,8 +50,9 @@ def pieces(mesh: trimesh.Trimesh, method: str) -> tuple[list[trimesh.Trimesh], s
     try:
         found = _run_vhacd(mesh)
     except ImportError:
-        return [hull], ("convex decomposition needs the 'vhacdx' package (pip install vhacdx): "
-                        "colliding as the convex hull")
+        return [hull], (
+            "convex decomposition needs the 'vhacdx' package (pip install vhacdx): colliding as the convex hull"
+        )
     found = [p for p in found if len(p.faces) >= 4 and p.volume > 0] or [hull]
     _write(path, found)
     return found, None
@@ -82,7 +83,7 @@ def _read(path: str) -> list[trimesh.Trimesh] | None:
         return None  # missing or damaged: decompose again
     out, v0, f0 = [], 0, 0
     for nv, nf in counts:
-        out.append(trimesh.Trimesh(verts[v0:v0 + nv], faces[f0:f0 + nf], process=False))
+        out.append(trimesh.Trimesh(verts[v0 : v0 + nv], faces[f0 : f0 + nf], process=False))
         v0, f0 = v0 + nv, f0 + nf
     return out
 
@@ -95,8 +96,12 @@ def _write(path: str, found: list[trimesh.Trimesh]) -> None:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), suffix=".tmp")
         with os.fdopen(fd, "wb") as f:
-            np.savez(f, counts=counts, vertices=np.vstack([p.vertices for p in found]),
-                     faces=np.vstack([p.faces for p in found]))
+            np.savez(
+                f,
+                counts=counts,
+                vertices=np.vstack([p.vertices for p in found]),
+                faces=np.vstack([p.faces for p in found]),
+            )
         os.replace(tmp, path)
         tmp = None
     except OSError:

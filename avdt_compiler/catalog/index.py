@@ -37,9 +37,23 @@ for _spec in SPECS.values():
             SYNONYMS[_syn] = _spec.kind.name
 
 # Plurals that the English front end may leave in, and irregular ones a suffix rule gets wrong.
-_IRREGULAR = {"men": "man", "women": "woman", "children": "child", "people": "person", "mice": "mouse",
-              "geese": "goose", "feet": "foot", "teeth": "tooth", "knives": "knife", "loaves": "loaf",
-              "shelves": "shelf", "leaves": "leaf", "oxen": "ox", "cacti": "cactus", "dice": "die"}
+_IRREGULAR = {
+    "men": "man",
+    "women": "woman",
+    "children": "child",
+    "people": "person",
+    "mice": "mouse",
+    "geese": "goose",
+    "feet": "foot",
+    "teeth": "tooth",
+    "knives": "knife",
+    "loaves": "loaf",
+    "shelves": "shelf",
+    "leaves": "leaf",
+    "oxen": "ox",
+    "cacti": "cactus",
+    "dice": "die",
+}
 
 NOT_PHYSICAL = "not physical"  # the `how` of a noun WordNet files as abstract
 
@@ -65,8 +79,12 @@ class NameTable:
         return NameTable({**self.entries, **layer}) if layer else self
 
 
-BUILTIN = NameTable({**{syn: Entry(kind, "synonym") for syn, kind in SYNONYMS.items()},
-                     **{name: Entry(name, "exact") for name in SPECS}})
+BUILTIN = NameTable(
+    {
+        **{syn: Entry(kind, "synonym") for syn, kind in SYNONYMS.items()},
+        **{name: Entry(name, "exact") for name in SPECS},
+    }
+)
 
 
 def normalize(noun: str) -> str:

@@ -23,8 +23,17 @@ def _flags(kind: Kind) -> str:
     if kind.surface:
         out.append(f"surface@{kind.surface_height:g}")
     out += [f for f in ("hangs", "flat", "rolls", "folds") if getattr(kind, f)]
-    out += [word for f, word in (("wall_mount", "wall"), ("mountable", "mountable"), ("ceiling_mount", "ceiling"),
-                                 ("backs_to_wall", "back"), ("opening", "opening")) if getattr(kind, f)]
+    out += [
+        word
+        for f, word in (
+            ("wall_mount", "wall"),
+            ("mountable", "mountable"),
+            ("ceiling_mount", "ceiling"),
+            ("backs_to_wall", "back"),
+            ("opening", "opening"),
+        )
+        if getattr(kind, f)
+    ]
     return ",".join(out) or "-"
 
 
@@ -34,15 +43,19 @@ def _synonyms(synonyms) -> str:
 
 def _row(kind: Kind) -> str:
     w, d, h = kind.dims
-    return f"{kind.name:<16} {w:6.3f} x {d:6.3f} x {h:6.3f} m  {kind.category:<11} {kind.material:<10} " \
-           f"{_flags(kind):<22} {_synonyms(kind.synonyms)}"
+    return (
+        f"{kind.name:<16} {w:6.3f} x {d:6.3f} x {h:6.3f} m  {kind.category:<11} {kind.material:<10} "
+        f"{_flags(kind):<22} {_synonyms(kind.synonyms)}"
+    )
 
 
 def _asset_row(entry: AssetEntry) -> str:
     sizes = " x ".join(f"{v:6.3f}" if v is not None else "     -" for v in entry.sizes)
     flags = ",".join(f for f in ("container", "surface", "hangs", "flat", "rolls") if getattr(entry, f)) or "-"
-    return f"{entry.noun:<16} {sizes} m  {entry.category:<11} {entry.material or '-':<10} {flags:<22} " \
-           f"{_synonyms(entry.synonyms)}  [{entry.file}]"
+    return (
+        f"{entry.noun:<16} {sizes} m  {entry.category:<11} {entry.material or '-':<10} {flags:<22} "
+        f"{_synonyms(entry.synonyms)}  [{entry.file}]"
+    )
 
 
 def describe(catalog: Catalog, noun: str) -> str:

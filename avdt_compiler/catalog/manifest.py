@@ -17,15 +17,31 @@ from .words import _linear, color_rgb, material
 MANIFEST = "assets.toml"
 MESH_SUFFIXES = (".glb", ".gltf", ".obj", ".stl", ".ply", ".off")  # read with trimesh
 USD_SUFFIXES = (".usd", ".usda", ".usdc", ".usdz")  # read with usd-core
-AXES = {f"{sign}{name}": tuple(float(s) if i == axis else 0.0 for i in range(3))
-        for axis, name in enumerate("XYZ") for sign, s in (("", 1), ("+", 1), ("-", -1))}
+AXES = {
+    f"{sign}{name}": tuple(float(s) if i == axis else 0.0 for i in range(3))
+    for axis, name in enumerate("XYZ")
+    for sign, s in (("", 1), ("+", 1), ("-", -1))
+}
 FLAGS = ("container", "surface", "hangs", "flat", "rolls")
 FRACTIONS = ("surface_height", "inner_floor")
 SIZES = ("width", "depth", "height")
 POSITIVE = (*SIZES, "scale", "mass", "density")
 COLLISION = ("decompose", "hull", "box")
-KEYS = ("noun", "synonyms", "file", "up", "front", "collision", "color", "material", "friction", "category",
-        *POSITIVE, *FLAGS, *FRACTIONS)
+KEYS = (
+    "noun",
+    "synonyms",
+    "file",
+    "up",
+    "front",
+    "collision",
+    "color",
+    "material",
+    "friction",
+    "category",
+    *POSITIVE,
+    *FLAGS,
+    *FRACTIONS,
+)
 
 
 @dataclass(frozen=True)
@@ -74,8 +90,7 @@ def read_manifest(folder: str, sink: Sink) -> list[AssetEntry] | None:
         with open(path, "rb") as f:
             data = tomllib.load(f)
     except FileNotFoundError:
-        sink.error(f"{path}: no manifest: an asset folder needs an {MANIFEST} (docs/assets.md)",
-                   code="asset-manifest")
+        sink.error(f"{path}: no manifest: an asset folder needs an {MANIFEST} (docs/assets.md)", code="asset-manifest")
         return None
     except (OSError, UnicodeDecodeError) as exc:
         sink.error(f"{path}: cannot read the manifest: {exc}", code="asset-manifest")
@@ -89,8 +104,7 @@ def read_manifest(folder: str, sink: Sink) -> list[AssetEntry] | None:
 def _entries(data: dict, folder: str, path: str, sink: Sink) -> list[AssetEntry]:
     for key in data:
         if key != "model":
-            sink.warning(f"{path}: unknown table '{key}' ignored (models are [[model]] tables)",
-                         code="asset-manifest")
+            sink.warning(f"{path}: unknown table '{key}' ignored (models are [[model]] tables)", code="asset-manifest")
     models = data.get("model", [])
     if not isinstance(models, list) or not all(isinstance(m, dict) for m in models):
         sink.error(f"{path}: 'model' must be an array of tables ([[model]])", code="asset-manifest")
@@ -122,8 +136,9 @@ def _entry(raw: dict, folder: str, path: str, sink: Sink, label: str) -> AssetEn
 
     for key in raw:
         if key not in KEYS:
-            sink.warning(f"{path}: {label}: unknown key '{key}' ignored{did_you_mean(key, KEYS)}",
-                         code="asset-manifest")
+            sink.warning(
+                f"{path}: {label}: unknown key '{key}' ignored{did_you_mean(key, KEYS)}", code="asset-manifest"
+            )
     noun = normalize(_text(raw, "noun", required=True))
     synonyms = raw.get("synonyms", [])
     if not isinstance(synonyms, list) or not all(isinstance(s, str) and s.strip() for s in synonyms):
@@ -137,14 +152,24 @@ def _entry(raw: dict, folder: str, path: str, sink: Sink, label: str) -> AssetEn
     if up is not None and front is not None and any(a * b for a, b in zip(up, front)):
         raise EntryError(f"'front' {raw['front']} must be perpendicular to 'up' {raw['up']}")
     return AssetEntry(
-        noun=noun, file=_model_file(raw, folder), manifest=path,
+        noun=noun,
+        file=_model_file(raw, folder),
+        manifest=path,
         synonyms=tuple(dict.fromkeys(normalize(s) for s in synonyms if normalize(s) != noun)),
-        sizes=tuple(values[k] for k in SIZES), scale=values["scale"], up=up, front=front,
-        collision=_choice(raw, "collision", COLLISION, "decompose"), color=_color(raw),
-        material=_material(raw), friction=_number(raw, "friction", low=0.0), mass=values["mass"],
-        density=values["density"], category=_text(raw, "category") or "asset",
+        sizes=tuple(values[k] for k in SIZES),
+        scale=values["scale"],
+        up=up,
+        front=front,
+        collision=_choice(raw, "collision", COLLISION, "decompose"),
+        color=_color(raw),
+        material=_material(raw),
+        friction=_number(raw, "friction", low=0.0),
+        mass=values["mass"],
+        density=values["density"],
+        category=_text(raw, "category") or "asset",
         **{flag: _flag(raw, flag) for flag in FLAGS},
-        **{key: _number(raw, key, low=0.0, high=1.0) for key in FRACTIONS})
+        **{key: _number(raw, key, low=0.0, high=1.0) for key in FRACTIONS},
+    )
 
 
 def _text(raw: dict, key: str, required: bool = False) -> str | None:
@@ -220,15 +245,18 @@ def _color(raw: dict) -> tuple[float, float, float] | None:
         return None
     if isinstance(value, str) and value.startswith("#") and len(value) == 7:
         try:
-            return _linear(*(int(value[i:i + 2], 16) for i in (1, 3, 5)))
+            return _linear(*(int(value[i : i + 2], 16) for i in (1, 3, 5)))
         except ValueError:
             pass
     elif isinstance(value, str) and color_rgb(value) is not None:
         return color_rgb(value)
-    elif (isinstance(value, list) and len(value) == 3
-          and all(isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in value)):
+    elif (
+        isinstance(value, list)
+        and len(value) == 3
+        and all(isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in value)
+    ):
         return tuple(float(c) for c in value)
-    raise EntryError(f"unknown colour {value!r} (a colour word, \"#rrggbb\" or [r, g, b] in 0..1)")
+    raise EntryError(f'unknown colour {value!r} (a colour word, "#rrggbb" or [r, g, b] in 0..1)')
 
 
 def _material(raw: dict) -> str | None:

@@ -21,8 +21,9 @@ class Part:
 
 # Categories of kinds that have an upright and keep it in a container, a pond or a shed (a duck
 # swims, a boat floats, a chair stands); loose small things (fruit, toys, books) lie any way.
-UPRIGHT_CATEGORIES = frozenset({"person", "animal", "plant", "vehicle", "building", "furniture", "street",
-                                "garden", "bathroom", "lighting"})
+UPRIGHT_CATEGORIES = frozenset(
+    {"person", "animal", "plant", "vehicle", "building", "furniture", "street", "garden", "bathroom", "lighting"}
+)
 
 
 @dataclass(frozen=True)

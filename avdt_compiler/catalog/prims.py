@@ -81,8 +81,7 @@ def cyl(name, x0, x1, y0, y1, z0, z1, axis="z", color: Color = "main", sections=
     return _solid(name, mesh, color, collide)
 
 
-def frustum(name, x0, x1, y0, y1, z0, z1, top=0.5, axis="z", color: Color = "main", sections=24,
-            collide=True) -> Piece:
+def frustum(name, x0, x1, y0, y1, z0, z1, top=0.5, axis="z", color: Color = "main", sections=24, collide=True) -> Piece:
     """A truncated cone whose top radius is `top` × its bottom radius (0 gives a cone)."""
     lo, hi = _box_args(x0, x1, y0, y1, z0, z1)
     prof = [(0, 0), (1, 0), (top, 1), (0, 1)] if top > 0 else [(0, 0), (1, 0), (0, 1)]
@@ -90,8 +89,7 @@ def frustum(name, x0, x1, y0, y1, z0, z1, top=0.5, axis="z", color: Color = "mai
     return _solid(name, mesh, color, collide)
 
 
-def lathe(name, x0, x1, y0, y1, z0, z1, radii, axis="z", color: Color = "main", sections=24,
-          collide=True) -> Piece:
+def lathe(name, x0, x1, y0, y1, z0, z1, radii, axis="z", color: Color = "main", sections=24, collide=True) -> Piece:
     """A solid of revolution: `radii` are (radius, height) fractions from bottom to top."""
     lo, hi = _box_args(x0, x1, y0, y1, z0, z1)
     prof = [(0.0, radii[0][1])] + [tuple(p) for p in radii] + [(0.0, radii[-1][1])]
@@ -127,8 +125,13 @@ def blob(name, x0, x1, y0, y1, z0, z1, roundness=0.5, color: Color = "main", col
         return np.sign(s) * np.abs(s) ** e
 
     u, v = np.meshgrid(np.linspace(-math.pi / 2, math.pi / 2, 9), np.linspace(-math.pi, math.pi, 16, endpoint=False))
-    pts = np.column_stack([(f(u, roundness) * f(v, roundness)).ravel(), (f(u, roundness) * g(v, roundness)).ravel(),
-                           g(u, roundness).ravel()])
+    pts = np.column_stack(
+        [
+            (f(u, roundness) * f(v, roundness)).ravel(),
+            (f(u, roundness) * g(v, roundness)).ravel(),
+            g(u, roundness).ravel(),
+        ]
+    )
     mesh = fit(_hull(pts, 1e-6), lo, hi)
     return _solid(name, mesh, color, collide)
 
@@ -174,8 +177,11 @@ def slab(name, p0, p1, width, thickness, color: Color = "main", collide=True) ->
     extent is exactly its end points ± half the thickness on that axis (tight boxes stay exact).
     """
     p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
-    off = np.array([0.0, thickness / 2, 0.0]) if abs(p1[2] - p0[2]) > abs(p1[1] - p0[1]) else \
-        np.array([0.0, 0.0, thickness / 2])
+    off = (
+        np.array([0.0, thickness / 2, 0.0])
+        if abs(p1[2] - p0[2]) > abs(p1[1] - p0[1])
+        else np.array([0.0, 0.0, thickness / 2])
+    )
     corners = [p + (sx * width / 2, 0, 0) + s * off for p in (p0, p1) for sx in (-1, 1) for s in (-1, 1)]
     return hull(name, corners, color, collide)
 
@@ -219,10 +225,26 @@ def open_box(name, x0, x1, y0, y1, z0, z1, wall, floor, color: Color = "main") -
     ix0, iy0, ix1, iy1, iz = ax + wall, ay + wall, bx - wall, by - wall, az + floor
     if ix1 - ix0 <= 1e-6 or iy1 - iy0 <= 1e-6 or bz - iz <= 1e-6:
         raise ValueError(f"open box {lo}..{hi} has no cavity with wall {wall} and floor {floor}")
-    outer = [(ax, ay, az), (bx, ay, az), (bx, by, az), (ax, by, az),
-             (ax, ay, bz), (bx, ay, bz), (bx, by, bz), (ax, by, bz)]
-    inner = [(ix0, iy0, iz), (ix1, iy0, iz), (ix1, iy1, iz), (ix0, iy1, iz),
-             (ix0, iy0, bz), (ix1, iy0, bz), (ix1, iy1, bz), (ix0, iy1, bz)]
+    outer = [
+        (ax, ay, az),
+        (bx, ay, az),
+        (bx, by, az),
+        (ax, by, az),
+        (ax, ay, bz),
+        (bx, ay, bz),
+        (bx, by, bz),
+        (ax, by, bz),
+    ]
+    inner = [
+        (ix0, iy0, iz),
+        (ix1, iy0, iz),
+        (ix1, iy1, iz),
+        (ix0, iy1, iz),
+        (ix0, iy0, bz),
+        (ix1, iy0, bz),
+        (ix1, iy1, bz),
+        (ix0, iy1, bz),
+    ]
     faces = [(0, 2, 1), (0, 3, 2)]  # outer bottom, facing down
     for i in range(4):
         j = (i + 1) % 4
@@ -231,14 +253,32 @@ def open_box(name, x0, x1, y0, y1, z0, z1, wall, floor, color: Color = "main") -
         faces += [(4 + i, 4 + j, 12 + j), (4 + i, 12 + j, 12 + i)]  # rim, facing up
     faces += [(8, 9, 10), (8, 10, 11)]  # inner floor, facing up
     mesh = trimesh.Trimesh(np.array(outer + inner, float), np.array(faces), process=True)
-    walls = [(ax, bx, ay, by, az, iz), (ax, ix0, ay, by, iz, bz), (ix1, bx, ay, by, iz, bz),
-             (ix0, ix1, ay, iy0, iz, bz), (ix0, ix1, iy1, by, iz, bz)]
+    walls = [
+        (ax, bx, ay, by, az, iz),
+        (ax, ix0, ay, by, iz, bz),
+        (ix1, bx, ay, by, iz, bz),
+        (ix0, ix1, ay, iy0, iz, bz),
+        (ix0, ix1, iy1, by, iz, bz),
+    ]
     coll = tuple(fit(trimesh.creation.box(extents=(1, 1, 1)), (a, c, e), (b, d, f)) for a, b, c, d, e, f in walls)
     return Piece(name, mesh, color, coll)
 
 
-def vessel(name, x0, x1, y0, y1, z0, z1, profile=((1.0, 0.0), (1.0, 1.0)), wall=0.1, floor=0.1,
-           color: Color = "main", sections=32, sectors=8) -> Piece:
+def vessel(
+    name,
+    x0,
+    x1,
+    y0,
+    y1,
+    z0,
+    z1,
+    profile=((1.0, 0.0), (1.0, 1.0)),
+    wall=0.1,
+    floor=0.1,
+    color: Color = "main",
+    sections=32,
+    sectors=8,
+) -> Piece:
     """A hollow body of revolution open at the top (bowl, cup, vase, pot, bucket).
 
     `profile` is the outer contour as (radius, height) fractions from the bottom (height 0) to the
@@ -260,8 +300,11 @@ def vessel(name, x0, x1, y0, y1, z0, z1, profile=((1.0, 0.0), (1.0, 1.0)), wall=
     to_box[:3, 3] = (cx, cy, lo[2])
     mesh.apply_transform(to_box)
     fit(mesh, lo, hi)  # removes the last tessellation error
-    coll = [_ring_piece([(0.0, 0.0), (r_floor, 0.0), (r_floor - wall, floor), (0.0, floor)], 0, 2 * math.pi,
-                        to_box, sections=16)]
+    coll = [
+        _ring_piece(
+            [(0.0, 0.0), (r_floor, 0.0), (r_floor - wall, floor), (0.0, floor)], 0, 2 * math.pi, to_box, sections=16
+        )
+    ]
     wall_line = [(r, z) for r, z in prof]
     for (ra, za), (rb, zb) in zip(wall_line, wall_line[1:]):
         if zb <= floor:

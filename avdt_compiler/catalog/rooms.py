@@ -36,8 +36,13 @@ ROOM_KINDS: tuple[RoomKind, ...] = (
     _r("room", 4.5, 4.0, 2.6),
     _r("bedroom", 4.0, 3.5, 2.6, "master bedroom, guest room, guest bedroom, spare room, bedchamber, sleeping room"),
     _r("nursery", 3.2, 3.0, 2.6, "children's room, kids room, kids' room, child's room, playroom, baby room"),
-    _r("living room", 5.5, 4.5, 2.6, "lounge, sitting room, family room, drawing room, parlour, parlor, salon, "
-                                     "front room, tv room"),
+    _r(
+        "living room",
+        5.5,
+        4.5,
+        2.6,
+        "lounge, sitting room, family room, drawing room, parlour, parlor, salon, front room, tv room",
+    ),
     _r("dining room", 4.5, 3.8, 2.6, "breakfast room"),
     _r("kitchen", 4.0, 3.0, 2.6, "kitchenette, galley"),
     _r("bathroom", 3.0, 2.5, 2.5, "washroom, restroom, shower room, lavatory, powder room"),
@@ -74,12 +79,28 @@ LONGEST = max(len(name.split()) for name in INDEX)  # words in the longest room 
 
 # Size words of a room and the factors on (W, D, H): "a small kitchen", "a spacious living room".
 SIZE_FACTORS: dict[str, tuple[float, float, float]] = {
-    "tiny": (0.6, 0.6, 1.0), "cramped": (0.7, 0.7, 1.0), "small": (0.75, 0.75, 1.0), "little": (0.75, 0.75, 1.0),
-    "compact": (0.8, 0.8, 1.0), "cosy": (0.85, 0.85, 1.0), "cozy": (0.85, 0.85, 1.0),
-    "big": (1.3, 1.3, 1.0), "large": (1.3, 1.3, 1.0), "spacious": (1.35, 1.35, 1.05), "roomy": (1.3, 1.3, 1.0),
-    "huge": (1.7, 1.7, 1.15), "enormous": (1.8, 1.8, 1.2), "vast": (1.8, 1.8, 1.2), "grand": (1.6, 1.6, 1.25),
-    "narrow": (0.65, 1.0, 1.0), "wide": (1.3, 1.0, 1.0), "long": (1.0, 1.4, 1.0), "deep": (1.0, 1.3, 1.0),
-    "high": (1.0, 1.0, 1.2), "lofty": (1.0, 1.0, 1.25), "low": (1.0, 1.0, 0.9),
+    "tiny": (0.6, 0.6, 1.0),
+    "cramped": (0.7, 0.7, 1.0),
+    "small": (0.75, 0.75, 1.0),
+    "little": (0.75, 0.75, 1.0),
+    "compact": (0.8, 0.8, 1.0),
+    "cosy": (0.85, 0.85, 1.0),
+    "cozy": (0.85, 0.85, 1.0),
+    "big": (1.3, 1.3, 1.0),
+    "large": (1.3, 1.3, 1.0),
+    "spacious": (1.35, 1.35, 1.05),
+    "roomy": (1.3, 1.3, 1.0),
+    "huge": (1.7, 1.7, 1.15),
+    "enormous": (1.8, 1.8, 1.2),
+    "vast": (1.8, 1.8, 1.2),
+    "grand": (1.6, 1.6, 1.25),
+    "narrow": (0.65, 1.0, 1.0),
+    "wide": (1.3, 1.0, 1.0),
+    "long": (1.0, 1.4, 1.0),
+    "deep": (1.0, 1.3, 1.0),
+    "high": (1.0, 1.0, 1.2),
+    "lofty": (1.0, 1.0, 1.25),
+    "low": (1.0, 1.0, 0.9),
 }
 
 

@@ -21,8 +21,10 @@ VEHICLE = "manufacturer data typical (e.g. VW Golf, Ford Model A, MAN TGL)"
 STREET = "street furniture typical (EN 40 lighting columns, DIN street furniture)"
 HOUSE = "small detached house typical (Neufert)"
 FIELD = "field guide typical (head-and-body and tail lengths; FishBase common length for fish)"
-AIRCRAFT = ("type certificate data typical (Cessna 172: 11.0 m span, 8.28 m long, 2.72 m high; "
-            "Robinson R44: 10.06 m rotor, 11.66 m long, 3.28 m high)")
+AIRCRAFT = (
+    "type certificate data typical (Cessna 172: 11.0 m span, 8.28 m long, 2.72 m high; "
+    "Robinson R44: 10.06 m rotor, 11.66 m long, 3.28 m high)"
+)
 RAIL = "locomotive data typical (Siemens Vectron: 19.0 m over buffers, 3.0 m wide, 4.25 m high)"
 SHIP = "short-sea coaster typical (50–90 m long, 10–13 m beam)"
 
@@ -37,15 +39,35 @@ class Spec:
     mass: float = 1.0  # kg at the typical dims; the density of the built mesh is derived from it
 
 
-def k(name: str, dims: tuple[float, float, float], shape: str, src: str, syn: str = "", *, cat: str = "misc",
-      mass: float, color: str | tuple[float, float, float] | None = None, material: str = "plastic",
-      p: dict | None = None, **flags) -> Spec:
+def k(
+    name: str,
+    dims: tuple[float, float, float],
+    shape: str,
+    src: str,
+    syn: str = "",
+    *,
+    cat: str = "misc",
+    mass: float,
+    color: str | tuple[float, float, float] | None = None,
+    material: str = "plastic",
+    p: dict | None = None,
+    **flags,
+) -> Spec:
     """A row: `syn` is a comma-separated synonym list; `color` a PALETTE name; `flags` Kind fields."""
     mat = MATERIALS[material]
     rgb = PALETTE[color] if isinstance(color, str) else (color or mat.color)
     flags.setdefault("friction", mat.friction)
     if flags.get("surface") and flags.get("surface_height") is None:
         flags["surface_height"] = 1.0
-    kind = Kind(name=name, dims=dims, synonyms=tuple(s.strip() for s in syn.split(",") if s.strip()),
-                category=cat, material=material, color=rgb, density=mat.density, size_source=src, **flags)
+    kind = Kind(
+        name=name,
+        dims=dims,
+        synonyms=tuple(s.strip() for s in syn.split(",") if s.strip()),
+        category=cat,
+        material=material,
+        color=rgb,
+        density=mat.density,
+        size_source=src,
+        **flags,
+    )
     return Spec(kind, shape, tuple(sorted((p or {}).items())), mass)

@@ -50,6 +50,9 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:  # a bug in avdtc: say so in one line; AVDTC_DEBUG=1 shows the traceback
         if os.environ.get("AVDTC_DEBUG"):
             raise
-        print(f"avdtc: internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc; "
-              "rerun with AVDTC_DEBUG=1 for the traceback)", file=sys.stderr)
+        print(
+            f"avdtc: internal error: {type(exc).__name__}: {exc} (this is a bug in avdtc; "
+            "rerun with AVDTC_DEBUG=1 for the traceback)",
+            file=sys.stderr,
+        )
         return 1

@@ -22,23 +22,46 @@ EXECUTORS = ("local", "ray")
 def batch_parser() -> argparse.ArgumentParser:
     from ..pipeline import ALL_FORMATS
 
-    p = Parser(prog="avdtc batch", description="Compile every .txt and .scene file of folders or glob patterns "
-                "into OUTDIR, mirroring their paths; files already up to date are skipped.",
-                epilog="the summary, also used to skip up-to-date files on a re-run, is OUTDIR/avdtc-batch.json")
-    p.add_argument("inputs", nargs="+", metavar="DIR_OR_GLOB", help="a folder (its .txt and .scene files, "
-                   "recursively), a quoted glob pattern such as 'in/**/*.txt', or a file")
+    p = Parser(
+        prog="avdtc batch",
+        description="Compile every .txt and .scene file of folders or glob patterns "
+        "into OUTDIR, mirroring their paths; files already up to date are skipped.",
+        epilog="the summary, also used to skip up-to-date files on a re-run, is OUTDIR/avdtc-batch.json",
+    )
+    p.add_argument(
+        "inputs",
+        nargs="+",
+        metavar="DIR_OR_GLOB",
+        help="a folder (its .txt and .scene files, "
+        "recursively), a quoted glob pattern such as 'in/**/*.txt', or a file",
+    )
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR", help="the folder that receives the outputs")
-    p.add_argument("--emit", default="usda", help=f"output format(s), comma-separated: {'|'.join(ALL_FORMATS)} (default usda)")
-    p.add_argument("--jobs", "-j", type=int, metavar="N", help="worker processes (default: the CPUs available); "
-                   "with --executor ray and no --address, the CPUs of the local Ray instance")
+    p.add_argument(
+        "--emit", default="usda", help=f"output format(s), comma-separated: {'|'.join(ALL_FORMATS)} (default usda)"
+    )
+    p.add_argument(
+        "--jobs",
+        "-j",
+        type=int,
+        metavar="N",
+        help="worker processes (default: the CPUs available); "
+        "with --executor ray and no --address, the CPUs of the local Ray instance",
+    )
     p.add_argument("--seed", type=int, help="random seed for every file (default: each scene's seed setting, else 0)")
     p.add_argument("--no-physics", action="store_true", help="emit the laid-out stages without settling them")
     p.add_argument("--size", default="1280x720", help="PNG preview size WxH (default 1280x720)")
     p.add_argument("--assets", action="append", default=[], metavar="DIR", help="a folder of user models (repeatable)")
-    p.add_argument("--executor", choices=EXECUTORS, default="local", help="where the files are compiled (default local)")
-    p.add_argument("--address", metavar="ADDR", help="with --executor ray: the cluster's head, e.g. HEAD:6379 "
-                   "(default: start a local Ray instance)")
-    p.add_argument("--force", action="store_true", help="recompile every file, and overwrite hand-edited .scene outputs")
+    p.add_argument(
+        "--executor", choices=EXECUTORS, default="local", help="where the files are compiled (default local)"
+    )
+    p.add_argument(
+        "--address",
+        metavar="ADDR",
+        help="with --executor ray: the cluster's head, e.g. HEAD:6379 (default: start a local Ray instance)",
+    )
+    p.add_argument(
+        "--force", action="store_true", help="recompile every file, and overwrite hand-edited .scene outputs"
+    )
     p.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
     p.add_argument("--version", action="version", version=f"avdtc {__version__}")
     return p
@@ -125,7 +148,12 @@ def summary_line(s) -> str:
     the rate over the files compiled in this run (skipped ones cost nothing)."""
     c = s.counts
     busy = s.seconds - s.startup_seconds
-    rate = f" ({s.compiled / busy:.1f} files/s after {s.startup_seconds:.1f} s start-up)" \
-        if s.compiled and busy > 0 else ""
-    return (f"avdtc batch: {c['ok'] - s.warned} ok, {s.warned} with warnings, {c['failed']} failed, "
-            f"{c['skipped']} skipped in {s.seconds:.1f} s{rate}; summary in {s.manifest_path}")
+    rate = (
+        f" ({s.compiled / busy:.1f} files/s after {s.startup_seconds:.1f} s start-up)"
+        if s.compiled and busy > 0
+        else ""
+    )
+    return (
+        f"avdtc batch: {c['ok'] - s.warned} ok, {s.warned} with warnings, {c['failed']} failed, "
+        f"{c['skipped']} skipped in {s.seconds:.1f} s{rate}; summary in {s.manifest_path}"
+    )

@@ -9,8 +9,10 @@ from .common import Parser, Reporter
 
 
 def run(argv: list[str]) -> int:
-    p = Parser(prog="avdtc check", description="Parse and check .scene (or English .txt, or IR .json) files; "
-               "report every diagnostic.")
+    p = Parser(
+        prog="avdtc check",
+        description="Parse and check .scene (or English .txt, or IR .json) files; report every diagnostic.",
+    )
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--from", dest="from_", choices=("text", "scene", "json"))
     p.add_argument("--diagnostics", choices=("text", "json"), default="text")
@@ -24,7 +26,8 @@ def run(argv: list[str]) -> int:
         if path != "-" and not Path(path).is_file():
             raise UsageError(f"{path}: no such file")
         language = language_of(path, args.from_ or ("scene" if path == "-" else None))
-        result = check_text(display_name(path), read_bytes(path), language, ctx=ctx,
-                            report_plugins=i == 0)  # a plug-in that failed to load: once per run
+        result = check_text(
+            display_name(path), read_bytes(path), language, ctx=ctx, report_plugins=i == 0
+        )  # a plug-in that failed to load: once per run
         rep.add(result.sinks)
     return int(rep.flush())

@@ -61,6 +61,7 @@ def parse_formats(text: str) -> list[str]:
     formats = [f.strip() for f in text.split(",") if f.strip()]
     bad = [f for f in formats if f not in ALL_FORMATS]
     if bad or not formats:
-        raise UsageError(f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; "
-                         f"choose from {', '.join(ALL_FORMATS)}")
+        raise UsageError(
+            f"--emit {text!r}: unknown format {', '.join(bad) or '(none)'}; choose from {', '.join(ALL_FORMATS)}"
+        )
     return list(dict.fromkeys(formats))

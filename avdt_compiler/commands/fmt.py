@@ -18,8 +18,11 @@ def run(argv: list[str]) -> int:
     args = p.parse_args(argv)
     for path in args.files:  # before anything is read or rewritten
         if path != "-" and not path.endswith(".scene"):
-            hint = f"; compile English to one with `avdtc {path} -o {Path(path).with_suffix('.scene')}`" \
-                if path.endswith(".txt") else ""
+            hint = (
+                f"; compile English to one with `avdtc {path} -o {Path(path).with_suffix('.scene')}`"
+                if path.endswith(".txt")
+                else ""
+            )
             raise UsageError(f"{path}: fmt takes .scene files{hint}")
     from ..pipeline import Context, compile_text
 
@@ -27,8 +30,9 @@ def run(argv: list[str]) -> int:
     rep = Reporter(args.diagnostics == "json", False)
     status = 0
     for i, path in enumerate(args.files):
-        result = compile_text(display_name(path), read_bytes(path), "scene", ["dsl"], ctx=ctx, checked=False,
-                              report_plugins=i == 0)  # a plug-in that failed to load: once per run
+        result = compile_text(
+            display_name(path), read_bytes(path), "scene", ["dsl"], ctx=ctx, checked=False, report_plugins=i == 0
+        )  # a plug-in that failed to load: once per run
         rep.add(result.sinks)
         if result.failed:  # never rewrite a file we could not read whole
             status = 1

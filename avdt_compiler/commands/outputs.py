@@ -15,8 +15,18 @@ from pathlib import Path
 from ..sources import UsageError, atomic_write, mark_generated
 
 # The extensions that name a format, longest first so that `.layout.json` wins over `.json`.
-SUFFIXES = {".layout.json": "layout", ".usda": "usda", ".usdc": "usdc", ".usd": "usdc", ".usdz": "usdz",
-            ".glb": "glb", ".xml": "mjcf", ".png": "png", ".scene": "dsl", ".json": "json"}
+SUFFIXES = {
+    ".layout.json": "layout",
+    ".usda": "usda",
+    ".usdc": "usdc",
+    ".usd": "usdc",
+    ".usdz": "usdz",
+    ".glb": "glb",
+    ".xml": "mjcf",
+    ".png": "png",
+    ".scene": "dsl",
+    ".json": "json",
+}
 TO_STDOUT = ("dsl", "json")
 
 
@@ -47,15 +57,19 @@ def choose_formats(emit: str | None, output: str | None) -> list[str]:
         if output in (None, "-") or _is_folder(output):
             return ["usda"]
         if named is None:
-            raise UsageError(f"-o {output}: the extension does not name a format; use one of {_listing()}, "
-                             "or say the format with --emit")
+            raise UsageError(
+                f"-o {output}: the extension does not name a format; use one of {_listing()}, "
+                "or say the format with --emit"
+            )
         if named not in ALL_FORMATS:
             raise UsageError(f"-o {output}: the {named} format is not available in this avdtc")
         return [named]
     formats = parse_formats(emit)
     if len(formats) == 1 and named is not None and named != formats[0]:
-        raise UsageError(f"--emit {formats[0]} -o {output}: the extension of -o means {named}; "
-                         f"drop --emit or give -o the {formats[0]} extension")
+        raise UsageError(
+            f"--emit {formats[0]} -o {output}: the extension of -o means {named}; "
+            f"drop --emit or give -o the {formats[0]} extension"
+        )
     return formats
 
 

@@ -14,8 +14,11 @@ from .common import Parser, Reporter
 
 
 def run(argv: list[str]) -> int:
-    p = Parser(prog="avdtc serve", description="Serve a local page that shows the settled scene while you edit "
-               "it; drag objects to pin them (needs the serve extra: pip install 'avdt-compiler[serve]').")
+    p = Parser(
+        prog="avdtc serve",
+        description="Serve a local page that shows the settled scene while you edit "
+        "it; drag objects to pin them (needs the serve extra: pip install 'avdt-compiler[serve]').",
+    )
     p.add_argument("file", metavar="FILE", help="a .scene file, or an English .txt (its FILE.scene is served)")
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)")
     p.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
@@ -41,8 +44,9 @@ def run(argv: list[str]) -> int:
     from ..options import Options
     from ..serve import serve
 
-    return serve(path.resolve(), args.host, args.port, not args.no_open,
-                 Options(seed=args.seed, physics=not args.no_physics))
+    return serve(
+        path.resolve(), args.host, args.port, not args.no_open, Options(seed=args.seed, physics=not args.no_physics)
+    )
 
 
 def scene_for_text(txt: Path) -> Path | None:
@@ -52,8 +56,7 @@ def scene_for_text(txt: Path) -> Path | None:
     scene = txt.with_suffix(".scene")
     why = scene_edited(scene)
     if scene.exists() and why is not None:
-        print(f"avdtc serve: note: serving {scene} as it is ({why}); it is not regenerated from {txt}",
-              file=sys.stderr)
+        print(f"avdtc serve: note: serving {scene} as it is ({why}); it is not regenerated from {txt}", file=sys.stderr)
         return scene
     result = compile_text(display_name(str(txt)), read_bytes(str(txt)), language_of(str(txt), None), ("dsl",))
     rep = Reporter(json_lines=False, werror=False)

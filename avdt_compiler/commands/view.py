@@ -26,14 +26,20 @@ def view(args) -> int:
     if args.input != "-" and not Path(args.input).is_file():  # a usage error (exit 2) comes first
         raise UsageError(f"{args.input}: no such file")
     if not viewer.has_display():
-        print("avdtc view: error: no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the interactive "
-              "viewer cannot open a window; use `avdtc FILE --emit png` for a picture or `--emit mjcf` to open "
-              "the scene in MuJoCo elsewhere", file=sys.stderr)
+        print(
+            "avdtc view: error: no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the interactive "
+            "viewer cannot open a window; use `avdtc FILE --emit png` for a picture or `--emit mjcf` to open "
+            "the scene in MuJoCo elsewhere",
+            file=sys.stderr,
+        )
         return 1
     viewer.prepare_window_backend()
-    result = viewer.compile_for_view(display_name(args.input), read_bytes(args.input),
-                                     language_of(args.input, args.from_),
-                                     Options(seed=args.seed, physics=not args.no_physics))
+    result = viewer.compile_for_view(
+        display_name(args.input),
+        read_bytes(args.input),
+        language_of(args.input, args.from_),
+        Options(seed=args.seed, physics=not args.no_physics),
+    )
     rep = Reporter(json_lines=False, werror=False)
     rep.add(result.sinks)
     if rep.flush() or result.layout is None:

@@ -11,4 +11,14 @@ from .checker import check, check_catalog, check_nouns, check_values
 from .printer import format
 from .values import fresh_id, implicit_noun
 
-__all__ = ["parse", "check", "check_catalog", "check_nouns", "check_values", "format", "find_cycles", "fresh_id", "implicit_noun"]
+__all__ = [
+    "parse",
+    "check",
+    "check_catalog",
+    "check_nouns",
+    "check_values",
+    "format",
+    "find_cycles",
+    "fresh_id",
+    "implicit_noun",
+]

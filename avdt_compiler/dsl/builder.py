@@ -75,8 +75,7 @@ class _Builder:
         try:
             tree = parse_line(line)
         except LineSyntaxError as exc:
-            self.sink.error(exc.message, _span(offset + exc.start, offset + max(exc.end, exc.start + 1)),
-                            code="syntax")
+            self.sink.error(exc.message, _span(offset + exc.start, offset + max(exc.end, exc.start + 1)), code="syntax")
             tree = self._prefix(line, exc.start)
             if tree is None:
                 self._recover(line, offset)
@@ -126,14 +125,20 @@ class _Builder:
         if m is None or m.group(1) in ("scene", "room"):
             return
         id_span = _span(offset + m.start(1), offset + m.end(1))
-        self._add_object(SceneObject(id=m.group(1), noun=values.implicit_noun(m.group(1)), id_span=id_span,
-                                     source=_span(id_span.start, offset + len(line.rstrip(_BLANK)))))
+        self._add_object(
+            SceneObject(
+                id=m.group(1),
+                noun=values.implicit_noun(m.group(1)),
+                id_span=id_span,
+                source=_span(id_span.start, offset + len(line.rstrip(_BLANK))),
+            )
+        )
 
     def _take_comments(self) -> list[str]:
         """The comments above a declaration; before the first one, those above a blank line are the header."""
         if not self.objects and self.scene_span is None and self.room is None:
             self.header = self.pending[: self.split]
-            taken = self.pending[self.split:]
+            taken = self.pending[self.split :]
         else:
             taken = self.pending
         self.pending, self.split = [], 0
@@ -149,9 +154,15 @@ class _Builder:
         if self.objects or self.scene_span is not None or self.room is not None:
             footer = self.pending
         else:
-            self.header, footer = self.pending[: self.split], self.pending[self.split:]
-        return SceneIR(settings=self.settings, room=self.room, objects=self.objects, relations=self.relations,
-                       header=self.header, footer=footer)
+            self.header, footer = self.pending[: self.split], self.pending[self.split :]
+        return SceneIR(
+            settings=self.settings,
+            room=self.room,
+            objects=self.objects,
+            relations=self.relations,
+            header=self.header,
+            footer=footer,
+        )
 
     # ── helpers ───────────────────────────────────────────────────────────────────────────────
 
@@ -168,8 +179,9 @@ class _Builder:
 
     def positive(self, value, token, offset: int, what: str):
         if value is not None and value <= 0:
-            self.sink.error(f"{what} must be greater than 0, found '{token}'", self.span(token, offset),
-                            code="bad-value")
+            self.sink.error(
+                f"{what} must be greater than 0, found '{token}'", self.span(token, offset), code="bad-value"
+            )
             return None
         return value
 
@@ -177,8 +189,12 @@ class _Builder:
         """False (after an error) if this keyword was already given on the line."""
         name = "color" if keyword.type == "COLOUR" else str(keyword)
         if name in seen:
-            self.sink.error(f"'{name}' is given twice on this line", self.span(keyword, offset),
-                            code="duplicate-attribute", notes=[Note("first given here", seen[name])])
+            self.sink.error(
+                f"'{name}' is given twice on this line",
+                self.span(keyword, offset),
+                code="duplicate-attribute",
+                notes=[Note("first given here", seen[name])],
+            )
             return False
         seen[name] = self.span(keyword, offset)
         return True
@@ -187,8 +203,12 @@ class _Builder:
 
     def scene_line(self, tree, span: Span, comment: str | None, offset: int) -> None:
         if self.scene_span is not None:
-            self.sink.error("a second scene line: all settings go on one 'scene' line", span, code="scene-line",
-                            notes=[Note("the first scene line", self.scene_span)])
+            self.sink.error(
+                "a second scene line: all settings go on one 'scene' line",
+                span,
+                code="scene-line",
+                notes=[Note("the first scene line", self.scene_span)],
+            )
             return
         if self.objects:  # its settings still apply; the comments above it stay with the next object
             self.sink.error("the scene line must come before the first object", span, code="scene-line")
@@ -217,8 +237,9 @@ class _Builder:
         elif tree.data == "jitter":
             v = self.read(values.read_angle, args[0], offset)
             if v is not None and v < 0:
-                self.sink.error(f"jitter must not be negative, found '{args[0]}'", self.span(args[0], offset),
-                                code="bad-value")
+                self.sink.error(
+                    f"jitter must not be negative, found '{args[0]}'", self.span(args[0], offset), code="bad-value"
+                )
                 v = None
             fields["jitter"] = v
         elif tree.data == "ground":
@@ -232,16 +253,21 @@ class _Builder:
     def room_line(self, tree, span: Span, comment: str | None, offset: int) -> None:
         """`room bedroom 4m 3.5m 2.6m`: the kind (default "room") and the interior size, once per file."""
         if self.room is not None:
-            self.sink.error("a second room line: a scene has one room", span, code="room-line",
-                            notes=[Note("the first room line", self.room.source)])
+            self.sink.error(
+                "a second room line: a scene has one room",
+                span,
+                code="room-line",
+                notes=[Note("the first room line", self.room.source)],
+            )
             return
         _, kind, *dims = tree.children
         room = Room(comment=comment, comments_before=self._take_comments(), source=span)
         if kind is not None:
             room.noun = values.read_word(kind.type, str(kind))
         if dims[0] is not None:
-            sizes = [self.positive(self.read(values.read_length, d, offset), d, offset, "a room dimension")
-                     for d in dims]
+            sizes = [
+                self.positive(self.read(values.read_length, d, offset), d, offset, "a room dimension") for d in dims
+            ]
             if None not in sizes:
                 room.dims = tuple(sizes)
         self.room = room
@@ -250,8 +276,13 @@ class _Builder:
 
     def declaration(self, tree, span: Span, comment: str | None, offset: int) -> None:
         id_tok, noun_tree, count_tok, *items = tree.children
-        obj = SceneObject(id=str(id_tok), noun=values.implicit_noun(str(id_tok)), comment=comment, source=span,
-                          id_span=self.span(id_tok, offset))
+        obj = SceneObject(
+            id=str(id_tok),
+            noun=values.implicit_noun(str(id_tok)),
+            comment=comment,
+            source=span,
+            id_span=self.span(id_tok, offset),
+        )
         if noun_tree is not None:
             word = noun_tree.children[1]
             obj.noun = values.read_word(word.type, str(word))
@@ -291,9 +322,14 @@ class _Builder:
 
     def end_call(self, obj: SceneObject, call: list, offset: int) -> None:
         if call:
-            self.relations.append(Relation(dependent=obj.id, relation=str(call[0]),
-                                           supporters=[str(t) for t in call[1:]],
-                                           source=_span(offset + call[0].start_pos, offset + call[-1].end_pos)))
+            self.relations.append(
+                Relation(
+                    dependent=obj.id,
+                    relation=str(call[0]),
+                    supporters=[str(t) for t in call[1:]],
+                    source=_span(offset + call[0].start_pos, offset + call[-1].end_pos),
+                )
+            )
 
     def feature(self, obj: SceneObject, tree, attrs: dict, offset: int) -> None:
         kind, args = tree.data, tree.children[1:]

@@ -41,35 +41,65 @@ def _error(found: list, message: str, span: Span | None, code: str, notes=()) ->
 
 # ── objects ───────────────────────────────────────────────────────────────────────────────────
 
-def _check_objects(objects: list[SceneObject], registry: Registry, text: str | None,
-                   found: list) -> dict[str, SceneObject]:
+
+def _check_objects(
+    objects: list[SceneObject], registry: Registry, text: str | None, found: list
+) -> dict[str, SceneObject]:
     declared: dict[str, SceneObject] = {}
     for obj in objects:
         where = obj.id_span or obj.source
         if not values.is_name(obj.id):
-            _error(found, f"'{obj.id}' is not a valid id: an id is a letter followed by letters, digits or '_'",
-                   where, "invalid-id")
+            _error(
+                found,
+                f"'{obj.id}' is not a valid id: an id is a letter followed by letters, digits or '_'",
+                where,
+                "invalid-id",
+            )
         elif obj.id in ROOM_PARTS:
-            _error(found, f"'{obj.id}' is a part of the room and cannot be an id: the room's parts need no "
-                   f"declaration ({_part_example(obj.id)}); an object of its own needs another id "
-                   f"({obj.id}_1 : {values.word_repr(obj.noun)})", where, "reserved-id")
+            _error(
+                found,
+                f"'{obj.id}' is a part of the room and cannot be an id: the room's parts need no "
+                f"declaration ({_part_example(obj.id)}); an object of its own needs another id "
+                f"({obj.id}_1 : {values.word_repr(obj.noun)})",
+                where,
+                "reserved-id",
+            )
         elif obj.id in values.KEYWORDS:
-            _error(found, f"'{obj.id}' is a keyword of the scene language and cannot be an id "
-                   f"(write {obj.id}_1, or {obj.id}_1 : {obj.id})", where, "reserved-id")
+            _error(
+                found,
+                f"'{obj.id}' is a keyword of the scene language and cannot be an id "
+                f"(write {obj.id}_1, or {obj.id}_1 : {obj.id})",
+                where,
+                "reserved-id",
+            )
         elif obj.id in registry:
-            _error(found, f"'{obj.id}' is the name of a relation and cannot be an id "
-                   f"(write {obj.id}_1 : {values.word_repr(obj.noun)})", where, "reserved-id")
+            _error(
+                found,
+                f"'{obj.id}' is the name of a relation and cannot be an id "
+                f"(write {obj.id}_1 : {values.word_repr(obj.noun)})",
+                where,
+                "reserved-id",
+            )
         if obj.id in declared:
             first = declared[obj.id]
-            _error(found, f"'{obj.id}' is declared twice (give the second one another id, or use a count: "
-                   f"{obj.id} x2)", where, "duplicate-id", [Note("first declared here", first.id_span or first.source)])
+            _error(
+                found,
+                f"'{obj.id}' is declared twice (give the second one another id, or use a count: {obj.id} x2)",
+                where,
+                "duplicate-id",
+                [Note("first declared here", first.id_span or first.source)],
+            )
         else:
             declared[obj.id] = obj
         if not obj.noun.strip():
             _error(found, f"'{obj.id}' has an empty noun", obj.noun_span or where, "empty-noun")
         if not 1 <= obj.count <= MAX_COUNT:
-            _error(found, f"count {_written_count(obj, text)} is out of range: a count is between 1 and {MAX_COUNT}",
-                   obj.count_span or where, "count")
+            _error(
+                found,
+                f"count {_written_count(obj, text)} is out of range: a count is between 1 and {MAX_COUNT}",
+                obj.count_span or where,
+                "count",
+            )
         _check_numbers(obj, where, found)
     return declared
 
@@ -84,8 +114,8 @@ def _part_example(part: str) -> str:
 def _written_count(obj: SceneObject, text: str | None) -> str:
     """The count as the file wrote it (`x99999999999999999999` is more than the parser keeps)."""
     span = obj.count_span
-    if text is not None and span is not None and text[span.start:span.start + 1] == "x":
-        return text[span.start + 1:span.end]
+    if text is not None and span is not None and text[span.start : span.start + 1] == "x":
+        return text[span.start + 1 : span.end]
     return str(obj.count)
 
 
@@ -112,16 +142,19 @@ def _check_room(ir: SceneIR, found: list) -> None:
 
 def _check_settings(ir: SceneIR, found: list) -> None:
     s, where = ir.settings, ir.settings.source
-    checks = [(s.seed is None or s.seed >= 0, "the seed must not be negative"),
-              (s.distance is None or (math.isfinite(s.distance) and s.distance > 0), "distance must be greater than 0"),
-              (s.jitter is None or (math.isfinite(s.jitter) and s.jitter >= 0), "jitter must not be negative"),
-              (s.ground is None or all(math.isfinite(v) and v > 0 for v in s.ground), "the ground size must be positive")]
+    checks = [
+        (s.seed is None or s.seed >= 0, "the seed must not be negative"),
+        (s.distance is None or (math.isfinite(s.distance) and s.distance > 0), "distance must be greater than 0"),
+        (s.jitter is None or (math.isfinite(s.jitter) and s.jitter >= 0), "jitter must not be negative"),
+        (s.ground is None or all(math.isfinite(v) and v > 0 for v in s.ground), "the ground size must be positive"),
+    ]
     for ok, message in checks:
         if not ok:
             _error(found, message, where, "bad-value")
 
 
 # ── relations ─────────────────────────────────────────────────────────────────────────────────
+
 
 def word_spans(r: Relation, text: str | None) -> list[Span | None]:
     """Spans of the relation name and each supporter, when r.source is that call in a `.scene` text."""
@@ -143,8 +176,12 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
     if r.dependent not in declared:
         _error(found, f"relation '{r.relation}' of an undeclared object '{r.dependent}'", r.source, "undefined-id")
     args = r.supporters
-    if len(args) > spec.arity and args[spec.arity] not in declared and args[spec.arity] not in ROOM_PARTS \
-            and relation_like(args[spec.arity], registry):
+    if (
+        len(args) > spec.arity
+        and args[spec.arity] not in declared
+        and args[spec.arity] not in ROOM_PARTS
+        and relation_like(args[spec.arity], registry)
+    ):
         # `on desk bheind laptop`: the extra word is a misspelt relation, not a supporter
         word = args[spec.arity]
         _error(found, _unknown_relation(word, declared, registry), spans[1 + spec.arity], "unknown-relation")
@@ -155,8 +192,12 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
         if arg == r.dependent:
             _error(found, f"'{arg}' is related to itself ({r.relation} {arg})", span, "self-relation")
         elif arg not in declared and arg not in ROOM_PARTS:  # the room's parts need no declaration
-            _error(found, f"undefined id '{arg}'{did_you_mean(arg, [*declared, *sorted(ROOM_PARTS)], NEARER)}", span,
-                   "undefined-id")
+            _error(
+                found,
+                f"undefined id '{arg}'{did_you_mean(arg, [*declared, *sorted(ROOM_PARTS)], NEARER)}",
+                span,
+                "undefined-id",
+            )
 
 
 def relation_like(word: str, registry: Registry) -> str | None:
@@ -169,8 +210,10 @@ def _unknown_relation(word: str, declared: dict, registry: Registry) -> str:
     if re.fullmatch(r"x[0-9]+", word):
         return f"unknown relation '{word}': a count is written once, right after the id or the noun (apple x2)"
     if word in declared:
-        return (f"unknown relation '{word}': '{word}' is an object; a relation names the relation first, "
-                f"then its supporters (on {word})")
+        return (
+            f"unknown relation '{word}': '{word}' is an object; a relation names the relation first, "
+            f"then its supporters (on {word})"
+        )
     return f"unknown relation '{word}' (known relations: {', '.join(registry.names())})"
 
 
@@ -185,6 +228,7 @@ def _arity_message(name: str, arity: int, got: int) -> str:
 
 # ── cycles ────────────────────────────────────────────────────────────────────────────────────
 
+
 def _cycle_error(cycle: list[RelationEdge], text: str | None) -> Diagnostic:
     names = " → ".join([e.dependent for e in cycle] + [cycle[0].dependent])
     notes = []
@@ -193,9 +237,14 @@ def _cycle_error(cycle: list[RelationEdge], text: str | None) -> Diagnostic:
         i = e.relation.supporters.index(e.supporter)
         span = e.relation.source if spans[0] is e.relation.source else Span(start=spans[0].start, end=spans[1 + i].end)
         notes.append(Note(f"{e.dependent} {e.relation.relation} {e.supporter}", span))
-    return Diagnostic(Severity.ERROR, f"cycle in the relations: {names} (every object must rest on something "
-                      "that does not depend on it; remove or change one of these relations)",
-                      notes[0].span, tuple(notes), "cycle")
+    return Diagnostic(
+        Severity.ERROR,
+        f"cycle in the relations: {names} (every object must rest on something "
+        "that does not depend on it; remove or change one of these relations)",
+        notes[0].span,
+        tuple(notes),
+        "cycle",
+    )
 
 
 def check_nouns(ir: SceneIR, sink: Sink, catalog=None) -> None:
@@ -216,9 +265,12 @@ def check_nouns(ir: SceneIR, sink: Sink, catalog=None) -> None:
         if kind is None:
             what = "is not a physical object" if how == "not physical" else "is not in the catalog"
             # an implied noun is the id's doing: underline the id, not the whole line
-            sink.warning(f"unknown noun '{obj.noun}': it {what}; it will be placed as a placeholder box"
-                         f"{did_you_mean(obj.noun, catalog.names())}", obj.noun_span or obj.id_span or obj.source,
-                         code="unknown-noun")
+            sink.warning(
+                f"unknown noun '{obj.noun}': it {what}; it will be placed as a placeholder box"
+                f"{did_you_mean(obj.noun, catalog.names())}",
+                obj.noun_span or obj.id_span or obj.source,
+                code="unknown-noun",
+            )
 
 
 # ── attribute values (colour, size, material, model) ─────────────────────────────────────────
@@ -268,15 +320,24 @@ def check_values(ir: SceneIR, sink: Sink, catalog=None, base_dir: str | None = N
             continue
         where = lambda key, obj=obj: value_spans(obj, text).get(key) or obj.source  # spans only for a problem
         if a.color and color_rgb(a.color) is None:
-            sink.warning(f"unknown colour '{a.color}': using the default colour{did_you_mean(a.color, _color_names())}",
-                         where("color"), code="unknown-color")
+            sink.warning(
+                f"unknown colour '{a.color}': using the default colour{did_you_mean(a.color, _color_names())}",
+                where("color"),
+                code="unknown-color",
+            )
         if a.size and size_factors(a.size) is None:
-            sink.warning(f"unknown size word '{a.size}': using the typical size{did_you_mean(a.size, SIZE_WORDS)}",
-                         where("size"), code="unknown-size")
+            sink.warning(
+                f"unknown size word '{a.size}': using the typical size{did_you_mean(a.size, SIZE_WORDS)}",
+                where("size"),
+                code="unknown-size",
+            )
         if a.material and material(a.material) is None:
-            sink.warning(f"unknown material '{a.material}': using the default material"
-                         f"{did_you_mean(a.material, [*MATERIALS, *MATERIAL_SYNONYMS])}", where("material"),
-                         code="unknown-material")
+            sink.warning(
+                f"unknown material '{a.material}': using the default material"
+                f"{did_you_mean(a.material, [*MATERIALS, *MATERIAL_SYNONYMS])}",
+                where("material"),
+                code="unknown-material",
+            )
         if a.model and not model_file(a.model):
             _check_model_name(obj, catalog, where("model"), sink)
     check_model_files(ir, sink, catalog, base_dir)
@@ -316,8 +377,11 @@ def _check_model_name(obj: SceneObject, catalog, span: Span | None, sink: Sink) 
     value = obj.attributes.model
     if catalog.assets.file_entry(value, None) is not None or catalog.lookup(value)[0] is not None:
         return
-    sink.warning(f"unknown model '{value}': using the noun '{obj.noun}'{did_you_mean(value, catalog.names())}",
-                 span, code="unknown-model")
+    sink.warning(
+        f"unknown model '{value}': using the noun '{obj.noun}'{did_you_mean(value, catalog.names())}",
+        span,
+        code="unknown-model",
+    )
 
 
 def check_catalog(ir: SceneIR, sink: Sink, base_dir: str | None = None) -> None:
@@ -328,8 +392,9 @@ def check_catalog(ir: SceneIR, sink: Sink, base_dir: str | None = None) -> None:
     from ..diagnostics import CompileError
 
     try:
-        catalog = load_catalog((), ir.settings.assets, sink, base_dir) if ir.settings.assets else Catalog(
-            base_dir=base_dir)
+        catalog = (
+            load_catalog((), ir.settings.assets, sink, base_dir) if ir.settings.assets else Catalog(base_dir=base_dir)
+        )
     except CompileError:
         catalog = Catalog(base_dir=base_dir)
     check_nouns(ir, sink, catalog)

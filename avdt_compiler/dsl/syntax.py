@@ -19,7 +19,7 @@ USAGE = {
     "GROUND": "ground takes two lengths (x y), e.g. ground 20m 20m",
     "ASSETS": 'assets takes one or more quoted folders, e.g. assets "models"',
     "COLOR": 'color takes a word or a quoted string, e.g. color red or color "light blue"',
-    "COLOUR": 'colour takes a word or a quoted string, e.g. colour red',
+    "COLOUR": "colour takes a word or a quoted string, e.g. colour red",
     "SIZE": "size takes a word, e.g. size large",
     "MATERIAL": "material takes a word, e.g. material wood",
     "MODEL": 'model takes a catalog kind or a quoted path, e.g. model "chairs/eames.glb"',
@@ -29,8 +29,16 @@ USAGE = {
     "COLON": "':' is followed by the noun, e.g. loudspeaker_2 : loudspeaker",
     "ROOM": "room takes a kind and, optionally, three lengths (width depth height), e.g. room bedroom 4m 3.5m 2.6m",
 }
-_WHAT = {"NAME": "a name", "STRING": "a quoted string", "QUANTITY": "a number", "COUNT": "a count such as x2",
-         "COMMENT": "a comment", "$END": "the end of the line", "COLON": "':'", "COMMA": "','"}
+_WHAT = {
+    "NAME": "a name",
+    "STRING": "a quoted string",
+    "QUANTITY": "a number",
+    "COUNT": "a count such as x2",
+    "COMMENT": "a comment",
+    "$END": "the end of the line",
+    "COLON": "':'",
+    "COMMA": "','",
+}
 _SETTINGS = ("seed", "distance", "jitter", "ground", "assets")
 
 
@@ -75,11 +83,13 @@ def keywords() -> set[str]:
     """The words the grammar reserves (kept equal to relations.RESERVED by a test)."""
     from lark.lexer import PatternStr
 
-    return {t.pattern.value for t in _parser().terminals
-            if isinstance(t.pattern, PatternStr) and t.pattern.value.isalpha()}
+    return {
+        t.pattern.value for t in _parser().terminals if isinstance(t.pattern, PatternStr) and t.pattern.value.isalpha()
+    }
 
 
 # ── error messages ────────────────────────────────────────────────────────────────────────────
+
 
 def _accepted(exc) -> set[str]:
     state = getattr(exc, "state", None)
@@ -142,23 +152,28 @@ def explain(exc, line: str) -> LineSyntaxError:
 
 def _message(token, accepted: set[str], keyword: str | None) -> str:
     if token.type == "QUANTITY" and accepted & {"NAME", "STRING"} and (word := _digit_word(str(token))):
-        return (f"'{word}' is not a name: names start with a letter; a noun that starts with a digit "
-                f'goes in quotes (: "{word}")')
+        return (
+            f"'{word}' is not a name: names start with a letter; a noun that starts with a digit "
+            f'goes in quotes (: "{word}")'
+        )
     found = _found(token)
     if keyword == "ROOM" and token.type in ("COLON", "COUNT"):
-        return (f"{found}: 'room' is the room itself, a part id, and cannot be declared as an object; "
-                f"{USAGE['ROOM']}; an object needs an id of its own")
+        return (
+            f"{found}: 'room' is the room itself, a part id, and cannot be declared as an object; "
+            f"{USAGE['ROOM']}; an object needs an id of its own"
+        )
     if accepted <= {"QUANTITY", "NAME", "STRING"} and keyword in USAGE:
         problem = "the line ends too early" if token.type == "$END" else f"{found}, expected {_list(accepted)}"
         return f"{problem}: {USAGE[keyword]}"
     if "SCENE" in accepted:
         hint = " (a count goes after the id: apple x3)" if token.type == "QUANTITY" else ""
-        return (f"a line starts with an object id, 'scene' or a '#' comment; {found}{hint}")
+        return f"a line starts with an object id, 'scene' or a '#' comment; {found}{hint}"
     if "SEED" in accepted:
         from ..diagnostics import did_you_mean
 
-        return (f"{found} in the scene line: expected a setting ({', '.join(_SETTINGS)})"
-                + (did_you_mean(str(token), _SETTINGS) if token.type == "NAME" else ""))
+        return f"{found} in the scene line: expected a setting ({', '.join(_SETTINGS)})" + (
+            did_you_mean(str(token), _SETTINGS) if token.type == "NAME" else ""
+        )
     if "YAW" in accepted:
         return f"{found}: {_declaration_hint(token)}"
     return f"{found}; expected {_list(accepted)}"
@@ -182,8 +197,10 @@ def _declaration_hint(token) -> str:
         return "the noun (': noun') comes right after the id"
     if token.type == "COUNT":
         return "the count comes right after the id or the noun"
-    return ("after the id come ': noun', a count (x2), attributes (color, size, dims, material, model, "
-            "at, yaw) and relations (on table)")
+    return (
+        "after the id come ': noun', a count (x2), attributes (color, size, dims, material, model, "
+        "at, yaw) and relations (on table)"
+    )
 
 
 def _bad_character(pos: int, line: str) -> LineSyntaxError:
@@ -191,10 +208,11 @@ def _bad_character(pos: int, line: str) -> LineSyntaxError:
     if ch == '"':
         return LineSyntaxError(pos, len(line.rstrip()), "unterminated string: this '\"' is not closed on its line")
     if ch == "'":
-        return LineSyntaxError(pos, pos + 1, "unexpected character \"'\": strings take double quotes")
+        return LineSyntaxError(pos, pos + 1, 'unexpected character "\'": strings take double quotes')
     if not ch.isprintable() or ch.isspace():
-        return LineSyntaxError(pos, pos + 1, f"unexpected character U+{ord(ch):04X} (not allowed outside a "
-                                             "comment or a string)")
+        return LineSyntaxError(
+            pos, pos + 1, f"unexpected character U+{ord(ch):04X} (not allowed outside a comment or a string)"
+        )
     if ch == "_" or ch.isdigit():
         return LineSyntaxError(pos, pos + 1, f"unexpected character '{ch}': names start with a letter")
     return LineSyntaxError(pos, pos + 1, f"unexpected character '{ch}'")

@@ -34,6 +34,7 @@ class ValueProblem(Exception):
 
 # ── names and nouns ───────────────────────────────────────────────────────────────────────────
 
+
 def implicit_noun(id_: str) -> str:
     """The noun an id stands for: `coffee_table` → "coffee table", `loudspeaker_2` → "loudspeaker"."""
     return _TRAILING_INDEX.sub("", id_).replace("_", " ")
@@ -97,6 +98,7 @@ def name_repr(value: str) -> str:
 
 # ── numbers and units ─────────────────────────────────────────────────────────────────────────
 
+
 def number(x: float) -> str:
     """Shortest text that reads back as the same float (`1.2`, `30`, `1e-07`), without float noise."""
     if x == 0:
@@ -137,8 +139,9 @@ def read_length(text: str) -> float:
     if unit in ANGLE_UNITS:
         raise ValueProblem(f"expected a length, found the angle '{text}' (lengths take m, cm or mm)", "expected-length")
     if unit and unit not in LENGTH_UNITS:
-        raise ValueProblem(f"unknown unit '{unit}' in '{text}': lengths take m, cm or mm "
-                           "(a bare number is metres)", "unknown-unit")
+        raise ValueProblem(
+            f"unknown unit '{unit}' in '{text}': lengths take m, cm or mm (a bare number is metres)", "unknown-unit"
+        )
     return _scaled(digits, LENGTH_UNITS.get(unit, 1))
 
 
@@ -148,8 +151,9 @@ def read_angle(text: str) -> float:
     if unit in LENGTH_UNITS:
         raise ValueProblem(f"expected an angle, found the length '{text}' (angles take deg)", "expected-angle")
     if unit and unit not in ANGLE_UNITS:
-        raise ValueProblem(f"unknown unit '{unit}' in '{text}': angles take deg (a bare number is degrees)",
-                           "unknown-unit")
+        raise ValueProblem(
+            f"unknown unit '{unit}' in '{text}': angles take deg (a bare number is degrees)", "unknown-unit"
+        )
     return _scaled(digits, 1)
 
 

@@ -30,6 +30,8 @@ def _engine_call(fmt: str, fn, *args):
         if "memory" in text.lower() or "allocate" in text.lower():
             raise OutputSkipped(f"MuJoCo could not make the {fmt} output ({text.strip()})") from exc
         raise
+
+
 FORMATS = USD_FORMATS + ("glb", "mjcf", "png", "layout")
 
 

@@ -16,10 +16,7 @@ from ..layout.model import Layout
 from .glb_room import add_room
 
 # avdtc (Z up, viewer at −Y) → glTF (Y up, viewer at +Z): a −90° turn about X.
-Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0, 0.0],
-                         [0.0, 0.0, 1.0, 0.0],
-                         [0.0, -1.0, 0.0, 0.0],
-                         [0.0, 0.0, 0.0, 1.0]])
+Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 
 
 def _material(color, name: str):
@@ -48,16 +45,25 @@ def _shaded(mesh, color, name: str):
         order = np.argsort(first)  # keep vertices in first-use order: stable, readable files
         rank = np.empty_like(order)
         rank[order] = np.arange(len(order))
-        out = trimesh.Trimesh(vertices=points[first[order]], faces=rank[inverse.ravel()].reshape(-1, 3),
-                              vertex_normals=normals[first[order]], process=False)
+        out = trimesh.Trimesh(
+            vertices=points[first[order]],
+            faces=rank[inverse.ravel()].reshape(-1, 3),
+            vertex_normals=normals[first[order]],
+            process=False,
+        )
     out.visual = trimesh.visual.TextureVisuals(material=_material(color, name))
     return out
 
 
 def _instance_extras(placed) -> dict:
     inst = placed.instance
-    extras = {"avdt:object": inst.object_id, "avdt:noun": inst.noun, "avdt:instance": inst.instance,
-              "avdt:kind": placed.model.kind.name, "avdt:static": bool(placed.static)}
+    extras = {
+        "avdt:object": inst.object_id,
+        "avdt:noun": inst.noun,
+        "avdt:instance": inst.instance,
+        "avdt:kind": placed.model.kind.name,
+        "avdt:static": bool(placed.static),
+    }
     if inst.sentence:
         extras["avdt:source"] = inst.sentence
     return extras

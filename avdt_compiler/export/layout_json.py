@@ -83,16 +83,30 @@ def _pose(placed: Placed, name: str) -> InstancePose:
     pts = geo.world_points(placed)
     lo, hi = (pts.min(0), pts.max(0)) if len(pts) else (t, t)
     inst = placed.instance
-    return InstancePose(key=placed.key, name=name, id=inst.object_id, instance=int(inst.instance), noun=inst.noun,
-                        kind=placed.model.kind.name, position=tuple(map(float, t)), rotation=tuple(map(float, q)),
-                        box=Box(min=tuple(map(float, geo.rounded(lo))), max=tuple(map(float, geo.rounded(hi)))),
-                        scale=_scale(placed), static=bool(placed.static), placeholder=bool(placed.model.placeholder))
+    return InstancePose(
+        key=placed.key,
+        name=name,
+        id=inst.object_id,
+        instance=int(inst.instance),
+        noun=inst.noun,
+        kind=placed.model.kind.name,
+        position=tuple(map(float, t)),
+        rotation=tuple(map(float, q)),
+        box=Box(min=tuple(map(float, geo.rounded(lo))), max=tuple(map(float, geo.rounded(hi)))),
+        scale=_scale(placed),
+        static=bool(placed.static),
+        placeholder=bool(placed.model.placeholder),
+    )
 
 
 def export_layout(layout: Layout, provenance: dict) -> bytes:
     """The `.layout.json` bytes of `layout`."""
     names = safe_names([p.key for p in layout.placed])
     prov = {str(k): v if isinstance(v, (bool, int, float)) else str(v) for k, v in provenance.items()}
-    doc = LayoutFile(settled=bool(layout.settled), seed=int(layout.seed), provenance=prov,
-                     instances=[_pose(p, n) for p, n in zip(layout.placed, names)])
+    doc = LayoutFile(
+        settled=bool(layout.settled),
+        seed=int(layout.seed),
+        provenance=prov,
+        instances=[_pose(p, n) for p, n in zip(layout.placed, names)],
+    )
     return (json.dumps(doc.model_dump(mode="json"), indent=1, ensure_ascii=False) + "\n").encode("utf-8")

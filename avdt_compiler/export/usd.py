@@ -137,7 +137,9 @@ class _Library:
 
 
 def _visual_parts(spec: Sdf.PrimSpec, model, looks: Looks, meshes: _MeshCache) -> None:
-    part_names = safe_names(["collision"] + [part.name or "part" for part in model.parts], frozenset())[1:]  # scope first
+    part_names = safe_names(["collision"] + [part.name or "part" for part in model.parts], frozenset())[
+        1:
+    ]  # scope first
     for part_name, part in zip(part_names, model.parts):
         mesh = meshes.author(prim(spec, part_name, "Mesh"), part.mesh, normals=True)
         attr(mesh, "primvars:displayColor", T.Color3fArray, Vt.Vec3fArray([Gf.Vec3f(*geo.rounded(part.color, 4))]))
@@ -160,8 +162,12 @@ def _asset_reference(spec: Sdf.PrimSpec, model) -> None:
 def _identity(spec: Sdf.PrimSpec, placed: Placed) -> None:
     """The avdt: attributes and semantic labels that tie the prim back to the scene IR."""
     inst = placed.instance
-    for name, value in (("avdt:object", inst.object_id), ("avdt:noun", inst.noun),
-                        ("avdt:kind", placed.model.kind.name), ("avdt:source", inst.sentence or "")):
+    for name, value in (
+        ("avdt:object", inst.object_id),
+        ("avdt:noun", inst.noun),
+        ("avdt:kind", placed.model.kind.name),
+        ("avdt:source", inst.sentence or ""),
+    ):
         attr(spec, name, T.String, value, custom=True)
     attr(spec, "avdt:instance", T.Int, int(inst.instance), custom=True)
     if placed.model.placeholder:

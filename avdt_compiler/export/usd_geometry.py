@@ -35,11 +35,13 @@ def rounded(values, decimals: int = DECIMALS) -> np.ndarray:
 def quat_matrix(q: tuple[float, float, float, float]) -> np.ndarray:
     """Rotation matrix (column-vector convention) of the quaternion (w, x, y, z); normalised first."""
     w, x, y, z = np.asarray(q, dtype=float) / (np.linalg.norm(q) or 1.0)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def pose(placed: Placed) -> tuple[np.ndarray, np.ndarray]:

@@ -63,8 +63,9 @@ def _padding(header_offset: int, name: str) -> bytes:
 
 def validation_errors(stage: Usd.Stage) -> list[str]:
     """Every error (not warning) that the registered UsdValidation validators report on `stage`."""
-    return sorted(e.GetErrorAsString() for e in _findings(stage)
-                  if e.GetType() == UsdValidation.ValidationErrorType.Error)
+    return sorted(
+        e.GetErrorAsString() for e in _findings(stage) if e.GetType() == UsdValidation.ValidationErrorType.Error
+    )
 
 
 def validation_report(stage: Usd.Stage) -> list[str]:

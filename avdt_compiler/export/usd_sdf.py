@@ -13,8 +13,9 @@ from pxr import Gf, Sdf, Vt
 T = Sdf.ValueTypeNames
 
 
-def prim(parent: Sdf.PrimSpec, name: str, type_name: str = "", *, kind: str | None = None,
-         apis: tuple[str, ...] = ()) -> Sdf.PrimSpec:
+def prim(
+    parent: Sdf.PrimSpec, name: str, type_name: str = "", *, kind: str | None = None, apis: tuple[str, ...] = ()
+) -> Sdf.PrimSpec:
     """A `def` prim spec named `name` under `parent` (a layer's pseudo-root for root prims)."""
     spec = Sdf.PrimSpec(parent, name, Sdf.SpecifierDef, type_name)
     if kind:
@@ -31,8 +32,9 @@ def apply_api(spec: Sdf.PrimSpec, *schemas: str) -> None:
     spec.SetInfo("apiSchemas", Sdf.TokenListOp.Create(prependedItems=items))
 
 
-def attr(spec: Sdf.PrimSpec, name: str, type_name, value=None, *, uniform: bool = False,
-         custom: bool = False, **info) -> Sdf.AttributeSpec:
+def attr(
+    spec: Sdf.PrimSpec, name: str, type_name, value=None, *, uniform: bool = False, custom: bool = False, **info
+) -> Sdf.AttributeSpec:
     """An attribute with an optional default value and optional metadata (interpolation, …)."""
     variability = Sdf.VariabilityUniform if uniform else Sdf.VariabilityVarying
     a = Sdf.AttributeSpec(spec, name, type_name, variability, custom)
@@ -63,5 +65,4 @@ def set_pose(spec: Sdf.PrimSpec, t, q) -> None:
     w, x, y, z = map(float, q)
     attr(spec, "xformOp:translate", T.Double3, Gf.Vec3d(*map(float, t)))
     attr(spec, "xformOp:orient", T.Quatd, Gf.Quatd(w, Gf.Vec3d(x, y, z)))
-    attr(spec, "xformOpOrder", T.TokenArray, Vt.TokenArray(["xformOp:translate", "xformOp:orient"]),
-         uniform=True)
+    attr(spec, "xformOpOrder", T.TokenArray, Vt.TokenArray(["xformOp:translate", "xformOp:orient"]), uniform=True)

@@ -82,7 +82,11 @@ def ground_size(bodies, settings, sink) -> tuple[float, float]:
     if settings.ground is not None:
         gx, gy = settings.ground
         if gx < 2 * ex or gy < 2 * ey:
-            sink.warning(f"the ground ({gx:g} m × {gy:g} m) is smaller than the scene "
-                         f"({2 * ex:.2f} m × {2 * ey:.2f} m around the origin)", settings.source, code="layout-ground")
+            sink.warning(
+                f"the ground ({gx:g} m × {gy:g} m) is smaller than the scene "
+                f"({2 * ex:.2f} m × {2 * ey:.2f} m around the origin)",
+                settings.source,
+                code="layout-ground",
+            )
         return (float(gx), float(gy))
     return fit

@@ -61,7 +61,11 @@ def grow_containers(resizer) -> None:
         for e in it.edges:
             host = items.get(e.supporters[0]) if e.supporters else None
             spec = resizer.registry.get(e.relation) if resizer.registry is not None else None
-            if host is not None and spec is not None and spec.support == ("top" if _covering(host.model.kind) else "inside"):
+            if (
+                host is not None
+                and spec is not None
+                and spec.support == ("top" if _covering(host.model.kind) else "inside")
+            ):
                 contents.setdefault(e.supporters[0], []).append(it.model)
     done: set[str] = set()
     for key in contents:
@@ -73,8 +77,12 @@ def grow_containers(resizer) -> None:
         # the fullest instance of the object decides (each instance of "2 boxes" gets its own contents)
         scale = max(growth(model, contents.get(k, [])) for k in resizer.by_object[oid])
         if scale >= MIN_GROWTH:
-            resizer.resize(key, tuple(round(v * scale, 4) for v in model.dims),
-                           f"made {scale:.2f}× its typical size to hold what the text puts in it", "container-grown")
+            resizer.resize(
+                key,
+                tuple(round(v * scale, 4) for v in model.dims),
+                f"made {scale:.2f}× its typical size to hold what the text puts in it",
+                "container-grown",
+            )
 
 
 def _covering(kind) -> bool:

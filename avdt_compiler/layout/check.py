@@ -76,8 +76,13 @@ class Checker:
 
     def _same_container(self, key: str, sup) -> bool:
         other = self.e.bodies[key].support
-        return sup is not None and sup.mode == INSIDE and other is not None and other.mode == INSIDE \
+        return (
+            sup is not None
+            and sup.mode == INSIDE
+            and other is not None
+            and other.mode == INSIDE
             and other.host == sup.host
+        )
 
     def _rests_on(self, item, host: str) -> bool:
         return any(host in e.supporters and _holding(self.e.registry, e.relation) for e in item.edges)
@@ -85,8 +90,9 @@ class Checker:
     def _side_refs(self, item) -> set[str]:
         refs = self._refs.get(item.key)
         if refs is None:
-            refs = self._refs[item.key] = {s for e in item.edges if not _holding(self.e.registry, e.relation)
-                                           for s in e.supporters}
+            refs = self._refs[item.key] = {
+                s for e in item.edges if not _holding(self.e.registry, e.relation) for s in e.supporters
+            }
         return refs
 
     def _overlap_all(self, key: str, cand, margin: float) -> bool:
@@ -117,15 +123,23 @@ class Checker:
                 return cand
             for _ in range(MAX_STACK):
                 mine = _Lazy(geom, cand)
-                tops = [float(bodies[k].hi[2]) for k in self.e.grid.overlapping(cand.lo, cand.hi, EPS)
-                        if k != sup.host and bodies[k].support is not None and bodies[k].support.host == sup.host
-                        and mine.hit(self.world_pieces(k))]
+                tops = [
+                    float(bodies[k].hi[2])
+                    for k in self.e.grid.overlapping(cand.lo, cand.hi, EPS)
+                    if k != sup.host
+                    and bodies[k].support is not None
+                    and bodies[k].support.host == sup.host
+                    and mine.hit(self.world_pieces(k))
+                ]
                 if not tops:
                     return cand if sup.rim is None or cand.lo[2] <= sup.rim else None
                 cand = cand.raised(max(tops) - cand.lo[2])
             return None
-        flats = [k for k in self.e.grid.overlapping(cand.lo - [0, 0, FLAT_LEVEL], cand.hi, EPS)
-                 if k != sup.host and bodies[k].kind.flat and abs(bodies[k].lo[2] - cand.lo[2]) <= FLAT_LEVEL]
+        flats = [
+            k
+            for k in self.e.grid.overlapping(cand.lo - [0, 0, FLAT_LEVEL], cand.hi, EPS)
+            if k != sup.host and bodies[k].kind.flat and abs(bodies[k].lo[2] - cand.lo[2]) <= FLAT_LEVEL
+        ]
         if not flats:
             return cand
         top = max(flats, key=lambda k: bodies[k].hi[2])

@@ -28,7 +28,9 @@ class Item:
     model: object  # catalog.model.ObjectModel
     geom: Geom
     edges: list = field(default_factory=list)  # its Edges, the first one chooses candidates
-    oriented: bool = False  # its orientation is explicit (docs/architecture.md §14): set by the engine from its relations
+    oriented: bool = (
+        False  # its orientation is explicit (docs/architecture.md §14): set by the engine from its relations
+    )
 
     @property
     def kind(self):
@@ -107,8 +109,9 @@ class Candidate:
 
     def raised(self, dz: float, support: Support | None = None) -> Candidate:
         d = np.array([0.0, 0.0, dz])
-        return replace(self, pos=self.pos + d, lo=self.lo + d, hi=self.hi + d,
-                       support=self.support if support is None else support)
+        return replace(
+            self, pos=self.pos + d, lo=self.lo + d, hi=self.hi + d, support=self.support if support is None else support
+        )
 
 
 class PlaceContext:
@@ -267,8 +270,9 @@ class PlaceContext:
         lo, hi = self.extents(item, q, support.rot if support.bounded else None)
         return (hi[:2] - lo[:2]) / 2
 
-    def pose(self, item: Item, q: Quat, cx: float, cy: float, bottom: float, support: Support | None,
-             **flags) -> Candidate:
+    def pose(
+        self, item: Item, q: Quat, cx: float, cy: float, bottom: float, support: Support | None, **flags
+    ) -> Candidate:
         """A candidate whose box is centred at (cx, cy) on XY with its bottom at `bottom`."""
         return self.poser(item, q)(cx, cy, bottom, support, **flags)
 

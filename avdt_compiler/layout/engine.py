@@ -107,8 +107,14 @@ class Engine:
         self.warnings.flush(self.sink)
         placed = [self._placed(k) for k in self.graph.instances]
         ground = ground_size(self.bodies.values(), self.graph.settings, self.sink)
-        return Layout(placed=placed, settings=self.graph.settings, seed=self.seed, ground=ground, room=self.room,
-                      cache=getattr(self.catalog, "derived", None))
+        return Layout(
+            placed=placed,
+            settings=self.graph.settings,
+            seed=self.seed,
+            ground=ground,
+            room=self.room,
+            cache=getattr(self.catalog, "derived", None),
+        )
 
     def _fill_room(self) -> None:
         """In a room, every group shares the one floor (windows and doors first), in the room's frame."""
@@ -261,7 +267,11 @@ class Engine:
         them, else the extent of what stands on the ground (see layout.regions)."""
         if self.room is not None:  # the room as laid out (it may have grown)
             return ((-self.room.W / 2, -self.room.D / 2), (self.room.W / 2, self.room.D / 2))
-        return room_interior(self.graph) or self._planned or stage_extent(self.graph, (b.box for b in self.bodies.values()))
+        return (
+            room_interior(self.graph)
+            or self._planned
+            or stage_extent(self.graph, (b.box for b in self.bodies.values()))
+        )
 
     def _next_root(self, todo: set[str], waiting: dict[str, set[str]]) -> str:
         """The root something already waits for, else the first root (declaration order); a root
@@ -309,8 +319,10 @@ class Engine:
             if anchor is None and self.room is None:  # a scene region alone (arity 0): where a root goes
                 chosen = root_spot(self, item)
             else:
-                chosen = self._free_spot(item, lambda: fallback.nearest_free(self, item, anchor)
-                                         if anchor is not None else self._room_root(item))
+                chosen = self._free_spot(
+                    item,
+                    lambda: fallback.nearest_free(self, item, anchor) if anchor is not None else self._room_root(item),
+                )
             self.warnings.add("no-free-spot", first, item.key)
         self._accept(item, chosen)
 
@@ -353,8 +365,7 @@ class Engine:
         x, y, z = inst.at
         pos = np.array([x - self.frame[0], y - self.frame[1], z], dtype=float)
         lo, hi = item.geom.box(rot)
-        cand = Candidate(q, rot, pos, pos + lo, pos + hi, GROUND if abs(pos[2] + lo[2]) < 1e-6 else None,
-                         static=True)
+        cand = Candidate(q, rot, pos, pos + lo, pos + hi, GROUND if abs(pos[2] + lo[2]) < 1e-6 else None, static=True)
         if edge is not None:
             on = self._on_support(item, edge, cand)
             if on is None:
@@ -378,8 +389,11 @@ class Engine:
             return None
         d = np.array([0.0, 0.0, float(first.lo[2] - cand.lo[2])])
         moved = Candidate(cand.q, cand.rot, cand.pos + d, cand.lo + d, cand.hi + d, first.support, static=cand.static)
-        if first.support is not None and first.support.bounded and not first.support.carries_pose(
-                item.geom, moved.rot, moved.pos, "centre"):
+        if (
+            first.support is not None
+            and first.support.bounded
+            and not first.support.carries_pose(item.geom, moved.rot, moved.pos, "centre")
+        ):
             return None
         if not all(holds(self, e, moved) for e in item.edges if all(s in self.bodies for s in e.supporters)):
             return None
@@ -395,16 +409,34 @@ class Engine:
         static = cand.static or item.instance.at is not None or item.instance.yaw is not None
         if not item.edges and (max(item.geom.size) >= BIG_ROOT or item.kind.hangs):
             static = True  # a house or a tree must not tip over; a wall shelf is fixed to its wall
-        body = Body(item, normalised(cand.q), cand.rot, cand.pos, cand.lo, cand.hi, cand.support, static,
-                    cand.pieces_of, cand.keep)
+        body = Body(
+            item,
+            normalised(cand.q),
+            cand.rot,
+            cand.pos,
+            cand.lo,
+            cand.hi,
+            cand.support,
+            static,
+            cand.pieces_of,
+            cand.keep,
+        )
         self.bodies[item.key] = body
         self.grid.insert(item.key, body.lo, body.hi)
         if self.room is not None:
             record_opening(self, body)
         if item.key not in self._anchored:
             e, lo, hi = self._frame_ext, body.lo, body.hi
-            self._frame_ext = [float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])] if e is None else [
-                min(e[0], float(lo[0])), min(e[1], float(lo[1])), max(e[2], float(hi[0])), max(e[3], float(hi[1]))]
+            self._frame_ext = (
+                [float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1])]
+                if e is None
+                else [
+                    min(e[0], float(lo[0])),
+                    min(e[1], float(lo[1])),
+                    max(e[2], float(hi[0])),
+                    max(e[3], float(hi[1])),
+                ]
+            )
         if cand.support is not None and cand.support.host is not None:
             self.children.setdefault(cand.support.host, []).append(item.key)
 
@@ -442,8 +474,14 @@ class Engine:
     def _placed(self, key: str) -> Placed:
         b = self.bodies[key]
         pos = tuple(float(v) + 0.0 for v in np.round(b.pos, 9))
-        return Placed(instance=b.item.instance, model=b.item.model, position=pos,
-                      rotation=tuple(float(v) for v in b.q), static=b.static, keep_pose=b.keep)
+        return Placed(
+            instance=b.item.instance,
+            model=b.item.model,
+            position=pos,
+            rotation=tuple(float(v) for v in b.q),
+            static=b.static,
+            keep_pose=b.keep,
+        )
 
 
 def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[str, Item]:

@@ -10,8 +10,18 @@ import numpy as np
 from .support import GROUND
 
 
-def spiral(engine, item, q, centre, r0: float, step: float, support, r_max: float, prefer_x: bool = False,
-           phase: float | None = None):
+def spiral(
+    engine,
+    item,
+    q,
+    centre,
+    r0: float,
+    step: float,
+    support,
+    r_max: float,
+    prefer_x: bool = False,
+    phase: float | None = None,
+):
     """Candidates on rings of growing radius around `centre` at `support`'s level, nearest first,
     each ring walked from angle `phase` (random when None). With `prefer_x`, each ring is walked
     from ±X inwards (side by side, as the viewer sees it)."""
@@ -41,8 +51,13 @@ def first_free(engine, item, cands):
 def bound(engine, centre, item) -> float:
     """A radius beyond which nothing is placed: the spiral always ends with a free spot."""
     ext = engine.grid.extent()
-    far = 0.0 if ext is None else max(math.hypot(x - centre[0], y - centre[1])
-                                      for x in (ext[0][0], ext[1][0]) for y in (ext[0][1], ext[1][1]))
+    far = (
+        0.0
+        if ext is None
+        else max(
+            math.hypot(x - centre[0], y - centre[1]) for x in (ext[0][0], ext[1][0]) for y in (ext[0][1], ext[1][1])
+        )
+    )
     return far + 2 * float(np.hypot(*item.geom.size[:2])) + 1.0
 
 

@@ -52,5 +52,9 @@ def fold_textiles(resizer) -> None:
     for key, top in smallest.values():
         dims, folds = folded(items[key].model.dims, top)
         if folds:
-            resizer.resize(key, dims, f"folded {folds} {'time' if folds == 1 else 'times'} to lie on a "
-                           f"{size_text(top)} top", "folded")
+            resizer.resize(
+                key,
+                dims,
+                f"folded {folds} {'time' if folds == 1 else 'times'} to lie on a {size_text(top)} top",
+                "folded",
+            )

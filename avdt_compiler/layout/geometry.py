@@ -109,8 +109,9 @@ class Geom:
         self.lo, self.hi = verts.min(0), verts.max(0)
         pieces = [_piece(np.asarray(m.vertices)) for m in model.collision]
         pieces = [p for p in pieces if p is not None]
-        self.pieces = pieces or [_piece(self.points) or Piece(self.points, _box_planes(self.lo, self.hi),
-                                                              self.lo, self.hi)]
+        self.pieces = pieces or [
+            _piece(self.points) or Piece(self.points, _box_planes(self.lo, self.hi), self.lo, self.hi)
+        ]
         self.size = self.hi - self.lo
 
     def box(self, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -25,8 +25,11 @@ class Grid:
         lo, hi = tuple(float(v) for v in lo), tuple(float(v) for v in hi)  # plain floats compare fast
         self.boxes[key] = (lo, hi)
         e = self._ext
-        self._ext = [lo[0], lo[1], hi[0], hi[1]] if e is None else [
-            min(e[0], lo[0]), min(e[1], lo[1]), max(e[2], hi[0]), max(e[3], hi[1])]
+        self._ext = (
+            [lo[0], lo[1], hi[0], hi[1]]
+            if e is None
+            else [min(e[0], lo[0]), min(e[1], lo[1]), max(e[2], hi[0]), max(e[3], hi[1])]
+        )
         i0, i1, j0, j1 = self._range(lo, hi)
         if (i1 - i0 + 1) * (j1 - j0 + 1) > MAX_CELLS:
             self.big.append(key)

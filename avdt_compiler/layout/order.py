@@ -28,8 +28,10 @@ def plan(graph, items, registry) -> Plan:
     for e in graph.edges:
         edges_of.setdefault(e.dependent, []).append(e)
     out.implied = _implied(graph, edges_of, registry, items)
-    out.priority = {k: _priority(edges_of.get(k) or ([out.implied[k]] if k in out.implied else []), registry)
-                    for k in graph.instances}
+    out.priority = {
+        k: _priority(edges_of.get(k) or ([out.implied[k]] if k in out.implied else []), registry)
+        for k in graph.instances
+    }
     out.needs, out.reach = _room(graph, items, registry, graph.settings.c_r)
     out.max_reach = max(out.reach.values(), default=0.0)
     for e in graph.edges:
@@ -65,7 +67,7 @@ def _side(registry, relation: str):
 
 
 def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
-    """"A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too (when
+    """ "A lamp on the desk, behind the laptop": the laptop, a root, goes onto the desk too (when
     its footprint is smaller than the desk's: a sofa does not go onto a stool)."""
     implied: dict[str, Edge] = {}
     for edges in edges_of.values():

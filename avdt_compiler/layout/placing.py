@@ -247,8 +247,9 @@ def _plan_circle(ctx, sup, members, level, rng) -> dict:
     for grow in (1.0, 1.12, 1.3, 1.55, 1.85):
         for k in range(8):
             phase = phase0 + k * step / 8
-            if all(_slot_free(ctx, ctx.item(m), centre, r * grow, phase + j * step, level)
-                   for j, m in enumerate(members)):
+            if all(
+                _slot_free(ctx, ctx.item(m), centre, r * grow, phase + j * step, level) for j, m in enumerate(members)
+            ):
                 return {"phase": phase, "radius": r * grow}
     return {"phase": phase0, "radius": r}
 
@@ -318,5 +319,4 @@ def facing_spots(ctx, item, sup_key: str, rng, tries: int = FACING_TRIES):
             half = 0.5 * (abs(u[0]) * item.geom.size[0] + abs(u[1]) * item.geom.size[1])
             xy = centre + u * (reach + gap + half)
             q = ctx.orient(item, facing_yaw(xy, centre))
-            yield ctx.pose(item, q, float(xy[0]), float(xy[1]), level.z, level, stack=True,
-                           static=level.mode == "air")
+            yield ctx.pose(item, q, float(xy[0]), float(xy[1]), level.z, level, stack=True, static=level.mode == "air")

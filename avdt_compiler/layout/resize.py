@@ -25,14 +25,20 @@ class Resizer:
         """The text (or the user) fixed this object's size or model: a placeholder, an asset, given
         dimensions or an explicit model; with `size_word_too`, also a size word ("a small box")."""
         a, m = item.instance.attributes, item.model
-        return m.placeholder or m.how == "asset" or a.dimensions is not None or a.model is not None \
+        return (
+            m.placeholder
+            or m.how == "asset"
+            or a.dimensions is not None
+            or a.model is not None
             or (size_word_too and a.size is not None)
+        )
 
     def resize(self, key: str, dims: tuple[float, float, float], why: str, code: str) -> None:
         """Every instance of `key`'s object at `dims`; the warning reads "'noun' <why> (old → new)"."""
         inst, old = self.items[key].instance, self.items[key].model
-        model = self.catalog.model_for(inst.noun, inst.attributes.model_copy(update={"dimensions": dims}),
-                                       self.sink, inst.source)
+        model = self.catalog.model_for(
+            inst.noun, inst.attributes.model_copy(update={"dimensions": dims}), self.sink, inst.source
+        )
         for k in self.by_object[inst.object_id]:
             it = self.items[k]
             self.items[k] = Item(k, it.instance, model, self.geoms.get(model), it.edges)

@@ -36,8 +36,9 @@ def root_spot(engine, item, waiting_only: bool = False):
     if ext is None and waiting_only:
         return None
     if ext is None:
-        return first_free(engine, item, spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND,
-                                               bound(engine, (0, 0), item)))
+        return first_free(
+            engine, item, spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND, bound(engine, (0, 0), item))
+        )
     for spots in (_between_spots(engine, item, q), _for_waiting(engine, item)):
         got = first_free(engine, item, spots)
         if got is not None:
@@ -49,8 +50,9 @@ def root_spot(engine, item, waiting_only: bool = False):
     half = float(np.hypot(*item.geom.size[:2])) / 2
     reach = engine.plan.reach.get(item.key, 0.0) + engine.plan.max_reach
     r0 = math.hypot(x1 - x0, y1 - y0) / 2 + reach + half + ROOT_GAP
-    return first_free(engine, item, spiral(engine, item, q, centre, r0, step, GROUND,
-                                           r0 + bound(engine, centre, item), prefer_x=True))
+    return first_free(
+        engine, item, spiral(engine, item, q, centre, r0, step, GROUND, r0 + bound(engine, centre, item), prefer_x=True)
+    )
 
 
 def _waiting_edges(engine, item):
@@ -98,8 +100,10 @@ def _for_waiting(engine, item):
         rel = registry.get(edge.relation)
         if rel is not None and rel.support:
             # The dependent rests on (or hangs over) this root: the root takes the dependent's place.
-            yield from islice(spec.place(ctx, item, Edge(item.key, first.relation, first.supporters, first.source),
-                                         engine.rng), TENTATIVE)
+            yield from islice(
+                spec.place(ctx, item, Edge(item.key, first.relation, first.supporters, first.source), engine.rng),
+                TENTATIVE,
+            )
             continue
         inverse = registry.get(rel.inverse) if rel is not None and rel.inverse else None
         if inverse is None or inverse.place is None:
@@ -122,8 +126,9 @@ def _likely_spot(engine, dep, spec, edge):
     """The first candidate the dependent's own placement would accept now."""
     for cand in islice(spec.place(engine.ctx, dep, edge, engine.rng), TENTATIVE):
         cand = engine.checker.admit(dep, cand)
-        if cand is not None and all(holds(engine, e, cand) for e in dep.edges
-                                    if all(s in engine.bodies for s in e.supporters)):
+        if cand is not None and all(
+            holds(engine, e, cand) for e in dep.edges if all(s in engine.bodies for s in e.supporters)
+        ):
             return cand
     return None
 

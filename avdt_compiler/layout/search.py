@@ -88,7 +88,12 @@ def holds(engine, edge, cand) -> bool:
     wall_reading = room_place.WALL_READINGS.get(edge.relation)
     if wall_reading is not None and edge.supporters and _on_wall(engine, edge.supporters[0]):
         return wall_reading(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
-    if not spec.support and sups and edge.supporters and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0])):
+    if (
+        not spec.support
+        and sups
+        and edge.supporters
+        and (_on_wall(engine, edge.dependent, cand) or _on_wall(engine, edge.supporters[0]))
+    ):
         # docs/architecture.md §14: beside a window or a picture holds along its wall, at any height
         box = Box.of((box.lo[0], box.lo[1], sups[0].lo[2]), (box.hi[0], box.hi[1], sups[0].lo[2] + box.size(2)))
     try:
@@ -107,8 +112,9 @@ def _on_wall(engine, key: str, cand=None) -> bool:
     if body is None or item is None:
         return False
     w = engine.room.nearest_wall(body.lo, body.hi)
-    return room_place.mounted_on(engine.room, w, body.lo, body.hi, is_opening(item.kind), item.kind.name == "door") \
-        and (is_opening(item.kind) or body.lo[2] >= 0.3)
+    return room_place.mounted_on(
+        engine.room, w, body.lo, body.hi, is_opening(item.kind), item.kind.name == "door"
+    ) and (is_opening(item.kind) or body.lo[2] >= 0.3)
 
 
 def _oriented(engine, item, gen, cand):
@@ -128,9 +134,18 @@ def _oriented(engine, item, gen, cand):
         if yaw is None:
             continue
         q = engine.ctx.orient(item, yaw)
-        return engine.ctx.pose(item, q, float(cand.centre_xy()[0]), float(cand.centre_xy()[1]), float(cand.lo[2]),
-                               cand.support, fit=cand.fit, pieces_of=cand.pieces_of, stack=cand.stack,
-                               static=cand.static)
+        return engine.ctx.pose(
+            item,
+            q,
+            float(cand.centre_xy()[0]),
+            float(cand.centre_xy()[1]),
+            float(cand.lo[2]),
+            cand.support,
+            fit=cand.fit,
+            pieces_of=cand.pieces_of,
+            stack=cand.stack,
+            static=cand.static,
+        )
     return cand
 
 
@@ -147,14 +162,18 @@ def room_ok(engine, item, cand) -> bool:
         return True
     host = sup.host
     if not sup.bounded:  # on the ground: only nothing in the way (a car not parked against the house)
-        return all(any(_strip_free(engine, cand, a, g, length, host) for a, g in _sides(axis, sign))
-                   for axis, sign, length in needs)
+        return all(
+            any(_strip_free(engine, cand, a, g, length, host) for a, g in _sides(axis, sign))
+            for axis, sign, length in needs
+        )
     lo, hi = item.geom.box(sup.rot.T @ cand.rot)
     origin = (sup.rot.T @ (cand.pos - sup.pos))[:2]
     lo, hi = origin + lo[:2], origin + hi[:2]
     for axis, sign, length in needs:
-        if not any(_inside_room(sup, lo, hi, a, g, length) and _strip_free(engine, cand, a, g, length, host)
-                   for a, g in _sides(axis, sign)):
+        if not any(
+            _inside_room(sup, lo, hi, a, g, length) and _strip_free(engine, cand, a, g, length, host)
+            for a, g in _sides(axis, sign)
+        ):
             return False
     return True
 

@@ -70,8 +70,12 @@ class Support:
         if np.any(lo > hi + 1e-9):
             return []
         counts = np.minimum(np.floor((hi - lo) / step + 1e-9).astype(int) + 1, 64)
-        axes = [np.linspace(lo[k], hi[k], counts[k]) if counts[k] > 1 else
-                np.array(sorted({float((lo[k] + hi[k]) / 2), float(lo[k]), float(hi[k])})) for k in (0, 1)]
+        axes = [
+            np.linspace(lo[k], hi[k], counts[k])
+            if counts[k] > 1
+            else np.array(sorted({float((lo[k] + hi[k]) / 2), float(lo[k]), float(hi[k])}))
+            for k in (0, 1)
+        ]
         return [self.to_world([x, y]) for y in axes[1] for x in axes[0]]
 
 
@@ -96,8 +100,17 @@ def _region(body, mode: str, level_local: float, rim_world: float | None) -> Sup
     # A piece over the region's centre that rises above the level is the body itself (a solid
     # placeholder box, one merged hull): it cannot be a wall, so it does not block.
     rising = [p for p in g.pieces if p.hi[2] > level_local + 0.01 and not _covers(p, centre)]
-    return Support(mode, float(body.pos[2] + level_local), body.key, rim_world, body.rot, body.pos,
-                   g.lo[:2] + INSET, g.hi[:2] - INSET, [p.moved(body.rot, body.pos) for p in rising])
+    return Support(
+        mode,
+        float(body.pos[2] + level_local),
+        body.key,
+        rim_world,
+        body.rot,
+        body.pos,
+        g.lo[:2] + INSET,
+        g.hi[:2] - INSET,
+        [p.moved(body.rot, body.pos) for p in rising],
+    )
 
 
 def surface_of(body) -> Support:
@@ -122,8 +135,17 @@ def _flat_top(body, mode: str, floor: bool = False) -> Support:
     """A tumbled body (an apple in a bowl) holds things on its world box, in world axes."""
     eye = np.eye(3)
     z = float(body.lo[2] if floor else body.hi[2])
-    return Support(mode, z, body.key, float(body.hi[2]) if floor else None, eye, np.zeros(3),
-                   np.asarray(body.lo[:2]) + INSET, np.asarray(body.hi[:2]) - INSET, [])
+    return Support(
+        mode,
+        z,
+        body.key,
+        float(body.hi[2]) if floor else None,
+        eye,
+        np.zeros(3),
+        np.asarray(body.lo[:2]) + INSET,
+        np.asarray(body.hi[:2]) - INSET,
+        [],
+    )
 
 
 def under_spots(body, dep_half, dep_height: float, n: int = 7):

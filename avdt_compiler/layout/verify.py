@@ -26,8 +26,10 @@ class Report:
         return self.held == self.total and not self.below_ground and not self.overlaps
 
     def __str__(self) -> str:
-        lines = [f"relations-hold {self.held}/{self.total}  below-ground {len(self.below_ground)}  "
-                 f"overlaps {len(self.overlaps)}"]
+        lines = [
+            f"relations-hold {self.held}/{self.total}  below-ground {len(self.below_ground)}  "
+            f"overlaps {len(self.overlaps)}"
+        ]
         return "\n".join(lines + [f"  {m}" for m in self.failures + self.below_ground + self.overlaps])
 
 
@@ -62,8 +64,11 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
     for p in layout.placed:
         boxes.setdefault(p.instance.object_id, []).append(box_of(p, p.instance.object_id in explicit))
     room = getattr(layout, "room", None)  # the room as laid out (it may have grown)
-    extent = ((-room.W / 2, -room.D / 2), (room.W / 2, room.D / 2)) if room is not None else \
-        stage_extent(graph, [b for bs in boxes.values() for b in bs])
+    extent = (
+        ((-room.W / 2, -room.D / 2), (room.W / 2, room.D / 2))
+        if room is not None
+        else stage_extent(graph, [b for bs in boxes.values() for b in bs])
+    )
     rep = Report()
     for dep, rel, sups in object_relations(graph):
         spec = registry.get(rel)
@@ -90,10 +95,14 @@ def check_layout(layout, graph, registry, tol: float = TOL) -> Report:
                         rep.overlaps.append(f"{dep} {rel} {' '.join(sups)}: the boxes interpenetrate")
         rep.held += bool(good)
         if not good:
-            rep.failures.append(f"{dep} {rel} {' '.join(sups)} does not hold: "
-                                f"dep {[_fmt(b) for b in ds]} sup {[_fmt(b) for b in (ss[0] if ss else [])]}")
+            rep.failures.append(
+                f"{dep} {rel} {' '.join(sups)} does not hold: "
+                f"dep {[_fmt(b) for b in ds]} sup {[_fmt(b) for b in (ss[0] if ss else [])]}"
+            )
     for oid, bs in boxes.items():
-        rep.below_ground += [f"{oid}[{i}] is below the ground ({b.lo[2]:.3f})" for i, b in enumerate(bs) if b.lo[2] < -tol]
+        rep.below_ground += [
+            f"{oid}[{i}] is below the ground ({b.lo[2]:.3f})" for i, b in enumerate(bs) if b.lo[2] < -tol
+        ]
     rep.overlaps += _collisions(graph, boxes, registry)
     return rep
 

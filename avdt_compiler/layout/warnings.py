@@ -5,7 +5,7 @@ from __future__ import annotations
 MESSAGES = {
     "no-free-spot": "no free spot for '{dep}' {rel}{sup}; placed at the nearest free spot instead",
     "relation-unmet": "could not place '{dep}' {rel}{sup} together with its other relations and "
-                      "without a collision; it stands nearby instead",
+    "without a collision; it stands nearby instead",
     "pin-overlap": "pinned '{dep}' overlaps what was placed before it",
     "pin-off-support": "pinned '{dep}' cannot be {rel} '{sup}' at its pin's x, y; the pin wins, its height too",
     "unreachable": "no path 0.6 m wide leads to '{dep}' from the door (or the room's front side)",
@@ -38,15 +38,22 @@ class Warnings:
     def add_plugin(self, spec, exc: Exception, edge) -> None:
         """A relation hook raised: said once per relation, with the first edge's span."""
         if spec.name not in self._plugin_errors:
-            self._plugin_errors[spec.name] = (f"the layout hooks of relation '{spec.name}' ({spec.module or '?'}) "
-                                              f"failed: {type(exc).__name__}: {exc}", edge.source)
+            self._plugin_errors[spec.name] = (
+                f"the layout hooks of relation '{spec.name}' ({spec.module or '?'}) "
+                f"failed: {type(exc).__name__}: {exc}",
+                edge.source,
+            )
 
     def snapshot(self):
         return ({k: list(v) for k, v in self._groups.items()}, dict(self._info), dict(self._plugin_errors))
 
     def restore(self, saved) -> None:
         groups, info, plugin = saved
-        self._groups, self._info, self._plugin_errors = {k: list(v) for k, v in groups.items()}, dict(info), dict(plugin)
+        self._groups, self._info, self._plugin_errors = (
+            {k: list(v) for k, v in groups.items()},
+            dict(info),
+            dict(plugin),
+        )
 
     def flush(self, sink) -> None:
         for msg, span in self._plugin_errors.values():
@@ -54,7 +61,9 @@ class Warnings:
         for group, keys in self._groups.items():
             code, obj = group[0], group[1]
             span, rel, sups = self._info[group]
-            msg = MESSAGES[code].format(dep=obj, rel=rel.replace("_", " "), sup=" '" + "' and '".join(sups) + "'" if sups else "")
+            msg = MESSAGES[code].format(
+                dep=obj, rel=rel.replace("_", " "), sup=" '" + "' and '".join(sups) + "'" if sups else ""
+            )
             total = self._counts.get(obj, 1)
             if total > 1:
                 msg += f" ({len(keys)} of {total} instances)"

@@ -125,8 +125,11 @@ def _candidates(ctx: Context, analysis: Analysis, offset: int, registry, catalog
             yield Item(spec.name, "relation", spec.doc or f"relation, {spec.arity} supporter(s)")
     elif ctx.what == "supporter":
         line, _ = analysis.lines.position(offset)
-        own = {w.name for w in analysis.words if w.role == "declaration"
-               and analysis.lines.position(w.span.start)[0] == line}
+        own = {
+            w.name
+            for w in analysis.words
+            if w.role == "declaration" and analysis.lines.position(w.span.start)[0] == line
+        }
         for id_, obj in analysis.declared().items():
             if id_ not in own:
                 yield Item(id_, "id", obj.noun + (f" x{obj.count}" if obj.count != 1 else ""))

@@ -41,7 +41,7 @@ class Lines:
     def position(self, offset: int) -> tuple[int, int]:
         offset = max(0, min(offset, len(self.text)))
         line = bisect.bisect_right(self.starts, offset) - 1
-        return line, self._units(self.text[self.starts[line]:offset])
+        return line, self._units(self.text[self.starts[line] : offset])
 
     def offset(self, line: int, column: int) -> int:
         if line >= len(self.starts):
@@ -77,7 +77,7 @@ class Analysis:
     def word_at(self, offset: int) -> Word | None:
         """The word whose span holds `offset` (its end included, where an editor's cursor sits after typing)."""
         i = bisect.bisect_right([w.span.start for w in self.words], offset) - 1
-        for w in self.words[max(0, i - 1): i + 1][::-1]:
+        for w in self.words[max(0, i - 1) : i + 1][::-1]:
             if w.span.start <= offset <= w.span.end:
                 return w
         return None
@@ -103,8 +103,14 @@ def analyse(text: str, path: str, ctx, encoding: str = "utf-16") -> Analysis:
     result = check_text(path, text, "scene", ctx=ctx)
     source = result.source or Source(path, text.replace("\r\n", "\n"))
     diagnostics = [d for sink in result.sinks for d in sink.items]
-    analysis = Analysis(source.text, path, result.ir or SceneIR(), diagnostics, Lines(source.text, encoding),
-                        base_dir=base_dir_of(source, ctx))
+    analysis = Analysis(
+        source.text,
+        path,
+        result.ir or SceneIR(),
+        diagnostics,
+        Lines(source.text, encoding),
+        base_dir=base_dir_of(source, ctx),
+    )
     analysis.words = _index(analysis.ir, analysis.text)
     return analysis
 

@@ -51,11 +51,16 @@ def quick_fixes(analysis: Analysis, start: int, end: int, message: str, code: st
     if m is None:
         return []
     best, written = m.group(1), analysis.text[start:end]
-    obj = next((o for o in analysis.ir.objects if o.id_span is not None and o.id_span.start == start
-                and o.id_span.end == end), None)
+    obj = next(
+        (o for o in analysis.ir.objects if o.id_span is not None and o.id_span.start == start and o.id_span.end == end),
+        None,
+    )
     if code == "unknown-noun" and obj is not None:  # the id implies the noun: set the noun, or rename
-        fixes = [Fix(f"Write the noun: {obj.id} : {values.word_repr(best)}",
-                     [Edit(end, end, " : " + values.word_repr(best))])]
+        fixes = [
+            Fix(
+                f"Write the noun: {obj.id} : {values.word_repr(best)}", [Edit(end, end, " : " + values.word_repr(best))]
+            )
+        ]
         new_id = values.fresh_id(best, analysis.declared(), registry.names())
         try:
             fixes.insert(0, Fix(f"Rename '{obj.id}' to '{new_id}'", rename(analysis, start, new_id, registry), True))

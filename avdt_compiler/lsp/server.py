@@ -22,11 +22,20 @@ from .document import Analysis, analyse
 
 DEBOUNCE = 0.05  # seconds after the last change before diagnostics are computed and pushed
 SOURCE = "avdtc"
-_SEVERITY = {Severity.ERROR: t.DiagnosticSeverity.Error, Severity.WARNING: t.DiagnosticSeverity.Warning,
-             Severity.NOTE: t.DiagnosticSeverity.Information}
-_KINDS = {"keyword": t.CompletionItemKind.Keyword, "relation": t.CompletionItemKind.Function,
-          "id": t.CompletionItemKind.Variable, "part": t.CompletionItemKind.Constant,
-          "noun": t.CompletionItemKind.Class, "value": t.CompletionItemKind.Value, "file": t.CompletionItemKind.File}
+_SEVERITY = {
+    Severity.ERROR: t.DiagnosticSeverity.Error,
+    Severity.WARNING: t.DiagnosticSeverity.Warning,
+    Severity.NOTE: t.DiagnosticSeverity.Information,
+}
+_KINDS = {
+    "keyword": t.CompletionItemKind.Keyword,
+    "relation": t.CompletionItemKind.Function,
+    "id": t.CompletionItemKind.Variable,
+    "part": t.CompletionItemKind.Constant,
+    "noun": t.CompletionItemKind.Class,
+    "value": t.CompletionItemKind.Value,
+    "file": t.CompletionItemKind.File,
+}
 
 
 class RequestFailed(JsonRpcException):
@@ -74,8 +83,11 @@ class SceneServer(LanguageServer):
         if uri not in self.workspace.text_documents:
             return
         a = self.analysis(uri)
-        self.text_document_publish_diagnostics(t.PublishDiagnosticsParams(
-            uri=uri, version=self._analyses[uri][0], diagnostics=[to_lsp(d, a, uri) for d in a.diagnostics]))
+        self.text_document_publish_diagnostics(
+            t.PublishDiagnosticsParams(
+                uri=uri, version=self._analyses[uri][0], diagnostics=[to_lsp(d, a, uri) for d in a.diagnostics]
+            )
+        )
 
     def publish_soon(self, uri: str) -> None:
         if (handle := self._pending.pop(uri, None)) is not None:
@@ -104,13 +116,23 @@ def to_lsp(d: Diagnostic, a: Analysis, uri: str) -> t.Diagnostic:
     """One checker diagnostic as the protocol's: notes with a span become related information."""
     related = [t.DiagnosticRelatedInformation(t.Location(uri, rng(a, n.span)), n.message) for n in d.notes if n.span]
     message = d.message + "".join(f"\nnote: {n.message}" for n in d.notes if n.span is None)
-    return t.Diagnostic(range=rng(a, d.span), message=message, severity=_SEVERITY[d.severity], code=d.code or None,
-                        source=SOURCE, related_information=related or None)
+    return t.Diagnostic(
+        range=rng(a, d.span),
+        message=message,
+        severity=_SEVERITY[d.severity],
+        code=d.code or None,
+        source=SOURCE,
+        related_information=related or None,
+    )
 
 
 def edit(a: Analysis, e: navigation.Edit) -> t.TextEdit:
-    return t.TextEdit(range=rng(a, Span(start=e.start, end=e.end)) if e.end > e.start else
-                      t.Range(*[t.Position(*a.lines.position(e.start))] * 2), new_text=e.text)
+    return t.TextEdit(
+        range=rng(a, Span(start=e.start, end=e.end))
+        if e.end > e.start
+        else t.Range(*[t.Position(*a.lines.position(e.start))] * 2),
+        new_text=e.text,
+    )
 
 
 server = SceneServer()
@@ -154,12 +176,23 @@ def complete(ls: SceneServer, params: t.CompletionParams) -> t.CompletionList:
     a = ls.analysis(params.text_document.uri)
     offset = offset_of(a, params.position)
     ctx, found = completion.items(a, offset, ls.ctx.registry, ls.catalog(a))
-    replace = rng(a, Span(start=ctx.start, end=offset)) if offset > ctx.start else t.Range(params.position,
-                                                                                           params.position)
-    return t.CompletionList(is_incomplete=False, items=[
-        t.CompletionItem(label=i.label, kind=_KINDS[i.kind], detail=i.detail or None, sort_text=f"{n:05d}",
-                         filter_text=i.insert or i.label, text_edit=t.TextEdit(replace, i.insert or i.label))
-        for n, i in enumerate(found)])
+    replace = (
+        rng(a, Span(start=ctx.start, end=offset)) if offset > ctx.start else t.Range(params.position, params.position)
+    )
+    return t.CompletionList(
+        is_incomplete=False,
+        items=[
+            t.CompletionItem(
+                label=i.label,
+                kind=_KINDS[i.kind],
+                detail=i.detail or None,
+                sort_text=f"{n:05d}",
+                filter_text=i.insert or i.label,
+                text_edit=t.TextEdit(replace, i.insert or i.label),
+            )
+            for n, i in enumerate(found)
+        ],
+    )
 
 
 @server.feature(t.TEXT_DOCUMENT_HOVER)
@@ -208,8 +241,16 @@ def on_rename(ls: SceneServer, params: t.RenameParams) -> t.WorkspaceEdit:
 @server.feature(t.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
 def on_symbols(ls: SceneServer, params: t.DocumentSymbolParams) -> list[t.DocumentSymbol]:
     a = ls.analysis(params.text_document.uri)
-    return [t.DocumentSymbol(name=s.name, detail=s.detail, kind=t.SymbolKind.Object, range=rng(a, s.line),
-                             selection_range=rng(a, s.selection)) for s in navigation.symbols(a)]
+    return [
+        t.DocumentSymbol(
+            name=s.name,
+            detail=s.detail,
+            kind=t.SymbolKind.Object,
+            range=rng(a, s.line),
+            selection_range=rng(a, s.selection),
+        )
+        for s in navigation.symbols(a)
+    ]
 
 
 @server.feature(t.TEXT_DOCUMENT_FORMATTING)
@@ -230,9 +271,15 @@ def on_code_action(ls: SceneServer, params: t.CodeActionParams) -> list[t.CodeAc
             continue
         start, end = offset_of(a, d.range.start), offset_of(a, d.range.end)
         for fix in edits.quick_fixes(a, start, end, d.message, str(d.code or ""), ls.ctx.registry):
-            out.append(t.CodeAction(title=fix.title, kind=t.CodeActionKind.QuickFix, diagnostics=[d],
-                                    is_preferred=fix.preferred or None,
-                                    edit=t.WorkspaceEdit(changes={uri: [edit(a, e) for e in fix.edits]})))
+            out.append(
+                t.CodeAction(
+                    title=fix.title,
+                    kind=t.CodeActionKind.QuickFix,
+                    diagnostics=[d],
+                    is_preferred=fix.preferred or None,
+                    edit=t.WorkspaceEdit(changes={uri: [edit(a, e) for e in fix.edits]}),
+                )
+            )
     return out
 
 

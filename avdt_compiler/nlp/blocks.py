@@ -16,8 +16,9 @@ from .lexicon import RELATIVE_PRONOUNS, describes
 from .phrases import RelationMark
 from .tokens import Word, span_of
 
-CUT_PUNCT = frozenset({",", ";", ":", ".", "!", "?", "(", ")", "[", "]", "{", "}", "—", "–", "…", "...",
-                       '"', "“", "”", "--", "/"})
+CUT_PUNCT = frozenset(
+    {",", ";", ":", ".", "!", "?", "(", ")", "[", "]", "{", "}", "—", "–", "…", "...", '"', "“", "”", "--", "/"}
+)
 
 
 @dataclass
@@ -34,8 +35,10 @@ class Block:
     @property
     def has_verb(self) -> bool:
         # a participle modifying a noun ("a rocking chair", "a folded towel") is no verb
-        return any(w.is_verbish and w.relation is None and not (w.tag in ("VBG", "VBN") and w.dep == "amod")
-                   for w in self.words)
+        return any(
+            w.is_verbish and w.relation is None and not (w.tag in ("VBG", "VBN") and w.dep == "amod")
+            for w in self.words
+        )
 
 
 def is_cut(words: list[Word], k: int) -> bool:
@@ -51,7 +54,7 @@ def is_cut(words: list[Word], k: int) -> bool:
 
 
 def _between_adjectives(words: list[Word], k: int) -> bool:
-    """"black and white", "big, red": the cut would split the adjectives of one noun."""
+    """ "black and white", "big, red": the cut would split the adjectives of one noun."""
     if k == 0 or k + 1 >= len(words):
         return False
     return _is_adjective(words[k - 1]) and _is_adjective(words[k + 1])

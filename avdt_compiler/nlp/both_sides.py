@@ -15,14 +15,21 @@ from ..relations import Registry
 from .facts import Fact, RelationPosi
 from .tokens import Word
 
-BOTH = ("on either side of", "on both sides of", "on each side of", "at either side of", "at both sides of",
-        "at each side of", "on either side", "on both sides")
+BOTH = (
+    "on either side of",
+    "on both sides of",
+    "on each side of",
+    "at either side of",
+    "at both sides of",
+    "at each side of",
+    "on either side",
+    "on both sides",
+)
 
 
 def both_sides_starts(words: list[Word], marks) -> set[int]:
     """Start offsets of the relation phrases that mean both sides."""
-    return {m.span.start for m in marks
-            if " ".join(w.lower for w in words[m.first: m.last + 1]) in BOTH}
+    return {m.span.start for m in marks if " ".join(w.lower for w in words[m.first : m.last + 1]) in BOTH}
 
 
 def split_both_sides(facts: list[Fact], starts: set[int], registry: Registry) -> list[Fact]:
@@ -47,8 +54,10 @@ def _pair(fact: Fact, starts: set[int], left_name: str, right_name: str) -> list
     left.plural = right.plural = False
     right.det = "another"  # a second object, not a re-mention of the first
     right.attrs = dict(np.attrs)
-    return [replace_fact(fact, [left], RelationPosi(left_name, r.supporters, r.span, r.negated)),
-            replace_fact(fact, [right], RelationPosi(right_name, r.supporters, r.span, r.negated))]
+    return [
+        replace_fact(fact, [left], RelationPosi(left_name, r.supporters, r.span, r.negated)),
+        replace_fact(fact, [right], RelationPosi(right_name, r.supporters, r.span, r.negated)),
+    ]
 
 
 def replace_fact(fact: Fact, dependents, relation: RelationPosi) -> Fact:

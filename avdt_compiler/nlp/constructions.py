@@ -112,8 +112,12 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         x = items[k]
         step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
         opens = _is_word(x, "with") or step == 2
-        while opens and k + step < len(items) and isinstance(items[k + step], Word) \
-                and items[k + step].tag in ("VBN", "VBG", "JJ"):
+        while (
+            opens
+            and k + step < len(items)
+            and isinstance(items[k + step], Word)
+            and items[k + step].tag in ("VBN", "VBG", "JJ")
+        ):
             step += 1  # "with outstretched arms": a participle the noun phrase did not take in
         if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
             out.append(x)
@@ -129,7 +133,9 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2
             if held.drop is None and not is_mass(held):
-                extra.append(_holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end)))
+                extra.append(
+                    _holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end))
+                )
             continue
         name, k = _held_relation(items, k)
         if name != HOLDING:
@@ -150,55 +156,71 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
 
 
 def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
-    """"A coat rack stands by the door with two jackets hanging on it": where the noun before
+    """ "A coat rack stands by the door with two jackets hanging on it": where the noun before
     "with" is the object of a relation phrase, "it" is the clause's subject (the coat rack), not
     that object; "a vase with flowers in it" keeps the vase."""
     at = next((n for n, x in enumerate(out) if x is holder), None)
     if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
         return holder
     for n, x in enumerate(out[:at]):
-        if isinstance(x, NounPosi) and not x.pronoun and x.drop is None \
-                and not (n > 0 and isinstance(out[n - 1], RelationMark)):
+        if (
+            isinstance(x, NounPosi)
+            and not x.pronoun
+            and x.drop is None
+            and not (n > 0 and isinstance(out[n - 1], RelationMark))
+        ):
             return x
     return holder
 
 
 def _person_after(items: list[Item], k: int) -> NounPosi | None:
     """The personal pronoun of "with a dog beside her" (a relation phrase, then he/she/him/her)."""
-    if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi) \
-            and items[k + 1].pronoun in lx.PERSONAL_PRONOUNS:
+    if (
+        k + 1 < len(items)
+        and isinstance(items[k], RelationMark)
+        and isinstance(items[k + 1], NounPosi)
+        and items[k + 1].pronoun in lx.PERSONAL_PRONOUNS
+    ):
         return items[k + 1]
     return None
 
 
 def _held_relation(items: list[Item], k: int) -> tuple[str, int]:
-    """"with a vase on it", "with jackets hanging on it": the relation phrase before the pronoun
+    """ "with a vase on it", "with jackets hanging on it": the relation phrase before the pronoun
     (a participle may come between); else the default holding."""
     j = k
     while j < len(items) and isinstance(items[j], Word) and items[j].tag in ("VBG", "VBN"):
         j += 1
-    if j + 1 < len(items) and isinstance(items[j], RelationMark) and isinstance(items[j + 1], NounPosi) \
-            and items[j + 1].pronoun in _IT:
+    if (
+        j + 1 < len(items)
+        and isinstance(items[j], RelationMark)
+        and isinstance(items[j + 1], NounPosi)
+        and items[j + 1].pronoun in _IT
+    ):
         return items[j].name, j + 2
     return HOLDING, k
 
 
 def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
-    """"The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns.
+    """ "The desk has a monitor": (the desk, index of the verb) when a holding verb joins two nouns.
     The holder is the subject, not a supporter before the verb ("the bowl on the table contains")."""
     for k, x in enumerate(items):
         if isinstance(x, Word) and x.lemma.lower() in lx.HOLDING_VERBS and x.dep != "aux" and x.is_verbish:
-            before = [y for n, y in enumerate(items[:k]) if isinstance(y, NounPosi)
-                      and not (n > 0 and isinstance(items[n - 1], RelationMark))]
-            after = [y for y in items[k + 1:] if isinstance(y, NounPosi)]
+            before = [
+                y
+                for n, y in enumerate(items[:k])
+                if isinstance(y, NounPosi) and not (n > 0 and isinstance(items[n - 1], RelationMark))
+            ]
+            after = [y for y in items[k + 1 :] if isinstance(y, NounPosi)]
             if before and after and not isinstance(items[k - 1], RelationMark):
                 return before[-1], k
     return None
 
 
-def bind_holder(holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi],
-                held: str = HOLDING) -> list[RelationPosi]:
-    """"The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
+def bind_holder(
+    holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi], held: str = HOLDING
+) -> list[RelationPosi]:
+    """ "The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
     (`held`: "in" for "the suitcase contains a cat", else the holding the linker decides)."""
     if holder in candidates:
         candidates.remove(holder)

@@ -39,8 +39,11 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned, registry)
         for phrase, span in fact.unknown:
-            sink.warning(f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
-                         span, code="nlp-unknown-relation")
+            sink.warning(
+                f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
+                span,
+                code="nlp-unknown-relation",
+            )
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
@@ -116,8 +119,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
         elif not lost:
-            sink.warning(f"the relation '{r.name}' has no object after it; it is ignored", r.span,
-                         code="nlp-no-supporter")
+            sink.warning(
+                f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
+            )
     fact.relations = kept
 
 
@@ -149,9 +153,12 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
     """A fragment after a room part that names no part is no second wall: a thing of its own."""
-    return bool(previous.relations and previous.last_role == "supporter"
-                and all(s.part for s in previous.relations[-1].supporters)
-                and not any(np.part for np in fragment.dependents))
+    return bool(
+        previous.relations
+        and previous.last_role == "supporter"
+        and all(s.part for s in previous.relations[-1].supporters)
+        and not any(np.part for np in fragment.dependents)
+    )
 
 
 def _append_fragment(previous: Fact, fragment: Fact) -> None:
@@ -184,8 +191,9 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
         out.append(fact)
     for p in pending:
         for r in p.relations:
-            sink.warning(f"the relation '{r.name}' has no dependent object; it is ignored", r.span,
-                         code="nlp-no-dependent")
+            sink.warning(
+                f"the relation '{r.name}' has no dependent object; it is ignored", r.span, code="nlp-no-dependent"
+            )
             # "Hope is on the table": the relation goes, the table stays in the scene
             out.append(Fact([], [], r.span, standalone=[s for s in r.supporters if not (s.pronoun or s.part)]))
     return out

@@ -69,8 +69,16 @@ class Discourse:
         self.parts: dict[str, Obj] = {}  # part id -> the room part as a supporter
 
     # ── objects ──────────────────────────────────────────────────────────────────────────────
-    def new_object(self, noun: str, count: int, attrs: dict[str, str], span: Span, comment: str,
-                   after: Obj | None = None, number: int | None = None) -> Obj:
+    def new_object(
+        self,
+        noun: str,
+        count: int,
+        attrs: dict[str, str],
+        span: Span,
+        comment: str,
+        after: Obj | None = None,
+        number: int | None = None,
+    ) -> Obj:
         obj = Obj(self._fresh_id(noun, number), noun, count, dict(attrs), span, comment)
         where = self.objects.index(after) + 1 if after is not None else len(self.objects)
         self.objects.insert(where, obj)
@@ -123,8 +131,9 @@ class Discourse:
         """Objects of this noun whose attributes do not contradict `attrs`, in creation order."""
         return [o for o in self.by_noun.get(noun, ()) if all(o.attrs.get(k, v) == v for k, v in attrs.items())]
 
-    def latest(self, noun: str, attrs: dict[str, str], only_supporting: bool = False,
-               count: int | None = None) -> Obj | None:
+    def latest(
+        self, noun: str, attrs: dict[str, str], only_supporting: bool = False, count: int | None = None
+    ) -> Obj | None:
         """The most recently mentioned object of this noun that fits `attrs` (and `count`)."""
         index = self._only_supporting if only_supporting else self._recent_by_noun
         for o in reversed(index.get(noun, {}).values()):
@@ -133,7 +142,7 @@ class Discourse:
         return None
 
     def latest_of_head(self, noun: str, attrs: dict[str, str]) -> Obj | None:
-        """"the bed" after "a double bed": the latest object whose compound noun has this head, when
+        """ "the bed" after "a double bed": the latest object whose compound noun has this head, when
         exactly one noun of the scene does (then nothing else can be meant)."""
         nouns = [n for n in self.by_noun if n.endswith(" " + noun)]
         return self.latest(nouns[0], attrs) if len(nouns) == 1 else None

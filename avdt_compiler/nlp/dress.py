@@ -26,12 +26,17 @@ def _clothing(x: Item) -> bool:
 
 
 def wear_marks(items: list[Item]) -> list[Item]:
-    """"a boy wearing a cap": the verb becomes an `in` mark when clothes follow and a noun comes before."""
+    """ "a boy wearing a cap": the verb becomes an `in` mark when clothes follow and a noun comes before."""
     out: list[Item] = []
     for k, x in enumerate(items):
-        if isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS and x.relation is None \
-                and k + 1 < len(items) and _clothing(items[k + 1]) \
-                and any(isinstance(y, NounPosi) for y in items[:k]):
+        if (
+            isinstance(x, Word)
+            and x.lemma.lower() in WEAR_VERBS
+            and x.relation is None
+            and k + 1 < len(items)
+            and _clothing(items[k + 1])
+            and any(isinstance(y, NounPosi) for y in items[:k])
+        ):
             out.append(RelationMark(x.i, x.i, WEAR, x.span))
         else:
             out.append(x)
@@ -42,8 +47,9 @@ def _outfit(fact: Fact) -> RelationPosi | None:
     """The wearing relation of a fact about one person: `in` with clothes only."""
     if len(fact.dependents) != 1 or not lx.is_person(fact.dependents[0].lemma):
         return None
-    return next((r for r in fact.relations if r.name == WEAR and r.supporters
-                 and all(_clothing(s) for s in r.supporters)), None)
+    return next(
+        (r for r in fact.relations if r.name == WEAR and r.supporters and all(_clothing(s) for s in r.supporters)), None
+    )
 
 
 def continue_outfits(facts: list[Fact]) -> list[Fact]:
@@ -54,8 +60,12 @@ def continue_outfits(facts: list[Fact]) -> list[Fact]:
         if outfit is not None:
             wearer = (fact, outfit)
             continue
-        if wearer is None or fact.holder is not None or not fact.dependents \
-                or not all(_clothing(np) for np in fact.dependents):
+        if (
+            wearer is None
+            or fact.holder is not None
+            or not fact.dependents
+            or not all(_clothing(np) for np in fact.dependents)
+        ):
             wearer = None
             continue
         owner, worn = wearer

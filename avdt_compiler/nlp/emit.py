@@ -12,12 +12,22 @@ def to_ir(state: Discourse, source_name: str) -> SceneIR:
     """Objects in declaration order with their sentence as comment, then their relations."""
     worn = {o.id for o in state.objects if o.worn_by is not None}
     objects = [
-        SceneObject(id=o.id, noun=o.noun, count=o.count, attributes=Attributes(**o.attrs),
-                    comment=o.comment or None, source=o.span)
-        for o in state.objects if o.id not in worn
+        SceneObject(
+            id=o.id,
+            noun=o.noun,
+            count=o.count,
+            attributes=Attributes(**o.attrs),
+            comment=o.comment or None,
+            source=o.span,
+        )
+        for o in state.objects
+        if o.id not in worn
     ]
-    relations = [Relation(dependent=r.dependent, relation=r.name, supporters=list(r.supporters), source=r.span)
-                 for r in state.relations if r.dependent not in worn and not worn & set(r.supporters)]
+    relations = [
+        Relation(dependent=r.dependent, relation=r.name, supporters=list(r.supporters), source=r.span)
+        for r in state.relations
+        if r.dependent not in worn and not worn & set(r.supporters)
+    ]
     return SceneIR(objects=objects, relations=relations, header=[header_line(source_name)])
 
 

@@ -68,8 +68,11 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
         for fact in analyse_sentence(sentence, marks, registry, sink, blocks):
             linker.link(fact)
     if not state.objects:
-        sink.warning("no objects found in the text; the scene is empty", Span(start=0, end=len(source.text)),
-                     code="nlp-no-objects")
+        sink.warning(
+            "no objects found in the text; the scene is empty",
+            Span(start=0, end=len(source.text)),
+            code="nlp-no-objects",
+        )
     return rooms.finish(to_ir(state, source.name))
 
 
@@ -87,8 +90,9 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         mains.append(main)
         extras.extend(more)
     mains = continue_outfits(mains)
-    facts = split_both_sides(join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks),
-                             registry)
+    facts = split_both_sides(
+        join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
+    )
     lowers = {w.lower for w in sentence.words}
     if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."
         for fact in facts:
@@ -114,8 +118,11 @@ def _is_latin(ch: str) -> bool:
 
 def _warn_foreign(sink: Sink, sentence: Sentence, n: int) -> None:
     if n < MAX_FOREIGN_WARNINGS:
-        sink.warning("this sentence does not look like English; it is skipped", sentence.span,
-                     code="nlp-not-english")
+        sink.warning("this sentence does not look like English; it is skipped", sentence.span, code="nlp-not-english")
     elif n == MAX_FOREIGN_WARNINGS:
-        sink.warning("this sentence does not look like English either; it and any further such "
-                     "sentences are skipped without more warnings", sentence.span, code="nlp-not-english")
+        sink.warning(
+            "this sentence does not look like English either; it and any further such "
+            "sentences are skipped without more warnings",
+            sentence.span,
+            code="nlp-not-english",
+        )

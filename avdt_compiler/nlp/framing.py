@@ -14,9 +14,30 @@ from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word
 
-FRAMES = frozenset({"photo", "photograph", "picture", "image", "view", "scene", "shot", "snapshot", "portrait",
-                    "panorama", "close-up", "closeup", "depiction", "illustration", "drawing", "painting",
-                    "rendering", "render", "sketch", "still"})
+FRAMES = frozenset(
+    {
+        "photo",
+        "photograph",
+        "picture",
+        "image",
+        "view",
+        "scene",
+        "shot",
+        "snapshot",
+        "portrait",
+        "panorama",
+        "close-up",
+        "closeup",
+        "depiction",
+        "illustration",
+        "drawing",
+        "painting",
+        "rendering",
+        "render",
+        "sketch",
+        "still",
+    }
+)
 VIEWERS = frozenset({"camera", "viewer", "photographer", "lens", "observer", "onlooker"})
 # Words before a viewer noun: "into the camera", "at the camera", "for the camera", "towards …"
 TO_VIEWER = frozenset({"into", "at", "for", "towards", "toward", "to"})

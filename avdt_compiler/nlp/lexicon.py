@@ -17,25 +17,31 @@ from __future__ import annotations
 
 # Buildings: a place when something is *in* them ("In the library, a man reads"), an object
 # otherwise ("A car stands in front of the garage").
-BUILDINGS = frozenset("""
+BUILDINGS = frozenset(
+    """
     garage shop store restaurant cafe bar library studio school church hotel station museum
     barn shed cabin hut greenhouse gym theater theatre cinema hospital
-""".split())
+""".split()
+)
 
 # Parts and regions of a thing ("the left of", "the edge of the desk"): not objects themselves.
-PARTS = frozenset("""
+PARTS = frozenset(
+    """
     left right front back top bottom side middle center centre edge corner rear end surface part
     inside outside interior exterior half foot head tip border rim background foreground distance
-""".split())
+""".split()
+)
 
 # Components of the thing they come "with" ("a house with a red roof", "a mug with a handle"): a
 # part of their holder, not a companion to place beside it. Body parts are WordNet's (noun.body).
 # Windows and doors are objects set into what holds them (docs/architecture.md §13), not listed here.
-COMPONENTS = frozenset("""
+COMPONENTS = frozenset(
+    """
     roof column pillar balcony chimney handle wheel drawer lid leg arm collar sleeve
     pocket button zip zipper hood pinnacle spire steeple dome arch porch facade gable tower turret
     wall roofs shutter frame knob spout rim brim sole heel strap buckle stripe pattern trim
-""".split())
+""".split()
+)
 
 
 def is_component(lemma: str) -> bool:
@@ -50,9 +56,26 @@ def kind_of(lemma: str):
 
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books".
 QUANTITY_NOUNS = {
-    "pair": 2, "couple": 2, "trio": 3, "dozen": 12, "stack": None, "pile": None, "heap": None,
-    "set": None, "group": None, "row": None, "bunch": None, "lot": None, "lots": None, "number": None,
-    "handful": None, "collection": None, "line": None, "cluster": None, "bundle": None, "few": None,
+    "pair": 2,
+    "couple": 2,
+    "trio": 3,
+    "dozen": 12,
+    "stack": None,
+    "pile": None,
+    "heap": None,
+    "set": None,
+    "group": None,
+    "row": None,
+    "bunch": None,
+    "lot": None,
+    "lots": None,
+    "number": None,
+    "handful": None,
+    "collection": None,
+    "line": None,
+    "cluster": None,
+    "bundle": None,
+    "few": None,
     "circle": None,
 }
 
@@ -136,7 +159,7 @@ def _wordnet_is(lemma: str, lexnames: tuple[str, ...]) -> bool:
 
 
 def is_container(lemma: str) -> bool:
-    """"with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
+    """ "with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
     and deeper than a tray's rim); any other noun is WordNet's call (containers, storage)."""
     from ..vocab import is_container as wordnet_container
 
@@ -191,38 +214,96 @@ def holds_on_top(lemma: str) -> bool:
 
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────
 
-COLORS = frozenset("""
+COLORS = frozenset(
+    """
     red blue green yellow black white grey gray brown orange pink purple violet beige golden gold
     silver turquoise cyan magenta maroon navy teal olive crimson scarlet ivory cream tan khaki
     lilac lavender indigo amber bronze copper charcoal
-""".split())
+""".split()
+)
 _COLOR_CANON = {"gray": "grey", "gold": "golden"}
 
 _SIZES = {
-    "big": "large", "large": "large", "huge": "large", "giant": "large", "enormous": "large",
-    "massive": "large", "gigantic": "large", "vast": "large", "oversized": "large", "great": "large",
-    "small": "small", "little": "small", "tiny": "small", "mini": "small", "miniature": "small",
-    "petite": "small", "compact": "small", "medium": "medium", "tall": "tall", "high": "tall",
-    "short": "short", "low": "short", "long": "long", "wide": "wide", "broad": "wide",
-    "narrow": "narrow", "thin": "narrow",
+    "big": "large",
+    "large": "large",
+    "huge": "large",
+    "giant": "large",
+    "enormous": "large",
+    "massive": "large",
+    "gigantic": "large",
+    "vast": "large",
+    "oversized": "large",
+    "great": "large",
+    "small": "small",
+    "little": "small",
+    "tiny": "small",
+    "mini": "small",
+    "miniature": "small",
+    "petite": "small",
+    "compact": "small",
+    "medium": "medium",
+    "tall": "tall",
+    "high": "tall",
+    "short": "short",
+    "low": "short",
+    "long": "long",
+    "wide": "wide",
+    "broad": "wide",
+    "narrow": "narrow",
+    "thin": "narrow",
 }
 
 # Shape words the model may read as compound nouns ("a round table"); not part of the noun.
-SHAPES = frozenset({"round", "square", "rectangular", "oval", "circular", "triangular", "hexagonal",
-                    "octagonal", "cylindrical", "flat"})
+SHAPES = frozenset(
+    {
+        "round",
+        "square",
+        "rectangular",
+        "oval",
+        "circular",
+        "triangular",
+        "hexagonal",
+        "octagonal",
+        "cylindrical",
+        "flat",
+    }
+)
 
 # Adjectives that stand for a noun only with one implied ("the other", "the same").
-NOT_HEADS = frozenset({"other", "same", "next", "former", "latter", "left", "right", "whole", "only",
-                       "empty", "full", "new", "old"})
+NOT_HEADS = frozenset(
+    {"other", "same", "next", "former", "latter", "left", "right", "whole", "only", "empty", "full", "new", "old"}
+)
 
 # Material adjectives, and material nouns when they modify another noun ("a glass vase").
 _MATERIALS = {
-    "wooden": "wood", "wood": "wood", "metal": "metal", "metallic": "metal", "plastic": "plastic",
-    "glass": "glass", "stone": "stone", "marble": "marble", "leather": "leather", "steel": "steel",
-    "iron": "iron", "ceramic": "ceramic", "porcelain": "porcelain", "wicker": "wicker",
-    "brass": "brass", "concrete": "concrete", "cardboard": "cardboard", "woolen": "wool",
-    "woollen": "wool", "cotton": "cotton", "velvet": "velvet", "rubber": "rubber", "clay": "clay",
-    "bamboo": "bamboo", "oak": "oak", "pine": "pine", "crystal": "crystal", "silk": "silk",
+    "wooden": "wood",
+    "wood": "wood",
+    "metal": "metal",
+    "metallic": "metal",
+    "plastic": "plastic",
+    "glass": "glass",
+    "stone": "stone",
+    "marble": "marble",
+    "leather": "leather",
+    "steel": "steel",
+    "iron": "iron",
+    "ceramic": "ceramic",
+    "porcelain": "porcelain",
+    "wicker": "wicker",
+    "brass": "brass",
+    "concrete": "concrete",
+    "cardboard": "cardboard",
+    "woolen": "wool",
+    "woollen": "wool",
+    "cotton": "cotton",
+    "velvet": "velvet",
+    "rubber": "rubber",
+    "clay": "clay",
+    "bamboo": "bamboo",
+    "oak": "oak",
+    "pine": "pine",
+    "crystal": "crystal",
+    "silk": "silk",
 }
 
 
@@ -246,24 +327,63 @@ def material_of(word: str) -> str | None:
 
 # ── numbers, ordinals, determiners ────────────────────────────────────────────────────────────
 
-_UNITS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-          "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",
-          "nineteen"]
-_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
-         "eighty": 80, "ninety": 90}
+_UNITS = [
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
+]
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90}
 NUMBER_WORDS = {w: i for i, w in enumerate(_UNITS)} | _TENS | {"a": 1, "an": 1, "single": 1}
 MULTIPLIERS = {"hundred": 100, "thousand": 1000, "dozen": 12, "score": 20}
 
-_ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
-             "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1}
+_ORDINALS = {
+    "first": 1,
+    "second": 2,
+    "third": 3,
+    "fourth": 4,
+    "fifth": 5,
+    "sixth": 6,
+    "seventh": 7,
+    "eighth": 8,
+    "ninth": 9,
+    "tenth": 10,
+    "eleventh": 11,
+    "twelfth": 12,
+    "last": -1,
+}
 
 # Vague plural quantifiers; a bare plural gets DEFAULT_PLURAL too ("Flowers are in the vase").
 DEFAULT_PLURAL = 3
-VAGUE_QUANTIFIERS = {"some": DEFAULT_PLURAL, "several": DEFAULT_PLURAL, "few": DEFAULT_PLURAL,
-                     "many": 6, "numerous": 6, "lots": 6, "various": DEFAULT_PLURAL}
+VAGUE_QUANTIFIERS = {
+    "some": DEFAULT_PLURAL,
+    "several": DEFAULT_PLURAL,
+    "few": DEFAULT_PLURAL,
+    "many": 6,
+    "numerous": 6,
+    "lots": 6,
+    "various": DEFAULT_PLURAL,
+}
 
-DEFINITE_DETS = frozenset({"the", "this", "that", "these", "those", "my", "your", "his", "her", "its",
-                           "our", "their", "both", "all"})
+DEFINITE_DETS = frozenset(
+    {"the", "this", "that", "these", "those", "my", "your", "his", "her", "its", "our", "their", "both", "all"}
+)
 INDEFINITE_DETS = frozenset({"a", "an", "some", "several", "any", "many", "few", "numerous", "various"})
 DISTRIBUTIVE_DETS = frozenset({"each", "every"})
 NEGATIVE_DETS = frozenset({"no", "neither"})
@@ -274,20 +394,53 @@ PRONOUNS_PLURAL = frozenset({"they", "them"})
 RELATIVE_PRONOUNS = frozenset({"which", "who", "that"})
 
 # Verbs of position the small model tags as nouns ("in the bowl lie 2 apples").
-POSITION_VERBS = frozenset("""
+POSITION_VERBS = frozenset(
+    """
     lie lies lay stand stands sit sits rest rests wait waits hang hangs lean leans sleep sleeps
     float floats hover hovers perch perches grow grows stay stays remain remains lurk lurks
     crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
     stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
     glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
     stick sticks rest lean swim swims graze grazes play plays
-""".split())
+""".split()
+)
 
 # Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently.
-SPATIAL_PREPOSITIONS = frozenset({"at", "through", "across", "along", "towards", "toward", "past", "from",
-                                  "throughout", "alongside", "beyond", "amid", "out", "off", "up", "down",
-                                  "onto", "into", "inside", "outside", "around", "over", "under", "behind",
-                                  "beside", "near", "opposite", "against", "between", "among", "within"})
+SPATIAL_PREPOSITIONS = frozenset(
+    {
+        "at",
+        "through",
+        "across",
+        "along",
+        "towards",
+        "toward",
+        "past",
+        "from",
+        "throughout",
+        "alongside",
+        "beyond",
+        "amid",
+        "out",
+        "off",
+        "up",
+        "down",
+        "onto",
+        "into",
+        "inside",
+        "outside",
+        "around",
+        "over",
+        "under",
+        "behind",
+        "beside",
+        "near",
+        "opposite",
+        "against",
+        "between",
+        "among",
+        "within",
+    }
+)
 
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
@@ -298,14 +451,42 @@ HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", 
 CONTAINING_VERBS = frozenset({"contain", "enclose"})
 
 # Adjectives and participles between a holder and "with"/"of": "a bowl filled with apples".
-FILLING_WORDS = frozenset({"full", "filled", "covered", "loaded", "stacked", "piled", "packed",
-                           "stuffed", "topped", "decorated", "laden", "crammed", "lined", "heaped"})
+FILLING_WORDS = frozenset(
+    {
+        "full",
+        "filled",
+        "covered",
+        "loaded",
+        "stacked",
+        "piled",
+        "packed",
+        "stuffed",
+        "topped",
+        "decorated",
+        "laden",
+        "crammed",
+        "lined",
+        "heaped",
+    }
+)
 
 
 # Plurals the model lemmatises wrongly ("leaves" → "leave").
-IRREGULAR_PLURALS = {"leaves": "leaf", "thieves": "thief", "scarves": "scarf", "wolves": "wolf",
-                      "calves": "calf", "halves": "half", "elves": "elf", "hooves": "hoof", "loaves": "loaf",
-                      "knives": "knife", "wives": "wife", "shelves": "shelf", "dwarves": "dwarf"}
+IRREGULAR_PLURALS = {
+    "leaves": "leaf",
+    "thieves": "thief",
+    "scarves": "scarf",
+    "wolves": "wolf",
+    "calves": "calf",
+    "halves": "half",
+    "elves": "elf",
+    "hooves": "hoof",
+    "loaves": "loaf",
+    "knives": "knife",
+    "wives": "wife",
+    "shelves": "shelf",
+    "dwarves": "dwarf",
+}
 
 
 def singular(plural: str) -> str:

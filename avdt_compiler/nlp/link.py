@@ -68,8 +68,7 @@ class Linker:
         for r in fact.relations:
             if r.negated:
                 name = "has" if r.name == HOLDING else r.name
-                self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span,
-                                  code="nlp-negation")
+                self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span, code="nlp-negation")
                 for np in r.supporters:
                     self._supporter(np)  # the objects still exist: "the cat is not on the sofa"
             else:
@@ -91,12 +90,14 @@ class Linker:
         if spec is not None and spec.arity >= 2:
             pair = self._pair(r.supporters)
             if pair is None:
-                self.sink.warning(f"'{r.name}' needs two different objects; the relation is ignored", r.span,
-                                  code="nlp-arity")
+                self.sink.warning(
+                    f"'{r.name}' needs two different objects; the relation is ignored", r.span, code="nlp-arity"
+                )
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        targets = [Target(r.name, (o,), r.span, np.det == "each")
-                   for np in r.supporters for o in self._supporter(np, r.name)]
+        targets = [
+            Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np, r.name)
+        ]
         registry = self.state.registry
         on_top = registry.supporting("top")
         if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
@@ -196,8 +197,11 @@ class Linker:
 
     def _indefinite(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
         if self._repeats(np, targets):
-            self.sink.warning(f"this repeats an earlier '{np.lemma}' with the same relation; the repetition "
-                              "is ignored", np.span, code="nlp-repetition")
+            self.sink.warning(
+                f"this repeats an earlier '{np.lemma}' with the same relation; the repetition is ignored",
+                np.span,
+                code="nlp-repetition",
+            )
             return []
         # rule 5: "On the table is a plate. A table stands on the rug." is the same table
         latest = self.state.latest(np.lemma, np.attrs, only_supporting=True, count=np.quantity)
@@ -211,8 +215,10 @@ class Linker:
         if not targets:
             return False
         keys = {(t.name, t.ids) for t in targets}
-        return any(keys <= o.dependent_of and o.count == np.quantity and o.attrs == np.attrs
-                   for o in self.state.with_relation(np.lemma, targets[0].name, targets[0].ids))
+        return any(
+            keys <= o.dependent_of and o.count == np.quantity and o.attrs == np.attrs
+            for o in self.state.with_relation(np.lemma, targets[0].name, targets[0].ids)
+        )
 
     def _fresh_if_conflict(self, obj: Obj, np: NounPosi, targets: list[Target]) -> Obj:
         """Rule 6: a re-mention that would get a second support relation or a cycle is a new object."""
@@ -227,13 +233,18 @@ class Linker:
             if self.state.would_cycle(obj, t.ids):
                 return True
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
-                    and not self.state.all_parts(t.ids):
+            if (
+                spec is not None
+                and spec.support
+                and support is not None
+                and support != (t.name, t.ids)
+                and not self.state.all_parts(t.ids)
+            ):
                 return True
         return False
 
     def _held_targets(self, np: NounPosi, targets: list[Target]) -> list[Target] | None:
-        """"with" / "has" targets for this held noun, their relation chosen by holder and held
+        """ "with" / "has" targets for this held noun, their relation chosen by holder and held
         (`holding.held_relation`); None when the noun is a part of its holder ("with a red roof")."""
         out = []
         for t in targets:
@@ -248,8 +259,11 @@ class Linker:
             else:
                 name = held_relation(holder.noun, np.lemma, np.quantity)
             if name is None:
-                self.sink.warning(f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; "
-                                  "it is left out", np.noun_span, code="nlp-part")
+                self.sink.warning(
+                    f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; it is left out",
+                    np.noun_span,
+                    code="nlp-part",
+                )
                 return None
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
@@ -265,42 +279,64 @@ class Linker:
                 self._wear(t.supporters[0], dep, np)  # "a boy with a grey shirt" wears it
                 continue
             how = getattr(registry.get(t.name), "support", None)
-            if t.held and how == "top" and beside is not None and lx.is_being(t.supporters[0].noun) \
-                    and not lx.is_worn(dep.noun):
+            if (
+                t.held
+                and how == "top"
+                and beside is not None
+                and lx.is_being(t.supporters[0].noun)
+                and not lx.is_worn(dep.noun)
+            ):
                 # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
                 t = replace(t, name=beside.name)
                 how = None
-            if how == "inside" and len(t.supporters) == 1 and lx.is_person(dep.noun) \
-                    and lx.is_clothing(t.supporters[0].noun) and not t.supporters[0].was_dependent:
+            if (
+                how == "inside"
+                and len(t.supporters) == 1
+                and lx.is_person(dep.noun)
+                and lx.is_clothing(t.supporters[0].noun)
+                and not t.supporters[0].was_dependent
+            ):
                 self._wear(dep, t.supporters[0], np)
                 continue
             span = make_span(min(t.span.start, np.noun_span.start), max(t.span.end, np.noun_span.end))
             if self.state.would_cycle(dep, t.ids):
-                self.sink.warning(f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored",
-                                  span, code="nlp-cycle")
+                self.sink.warning(
+                    f"'{dep.id} {t.name} {' '.join(t.ids)}' would make a cycle; it is ignored", span, code="nlp-cycle"
+                )
                 continue
             support = self.state.support_of(dep)
             spec = self.state.registry.get(t.name)
-            if spec is not None and spec.support and support is not None and support != (t.name, t.ids) \
-                    and not self.state.all_parts(t.ids):
-                self.sink.warning(f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; "
-                                  f"'{t.name}' is ignored", span, code="nlp-second-support")
+            if (
+                spec is not None
+                and spec.support
+                and support is not None
+                and support != (t.name, t.ids)
+                and not self.state.all_parts(t.ids)
+            ):
+                self.sink.warning(
+                    f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; '{t.name}' is ignored",
+                    span,
+                    code="nlp-second-support",
+                )
                 continue
             self.state.add_relation(dep, t.name, t.ids, span)
 
     def _wear(self, person: Obj, clothes: Obj, np: NounPosi) -> None:
-        """"a man in a red dress": he wears it; a person's colour is their clothes' (the catalog's
+        """ "a man in a red dress": he wears it; a person's colour is their clothes' (the catalog's
         people are one figure), and the dress is no object of its own."""
         clothes.worn_by = person.id
         if "color" in clothes.attrs:
             person.attrs.setdefault("color", clothes.attrs["color"])
-        self.sink.warning(f"'{clothes.noun}' is worn by '{person.id}': clothes people wear are not modelled"
-                          + (f"; '{person.id}' takes its colour" if "color" in clothes.attrs else ""),
-                          clothes.span, code="nlp-worn")
+        self.sink.warning(
+            f"'{clothes.noun}' is worn by '{person.id}': clothes people wear are not modelled"
+            + (f"; '{person.id}' takes its colour" if "color" in clothes.attrs else ""),
+            clothes.span,
+            code="nlp-worn",
+        )
 
     # ── picking instances, pronouns, new objects ─────────────────────────────────────────────
     def _pick(self, np: NounPosi) -> Obj | None:
-        """"the third box", "the other chair", "one chair" (of a known group): one instance."""
+        """ "the third box", "the other chair", "one chair" (of a known group): one instance."""
         state, obj = self.state, None
         if np.ordinal is not None:
             obj = state.instance(np.lemma, np.attrs, np.ordinal)
@@ -324,7 +360,7 @@ class Linker:
         return self.state.split(rest[0])
 
     def _antecedent(self, np: NounPosi, relation: str = "") -> list[Obj]:
-        """"it": the latest single dependent; "they": the latest group; "which": the noun before it.
+        """ "it": the latest single dependent; "they": the latest group; "which": the noun before it.
         A fact whose dependents do not fit offers its supporters ("Two cats sleep on the sofa.
         Next to it …" is next to the sofa) before older facts are searched. "its" in a side ("on
         its right side") after a fact that placed something by the opposite side of its supporter
@@ -334,6 +370,7 @@ class Linker:
             before = [(pos, o) for pos, o in self._sentence_objs if pos < np.first]
             found = [max(before, key=lambda po: po[0])[1]] if before else []
         elif np.pronoun in lx.PERSONAL_PRONOUNS:  # "her", "him": the latest person, this sentence first
+
             def people(objs):
                 return [o for o in objs if o.count == 1 and lx.is_person(o.noun)]
 
@@ -351,8 +388,7 @@ class Linker:
                 if found:
                     break
         if not found:
-            self.sink.warning(f"cannot tell what '{np.pronoun}' refers to; it is left out", np.span,
-                              code="nlp-pronoun")
+            self.sink.warning(f"cannot tell what '{np.pronoun}' refers to; it is left out", np.span, code="nlp-pronoun")
         for o in found:
             self._seen(o, np)
         return found
@@ -360,8 +396,11 @@ class Linker:
     def _new(self, np: NounPosi, count: int | None = None, like: Obj | None = None) -> Obj:
         count = np.quantity if count is None else count
         if count > MAX_COUNT:
-            self.sink.warning(f"{count} is more than the {MAX_COUNT} objects a scene may hold; using {MAX_COUNT}",
-                              np.span, code="nlp-count")
+            self.sink.warning(
+                f"{count} is more than the {MAX_COUNT} objects a scene may hold; using {MAX_COUNT}",
+                np.span,
+                code="nlp-count",
+            )
             count = MAX_COUNT
         attrs = {**(like.attrs if like else {}), **np.attrs}
         noun = like.noun if like is not None else np.lemma
@@ -384,7 +423,6 @@ class Linker:
         for key, value in np.attrs.items():
             obj.attrs.setdefault(key, value)
         self._sentence_objs.append((np.first, obj))
-
 
 
 def _fitting(objs: list[Obj], pronoun: str | None) -> list[Obj]:

@@ -115,8 +115,20 @@ def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
             orth, lemma, pos, tag, dep, _, idx, stop, _, space = rows[i]
             text = name(orth)
             start = offset + idx
-            words.append(Word(i=k, text=text, lemma=name(lemma), pos=name(pos), tag=name(tag), dep=name(dep),
-                              head=position.get(i + heads[i], k), start=start, end=start + len(text),
-                              space_after=bool(space), is_stop=bool(stop)))
+            words.append(
+                Word(
+                    i=k,
+                    text=text,
+                    lemma=name(lemma),
+                    pos=name(pos),
+                    tag=name(tag),
+                    dep=name(dep),
+                    head=position.get(i + heads[i], k),
+                    start=start,
+                    end=start + len(text),
+                    space_after=bool(space),
+                    is_stop=bool(stop),
+                )
+            )
         yield Sentence(index=index, words=words, text=sent.text, start=words[0].start, end=words[-1].end)
         index += 1

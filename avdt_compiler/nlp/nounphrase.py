@@ -79,12 +79,16 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
 def _starts_phrase(w: Word) -> bool:
     if w.relation is not None:
         return False
-    return (w.pos in ("DET", "NUM", "ADJ", "NOUN", "PROPN") or w.tag in _DET_TAGS or _is_pronoun(w)
-            or lx.ordinal_value(w.text) is not None)
+    return (
+        w.pos in ("DET", "NUM", "ADJ", "NOUN", "PROPN")
+        or w.tag in _DET_TAGS
+        or _is_pronoun(w)
+        or lx.ordinal_value(w.text) is not None
+    )
 
 
 def _is_pronoun(w: Word) -> bool:
-    """"it", "them", "she"; "which"/"that"/"who" opening a relative clause."""
+    """ "it", "them", "she"; "which"/"that"/"who" opening a relative clause."""
     if w.pos != "PRON" or w.tag == "PRP$":  # "her dog": a possessive determines a noun phrase
         return False
     return w.lower in _PRONOUNS or (w.tag in ("WDT", "WP") and w.lower in lx.RELATIVE_PRONOUNS)
@@ -144,18 +148,34 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if len(words) == 1 and _is_pronoun(words[0]):
         w = words[0]
         # "its" where the possessive of a side was expanded ("to its left": the thing that has it)
-        pronoun = "which" if w.lower in lx.RELATIVE_PRONOUNS else "its" if w.dep == "poss" and w.lower == "it" \
-            else w.lower
-        return NounPosi(lemma="", span=w.span, noun_span=w.span, first=w.i, last=w.i, det="def", pronoun=pronoun,
-                        part=w.part, drop="room" if w.part == "room" else None)  # "it": the room just named
+        pronoun = (
+            "which" if w.lower in lx.RELATIVE_PRONOUNS else "its" if w.dep == "poss" and w.lower == "it" else w.lower
+        )
+        return NounPosi(
+            lemma="",
+            span=w.span,
+            noun_span=w.span,
+            first=w.i,
+            last=w.i,
+            det="def",
+            pronoun=pronoun,
+            part=w.part,
+            drop="room" if w.part == "room" else None,
+        )  # "it": the room just named
     poss = [k for k, w in enumerate(words) if w.tag == "POS"]
-    body = words[poss[-1] + 1:] if poss else words  # "the cat's bed" is the bed
+    body = words[poss[-1] + 1 :] if poss else words  # "the cat's bed" is the bed
     head = _head_index(body)
     if head is None:
         return None
     nouns = _noun_words(body, head)
-    np = NounPosi(lemma="", span=span_of(words), noun_span=span_of(nouns),
-                  first=words[0].i, last=words[-1].i, plural=body[head].tag in ("NNS", "NNPS"))
+    np = NounPosi(
+        lemma="",
+        span=span_of(words),
+        noun_span=span_of(nouns),
+        first=words[0].i,
+        last=words[-1].i,
+        plural=body[head].tag in ("NNS", "NNPS"),
+    )
     _read_determiner(np, words, bool(poss))
     _read_modifiers(np, body[: len(body) - len(nouns)])
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
@@ -175,15 +195,26 @@ def _head_index(words: list[Word]) -> int | None:
         if words[k].is_nounish and _has_letters(words[k]) and lx.ordinal_value(words[k].text) is None:
             return k
     last = words[-1]
-    if len(words) >= 2 and words[0].pos == "DET" and last.text.isalpha() and last.pos in ("VERB", "ADJ") \
-            and not _is_modifier_word(last.lower):
+    if (
+        len(words) >= 2
+        and words[0].pos == "DET"
+        and last.text.isalpha()
+        and last.pos in ("VERB", "ADJ")
+        and not _is_modifier_word(last.lower)
+    ):
         return len(words) - 1
     return None
 
 
 def _is_modifier_word(lower: str) -> bool:
-    return bool(lx.size_of(lower) or lx.color_of(lower) or lx.material_of(lower) or lower in lx.SHAPES
-                or lx.ordinal_value(lower) is not None or lower in lx.NOT_HEADS)
+    return bool(
+        lx.size_of(lower)
+        or lx.color_of(lower)
+        or lx.material_of(lower)
+        or lower in lx.SHAPES
+        or lx.ordinal_value(lower) is not None
+        or lower in lx.NOT_HEADS
+    )
 
 
 def _noun_words(words: list[Word], head: int) -> list[Word]:
@@ -194,13 +225,17 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     while k > 0:
         prev = words[k - 1]
         joiner = prev.text == "-" and not prev.space_after
-        if not (joiner or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))
-                or _names_a_kind(prev, words[k: head + 1]) or _names_a_species(prev, words[k: head + 1])):
+        if not (
+            joiner
+            or (prev.is_nounish and _has_letters(prev) and _is_compound_part(prev))
+            or _names_a_kind(prev, words[k : head + 1])
+            or _names_a_species(prev, words[k : head + 1])
+        ):
             break
         k -= 1
     while k < head and words[k].text == "-":
         k += 1
-    return words[k: head + 1]
+    return words[k : head + 1]
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
@@ -211,7 +246,7 @@ def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
 
 
 def _names_a_species(prev: Word, rest: list[Word]) -> bool:
-    """"an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
+    """ "an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
     the species WordNet names with the compound, not what the thing is made of."""
     if not lx.material_of(prev.lower):
         return False
@@ -233,10 +268,16 @@ def _has_letters(w: Word) -> bool:
 
 def _is_compound_part(w: Word) -> bool:
     lower = w.lower
-    return not (lower in lx.MULTIPLIERS or lower in lx.QUANTITY_NOUNS or lower in lx.SHAPES
-                or lx.number_value(lower) is not None
-                or lx.material_of(lower) or lx.color_of(lower) or lx.size_of(lower)
-                or lx.ordinal_value(lower) is not None)
+    return not (
+        lower in lx.MULTIPLIERS
+        or lower in lx.QUANTITY_NOUNS
+        or lower in lx.SHAPES
+        or lx.number_value(lower) is not None
+        or lx.material_of(lower)
+        or lx.color_of(lower)
+        or lx.size_of(lower)
+        or lx.ordinal_value(lower) is not None
+    )
 
 
 def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:

@@ -112,7 +112,7 @@ def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMa
 
 
 def is_passive(words: list[Word], mark: RelationMark, registry: Registry) -> bool:
-    """"surrounded by": a participle + "by" phrase swaps dependent and supporter when the active
+    """ "surrounded by": a participle + "by" phrase swaps dependent and supporter when the active
     verb ("surround") is a phrase of the same relation; "enclosed by" (`in`) already reads the
     dependent first, and "the truck encloses …" is not one of its phrases."""
     first = words[mark.first]

@@ -39,8 +39,16 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
         extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
     inside = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.CONTAINING_VERBS
     contains = registry.supporting("inside") if inside else None  # "the suitcase contains a cat": in it
-    main = _assign_roles([holder] + items[verb + 1:], span, has_verb, registry, words, holder, extra,
-                         contains.name if contains is not None else HOLDING)
+    main = _assign_roles(
+        [holder] + items[verb + 1 :],
+        span,
+        has_verb,
+        registry,
+        words,
+        holder,
+        extra,
+        contains.name if contains is not None else HOLDING,
+    )
     main.holder = holder
     return [main] + extra
 
@@ -58,27 +66,48 @@ def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[Nou
     if k + 1 < len(items) and isinstance(items[k + 1], NounPosi):
         sups.append(items[k + 1])
         spec = registry.get(items[k].name)
-        if spec is not None and spec.arity >= 2 and k + 3 < len(items) and isinstance(items[k + 3], NounPosi) \
-                and isinstance(items[k + 2], Word) and (items[k + 2].pos == "CCONJ" or items[k + 2].tag == "CC"):
+        if (
+            spec is not None
+            and spec.arity >= 2
+            and k + 3 < len(items)
+            and isinstance(items[k + 3], NounPosi)
+            and isinstance(items[k + 2], Word)
+            and (items[k + 2].pos == "CCONJ" or items[k + 2].tag == "CC")
+        ):
             sups.append(items[k + 3])
     return sups
 
 
-def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word],
-                  holder: NounPosi | None, extra: list[Fact], held: str = HOLDING) -> Fact:
+def _assign_roles(
+    items: list[Item],
+    span: Span,
+    has_verb: bool,
+    registry: Registry,
+    words: list[Word],
+    holder: NounPosi | None,
+    extra: list[Fact],
+    held: str = HOLDING,
+) -> Fact:
     """Supporters follow their relation phrase; the dependent is the noun that follows none."""
     relations, taken, passive, last_supporter = [], set(), False, None
     for k, x in enumerate(items):
         if isinstance(x, RelationMark):
             sups = _supporters_after(items, k, registry)
             end = sups[-1].span.end if sups else x.span.end
-            rel = RelationPosi(x.name, sups, make_span(x.span.start, end),
-                               phrase=" ".join(w.lower for w in words[x.first:x.last + 1]))
+            rel = RelationPosi(
+                x.name,
+                sups,
+                make_span(x.span.start, end),
+                phrase=" ".join(w.lower for w in words[x.first : x.last + 1]),
+            )
             taken.update(id(s) for s in sups)
             passive = passive or is_passive(words, x, registry)
             stacked = last_supporter is not None and last_supporter[0] == k - 1
-            if stacked and _both_support(registry, last_supporter[1], rel) \
-                    and not places_dependent(last_supporter[1], rel):
+            if (
+                stacked
+                and _both_support(registry, last_supporter[1], rel)
+                and not places_dependent(last_supporter[1], rel)
+            ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
@@ -96,8 +125,9 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
     for r in relations:
         for s in r.supporters:
             s.role = "supporter"
-    negated = any(isinstance(x, Word) and (x.lower in lx.NEGATIONS or x.dep == "neg") for x in items) \
-        or any(np.det == "none" for np in _nps(items))
+    negated = any(isinstance(x, Word) and (x.lower in lx.NEGATIONS or x.dep == "neg") for x in items) or any(
+        np.det == "none" for np in _nps(items)
+    )
     for r in relations:
         r.negated = negated
     _predicative_attributes(items, dependents)
@@ -109,12 +139,18 @@ def _assign_roles(items: list[Item], span: Span, has_verb: bool, registry: Regis
 
 
 def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
-    """"through the ring", "across the river": a spatial preposition that names no relation, with
+    """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
     unknown = []
     for before, np in zip(items, items[1:]):
-        if isinstance(np, NounPosi) and not np.pronoun and isinstance(before, Word) and before.relation is None \
-                and before.pos == "ADP" and before.lower in lx.SPATIAL_PREPOSITIONS:
+        if (
+            isinstance(np, NounPosi)
+            and not np.pronoun
+            and isinstance(before, Word)
+            and before.relation is None
+            and before.pos == "ADP"
+            and before.lower in lx.SPATIAL_PREPOSITIONS
+        ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown
 
@@ -137,7 +173,7 @@ def _choose_dependents(items: list[Item], candidates: list[NounPosi], relations:
 
 
 def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
-    """"The mouse is black": a colour or size after the verb describes the block's one dependent."""
+    """ "The mouse is black": a colour or size after the verb describes the block's one dependent."""
     if len(dependents) != 1:
         return
     after_verb = False

@@ -34,7 +34,7 @@ def expand_possessive_sides(words: list[Word], phrases: frozenset[str]) -> None:
             out.append(words[k])
             k += 1
             continue
-        for w in words[k:end + 1]:
+        for w in words[k : end + 1]:
             remap[w.i] = len(out)
             out.append(w)
         owner = words[k + 1]

@@ -20,11 +20,11 @@ _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV
 
 
 def fix_modal_nouns(block: Block) -> None:
-    """"a trash can is …": a modal "can" not followed by a base-form verb is a noun."""
+    """ "a trash can is …": a modal "can" not followed by a base-form verb is a noun."""
     words = block.words
     for n, w in enumerate(words):
         if w.lower == "can" and w.tag == "MD":
-            after = next((x for x in words[n + 1:] if x.pos not in ("ADV", "PART")), None)
+            after = next((x for x in words[n + 1 :] if x.pos not in ("ADV", "PART")), None)
             if after is None or after.tag != "VB":
                 w.pos, w.tag, w.lemma = "NOUN", "NN", "can"
 
@@ -37,19 +37,23 @@ def repair_tags(block: Block) -> None:
 
 
 # Words after which a verb cannot follow: articles, quantifiers, and numbers.
-_NOUN_BEFORE = frozenset({"a", "an", "the", "another", "each", "every", "no", "some", "several", "many",
-                          "both", "few"})
+_NOUN_BEFORE = frozenset({"a", "an", "the", "another", "each", "every", "no", "some", "several", "many", "both", "few"})
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:
-    """"two rakes lie", "three stands are", "a saw": after an article or a number comes a noun."""
+    """ "two rakes lie", "three stands are", "a saw": after an article or a number comes a noun."""
     words = block.words
     for n in range(1, len(words)):
         w, before = words[n], words[n - 1]
-        if w.relation is None and w.pos == "VERB" and w.tag in ("VBZ", "VBP", "VB", "VBD") \
-                and (before.pos == "NUM" or before.lower in _NOUN_BEFORE):
-            plural = w.lower.endswith("s") and (before.pos == "NUM" or before.lower in ("some", "several", "many",
-                                                                                     "both", "few"))
+        if (
+            w.relation is None
+            and w.pos == "VERB"
+            and w.tag in ("VBZ", "VBP", "VB", "VBD")
+            and (before.pos == "NUM" or before.lower in _NOUN_BEFORE)
+        ):
+            plural = w.lower.endswith("s") and (
+                before.pos == "NUM" or before.lower in ("some", "several", "many", "both", "few")
+            )
             w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
             w.lemma = singular(w.lower) if plural else w.lower
 

@@ -28,12 +28,33 @@ from . import lexicon as lx
 from .phrases import RelationMark
 from .tokens import Sentence, Word, make_span
 
-PART_NOUNS = {"wall": "wall", "walls": "wall", "corner": "corner", "corners": "corner", "ceiling": "ceiling",
-              "ceilings": "ceiling", "floor": "floor", "floors": "floor"}
+PART_NOUNS = {
+    "wall": "wall",
+    "walls": "wall",
+    "corner": "corner",
+    "corners": "corner",
+    "ceiling": "ceiling",
+    "ceilings": "ceiling",
+    "floor": "floor",
+    "floors": "floor",
+}
 # Side words of a wall or corner, in the viewer's frame: the far wall is the one the viewer faces.
-SIDE_WORDS = {"back": "back", "far": "back", "rear": "back", "opposite": "back", "facing": "back", "end": "back",
-              "front": "front", "near": "front", "nearest": "front", "entrance": "front",
-              "left": "left", "lefthand": "left", "right": "right", "righthand": "right"}
+SIDE_WORDS = {
+    "back": "back",
+    "far": "back",
+    "rear": "back",
+    "opposite": "back",
+    "facing": "back",
+    "end": "back",
+    "front": "front",
+    "near": "front",
+    "nearest": "front",
+    "entrance": "front",
+    "left": "left",
+    "lefthand": "left",
+    "right": "right",
+    "righthand": "right",
+}
 _SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side wall"
 # Prepositions after which a building is a room: "in the bar", "the corner of the studio" (but
 # "in front of the garage" is beside the building).
@@ -42,17 +63,63 @@ _INSIDE_OF = frozenset(PART_NOUNS) | {"middle", "centre", "center", "inside", "i
 _NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
 
 # Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
-_MOUNT_VERBS = {"from": frozenset({"hang", "suspend", "dangle", "swing", "hung"}),
-                "to": frozenset({"mount", "attach", "fix", "fasten", "nail", "pin", "screw", "tape", "glue", "bolt",
-                                 "stick", "affix", "hang", "clip", "tack"})}
+_MOUNT_VERBS = {
+    "from": frozenset({"hang", "suspend", "dangle", "swing", "hung"}),
+    "to": frozenset(
+        {
+            "mount",
+            "attach",
+            "fix",
+            "fasten",
+            "nail",
+            "pin",
+            "screw",
+            "tape",
+            "glue",
+            "bolt",
+            "stick",
+            "affix",
+            "hang",
+            "clip",
+            "tack",
+        }
+    ),
+}
 _OPENINGS = frozenset({"door", "window"})  # catalog kinds that make a room when they belong to nothing else
 
 # ── lengths ───────────────────────────────────────────────────────────────────────────────────
-_UNITS = {"m": 1.0, "metre": 1.0, "metres": 1.0, "meter": 1.0, "meters": 1.0, "cm": 0.01, "centimetre": 0.01,
-          "centimetres": 0.01, "centimeter": 0.01, "centimeters": 0.01, "mm": 0.001, "ft": 0.3048, "foot": 0.3048,
-          "feet": 0.3048, "'": 0.3048, "yard": 0.9144, "yards": 0.9144}
-_AXES = {"wide": 0, "width": 0, "across": 0, "broad": 0, "deep": 1, "depth": 1, "long": 1, "length": 1,
-         "high": 2, "tall": 2, "height": 2}
+_UNITS = {
+    "m": 1.0,
+    "metre": 1.0,
+    "metres": 1.0,
+    "meter": 1.0,
+    "meters": 1.0,
+    "cm": 0.01,
+    "centimetre": 0.01,
+    "centimetres": 0.01,
+    "centimeter": 0.01,
+    "centimeters": 0.01,
+    "mm": 0.001,
+    "ft": 0.3048,
+    "foot": 0.3048,
+    "feet": 0.3048,
+    "'": 0.3048,
+    "yard": 0.9144,
+    "yards": 0.9144,
+}
+_AXES = {
+    "wide": 0,
+    "width": 0,
+    "across": 0,
+    "broad": 0,
+    "deep": 1,
+    "depth": 1,
+    "long": 1,
+    "length": 1,
+    "high": 2,
+    "tall": 2,
+    "height": 2,
+}
 _BY = frozenset({"by", "x", "×", "*", "times"})
 _SQUARE = frozenset({"square", "sq", "sq.", "m2", "m²", "sqm"})
 _GLUED = re.compile(r"^(\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?(?:[x×](\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?)?$")
@@ -115,10 +182,14 @@ class RoomReader:
                 k += 1
                 continue
             head = k + n - 1
-            name = _joined(words[k: head + 1])
+            name = _joined(words[k : head + 1])
             kind = room_kind(name)
-            if kind is not None and (_heads_phrase(words, head) or _names_part_of_it(words, head)) and (not kind.building or _after_inside(words, k)) \
-                    and (name != "room" or _determined(words, k)):
+            if (
+                kind is not None
+                and (_heads_phrase(words, head) or _names_part_of_it(words, head))
+                and (not kind.building or _after_inside(words, k))
+                and (name != "room" or _determined(words, k))
+            ):
                 words[head].part = "room"
                 found.append(head)
                 self._set_room(name, words, k, head, sentence)
@@ -131,15 +202,30 @@ class RoomReader:
         if self.noun is None or (self.noun == "room" and noun != "room"):
             self.noun, self.span, self.comment = noun, span, sentence.comment
         elif noun not in ("room", self.noun) and room_kind(noun) is not room_kind(self.noun):
-            self.sink.warning(f"a second room, '{noun}': a scene has one room, so everything is placed in the "
-                              f"{self.noun}", span, code="nlp-second-room")
+            self.sink.warning(
+                f"a second room, '{noun}': a scene has one room, so everything is placed in the {self.noun}",
+                span,
+                code="nlp-second-room",
+            )
             return
         self.size_words += [w.lower for w in _premodifiers(words, first)] + [w.lower for w in words[first:head]]
 
     def _part_heads(self, words: list[Word]) -> list[int]:
-        return [k for k, w in enumerate(words) if w.lower in PART_NOUNS and w.is_nounish and _heads_phrase(words, k)
-                and not any(m.is_nounish and m.part != "room" and m.lower not in SIDE_WORDS and m.lower not in
-                            _SIDE_GLUE and not lx.material_of(m.lower) for m in _premodifiers(words, k))]
+        return [
+            k
+            for k, w in enumerate(words)
+            if w.lower in PART_NOUNS
+            and w.is_nounish
+            and _heads_phrase(words, k)
+            and not any(
+                m.is_nounish
+                and m.part != "room"
+                and m.lower not in SIDE_WORDS
+                and m.lower not in _SIDE_GLUE
+                and not lx.material_of(m.lower)
+                for m in _premodifiers(words, k)
+            )
+        ]
 
     def _part_id(self, words: list[Word], k: int) -> str:
         """`wall_back` for "the far wall", `corner_front_left` for "the front left corner"."""
@@ -171,8 +257,8 @@ class RoomReader:
         """A size before a noun is that noun's ("a 2 m tall wardrobe", "a 5 by 4 metre room");
         after the verb, the subject's ("the kitchen is 4 m wide", "the ceiling is 3 m high")."""
         last = max(m.tokens)
-        after = next((w for w in words[last + 1:] if w.is_nounish), None)
-        if after is not None and all(x.pos in ("ADJ", "NOUN", "PROPN") for x in words[last + 1: after.i]):
+        after = next((w for w in words[last + 1 :] if w.is_nounish), None)
+        if after is not None and all(x.pos in ("ADJ", "NOUN", "PROPN") for x in words[last + 1 : after.i]):
             return after.part == "room" or (after.part == "ceiling" and set(m.dims) == {2})
         before = next((w for w in reversed(words[: min(m.tokens)]) if w.is_nounish or w.part == "room"), None)
         if before is not None and before.part == "ceiling":
@@ -181,7 +267,7 @@ class RoomReader:
 
     @staticmethod
     def _split_glued(words: list[Word]) -> None:
-        """"5m" and "4x3m" are tokens spaCy may keep whole: their numbers and units are read by
+        """ "5m" and "4x3m" are tokens spaCy may keep whole: their numbers and units are read by
         `_measures`, which sees the token text, so nothing is rebuilt here but the tags."""
         for w in words:
             if _GLUED.match(w.lower) and not w.lower.isdigit():
@@ -189,7 +275,7 @@ class RoomReader:
 
     # ── after the relation phrases ────────────────────────────────────────────────────────────
     def mark_mounting(self, words: list[Word], marks: list[RelationMark], registry: Registry) -> list[RelationMark]:
-        """"hangs from the ceiling", "a TV mounted to the wall": the `from` / `to` of such a verb
+        """ "hangs from the ceiling", "a TV mounted to the wall": the `from` / `to` of such a verb
         is the relation "on" names."""
         name = _relation_of(registry, "on")
         if name is None:
@@ -209,12 +295,18 @@ class RoomReader:
     def finish(self, ir: SceneIR) -> SceneIR:
         """The IR with the room the text described, and "a window in the wall" read as on it."""
         for r in ir.relations:
-            if r.relation == "in" and len(r.supporters) == 1 and r.supporters[0] in WALLS + ("wall", "ceiling", "floor"):
+            if (
+                r.relation == "in"
+                and len(r.supporters) == 1
+                and r.supporters[0] in WALLS + ("wall", "ceiling", "floor")
+            ):
                 r.relation = "on"  # a window *in* the wall is set into it: on it, in docs/architecture.md §13's terms
         if self.noun is not None:
             ir.room = Room(noun=self.noun, dims=self._dims(), comment=self.comment, source=self.span)
         elif ir.room is None and self._has_free_opening(ir):
-            ir.room = Room(source=next(o.source for o in ir.objects if o.source and o.source.start in self.free_openings))
+            ir.room = Room(
+                source=next(o.source for o in ir.objects if o.source and o.source.start in self.free_openings)
+            )
         elif ir.room is not None and self.dims:
             ir.room = Room(dims=self._dims(), source=ir.room.source)
         return ir
@@ -233,13 +325,18 @@ class RoomReader:
         return tuple(round(v, 3) for v in got)
 
     def _has_free_opening(self, ir: SceneIR) -> bool:
-        held = {r.dependent for r in ir.relations if r.relation in ("on", "in")
-                and not all(s in ROOM_PARTS for s in r.supporters)}
-        return any(o.source is not None and o.source.start in self.free_openings and o.id not in held
-                   for o in ir.objects)
+        held = {
+            r.dependent
+            for r in ir.relations
+            if r.relation in ("on", "in") and not all(s in ROOM_PARTS for s in r.supporters)
+        }
+        return any(
+            o.source is not None and o.source.start in self.free_openings and o.id not in held for o in ir.objects
+        )
 
 
 # ── helpers on words ──────────────────────────────────────────────────────────────────────────
+
 
 def _joined(words: list[Word]) -> str:
     """The lower-case text of a run of words, the last as its lemma ("hotel rooms" → "hotel room")."""
@@ -253,7 +350,7 @@ def _joined(words: list[Word]) -> str:
 def _room_name_at(words: list[Word], k: int) -> int:
     """How many words from k name a room kind (the longest), 0 if none."""
     for n in range(min(LONGEST + 1, len(words) - k), 0, -1):
-        run = words[k: k + n]
+        run = words[k : k + n]
         if run[-1].is_nounish and room_kind(_joined(run)) is not None:
             return n
     return 0
@@ -270,7 +367,7 @@ def _heads_phrase(words: list[Word], k: int) -> bool:
 
 
 def _names_part_of_it(words: list[Word], k: int) -> bool:
-    """"the kitchen wall", "the bathroom window": a room noun before one of its parts names the room."""
+    """ "the kitchen wall", "the bathroom window": a room noun before one of its parts names the room."""
     nxt = words[k + 1] if k + 1 < len(words) else None
     return nxt is not None and (nxt.lower in PART_NOUNS or nxt.lemma.lower() in _OPENINGS)
 
@@ -280,8 +377,13 @@ def _premodifiers(words: list[Word], k: int) -> list[Word]:
     j = k
     while j > 0:
         w = words[j - 1]
-        if not (w.pos in _NP_WORDS or w.tag in ("PRP$", "DT") or w.lower in SIDE_WORDS or w.text == "-"
-                or w.lower in _SIDE_GLUE):
+        if not (
+            w.pos in _NP_WORDS
+            or w.tag in ("PRP$", "DT")
+            or w.lower in SIDE_WORDS
+            or w.text == "-"
+            or w.lower in _SIDE_GLUE
+        ):
             break
         if w.relation is not None:
             break
@@ -300,15 +402,20 @@ def _after_inside(words: list[Word], k: int) -> bool:
 
 
 def _determined(words: list[Word], k: int) -> bool:
-    """"a room", "the room", "my room", "a large room"; not "there is room for"."""
+    """ "a room", "the room", "my room", "a large room"; not "there is room for"."""
     return bool(_premodifiers(words, k))
 
 
 def _sides_after(words: list[Word], k: int) -> set[str]:
-    """"the wall on the left", "the corner to the right" (without "of", which makes a relation)."""
-    run = [w.lower for w in words[k + 1: k + 5]]
-    if len(run) >= 3 and run[0] in ("on", "to", "at") and run[1] in ("the", "your", "its") \
-            and run[2] in ("left", "right", "back", "front") and (len(run) < 4 or run[3] != "of"):
+    """ "the wall on the left", "the corner to the right" (without "of", which makes a relation)."""
+    run = [w.lower for w in words[k + 1 : k + 5]]
+    if (
+        len(run) >= 3
+        and run[0] in ("on", "to", "at")
+        and run[1] in ("the", "your", "its")
+        and run[2] in ("left", "right", "back", "front")
+        and (len(run) < 4 or run[3] != "of")
+    ):
         return {run[2]}
     return set()
 
@@ -321,9 +428,9 @@ def _opening_kind(w: Word) -> bool:
 
 
 def _owner_after(words: list[Word], k: int) -> Word | None:
-    """"the door of the house": the house (a room owns nothing: "the door of the kitchen")."""
+    """ "the door of the house": the house (a room owns nothing: "the door of the kitchen")."""
     if k + 1 < len(words) and words[k + 1].lower == "of":
-        for w in words[k + 2: k + 7]:
+        for w in words[k + 2 : k + 7]:
             if w.is_nounish and _heads_phrase(words, w.i):
                 return None if w.part == "room" or room_kind(w.lemma.lower()) else w
     return None
@@ -342,7 +449,7 @@ def _possessor(words: list[Word], k: int) -> Word | None:
 
 
 def _compound_owner(words: list[Word], k: int) -> Word | None:
-    """"a car door", "the garage door": a building or a thing that is not a room noun."""
+    """ "a car door", "the garage door": a building or a thing that is not a room noun."""
     if k == 0 or not words[k - 1].is_nounish:
         return None
     mod = words[k - 1]
@@ -354,9 +461,15 @@ def _compound_owner(words: list[Word], k: int) -> Word | None:
 
 
 def _merge_hands(words: list[Word]) -> None:
-    """"the right-hand wall" → "the right wall" (the noun-phrase reader stops at the hyphen)."""
-    drop = [k for k in range(1, len(words) - 2) if words[k].text == "-" and words[k - 1].lower in ("left", "right")
-            and words[k + 1].lower == "hand" and words[k + 2].lower in PART_NOUNS]
+    """ "the right-hand wall" → "the right wall" (the noun-phrase reader stops at the hyphen)."""
+    drop = [
+        k
+        for k in range(1, len(words) - 2)
+        if words[k].text == "-"
+        and words[k - 1].lower in ("left", "right")
+        and words[k + 1].lower == "hand"
+        and words[k + 2].lower in PART_NOUNS
+    ]
     if drop:
         _remove(words, [i for k in drop for i in (k, k + 1)])
 
@@ -383,6 +496,7 @@ def _remove(words: list[Word], drop: list[int]) -> None:
 
 # ── reading sizes ─────────────────────────────────────────────────────────────────────────────
 
+
 def _number(words: list[Word], k: int) -> tuple[float, int] | None:
     """(value, words used) of a number at k: "5", "4.5", "2,5", "five", "four and a half"."""
     w = words[k]
@@ -394,7 +508,7 @@ def _number(words: list[Word], k: int) -> tuple[float, int] | None:
     else:
         return None
     used = 1
-    rest = [x.lower for x in words[k + 1: k + 4]]
+    rest = [x.lower for x in words[k + 1 : k + 4]]
     if rest[:3] == ["and", "a", "half"]:
         value, used = value + 0.5, 4
     return value, used
@@ -486,7 +600,7 @@ def _measure_at(words: list[Word], k: int) -> _Measure | None:
 
 
 def _axis_measures(words: list[Word], k: int) -> _Measure | None:
-    """"five metres wide and four (metres) deep", "4 m wide, 3 m long and 2.5 m high"."""
+    """ "five metres wide and four (metres) deep", "4 m wide, 3 m long and 2.5 m high"."""
     m, j, unit = _Measure([]), k, None
     while j < len(words):
         got = _length(words, j)
@@ -523,6 +637,7 @@ def _eat(words: list[Word], m: _Measure, j: int, tail: tuple[str, ...]) -> None:
 
 
 # ── stacked relation phrases ──────────────────────────────────────────────────────────────────
+
 
 def places_dependent(first, second) -> bool:
     """Whether a relation phrase right after another's supporter places the clause's dependent

@@ -57,8 +57,11 @@ def meant_overlaps(layout: Layout, depths: dict[tuple[str, str], float], dynamic
       kennel: measured, the kennel and the dog flew 1.3 and 2.6 m apart). Without the pair's
       contacts the inner one can sink no lower than the outer one's own support, so it stays in.
     """
-    deep = [(a, b) for (a, b), d in depths.items() if d < -MEANT_OVERLAP and (a in dynamic or b in dynamic)
-            and GROUND not in (a, b)]
+    deep = [
+        (a, b)
+        for (a, b), d in depths.items()
+        if d < -MEANT_OVERLAP and (a in dynamic or b in dynamic) and GROUND not in (a, b)
+    ]
     if not deep:
         return []
     boxes = {p.key: _world_box(p) for p in layout.placed}

@@ -51,9 +51,11 @@ def pose_matrix(position, rotation) -> np.ndarray:
     n = w * w + x * x + y * y + z * z
     s = 2.0 / n if n > 0 else 0.0
     m = np.eye(4)
-    m[:3, :3] = [[1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
-                 [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
-                 [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
+    m[:3, :3] = [
+        [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+        [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
+        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)],
+    ]
     m[:3, 3] = position
     return m
 
@@ -116,8 +118,9 @@ class _Builder:
             self.assets[key] = name
         return self.assets[key]
 
-    def add_body(self, placed: Placed, name: str, dynamic: bool, standing: bool = False,
-                 tilt: float = TILT_LIMIT) -> None:
+    def add_body(
+        self, placed: Placed, name: str, dynamic: bool, standing: bool = False, tilt: float = TILT_LIMIT
+    ) -> None:
         body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
         pieces, inertial, height = self._pieces(placed)
         if dynamic:
@@ -194,16 +197,26 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, 
     # Visual geoms carry no mass: only the collision group counts for inertia.
     spec.compiler.inertiagrouprange = [COLLISION_GROUP, COLLISION_GROUP]
     gx, gy = layout.ground
-    spec.worldbody.add_geom(name="ground", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[gx / 2.0, gy / 2.0, 0.05],
-                            friction=[GROUND_FRICTION, TORSION, ROLLING], rgba=[0.55, 0.55, 0.52, 1.0])
+    spec.worldbody.add_geom(
+        name="ground",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[gx / 2.0, gy / 2.0, 0.05],
+        friction=[GROUND_FRICTION, TORSION, ROLLING],
+        rgba=[0.55, 0.55, 0.52, 1.0],
+    )
     add_room(spec, layout, mujoco, visual)
     names = body_names([p.key for p in layout.placed])
     builder = _Builder(spec, visual, layout.cache)
     built = BuiltScene(spec, names)
     for placed in layout.placed:
         dynamic = not placed.static and not frozen
-        builder.add_body(placed, names[placed.key], dynamic, settling and (standing(placed) or placed.keep_pose),
-                         KEPT_TILT if placed.keep_pose and not standing(placed) else TILT_LIMIT)
+        builder.add_body(
+            placed,
+            names[placed.key],
+            dynamic,
+            settling and (standing(placed) or placed.keep_pose),
+            KEPT_TILT if placed.keep_pose and not standing(placed) else TILT_LIMIT,
+        )
         if dynamic:
             built.dynamic.append(placed.key)
     spec.memory = arena_bytes(len(built.dynamic), builder.geoms)

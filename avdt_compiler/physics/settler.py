@@ -58,8 +58,10 @@ def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None
     placed = list(layout.placed)
     settled = True
     for idx in grouping.groups:
-        sub = replace(layout, placed=[replace(layout.placed[i], static=True) if i in grouping.held
-                                      else layout.placed[i] for i in idx])
+        sub = replace(
+            layout,
+            placed=[replace(layout.placed[i], static=True) if i in grouping.held else layout.placed[i] for i in idx],
+        )
         part = SettleReport()
         out = _settle_model(sub, sink, part)
         settled = settled and out.settled
@@ -81,14 +83,21 @@ def _warn_held(layout: Layout, grouping, sink: Sink) -> None:
     """Say which bodies did not settle because the scene is too big for one MuJoCo model."""
     for i in grouping.hubs:
         p = layout.placed[i]
-        sink.warning(f"'{p.instance.noun}' ({p.key}) was held in place while settling: too many bodies rest on or "
-                     f"against it to settle in one MuJoCo model (at most {MAX_CLUSTER}); the rest settled in groups",
-                     p.instance.source, code="physics-too-big")
+        sink.warning(
+            f"'{p.instance.noun}' ({p.key}) was held in place while settling: too many bodies rest on or "
+            f"against it to settle in one MuJoCo model (at most {MAX_CLUSTER}); the rest settled in groups",
+            p.instance.source,
+            code="physics-too-big",
+        )
     if grouping.overflow:
         first = layout.placed[grouping.overflow[0]]
-        sink.warning(f"{len(grouping.overflow)} bodies were too many to settle together (one MuJoCo model takes at "
-                     f"most {MAX_CLUSTER} touching bodies): they keep their laid-out poses, the first "
-                     f"{MAX_CLUSTER} settled", first.instance.source, code="physics-too-big")
+        sink.warning(
+            f"{len(grouping.overflow)} bodies were too many to settle together (one MuJoCo model takes at "
+            f"most {MAX_CLUSTER} touching bodies): they keep their laid-out poses, the first "
+            f"{MAX_CLUSTER} settled",
+            first.instance.source,
+            code="physics-too-big",
+        )
 
 
 def _settle_model(layout: Layout, sink: Sink, report: SettleReport) -> Layout:
@@ -105,8 +114,10 @@ def _settle_model(layout: Layout, sink: Sink, report: SettleReport) -> Layout:
         model, data, keys, start = _prepare(mujoco, built, layout)
     except ValueError as exc:  # a mesh MuJoCo cannot use; the unsettled layout is still valid
         report.reason = "error"
-        sink.warning(f"physics skipped: MuJoCo could not build the scene ({exc}); the stage is not settled",
-                     code="physics-failed")
+        sink.warning(
+            f"physics skipped: MuJoCo could not build the scene ({exc}); the stage is not settled",
+            code="physics-failed",
+        )
         return layout
     t2 = time.perf_counter()
     report.compile_s = t2 - t1
@@ -117,8 +128,11 @@ def _settle_model(layout: Layout, sink: Sink, report: SettleReport) -> Layout:
         if "memory" not in str(exc).lower() and "allocate" not in str(exc).lower():
             raise
         report.reason = "error"
-        sink.warning(f"physics skipped: MuJoCo ran out of memory settling {len(built.dynamic)} bodies ({exc}); "
-                     "the stage is not settled", code="physics-failed")
+        sink.warning(
+            f"physics skipped: MuJoCo ran out of memory settling {len(built.dynamic)} bodies ({exc}); "
+            "the stage is not settled",
+            code="physics-failed",
+        )
         return layout
     t3 = time.perf_counter()
     report.step_s = t3 - t2
@@ -260,8 +274,11 @@ def _warn_moved(before: list[Placed], after: list[Placed], start: dict, end: dic
         fell = -dz > FELL_FAR and not (start.get(a.key, set()) & end.get(a.key, set()))
         if horizontal > MOVED_FAR or fell:
             what = f"fell {-dz:.2f} m" if fell else f"moved {horizontal:.2f} m"
-            sink.warning(f"'{a.instance.noun}' ({a.key}) {what} while settling: it did not stay where the "
-                         "layout put it", a.instance.source, code="settle-moved")
+            sink.warning(
+                f"'{a.instance.noun}' ({a.key}) {what} while settling: it did not stay where the layout put it",
+                a.instance.source,
+                code="settle-moved",
+            )
             moved.append(a.key)
     return moved
 
@@ -276,8 +293,12 @@ def _warn_leaning(before: list[Placed], after: list[Placed], warned: set[str], s
         w, x, y, z = b.rotation
         tilt = np.degrees(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0)))
         if tilt > TILT_LIMIT - LEAN_MARGIN:
-            sink.warning(f"'{a.instance.noun}' ({a.key}) leans {tilt:.0f}° after settling: it is not fully supported "
-                         "where the layout put it", a.instance.source, code="settle-leaning")
+            sink.warning(
+                f"'{a.instance.noun}' ({a.key}) leans {tilt:.0f}° after settling: it is not fully supported "
+                "where the layout put it",
+                a.instance.source,
+                code="settle-leaning",
+            )
             leaning.append(a.key)
     return leaning
 
@@ -286,9 +307,16 @@ def _warn_unrest(model, data, built: BuiltScene, layout: Layout, sink: Sink) -> 
     """Name the bodies still moving when the time cap ran out."""
     by_key = layout.by_key()
     qvel = data.qvel.reshape(-1, 6)
-    moving = [k for j, k in enumerate(built.dynamic)
-              if np.abs(qvel[j, :3]).max() >= SLOW_LINEAR or np.abs(qvel[j, 3:]).max() >= SLOW_ANGULAR]
+    moving = [
+        k
+        for j, k in enumerate(built.dynamic)
+        if np.abs(qvel[j, :3]).max() >= SLOW_LINEAR or np.abs(qvel[j, 3:]).max() >= SLOW_ANGULAR
+    ]
     for key in moving[:5]:
         p = by_key[key]
-        sink.warning(f"'{p.instance.noun}' ({key}) was still moving after {MAX_SETTLE_TIME:g} s of simulated "
-                     "settling; its pose at that moment is used", p.instance.source, code="settle-unrest")
+        sink.warning(
+            f"'{p.instance.noun}' ({key}) was still moving after {MAX_SETTLE_TIME:g} s of simulated "
+            "settling; its pose at that moment is used",
+            p.instance.source,
+            code="settle-unrest",
+        )

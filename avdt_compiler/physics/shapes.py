@@ -115,8 +115,9 @@ def _as_box(verts: np.ndarray) -> Shape | None:
     if np.linalg.det(axes) < 0:  # keep a right-handed frame
         axes[2] = -axes[2]
     centre = verts.mean(axis=0)
-    return Shape("box", _floats(centre), _quat_of(axes.T), _floats(lengths / 2.0), float(np.prod(lengths)),
-                 _floats(centre))
+    return Shape(
+        "box", _floats(centre), _quat_of(axes.T), _floats(lengths / 2.0), float(np.prod(lengths)), _floats(centre)
+    )
 
 
 def _orthogonal_triple(rel: np.ndarray) -> np.ndarray | None:
@@ -146,8 +147,13 @@ def _as_sphere(verts: np.ndarray) -> Shape | None:
     # side 2r (measured: ≥ 0.97 r on every axis for icospheres and trimesh UV spheres).
     if float(((verts.max(axis=0) - verts.min(axis=0)) / 2.0).min()) < _SPHERE_EXTENT * mean:
         return None
-    return Shape("sphere", _floats(centre), size=(mean, 0.0, 0.0), volume=float(4.0 / 3.0 * np.pi * mean**3),
-                 centroid=_floats(centre))
+    return Shape(
+        "sphere",
+        _floats(centre),
+        size=(mean, 0.0, 0.0),
+        volume=float(4.0 / 3.0 * np.pi * mean**3),
+        centroid=_floats(centre),
+    )
 
 
 def _floats(v) -> tuple[float, float, float]:

@@ -131,7 +131,12 @@ def keep_standing(body, name: str, mass: float, com_height: float, tilt: float =
     stiffness = UPRIGHT_SPRING * mass * GRAVITY * h
     damping = 2.0 * (stiffness * mass * h * h * 4.0 / 3.0) ** 0.5
     for axis, label in (((1, 0, 0), "x"), ((0, 1, 0), "y")):
-        j = body.add_joint(name=f"{name}_tilt{label}", type=jt.mjJNT_HINGE, axis=list(axis),
-                           range=[-tilt, tilt], stiffness=[stiffness, 0.0, 0.0],
-                           damping=[damping, 0.0, 0.0])
+        j = body.add_joint(
+            name=f"{name}_tilt{label}",
+            type=jt.mjJNT_HINGE,
+            axis=list(axis),
+            range=[-tilt, tilt],
+            stiffness=[stiffness, 0.0, 0.0],
+            damping=[damping, 0.0, 0.0],
+        )
         j.limited = mujoco.mjtLimited.mjLIMITED_TRUE

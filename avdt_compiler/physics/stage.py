@@ -78,10 +78,24 @@ def camera_quat(elevation_deg: float = ELEVATION) -> list[float]:
 def dress(spec, layout: Layout, aspect: float = 16 / 9) -> None:
     """Add textures, lights and the "front" camera to a spec built by `scene.build_spec`."""
     mujoco = load_mujoco()
-    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-                     rgb1=[0.78, 0.86, 0.95], rgb2=[0.98, 0.98, 1.0], width=256, height=1536)
-    spec.add_texture(name="checker", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-                     rgb1=[0.93, 0.92, 0.89], rgb2=[0.80, 0.79, 0.76], width=256, height=256)
+    spec.add_texture(
+        name="sky",
+        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+        rgb1=[0.78, 0.86, 0.95],
+        rgb2=[0.98, 0.98, 1.0],
+        width=256,
+        height=1536,
+    )
+    spec.add_texture(
+        name="checker",
+        type=mujoco.mjtTexture.mjTEXTURE_2D,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+        rgb1=[0.93, 0.92, 0.89],
+        rgb2=[0.80, 0.79, 0.76],
+        width=256,
+        height=256,
+    )
     ground = spec.add_material(name="ground", texrepeat=[1.0, 1.0], texuniform=True, reflectance=0.0)
     ground.textures[int(mujoco.mjtTextureRole.mjTEXROLE_RGB)] = "checker"
     spec.geom("ground").material = "ground"
@@ -114,6 +128,13 @@ def _lights(spec, lo, hi, mujoco) -> None:
     direction = np.asarray(SUN_DIR) / np.linalg.norm(SUN_DIR)
     # A directional light's shadow map is centred on its position: put it up-sun of the scene.
     pos = centre - direction * max(size, 1.0) * 1.5
-    spec.worldbody.add_light(name="sun", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=True,
-                             pos=[float(v) for v in pos], dir=[float(v) for v in direction],
-                             diffuse=[0.7, 0.68, 0.64], specular=[0.15, 0.15, 0.15], ambient=[0.0, 0.0, 0.0])
+    spec.worldbody.add_light(
+        name="sun",
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+        castshadow=True,
+        pos=[float(v) for v in pos],
+        dir=[float(v) for v in direction],
+        diffuse=[0.7, 0.68, 0.64],
+        specular=[0.15, 0.15, 0.15],
+        ambient=[0.0, 0.0, 0.0],
+    )

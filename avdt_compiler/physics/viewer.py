@@ -48,7 +48,11 @@ def view_layout(layout, launch=None) -> int:
     try:
         launch(model, data)
     except (Exception, SystemExit) as exc:  # GLFW could not open a window (mujoco's viewer exits then)
-        why = f": {exc}" if str(exc) and not isinstance(exc, SystemExit) else f" on display {os.environ.get('DISPLAY') or os.environ.get('WAYLAND_DISPLAY')}"
+        why = (
+            f": {exc}"
+            if str(exc) and not isinstance(exc, SystemExit)
+            else f" on display {os.environ.get('DISPLAY') or os.environ.get('WAYLAND_DISPLAY')}"
+        )
         print(f"avdtc view: error: the viewer could not open a window{why}", file=sys.stderr)
         return 1
     return 0

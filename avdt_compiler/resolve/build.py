@@ -23,8 +23,13 @@ def resolve(ir: SceneIR, sink: Sink, registry: Registry) -> SceneGraph:
     relations = [r for r in ir.relations if _usable(r, objects, sink, registry)]
     _report_cycles(ir, relations, sink)
     edges = [e for r in relations for e in _edges_of(r, objects, sink, registry)]
-    graph = SceneGraph(instances=instances, edges=edges, settings=ir.settings, room=ir.room,
-                       uses_parts=any(_part(s, objects) for r in relations for s in r.supporters))
+    graph = SceneGraph(
+        instances=instances,
+        edges=edges,
+        settings=ir.settings,
+        room=ir.room,
+        uses_parts=any(_part(s, objects) for r in relations for s in r.supporters),
+    )
     graph.roots = roots_of(graph)
     graph.components = components_of(graph)
     return graph
@@ -36,9 +41,20 @@ def key_of(object_id: str, n: int) -> str:
 
 def _instances_of(o: SceneObject) -> list[Instance]:
     sentence = o.comment.strip() if o.comment else None
-    return [Instance(key=key_of(o.id, n), object_id=o.id, noun=o.noun, instance=n, attributes=o.attributes,
-                     at=o.at, yaw=o.yaw, source=o.source, sentence=sentence)
-            for n in range(1, max(o.count, 0) + 1)]
+    return [
+        Instance(
+            key=key_of(o.id, n),
+            object_id=o.id,
+            noun=o.noun,
+            instance=n,
+            attributes=o.attributes,
+            at=o.at,
+            yaw=o.yaw,
+            source=o.source,
+            sentence=sentence,
+        )
+        for n in range(1, max(o.count, 0) + 1)
+    ]
 
 
 def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: Registry) -> bool:
@@ -52,8 +68,9 @@ def _usable(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry: 
         sink.error(f"unknown relation '{r.relation}'", r.source, code="unknown-relation")
         return False
     if len(r.supporters) != spec.arity:
-        sink.error(f"relation '{r.relation}' takes {spec.arity} supporter(s), got {len(r.supporters)}",
-                   r.source, code="arity")
+        sink.error(
+            f"relation '{r.relation}' takes {spec.arity} supporter(s), got {len(r.supporters)}", r.source, code="arity"
+        )
         return False
     return True
 
@@ -77,8 +94,12 @@ def _report_cycles(ir: SceneIR, relations: list[Relation], sink: Sink) -> None:
     for cycle in _cycles(ir, relations):
         chain = ", ".join(f"{r.dependent} {r.relation} {' '.join(r.supporters)}" for r in cycle)
         notes = [Note(f"edge {r.dependent} {r.relation} {' '.join(r.supporters)}", r.source) for r in cycle]
-        sink.error(f"cycle of relations: {chain}; placement needs an order, so remove or change one of them",
-                   cycle[0].source, code="cycle", notes=notes)
+        sink.error(
+            f"cycle of relations: {chain}; placement needs an order, so remove or change one of them",
+            cycle[0].source,
+            code="cycle",
+            notes=notes,
+        )
 
 
 def pick(i: int, n_dep: int, n_sup: int) -> int:
@@ -95,14 +116,24 @@ def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry
     counts = [1 if _part(s, objects) else objects[s].count for s in r.supporters]
     if len(r.supporters) == 2 and r.supporters[0] == r.supporters[1]:
         if counts[0] < 2:
-            sink.error(f"'{r.relation} {r.supporters[0]} {r.supporters[1]}' needs two different objects, "
-                       f"but '{r.supporters[0]}' has one instance", r.source, code="arity")
+            sink.error(
+                f"'{r.relation} {r.supporters[0]} {r.supporters[1]}' needs two different objects, "
+                f"but '{r.supporters[0]}' has one instance",
+                r.source,
+                code="arity",
+            )
             return []
         # Consecutive pairs: between the two sofas → (sofa#1, sofa#2).
         pairs = [(i % (counts[0] - 1), i % (counts[0] - 1) + 1) for i in range(n_dep)]
-        return [Edge(key_of(r.dependent, i + 1), r.relation,
-                     (key_of(r.supporters[0], a + 1), key_of(r.supporters[0], b + 1)), r.source)
-                for i, (a, b) in enumerate(pairs)]
+        return [
+            Edge(
+                key_of(r.dependent, i + 1),
+                r.relation,
+                (key_of(r.supporters[0], a + 1), key_of(r.supporters[0], b + 1)),
+                r.source,
+            )
+            for i, (a, b) in enumerate(pairs)
+        ]
     spec = registry.get(r.relation)
     grouped = spec is not None and spec.groups  # all dependents gather round one supporter instance
     out = []
@@ -111,8 +142,9 @@ def _edges_of(r: Relation, objects: dict[str, SceneObject], sink: Sink, registry
             sups = tuple(key_of(s, 1) for s in r.supporters)
         else:
             # A part id stays as it is: the layout places against the room's frame, not an instance.
-            sups = tuple(s if _part(s, objects) else key_of(s, pick(i, n_dep, m) + 1)
-                         for s, m in zip(r.supporters, counts))
+            sups = tuple(
+                s if _part(s, objects) else key_of(s, pick(i, n_dep, m) + 1) for s, m in zip(r.supporters, counts)
+            )
         out.append(Edge(key_of(r.dependent, i + 1), r.relation, sups, r.source))
     return out
 

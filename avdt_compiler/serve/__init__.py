@@ -39,14 +39,19 @@ def serve(path: Path, host: str, port: int, open_browser: bool, options) -> int:
     url = f"http://{f'[{host}]' if family == socket.AF_INET6 else host}:{sock.getsockname()[1]}/"
     print(f"serving {url}", flush=True)
     if not loopback:
-        print(f"avdtc serve: warning: listening on {host}, not only this machine: anyone who can reach it "
-              f"can read and change {path.name}", file=sys.stderr, flush=True)
+        print(
+            f"avdtc serve: warning: listening on {host}, not only this machine: anyone who can reach it "
+            f"can read and change {path.name}",
+            file=sys.stderr,
+            flush=True,
+        )
     if open_browser:
         import webbrowser
 
         threading.Timer(0.5, webbrowser.open, (url,)).start()
-    config = uvicorn.Config(create_app(session, loopback=loopback), log_level="warning", lifespan="on",
-                            timeout_graceful_shutdown=1)
+    config = uvicorn.Config(
+        create_app(session, loopback=loopback), log_level="warning", lifespan="on", timeout_graceful_shutdown=1
+    )
     try:
         uvicorn.Server(config).run(sockets=[sock])
     except KeyboardInterrupt:

@@ -31,8 +31,12 @@ from .pins import PinError, pin
 from .session import Session, Stale
 
 STATIC = Path(__file__).with_name("static")
-TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
-         ".css": "text/css; charset=utf-8", ".txt": "text/plain; charset=utf-8"}
+TYPES = {
+    ".html": "text/html; charset=utf-8",
+    ".js": "text/javascript; charset=utf-8",
+    ".css": "text/css; charset=utf-8",
+    ".txt": "text/plain; charset=utf-8",
+}
 MAX_BODY = 8 * 1024 * 1024  # a .scene of 100,000 objects is about 5 MB
 POLL_SECONDS = 0.25  # how often the file is looked at for edits made elsewhere
 KEEPALIVE_SECONDS = 15.0
@@ -73,14 +77,13 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
         data = None if good is None else await run_in_threadpool(good.glb)
         if data is None:
             raise HTTPException(404, "no version of this scene has compiled yet")
-        return Response(data, media_type="model/gltf-binary",
-                        headers=NO_STORE | {"X-Avdt-Version": str(good.version)})
+        return Response(data, media_type="model/gltf-binary", headers=NO_STORE | {"X-Avdt-Version": str(good.version)})
 
     async def put_scene(request: Request) -> Response:
         body = await _json_body(request)
         text, version = body.get("text"), body.get("version")
         if not isinstance(text, str) or not _is_int(version):
-            return _problem(400, "expected {\"text\": string, \"version\": integer}")
+            return _problem(400, 'expected {"text": string, "version": integer}')
         try:
             done = await run_in_threadpool(session.put, text.replace("\r\n", "\n"), version)
         except Stale:
@@ -94,16 +97,24 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
         version, obj_id, at = body.get("version"), body.get("id"), body.get("at")
         instance, yaw = body.get("instance"), body.get("yaw")
         if not _is_int(version):
-            return _problem(400, "expected an integer \"version\"")
+            return _problem(400, 'expected an integer "version"')
         if version != session.version:
             return _stale()  # stale whatever else the request says
-        if not isinstance(obj_id, str) or not _numbers(at, 3) or (yaw is not None and not _numbers([yaw], 1)) \
-                or (instance is not None and not _is_int(instance)):
-            return _problem(400, "expected {\"id\": string, \"instance\"?: integer, \"at\": [x, y, z], "
-                                 "\"yaw\"?: degrees, \"version\": integer} with finite numbers")
+        if (
+            not isinstance(obj_id, str)
+            or not _numbers(at, 3)
+            or (yaw is not None and not _numbers([yaw], 1))
+            or (instance is not None and not _is_int(instance))
+        ):
+            return _problem(
+                400,
+                'expected {"id": string, "instance"?: integer, "at": [x, y, z], '
+                '"yaw"?: degrees, "version": integer} with finite numbers',
+            )
         try:
-            done = await run_in_threadpool(session.edit, version,
-                                    lambda text: pin(text, session.registry, obj_id, instance, at, yaw))
+            done = await run_in_threadpool(
+                session.edit, version, lambda text: pin(text, session.registry, obj_id, instance, at, yaw)
+            )
         except Stale:
             return _stale()
         except PinError as exc:
@@ -129,8 +140,9 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
             finally:
                 streams.discard(queue)
 
-        return StreamingResponse(stream(), media_type="text/event-stream",
-                                 headers=NO_STORE | {"X-Accel-Buffering": "no"})
+        return StreamingResponse(
+            stream(), media_type="text/event-stream", headers=NO_STORE | {"X-Accel-Buffering": "no"}
+        )
 
     async def not_found(request: Request, exc: Exception) -> Response:
         return _problem(404, "not found")
@@ -176,8 +188,7 @@ def create_app(session: Session, loopback: bool = True) -> Starlette:
             task.cancel()
             session.listeners.remove(tell)
 
-    app = Starlette(routes=routes, lifespan=lifespan,
-                    exception_handlers={404: not_found, HTTPException: http_error})
+    app = Starlette(routes=routes, lifespan=lifespan, exception_handlers={404: not_found, HTTPException: http_error})
     if loopback:
         return _LoopbackOnly(app)
     return app
@@ -219,8 +230,11 @@ def _is_int(v) -> bool:
 
 
 def _numbers(v, n: int) -> bool:
-    return (isinstance(v, list) and len(v) == n
-            and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v))
+    return (
+        isinstance(v, list)
+        and len(v) == n
+        and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v)
+    )
 
 
 def _problem(status: int, message: str) -> JSONResponse:

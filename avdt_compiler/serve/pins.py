@@ -63,14 +63,26 @@ def _split(ir: SceneIR, registry, obj_id: str):
     """A copy of `obj_id` with count 1 and a fresh id right after it; the original loses one."""
     orig = ir.object(obj_id)
     taken = [o.id for o in ir.objects]
-    copy = orig.model_copy(deep=True, update={
-        "id": fresh_id(orig.noun, taken, registry.names()), "count": 1, "at": None, "yaw": orig.yaw,
-        "comments_before": [], "blank_before": False, "source": None, "id_span": None, "noun_span": None,
-        "count_span": None})
+    copy = orig.model_copy(
+        deep=True,
+        update={
+            "id": fresh_id(orig.noun, taken, registry.names()),
+            "count": 1,
+            "at": None,
+            "yaw": orig.yaw,
+            "comments_before": [],
+            "blank_before": False,
+            "source": None,
+            "id_span": None,
+            "noun_span": None,
+            "count_span": None,
+        },
+    )
     orig.count -= 1
     ir.objects.insert(ir.objects.index(orig) + 1, copy)
-    ir.relations.extend(Relation(dependent=copy.id, relation=r.relation, supporters=list(r.supporters))
-                        for r in ir.relations_of(obj_id))
+    ir.relations.extend(
+        Relation(dependent=copy.id, relation=r.relation, supporters=list(r.supporters)) for r in ir.relations_of(obj_id)
+    )
     order = {o.id: i for i, o in enumerate(ir.objects)}
     ir.relations.sort(key=lambda r: order.get(r.dependent, len(order)))  # the IR's canonical order
     return copy

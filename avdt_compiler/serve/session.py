@@ -147,12 +147,12 @@ class Session:
 
         t0 = time.perf_counter()
         out = Compiled(version, text)
-        ctx = Context(options=self.options, registry=self.registry, base_dir=str(self.path.parent),
-                      catalogs=self.catalogs)
+        ctx = Context(
+            options=self.options, registry=self.registry, base_dir=str(self.path.parent), catalogs=self.catalogs
+        )
         result = None
         try:
-            result = compile_text(self.path.name, text, "scene", (), ctx=ctx, layout=True,
-                                  report_plugins=version == 1)
+            result = compile_text(self.path.name, text, "scene", (), ctx=ctx, layout=True, report_plugins=version == 1)
             if not result.failed and result.layout is not None:
                 out.layout, out.options = result.layout, self.options
                 out.provenance = provenance(result.source, result.layout.seed)
@@ -162,8 +162,9 @@ class Session:
         except Exception as exc:  # noqa: BLE001 - a bug in a stage must not take the server down
             sinks = list(result.sinks) if result else []
             crash = Sink(Source(self.path.name, text))
-            crash.error(f"internal error while compiling: {type(exc).__name__}: {exc} (this is a bug in avdtc)",
-                        code="internal")
+            crash.error(
+                f"internal error while compiling: {type(exc).__name__}: {exc} (this is a bug in avdtc)", code="internal"
+            )
             sinks.append(crash)
             out.layout = None
         out.diagnostics = [_diagnostic(d, s.source) for s in sinks for d in s.in_order()]
@@ -176,11 +177,15 @@ class Session:
         if cur is None:
             return {"version": 0, "text": "", "diagnostics": [], "objects": []}
         shown = cur if cur.ok or good is None or good.version > cur.version else good
-        return {"version": cur.version, "text": cur.text, "diagnostics": cur.diagnostics,
-                "objects": shown.objects if shown else [],
-                "stage_version": shown.version if shown else None,  # < version: the text has errors
-                "ground": list(shown.ground) if shown and shown.ground else None,
-                "compile_ms": round(cur.millis, 1)}
+        return {
+            "version": cur.version,
+            "text": cur.text,
+            "diagnostics": cur.diagnostics,
+            "objects": shown.objects if shown else [],
+            "stage_version": shown.version if shown else None,  # < version: the text has errors
+            "ground": list(shown.ground) if shown and shown.ground else None,
+            "compile_ms": round(cur.millis, 1),
+        }
 
 
 def _diagnostic(d: Diagnostic, source: Source | None) -> dict:
@@ -198,9 +203,18 @@ def _objects(layout, ir, source: Source) -> list[dict]:
         w, x, y, z = p.rotation
         # the heading of the model's own x axis: a yaw for upright things, the nearest one otherwise
         yaw = math.degrees(math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
-        out.append({"id": p.instance.object_id, "instance": p.instance.instance, "kind": p.model.kind.name,
-                    "noun": p.instance.noun, "key": p.key, "position": [round(float(v), 4) for v in p.position],
-                    "yaw": round(yaw + 0.0, 2), "line": lines.get(p.instance.object_id),
-                    "size": [round(float(v), 4) for v in p.model.dims],
-                    "pinned": p.instance.at is not None})
+        out.append(
+            {
+                "id": p.instance.object_id,
+                "instance": p.instance.instance,
+                "kind": p.model.kind.name,
+                "noun": p.instance.noun,
+                "key": p.key,
+                "position": [round(float(v), 4) for v in p.position],
+                "yaw": round(yaw + 0.0, 2),
+                "line": lines.get(p.instance.object_id),
+                "size": [round(float(v), 4) for v in p.model.dims],
+                "pinned": p.instance.at is not None,
+            }
+        )
     return out

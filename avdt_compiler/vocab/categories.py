@@ -22,15 +22,28 @@ ABSTRACT = "abstract"
 NEUTRAL = "neutral"
 
 PHYSICAL_LEXNAMES = frozenset(
-    "noun." + name
-    for name in ("artifact", "animal", "body", "food", "object", "person", "plant", "substance")
+    "noun." + name for name in ("artifact", "animal", "body", "food", "object", "person", "plant", "substance")
 )
 # Locations are where objects are, not objects: "the corner", "the field" (is_place covers them).
 ABSTRACT_LEXNAMES = frozenset(
     "noun." + name
     for name in (
-        "act", "attribute", "cognition", "communication", "event", "feeling", "location", "motive",
-        "phenomenon", "possession", "process", "quantity", "relation", "shape", "state", "time",
+        "act",
+        "attribute",
+        "cognition",
+        "communication",
+        "event",
+        "feeling",
+        "location",
+        "motive",
+        "phenomenon",
+        "possession",
+        "process",
+        "quantity",
+        "relation",
+        "shape",
+        "state",
+        "time",
     )
 )
 # noun.group (a crowd, a data table, a bunch) names a collection, not one object to place: its
@@ -43,8 +56,14 @@ PROMINENT = 0.25  # a tagged sense is a main reading if it weighs this share of 
 
 # A scene is mostly made of artifacts, plants, animals and food: untagged senses in this order.
 LEXNAME_PREFERENCE = {
-    "noun.artifact": 0, "noun.plant": 1, "noun.animal": 2, "noun.food": 3, "noun.object": 4,
-    "noun.person": 5, "noun.substance": 6, "noun.body": 7,
+    "noun.artifact": 0,
+    "noun.plant": 1,
+    "noun.animal": 2,
+    "noun.food": 3,
+    "noun.object": 4,
+    "noun.person": 5,
+    "noun.substance": 6,
+    "noun.body": 7,
 }
 METAPHOR_LEXNAMES = frozenset({"noun.person", "noun.body"})
 
@@ -270,8 +289,11 @@ def _in_subtree(synset: int, family: str) -> bool:
     return False
 
 
-_FAMILIES = {"place": (PLACE_ROOTS, PLACE_EXCLUDED), "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
-             "clothing": (CLOTHING_ROOTS, ())}
+_FAMILIES = {
+    "place": (PLACE_ROOTS, PLACE_EXCLUDED),
+    "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
+    "clothing": (CLOTHING_ROOTS, ()),
+}
 
 
 def _anchor(wn: WordNetTable, name: tuple[str, str, int]) -> int:
@@ -281,4 +303,3 @@ def _anchor(wn: WordNetTable, name: tuple[str, str, int]) -> int:
 @functools.cache
 def _anchors(wn: WordNetTable, names: tuple[tuple[str, str, int], ...]) -> frozenset[int]:
     return frozenset(_anchor(wn, name) for name in names)
-

@@ -27,13 +27,25 @@ COUSIN_MAX_FAMILY = 200  # a shared ancestor with more descendants than this is 
 
 # Too generic to answer "what does it look like"; the walk stops there.
 GENERIC = (
-    ("entity", "noun.Tops", 1), ("physical entity", "noun.Tops", 1), ("object", "noun.Tops", 1),
-    ("whole", "noun.Tops", 1), ("artifact", "noun.Tops", 1), ("thing", "noun.Tops", 1),
-    ("living thing", "noun.Tops", 1), ("organism", "noun.Tops", 1), ("causal agent", "noun.Tops", 1),
-    ("matter", "noun.Tops", 1), ("substance", "noun.Tops", 1), ("substance", "noun.Tops", 2),
-    ("natural object", "noun.Tops", 1), ("instrumentality", "noun.artifact", 1),
-    ("part", "noun.artifact", 1), ("part", "noun.object", 1), ("commodity", "noun.artifact", 1),
-    ("consumer goods", "noun.artifact", 1), ("durables", "noun.artifact", 1),
+    ("entity", "noun.Tops", 1),
+    ("physical entity", "noun.Tops", 1),
+    ("object", "noun.Tops", 1),
+    ("whole", "noun.Tops", 1),
+    ("artifact", "noun.Tops", 1),
+    ("thing", "noun.Tops", 1),
+    ("living thing", "noun.Tops", 1),
+    ("organism", "noun.Tops", 1),
+    ("causal agent", "noun.Tops", 1),
+    ("matter", "noun.Tops", 1),
+    ("substance", "noun.Tops", 1),
+    ("substance", "noun.Tops", 2),
+    ("natural object", "noun.Tops", 1),
+    ("instrumentality", "noun.artifact", 1),
+    ("part", "noun.artifact", 1),
+    ("part", "noun.object", 1),
+    ("commodity", "noun.artifact", 1),
+    ("consumer goods", "noun.artifact", 1),
+    ("durables", "noun.artifact", 1),
 )
 
 
@@ -234,8 +246,10 @@ def _name_index(wn: WordNetTable, names: tuple[str, ...], kinds: tuple[str, ...]
     by_name: dict[str, list[int]] = {}
     for synset, (_share, name) in claims.items():
         by_name.setdefault(name, []).append(synset)
-    return NameIndex({synset: claim[1] for synset, claim in claims.items()},
-                     {name: tuple(synsets) for name, synsets in by_name.items()})
+    return NameIndex(
+        {synset: claim[1] for synset, claim in claims.items()},
+        {name: tuple(synsets) for name, synsets in by_name.items()},
+    )
 
 
 @functools.lru_cache(maxsize=1024)

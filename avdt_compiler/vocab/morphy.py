@@ -16,8 +16,16 @@ from avdt_compiler.vocab.table import Sense, wordnet
 SUPPLETIVE = {"people": "person"}
 
 # WordNet's morphy substitutions for nouns, longest suffix first so "boxes" tries "box" early.
-MORPHY_RULES = (("ches", "ch"), ("shes", "sh"), ("ses", "s"), ("xes", "x"), ("zes", "z"),
-                ("ies", "y"), ("men", "man"), ("s", ""))
+MORPHY_RULES = (
+    ("ches", "ch"),
+    ("shes", "sh"),
+    ("ses", "s"),
+    ("xes", "x"),
+    ("zes", "z"),
+    ("ies", "y"),
+    ("men", "man"),
+    ("s", ""),
+)
 
 
 def normalize(text: str) -> str:

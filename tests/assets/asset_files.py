@@ -15,8 +15,9 @@ def teapot_mesh():
     handle at +Y, a lid; 0.2 wide (x), ~0.27 deep (y), 0.175 high (z). Not convex."""
     import trimesh
 
-    body = trimesh.creation.revolve([(0, 0), (0.07, 0), (0.10, 0.06), (0.09, 0.13), (0.04, 0.16), (0, 0.16)],
-                                    sections=32)
+    body = trimesh.creation.revolve(
+        [(0, 0), (0.07, 0), (0.10, 0.06), (0.09, 0.13), (0.04, 0.16), (0, 0.16)], sections=32
+    )
     spout = trimesh.creation.cylinder(radius=0.012, height=0.10)
     spout.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 3, (1, 0, 0)))
     spout.apply_translation((0, -0.10, 0.11))
@@ -56,7 +57,7 @@ def write_manifest(folder: Path, text: str) -> Path:
     return path
 
 
-TEAPOT_ENTRY = '''
+TEAPOT_ENTRY = """
 [[model]]
 noun = "teapot"
 synonyms = ["kettle"]
@@ -66,7 +67,7 @@ up = "Y"
 front = "-Z"
 container = false
 mass = 0.8
-'''
+"""
 
 
 def teapot_folder(folder: Path, extra: str = "") -> Path:

@@ -23,8 +23,10 @@ class FakeDecomposer:
         self.calls += 1
         (x0, y0, z0), (x1, y1, z1) = mesh.bounds
         xm = (x0 + x1) / 2
-        return [trimesh.creation.box(bounds=[(x0, y0, z0), (xm, y1, z1)]),
-                trimesh.creation.box(bounds=[(xm, y0, z0), (x1, y1, z1)])]
+        return [
+            trimesh.creation.box(bounds=[(x0, y0, z0), (xm, y1, z1)]),
+            trimesh.creation.box(bounds=[(xm, y0, z0), (x1, y1, z1)]),
+        ]
 
 
 @pytest.fixture(autouse=True)

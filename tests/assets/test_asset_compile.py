@@ -17,8 +17,7 @@ AVDTC = Path(sys.executable).with_name("avdtc")
 
 def avdtc(*args, cwd: Path) -> subprocess.CompletedProcess:
     env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl"), "XDG_CACHE_HOME": str(cwd / "cache")}
-    proc = subprocess.run([str(AVDTC), *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300,
-                          env=env)
+    proc = subprocess.run([str(AVDTC), *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300, env=env)
     assert "Traceback" not in proc.stderr, proc.stderr
     return proc
 

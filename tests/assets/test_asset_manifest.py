@@ -23,14 +23,18 @@ def _errors(folder) -> list[str]:
 
 def test_a_good_manifest_reads_every_key(tmp_path):
     write_teapot_obj(tmp_path)
-    write_manifest(tmp_path, TEAPOT_ENTRY + '''color = "#ff0000"
+    write_manifest(
+        tmp_path,
+        TEAPOT_ENTRY
+        + """color = "#ff0000"
 material = "ceramic"
 friction = 0.4
 category = "kitchen"
 surface = true
 surface_height = 0.9
 collision = "hull"
-''')
+""",
+    )
     sink = Sink()
     (entry,) = read_manifest(str(tmp_path), sink)
     assert not sink.items
@@ -42,25 +46,31 @@ collision = "hull"
     assert entry.manifest == os.path.join(str(tmp_path), "assets.toml")
 
 
-@pytest.mark.parametrize("change, expected", [
-    (('file = "teapot.obj"', 'file = "missing.obj"'), "model 'teapot': file 'missing.obj' not found"),
-    (('up = "Y"', 'up = "W"'), "model 'teapot': unknown axis 'W' for 'up' (use X, Y, Z, -X, -Y or -Z)"),
-    (('front = "-Z"', 'front = "-Y"'), "model 'teapot': 'front' -Y must be perpendicular to 'up' Y"),
-    (("height = 0.25", "height = -0.25"), "model 'teapot': 'height' = -0.25 must be positive (metres)"),
-    (("height = 0.25", "scale = 0"), "model 'teapot': 'scale' = 0 must be positive (a factor)"),
-    (("height = 0.25", "height = 0.25\nscale = 2"), "model 'teapot': give either 'scale' or sizes"),
-    (("mass = 0.8", "mass = 0.8\ndensity = 900"), "model 'teapot': give either 'mass' or 'density', not both"),
-    (('noun = "teapot"\n', ""), "model #1: missing 'noun'"),
-    (('noun = "teapot"', 'noun = ""'), "model #1: 'noun' must be a non-empty string"),
-    (('file = "teapot.obj"\n', ""), "model 'teapot': missing 'file'"),
-    (("container = false", "container = 1"), "model 'teapot': 'container' must be true or false, not 1"),
-    (('synonyms = ["kettle"]', 'synonyms = "kettle"'), "model 'teapot': 'synonyms' must be a list of words"),
-    (("mass = 0.8", 'color = "blurple"'), "model 'teapot': unknown colour 'blurple'"),
-    (("mass = 0.8", 'material = "unobtainium"'), "model 'teapot': unknown material 'unobtainium'"),
-    (("mass = 0.8", "inner_floor = 1.5"), "model 'teapot': 'inner_floor' = 1.5 must be between 0 and 1"),
-    (("mass = 0.8", 'collision = "exact"'), "model 'teapot': 'collision' = 'exact': use one of decompose, hull, box"),
-    (('height = 0.25', 'height = "tall"'), "model 'teapot': 'height' must be a number, not 'tall'"),
-])
+@pytest.mark.parametrize(
+    "change, expected",
+    [
+        (('file = "teapot.obj"', 'file = "missing.obj"'), "model 'teapot': file 'missing.obj' not found"),
+        (('up = "Y"', 'up = "W"'), "model 'teapot': unknown axis 'W' for 'up' (use X, Y, Z, -X, -Y or -Z)"),
+        (('front = "-Z"', 'front = "-Y"'), "model 'teapot': 'front' -Y must be perpendicular to 'up' Y"),
+        (("height = 0.25", "height = -0.25"), "model 'teapot': 'height' = -0.25 must be positive (metres)"),
+        (("height = 0.25", "scale = 0"), "model 'teapot': 'scale' = 0 must be positive (a factor)"),
+        (("height = 0.25", "height = 0.25\nscale = 2"), "model 'teapot': give either 'scale' or sizes"),
+        (("mass = 0.8", "mass = 0.8\ndensity = 900"), "model 'teapot': give either 'mass' or 'density', not both"),
+        (('noun = "teapot"\n', ""), "model #1: missing 'noun'"),
+        (('noun = "teapot"', 'noun = ""'), "model #1: 'noun' must be a non-empty string"),
+        (('file = "teapot.obj"\n', ""), "model 'teapot': missing 'file'"),
+        (("container = false", "container = 1"), "model 'teapot': 'container' must be true or false, not 1"),
+        (('synonyms = ["kettle"]', 'synonyms = "kettle"'), "model 'teapot': 'synonyms' must be a list of words"),
+        (("mass = 0.8", 'color = "blurple"'), "model 'teapot': unknown colour 'blurple'"),
+        (("mass = 0.8", 'material = "unobtainium"'), "model 'teapot': unknown material 'unobtainium'"),
+        (("mass = 0.8", "inner_floor = 1.5"), "model 'teapot': 'inner_floor' = 1.5 must be between 0 and 1"),
+        (
+            ("mass = 0.8", 'collision = "exact"'),
+            "model 'teapot': 'collision' = 'exact': use one of decompose, hull, box",
+        ),
+        (("height = 0.25", 'height = "tall"'), "model 'teapot': 'height' must be a number, not 'tall'"),
+    ],
+)
 def test_each_manifest_error_names_manifest_and_entry(tmp_path, change, expected):
     write_teapot_obj(tmp_path)
     old, new = change
@@ -90,9 +100,12 @@ def test_missing_folder_and_missing_manifest(tmp_path):
 
 def test_an_error_stops_the_compile_but_every_entry_is_checked(tmp_path):
     write_teapot_obj(tmp_path)
-    write_manifest(tmp_path, TEAPOT_ENTRY.replace("teapot.obj", "gone.obj")
-                   + '[[model]]\nnoun = "cup"\nfile = "teapot.obj"\nup = "Q"\n'
-                   + '[[model]]\nnoun = "mug"\nfile = "teapot.obj"\n')
+    write_manifest(
+        tmp_path,
+        TEAPOT_ENTRY.replace("teapot.obj", "gone.obj")
+        + '[[model]]\nnoun = "cup"\nfile = "teapot.obj"\nup = "Q"\n'
+        + '[[model]]\nnoun = "mug"\nfile = "teapot.obj"\n',
+    )
     sink = Sink()
     with pytest.raises(CompileError):
         load_catalog((str(tmp_path),), [], sink)
@@ -124,9 +137,12 @@ def test_axes_table():
 def test_later_folders_override_earlier_ones_and_assets_override_built_ins(tmp_path):
     first, second = tmp_path / "first", tmp_path / "second"
     write_box_obj(first, "a.obj")
-    write_manifest(first, '[[model]]\nnoun = "crate"\nsynonyms = ["chest"]\nfile = "a.obj"\nheight = 0.5\n'
-                          'collision = "hull"\n[[model]]\nnoun = "sofa"\nfile = "a.obj"\nheight = 0.3\n'
-                          'collision = "hull"\n')
+    write_manifest(
+        first,
+        '[[model]]\nnoun = "crate"\nsynonyms = ["chest"]\nfile = "a.obj"\nheight = 0.5\n'
+        'collision = "hull"\n[[model]]\nnoun = "sofa"\nfile = "a.obj"\nheight = 0.3\n'
+        'collision = "hull"\n',
+    )
     write_box_obj(second, "b.obj")
     write_manifest(second, '[[model]]\nnoun = "crate"\nfile = "b.obj"\nheight = 0.7\ncollision = "hull"\n')
     sink = Sink()

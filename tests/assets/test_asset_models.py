@@ -26,8 +26,16 @@ def _bounds(meshes):
     return (np.min([m.bounds[0] for m in meshes], axis=0), np.max([m.bounds[1] for m in meshes], axis=0))
 
 
-@pytest.mark.parametrize("up, front", [((0, 1, 0), (0, 0, -1)), ((0, 1, 0), (0, 0, 1)), ((0, 0, 1), (0, -1, 0)),
-                                       ((1, 0, 0), (0, 1, 0)), ((0, -1, 0), (1, 0, 0))])
+@pytest.mark.parametrize(
+    "up, front",
+    [
+        ((0, 1, 0), (0, 0, -1)),
+        ((0, 1, 0), (0, 0, 1)),
+        ((0, 0, 1), (0, -1, 0)),
+        ((1, 0, 0), (0, 1, 0)),
+        ((0, -1, 0), (1, 0, 0)),
+    ],
+)
 def test_axes_rotation_takes_up_to_z_and_front_to_minus_y(up, front):
     r = axes_rotation(up, front)
     assert np.allclose(r @ up, (0, 0, 1)) and np.allclose(r @ front, (0, -1, 0))
@@ -104,8 +112,11 @@ def test_without_vhacdx_the_hull_stands_in_with_a_warning(tmp_path, monkeypatch)
 
 def test_convex_meshes_and_collision_hull_or_box_skip_the_decomposition(tmp_path, decomposer):
     write_box_obj(tmp_path, "box.obj")
-    write_manifest(tmp_path, '[[model]]\nnoun = "box"\nfile = "box.obj"\nup = "Y"\nfront = "-Z"\n'
-                             '[[model]]\nnoun = "teapot"\nfile = "pot.obj"\ncollision = "box"\n')
+    write_manifest(
+        tmp_path,
+        '[[model]]\nnoun = "box"\nfile = "box.obj"\nup = "Y"\nfront = "-Z"\n'
+        '[[model]]\nnoun = "teapot"\nfile = "pot.obj"\ncollision = "box"\n',
+    )
     teapot_mesh().export(tmp_path / "pot.obj")
     box, _ = _load(tmp_path, "box")
     assert len(box.collision) == 1 and np.allclose(box.dims, (0.3, 0.2, 0.1))
@@ -118,8 +129,9 @@ def test_real_vhacd_keeps_a_bowl_hollow(tmp_path):
     pytest.importorskip("vhacdx")
     import trimesh
 
-    bowl = trimesh.creation.revolve([(0, 0), (0.08, 0), (0.1, 0.06), (0.095, 0.06), (0.075, 0.006), (0, 0.006)],
-                                    sections=24)
+    bowl = trimesh.creation.revolve(
+        [(0, 0), (0.08, 0), (0.1, 0.06), (0.095, 0.06), (0.075, 0.006), (0, 0.006)], sections=24
+    )
     bowl.export(tmp_path / "bowl.stl")
     write_manifest(tmp_path, '[[model]]\nnoun = "bowl"\nfile = "bowl.stl"\ncontainer = true\n')
     model, sink = _load(tmp_path, "bowl")
@@ -139,13 +151,17 @@ def test_colours_come_from_the_file_else_the_manifest_else_grey(tmp_path, decomp
     plain.apply_translation((0, 0.15, 0))
     trimesh.Scene({"body": red, "knob": plain}).export(tmp_path / "thing.glb")
     write_box_obj(tmp_path, "grey.obj")
-    write_manifest(tmp_path, '[[model]]\nnoun = "thing"\nfile = "thing.glb"\ncolor = "blue"\ncollision = "hull"\n'
-                             '[[model]]\nnoun = "slab"\nfile = "grey.obj"\n')
+    write_manifest(
+        tmp_path,
+        '[[model]]\nnoun = "thing"\nfile = "thing.glb"\ncolor = "blue"\ncollision = "hull"\n'
+        '[[model]]\nnoun = "slab"\nfile = "grey.obj"\n',
+    )
     thing, sink = _load(tmp_path, "thing")
     colors = {p.name: p.color for p in thing.parts}
     assert not sink.items and set(colors) == {"body", "knob"}
     assert np.allclose(colors["body"], (0.8, 0.1, 0.1), atol=0.01)  # glTF base colour (linear)
     from avdt_compiler.catalog.words import COLORS
+
     assert colors["knob"] == COLORS["blue"]  # no colour in the file: the manifest's
     # glTF is Y-up, front +Z: the knob (glTF +Y) is on top
     knob = next(p for p in thing.parts if p.name == "knob").mesh
@@ -175,10 +191,11 @@ def test_size_words_and_dimensions_apply_to_assets(tmp_path, decomposer):
     base, _ = _load(folder)
     small, _ = _load(folder, size="small")
     assert np.allclose(small.dims, np.array(base.dims) * 0.7)
-    assert small.mass == pytest.approx(0.8 * 0.7 ** 3, rel=1e-3)
+    assert small.mass == pytest.approx(0.8 * 0.7**3, rel=1e-3)
     sized, _ = _load(folder, dimensions=(0.4, 0.3, 0.2))
-    assert np.allclose(_bounds([p.mesh for p in sized.parts])[1] - _bounds([p.mesh for p in sized.parts])[0],
-                       (0.4, 0.3, 0.2))
+    assert np.allclose(
+        _bounds([p.mesh for p in sized.parts])[1] - _bounds([p.mesh for p in sized.parts])[0], (0.4, 0.3, 0.2)
+    )
     steel, _ = _load(folder, material="steel")
     assert steel.material == "steel" and steel.mass > base.mass
 
@@ -186,8 +203,9 @@ def test_size_words_and_dimensions_apply_to_assets(tmp_path, decomposer):
 def test_a_broken_file_is_an_error_once_and_the_built_in_or_a_box_stands_in(tmp_path):
     (tmp_path / "junk.obj").write_bytes(b"\x00\x01 this is not an obj")
     (tmp_path / "empty.stl").write_bytes(b"")
-    write_manifest(tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n'
-                             '[[model]]\nnoun = "zorblet"\nfile = "empty.stl"\n')
+    write_manifest(
+        tmp_path, '[[model]]\nnoun = "teapot"\nfile = "junk.obj"\n[[model]]\nnoun = "zorblet"\nfile = "empty.stl"\n'
+    )
     sink = Sink()
     catalog = load_catalog((str(tmp_path),), [], sink)
     teapot = catalog.model_for("teapot", Attributes(), sink)
@@ -204,8 +222,12 @@ def test_a_broken_file_is_an_error_once_and_the_built_in_or_a_box_stands_in(tmp_
 def test_surface_heights_are_measured_at_the_footprint_centre():
     import trimesh
 
-    table = trimesh.util.concatenate([trimesh.creation.box(bounds=[(-0.5, -0.5, 0.7), (0.5, 0.5, 0.75)]),
-                                      trimesh.creation.box(bounds=[(-0.45, -0.45, 0), (-0.4, -0.4, 0.7)])])
+    table = trimesh.util.concatenate(
+        [
+            trimesh.creation.box(bounds=[(-0.5, -0.5, 0.7), (0.5, 0.5, 0.75)]),
+            trimesh.creation.box(bounds=[(-0.45, -0.45, 0), (-0.4, -0.4, 0.7)]),
+        ]
+    )
     assert first_hit_from_above(table) == pytest.approx(0.75)
     assert first_hit_from_above(table, 2.0, 2.0) is None
 
@@ -216,8 +238,11 @@ def test_assets_are_listed_by_avdtc_kinds(tmp_path, capsys):
     teapot_folder(tmp_path)
     assert kinds_command(["kettle", "teapots", "china teapot", "sofa"], (str(tmp_path),)) == 0
     assert capsys.readouterr().out.splitlines() == [
-        "kettle -> teapot (asset)", "teapots -> teapot (asset)", "china teapot -> teapot (asset)",
-        "sofa -> sofa (exact)"]
+        "kettle -> teapot (asset)",
+        "teapots -> teapot (asset)",
+        "china teapot -> teapot (asset)",
+        "sofa -> sofa (exact)",
+    ]
     assert kinds_command([], (str(tmp_path),)) == 0
     out = capsys.readouterr().out.splitlines()
     assert any(r.startswith("teapot ") and "(replaced by an asset)" in r for r in out)

@@ -25,14 +25,19 @@ def scene(i: int) -> str:
     return f"scene s{i} seed {i}\n\ntable\nbowl on table\napple x{1 + i % 3} in bowl\n{extra}"
 
 
-ENGLISH = ["A table is standing on the carpet. On the table stands a bowl and in the bowl lie 2 apples.\n",
-           "A chair is to the left of the desk. On the desk is a lamp.\n"]
+ENGLISH = [
+    "A table is standing on the carpet. On the table stands a bowl and in the bowl lie 2 apples.\n",
+    "A chair is to the left of the desk. On the desk is a lamp.\n",
+]
 
 
 def make_tree(root: Path) -> list[str]:
     """Twelve inputs in nested folders: nine scenes, two English texts and one junk file."""
-    names = [f"in/room_{i:02}.scene" for i in range(4)] + [f"in/kitchen/k_{i:02}.scene" for i in range(4, 8)] \
+    names = (
+        [f"in/room_{i:02}.scene" for i in range(4)]
+        + [f"in/kitchen/k_{i:02}.scene" for i in range(4, 8)]
         + ["in/kitchen/deep/d_08.scene", "in/kitchen/deep/d_09.txt", "in/text_10.txt"]
+    )
     english = iter(ENGLISH)
     for i, name in enumerate(names):
         (root / name).parent.mkdir(parents=True, exist_ok=True)
@@ -48,8 +53,11 @@ def run(root: Path, *argv: str) -> int:
 
 
 def tree_bytes(folder: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*"))
-            if p.is_file() and p.name != "avdtc-batch.json"}
+    return {
+        str(p.relative_to(folder)): p.read_bytes()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file() and p.name != "avdtc-batch.json"
+    }
 
 
 def forkserver_libraries(job: Job, settings: Settings) -> Result:
@@ -59,5 +67,8 @@ def forkserver_libraries(job: Job, settings: Settings) -> Result:
 
     maps = Path(f"/proc/{os.getppid()}/maps").read_text(encoding="utf-8", errors="replace")
     found = [name for name in ("libmujoco", "libusd_", "_multiarray_umath") if name in maps]
-    return Result(job.input, "ok", outputs={"json": " ".join(found).encode(),
-                                            "loaded": str(load_pipeline.cache_info().currsize).encode()})
+    return Result(
+        job.input,
+        "ok",
+        outputs={"json": " ".join(found).encode(), "loaded": str(load_pipeline.cache_info().currsize).encode()},
+    )

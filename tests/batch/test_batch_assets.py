@@ -24,7 +24,9 @@ def tree(tmp_path, monkeypatch):
     write_model(tmp_path / "lib")  # given on the command line
     write_model(tmp_path / "in/near", "mug", 0.1)  # named by a .scene file, relative to it
     (tmp_path / "in/cli.scene").write_text("table\nteapot on table\n", encoding="utf-8")
-    (tmp_path / "in/own.scene").write_text('scene own assets "near"\n\ntable\nmug on table\nteapot on table\n', encoding="utf-8")
+    (tmp_path / "in/own.scene").write_text(
+        'scene own assets "near"\n\ntable\nmug on table\nteapot on table\n', encoding="utf-8"
+    )
     (tmp_path / "in/plain.scene").write_text("table\nbowl on table\n", encoding="utf-8")
     assert run(tmp_path, "in", "-o", "out", "--assets", "lib", "--emit", "usda", "--quiet", "-j", "1") == 0
     return tmp_path
@@ -46,8 +48,9 @@ def test_the_manifest_records_the_asset_files_each_output_was_made_from(tree):
     lib, near = (tree / "lib").resolve(), (tree / "in/near").resolve()
     assert sorted(depends["cli.scene"]) == [str(lib / "assets.toml"), str(lib / "teapot.obj")]
     # own.scene reads both manifests, its own folder's mug and the command line's teapot
-    assert sorted(depends["own.scene"]) == sorted([str(near / "assets.toml"), str(near / "mug.obj"),
-                                                   str(lib / "assets.toml"), str(lib / "teapot.obj")])
+    assert sorted(depends["own.scene"]) == sorted(
+        [str(near / "assets.toml"), str(near / "mug.obj"), str(lib / "assets.toml"), str(lib / "teapot.obj")]
+    )
     assert sorted(depends["plain.scene"]) == [str(lib / "assets.toml")]  # the manifest, no model
     assert all(len(h) == 64 for d in depends.values() for h in d.values())
 

@@ -20,7 +20,10 @@ def test_a_folder_gives_its_txt_and_scene_files_recursively_relative_to_it(tmp_p
     _tree(tmp_path, ["in/a/b.txt", "in/c.scene", "in/notes.md", "in/.hidden/x.txt", "in/.y.txt", "in/a/deep/d.txt"])
     found = discover(["in"], Path("out"))
     assert [(i.path, str(i.rel)) for i in found] == [
-        ("in/a/b.txt", "a/b.txt"), ("in/a/deep/d.txt", "a/deep/d.txt"), ("in/c.scene", "c.scene")]
+        ("in/a/b.txt", "a/b.txt"),
+        ("in/a/deep/d.txt", "a/deep/d.txt"),
+        ("in/c.scene", "c.scene"),
+    ]
     assert [i.stem for i in found] == ["a/b", "a/deep/d", "c"]
     assert [i.language for i in found] == ["text", "text", "scene"]
 
@@ -62,14 +65,17 @@ def test_missing_inputs_are_usage_errors(tmp_path, monkeypatch):
         discover(["*.txt"], Path("out"))
 
 
-@pytest.mark.parametrize("argv", [
-    ["in", "-o", "out", "--emit", "json,obj"],
-    ["in", "-o", "out", "--jobs", "0"],
-    ["in", "-o", "out", "--address", "h:6379"],
-    ["in", "-o", "out", "--executor", "spark"],
-    ["in"],
-    ["missing", "-o", "out"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["in", "-o", "out", "--emit", "json,obj"],
+        ["in", "-o", "out", "--jobs", "0"],
+        ["in", "-o", "out", "--address", "h:6379"],
+        ["in", "-o", "out", "--executor", "spark"],
+        ["in"],
+        ["missing", "-o", "out"],
+    ],
+)
 def test_usage_errors_exit_2_before_anything_is_written(tmp_path, monkeypatch, capsys, argv):
     monkeypatch.chdir(tmp_path)
     _tree(tmp_path, ["in/a.scene"])
@@ -90,8 +96,11 @@ def test_the_summary_counts_each_file_once_and_rates_only_compiled_files():
     from avdt_compiler.batch.run import Summary
     from avdt_compiler.commands.batch import summary_line
 
-    records = [{"status": "ok"}, {"status": "ok", "warnings": 2}, {"status": "failed", "warnings": 1}] + \
-        [{"status": "skipped", "warnings": 1}] * 3
+    records = [{"status": "ok"}, {"status": "ok", "warnings": 2}, {"status": "failed", "warnings": 1}] + [
+        {"status": "skipped", "warnings": 1}
+    ] * 3
     line = summary_line(Summary(records, seconds=4.0, startup_seconds=1.0, manifest_path="out/m.json", compiled=3))
-    assert line == ("avdtc batch: 1 ok, 1 with warnings, 1 failed, 3 skipped in 4.0 s "
-                    "(1.0 files/s after 1.0 s start-up); summary in out/m.json")
+    assert line == (
+        "avdtc batch: 1 ok, 1 with warnings, 1 failed, 3 skipped in 4.0 s "
+        "(1.0 files/s after 1.0 s start-up); summary in out/m.json"
+    )

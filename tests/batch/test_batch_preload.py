@@ -8,8 +8,9 @@ from pathlib import Path
 
 import pytest
 
-pytestmark = pytest.mark.skipif("forkserver" not in multiprocessing.get_all_start_methods(),
-                                reason="no forkserver here")
+pytestmark = pytest.mark.skipif(
+    "forkserver" not in multiprocessing.get_all_start_methods(), reason="no forkserver here"
+)
 # The forkserver is one per process and keeps the preload it started with, so the check runs in
 # a fresh interpreter: earlier tests in this session may have started one without it.
 SCRIPT = """
@@ -28,8 +29,9 @@ with LocalExecutor(Settings(Options(), ("json",)), 2, warm_nlp=WARM, task=batch_
 
 def _run(warm: bool) -> list[str]:
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(Path(__file__).parent), *sys.path]))
-    p = subprocess.run([sys.executable, "-c", SCRIPT.replace("WARM", str(warm))], capture_output=True,
-                       text=True, env=env, timeout=300)
+    p = subprocess.run(
+        [sys.executable, "-c", SCRIPT.replace("WARM", str(warm))], capture_output=True, text=True, env=env, timeout=300
+    )
     assert p.returncode == 0, p.stderr
     return p.stdout.splitlines()
 

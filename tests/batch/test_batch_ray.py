@@ -52,8 +52,13 @@ def test_another_driver_joins_the_instance_by_address(ray_instance, tmp_path):
     scenes(tmp_path)
     address = ray.get_runtime_context().gcs_address
     code = "import sys; from avdt_compiler.commands.batch import batch_command; sys.exit(batch_command(sys.argv[1:]))"
-    proc = subprocess.run([sys.executable, "-c", code, "in", "-o", "out", "--executor", "ray", "--address", address,
-                           *EMIT], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "in", "-o", "out", "--executor", "ray", "--address", address, *EMIT],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr
     assert "3 ok, 0 with warnings, 0 failed, 0 skipped" in proc.stderr
     assert len(tree_bytes(tmp_path / "out")) == 6

@@ -25,8 +25,9 @@ def test_twelve_files_with_one_junk_write_eleven_outputs_and_exit_1(twelve):
 
 def test_outputs_mirror_the_input_paths_with_each_formats_extension(twelve):
     root, names, *_ = twelve
-    expected = {n.removeprefix("in/").rsplit(".", 1)[0] + ext for n in names if "junk" not in n
-                for ext in (".json", ".scene")}
+    expected = {
+        n.removeprefix("in/").rsplit(".", 1)[0] + ext for n in names if "junk" not in n for ext in (".json", ".scene")
+    }
     assert "kitchen/deep/d_09.scene" in expected and "text_10.json" in expected
     assert set(tree_bytes(root / "out2")) == expected
 
@@ -65,6 +66,7 @@ def test_the_summary_records_every_file(twelve):
 
 
 # ── re-runs ───────────────────────────────────────────────────────────────────────────────────
+
 
 @pytest.fixture
 def small(tmp_path):

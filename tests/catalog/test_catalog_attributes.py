@@ -22,8 +22,17 @@ def _size(model):
     return hi - lo
 
 
-@pytest.mark.parametrize("word, factors", [("small", (0.7,) * 3), ("large", (1.4,) * 3), ("tiny", (0.5,) * 3),
-                                           ("huge", (2.0,) * 3), ("tall", (1, 1, 1.3)), ("big", (1.4,) * 3)])
+@pytest.mark.parametrize(
+    "word, factors",
+    [
+        ("small", (0.7,) * 3),
+        ("large", (1.4,) * 3),
+        ("tiny", (0.5,) * 3),
+        ("huge", (2.0,) * 3),
+        ("tall", (1, 1, 1.3)),
+        ("big", (1.4,) * 3),
+    ],
+)
 def test_size_words_scale_the_bounds(catalog, built, word, factors):
     model, sink = _model(catalog, "chair", size=word)
     expected = np.array(built["chair"].dims) * factors
@@ -33,9 +42,9 @@ def test_size_words_scale_the_bounds(catalog, built, word, factors):
 
 def test_size_scales_the_mass_with_the_volume(catalog, built):
     big, _ = _model(catalog, "egg", size="large")  # a solid: mass grows with the cube
-    assert big.mass == pytest.approx(built["egg"].mass * 1.4 ** 3, rel=1e-3)
+    assert big.mass == pytest.approx(built["egg"].mass * 1.4**3, rel=1e-3)
     box, _ = _model(catalog, "box", size="large")  # a shell keeps its wall thickness
-    assert built["box"].mass * 1.4 ** 2 * 0.95 < box.mass < built["box"].mass * 1.4 ** 3
+    assert built["box"].mass * 1.4**2 * 0.95 < box.mass < built["box"].mass * 1.4**3
 
 
 def test_explicit_dimensions_set_the_size(catalog):
@@ -91,10 +100,16 @@ def test_models_are_cached_and_warn_once_per_object(catalog):
     assert catalog.model_for("sofa", Attributes(), sink, None) is catalog.model_for("sofa", Attributes(), sink, None)
 
 
-@pytest.mark.parametrize("attrs, code", [({"color": "zorbish"}, "unknown-color"), ({"size": "enormously"}, "unknown-size"),
-                                         ({"material": "unobtainium"}, "unknown-material"),
-                                         ({"model": "zorb"}, "unknown-model"),
-                                         ({"dimensions": (1.0, 0.0, 1.0)}, "bad-dimensions")])
+@pytest.mark.parametrize(
+    "attrs, code",
+    [
+        ({"color": "zorbish"}, "unknown-color"),
+        ({"size": "enormously"}, "unknown-size"),
+        ({"material": "unobtainium"}, "unknown-material"),
+        ({"model": "zorb"}, "unknown-model"),
+        ({"dimensions": (1.0, 0.0, 1.0)}, "bad-dimensions"),
+    ],
+)
 def test_unknown_attribute_words_warn_and_fall_back(catalog, built, attrs, code):
     model, sink = _model(catalog, "chair", span=Span(start=0, end=5), **attrs)
     assert [d.code for d in sink.warnings] == [code]
@@ -113,10 +128,21 @@ def test_how_is_recorded(catalog):
 
 
 def test_word_tables():
-    assert len(COLORS) >= 30 and size_factors("very small") == pytest.approx((0.7 ** 1.5,) * 3)
+    assert len(COLORS) >= 30 and size_factors("very small") == pytest.approx((0.7**1.5,) * 3)
     assert size_factors("purple") is None and color_rgb("light blue")[2] > COLORS["blue"][2]
-    for word in ("wood", "metal", "steel", "glass", "plastic", "stone", "fabric", "leather", "ceramic", "rubber",
-                 "paper"):
+    for word in (
+        "wood",
+        "metal",
+        "steel",
+        "glass",
+        "plastic",
+        "stone",
+        "fabric",
+        "leather",
+        "ceramic",
+        "rubber",
+        "paper",
+    ):
         assert material(word) is not None
     assert all(0 <= c <= 1 for rgb in COLORS.values() for c in rgb)
 
@@ -138,7 +164,9 @@ def test_abstract_nouns_become_placeholders_with_their_own_warning(catalog):
     model, sink = _model(catalog, "hope", span=Span(start=0, end=4))
     assert model.placeholder and model.how == "placeholder"
     (diag,) = sink.warnings
-    assert diag.code == "not-physical" and diag.message == "'hope' does not name a physical thing: placed as a 0.5 m box"
+    assert (
+        diag.code == "not-physical" and diag.message == "'hope' does not name a physical thing: placed as a 0.5 m box"
+    )
 
 
 def test_open_vocabulary_nouns_get_their_nearest_kind(catalog, built):
@@ -147,8 +175,9 @@ def test_open_vocabulary_nouns_get_their_nearest_kind(catalog, built):
     assert model.dims == built["dog"].dims
 
 
-@pytest.mark.parametrize("name", ["truck", "van", "monitor", "television", "laptop", "fence", "jar", "tray",
-                                  "oldtimer", "sandbox"])
+@pytest.mark.parametrize(
+    "name", ["truck", "van", "monitor", "television", "laptop", "fence", "jar", "tray", "oldtimer", "sandbox"]
+)
 @pytest.mark.parametrize("dims", [(0.02, 0.02, 0.02), (3.0, 3.0, 3.0), (0.1, 2.0, 0.05)])
 def test_odd_dimensions_still_give_exact_sound_meshes(catalog, name, dims):
     model, sink = _model(catalog, name, dimensions=dims)

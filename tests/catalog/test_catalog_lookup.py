@@ -16,11 +16,13 @@ from avdt_compiler.ir import ROOM_PARTS
 
 SHARED_CASES = Path(__file__).resolve().parents[2].parent / "shared" / "cases"
 # The nouns of the shared cases at the time of writing, so the test stands without shared/ too.
-CASE_NOUNS = """table carpet sofa couch shelving tv loudspeaker subwoofer statue bowl apple cottage tree bench man
+CASE_NOUNS = (
+    """table carpet sofa couch shelving tv loudspeaker subwoofer statue bowl apple cottage tree bench man
 fence oldtimer lantern plate vase knife rack chair spoon flower glass counter rug box bed wardrobe mirror pen
 notebook desk fireplace crate truck tarp shelf cat cushion dog window heater stone guitar amplifier basket loaf
-monitor girl door lamp laptop sink sponge printer scanner phone clock egg carton stool cup""".split() + [
-    "dining table", "desk lamp", "fire pit", "wall shelf", "side table"]
+monitor girl door lamp laptop sink sponge printer scanner phone clock egg carton stool cup""".split()
+    + ["dining table", "desk lamp", "fire pit", "wall shelf", "side table"]
+)
 
 
 def _shared_nouns() -> set[str]:
@@ -62,15 +64,31 @@ def test_catalog_is_big_and_unambiguous():
         assert spec.mass > 0
 
 
-@pytest.mark.parametrize("noun, kind, how", [
-    ("couch", "sofa", "synonym"), ("TV", "television", "synonym"), ("loudspeaker", "speaker", "synonym"),
-    ("sofa", "sofa", "exact"), ("dining table", "dining table", "exact"), ("garden table", "table", "hypernym"),
-    ("fire pit", "fire pit", "exact"), ("firepit", "fire pit", "synonym"), ("oldtimer", "oldtimer", "exact"),
-    ("vintage car", "oldtimer", "synonym"), ("apples", "apple", "exact"), ("loaves", "loaf", "exact"),
-    ("children", "child", "exact"), ("shelves", "shelf", "exact"), ("big oak tree", "tree", "hypernym"),
-    ("Desk-Lamp", "desk lamp", "exact"), ("kitchen sink", "sink", "synonym"), ("tv stand", "tv stand", "exact"),
-    ("book shelf", "bookcase", "synonym"), ("red brick wall", "wall", "hypernym"),
-])
+@pytest.mark.parametrize(
+    "noun, kind, how",
+    [
+        ("couch", "sofa", "synonym"),
+        ("TV", "television", "synonym"),
+        ("loudspeaker", "speaker", "synonym"),
+        ("sofa", "sofa", "exact"),
+        ("dining table", "dining table", "exact"),
+        ("garden table", "table", "hypernym"),
+        ("fire pit", "fire pit", "exact"),
+        ("firepit", "fire pit", "synonym"),
+        ("oldtimer", "oldtimer", "exact"),
+        ("vintage car", "oldtimer", "synonym"),
+        ("apples", "apple", "exact"),
+        ("loaves", "loaf", "exact"),
+        ("children", "child", "exact"),
+        ("shelves", "shelf", "exact"),
+        ("big oak tree", "tree", "hypernym"),
+        ("Desk-Lamp", "desk lamp", "exact"),
+        ("kitchen sink", "sink", "synonym"),
+        ("tv stand", "tv stand", "exact"),
+        ("book shelf", "bookcase", "synonym"),
+        ("red brick wall", "wall", "hypernym"),
+    ],
+)
 def test_lookup_how(noun, kind, how):
     assert lookup(noun) == (kind, how)
 
@@ -81,9 +99,11 @@ def test_unknown_noun_is_a_placeholder():
 
 
 def test_lookup_imports_nothing_heavy():
-    code = ("import sys, avdt_compiler.catalog as c; c.lookup('couch'); c.names(); "
-            "from avdt_compiler.commands.kinds import kinds; kinds(['tv'], ()); heavy = [m for m in ('trimesh', 'numpy', 'scipy') if m in sys.modules]; "
-            "print(heavy); sys.exit(1 if heavy else 0)")
+    code = (
+        "import sys, avdt_compiler.catalog as c; c.lookup('couch'); c.names(); "
+        "from avdt_compiler.commands.kinds import kinds; kinds(['tv'], ()); heavy = [m for m in ('trimesh', 'numpy', 'scipy') if m in sys.modules]; "
+        "print(heavy); sys.exit(1 if heavy else 0)"
+    )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
 
@@ -92,9 +112,15 @@ def test_kinds_command_prints_one_line_per_noun(capsys):
     nouns = ["couch", "zorb", "dining table", "beagle", "hope", "coffee tables", "garden table", "sofx"]
     assert kinds_command(nouns, ()) == 0
     assert capsys.readouterr().out.splitlines() == [
-        "couch -> sofa (synonym)", "zorb -> box (placeholder)", "dining table -> dining table (exact)",
-        "beagle -> dog (hypernym)", "hope -> - (not physical)", "coffee tables -> coffee table (exact)",
-        "garden table -> table (hypernym)", "sofx -> box (placeholder); did you mean 'sofa'?"]
+        "couch -> sofa (synonym)",
+        "zorb -> box (placeholder)",
+        "dining table -> dining table (exact)",
+        "beagle -> dog (hypernym)",
+        "hope -> - (not physical)",
+        "coffee tables -> coffee table (exact)",
+        "garden table -> table (hypernym)",
+        "sofx -> box (placeholder); did you mean 'sofa'?",
+    ]
 
 
 def test_kinds_command_lists_the_catalog(capsys):
@@ -112,24 +138,66 @@ def test_kinds_command_fails_on_a_bad_asset_folder(capsys, tmp_path):
 
 
 # The issue's and the brief's examples of nouns a catalog may lack, with the kind each must reach.
-NAMED = {"loveseat": "loveseat", "pine": "pine", "hatchback": "car", "terrier": "dog", "mansion": "house",
-         "recliner": "armchair", "beagle": "dog", "tulip": "flower", "sedan": "car", "oak": "tree"}
+NAMED = {
+    "loveseat": "loveseat",
+    "pine": "pine",
+    "hatchback": "car",
+    "terrier": "dog",
+    "mansion": "house",
+    "recliner": "armchair",
+    "beagle": "dog",
+    "tulip": "flower",
+    "sedan": "car",
+    "oak": "tree",
+}
 
 # Nouns this catalog lacks (asserted below), each with the kinds a person would accept. Compiled
 # as a mix of furniture, buildings, vehicles, animals, plants, tableware, instruments, food and
 # office things; the known misses are kept in, not pruned, so the rate is an honest measure.
 HELD_OUT = {
-    "hammock": {"bed"}, "throne": {"chair", "armchair"}, "pew": {"bench"}, "crib": {"bed", "single bed"},
-    "futon": {"sofa", "bed", "single bed", "mattress"}, "skyscraper": {"house"}, "church": {"house"},
-    "castle": {"house"}, "garage": {"house", "shed"}, "lighthouse": {"house", "tower"}, "limousine": {"car"},
-    "ambulance": {"car", "van", "truck"}, "bulldozer": {"tractor", "truck"}, "ferry": {"boat"},
-    "canoe": {"boat"}, "beagle": {"dog"}, "collie": {"dog"}, "owl": {"bird"}, "eagle": {"bird"},
-    "penguin": {"bird"}, "frog": set(), "daffodil": {"flower", "plant"}, "ivy": {"plant", "bush"},
-    "platter": {"plate", "tray"}, "thermos": {"bottle"}, "spatula": {"spoon"}, "violin": {"guitar"},
-    "cello": {"guitar"}, "harp": {"guitar"}, "croissant": {"loaf", "bread"}, "muffin": {"loaf", "cake"},
-    "cookie": {"cake"}, "briefcase": {"suitcase", "bag", "backpack"}, "typewriter": {"printer", "keyboard"},
-    "microphone": set(), "spaniel": {"dog"}, "greyhound": {"dog"}, "rottweiler": {"dog"}, "tabby": {"cat"},
-    "heifer": {"cow"}, "rocker": {"armchair", "chair"}, "convertible": {"car"}, "decanter": {"pitcher", "bottle"},
+    "hammock": {"bed"},
+    "throne": {"chair", "armchair"},
+    "pew": {"bench"},
+    "crib": {"bed", "single bed"},
+    "futon": {"sofa", "bed", "single bed", "mattress"},
+    "skyscraper": {"house"},
+    "church": {"house"},
+    "castle": {"house"},
+    "garage": {"house", "shed"},
+    "lighthouse": {"house", "tower"},
+    "limousine": {"car"},
+    "ambulance": {"car", "van", "truck"},
+    "bulldozer": {"tractor", "truck"},
+    "ferry": {"boat"},
+    "canoe": {"boat"},
+    "beagle": {"dog"},
+    "collie": {"dog"},
+    "owl": {"bird"},
+    "eagle": {"bird"},
+    "penguin": {"bird"},
+    "frog": set(),
+    "daffodil": {"flower", "plant"},
+    "ivy": {"plant", "bush"},
+    "platter": {"plate", "tray"},
+    "thermos": {"bottle"},
+    "spatula": {"spoon"},
+    "violin": {"guitar"},
+    "cello": {"guitar"},
+    "harp": {"guitar"},
+    "croissant": {"loaf", "bread"},
+    "muffin": {"loaf", "cake"},
+    "cookie": {"cake"},
+    "briefcase": {"suitcase", "bag", "backpack"},
+    "typewriter": {"printer", "keyboard"},
+    "microphone": set(),
+    "spaniel": {"dog"},
+    "greyhound": {"dog"},
+    "rottweiler": {"dog"},
+    "tabby": {"cat"},
+    "heifer": {"cow"},
+    "rocker": {"armchair", "chair"},
+    "convertible": {"car"},
+    "decanter": {"pitcher", "bottle"},
 }
 
 

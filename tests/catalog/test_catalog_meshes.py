@@ -80,22 +80,45 @@ def _centre(model, part_name):
     return part.mesh.bounds.mean(axis=0)
 
 
-@pytest.mark.parametrize("name, part, side", [
-    ("chair", "back", +1), ("sofa", "back", +1), ("bed", "headboard", +1), ("television", "screen", -1),
-    ("monitor", "screen", -1), ("man", "nose", -1), ("dog", "snout", -1), ("cat", "snout", -1),
-    ("car", "lights", -1), ("oldtimer", "grille", -1), ("truck", "cab", -1), ("speaker", "drivers", -1),
-    ("cottage", "door", -1), ("laptop", "lid", +1), ("fireplace", "firebox", +1), ("clock", "face", -1),
-])
+@pytest.mark.parametrize(
+    "name, part, side",
+    [
+        ("chair", "back", +1),
+        ("sofa", "back", +1),
+        ("bed", "headboard", +1),
+        ("television", "screen", -1),
+        ("monitor", "screen", -1),
+        ("man", "nose", -1),
+        ("dog", "snout", -1),
+        ("cat", "snout", -1),
+        ("car", "lights", -1),
+        ("oldtimer", "grille", -1),
+        ("truck", "cab", -1),
+        ("speaker", "drivers", -1),
+        ("cottage", "door", -1),
+        ("laptop", "lid", +1),
+        ("fireplace", "firebox", +1),
+        ("clock", "face", -1),
+    ],
+)
 def test_fronts_face_minus_y(name, part, side, built):
     assert np.sign(_centre(built[name], part)[1]) == side
 
 
-@pytest.mark.parametrize("name, parts", [
-    ("table", {"top", "legs"}), ("chair", {"seat", "back", "legs"}), ("tree", {"trunk", "crown"}),
-    ("car", {"body", "cabin", "wheels"}), ("man", {"legs", "torso", "arms", "head"}),
-    ("lamp", {"base", "stem", "shade"}), ("sofa", {"base", "seat_cushions", "back", "arms"}),
-    ("bed", {"frame", "mattress", "headboard"}), ("truck", {"cab", "cargo_box", "wheels"}),
-])
+@pytest.mark.parametrize(
+    "name, parts",
+    [
+        ("table", {"top", "legs"}),
+        ("chair", {"seat", "back", "legs"}),
+        ("tree", {"trunk", "crown"}),
+        ("car", {"body", "cabin", "wheels"}),
+        ("man", {"legs", "torso", "arms", "head"}),
+        ("lamp", {"base", "stem", "shade"}),
+        ("sofa", {"base", "seat_cushions", "back", "arms"}),
+        ("bed", {"frame", "mattress", "headboard"}),
+        ("truck", {"cab", "cargo_box", "wheels"}),
+    ],
+)
 def test_kinds_are_built_from_their_parts(name, parts, built):
     assert parts <= {p.name for p in built[name].parts}
 

@@ -10,8 +10,23 @@ import pytest
 from avdt_compiler.catalog import lookup, names
 from avdt_compiler.catalog.index import SPECS
 
-NEW = ("airplane", "helicopter", "train", "ship", "tower", "fish", "donkey", "squirrel", "shoe", "boot", "hat",
-       "bag", "trumpet", "flute", "aquarium")
+NEW = (
+    "airplane",
+    "helicopter",
+    "train",
+    "ship",
+    "tower",
+    "fish",
+    "donkey",
+    "squirrel",
+    "shoe",
+    "boot",
+    "hat",
+    "bag",
+    "trumpet",
+    "flute",
+    "aquarium",
+)
 
 
 def _centre(model, part_name):
@@ -19,26 +34,49 @@ def _centre(model, part_name):
     return part.mesh.bounds.mean(axis=0)
 
 
-@pytest.mark.parametrize("name, part, side", [
-    ("airplane", "spinner", -1), ("airplane", "fin", +1), ("helicopter", "windows", -1),
-    ("helicopter", "tail_rotor", +1), ("train", "cab", -1), ("ship", "hatches", -1), ("ship", "funnel", +1),
-    ("fish", "eyes", -1), ("fish", "tail", +1), ("squirrel", "head", -1), ("squirrel", "tail", +1),
-    ("donkey", "snout", -1), ("shoe", "laces", -1), ("shoe", "opening", +1), ("boot", "opening", +1),
-    ("trumpet", "bell", -1), ("trumpet", "mouthpiece", +1), ("tower", "door", -1),
-])
+@pytest.mark.parametrize(
+    "name, part, side",
+    [
+        ("airplane", "spinner", -1),
+        ("airplane", "fin", +1),
+        ("helicopter", "windows", -1),
+        ("helicopter", "tail_rotor", +1),
+        ("train", "cab", -1),
+        ("ship", "hatches", -1),
+        ("ship", "funnel", +1),
+        ("fish", "eyes", -1),
+        ("fish", "tail", +1),
+        ("squirrel", "head", -1),
+        ("squirrel", "tail", +1),
+        ("donkey", "snout", -1),
+        ("shoe", "laces", -1),
+        ("shoe", "opening", +1),
+        ("boot", "opening", +1),
+        ("trumpet", "bell", -1),
+        ("trumpet", "mouthpiece", +1),
+        ("tower", "door", -1),
+    ],
+)
 def test_fronts_face_minus_y(name, part, side, built):
     assert np.sign(_centre(built[name], part)[1]) == side
 
 
-@pytest.mark.parametrize("name, parts", [
-    ("airplane", {"fuselage", "wing", "tailplane", "fin", "propeller", "wheels"}),
-    ("helicopter", {"cabin", "skids", "tail_boom", "rotor", "tail_rotor"}),
-    ("train", {"body", "cab", "bogies", "wheels", "buffers", "pantograph"}),
-    ("ship", {"hull", "superstructure", "bridge", "funnel"}),
-    ("tower", {"plinth", "shaft", "gallery", "lantern", "roof"}), ("hat", {"brim", "crown", "band"}),
-    ("shoe", {"sole", "upper", "opening"}), ("boot", {"sole", "upper", "opening"}), ("bag", {"body", "handles"}),
-    ("trumpet", {"bell", "valves", "mouthpiece"}), ("fish", {"body", "tail", "fins"}),
-])
+@pytest.mark.parametrize(
+    "name, parts",
+    [
+        ("airplane", {"fuselage", "wing", "tailplane", "fin", "propeller", "wheels"}),
+        ("helicopter", {"cabin", "skids", "tail_boom", "rotor", "tail_rotor"}),
+        ("train", {"body", "cab", "bogies", "wheels", "buffers", "pantograph"}),
+        ("ship", {"hull", "superstructure", "bridge", "funnel"}),
+        ("tower", {"plinth", "shaft", "gallery", "lantern", "roof"}),
+        ("hat", {"brim", "crown", "band"}),
+        ("shoe", {"sole", "upper", "opening"}),
+        ("boot", {"sole", "upper", "opening"}),
+        ("bag", {"body", "handles"}),
+        ("trumpet", {"bell", "valves", "mouthpiece"}),
+        ("fish", {"body", "tail", "fins"}),
+    ],
+)
 def test_kinds_are_built_from_their_parts(name, parts, built):
     assert parts <= {p.name for p in built[name].parts}
 
@@ -59,8 +97,9 @@ def test_sizes_are_in_proportion():
     assert dims["boot"][2] > 2 * dims["shoe"][2] and dims["fish"][1] < dims["cat"][1]
 
 
-@pytest.mark.parametrize("name", ["fish", "squirrel", "shoe", "boot", "hat", "bag", "trumpet", "flute", "airplane",
-                                  "helicopter"])
+@pytest.mark.parametrize(
+    "name", ["fish", "squirrel", "shoe", "boot", "hat", "bag", "trumpet", "flute", "airplane", "helicopter"]
+)
 def test_they_rest_level_where_they_are_put(name, built):
     """Settled alone on the ground they neither tip nor sink: the collision pieces carry them
     (a trumpet on its bell's rim and its valve caps, an aircraft on its wheels or skids)."""
@@ -83,11 +122,23 @@ def test_a_bag_is_a_container_and_what_is_worn_is_not():
     assert not any(SPECS[n].kind.container or SPECS[n].kind.surface for n in ("hat", "shoe", "boot"))
 
 
-@pytest.mark.parametrize("noun, kind", [
-    ("tower", "tower"), ("computer tower", "computer"), ("bag", "bag"), ("school bag", "backpack"),
-    ("tram", "train"), ("city bus", "bus"), ("plane", "airplane"), ("chopper", "helicopter"), ("fish", "fish"),
-    ("water tower", "tower"), ("burro", "donkey"), ("fish tank", "aquarium"),
-])
+@pytest.mark.parametrize(
+    "noun, kind",
+    [
+        ("tower", "tower"),
+        ("computer tower", "computer"),
+        ("bag", "bag"),
+        ("school bag", "backpack"),
+        ("tram", "train"),
+        ("city bus", "bus"),
+        ("plane", "airplane"),
+        ("chopper", "helicopter"),
+        ("fish", "fish"),
+        ("water tower", "tower"),
+        ("burro", "donkey"),
+        ("fish tank", "aquarium"),
+    ],
+)
 def test_names_and_synonyms(noun, kind):
     assert lookup(noun)[0] == kind
 
@@ -95,13 +146,44 @@ def test_names_and_synonyms(noun, kind):
 # Hyponyms a user may write, none of them a catalog name: WordNet's hypernyms (or a close
 # sibling) must reach the new kinds. Kept honest: a miss counts against the rate, not pruned.
 HYPONYMS = {
-    "jet": "airplane", "airliner": "airplane", "glider": "airplane", "bomber": "airplane", "seaplane": "airplane",
-    "trout": "fish", "salmon": "fish", "goldfish": "fish", "shark": "fish", "sardine": "fish", "carp": "fish",
-    "sneaker": "shoe", "sandal": "shoe", "slipper": "shoe", "loafer": "shoe", "clog": "shoe",
-    "riding boot": "boot", "beret": "hat", "sombrero": "hat", "fedora": "hat", "cap": "hat", "bonnet": "hat",
-    "purse": "bag", "handbag": "bag", "tote": "bag", "lighthouse": "tower", "silo": "tower", "steeple": "tower",
-    "belfry": "tower", "tanker": "ship", "destroyer": "ship", "battleship": "ship", "submarine": "ship",
-    "tuba": "trumpet", "trombone": "trumpet", "piccolo": "flute", "chipmunk": "squirrel", "locomotive": "train",
+    "jet": "airplane",
+    "airliner": "airplane",
+    "glider": "airplane",
+    "bomber": "airplane",
+    "seaplane": "airplane",
+    "trout": "fish",
+    "salmon": "fish",
+    "goldfish": "fish",
+    "shark": "fish",
+    "sardine": "fish",
+    "carp": "fish",
+    "sneaker": "shoe",
+    "sandal": "shoe",
+    "slipper": "shoe",
+    "loafer": "shoe",
+    "clog": "shoe",
+    "riding boot": "boot",
+    "beret": "hat",
+    "sombrero": "hat",
+    "fedora": "hat",
+    "cap": "hat",
+    "bonnet": "hat",
+    "purse": "bag",
+    "handbag": "bag",
+    "tote": "bag",
+    "lighthouse": "tower",
+    "silo": "tower",
+    "steeple": "tower",
+    "belfry": "tower",
+    "tanker": "ship",
+    "destroyer": "ship",
+    "battleship": "ship",
+    "submarine": "ship",
+    "tuba": "trumpet",
+    "trombone": "trumpet",
+    "piccolo": "flute",
+    "chipmunk": "squirrel",
+    "locomotive": "train",
 }
 
 

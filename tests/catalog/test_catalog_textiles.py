@@ -15,8 +15,18 @@ from avdt_compiler.catalog.index import SPECS
 
 TEXTILES = ("towel", "hand towel", "napkin", "tablecloth", "bed sheet", "curtain")
 GARMENTS = ("shirt", "sweater", "robe", "jacket", "trousers", "dress", "skirt", "scarf", "sock", "glove")
-LIES_FLAT = ("towel", "hand towel", "napkin", "tablecloth", "bed sheet", "jacket", "trousers", "dress", "skirt",
-             "scarf")
+LIES_FLAT = (
+    "towel",
+    "hand towel",
+    "napkin",
+    "tablecloth",
+    "bed sheet",
+    "jacket",
+    "trousers",
+    "dress",
+    "skirt",
+    "scarf",
+)
 FOLDED = ("shirt", "sweater", "robe")  # folded already: things do not stand on them
 
 
@@ -73,25 +83,51 @@ def test_categories():
     assert {_kind(n).category for n in TEXTILES} <= {"decor", "kitchen"}
 
 
-@pytest.mark.parametrize("name, part, axis, side", [
-    ("shirt", "collar", 1, +1), ("shirt", "placket", 1, -1), ("sweater", "opening", 1, +1), ("sweater", "ribs", 1, -1),
-    ("robe", "collar", 1, +1), ("jacket", "collar", 1, +1), ("jacket", "pockets", 1, -1),
-    ("trousers", "waistband", 1, +1), ("trousers", "legs", 1, -1), ("dress", "bodice", 1, +1),
-    ("dress", "skirt", 1, -1), ("skirt", "waistband", 1, +1), ("bed sheet", "hem", 1, +1),
-    ("curtain", "rod", 1, +1), ("glove", "fingers", 1, +1), ("glove", "cuffs", 1, -1), ("sock", "cuff", 1, +1),
-    ("sock", "toe", 0, +1), ("sock", "heel", 0, -1),
-])
+@pytest.mark.parametrize(
+    "name, part, axis, side",
+    [
+        ("shirt", "collar", 1, +1),
+        ("shirt", "placket", 1, -1),
+        ("sweater", "opening", 1, +1),
+        ("sweater", "ribs", 1, -1),
+        ("robe", "collar", 1, +1),
+        ("jacket", "collar", 1, +1),
+        ("jacket", "pockets", 1, -1),
+        ("trousers", "waistband", 1, +1),
+        ("trousers", "legs", 1, -1),
+        ("dress", "bodice", 1, +1),
+        ("dress", "skirt", 1, -1),
+        ("skirt", "waistband", 1, +1),
+        ("bed sheet", "hem", 1, +1),
+        ("curtain", "rod", 1, +1),
+        ("glove", "fingers", 1, +1),
+        ("glove", "cuffs", 1, -1),
+        ("sock", "cuff", 1, +1),
+        ("sock", "toe", 0, +1),
+        ("sock", "heel", 0, -1),
+    ],
+)
 def test_tops_face_plus_y(name, part, axis, side, built):
     """Garments lie the right way up for the viewer at −Y: collar or waistband at +Y."""
     assert np.sign(_centre(built[name], part)[axis]) == side
 
 
-@pytest.mark.parametrize("name, parts", [
-    ("towel", {"body", "bands"}), ("tablecloth", {"body", "stripes"}), ("napkin", {"body", "fold"}),
-    ("curtain", {"rod", "panel"}), ("shirt", {"body", "collar", "placket"}), ("sweater", {"neck", "opening"}),
-    ("jacket", {"body", "sleeves", "lapels", "buttons"}), ("trousers", {"hips", "legs", "waistband"}),
-    ("dress", {"bodice", "skirt", "sleeves"}), ("glove", {"fingers", "cuffs"}), ("scarf", {"body", "fringe"}),
-])
+@pytest.mark.parametrize(
+    "name, parts",
+    [
+        ("towel", {"body", "bands"}),
+        ("tablecloth", {"body", "stripes"}),
+        ("napkin", {"body", "fold"}),
+        ("curtain", {"rod", "panel"}),
+        ("shirt", {"body", "collar", "placket"}),
+        ("sweater", {"neck", "opening"}),
+        ("jacket", {"body", "sleeves", "lapels", "buttons"}),
+        ("trousers", {"hips", "legs", "waistband"}),
+        ("dress", {"bodice", "skirt", "sleeves"}),
+        ("glove", {"fingers", "cuffs"}),
+        ("scarf", {"body", "fringe"}),
+    ],
+)
 def test_kinds_are_built_from_their_parts(name, parts, built):
     assert parts <= {p.name for p in built[name].parts}
 
@@ -139,12 +175,29 @@ def test_the_layout_folds_a_towel_onto_a_stool_and_leaves_a_tablecloth_spread_on
     assert "folded" not in warnings and placed["tablecloth#1"].model.dims == _kind("tablecloth").dims
 
 
-@pytest.mark.parametrize("noun, kind", [
-    ("towel", "towel"), ("bath towel", "towel"), ("tea towel", "hand towel"), ("bedsheet", "bed sheet"),
-    ("sheet", "paper"), ("t-shirt", "shirt"), ("jumper", "sweater"), ("pullover", "sweater"), ("hoodie", "sweater"),
-    ("coat", "jacket"), ("pants", "trousers"), ("jeans", "trousers"), ("gloves", "glove"), ("shawl", "scarf"),
-    ("duvet", "blanket"), ("pillow", "cushion"), ("socks", "sock"), ("curtains", "curtain"),
-])
+@pytest.mark.parametrize(
+    "noun, kind",
+    [
+        ("towel", "towel"),
+        ("bath towel", "towel"),
+        ("tea towel", "hand towel"),
+        ("bedsheet", "bed sheet"),
+        ("sheet", "paper"),
+        ("t-shirt", "shirt"),
+        ("jumper", "sweater"),
+        ("pullover", "sweater"),
+        ("hoodie", "sweater"),
+        ("coat", "jacket"),
+        ("pants", "trousers"),
+        ("jeans", "trousers"),
+        ("gloves", "glove"),
+        ("shawl", "scarf"),
+        ("duvet", "blanket"),
+        ("pillow", "cushion"),
+        ("socks", "sock"),
+        ("curtains", "curtain"),
+    ],
+)
 def test_names_and_synonyms(noun, kind):
     assert lookup(noun)[0] == kind
 
@@ -153,16 +206,42 @@ def test_names_and_synonyms(noun, kind):
 # sibling) must reach the new kinds. Kept honest: a miss counts against the rate, not pruned
 # (tuxedo is formalwear in WordNet, away from the jacket; handkerchief and doily reach the towel).
 HYPONYMS = {
-    "blouse": ("shirt", "dress"), "cardigan": ("sweater",), "parka": ("jacket",), "blazer": ("jacket",),
-    "tuxedo": ("jacket",), "bathrobe": ("robe",), "handkerchief": ("napkin", "hand towel"),
-    "doily": ("napkin", "tablecloth"), "sweatshirt": ("sweater",), "turtleneck": ("sweater",),
-    "polo shirt": ("shirt",), "dress shirt": ("shirt",), "overcoat": ("jacket",), "raincoat": ("jacket",),
-    "trench coat": ("jacket",), "kimono": ("robe",), "dressing gown": ("robe",), "shorts": ("trousers",),
-    "slacks": ("trousers",), "sweatpants": ("trousers",), "mitten": ("glove",), "gauntlet": ("glove",),
-    "stocking": ("sock",), "knee sock": ("sock",), "muffler": ("scarf",), "stole": ("scarf",),
-    "neckerchief": ("scarf",), "miniskirt": ("skirt",), "kilt": ("skirt",), "gown": ("dress",),
-    "sundress": ("dress",), "pillowcase": ("bed sheet",), "fitted sheet": ("bed sheet",),
-    "washcloth": ("hand towel", "towel"), "shower curtain": ("curtain",), "serviette": ("napkin",),
+    "blouse": ("shirt", "dress"),
+    "cardigan": ("sweater",),
+    "parka": ("jacket",),
+    "blazer": ("jacket",),
+    "tuxedo": ("jacket",),
+    "bathrobe": ("robe",),
+    "handkerchief": ("napkin", "hand towel"),
+    "doily": ("napkin", "tablecloth"),
+    "sweatshirt": ("sweater",),
+    "turtleneck": ("sweater",),
+    "polo shirt": ("shirt",),
+    "dress shirt": ("shirt",),
+    "overcoat": ("jacket",),
+    "raincoat": ("jacket",),
+    "trench coat": ("jacket",),
+    "kimono": ("robe",),
+    "dressing gown": ("robe",),
+    "shorts": ("trousers",),
+    "slacks": ("trousers",),
+    "sweatpants": ("trousers",),
+    "mitten": ("glove",),
+    "gauntlet": ("glove",),
+    "stocking": ("sock",),
+    "knee sock": ("sock",),
+    "muffler": ("scarf",),
+    "stole": ("scarf",),
+    "neckerchief": ("scarf",),
+    "miniskirt": ("skirt",),
+    "kilt": ("skirt",),
+    "gown": ("dress",),
+    "sundress": ("dress",),
+    "pillowcase": ("bed sheet",),
+    "fitted sheet": ("bed sheet",),
+    "washcloth": ("hand towel", "towel"),
+    "shower curtain": ("curtain",),
+    "serviette": ("napkin",),
 }
 
 

@@ -50,19 +50,30 @@ def test_a_bad_line_does_not_hide_the_next_or_undeclare_its_id():
 
 def test_checker_runs_on_an_ir_from_english_with_spans_into_the_text():
     text = "A bowl is on the tabel. The bowl is in the bowl."
-    ir = SceneIR(objects=[SceneObject(id="bowl", noun="bowl", source=Span(start=2, end=6))],
-                 relations=[Relation(dependent="bowl", relation="on", supporters=["tabel"], source=Span(start=0, end=22)),
-                            Relation(dependent="bowl", relation="in", supporters=["bowl"], source=Span(start=24, end=47))])
+    ir = SceneIR(
+        objects=[SceneObject(id="bowl", noun="bowl", source=Span(start=2, end=6))],
+        relations=[
+            Relation(dependent="bowl", relation="on", supporters=["tabel"], source=Span(start=0, end=22)),
+            Relation(dependent="bowl", relation="in", supporters=["bowl"], source=Span(start=24, end=47)),
+        ],
+    )
     source = Source("room.txt", text)
     sink = Sink(source)
     check(ir, sink, REGISTRY)
-    assert [(d.code, d.span) for d in sink.errors] == [("undefined-id", Span(start=0, end=22)),
-                                                       ("self-relation", Span(start=24, end=47))]
+    assert [(d.code, d.span) for d in sink.errors] == [
+        ("undefined-id", Span(start=0, end=22)),
+        ("self-relation", Span(start=24, end=47)),
+    ]
 
 
 def test_english_ids_that_cannot_be_printed_are_errors():
-    ir = SceneIR(objects=[SceneObject(id="coffee table", noun="coffee table"), SceneObject(id="under", noun="under"),
-                          SceneObject(id="size", noun="size")])
+    ir = SceneIR(
+        objects=[
+            SceneObject(id="coffee table", noun="coffee table"),
+            SceneObject(id="under", noun="under"),
+            SceneObject(id="size", noun="size"),
+        ]
+    )
     sink = Sink(None)
     check(ir, sink, REGISTRY)
     assert [d.code for d in sink.errors] == ["invalid-id", "reserved-id", "reserved-id"]

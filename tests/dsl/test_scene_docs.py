@@ -14,8 +14,11 @@ from avdt_compiler.dsl.values import KEYWORDS
 from scene_strategies import REGISTRY
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
-BLOCKS = [(doc.name, i, block) for doc in (DOCS / "scene-language.md", DOCS / "relations.md")
-          for i, block in enumerate(re.findall(r"```scene\n(.*?)```", doc.read_text(encoding="utf-8"), re.S))]
+BLOCKS = [
+    (doc.name, i, block)
+    for doc in (DOCS / "scene-language.md", DOCS / "relations.md")
+    for i, block in enumerate(re.findall(r"```scene\n(.*?)```", doc.read_text(encoding="utf-8"), re.S))
+]
 
 
 @pytest.mark.parametrize("doc,i,block", BLOCKS, ids=[f"{d}-{i}" for d, i, _ in BLOCKS])
@@ -40,8 +43,21 @@ def relations_table() -> str:
     return "\n".join(rows)
 
 
-STDLIB_ORDER = ["on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside", "around",
-                "between", "against", "facing"]
+STDLIB_ORDER = [
+    "on",
+    "in",
+    "under",
+    "above",
+    "left_of",
+    "right_of",
+    "in_front_of",
+    "behind",
+    "beside",
+    "around",
+    "between",
+    "against",
+    "facing",
+]
 TABLE_RE = re.compile(r"(<!-- generated from the registry[^\n]*-->\n)(.*?)(\n<!-- end of generated table -->)", re.S)
 
 
@@ -53,8 +69,10 @@ def test_relations_doc_lists_every_registered_relation_with_its_phrases():
         path.write_text(text, encoding="utf-8")
     m = TABLE_RE.search(text)
     assert m, "docs/relations.md lost its generated-table markers"
-    assert m.group(2) == relations_table(), ("the relation registry changed: regenerate the table with "
-                                             "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py")
+    assert m.group(2) == relations_table(), (
+        "the relation registry changed: regenerate the table with "
+        "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py"
+    )
 
 
 def room_kinds_table() -> str:
@@ -80,8 +98,9 @@ def test_language_doc_lists_every_room_kind_with_its_size():
         path.write_text(text, encoding="utf-8")
     m = ROOMS_RE.search(text)
     assert m, "docs/scene-language.md lost its generated room-kinds markers"
-    assert m.group(2) == room_kinds_table() + "\n", ("the room kinds changed: regenerate the table with "
-                                                    "AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py")
+    assert m.group(2) == room_kinds_table() + "\n", (
+        "the room kinds changed: regenerate the table with AVDTC_UPDATE_GOLDENS=1 pytest tests/dsl/test_scene_docs.py"
+    )
 
 
 def test_language_doc_names_every_keyword():

@@ -17,10 +17,43 @@ from avdt_compiler.dsl import format as format_scene
 from scene_strategies import REGISTRY
 
 ROOT = Path(__file__).resolve().parents[2]
-SEEDS = [p.read_text(encoding="utf-8") for p in sorted(
-    [*ROOT.glob("examples/*.scene"), ROOT / "tests/dsl/identity.scene", *ROOT.glob("tests/dsl/diagnostics/*.scene")])]
-JUNK = ['"', "'", "#", ":", ",", "x", "x0", "\\", "\n", "\t", "\r", "\x00", "\x1b", "\u00a0", "\u2028", "\ufeff",
-        "é", "°", "1e999", "-", ".", "_", "scene ", " on ", " between ", " color ", " dims 1 2", " at", "\ufffd"]
+SEEDS = [
+    p.read_text(encoding="utf-8")
+    for p in sorted(
+        [*ROOT.glob("examples/*.scene"), ROOT / "tests/dsl/identity.scene", *ROOT.glob("tests/dsl/diagnostics/*.scene")]
+    )
+]
+JUNK = [
+    '"',
+    "'",
+    "#",
+    ":",
+    ",",
+    "x",
+    "x0",
+    "\\",
+    "\n",
+    "\t",
+    "\r",
+    "\x00",
+    "\x1b",
+    "\u00a0",
+    "\u2028",
+    "\ufeff",
+    "é",
+    "°",
+    "1e999",
+    "-",
+    ".",
+    "_",
+    "scene ",
+    " on ",
+    " between ",
+    " color ",
+    " dims 1 2",
+    " at",
+    "\ufffd",
+]
 
 
 # Built once: hypothesis validates every new strategy object, which would dominate the run.
@@ -40,9 +73,9 @@ def mutants(draw) -> str:
         if op == "insert":
             text = text[:pos] + draw(_insert) + text[pos:]
         elif op == "delete":
-            text = text[:pos] + text[pos + draw(_lengths):]
+            text = text[:pos] + text[pos + draw(_lengths) :]
         elif op == "replace":
-            text = text[:pos] + draw(_chars) + text[pos + 1:]
+            text = text[:pos] + draw(_chars) + text[pos + 1 :]
         elif op == "bytes":  # raw bytes, decoded as the CLI would after replacing what is not UTF-8
             text = text[:pos] + draw(_bytes).decode("utf-8", "replace") + text[pos:]
         elif op == "quote":
@@ -50,7 +83,7 @@ def mutants(draw) -> str:
         else:  # duplicate or drop a whole line
             lines = text.split("\n")
             i = pos % len(lines)
-            lines[i:i + 1] = [] if draw(st.booleans()) else [lines[i], lines[i]]
+            lines[i : i + 1] = [] if draw(st.booleans()) else [lines[i], lines[i]]
             text = "\n".join(lines)
     return text
 

@@ -89,7 +89,7 @@ EAST_OF = RelationSpec(name="east_of", phrases=("east of", "to the east of"), si
 WEST_OF = RelationSpec(name="west_of", phrases=("west of", "to the west of"), side=(0, -1), inverse="east_of",
                        doc="the dependent stands west (-X) of the supporter", module=__name__)
 '''
-CHECK = '''import sys
+CHECK = """import sys
 from avdt_compiler.diagnostics import Sink, Source
 from avdt_compiler.dsl import parse
 from avdt_compiler.layout import lay_out
@@ -110,7 +110,7 @@ b = {p.instance.object_id: box_of(p) for p in layout.placed}
 print(report.clean, report.held, report.total)
 print(b["well"].lo[0] >= b["barn"].hi[0] - 0.02, b["cart"].hi[0] <= b["barn"].lo[0] + 0.02,
       b["silo"].hi[0] <= b["cart"].lo[0] + 0.02)
-'''
+"""
 
 
 def test_a_plugin_side_relation_is_laid_out_from_its_fields_alone(tmp_path):
@@ -123,16 +123,18 @@ def test_a_plugin_side_relation_is_laid_out_from_its_fields_alone(tmp_path):
     info = site / "avdtc_compass-0.1.dist-info"
     info.mkdir()
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: avdtc-compass\nVersion: 0.1\n")
-    (info / "entry_points.txt").write_text("[avdtc.relations]\neast_of = avdtc_compass:EAST_OF\n"
-                                           "west_of = avdtc_compass:WEST_OF\n")
+    (info / "entry_points.txt").write_text(
+        "[avdtc.relations]\neast_of = avdtc_compass:EAST_OF\nwest_of = avdtc_compass:WEST_OF\n"
+    )
     scene = tmp_path / "map.scene"
     scene.write_text("barn\nwell  east_of barn\ncart  west_of barn  east_of silo\nsilo\n")
     assert avdtc("check", str(scene), plugin_path=site, cwd=tmp_path).returncode == 0
     script = tmp_path / "check.py"
     script.write_text(CHECK)
     env = dict(os.environ, PYTHONPATH=str(site))
-    proc = subprocess.run([sys.executable, str(script), str(scene)], capture_output=True, text=True, env=env,
-                          cwd=tmp_path, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, str(script), str(scene)], capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120
+    )
     assert proc.returncode == 0, proc.stderr
     clean, sides = proc.stdout.splitlines()
     assert clean == "True 3 3"

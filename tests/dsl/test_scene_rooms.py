@@ -22,8 +22,11 @@ def test_the_room_line_reads_kind_and_size_with_units():
     ir, sink = compile_scene('room "living room" 550cm 4.5m 2600mm\nsofa  against wall_back\n')
     assert not sink.items
     assert ir.room == Room(noun="living room", dims=(5.5, 4.5, 2.6))
-    assert ir.to_json_dict()["room"] == {"noun": "living room", "dims": [5.5, 4.5, 2.6],
-                                         "source": {"start": 0, "end": 36}}
+    assert ir.to_json_dict()["room"] == {
+        "noun": "living room",
+        "dims": [5.5, 4.5, 2.6],
+        "source": {"start": 0, "end": 36},
+    }
 
 
 def test_a_room_without_kind_or_size():

@@ -48,9 +48,9 @@ def test_identity_file_prints_back_unchanged(line, case):
 
 
 def test_implicit_nouns_and_written_nouns():
-    ir = parse_clean("coffee_table\nloudspeaker_2\nlamp_1 : desk_lamp\nbox : \"3d printer\"\nsofa : couch\n")
+    ir = parse_clean('coffee_table\nloudspeaker_2\nlamp_1 : desk_lamp\nbox : "3d printer"\nsofa : couch\n')
     assert [o.noun for o in ir.objects] == ["coffee table", "loudspeaker", "desk lamp", "3d printer", "couch"]
-    assert format_scene(ir) == "coffee_table\nloudspeaker_2\nlamp_1 : desk_lamp\nbox : \"3d printer\"\nsofa : couch\n"
+    assert format_scene(ir) == 'coffee_table\nloudspeaker_2\nlamp_1 : desk_lamp\nbox : "3d printer"\nsofa : couch\n'
 
 
 def test_units_are_converted_to_metres_and_degrees():
@@ -62,19 +62,25 @@ def test_units_are_converted_to_metres_and_degrees():
 
 
 def test_relation_words_split_by_the_registry():
-    ir = parse_clean("desk\nlaptop\nbed\nwardrobe\nlamp on desk behind laptop\nmirror between bed wardrobe\n"
-                     "vase on desk, beside lamp\n")
+    ir = parse_clean(
+        "desk\nlaptop\nbed\nwardrobe\nlamp on desk behind laptop\nmirror between bed wardrobe\n"
+        "vase on desk, beside lamp\n"
+    )
     got = [(r.dependent, r.relation, r.supporters) for r in ir.relations]
-    assert got == [("lamp", "on", ["desk"]), ("lamp", "behind", ["laptop"]),
-                   ("mirror", "between", ["bed", "wardrobe"]),
-                   ("vase", "on", ["desk"]), ("vase", "beside", ["lamp"])]
+    assert got == [
+        ("lamp", "on", ["desk"]),
+        ("lamp", "behind", ["laptop"]),
+        ("mirror", "between", ["bed", "wardrobe"]),
+        ("vase", "on", ["desk"]),
+        ("vase", "beside", ["lamp"]),
+    ]
 
 
 def test_spans_point_at_the_declaration_id_and_call():
     text = "# c\nbowl : dish x2  color red  on table  # note\ntable\n"
     ir = parse_clean(text)
     bowl = ir.objects[0]
-    cut = lambda span: text[span.start:span.end]  # noqa: E731
+    cut = lambda span: text[span.start : span.end]  # noqa: E731
     assert cut(bowl.source) == "bowl : dish x2  color red  on table"
     assert (cut(bowl.id_span), cut(bowl.noun_span), cut(bowl.count_span)) == ("bowl", "dish", "x2")
     assert cut(ir.relations[0].source) == "on table"
@@ -82,11 +88,14 @@ def test_spans_point_at_the_declaration_id_and_call():
 
 
 def test_comments_blank_lines_header_and_footer_survive_fmt():
-    text = ("# header\nscene seed 3  # about the seed\n\n# first\ntable\n\n\n# group two\nbowl   on table  #tail\n"
-            "# the end\n")
+    text = (
+        "# header\nscene seed 3  # about the seed\n\n# first\ntable\n\n\n# group two\nbowl   on table  #tail\n"
+        "# the end\n"
+    )
     out = format_scene(parse_clean(text))
-    assert out == ("# header\n# about the seed\nscene seed 3\n\n# first\ntable\n\n# group two\n"
-                   "bowl  on table  # tail\n# the end\n")
+    assert out == (
+        "# header\n# about the seed\nscene seed 3\n\n# first\ntable\n\n# group two\nbowl  on table  # tail\n# the end\n"
+    )
     assert format_scene(parse_clean(out)) == out
 
 
@@ -99,31 +108,63 @@ def test_header_without_a_scene_line_is_the_block_above_a_blank_line():
 
 def test_heads_are_padded_per_block_and_capped():
     red = Attributes(color="red")
-    ir = SceneIR(objects=[SceneObject(id="a", noun="a", attributes=red), SceneObject(id="carpet_long", noun="rug"),
-                          SceneObject(id="b" * 30, noun="b" * 30, attributes=red),
-                          SceneObject(id="c", noun="c", attributes=Attributes(size="big"), blank_before=True),
-                          SceneObject(id="dd", noun="dd", attributes=red)])
+    ir = SceneIR(
+        objects=[
+            SceneObject(id="a", noun="a", attributes=red),
+            SceneObject(id="carpet_long", noun="rug"),
+            SceneObject(id="b" * 30, noun="b" * 30, attributes=red),
+            SceneObject(id="c", noun="c", attributes=Attributes(size="big"), blank_before=True),
+            SceneObject(id="dd", noun="dd", attributes=red),
+        ]
+    )
     assert format_scene(ir).splitlines() == [
-        "a".ljust(24) + "  color red", "carpet_long : rug", "b" * 30 + "  color red", "",
-        "c   size big", "dd  color red"]
+        "a".ljust(24) + "  color red",
+        "carpet_long : rug",
+        "b" * 30 + "  color red",
+        "",
+        "c   size big",
+        "dd  color red",
+    ]
 
 
 def test_numbers_print_without_float_noise():
-    ir = SceneIR(objects=[SceneObject(id="a", noun="a", at=(0.1 + 0.2, 1e-7, -0.0), yaw=1e300,
-                                      attributes=Attributes(dimensions=(1.0, 2.5, 1e16)))])
+    ir = SceneIR(
+        objects=[
+            SceneObject(
+                id="a",
+                noun="a",
+                at=(0.1 + 0.2, 1e-7, -0.0),
+                yaw=1e300,
+                attributes=Attributes(dimensions=(1.0, 2.5, 1e16)),
+            )
+        ]
+    )
     line = format_scene(ir)
     assert line == "a  dims 1m 2.5m 1e+16m  at 0.30000000000000004m 1e-07m 0  yaw 1e+300deg\n"
     assert parse_clean(line) == ir
 
 
 def test_a_comment_with_a_line_break_stays_one_comment():
-    ir = SceneIR(objects=[SceneObject(id="table", noun="table", comment="A table is\nstanding here.\r\n",
-                                      comments_before=["two\nlines  "])])
+    ir = SceneIR(
+        objects=[
+            SceneObject(
+                id="table", noun="table", comment="A table is\nstanding here.\r\n", comments_before=["two\nlines  "]
+            )
+        ]
+    )
     assert format_scene(ir) == "# two lines\ntable  # A table is standing here.\n"
 
 
-@pytest.mark.parametrize("ir", [SceneIR(footer=[""]), SceneIR(header=["a"]), SceneIR(header=["a"], footer=["b"]),
-                                SceneIR(footer=["b"]), SceneIR()])
+@pytest.mark.parametrize(
+    "ir",
+    [
+        SceneIR(footer=[""]),
+        SceneIR(header=["a"]),
+        SceneIR(header=["a"], footer=["b"]),
+        SceneIR(footer=["b"]),
+        SceneIR(),
+    ],
+)
 def test_scenes_without_objects_round_trip(ir):
     assert parse_clean(format_scene(ir)) == ir
 

@@ -13,7 +13,9 @@ from avdt_compiler.resolve import resolve
 
 HERE = Path(__file__).parent
 CASES = [json.loads(l) for l in (HERE / "scenes.jsonl").read_text().splitlines() if l.strip()]
-PAPER = [json.loads(l) for l in (HERE.parents[1] / "examples" / "paper_cases.jsonl").read_text().splitlines() if l.strip()]
+PAPER = [
+    json.loads(l) for l in (HERE.parents[1] / "examples" / "paper_cases.jsonl").read_text().splitlines() if l.strip()
+]
 
 
 def compile_case(text: str, physics: bool = True, seed: int = 1):
@@ -43,8 +45,11 @@ def test_settling_moves_bodies_but_keeps_the_kitchen_together():
     text = CASES[0]["text"]
     _, _, raw, _, _ = compile_case(text, physics=False)
     _, graph, settled, ctx, _ = compile_case(text, physics=True)
-    moved = [a.key for a, b in zip(raw.placed, settled.placed)
-             if max(abs(x - y) for x, y in zip(a.position, b.position)) > 1e-4]
+    moved = [
+        a.key
+        for a, b in zip(raw.placed, settled.placed)
+        if max(abs(x - y) for x, y in zip(a.position, b.position)) > 1e-4
+    ]
     assert moved, "settling changed no pose"
     keys = {p.key for p in settled.placed}
     assert {"apple#1", "apple#2", "apple#3"} <= keys

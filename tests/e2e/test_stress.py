@@ -24,10 +24,32 @@ from avdt_compiler.resolve import resolve
 
 HERE = Path(__file__).parent
 SCENES = [json.loads(line) for line in (HERE / "stress_scenes.jsonl").read_text().splitlines() if line.strip()]
-SUBSET = ("living_sofa", "living_between", "living_piano", "kitchen_table", "kitchen_sink", "kitchen_breakfast",
-          "office_desk", "office_laptop", "bedroom_bed", "bedroom_kid", "garden_pond", "garden_birds",
-          "garden_veg", "street_hydrant", "camp_tent", "camp_fire", "farm_yard", "desk_stack", "kitchen_above",
-          "living_under", "long_kitchen", "long_office", "long_bedroom", "long_camp")
+SUBSET = (
+    "living_sofa",
+    "living_between",
+    "living_piano",
+    "kitchen_table",
+    "kitchen_sink",
+    "kitchen_breakfast",
+    "office_desk",
+    "office_laptop",
+    "bedroom_bed",
+    "bedroom_kid",
+    "garden_pond",
+    "garden_birds",
+    "garden_veg",
+    "street_hydrant",
+    "camp_tent",
+    "camp_fire",
+    "farm_yard",
+    "desk_stack",
+    "kitchen_above",
+    "living_under",
+    "long_kitchen",
+    "long_office",
+    "long_bedroom",
+    "long_camp",
+)
 MIN_HELD = 0.95
 
 
@@ -53,7 +75,7 @@ def compile_both(text: str, seed: int):
 
 
 def relations(failures: list[str]) -> set[str]:
-    """"backpack beside tent does not hold: dep …" → "backpack beside tent does not hold"."""
+    """ "backpack beside tent does not hold: dep …" → "backpack beside tent does not hold"."""
     return {m.split(":")[0] for m in failures}
 
 
@@ -63,8 +85,7 @@ def results():
     for scene in chosen():
         for seed in seeds():
             graph, registry, laid, settled, sink = compile_both(scene["text"], seed)
-            out[scene["id"], seed] = (check_layout(laid, graph, registry), check_layout(settled, graph, registry),
-                                      sink)
+            out[scene["id"], seed] = (check_layout(laid, graph, registry), check_layout(settled, graph, registry), sink)
     return out
 
 
@@ -73,8 +94,19 @@ def test_the_corpus_is_well_formed():
     assert len(ids) == len(set(ids)) >= 40
     assert set(SUBSET) <= set(ids)
     relations = {r[1] for s in SCENES for r in s["relations"]}
-    assert relations >= {"on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside",
-                         "around", "between"}
+    assert relations >= {
+        "on",
+        "in",
+        "under",
+        "above",
+        "left_of",
+        "right_of",
+        "in_front_of",
+        "behind",
+        "beside",
+        "around",
+        "between",
+    }
     for s in SCENES:
         assert 2 <= sum(s["objects"].values()) <= 16, s["id"]
 
@@ -87,8 +119,10 @@ def test_settling_keeps_every_relation_the_layout_got_right(results):
         lost = relations(settled.failures) - relations(laid.failures)
         worse = lost or len(settled.below_ground) > len(laid.below_ground) or len(settled.overlaps) > len(laid.overlaps)
         if worse:
-            broken.append(f"{sid} seed {seed}: {sorted(lost)} {settled.below_ground} {settled.overlaps} "
-                          f"{[d.message for d in sink.items]}")
+            broken.append(
+                f"{sid} seed {seed}: {sorted(lost)} {settled.below_ground} {settled.overlaps} "
+                f"{[d.message for d in sink.items]}"
+            )
     assert not broken, "\n".join(broken)
 
 

@@ -11,8 +11,14 @@ def tilt(placed) -> float:
     return math.degrees(2 * math.asin(min(1.0, math.hypot(x, y))))
 
 
-@pytest.mark.parametrize("text,key", [("A boat is in the pond.", "boat#1"), ("A duck swims in the pond.", "duck#1"),
-                                      ("A dog sleeps in the doghouse.", "dog#1")])
+@pytest.mark.parametrize(
+    "text,key",
+    [
+        ("A boat is in the pond.", "boat#1"),
+        ("A duck swims in the pond.", "duck#1"),
+        ("A dog sleeps in the doghouse.", "dog#1"),
+    ],
+)
 def test_boats_animals_and_people_stay_upright_in_what_holds_them(text, key):
     for seed in (1, 2, 3):
         _, _, layout, _, sink = compile_case(text, physics=True, seed=seed)

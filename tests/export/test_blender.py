@@ -45,8 +45,10 @@ json.dump({"objects": objects, "usd_import": has_operator("wm", "usd_import"),
 def test_blender_imports_one_object_per_instance_at_its_position(tmp_path):
     blender = shutil.which("blender")
     if blender is None:
-        pytest.skip("Blender is not installed (.ci/run installs Debian's `blender python3-numpy`; "
-                    "the install failed or this machine has no apt-get)")
+        pytest.skip(
+            "Blender is not installed (.ci/run installs Debian's `blender python3-numpy`; "
+            "the install failed or this machine has no apt-get)"
+        )
     source = Source("living_room.scene", (ROOT / "examples" / "living_room.scene").read_text())
     sink = Sink(source)
     out = compile_source(source, "scene", ["glb", "layout"], sink, Context(options=Options()))
@@ -54,10 +56,25 @@ def test_blender_imports_one_object_per_instance_at_its_position(tmp_path):
     (tmp_path / "room.glb").write_bytes(out["glb"])
     (tmp_path / "import.py").write_text(SCRIPT)
     result = tmp_path / "objects.json"
-    done = subprocess.run([blender, "-b", "--factory-startup", "--python", str(tmp_path / "import.py"), "--",
-                           str(tmp_path / "room.glb"), str(result)], capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [
+            blender,
+            "-b",
+            "--factory-startup",
+            "--python",
+            str(tmp_path / "import.py"),
+            "--",
+            str(tmp_path / "room.glb"),
+            str(result),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     if not result.exists():
-        pytest.fail(f"Blender did not import the GLB (exit {done.returncode}):\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}")
+        pytest.fail(
+            f"Blender did not import the GLB (exit {done.returncode}):\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
+        )
     got = json.loads(result.read_text())
     objects = got["objects"]
     instances = json.loads(out["layout"])["instances"]

@@ -37,7 +37,7 @@ def gltf_json(data: bytes) -> dict:
     assert magic == b"glTF" and version == 2
     n, kind = struct.unpack("<I4s", data[12:20])
     assert kind == b"JSON"
-    return json.loads(data[20:20 + n])
+    return json.loads(data[20 : 20 + n])
 
 
 def test_a_node_per_instance_named_after_its_key(layout, glb):
@@ -101,8 +101,9 @@ def _validator() -> Path | None:
     module = cache / "node_modules" / "gltf-validator"
     if not module.exists():
         cache.mkdir(parents=True, exist_ok=True)
-        done = subprocess.run(["npm", "install", "--prefix", str(cache), "gltf-validator"], capture_output=True,
-                              text=True, timeout=300)
+        done = subprocess.run(
+            ["npm", "install", "--prefix", str(cache), "gltf-validator"], capture_output=True, text=True, timeout=300
+        )
         if done.returncode != 0 or not module.exists():
             pytest.skip(f"could not install gltf-validator from npm: {done.stderr.strip()[-300:]}")
     return module
@@ -121,13 +122,21 @@ def test_the_khronos_validator_finds_no_errors(glb, tmp_path):
     module = _validator()
     (tmp_path / "validate.js").write_text(VALIDATE_JS)
     (tmp_path / "scene.glb").write_bytes(glb)
-    done = subprocess.run(["node", str(tmp_path / "validate.js"), str(module), str(tmp_path / "scene.glb")],
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        ["node", str(tmp_path / "validate.js"), str(module), str(tmp_path / "scene.glb")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 0, done.stderr
     issues = json.loads(done.stdout)
     assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:5]
     # negative control: a broken file is reported, so the check itself can fail
     (tmp_path / "broken.glb").write_bytes(glb[:-16])
-    done = subprocess.run(["node", str(tmp_path / "validate.js"), str(module), str(tmp_path / "broken.glb")],
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        ["node", str(tmp_path / "validate.js"), str(module), str(tmp_path / "broken.glb")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode != 0 or json.loads(done.stdout)["numErrors"] > 0

@@ -87,11 +87,15 @@ def test_meshes_mujoco_would_refuse_still_export():
 
     tri = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8]], faces=[[0, 1, 2]], process=False)
     dot = trimesh.Trimesh(vertices=[[0, 0, 0]] * 3 + [[0, 0, 1e-9]], faces=[[0, 1, 2], [1, 2, 3]], process=False)
-    canvas = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]],
-                             faces=[[0, 1, 2], [0, 2, 3]], process=False)
+    canvas = trimesh.Trimesh(
+        vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]], faces=[[0, 1, 2], [0, 2, 3]], process=False
+    )
     crate = crate_model()
-    model = dataclasses.replace(crate, parts=crate.parts + (Part("tri", tri, (1, 0, 0)), Part("dot", dot, (0, 1, 0))),
-                                collision=crate.collision + (canvas,))
+    model = dataclasses.replace(
+        crate,
+        parts=crate.parts + (Part("tri", tri, (1, 0, 0)), Part("dot", dot, (0, 1, 0))),
+        collision=crate.collision + (canvas,),
+    )
     layout = Layout([place(instance("box"), model, 0, 0, 0)], Settings(), 0)
     sink = Sink()
     settle_mujoco(layout, sink)
@@ -112,8 +116,11 @@ def test_one_mesh_asset_many_geoms(layout, model):
     assert model.nmesh <= len(meshes) + sum(len(p.model.collision) for p in layout.placed)
     assert len(mesh_geoms) > model.nmesh  # shared: more mesh geoms than mesh assets
     names = body_names([p.key for p in layout.placed])
-    apples = {int(model.geom_dataid[g]) for p in layout.placed if p.model.kind.name == "apple"
-              for g in np.flatnonzero((model.geom_bodyid == model.body(names[p.key]).id)
-                                      & (model.geom_group == VISUAL_GROUP))}
+    apples = {
+        int(model.geom_dataid[g])
+        for p in layout.placed
+        if p.model.kind.name == "apple"
+        for g in np.flatnonzero((model.geom_bodyid == model.body(names[p.key]).id) & (model.geom_group == VISUAL_GROUP))
+    }
     assert len(apples) == 1
     assert "memory=" in export_mjcf(layout, PROVENANCE).decode("utf-8")

@@ -37,8 +37,17 @@ def model(name, parts, collision, mass, *, color=(0.7, 0.7, 0.7), material="plas
     hi = np.max([p.mesh.bounds[1] for p in parts], axis=0)
     dims = tuple(float(v) for v in hi - lo)
     kind = Kind(name=name, dims=dims, material=material, color=color)
-    return ObjectModel(kind=kind, dims=dims, parts=tuple(parts), collision=tuple(collision), color=color,
-                       material=material, friction=0.5, mass=mass, placeholder=placeholder)
+    return ObjectModel(
+        kind=kind,
+        dims=dims,
+        parts=tuple(parts),
+        collision=tuple(collision),
+        color=color,
+        material=material,
+        friction=0.5,
+        mass=mass,
+        placeholder=placeholder,
+    )
 
 
 def table_model():
@@ -55,10 +64,15 @@ def bowl_model():
     floor = trimesh.creation.cylinder(radius=0.1, height=0.01, sections=12)
     floor.apply_translation((0, 0, 0.005))
     white = (0.9, 0.9, 0.85)
-    pieces = [floor] + [box((0.02, 0.2, 0.08), (0.09, 0, 0)), box((0.02, 0.2, 0.08), (-0.09, 0, 0)),
-                        box((0.2, 0.02, 0.08), (0, 0.09, 0)), box((0.2, 0.02, 0.08), (0, -0.09, 0))]
-    return model("bowl", [Part("wall", wall, white), Part("floor", floor, white)], pieces, 0.4,
-                 color=white, material="ceramic")
+    pieces = [floor] + [
+        box((0.02, 0.2, 0.08), (0.09, 0, 0)),
+        box((0.02, 0.2, 0.08), (-0.09, 0, 0)),
+        box((0.2, 0.02, 0.08), (0, 0.09, 0)),
+        box((0.2, 0.02, 0.08), (0, -0.09, 0)),
+    ]
+    return model(
+        "bowl", [Part("wall", wall, white), Part("floor", floor, white)], pieces, 0.4, color=white, material="ceramic"
+    )
 
 
 def apple_model():
@@ -74,8 +88,15 @@ def lamp_model():
 
 
 def instance(object_id, n, noun=None, sentence=None):
-    return Instance(key=f"{object_id}#{n}", object_id=object_id, noun=noun or object_id, instance=n,
-                    attributes=Attributes(), source=Span(start=0, end=5) if sentence else None, sentence=sentence)
+    return Instance(
+        key=f"{object_id}#{n}",
+        object_id=object_id,
+        noun=noun or object_id,
+        instance=n,
+        attributes=Attributes(),
+        source=Span(start=0, end=5) if sentence else None,
+        sentence=sentence,
+    )
 
 
 def yaw(deg):
@@ -93,10 +114,20 @@ def scene_layout() -> Layout:
         Placed(instance("bowl", 1, sentence=s1), bowl_model(), (0.05, -0.02, 0.75), yaw(30)),
         Placed(instance("apple", 1, sentence=s1), apple_model(), (0.08, -0.03, 0.76), tumbled),
         Placed(instance("apple", 2, sentence=s1), apple_model(), (0.0, 0.0, 0.76)),
-        Placed(instance("lamp", 1, sentence="A lamp hangs above the table."), lamp_model(),
-               (0.0, 0.0, 1.6), static=True),
-        Placed(instance("gizmo", 1), model("placeholder", [Part("box", box((0.3, 0.3, 0.3)), (1, 0, 1))],
-                                             [box((0.3, 0.3, 0.3))], 2.0, placeholder=True), (1.5, 0.5, 0.0)),
+        Placed(
+            instance("lamp", 1, sentence="A lamp hangs above the table."), lamp_model(), (0.0, 0.0, 1.6), static=True
+        ),
+        Placed(
+            instance("gizmo", 1),
+            model(
+                "placeholder",
+                [Part("box", box((0.3, 0.3, 0.3)), (1, 0, 1))],
+                [box((0.3, 0.3, 0.3))],
+                2.0,
+                placeholder=True,
+            ),
+            (1.5, 0.5, 0.0),
+        ),
     ]
     return Layout(placed=placed, settings=Settings(seed=7), seed=7)
 
@@ -163,8 +194,9 @@ def test_stage_metadata_and_provenance(stage):
 
 def test_one_sibling_xform_per_instance_with_avdt_attributes(stage, layout):
     prims = instance_prims(stage)
-    assert [str(p.GetPath()) for p in prims] == [f"/World/Objects/{n}" for n in
-                                                 ("table_1", "bowl_1", "apple_1", "apple_2", "lamp_1", "gizmo_1")]
+    assert [str(p.GetPath()) for p in prims] == [
+        f"/World/Objects/{n}" for n in ("table_1", "bowl_1", "apple_1", "apple_2", "lamp_1", "gizmo_1")
+    ]
     assert all(p.IsA(UsdGeom.Xform) and p.GetParent().GetPath() == Sdf.Path("/World/Objects") for p in prims)
     for prim, placed in zip(prims, layout.placed):
         inst = placed.instance
@@ -175,8 +207,10 @@ def test_one_sibling_xform_per_instance_with_avdt_attributes(stage, layout):
         assert prim.GetAttribute("avdt:source").Get() == (inst.sentence or "")
         labels = UsdSemantics.LabelsAPI(prim, "class").GetLabelsAttr().Get()
         assert list(labels) == list(dict.fromkeys([inst.noun, placed.model.kind.name]))
-        assert [op.GetOpName() for op in UsdGeom.Xformable(prim).GetOrderedXformOps()] == \
-            ["xformOp:translate", "xformOp:orient"]
+        assert [op.GetOpName() for op in UsdGeom.Xformable(prim).GetOrderedXformOps()] == [
+            "xformOp:translate",
+            "xformOp:orient",
+        ]
     assert prims[-1].GetAttribute("avdt:placeholder").Get() is True
     assert not stage.GetPrimAtPath("/World/Ground").HasAttribute("avdt:object")
 
@@ -241,8 +275,14 @@ def test_camera_looks_at_the_scene_from_the_viewer_side(stage, layout):
     frustum = cam.GetCamera(Usd.TimeCode.Default()).frustum
     to_ndc = frustum.ComputeViewMatrix() * frustum.ComputeProjectionMatrix()
     lo, hi = np.min(los, 0), np.max(his, 0)
-    ndc = np.array([list(to_ndc.Transform(Gf.Vec3d(x, y, z)))[:2] for x in (lo[0], hi[0])
-                    for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    ndc = np.array(
+        [
+            list(to_ndc.Transform(Gf.Vec3d(x, y, z)))[:2]
+            for x in (lo[0], hi[0])
+            for y in (lo[1], hi[1])
+            for z in (lo[2], hi[2])
+        ]
+    )
     assert np.abs(ndc).max() <= 0.86  # the whole scene in frame, with a margin
     assert np.abs(ndc).max() >= 0.8  # and filling it, not a speck in the middle
     assert stage.GetPrimAtPath("/World/Sun").GetTypeName() == "DistantLight"
@@ -271,8 +311,9 @@ def test_shared_check_geometry_reads_the_boxes(layout, tmp_path):
     path.write_bytes(export_usd(layout, PROVENANCE, "usda"))
     boxes = cg.boxes_from_usd(str(path))
     assert sorted(boxes) == ["apple", "bowl", "gizmo", "lamp", "table"] and len(boxes["apple"]) == 2
-    for placed, b in zip(layout.placed, [boxes["table"][0], boxes["bowl"][0], *boxes["apple"],
-                                         boxes["lamp"][0], boxes["gizmo"][0]]):
+    for placed, b in zip(
+        layout.placed, [boxes["table"][0], boxes["bowl"][0], *boxes["apple"], boxes["lamp"][0], boxes["gizmo"][0]]
+    ):
         lo, hi = expected_box(placed)
         np.testing.assert_allclose(b.lo, lo, atol=2e-5)
         np.testing.assert_allclose(b.hi, hi, atol=2e-5)
@@ -299,18 +340,33 @@ def test_corner_normals_survive_degenerate_faces(caplog):
 def test_clashing_part_and_material_names_stay_distinct():
     """A part called "collision" must not merge with the collision scope, and two material words
     that sanitise to one name must give two materials."""
-    a = model("crate", [Part("collision", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))], [box((0.4, 0.4, 0.3))], 3.0,
-              material="stainless steel")
-    b = model("crate", [Part("lid", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))], [box((0.4, 0.4, 0.3))], 3.0,
-              material="stainless_steel")
-    layout = Layout(placed=[Placed(instance("crate", 1), a, (0, 0, 0)), Placed(instance("crate", 2), b, (1, 0, 0))],
-                    settings=Settings(), seed=0)
+    a = model(
+        "crate",
+        [Part("collision", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))],
+        [box((0.4, 0.4, 0.3))],
+        3.0,
+        material="stainless steel",
+    )
+    b = model(
+        "crate",
+        [Part("lid", box((0.4, 0.4, 0.3)), (0.5, 0.3, 0.1))],
+        [box((0.4, 0.4, 0.3))],
+        3.0,
+        material="stainless_steel",
+    )
+    layout = Layout(
+        placed=[Placed(instance("crate", 1), a, (0, 0, 0)), Placed(instance("crate", 2), b, (1, 0, 0))],
+        settings=Settings(),
+        seed=0,
+    )
     stage = build_stage(layout, PROVENANCE)
     first = model_of(stage.GetPrimAtPath("/World/Objects/crate_1"))
     assert sorted(c.GetName() for c in children(first)) == ["collision", "collision_2"]
     assert first.GetChild("collision_2").IsA(UsdGeom.Mesh) and first.GetChild("collision").GetTypeName() == "Scope"
-    bound = [UsdShade.MaterialBindingAPI(stage.GetPrimAtPath(p)).ComputeBoundMaterial()[0].GetPath()
-             for p in ("/World/Objects/crate_1/model/collision_2", "/World/Objects/crate_2/model/lid")]
+    bound = [
+        UsdShade.MaterialBindingAPI(stage.GetPrimAtPath(p)).ComputeBoundMaterial()[0].GetPath()
+        for p in ("/World/Objects/crate_1/model/collision_2", "/World/Objects/crate_2/model/lid")
+    ]
     assert bound[0] != bound[1]
 
 

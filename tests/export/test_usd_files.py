@@ -67,7 +67,7 @@ def test_usdz_is_stored_aligned_and_timeless(layout):
             assert info.compress_type == zipfile.ZIP_STORED and info.date_time == (1980, 1, 1, 0, 0, 0)
             start = info.header_offset + 30 + len(info.filename) + len(info.extra)
             assert start % USDZ_ALIGN == 0
-            assert data[start:start + 8] == b"PXR-USDC"
+            assert data[start : start + 8] == b"PXR-USDC"
 
 
 @pytest.mark.parametrize("fmt", ["usda", "usdc", "usdz"])

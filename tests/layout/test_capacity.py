@@ -14,8 +14,16 @@ from test_compile_scenes import compile_case  # noqa: E402
 
 
 def model(dims, category="toy", inner_floor=0.05, flat=False):
-    return SimpleNamespace(dims=dims, kind=SimpleNamespace(inner_floor=inner_floor, flat=flat, surface=flat, category=category,
-                                                           keeps_upright=category in ("animal", "furniture")))
+    return SimpleNamespace(
+        dims=dims,
+        kind=SimpleNamespace(
+            inner_floor=inner_floor,
+            flat=flat,
+            surface=flat,
+            category=category,
+            keeps_upright=category in ("animal", "furniture"),
+        ),
+    )
 
 
 def test_room_to_spare_needs_no_growth():
@@ -45,8 +53,9 @@ def test_a_box_of_toys_grows_to_hold_them_and_says_so():
 
 
 def test_a_size_the_user_gave_is_kept():
-    _, _, layout, _, sink = compile_case("A small box of toys stands on the carpet. A teddy bear sits in the box.",
-                                         physics=False)
+    _, _, layout, _, sink = compile_case(
+        "A small box of toys stands on the carpet. A teddy bear sits in the box.", physics=False
+    )
     assert layout.by_key()["box#1"].model.dims[0] < 0.4
     assert not any(d.code == "container-grown" for d in sink.warnings)
 
@@ -56,8 +65,9 @@ def test_a_rug_grows_for_the_furniture_that_stands_on_it():
     armchair = model((0.87, 0.87, 0.9), "furniture")
     assert growth(rug, [armchair]) == 1.0
     assert growth(rug, [armchair] * 2) == pytest.approx(math.sqrt(2 * 0.87 * 0.87 / 0.6 / 1.6))
-    _, _, layout, _, sink = compile_case("A rug lies in front of the fireplace. Two armchairs stand on the rug.",
-                                         physics=False)
+    _, _, layout, _, sink = compile_case(
+        "A rug lies in front of the fireplace. Two armchairs stand on the rug.", physics=False
+    )
     assert layout.by_key()["rug#1"].model.dims[0] > 1.6 and not [d for d in sink.warnings if "free spot" in d.message]
 
 

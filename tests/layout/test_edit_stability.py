@@ -123,8 +123,12 @@ def test_groups_never_overlap_and_a_later_group_growing_moves_only_those_after_i
     boxes = arrange(sizes)
     for i, (lo, hi) in enumerate(boxes):
         for lo2, hi2 in boxes[:i]:
-            apart = (lo[0] >= hi2[0] + COMPONENT_GAP - 1e-9 or lo2[0] >= hi[0] + COMPONENT_GAP - 1e-9
-                     or lo[1] >= hi2[1] + COMPONENT_GAP - 1e-9 or lo2[1] >= hi[1] + COMPONENT_GAP - 1e-9)
+            apart = (
+                lo[0] >= hi2[0] + COMPONENT_GAP - 1e-9
+                or lo2[0] >= hi[0] + COMPONENT_GAP - 1e-9
+                or lo[1] >= hi2[1] + COMPONENT_GAP - 1e-9
+                or lo2[1] >= hi[1] + COMPONENT_GAP - 1e-9
+            )
             assert apart
     grown = sizes[:30] + [(sizes[30][0] + 0.02, sizes[30][1])] + sizes[31:]
     assert arrange(grown)[:30] == boxes[:30]  # nothing declared before it moves

@@ -22,7 +22,7 @@ def test_each_fold_halves_the_longer_side_and_doubles_the_thickness():
 
 def test_folding_stops_after_max_folds():
     dims, folds = folded((1.5, 2.0, 0.02), (0.05, 0.05))
-    assert folds == MAX_FOLDS and dims[2] == pytest.approx(0.02 * 2 ** MAX_FOLDS)
+    assert folds == MAX_FOLDS and dims[2] == pytest.approx(0.02 * 2**MAX_FOLDS)
 
 
 def test_a_blanket_on_the_sofa_is_folded_and_holds():

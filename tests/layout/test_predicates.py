@@ -35,8 +35,11 @@ def _random_box(rng, near=None):
     if near is None:
         lo = [rng.uniform(-1, 1), rng.uniform(-1, 1), rng.choice([0.0, rng.uniform(0, 1)])]
     else:  # close to `near`, so the relations hold often enough to test both answers
-        lo = [near.lo[0] + rng.uniform(-1.2, 1.2), near.lo[1] + rng.uniform(-1.2, 1.2),
-              rng.choice([near.lo[2], near.hi[2], near.hi[2] + rng.uniform(0, 0.2), rng.uniform(0, 1)])]
+        lo = [
+            near.lo[0] + rng.uniform(-1.2, 1.2),
+            near.lo[1] + rng.uniform(-1.2, 1.2),
+            rng.choice([near.lo[2], near.hi[2], near.hi[2] + rng.uniform(0, 0.2), rng.uniform(0, 1)]),
+        ]
     size = [rng.uniform(0.05, 1.5), rng.uniform(0.05, 1.5), rng.uniform(0.01, 1.0)]
     return [a for a in lo], [a + s for a, s in zip(lo, size)]
 
@@ -45,8 +48,10 @@ def test_predicates_match_the_shared_checker_on_random_boxes():
     cg = _checker()
     rng = random.Random(4)
     reg = registry()
-    agree = {name: [0, 0] for name in ("on", "in", "under", "above", "left_of", "right_of", "in_front_of",
-                                       "behind", "beside", "between")}
+    agree = {
+        name: [0, 0]
+        for name in ("on", "in", "under", "above", "left_of", "right_of", "in_front_of", "behind", "beside", "between")
+    }
     for _ in range(3000):
         s_lo, s_hi = _random_box(rng)
         d_lo, d_hi = _random_box(rng, Box.of(s_lo, s_hi))
@@ -133,4 +138,3 @@ def test_rotation_helpers():
         assert np.allclose(m @ m.T, np.eye(3), atol=1e-9) and np.linalg.det(m) == pytest.approx(1.0)
     q = random_quat(rng, 0.0)
     assert abs(q[1]) < 1e-12 and abs(q[2]) < 1e-12
-

@@ -17,8 +17,10 @@ SCENES = {
     "on": ([("table", "table", 1), ("cup", "cup", 3)], [("cup", "on", "table")]),
     "on_seat": ([("chair", "chair", 1), ("cat", "cat", 1)], [("cat", "on", "chair")]),
     "on_flat": ([("carpet", "carpet", 1), ("table", "table", 1)], [("table", "on", "carpet")]),
-    "in": ([("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 2)],
-           [("bowl", "on", "table"), ("apple", "in", "bowl")]),
+    "in": (
+        [("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 2)],
+        [("bowl", "on", "table"), ("apple", "in", "bowl")],
+    ),
     "in_dense": ([("carton", "carton", 1), ("egg", "egg", 12)], [("egg", "in", "carton")]),
     "in_slender": ([("vase", "vase", 1), ("flower", "flower", 4)], [("flower", "in", "vase")]),
     "under": ([("table", "table", 1), ("dog", "dog", 1)], [("dog", "under", "table")]),
@@ -29,8 +31,10 @@ SCENES = {
     "behind": ([("sofa", "sofa", 1), ("shelf", "shelf", 1)], [("shelf", "behind", "sofa")]),
     "beside": ([("bed", "bed", 1), ("box", "box", 3)], [("box", "beside", "bed")]),
     "around": ([("fire pit", "fire pit", 1), ("stone", "stone", 8)], [("stone", "around", "fire pit")]),
-    "between": ([("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
-                [("mirror", "between", "bed", "wardrobe")]),
+    "between": (
+        [("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
+        [("mirror", "between", "bed", "wardrobe")],
+    ),
 }
 
 # The embedded catalog's own shapes (a vessel bowl, a seat at 54 %, a shade lamp, …).
@@ -56,8 +60,9 @@ def test_relation_holds_with_the_embedded_catalog(name, seed):
 def test_side_dependents_face_their_supporter():
     """Rotation heuristic: a chair left of the desk turns its front (−Y at yaw 0) towards +X."""
     for seed in SEEDS:
-        layout, _, _ = lay(scene([("desk", "desk", 1), ("chair", "chair", 1)], [("chair", "left_of", "desk")]),
-                           seed=seed)
+        layout, _, _ = lay(
+            scene([("desk", "desk", 1), ("chair", "chair", 1)], [("chair", "left_of", "desk")]), seed=seed
+        )
         w, _, _, z = layout.by_key()["chair#1"].rotation
         yaw = math.degrees(2 * math.atan2(z, w))
         assert abs(yaw - 90.0) <= 15.0 + 1e-6  # facing +X, plus at most c_r of jitter
@@ -78,8 +83,9 @@ def test_jitter_zero_aligns_and_distance_grows_with_the_dependent():
 
 
 def test_in_gets_a_random_3d_rotation_when_there_is_room():
-    layout, graph, sink = lay(scene([("basket", "basket", 1), ("apple", "apple", 1)], [("apple", "in", "basket")]),
-                              seed=3)
+    layout, graph, sink = lay(
+        scene([("basket", "basket", 1), ("apple", "apple", 1)], [("apple", "in", "basket")]), seed=3
+    )
     assert_clean(layout, graph, sink)
     w, x, y, z = layout.by_key()["apple#1"].rotation
     assert abs(x) + abs(y) > 1e-3  # tilted, not only turned about Z
@@ -87,7 +93,9 @@ def test_in_gets_a_random_3d_rotation_when_there_is_room():
 
 def test_a_spoon_too_long_to_lie_in_a_jar_stands_in_it():
     for seed in SEEDS:
-        layout, graph, sink = lay(scene([("jar", "jar", 1), ("spoon", "spoon", 1)], [("spoon", "in", "jar")]), seed=seed)
+        layout, graph, sink = lay(
+            scene([("jar", "jar", 1), ("spoon", "spoon", 1)], [("spoon", "in", "jar")]), seed=seed
+        )
         assert_clean(layout, graph, sink)
         box = box_of(layout.by_key()["spoon#1"])
         assert box.size(2) > 0.15  # on its end, not lying across the rim

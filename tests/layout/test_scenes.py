@@ -12,8 +12,10 @@ from avdt_compiler.layout.boxes import box_of
 
 from fakes import assert_clean, lay, layout_warnings, real_catalog, report, scene
 
-FIG14 = ([("table", "table", 1), ("vase", "vase", 1), ("plate", "plate", 1), ("spoon", "spoon", 1)],
-         [("vase", "on", "table"), ("plate", "beside", "vase"), ("spoon", "left_of", "plate")])
+FIG14 = (
+    [("table", "table", 1), ("vase", "vase", 1), ("plate", "plate", 1), ("spoon", "spoon", 1)],
+    [("vase", "on", "table"), ("plate", "beside", "vase"), ("spoon", "left_of", "plate")],
+)
 
 
 def boxes(layout):
@@ -34,9 +36,11 @@ def test_fig14_plate_and_spoon_stay_on_the_table(seed, real):
 
 @pytest.mark.parametrize("seed", range(4))
 def test_a_root_referenced_from_a_surface_joins_it(seed):
-    """"A lamp is on the desk, behind the laptop": the laptop goes onto the desk too."""
-    ir = scene([("lamp", "lamp", 1), ("desk", "desk", 1), ("laptop", "laptop", 1)],
-               [("lamp", "on", "desk"), ("lamp", "behind", "laptop")])
+    """ "A lamp is on the desk, behind the laptop": the laptop goes onto the desk too."""
+    ir = scene(
+        [("lamp", "lamp", 1), ("desk", "desk", 1), ("laptop", "laptop", 1)],
+        [("lamp", "on", "desk"), ("lamp", "behind", "laptop")],
+    )
     for catalog in (None, real_catalog()):
         layout, graph, sink = lay(ir, seed=seed, catalog=catalog)
         assert_clean(layout, graph, sink)
@@ -45,9 +49,16 @@ def test_a_root_referenced_from_a_surface_joins_it(seed):
 
 
 def test_several_relations_on_one_object_all_hold():
-    ir = scene([("desk", "desk", 1), ("chair", "chair", 1), ("box", "box", 1), ("lamp", "lamp", 1)],
-               [("chair", "in_front_of", "desk"), ("box", "right_of", "chair"), ("box", "in_front_of", "desk"),
-                ("lamp", "on", "desk"), ("lamp", "beside", "box")])
+    ir = scene(
+        [("desk", "desk", 1), ("chair", "chair", 1), ("box", "box", 1), ("lamp", "lamp", 1)],
+        [
+            ("chair", "in_front_of", "desk"),
+            ("box", "right_of", "chair"),
+            ("box", "in_front_of", "desk"),
+            ("lamp", "on", "desk"),
+            ("lamp", "beside", "box"),
+        ],
+    )
     for seed in range(4):
         layout, graph, sink = lay(ir, seed=seed)
         rep = report(layout, graph)
@@ -79,10 +90,14 @@ def test_eight_stones_around_the_fire_pit(real):
 
 
 def test_between_two_roots_and_between_two_instances():
-    for objs, rels in (([("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
-                        [("mirror", "between", "bed", "wardrobe")]),
-                       ([("sofa", "sofa", 2), ("side", "table", 1)], [("side", "between", "sofa", "sofa")]),
-                       ([("sofa", "sofa", 1), ("fp", "shelf", 1), ("rug", "rug", 1)], [("rug", "between", "sofa", "fp")])):
+    for objs, rels in (
+        (
+            [("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
+            [("mirror", "between", "bed", "wardrobe")],
+        ),
+        ([("sofa", "sofa", 2), ("side", "table", 1)], [("side", "between", "sofa", "sofa")]),
+        ([("sofa", "sofa", 1), ("fp", "shelf", 1), ("rug", "rug", 1)], [("rug", "between", "sofa", "fp")]),
+    ):
         for seed in range(3):
             layout, graph, sink = lay(scene(objs, rels), seed=seed)
             assert_clean(layout, graph, sink)
@@ -91,14 +106,18 @@ def test_between_two_roots_and_between_two_instances():
 def test_under_lifts_a_supporter_too_low_and_makes_it_static():
     """A 60 cm dog under a table whose top is 71 cm up fits; under a 45 cm sofa-like box it does not:
     the supporter (and the plate on it) is lifted and made static."""
-    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("dog", "dog", 1)],
-               [("plate", "on", "table"), ("dog", "under", "table")])
+    ir = scene(
+        [("table", "table", 1), ("plate", "plate", 1), ("dog", "dog", 1)],
+        [("plate", "on", "table"), ("dog", "under", "table")],
+    )
     layout, graph, sink = lay(ir)
     assert_clean(layout, graph, sink)
     by = layout.by_key()
     assert box_of(by["table#1"]).lo[2] == pytest.approx(0.0, abs=1e-9) and not by["table#1"].static
 
-    ir = scene([("box", "box", 1), ("plate", "plate", 1), ("dog", "dog", 1)], [("plate", "on", "box"), ("dog", "under", "box")])
+    ir = scene(
+        [("box", "box", 1), ("plate", "plate", 1), ("dog", "dog", 1)], [("plate", "on", "box"), ("dog", "under", "box")]
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         assert_clean(layout, graph, sink)
@@ -109,8 +128,10 @@ def test_under_lifts_a_supporter_too_low_and_makes_it_static():
 
 
 def test_a_rug_under_a_table_lifts_it_onto_the_rug_not_into_the_air():
-    ir = scene([("table", "table", 1), ("rug", "rug", 1), ("chair", "chair", 2)],
-               [("rug", "under", "table"), ("chair", "in_front_of", "table")])
+    ir = scene(
+        [("table", "table", 1), ("rug", "rug", 1), ("chair", "chair", 2)],
+        [("rug", "under", "table"), ("chair", "in_front_of", "table")],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         assert_clean(layout, graph, sink)
@@ -129,16 +150,26 @@ def test_a_bench_under_a_tree_stands_clear_of_the_trunk():
 
 
 def test_unconnected_graphs_stand_side_by_side_without_overlap():
-    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("man", "man", 1), ("chair", "chair", 1),
-                ("shelf", "shelf", 1), ("bowl", "bowl", 1)],
-               [("plate", "on", "table"), ("man", "behind", "chair"), ("bowl", "on", "shelf")])
+    ir = scene(
+        [
+            ("table", "table", 1),
+            ("plate", "plate", 1),
+            ("man", "man", 1),
+            ("chair", "chair", 1),
+            ("shelf", "shelf", 1),
+            ("bowl", "bowl", 1),
+        ],
+        [("plate", "on", "table"), ("man", "behind", "chair"), ("bowl", "on", "shelf")],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         assert_clean(layout, graph, sink)
         b = boxes(layout)
         groups = [[b[k] for k in comp] for comp in graph.components]
-        spans = [(min(x.lo[0] for x in g), max(x.hi[0] for x in g), min(x.lo[1] for x in g), max(x.hi[1] for x in g))
-                 for g in groups]
+        spans = [
+            (min(x.lo[0] for x in g), max(x.hi[0] for x in g), min(x.lo[1] for x in g), max(x.hi[1] for x in g))
+            for g in groups
+        ]
         for i in range(len(spans)):
             for j in range(i + 1, len(spans)):
                 a, c = spans[i], spans[j]
@@ -151,8 +182,10 @@ def test_unconnected_graphs_stand_side_by_side_without_overlap():
 
 def test_pins_are_honoured_and_static():
     extra = {"at": (2.0, 1.0, 0.0), "yaw": 30.0}
-    ir = scene([("table", "table", 1), ("chair", "chair", 1, extra), ("cup", "cup", 1)],
-               [("chair", "left_of", "table"), ("cup", "on", "chair")])
+    ir = scene(
+        [("table", "table", 1), ("chair", "chair", 1, extra), ("cup", "cup", 1)],
+        [("chair", "left_of", "table"), ("cup", "on", "chair")],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         chair = layout.by_key()["chair#1"]
@@ -166,17 +199,24 @@ def test_pins_are_honoured_and_static():
 
 
 def test_no_free_spot_warns_with_the_relation_span_and_places_the_rest_nearby():
-    ir = scene([("table", "table", 1), ("plate", "plate", 1), ("apple", "apple", 50)],
-               [("plate", "on", "table"), ("apple", "on", "plate")])
+    ir = scene(
+        [("table", "table", 1), ("plate", "plate", 1), ("apple", "apple", 50)],
+        [("plate", "on", "table"), ("apple", "on", "plate")],
+    )
     layout, graph, sink = lay(ir, seed=1)
     warns = layout_warnings(sink)
     assert warns and all(w.span is not None for w in warns)
-    assert any(w.code == "layout-no-free-spot" and w.span.start == 101 and "of 50 instances" in w.message for w in warns)
+    assert any(
+        w.code == "layout-no-free-spot" and w.span.start == 101 and "of 50 instances" in w.message for w in warns
+    )
     rep = report(layout, graph)
     assert not rep.below_ground and not rep.overlaps
     b = boxes(layout)
-    on_plate = sum(1 for i in range(1, 51) if b["plate#1"].inside_xy(b[f"apple#{i}"].c, 0.0)
-                   and b[f"apple#{i}"].lo[2] >= b["plate#1"].hi[2] - 0.01)
+    on_plate = sum(
+        1
+        for i in range(1, 51)
+        if b["plate#1"].inside_xy(b[f"apple#{i}"].c, 0.0) and b[f"apple#{i}"].lo[2] >= b["plate#1"].hi[2] - 0.01
+    )
     assert on_plate >= 6  # the plate is filled before anything spills over
 
 
@@ -192,12 +232,33 @@ def test_same_seed_same_layout_other_seed_other_layout():
 
 
 def test_a_mixed_room_is_clean():
-    ir = scene([("carpet", "carpet", 1), ("table", "table", 1), ("sofa", "sofa", 1), ("shelf", "shelf", 1),
-                ("tv", "tv", 1), ("box", "box", 2), ("bowl", "bowl", 1), ("apple", "apple", 2),
-                ("lamp", "lamp", 1), ("chair", "chair", 2), ("cat", "cat", 1)],
-               [("table", "on", "carpet"), ("sofa", "left_of", "carpet"), ("shelf", "behind", "carpet"),
-                ("tv", "on", "shelf"), ("box", "beside", "shelf"), ("bowl", "on", "table"), ("apple", "in", "bowl"),
-                ("lamp", "above", "table"), ("chair", "in_front_of", "table"), ("cat", "under", "table")])
+    ir = scene(
+        [
+            ("carpet", "carpet", 1),
+            ("table", "table", 1),
+            ("sofa", "sofa", 1),
+            ("shelf", "shelf", 1),
+            ("tv", "tv", 1),
+            ("box", "box", 2),
+            ("bowl", "bowl", 1),
+            ("apple", "apple", 2),
+            ("lamp", "lamp", 1),
+            ("chair", "chair", 2),
+            ("cat", "cat", 1),
+        ],
+        [
+            ("table", "on", "carpet"),
+            ("sofa", "left_of", "carpet"),
+            ("shelf", "behind", "carpet"),
+            ("tv", "on", "shelf"),
+            ("box", "beside", "shelf"),
+            ("bowl", "on", "table"),
+            ("apple", "in", "bowl"),
+            ("lamp", "above", "table"),
+            ("chair", "in_front_of", "table"),
+            ("cat", "under", "table"),
+        ],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         assert_clean(layout, graph, sink)
@@ -211,10 +272,12 @@ def test_an_empty_graph_gives_an_empty_layout():
 
 @pytest.mark.parametrize("seed", range(3))
 def test_a_second_root_goes_where_its_waiting_dependent_can_meet_both(seed):
-    """"The chair is left of the desk. The chair is in front of the window.": the window (a root)
+    """ "The chair is left of the desk. The chair is in front of the window.": the window (a root)
     is placed behind the chair's likely spot, so both relations hold."""
-    ir = scene([("desk", "desk", 1), ("window", "box", 1), ("chair", "chair", 1)],
-               [("chair", "left_of", "desk"), ("chair", "in_front_of", "window")])
+    ir = scene(
+        [("desk", "desk", 1), ("window", "box", 1), ("chair", "chair", 1)],
+        [("chair", "left_of", "desk"), ("chair", "in_front_of", "window")],
+    )
     for catalog in (None, real_catalog()):
         layout, graph, sink = lay(ir, seed=seed, catalog=catalog)
         assert_clean(layout, graph, sink)
@@ -223,8 +286,10 @@ def test_a_second_root_goes_where_its_waiting_dependent_can_meet_both(seed):
 def test_a_root_too_big_for_the_surface_stays_on_the_floor_and_support_wins():
     """A lamp on a stool, left of the sofa: the sofa is not put onto the stool; the lamp cannot be
     on the stool and level with the sofa at once, so it stands on the stool (with a warning)."""
-    ir = scene([("sofa", "sofa", 1), ("stool", "box", 1), ("lamp", "lamp", 1)],
-               [("lamp", "left_of", "sofa"), ("lamp", "on", "stool")])
+    ir = scene(
+        [("sofa", "sofa", 1), ("stool", "box", 1), ("lamp", "lamp", 1)],
+        [("lamp", "left_of", "sofa"), ("lamp", "on", "stool")],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         b = boxes(layout)
@@ -240,24 +305,36 @@ def test_the_layout_does_not_depend_on_python_hash_seeds():
     import sys
     from pathlib import Path
 
-    code = ("import sys; sys.path.insert(0, %r)\n"  # noqa: UP031 - a script built with %r quoting
-            "from fakes import lay, scene\n"
-            "ir = scene([('carpet','carpet',1),('table','table',1),('bowl','bowl',1),('apple','apple',3),"
-            "('chair','chair',2),('stone','stone',5),('pit','fire pit',1),('sofa','sofa',2),('side','table',1)],"
-            "[('table','on','carpet'),('bowl','on','table'),('apple','in','bowl'),('chair','beside','table'),"
-            "('stone','around','pit'),('side','between','sofa','sofa')])\n"
-            "layout, _, _ = lay(ir, seed=3)\n"
-            "print([(p.key, p.position, p.rotation) for p in layout.placed])\n") % str(Path(__file__).parent)
-    outs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                           env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")]
+    code = (  # noqa: UP031 - a script built with %r quoting
+        "import sys; sys.path.insert(0, %r)\n"
+        "from fakes import lay, scene\n"
+        "ir = scene([('carpet','carpet',1),('table','table',1),('bowl','bowl',1),('apple','apple',3),"
+        "('chair','chair',2),('stone','stone',5),('pit','fire pit',1),('sofa','sofa',2),('side','table',1)],"
+        "[('table','on','carpet'),('bowl','on','table'),('apple','in','bowl'),('chair','beside','table'),"
+        "('stone','around','pit'),('side','between','sofa','sofa')])\n"
+        "layout, _, _ = lay(ir, seed=3)\n"
+        "print([(p.key, p.position, p.rotation) for p in layout.placed])\n"
+    ) % str(Path(__file__).parent)
+    outs = [
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={"PYTHONHASHSEED": seed, "PATH": ""},
+        ).stdout
+        for seed in ("1", "2")
+    ]
     assert outs[0] == outs[1] and outs[0].startswith("[('carpet#1'")
 
 
 def test_what_overflows_onto_a_rug_under_a_table_does_not_go_under_the_table():
     """The rug is under the table, so the table's box is not tested against it; spoons that find
     no room on the table and land on the rug are not under the table and must keep clear of it."""
-    ir = scene([("table", "table", 1), ("rug", "rug", 1), ("plate", "plate", 1), ("spoon", "spoon", 12)],
-               [("rug", "under", "table"), ("plate", "on", "table"), ("spoon", "left_of", "plate")])
+    ir = scene(
+        [("table", "table", 1), ("rug", "rug", 1), ("plate", "plate", 1), ("spoon", "spoon", 12)],
+        [("rug", "under", "table"), ("plate", "on", "table"), ("spoon", "left_of", "plate")],
+    )
     for seed in range(3):
         layout, graph, sink = lay(ir, seed=seed)
         rep = report(layout, graph)
@@ -272,8 +349,11 @@ def test_what_overflows_onto_a_rug_under_a_table_does_not_go_under_the_table():
 
 
 def test_static_bodies_and_the_ground_setting():
-    ir = scene([("house", "house", 1), ("box", "box", 1), ("lamp", "lamp", 1), ("cup", "cup", 1)],
-               [("box", "in_front_of", "house"), ("lamp", "above", "box")], ground=(4.0, 4.0))
+    ir = scene(
+        [("house", "house", 1), ("box", "box", 1), ("lamp", "lamp", 1), ("cup", "cup", 1)],
+        [("box", "in_front_of", "house"), ("lamp", "above", "box")],
+        ground=(4.0, 4.0),
+    )
     layout, graph, sink = lay(ir)
     by = layout.by_key()
     assert by["house#1"].static and by["lamp#1"].static and not by["box#1"].static and not by["cup#1"].static
@@ -297,8 +377,12 @@ def test_overflow_stays_near_linear(monkeypatch):
         return admit(self, item, cand, siblings_ok)
 
     monkeypatch.setattr(check.Checker, "admit", counting)
-    layout, graph, sink = lay(scene([("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 300)],
-                                    [("bowl", "on", "table"), ("apple", "in", "bowl")]))
+    layout, graph, sink = lay(
+        scene(
+            [("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 300)],
+            [("bowl", "on", "table"), ("apple", "in", "bowl")],
+        )
+    )
     assert len(layout.placed) == 302 and not report(layout, graph).overlaps
     assert calls["n"] < 40 * 300, calls
 
@@ -315,10 +399,16 @@ def test_plugin_relations_without_hooks_or_with_failing_hooks_do_not_crash():
         raise RuntimeError("boom")
         yield  # a generator, like the standard hooks
 
-    reg = load_registry(extra=[RelationSpec("leaning_on", ("leaning on",), module="plugin.lean"),
-                               RelationSpec("glued_to", ("glued to",), place=broken, module="plugin.glue")])
-    ir = scene([("wall", "box", 1), ("ladder", "box", 1), ("poster", "box", 1)],
-               [("ladder", "leaning_on", "wall"), ("poster", "glued_to", "wall")])
+    reg = load_registry(
+        extra=[
+            RelationSpec("leaning_on", ("leaning on",), module="plugin.lean"),
+            RelationSpec("glued_to", ("glued to",), place=broken, module="plugin.glue"),
+        ]
+    )
+    ir = scene(
+        [("wall", "box", 1), ("ladder", "box", 1), ("poster", "box", 1)],
+        [("ladder", "leaning_on", "wall"), ("poster", "glued_to", "wall")],
+    )
     sink = Sink()
     layout = lay_out(resolve(ir, sink, reg), FakeCatalog(), 0, sink, reg)
     assert len(layout.placed) == 3

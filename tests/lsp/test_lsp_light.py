@@ -18,7 +18,7 @@ def test_the_server_and_every_feature_import_nothing_heavy():
 import sys
 from avdt_compiler.lsp import server, completion, hover, navigation, edits
 from avdt_compiler.lsp.document import analyse
-text = open({str(ROOT / 'examples' / 'living_room.scene')!r}).read() + "sofaa on tabel  color lightblu\\n"
+text = open({str(ROOT / "examples" / "living_room.scene")!r}).read() + "sofaa on tabel  color lightblu\\n"
 a = analyse(text, "living.scene", server.server.ctx)
 cat = server.server.catalog(a)
 assert any(d.code == "unknown-color" for d in a.diagnostics)

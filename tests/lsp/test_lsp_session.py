@@ -66,8 +66,9 @@ async def diagnostics(client: LanguageClient, uri: str, version: int, timeout: f
         if params is not None and params.version == version:
             return list(params.diagnostics)
         assert time.monotonic() < deadline, f"no diagnostics for version {version}"
-        params = await asyncio.wait_for(client.wait_for_notification(t.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS),
-                                        deadline - time.monotonic())
+        params = await asyncio.wait_for(
+            client.wait_for_notification(t.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS), deadline - time.monotonic()
+        )
         client.__dict__.setdefault("_last", {})[params.uri] = params
 
 
@@ -91,14 +92,17 @@ def apply(text: str, edits: list[t.TextEdit]) -> str:
     starts = [0]
     for line in lines:
         starts.append(starts[-1] + len(line))
+
     def off(p):
         return starts[p.line] + p.character
+
     for e in sorted(edits, key=lambda e: (off(e.range.start), off(e.range.end)), reverse=True):
-        text = text[:off(e.range.start)] + e.new_text + text[off(e.range.end):]
+        text = text[: off(e.range.start)] + e.new_text + text[off(e.range.end) :]
     return text
 
 
 # ── diagnostics ───────────────────────────────────────────────────────────────────────────────
+
 
 async def test_diagnostics_are_exactly_avdtc_checks(client: LanguageClient, small: Path):
     got = await open_doc(client, small, SMALL)
@@ -107,8 +111,9 @@ async def test_diagnostics_are_exactly_avdtc_checks(client: LanguageClient, smal
     assert len(expected) == 6 and len(got) == len(expected)
     severity = {"error": t.DiagnosticSeverity.Error, "warning": t.DiagnosticSeverity.Warning}
     key = lambda d: (d.range.start.line, d.range.start.character, d.message)  # noqa: E731
-    for d, e in zip(sorted(got, key=key), sorted(expected, key=lambda e: (e["line"] - 1, e["column"] - 1,
-                                                                            e["message"]))):
+    for d, e in zip(
+        sorted(got, key=key), sorted(expected, key=lambda e: (e["line"] - 1, e["column"] - 1, e["message"]))
+    ):
         assert (d.message, d.code, d.severity, d.source) == (e["message"], e["code"], severity[e["severity"]], "avdtc")
         assert (d.range.start.line, d.range.start.character) == (e["line"] - 1, e["column"] - 1)
         assert d.range.end.character - d.range.start.character == e["end"] - e["start"]
@@ -127,17 +132,22 @@ async def test_diagnostics_are_exactly_avdtc_checks(client: LanguageClient, smal
 
 # ── completion ────────────────────────────────────────────────────────────────────────────────
 
+
 async def complete(client, path: Path, position: t.Position) -> list[t.CompletionItem]:
     result = await client.text_document_completion_async(
-        t.CompletionParams(text_document=t.TextDocumentIdentifier(uri=path.as_uri()), position=position))
+        t.CompletionParams(text_document=t.TextDocumentIdentifier(uri=path.as_uri()), position=position)
+    )
     return result.items if isinstance(result, t.CompletionList) else result
 
 
 async def test_completion_knows_where_the_cursor_is(client: LanguageClient, small: Path):
     text = SMALL + "vase  \nrug  on \nchair color \nstool : \nbench model \nbox size \n"
     uri = small.as_uri()
-    client.text_document_did_change(t.DidChangeTextDocumentParams(
-        t.VersionedTextDocumentIdentifier(uri=uri, version=2), [t.TextDocumentContentChangeWholeDocument(text)]))
+    client.text_document_did_change(
+        t.DidChangeTextDocumentParams(
+            t.VersionedTextDocumentIdentifier(uri=uri, version=2), [t.TextDocumentContentChangeWholeDocument(text)]
+        )
+    )
     labels = lambda items: {i.label for i in items}  # noqa: E731
     after_id = labels(await complete(client, small, pos(text, "vase  ", at_end=True)))
     assert {"color", "size", "dims", "material", "model", "at", "yaw", "on", "between", "left_of"} <= after_id
@@ -159,12 +169,16 @@ async def test_completion_knows_where_the_cursor_is(client: LanguageClient, smal
     partial = await complete(client, small, pos(text, "on tabel", at_end=True))
     item = next(i for i in partial if i.label == "table")
     assert item.text_edit.range == t.Range(pos(text, "tabel"), pos(text, "tabel", at_end=True))
-    client.text_document_did_change(t.DidChangeTextDocumentParams(
-        t.VersionedTextDocumentIdentifier(uri=uri, version=3), [t.TextDocumentContentChangeWholeDocument(SMALL)]))
+    client.text_document_did_change(
+        t.DidChangeTextDocumentParams(
+            t.VersionedTextDocumentIdentifier(uri=uri, version=3), [t.TextDocumentContentChangeWholeDocument(SMALL)]
+        )
+    )
     await diagnostics(client, uri, 3)
 
 
 # ── hover, navigation ─────────────────────────────────────────────────────────────────────────
+
 
 async def hover(client, path, position) -> str:
     doc = t.TextDocumentIdentifier(uri=path.as_uri())
@@ -189,13 +203,17 @@ async def test_hover_shows_kind_size_placeholder_and_sentence(client: LanguageCl
 async def test_definition_and_references(client: LanguageClient, small: Path):
     uri = small.as_uri()
     loc = await client.text_document_definition_async(
-        t.DefinitionParams(text_document=t.TextDocumentIdentifier(uri=uri),
-                           position=pos(SMALL, "table", nth=2)))
+        t.DefinitionParams(text_document=t.TextDocumentIdentifier(uri=uri), position=pos(SMALL, "table", nth=2))
+    )
     loc = loc[0] if isinstance(loc, list) else loc
     assert loc.range == t.Range(pos(SMALL, "table"), pos(SMALL, "table", at_end=True))
-    refs = await client.text_document_references_async(t.ReferenceParams(
-        text_document=t.TextDocumentIdentifier(uri=uri), position=pos(SMALL, "table"),
-        context=t.ReferenceContext(include_declaration=True)))
+    refs = await client.text_document_references_async(
+        t.ReferenceParams(
+            text_document=t.TextDocumentIdentifier(uri=uri),
+            position=pos(SMALL, "table"),
+            context=t.ReferenceContext(include_declaration=True),
+        )
+    )
     # the first declaration, its uses in three relations and the second (duplicate) declaration
     starts = sorted((r.range.start.line, r.range.start.character) for r in refs)
     assert starts == [(3, 0), (4, 15), (6, 16), (7, 14), (8, 0)]
@@ -204,41 +222,49 @@ async def test_definition_and_references(client: LanguageClient, small: Path):
 async def test_rename_renames_every_use_and_keeps_the_noun(client: LanguageClient, small: Path):
     uri = small.as_uri()
     prep = await client.text_document_prepare_rename_async(
-        t.PrepareRenameParams(text_document=t.TextDocumentIdentifier(uri=uri), position=pos(SMALL, "cup")))
+        t.PrepareRenameParams(text_document=t.TextDocumentIdentifier(uri=uri), position=pos(SMALL, "cup"))
+    )
     assert prep.placeholder == "cup"
-    result = await client.text_document_rename_async(
-        rename_params(uri, pos(SMALL, "cup", nth=1), "teacup"))
+    result = await client.text_document_rename_async(rename_params(uri, pos(SMALL, "cup", nth=1), "teacup"))
     renamed = apply(SMALL, result.changes[uri])
     assert renamed.endswith("teacup : cup  on mug\nmug  on teacup\n")  # still a cup: the noun is written
-    result = await client.text_document_rename_async(
-        rename_params(uri, pos(SMALL, "cup"), "cup_2"))
+    result = await client.text_document_rename_async(rename_params(uri, pos(SMALL, "cup"), "cup_2"))
     assert apply(SMALL, result.changes[uri]).endswith("cup_2  on mug\nmug  on cup_2\n")  # cup_2 implies cup
-    result = await client.text_document_rename_async(
-        rename_params(uri, pos(SMALL, "mug"), "cup_holder"))
+    result = await client.text_document_rename_async(rename_params(uri, pos(SMALL, "mug"), "cup_holder"))
     assert apply(SMALL, result.changes[uri]).endswith("cup  on cup_holder\ncup_holder : mug  on cup\n")
-    for bad, why in (("on", "relation"), ("color", "keyword"), ("shelf", "already declared"),
-                     ("wall_back", "part of the room"), ("2cups", "not a valid id")):
+    for bad, why in (
+        ("on", "relation"),
+        ("color", "keyword"),
+        ("shelf", "already declared"),
+        ("wall_back", "part of the room"),
+        ("2cups", "not a valid id"),
+    ):
         with pytest.raises(Exception, match=why):
-            await client.text_document_rename_async(
-                rename_params(uri, pos(SMALL, "mug"), bad))
+            await client.text_document_rename_async(rename_params(uri, pos(SMALL, "mug"), bad))
 
 
 async def test_document_symbols(client: LanguageClient, small: Path):
     symbols = await client.text_document_document_symbol_async(
-        t.DocumentSymbolParams(t.TextDocumentIdentifier(small.as_uri())))
+        t.DocumentSymbolParams(t.TextDocumentIdentifier(small.as_uri()))
+    )
     assert [s.name for s in symbols] == ["table", "sofaa", "lamp", "bowl", "shelf", "table", "cup", "mug"]
     lamp = symbols[2]
-    assert lamp.detail == "lamp x2" and lamp.selection_range == t.Range(pos(SMALL, "lamp"),
-                                                                        pos(SMALL, "lamp", at_end=True))
+    assert lamp.detail == "lamp x2" and lamp.selection_range == t.Range(
+        pos(SMALL, "lamp"), pos(SMALL, "lamp", at_end=True)
+    )
     assert lamp.range.start.line == lamp.range.end.line == 5
 
 
 # ── formatting, quick fixes ───────────────────────────────────────────────────────────────────
 
+
 async def test_formatting_is_avdtc_fmt(client: LanguageClient, small: Path):
-    edits = await client.text_document_formatting_async(t.DocumentFormattingParams(
-        text_document=t.TextDocumentIdentifier(uri=small.as_uri()),
-        options=t.FormattingOptions(tab_size=4, insert_spaces=True)))
+    edits = await client.text_document_formatting_async(
+        t.DocumentFormattingParams(
+            text_document=t.TextDocumentIdentifier(uri=small.as_uri()),
+            options=t.FormattingOptions(tab_size=4, insert_spaces=True),
+        )
+    )
     fmt = subprocess.run([str(AVDTC), "fmt", "-"], input=SMALL, capture_output=True, text=True)
     assert fmt.returncode == 0 and fmt.stdout != SMALL
     assert apply(SMALL, edits) == fmt.stdout
@@ -250,9 +276,13 @@ async def test_quick_fixes_apply_the_did_you_mean(client: LanguageClient, small:
     diags = await diagnostics(client, uri, 3)
     fixed = {}
     for d in diags:
-        actions = await client.text_document_code_action_async(t.CodeActionParams(
-            text_document=t.TextDocumentIdentifier(uri=uri), range=d.range,
-            context=t.CodeActionContext(diagnostics=[d])))
+        actions = await client.text_document_code_action_async(
+            t.CodeActionParams(
+                text_document=t.TextDocumentIdentifier(uri=uri),
+                range=d.range,
+                context=t.CodeActionContext(diagnostics=[d]),
+            )
+        )
         if actions:
             fixed[d.code] = [(a.title, apply(SMALL, a.edit.changes[uri])) for a in actions]
     assert fixed["undefined-id"] == [("Replace 'tabel' with 'table'", SMALL.replace("on tabel", "on table"))]
@@ -266,8 +296,8 @@ async def test_quick_fixes_apply_the_did_you_mean(client: LanguageClient, small:
 
 # ── a 2,000-line file ─────────────────────────────────────────────────────────────────────────
 
-async def test_a_2000_line_file_is_diagnosed_within_2s_of_an_incremental_change(client: LanguageClient,
-                                                                               tmp_path: Path):
+
+async def test_a_2000_line_file_is_diagnosed_within_2s_of_an_incremental_change(client: LanguageClient, tmp_path: Path):
     sys.path.insert(0, str(ROOT / "bench"))
     from lsp_session import scene_text
 
@@ -279,8 +309,9 @@ async def test_a_2000_line_file_is_diagnosed_within_2s_of_an_incremental_change(
     for version, (new, end) in enumerate((("x", 0), ("", 1), ("x", 0)), start=2):  # a typo, fixed, again
         change = t.TextDocumentContentChangePartial(range=t.Range(t.Position(line, 0), t.Position(line, end)), text=new)
         t0 = time.perf_counter()
-        client.text_document_did_change(t.DidChangeTextDocumentParams(
-            t.VersionedTextDocumentIdentifier(uri=uri, version=version), [change]))
+        client.text_document_did_change(
+            t.DidChangeTextDocumentParams(t.VersionedTextDocumentIdentifier(uri=uri, version=version), [change])
+        )
         got = await diagnostics(client, uri, version)
         elapsed.append(time.perf_counter() - t0)
     old_id = text.splitlines()[line].split()[0]
@@ -288,8 +319,10 @@ async def test_a_2000_line_file_is_diagnosed_within_2s_of_an_incremental_change(
     assert any(d.message.startswith(f"undefined id '{old_id}'") for d in got)
     # 2 s on a machine to itself; a machine whose cores are shared by more busy processes gets its share
     contention = max(1.0, os.getloadavg()[0] / (os.cpu_count() or 1))
-    print(f"2,000-line file: diagnostics {', '.join(f'{s:.2f}' for s in elapsed)} s after each change "
-          f"(load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
+    print(
+        f"2,000-line file: diagnostics {', '.join(f'{s:.2f}' for s in elapsed)} s after each change "
+        f"(load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)"
+    )
     assert min(elapsed[1:]) < 2.0 * contention, elapsed
     symbols = await client.text_document_document_symbol_async(t.DocumentSymbolParams(t.TextDocumentIdentifier(uri)))
     assert len(symbols) == 1998 and symbols[line - 2].name == "x" + old_id

@@ -18,8 +18,13 @@ def run(sample: Path) -> subprocess.CompletedProcess:
         pytest.skip("node is not installed")
     if not TOOL.exists():
         pytest.skip("the extension's npm packages are not installed (cd editors/vscode && npm ci)")
-    return subprocess.run(["npx", "--no-install", "vscode-tmgrammar-test", "-g", "syntaxes/scene.tmLanguage.json",
-                           str(sample)], cwd=EXT, capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        ["npx", "--no-install", "vscode-tmgrammar-test", "-g", "syntaxes/scene.tmLanguage.json", str(sample)],
+        cwd=EXT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_the_grammar_passes_its_sample():

@@ -64,6 +64,7 @@ _ALIASES = {"left": "left_of", "right": "right_of", "front": "in_front_of", "bel
 
 def gold(case: dict):
     """(noun → count or [lo, hi], triples) of a case, normalised like the shared scorer."""
+
     def norm(s: str) -> str:
         return re.sub(r"\s+", " ", s.lower().replace("_", " ").replace("-", " ")).strip()
 

@@ -65,8 +65,10 @@ def _golden_doc(case) -> dict:
     ir, sink = compile_text(case["text"] + "\n", name=f"{case['id']}.txt")
     doc = ir.to_json_dict()
     doc["header"] = ir.header
-    doc["warnings"] = [{"code": d.code, "message": d.message,
-                        "span": None if d.span is None else [d.span.start, d.span.end]} for d in sink.items]
+    doc["warnings"] = [
+        {"code": d.code, "message": d.message, "span": None if d.span is None else [d.span.start, d.span.end]}
+        for d in sink.items
+    ]
     return doc
 
 

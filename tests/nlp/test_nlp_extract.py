@@ -13,17 +13,19 @@ from avdt_compiler.nlp import model
 
 from nlp_helpers import codes, compile_text, counts
 
-LIVING_ROOM = ("A table is standing on the carpet. On the left side of the carpet is a sofa. "
-               "The TV is placed on the shelving.\nOn the table stands a bowl and in the bowl lie 2 apples.")
+LIVING_ROOM = (
+    "A table is standing on the carpet. On the left side of the carpet is a sofa. "
+    "The TV is placed on the shelving.\nOn the table stands a bowl and in the bowl lie 2 apples."
+)
 
 
 def test_every_object_and_relation_points_into_the_english_text():
     ir, _ = compile_text(LIVING_ROOM)
     for o in ir.objects:
-        written = LIVING_ROOM[o.source.start:o.source.end].lower()
+        written = LIVING_ROOM[o.source.start : o.source.end].lower()
         assert written.rstrip("s") == o.noun.rstrip("s") or written == o.noun, (o.id, written)
     for r in ir.relations:
-        text = LIVING_ROOM[r.source.start:r.source.end]
+        text = LIVING_ROOM[r.source.start : r.source.end]
         assert "\n" not in text and len(text) < 80
     apple = ir.object("apple")
     assert apple.comment == "On the table stands a bowl and in the bowl lie 2 apples."
@@ -62,13 +64,16 @@ def test_text_without_objects_warns():
     assert codes(sink) == ["nlp-non-physical", "nlp-no-objects"]
 
 
-@pytest.mark.parametrize("text", [
-    "Auf dem Tisch steht eine Vase und daneben liegt ein Buch.",
-    "桌子上有一个花瓶。椅子旁边有一只猫。",
-    "На столе стоит ваза.",
-    "@@@ ### $$$ 12345 ... !!! ???",
-    "the the the on on on of of",
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Auf dem Tisch steht eine Vase und daneben liegt ein Buch.",
+        "桌子上有一个花瓶。椅子旁边有一只猫。",
+        "На столе стоит ваза.",
+        "@@@ ### $$$ 12345 ... !!! ???",
+        "the the the on on on of of",
+    ],
+)
 def test_non_english_text_warns_and_does_not_crash(text):
     ir, sink = compile_text(text)
     assert sink.items  # at least "not English" or "no objects"
@@ -85,8 +90,10 @@ def test_mixed_text_keeps_the_english_sentences():
 
 def test_long_text_in_chunks_keeps_the_discourse(monkeypatch):
     filler = " ".join(f"A stool stands next to the {n} crate." for n in ("red", "blue", "green", "white") * 3)
-    text = (f"Three boxes are on the shelf. A lamp stands beside the shelf.\n\n{filler}\n\n"
-            f"{filler} On the third box is a cat. The lamp is behind the table. On it hangs a hat.")
+    text = (
+        f"Three boxes are on the shelf. A lamp stands beside the shelf.\n\n{filler}\n\n"
+        f"{filler} On the third box is a cat. The lamp is behind the table. On it hangs a hat."
+    )
     whole, _ = compile_text(text)
     monkeypatch.setattr(model, "CHUNK_CHARS", 200)
     assert len(list(model.split_chunks(text))) >= 4
@@ -94,7 +101,7 @@ def test_long_text_in_chunks_keeps_the_discourse(monkeypatch):
     assert chunked == whole
     assert ("cat", "on", ["box_3"]) in [(r.dependent, r.relation, r.supporters) for r in chunked.relations]
     hat = next(r for r in chunked.relations if r.dependent == "hat")
-    assert text[hat.source.start:hat.source.end] == "On it hangs a hat"
+    assert text[hat.source.start : hat.source.end] == "On it hangs a hat"
 
 
 def test_split_chunks_respects_the_limit_and_loses_nothing():
@@ -102,7 +109,7 @@ def test_split_chunks_respects_the_limit_and_loses_nothing():
     pieces = list(model.split_chunks(text, 250))
     assert "".join(p for _, p in pieces) == text
     assert all(len(p) <= 250 for _, p in pieces)
-    assert all(text[off:off + len(p)] == p for off, p in pieces)
+    assert all(text[off : off + len(p)] == p for off, p in pieces)
     assert all(p.endswith((". ", "\n\n")) for _, p in pieces[:-3])
 
 
@@ -113,6 +120,8 @@ def test_the_model_is_loaded_once_without_unused_components():
 
 
 def test_importing_the_front_end_does_not_import_spacy():
-    code = ("import sys; import avdt_compiler.nlp, avdt_compiler.pipeline, avdt_compiler.cli; "
-            "assert 'spacy' not in sys.modules, 'spacy imported'")
+    code = (
+        "import sys; import avdt_compiler.nlp, avdt_compiler.pipeline, avdt_compiler.cli; "
+        "assert 'spacy' not in sys.modules, 'spacy imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -44,8 +44,9 @@ def test_a_relation_closing_a_cycle_is_dissolved_by_a_new_object():
 
 
 def test_another_is_new_and_the_other_picks_the_later_one():
-    ir, _ = compile_text("A lamp stands left of the sofa. Another lamp stands right of the sofa. "
-                         "A hat hangs on the other lamp.")
+    ir, _ = compile_text(
+        "A lamp stands left of the sofa. Another lamp stands right of the sofa. A hat hangs on the other lamp."
+    )
     assert ("hat", "on", ["lamp_2"]) in rels(ir)
 
 
@@ -71,8 +72,9 @@ def test_each_distributes_over_the_instances():
 def test_plural_supporter_of_between_names_two_instances():
     ir, _ = compile_text("Between the two windows hangs a mirror.")
     assert rels(ir) == [("mirror", "between", ["window", "window_2"])]
-    ir, _ = compile_text("A sofa stands left of the rug. Another sofa stands right of the rug. "
-                         "Between the sofas is a table.")
+    ir, _ = compile_text(
+        "A sofa stands left of the rug. Another sofa stands right of the rug. Between the sofas is a table."
+    )
     assert ("table", "between", ["sofa", "sofa_2"]) in rels(ir)
 
 
@@ -113,6 +115,7 @@ def test_holding_relation_follows_the_holder():
 
 # ── the discourse state on its own ─────────────────────────────────────────────────────────────
 
+
 def _obj(state, noun, count=1):
     return state.new_object(noun, count, {}, Span(start=0, end=1), "")
 
@@ -131,6 +134,8 @@ def test_split_copies_the_groups_relations_and_cycles_are_seen():
     third = state.instance("box", {}, 3)
     assert (boxes.count, third.count, third.id) == (2, 1, "box_3")
     assert [(r.dependent, r.name, r.supporters) for r in state.relations] == [
-        ("box", "on", ("shelf",)), ("box_3", "on", ("shelf",))]
+        ("box", "on", ("shelf",)),
+        ("box_3", "on", ("shelf",)),
+    ]
     assert state.would_cycle(shelf, (third.id,)) and not state.would_cycle(third, (shelf.id,))
     assert [o.id for o in state.objects] == ["shelf", "box", "box_3"]

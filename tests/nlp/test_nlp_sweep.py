@@ -9,11 +9,45 @@ import pytest
 
 from nlp_helpers import compile_text, counts, triples
 
-NOUNS = ["apple", "barrel", "bicycle", "blanket", "bucket", "camera", "chest", "cooler", "drawer", "dresser",
-         "easel", "fan", "globe", "guitar", "heater", "jug", "kettle", "ladder", "lantern", "leaf", "mailbox",
-         "oven", "piano", "pumpkin", "radio", "skateboard", "stove", "suitcase", "toaster", "trumpet",
-         # nouns that are verbs too: "two rakes lie", "three stands are", "a saw"
-         "rake", "stand", "spring", "saw", "watch", "drill"]
+NOUNS = [
+    "apple",
+    "barrel",
+    "bicycle",
+    "blanket",
+    "bucket",
+    "camera",
+    "chest",
+    "cooler",
+    "drawer",
+    "dresser",
+    "easel",
+    "fan",
+    "globe",
+    "guitar",
+    "heater",
+    "jug",
+    "kettle",
+    "ladder",
+    "lantern",
+    "leaf",
+    "mailbox",
+    "oven",
+    "piano",
+    "pumpkin",
+    "radio",
+    "skateboard",
+    "stove",
+    "suitcase",
+    "toaster",
+    "trumpet",
+    # nouns that are verbs too: "two rakes lie", "three stands are", "a saw"
+    "rake",
+    "stand",
+    "spring",
+    "saw",
+    "watch",
+    "drill",
+]
 _PLURALS = {"leaf": "leaves", "watch": "watches"}
 
 
@@ -26,21 +60,36 @@ TEMPLATES = [
     ("A {n} stands beside the wall.", {"{n}": 1}, [("{n}", "beside", "wall")]),
     ("Two {p} lie under the bed.", {"bed": 1, "{n}": 2}, [("{n}", "under", "bed")]),
     ("In front of the {n} sits a girl.", {"girl": 1, "{n}": 1}, [("girl", "in_front_of", "{n}")]),
-    ("Between the {n} and the sofa stands a lamp.", {"lamp": 1, "sofa": 1, "{n}": 1},
-     [("lamp", "between", ("{n}", "sofa"))]),
-    ("A cat and a {n} are left of the door.", {"cat": 1, "door": 1, "{n}": 1},
-     [("cat", "left_of", "door"), ("{n}", "left_of", "door")]),
+    (
+        "Between the {n} and the sofa stands a lamp.",
+        {"lamp": 1, "sofa": 1, "{n}": 1},
+        [("lamp", "between", ("{n}", "sofa"))],
+    ),
+    (
+        "A cat and a {n} are left of the door.",
+        {"cat": 1, "door": 1, "{n}": 1},
+        [("cat", "left_of", "door"), ("{n}", "left_of", "door")],
+    ),
     ("Behind the chair lie three {p}.", {"chair": 1, "{n}": 3}, [("{n}", "behind", "chair")]),
     ("The {n} has a cup on it.", {"cup": 1, "{n}": 1}, [("cup", "on", "{n}")]),
     ("A big red {n} is beside the chair.", {"chair": 1, "{n}": 1}, [("{n}", "beside", "chair")]),
     ("There are two {p}. On each {n} stands a candle.", {"candle": 2, "{n}": 2}, [("candle", "on", "{n}")]),
-    ("Three {p} are on the shelf. On the second {n} is a cat.", {"shelf": 1, "cat": 1, "{n}": 3},
-     [("{n}", "on", "shelf"), ("cat", "on", "{n}")]),
-    ("A {n} stands next to the truck. On it lies a towel.", {"truck": 1, "towel": 1, "{n}": 1},
-     [("{n}", "beside", "truck"), ("towel", "on", "{n}")]),
+    (
+        "Three {p} are on the shelf. On the second {n} is a cat.",
+        {"shelf": 1, "cat": 1, "{n}": 3},
+        [("{n}", "on", "shelf"), ("cat", "on", "{n}")],
+    ),
+    (
+        "A {n} stands next to the truck. On it lies a towel.",
+        {"truck": 1, "towel": 1, "{n}": 1},
+        [("{n}", "beside", "truck"), ("towel", "on", "{n}")],
+    ),
     ("The {n} is not on the sofa. It is under the sofa.", {"sofa": 1, "{n}": 1}, [("{n}", "under", "sofa")]),
-    ("A {n} is on the desk, behind the laptop.", {"desk": 1, "laptop": 1, "{n}": 1},
-     [("{n}", "on", "desk"), ("{n}", "behind", "laptop")]),
+    (
+        "A {n} is on the desk, behind the laptop.",
+        {"desk": 1, "laptop": 1, "{n}": 1},
+        [("{n}", "on", "desk"), ("{n}", "behind", "laptop")],
+    ),
     ("Between the two {p} hangs a flag.", {"flag": 1, "{n}": 2}, [("flag", "between", ("{n}", "{n}"))]),
 ]
 
@@ -58,8 +107,9 @@ def test_templates_with_other_nouns(noun):
         text = template.format(n=noun, p=plural(noun))
         ir, _ = compile_text(text)
         want_objects = {_fill(k, noun): v for k, v in objects.items()}
-        want = {(_fill(d, noun), r, _fill(s, noun) if isinstance(s, tuple) else (_fill(s, noun),))
-                for d, r, s in relations}
+        want = {
+            (_fill(d, noun), r, _fill(s, noun) if isinstance(s, tuple) else (_fill(s, noun),)) for d, r, s in relations
+        }
         if counts(ir) != want_objects or triples(ir) != want:
             failures.append((text, counts(ir), sorted(triples(ir))))
     assert not failures
@@ -75,8 +125,13 @@ def _one_place_phrases():
 
     from nlp_helpers import registry
 
-    return [(spec.name, phrase) for spec in registry() if spec.arity == 1 for phrase in spec.phrases
-            if phrase.split()[0] not in _VERB_PHRASES and phrase not in BOTH]
+    return [
+        (spec.name, phrase)
+        for spec in registry()
+        if spec.arity == 1
+        for phrase in spec.phrases
+        if phrase.split()[0] not in _VERB_PHRASES and phrase not in BOTH
+    ]
 
 
 @pytest.mark.parametrize("phrase", ["on either side of", "on each side of", "on both sides of"])
@@ -98,8 +153,14 @@ def test_every_registry_phrase_in_both_word_orders(form, verb):
     assert not failures
 
 
-@pytest.mark.parametrize("form", ["A {s} {c} vase is on the table.", "On the table is a {s}, {c} vase.",
-                                  "A {c} and white vase stands next to the {s} chair."])
+@pytest.mark.parametrize(
+    "form",
+    [
+        "A {s} {c} vase is on the table.",
+        "On the table is a {s}, {c} vase.",
+        "A {c} and white vase stands next to the {s} chair.",
+    ],
+)
 def test_every_colour_with_a_size(form):
     from avdt_compiler.nlp import lexicon as lx
 
@@ -109,7 +170,11 @@ def test_every_colour_with_a_size(form):
         size = sizes[i % len(sizes)]
         ir, _ = compile_text(form.format(s=size, c=colour))
         vase = next((o for o in ir.objects if o.noun == "vase"), None)
-        if vase is None or vase.attributes.color != lx.color_of(colour) or \
-                ("{s} {c}" in form or "{s}, {c}" in form) and vase.attributes.size != lx.size_of(size):
+        if (
+            vase is None
+            or vase.attributes.color != lx.color_of(colour)
+            or ("{s} {c}" in form or "{s}, {c}" in form)
+            and vase.attributes.size != lx.size_of(size)
+        ):
             failures.append((colour, size, [(o.noun, o.attributes) for o in ir.objects]))
     assert not failures

@@ -42,7 +42,7 @@ def test_other_uses_are_left_alone():
 
 
 def test_the_prepositions_come_from_the_registry():
-    """"at its foot" is rewritten because "at the foot of" is a relation phrase; "under its left" is
+    """ "at its foot" is rewritten because "at the foot of" is a relation phrase; "under its left" is
     not, until a relation registers "under the left of"."""
     ws = words("a bench stands under its left")
     expand_possessive_sides(ws, PHRASES)

@@ -8,16 +8,19 @@ import pytest
 from nlp_helpers import codes, compile_text, counts, triples
 
 
-@pytest.mark.parametrize("text, expected", [
-    # the verb "contain" says inside, whatever the holder's model
-    ("The backpack contains a laptop.", ("laptop", "in", ("backpack",))),
-    # a passive whose active verb is no phrase of the relation keeps the roles
-    ("The hamster is enclosed by the cage.", ("hamster", "in", ("cage",))),
-    ("The fence is beyond the barn.", ("fence", "behind", ("barn",))),
-    ("The lantern is attached to the tent.", ("lantern", "on", ("tent",))),
-    ("The bucket is down from the shelf.", ("bucket", "under", ("shelf",))),
-    ("A goat stands among the trees.", ("goat", "between", ("tree", "tree"))),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # the verb "contain" says inside, whatever the holder's model
+        ("The backpack contains a laptop.", ("laptop", "in", ("backpack",))),
+        # a passive whose active verb is no phrase of the relation keeps the roles
+        ("The hamster is enclosed by the cage.", ("hamster", "in", ("cage",))),
+        ("The fence is beyond the barn.", ("fence", "behind", ("barn",))),
+        ("The lantern is attached to the tent.", ("lantern", "on", ("tent",))),
+        ("The bucket is down from the shelf.", ("bucket", "under", ("shelf",))),
+        ("A goat stands among the trees.", ("goat", "between", ("tree", "tree"))),
+    ],
+)
 def test_phrases_people_use_for_the_relations(text, expected):
     ir, _ = compile_text(text)
     assert expected in triples(ir)
@@ -28,12 +31,17 @@ def test_surrounded_by_still_swaps_the_roles():
     assert triples(ir) == {("stool", "around", ("table",))}
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("A woman in a yellow raincoat and green boots waits in front of the lamppost.",
-     {("woman", "in_front_of", ("lamppost",))}),
-    ("A man wearing a cap and a striped scarf is sitting on the bench.", {("man", "on", ("bench",))}),
-    ("A boy with a blue sweater stands beside the bicycle.", {("boy", "beside", ("bicycle",))}),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A woman in a yellow raincoat and green boots waits in front of the lamppost.",
+            {("woman", "in_front_of", ("lamppost",))},
+        ),
+        ("A man wearing a cap and a striped scarf is sitting on the bench.", {("man", "on", ("bench",))}),
+        ("A boy with a blue sweater stands beside the bicycle.", {("boy", "beside", ("bicycle",))}),
+    ],
+)
 def test_clothes_people_wear_are_not_objects_and_the_relation_is_the_wearers(text, expected):
     ir, sink = compile_text(text)
     assert triples(ir) == expected
@@ -41,22 +49,28 @@ def test_clothes_people_wear_are_not_objects_and_the_relation_is_the_wearers(tex
     assert "nlp-worn" in codes(sink)
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("A bedside table with a small lamp.", {("lamp", "on", ("bedside table",))}),
-    ("A dining table with six chairs.", {("chair", "around", ("dining table",))}),
-    ("A writing desk with a stool.", {("stool", "beside", ("writing desk",))}),
-    ("A basket with three oranges.", {("orange", "in", ("basket",))}),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A bedside table with a small lamp.", {("lamp", "on", ("bedside table",))}),
+        ("A dining table with six chairs.", {("chair", "around", ("dining table",))}),
+        ("A writing desk with a stool.", {("stool", "beside", ("writing desk",))}),
+        ("A basket with three oranges.", {("orange", "in", ("basket",))}),
+    ],
+)
 def test_with_companions_stand_on_top_only_when_they_fit(text, expected):
     ir, _ = compile_text(text)
     assert triples(ir) == expected
 
 
-@pytest.mark.parametrize("text, part", [
-    ("A cottage with a thatched roof stands by the pond.", "roof"),
-    ("A teapot with a broken handle is on the shelf.", "handle"),
-    ("A scarecrow with outstretched arms stands in the field.", "arm"),
-])
+@pytest.mark.parametrize(
+    "text, part",
+    [
+        ("A cottage with a thatched roof stands by the pond.", "roof"),
+        ("A teapot with a broken handle is on the shelf.", "handle"),
+        ("A scarecrow with outstretched arms stands in the field.", "arm"),
+    ],
+)
 def test_with_parts_are_not_objects(text, part):
     ir, sink = compile_text(text)
     assert part not in counts(ir)
@@ -64,11 +78,14 @@ def test_with_parts_are_not_objects(text, part):
     assert len(ir.relations) <= 1 and all(r.relation != "on" or part not in r.dependent for r in ir.relations)
 
 
-@pytest.mark.parametrize("text, frame", [
-    ("Close-up photo of a workbench with a vice.", "photo"),
-    ("Wide view of a garage with a car and a bicycle beside it.", "view"),
-    ("Two children on a sofa are waving at the camera.", "camera"),
-])
+@pytest.mark.parametrize(
+    "text, frame",
+    [
+        ("Close-up photo of a workbench with a vice.", "photo"),
+        ("Wide view of a garage with a car and a bicycle beside it.", "view"),
+        ("Two children on a sofa are waving at the camera.", "camera"),
+    ],
+)
 def test_framing_nouns_are_not_objects(text, frame):
     ir, sink = compile_text(text)
     assert frame not in {o.noun.split()[-1] for o in ir.objects}
@@ -83,20 +100,26 @@ def test_a_picture_in_the_scene_is_an_object():
     assert "nlp-frame" not in codes(sink)
 
 
-@pytest.mark.parametrize("text, phrase", [
-    ("The marble rolls through the tunnel.", "through the tunnel"),
-    ("A ferry crosses slowly across the lake.", "across the lake"),
-])
+@pytest.mark.parametrize(
+    "text, phrase",
+    [
+        ("The marble rolls through the tunnel.", "through the tunnel"),
+        ("A ferry crosses slowly across the lake.", "across the lake"),
+    ],
+)
 def test_a_spatial_phrase_without_a_relation_is_a_warning_that_names_it(text, phrase):
     ir, sink = compile_text(text)
     messages = [d.message for d in sink.items if d.code == "nlp-unknown-relation"]
     assert len(messages) == 1 and phrase in messages[0]
 
 
-@pytest.mark.parametrize("text, noun", [
-    ("A wrench lies on the workbench.", "wrench"),  # WordNet's commonest wrench is a twist
-    ("A kite hangs above the bed.", "kite"),
-])
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A wrench lies on the workbench.", "wrench"),  # WordNet's commonest wrench is a twist
+        ("A kite hangs above the bed.", "kite"),
+    ],
+)
 def test_a_noun_in_a_spatial_relation_takes_its_physical_reading(text, noun):
     ir, sink = compile_text(text)
     assert noun in counts(ir) and len(ir.relations) == 1

@@ -15,9 +15,18 @@ from layout_fixtures import crate_model, instance, place
 
 def grid(n: int, spacing: float = 1.0, size: float = 0.2, z: float = 0.0, static_every: int = 0) -> Layout:
     model = crate_model(size)
-    side = int(n ** 0.5) + 1
-    placed = [place(instance("crate", i + 1), model, (i % side) * spacing, (i // side) * spacing, z,
-                    static=bool(static_every and i % static_every == 0)) for i in range(n)]
+    side = int(n**0.5) + 1
+    placed = [
+        place(
+            instance("crate", i + 1),
+            model,
+            (i % side) * spacing,
+            (i // side) * spacing,
+            z,
+            static=bool(static_every and i % static_every == 0),
+        )
+        for i in range(n)
+    ]
     return Layout(placed=placed, settings=Settings(), seed=0, ground=(side * spacing + 2, side * spacing + 2))
 
 

@@ -11,8 +11,10 @@ from avdt_compiler.diagnostics import Sink, Source
 from avdt_compiler.options import Options
 from avdt_compiler.physics.scene import pose_matrix
 
-TEXT = ("A lamp hangs above the table. On the table stands a bowl and in the bowl lie 3 apples. "
-        "A chair is in front of the table.")
+TEXT = (
+    "A lamp hangs above the table. On the table stands a bowl and in the bowl lie 3 apples. "
+    "A chair is in front of the table."
+)
 
 
 def _pipeline():
@@ -72,8 +74,9 @@ def test_every_stage_format_from_one_settled_layout():
     from avdt_compiler.physics.engine import load_mujoco
 
     source = Source("kitchen.txt", TEXT)
-    out = compile_source(source, "text", ["glb", "mjcf", "png"], Sink(source),
-                         Context(options=Options(image_size=(320, 180))))
+    out = compile_source(
+        source, "text", ["glb", "mjcf", "png"], Sink(source), Context(options=Options(image_size=(320, 180)))
+    )
     assert out["glb"][:4] == b"glTF" and out["png"][:8] == b"\x89PNG\r\n\x1a\n"
     model = load_mujoco().MjModel.from_xml_string(out["mjcf"].decode("utf-8"))
     assert model.nbody == 1 + 1 + 1 + 1 + 3 + 1  # world, lamp, table, bowl, 3 apples, chair

@@ -84,20 +84,27 @@ def test_no_nan_and_nothing_below_ground(kitchen):
 
 def test_a_thrown_out_object_is_reported_with_its_span():
     text = "On the table lies an apple."
-    layout = Layout([place(instance("table", 1, text), table_model(), 0, 0, 0),
-                     place(instance("apple", 1, text), apple_model(), 0.62, 0.0, 0.75)], Settings(), 0)
+    layout = Layout(
+        [
+            place(instance("table", 1, text), table_model(), 0, 0, 0),
+            place(instance("apple", 1, text), apple_model(), 0.62, 0.0, 0.75),
+        ],
+        Settings(),
+        0,
+    )
     sink = Sink(Source("t.txt", text))
     out = settle_mujoco(layout, sink)
     warned = [d for d in sink.items if d.code == "settle-moved"]
     assert len(warned) == 1 and "apple#1" in warned[0].message
-    assert text[warned[0].span.start:warned[0].span.end] == "apple"
+    assert text[warned[0].span.start : warned[0].span.end] == "apple"
     assert out.by_key()["apple#1"].position[2] < 0.1  # it fell to the floor
 
 
 def test_initial_overlap_is_pushed_apart_gently():
     crate = crate_model()  # 40 cm crates laid out 5 cm into each other
-    layout = Layout([place(instance("box", 1), crate, 0, 0, 0), place(instance("box", 2), crate, 0.35, 0, 0)],
-                    Settings(), 0)
+    layout = Layout(
+        [place(instance("box", 1), crate, 0, 0, 0), place(instance("box", 2), crate, 0.35, 0, 0)], Settings(), 0
+    )
     report = SettleReport()
     out, sink = settled(layout, report)
     a, b = out.placed
@@ -144,12 +151,19 @@ def test_a_fall_is_told_from_sinking_onto_the_support():
     text = "On the table lies an apple."
     table = table_model()
     sink = Sink(Source("t.txt", text))
-    layout = Layout([place(instance("table", 1, text), table, 0, 0, 0),
-                     place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.76)], Settings(), 0)
+    layout = Layout(
+        [
+            place(instance("table", 1, text), table, 0, 0, 0),
+            place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.76),
+        ],
+        Settings(),
+        0,
+    )
     settle_mujoco(layout, sink)
     assert not sink.items  # 1 cm above the top: it lands there, no warning
-    floating = Layout([layout.placed[0], place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.95)],
-                      Settings(), 0)
+    floating = Layout(
+        [layout.placed[0], place(instance("apple", 1, text), apple_model(), 0.0, 0.0, 0.95)], Settings(), 0
+    )
     settle_mujoco(floating, sink)
     assert [d.code for d in sink.items] == ["settle-moved"] and "fell 0.20 m" in sink.items[0].message
 
@@ -159,8 +173,11 @@ def test_a_thing_laid_out_inside_a_solid_one_stays_inside():
     is solid): pushing it out would launch both; the pair is excluded from colliding instead, and
     the crate still rests on the ground."""
     block = crate_model(1.0)
-    layout = Layout([place(instance("kennel", 1), block, 0, 0, 0),
-                     place(instance("dog", 1), crate_model(0.4), 0.1, 0.0, 0.02)], Settings(), 0)
+    layout = Layout(
+        [place(instance("kennel", 1), block, 0, 0, 0), place(instance("dog", 1), crate_model(0.4), 0.1, 0.0, 0.02)],
+        Settings(),
+        0,
+    )
     out, sink = settled(layout)
     was, by = layout.by_key(), out.by_key()
     assert math.dist(was["kennel#1"].position, by["kennel#1"].position) < 0.01

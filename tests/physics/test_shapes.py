@@ -66,11 +66,13 @@ def test_mesh_pieces_carry_their_volume_and_centre_of_mass():
 
 
 def test_flat_and_thin_pieces_become_thin_boxes_mujoco_can_use():
-    quad = trimesh.Trimesh(vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]],
-                           faces=[[0, 1, 2], [0, 2, 3]], process=False)  # a canvas in the XZ plane
+    quad = trimesh.Trimesh(
+        vertices=[[0, 0, 0.5], [0.3, 0, 0.5], [0.3, 0, 0.8], [0, 0, 0.8]], faces=[[0, 1, 2], [0, 2, 3]], process=False
+    )  # a canvas in the XZ plane
     s = classify(quad)
     assert s.kind == "box" and np.allclose(sorted(s.size), (0.0005, 0.15, 0.15)) and np.allclose(s.pos, (0.15, 0, 0.65))
-    wire = trimesh.Trimesh(vertices=[[0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 1, 1]], faces=[[0, 1, 2], [0, 1, 3]],
-                           process=False)
+    wire = trimesh.Trimesh(
+        vertices=[[0, 0, 0], [0, 0, 0], [0, 0, 0], [1, 1, 1]], faces=[[0, 1, 2], [0, 1, 3]], process=False
+    )
     rod = classify(wire)
     assert rod.kind == "box" and max(rod.size) == pytest.approx(3**0.5 / 2) and min(rod.size) == pytest.approx(0.0005)

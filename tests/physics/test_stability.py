@@ -30,8 +30,16 @@ def desk_lamp() -> ObjectModel:
     arm = box((0.04, 0.40, 0.04), (0, -0.02, 0.30))
     post = box((0.03, 0.03, 0.28), (0, 0.15, 0.16))
     kind = Kind("desk lamp", (0.12, 0.42, 0.32))
-    return ObjectModel(kind, kind.dims, tuple(Part(f"p{i}", m, (0.2, 0.2, 0.2)) for i, m in enumerate((base, arm, post))),
-                       (base, arm, post), kind.color, "metal", 0.6, 1.2)
+    return ObjectModel(
+        kind,
+        kind.dims,
+        tuple(Part(f"p{i}", m, (0.2, 0.2, 0.2)) for i, m in enumerate((base, arm, post))),
+        (base, arm, post),
+        kind.color,
+        "metal",
+        0.6,
+        1.2,
+    )
 
 
 def standing(model):

@@ -101,8 +101,9 @@ def test_nothing_visible_ends_below_the_ground():
     from avdt_compiler.physics.scene import pose_matrix
 
     mat = pose_matrix(p.position, p.rotation)
-    low = min(float((np.asarray(part.mesh.vertices) @ mat[:3, :3].T + mat[:3, 3])[:, 2].min())
-              for part in p.model.parts)
+    low = min(
+        float((np.asarray(part.mesh.vertices) @ mat[:3, :3].T + mat[:3, 3])[:, 2].min()) for part in p.model.parts
+    )
     assert low > -0.003
 
 
@@ -113,8 +114,23 @@ def test_exports_keep_free_joints():
     assert 'type="free"' in xml and "tilt" not in xml and "slide" not in xml
 
 
-@pytest.mark.parametrize("noun", ["backpack", "rabbit", "bird", "chicken", "duck", "desk lamp", "flower",
-                                  "person", "floor lamp", "bicycle", "teddy bear", "suitcase"])
+@pytest.mark.parametrize(
+    "noun",
+    [
+        "backpack",
+        "rabbit",
+        "bird",
+        "chicken",
+        "duck",
+        "desk lamp",
+        "flower",
+        "person",
+        "floor lamp",
+        "bicycle",
+        "teddy bear",
+        "suitcase",
+    ],
+)
 def test_catalog_models_that_stand_in_real_life_stand_after_settling(noun):
     from avdt_compiler.catalog import Catalog
     from avdt_compiler.ir import Attributes
@@ -131,13 +147,19 @@ def test_a_standing_body_half_over_an_edge_leans_on_its_limit_and_is_warned_abou
 
     from layout_fixtures import table_model
 
-    layout = Layout([place(instance("table"), table_model(), 0, 0, 0),
-                     place(instance("box"), crate_model(0.3), 0.62, 0.0, 0.75)], Settings(), 0)
+    layout = Layout(
+        [place(instance("table"), table_model(), 0, 0, 0), place(instance("box"), crate_model(0.3), 0.62, 0.0, 0.75)],
+        Settings(),
+        0,
+    )
     sink, report = Sink(), SettleReport()
     out = settle_mujoco(layout, sink, report)
     box = out.by_key()["box#1"]
     assert box.position[2] > 0.7 and 5.0 < tilt_deg(box.rotation) < 11.0
     assert report.leaning == ["box#1"] and [d.code for d in sink.items] == ["settle-leaning"]
-    settled_on_top = settle_mujoco(Layout([layout.placed[0], place(instance("box"), crate_model(0.3), 0.3, 0.0, 0.75)],
-                                          Settings(), 0), Sink(), report)
+    settled_on_top = settle_mujoco(
+        Layout([layout.placed[0], place(instance("box"), crate_model(0.3), 0.3, 0.0, 0.75)], Settings(), 0),
+        Sink(),
+        report,
+    )
     assert tilt_deg(settled_on_top.placed[1].rotation) < 1.0 and report.leaning == []

@@ -21,8 +21,12 @@ SCENE = "scene viewer_check seed 1\n\ntable\nbowl on table\napple x2 in bowl\nch
 @pytest.fixture
 def display():
     read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
-                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    server = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+        pass_fds=(write,),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     os.close(write)
     with os.fdopen(read) as f:
         number = f.readline().strip()  # Xvfb writes the display number once it accepts clients
@@ -35,8 +39,9 @@ def display():
 def windows(display: str) -> str:
     if shutil.which("xwininfo") is None:
         return ""
-    return subprocess.run(["xwininfo", "-root", "-tree"], env={**os.environ, "DISPLAY": display},
-                          capture_output=True, text=True).stdout
+    return subprocess.run(
+        ["xwininfo", "-root", "-tree"], env={**os.environ, "DISPLAY": display}, capture_output=True, text=True
+    ).stdout
 
 
 def test_view_opens_a_window_that_draws_the_scene(display, tmp_path):
@@ -46,8 +51,13 @@ def test_view_opens_a_window_that_draws_the_scene(display, tmp_path):
     path.write_text(SCENE, encoding="utf-8")
     env = {**os.environ, "DISPLAY": display}
     env.pop("MUJOCO_GL", None)  # the viewer chooses GLFW itself
-    viewer = subprocess.Popen([sys.executable, "-m", "avdt_compiler", "view", str(path)], env=env,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    viewer = subprocess.Popen(
+        [sys.executable, "-m", "avdt_compiler", "view", str(path)],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         deadline, shot = time.monotonic() + 120, None
         while time.monotonic() < deadline and viewer.poll() is None:

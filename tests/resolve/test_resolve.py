@@ -11,10 +11,18 @@ REGISTRY = load_registry()
 
 
 def ir(objects, relations):
-    objs = [SceneObject(id=o[0], noun=o[1], count=o[2], comment=(o[3] if len(o) > 3 else None),
-                        source=Span(start=i, end=i + 1)) for i, o in enumerate(objects)]
-    rels = [Relation(dependent=r[0], relation=r[1], supporters=list(r[2:]), source=Span(start=100 + 10 * i, end=105 + 10 * i))
-            for i, r in enumerate(relations)]
+    objs = [
+        SceneObject(
+            id=o[0], noun=o[1], count=o[2], comment=(o[3] if len(o) > 3 else None), source=Span(start=i, end=i + 1)
+        )
+        for i, o in enumerate(objects)
+    ]
+    rels = [
+        Relation(
+            dependent=r[0], relation=r[1], supporters=list(r[2:]), source=Span(start=100 + 10 * i, end=105 + 10 * i)
+        )
+        for i, r in enumerate(relations)
+    ]
     return SceneIR(objects=objs, relations=rels)
 
 
@@ -56,32 +64,46 @@ def test_between_one_plural_object_names_two_of_its_instances():
 
 
 def test_between_two_objects_and_around_keeps_one_circle():
-    g, _ = run([("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
-               [("mirror", "between", "bed", "wardrobe")])
+    g, _ = run(
+        [("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1)],
+        [("mirror", "between", "bed", "wardrobe")],
+    )
     assert pairs(g) == [("mirror#1", "between", ("bed#1", "wardrobe#1"))]
     g, _ = run([("pit", "fire pit", 2), ("stone", "stone", 4)], [("stone", "around", "pit")])
     assert {e.supporters for e in g.edges} == {("pit#1",)}
 
 
 def test_roots_and_components_in_declaration_order():
-    g, _ = run([("table", "table", 1), ("plate", "plate", 1), ("man", "man", 1), ("chair", "chair", 1),
-                ("rack", "rack", 1), ("bowl", "bowl", 1)],
-               [("plate", "on", "table"), ("man", "behind", "chair"), ("bowl", "on", "rack")])
+    g, _ = run(
+        [
+            ("table", "table", 1),
+            ("plate", "plate", 1),
+            ("man", "man", 1),
+            ("chair", "chair", 1),
+            ("rack", "rack", 1),
+            ("bowl", "bowl", 1),
+        ],
+        [("plate", "on", "table"), ("man", "behind", "chair"), ("bowl", "on", "rack")],
+    )
     assert g.roots == ["table#1", "chair#1", "rack#1"]
     assert g.components == [["table#1", "plate#1"], ["man#1", "chair#1"], ["rack#1", "bowl#1"]]
 
 
 def test_components_merge_through_shared_dependents():
-    g, _ = run([("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1), ("lamp", "lamp", 1)],
-               [("mirror", "between", "bed", "wardrobe")])
+    g, _ = run(
+        [("bed", "bed", 1), ("wardrobe", "wardrobe", 1), ("mirror", "mirror", 1), ("lamp", "lamp", 1)],
+        [("mirror", "between", "bed", "wardrobe")],
+    )
     assert g.components == [["bed#1", "wardrobe#1", "mirror#1"], ["lamp#1"]]
     assert g.edges_of("mirror#1")[0].relation == "between"
     assert [e.dependent for e in g.dependents_of("bed#1")] == ["mirror#1"]
 
 
 def test_a_cycle_is_an_error_naming_every_edge_span():
-    g, sink = run([("a", "box", 1), ("b", "box", 1), ("c", "box", 1)],
-                  [("a", "on", "b"), ("b", "left_of", "c"), ("c", "under", "a")])
+    g, sink = run(
+        [("a", "box", 1), ("b", "box", 1), ("c", "box", 1)],
+        [("a", "on", "b"), ("b", "left_of", "c"), ("c", "under", "a")],
+    )
     errors = sink.errors
     assert len(errors) == 1 and errors[0].code == "cycle"
     assert "a on b" in errors[0].message and "c under a" in errors[0].message
@@ -90,8 +112,9 @@ def test_a_cycle_is_an_error_naming_every_edge_span():
 
 
 def test_two_cycles_are_reported_once_each_and_self_relations_too():
-    _, sink = run([("a", "box", 1), ("b", "box", 1), ("c", "box", 1)],
-                  [("a", "on", "b"), ("b", "on", "a"), ("c", "beside", "c")])
+    _, sink = run(
+        [("a", "box", 1), ("b", "box", 1), ("c", "box", 1)], [("a", "on", "b"), ("b", "on", "a"), ("c", "beside", "c")]
+    )
     assert [len(e.notes) for e in sink.errors] == [2, 1]
 
 

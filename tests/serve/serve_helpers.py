@@ -21,8 +21,12 @@ class Server:
     def __init__(self, path: Path, *extra: str) -> None:
         self.path = path
         env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
-        self.proc = subprocess.Popen([str(AVDTC), "serve", str(path), "--port", "0", "--no-open", *extra],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+        self.proc = subprocess.Popen(
+            [str(AVDTC), "serve", str(path), "--port", "0", "--no-open", *extra],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            env=env,
+        )
         line = self.proc.stdout.readline().decode()
         assert line.startswith("serving http://127.0.0.1:"), (line, self.proc.stderr.read().decode())
         self.first_line = line

@@ -23,7 +23,7 @@ def glb_nodes(data: bytes) -> list[dict]:
     assert magic == b"glTF"
     length, kind = struct.unpack_from("<I4s", data, 12)
     assert kind == b"JSON"
-    return json.loads(data[20:20 + length])["nodes"]
+    return json.loads(data[20 : 20 + length])["nodes"]
 
 
 def test_first_line_names_the_url(server):
@@ -90,8 +90,9 @@ def test_a_broken_text_is_saved_with_diagnostics_and_the_last_good_stage_kept(se
 def test_pin_writes_at_and_yaw_into_the_line_keeping_every_comment(server):
     doc = current(server)
     before = doc["text"].splitlines()
-    resp = server.request("POST", "/api/pin", {"id": "sofa", "at": [-2.5, 0.25, 0.0], "yaw": 90.0,
-                                               "version": doc["version"]})
+    resp = server.request(
+        "POST", "/api/pin", {"id": "sofa", "at": [-2.5, 0.25, 0.0], "yaw": 90.0, "version": doc["version"]}
+    )
     assert resp.status == 200, resp.raw
     after = server.path.read_text().splitlines()
     assert resp.json["text"].splitlines() == after and resp.json["version"] == doc["version"] + 1
@@ -109,8 +110,9 @@ def test_pin_one_instance_of_a_counted_object_splits_it_off(server):
     doc = current(server)
     bowl = next(o for o in doc["objects"] if o["id"] == "bowl")
     at = [bowl["position"][0], bowl["position"][1], bowl["position"][2] + 0.05]
-    resp = server.request("POST", "/api/pin", {"id": "apple", "instance": 2, "at": at, "yaw": 0,
-                                               "version": doc["version"]})
+    resp = server.request(
+        "POST", "/api/pin", {"id": "apple", "instance": 2, "at": at, "yaw": 0, "version": doc["version"]}
+    )
     assert resp.status == 200, resp.raw
     lines = resp.json["text"].splitlines()
     i = next(i for i, l in enumerate(lines) if l.startswith("apple "))
@@ -185,8 +187,14 @@ def test_anything_else_is_404_and_no_path_leaves_the_package(server):
         assert server.request("GET", path).status == 404, path
     assert server.request("DELETE", "/api/scene").status == 404
     assert server.request("GET", "/api/pin").status == 404
-    for raw in (b"/assets/../../../../etc/passwd", b"/assets/%2e%2e/%2e%2e/session.py", b"/assets/..%2fapp.py",
-                b"/assets/%2E%2E%2F%2E%2E%2Fcli.py", b"/%2e%2e/%2e%2e/etc/passwd", b"/assets/....//app.py"):
+    for raw in (
+        b"/assets/../../../../etc/passwd",
+        b"/assets/%2e%2e/%2e%2e/session.py",
+        b"/assets/..%2fapp.py",
+        b"/assets/%2E%2E%2F%2E%2E%2Fcli.py",
+        b"/%2e%2e/%2e%2e/etc/passwd",
+        b"/assets/....//app.py",
+    ):
         resp = server.raw(b"GET " + raw + b" HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")
         status = resp.split(b"\r\n", 1)[0]
         assert b" 404 " in status + b" ", (raw, status)
@@ -219,7 +227,9 @@ def test_a_warm_one_line_edit_round_trips_within_250ms(server):
     text, version = doc["text"], doc["version"]
     best = best_cpu = float("inf")
     for i in range(5):  # the best of five: the machine is shared, the target is the compiler's
-        new = text.replace("statue         left_of tv", f"statue         left_of tv  color {'red' if i % 2 else 'blue'}")
+        new = text.replace(
+            "statue         left_of tv", f"statue         left_of tv  color {'red' if i % 2 else 'blue'}"
+        )
         c0, t0 = server_cpu(server), time.perf_counter()
         resp = server.request("PUT", "/api/scene", {"text": new, "version": version})
         best = min(best, time.perf_counter() - t0)

@@ -11,8 +11,15 @@ import pytest
 from serve_helpers import LIVING, Server, wait_for
 
 CHROMIUM = Path("/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--no-first-run"]
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +86,9 @@ def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
         page.mouse.up()
         page.wait_for_function(f"window.avdtc.state.version > {version}", timeout=60000)
         sofa = next(l for l in path.read_text().splitlines() if l.startswith("sofa "))
-        assert " at " in sofa and "left_of carpet" in sofa and sofa.endswith("# On the left side of the carpet is a sofa.")
+        assert (
+            " at " in sofa and "left_of carpet" in sofa and sofa.endswith("# On the left side of the carpet is a sofa.")
+        )
         page.wait_for_timeout(800)
         shot = tmp_path / "page.png"
         page.screenshot(path=str(shot))

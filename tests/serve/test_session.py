@@ -89,7 +89,11 @@ def test_a_text_is_served_as_its_generated_scene_and_an_edited_one_is_kept(tmp_p
     try:
         scene = tmp_path / "room.scene"
         doc = srv.request("GET", "/api/scene").json
-        assert scene.exists() and doc["text"] == scene.read_text() and {"bowl", "table"} <= {o["id"] for o in doc["objects"]}
+        assert (
+            scene.exists()
+            and doc["text"] == scene.read_text()
+            and {"bowl", "table"} <= {o["id"] for o in doc["objects"]}
+        )
         srv.request("PUT", "/api/scene", {"text": doc["text"] + "cup  on table\n", "version": doc["version"]})
     finally:
         srv.stop()
@@ -103,13 +107,17 @@ def test_a_text_is_served_as_its_generated_scene_and_an_edited_one_is_kept(tmp_p
 
 
 def test_another_host_is_a_warning_and_a_missing_file_a_usage_error(tmp_path):
-    proc = subprocess.run([str(AVDTC), "serve", str(tmp_path / "nothere.scene"), "--no-open"], capture_output=True,
-                          timeout=60)
+    proc = subprocess.run(
+        [str(AVDTC), "serve", str(tmp_path / "nothere.scene"), "--no-open"], capture_output=True, timeout=60
+    )
     assert proc.returncode == 2 and b"no such file" in proc.stderr
     path = tmp_path / "room.scene"
     shutil.copy(LIVING, path)
-    proc = subprocess.Popen([str(AVDTC), "serve", str(path), "--host", "0.0.0.0", "--port", "0", "--no-open"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [str(AVDTC), "serve", str(path), "--host", "0.0.0.0", "--port", "0", "--no-open"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     try:
         first = proc.stdout.readline().decode()
         assert first.startswith("serving http://0.0.0.0:")

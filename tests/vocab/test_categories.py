@@ -30,8 +30,27 @@ def test_table_sense_one_of_table_is_the_data_table():
 
 @pytest.mark.parametrize(
     "noun",
-    ["table", "chair", "apple", "man", "tree", "bed", "carpet", "cup", "lamp", "dog",
-     "boy", "book", "dictionary", "mug", "light", "person", "people", "coffee table", "apples"],
+    [
+        "table",
+        "chair",
+        "apple",
+        "man",
+        "tree",
+        "bed",
+        "carpet",
+        "cup",
+        "lamp",
+        "dog",
+        "boy",
+        "book",
+        "dictionary",
+        "mug",
+        "light",
+        "person",
+        "people",
+        "coffee table",
+        "apples",
+    ],
 )
 def test_physical_nouns(noun):
     assert is_physical(noun)
@@ -39,8 +58,21 @@ def test_physical_nouns(noun):
 
 @pytest.mark.parametrize(
     "noun",
-    ["joy", "hope", "idea", "silence", "evening", "happiness", "thought", "love", "truth",
-     "music", "question", "week", "crowd"],
+    [
+        "joy",
+        "hope",
+        "idea",
+        "silence",
+        "evening",
+        "happiness",
+        "thought",
+        "love",
+        "truth",
+        "music",
+        "question",
+        "week",
+        "crowd",
+    ],
 )
 def test_abstract_nouns(noun):
     assert not is_physical(noun)
@@ -72,9 +104,28 @@ def test_sentence_nouns_from_spacy():
 
 @pytest.mark.parametrize(
     "noun",
-    ["kitchen", "garden", "room", "park", "yard", "living room", "bedroom", "courtyard",
-     "hallway", "basement", "lawn", "street", "field", "forest", "patio", "floor", "ground",
-     "hill", "beach", "shop"],
+    [
+        "kitchen",
+        "garden",
+        "room",
+        "park",
+        "yard",
+        "living room",
+        "bedroom",
+        "courtyard",
+        "hallway",
+        "basement",
+        "lawn",
+        "street",
+        "field",
+        "forest",
+        "patio",
+        "floor",
+        "ground",
+        "hill",
+        "beach",
+        "shop",
+    ],
 )
 def test_places(noun):
     assert is_place(noun)
@@ -82,25 +133,91 @@ def test_places(noun):
 
 @pytest.mark.parametrize(
     "noun",
-    ["table", "bench", "bed", "chair", "carpet", "house", "cottage", "tree", "car", "fireplace",
-     "window", "door", "wardrobe", "cabinet", "tent", "minifig", "joy"],
+    [
+        "table",
+        "bench",
+        "bed",
+        "chair",
+        "carpet",
+        "house",
+        "cottage",
+        "tree",
+        "car",
+        "fireplace",
+        "window",
+        "door",
+        "wardrobe",
+        "cabinet",
+        "tent",
+        "minifig",
+        "joy",
+    ],
 )
 def test_not_places(noun):
     assert not is_place(noun)
 
 
 @pytest.mark.parametrize(
-    "noun", ["cup", "bowl", "box", "basket", "vase", "bucket", "mug", "glass", "jar", "bottle",
-             "pot", "pan", "bag", "crate", "tray", "sink", "bathtub", "drawer", "teapot",
-             "fridge", "wardrobe", "cupboard", "oven", "aquarium", "cage", "wheelbarrow", "cart"],
+    "noun",
+    [
+        "cup",
+        "bowl",
+        "box",
+        "basket",
+        "vase",
+        "bucket",
+        "mug",
+        "glass",
+        "jar",
+        "bottle",
+        "pot",
+        "pan",
+        "bag",
+        "crate",
+        "tray",
+        "sink",
+        "bathtub",
+        "drawer",
+        "teapot",
+        "fridge",
+        "wardrobe",
+        "cupboard",
+        "oven",
+        "aquarium",
+        "cage",
+        "wheelbarrow",
+        "cart",
+    ],
 )
 def test_containers(noun):
     assert is_container(noun)
 
 
 @pytest.mark.parametrize(
-    "noun", ["table", "chair", "apple", "dog", "car", "truck", "bicycle", "pram", "bus", "lamp", "bed",
-             "sofa", "tree", "plate", "shelf", "knife", "spoon", "man", "house", "joy", "minifig"],
+    "noun",
+    [
+        "table",
+        "chair",
+        "apple",
+        "dog",
+        "car",
+        "truck",
+        "bicycle",
+        "pram",
+        "bus",
+        "lamp",
+        "bed",
+        "sofa",
+        "tree",
+        "plate",
+        "shelf",
+        "knife",
+        "spoon",
+        "man",
+        "house",
+        "joy",
+        "minifig",
+    ],
 )
 def test_not_containers(noun):
     assert not is_container(noun)
@@ -115,13 +232,34 @@ def test_publications_filed_under_communication_are_physical():
 
 @pytest.mark.parametrize(
     ("plural", "singular"),
-    [("apples", "apple"), ("mice", "mouse"), ("knives", "knife"), ("boxes", "box"),
-     ("dishes", "dish"), ("buses", "bus"), ("benches", "bench"), ("cherries", "cherry"),
-     ("children", "child"), ("women", "woman"), ("geese", "goose"), ("shelves", "shelf"),
-     ("couches", "couch"), ("glasses", "glass"), ("people", "person"), ("species", "species"),
-     ("news", "news"), ("sheep", "sheep"), ("bus", "bus"), ("glass", "glass"),
-     ("mattress", "mattress"), ("coffee tables", "coffee table"), ("living rooms", "living room"),
-     ("Desk Lamps", "desk lamp"), ("oldtimers", "oldtimer"), ("TVs", "tv")],
+    [
+        ("apples", "apple"),
+        ("mice", "mouse"),
+        ("knives", "knife"),
+        ("boxes", "box"),
+        ("dishes", "dish"),
+        ("buses", "bus"),
+        ("benches", "bench"),
+        ("cherries", "cherry"),
+        ("children", "child"),
+        ("women", "woman"),
+        ("geese", "goose"),
+        ("shelves", "shelf"),
+        ("couches", "couch"),
+        ("glasses", "glass"),
+        ("people", "person"),
+        ("species", "species"),
+        ("news", "news"),
+        ("sheep", "sheep"),
+        ("bus", "bus"),
+        ("glass", "glass"),
+        ("mattress", "mattress"),
+        ("coffee tables", "coffee table"),
+        ("living rooms", "living room"),
+        ("Desk Lamps", "desk lamp"),
+        ("oldtimers", "oldtimer"),
+        ("TVs", "tv"),
+    ],
 )
 def test_lemmatize_noun(plural, singular):
     assert lemmatize_noun(plural) == singular

@@ -10,9 +10,20 @@ from vocab_kinds import HELD_OUT, KINDS
 
 # The issue's own examples and the brief's: each must map exactly.
 NAMED = {
-    "loveseat": "sofa", "pine": "tree", "hatchback": "car", "terrier": "dog", "mansion": "house",
-    "armchair": "chair", "beagle": "dog", "tulip": "plant", "sedan": "car", "oak": "tree",
-    "recliner": "chair", "skyscraper": "building", "daisy": "flower", "kitten": "cat",
+    "loveseat": "sofa",
+    "pine": "tree",
+    "hatchback": "car",
+    "terrier": "dog",
+    "mansion": "house",
+    "armchair": "chair",
+    "beagle": "dog",
+    "tulip": "plant",
+    "sedan": "car",
+    "oak": "tree",
+    "recliner": "chair",
+    "skyscraper": "building",
+    "daisy": "flower",
+    "kitten": "cat",
 }
 
 
