@@ -1,24 +1,14 @@
 """The command line's output rules (docs/architecture.md §11): the format follows -o, where each file went, -q."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from cli_helpers import avdtc
 
 from avdt_compiler.commands.outputs import format_of
 
-ROOT = Path(__file__).resolve().parents[1]
-AVDTC = Path(sys.executable).with_name("avdtc")
 SCENE = "table\nbowl on table\n"
-
-
-def avdtc(*args, stdin: bytes | None = None, cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    proc = subprocess.run([str(AVDTC), *map(str, args)], input=stdin, capture_output=True, cwd=cwd, timeout=120)
-    proc.out, proc.err = proc.stdout.decode("utf-8"), proc.stderr.decode("utf-8", "replace")
-    assert "Traceback" not in proc.err, proc.err
-    return proc
 
 
 @pytest.fixture

@@ -3,29 +3,11 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from cli_helpers import LIVING, ROOT, avdtc, without_spans
 
-ROOT = Path(__file__).resolve().parents[1]
-AVDTC = Path(sys.executable).with_name("avdtc")
-LIVING = ROOT / "examples" / "living_room.scene"
 HEAVY = ("spacy", "mujoco", "pxr", "trimesh")
-
-
-def avdtc(*args, stdin: bytes | None = None, cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    proc = subprocess.run([str(AVDTC), *map(str, args)], input=stdin, capture_output=True, cwd=cwd, timeout=120)
-    proc.out, proc.err = proc.stdout.decode("utf-8"), proc.stderr.decode("utf-8", "replace")
-    assert "Traceback" not in proc.err, proc.err
-    return proc
-
-
-def without_spans(doc):
-    if isinstance(doc, dict):
-        return {k: without_spans(v) for k, v in doc.items() if k != "source"}
-    if isinstance(doc, list):
-        return [without_spans(v) for v in doc]
-    return doc
 
 
 def test_emit_json_writes_only_the_ir_to_stdout():
