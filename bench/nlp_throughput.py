@@ -132,7 +132,7 @@ def main() -> None:
 
     from avdt_compiler.diagnostics import Sink, Source
     from avdt_compiler.nlp import extract
-    from avdt_compiler.nlp.model import PIPE_BATCH, load_pipeline, split_chunks
+    from avdt_compiler.nlp.spacy_model import PIPE_BATCH, load_pipeline, split_chunks
     from avdt_compiler.relations import load_registry
 
     text = generate(args.sentences)

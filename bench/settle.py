@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT / "tests"))  # layout_fixtures: the tests' hand-made
 
 def bare_step_times(layout, steps: int) -> tuple[float, float]:
     """(one nstep call, Python loop of mj_step) seconds for `steps` steps of the layout's model."""
-    from avdt_compiler.physics.engine import load_mujoco
+    from avdt_compiler.physics.mujoco_setup import load_mujoco
     from avdt_compiler.physics.scene import build_spec
 
     mujoco = load_mujoco()

@@ -11,9 +11,9 @@ import math
 
 import numpy as np
 
-from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.catalog.kind_types import Kind, ObjectModel, Part
 from avdt_compiler.ir import Attributes, Settings, Span
-from avdt_compiler.layout.model import Layout, Placed
+from avdt_compiler.layout.poses import Layout, Placed
 from avdt_compiler.resolve.graph import Instance
 
 KITCHEN = (

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 def _preload() -> None:
     try:
-        from ..physics.engine import choose_gl_backend
+        from ..physics.mujoco_setup import choose_gl_backend
 
         choose_gl_backend()  # before mujoco's import reads MUJOCO_GL (a worker inherits what it chose)
         import mujoco  # noqa: F401
@@ -24,7 +24,7 @@ def _preload() -> None:
         from pxr import Sdf, Usd, UsdGeom  # noqa: F401
 
         from .. import pipeline  # noqa: F401  (the stages' own modules)
-        from ..nlp.model import load_pipeline
+        from ..nlp.spacy_model import load_pipeline
 
         load_pipeline()
     except Exception:  # noqa: BLE001 - see the module docstring

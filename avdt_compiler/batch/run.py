@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ..pipeline import EXTENSIONS
 from ..sources import atomic_write, mark_generated, scene_edited
-from . import manifest
+from . import summary
 from .inputs import Input
 from .progress import Progress
 from .work import Job, Result, Settings
@@ -53,9 +53,9 @@ class Batch:
 
     # ── planning ──────────────────────────────────────────────────────────────────────────────
 
-    def plan(self, previous: manifest.Previous | None) -> list[Input]:
+    def plan(self, previous: summary.Previous | None) -> list[Input]:
         """Record skipped and unrunnable files; return the ones to compile."""
-        claimed = {manifest.MANIFEST: "the batch manifest"}
+        claimed = {summary.MANIFEST: "the batch manifest"}
         todo = []
         for inp in self.inputs:
             if why := self._collision(inp, claimed):
@@ -67,7 +67,7 @@ class Batch:
                 self._fail(inp.path, f"cannot read: {exc.strerror or exc}", None)
                 continue
             if previous is not None and (prev := previous.fresh(inp.path, sha)):
-                self.records[inp.path] = manifest.record(
+                self.records[inp.path] = summary.record(
                     inp.path,
                     "skipped",
                     prev["outputs"],
@@ -99,7 +99,7 @@ class Batch:
         return f"refusing to overwrite {path}: {why} (use --force to overwrite)" if why else ""
 
     def _fail(self, path: str, message: str, sha: str | None) -> None:
-        self.records[path] = manifest.record(path, "failed", {}, sha, f"{path}: error: {message}", errors=1)
+        self.records[path] = summary.record(path, "failed", {}, sha, f"{path}: error: {message}", errors=1)
         self.progress.write(self.records[path]["diagnostics"])
 
     # ── running ───────────────────────────────────────────────────────────────────────────────
@@ -139,7 +139,7 @@ class Batch:
                 )
                 break
             written[fmt] = target
-        self.records[result.input] = manifest.record(
+        self.records[result.input] = summary.record(
             result.input,
             status,
             written,
@@ -162,7 +162,7 @@ class Batch:
 def run_batch(batch: Batch, executor, executor_name: str) -> Summary:
     """Compile what needs compiling with `executor`; the manifest is written however the run ends."""
     t0 = time.perf_counter()
-    previous = None if batch.force else manifest.Previous(batch.outdir, batch.settings)
+    previous = None if batch.force else summary.Previous(batch.outdir, batch.settings)
     if previous is not None and previous.problem:
         batch.progress.write(f"avdtc batch: warning: {previous.problem}")
     todo = batch.plan(previous)
@@ -171,7 +171,7 @@ def run_batch(batch: Batch, executor, executor_name: str) -> Summary:
     startup = 0.0
 
     def save() -> Path:
-        return manifest.write(
+        return summary.write(
             batch.outdir, batch.settings, batch.ordered_records(), time.perf_counter() - t0, startup, executor_name
         )
 

@@ -8,6 +8,6 @@ from __future__ import annotations
 
 from .catalog import Catalog, load_catalog
 from .index import lookup, names
-from .model import Kind, ObjectModel, Part
+from .kind_types import Kind, ObjectModel, Part
 
 __all__ = ["Catalog", "Kind", "ObjectModel", "Part", "load_catalog", "lookup", "names"]

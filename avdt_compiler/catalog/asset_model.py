@@ -17,8 +17,8 @@ import trimesh
 
 from . import decompose
 from .asset_mesh import AssetFileError, FileModel, read_model
-from .manifest import AssetEntry
-from .model import Part
+from .asset_manifest import AssetEntry
+from .kind_types import Part
 
 GREY = (0.6, 0.6, 0.6)
 MIN_EXTENT = 1e-6  # metres; a file flat along an axis has no box to fit

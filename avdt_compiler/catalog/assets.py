@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import Sink
 from .index import Entry
-from .manifest import AssetEntry, read_manifest
+from .asset_manifest import AssetEntry, read_manifest
 
 
 @dataclass
@@ -39,7 +39,7 @@ class AssetIndex:
         """The asset a `model "path"` attribute names: a file some manifest lists (as it writes
         it), else a model file next to the scene, read with its format's conventions (metres)."""
         from .index import normalize
-        from .manifest import MESH_SUFFIXES, USD_SUFFIXES
+        from .asset_manifest import MESH_SUFFIXES, USD_SUFFIXES
 
         if path.replace("\\", "/") in self.by_file:
             return Entry(self.by_file[path.replace("\\", "/")], "asset", True)
@@ -61,7 +61,7 @@ class AssetIndex:
     def dependencies(self) -> list[str]:
         """The files this index's compiles depend on: every folder's manifest and the model files
         read so far (an unused model cannot change an output), as absolute paths."""
-        from .manifest import MANIFEST
+        from .asset_manifest import MANIFEST
 
         manifests = [os.path.join(folder, MANIFEST) for folder in self.folders]
         models = [self.entries[noun].file for noun in self._geometry if noun in self.entries]

@@ -17,7 +17,7 @@ from ..diagnostics import Sink, did_you_mean
 from ..ir import Attributes, Span
 from .assets import AssetIndex
 from .index import BUILTIN, NOT_PHYSICAL, SPECS, Entry, normalize, resolve
-from .model import Kind, ObjectModel
+from .kind_types import Kind, ObjectModel
 from .spec import Spec
 from .words import MATERIALS, color_rgb, material, size_factors
 
@@ -98,7 +98,7 @@ class Catalog:
         dims = _dims(typical, a, notes)
         mat_name, friction, density_factor, mat_color = _material(base, a, notes)
         rgb = _color(a.color, notes) or mat_color or (base.color if base else None)
-        from .build import PLACEHOLDER_COLOR, geometry, placeholder_kind
+        from .kind_meshes import PLACEHOLDER_COLOR, geometry, placeholder_kind
 
         geo = geometry(spec, dims, rgb or PLACEHOLDER_COLOR)
         if spec is not None and dims == tuple(spec.kind.dims) and spec.kind.name not in self._density:
@@ -196,7 +196,7 @@ class Catalog:
         """kg/m³ that gives the kind's typical mass at its typical dims (recipes are mostly solid)."""
         name = spec.kind.name
         if name not in self._density:
-            from .build import geometry
+            from .kind_meshes import geometry
 
             volume = geometry(spec, spec.kind.dims, spec.kind.color).volume
             self._density[name] = spec.mass / volume if volume > 0 else spec.kind.density
@@ -237,7 +237,7 @@ def _asset_kind(entry, base) -> Kind:
 
 def _recolored(parts, rgb):
     """The colour word goes to the main part (the largest by area), as recipes colour their body."""
-    from .model import Part
+    from .kind_types import Part
 
     main = max(range(len(parts)), key=lambda i: parts[i].mesh.area)
     return tuple(Part(p.name, p.mesh, tuple(rgb)) if i == main else p for i, p in enumerate(parts))

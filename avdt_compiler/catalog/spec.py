@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .model import Kind
+from .kind_types import Kind
 from .words import MATERIALS, PALETTE
 
 # Where typical sizes come from (cited per row; "typical" means a common retail size).

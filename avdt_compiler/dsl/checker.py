@@ -362,7 +362,7 @@ def check_model_files(ir: SceneIR, sink: Sink, catalog, base_dir: str | None = N
 def _model_file_problem(value: str, catalog, base_dir: str | None) -> str | None:
     import os
 
-    from ..catalog.manifest import MESH_SUFFIXES, USD_SUFFIXES
+    from ..catalog.asset_manifest import MESH_SUFFIXES, USD_SUFFIXES
 
     if catalog.assets.file_entry(value, base_dir) is not None:
         return None

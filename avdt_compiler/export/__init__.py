@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from ..layout.model import Layout
+    from ..layout.poses import Layout
     from ..options import Options
 
 USD_FORMATS = ("usda", "usdc", "usdz")

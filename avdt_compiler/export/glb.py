@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..layout.model import Layout
+from ..layout.poses import Layout
 from .glb_room import add_room
 
 # avdtc (Z up, viewer at −Y) → glTF (Y up, viewer at +Z): a −90° turn about X.

@@ -20,7 +20,7 @@ from . import usd_geometry as geo
 from .names import safe_names
 
 if TYPE_CHECKING:
-    from ..layout.model import Layout, Placed
+    from ..layout.poses import Layout, Placed
 
 Vec3 = tuple[float, float, float]
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from xml.sax.saxutils import escape
 
-from ..layout.model import Layout
+from ..layout.poses import Layout
 
 
 def build_mjcf_spec(layout: Layout):

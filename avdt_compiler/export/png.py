@@ -15,7 +15,7 @@ from __future__ import annotations
 import io
 import threading
 
-from ..layout.model import Layout
+from ..layout.poses import Layout
 from ..options import Options
 
 
@@ -53,7 +53,7 @@ def render_rgb(layout: Layout, size: tuple[int, int]):
     """An (h, w, 3) uint8 image of the layout seen through the "front" camera."""
     import numpy as np
 
-    from ..physics.engine import load_mujoco
+    from ..physics.mujoco_setup import load_mujoco
     from ..physics.scene import build_spec
     from ..physics.stage import CAMERA, dress
 

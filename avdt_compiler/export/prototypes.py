@@ -16,7 +16,7 @@ import numpy as np
 from .names import safe_name
 
 if TYPE_CHECKING:
-    from ..catalog.model import ObjectModel
+    from ..catalog.kind_types import ObjectModel
 
 
 class ModelKeys:

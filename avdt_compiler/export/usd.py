@@ -38,7 +38,7 @@ from .usd_room import author_room
 from .usd_sdf import T, apply_api, attr, prim, set_pose
 
 if TYPE_CHECKING:
-    from ..layout.model import Layout, Placed
+    from ..layout.poses import Layout, Placed
 
 GRAVITY = 9.81
 GROUND_THICKNESS = 0.1

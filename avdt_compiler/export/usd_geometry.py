@@ -11,7 +11,7 @@ import numpy as np
 if TYPE_CHECKING:
     import trimesh
 
-    from ..layout.model import Layout, Placed
+    from ..layout.poses import Layout, Placed
 
 # Micrometres: far below anything a viewer or the geometry checks can see, far above the last-digit
 # differences between CPUs, so golden files and byte-identical runs survive a change of machine.

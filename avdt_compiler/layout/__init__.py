@@ -9,7 +9,7 @@ from __future__ import annotations
 
 def lay_out(graph, catalog, seed: int, sink, registry):
     """Place every instance of `graph` (see `layout.engine`)."""
-    from .engine import lay_out as _lay_out
+    from .scene_layout import lay_out as _lay_out
 
     return _lay_out(graph, catalog, seed, sink, registry)
 

@@ -156,7 +156,7 @@ def _kind_detail(catalog, name: str) -> str:
 
 def model_files(base_dir: str | None) -> list[str]:
     """Model files under the document's folder, relative to it, '/'-separated (as `model "…"` takes them)."""
-    from ..catalog.manifest import MESH_SUFFIXES, USD_SUFFIXES
+    from ..catalog.asset_manifest import MESH_SUFFIXES, USD_SUFFIXES
 
     root = base_dir or "."
     found: list[str] = []

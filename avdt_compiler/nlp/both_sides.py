@@ -12,7 +12,7 @@ from __future__ import annotations
 import copy
 
 from ..relations import Registry
-from .facts import Fact, RelationPosi
+from .block_meaning import Fact, RelationPosi
 from .tokens import Word
 
 BOTH = (

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from ..ir import Span
 from . import lexicon as lx
-from .facts import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from ..relations import Registry
-from .facts import Fact
+from .block_meaning import Fact
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {

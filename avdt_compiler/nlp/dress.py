@@ -12,7 +12,7 @@ turns into wearing. Two things need more than one block:
 from __future__ import annotations
 
 from . import lexicon as lx
-from .facts import Fact, RelationPosi
+from .block_meaning import Fact, RelationPosi
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word

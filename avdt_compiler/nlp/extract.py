@@ -6,7 +6,7 @@
          ──read_items──▶ noun POSIs (nounphrase)
          ──read_facts──▶ with / of / has facts (constructions), roles and reordering (posi)
          ──join_sentence──▶ coordinated nouns and shared dependents rejoined
-         ──Linker.link──▶ objects and relations (Table 1) ──to_ir──▶ SceneIR
+         ──Linker.link──▶ objects and relations (Table 1) ──discourse_to_ir──▶ SceneIR
 
 The sentences stream through one `Discourse` state, so memory and time are linear in the text
 and a long text's later chunks still refer to objects of the earlier ones. User input never
@@ -26,10 +26,10 @@ from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
 from .dress import continue_outfits
-from .emit import header_line, to_ir
-from .facts import Fact
+from .scene_ir import header_line, discourse_to_ir
+from .block_meaning import Fact
 from .link import Linker
-from .model import ModelMissing, load_pipeline, parse
+from .spacy_model import ModelMissing, load_pipeline, parse
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
 from .posi import read_facts
@@ -73,7 +73,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
             Span(start=0, end=len(source.text)),
             code="nlp-no-objects",
         )
-    return rooms.finish(to_ir(state, source.name))
+    return rooms.finish(discourse_to_ir(state, source.name))
 
 
 def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, blocks=None) -> list[Fact]:

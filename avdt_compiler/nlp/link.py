@@ -24,7 +24,7 @@ from ..ir import MAX_COUNT, Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .discourse import Discourse, Obj
-from .facts import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, Fact, RelationPosi
 from .holding import WEAR, held_relation
 from .nounphrase import NounPosi
 from .tokens import make_span

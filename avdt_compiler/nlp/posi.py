@@ -15,7 +15,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
 from .dress import wear_marks
-from .facts import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, Fact, RelationPosi
 from .framing import mark_frames
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive

@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Protocol
 
 from ..diagnostics import Sink
-from ..layout.model import Layout
+from ..layout.poses import Layout
 
 
 class Settler(Protocol):

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..layout.model import Layout
+from ..layout.poses import Layout
 from .scene import BuiltScene, collision_meshes, pose_matrix
 
 GROUND = "(ground)"

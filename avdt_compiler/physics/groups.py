@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..layout.model import Layout
+from ..layout.poses import Layout
 from .scene import collision_meshes, pose_matrix
 
 REACH = 0.1  # m: farther apart than this, two bodies do not meet while they settle

@@ -9,7 +9,7 @@ the room from the viewer's side (MuJoCo's viewer shows them with group 4 switche
 from __future__ import annotations
 
 from ..layout.room_shell import PART_LOOK, shell
-from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP
+from .mujoco_setup import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP
 
 CUT_AWAY_GROUP = 4  # hidden by default in MuJoCo's renderers
 CUT_AWAY = ("wall_front", "ceiling")

@@ -12,8 +12,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..layout.model import Layout, Placed
-from .engine import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
+from ..layout.poses import Layout, Placed
+from .mujoco_setup import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
 from .room_walls import add_room
 from .shapes import Shape, classify, mesh_key
 from .stability import KEPT_TILT, TILT_LIMIT, even_com, keep_standing, standing_inertial

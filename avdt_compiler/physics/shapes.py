@@ -162,7 +162,7 @@ def _floats(v) -> tuple[float, float, float]:
 
 def _quat_of(rot: np.ndarray) -> tuple[float, float, float, float]:
     """Unit quaternion (w, x, y, z) of a rotation matrix, w ≥ 0."""
-    from .engine import load_mujoco
+    from .mujoco_setup import load_mujoco
 
     q = np.zeros(4)
     load_mujoco().mju_mat2Quat(q, np.ascontiguousarray(rot, dtype=np.float64).reshape(9))

@@ -120,7 +120,7 @@ def keep_standing(body, name: str, mass: float, com_height: float, tilt: float =
     pose stable even on a single point of contact (gravity's tipping torque about it is
     m·g·h·sin θ ≤ m·g·h·θ), so a catalog model with a rounded bottom (a backpack, a rabbit) stands
     as its real counterpart does; the damping is critical for a rod pivoting at its foot."""
-    from .engine import load_mujoco
+    from .mujoco_setup import load_mujoco
 
     mujoco = load_mujoco()
     jt = mujoco.mjtJoint

@@ -11,8 +11,8 @@ import math
 
 import numpy as np
 
-from ..layout.model import Layout
-from .engine import load_mujoco
+from ..layout.poses import Layout
+from .mujoco_setup import load_mujoco
 from .scene import collision_meshes, pose_matrix
 
 CAMERA = "front"

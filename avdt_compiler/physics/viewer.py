@@ -18,7 +18,7 @@ def has_display() -> bool:
 
 def prepare_window_backend() -> None:
     """The viewer draws in a GLFW window (called before anything imports mujoco)."""
-    from .engine import choose_gl_backend
+    from .mujoco_setup import choose_gl_backend
 
     choose_gl_backend(window=True)
 
@@ -35,7 +35,7 @@ def view_layout(layout, launch=None) -> int:
     """Open `launch(model, data)` (default: mujoco.viewer.launch, which blocks until the window
     closes) on the dressed model of `layout`; it opens looking through the "front" camera."""
     from ..export.mjcf import build_mjcf_spec
-    from .engine import load_mujoco
+    from .mujoco_setup import load_mujoco
 
     mujoco = load_mujoco()
     model = build_mjcf_spec(layout).spec.compile()

@@ -63,7 +63,7 @@ def tree_bytes(folder: Path) -> dict[str, bytes]:
 def forkserver_libraries(job: Job, settings: Settings) -> Result:
     """Report which heavy libraries the worker's parent (the forkserver) has mapped, and whether
     this worker had to load spaCy's pipeline itself (it finds it loaded if it forked with it)."""
-    from avdt_compiler.nlp.model import load_pipeline
+    from avdt_compiler.nlp.spacy_model import load_pipeline
 
     maps = Path(f"/proc/{os.getppid()}/maps").read_text(encoding="utf-8", errors="replace")
     found = [name for name in ("libmujoco", "libusd_", "_multiarray_umath") if name in maps]

@@ -22,7 +22,7 @@ def _bounds(model):
 @pytest.mark.parametrize("name", KINDS)
 def test_tight_box_equals_dims_without_refit(name, catalog):
     """The recipe itself touches the six faces (no silent refit at the typical size)."""
-    from avdt_compiler.catalog.build import geometry
+    from avdt_compiler.catalog.kind_meshes import geometry
 
     spec = SPECS[name]
     w, d, h = spec.kind.dims

@@ -105,7 +105,7 @@ def test_they_rest_level_where_they_are_put(name, built):
     (a trumpet on its bell's rim and its valve caps, an aircraft on its wheels or skids)."""
     from avdt_compiler.diagnostics import Sink
     from avdt_compiler.ir import Settings
-    from avdt_compiler.layout.model import Layout
+    from avdt_compiler.layout.poses import Layout
     from avdt_compiler.physics.settler import settle_mujoco
 
     from layout_fixtures import instance, place

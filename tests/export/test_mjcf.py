@@ -8,7 +8,7 @@ import pytest
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.export.mjcf import export_mjcf
 from avdt_compiler.physics import settle
-from avdt_compiler.physics.engine import COLLISION_GROUP, VISUAL_GROUP, load_mujoco
+from avdt_compiler.physics.mujoco_setup import COLLISION_GROUP, VISUAL_GROUP, load_mujoco
 from avdt_compiler.physics.scene import body_names
 
 from layout_fixtures import kitchen_layout
@@ -78,9 +78,9 @@ def test_meshes_mujoco_would_refuse_still_export():
 
     import trimesh
 
-    from avdt_compiler.catalog.model import Part
+    from avdt_compiler.catalog.kind_types import Part
     from avdt_compiler.ir import Settings
-    from avdt_compiler.layout.model import Layout
+    from avdt_compiler.layout.poses import Layout
     from avdt_compiler.physics.settler import settle_mujoco
 
     from layout_fixtures import crate_model, instance, place

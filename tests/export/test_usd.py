@@ -12,12 +12,12 @@ import pytest
 import trimesh
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdPhysics, UsdSemantics, UsdShade
 
-from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.catalog.kind_types import Kind, ObjectModel, Part
 from avdt_compiler.export import export
 from avdt_compiler.export.usd import build_stage, export_usd, prim_names
 from avdt_compiler.export.usd_geometry import corner_normals, quat_matrix
 from avdt_compiler.ir import Attributes, Settings, Span
-from avdt_compiler.layout.model import Layout, Placed
+from avdt_compiler.layout.poses import Layout, Placed
 from avdt_compiler.options import Options
 from avdt_compiler.resolve.graph import Instance
 

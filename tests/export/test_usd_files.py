@@ -15,7 +15,7 @@ from avdt_compiler.export import export
 from avdt_compiler.export.usd import build_stage, export_usd
 from avdt_compiler.export.usd_package import USDZ_ALIGN, validation_errors, validation_report
 from avdt_compiler.ir import Settings
-from avdt_compiler.layout.model import Layout
+from avdt_compiler.layout.poses import Layout
 from avdt_compiler.options import Options
 
 try:  # tests/export may or may not become a package; the builders live in test_usd either way

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import trimesh
 
-from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.catalog.kind_types import Kind, ObjectModel, Part
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Attributes, Relation, SceneIR, SceneObject, Settings, Span
 from avdt_compiler.relations import load_registry

@@ -14,7 +14,7 @@ import pytest
 from avdt_compiler.layout.boxes import Box, box_of, world_box
 from avdt_compiler.layout.geometry import Geom
 from avdt_compiler.layout.grid import Grid
-from avdt_compiler.layout.model import Placed
+from avdt_compiler.layout.poses import Placed
 from avdt_compiler.layout.rotation import facing_yaw, matrix, random_quat, yaw_quat
 
 from fakes import FakeCatalog, registry

@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from avdt_compiler.diagnostics import render
-from avdt_compiler.nlp import model
+from avdt_compiler.nlp import spacy_model as model
 
 from nlp_helpers import codes, compile_text, counts
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Settings
-from avdt_compiler.layout.model import Layout
+from avdt_compiler.layout.poses import Layout
 from avdt_compiler.physics import groups
 from avdt_compiler.physics.scene import arena_bytes, build_spec
 from avdt_compiler.physics.settler import SettleReport, settle_mujoco

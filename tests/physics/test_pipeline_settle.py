@@ -71,7 +71,7 @@ def test_settling_moves_bodies_but_nothing_jumps(layouts):
 
 def test_every_stage_format_from_one_settled_layout():
     Context, compile_source, _, _ = _pipeline()
-    from avdt_compiler.physics.engine import load_mujoco
+    from avdt_compiler.physics.mujoco_setup import load_mujoco
 
     source = Source("kitchen.txt", TEXT)
     out = compile_source(

@@ -9,7 +9,7 @@ import pytest
 
 from avdt_compiler.diagnostics import Sink, Source
 from avdt_compiler.ir import Settings
-from avdt_compiler.layout.model import Layout
+from avdt_compiler.layout.poses import Layout
 from avdt_compiler.physics import NoPhysics, settle
 from avdt_compiler.physics.scene import pose_matrix
 from avdt_compiler.physics.settler import SettleReport, settle_mujoco

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import trimesh
 
-from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.catalog.kind_types import Kind, ObjectModel, Part
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Settings
-from avdt_compiler.layout.model import Layout
+from avdt_compiler.layout.poses import Layout
 from avdt_compiler.physics.settler import settle_mujoco
 from avdt_compiler.physics.shapes import classify
 from avdt_compiler.physics.stability import standing_inertial

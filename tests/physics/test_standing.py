@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from avdt_compiler.catalog.model import Kind, ObjectModel, Part
+from avdt_compiler.catalog.kind_types import Kind, ObjectModel, Part
 from avdt_compiler.diagnostics import Sink
 from avdt_compiler.ir import Settings
-from avdt_compiler.layout.model import Layout
+from avdt_compiler.layout.poses import Layout
 from avdt_compiler.physics.scene import build_spec
 from avdt_compiler.physics.settler import settle_mujoco
 
@@ -62,7 +62,7 @@ def settle_one(m: ObjectModel, rotation=None, z: float = 0.0):
 
 def test_a_rounded_bottom_falls_over_with_a_free_joint():
     """The premise: with the free joint of an export, MuJoCo topples the egg."""
-    from avdt_compiler.physics.engine import load_mujoco
+    from avdt_compiler.physics.mujoco_setup import load_mujoco
 
     mujoco = load_mujoco()
     spec = build_spec(Layout([place(instance("x"), egg_bottomed(), 0, 0, 0, yaw=25.0)], Settings(), 0)).spec

@@ -93,7 +93,7 @@ def test_unknown_words_count_as_physical_so_the_catalog_can_place_a_placeholder(
 
 def test_sentence_nouns_from_spacy():
     spacy = pytest.importorskip("spacy")
-    from avdt_compiler.nlp.model import model_name
+    from avdt_compiler.nlp.spacy_model import model_name
 
     nlp = spacy.load(model_name(), exclude=["ner"])
     doc = nlp("With joy and hope, a boy with an idea stands beside a tree.")

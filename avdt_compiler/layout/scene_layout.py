@@ -32,7 +32,7 @@ from .context import Body, Candidate, Item, PlaceContext
 from .folding import fold_textiles
 from .geometry import GeomCache
 from .grid import Grid
-from .model import Layout, Placed
+from .poses import Layout, Placed
 from .order import plan
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer

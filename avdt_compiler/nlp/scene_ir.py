@@ -8,7 +8,7 @@ from ..ir import Attributes, Relation, SceneIR, SceneObject
 from .discourse import Discourse
 
 
-def to_ir(state: Discourse, source_name: str) -> SceneIR:
+def discourse_to_ir(state: Discourse, source_name: str) -> SceneIR:
     """Objects in declaration order with their sentence as comment, then their relations."""
     worn = {o.id for o in state.objects if o.worn_by is not None}
     objects = [

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from .model import Kind, Part
+from .kind_types import Kind, Part
 from .prims import Piece, box, convex_hull
 from .shapes_furniture import RECIPES as _FURNITURE
 from .shapes_living import RECIPES as _LIVING

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..catalog.model import ObjectModel
+from ..catalog.kind_types import ObjectModel
 from ..ir import Settings
 from ..resolve.graph import Instance
 
