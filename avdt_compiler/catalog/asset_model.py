@@ -16,8 +16,8 @@ import numpy as np
 import trimesh
 
 from . import decompose
-from .asset_mesh import AssetFileError, FileModel, read_model
 from .asset_manifest import AssetEntry
+from .asset_mesh import AssetFileError, FileModel, read_model
 from .kind_types import Part
 
 GREY = (0.6, 0.6, 0.6)

@@ -12,8 +12,8 @@ import os
 from dataclasses import dataclass, field
 
 from ..diagnostics import Sink
-from .index import Entry
 from .asset_manifest import AssetEntry, read_manifest
+from .index import Entry
 
 
 @dataclass
@@ -38,8 +38,8 @@ class AssetIndex:
     def file_entry(self, path: str, base_dir: str | None) -> Entry | None:
         """The asset a `model "path"` attribute names: a file some manifest lists (as it writes
         it), else a model file next to the scene, read with its format's conventions (metres)."""
-        from .index import normalize
         from .asset_manifest import MESH_SUFFIXES, USD_SUFFIXES
+        from .index import normalize
 
         if path.replace("\\", "/") in self.by_file:
             return Entry(self.by_file[path.replace("\\", "/")], "asset", True)

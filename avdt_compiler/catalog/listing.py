@@ -7,10 +7,10 @@ manifest declares.
 
 from __future__ import annotations
 
+from .asset_manifest import AssetEntry
 from .assets import AssetIndex
 from .catalog import Catalog
 from .index import NOT_PHYSICAL, SPECS, SYNONYMS, normalize
-from .asset_manifest import AssetEntry
 from .kind_types import Kind
 
 HEADER = f"{'kind':<16} {'width x depth x height':<28} {'category':<11} {'material':<10} {'flags':<22} synonyms"

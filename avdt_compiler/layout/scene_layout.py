@@ -32,8 +32,8 @@ from .context import Body, Candidate, Item, PlaceContext
 from .folding import fold_textiles
 from .geometry import GeomCache
 from .grid import Grid
-from .poses import Layout, Placed
 from .order import plan
+from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part

@@ -21,21 +21,21 @@ import unicodedata
 from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
 from ..relations import Registry
+from .block_meaning import Fact
 from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
 from .dress import continue_outfits
-from .scene_ir import header_line, discourse_to_ir
-from .block_meaning import Fact
 from .link import Linker
-from .spacy_model import ModelMissing, load_pipeline, parse
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
 from .posi import read_facts
 from .possessive import expand_possessive_sides
 from .retag import repair_tags
 from .room import RoomReader
+from .scene_ir import discourse_to_ir, header_line
+from .spacy_model import ModelMissing, load_pipeline, parse
 from .tokens import Sentence, Word
 
 MAX_FOREIGN_WARNINGS = 10

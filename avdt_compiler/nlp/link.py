@@ -23,8 +23,8 @@ from ..diagnostics import Sink
 from ..ir import MAX_COUNT, Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
-from .discourse import Discourse, Obj
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .discourse import Discourse, Obj
 from .holding import WEAR, held_relation
 from .nounphrase import NounPosi
 from .tokens import make_span

@@ -13,9 +13,9 @@ from __future__ import annotations
 from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
+from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
 from .dress import wear_marks
-from .block_meaning import HOLDING, Fact, RelationPosi
 from .framing import mark_frames
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, is_passive

@@ -16,8 +16,8 @@ import numpy as np
 from ..diagnostics import Sink
 from ..layout.poses import Layout, Placed
 from .contacts import body_keys, meant_overlaps, pair_depths, touching
-from .mujoco_setup import CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco
 from .groups import MAX_CLUSTER, plan
+from .mujoco_setup import CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco
 from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix, standing
 from .stability import TILT_LIMIT
 

@@ -7,8 +7,8 @@ import os
 import pytest
 
 from avdt_compiler.catalog import Catalog, load_catalog
-from avdt_compiler.catalog.assets import asset_folders, load_asset_folders
 from avdt_compiler.catalog.asset_manifest import AXES, read_manifest
+from avdt_compiler.catalog.assets import asset_folders, load_asset_folders
 from avdt_compiler.diagnostics import CompileError, Sink
 from avdt_compiler.ir import Attributes
 

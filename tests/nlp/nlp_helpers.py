@@ -9,8 +9,8 @@ from pathlib import Path
 
 from avdt_compiler.diagnostics import Sink, Source
 from avdt_compiler.nlp import extract
-from avdt_compiler.nlp.spacy_model import load_pipeline, parse
 from avdt_compiler.nlp.phrases import PhraseMatcher, mark_relations
+from avdt_compiler.nlp.spacy_model import load_pipeline, parse
 from avdt_compiler.relations import load_registry
 
 HERE = Path(__file__).parent

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from avdt_compiler.diagnostics import Sink
+from avdt_compiler.nlp.block_meaning import HOLDING
 from avdt_compiler.nlp.blocks import cut_blocks
 from avdt_compiler.nlp.coordination import join_sentence
-from avdt_compiler.nlp.block_meaning import HOLDING
 from avdt_compiler.nlp.nounphrase import NounPosi, read_items
 from avdt_compiler.nlp.phrases import PhraseMatcher
 from avdt_compiler.nlp.posi import read_facts
