@@ -21,7 +21,7 @@ def main() -> int:
     out = HERE / "gallery"
     out.mkdir(exist_ok=True)
     cases = [json.loads(l) for l in cases_path.read_text().splitlines() if l.strip()]
-    # the indoor examples beside the paper's cases: rooms with walls, a window, a door (DESIGN §13)
+    # the indoor examples beside the paper's cases: rooms with walls, a window, a door (docs/architecture.md §13)
     cases += [
         {"id": name, "source": f"indoor example ({name}.txt)", "text": (HERE / f"{name}.txt").read_text().strip()}
         for name in INDOOR

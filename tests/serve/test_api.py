@@ -1,4 +1,4 @@
-"""`avdtc serve`: every row of the API table of issue 15 through a plain HTTP client, on a copy of
+"""`avdtc serve`: every row of the API table of docs/serve.md through a plain HTTP client, on a copy of
 examples/living_room.scene — 409s, pins with comments kept, a disk edit announced on
 /api/events, traversal refused, loopback only, and the warm round trip of a one-line edit."""
 
