@@ -14,8 +14,10 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
+# One worker per core, a whole test file per worker: module fixtures (the served page, the Ray
+# cluster, the warm compiler) start once per file, as in a serial run.
 test: $(STAMP)
-	MUJOCO_GL=egl $(BIN)/python -m pytest
+	MUJOCO_GL=egl $(BIN)/python -m pytest -n auto --dist loadfile
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
