@@ -258,7 +258,7 @@ def below_wall_spots(engine, item, key: str):
     below the thing's bottom (a desk under the window, a bench under the picture)."""
     frame, body = engine.room, engine.bodies[key]
     w = frame.nearest_wall(body.lo, body.hi)
-    gap0 = max(0.002, -frame.wall_gap(w, body.lo, body.hi)) if is_opening(body.kind) else 0.002
+    gap0 = 0.002  # below the opening, so flush against the wall: the two boxes share no height
     a = along_axis(w)
     centre = float(body.lo[a] + body.hi[a]) / 2
     for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.2), inward_yaw(w), 3.0, first=centre):
