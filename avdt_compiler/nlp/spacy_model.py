@@ -10,11 +10,13 @@ plain `Sentence` records and dropped, so time and memory stay linear in the text
 
 from __future__ import annotations
 
+import bisect
 import functools
 import importlib.util
 import re
 from collections.abc import Iterator
 
+from .lines import sentence_starts
 from .tokens import Sentence, Word
 
 # An installed official model is preferred; the PyPI repackaging is the project's dependency.
@@ -77,14 +79,35 @@ def _cut_point(text: str, lo: int, hi: int) -> int:
 
 
 def parse(text: str, nlp=None) -> Iterator[Sentence]:
-    """The sentences of `text`, chunk by chunk, with offsets into the whole text."""
+    """The sentences of `text`, chunk by chunk, with offsets into the whole text. The sentence
+    starts that the text's layout makes (blank lines, list items: `lines.sentence_starts`) are set
+    on the tokens before the parser runs, which keeps them."""
     nlp = nlp or load_pipeline()
     index = 0
-    pieces = ((piece, offset) for offset, piece in split_chunks(text))
+    layout = sentence_starts(text)
+    pieces = (
+        (_with_starts(nlp.make_doc(piece), offset, layout.starts), offset)
+        for offset, piece in split_chunks(layout.text)
+    )
     for doc, offset in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
         for sentence in doc_sentences(doc, offset, index):
             yield sentence
             index += 1
+
+
+def _with_starts(doc, offset: int, starts: tuple[int, ...]):
+    """`doc` (a chunk at `offset`) with a sentence start on the first token at or after each of `starts`."""
+    lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + len(doc.text))
+    if lo == hi:
+        return doc
+    at = [t.idx for t in doc]
+    for start in starts[lo:hi]:
+        i = bisect.bisect_left(at, start - offset)
+        while i < len(doc) and doc[i].is_space:
+            i += 1
+        if 0 < i < len(doc):
+            doc[i].is_sent_start = True
+    return doc
 
 
 _ATTRS = ["ORTH", "LEMMA", "POS", "TAG", "DEP", "HEAD", "IDX", "IS_STOP", "IS_SPACE", "SPACY"]
