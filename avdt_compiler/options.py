@@ -12,6 +12,7 @@ class Options:
     image_size: tuple[int, int] = (1280, 720)  # --size WxH for the PNG preview
     assets: tuple[str, ...] = ()  # --assets DIR (repeatable), relative to the working directory
     werror: bool = False
+    lang_check: str = "error"  # --lang-check: a text that is not English is an error | warn | off (architecture §11)
 
     def seed_for(self, scene_seed: int | None) -> int:
         if self.seed is not None:

@@ -88,7 +88,7 @@ def read_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
     if language == "text":
         from .nlp import extract
 
-        return ctx.timed("extract", extract, source, sink, ctx.registry)
+        return ctx.timed("extract", extract, source, sink, ctx.registry, ctx.options.lang_check)
     if language == "json":
         from .ir_json import load_ir
 

@@ -29,6 +29,7 @@ def fingerprint(settings: Settings) -> dict:
         "formats": sorted(settings.formats),
         "seed": o.seed,
         "physics": o.physics,
+        "lang_check": o.lang_check,
         "assets": list(o.assets),
         "size": list(o.image_size) if "png" in settings.formats else None,
     }

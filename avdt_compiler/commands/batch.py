@@ -13,7 +13,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..sources import UsageError
-from .common import Parser, parse_size
+from .common import Parser, add_lang_check, parse_size
 from .common import parse_formats as _formats
 
 EXECUTORS = ("local", "ray")
@@ -48,6 +48,7 @@ def batch_parser() -> argparse.ArgumentParser:
         "with --executor ray and no --address, the CPUs of the local Ray instance",
     )
     p.add_argument("--seed", type=int, help="random seed for every file (default: each scene's seed setting, else 0)")
+    add_lang_check(p)
     p.add_argument("--no-physics", action="store_true", help="emit the laid-out stages without settling them")
     p.add_argument("--size", default="1280x720", help="PNG preview size WxH (default 1280x720)")
     p.add_argument("--assets", action="append", default=[], metavar="DIR", help="a folder of user models (repeatable)")
@@ -102,7 +103,13 @@ def _batch(argv: list[str]) -> int:
         raise UsageError(f"no .txt or .scene files in {' '.join(args.inputs)}")
     # asset folders become absolute so that workers (and a local Ray instance) find them
     assets = tuple(str(Path(a).resolve()) for a in args.assets)
-    options = Options(seed=args.seed, physics=not args.no_physics, image_size=parse_size(args.size), assets=assets)
+    options = Options(
+        seed=args.seed,
+        physics=not args.no_physics,
+        image_size=parse_size(args.size),
+        assets=assets,
+        lang_check=args.lang_check,
+    )
     return _run(args, inputs, outdir, Settings(options, formats))
 
 

@@ -44,6 +44,17 @@ class Reporter:
         return failed
 
 
+def add_lang_check(p: argparse.ArgumentParser) -> None:
+    """--lang-check, shared by the commands that compile English (docs/architecture.md §11)."""
+    p.add_argument(
+        "--lang-check",
+        choices=("error", "warn", "off"),
+        default="error",
+        help="a text that is not English: an error (default), a warning per skipped sentence (warn), "
+        "or read as English anyway (off)",
+    )
+
+
 def parse_size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))

@@ -6,7 +6,7 @@ import sys
 
 from .. import __version__
 from ..sources import UsageError, display_name, read_bytes, scene_edited
-from .common import Parser, Reporter, parse_size
+from .common import Parser, Reporter, add_lang_check, parse_size
 from .outputs import choose_formats, output_paths, write_outputs
 
 
@@ -40,6 +40,7 @@ def parser() -> Parser:
         help="language of the input (default: by extension; text for standard input)",
     )
     p.add_argument("--seed", type=int, help="random seed (default: the scene's seed setting, else 0)")
+    add_lang_check(p)
     p.add_argument("--no-physics", action="store_true", help="emit the laid-out stage without settling it")
     p.add_argument("--size", default="1280x720", help="PNG preview size WxH (default 1280x720)")
     p.add_argument("--assets", action="append", default=[], metavar="DIR", help="a folder of user models (repeatable)")
@@ -69,6 +70,7 @@ def run(argv: list[str]) -> int:
         image_size=parse_size(args.size),
         assets=tuple(args.assets),
         werror=args.werror,
+        lang_check=args.lang_check,
     )
     paths = output_paths(formats, args.output, args.input)
     for fmt, path in paths.items():  # refuse before compiling, so nothing is half-done

@@ -16,7 +16,6 @@ raises: problems are warnings in the sink, with spans into the English text.
 from __future__ import annotations
 
 import itertools
-import unicodedata
 
 from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
@@ -27,6 +26,7 @@ from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
 from .dress import continue_outfits
+from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
@@ -36,13 +36,19 @@ from .retag import repair_tags
 from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
 from .spacy_model import ModelMissing, load_pipeline, parse
-from .tokens import Sentence, Word
+from .tokens import Sentence
 
 MAX_FOREIGN_WARNINGS = 10
+LANG_CHECKS = ("error", "warn", "off")  # --lang-check (docs/architecture.md §11)
 
 
-def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
-    """English text → Scene IR. Warnings (dropped nouns, negations, …) go to `sink`."""
+def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "error") -> SceneIR:
+    """English text → Scene IR. Warnings (dropped nouns, negations, …) go to `sink`.
+
+    `lang_check` says what a text that is not English is (nlp/language.py): "error" (the
+    default) reports one error and raises CompileError, "warn" skips its non-English sentences
+    with a warning each, "off" reads every sentence as English. Non-English sentences of an
+    English text are skipped with a warning under "error" and "warn"."""
     if not source.text.strip():
         sink.warning("the text is empty; the scene has no objects", None, code="nlp-empty")  # nothing to point at
         return SceneIR(header=[header_line(source.name)])
@@ -55,18 +61,21 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     state = Discourse(registry)
     linker = Linker(state, sink)
     rooms = RoomReader(sink)
-    foreign, blocks = 0, itertools.count()
+    foreign: list[tuple[Sentence, Verdict]] = []
+    sentences, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
+        sentences += 1
+        if lang_check != "off" and not (verdict := judge_words([w.text for w in sentence.words])).english:
+            foreign.append((sentence, verdict))
+            continue
         expand_possessive_sides(sentence.words, matcher.phrase_set)
         rooms.read(sentence)
         marks = rooms.mark_mounting(sentence.words, mark_relations(sentence.words, matcher), registry)
-        if not looks_english(sentence.words):
-            foreign += 1
-            _warn_foreign(sink, sentence, foreign)
-            continue
         linker.start_sentence(sentence.comment)
         for fact in analyse_sentence(sentence, marks, registry, sink, blocks):
             linker.link(fact)
+    if foreign:
+        _report_foreign(sink, foreign, sentences, lang_check)
     if not state.objects:
         sink.warning(
             "no objects found in the text; the scene is empty",
@@ -101,28 +110,30 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
     return facts
 
 
-def looks_english(words: list[Word]) -> bool:
-    """False for a sentence in another script, or with several words and no English function word."""
-    alpha = [w for w in words if any(c.isalpha() for c in w.text)]
-    if not alpha:
-        return True
-    latin = sum(1 for w in alpha if w.text.isascii() or all(_is_latin(c) for c in w.text if c.isalpha()))
-    if 2 * latin < len(alpha):
-        return False
-    return len(alpha) < 4 or any(w.is_stop or w.relation for w in alpha)
-
-
-def _is_latin(ch: str) -> bool:
-    return ch.isascii() or unicodedata.name(ch, "").startswith("LATIN")
-
-
-def _warn_foreign(sink: Sink, sentence: Sentence, n: int) -> None:
-    if n < MAX_FOREIGN_WARNINGS:
-        sink.warning("this sentence does not look like English; it is skipped", sentence.span, code="nlp-not-english")
-    elif n == MAX_FOREIGN_WARNINGS:
-        sink.warning(
-            "this sentence does not look like English either; it and any further such "
-            "sentences are skipped without more warnings",
-            sentence.span,
+def _report_foreign(sink: Sink, foreign: list[tuple[Sentence, Verdict]], sentences: int, lang_check: str) -> None:
+    """An error when most sentences are not English and `lang_check` is "error" (raises
+    CompileError); else a warning per skipped sentence, the tenth saying that more go unsaid."""
+    if lang_check == "error" and 2 * len(foreign) > sentences:
+        languages = [v.language for _, v in foreign if v.language]
+        like = f" (it looks like {max(set(languages), key=languages.count)})" if languages else ""
+        first = foreign[0][0]
+        sink.error(
+            f"the text is not English{like}: {len(foreign)} of its {sentences} sentences are not; avdtc reads "
+            "English descriptions (--lang-check warn skips the sentences that are not English instead)",
+            Span(start=first.start, end=foreign[-1][0].end),
             code="nlp-not-english",
         )
+        raise CompileError()
+    for n, (sentence, verdict) in enumerate(foreign, 1):
+        like = f" (it looks like {verdict.language})" if verdict.language else ""
+        if n < MAX_FOREIGN_WARNINGS:
+            sink.warning(
+                f"this sentence does not look like English{like}; it is skipped", sentence.span, code="nlp-not-english"
+            )
+        elif n == MAX_FOREIGN_WARNINGS:
+            sink.warning(
+                f"this sentence does not look like English either{like}; it and {len(foreign) - n} more such "
+                "sentences are skipped without more warnings",
+                sentence.span,
+                code="nlp-not-english",
+            )

@@ -8,10 +8,11 @@ import sys
 
 import pytest
 
-from avdt_compiler.diagnostics import render
+from avdt_compiler.diagnostics import CompileError, Sink, Source, render
+from avdt_compiler.nlp import extract
 from avdt_compiler.nlp import spacy_model as model
 
-from nlp_helpers import codes, compile_text, counts
+from nlp_helpers import codes, compile_text, counts, registry
 
 LIVING_ROOM = (
     "A table is standing on the carpet. On the left side of the carpet is a sofa. "
@@ -70,13 +71,19 @@ def test_text_without_objects_warns():
         "Auf dem Tisch steht eine Vase und daneben liegt ein Buch.",
         "桌子上有一个花瓶。椅子旁边有一只猫。",
         "На столе стоит ваза.",
-        "@@@ ### $$$ 12345 ... !!! ???",
-        "the the the on on on of of",
     ],
 )
-def test_non_english_text_warns_and_does_not_crash(text):
+def test_non_english_text_is_one_error_and_does_not_crash(text):
+    sink = Sink(Source("t.txt", text))
+    with pytest.raises(CompileError):
+        extract(Source("t.txt", text), sink, registry())
+    assert codes(sink) == ["nlp-not-english"] and sink.has_errors()
+
+
+@pytest.mark.parametrize("text", ["@@@ ### $$$ 12345 ... !!! ???", "the the the on on on of of"])
+def test_odd_text_warns_and_does_not_crash(text):
     ir, sink = compile_text(text)
-    assert sink.items  # at least "not English" or "no objects"
+    assert sink.items  # at least "no objects"
     assert all(d.severity.value == "warning" for d in sink.items)
     for o in ir.objects:
         assert o.id.isascii()
