@@ -18,13 +18,14 @@ from typing import NamedTuple
 from .kinds_furniture import SPECS as _FURNITURE
 from .kinds_objects import SPECS as _OBJECTS
 from .kinds_outdoor import SPECS as _OUTDOOR
+from .kinds_workshop import SPECS as _WORKSHOP
 from .spec import Spec
 
 SPECS: dict[str, Spec] = {}
 SYNONYMS: dict[str, str] = {}  # synonym → kind name
 DUPLICATES: list[str] = []  # names or synonyms claimed twice (the tests keep this empty)
 
-for _spec in (*_FURNITURE, *_OBJECTS, *_OUTDOOR):
+for _spec in (*_FURNITURE, *_OBJECTS, *_OUTDOOR, *_WORKSHOP):
     _name = _spec.kind.name
     if _name in SPECS or _name in SYNONYMS:
         DUPLICATES.append(_name)

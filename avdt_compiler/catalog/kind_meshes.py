@@ -22,11 +22,12 @@ from .shapes_objects import RECIPES as _OBJECTS
 from .shapes_outdoor import RECIPES as _OUTDOOR
 from .shapes_personal import RECIPES as _PERSONAL
 from .shapes_textiles import RECIPES as _TEXTILES
+from .shapes_tools import RECIPES as _TOOLS
 from .shapes_transport import RECIPES as _TRANSPORT
 from .spec import Spec
 from .words import PALETTE
 
-RECIPES = {**_FURNITURE, **_OBJECTS, **_LIVING, **_OUTDOOR, **_PERSONAL, **_TEXTILES, **_TRANSPORT}
+RECIPES = {**_FURNITURE, **_OBJECTS, **_LIVING, **_OUTDOOR, **_PERSONAL, **_TEXTILES, **_TOOLS, **_TRANSPORT}
 PLACEHOLDER_COLOR = (0.8, 0.2, 0.6)  # loud on purpose: an unknown noun should be seen
 
 

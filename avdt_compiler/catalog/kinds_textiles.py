@@ -50,13 +50,14 @@ SPECS = [
         mountable=True,
         wall_variant="hanging towel",
     ),
-    # A bath towel folded lengthwise over a towel rail (0.6 m rail, Neufert bathroom fittings).
+    # A bath towel folded lengthwise over a towel rail (0.6 m rail, Neufert bathroom fittings);
+    # the rail alone is its own kind (kinds_workshop.py).
     k(
         "hanging towel",
         (0.6, 0.08, 0.75),
         "hanging_towel",
         RETAIL,
-        "towel rail, towel bar, towel rack",
+        "",
         cat=D,
         mass=0.6,
         material="cotton",
