@@ -64,7 +64,7 @@ def meant_overlaps(layout: Layout, depths: dict[tuple[str, str], float], dynamic
     ]
     if not deep:
         return []
-    boxes = {p.key: _world_box(p) for p in layout.placed}
+    boxes = {p.key: world_box(p) for p in layout.placed}
     containers = [boxes[p.key] for p in layout.placed if p.model.kind.container]
 
     def siblings(a, b) -> bool:
@@ -73,7 +73,7 @@ def meant_overlaps(layout: Layout, depths: dict[tuple[str, str], float], dynamic
     return [(a, b) for a, b in deep if siblings(a, b) or _holds(boxes[a], boxes[b]) or _holds(boxes[b], boxes[a])]
 
 
-def _world_box(placed) -> tuple[np.ndarray, np.ndarray]:
+def world_box(placed) -> tuple[np.ndarray, np.ndarray]:
     m = pose_matrix(placed.position, placed.rotation)
     pts = np.vstack([np.asarray(mesh.vertices) @ m[:3, :3].T + m[:3, 3] for mesh in collision_meshes(placed)])
     return pts.min(axis=0), pts.max(axis=0)

@@ -8,6 +8,7 @@ An instance that moves far from its laid-out pose gets a warning naming its sour
 
 from __future__ import annotations
 
+import hashlib
 import time
 from dataclasses import dataclass, field, replace
 
@@ -15,7 +16,7 @@ import numpy as np
 
 from ..diagnostics import Sink
 from ..layout.poses import Layout, Placed
-from .contacts import body_keys, meant_overlaps, pair_depths, touching
+from .contacts import body_keys, meant_overlaps, pair_depths, touching, world_box
 from .groups import MAX_CLUSTER, plan
 from .mujoco_setup import CHECK_EVERY, MAX_SETTLE_TIME, MIN_SETTLE_TIME, SLOW_ANGULAR, SLOW_LINEAR, load_mujoco
 from .scene import BuiltScene, build_spec, collision_meshes, pose_matrix, standing
@@ -29,6 +30,7 @@ DEPEN_MAX_SPEED = 0.2  # m/s, and ×10 in rad/s: overlaps separate without launc
 BELOW_GROUND = 0.002  # m of soft-contact sinking into the ground that is lifted away
 NEAR = 0.02  # m: laid out this close to something, an instance counts as resting on it
 LEAN_MARGIN = 1.0  # degrees: a standing body tilted this close to its limit leans on it
+KEPT_RUNS = 4  # MuJoCo runs a warm caller keeps (`avdtc serve`: the last versions' models)
 
 
 @dataclass
@@ -45,6 +47,7 @@ class SettleReport:
     moved: list[str] = field(default_factory=list)  # keys warned about
     leaning: list[str] = field(default_factory=list)  # standing keys that ended at their tilt limit
     groups: int = 1  # MuJoCo models the scene settled in (groups.py)
+    reused: bool = False  # the run of an identical model was reused (a warm caller's cache)
 
 
 def settle_mujoco(layout: Layout, sink: Sink, report: SettleReport | None = None) -> Layout:
@@ -111,52 +114,107 @@ def _settle_model(layout: Layout, sink: Sink, report: SettleReport) -> Layout:
     t1 = time.perf_counter()
     report.build_s = t1 - t0
     try:
-        model, data, keys, start = _prepare(mujoco, built, layout)
+        model = built.spec.compile()
+        report.compile_s = time.perf_counter() - t1
+        runs, key = _kept_runs(mujoco, model, layout)
+        run = runs.get(key) if runs is not None else None
+        report.reused = run is not None
+        if run is None:
+            run = _simulate(mujoco, model, built, layout, report)
+            if runs is not None:
+                runs[key] = run
+                while len(runs) > KEPT_RUNS:
+                    runs.pop(next(iter(runs)))
     except ValueError as exc:  # a mesh MuJoCo cannot use; the unsettled layout is still valid
+        if "memory" in str(exc).lower() or "allocate" in str(exc).lower():
+            return _out_of_memory(exc, built, report, sink, layout)
         report.reason = "error"
         sink.warning(
             f"physics skipped: MuJoCo could not build the scene ({exc}); the stage is not settled",
             code="physics-failed",
         )
         return layout
-    t2 = time.perf_counter()
-    report.compile_s = t2 - t1
-    try:
-        report.depenetration_steps = _depenetrate(mujoco, model, data)
-        report.steps, report.reason = _run_to_rest(mujoco, model, data)
-    except Exception as exc:  # MuJoCo's arena ran out (FatalError or ValueError, with the engine's text)
+    except Exception as exc:  # MuJoCo's arena ran out (FatalError, with the engine's text)
         if "memory" not in str(exc).lower() and "allocate" not in str(exc).lower():
             raise
-        report.reason = "error"
-        sink.warning(
-            f"physics skipped: MuJoCo ran out of memory settling {len(built.dynamic)} bodies ({exc}); "
-            "the stage is not settled",
-            code="physics-failed",
-        )
-        return layout
+        return _out_of_memory(exc, built, report, sink, layout)
     t3 = time.perf_counter()
-    report.step_s = t3 - t2
-    poses = None if report.reason == "diverged" else _read_poses(model, data, built)
-    if poses is None:
+    report.depenetration_steps, report.steps, report.reason = run.depenetration_steps, run.steps, run.reason
+    if run.poses is None:
         report.reason = "diverged"
         sink.warning("physics diverged while settling; the stage is not settled", code="physics-failed")
         return layout
     points: dict = {}
-    placed = [_settled(p, poses.get(p.key), points) for p in layout.placed]
-    end = touching(pair_depths(model, data, keys))
-    report.moved = _warn_moved(layout.placed, placed, start, end, sink)
+    placed = [_settled(p, run.poses.get(p.key), points) for p in layout.placed]
+    report.moved = _warn_moved(layout.placed, placed, run.start, run.end, sink)
     report.leaning = _warn_leaning(layout.placed, placed, set(report.moved), sink)
     if report.reason == "cap":
-        _warn_unrest(model, data, built, layout, sink)
+        _warn_unrest(run.qvel, built, layout, sink)
     report.readback_s = time.perf_counter() - t3
     return replace(layout, placed=placed, settled=True)
 
 
-def _prepare(mujoco, built: BuiltScene, layout: Layout):
-    """Compile, look at the laid-out contacts, and recompile without the overlaps the layout meant
-    (contacts.meant_overlaps). Returns the model, its data at the laid-out state, the instance key
-    per body id, and who touches whom at the start."""
-    model = built.spec.compile()
+def _out_of_memory(exc, built: BuiltScene, report: SettleReport, sink: Sink, layout: Layout) -> Layout:
+    report.reason = "error"
+    sink.warning(
+        f"physics skipped: MuJoCo ran out of memory settling {len(built.dynamic)} bodies ({exc}); "
+        "the stage is not settled",
+        code="physics-failed",
+    )
+    return layout
+
+
+@dataclass
+class _Run:
+    """What MuJoCo made of one model: the numbers the read-back needs, and nothing of the
+    instances' text (the warnings are worded afresh, with the spans of the compile at hand)."""
+
+    depenetration_steps: int
+    steps: int
+    reason: str
+    poses: dict | None  # key → (position, rotation) of the dynamic bodies; None: diverged
+    start: dict  # who touches whom as laid out (contacts.touching)
+    end: dict  # and at rest
+    qvel: np.ndarray | None  # the bodies' speeds when the time cap ran out
+
+
+def _kept_runs(mujoco, model, layout: Layout):
+    """(the runs a warm caller keeps, this model's key), or (None, None) without a warm cache.
+
+    A run is a pure function of the compiled model (every number MuJoCo steps with, written out
+    exactly by mj_saveModel) and of what `meant_overlaps` reads beside it (which instances are
+    containers, and their collision boxes): an edit that changes neither (a colour, a comment,
+    a line moved) reuses the last run instead of stepping the same bodies again."""
+    if layout.cache is None:
+        return None, None
+    blob = np.empty(mujoco.mj_sizeModel(model), dtype=np.uint8)
+    mujoco.mj_saveModel(model, None, blob)
+    h = hashlib.blake2b(blob.tobytes(), digest_size=20)
+    for p in layout.placed:
+        lo, hi = world_box(p)
+        h.update(f"{p.key}\x00{int(bool(p.model.kind.container))}".encode())
+        h.update(np.concatenate([lo, hi]).astype(np.float64).tobytes())
+    return layout.cache.setdefault("physics.runs", {}), h.hexdigest()
+
+
+def _simulate(mujoco, model, built: BuiltScene, layout: Layout, report: SettleReport) -> _Run:
+    t1 = time.perf_counter()
+    model, data, keys, start = _prepare(mujoco, model, built, layout)
+    t2 = time.perf_counter()
+    report.compile_s += t2 - t1
+    depen = _depenetrate(mujoco, model, data)
+    steps, reason = _run_to_rest(mujoco, model, data)
+    report.step_s = time.perf_counter() - t2
+    poses = None if reason == "diverged" else _read_poses(model, data, built)
+    end = touching(pair_depths(model, data, keys)) if poses is not None else {}
+    qvel = data.qvel.copy() if reason == "cap" else None
+    return _Run(depen, steps, reason, poses, start, end, qvel)
+
+
+def _prepare(mujoco, model, built: BuiltScene, layout: Layout):
+    """Look at the laid-out contacts of the compiled `model`, and recompile without the overlaps
+    the layout meant (contacts.meant_overlaps). Returns the model, its data at the laid-out state,
+    the instance key per body id, and who touches whom at the start."""
     data = mujoco.MjData(model)
     keys = body_keys(model, built)
     # A layout leaves small gaps: with a 2 cm collision margin for this one look, MuJoCo reports
@@ -303,10 +361,10 @@ def _warn_leaning(before: list[Placed], after: list[Placed], warned: set[str], s
     return leaning
 
 
-def _warn_unrest(model, data, built: BuiltScene, layout: Layout, sink: Sink) -> None:
-    """Name the bodies still moving when the time cap ran out."""
+def _warn_unrest(qvel: np.ndarray, built: BuiltScene, layout: Layout, sink: Sink) -> None:
+    """Name the bodies still moving when the time cap ran out (`qvel`: their speeds then)."""
     by_key = layout.by_key()
-    qvel = data.qvel.reshape(-1, 6)
+    qvel = qvel.reshape(-1, 6)
     moving = [
         k
         for j, k in enumerate(built.dynamic)
