@@ -98,6 +98,7 @@ class _Builder:
         self.models: dict[int, tuple] = {} if cache is None else cache.setdefault("physics.pieces", {})
         # id(model) → (model kept alive, pieces): a kept model's id is never reused
         self.geoms = 0
+        self.collision = True  # False: visual geoms only (build_spec's `frozen` picture)
 
     def mesh_asset(self, mesh, role: str) -> str | None:
         """The name of the mesh asset for `mesh` (added once per content), or None for a visual
@@ -122,7 +123,9 @@ class _Builder:
         self, placed: Placed, name: str, dynamic: bool, standing: bool = False, tilt: float = TILT_LIMIT
     ) -> None:
         body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
-        pieces, inertial, height = self._pieces(placed)
+        # A picture (no body moves) needs no collision geoms: they are in a hidden group, so they
+        # would be compiled (hulls) and uploaded to the renderer for no pixel.
+        pieces, inertial, height = self._pieces(placed) if self.collision else ([], None, 0.0)
         if dynamic:
             if standing:
                 keep_standing(body, name, placed.model.mass, height, tilt)
@@ -189,7 +192,8 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, 
     `settling` gives a body laid out upright joints that keep it standing instead
     (stability.keep_standing); an exported model keeps free joints, for the user's own simulation.
     `frozen` makes every body static (a picture of the poses: the PNG preview, which needs no
-    degrees of freedom and so compiles in linear time)."""
+    degrees of freedom and so compiles in linear time); with `visual`, the bodies get their
+    visual geoms only."""
     mujoco = load_mujoco()
     spec = mujoco.MjSpec()
     spec.modelname = re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
@@ -207,6 +211,7 @@ def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, 
     add_room(spec, layout, mujoco, visual)
     names = body_names([p.key for p in layout.placed])
     builder = _Builder(spec, visual, layout.cache)
+    builder.collision = not (frozen and visual)
     built = BuiltScene(spec, names)
     for placed in layout.placed:
         dynamic = not placed.static and not frozen

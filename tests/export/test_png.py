@@ -59,3 +59,29 @@ def test_size_option_and_deterministic_bytes(layout):
     small = export_png(layout, {}, Options(image_size=(320, 200)))
     assert pixels(small).shape == (200, 320, 3)
     assert export_png(layout, {"seed": 1}, Options(image_size=(320, 200))) == small
+
+
+def test_a_kept_render_context_draws_what_a_fresh_one_draws(layout):
+    """The renderer is kept from one picture to the next with the same meshes: the pixels of a
+    changed stage (things moved, so the shadow's clip changed) are those of a fresh renderer."""
+    from dataclasses import replace
+
+    from avdt_compiler.export.png import _Context
+
+    moved = replace(layout, placed=list(layout.placed))
+    x, y, z = layout.placed[-1].position
+    moved.placed[-1] = replace(layout.placed[-1], position=(x + 0.8, y - 0.5, z))  # the chair, away
+    export_png(layout, {}, Options(image_size=(320, 200)))
+    kept = export_png(moved, {}, Options(image_size=(320, 200)))
+    assert _Context.render is not None
+    _Context.forget()
+    assert export_png(moved, {}, Options(image_size=(320, 200))) == kept
+    assert kept != export_png(layout, {}, Options(image_size=(320, 200)))
+
+
+def test_the_png_is_a_valid_file_pillow_reads_back_exactly():
+    from avdt_compiler.export.png import encode_png
+
+    rng = np.random.default_rng(3)
+    rgb = rng.integers(0, 256, size=(37, 53, 3), dtype=np.uint8)
+    assert np.array_equal(pixels(encode_png(rgb)), rgb)
