@@ -1,6 +1,7 @@
 """`avdtc serve` in a real browser (Debian's chromium driven by playwright): the page draws the
 stage, an edit typed in the editor shows its new object, clicking an object selects its line,
-dragging an object writes its pin into the file; a screenshot is kept in the test's tmp folder."""
+dragging an object writes its pin into the file, turning it with the gizmo ring its yaw; a
+screenshot is kept in the test's tmp folder."""
 
 import shutil
 import time
@@ -93,6 +94,58 @@ def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
         shot = tmp_path / "page.png"
         page.screenshot(path=str(shot))
         assert shot.stat().st_size > 10000
+        assert not errors, errors
+    finally:
+        page.close()
+        server.stop()
+
+
+def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path):
+    """Select the table, find the gizmo's turning ring under the pointer as a user would (moving
+    out from the table's middle until the gizmo says the ring is under it), drag along the ring:
+    the drop writes the table's `yaw` pin (and `at`) into its line, the rest of the line kept."""
+    import math
+    import re
+
+    path = tmp_path / "living_room.scene"
+    shutil.copy(LIVING, path)
+    server = Server(path)
+    page = browser.new_page(viewport={"width": 1400, "height": 820})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        page.goto(f"http://127.0.0.1:{server.port}/")
+        page.wait_for_function("document.body.dataset.stage", timeout=60000)
+        assert page.locator("#mode").inner_text() == "Gizmo: turn"
+        centre = page.evaluate("window.avdtc.view.screenOf('table#1')")
+        page.mouse.click(centre["x"], centre["y"])
+        page.wait_for_function("document.querySelector('.cm-picked')", timeout=10000)
+        assert page.locator(".cm-picked").inner_text().startswith("table ")
+        version = page.evaluate("window.avdtc.state.version")
+
+        on_ring = None
+        for r in range(20, 400, 4):  # straight down the screen from the table: the ring's near side
+            x, y = centre["x"], centre["y"] + r
+            page.mouse.move(x, y)
+            if page.evaluate("window.avdtc.view.gizmoAxis()") == "Y":
+                on_ring = (x, y, r)
+                break
+        assert on_ring is not None, "no turning ring under the pointer below the selected table"
+        x, y, r = on_ring
+        page.mouse.down()
+        for i in range(1, 13):  # a quarter of the way round the ring's screen ellipse, to the right
+            a = math.radians(90 - 7 * i)
+            page.mouse.move(centre["x"] + r * math.cos(a) * 1.6, centre["y"] + r * math.sin(a))
+            time.sleep(0.02)
+        page.mouse.up()
+        page.wait_for_function(f"window.avdtc.state.version > {version}", timeout=60000)
+        table = next(l for l in path.read_text().splitlines() if l.startswith("table "))
+        yaw = re.search(r"\byaw (-?[0-9.]+)", table)
+        assert yaw is not None and " at " in table, table
+        assert abs(float(yaw.group(1))) > 5, table  # turned, not just touched
+        assert "on carpet" in table and table.endswith("# A table is standing on the carpet.")
+        obj = next(o for o in page.evaluate("window.avdtc.state.objects") if o["key"] == "table#1")
+        assert obj["pinned"] and abs((obj["yaw"] - float(yaw.group(1)) + 180) % 360 - 180) < 1  # the stage turned
         assert not errors, errors
     finally:
         page.close()

@@ -225,6 +225,8 @@ export function createView(canvas, { onPick, onPin }) {
     select,
     setMode,
     keys: () => [...nodes.keys()],
+    // The gizmo's handle under the pointer ("Y": the ring that turns the object), or null.
+    gizmoAxis: () => gizmo.axis,
     // Where an instance appears on the canvas, in CSS pixels of the page (for tests and tools).
     screenOf(key) {
       const node = nodes.get(key);
