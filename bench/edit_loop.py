@@ -3,11 +3,15 @@
 Measured side by side in one run on examples/living_room.scene, each the median of several:
   * parse + check of the file (the floor: what any edit costs at least);
   * a warm edit as the server does it (Session.put: atomic write, compile, settle; its GLB is made
-    when the page asks for it) with one object changed, the same through HTTP (PUT /api/scene on a
-    running `avdtc serve`), and the warm edit with its GLB;
+    when the page asks for it) with one object changed (its colour: no physics changes, so the
+    settle reuses the last MuJoCo run), the same through HTTP (PUT /api/scene on a running
+    `avdtc serve`), and the warm edit with its GLB;
+  * a warm edit that moves one object (a new `at` pin each time, as a drag writes): the layout,
+    the MuJoCo run and everything after it are redone;
   * a cold compile of the same file to GLB in this process (new catalog each time, as before serve kept one);
   * the PNG preview (`--emit png`, export/png.py) of the settled stage, warm.
-Targets: the warm edit ≤ 100 ms, the PNG ≤ 150 ms. Wall and CPU times are both printed,
+Targets: the warm edit ≤ 100 ms, the PNG ≤ 150 ms. Wall and CPU times are both printed (and the
+load average of the machine, before and after),
 because on a shared machine the wall time says as much about the neighbours as about avdtc;
 the ratios compare runs made under the same load. Not a timed test: `make bench` runs it.
 """
@@ -47,6 +51,13 @@ def edited(text: str, i: int) -> str:
     return text.replace("statue         left_of tv", f"statue         left_of tv  color {('red', 'blue')[i % 2]}")
 
 
+def dragged(text: str, i: int) -> str:
+    """The living room with the second loudspeaker pinned a little further right each time."""
+    return text.replace(
+        "loudspeaker_2  right_of shelving", f"loudspeaker_2  at {1250 + 5 * i}mm 1361mm 0 right_of shelving"
+    )
+
+
 def main() -> int:
     from avdt_compiler.diagnostics import Sink, Source
     from avdt_compiler.dsl import check, parse
@@ -56,6 +67,7 @@ def main() -> int:
     from avdt_compiler.relations import load_registry
     from avdt_compiler.serve.session import Session
 
+    load0 = " / ".join(f"{v:.2f}" for v in os.getloadavg())
     text = LIVING.read_text()
     registry = load_registry()
     work = Path(tempfile.mkdtemp(prefix="avdtc-edit-loop-"))
@@ -75,6 +87,10 @@ def main() -> int:
             done = session.put(edited(text, i), session.version)
             assert done.ok, done.diagnostics
 
+        def warm_drag(i):
+            done = session.put(dragged(text, i), session.version)
+            assert done.ok, done.diagnostics
+
         def warm_edit_glb(i):
             assert session.put(edited(text, i), session.version).glb()[:4] == b"glTF"
 
@@ -91,6 +107,7 @@ def main() -> int:
             ("parse + check", timed(parse_check)),
             ("warm edit (Session.put)", timed(warm_edit)),
             ("warm edit over HTTP (PUT)", http_put(work, text)),
+            ("warm edit, one object moved", timed(warm_drag)),
             ("cold compile to GLB", timed(cold_compile)),
             ("PNG preview, warm", timed(png)),
             ("warm edit + its GLB", timed(warm_edit_glb)),
@@ -98,10 +115,12 @@ def main() -> int:
     finally:
         shutil.rmtree(work, ignore_errors=True)
     floor = rows[0][1]
+    load = " / ".join(f"{v:.2f}" for v in os.getloadavg())
+    print(f"load average (1, 5, 15 min) at the start: {load0}; at the end: {load}")
     print(f"edit loop on {LIVING.relative_to(ROOT)} (median of {REPEATS}; wall / CPU ms; ratio to parse + check)")
     for name, (wall, cpu) in rows:
         print(f"  {name:<28} {wall:8.1f} / {cpu:7.1f} ms   ×{wall / floor[0]:7.1f} wall  ×{cpu / floor[1]:7.1f} cpu")
-    edit, cold, picture = rows[1][1], rows[3][1], rows[4][1]
+    edit, cold, picture = rows[1][1], rows[4][1], rows[5][1]
     print(f"  warm edit vs cold compile: ×{cold[0] / edit[0]:.2f} faster (wall), ×{cold[1] / edit[1]:.2f} (CPU)")
     print(
         f"  targets: warm edit ≤ 100 ms → {edit[0]:.0f} ms wall, {edit[1]:.0f} ms CPU; "
