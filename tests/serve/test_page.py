@@ -121,6 +121,7 @@ def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path)
         page.mouse.click(centre["x"], centre["y"])
         page.wait_for_function("document.querySelector('.cm-picked')", timeout=10000)
         assert page.locator(".cm-picked").inner_text().startswith("table ")
+        assert page.locator("#picked").inner_text() == "table#1 — table"
         version = page.evaluate("window.avdtc.state.version")
 
         on_ring = None
@@ -146,6 +147,10 @@ def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path)
         assert "on carpet" in table and table.endswith("# A table is standing on the carpet.")
         obj = next(o for o in page.evaluate("window.avdtc.state.objects") if o["key"] == "table#1")
         assert obj["pinned"] and abs((obj["yaw"] - float(yaw.group(1)) + 180) % 360 - 180) < 1  # the stage turned
+        # the cursor on a line without an object unselects, and the header says so
+        page.locator(".cm-content").click()
+        page.keyboard.press("Control+End")
+        page.wait_for_function("document.getElementById('picked').textContent === ''", timeout=10000)
         assert not errors, errors
     finally:
         page.close()

@@ -26,6 +26,7 @@ const editor = createEditor(document.getElementById("editor"), {
   onLine(line) {
     const obj = state.objects.find((o) => o.line === line);
     view.select(obj ? obj.key : null);
+    showPicked(obj);
   },
 });
 
@@ -33,7 +34,7 @@ const view = createView(document.getElementById("stage"), {
   onPick(key) {
     const obj = state.objects.find((o) => o.key === key);
     editor.selectLine(obj ? obj.line : null);
-    document.getElementById("picked").textContent = obj ? `${obj.key} — ${obj.kind}` : "";
+    showPicked(obj);
   },
   async onPin(key, at, yaw) {
     const obj = state.objects.find((o) => o.key === key);
@@ -52,6 +53,11 @@ const view = createView(document.getElementById("stage"), {
     }
   },
 });
+
+// The header names the selected object, whichever side selected it (the view or the cursor).
+function showPicked(obj) {
+  document.getElementById("picked").textContent = obj ? `${obj.key} — ${obj.kind}` : "";
+}
 
 // Apply an answer of the server: text (unless the user typed since), diagnostics, stage.
 async function show(doc, replaceText) {
@@ -142,6 +148,7 @@ modeButton.onclick = () => {
 document.getElementById("unselect").onclick = () => {
   view.select(null);
   editor.selectLine(null);
+  showPicked(null);
 };
 
 onVersions(async (version) => {
