@@ -1,14 +1,14 @@
 """Stage export: a PNG preview of the (settled) stage from MuJoCo's offscreen renderer (docs/architecture.md §10).
 
-The render model is the physics model plus the visual parts as non-colliding geoms, dressed with a
-checkered ground, sky, a sun with shadows and the "front" camera that frames the whole scene from
-the viewer's side. MUJOCO_GL=egl (set before MuJoCo is imported) renders on CPU-only machines.
+The render model is the visual parts of the stage (its collision geoms are hidden and left out),
+dressed with a checkered ground, sky, a sun with shadows and the "front" camera that frames the
+whole scene from the viewer's side. MUJOCO_GL=egl (set before MuJoCo is imported) renders on CPU-only machines.
 
 Speed (measured on these CPU-only machines, where Mesa's llvmpipe draws): making a GL context and
 warming its shaders cost more than the picture, so one context is kept per process and only the
 model's render context is kept too while the next model has the same meshes, textures and
 planes (an edit that moves things); multisampling is off (resolving it on the CPU cost ~170 ms of
-~530 ms), the shadow map is sized to the image, not 4096², and the PNG is written by numpy and
+~530 ms), the shadow map is sized to the scene (fit_shadow), not 4096², and the PNG is written by numpy and
 zlib ("up" filter, level 1: a third of Pillow's adaptive filtering time, the same pixels).
 """
 
@@ -121,13 +121,49 @@ def _uploads_key(model) -> str:
     return h.hexdigest()
 
 
-def shadow_size(width: int, height: int) -> int:
-    """A shadow map at least as fine as the image's longer side (a power of two, 1024–4096): finer
-    buys nothing a viewer can see, coarser shows stair steps on the shadows' edges."""
-    side = 1024
-    while side < max(width, height) and side < 4096:
-        side *= 2
-    return side
+def fit_shadow(spec, layout: Layout, width: int, height: int) -> tuple[float, int]:
+    """(the sun's shadow clip in metres, the shadow map's side) sized to the scene: the light's
+    square frustum (its half side is the clip, around the light's axis) covers what casts a shadow
+    and every bit of ground the camera sees, and no more (outside it the map's edge would be
+    sampled: measured, acne on the near ground); the map has a texel no coarser than an image pixel
+    at the scene (coarser shows stair steps on the shadows' edges), in steps of 256 (so a
+    kept render context fits the next edit too), 1024–4096.
+
+    A close-up (a vase on a table) gets a frustum of a few metres instead of the whole ground's,
+    so its shadows are as sharp as its outlines; a scene that shows all its ground gets what it
+    had (measured: the living room at 1280×720 needs 1,650 texels, 2048 before)."""
+    import math
+
+    import numpy as np
+
+    from ..physics.stage import FOVY, camera_axes, scene_bounds
+
+    lo, hi = scene_bounds(layout)
+    eye = np.asarray(spec.camera("front").pos, dtype=float)
+    right, up, forward = camera_axes()
+    sun = spec.light("sun")
+    origin, d = np.asarray(sun.pos, dtype=float), np.asarray(sun.dir, dtype=float)
+    d /= np.linalg.norm(d)
+    gx, gy = (float(v) / 2 for v in layout.ground)
+    tan_v = math.tan(math.radians(FOVY) / 2)
+    tan_h = tan_v * width / height
+    points = [np.array([x, y, z]) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+    for u in np.linspace(-1.0, 1.0, 9):  # rays through the image, onto the ground (z = 0)
+        for v in np.linspace(-1.0, 1.0, 9):
+            ray = forward + u * tan_h * right + v * tan_v * up
+            if ray[2] < -1e-9:
+                hit = eye + ray * (-eye[2] / ray[2])
+            else:  # above the horizon: the ground in that direction, up to its edge
+                hit = eye + ray * 1e4
+            points.append(np.array([min(max(hit[0], -gx), gx), min(max(hit[1], -gy), gy), 0.0]))
+    rel = np.array(points) - origin
+    across = rel - np.outer(rel @ d, d)  # from the light's axis, square to it
+    # however the map is turned about the axis, its square of half side `clip` holds this disc
+    clip = 1.02 * float(np.linalg.norm(across, axis=1).max())
+    target = (lo + hi) / 2.0
+    pixel = 2.0 * float(np.linalg.norm(target - eye)) * tan_v / height  # metres an image pixel spans there
+    side = int(math.ceil(2.0 * clip / max(pixel, 1e-6) / 256.0)) * 256
+    return clip, min(max(side, 1024), 4096)
 
 
 def render_rgb(layout: Layout, size: tuple[int, int]):
@@ -144,7 +180,8 @@ def render_rgb(layout: Layout, size: tuple[int, int]):
     dress(built.spec, layout, aspect=width / height)
     vis = built.spec.visual
     vis.global_.offwidth, vis.global_.offheight = max(width, 640), max(height, 480)
-    vis.quality.shadowsize = shadow_size(width, height)
+    clip, vis.quality.shadowsize = fit_shadow(built.spec, layout, width, height)
+    vis.map.shadowclip = clip / built.spec.stat.extent  # MuJoCo's clip is a share of the extent
     vis.quality.offsamples = 0
     model = built.spec.compile()
     data = mujoco.MjData(model)
