@@ -160,7 +160,7 @@ class _Lazy:
         self.geom, self.cand, self._pieces = geom, cand, None
 
     def hit(self, others) -> bool:
-        box = (tuple(float(v) for v in self.cand.lo), tuple(float(v) for v in self.cand.hi))
+        box = (tuple(self.cand.lo.tolist()), tuple(self.cand.hi.tolist()))
         near = [b for b in others if boxes_meet(box, b.box)]
         if not near:
             return False

@@ -18,15 +18,16 @@ class Piece:
     """One convex solid: its points, its face planes (n·x + d ≤ 0 inside) and its box. A moved
     piece turns its planes only when a test needs them (most tests end at the points)."""
 
-    __slots__ = ("points", "_planes", "_frame", "lo", "hi", "box")
+    __slots__ = ("points", "_planes", "_frame", "_sides", "lo", "hi", "box")
 
     def __init__(self, points: np.ndarray, planes: np.ndarray | None, lo=None, hi=None, frame=None) -> None:
         self.points = points
         self._planes = planes  # (F, 4): unit normal, offset; None until turned from `frame`
         self._frame = frame  # (local planes, rotation, position) of a moved piece
-        self.lo = points.min(0) if lo is None else lo
-        self.hi = points.max(0) if hi is None else hi
-        self.box = (tuple(float(v) for v in self.lo), tuple(float(v) for v in self.hi))  # fast reject
+        self._sides = None  # (normals.T, offsets): views of the planes for the SAT products
+        self.lo = np.minimum.reduce(points, 0) if lo is None else lo
+        self.hi = np.maximum.reduce(points, 0) if hi is None else hi
+        self.box = (tuple(self.lo.tolist()), tuple(self.hi.tolist()))  # fast reject, in Python floats
 
     @property
     def planes(self) -> np.ndarray:
@@ -36,6 +37,13 @@ class Piece:
             self._planes = np.column_stack([normals, local[:, 3] - normals @ pos])
         return self._planes
 
+    def sides(self) -> tuple[np.ndarray, np.ndarray]:
+        """The planes' normals (transposed) and offsets, as the separating-axis test multiplies them."""
+        if self._sides is None:
+            planes = self.planes
+            self._sides = (planes[:, :3].T, planes[:, 3])
+        return self._sides
+
     def moved(self, rot: np.ndarray, pos: np.ndarray) -> Piece:
         return Piece(self.points @ rot.T + pos, None, frame=(self.planes, rot, pos))
 
@@ -44,9 +52,11 @@ class Piece:
         face normals of both (edge × edge axes left out: it may only err towards a hit)."""
         if not boxes_meet(self.box, other.box, eps):
             return False
-        if np.any((other.points @ self.planes[:, :3].T + self.planes[:, 3]).min(axis=0) >= -eps):
+        normals, offsets = self.sides()
+        if (np.minimum.reduce(other.points @ normals + offsets, 0) >= -eps).any():
             return False
-        return not bool(np.any((self.points @ other.planes[:, :3].T + other.planes[:, 3]).min(axis=0) >= -eps))
+        normals, offsets = other.sides()
+        return not bool((np.minimum.reduce(self.points @ normals + offsets, 0) >= -eps).any())
 
 
 def boxes_meet(a, b, eps: float = EPS) -> bool:
@@ -117,7 +127,7 @@ class Geom:
     def box(self, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tight box offsets (lo, hi) of the model turned by `rot`, relative to its origin."""
         pts = self.points @ rot.T
-        return pts.min(0), pts.max(0)
+        return np.minimum.reduce(pts, 0), np.maximum.reduce(pts, 0)
 
     def footprint(self) -> float:
         """Largest horizontal size at zero rotation."""

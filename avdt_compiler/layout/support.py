@@ -48,10 +48,13 @@ class Support:
         return self._inside(origin[:2] + lo[:2], origin[:2] + hi[:2], fit)
 
     def _inside(self, llo, lhi, fit: str) -> bool:
+        # in Python floats: the same comparisons as numpy's, without its per-call cost (hot: every candidate)
+        (x0, y0), (x1, y1) = self.lo2.tolist(), self.hi2.tolist()
         if fit == "centre":
-            c = (llo + lhi) / 2
-            return bool(np.all(c >= self.lo2) and np.all(c <= self.hi2))
-        return bool(np.all(llo >= self.lo2 - 1e-9) and np.all(lhi <= self.hi2 + 1e-9))
+            cx, cy = ((llo + lhi) / 2).tolist()
+            return x0 <= cx <= x1 and y0 <= cy <= y1
+        (a0, b0), (a1, b1) = llo.tolist(), lhi.tolist()
+        return a0 >= x0 - 1e-9 and b0 >= y0 - 1e-9 and a1 <= x1 + 1e-9 and b1 <= y1 + 1e-9
 
     def sample(self, rng, half) -> np.ndarray | None:
         """A random world point for a box centre whose host-frame half extents are `half`, such that
