@@ -130,10 +130,18 @@ class Engine:
         """Outdoors, each component in its own frame, then set down beside the others (Fig. 7)."""
         arranger = Arranger()
         regional = [c for c in self.graph.components if any(self._regional(k) for k in c)]
+        arranged = [c for c in self.graph.components if c not in regional]
         for n, comp in enumerate(self.graph.components):
             if comp in regional:
                 continue
             pinned = any(self.items[k].instance.at is not None for k in comp)
+            if pinned and len(arranged) == 1:
+                # The one group to arrange stays in its own frame (the first group's offset is 0)
+                # and no later group reads its slot: measuring it without its pins would change
+                # nothing (a drag in `avdtc serve` pins an object of a scene that is one group).
+                self._fresh(comp, (0.0, 0.0))
+                self._component(comp)
+                continue
             slot = self._measure(comp) if pinned else None
             self._fresh(comp, (0.0, 0.0))
             if not pinned:
