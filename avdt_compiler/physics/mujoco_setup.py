@@ -43,12 +43,19 @@ def load_mujoco():
     return mujoco
 
 
+# The options every avdtc model uses, MJCF output included, in MJCF's own words: the MjSpec
+# builder (apply_options) and the MJCF writer (export/mjcf.py) both read them.
+OPTIONS = {"timestep": TIMESTEP, "sleep_tolerance": SLEEP_TOLERANCE, "integrator": "implicitfast", "cone": "elliptic"}
+ENABLED = ("sleep",)  # <option><flag NAME="enable"/>
+
+
 def apply_options(spec) -> None:
-    """The simulation options every avdtc model uses, MJCF output included."""
+    """Set OPTIONS and ENABLED on an MjSpec."""
     mujoco = load_mujoco()
     opt = spec.option
-    opt.timestep = TIMESTEP
-    opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
-    opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
-    opt.sleep_tolerance = SLEEP_TOLERANCE
+    opt.timestep = OPTIONS["timestep"]
+    opt.sleep_tolerance = OPTIONS["sleep_tolerance"]
+    opt.integrator = getattr(mujoco.mjtIntegrator, "mjINT_" + OPTIONS["integrator"].upper())
+    opt.cone = getattr(mujoco.mjtCone, "mjCONE_" + OPTIONS["cone"].upper())
+    for flag in ENABLED:
+        opt.enableflags |= int(getattr(mujoco.mjtEnableBit, "mjENBL_" + flag.upper()))

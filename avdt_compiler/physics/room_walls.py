@@ -16,30 +16,31 @@ CUT_AWAY = ("wall_front", "ceiling")
 FLOOR_LIFT = 0.002  # the floor's visual top sits just above the ground plane (no z-fighting)
 
 
-def add_room(spec, layout, mujoco, visual: bool) -> None:
-    """Static box geoms for the layout's room; nothing outdoors."""
+def room_geoms(layout, visual: bool) -> list[tuple[str, dict]]:
+    """(name, MJCF geom attributes) of the static box geoms of the layout's room; none outdoors."""
     frame = getattr(layout, "room", None)
     if frame is None:
-        return
+        return []
     from .scene import srgb
 
-    box = mujoco.mjtGeom.mjGEOM_BOX
+    out = []
     for part, boxes in shell(frame).items():
         for i, b in enumerate(boxes):
             size = [max((h - lo) / 2, 1e-4) for lo, h in zip(b.lo, b.hi)]
             pos = [(lo + h) / 2 for lo, h in zip(b.lo, b.hi)]
-            g = spec.worldbody.add_geom(name=f"room_{part}_{i}", type=box, size=size, pos=pos)
-            g.group = COLLISION_GROUP
-            g.friction = [GROUND_FRICTION, TORSION, ROLLING]
+            wall = {"type": "box", "size": size, "pos": pos, "group": COLLISION_GROUP}
+            wall["friction"] = [GROUND_FRICTION, TORSION, ROLLING]
+            out.append((f"room_{part}_{i}", wall))
             if not visual:
                 continue
             color = srgb(PART_LOOK[b.label][0]) + [1.0]
-            g.rgba = color
+            wall["rgba"] = color
             if part == "floor":
                 size, pos = list(size), list(pos)
                 pos[2] += FLOOR_LIFT / 2
                 size[2] += FLOOR_LIFT / 2
-            v = spec.worldbody.add_geom(name=f"room_{part}_{i}_visual", type=box, size=size, pos=pos)
-            v.contype, v.conaffinity, v.density = 0, 0, 0.0
-            v.group = CUT_AWAY_GROUP if part in CUT_AWAY else VISUAL_GROUP
-            v.rgba = color
+            look = {"type": "box", "size": size, "pos": pos, "contype": 0, "conaffinity": 0, "density": 0.0}
+            look["group"] = CUT_AWAY_GROUP if part in CUT_AWAY else VISUAL_GROUP
+            look["rgba"] = color
+            out.append((f"room_{part}_{i}_visual", look))
+    return out

@@ -1,8 +1,11 @@
-"""Stage physics: build the MuJoCo model (an MjSpec) of a Layout — one body per instance.
+"""Stage physics: the MuJoCo model of a Layout — one body per instance.
 
-The same builder serves settling (collision geoms only), the MJCF output, the PNG preview and the
-interactive viewer (collision plus visual geoms and the stage dressing). A body's frame is the
-model's local frame (origin at the bottom centre, docs/architecture.md §2), so its pose is the Placed pose.
+`walk` says what the model holds (ground, room walls, bodies, joints, geoms, mesh assets) and puts
+it into a sink: `SpecSink` builds an MjSpec (settling with collision geoms only; the PNG preview
+and the interactive viewer with visual geoms and the stage dressing too), and the MJCF writer
+(export/mjcf.py) writes the same model as XML text, in time linear in the scene. A body's frame is
+the model's local frame (origin at the bottom centre, docs/architecture.md §2), so its pose is the
+Placed pose.
 """
 
 from __future__ import annotations
@@ -14,9 +17,12 @@ import numpy as np
 
 from ..layout.poses import Layout, Placed
 from .mujoco_setup import COLLISION_GROUP, GROUND_FRICTION, ROLLING, TORSION, VISUAL_GROUP, apply_options, load_mujoco
-from .room_walls import add_room
+from .room_walls import room_geoms
 from .shapes import Shape, classify, mesh_key
 from .stability import KEPT_TILT, TILT_LIMIT, even_com, keep_standing, standing_inertial
+
+# Visual geoms carry no mass: only the collision group counts for inertia.
+INERTIA_GROUPS = (COLLISION_GROUP, COLLISION_GROUP)
 
 
 @dataclass
@@ -86,12 +92,91 @@ def _renderable(verts: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
     return verts
 
 
-class _Builder:
-    """Adds bodies to one spec, sharing mesh assets between geoms with equal content."""
+class SpecSink:
+    """Where `walk` puts a model: into an MjSpec (settling, the PNG preview, the viewer). The MJCF
+    writer (export/mjcf.py) has the same methods and writes XML text instead, so the two hold the
+    same bodies and geoms by construction. Geom attributes arrive in MJCF's words (`geom_attrs`)."""
 
-    def __init__(self, spec, visual: bool, cache: dict | None = None) -> None:
+    def __init__(self, spec) -> None:
         self.mujoco = load_mujoco()
-        self.spec, self.visual = spec, visual
+        self.spec = spec
+        self.world = spec.worldbody
+
+    def mesh(self, name: str, verts: np.ndarray, faces: np.ndarray, shell: bool) -> None:
+        asset = self.spec.add_mesh(name=name, uservert=verts.ravel().tolist(), userface=faces.ravel().tolist())
+        if shell:
+            asset.inertia = self.mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+
+    def body(self, name: str, pos, quat):
+        return self.world.add_body(name=name, pos=list(pos), quat=list(quat))
+
+    def free_joint(self, body, name: str) -> None:
+        body.add_freejoint(name=name)
+
+    def standing_joints(self, body, name: str, mass: float, height: float, tilt: float) -> None:
+        keep_standing(body, name, mass, height, tilt)
+
+    def inertial(self, body, inertial) -> None:
+        body.explicitinertial = True
+        body.mass, body.ipos, body.inertia = inertial.mass, list(inertial.com), list(inertial.inertia)
+
+    def geom(self, parent, name: str, attrs: dict) -> None:
+        g = parent.add_geom(name=name)
+        for key, value in attrs.items():
+            if key == "type":
+                g.type = getattr(self.mujoco.mjtGeom, "mjGEOM_" + value.upper())
+            elif key == "mesh":
+                g.meshname = value
+            else:
+                setattr(g, key, value)
+
+
+def ground_attrs(layout: Layout) -> dict:
+    """The static ground plane, the size of the layout's ground."""
+    gx, gy = layout.ground
+    return {
+        "type": "plane",
+        "size": [gx / 2.0, gy / 2.0, 0.05],
+        "friction": [GROUND_FRICTION, TORSION, ROLLING],
+        "rgba": [0.55, 0.55, 0.52, 1.0],
+    }
+
+
+def collision_attrs(shape: Shape, mesh: str | None, placed: Placed, density: float, visual: bool) -> dict:
+    """MJCF attributes of one collision geom: an analytic box or sphere, else the piece's mesh."""
+    a: dict = {"group": COLLISION_GROUP, "density": density}
+    if shape.kind == "box":
+        a.update(type="box", size=list(shape.size), pos=list(shape.pos), quat=list(shape.quat))
+    elif shape.kind == "sphere":
+        a.update(type="sphere", size=list(shape.size), pos=list(shape.pos))
+    else:
+        a.update(type="mesh", mesh=mesh)
+    a["friction"] = [float(placed.model.friction), TORSION, ROLLING]
+    # Round objects roll: condim 6 adds torsional and rolling friction so they come to rest.
+    a["condim"] = 6 if placed.model.kind.rolls else 3
+    if visual:
+        a["rgba"] = srgb(placed.model.color) + [1.0]
+    return a
+
+
+def visual_attrs(mesh: str, color) -> dict:
+    """MJCF attributes of one visual part: a non-colliding, massless mesh geom in the visible group."""
+    return {
+        "type": "mesh",
+        "mesh": mesh,
+        "contype": 0,
+        "conaffinity": 0,
+        "group": VISUAL_GROUP,
+        "density": 0.0,
+        "rgba": srgb(color) + [1.0],
+    }
+
+
+class _Builder:
+    """Adds bodies to one sink, sharing mesh assets between geoms with equal content."""
+
+    def __init__(self, sink, visual: bool, cache: dict | None = None) -> None:
+        self.sink, self.visual = sink, visual
         self.assets: dict[str, str] = {}
         # Pure functions of a model, kept across compiles when the layout carries a warm cache.
         self.shapes: dict[str, Shape] = {} if cache is None else cache.setdefault("physics.shapes", {})
@@ -112,37 +197,33 @@ class _Builder:
                 self.assets[key] = None
                 return None
             name = f"{role}{len(self.assets)}"
-            asset = self.spec.add_mesh(name=name, uservert=verts.ravel().tolist(), userface=faces.ravel().tolist())
-            if role == "vis":  # open or non-convex surfaces: a shell inertia never fails on them
-                asset.inertia = self.mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+            # open or non-convex visual surfaces: a shell inertia never fails on them
+            self.sink.mesh(name, verts, faces, shell=role == "vis")
             self.assets[key] = name
         return self.assets[key]
 
     def add_body(
         self, placed: Placed, name: str, dynamic: bool, standing: bool = False, tilt: float = TILT_LIMIT
     ) -> None:
-        body = self.spec.worldbody.add_body(name=name, pos=list(placed.position), quat=list(placed.rotation))
+        sink = self.sink
+        body = sink.body(name, placed.position, placed.rotation)
         pieces, inertial, height = self._pieces(placed)
         if dynamic:
             if standing:
-                keep_standing(body, name, placed.model.mass, height, tilt)
+                sink.standing_joints(body, name, placed.model.mass, height, tilt)
             else:
-                body.add_freejoint(name=f"{name}_free")
+                sink.free_joint(body, f"{name}_free")
             if inertial is not None:  # centre of mass over the footprint (stability.py)
-                body.explicitinertial = True
-                body.mass, body.ipos, body.inertia = inertial.mass, list(inertial.com), list(inertial.inertia)
+                sink.inertial(body, inertial)
         self.geoms += len(pieces) + (len(placed.model.parts) if self.visual else 0)
         for i, (mesh, shape, density) in enumerate(pieces):
-            self._collision_geom(body, f"{name}_c{i}", mesh, shape, placed, density)
+            asset = self.mesh_asset(mesh, "col") if shape.kind == "mesh" else None
+            sink.geom(body, f"{name}_c{i}", collision_attrs(shape, asset, placed, density, self.visual))
         if self.visual:
             for i, part in enumerate(placed.model.parts):
                 asset = self.mesh_asset(part.mesh, "vis")
-                if asset is None:
-                    continue
-                g = body.add_geom(name=f"{name}_v{i}")
-                g.type, g.meshname = self.mujoco.mjtGeom.mjGEOM_MESH, asset
-                g.contype, g.conaffinity, g.group, g.density = 0, 0, VISUAL_GROUP, 0.0
-                g.rgba = srgb(part.color) + [1.0]
+                if asset is not None:
+                    sink.geom(body, f"{name}_v{i}", visual_attrs(asset, part.color))
 
     def _pieces(self, placed: Placed) -> tuple[list[tuple], object, float]:
         """(mesh, shape, density) per collision piece, the model's explicit inertial (or None) and
@@ -159,22 +240,6 @@ class _Builder:
             self.models[key] = (placed.model, pieces, inertial, height)
         return self.models[key][1:]
 
-    def _collision_geom(self, body, name: str, mesh, shape: Shape, placed: Placed, density: float) -> None:
-        gt = self.mujoco.mjtGeom
-        g = body.add_geom(name=name)
-        g.group, g.density = COLLISION_GROUP, density
-        if shape.kind == "box":
-            g.type, g.size, g.pos, g.quat = gt.mjGEOM_BOX, list(shape.size), list(shape.pos), list(shape.quat)
-        elif shape.kind == "sphere":
-            g.type, g.size, g.pos = gt.mjGEOM_SPHERE, list(shape.size), list(shape.pos)
-        else:
-            g.type, g.meshname = gt.mjGEOM_MESH, self.mesh_asset(mesh, "col")
-        g.friction = [float(placed.model.friction), TORSION, ROLLING]
-        # Round objects roll: condim 6 adds torsional and rolling friction so they come to rest.
-        g.condim = 6 if placed.model.kind.rolls else 3
-        if self.visual:
-            g.rgba = srgb(placed.model.color) + [1.0]
-
 
 def standing(placed: Placed) -> bool:
     """Laid out upright (turned about Z only) and not a round object that rolls."""
@@ -182,45 +247,58 @@ def standing(placed: Placed) -> bool:
     return abs(x) < 1e-6 and abs(y) < 1e-6 and not placed.model.kind.rolls
 
 
-def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, frozen: bool = False) -> BuiltScene:
-    """An MjSpec with a static ground plane and one body per Placed: static bodies (no joint) for
-    pinned and hanging instances, a free joint for every other one. `visual` adds the visual parts
-    as non-colliding geoms (MJCF, PNG, viewer); settling needs only the collision pieces.
-    `settling` gives a body laid out upright joints that keep it standing instead
-    (stability.keep_standing); an exported model keeps free joints, for the user's own simulation.
-    `frozen` makes every body static (a picture of the poses: the PNG preview, which needs no
-    degrees of freedom and so compiles in linear time)."""
-    mujoco = load_mujoco()
-    spec = mujoco.MjSpec()
-    spec.modelname = re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
-    apply_options(spec)
-    # Visual geoms carry no mass: only the collision group counts for inertia.
-    spec.compiler.inertiagrouprange = [COLLISION_GROUP, COLLISION_GROUP]
-    gx, gy = layout.ground
-    spec.worldbody.add_geom(
-        name="ground",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[gx / 2.0, gy / 2.0, 0.05],
-        friction=[GROUND_FRICTION, TORSION, ROLLING],
-        rgba=[0.55, 0.55, 0.52, 1.0],
-    )
-    add_room(spec, layout, mujoco, visual)
+@dataclass
+class Walked:
+    """What `walk` put into a sink: body names, the dynamic keys (qpos order) and the geom count."""
+
+    names: dict[str, str]
+    dynamic: list[str]
+    geoms: int
+
+
+def walk(layout: Layout, sink, *, visual: bool = False, settling: bool = False, frozen: bool = False) -> Walked:
+    """Put the layout's world into `sink` (SpecSink, or the MJCF writer's): a static ground plane,
+    the room's walls, and one body per Placed — static (no joint) for pinned and hanging instances,
+    a free joint for every other one. `visual` adds the visual parts as non-colliding geoms (MJCF,
+    PNG, viewer); settling needs only the collision pieces. `settling` gives a body laid out
+    upright joints that keep it standing instead (stability.keep_standing); an exported model keeps
+    free joints, for the user's own simulation. `frozen` makes every body static (a picture of the
+    poses: the PNG preview, which needs no degrees of freedom and so compiles in linear time)."""
+    sink.geom(sink.world, "ground", ground_attrs(layout))
+    for name, attrs in room_geoms(layout, visual):
+        sink.geom(sink.world, name, attrs)
     names = body_names([p.key for p in layout.placed])
-    builder = _Builder(spec, visual, layout.cache)
-    built = BuiltScene(spec, names)
+    builder = _Builder(sink, visual, layout.cache)
+    dynamic = []
     for placed in layout.placed:
-        dynamic = not placed.static and not frozen
+        moves = not placed.static and not frozen
         builder.add_body(
             placed,
             names[placed.key],
-            dynamic,
+            moves,
             settling and (standing(placed) or placed.keep_pose),
             KEPT_TILT if placed.keep_pose and not standing(placed) else TILT_LIMIT,
         )
-        if dynamic:
-            built.dynamic.append(placed.key)
-    spec.memory = arena_bytes(len(built.dynamic), builder.geoms)
-    return built
+        if moves:
+            dynamic.append(placed.key)
+    return Walked(names, dynamic, builder.geoms)
+
+
+def build_spec(layout: Layout, *, visual: bool = False, settling: bool = False, frozen: bool = False) -> BuiltScene:
+    """An MjSpec of `layout` (`walk` says what it holds), with avdtc's options and an arena sized
+    from the scene."""
+    mujoco = load_mujoco()
+    spec = mujoco.MjSpec()
+    spec.modelname = model_name(layout)
+    apply_options(spec)
+    spec.compiler.inertiagrouprange = list(INERTIA_GROUPS)
+    walked = walk(layout, SpecSink(spec), visual=visual, settling=settling, frozen=frozen)
+    spec.memory = arena_bytes(len(walked.dynamic), walked.geoms)
+    return BuiltScene(spec, walked.names, walked.dynamic)
+
+
+def model_name(layout: Layout) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", layout.settings.name or "avdtc_scene")
 
 
 def arena_bytes(bodies: int, geoms: int) -> int:

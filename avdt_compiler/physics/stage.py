@@ -8,6 +8,7 @@ stage: a checkered ground, a sun with shadows plus MuJoCo's headlight, and a cam
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -75,66 +76,87 @@ def camera_quat(elevation_deg: float = ELEVATION) -> list[float]:
     return [float(v) for v in q]
 
 
+# The stage's fixed parts in MJCF's words, shared by `dress` (an MjSpec) and the MJCF writer.
+TEXTURES = (
+    {"name": "sky", "type": "skybox", "builtin": "gradient", "rgb1": [0.78, 0.86, 0.95], "rgb2": [0.98, 0.98, 1.0]}
+    | {"width": 256, "height": 1536},
+    {"name": "checker", "type": "2d", "builtin": "checker", "rgb1": [0.93, 0.92, 0.89], "rgb2": [0.80, 0.79, 0.76]}
+    | {"width": 256, "height": 256},
+)
+GROUND_MATERIAL = {"name": "ground", "texture": "checker", "texrepeat": [1.0, 1.0], "texuniform": True}
+GROUND_MATERIAL |= {"reflectance": 0.0}
+HEADLIGHT = {"ambient": [0.38, 0.38, 0.38], "diffuse": [0.35, 0.35, 0.35], "specular": [0.05, 0.05, 0.05]}
+QUALITY = {"shadowsize": 4096, "offsamples": 4}
+
+
+@dataclass(frozen=True)
+class Dressing:
+    """What depends on the scene: MuJoCo's statistic (centre, extent), the sun and the camera."""
+
+    statistic: dict
+    light: dict
+    camera: dict
+
+
+def dressing(layout: Layout, aspect: float = 16 / 9) -> Dressing:
+    """The stage of `layout`: the camera frames the scene's box from the viewer's side."""
+    lo, hi = scene_bounds(layout)
+    eye, _ = frame_camera(lo, hi, aspect)
+    camera = {"name": CAMERA, "pos": [float(v) for v in eye], "quat": camera_quat(), "fovy": FOVY}
+    return Dressing(_statistic(layout, lo, hi), _sun(lo, hi), camera)
+
+
 def dress(spec, layout: Layout, aspect: float = 16 / 9) -> None:
     """Add textures, lights and the "front" camera to a spec built by `scene.build_spec`."""
     mujoco = load_mujoco()
-    spec.add_texture(
-        name="sky",
-        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-        rgb1=[0.78, 0.86, 0.95],
-        rgb2=[0.98, 0.98, 1.0],
-        width=256,
-        height=1536,
-    )
-    spec.add_texture(
-        name="checker",
-        type=mujoco.mjtTexture.mjTEXTURE_2D,
-        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-        rgb1=[0.93, 0.92, 0.89],
-        rgb2=[0.80, 0.79, 0.76],
-        width=256,
-        height=256,
-    )
-    ground = spec.add_material(name="ground", texrepeat=[1.0, 1.0], texuniform=True, reflectance=0.0)
-    ground.textures[int(mujoco.mjtTextureRole.mjTEXROLE_RGB)] = "checker"
-    spec.geom("ground").material = "ground"
-    lo, hi = scene_bounds(layout)
-    _statistic(spec, layout, lo, hi)
-    _lights(spec, lo, hi, mujoco)
-    eye, _ = frame_camera(lo, hi, aspect)
-    spec.worldbody.add_camera(name=CAMERA, pos=[float(v) for v in eye], quat=camera_quat(), fovy=FOVY)
+    for tex in TEXTURES:
+        spec.add_texture(
+            **tex
+            | {
+                "type": getattr(mujoco.mjtTexture, "mjTEXTURE_" + tex["type"].upper()),
+                "builtin": getattr(mujoco.mjtBuiltin, "mjBUILTIN_" + tex["builtin"].upper()),
+            }
+        )
+    material = {k: v for k, v in GROUND_MATERIAL.items() if k != "texture"}
+    ground = spec.add_material(**material)
+    ground.textures[int(mujoco.mjtTextureRole.mjTEXROLE_RGB)] = GROUND_MATERIAL["texture"]
+    spec.geom("ground").material = GROUND_MATERIAL["name"]
+    d = dressing(layout, aspect)
+    spec.stat.center, spec.stat.extent = d.statistic["center"], d.statistic["extent"]
+    for key, value in HEADLIGHT.items():
+        setattr(spec.visual.headlight, key, value)
+    for key, value in QUALITY.items():
+        setattr(spec.visual.quality, key, value)
+    light = d.light | {"type": getattr(mujoco.mjtLightType, "mjLIGHT_" + d.light["type"].upper())}
+    spec.worldbody.add_light(**light)
+    spec.worldbody.add_camera(**d.camera)
     spec.visual.global_.cameraid = len(spec.cameras) - 1  # MuJoCo's viewer opens looking through it
 
 
-def _statistic(spec, layout: Layout, lo, hi) -> None:
+def _statistic(layout: Layout, lo, hi) -> dict:
     """Centre and extent of the stage, ground included: MuJoCo sizes the directional light's
     shadow map from them (measured: with the default extent the near ground shows shadow acne)."""
     gx, gy = layout.ground
     half = np.maximum(np.maximum(np.abs(lo), np.abs(hi)), [gx / 2.0, gy / 2.0, 0.0])
-    spec.stat.center = [float(v) for v in (lo + hi) / 2.0]
-    spec.stat.extent = float(np.linalg.norm(half[:2]) + max(hi[2], 0.0) / 2.0)
+    return {
+        "center": [float(v) for v in (lo + hi) / 2.0],
+        "extent": float(np.linalg.norm(half[:2]) + max(hi[2], 0.0) / 2.0),
+    }
 
 
-def _lights(spec, lo, hi, mujoco) -> None:
-    vis = spec.visual
-    vis.headlight.ambient = [0.38, 0.38, 0.38]
-    vis.headlight.diffuse = [0.35, 0.35, 0.35]
-    vis.headlight.specular = [0.05, 0.05, 0.05]
-    vis.quality.shadowsize = 4096
-    vis.quality.offsamples = 4
+def _sun(lo, hi) -> dict:
     centre = (lo + hi) / 2.0
     size = float(np.linalg.norm(hi - lo))
     direction = np.asarray(SUN_DIR) / np.linalg.norm(SUN_DIR)
     # A directional light's shadow map is centred on its position: put it up-sun of the scene.
     pos = centre - direction * max(size, 1.0) * 1.5
-    spec.worldbody.add_light(
-        name="sun",
-        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
-        castshadow=True,
-        pos=[float(v) for v in pos],
-        dir=[float(v) for v in direction],
-        diffuse=[0.7, 0.68, 0.64],
-        specular=[0.15, 0.15, 0.15],
-        ambient=[0.0, 0.0, 0.0],
-    )
+    return {
+        "name": "sun",
+        "type": "directional",
+        "castshadow": True,
+        "pos": [float(v) for v in pos],
+        "dir": [float(v) for v in direction],
+        "diffuse": [0.7, 0.68, 0.64],
+        "specular": [0.15, 0.15, 0.15],
+        "ambient": [0.0, 0.0, 0.0],
+    }

@@ -124,3 +124,61 @@ def test_one_mesh_asset_many_geoms(layout, model):
     }
     assert len(apples) == 1
     assert "memory=" in export_mjcf(layout, PROVENANCE).decode("utf-8")
+
+
+def room_layout():
+    """A furnished room (walls, floor, catalog models) laid out without physics."""
+    from pathlib import Path
+
+    from avdt_compiler.diagnostics import Source
+    from avdt_compiler.ir_json import load_ir
+    from avdt_compiler.options import Options
+    from avdt_compiler.pipeline import Context, to_layout
+
+    path = Path(__file__).resolve().parents[1] / "golden" / "rooms" / "hotel_room.json"
+    source = Source(path.name, path.read_text())
+    sink = Sink(source)
+    return to_layout(load_ir(source, sink), sink, Context(options=Options(physics=False)))
+
+
+COMPARED = (
+    *("body_pos body_quat body_mass body_ipos body_inertia jnt_type jnt_bodyid".split()),
+    *("geom_type geom_bodyid geom_size geom_pos geom_quat geom_friction geom_condim geom_contype".split()),
+    *("geom_conaffinity geom_group geom_rgba geom_dataid geom_matid mesh_vertnum mesh_vert mesh_face".split()),
+    *(
+        "cam_pos cam_quat cam_fovy light_pos light_dir light_castshadow light_diffuse tex_type tex_data mat_texuniform".split()
+    ),
+)
+
+
+@pytest.mark.parametrize("which", ["kitchen", "room"])
+def test_the_written_xml_is_the_model_the_spec_builder_makes(which, layout):
+    """The MJCF text and the viewer's MjSpec come from one walk (physics.scene.walk) through two
+    sinks: compiled, they are the same model, to the 9 digits the text keeps."""
+    from avdt_compiler.export.mjcf import build_mjcf_spec
+
+    mujoco = load_mujoco()
+    lay = layout if which == "kitchen" else room_layout()
+    text = mujoco.MjModel.from_xml_string(export_mjcf(lay, PROVENANCE).decode("utf-8"))
+    spec = build_mjcf_spec(lay).spec.compile()
+    assert (text.nbody, text.njnt, text.ngeom, text.nmesh, text.nlight, text.ncam) == (
+        spec.nbody,
+        spec.njnt,
+        spec.ngeom,
+        spec.nmesh,
+        spec.nlight,
+        spec.ncam,
+    )
+    assert [text.body(i).name for i in range(text.nbody)] == [spec.body(i).name for i in range(spec.nbody)]
+    assert [text.geom(i).name for i in range(text.ngeom)] == [spec.geom(i).name for i in range(spec.ngeom)]
+    for field in COMPARED:
+        a, b = getattr(text, field), getattr(spec, field)
+        assert np.allclose(a, b, rtol=1e-6, atol=1e-7), field
+    if which == "room":
+        assert (text.geom_group == 4).any()  # the cut-away front wall and ceiling are there
+        assert text.body_mass[1:].min() > 0
+    for name in ("timestep", "integrator", "cone", "enableflags", "sleep_tolerance"):
+        assert getattr(text.opt, name) == getattr(spec.opt, name), name
+    assert text.narena == spec.narena and text.vis.global_.cameraid == spec.vis.global_.cameraid
+    assert np.allclose(text.stat.center, spec.stat.center) and np.isclose(text.stat.extent, spec.stat.extent)
+    assert np.allclose(text.vis.headlight.ambient, spec.vis.headlight.ambient)
