@@ -58,6 +58,12 @@ SUPPORT_KINDS: tuple[str, ...] = ("top", "inside", "below", "hanging")
 Side = tuple[int, int]  # (axis, sign): axis 0 is X (left −, right +), 1 is Y (front −, back +)
 ANY_SIDE = "any"  # `side` of a relation that takes whichever side of its supporter is free (beside)
 SideSpec = Side | Literal["any"]
+# How a relation reads against a room part or a thing on a wall (docs/architecture.md §13), the
+# values of `RelationSpec.wall_reading`; see its docstring.
+WallReading = Literal["mount", "back", "face", "across", "below", "near"]
+WALL_READINGS: tuple[str, ...] = ("mount", "back", "face", "across", "below", "near")
+# The readings that fix the dependent's turn at a wall (its back to it, or its front to it).
+TURNING_READINGS = frozenset({"mount", "back", "face", "across"})
 Cell = tuple[
     int | None, int | None
 ]  # a scene region's thirds: (0 left, 1 middle, 2 right | None, 0 front … 2 back | None)
@@ -144,6 +150,14 @@ class RelationSpec:
       front, middle, back third along Y, None either way (on_left is (0, None), in_centre (1, 1)).
       The stage is the room's interior, else the extent of what stands on the ground (docs/architecture.md §15).
       A region without hooks gets the standard region placement and predicate.
+    * `wall_reading` — how it reads when its supporter is a room part (a wall, a corner, the
+      ceiling) or a thing mounted on a wall (docs/architecture.md §13): "mount" (on or set into the
+      wall, hanging from the ceiling: "a picture on the wall", "a window in the left wall"),
+      "back" (on the floor, its back to the wall, touching it: against), "face" (its front turned
+      to the wall: facing), "across" (facing the wall from at least 0.3 m: opposite), "below" (under
+      a thing on a wall: on the floor by that wall, below it, along it: "a desk under the
+      window"), or "near" (the default: on the floor within 0.6 m of the wall, its front into the
+      room: beside, left of, a plug-in's relation). All but "near" and "below" fix its turn.
     * `place`, `holds` — the layout's placement hook and the geometric predicate (docs/architecture.md §5, §7).
     """
 
@@ -164,6 +178,7 @@ class RelationSpec:
     orients: bool = False
     groups: bool = False
     region: Cell | None = None
+    wall_reading: WallReading = "near"
 
     def __post_init__(self) -> None:
         if not NAME_RE.match(self.name):
@@ -188,6 +203,11 @@ class RelationSpec:
             raise ValueError(f"relation {self.name!r}: a side relation has one supporter and does not support it")
         if self.inverse is not None and not NAME_RE.match(self.inverse):
             raise ValueError(f"relation {self.name!r}: inverse {self.inverse!r} is not a relation name")
+        if self.wall_reading not in WALL_READINGS:
+            raise ValueError(
+                f"relation {self.name!r}: wall_reading must be one of {', '.join(WALL_READINGS)}, "
+                f"not {self.wall_reading!r}"
+            )
         if self.region is not None:
             if self.arity != 0 or len(self.region) != 2 or not all(t in (None, 0, 1, 2) for t in self.region):
                 raise ValueError(

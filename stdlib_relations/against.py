@@ -56,5 +56,6 @@ RELATION = RelationSpec(
     place=place,
     holds=holds,
     orient=orient,
+    wall_reading="back",  # its back to the wall, touching it (docs/architecture.md §13)
     module=__name__,
 )

@@ -60,5 +60,6 @@ RELATION = RelationSpec(
     place=place,
     holds=holds,
     orient=orient,
+    wall_reading="face",  # its front turned to the wall (docs/architecture.md §13)
     module=__name__,
 )

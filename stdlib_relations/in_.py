@@ -138,5 +138,6 @@ RELATION = RelationSpec(
     doc="the dependent lies inside the supporter, on its inner bottom.",
     place=place,
     holds=holds,
+    wall_reading="mount",  # "a window in the left wall": set into it (docs/architecture.md §13)
     module=__name__,
 )

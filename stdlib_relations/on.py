@@ -66,5 +66,6 @@ RELATION = RelationSpec(
     doc="the dependent rests on the supporter's top.",
     place=place,
     holds=holds,
+    wall_reading="mount",  # on the wall, hanging from the ceiling (docs/architecture.md §13)
     module=__name__,
 )

@@ -81,5 +81,6 @@ RELATION = RelationSpec(
     doc="the dependent stands across from the supporter, at least 0.3 m away, and faces it.",
     place=place,
     holds=holds,
+    wall_reading="across",  # facing the wall from across the room (docs/architecture.md §13)
     module=__name__,
 )

@@ -74,5 +74,6 @@ RELATION = RelationSpec(
     doc="the dependent stands below the supporter; the supporter is lifted if needed.",
     place=place,
     holds=holds,
+    wall_reading="below",  # "a desk under the window": on the floor below it, along its wall (docs/architecture.md §13)
     module=__name__,
 )

@@ -15,10 +15,9 @@ PACKAGE = Path(__file__).resolve().parents[1] / "avdt_compiler"
 NAMES = re.compile(r'"(on|in|under|above|left_of|right_of|in_front_of|behind|beside|around|between)"')
 
 
-# Modules merged from the room and English branches that still test relation names: known debt, to
-# be converted to fields (the test keeps every other module at the bar, and fails on a new one).
+# Modules merged from the English branch that still test relation names: known debt, to be
+# converted to fields (the test keeps every other module at the bar, and fails on a new one).
 NOT_YET = {
-    "layout/room_place.py",
     "nlp/room.py",
     "nlp/holding.py",
     "nlp/dress.py",
@@ -36,6 +35,8 @@ def test_the_core_quotes_almost_no_relation_name():
         for _ in NAMES.finditer(line)
     ]
     assert len(hits) <= 5, "\n".join(hits)
+    # each one that is left says why it is no test of a relation's name
+    assert all("#" in h for h in hits), "\n".join(h for h in hits if "#" not in h)
 
 
 def test_the_placement_context_implements_its_protocol():
@@ -71,6 +72,14 @@ def test_the_standard_relations_describe_themselves():
         "in_centre",
     }
     assert reg.supporting("inside").name == "in" and reg.at_side((0, -1)).name == "left_of"
+    assert {s.name: s.wall_reading for s in reg if s.wall_reading != "near"} == {
+        "on": "mount",
+        "in": "mount",
+        "against": "back",
+        "facing": "face",
+        "opposite": "across",
+        "under": "below",
+    }
 
 
 @pytest.mark.parametrize(
@@ -81,6 +90,7 @@ def test_the_standard_relations_describe_themselves():
         ({"support": "floating"}, "support must be one of"),
         ({"region": (0, None)}, "region must be"),  # a region on a relation with a supporter
         ({"arity": -1}, "arity"),
+        ({"wall_reading": "lean"}, "wall_reading must be"),
     ],
 )
 def test_bad_fields_are_refused(fields, message):

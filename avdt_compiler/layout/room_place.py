@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from ..ir import CORNERS, WALLS
-from .predicates import under_thin
+from ..relations import TURNING_READINGS
 from .room import (
     CORNER_PREFERENCE,
     CORNER_WALLS,
@@ -31,39 +31,50 @@ TRIES = 36  # random spots along a wall, per wall
 CORNER_REACH = 0.3  # "in the corner": within this of both walls
 MOUNT_GAP = 0.002  # a picture's back off its wall
 OPENING_INSET = 0.03  # how far a window's or door's frame stands into the room
-HOLDING = ("on", "in")  # "on the wall", "in the left wall": mounted on it or set into it
-HANGING = ("on", "in", "under", "from", "above")  # "hangs from the ceiling", "under the ceiling"
 NEAR = 0.6  # "beside the wall": within this of it
 AGAINST = 0.05
 FACING_DEG = 25.0
 AGAINST_DEG = 35.0
-# How a relation reads when its supporter is mounted on a wall (docs/architecture.md §13: "a desk under the window").
-WALL_READINGS = {"under": under_thin}
-# Relations whose placement here fixes the dependent's turn (so a `facing` co-relation does not re-turn it).
-ORIENTING = frozenset({"on", "in", "against", "facing", "opposite"})
+ACROSS = 0.3  # "opposite the wall": at least this far from it
 
 
 def names_part(edge) -> bool:
     return bool(edge.supporters) and is_part(edge.supporters[0])
 
 
-def orients(edge) -> bool:
-    return edge.relation in ORIENTING and edge.supporters[0] not in ("floor", "room", "ceiling")
+def reading(engine, edge) -> str:
+    """How `edge` reads against a room part or a thing on a wall: its spec's `wall_reading`
+    (docs/architecture.md §13); a relation the registry does not know reads "near"."""
+    spec = engine.registry.get(edge.relation)
+    return spec.wall_reading if spec is not None else "near"
+
+
+def orients(engine, edge) -> bool:
+    """Does placing `edge` at a wall fix the dependent's turn (so a `facing` co-relation does not
+    re-turn it)? On the floor, the ceiling or in the room, nothing turns it."""
+    return reading(engine, edge) in TURNING_READINGS and edge.supporters[0] not in ("floor", "room", "ceiling")
+
+
+def _centred(engine, edge) -> bool:
+    """Is the item centred along the wall at what `edge` names (above the sink, under the window,
+    facing the bed), rather than beside it (left of the bed)?"""
+    spec = engine.registry.get(edge.relation)
+    return spec is not None and (spec.support is not None or spec.wall_reading in TURNING_READINGS)
 
 
 # --- proposals ------------------------------------------------------------------------------
 def propose(engine, item, edge):
     """Candidate poses, best first, for `item` standing in `edge.relation` to a room part."""
-    part, rel = edge.supporters[0], edge.relation
+    part, how = edge.supporters[0], reading(engine, edge)
     if walls_of(part):
         walls = wall_order(engine, item, part)
-        if rel in HOLDING or is_opening(item.kind):
+        if how == "mount" or is_opening(item.kind):
             for w in walls:
                 yield from mount_spots(engine, item, w)
-        elif rel == "against":
+        elif how == "back":
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.002, 0.02), inward_yaw(w), 3.0)
-        elif rel in ("facing", "opposite"):
+        elif how in ("face", "across"):
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.6, 2.2), inward_yaw(w) + 180.0, 6.0)
         else:  # beside, near, left of … a wall: close to it, the front into the room
@@ -154,7 +165,7 @@ def _along_targets(
             b = engine.bodies[s]
             c = float(b.lo[a] + b.hi[a]) / 2
             out.append(c)
-            if e.relation not in ("above", "under", "on", "in", "facing", "against"):
+            if not _centred(engine, e):
                 for g in (0.05, 0.15, 0.3):
                     out += [float(b.lo[a]) - g - half, float(b.hi[a]) + g + half]
     for e in item.edges:  # between two things: the middle of their centres
@@ -201,13 +212,18 @@ def mount_height(engine, item, h: float) -> float:
     tops = [
         float(engine.bodies[s].hi[2])
         for e in item.edges
-        if e.relation == "above"
+        if _hangs_above(engine, e)
         for s in e.supporters
         if s in engine.bodies
     ]
     if tops:
         bottom = max(tops) + 0.15
     return max(0.3, min(bottom, H - 0.05 - h))
+
+
+def _hangs_above(engine, edge) -> bool:
+    spec = engine.registry.get(edge.relation)
+    return spec is not None and spec.support == "hanging"
 
 
 def mount_spots(engine, item, w: str):
@@ -353,7 +369,7 @@ def mounted_on(frame, w: str, lo, hi, opening: bool, door: bool, tol: float = 0.
 def holds(engine, edge, cand, tol: float = 0.01) -> bool:
     """Does `edge` (to a room part) hold for `cand`? The predicates of docs/architecture.md §13, a little
     stricter than the checker's so that settling keeps them."""
-    frame, part, rel = engine.room, edge.supporters[0], edge.relation
+    frame, part, how = engine.room, edge.supporters[0], reading(engine, edge)
     lo, hi = cand.lo, cand.hi
     walls = walls_of(part)
     if walls:
@@ -362,12 +378,13 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         door = cand_kind(engine, edge).name == "door"
         for w in walls:
             g = frame.wall_gap(w, lo, hi)
-            if rel in HOLDING or opening:
+            if how == "mount" or opening:
                 ok = mounted_on(frame, w, lo, hi, opening, door)
-            elif rel == "against":
+            elif how == "back":
                 ok = -tol <= g <= AGAINST - tol and front @ _inward(w) >= math.cos(math.radians(AGAINST_DEG - 5))
-            elif rel in ("facing", "opposite"):
-                ok = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5)) and (rel == "facing" or g >= 0.3)
+            elif how in ("face", "across"):
+                faces = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5))
+                ok = faces and (how == "face" or g >= ACROSS)
             else:
                 ok = -tol <= g <= NEAR - tol
             if ok:
@@ -380,7 +397,7 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         )
     if part == "ceiling":
         return abs(frame.H - float(hi[2])) <= 0.04
-    if part == "floor" and rel == "on":
+    if part == "floor" and how == "mount":  # on the floor: resting on it
         return float(lo[2]) <= 0.05
     return True
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from . import room_place
 from .boxes import Box
+from .predicates import under_thin
 from .room import is_opening
 from .room_place import names_part
 
@@ -85,9 +86,8 @@ def holds(engine, edge, cand) -> bool:
     else:
         sups = [engine.bodies[s].box for s in edge.supporters]
     box = cand.box
-    wall_reading = room_place.WALL_READINGS.get(edge.relation)
-    if wall_reading is not None and edge.supporters and _on_wall(engine, edge.supporters[0]):
-        return wall_reading(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
+    if spec.wall_reading == "below" and edge.supporters and _on_wall(engine, edge.supporters[0]):
+        return under_thin(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
     if (
         not spec.support
         and sups
@@ -122,7 +122,7 @@ def _oriented(engine, item, gen, cand):
     that proposed the spot: the candidate is turned in place. A proposer that fixes the turn itself
     (against, a wall mount) keeps it."""
     spec = engine.registry.get(gen.relation)
-    if (names_part(gen) and room_place.orients(gen)) or (spec is not None and spec.orient is not None):
+    if (names_part(gen) and room_place.orients(engine, gen)) or (spec is not None and spec.orient is not None):
         return cand
     for e in item.edges:
         other = engine.registry.get(e.relation)

@@ -50,7 +50,10 @@ def serve(path: Path, host: str, port: int, open_browser: bool, options) -> int:
 
         threading.Timer(0.5, webbrowser.open, (url,)).start()
     config = uvicorn.Config(
-        create_app(session, loopback=loopback), log_level="warning", lifespan="on", timeout_graceful_shutdown=1
+        create_app(session, loopback=loopback),
+        log_level="warning",
+        lifespan="on",  # uvicorn's option, not a relation name
+        timeout_graceful_shutdown=1,
     )
     try:
         uvicorn.Server(config).run(sockets=[sock])

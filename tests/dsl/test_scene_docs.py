@@ -36,10 +36,11 @@ def test_the_first_example_is_canonical():
 
 def relations_table() -> str:
     """The vocabulary table of docs/relations.md, from the standard library in the registry."""
-    rows = ["| relation | supporters | English phrases | meaning |", "|---|---|---|---|"]
+    rows = ["| relation | supporters | English phrases | meaning | at a wall |", "|---|---|---|---|---|"]
     for spec in sorted(REGISTRY, key=lambda s: STDLIB_ORDER.index(s.name) if s.name in STDLIB_ORDER else 99):
         if spec.module.startswith("stdlib_relations"):
-            rows.append(f"| `{spec.name}` | {spec.arity} | {', '.join(spec.phrases)} | {spec.doc} |")
+            wall = spec.wall_reading if spec.arity == 1 else "–"
+            rows.append(f"| `{spec.name}` | {spec.arity} | {', '.join(spec.phrases)} | {spec.doc} | {wall} |")
     return "\n".join(rows)
 
 
