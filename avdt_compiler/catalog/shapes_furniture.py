@@ -380,9 +380,10 @@ def picture(w, d, h, kind, frame=0.03):
     ]
 
 
-def door(w, d, h, kind, hinge="left"):
-    """A frame, a leaf, hinges on the `hinge` side (seen from the room, −Y) and the handle on the other:
-    the leaf swings into the room about its hinges."""
+def door(w, d, h, kind, hinge=None):
+    """A frame, a leaf, hinges on the `hinge` side (seen from the room, −Y; the kind's `swing`,
+    else left) and the handle on the other: the leaf swings into the room about its hinges."""
+    hinge = hinge or getattr(kind, "swing", "") or "left"
     j = 0.07  # jamb width
     s = -1 if hinge == "left" else 1  # the hinge side's sign on x
     hx = s * (w / 2 - j)  # the leaf's hinged edge

@@ -66,8 +66,10 @@ def under_thin(d, s, tol: float = TOL) -> bool:
     return d.hi[2] <= s.lo[2] + tol and d.overlap(s, along) > 0 and math.hypot(dx, dy) <= 0.6 - tol
 
 
-def above(d, s, tol: float = TOL) -> bool:
-    return d.lo[2] >= s.hi[2] + 0.05 - tol and s.inside_xy(d.c, margin=0.1 * max(s.size(0), s.size(1)))
+def above(d, s, tol: float = TOL, reach: float = 0.0) -> bool:
+    """Bottom 5 cm over the top, centre over the footprint (a tenth of its size beyond it, plus
+    `reach`: a mirror on the wall above a desk's end, docs/architecture.md §13)."""
+    return d.lo[2] >= s.hi[2] + 0.05 - tol and s.inside_xy(d.c, margin=0.1 * max(s.size(0), s.size(1)) + reach)
 
 
 def between(d, a, b) -> bool:

@@ -82,6 +82,22 @@ def _kind_flag(kind, name: str) -> bool:
     return bool(getattr(kind, name, False))
 
 
+def mounted_variant(kind, edges, registry) -> str:
+    """The catalog kind a thing becomes where the text mounts it (docs/architecture.md §13): its
+    `wall_variant` on a wall ("a mirror hangs on the wall" is a wall mirror, not a standing one; a
+    TV on the wall has no stand), its `ceiling_variant` on the ceiling (a lamp hanging from the
+    ceiling is a pendant lamp); "" when it stays what it is."""
+    for e in edges:
+        part = e.supporters[0] if e.supporters else ""
+        spec = registry.get(e.relation)
+        if part == "ceiling" and getattr(kind, "ceiling_variant", ""):
+            return kind.ceiling_variant  # the ceiling hangs whatever the text puts at it
+        if walls_of(part) and spec is not None and spec.wall_reading == "mount":
+            if getattr(kind, "wall_variant", ""):
+                return kind.wall_variant
+    return ""
+
+
 def default_dims(noun: str) -> tuple[float, float, float]:
     """The interior size of a room noun: the catalog's table of room kinds when it has one."""
     try:

@@ -131,10 +131,31 @@ def _claims(engine) -> dict[str, int]:
 
 
 def corner_order(engine, item, part: str) -> list[str]:
+    """The unspecific `corner`: corners the text gives to nothing else first, and among them the
+    ones a person can still walk to (not boxed in behind a bed against the back wall)."""
     if part != "corner":
         return [part]
     claims = _claims(engine)
-    return sorted(_memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: claims.get(c, 0))
+    from .room_reach import corner_reached
+
+    seen = corner_reached(engine)
+    return sorted(
+        _memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: (claims.get(c, 0), not seen(c))
+    )
+
+
+def _door_alongs(engine, w: str, alongs: list[float]) -> list[float]:
+    """A door goes towards the end of its wall whose neighbouring wall the text gives fewer things
+    (a door in the left wall keeps clear of the beds against the back wall); either end on a tie."""
+    a = along_axis(w)
+    ends = [n for n in WALL_AXES if WALL_AXES[n][0] == a]  # the two walls across this wall's ends
+    claims = _claims(engine)
+    lo_end = next(n for n in ends if WALL_AXES[n][1] < 0)
+    hi_end = next(n for n in ends if WALL_AXES[n][1] > 0)
+    diff = claims.get(hi_end, 0) - claims.get(lo_end, 0)
+    if diff == 0:
+        return alongs
+    return sorted(alongs, key=lambda v: v if diff > 0 else -v)
 
 
 def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -165,7 +186,9 @@ def _along_targets(
             b = engine.bodies[s]
             c = float(b.lo[a] + b.hi[a]) / 2
             out.append(c)
-            if not _centred(engine, e):
+            if _centred(engine, e):  # then flush with either end: above the desk, beside its window
+                out += [float(b.lo[a]) + half, float(b.hi[a]) - half]
+            else:
                 for g in (0.05, 0.15, 0.3):
                     out += [float(b.lo[a]) - g - half, float(b.hi[a]) + g + half]
     for e in item.edges:  # between two things: the middle of their centres
@@ -238,9 +261,10 @@ def mount_spots(engine, item, w: str):
     gap = -(ext[axis] - min(OPENING_INSET, ext[axis] / 2)) if opening else MOUNT_GAP
     bottom = mount_height(engine, item, float(ext[2]))
     margin = 0.25 if opening else 0.02
-    for along in _along_targets(
-        engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin), engine.rng
-    ):
+    alongs = _along_targets(engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin), engine.rng)
+    if opening and bottom <= 0.05 and not co_boxes(engine, item):
+        alongs = _door_alongs(engine, w, alongs)
+    for along in alongs:
         cx, cy = _centre(engine, w, gap, float(ext[axis]), along)
         yield ctx.pose(item, q, cx, cy, bottom, None, static=True)
 
@@ -269,6 +293,39 @@ def floor_wall_spots(
         yield ctx.pose(item, q, cx, cy, GROUND.z, GROUND, stack=True)
 
 
+def keeps_mount_room(engine, item, cand) -> bool:
+    """Look-ahead at a wall: does `cand` leave room above it, between the wall's openings, for what
+    the text hangs on the wall above it (a desk under the window with a mirror above the desk: the
+    desk reaches past the window's edge by the mirror's width)? True when nothing waits for it."""
+    frame = engine.room
+    widths = [_mount_width(engine, k, item.key) for k in engine.dependents_of.get(item.key, ())]
+    widths = [w for w in widths if w]
+    if not widths or frame is None:
+        return True
+    w = frame.nearest_wall(cand.lo, cand.hi)
+    if abs(frame.wall_gap(w, cand.lo, cand.hi)) > NEAR:
+        return True  # not by a wall: what hangs above it goes to another wall anyway
+    a = along_axis(w)
+    free, start = 0.0, float(cand.lo[a])
+    holes = sorted((o.lo, o.hi) for o in frame.openings if o.wall == w and o.top > float(cand.hi[2]))
+    for lo, hi in holes + [(float(cand.hi[a]), float(cand.hi[a]))]:
+        free = max(free, min(lo, float(cand.hi[a])) - start)
+        start = max(start, hi)
+    return free >= max(widths) + 0.04
+
+
+def _mount_width(engine, key: str, host: str) -> float:
+    """The width along its wall of `key` when it hangs on a wall above `host` and is not yet placed, else 0."""
+    other = engine.items.get(key)
+    if other is None or key in engine.bodies:
+        return 0.0
+    above = any(_hangs_above(engine, e) and host in e.supporters for e in other.edges)
+    on_wall = getattr(other.kind, "wall_mount", False) or any(
+        walls_of(e.supporters[0]) and reading(engine, e) == "mount" for e in other.edges if e.supporters
+    )
+    return float(other.geom.size[0]) if above and on_wall else 0.0
+
+
 def below_wall_spots(engine, item, key: str):
     """Under a window or a picture: on the floor by its wall, centred under it first, its top
     below the thing's bottom (a desk under the window, a bench under the picture)."""
@@ -277,7 +334,7 @@ def below_wall_spots(engine, item, key: str):
     gap0 = max(0.002, -frame.wall_gap(w, body.lo, body.hi)) if is_opening(body.kind) else 0.002
     a = along_axis(w)
     centre = float(body.lo[a] + body.hi[a]) / 2
-    for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.2), inward_yaw(w), 3.0, first=centre):
+    for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.05), inward_yaw(w), 3.0, first=centre):
         if cand.hi[2] <= body.lo[2] - 0.005 and min(cand.hi[a], body.hi[a]) - max(cand.lo[a], body.lo[a]) > 0.05:
             yield cand
 

@@ -88,15 +88,56 @@ def reachable(engine, seen: np.ndarray, b) -> bool:
     return bool(seen[lo[0] : hi[0] + 1, lo[1] : hi[1] + 1].any())
 
 
+def corner_reached(engine):
+    """corner id -> can a person reach the floor a step out of that corner now? (One flood fill.)"""
+    from .room import CORNER_WALLS
+
+    frame = engine.room
+    seen = reached(engine)
+
+    def test(corner: str) -> bool:
+        xy = [0.0, 0.0]
+        for w in CORNER_WALLS[corner]:
+            axis, sign = WALL_AXES[w]
+            xy[axis] = sign * (frame.dims[axis] / 2 - PATH / 2 - 2 * CELL)
+        i = min(seen.shape[0] - 1, max(0, int((xy[0] + frame.W / 2) / CELL)))
+        j = min(seen.shape[1] - 1, max(0, int((xy[1] + frame.D / 2) / CELL)))
+        return bool(seen[max(0, i - 3) : i + 4, max(0, j - 3) : j + 4].any())
+
+    return test
+
+
 def unreachable(engine) -> list[str]:
     seen = reached(engine)
     return [k for k, b in engine.bodies.items() if _on_floor(b) and not reachable(engine, seen, b)]
 
 
+def _loose(item) -> bool:
+    """Did the text give it only an unspecific wall or corner ("in the corner", "against a wall")?
+    Then any other wall or corner keeps what the text said."""
+    from .room import corners_of, walls_of
+
+    return bool(item.edges) and all(
+        e.supporters and (len(walls_of(e.supporters[0])) > 1 or len(corners_of(e.supporters[0])) > 1)
+        for e in item.edges
+    )
+
+
+def _loose_spots(engine, item):
+    """Spots of its own relations (another corner, another wall) where all of them hold."""
+    from .room_place import holds, propose
+
+    for edge in item.edges:
+        for cand in propose(engine, item, edge):
+            if all(holds(engine, e, cand) for e in item.edges):
+                yield cand
+
+
 def ensure_reachable(engine) -> list[str]:
     """While something is out of reach, move a free root (what the text left free: the sofa that
-    boxes a plant into its corner, or the unreachable thing itself) to the first spot that leaves
-    fewer things out of reach; the keys still unreachable in the end."""
+    boxes a plant into its corner, or the unreachable thing itself) or a thing the text put in
+    some corner or at some wall (to another one) to the first spot that leaves fewer things out
+    of reach; the keys still unreachable in the end."""
     from .room_rules import root_spots
 
     bad = unreachable(engine)
@@ -104,13 +145,16 @@ def ensure_reachable(engine) -> list[str]:
         if not bad:
             break
         item = engine.items[key]
-        if item.edges or item.instance.at is not None or engine.children.get(key) or not _on_floor(engine.bodies[key]):
+        loose = _loose(item)
+        if (item.edges and not loose) or item.instance.at is not None or engine.children.get(key):
             continue  # what the text placed, or what carries others, stays where it is
+        if not _on_floor(engine.bodies[key]):
+            continue
         old = engine.bodies.pop(key)
         engine.grid.remove(key)
         moved = False
         tried = 0
-        for i, cand in enumerate(root_spots(engine, item)):
+        for i, cand in enumerate(_loose_spots(engine, item) if loose else root_spots(engine, item)):
             if tried >= MOVES or i >= 40 * MOVES:
                 break
             cand = engine.checker.admit(item, cand)

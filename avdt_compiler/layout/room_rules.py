@@ -4,6 +4,7 @@ zone kept free, a window's opening not covered — and where a root goes when th
 
 from __future__ import annotations
 
+from dataclasses import replace
 from itertools import chain
 
 from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, inward_yaw, is_backed, is_opening
@@ -78,6 +79,27 @@ def record_opening(engine, body) -> None:
     frame.openings.append(
         Opening(w, float(body.lo[a]), float(body.hi[a]), float(body.lo[2]), float(body.hi[2]), kind, body.key)
     )
+
+
+def openings_on_walls(items, sink) -> None:
+    """A window or a door the text puts on the ceiling or the floor ("a window in the ceiling")
+    goes on a wall instead, with a warning at the relation (docs/architecture.md §13: windows and
+    doors are objects on a wall)."""
+    for item in items.values():
+        if not is_opening(item.kind):
+            continue
+        for n, e in enumerate(item.edges):
+            part = e.supporters[0] if e.supporters else ""
+            if part not in ("ceiling", "floor"):
+                continue
+            if item.instance.instance == 1:  # said once per object, however many instances
+                sink.warning(
+                    f"a {item.kind.name} is set into a wall, not into the {part}: "
+                    f"'{item.instance.object_id}' goes on a wall instead",
+                    e.source if e.source is not None else item.instance.source,
+                    code="layout-opening-on-wall",
+                )
+            item.edges[n] = replace(e, supporters=("wall",) + tuple(e.supporters[1:]))
 
 
 def mounts(item) -> str | None:

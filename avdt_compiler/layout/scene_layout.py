@@ -36,8 +36,8 @@ from .order import plan
 from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
-from .room import frame_for, is_opening, is_part
-from .room_rules import record_opening, root_spots
+from .room import frame_for, is_opening, is_part, mounted_variant
+from .room_rules import openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
@@ -71,6 +71,8 @@ class Engine:
         self.cramped: list[str] = []  # instances whose wall or corner had no room left for them
         self.rng = random.Random(seed)  # the generator of the instance being placed (see _rng_for)
         self.items = _items(graph, catalog, sink, registry)
+        if room is not None:
+            openings_on_walls(self.items, sink)  # a window "in the ceiling" goes on a wall
         self.plan = plan(graph, self.items, registry)
         for key, edge in self.plan.implied.items():
             self.items[key].edges = [edge]
@@ -495,7 +497,11 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
     for key, inst in graph.instances.items():
         model = models.get(inst.object_id)
         if model is None:
-            model = models[inst.object_id] = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
+            model = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
+            variant = mounted_variant(model.kind, edges.get(key, []), registry) if inst.attributes.model is None else ""
+            if variant:  # a mirror on the wall is a wall mirror (docs/architecture.md §13)
+                model = catalog.model_for(variant, inst.attributes, sink, inst.source)
+            models[inst.object_id] = model
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
 
     resizer = Resizer(items, catalog, sink, geoms, registry)

@@ -10,11 +10,12 @@ import numpy as np
 
 from . import room_place
 from .boxes import Box
-from .predicates import under_thin
+from .predicates import above, under_thin
 from .room import is_opening
 from .room_place import names_part
 
 VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
+WALL_ABOVE_REACH = 0.12  # how far past its supporter's footprint a thing on a wall may be "above" it
 MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
 
 
@@ -88,6 +89,9 @@ def holds(engine, edge, cand) -> bool:
     box = cand.box
     if spec.wall_reading == "below" and edge.supporters and _on_wall(engine, edge.supporters[0]):
         return under_thin(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
+    if spec.support == "hanging" and sups and _on_wall(engine, edge.dependent, cand):
+        # a mirror on the wall above the desk may hang over its end, beside the window above it
+        return above(box, sups[0], VALIDATE_TOL, reach=WALL_ABOVE_REACH)
     if (
         not spec.support
         and sups
@@ -153,6 +157,8 @@ def room_ok(engine, item, cand) -> bool:
     """Look-ahead: leave room for this item's own side-dependents on a bounded surface — inside
     the surface (in its frame) and free of what already stands there (in world axes, as the side
     hooks place) — and between it and the other end of a `between`."""
+    if engine.room is not None and not room_place.keeps_mount_room(engine, item, cand):
+        return False  # the mirror above the desk needs a span of the wall beside the window
     for other, gap in engine.plan.gap_of.get(item.key, ()):
         if other in engine.bodies and _plan_gap(cand, engine.bodies[other]) < gap:
             return False  # something goes between the two: "a small table between the armchairs"
