@@ -43,7 +43,7 @@ SIDE_WORDS = {
     "back": "back",
     "far": "back",
     "rear": "back",
-    "opposite": "back",
+    "opposite": "opposite",  # the wall across from the one named last (`_part_id`), else the back
     "facing": "back",
     "end": "back",
     "front": "front",
@@ -55,6 +55,8 @@ SIDE_WORDS = {
     "right": "right",
     "righthand": "right",
 }
+# "the opposite wall": the side across from the wall named last.
+OPPOSITE_SIDE = {"wall_back": "front", "wall_front": "back", "wall_left": "right", "wall_right": "left"}
 _SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side wall"
 # Prepositions after which a building is a room: "in the bar", "the corner of the studio" (but
 # "in front of the garage" is beside the building).
@@ -147,6 +149,7 @@ class RoomReader:
     area: float | None = None
     free_openings: set[int] = field(default_factory=set)  # start offsets of door/window words of no owner
     _last_only_room: bool = False  # the previous sentence named the room and nothing else ("It is 4 m wide")
+    last_wall: str | None = None  # the last wall the text named by its side ("the left wall"): `_part_id`
 
     # ── one sentence ──────────────────────────────────────────────────────────────────────────
     def read(self, sentence: Sentence) -> None:
@@ -157,6 +160,8 @@ class RoomReader:
         rooms = self._room_nouns(words, sentence)
         for k in self._part_heads(words):
             words[k].part = self._part_id(words, k)
+            if words[k].part in WALLS:
+                self.last_wall = words[k].part
         self._openings(words)
         if self._last_only_room:  # "A bedroom. It is 4 m wide; in it stands a bed": "it" is the room
             for w in words:
@@ -228,10 +233,20 @@ class RoomReader:
         ]
 
     def _part_id(self, words: list[Word], k: int) -> str:
-        """`wall_back` for "the far wall", `corner_front_left` for "the front left corner"."""
+        """`wall_back` for "the far wall", `corner_front_left` for "the front left corner".
+
+        Two readings depend on what the text said before (docs/scene-language.md, Rooms): "the
+        opposite wall" is the wall across from the wall named last ("a door in the left wall …
+        against the opposite wall" is `wall_right`), the back wall when none was named; "the left
+        corner" is the left corner on the side of the back or front wall named last, else the back
+        one (the viewer faces it): `corner_back_left`, after "the front wall" `corner_front_left`."""
         base = PART_NOUNS[words[k].lower]
         sides = {SIDE_WORDS[m.lower] for m in _premodifiers(words, k) if m.lower in SIDE_WORDS}
         sides |= _sides_after(words, k)
+        if "opposite" in sides:
+            sides.discard("opposite")
+            if base == "wall" and not sides:
+                sides.add(OPPOSITE_SIDE.get(self.last_wall, "back"))
         lr = next((s for s in ("left", "right") if s in sides), None)
         bf = next((s for s in ("back", "front") if s in sides), None)
         if base == "wall":
@@ -239,7 +254,8 @@ class RoomReader:
             return f"wall_{side}" if side else "wall"
         if base == "corner":
             if lr:
-                return f"corner_{bf or 'back'}_{lr}"
+                last = self.last_wall if self.last_wall in ("wall_back", "wall_front") else "wall_back"
+                return f"corner_{bf or last.removeprefix('wall_')}_{lr}"
             return "corner"
         return base
 
