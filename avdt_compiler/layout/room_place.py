@@ -35,6 +35,7 @@ NEAR = 0.6  # "beside the wall": within this of it
 AGAINST = 0.05
 FACING_DEG = 25.0
 AGAINST_DEG = 35.0
+MOUNT_DEG = 3.0  # a thing on a wall hangs flat on it (its own proposals turn it exactly)
 ACROSS = 0.3  # "opposite the wall": at least this far from it
 
 
@@ -107,7 +108,8 @@ def wall_order(engine, item, part: str) -> list[str]:
         return [part]
     order = _memo_order(engine, item, "walls", WALL_PREFERENCE)
     claims = _claims(engine)
-    order.sort(key=lambda w: claims.get(w, 0))  # walls the text gives to other things come later
+    # walls the text gives to other things come later; the viewer's side (cut away in the preview) last
+    order.sort(key=lambda w: (w == "wall_front", claims.get(w, 0)))
     targets = co_boxes(engine, item)
     frame = engine.room
     if targets:  # a mirror above the sink goes on the sink's wall
@@ -435,8 +437,9 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         door = cand_kind(engine, edge).name == "door"
         for w in walls:
             g = frame.wall_gap(w, lo, hi)
-            if how == "mount" or opening:
-                ok = mounted_on(frame, w, lo, hi, opening, door)
+            if how == "mount" or opening:  # its back to that wall, not its side touching it
+                turned = front @ _inward(w) >= math.cos(math.radians(MOUNT_DEG))
+                ok = mounted_on(frame, w, lo, hi, opening, door) and turned
             elif how == "back":
                 ok = -tol <= g <= AGAINST - tol and front @ _inward(w) >= math.cos(math.radians(AGAINST_DEG - 5))
             elif how in ("face", "across"):

@@ -7,7 +7,8 @@ from __future__ import annotations
 from dataclasses import replace
 from itertools import chain
 
-from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, inward_yaw, is_backed, is_opening
+from ..resolve.graph import Edge
+from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, inward_yaw, is_backed, is_opening, is_part
 from .room_place import ceiling_spots, floor_spots, floor_wall_spots, mount_spots
 
 DOOR_ZONE = 0.9  # the clear depth in front of a door
@@ -100,6 +101,28 @@ def openings_on_walls(items, sink) -> None:
                     code="layout-opening-on-wall",
                 )
             item.edges[n] = replace(e, supporters=("wall",) + tuple(e.supporters[1:]))
+
+
+def implied_mounts(items, registry) -> None:
+    """In a room, a thing that hangs on a wall or from the ceiling by its kind (a wall mirror, a
+    pendant lamp) and that the text only puts above something ("a sink with a mirror above it")
+    hangs there on a wall (the one nearest what it is above) or from the ceiling, not in the air
+    (docs/architecture.md §13)."""
+    mount = registry.first(lambda s: s.wall_reading == "mount" and s.support == "top")
+    if mount is None:
+        return
+    for item in items.values():
+        if any(e.supporters and is_part(e.supporters[0]) for e in item.edges):
+            continue
+        hung = [e for e in item.edges if (spec := registry.get(e.relation)) is not None and spec.support == "hanging"]
+        if not hung:
+            continue
+        kind = item.kind
+        part = (
+            "ceiling" if getattr(kind, "ceiling_mount", False) else "wall" if getattr(kind, "wall_mount", False) else ""
+        )
+        if part:
+            item.edges.append(Edge(item.key, mount.name, (part,), hung[0].source))
 
 
 def mounts(item) -> str | None:

@@ -37,7 +37,7 @@ from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part, mounted_variant
-from .room_rules import openings_on_walls, record_opening, root_spots
+from .room_rules import implied_mounts, openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
@@ -73,6 +73,7 @@ class Engine:
         self.items = _items(graph, catalog, sink, registry)
         if room is not None:
             openings_on_walls(self.items, sink)  # a window "in the ceiling" goes on a wall
+            implied_mounts(self.items, registry)  # "a mirror above the sink" hangs on the sink's wall
         self.plan = plan(graph, self.items, registry)
         for key, edge in self.plan.implied.items():
             self.items[key].edges = [edge]
@@ -494,11 +495,14 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
     for e in graph.edges:
         edges.setdefault(e.dependent, []).append(e)
     items = {}
+    in_room = graph.room is not None or graph.uses_parts
     for key, inst in graph.instances.items():
         model = models.get(inst.object_id)
         if model is None:
             model = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
-            variant = mounted_variant(model.kind, edges.get(key, []), registry) if inst.attributes.model is None else ""
+            variant = (
+                "" if inst.attributes.model else mounted_variant(model.kind, edges.get(key, []), registry, in_room)
+            )
             if variant:  # a mirror on the wall is a wall mirror (docs/architecture.md §13)
                 model = catalog.model_for(variant, inst.attributes, sink, inst.source)
             models[inst.object_id] = model

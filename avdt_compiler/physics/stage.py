@@ -20,6 +20,10 @@ FOVY = 45.0  # degrees, vertical
 ELEVATION = 28.0  # degrees above the horizontal, looking down at the scene
 MARGIN = 1.08  # the scene's box fills at most 1/MARGIN of the frame
 SUN_DIR = (0.35, 0.55, -0.76)  # from the front-left, high: shadows fall back and to the right
+# In a room the light comes from overhead, as from its ceiling (docs/architecture.md §13): a
+# slanted sun through the cut-away ceiling threw a pendant lamp's shadow far across the room,
+# where it read as a dark object lying on the bed; from above, shadows stay under what casts them.
+ROOM_SUN_DIR = (0.06, 0.1, -0.99)
 
 
 def scene_bounds(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +105,7 @@ def dress(spec, layout: Layout, aspect: float = 16 / 9) -> None:
     spec.geom("ground").material = "ground"
     lo, hi = scene_bounds(layout)
     _statistic(spec, layout, lo, hi)
-    _lights(spec, lo, hi, mujoco)
+    _lights(spec, lo, hi, mujoco, ROOM_SUN_DIR if layout.room is not None else SUN_DIR)
     eye, _ = frame_camera(lo, hi, aspect)
     spec.worldbody.add_camera(name=CAMERA, pos=[float(v) for v in eye], quat=camera_quat(), fovy=FOVY)
     spec.visual.global_.cameraid = len(spec.cameras) - 1  # MuJoCo's viewer opens looking through it
@@ -116,7 +120,7 @@ def _statistic(spec, layout: Layout, lo, hi) -> None:
     spec.stat.extent = float(np.linalg.norm(half[:2]) + max(hi[2], 0.0) / 2.0)
 
 
-def _lights(spec, lo, hi, mujoco) -> None:
+def _lights(spec, lo, hi, mujoco, sun=SUN_DIR) -> None:
     vis = spec.visual
     vis.headlight.ambient = [0.38, 0.38, 0.38]
     vis.headlight.diffuse = [0.35, 0.35, 0.35]
@@ -125,7 +129,7 @@ def _lights(spec, lo, hi, mujoco) -> None:
     vis.quality.offsamples = 4
     centre = (lo + hi) / 2.0
     size = float(np.linalg.norm(hi - lo))
-    direction = np.asarray(SUN_DIR) / np.linalg.norm(SUN_DIR)
+    direction = np.asarray(sun) / np.linalg.norm(sun)
     # A directional light's shadow map is centred on its position: put it up-sun of the scene.
     pos = centre - direction * max(size, 1.0) * 1.5
     spec.worldbody.add_light(

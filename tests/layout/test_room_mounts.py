@@ -96,3 +96,25 @@ def test_a_plant_in_some_corner_is_not_boxed_in():
 
     layout, sink = lay(ir)
     assert not [d for d in sink.warnings if d.code == "layout-unreachable" and "plant" in d.message]
+
+
+def test_in_a_room_a_mirror_above_the_basin_hangs_flat_on_the_basin_s_wall():
+    """Only "above" said: the mirror becomes the wall mirror and hangs on the wall the basin stands
+    against, its back flat to it (not in the air, not with its edge on the next wall); a lamp above
+    the table hangs from the ceiling. Outdoors nothing is mounted."""
+    from test_rooms import lay
+
+    ir = scene(
+        [("basin", "sink", 1), ("m", "mirror", 1), ("table", "table", 1), ("l", "lamp", 1)],
+        [("basin", "against", ["wall_left"]), ("m", "above", ["basin"]), ("l", "above", ["table"])],
+        room=("bathroom", (3.0, 3.0, 2.5)),
+    )
+    layout, _ = lay(ir)
+    (m,), (basin,), (lamp,) = placed(layout, "m"), placed(layout, "basin"), placed(layout, "l")
+    assert m.model.kind.name == "wall mirror" and lamp.model.kind.name == "pendant lamp"
+    mb, bb = box_of(m), box_of(basin)
+    assert abs(gap(layout, "wall_left", mb)) <= 0.05 and mb.size(0) <= 0.06  # flat on the left wall
+    assert mb.lo[2] >= bb.hi[2] + 0.03 and bb.lo[1] - 0.1 <= mb.c[1] <= bb.hi[1] + 0.1
+    assert abs(box_of(lamp).hi[2] - 2.5) <= 0.05
+    outdoors, _ = lay(scene([("table", "table", 1), ("l", "lamp", 1)], [("l", "above", ["table"])], room=None))
+    assert placed(outdoors, "l")[0].model.kind.name == "lamp"

@@ -168,8 +168,11 @@ def test_free_furniture_with_a_back_stands_against_a_free_wall(bedroom):
     layout, _ = bedroom
     (sofa,) = placed(layout, "sofa")
     b = box_of(sofa)
-    wall = layout.room.nearest_wall(b.lo, b.hi)
-    assert 0.0 <= gap(layout, wall, b) <= 0.05 and front(sofa) @ inward(wall) >= math.cos(math.radians(35))
+    # some wall has its back (in a corner the nearest wall may be the one beside it)
+    assert any(
+        0.0 <= gap(layout, wall, b) <= 0.05 and front(sofa) @ inward(wall) >= math.cos(math.radians(35))
+        for wall in WALL_AXES
+    )
 
 
 def test_the_door_zone_is_kept_clear(bedroom):
