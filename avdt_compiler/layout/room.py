@@ -82,25 +82,19 @@ def _kind_flag(kind, name: str) -> bool:
     return bool(getattr(kind, name, False))
 
 
-def mounted_variant(kind, edges, registry, in_room: bool) -> str:
+def mounted_variant(kind, edges, registry) -> str:
     """The catalog kind a thing becomes where the text mounts it (docs/architecture.md §13): its
     `wall_variant` on a wall ("a mirror hangs on the wall" is a wall mirror, not a standing one; a
     TV on the wall has no stand), its `ceiling_variant` on the ceiling (a lamp hanging from the
-    ceiling is a pendant lamp). In a room, hanging above something without a part named ("a sink
-    with a mirror above it", "a lamp above the table") mounts it too: from the ceiling when the
-    kind has a ceiling variant, else on a wall. "" when it stays what it is."""
-    wall, ceiling = getattr(kind, "wall_variant", ""), getattr(kind, "ceiling_variant", "")
-    hung = False
+    ceiling is a pendant lamp); "" when it stays what it is."""
     for e in edges:
         part = e.supporters[0] if e.supporters else ""
         spec = registry.get(e.relation)
-        if part == "ceiling" and ceiling:
-            return ceiling  # the ceiling hangs whatever the text puts at it
-        if walls_of(part) and spec is not None and spec.wall_reading == "mount" and wall:
-            return wall
-        hung = hung or (spec is not None and spec.support == "hanging" and not is_part(part))
-    if hung and in_room and not any(e.supporters and is_part(e.supporters[0]) for e in edges):
-        return ceiling or wall
+        if part == "ceiling" and getattr(kind, "ceiling_variant", ""):
+            return kind.ceiling_variant  # the ceiling hangs whatever the text puts at it
+        if walls_of(part) and spec is not None and spec.wall_reading == "mount":
+            if getattr(kind, "wall_variant", ""):
+                return kind.wall_variant
     return ""
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 from itertools import chain
 
+from ..ir import WALLS
 from ..resolve.graph import Edge
 from .room import WALL_AXES, WALL_PREFERENCE, Opening, along_axis, inward_yaw, is_backed, is_opening, is_part
 from .room_place import ceiling_spots, floor_spots, floor_wall_spots, mount_spots
@@ -103,26 +104,59 @@ def openings_on_walls(items, sink) -> None:
             item.edges[n] = replace(e, supporters=("wall",) + tuple(e.supporters[1:]))
 
 
+def _hung_on(item, registry) -> list:
+    """Its relations that hold it up in the air above something, when it names no room part."""
+    if any(e.supporters and is_part(e.supporters[0]) for e in item.edges):
+        return []
+    return [e for e in item.edges if (spec := registry.get(e.relation)) is not None and spec.support == "hanging"]
+
+
+def _at_wall(items, key: str) -> bool:
+    """Does `key` stand at a wall: the text relates it to one, or it is free and its kind backs
+    onto a free wall (a basin, a sofa)?"""
+    item = items.get(key)
+    if item is None:
+        return False
+    if not item.edges:
+        return is_backed(item.kind)
+    return any(e.supporters and e.supporters[0] in WALLS + ("wall",) for e in item.edges)
+
+
+def hung_variant(item, items, registry) -> str:
+    """In a room, the kind a thing becomes when the text only hangs it above something: from the
+    ceiling (a lamp above the table is a pendant lamp), else on the wall behind what it is above
+    when that stands at a wall (a mirror above the basin is a wall mirror); "" otherwise."""
+    hung = _hung_on(item, registry)
+    if not hung:
+        return ""
+    kind = item.kind
+    if getattr(kind, "ceiling_variant", ""):
+        return kind.ceiling_variant
+    if getattr(kind, "wall_variant", "") and all(_at_wall(items, s) for e in hung for s in e.supporters):
+        return kind.wall_variant
+    return ""
+
+
 def implied_mounts(items, registry) -> None:
     """In a room, a thing that hangs on a wall or from the ceiling by its kind (a wall mirror, a
-    pendant lamp) and that the text only puts above something ("a sink with a mirror above it")
-    hangs there on a wall (the one nearest what it is above) or from the ceiling, not in the air
-    (docs/architecture.md §13)."""
+    pendant lamp) and that the text only puts above something ("a basin with a mirror above it")
+    hangs there, from the ceiling or on the wall of what it is above when that stands at a wall,
+    not in the air (docs/architecture.md §13)."""
     mount = registry.first(lambda s: s.wall_reading == "mount" and s.support == "top")
     if mount is None:
         return
     for item in items.values():
-        if any(e.supporters and is_part(e.supporters[0]) for e in item.edges):
-            continue
-        hung = [e for e in item.edges if (spec := registry.get(e.relation)) is not None and spec.support == "hanging"]
+        hung = _hung_on(item, registry)
         if not hung:
             continue
         kind = item.kind
-        part = (
-            "ceiling" if getattr(kind, "ceiling_mount", False) else "wall" if getattr(kind, "wall_mount", False) else ""
-        )
-        if part:
-            item.edges.append(Edge(item.key, mount.name, (part,), hung[0].source))
+        if getattr(kind, "ceiling_mount", False):
+            part = "ceiling"
+        elif getattr(kind, "wall_mount", False) and all(_at_wall(items, s) for e in hung for s in e.supporters):
+            part = "wall"
+        else:
+            continue
+        item.edges.append(Edge(item.key, mount.name, (part,), hung[0].source))
 
 
 def mounts(item) -> str | None:

@@ -37,7 +37,7 @@ from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part, mounted_variant
-from .room_rules import implied_mounts, openings_on_walls, record_opening, root_spots
+from .room_rules import hung_variant, implied_mounts, openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
@@ -495,18 +495,21 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
     for e in graph.edges:
         edges.setdefault(e.dependent, []).append(e)
     items = {}
-    in_room = graph.room is not None or graph.uses_parts
     for key, inst in graph.instances.items():
         model = models.get(inst.object_id)
         if model is None:
             model = catalog.model_for(inst.noun, inst.attributes, sink, inst.source)
-            variant = (
-                "" if inst.attributes.model else mounted_variant(model.kind, edges.get(key, []), registry, in_room)
-            )
+            variant = "" if inst.attributes.model else mounted_variant(model.kind, edges.get(key, []), registry)
             if variant:  # a mirror on the wall is a wall mirror (docs/architecture.md §13)
                 model = catalog.model_for(variant, inst.attributes, sink, inst.source)
             models[inst.object_id] = model
         items[key] = Item(key, inst, model, geoms.get(model), edges.get(key, []))
+    if graph.room is not None or graph.uses_parts:
+        for item in items.values():  # "a basin with a mirror above it": a wall mirror (docs/architecture.md §13)
+            variant = "" if item.instance.attributes.model else hung_variant(item, items, registry)
+            if variant:
+                item.model = catalog.model_for(variant, item.instance.attributes, sink, item.instance.source)
+                item.geom = geoms.get(item.model)
 
     resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
