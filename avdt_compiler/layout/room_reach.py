@@ -112,11 +112,15 @@ def unreachable(engine) -> list[str]:
     return [k for k, b in engine.bodies.items() if _on_floor(b) and not reachable(engine, seen, b)]
 
 
-def _loose(item) -> bool:
+def _loose(engine, item) -> bool:
     """Did the text give it only an unspecific wall or corner ("in the corner", "against a wall")?
-    Then any other wall or corner keeps what the text said."""
+    Then any other wall or corner keeps what the text said: for an object of one instance (the
+    instances of one object share their wall, docs/scene-language.md)."""
     from .room import corners_of, walls_of
 
+    oid = item.instance.object_id
+    if sum(1 for i in engine.graph.instances.values() if i.object_id == oid) > 1:
+        return False
     return bool(item.edges) and all(
         e.supporters and (len(walls_of(e.supporters[0])) > 1 or len(corners_of(e.supporters[0])) > 1)
         for e in item.edges
@@ -145,7 +149,7 @@ def ensure_reachable(engine) -> list[str]:
         if not bad:
             break
         item = engine.items[key]
-        loose = _loose(item)
+        loose = _loose(engine, item)
         if (item.edges and not loose) or item.instance.at is not None or engine.children.get(key):
             continue  # what the text placed, or what carries others, stays where it is
         if not _on_floor(engine.bodies[key]):
