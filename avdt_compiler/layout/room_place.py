@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from ..ir import CORNERS, WALLS
-from .predicates import under_thin
+from ..relations import TURNING_READINGS
 from .room import (
     CORNER_PREFERENCE,
     CORNER_WALLS,
@@ -31,39 +31,51 @@ TRIES = 36  # random spots along a wall, per wall
 CORNER_REACH = 0.3  # "in the corner": within this of both walls
 MOUNT_GAP = 0.002  # a picture's back off its wall
 OPENING_INSET = 0.03  # how far a window's or door's frame stands into the room
-HOLDING = ("on", "in")  # "on the wall", "in the left wall": mounted on it or set into it
-HANGING = ("on", "in", "under", "from", "above")  # "hangs from the ceiling", "under the ceiling"
 NEAR = 0.6  # "beside the wall": within this of it
 AGAINST = 0.05
 FACING_DEG = 25.0
 AGAINST_DEG = 35.0
-# How a relation reads when its supporter is mounted on a wall (docs/architecture.md §13: "a desk under the window").
-WALL_READINGS = {"under": under_thin}
-# Relations whose placement here fixes the dependent's turn (so a `facing` co-relation does not re-turn it).
-ORIENTING = frozenset({"on", "in", "against", "facing", "opposite"})
+MOUNT_DEG = 3.0  # a thing on a wall hangs flat on it (its own proposals turn it exactly)
+ACROSS = 0.3  # "opposite the wall": at least this far from it
 
 
 def names_part(edge) -> bool:
     return bool(edge.supporters) and is_part(edge.supporters[0])
 
 
-def orients(edge) -> bool:
-    return edge.relation in ORIENTING and edge.supporters[0] not in ("floor", "room", "ceiling")
+def reading(engine, edge) -> str:
+    """How `edge` reads against a room part or a thing on a wall: its spec's `wall_reading`
+    (docs/architecture.md §13); a relation the registry does not know reads "near"."""
+    spec = engine.registry.get(edge.relation)
+    return spec.wall_reading if spec is not None else "near"
+
+
+def orients(engine, edge) -> bool:
+    """Does placing `edge` at a wall fix the dependent's turn (so a `facing` co-relation does not
+    re-turn it)? On the floor, the ceiling or in the room, nothing turns it."""
+    return reading(engine, edge) in TURNING_READINGS and edge.supporters[0] not in ("floor", "room", "ceiling")
+
+
+def _centred(engine, edge) -> bool:
+    """Is the item centred along the wall at what `edge` names (above the sink, under the window,
+    facing the bed), rather than beside it (left of the bed)?"""
+    spec = engine.registry.get(edge.relation)
+    return spec is not None and (spec.support is not None or spec.wall_reading in TURNING_READINGS)
 
 
 # --- proposals ------------------------------------------------------------------------------
 def propose(engine, item, edge):
     """Candidate poses, best first, for `item` standing in `edge.relation` to a room part."""
-    part, rel = edge.supporters[0], edge.relation
+    part, how = edge.supporters[0], reading(engine, edge)
     if walls_of(part):
         walls = wall_order(engine, item, part)
-        if rel in HOLDING or is_opening(item.kind):
+        if how == "mount" or is_opening(item.kind):
             for w in walls:
                 yield from mount_spots(engine, item, w)
-        elif rel == "against":
+        elif how == "back":
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.002, 0.02), inward_yaw(w), 3.0)
-        elif rel in ("facing", "opposite"):
+        elif how in ("face", "across"):
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.6, 2.2), inward_yaw(w) + 180.0, 6.0)
         else:  # beside, near, left of … a wall: close to it, the front into the room
@@ -96,7 +108,8 @@ def wall_order(engine, item, part: str) -> list[str]:
         return [part]
     order = _memo_order(engine, item, "walls", WALL_PREFERENCE)
     claims = _claims(engine)
-    order.sort(key=lambda w: claims.get(w, 0))  # walls the text gives to other things come later
+    # walls the text gives to other things come later; the viewer's side (cut away in the preview) last
+    order.sort(key=lambda w: (w == "wall_front", claims.get(w, 0)))
     targets = co_boxes(engine, item)
     frame = engine.room
     if targets:  # a mirror above the sink goes on the sink's wall
@@ -120,10 +133,31 @@ def _claims(engine) -> dict[str, int]:
 
 
 def corner_order(engine, item, part: str) -> list[str]:
+    """The unspecific `corner`: corners the text gives to nothing else first, and among them the
+    ones a person can still walk to (not boxed in behind a bed against the back wall)."""
     if part != "corner":
         return [part]
     claims = _claims(engine)
-    return sorted(_memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: claims.get(c, 0))
+    from .room_reach import corner_reached
+
+    seen = corner_reached(engine)
+    return sorted(
+        _memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: (claims.get(c, 0), not seen(c))
+    )
+
+
+def _door_alongs(engine, w: str, alongs: list[float]) -> list[float]:
+    """A door goes towards the end of its wall whose neighbouring wall the text gives fewer things
+    (a door in the left wall keeps clear of the beds against the back wall); either end on a tie."""
+    a = along_axis(w)
+    ends = [n for n in WALL_AXES if WALL_AXES[n][0] == a]  # the two walls across this wall's ends
+    claims = _claims(engine)
+    lo_end = next(n for n in ends if WALL_AXES[n][1] < 0)
+    hi_end = next(n for n in ends if WALL_AXES[n][1] > 0)
+    diff = claims.get(hi_end, 0) - claims.get(lo_end, 0)
+    if diff == 0:
+        return alongs
+    return sorted(alongs, key=lambda v: v if diff > 0 else -v)
 
 
 def co_boxes(engine, item) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -154,7 +188,9 @@ def _along_targets(
             b = engine.bodies[s]
             c = float(b.lo[a] + b.hi[a]) / 2
             out.append(c)
-            if e.relation not in ("above", "under", "on", "in", "facing", "against"):
+            if _centred(engine, e):  # then flush with either end: above the desk, beside its window
+                out += [float(b.lo[a]) + half, float(b.hi[a]) - half]
+            else:
                 for g in (0.05, 0.15, 0.3):
                     out += [float(b.lo[a]) - g - half, float(b.hi[a]) + g + half]
     for e in item.edges:  # between two things: the middle of their centres
@@ -201,13 +237,18 @@ def mount_height(engine, item, h: float) -> float:
     tops = [
         float(engine.bodies[s].hi[2])
         for e in item.edges
-        if e.relation == "above"
+        if _hangs_above(engine, e)
         for s in e.supporters
         if s in engine.bodies
     ]
     if tops:
         bottom = max(tops) + 0.15
     return max(0.3, min(bottom, H - 0.05 - h))
+
+
+def _hangs_above(engine, edge) -> bool:
+    spec = engine.registry.get(edge.relation)
+    return spec is not None and spec.support == "hanging"
 
 
 def mount_spots(engine, item, w: str):
@@ -222,9 +263,10 @@ def mount_spots(engine, item, w: str):
     gap = -(ext[axis] - min(OPENING_INSET, ext[axis] / 2)) if opening else MOUNT_GAP
     bottom = mount_height(engine, item, float(ext[2]))
     margin = 0.25 if opening else 0.02
-    for along in _along_targets(
-        engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin), engine.rng
-    ):
+    alongs = _along_targets(engine, item, w, float(ext[along_axis(w)]) / 2, _wall_span(engine, w, margin), engine.rng)
+    if opening and bottom <= 0.05 and not co_boxes(engine, item):
+        alongs = _door_alongs(engine, w, alongs)
+    for along in alongs:
         cx, cy = _centre(engine, w, gap, float(ext[axis]), along)
         yield ctx.pose(item, q, cx, cy, bottom, None, static=True)
 
@@ -253,6 +295,39 @@ def floor_wall_spots(
         yield ctx.pose(item, q, cx, cy, GROUND.z, GROUND, stack=True)
 
 
+def keeps_mount_room(engine, item, cand) -> bool:
+    """Look-ahead at a wall: does `cand` leave room above it, between the wall's openings, for what
+    the text hangs on the wall above it (a desk under the window with a mirror above the desk: the
+    desk reaches past the window's edge by the mirror's width)? True when nothing waits for it."""
+    frame = engine.room
+    widths = [_mount_width(engine, k, item.key) for k in engine.dependents_of.get(item.key, ())]
+    widths = [w for w in widths if w]
+    if not widths or frame is None:
+        return True
+    w = frame.nearest_wall(cand.lo, cand.hi)
+    if abs(frame.wall_gap(w, cand.lo, cand.hi)) > NEAR:
+        return True  # not by a wall: what hangs above it goes to another wall anyway
+    a = along_axis(w)
+    free, start = 0.0, float(cand.lo[a])
+    holes = sorted((o.lo, o.hi) for o in frame.openings if o.wall == w and o.top > float(cand.hi[2]))
+    for lo, hi in holes + [(float(cand.hi[a]), float(cand.hi[a]))]:
+        free = max(free, min(lo, float(cand.hi[a])) - start)
+        start = max(start, hi)
+    return free >= max(widths) + 0.04
+
+
+def _mount_width(engine, key: str, host: str) -> float:
+    """The width along its wall of `key` when it hangs on a wall above `host` and is not yet placed, else 0."""
+    other = engine.items.get(key)
+    if other is None or key in engine.bodies:
+        return 0.0
+    above = any(_hangs_above(engine, e) and host in e.supporters for e in other.edges)
+    on_wall = getattr(other.kind, "wall_mount", False) or any(
+        walls_of(e.supporters[0]) and reading(engine, e) == "mount" for e in other.edges if e.supporters
+    )
+    return float(other.geom.size[0]) if above and on_wall else 0.0
+
+
 def below_wall_spots(engine, item, key: str):
     """Under a window or a picture: on the floor by its wall, centred under it first, its top
     below the thing's bottom (a desk under the window, a bench under the picture)."""
@@ -261,7 +336,7 @@ def below_wall_spots(engine, item, key: str):
     gap0 = 0.002  # below the opening, so flush against the wall: the two boxes share no height
     a = along_axis(w)
     centre = float(body.lo[a] + body.hi[a]) / 2
-    for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.2), inward_yaw(w), 3.0, first=centre):
+    for cand in floor_wall_spots(engine, item, w, (gap0, gap0 + 0.05), inward_yaw(w), 3.0, first=centre):
         if cand.hi[2] <= body.lo[2] - 0.005 and min(cand.hi[a], body.hi[a]) - max(cand.lo[a], body.lo[a]) > 0.05:
             yield cand
 
@@ -353,7 +428,7 @@ def mounted_on(frame, w: str, lo, hi, opening: bool, door: bool, tol: float = 0.
 def holds(engine, edge, cand, tol: float = 0.01) -> bool:
     """Does `edge` (to a room part) hold for `cand`? The predicates of docs/architecture.md §13, a little
     stricter than the checker's so that settling keeps them."""
-    frame, part, rel = engine.room, edge.supporters[0], edge.relation
+    frame, part, how = engine.room, edge.supporters[0], reading(engine, edge)
     lo, hi = cand.lo, cand.hi
     walls = walls_of(part)
     if walls:
@@ -362,12 +437,14 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         door = cand_kind(engine, edge).name == "door"
         for w in walls:
             g = frame.wall_gap(w, lo, hi)
-            if rel in HOLDING or opening:
-                ok = mounted_on(frame, w, lo, hi, opening, door)
-            elif rel == "against":
+            if how == "mount" or opening:  # its back to that wall, not its side touching it
+                turned = front @ _inward(w) >= math.cos(math.radians(MOUNT_DEG))
+                ok = mounted_on(frame, w, lo, hi, opening, door) and turned
+            elif how == "back":
                 ok = -tol <= g <= AGAINST - tol and front @ _inward(w) >= math.cos(math.radians(AGAINST_DEG - 5))
-            elif rel in ("facing", "opposite"):
-                ok = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5)) and (rel == "facing" or g >= 0.3)
+            elif how in ("face", "across"):
+                faces = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5))
+                ok = faces and (how == "face" or g >= ACROSS)
             else:
                 ok = -tol <= g <= NEAR - tol
             if ok:
@@ -380,7 +457,7 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
         )
     if part == "ceiling":
         return abs(frame.H - float(hi[2])) <= 0.04
-    if part == "floor" and rel == "on":
+    if part == "floor" and how == "mount":  # on the floor: resting on it
         return float(lo[2]) <= 0.05
     return True
 

@@ -21,6 +21,10 @@ FOVY = 45.0  # degrees, vertical
 ELEVATION = 28.0  # degrees above the horizontal, looking down at the scene
 MARGIN = 1.08  # the scene's box fills at most 1/MARGIN of the frame
 SUN_DIR = (0.35, 0.55, -0.76)  # from the front-left, high: shadows fall back and to the right
+# In a room the light comes from overhead, as from its ceiling (docs/architecture.md §13): a
+# slanted sun through the cut-away ceiling threw a pendant lamp's shadow far across the room,
+# where it read as a dark object lying on the bed; from above, shadows stay under what casts them.
+ROOM_SUN_DIR = (0.06, 0.1, -0.99)
 
 
 def scene_bounds(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
@@ -103,7 +107,8 @@ def dressing(layout: Layout, aspect: float = 16 / 9) -> Dressing:
     lo, hi = scene_bounds(layout)
     eye, _ = frame_camera(lo, hi, aspect)
     camera = {"name": CAMERA, "pos": [float(v) for v in eye], "quat": camera_quat(), "fovy": FOVY}
-    return Dressing(_statistic(layout, lo, hi), _sun(lo, hi), camera)
+    sun = ROOM_SUN_DIR if layout.room is not None else SUN_DIR
+    return Dressing(_statistic(layout, lo, hi), _sun(lo, hi, sun), camera)
 
 
 def dress(spec, layout: Layout, aspect: float = 16 / 9) -> None:
@@ -144,10 +149,10 @@ def _statistic(layout: Layout, lo, hi) -> dict:
     }
 
 
-def _sun(lo, hi) -> dict:
+def _sun(lo, hi, sun=SUN_DIR) -> dict:
     centre = (lo + hi) / 2.0
     size = float(np.linalg.norm(hi - lo))
-    direction = np.asarray(SUN_DIR) / np.linalg.norm(SUN_DIR)
+    direction = np.asarray(sun) / np.linalg.norm(sun)
     # A directional light's shadow map is centred on its position: put it up-sun of the scene.
     pos = centre - direction * max(size, 1.0) * 1.5
     return {
