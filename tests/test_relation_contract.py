@@ -1,4 +1,4 @@
-"""The relation contract (issue: relations that describe themselves): the core decides by RelationSpec
+"""The relation contract (docs/relations.md, docs/architecture.md §5): the core decides by RelationSpec
 fields, never by a relation's name, and the placement context offers what its protocol promises."""
 
 from __future__ import annotations

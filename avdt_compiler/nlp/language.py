@@ -3,7 +3,7 @@
 Every language writes most of its sentences with a few dozen short function words (articles,
 prepositions, pronouns, the verbs "is" and "stands"). A sentence is judged by counting the
 English ones (spaCy's English stop words) against those of the languages most often pasted into
-an English tool by mistake (below; a word that is also English — "die", "in", "an", "hat", "son"
+an English tool by mistake (below; a word that is also English — 'die', 'in', 'an', 'hat', 'son'
 — is left out of them), with two fallbacks: a sentence mostly in another script (Cyrillic, CJK,
 Greek, Arabic, …) is not English, and a sentence of four or more words, fewer than one in five
 of them English function words, none foreign, and almost none known to English WordNet is not
