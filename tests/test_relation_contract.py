@@ -15,15 +15,10 @@ PACKAGE = Path(__file__).resolve().parents[1] / "avdt_compiler"
 NAMES = re.compile(r'"(on|in|under|above|left_of|right_of|in_front_of|behind|beside|around|between)"')
 
 
-# Modules merged from the room and English branches that still test relation names: known debt, to
-# be converted to fields (the test keeps every other module at the bar, and fails on a new one).
+# Modules that still test relation names: known debt, to be converted to fields (the test keeps
+# every other module at the bar, and fails on a new one).
 NOT_YET = {
-    "layout/room_place.py",
-    "nlp/room.py",
-    "nlp/holding.py",
-    "nlp/dress.py",
-    "nlp/constructions.py",
-    "nlp/lexicon.py",
+    "layout/room_place.py",  # the room layout's wall and ceiling readings: owned by the rooms work
 }
 
 

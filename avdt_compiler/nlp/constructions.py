@@ -221,7 +221,7 @@ def bind_holder(
     holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi], held: str = HOLDING
 ) -> list[RelationPosi]:
     """ "The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
-    (`held`: "in" for "the suitcase contains a cat", else the holding the linker decides)."""
+    (`held`: `in` for "the suitcase contains a cat", else the holding the linker decides)."""
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:

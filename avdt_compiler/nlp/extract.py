@@ -54,7 +54,7 @@ def extract(source: Source, sink: Sink, registry: Registry) -> SceneIR:
     matcher = PhraseMatcher(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
-    rooms = RoomReader(sink)
+    rooms = RoomReader(sink, registry)
     foreign, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
         expand_possessive_sides(sentence.words, matcher.phrase_set)
@@ -89,7 +89,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    mains = continue_outfits(mains)
+    mains = continue_outfits(mains, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )

@@ -11,6 +11,7 @@
 
 from __future__ import annotations
 
+from ..relations import ANY_SIDE, Registry, RelationSpec
 from . import lexicon as lx
 
 WEAR = "<wear>"  # the held noun is clothing its holder wears: not an object (see Linker._wear)
@@ -19,20 +20,27 @@ ON_TOP_SHARE = 1.0  # a companion no wider (both ways) than the holder's top sta
 NOT_ON_TOP = frozenset({"furniture", "person", "animal", "vehicle", "building"})
 
 
-def held_relation(holder: str, held: str, count: int) -> str | None:
-    """The relation of `count` `held` things to their `holder`; WEAR for clothes, None for a part."""
+def held_relation(holder: str, held: str, count: int, registry: Registry) -> str | None:
+    """The relation of `count` `held` things to their `holder`; WEAR for clothes, None for a part.
+    The relations are chosen by what they mean (docs/architecture.md §5): the one that holds a
+    thing on a top or inside, the side relation of any free side, the one that groups around."""
     if lx.is_component(held):
         return None
+    beside = registry.at_side(ANY_SIDE)
     if lx.is_being(holder):
         if lx.is_person(holder) and lx.is_clothing(held) and not lx.is_worn(held):
             return WEAR
-        return "on" if lx.is_worn(held) else "beside"
+        return _name(registry.supporting("top") if lx.is_worn(held) else beside)
     if lx.is_container(holder):
-        return "in"
+        return _name(registry.supporting("inside"))
     base = lx.kind_of(holder)
     if base is None or not base.surface or _fits_on_top(base, lx.kind_of(held)):
-        return "on"  # an unknown holder keeps the old reading: the thing is on it
-    return "around" if count >= 2 else "beside"
+        return _name(registry.supporting("top"))  # an unknown holder keeps the old reading: on it
+    return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
+
+
+def _name(spec: RelationSpec | None) -> str:
+    return "" if spec is None else spec.name  # "": no such relation here, the linker falls back
 
 
 def _fits_on_top(base, kind) -> bool:

@@ -405,7 +405,9 @@ POSITION_VERBS = frozenset(
 """.split()
 )
 
-# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently.
+# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently. The
+# one-word phrases of the registered relations are added where it is used (`posi`): such a word the
+# phrase matcher left unmarked is no relation there either.
 SPATIAL_PREPOSITIONS = frozenset(
     {
         "at",
@@ -428,15 +430,10 @@ SPATIAL_PREPOSITIONS = frozenset(
         "into",
         "inside",
         "outside",
-        "around",
         "over",
-        "under",
-        "behind",
-        "beside",
         "near",
         "opposite",
         "against",
-        "between",
         "among",
         "within",
     }

@@ -257,7 +257,7 @@ class Linker:
                 spec = registry.supporting("inside" if lx.is_container(holder.noun) else "top")
                 name = None if spec is None else spec.name
             else:
-                name = held_relation(holder.noun, np.lemma, np.quantity)
+                name = held_relation(holder.noun, np.lemma, np.quantity, registry)
             if name is None:
                 self.sink.warning(
                     f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; it is left out",

@@ -27,7 +27,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
     mark_frames(items, words)
-    items = wear_marks(items)
+    items = wear_marks(items, registry)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)
     holding = holding_subject(items)
@@ -106,7 +106,7 @@ def _assign_roles(
             if (
                 stacked
                 and _both_support(registry, last_supporter[1], rel)
-                and not places_dependent(last_supporter[1], rel)
+                and not places_dependent(last_supporter[1], rel, registry)
             ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
@@ -134,13 +134,14 @@ def _assign_roles(
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
-    fact.unknown = _unknown_phrases(items)
+    fact.unknown = _unknown_phrases(items, registry)
     return fact
 
 
-def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
+def _unknown_phrases(items: list[Item], registry: Registry) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
+    spatial = lx.SPATIAL_PREPOSITIONS | _one_word_phrases(registry)
     unknown = []
     for before, np in zip(items, items[1:]):
         if (
@@ -149,10 +150,14 @@ def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
             and isinstance(before, Word)
             and before.relation is None
             and before.pos == "ADP"
-            and before.lower in lx.SPATIAL_PREPOSITIONS
+            and before.lower in spatial
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown
+
+
+def _one_word_phrases(registry: Registry) -> frozenset[str]:
+    return frozenset(p for p, _ in registry.phrases() if " " not in p)
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

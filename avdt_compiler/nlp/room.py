@@ -56,11 +56,17 @@ SIDE_WORDS = {
     "righthand": "right",
 }
 _SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side wall"
-# Prepositions after which a building is a room: "in the bar", "the corner of the studio" (but
-# "in front of the garage" is beside the building).
-_INSIDE = frozenset({"in", "inside", "into", "within"})
+# After the one-word phrases of the relation that holds things inside ("in the bar", "inside the
+# shop") or after "the corner of" a building is a room (but "in front of the garage" is beside it).
+_INSIDE_SUPPORT = "inside"
 _INSIDE_OF = frozenset(PART_NOUNS) | {"middle", "centre", "center", "inside", "interior"}
 _NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
+# The supports of a thing held by its supporter ("a door in the wall", "a lamp on the desk"): such a
+# door or window belongs to something, and what is held there is no second placing of the clause.
+_HELD = ("top", "inside")
+# English words, not relation names: "the wall on / to / at the left"; "5 by 4 metres in size".
+_SIDE_PREPOSITIONS = frozenset("on to at".split())
+_SIZE_TAIL = tuple("in size large big".split())
 
 # Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
 _MOUNT_VERBS = {
@@ -139,6 +145,7 @@ class RoomReader:
     """What the text says about its room, sentence by sentence; one per `extract` call."""
 
     sink: Sink
+    registry: Registry
     noun: str | None = None
     span: Span | None = None
     comment: str | None = None
@@ -187,7 +194,7 @@ class RoomReader:
             if (
                 kind is not None
                 and (_heads_phrase(words, head) or _names_part_of_it(words, head))
-                and (not kind.building or _after_inside(words, k))
+                and (not kind.building or _after_inside(words, k, self._inside_words()))
                 and (name != "room" or _determined(words, k))
             ):
                 words[head].part = "room"
@@ -195,6 +202,10 @@ class RoomReader:
                 self._set_room(name, words, k, head, sentence)
             k = head + 1
         return found
+
+    def _inside_words(self) -> frozenset[str]:
+        spec = self.registry.supporting(_INSIDE_SUPPORT)
+        return frozenset(p for p in (spec.phrases if spec is not None else ()) if " " not in p)
 
     def _set_room(self, name: str, words: list[Word], first: int, head: int, sentence: Sentence) -> None:
         noun = lx.singular(name) if words[head].tag in ("NNS", "NNPS") else name
@@ -276,10 +287,11 @@ class RoomReader:
     # ── after the relation phrases ────────────────────────────────────────────────────────────
     def mark_mounting(self, words: list[Word], marks: list[RelationMark], registry: Registry) -> list[RelationMark]:
         """ "hangs from the ceiling", "a TV mounted to the wall": the `from` / `to` of such a verb
-        is the relation "on" names."""
-        name = _relation_of(registry, "on")
-        if name is None:
+        is the relation that holds a thing on a top (`on`)."""
+        spec = registry.supporting("top")
+        if spec is None:
             return marks
+        name = spec.name
         added = []
         for k, w in enumerate(words):
             verbs = _MOUNT_VERBS.get(w.lower)
@@ -294,13 +306,15 @@ class RoomReader:
     # ── the whole text ────────────────────────────────────────────────────────────────────────
     def finish(self, ir: SceneIR) -> SceneIR:
         """The IR with the room the text described, and "a window in the wall" read as on it."""
+        on_top = self.registry.supporting("top")
         for r in ir.relations:
             if (
-                r.relation == "in"
+                on_top is not None
+                and self._support(r.relation) == "inside"
                 and len(r.supporters) == 1
                 and r.supporters[0] in WALLS + ("wall", "ceiling", "floor")
             ):
-                r.relation = "on"  # a window *in* the wall is set into it: on it, in docs/architecture.md §13's terms
+                r.relation = on_top.name  # a window *in* the wall is set into it: on it (docs/architecture.md §13)
         if self.noun is not None:
             ir.room = Room(noun=self.noun, dims=self._dims(), comment=self.comment, source=self.span)
         elif ir.room is None and self._has_free_opening(ir):
@@ -324,11 +338,14 @@ class RoomReader:
             got[1 - axis] = self.area / got[axis]
         return tuple(round(v, 3) for v in got)
 
+    def _support(self, name: str) -> str | None:
+        return getattr(self.registry.get(name), "support", None)
+
     def _has_free_opening(self, ir: SceneIR) -> bool:
         held = {
             r.dependent
             for r in ir.relations
-            if r.relation in ("on", "in") and not all(s in ROOM_PARTS for s in r.supporters)
+            if self._support(r.relation) in _HELD and not all(s in ROOM_PARTS for s in r.supporters)
         }
         return any(
             o.source is not None and o.source.start in self.free_openings and o.id not in held for o in ir.objects
@@ -393,12 +410,12 @@ def _premodifiers(words: list[Word], k: int) -> list[Word]:
     return words[j:k]
 
 
-def _after_inside(words: list[Word], k: int) -> bool:
+def _after_inside(words: list[Word], k: int, inside: frozenset[str]) -> bool:
     mods = _premodifiers(words, k)
     at = k - len(mods) - 1
     if at >= 1 and words[at].lower == "of":
         return words[at - 1].lower in _INSIDE_OF
-    return at >= 0 and words[at].lower in _INSIDE
+    return at >= 0 and words[at].lower in inside
 
 
 def _determined(words: list[Word], k: int) -> bool:
@@ -411,7 +428,7 @@ def _sides_after(words: list[Word], k: int) -> set[str]:
     run = [w.lower for w in words[k + 1 : k + 5]]
     if (
         len(run) >= 3
-        and run[0] in ("on", "to", "at")
+        and run[0] in _SIDE_PREPOSITIONS
         and run[1] in ("the", "your", "its")
         and run[2] in ("left", "right", "back", "front")
         and (len(run) < 4 or run[3] != "of")
@@ -472,10 +489,6 @@ def _merge_hands(words: list[Word]) -> None:
     ]
     if drop:
         _remove(words, [i for k in drop for i in (k, k + 1)])
-
-
-def _relation_of(registry: Registry, phrase: str) -> str | None:
-    return next((name for p, name in registry.phrases() if p == phrase), None)
 
 
 def _remove(words: list[Word], drop: list[int]) -> None:
@@ -586,7 +599,7 @@ def _measure_at(words: list[Word], k: int) -> _Measure | None:
             return None
         m = _Measure(list(range(k, j)))
         m.dims = {axis: v * (u or unit) for axis, (v, u) in enumerate(zip(values, units))}
-        _eat(words, m, j, ("in", "size", "large", "big"))
+        _eat(words, m, j, _SIZE_TAIL)
         return m
     if j < len(words) and words[j].lower in _SQUARE:  # "12 square metres", "20 m2"
         unit = _unit(words, j + 1)
@@ -639,7 +652,7 @@ def _eat(words: list[Word], m: _Measure, j: int, tail: tuple[str, ...]) -> None:
 # ── stacked relation phrases ──────────────────────────────────────────────────────────────────
 
 
-def places_dependent(first, second) -> bool:
+def places_dependent(first, second, registry: Registry) -> bool:
     """Whether a relation phrase right after another's supporter places the clause's dependent
     rather than that supporter. "books on the shelf above the desk": the shelf is above the desk;
     but "a picture on the wall above the bed" (a room part is placed by nothing) and "a mirror
@@ -647,4 +660,4 @@ def places_dependent(first, second) -> bool:
     the mirror's. `first`, `second`: the two RelationPosi."""
     if any(s.part for s in first.supporters):
         return True
-    return any(s.part for s in second.supporters) and first.name not in ("on", "in")
+    return any(s.part for s in second.supporters) and getattr(registry.get(first.name), "support", None) not in _HELD
