@@ -25,6 +25,7 @@ class RelationPosi:
     span: Span
     negated: bool = False  # "is not on the sofa": dropped with a warning when linked
     phrase: str = ""  # the relation phrase as matched ("in the middle of"), lower case
+    each: bool = False  # "twelve desks, each with a chair": one dependent per supporter instance
 
 
 @dataclass
@@ -40,6 +41,7 @@ class Fact:
     holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
     after_and: bool = False  # its block followed "and"
     unknown: list[tuple[str, Span]] = field(default_factory=list)  # spatial phrases with no relation
+    placed: bool = False  # a relation of it went with its place noun: "people in the street"
 
     @property
     def nouns(self) -> list[NounPosi]:

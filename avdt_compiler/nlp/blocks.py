@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
-from .lexicon import RELATIVE_PRONOUNS, describes
+from .lexicon import DISTRIBUTIVE_DETS, RELATIVE_PRONOUNS, describes
 from .phrases import RelationMark
 from .tokens import Word, span_of
 
@@ -47,7 +47,7 @@ def is_cut(words: list[Word], k: int) -> bool:
     if w.relation is not None:
         return False
     if w.text in CUT_PUNCT or (w.text == "-" and w.space_after and k > 0 and words[k - 1].space_after):
-        return not (w.text == "," and _between_adjectives(words, k))
+        return not (w.text == "," and (_between_adjectives(words, k) or _each_with(words, k)))
     if w.pos == "CCONJ" or w.tag == "CC":
         return not _between_adjectives(words, k)
     return False
@@ -58,6 +58,11 @@ def _between_adjectives(words: list[Word], k: int) -> bool:
     if k == 0 or k + 1 >= len(words):
         return False
     return _is_adjective(words[k - 1]) and _is_adjective(words[k + 1])
+
+
+def _each_with(words: list[Word], k: int) -> bool:
+    """ "twelve desks, each with a chair": the comma opens a distributive "with" of the noun before."""
+    return k + 2 < len(words) and words[k + 1].lower in DISTRIBUTIVE_DETS and words[k + 2].lower == "with"
 
 
 def _is_adjective(w: Word) -> bool:

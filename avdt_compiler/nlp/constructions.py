@@ -125,6 +125,8 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
             continue
         held = items[k + step]
         holder = _holder_before(out)
+        each = holder is None and _each_holder(out)
+        holder = holder or each or None
         k += step + 1
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
@@ -141,8 +143,20 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         if name != HOLDING:
             holder = _subject_for_it(out, holder)
         if held.drop is None and not is_mass(held):
-            extra.append(_holding_fact(held, holder, name, make_span(holder.span.start, held.span.end)))
+            fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
+            fact.relations[0].each = each is holder
+            extra.append(fact)
     return out
+
+
+def _each_holder(out: list[Item]) -> NounPosi | None:
+    """ "twelve desks, each with a chair": the plural noun before "[,] each with" holds one apiece."""
+    tail = list(out)
+    if not (tail and _is_word(tail[-1], *lx.DISTRIBUTIVE_DETS)):
+        return None
+    nouns = [x for x in tail if isinstance(x, NounPosi) and not x.drop and not x.pronoun and not x.part]
+    # the nearest plural ("four tables stand in the hall, each with a lamp": the hall is no object)
+    return next((x for x in reversed(nouns) if x.plural or (x.count or 1) > 1), None)
 
 
 def _holder_before(out: list[Item]) -> NounPosi | None:

@@ -61,7 +61,10 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
             else:
                 waiting_nouns.extend(fact.dependents)
             continue
-        if waiting_nouns:
+        if waiting_nouns and _refers_back(fact):
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
+            waiting_nouns = []
+        elif waiting_nouns:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
         if _completes_previous(joined, fact):
@@ -118,7 +121,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             kept.append(r)
         elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
-        elif not lost:
+        elif lost:
+            fact.placed = True
+        else:
             sink.warning(
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
@@ -148,7 +153,15 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
     if not (joined and fact.after_and and fact.relations and fact.dependents and not fact.has_verb):
         return False
     previous = joined[-1]
-    return bool(previous.dependents) and not previous.relations and previous.has_verb
+    # "people are in the street and a cloud in the background": the people have their place;
+    # "two armchairs and a table between them": the armchairs are what the table is between
+    placed = previous.placed or previous.unknown or _refers_back(fact)
+    return bool(previous.dependents) and not previous.relations and previous.has_verb and not placed
+
+
+def _refers_back(fact: Fact) -> bool:
+    """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
+    return any(s.pronoun is not None for r in fact.relations for s in r.supporters)
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:

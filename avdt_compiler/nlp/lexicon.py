@@ -20,7 +20,8 @@ from __future__ import annotations
 BUILDINGS = frozenset(
     """
     garage shop store restaurant cafe bar library studio school church hotel station museum
-    barn shed cabin hut greenhouse gym theater theatre cinema hospital
+    barn shed cabin hut greenhouse gym theater theatre cinema hospital warehouse factory hangar
+    stable chapel storehouse depot
 """.split()
 )
 

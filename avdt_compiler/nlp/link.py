@@ -96,7 +96,9 @@ class Linker:
                 return []
             return [Target(r.name, tuple(pair), r.span)]
         targets = [
-            Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np, r.name)
+            Target(r.name, (o,), r.span, np.det == "each" or r.each)
+            for np in r.supporters
+            for o in self._supporter(np, r.name)
         ]
         registry = self.state.registry
         on_top = registry.supporting("top")
@@ -143,6 +145,8 @@ class Linker:
             return [objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
         group = self.state.latest(np.lemma, np.attrs) if known else None
+        # "two beds with a nightstand between them": the phrase this sentence already linked
+        group = group or next((o for pos, o in self._sentence_objs if pos == np.first and o.noun == np.lemma), None)
         if group is None:
             group = self._new(np, count=max(np.count or 2, 2))  # "between the houses": two
         if group.count >= 2:
@@ -313,6 +317,8 @@ class Linker:
                 and support != (t.name, t.ids)
                 and not self.state.all_parts(t.ids)
             ):
+                if self._hand_to_holder(support, t, span):
+                    continue
                 self.sink.warning(
                     f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; '{t.name}' is ignored",
                     span,
@@ -320,6 +326,17 @@ class Linker:
                 )
                 continue
             self.state.add_relation(dep, t.name, t.ids, span)
+
+    def _hand_to_holder(self, support: tuple[str, tuple[str, ...]], t: Target, span: Span) -> bool:
+        """ "A toothbrush in a cup stands on the washbasin": the thing already rests in its holder,
+        so the second support places the holder, when nothing holds that up yet (docs/architecture.md §6)."""
+        if len(support[1]) != 1 or support[1] == t.ids:
+            return False
+        holder = next((o for o in self.state.objects if o.id == support[1][0]), None)
+        if holder is None or self.state.support_of(holder) is not None or self.state.would_cycle(holder, t.ids):
+            return False
+        self.state.add_relation(holder, t.name, t.ids, span)
+        return True
 
     def _wear(self, person: Obj, clothes: Obj, np: NounPosi) -> None:
         """ "a man in a red dress": he wears it; a person's colour is their clothes' (the catalog's

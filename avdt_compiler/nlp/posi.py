@@ -27,6 +27,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
     mark_frames(items, words)
+    items = _implicit_them(items, registry)
     items = wear_marks(items, registry)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)
@@ -51,6 +52,28 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     )
     main.holder = holder
     return [main] + extra
+
+
+def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
+    """ "two beds with a nightstand in between": a two-place relation with no noun after it
+    is between the things just named, as if "them" followed (docs/architecture.md §6)."""
+    out: list[Item] = []
+    for k, x in enumerate(items):
+        out.append(x)
+        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if spec is not None and spec.arity >= 2 and not any(isinstance(y, NounPosi) for y in items[k + 1 :]):
+            out.append(
+                NounPosi(
+                    lemma="",
+                    span=x.span,
+                    noun_span=x.span,
+                    first=x.last,
+                    last=x.last,
+                    det="def",
+                    pronoun="them",
+                )
+            )
+    return out
 
 
 def _nps(items: list[Item]) -> list[NounPosi]:
@@ -107,8 +130,9 @@ def _assign_roles(
                 stacked
                 and _both_support(registry, last_supporter[1], rel)
                 and not places_dependent(last_supporter[1], rel, registry)
-            ):
-                # "on the shelf above the desk": the second phrase places the shelf, not the books
+            ) or (stacked and _region_of_holder(registry, last_supporter[1], rel)):
+                # "on the shelf above the desk": the second phrase places the shelf, not the books;
+                # "clouds in a grey sky in the background": the sky is in the background
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
@@ -154,6 +178,17 @@ def _unknown_phrases(items: list[Item], registry: Registry) -> list[tuple[str, S
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown
+
+
+def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """A scene region right after the supporter of a supporting relation places that supporter
+    (what rests on or in it is there too), unless the supporter is a place or a room part, which
+    the region cannot place (docs/architecture.md §15)."""
+    spec, region = registry.get(first.name), registry.get(second.name)
+    if spec is None or region is None or spec.support is None or region.arity != 0 or len(first.supporters) != 1:
+        return False
+    holder = first.supporters[0]
+    return holder.drop is None and not holder.part and not holder.pronoun
 
 
 def _one_word_phrases(registry: Registry) -> frozenset[str]:

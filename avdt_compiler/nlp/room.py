@@ -185,16 +185,16 @@ class RoomReader:
         k = 0
         while k < len(words):
             n = _room_name_at(words, k)
-            if n == 0:
+            if n == 0 and not _names_building(words[k]):
                 k += 1
                 continue
-            head = k + n - 1
+            head = k + max(n, 1) - 1
             name = _joined(words[k : head + 1])
             kind = room_kind(name)
+            building = kind is None or kind.building  # a building the catalog has no room kind for
             if (
-                kind is not None
-                and (_heads_phrase(words, head) or _names_part_of_it(words, head))
-                and (not kind.building or _after_inside(words, k, self._inside_words()))
+                (_heads_phrase(words, head) or _names_part_of_it(words, head))
+                and (not building or _after_inside(words, k, self._inside_words()) or _holds_things(words, head))
                 and (name != "room" or _determined(words, k))
             ):
                 words[head].part = "room"
@@ -371,6 +371,30 @@ def _room_name_at(words: list[Word], k: int) -> int:
         if run[-1].is_nounish and room_kind(_joined(run)) is not None:
             return n
     return 0
+
+
+def _names_building(w: Word) -> bool:
+    """ "the warehouse", "the barn": a building (lexicon), a room once it is entered or holds things."""
+    return w.is_nounish and w.part is None and lx.is_building(w.lemma.lower())
+
+
+def _holds_things(words: list[Word], k: int) -> bool:
+    """ "The warehouse has a large shelf", "the barn contains bales": the building at k is the
+    subject of a holding verb, so what it holds is inside it: it is the scene's room."""
+    if _premodifiers(words, k) and k - len(_premodifiers(words, k)) > 0:
+        before = words[k - len(_premodifiers(words, k)) - 1]
+        if before.pos == "ADP":
+            return False  # "beside the barn has …" is no subject
+    j = k + 1
+    while j < len(words) and (words[j].pos in ("AUX", "ADV", "PART") or words[j].dep == "aux"):
+        j += 1
+    return (
+        j < len(words)
+        and j + 1 < len(words)
+        and words[j].is_verbish
+        and words[j].lemma.lower() in lx.HOLDING_VERBS
+        and any(w.is_nounish for w in words[j + 1 :])
+    )
 
 
 def _heads_phrase(words: list[Word], k: int) -> bool:
