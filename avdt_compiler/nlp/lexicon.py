@@ -87,11 +87,17 @@ def _modelled(lemma: str) -> bool:
 
 
 def plural_only(noun: str) -> bool:
-    """A catalog name written in the plural whose singular names nothing ("trousers", "jeans",
-    "pants"): one garment, not several."""
+    """A name written in the plural whose singular names nothing ("trousers", "jeans", "pants",
+    "scissors"): one thing, not several."""
     from ..catalog.index import BUILTIN
+    from ..vocab.morphy import lemmatize_noun, wordnet_lemma
 
-    return noun.endswith("s") and noun in BUILTIN.entries and singular(noun) not in BUILTIN.entries
+    if not noun.endswith("s"):
+        return False
+    if noun in BUILTIN.entries:
+        return singular(noun) not in BUILTIN.entries
+    # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
+    return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
 
 
 def names_kind(phrase: str) -> bool:
@@ -170,6 +176,20 @@ def is_container(lemma: str) -> bool:
     if k is not None:
         return k.container and k.dims[2] * (1.0 - k.inner_floor) >= SHALLOW
     return wordnet_container(lemma)
+
+
+# Words of an `in` phrase that speak of the middle of a top, not of an inside: "in the middle of the bed".
+MIDDLE_WORDS = frozenset({"middle", "centre", "center"})
+# Words of an `in` phrase that say the thing is within the walls, whatever the model: "inside the toilet".
+INTERIOR_WORDS = frozenset({"inside", "within", "into", "enclosed", "contained"})
+
+
+def encloses(lemma: str) -> bool:
+    """A thing WordNet knows as a container whatever the catalog's model (a fridge, an oven, a
+    wardrobe): "in" it is inside, not on its top."""
+    from ..vocab import is_container as wordnet_container
+
+    return bool(lemma) and wordnet_container(lemma)
 
 
 def names_species(phrase: str) -> bool:

@@ -105,8 +105,18 @@ class Linker:
         if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
             targets = [replace(t, held=True) for t in targets]
         elif spec is not None and spec.support == "inside" and on_top is not None:
-            # "in the middle of the table", "a cat in the armchair": on its top
-            targets = [replace(t, name=on_top.name) if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
+            # "in the middle of the table", "a cat in the armchair": on its top; but "a cat in the
+            # fridge", "a coat in the wardrobe" are inside what the catalog models as a closed box
+            said = set(r.phrase.split())
+            middle, interior = bool(lx.MIDDLE_WORDS & said), bool(lx.INTERIOR_WORDS & said)
+            targets = [
+                replace(t, name=on_top.name)
+                if lx.holds_on_top(t.supporters[0].noun)
+                and not interior
+                and (middle or not lx.encloses(t.supporters[0].noun))
+                else t
+                for t in targets
+            ]
         return [t for t in targets if t.held or t.name in registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
@@ -330,10 +340,17 @@ class Linker:
     def _hand_to_holder(self, support: tuple[str, tuple[str, ...]], t: Target, span: Span) -> bool:
         """ "A toothbrush in a cup stands on the washbasin": the thing already rests in its holder,
         so the second support places the holder, when nothing holds that up yet (docs/architecture.md §6)."""
-        if len(support[1]) != 1 or support[1] == t.ids:
+        registry = self.state.registry
+        inside = getattr(registry.get(support[0]), "support", None) == "inside"
+        if not inside or len(support[1]) != 1 or support[1] == t.ids:
             return False
-        holder = next((o for o in self.state.objects if o.id == support[1][0]), None)
-        if holder is None or self.state.support_of(holder) is not None or self.state.would_cycle(holder, t.ids):
+        holder = next((o for _, o in self._sentence_objs if o.id == support[1][0]), None)  # named in this sentence
+        if (
+            holder is None
+            or not lx.is_container(holder.noun)
+            or self.state.support_of(holder) is not None
+            or self.state.would_cycle(holder, t.ids)
+        ):
             return False
         self.state.add_relation(holder, t.name, t.ids, span)
         return True

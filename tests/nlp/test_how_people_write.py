@@ -1,0 +1,137 @@
+"""English front end on how people really write descriptions: fragments, chains of phrases,
+"each with", "in between", pronouns across clauses, buildings that hold things. Own sentences
+of the kinds the external and room sets show; each is a mechanism that failed before."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlp_helpers import codes, compile_text, counts, triples
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A razor in a glass stands on the shelf.",
+            {("razor", "in", ("glass",)), ("glass", "on", ("shelf",))},
+        ),
+        (
+            "The kitten in the basket sleeps on the sofa.",
+            {("kitten", "in", ("basket",)), ("basket", "on", ("sofa",))},
+        ),
+    ],
+)
+def test_a_thing_in_its_holder_hands_the_second_support_to_the_holder(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-second-support" not in codes(sink)
+
+
+def test_a_second_support_of_a_thing_on_something_that_is_no_container_is_still_refused():
+    ir, sink = compile_text("A boy is sitting on a stool and talking on the phone.")
+    assert ("boy", "on", ("stool",)) in triples(ir)
+    assert ("stool", "on", ("phone",)) not in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, holder, held, n",
+    [
+        ("There are eight tables, each with a candle.", "table", "candle", 8),
+        ("Five beds stand in the dormitory, each with two pillows on it.", "bed", "pillow", 10),
+    ],
+)
+def test_each_with_gives_every_instance_its_own(text, holder, held, n):
+    ir, _ = compile_text(text)
+    assert counts(ir)[held] == n
+    assert any(d == held and s == (holder,) for d, _, s in triples(ir))
+
+
+def test_a_single_holder_before_each_is_no_distribution():
+    ir, _ = compile_text("The shelf holds a box, each with a label.")
+    assert counts(ir).get("label", 0) <= 1
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("The depot has two tall racks.", "depot"),
+        ("The old barn contains four hay bales.", "barn"),
+        ("A forklift stands inside the warehouse.", "warehouse"),
+    ],
+)
+def test_a_building_that_holds_things_or_is_entered_is_the_room(text, noun):
+    ir, _ = compile_text(text)
+    assert ir.room is not None and ir.room.noun == noun
+    assert noun not in counts(ir)
+
+
+def test_a_building_stood_beside_stays_an_object():
+    ir, _ = compile_text("A horse grazes beside the barn.")
+    assert ir.room is None
+    assert ("horse", "beside", ("barn",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Two sofas stand by the window with a low table in between.", ("table", "between", ("sofa", "sofa"))),
+        ("There are two stools and a plant in between.", ("plant", "between", ("stool", "stool"))),
+        ("A piano and a bookcase, and in between them a lamp.", ("lamp", "between", ("bookcase", "piano"))),
+        ("Two armchairs with a side table between them.", ("side table", "between", ("armchair", "armchair"))),
+    ],
+)
+def test_in_between_and_between_them_refer_back(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_between_them_after_a_with_reuses_the_holder():
+    ir, _ = compile_text("Two armchairs with a side table between them.")
+    assert counts(ir)["armchair"] == 2
+
+
+def test_a_region_after_a_supporter_places_the_supporter():
+    ir, _ = compile_text("Grey birds in a tall tree in the background.")
+    assert ("tree", "in_background", ()) in triples(ir)
+    assert ("bird", "in_background", ()) not in triples(ir)
+
+
+def test_a_region_after_a_place_stays_with_the_thing():
+    ir, _ = compile_text("Some cabins on a slope in the background.")
+    assert ("cabin", "in_background", ()) in triples(ir)
+
+
+def test_a_clause_placed_at_a_dropped_place_does_not_take_the_next_region():
+    ir, _ = compile_text("There are children in the park and tall pines in the background.")
+    assert ("pine", "in_background", ()) in triples(ir)
+    assert ("child", "in_background", ()) not in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("The milk is inside the fridge.", ("milk", "in", ("fridge",))),
+        ("A roast is in the oven.", ("roast", "in", ("oven",))),
+        ("The puppy climbed into the toilet.", ("puppy", "in", ("toilet",))),
+        ("The doll is in the middle of the bed.", ("doll", "on", ("bed",))),
+        ("A dog lies in the armchair.", ("dog", "on", ("armchair",))),
+    ],
+)
+def test_in_is_inside_what_encloses_and_on_what_only_has_a_top(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun, n",
+    [
+        ("A pair of scissors lies on the table.", "scissors", 1),
+        ("The scissors are next to the bowl.", "scissors", 1),
+        ("Three pairs of scissors hang on the hook.", "scissors", 3),
+    ],
+)
+def test_a_noun_named_in_the_plural_is_one_thing(text, noun, n):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == n
