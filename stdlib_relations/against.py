@@ -18,6 +18,12 @@ PHRASES = (
     "push against",
     "backed against",
     "back against",
+    "lean on",
+    "leaning on",
+    "leant on",
+    "propped against",
+    "propped up against",
+    "resting against",
 )
 TOUCH = 0.05  # the largest gap still read as touching
 TRIES = 12  # per side and level

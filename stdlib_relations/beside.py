@@ -21,6 +21,9 @@ PHRASES = (
     "on each side of",
     "on both sides of",
     "to the side of",
+    "at each side of",
+    "at either side of",
+    "at both sides of",
 )
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from ..relations import Registry
+from . import lexicon as lx
 from .block_meaning import Fact
 from .nounphrase import NounPosi
 
@@ -47,7 +48,22 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
+def _name_elided(facts: list[Fact]) -> None:
+    """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
+    noun of the latest dependent before it in the sentence; with none, "the other" names nothing."""
+    named: NounPosi | None = None
+    for fact in facts:
+        for np in list(fact.dependents):
+            if np.elided and named is not None:
+                np.lemma, np.plural, np.count, np.elided = named.lemma, False, None, False
+            elif np.elided and not np.lemma:
+                fact.dependents.remove(np)
+            elif not np.elided and not np.pronoun and np.drop is None:
+                named = np
+
+
 def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
+    _name_elided(facts)
     joined: list[Fact] = []
     waiting_nouns: list[NounPosi] = []
     for fact in facts:
@@ -161,7 +177,7 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
 
 def _refers_back(fact: Fact) -> bool:
     """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
-    return any(s.pronoun is not None for r in fact.relations for s in r.supporters)
+    return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:

@@ -409,6 +409,7 @@ INDEFINITE_DETS = frozenset({"a", "an", "some", "several", "any", "many", "few",
 DISTRIBUTIVE_DETS = frozenset({"each", "every"})
 NEGATIVE_DETS = frozenset({"no", "neither"})
 NEGATIONS = frozenset({"not", "n't", "never", "nowhere", "nor"})
+RECIPROCAL = "each other"  # "two sofas face each other", "one another": the pronoun of a reciprocal
 PRONOUNS_SINGULAR = frozenset({"it"})
 PERSONAL_PRONOUNS = frozenset({"he", "she", "him", "her"})
 PRONOUNS_PLURAL = frozenset({"they", "them"})
@@ -422,7 +423,7 @@ POSITION_VERBS = frozenset(
     crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
     stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
     glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
-    stick sticks rest lean swim swims graze grazes play plays
+    stick sticks rest rests lean leans swim swims graze grazes play plays
 """.split()
 )
 

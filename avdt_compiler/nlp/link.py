@@ -65,7 +65,12 @@ class Linker:
         for np in fact.nouns:
             self._singular_of_known(np)
         targets: list[Target] = []
+        reciprocal = [
+            r for r in fact.relations if r.supporters and all(s.pronoun == lx.RECIPROCAL for s in r.supporters)
+        ]
         for r in fact.relations:
+            if r in reciprocal and not r.negated:
+                continue
             if r.negated:
                 name = "has" if r.name == HOLDING else r.name
                 self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span, code="nlp-negation")
@@ -80,6 +85,29 @@ class Linker:
             dependents.extend(self._link_dependent(np, []))
         supporters = list({o.id: o for t in targets for o in t.supporters}.values())
         self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
+        for r in reciprocal:
+            self._reciprocal(dependents, r)
+
+    def _reciprocal(self, dependents: list[Obj], r: RelationPosi) -> None:
+        """ "Two sofas face each other": the second stands in the relation to the first. One way
+        only (the other way would close a cycle); placed so, the first faces the second too."""
+        spec = self.state.registry.get(r.name)
+        if spec is None or spec.arity != 1 or r.negated:
+            return
+        if len(dependents) == 1 and dependents[0].count == 2:
+            first = dependents[0]
+            pair = [first, self.state.split(first)]
+        elif len(dependents) == 2 and all(o.count == 1 for o in dependents):
+            pair = dependents
+        else:
+            self.sink.warning(
+                f"'{r.name} each other' needs two objects; the relation is ignored", r.span, code="nlp-arity"
+            )
+            return
+        first, second = pair
+        self._sentence_objs += [(pos, second) for pos, o in list(self._sentence_objs) if o is first][:1]
+        if not self.state.would_cycle(second, (first.id,)):
+            self.state.add_relation(second, r.name, (first.id,), r.span)
 
     # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
     def _targets(self, r: RelationPosi) -> list[Target]:
@@ -156,7 +184,10 @@ class Linker:
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
         group = self.state.latest(np.lemma, np.attrs) if known else None
         # "two beds with a nightstand between them": the phrase this sentence already linked
-        group = group or next((o for pos, o in self._sentence_objs if pos == np.first and o.noun == np.lemma), None)
+        linked = list({id(o): o for pos, o in self._sentence_objs if pos == np.first and o.noun == np.lemma}.values())
+        if group is None and len(linked) >= 2:
+            return linked[:2]  # already two objects ("two sofas face each other with a table between them")
+        group = group or (linked[0] if linked else None)
         if group is None:
             group = self._new(np, count=max(np.count or 2, 2))  # "between the houses": two
         if group.count >= 2:

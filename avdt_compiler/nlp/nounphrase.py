@@ -40,6 +40,7 @@ class NounPosi:
     part: str | None = None  # the room part it names (`wall_back`, `ceiling`; `room` for a room noun)
     block: int = 0  # index of its block in the text (paper Fig. 3)
     role: str = ""  # dependent | supporter, set by `posi`
+    elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
 
     @property
     def quantity(self) -> int:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
+from .lexicon import POSITION_VERBS
 from .tokens import Word, make_span
 
 _PHRASE_TOKEN = re.compile(r"\w+|[^\w\s]")
@@ -70,13 +71,19 @@ class PhraseMatcher:
         return False
 
     def _longest_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
-        node, best = self.trie, None
+        nodes, best = [self.trie], None
         for j in range(i, len(words)):
-            node = node.get(words[j].lower) or (node.get(words[j].lemma.lower()) if words[j].is_verbish else None)
-            if node is None:
+            # the text and, for a verb, its lemma ("leans on" is "lean on"); a position verb the
+            # small model tagged as a noun ("a bicycle leans on") is still a verb
+            w = words[j]
+            verb = w.is_verbish or w.lower in POSITION_VERBS
+            keys = (w.lower, w.lemma.lower()) if verb and w.lemma.lower() != w.lower else (w.lower,)
+            nodes = [n[k] for n in nodes for k in keys if k in n]
+            if not nodes:
                 break
-            if "" in node and not (node[""] in self.regions and _modifies_a_later_noun(words, j)):
-                best = (j, node[""])
+            done = next((n for n in nodes if "" in n), None)  # the text's own phrase first
+            if done is not None and not (done[""] in self.regions and _modifies_a_later_noun(words, j)):
+                best = (j, done[""])
         return best
 
 

@@ -27,7 +27,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
     mark_frames(items, words)
-    items = _implicit_them(items, registry)
+    items = _implicit_them(_reciprocals(items), registry)
     items = wear_marks(items, registry)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)
@@ -54,6 +54,39 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     return [main] + extra
 
 
+def _reciprocals(items: list[Item]) -> list[Item]:
+    """ "face each other", "opposite one another": after a relation phrase, one reciprocal pronoun."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        pair = items[k : k + 2]
+        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair]
+        if k > 0 and isinstance(items[k - 1], RelationMark) and words in (["each", "other"], ["one", "another"]):
+            last = pair[1]
+            span = make_span(pair[0].span.start, last.span.end)
+            out.append(
+                NounPosi(
+                    lemma="",
+                    span=span,
+                    noun_span=span,
+                    first=items[k - 1].last + 1,
+                    last=span_last(last),
+                    det="def",
+                    pronoun=lx.RECIPROCAL,
+                )
+            )
+            k += 2
+            continue
+        out.append(x)
+        k += 1
+    return out
+
+
+def span_last(x: Item) -> int:
+    return x.last if isinstance(x, (NounPosi, RelationMark)) else x.i
+
+
 def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
     """ "two beds with a nightstand in between": a two-place relation with no noun after it
     is between the things just named, as if "them" followed (docs/architecture.md §6)."""
@@ -74,6 +107,17 @@ def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
                 )
             )
     return out
+
+
+def _the_other(items: list[Item]) -> NounPosi | None:
+    """ "the other" opening a block with no noun of its own: an elided noun, named before."""
+    if len(items) < 3 or not all(isinstance(x, Word) for x in items[:2]):
+        return None
+    the, other = items[0], items[1]
+    if the.lower not in lx.DEFINITE_DETS or other.lower != "other":
+        return None
+    span = make_span(the.start, other.end)
+    return NounPosi(lemma="", span=span, noun_span=span, first=the.i, last=other.i, det="other", elided=True)
 
 
 def _nps(items: list[Item]) -> list[NounPosi]:
@@ -138,6 +182,11 @@ def _assign_roles(
                 relations.append(rel)
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
     candidates = [np for np in _nps(items) if id(np) not in taken]
+    for np in candidates:
+        if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
+            np.elided, np.drop = True, None
+    if not candidates and relations and (other := _the_other(items)) is not None:
+        candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
         relations = bind_holder(holder, relations, candidates, held)
     dependents, standalone = _choose_dependents(items, candidates, relations)

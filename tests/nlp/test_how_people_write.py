@@ -135,3 +135,51 @@ def test_in_is_inside_what_encloses_and_on_what_only_has_a_top(text, expected):
 def test_a_noun_named_in_the_plural_is_one_thing(text, noun, n):
     ir, _ = compile_text(text)
     assert counts(ir)[noun] == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "There are two chairs here. One chair stands by the table, the other under the window.",
+        "I see two chairs. One chair is by the table and the other one is under the window.",
+    ],
+)
+def test_the_other_names_the_other_instance_of_the_noun_before(text):
+    ir, _ = compile_text(text)
+    assert counts(ir)["chair"] == 2
+    rels = {(r.dependent, r.relation) for r in ir.relations}
+    by_table = {d for d, name in rels if name == "beside"}
+    under_window = {d for d, name in rels if name == "under"}
+    assert len(by_table) == 1 and len(under_window) == 1 and by_table != under_window
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Two armchairs face each other.", {("armchair", "facing", ("armchair",))}),
+        ("The desk and the bookcase stand opposite one another.", {("bookcase", "opposite", ("desk",))}),
+    ],
+)
+def test_each_other_relates_the_second_to_the_first(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_each_other_with_a_thing_in_between_keeps_two():
+    ir, _ = compile_text("Two armchairs face each other with a footstool in between.")
+    assert counts(ir)["armchair"] == 2
+    assert ("footstool", "between", ("armchair", "armchair")) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A scooter leans on the railing.", ("scooter", "against", ("railing",))),
+        ("The old man was leaning on the counter.", ("man", "against", ("counter",))),
+        ("Two plants stand at either side of the sofa.", ("plant", "left_of", ("sofa",))),
+    ],
+)
+def test_leaning_on_is_against_and_at_either_side_is_both_sides(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
