@@ -161,7 +161,10 @@ def _region_of_place(registry: Registry, phrase: str) -> str | None:
 
 def _is_fragment(fact: Fact) -> bool:
     """A bare noun phrase between cuts: nouns, no relation, no verb of its own."""
-    return bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone
+    # "…, facing away from the fireplace": a noun after a phrase with no relation joins nothing
+    return (
+        bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone and not fact.unknown
+    )
 
 
 def _completes_previous(joined: list[Fact], fact: Fact) -> bool:

@@ -409,6 +409,7 @@ INDEFINITE_DETS = frozenset({"a", "an", "some", "several", "any", "many", "few",
 DISTRIBUTIVE_DETS = frozenset({"each", "every"})
 NEGATIVE_DETS = frozenset({"no", "neither"})
 NEGATIONS = frozenset({"not", "n't", "never", "nowhere", "nor"})
+TURNED_AWAY = frozenset({"away"})  # "facing away from": turned the other way
 RECIPROCAL = "each other"  # "two sofas face each other", "one another": the pronoun of a reciprocal
 PRONOUNS_SINGULAR = frozenset({"it"})
 PERSONAL_PRONOUNS = frozenset({"he", "she", "him", "her"})

@@ -27,6 +27,15 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
     mark_frames(items, words)
+    items, away = _turned_away(items, registry, words)
+    facts = _read_facts(items, span, has_verb, registry, words, extra)
+    facts[0].unknown += away
+    return facts
+
+
+def _read_facts(
+    items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
+) -> list[Fact]:
     items = _implicit_them(_reciprocals(items), registry)
     items = wear_marks(items, registry)
     items = of_constructions(items, extra)
@@ -52,6 +61,33 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     )
     main.holder = holder
     return [main] + extra
+
+
+def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tuple[list[Item], list]:
+    """ "facing away from the horse": a relation that turns its dependent, then "away": the turn is
+    the other way round, which no relation says; not `far_from` either. Both phrases go, and the
+    whole is reported as a phrase without a relation."""
+    out: list[Item] = []
+    away: list[tuple[str, Span]] = []
+    k = 0
+    while k < len(items):
+        x, nxt = items[k], items[k + 1] if k + 1 < len(items) else None
+        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if (
+            spec is not None
+            and spec.orients
+            and isinstance(nxt, RelationMark)
+            and words[nxt.first].lower in lx.TURNED_AWAY
+        ):
+            end = items[k + 2].span.end if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else nxt.span.end
+            phrase = " ".join(w.lower for w in words[x.first : nxt.last + 1])
+            noun = items[k + 2].lemma if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else ""
+            away.append((f"{phrase} the {noun}".strip(), make_span(x.span.start, end)))
+            k += 2
+            continue
+        out.append(x)
+        k += 1
+    return out, away
 
 
 def _reciprocals(items: list[Item]) -> list[Item]:

@@ -183,3 +183,10 @@ def test_each_other_with_a_thing_in_between_keeps_two():
 def test_leaning_on_is_against_and_at_either_side_is_both_sides(text, expected):
     ir, _ = compile_text(text)
     assert expected in triples(ir)
+
+
+def test_facing_away_is_no_relation_and_not_far_from():
+    ir, sink = compile_text("The puppy sits on the mat, facing away from the heater.")
+    assert triples(ir) == {("puppy", "on", ("mat",))}
+    assert "nlp-unknown-relation" in codes(sink)
+    assert "nlp-second-support" not in codes(sink)
