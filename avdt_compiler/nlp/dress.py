@@ -40,7 +40,8 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
             and x.relation is None
             and k + 1 < len(items)
             and _clothing(items[k + 1])
-            and any(isinstance(y, NounPosi) for y in items[:k])
+            # "a girl, wearing a skirt, …": a wear verb opening its block is the previous noun's
+            and (k == 0 or any(isinstance(y, NounPosi) for y in items[:k]))
         ):
             out.append(RelationMark(x.i, x.i, spec.name, x.span))
         else:

@@ -103,8 +103,15 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
         return False
     if w.pos == "ADJ" and w.dep == "amod":
         return False
+    if approximates(words, w):
+        return False
     # "a painting by Picasso" names a painter; "placed by the window" stays spatial
     return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
+
+
+def approximates(words: list[Word], w: Word) -> bool:
+    """ "around 30 pupils", "over 20 chairs": the word modifies a number (about so many), no place."""
+    return w.dep in ("advmod", "quantmod") and 0 <= w.head < len(words) and words[w.head].pos == "NUM"
 
 
 def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMark]:

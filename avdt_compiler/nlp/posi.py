@@ -18,7 +18,7 @@ from .constructions import bind_holder, holding_subject, of_constructions, with_
 from .dress import wear_marks
 from .framing import mark_frames
 from .nounphrase import Item, NounPosi
-from .phrases import RelationMark, is_passive
+from .phrases import RelationMark, approximates, is_passive
 from .room import places_dependent
 from .tokens import Word, make_span
 
@@ -243,11 +243,11 @@ def _assign_roles(
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
-    fact.unknown = _unknown_phrases(items, registry)
+    fact.unknown = _unknown_phrases(items, registry, words)
     return fact
 
 
-def _unknown_phrases(items: list[Item], registry: Registry) -> list[tuple[str, Span]]:
+def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
     spatial = lx.SPATIAL_PREPOSITIONS | _one_word_phrases(registry)
@@ -260,6 +260,7 @@ def _unknown_phrases(items: list[Item], registry: Registry) -> list[tuple[str, S
             and before.relation is None
             and before.pos == "ADP"
             and before.lower in spatial
+            and not approximates(words, before)
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown

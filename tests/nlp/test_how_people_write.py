@@ -190,3 +190,27 @@ def test_facing_away_is_no_relation_and_not_far_from():
     assert triples(ir) == {("puppy", "on", ("mat",))}
     assert "nlp-unknown-relation" in codes(sink)
     assert "nlp-second-support" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        (
+            "A coach and around 15 players stand on the stage.",
+            {("coach", "on", ("stage",)), ("player", "on", ("stage",))},
+            15,
+        ),
+        ("There are over 12 stools in the bar.", set(), 12),
+    ],
+)
+def test_around_or_over_a_number_is_about_so_many(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert n in counts(ir).values()
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+def test_a_wear_verb_opening_a_clause_dresses_the_person_before():
+    ir, sink = compile_text("An old woman, wearing a shawl and a woollen hat, is sitting in front of the fire.")
+    assert triples(ir) == {("woman", "in_front_of", ("fire",))}
+    assert counts(ir) == {"woman": 1, "fire": 1}
