@@ -6,7 +6,8 @@ looks plausible: "in the bowl **lie** 2 apples", "a notebook **lie** on the desk
 A block that has no verb at all but a position-verb word after a noun, followed by what can only
 be a noun phrase or a relation phrase, gets that word back as its verb. The opposite trap: "a
 trash **can** is behind the mailbox", "a **can** of paint" read as the modal verb; a modal is
-followed by a verb in its base form, so a "can" that is not is the noun. ("left" read as the verb
+followed by a verb in its base form, so a "can" that is not is the noun; and a word after an
+article is a noun whatever the model says ("a **bookshelf**" read as a pronoun). ("left" read as the verb
 *leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
 """
 
@@ -31,6 +32,7 @@ def fix_modal_nouns(block: Block) -> None:
 
 def repair_tags(block: Block) -> None:
     """Undo the small model's known mis-tags in one block."""
+    fix_pronouns_after_articles(block)
     fix_modal_nouns(block)
     fix_nouns_read_as_verbs(block)
     fix_position_verbs(block)
@@ -38,6 +40,25 @@ def repair_tags(block: Block) -> None:
 
 # Words after which a verb cannot follow: articles, quantifiers, and numbers.
 _NOUN_BEFORE = frozenset({"a", "an", "the", "another", "each", "every", "no", "some", "several", "many", "both", "few"})
+
+
+_ARTICLES = frozenset({"a", "an", "the"})
+_ARTICLE_PRONOUNS = frozenset({"one", "ones", "other", "others"})  # "the one", "the others" are pronouns
+
+
+def fix_pronouns_after_articles(block: Block) -> None:
+    """ "a bookshelf stands …" with "bookshelf" read as a pronoun: after an article comes a noun."""
+    words = block.words
+    for n in range(1, len(words)):
+        w = words[n]
+        if (
+            w.pos == "PRON"
+            and w.relation is None
+            and words[n - 1].lower in _ARTICLES
+            and w.lower not in _ARTICLE_PRONOUNS
+            and w.text.isalpha()
+        ):
+            w.pos, w.tag = "NOUN", "NN"
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:

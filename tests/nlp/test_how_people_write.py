@@ -214,3 +214,8 @@ def test_a_wear_verb_opening_a_clause_dresses_the_person_before():
     ir, sink = compile_text("An old woman, wearing a shawl and a woollen hat, is sitting in front of the fire.")
     assert triples(ir) == {("woman", "in_front_of", ("fire",))}
     assert counts(ir) == {"woman": 1, "fire": 1}
+
+
+def test_a_noun_the_model_read_as_a_pronoun_after_an_article_is_a_noun():
+    ir, _ = compile_text("A bookshelf stands beside the sofa.")
+    assert triples(ir) == {("bookshelf", "beside", ("sofa",))}
