@@ -65,7 +65,9 @@ _NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
 # door or window belongs to something, and what is held there is no second placing of the clause.
 _HELD = ("top", "inside")
 # English words, not relation names: "the wall on / to / at the left"; "5 by 4 metres in size".
-_SIDE_PREPOSITIONS = frozenset("on to at".split())
+_SIDE_PREPOSITIONS = frozenset("on to at in".split())
+_SIDES_AFTER = {"left": "left", "right": "right", "back": "back", "front": "front"}
+_SIDES_AFTER |= {"background": "back", "foreground": "front"}  # "the wall in the background"
 _SIZE_TAIL = tuple("in size large big".split())
 
 # Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
@@ -448,16 +450,17 @@ def _determined(words: list[Word], k: int) -> bool:
 
 
 def _sides_after(words: list[Word], k: int) -> set[str]:
-    """ "the wall on the left", "the corner to the right" (without "of", which makes a relation)."""
+    """ "the wall on the left", "the corner to the right", "the wall in the background" (without
+    "of", which makes a relation)."""
     run = [w.lower for w in words[k + 1 : k + 5]]
     if (
         len(run) >= 3
         and run[0] in _SIDE_PREPOSITIONS
         and run[1] in ("the", "your", "its")
-        and run[2] in ("left", "right", "back", "front")
+        and run[2] in _SIDES_AFTER
         and (len(run) < 4 or run[3] != "of")
     ):
-        return {run[2]}
+        return {_SIDES_AFTER[run[2]]}
     return set()
 
 

@@ -219,3 +219,8 @@ def test_a_wear_verb_opening_a_clause_dresses_the_person_before():
 def test_a_noun_the_model_read_as_a_pronoun_after_an_article_is_a_noun():
     ir, _ = compile_text("A bookshelf stands beside the sofa.")
     assert triples(ir) == {("bookshelf", "beside", ("sofa",))}
+
+
+def test_the_wall_in_the_background_is_the_back_wall():
+    ir, _ = compile_text("Two framed maps hang on the wall in the background.")
+    assert ("map", "on", ("wall_back",)) in triples(ir)
