@@ -4,6 +4,7 @@ fields, never by a relation's name, and the placement context offers what its pr
 from __future__ import annotations
 
 import re
+import tokenize
 from pathlib import Path
 
 import pytest
@@ -12,31 +13,35 @@ from avdt_compiler.layout.context import PlaceContext
 from avdt_compiler.relations import ANY_SIDE, PlacementContext, RelationSpec, load_registry
 
 PACKAGE = Path(__file__).resolve().parents[1] / "avdt_compiler"
-NAMES = re.compile(r'"(on|in|under|above|left_of|right_of|in_front_of|behind|beside|around|between)"')
+# Every relation the standard library registers, the scene regions and §14's relations included.
+NAMES = re.compile(
+    "[\"'](" + "|".join(sorted(map(re.escape, load_registry().names()), key=len, reverse=True)) + ")[\"']"
+)
 
 
-# Modules merged from the English branch that still test relation names: known debt, to be
-# converted to fields (the test keeps every other module at the bar, and fails on a new one).
-NOT_YET = {
-    "nlp/room.py",
-    "nlp/holding.py",
-    "nlp/dress.py",
-    "nlp/constructions.py",
-    "nlp/lexicon.py",
-}
+def quoted_relation_names(path: Path, root: Path = PACKAGE) -> list[str]:
+    """The lines of `path` with a string literal that is exactly a relation's name (comments and
+    docstrings mention relations freely; a literal like "behind" in code is a test of a name)."""
+    hits = []
+    with path.open("rb") as f:
+        for tok in tokenize.tokenize(f.readline):
+            if tok.type == tokenize.STRING and NAMES.fullmatch(tok.string):
+                hits.append(f"{path.relative_to(root)}:{tok.start[0]}: {tok.line.strip()}")
+    return hits
 
 
 def test_the_core_quotes_almost_no_relation_name():
-    hits = [
-        f"{p.relative_to(PACKAGE)}:{n}: {line.strip()}"
-        for p in sorted(PACKAGE.rglob("*.py"))
-        if p.relative_to(PACKAGE).as_posix() not in NOT_YET
-        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
-        for _ in NAMES.finditer(line)
-    ]
+    hits = [h for p in sorted(PACKAGE.rglob("*.py")) for h in quoted_relation_names(p)]
     assert len(hits) <= 5, "\n".join(hits)
     # each one that is left says why it is no test of a relation's name
     assert all("#" in h for h in hits), "\n".join(h for h in hits if "#" not in h)
+
+
+def test_the_contract_scan_finds_a_quoted_name(tmp_path):
+    """The scan itself can fail: a module that branches on a relation's name is caught."""
+    module = tmp_path / "fake.py"
+    module.write_text('"""Mentions "behind" in a docstring."""\nif rel == "behind":  # a test of a name\n    pass\n')
+    assert quoted_relation_names(module, tmp_path) == ['fake.py:2: if rel == "behind":  # a test of a name']
 
 
 def test_the_placement_context_implements_its_protocol():

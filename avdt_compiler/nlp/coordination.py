@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from ..relations import Registry
+from . import lexicon as lx
 from .block_meaning import Fact
 from .nounphrase import NounPosi
 
@@ -47,7 +48,22 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     return _join(facts, sink) + [f for f in extras if f.dependents and f.relations]
 
 
+def _name_elided(facts: list[Fact]) -> None:
+    """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
+    noun of the latest dependent before it in the sentence; with none, "the other" names nothing."""
+    named: NounPosi | None = None
+    for fact in facts:
+        for np in list(fact.dependents):
+            if np.elided and named is not None:
+                np.lemma, np.plural, np.count, np.elided = named.lemma, False, None, False
+            elif np.elided and not np.lemma:
+                fact.dependents.remove(np)
+            elif not np.elided and not np.pronoun and np.drop is None:
+                named = np
+
+
 def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
+    _name_elided(facts)
     joined: list[Fact] = []
     waiting_nouns: list[NounPosi] = []
     for fact in facts:
@@ -61,7 +77,10 @@ def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
             else:
                 waiting_nouns.extend(fact.dependents)
             continue
-        if waiting_nouns:
+        if waiting_nouns and _refers_back(fact):
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
+            waiting_nouns = []
+        elif waiting_nouns:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
         if _completes_previous(joined, fact):
@@ -118,7 +137,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             kept.append(r)
         elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
-        elif not lost:
+        elif lost:
+            fact.placed = True
+        else:
             sink.warning(
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
@@ -140,7 +161,10 @@ def _region_of_place(registry: Registry, phrase: str) -> str | None:
 
 def _is_fragment(fact: Fact) -> bool:
     """A bare noun phrase between cuts: nouns, no relation, no verb of its own."""
-    return bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone
+    # "…, facing away from the fireplace": a noun after a phrase with no relation joins nothing
+    return (
+        bool(fact.dependents) and not fact.relations and not fact.has_verb and not fact.standalone and not fact.unknown
+    )
 
 
 def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
@@ -148,7 +172,15 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
     if not (joined and fact.after_and and fact.relations and fact.dependents and not fact.has_verb):
         return False
     previous = joined[-1]
-    return bool(previous.dependents) and not previous.relations and previous.has_verb
+    # "people are in the street and a cloud in the background": the people have their place;
+    # "two armchairs and a table between them": the armchairs are what the table is between
+    placed = previous.placed or previous.unknown or _refers_back(fact)
+    return bool(previous.dependents) and not previous.relations and previous.has_verb and not placed
+
+
+def _refers_back(fact: Fact) -> bool:
+    """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
+    return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:

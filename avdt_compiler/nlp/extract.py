@@ -60,7 +60,7 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     matcher = PhraseMatcher(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
-    rooms = RoomReader(sink)
+    rooms = RoomReader(sink, registry)
     foreign: list[tuple[Sentence, Verdict]] = []
     sentences, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
@@ -98,7 +98,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    mains = continue_outfits(mains)
+    mains = continue_outfits(mains, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )

@@ -20,7 +20,8 @@ from __future__ import annotations
 BUILDINGS = frozenset(
     """
     garage shop store restaurant cafe bar library studio school church hotel station museum
-    barn shed cabin hut greenhouse gym theater theatre cinema hospital
+    barn shed cabin hut greenhouse gym theater theatre cinema hospital warehouse factory hangar
+    stable chapel storehouse depot
 """.split()
 )
 
@@ -86,11 +87,17 @@ def _modelled(lemma: str) -> bool:
 
 
 def plural_only(noun: str) -> bool:
-    """A catalog name written in the plural whose singular names nothing ("trousers", "jeans",
-    "pants"): one garment, not several."""
+    """A name written in the plural whose singular names nothing ("trousers", "jeans", "pants",
+    "scissors"): one thing, not several."""
     from ..catalog.index import BUILTIN
+    from ..vocab.morphy import lemmatize_noun, wordnet_lemma
 
-    return noun.endswith("s") and noun in BUILTIN.entries and singular(noun) not in BUILTIN.entries
+    if not noun.endswith("s"):
+        return False
+    if noun in BUILTIN.entries:
+        return singular(noun) not in BUILTIN.entries
+    # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
+    return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
 
 
 def names_kind(phrase: str) -> bool:
@@ -169,6 +176,20 @@ def is_container(lemma: str) -> bool:
     if k is not None:
         return k.container and k.dims[2] * (1.0 - k.inner_floor) >= SHALLOW
     return wordnet_container(lemma)
+
+
+# Words of an `in` phrase that speak of the middle of a top, not of an inside: "in the middle of the bed".
+MIDDLE_WORDS = frozenset({"middle", "centre", "center"})
+# Words of an `in` phrase that say the thing is within the walls, whatever the model: "inside the toilet".
+INTERIOR_WORDS = frozenset({"inside", "within", "into", "enclosed", "contained"})
+
+
+def encloses(lemma: str) -> bool:
+    """A thing WordNet knows as a container whatever the catalog's model (a fridge, an oven, a
+    wardrobe): "in" it is inside, not on its top."""
+    from ..vocab import is_container as wordnet_container
+
+    return bool(lemma) and wordnet_container(lemma)
 
 
 def names_species(phrase: str) -> bool:
@@ -388,6 +409,8 @@ INDEFINITE_DETS = frozenset({"a", "an", "some", "several", "any", "many", "few",
 DISTRIBUTIVE_DETS = frozenset({"each", "every"})
 NEGATIVE_DETS = frozenset({"no", "neither"})
 NEGATIONS = frozenset({"not", "n't", "never", "nowhere", "nor"})
+TURNED_AWAY = frozenset({"away"})  # "facing away from": turned the other way
+RECIPROCAL = "each other"  # "two sofas face each other", "one another": the pronoun of a reciprocal
 PRONOUNS_SINGULAR = frozenset({"it"})
 PERSONAL_PRONOUNS = frozenset({"he", "she", "him", "her"})
 PRONOUNS_PLURAL = frozenset({"they", "them"})
@@ -401,11 +424,13 @@ POSITION_VERBS = frozenset(
     crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
     stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
     glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
-    stick sticks rest lean swim swims graze grazes play plays
+    stick sticks rest rests lean leans swim swims graze grazes play plays
 """.split()
 )
 
-# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently.
+# Spatial prepositions no relation has (yet): their phrase is reported, never dropped silently. The
+# one-word phrases of the registered relations are added where it is used (`posi`): such a word the
+# phrase matcher left unmarked is no relation there either.
 SPATIAL_PREPOSITIONS = frozenset(
     {
         "at",
@@ -428,15 +453,8 @@ SPATIAL_PREPOSITIONS = frozenset(
         "into",
         "inside",
         "outside",
-        "around",
         "over",
-        "under",
-        "behind",
-        "beside",
         "near",
-        "opposite",
-        "against",
-        "between",
         "among",
         "within",
     }

@@ -65,7 +65,12 @@ class Linker:
         for np in fact.nouns:
             self._singular_of_known(np)
         targets: list[Target] = []
+        reciprocal = [
+            r for r in fact.relations if r.supporters and all(s.pronoun == lx.RECIPROCAL for s in r.supporters)
+        ]
         for r in fact.relations:
+            if r in reciprocal and not r.negated:
+                continue
             if r.negated:
                 name = "has" if r.name == HOLDING else r.name
                 self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span, code="nlp-negation")
@@ -80,6 +85,29 @@ class Linker:
             dependents.extend(self._link_dependent(np, []))
         supporters = list({o.id: o for t in targets for o in t.supporters}.values())
         self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
+        for r in reciprocal:
+            self._reciprocal(dependents, r)
+
+    def _reciprocal(self, dependents: list[Obj], r: RelationPosi) -> None:
+        """ "Two sofas face each other": the second stands in the relation to the first. One way
+        only (the other way would close a cycle); placed so, the first faces the second too."""
+        spec = self.state.registry.get(r.name)
+        if spec is None or spec.arity != 1 or r.negated:
+            return
+        if len(dependents) == 1 and dependents[0].count == 2:
+            first = dependents[0]
+            pair = [first, self.state.split(first)]
+        elif len(dependents) == 2 and all(o.count == 1 for o in dependents):
+            pair = dependents
+        else:
+            self.sink.warning(
+                f"'{r.name} each other' needs two objects; the relation is ignored", r.span, code="nlp-arity"
+            )
+            return
+        first, second = pair
+        self._sentence_objs += [(pos, second) for pos, o in list(self._sentence_objs) if o is first][:1]
+        if not self.state.would_cycle(second, (first.id,)):
+            self.state.add_relation(second, r.name, (first.id,), r.span)
 
     # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
     def _targets(self, r: RelationPosi) -> list[Target]:
@@ -96,15 +124,27 @@ class Linker:
                 return []
             return [Target(r.name, tuple(pair), r.span)]
         targets = [
-            Target(r.name, (o,), r.span, np.det == "each") for np in r.supporters for o in self._supporter(np, r.name)
+            Target(r.name, (o,), r.span, np.det == "each" or r.each)
+            for np in r.supporters
+            for o in self._supporter(np, r.name)
         ]
         registry = self.state.registry
         on_top = registry.supporting("top")
         if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
             targets = [replace(t, held=True) for t in targets]
         elif spec is not None and spec.support == "inside" and on_top is not None:
-            # "in the middle of the table", "a cat in the armchair": on its top
-            targets = [replace(t, name=on_top.name) if lx.holds_on_top(t.supporters[0].noun) else t for t in targets]
+            # "in the middle of the table", "a cat in the armchair": on its top; but "a cat in the
+            # fridge", "a coat in the wardrobe" are inside what the catalog models as a closed box
+            said = set(r.phrase.split())
+            middle, interior = bool(lx.MIDDLE_WORDS & said), bool(lx.INTERIOR_WORDS & said)
+            targets = [
+                replace(t, name=on_top.name)
+                if lx.holds_on_top(t.supporters[0].noun)
+                and not interior
+                and (middle or not lx.encloses(t.supporters[0].noun))
+                else t
+                for t in targets
+            ]
         return [t for t in targets if t.held or t.name in registry]
 
     def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
@@ -143,6 +183,11 @@ class Linker:
             return [objs[0], self.state.split(objs[0])] if objs and objs[0].count >= 2 else None
         known = self.state.of_noun(np.lemma, np.attrs) if np.det in _DEFINITE else []
         group = self.state.latest(np.lemma, np.attrs) if known else None
+        # "two beds with a nightstand between them": the phrase this sentence already linked
+        linked = list({id(o): o for pos, o in self._sentence_objs if pos == np.first and o.noun == np.lemma}.values())
+        if group is None and len(linked) >= 2:
+            return linked[:2]  # already two objects ("two sofas face each other with a table between them")
+        group = group or (linked[0] if linked else None)
         if group is None:
             group = self._new(np, count=max(np.count or 2, 2))  # "between the houses": two
         if group.count >= 2:
@@ -257,7 +302,7 @@ class Linker:
                 spec = registry.supporting("inside" if lx.is_container(holder.noun) else "top")
                 name = None if spec is None else spec.name
             else:
-                name = held_relation(holder.noun, np.lemma, np.quantity)
+                name = held_relation(holder.noun, np.lemma, np.quantity, registry)
             if name is None:
                 self.sink.warning(
                     f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; it is left out",
@@ -313,6 +358,8 @@ class Linker:
                 and support != (t.name, t.ids)
                 and not self.state.all_parts(t.ids)
             ):
+                if self._hand_to_holder(support, t, span):
+                    continue
                 self.sink.warning(
                     f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; '{t.name}' is ignored",
                     span,
@@ -320,6 +367,24 @@ class Linker:
                 )
                 continue
             self.state.add_relation(dep, t.name, t.ids, span)
+
+    def _hand_to_holder(self, support: tuple[str, tuple[str, ...]], t: Target, span: Span) -> bool:
+        """ "A toothbrush in a cup stands on the washbasin": the thing already rests in its holder,
+        so the second support places the holder, when nothing holds that up yet (docs/architecture.md §6)."""
+        registry = self.state.registry
+        inside = getattr(registry.get(support[0]), "support", None) == "inside"
+        if not inside or len(support[1]) != 1 or support[1] == t.ids:
+            return False
+        holder = next((o for _, o in self._sentence_objs if o.id == support[1][0]), None)  # named in this sentence
+        if (
+            holder is None
+            or not lx.is_container(holder.noun)
+            or self.state.support_of(holder) is not None
+            or self.state.would_cycle(holder, t.ids)
+        ):
+            return False
+        self.state.add_relation(holder, t.name, t.ids, span)
+        return True
 
     def _wear(self, person: Obj, clothes: Obj, np: NounPosi) -> None:
         """ "a man in a red dress": he wears it; a person's colour is their clothes' (the catalog's

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
+from .lexicon import POSITION_VERBS
 from .tokens import Word, make_span
 
 _PHRASE_TOKEN = re.compile(r"\w+|[^\w\s]")
@@ -70,13 +71,19 @@ class PhraseMatcher:
         return False
 
     def _longest_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
-        node, best = self.trie, None
+        nodes, best = [self.trie], None
         for j in range(i, len(words)):
-            node = node.get(words[j].lower) or (node.get(words[j].lemma.lower()) if words[j].is_verbish else None)
-            if node is None:
+            # the text and, for a verb, its lemma ("leans on" is "lean on"); a position verb the
+            # small model tagged as a noun ("a bicycle leans on") is still a verb
+            w = words[j]
+            verb = w.is_verbish or w.lower in POSITION_VERBS
+            keys = (w.lower, w.lemma.lower()) if verb and w.lemma.lower() != w.lower else (w.lower,)
+            nodes = [n[k] for n in nodes for k in keys if k in n]
+            if not nodes:
                 break
-            if "" in node and not (node[""] in self.regions and _modifies_a_later_noun(words, j)):
-                best = (j, node[""])
+            done = next((n for n in nodes if "" in n), None)  # the text's own phrase first
+            if done is not None and not (done[""] in self.regions and _modifies_a_later_noun(words, j)):
+                best = (j, done[""])
         return best
 
 
@@ -96,8 +103,15 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
         return False
     if w.pos == "ADJ" and w.dep == "amod":
         return False
+    if approximates(words, w):
+        return False
     # "a painting by Picasso" names a painter; "placed by the window" stays spatial
     return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
+
+
+def approximates(words: list[Word], w: Word) -> bool:
+    """ "around 30 pupils", "over 20 chairs": the word modifies a number (about so many), no place."""
+    return w.dep in ("advmod", "quantmod") and 0 <= w.head < len(words) and words[w.head].pos == "NUM"
 
 
 def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMark]:

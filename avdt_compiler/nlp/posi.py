@@ -18,7 +18,7 @@ from .constructions import bind_holder, holding_subject, of_constructions, with_
 from .dress import wear_marks
 from .framing import mark_frames
 from .nounphrase import Item, NounPosi
-from .phrases import RelationMark, is_passive
+from .phrases import RelationMark, approximates, is_passive
 from .room import places_dependent
 from .tokens import Word, make_span
 
@@ -27,7 +27,17 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     """The main fact of a block, then the facts of its with / of / has constructions."""
     extra: list[Fact] = []
     mark_frames(items, words)
-    items = wear_marks(items)
+    items, away = _turned_away(items, registry, words)
+    facts = _read_facts(items, span, has_verb, registry, words, extra)
+    facts[0].unknown += away
+    return facts
+
+
+def _read_facts(
+    items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
+) -> list[Fact]:
+    items = _implicit_them(_reciprocals(items), registry)
+    items = wear_marks(items, registry)
     items = of_constructions(items, extra)
     items = with_constructions(items, extra)
     holding = holding_subject(items)
@@ -51,6 +61,99 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
     )
     main.holder = holder
     return [main] + extra
+
+
+def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tuple[list[Item], list]:
+    """ "facing away from the horse": a relation that turns its dependent, then "away": the turn is
+    the other way round, which no relation says; not `far_from` either. Both phrases go, and the
+    whole is reported as a phrase without a relation."""
+    out: list[Item] = []
+    away: list[tuple[str, Span]] = []
+    k = 0
+    while k < len(items):
+        x, nxt = items[k], items[k + 1] if k + 1 < len(items) else None
+        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if (
+            spec is not None
+            and spec.orients
+            and isinstance(nxt, RelationMark)
+            and words[nxt.first].lower in lx.TURNED_AWAY
+        ):
+            end = items[k + 2].span.end if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else nxt.span.end
+            phrase = " ".join(w.lower for w in words[x.first : nxt.last + 1])
+            noun = items[k + 2].lemma if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else ""
+            away.append((f"{phrase} the {noun}".strip(), make_span(x.span.start, end)))
+            k += 2
+            continue
+        out.append(x)
+        k += 1
+    return out, away
+
+
+def _reciprocals(items: list[Item]) -> list[Item]:
+    """ "face each other", "opposite one another": after a relation phrase, one reciprocal pronoun."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        pair = items[k : k + 2]
+        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair]
+        if k > 0 and isinstance(items[k - 1], RelationMark) and words in (["each", "other"], ["one", "another"]):
+            last = pair[1]
+            span = make_span(pair[0].span.start, last.span.end)
+            out.append(
+                NounPosi(
+                    lemma="",
+                    span=span,
+                    noun_span=span,
+                    first=items[k - 1].last + 1,
+                    last=span_last(last),
+                    det="def",
+                    pronoun=lx.RECIPROCAL,
+                )
+            )
+            k += 2
+            continue
+        out.append(x)
+        k += 1
+    return out
+
+
+def span_last(x: Item) -> int:
+    return x.last if isinstance(x, (NounPosi, RelationMark)) else x.i
+
+
+def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
+    """ "two beds with a nightstand in between": a two-place relation with no noun after it
+    is between the things just named, as if "them" followed (docs/architecture.md §6)."""
+    out: list[Item] = []
+    for k, x in enumerate(items):
+        out.append(x)
+        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if spec is not None and spec.arity >= 2 and not any(isinstance(y, NounPosi) for y in items[k + 1 :]):
+            out.append(
+                NounPosi(
+                    lemma="",
+                    span=x.span,
+                    noun_span=x.span,
+                    first=x.last,
+                    last=x.last,
+                    det="def",
+                    pronoun="them",
+                )
+            )
+    return out
+
+
+def _the_other(items: list[Item]) -> NounPosi | None:
+    """ "the other" opening a block with no noun of its own: an elided noun, named before."""
+    if len(items) < 3 or not all(isinstance(x, Word) for x in items[:2]):
+        return None
+    the, other = items[0], items[1]
+    if the.lower not in lx.DEFINITE_DETS or other.lower != "other":
+        return None
+    span = make_span(the.start, other.end)
+    return NounPosi(lemma="", span=span, noun_span=span, first=the.i, last=other.i, det="other", elided=True)
 
 
 def _nps(items: list[Item]) -> list[NounPosi]:
@@ -106,14 +209,20 @@ def _assign_roles(
             if (
                 stacked
                 and _both_support(registry, last_supporter[1], rel)
-                and not places_dependent(last_supporter[1], rel)
-            ):
-                # "on the shelf above the desk": the second phrase places the shelf, not the books
+                and not places_dependent(last_supporter[1], rel, registry)
+            ) or (stacked and _region_of_holder(registry, last_supporter[1], rel)):
+                # "on the shelf above the desk": the second phrase places the shelf, not the books;
+                # "clouds in a grey sky in the background": the sky is in the background
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
     candidates = [np for np in _nps(items) if id(np) not in taken]
+    for np in candidates:
+        if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
+            np.elided, np.drop = True, None
+    if not candidates and relations and (other := _the_other(items)) is not None:
+        candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
         relations = bind_holder(holder, relations, candidates, held)
     dependents, standalone = _choose_dependents(items, candidates, relations)
@@ -134,13 +243,14 @@ def _assign_roles(
     nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
-    fact.unknown = _unknown_phrases(items)
+    fact.unknown = _unknown_phrases(items, registry, words)
     return fact
 
 
-def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
+def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
+    spatial = lx.SPATIAL_PREPOSITIONS | _one_word_phrases(registry)
     unknown = []
     for before, np in zip(items, items[1:]):
         if (
@@ -149,10 +259,26 @@ def _unknown_phrases(items: list[Item]) -> list[tuple[str, Span]]:
             and isinstance(before, Word)
             and before.relation is None
             and before.pos == "ADP"
-            and before.lower in lx.SPATIAL_PREPOSITIONS
+            and before.lower in spatial
+            and not approximates(words, before)
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown
+
+
+def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """A scene region right after the supporter of a supporting relation places that supporter
+    (what rests on or in it is there too), unless the supporter is a place or a room part, which
+    the region cannot place (docs/architecture.md §15)."""
+    spec, region = registry.get(first.name), registry.get(second.name)
+    if spec is None or region is None or spec.support is None or region.arity != 0 or len(first.supporters) != 1:
+        return False
+    holder = first.supporters[0]
+    return holder.drop is None and not holder.part and not holder.pronoun
+
+
+def _one_word_phrases(registry: Registry) -> frozenset[str]:
+    return frozenset(p for p, _ in registry.phrases() if " " not in p)
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -38,13 +38,16 @@ PART_NOUNS = {
     "floor": "floor",
     "floors": "floor",
 }
+# The side word "the opposite wall" maps to: a reading of the text before, not a fixed side.
+ACROSS = "across"
 # Side words of a wall or corner, in the viewer's frame: the far wall is the one the viewer faces.
+# The keys are English adjectives of a wall ("the opposite wall", "the facing wall"), not relations.
 SIDE_WORDS = {
     "back": "back",
     "far": "back",
     "rear": "back",
-    "opposite": "opposite",  # the wall across from the one named last (`_part_id`), else the back
-    "facing": "back",
+    "opposite": ACROSS,  # English adjective: the wall across from the one named last (`_part_id`), else the back
+    "facing": "back",  # English adjective: "the facing wall" is the one the viewer faces
     "end": "back",
     "front": "front",
     "near": "front",
@@ -58,11 +61,19 @@ SIDE_WORDS = {
 # "the opposite wall": the side across from the wall named last.
 OPPOSITE_SIDE = {"wall_back": "front", "wall_front": "back", "wall_left": "right", "wall_right": "left"}
 _SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side wall"
-# Prepositions after which a building is a room: "in the bar", "the corner of the studio" (but
-# "in front of the garage" is beside the building).
-_INSIDE = frozenset({"in", "inside", "into", "within"})
+# After the one-word phrases of the relation that holds things inside ("in the bar", "inside the
+# shop") or after "the corner of" a building is a room (but "in front of the garage" is beside it).
+_INSIDE_SUPPORT = "inside"
 _INSIDE_OF = frozenset(PART_NOUNS) | {"middle", "centre", "center", "inside", "interior"}
 _NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
+# The supports of a thing held by its supporter ("a door in the wall", "a lamp on the desk"): such a
+# door or window belongs to something, and what is held there is no second placing of the clause.
+_HELD = ("top", "inside")
+# English words, not relation names: "the wall on / to / at the left"; "5 by 4 metres in size".
+_SIDE_PREPOSITIONS = frozenset("on to at in".split())
+_SIDES_AFTER = {"left": "left", "right": "right", "back": "back", "front": "front"}
+_SIDES_AFTER |= {"background": "back", "foreground": "front"}  # "the wall in the background"
+_SIZE_TAIL = tuple("in size large big".split())
 
 # Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
 _MOUNT_VERBS = {
@@ -141,6 +152,7 @@ class RoomReader:
     """What the text says about its room, sentence by sentence; one per `extract` call."""
 
     sink: Sink
+    registry: Registry
     noun: str | None = None
     span: Span | None = None
     comment: str | None = None
@@ -183,16 +195,16 @@ class RoomReader:
         k = 0
         while k < len(words):
             n = _room_name_at(words, k)
-            if n == 0:
+            if n == 0 and not _names_building(words[k]):
                 k += 1
                 continue
-            head = k + n - 1
+            head = k + max(n, 1) - 1
             name = _joined(words[k : head + 1])
             kind = room_kind(name)
+            building = kind is None or kind.building  # a building the catalog has no room kind for
             if (
-                kind is not None
-                and (_heads_phrase(words, head) or _names_part_of_it(words, head))
-                and (not kind.building or _after_inside(words, k))
+                (_heads_phrase(words, head) or _names_part_of_it(words, head))
+                and (not building or _after_inside(words, k, self._inside_words()) or _holds_things(words, head))
                 and (name != "room" or _determined(words, k))
             ):
                 words[head].part = "room"
@@ -200,6 +212,10 @@ class RoomReader:
                 self._set_room(name, words, k, head, sentence)
             k = head + 1
         return found
+
+    def _inside_words(self) -> frozenset[str]:
+        spec = self.registry.supporting(_INSIDE_SUPPORT)
+        return frozenset(p for p in (spec.phrases if spec is not None else ()) if " " not in p)
 
     def _set_room(self, name: str, words: list[Word], first: int, head: int, sentence: Sentence) -> None:
         noun = lx.singular(name) if words[head].tag in ("NNS", "NNPS") else name
@@ -243,8 +259,8 @@ class RoomReader:
         base = PART_NOUNS[words[k].lower]
         sides = {SIDE_WORDS[m.lower] for m in _premodifiers(words, k) if m.lower in SIDE_WORDS}
         sides |= _sides_after(words, k)
-        if "opposite" in sides:
-            sides.discard("opposite")
+        if ACROSS in sides:
+            sides.discard(ACROSS)
             if base == "wall" and not sides:
                 sides.add(OPPOSITE_SIDE.get(self.last_wall, "back"))
         lr = next((s for s in ("left", "right") if s in sides), None)
@@ -292,10 +308,11 @@ class RoomReader:
     # ── after the relation phrases ────────────────────────────────────────────────────────────
     def mark_mounting(self, words: list[Word], marks: list[RelationMark], registry: Registry) -> list[RelationMark]:
         """ "hangs from the ceiling", "a TV mounted to the wall": the `from` / `to` of such a verb
-        is the relation "on" names."""
-        name = _relation_of(registry, "on")
-        if name is None:
+        is the relation that holds a thing on a top (`on`)."""
+        spec = registry.supporting("top")
+        if spec is None:
             return marks
+        name = spec.name
         added = []
         for k, w in enumerate(words):
             verbs = _MOUNT_VERBS.get(w.lower)
@@ -310,13 +327,15 @@ class RoomReader:
     # ── the whole text ────────────────────────────────────────────────────────────────────────
     def finish(self, ir: SceneIR) -> SceneIR:
         """The IR with the room the text described, and "a window in the wall" read as on it."""
+        on_top = self.registry.supporting("top")
         for r in ir.relations:
             if (
-                r.relation == "in"
+                on_top is not None
+                and self._support(r.relation) == "inside"
                 and len(r.supporters) == 1
                 and r.supporters[0] in WALLS + ("wall", "ceiling", "floor")
             ):
-                r.relation = "on"  # a window *in* the wall is set into it: on it, in docs/architecture.md §13's terms
+                r.relation = on_top.name  # a window *in* the wall is set into it: on it (docs/architecture.md §13)
         if self.noun is not None:
             ir.room = Room(noun=self.noun, dims=self._dims(), comment=self.comment, source=self.span)
         elif ir.room is None and self._has_free_opening(ir):
@@ -340,11 +359,14 @@ class RoomReader:
             got[1 - axis] = self.area / got[axis]
         return tuple(round(v, 3) for v in got)
 
+    def _support(self, name: str) -> str | None:
+        return getattr(self.registry.get(name), "support", None)
+
     def _has_free_opening(self, ir: SceneIR) -> bool:
         held = {
             r.dependent
             for r in ir.relations
-            if r.relation in ("on", "in") and not all(s in ROOM_PARTS for s in r.supporters)
+            if self._support(r.relation) in _HELD and not all(s in ROOM_PARTS for s in r.supporters)
         }
         return any(
             o.source is not None and o.source.start in self.free_openings and o.id not in held for o in ir.objects
@@ -370,6 +392,30 @@ def _room_name_at(words: list[Word], k: int) -> int:
         if run[-1].is_nounish and room_kind(_joined(run)) is not None:
             return n
     return 0
+
+
+def _names_building(w: Word) -> bool:
+    """ "the warehouse", "the barn": a building (lexicon), a room once it is entered or holds things."""
+    return w.is_nounish and w.part is None and lx.is_building(w.lemma.lower())
+
+
+def _holds_things(words: list[Word], k: int) -> bool:
+    """ "The warehouse has a large shelf", "the barn contains bales": the building at k is the
+    subject of a holding verb, so what it holds is inside it: it is the scene's room."""
+    if _premodifiers(words, k) and k - len(_premodifiers(words, k)) > 0:
+        before = words[k - len(_premodifiers(words, k)) - 1]
+        if before.pos == "ADP":
+            return False  # "beside the barn has …" is no subject
+    j = k + 1
+    while j < len(words) and (words[j].pos in ("AUX", "ADV", "PART") or words[j].dep == "aux"):
+        j += 1
+    return (
+        j < len(words)
+        and j + 1 < len(words)
+        and words[j].is_verbish
+        and words[j].lemma.lower() in lx.HOLDING_VERBS
+        and any(w.is_nounish for w in words[j + 1 :])
+    )
 
 
 def _heads_phrase(words: list[Word], k: int) -> bool:
@@ -409,12 +455,12 @@ def _premodifiers(words: list[Word], k: int) -> list[Word]:
     return words[j:k]
 
 
-def _after_inside(words: list[Word], k: int) -> bool:
+def _after_inside(words: list[Word], k: int, inside: frozenset[str]) -> bool:
     mods = _premodifiers(words, k)
     at = k - len(mods) - 1
     if at >= 1 and words[at].lower == "of":
         return words[at - 1].lower in _INSIDE_OF
-    return at >= 0 and words[at].lower in _INSIDE
+    return at >= 0 and words[at].lower in inside
 
 
 def _determined(words: list[Word], k: int) -> bool:
@@ -423,16 +469,17 @@ def _determined(words: list[Word], k: int) -> bool:
 
 
 def _sides_after(words: list[Word], k: int) -> set[str]:
-    """ "the wall on the left", "the corner to the right" (without "of", which makes a relation)."""
+    """ "the wall on the left", "the corner to the right", "the wall in the background" (without
+    "of", which makes a relation)."""
     run = [w.lower for w in words[k + 1 : k + 5]]
     if (
         len(run) >= 3
-        and run[0] in ("on", "to", "at")
+        and run[0] in _SIDE_PREPOSITIONS
         and run[1] in ("the", "your", "its")
-        and run[2] in ("left", "right", "back", "front")
+        and run[2] in _SIDES_AFTER
         and (len(run) < 4 or run[3] != "of")
     ):
-        return {run[2]}
+        return {_SIDES_AFTER[run[2]]}
     return set()
 
 
@@ -488,10 +535,6 @@ def _merge_hands(words: list[Word]) -> None:
     ]
     if drop:
         _remove(words, [i for k in drop for i in (k, k + 1)])
-
-
-def _relation_of(registry: Registry, phrase: str) -> str | None:
-    return next((name for p, name in registry.phrases() if p == phrase), None)
 
 
 def _remove(words: list[Word], drop: list[int]) -> None:
@@ -602,7 +645,7 @@ def _measure_at(words: list[Word], k: int) -> _Measure | None:
             return None
         m = _Measure(list(range(k, j)))
         m.dims = {axis: v * (u or unit) for axis, (v, u) in enumerate(zip(values, units))}
-        _eat(words, m, j, ("in", "size", "large", "big"))
+        _eat(words, m, j, _SIZE_TAIL)
         return m
     if j < len(words) and words[j].lower in _SQUARE:  # "12 square metres", "20 m2"
         unit = _unit(words, j + 1)
@@ -655,7 +698,7 @@ def _eat(words: list[Word], m: _Measure, j: int, tail: tuple[str, ...]) -> None:
 # ── stacked relation phrases ──────────────────────────────────────────────────────────────────
 
 
-def places_dependent(first, second) -> bool:
+def places_dependent(first, second, registry: Registry) -> bool:
     """Whether a relation phrase right after another's supporter places the clause's dependent
     rather than that supporter. "books on the shelf above the desk": the shelf is above the desk;
     but "a picture on the wall above the bed" (a room part is placed by nothing) and "a mirror
@@ -663,4 +706,4 @@ def places_dependent(first, second) -> bool:
     the mirror's. `first`, `second`: the two RelationPosi."""
     if any(s.part for s in first.supporters):
         return True
-    return any(s.part for s in second.supporters) and first.name not in ("on", "in")
+    return any(s.part for s in second.supporters) and getattr(registry.get(first.name), "support", None) not in _HELD

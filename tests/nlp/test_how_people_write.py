@@ -1,0 +1,226 @@
+"""English front end on how people really write descriptions: fragments, chains of phrases,
+"each with", "in between", pronouns across clauses, buildings that hold things. Own sentences
+of the kinds the external and room sets show; each is a mechanism that failed before."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlp_helpers import codes, compile_text, counts, triples
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A razor in a glass stands on the shelf.",
+            {("razor", "in", ("glass",)), ("glass", "on", ("shelf",))},
+        ),
+        (
+            "The kitten in the basket sleeps on the sofa.",
+            {("kitten", "in", ("basket",)), ("basket", "on", ("sofa",))},
+        ),
+    ],
+)
+def test_a_thing_in_its_holder_hands_the_second_support_to_the_holder(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-second-support" not in codes(sink)
+
+
+def test_a_second_support_of_a_thing_on_something_that_is_no_container_is_still_refused():
+    ir, sink = compile_text("A boy is sitting on a stool and talking on the phone.")
+    assert ("boy", "on", ("stool",)) in triples(ir)
+    assert ("stool", "on", ("phone",)) not in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, holder, held, n",
+    [
+        ("There are eight tables, each with a candle.", "table", "candle", 8),
+        ("Five beds stand in the dormitory, each with two pillows on it.", "bed", "pillow", 10),
+    ],
+)
+def test_each_with_gives_every_instance_its_own(text, holder, held, n):
+    ir, _ = compile_text(text)
+    assert counts(ir)[held] == n
+    assert any(d == held and s == (holder,) for d, _, s in triples(ir))
+
+
+def test_a_single_holder_before_each_is_no_distribution():
+    ir, _ = compile_text("The shelf holds a box, each with a label.")
+    assert counts(ir).get("label", 0) <= 1
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("The depot has two tall racks.", "depot"),
+        ("The old barn contains four hay bales.", "barn"),
+        ("A forklift stands inside the warehouse.", "warehouse"),
+    ],
+)
+def test_a_building_that_holds_things_or_is_entered_is_the_room(text, noun):
+    ir, _ = compile_text(text)
+    assert ir.room is not None and ir.room.noun == noun
+    assert noun not in counts(ir)
+
+
+def test_a_building_stood_beside_stays_an_object():
+    ir, _ = compile_text("A horse grazes beside the barn.")
+    assert ir.room is None
+    assert ("horse", "beside", ("barn",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Two sofas stand by the window with a low table in between.", ("table", "between", ("sofa", "sofa"))),
+        ("There are two stools and a plant in between.", ("plant", "between", ("stool", "stool"))),
+        ("A piano and a bookcase, and in between them a lamp.", ("lamp", "between", ("bookcase", "piano"))),
+        ("Two armchairs with a side table between them.", ("side table", "between", ("armchair", "armchair"))),
+    ],
+)
+def test_in_between_and_between_them_refer_back(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_between_them_after_a_with_reuses_the_holder():
+    ir, _ = compile_text("Two armchairs with a side table between them.")
+    assert counts(ir)["armchair"] == 2
+
+
+def test_a_region_after_a_supporter_places_the_supporter():
+    ir, _ = compile_text("Grey birds in a tall tree in the background.")
+    assert ("tree", "in_background", ()) in triples(ir)
+    assert ("bird", "in_background", ()) not in triples(ir)
+
+
+def test_a_region_after_a_place_stays_with_the_thing():
+    ir, _ = compile_text("Some cabins on a slope in the background.")
+    assert ("cabin", "in_background", ()) in triples(ir)
+
+
+def test_a_clause_placed_at_a_dropped_place_does_not_take_the_next_region():
+    ir, _ = compile_text("There are children in the park and tall pines in the background.")
+    assert ("pine", "in_background", ()) in triples(ir)
+    assert ("child", "in_background", ()) not in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("The milk is inside the fridge.", ("milk", "in", ("fridge",))),
+        ("A roast is in the oven.", ("roast", "in", ("oven",))),
+        ("The puppy climbed into the toilet.", ("puppy", "in", ("toilet",))),
+        ("The doll is in the middle of the bed.", ("doll", "on", ("bed",))),
+        ("A dog lies in the armchair.", ("dog", "on", ("armchair",))),
+    ],
+)
+def test_in_is_inside_what_encloses_and_on_what_only_has_a_top(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun, n",
+    [
+        ("A pair of scissors lies on the table.", "scissors", 1),
+        ("The scissors are next to the bowl.", "scissors", 1),
+        ("Three pairs of scissors hang on the hook.", "scissors", 3),
+    ],
+)
+def test_a_noun_named_in_the_plural_is_one_thing(text, noun, n):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "There are two chairs here. One chair stands by the table, the other under the window.",
+        "I see two chairs. One chair is by the table and the other one is under the window.",
+    ],
+)
+def test_the_other_names_the_other_instance_of_the_noun_before(text):
+    ir, _ = compile_text(text)
+    assert counts(ir)["chair"] == 2
+    rels = {(r.dependent, r.relation) for r in ir.relations}
+    by_table = {d for d, name in rels if name == "beside"}
+    under_window = {d for d, name in rels if name == "under"}
+    assert len(by_table) == 1 and len(under_window) == 1 and by_table != under_window
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Two armchairs face each other.", {("armchair", "facing", ("armchair",))}),
+        ("The desk and the bookcase stand opposite one another.", {("bookcase", "opposite", ("desk",))}),
+    ],
+)
+def test_each_other_relates_the_second_to_the_first(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_each_other_with_a_thing_in_between_keeps_two():
+    ir, _ = compile_text("Two armchairs face each other with a footstool in between.")
+    assert counts(ir)["armchair"] == 2
+    assert ("footstool", "between", ("armchair", "armchair")) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A scooter leans on the railing.", ("scooter", "against", ("railing",))),
+        ("The old man was leaning on the counter.", ("man", "against", ("counter",))),
+        ("Two plants stand at either side of the sofa.", ("plant", "left_of", ("sofa",))),
+    ],
+)
+def test_leaning_on_is_against_and_at_either_side_is_both_sides(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+def test_facing_away_is_no_relation_and_not_far_from():
+    ir, sink = compile_text("The puppy sits on the mat, facing away from the heater.")
+    assert triples(ir) == {("puppy", "on", ("mat",))}
+    assert "nlp-unknown-relation" in codes(sink)
+    assert "nlp-second-support" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        (
+            "A coach and around 15 players stand on the stage.",
+            {("coach", "on", ("stage",)), ("player", "on", ("stage",))},
+            15,
+        ),
+        ("There are over 12 stools in the bar.", set(), 12),
+    ],
+)
+def test_around_or_over_a_number_is_about_so_many(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert n in counts(ir).values()
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+def test_a_wear_verb_opening_a_clause_dresses_the_person_before():
+    ir, sink = compile_text("An old woman, wearing a shawl and a woollen hat, is sitting in front of the fire.")
+    assert triples(ir) == {("woman", "in_front_of", ("fire",))}
+    assert counts(ir) == {"woman": 1, "fire": 1}
+
+
+def test_a_noun_the_model_read_as_a_pronoun_after_an_article_is_a_noun():
+    ir, _ = compile_text("A bookshelf stands beside the sofa.")
+    assert triples(ir) == {("bookshelf", "beside", ("sofa",))}
+
+
+def test_the_wall_in_the_background_is_the_back_wall():
+    ir, _ = compile_text("Two framed maps hang on the wall in the background.")
+    assert ("map", "on", ("wall_back",)) in triples(ir)
