@@ -270,6 +270,7 @@ class Registry:
 
     def __init__(self, specs: Iterable[RelationSpec] = ()) -> None:
         self._specs: dict[str, RelationSpec] = {}
+        self._answers: dict[tuple, object] = {}  # phrases() and the choices by meaning, per registry state
         self.problems: list[str] = []  # plugins that failed to load, reported by the CLI
         for spec in specs:
             self.register(spec)
@@ -281,6 +282,7 @@ class Registry:
                 f"({self._specs[spec.name].module or '?'} and {spec.module or '?'})"
             )
         self._specs[spec.name] = spec
+        self._answers.clear()
 
     def get(self, name: str) -> RelationSpec | None:
         return self._specs.get(name)
@@ -296,8 +298,18 @@ class Registry:
 
     def phrases(self) -> list[tuple[str, str]]:
         """(phrase, relation name) pairs, longest phrase first, so "on the left side of" wins over `on`."""
-        pairs = [(p.lower(), s.name) for s in self._specs.values() for p in s.phrases]
-        return sorted(set(pairs), key=lambda pr: (-len(pr[0].split()), -len(pr[0]), pr[0]))
+        key = ("phrases",)
+        if key not in self._answers:
+            pairs = {(p.lower(), s.name) for s in self._specs.values() for p in s.phrases}
+            self._answers[key] = sorted(pairs, key=lambda pr: (-len(pr[0].split()), -len(pr[0]), pr[0]))
+        return list(self._answers[key])
+
+    def one_word_phrases(self) -> frozenset[str]:
+        """The phrases that are one word ("on", "beside"), for the front end's checks of a word."""
+        key = ("one word",)
+        if key not in self._answers:
+            self._answers[key] = frozenset(p for p, _ in self.phrases() if " " not in p)
+        return self._answers[key]
 
     def first(self, test: Callable[[RelationSpec], bool]) -> RelationSpec | None:
         """The relation that passes `test` — the standard library's before a plug-in's, then by name —
@@ -308,11 +320,17 @@ class Registry:
 
     def supporting(self, how: str) -> RelationSpec | None:
         """The relation that holds its dependent `how` (top, inside, below, hanging)."""
-        return self.first(lambda s: s.support == how)
+        key = ("support", how)
+        if key not in self._answers:
+            self._answers[key] = self.first(lambda s: s.support == how)
+        return self._answers[key]
 
     def at_side(self, side: SideSpec) -> RelationSpec | None:
         """The relation on `side` of its supporter ((axis, sign), or ANY_SIDE)."""
-        return self.first(lambda s: s.side == side)
+        key = ("side", side)
+        if key not in self._answers:
+            self._answers[key] = self.first(lambda s: s.side == side)
+        return self._answers[key]
 
     def is_support(self, name: str) -> bool:
         spec = self._specs.get(name)

@@ -9,6 +9,8 @@ here: they live in the relation registry (stdlib_relations/*.py).
 
 from __future__ import annotations
 
+import functools
+
 # ── noun classes ──────────────────────────────────────────────────────────────────────────────
 
 # Which nouns are physical objects, places or containers is WordNet's call (avdt_compiler.vocab:
@@ -86,6 +88,7 @@ def _modelled(lemma: str) -> bool:
     return _kind(lemma, modelled=True) is not None
 
 
+@functools.lru_cache(maxsize=4096)
 def plural_only(noun: str) -> bool:
     """A name written in the plural whose singular names nothing ("trousers", "jeans", "pants",
     "scissors"): one thing, not several."""

@@ -250,7 +250,7 @@ def _assign_roles(
 def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
-    spatial = lx.SPATIAL_PREPOSITIONS | _one_word_phrases(registry)
+    spatial = lx.SPATIAL_PREPOSITIONS | registry.one_word_phrases()
     unknown = []
     for before, np in zip(items, items[1:]):
         if (
@@ -275,10 +275,6 @@ def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationP
         return False
     holder = first.supporters[0]
     return holder.drop is None and not holder.part and not holder.pronoun
-
-
-def _one_word_phrases(registry: Registry) -> frozenset[str]:
-    return frozenset(p for p, _ in registry.phrases() if " " not in p)
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

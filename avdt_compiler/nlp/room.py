@@ -20,7 +20,7 @@ import math
 import re
 from dataclasses import dataclass, field
 
-from ..catalog.rooms import LONGEST, default_dims, room_kind, sized
+from ..catalog.rooms import INDEX, LONGEST, default_dims, room_kind, sized
 from ..diagnostics import Sink
 from ..ir import ROOM_PARTS, WALLS, Room, SceneIR, Span
 from ..relations import Registry
@@ -61,6 +61,8 @@ _SIDE_GLUE = frozenset({"hand", "-", "side"})  # "left-hand wall", "right side w
 _INSIDE_SUPPORT = "inside"
 _INSIDE_OF = frozenset(PART_NOUNS) | {"middle", "centre", "center", "inside", "interior"}
 _NP_WORDS = frozenset({"DET", "ADJ", "NUM", "NOUN", "PROPN"})
+# The first words of the room nouns ("children" of "children's room"), to skip the other words fast.
+_FIRST_WORDS = frozenset(re.match(r"\w+", name).group() for name in INDEX)
 # The supports of a thing held by its supporter ("a door in the wall", "a lamp on the desk"): such a
 # door or window belongs to something, and what is held there is no second placing of the clause.
 _HELD = ("top", "inside")
@@ -368,6 +370,8 @@ def _joined(words: list[Word]) -> str:
 
 def _room_name_at(words: list[Word], k: int) -> int:
     """How many words from k name a room kind (the longest), 0 if none."""
+    if words[k].lower not in _FIRST_WORDS and words[k].lemma.lower() not in _FIRST_WORDS:
+        return 0  # no room noun starts with this word: most words, answered without joining runs
     for n in range(min(LONGEST + 1, len(words) - k), 0, -1):
         run = words[k : k + n]
         if run[-1].is_nounish and room_kind(_joined(run)) is not None:
