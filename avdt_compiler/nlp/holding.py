@@ -34,7 +34,7 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if lx.is_container(holder):
         return _name(registry.supporting("inside"))
     base = lx.kind_of(holder)
-    if base is None or not base.surface or _fits_on_top(base, lx.kind_of(held)):
+    if base is None or not base.surface or fits_on_top(base, lx.kind_of(held)):
         return _name(registry.supporting("top"))  # an unknown holder keeps the old reading: on it
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
 
@@ -43,7 +43,7 @@ def _name(spec: RelationSpec | None) -> str:
     return "" if spec is None else spec.name  # "": no such relation here, the linker falls back
 
 
-def _fits_on_top(base, kind) -> bool:
+def fits_on_top(base, kind) -> bool:
     """Whether a thing of `kind` (None: unknown, a small placeholder) stands on the top of `base`."""
     if kind is None:
         return True

@@ -17,6 +17,7 @@ from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import bind_holder, holding_subject, of_constructions, with_constructions
 from .dress import wear_marks
 from .framing import mark_frames
+from .holding import fits_on_top
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark, approximates, is_passive
 from .room import places_dependent
@@ -210,9 +211,16 @@ def _assign_roles(
                 stacked
                 and _both_support(registry, last_supporter[1], rel)
                 and not places_dependent(last_supporter[1], rel, registry)
-            ) or (stacked and _region_of_holder(registry, last_supporter[1], rel)):
+            ) or (
+                stacked
+                and (
+                    _region_of_holder(registry, last_supporter[1], rel)
+                    or _side_of_holder(registry, last_supporter[1], rel)
+                )
+            ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books;
-                # "clouds in a grey sky in the background": the sky is in the background
+                # "clouds in a grey sky in the background": the sky is in the background;
+                # "women on a bench in front of a wall": the bench is in front of the wall
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
@@ -275,6 +283,31 @@ def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationP
         return False
     holder = first.supporters[0]
     return holder.drop is None and not holder.part and not holder.pronoun
+
+
+def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """A side phrase right after the supporter of a supporting relation places that supporter,
+    unless what it names could stand on that supporter too: "three women on a bench in front of a
+    wall" (the bench is in front of it), but "a lamp on the desk behind the laptop" (the laptop is
+    on the desk as well, docs/architecture.md §7)."""
+    spec, side = registry.get(first.name), registry.get(second.name)
+    if spec is None or side is None or spec.support not in ("top", "inside") or side.side is None:
+        return False
+    if len(first.supporters) != 1 or len(second.supporters) != 1:
+        return False
+    holder, other = first.supporters[0], second.supporters[0]
+    if (
+        holder.drop is not None
+        or holder.part
+        or holder.pronoun
+        or other.pronoun
+        or other.drop not in (None, "building")
+    ):
+        return False
+    base = lx.kind_of(holder.lemma)
+    if base is None or not base.surface:
+        return False
+    return lx.is_building(other.lemma) or not fits_on_top(base, lx.kind_of(other.lemma))
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -224,3 +224,26 @@ def test_a_noun_the_model_read_as_a_pronoun_after_an_article_is_a_noun():
 def test_the_wall_in_the_background_is_the_back_wall():
     ir, _ = compile_text("Two framed maps hang on the wall in the background.")
     assert ("map", "on", ("wall_back",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "Two boys sit on a bench in front of the garage.",
+            {("boy", "on", ("bench",)), ("bench", "in_front_of", ("garage",))},
+        ),
+        (
+            "A kettle stands on the counter next to the fridge.",
+            {("kettle", "on", ("counter",)), ("counter", "beside", ("fridge",))},
+        ),
+        # what the side phrase names could stand on the same top: the thing's own relation
+        (
+            "A pen lies on the desk next to the notebook.",
+            {("pen", "on", ("desk",)), ("pen", "beside", ("notebook",))},
+        ),
+    ],
+)
+def test_a_side_phrase_after_a_supporter_places_the_supporter_unless_it_could_share_its_top(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
