@@ -201,11 +201,15 @@ def _inside_room(sup, lo, hi, axis: int, sign: int, length: float) -> bool:
 
 
 def _strip_free(engine, cand, axis: int, sign: int, length: float, host) -> bool:
+    """Nothing stands in the strip beside the candidate, and in a room the strip is inside it (a
+    bed packed into the corner leaves no room for the nightstand on its right, docs/architecture.md §13)."""
     lo, hi = cand.lo.copy(), cand.hi.copy()
     if sign > 0:
         lo[axis], hi[axis] = cand.hi[axis], cand.hi[axis] + length
     else:
         lo[axis], hi[axis] = cand.lo[axis] - length, cand.lo[axis]
+    if engine.room is not None and not engine.room.inside(lo, hi):
+        return False
     return not engine.grid.overlapping(lo, hi, 1e-3, {host})
 
 
