@@ -19,6 +19,8 @@ COMPONENT_GAP = 1.0  # metres between the footprints of two unconnected groups
 GROUND_MARGIN = 2.0
 STEP = 0.5  # the lattice a group's corner snaps to
 ROW_WIDTH = 16.0  # a row of groups is this wide (a wider group gets a row of its own)
+FRONT = 16  # sizes known not to fit, kept per lattice row
+RECENT = 32  # groups set down whose rows bound where a larger group's search starts
 
 
 class Arranger:
@@ -27,9 +29,18 @@ class Arranger:
     def __init__(self) -> None:
         self.taken = Grid(4.0)  # slots of earlier groups, and the bodies of their pins
         self.origin: tuple[float, float] | None = None  # the lattice's corner: the first group's
-        # Lattice rows known to have no room for a (width, depth): a larger group has none either,
-        # and rows only fill up, so a scene of a thousand groups does not rescan every row.
+        # Lattice rows known to have no room for a (width, depth): a group at least as wide and as
+        # deep has none either (its window holds every box the smaller one's does), and rows only
+        # fill up, so a scene of a thousand groups does not rescan every row. Each row keeps the
+        # smallest such sizes (none larger than another on both sides): kept to the first few
+        # instead, groups of many slightly different sizes (crates at random yaws) rescanned every
+        # row and 2,000 of them took minutes.
         self._full: dict[int, list[tuple[float, float]]] = {}
+        # (width, depth, row) of the last groups set down: rows before a group's own had no room
+        # for it, so a group at least as large starts its search at that row (a thousand trees
+        # fill thousands of rows; from row 0 each time the search was quadratic in the scene).
+        self._recent: list[tuple[float, float, int]] = []
+        self._class_rows: dict[tuple[float, float], int] = {}  # size class → rows before it are full
 
     def offset(self, ext) -> tuple[float, float]:
         """Where the component whose own extent is `ext` goes: (dx, dy) to add to it."""
@@ -38,24 +49,43 @@ class Arranger:
             self.origin = (math.floor(x0 / STEP) * STEP, math.floor(y0 / STEP) * STEP)
             return (0.0, 0.0)
         w, d = x1 - x0, y1 - y0
-        ox, oy = self.origin
-        row = 0
+        # The first row with room for a box of the size class just below (w, d) bounds the first
+        # row with room for this one; that row only ever grows, so trees of a thousand slightly
+        # different footprints (none at least as large as another both ways) do not each search
+        # from row 0. Neither bound changes where anything goes.
+        ref = (_size_class(w), _size_class(d))
+        low, _ = self._first_fit(*ref, self._class_rows.get(ref, 0))
+        self._class_rows[ref] = low
+        low = max([low] + [r for rw, rd, r in self._recent if rw <= w + 1e-9 and rd <= d + 1e-9])
+        row, cx = self._first_fit(w, d, low)
+        self._recent = [*self._recent[1 - RECENT :], (w, d, row)]
+        return (cx - x0, self.origin[1] + row * STEP - y0)
+
+    def _first_fit(self, w: float, d: float, row: int) -> tuple[int, float]:
+        """The first lattice row from `row` with room for a w × d box, and the box's left edge."""
         while True:
-            if any(fw <= w + 1e-9 and fd <= d + 1e-9 for fw, fd in self._full.get(row, ())):
-                row += 1
-                continue
-            cy = oy + row * STEP
-            cx = ox
-            while cx == ox or cx + w <= ox + ROW_WIDTH:
-                blocker = self._blocker((cx, cy), (cx + w, cy + d))
-                if blocker is None:
-                    return (cx - x0, cy - y0)
-                # Jump past what is in the way, onto the lattice.
-                cx = ox + math.ceil((blocker + COMPONENT_GAP - ox) / STEP - 1e-9) * STEP
-            fails = self._full.setdefault(row, [])
-            if len(fails) < 8:
-                fails.append((w, d))
+            if not any(fw <= w + 1e-9 and fd <= d + 1e-9 for fw, fd in self._full.get(row, ())):
+                cx = self._fit_in_row(row, w, d)
+                if cx is not None:
+                    return row, cx
             row += 1
+
+    def _fit_in_row(self, row: int, w: float, d: float) -> float | None:
+        """The left edge of the first free w × d spot of a lattice row, scanning left to right;
+        None (and the size remembered as not fitting) when the row has none."""
+        ox, oy = self.origin
+        cy = oy + row * STEP
+        cx = ox
+        while cx == ox or cx + w <= ox + ROW_WIDTH:
+            blocker = self._blocker((cx, cy), (cx + w, cy + d))
+            if blocker is None:
+                return cx
+            # Jump past what is in the way, onto the lattice.
+            cx = ox + math.ceil((blocker + COMPONENT_GAP - ox) / STEP - 1e-9) * STEP
+        kept = [(fw, fd) for fw, fd in self._full.get(row, ()) if fw < w or fd < d] + [(w, d)]
+        # a bounded front (the smallest areas): forgetting a size costs a rescan, never a result
+        self._full[row] = sorted(kept, key=lambda s: s[0] * s[1])[:FRONT] if len(kept) > FRONT else kept
+        return None
 
     def _blocker(self, lo, hi) -> float | None:
         """The right edge of the rightmost box within COMPONENT_GAP of [lo, hi], or None."""
@@ -70,6 +100,16 @@ class Arranger:
     def occupy(self, key: str, lo, hi) -> None:
         """Nothing placed later comes within COMPONENT_GAP of this box."""
         self.taken.insert(key, (float(lo[0]), float(lo[1]), 0.0), (float(hi[0]), float(hi[1]), 0.0))
+
+
+def _size_class(x: float) -> float:
+    """The largest 2^(k/4) not above x (0 for tiny sizes): classes about 19 % apart."""
+    if x <= 1e-3:
+        return 0.0
+    k = math.floor(4 * math.log2(x))
+    while 2 ** (k / 4) > x:
+        k -= 1
+    return 2 ** (k / 4)
 
 
 def ground_size(bodies, settings, sink) -> tuple[float, float]:
