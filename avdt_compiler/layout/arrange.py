@@ -41,6 +41,8 @@ class Arranger:
         # fill thousands of rows; from row 0 each time the search was quadratic in the scene).
         self._recent: list[tuple[float, float, int]] = []
         self._class_rows: dict[tuple[float, float], int] = {}  # size class → rows before it are full
+        # (depth, width): no spot of the row as deep or deeper is wider than that (holes only shrink)
+        self._holes: dict[int, list[tuple[float, float]]] = {}
 
     def offset(self, ext) -> tuple[float, float]:
         """Where the component whose own extent is `ext` goes: (dx, dy) to add to it."""
@@ -64,7 +66,9 @@ class Arranger:
     def _first_fit(self, w: float, d: float, row: int) -> tuple[int, float]:
         """The first lattice row from `row` with room for a w × d box, and the box's left edge."""
         while True:
-            if not any(fw <= w + 1e-9 and fd <= d + 1e-9 for fw, fd in self._full.get(row, ())):
+            if not any(fw <= w + 1e-9 and fd <= d + 1e-9 for fw, fd in self._full.get(row, ())) and not any(
+                d >= hd - 1e-9 and w > hw + 1e-9 for hd, hw in self._holes.get(row, ())
+            ):
                 cx = self._fit_in_row(row, w, d)
                 if cx is not None:
                     return row, cx
@@ -75,31 +79,43 @@ class Arranger:
         None (and the size remembered as not fitting) when the row has none."""
         ox, oy = self.origin
         cy = oy + row * STEP
+        # The boxes near the row's whole band, looked up once: each spot tried is tested against
+        # them only (one grid query a row instead of one a spot; the same boxes block).
+        g = COMPONENT_GAP - 1e-9
+        band = []
+        for k in self.taken.near((ox - g, cy - g), (max(ox + ROW_WIDTH, ox + w) + g, cy + d + g)):
+            (a0, b0, _), (a1, b1, _) = self.taken.boxes[k]
+            if b0 < cy + d + g and cy - g < b1:
+                band.append((a0, a1))
         cx = ox
         while cx == ox or cx + w <= ox + ROW_WIDTH:
-            blocker = self._blocker((cx, cy), (cx + w, cy + d))
+            blocker = max((a1 for a0, a1 in band if a0 < cx + w + g and cx - g < a1), default=None)
             if blocker is None:
                 return cx
             # Jump past what is in the way, onto the lattice.
             cx = ox + math.ceil((blocker + COMPONENT_GAP - ox) / STEP - 1e-9) * STEP
+        holes = self._holes.setdefault(row, [])
+        if len(holes) < FRONT:
+            holes.append((d, _widest_hole(band, ox, g)))
         kept = [(fw, fd) for fw, fd in self._full.get(row, ()) if fw < w or fd < d] + [(w, d)]
         # a bounded front (the smallest areas): forgetting a size costs a rescan, never a result
         self._full[row] = sorted(kept, key=lambda s: s[0] * s[1])[:FRONT] if len(kept) > FRONT else kept
         return None
 
-    def _blocker(self, lo, hi) -> float | None:
-        """The right edge of the rightmost box within COMPONENT_GAP of [lo, hi], or None."""
-        g = COMPONENT_GAP - 1e-9
-        best = None
-        for k in self.taken.near((lo[0] - g, lo[1] - g), (hi[0] + g, hi[1] + g)):
-            (a0, b0, _), (a1, b1, _) = self.taken.boxes[k]
-            if a0 < hi[0] + g and lo[0] - g < a1 and b0 < hi[1] + g and lo[1] - g < b1:
-                best = a1 if best is None else max(best, a1)
-        return best
-
     def occupy(self, key: str, lo, hi) -> None:
         """Nothing placed later comes within COMPONENT_GAP of this box."""
         self.taken.insert(key, (float(lo[0]), float(lo[1]), 0.0), (float(hi[0]), float(hi[1]), 0.0))
+
+
+def _widest_hole(band: list[tuple[float, float]], ox: float, g: float) -> float:
+    """An upper bound on the width of a box that fits on a lattice spot of a row whose boxes
+    within reach span the x intervals `band`: the widest gap between them (clear by g), measured
+    from the first lattice spot in it; the last gap ends at the row's end."""
+    widest, cx = 0.0, ox
+    for a0, a1 in sorted(band):
+        widest = max(widest, a0 - g - cx)
+        cx = max(cx, ox + math.ceil((a1 + g - ox) / STEP - 1e-6) * STEP)  # rounded down: a bound
+    return max(widest, math.inf if cx <= ox else ox + ROW_WIDTH - cx)
 
 
 def _size_class(x: float) -> float:
