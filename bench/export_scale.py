@@ -3,9 +3,11 @@
 Each size is an orchard-like scene (trees, benches, crates and apples in the ratio 4:1:2:3, so four
 distinct models whatever the size) laid out without physics, then exported to every instanced
 format. Prints, per format and size, the file size and export time, both per instance, and the
-log-log slope of each against the instance count (target: ≤ 1.1 — linear — for USD, GLB and the
-layout; MJCF goes through MuJoCo 4.0.1's MjSpec, whose edits cost O(bodies) each, so it is listed
-with its own slope). Not a timed test: run `python bench/export_scale.py [SIZES…] [--formats a,b]`.
+log-log slope of each against the instance count (target: ≤ 1.1 — linear — for every format; the
+MJCF is written as text, not through MjSpec.to_xml, which compiles the model first and grew with a
+slope of 2 from 1,000 to 4,000 instances). Not a timed test: run
+`python bench/export_scale.py [SIZES…] [--formats a,b]`; bench/big_scenes.py compiles the orchard
+and the yard end to end.
 """
 
 from __future__ import annotations
