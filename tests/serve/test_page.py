@@ -3,6 +3,7 @@ stage, an edit typed in the editor shows its new object, clicking an object sele
 dragging an object writes its pin into the file, turning it with the gizmo ring its yaw; a
 screenshot is kept in the test's tmp folder."""
 
+import contextlib
 import shutil
 import time
 from pathlib import Path
@@ -49,16 +50,27 @@ def drawn(png: bytes) -> float:
     return 1 - top / (200 * 120)
 
 
-def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
+@contextlib.contextmanager
+def served_page(browser, tmp_path):
+    """A server on a copy of the living room and the page loaded in Chromium, its stage drawn;
+    yields (server, page, path, page errors) and closes both."""
     path = tmp_path / "living_room.scene"
     shutil.copy(LIVING, path)
     server = Server(path)
     page = browser.new_page(viewport={"width": 1400, "height": 820})
-    errors = []
+    errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
     try:
         page.goto(f"http://127.0.0.1:{server.port}/")
         page.wait_for_function("document.body.dataset.stage", timeout=60000)
+        yield server, page, path, errors
+    finally:
+        page.close()
+        server.stop()
+
+
+def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
+    with served_page(browser, tmp_path) as (server, page, path, errors):
         box = page.locator("#stage").bounding_box()
         clip = {"x": box["x"], "y": box["y"], "width": box["width"], "height": box["height"]}
         assert wait_for(lambda: drawn(page.screenshot(clip=clip)) > 0.2, timeout=30), "the canvas stays blank"
@@ -95,9 +107,6 @@ def test_the_page_shows_edits_picks_lines_and_writes_pins(browser, tmp_path):
         page.screenshot(path=str(shot))
         assert shot.stat().st_size > 10000
         assert not errors, errors
-    finally:
-        page.close()
-        server.stop()
 
 
 def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path):
@@ -107,15 +116,7 @@ def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path)
     import math
     import re
 
-    path = tmp_path / "living_room.scene"
-    shutil.copy(LIVING, path)
-    server = Server(path)
-    page = browser.new_page(viewport={"width": 1400, "height": 820})
-    errors = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    try:
-        page.goto(f"http://127.0.0.1:{server.port}/")
-        page.wait_for_function("document.body.dataset.stage", timeout=60000)
+    with served_page(browser, tmp_path) as (server, page, path, errors):
         assert page.locator("#mode").inner_text() == "Gizmo: turn"
         centre = page.evaluate("window.avdtc.view.screenOf('table#1')")
         page.mouse.click(centre["x"], centre["y"])
@@ -152,6 +153,3 @@ def test_turning_an_object_with_the_gizmo_ring_writes_its_yaw(browser, tmp_path)
         page.keyboard.press("Control+End")
         page.wait_for_function("document.getElementById('picked').textContent === ''", timeout=10000)
         assert not errors, errors
-    finally:
-        page.close()
-        server.stop()
