@@ -83,7 +83,7 @@ def test_the_standard_relations_describe_themselves():
     }
     assert [s.name for s in reg if s.groups] == ["around"]
     assert {s.name for s in reg if s.own_frame} == {"in_front_of", "behind"}
-    assert {s.name for s in reg if s.orients} == {"against", "at", "facing", "opposite"}
+    assert {s.name for s in reg if s.orients} == {"against", "at", "facing", "facing_away", "opposite"}
     assert {s.name for s in reg if s.arity == 0} == {
         "on_left",
         "on_right",

@@ -69,6 +69,17 @@ def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     k = 0
     while k < len(items):
         x = items[k]
+        if (  # "made out of oak" reads as "made of oak"
+            isinstance(x, Word)
+            and x.lower in lx.MADE_WORDS
+            and k + 3 < len(items)
+            and _is_word(items[k + 1], "out")
+            and _is_word(items[k + 2], "of")
+            and isinstance(items[k + 3], NounPosi)
+        ):
+            _made_of(out, items[k + 3])
+            k += 4
+            continue
         if k + 2 < len(items) and _is_word(items[k + 1], "of") and isinstance(items[k + 2], NounPosi):
             inner = items[k + 2]
             if isinstance(x, NounPosi) and not x.pronoun:

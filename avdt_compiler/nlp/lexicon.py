@@ -485,7 +485,7 @@ SPATIAL_PREPOSITIONS = frozenset(
         "onto",
         "into",
         "inside",
-        "outside",
+        "outside",  # English words, not relation names: reported when no installed relation has them
         "over",
         "near",
         "among",
@@ -495,7 +495,9 @@ SPATIAL_PREPOSITIONS = frozenset(
 
 # Words that make a spatial phrase with "of" / "to" / "from" after them ("out of the box", "parallel
 # to the wall"), when no relation has that phrase: reported like the prepositions above.
-SPATIAL_HEADS = frozenset({"out", "parallel", "perpendicular", "ahead", "outside", "inside", "clear", "detached"})
+SPATIAL_HEADS = frozenset(
+    {"out", "parallel", "perpendicular", "ahead", "outside", "inside", "clear", "detached"}  # English words
+)
 SPATIAL_HEAD_LINKS = frozenset({"of", "to", "from"})
 
 # Participles before "of" that name a material: "a table made of oak".

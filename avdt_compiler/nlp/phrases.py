@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
-from .lexicon import POSITION_VERBS
+from .lexicon import MADE_WORDS, POSITION_VERBS
 from .tokens import Word, make_span
 
 _PHRASE_TOKEN = re.compile(r"\w+|[^\w\s]")
@@ -96,6 +96,8 @@ def _modifies_a_later_noun(words: list[Word], j: int) -> bool:
 
 def _is_preposition(words: list[Word], first: int, last: int) -> bool:
     """A one-word match must be used as a preposition (or a verb such as "surround")."""
+    if first > 0 and words[first].lower == "out" and words[first - 1].lower in MADE_WORDS:
+        return False  # "made out of oak": a material (constructions.of_constructions), not `out of`
     if last > first:
         return True
     w = words[first]

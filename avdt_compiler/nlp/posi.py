@@ -65,29 +65,47 @@ def _read_facts(
 
 
 def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tuple[list[Item], list]:
-    """ "facing away from the horse": a relation that turns its dependent, then "away": the turn is
-    the other way round, which no relation says; not `far_from` either. Both phrases go, and the
-    whole is reported as a phrase without a relation."""
+    """ "facing directly away from the horse", "turned slightly away from the fire": a turn, an
+    adverb, then "away from" (which alone is `far_from`): the whole is the relation whose phrase is
+    the turn and "away from" ("facing away from", "turned away from") when the registry has one;
+    else, after a relation that turns its dependent, a phrase without a relation, reported (the
+    turn is the other way round; not `far_from` either)."""
     out: list[Item] = []
     away: list[tuple[str, Span]] = []
-    k = 0
-    while k < len(items):
-        x, nxt = items[k], items[k + 1] if k + 1 < len(items) else None
-        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
-        if (
-            spec is not None
-            and spec.orients
-            and isinstance(nxt, RelationMark)
-            and words[nxt.first].lower in lx.TURNED_AWAY
-        ):
-            end = items[k + 2].span.end if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else nxt.span.end
-            phrase = " ".join(w.lower for w in words[x.first : nxt.last + 1])
-            noun = items[k + 2].lemma if k + 2 < len(items) and isinstance(items[k + 2], NounPosi) else ""
-            away.append((f"{phrase} the {noun}".strip(), make_span(x.span.start, end)))
-            k += 2
+    names: dict[str, str] | None = None
+    for k, x in enumerate(items):
+        if not (isinstance(x, RelationMark) and words[x.first].lower in lx.TURNED_AWAY and out):
+            out.append(x)
             continue
-        out.append(x)
-        k += 1
+        j = len(out) - 1
+        while j > 0 and isinstance(out[j], Word) and out[j].pos == "ADV" and out[j].relation is None:
+            j -= 1  # "directly", "slightly"
+        head = out[j]
+        tail = " ".join(w.lower for w in words[x.first : x.last + 1])
+        if isinstance(head, RelationMark):
+            turns = [" ".join(w.lower for w in words[head.first : head.last + 1])]
+            first = head.first
+        elif isinstance(head, Word) and head.is_verbish:
+            turns, first = [head.lower, head.lemma.lower()], head.i
+        else:
+            out.append(x)
+            continue
+        if names is None:
+            names = dict(registry.phrases())
+        name = next((names[f"{t} {tail}"] for t in turns if f"{t} {tail}" in names), None)
+        if name is not None:
+            out[j:] = [RelationMark(first, x.last, name, make_span(words[first].start, x.span.end))]
+            continue
+        spec = registry.get(head.name) if isinstance(head, RelationMark) else None
+        if spec is None or not spec.orients:
+            out.append(x)
+            continue
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        noun = nxt.lemma if isinstance(nxt, NounPosi) else ""
+        end = nxt.span.end if isinstance(nxt, NounPosi) else x.span.end
+        phrase = " ".join(w.lower for w in words[head.first : x.last + 1])
+        away.append((f"{phrase} the {noun}".strip(), make_span(head.span.start, end)))
+        del out[j:]  # both phrases go; the noun stays, unrelated
     return out, away
 
 

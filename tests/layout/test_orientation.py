@@ -62,3 +62,32 @@ def test_without_an_explicit_orientation_in_front_of_is_the_viewers_side():
     b = _boxes(layout)
     assert b["footstool#1"].hi[1] <= b["armchair#1"].lo[1] + 0.02  # towards the viewer (−Y)
     assert not math.isclose(b["footstool#1"].c[1], b["armchair#1"].c[1])
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_facing_away_turns_its_back_to_the_supporter(seed):
+    layout, graph, sink = lay(
+        scene([("tv", "tv", 1), ("armchair", "armchair", 1)], [("armchair", "facing_away", "tv")]), seed=seed
+    )
+    assert_clean(layout, graph, sink)
+    b = _boxes(layout)
+    chair, tv = b["armchair#1"], b["tv#1"]
+    assert chair.gap_xy(tv) > 0.0
+    assert angle_between(chair.front, chair.c, tv.c) >= 155.0  # its back, not its front, to the tv
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_outside_stands_out_of_the_supporter_close_by_at_its_level(seed):
+    """Out of the bowl's footprint, but by it (not `far_from`), and on the bowl's level: an apple
+    outside a bowl on a table is on the table, not on the floor beneath."""
+    objs = [("table", "table", 1), ("bowl", "bowl", 1), ("apple", "apple", 2)]
+    rels = [("bowl", "on", "table"), ("apple", "outside", "bowl")]
+    layout, graph, sink = lay(scene(objs, rels), seed=seed)
+    assert_clean(layout, graph, sink)
+    b = _boxes(layout)
+    bowl = b["bowl#1"]
+    for i in (1, 2):
+        apple = b[f"apple#{i}"]
+        assert apple.overlap(bowl, 0) <= 0.02 or apple.overlap(bowl, 1) <= 0.02
+        assert apple.gap_xy(bowl) <= 3.0
+        assert abs(apple.lo[2] - bowl.lo[2]) <= 0.05

@@ -45,3 +45,28 @@ def test_the_manifest_wires_the_grammar_and_the_language():
     assert pkg["contributes"]["languages"][0]["extensions"] == [".scene"]
     assert json.loads((EXT / "language-configuration.json").read_text())["comments"]["lineComment"] == "#"
     assert {"avdtc.server.path", "avdtc.server.python"} <= set(pkg["contributes"]["configuration"]["properties"])
+
+
+def test_the_grammar_names_every_standard_relation():
+    """The grammar's relation pattern is written out by hand: it must list each relation of the
+    standard library (`at` has its own pattern, as it is also the pin keyword)."""
+    import re
+
+    from avdt_compiler.relations import STDLIB_PACKAGE, load_registry
+
+    grammar = json.loads((EXT / "syntaxes" / "scene.tmLanguage.json").read_text(encoding="utf-8"))
+    listed: set[str] = set()
+
+    def walk(node):
+        if isinstance(node, dict):
+            if node.get("name") == "support.function.relation.scene" and "match" in node:
+                listed.update(re.findall(r"[a-z_]+", node["match"].replace("\\b", " ").replace("\\s", " ")))
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+
+    walk(grammar)
+    stdlib = {s.name for s in load_registry() if s.module.startswith(STDLIB_PACKAGE)}
+    assert stdlib and stdlib <= listed, sorted(stdlib - listed)

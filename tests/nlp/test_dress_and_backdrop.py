@@ -160,11 +160,11 @@ def test_a_measure_of_a_mass_is_that_mass(text, noun, n):
 @pytest.mark.parametrize(
     "text, phrase",
     [
-        ("The kitten is out of the basket.", "out of the basket"),
+        ("The thread runs through the ring.", "through the ring"),
         ("The rug is parallel to the sofa.", "parallel to the sofa"),
         ("The handle is part of the drawer.", "part of the drawer"),
         ("The dog runs past the bench.", "past the bench"),
-        ("The lid is detached from the jar.", "detached from the jar"),
+        ("The ferry sails across the lake.", "across the lake"),
         ("The lorry has as a part the trailer.", "has as a part the trailer"),
     ],
 )

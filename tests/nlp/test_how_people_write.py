@@ -185,11 +185,54 @@ def test_leaning_on_is_against_and_at_either_side_is_both_sides(text, expected):
     assert expected in triples(ir)
 
 
-def test_facing_away_is_no_relation_and_not_far_from():
+def test_facing_away_is_its_own_relation_not_far_from():
     ir, sink = compile_text("The puppy sits on the mat, facing away from the heater.")
-    assert triples(ir) == {("puppy", "on", ("mat",))}
-    assert "nlp-unknown-relation" in codes(sink)
+    assert triples(ir) == {("puppy", "on", ("mat",)), ("puppy", "facing_away", ("heater",))}
+    assert "nlp-unknown-relation" not in codes(sink)
     assert "nlp-second-support" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("The puppy is outside the kennel.", ("puppy", "outside", ("kennel",))),
+        ("Two pupils wait outside of the classroom door.", ("pupil", "outside", ("classroom door",))),
+        ("A cake is out of the oven.", ("cake", "outside", ("oven",))),
+        ("The lid lies detached from the jar.", ("lid", "outside", ("jar",))),
+        ("The armchair is turned away from the window.", ("armchair", "facing_away", ("window",))),
+        ("A dog looks away from the camera tripod.", ("dog", "facing_away", ("camera tripod",))),
+    ],
+)
+def test_outside_and_turned_away_are_relations(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+def test_turned_away_adverbs_and_a_registry_without_the_relation():
+    """An adverb inside the phrase still makes it `facing_away`; with a registry that lacks that
+    relation (a pipeline that removed it), the phrase is reported, never read as `far_from`."""
+    from avdt_compiler.diagnostics import Sink, Source
+    from avdt_compiler.nlp import extract
+    from avdt_compiler.relations import Registry, load_registry
+
+    text = "The armchair is facing directly away from the fireplace."
+    ir, _ = compile_text(text)
+    assert triples(ir) == {("armchair", "facing_away", ("fireplace",))}
+    without = Registry(s for s in load_registry() if s.name != "facing_away")
+    source = Source("t.txt", text)
+    sink = Sink(source)
+    ir = extract(source, sink, without)
+    assert ir.relations == []
+    assert {o.noun for o in ir.objects} == {"armchair", "fireplace"}
+    unknown = [d.message for d in sink.items if d.code == "nlp-unknown-relation"]
+    assert any("'facing directly away from the fireplace'" in m for m in unknown), unknown
+
+
+def test_made_out_of_is_a_material_not_outside():
+    ir, _ = compile_text("A bench carved out of oak stands beside a lamp made out of brass.")
+    assert not any(r.relation == "outside" for r in ir.relations)
+    assert {o.noun for o in ir.objects} == {"bench", "lamp"}
 
 
 @pytest.mark.parametrize(
