@@ -7,14 +7,16 @@ A block that has no verb at all but a position-verb word after a noun, followed 
 be a noun phrase or a relation phrase, gets that word back as its verb. The opposite trap: "a
 trash **can** is behind the mailbox", "a **can** of paint" read as the modal verb; a modal is
 followed by a verb in its base form, so a "can" that is not is the noun; and a word after an
-article is a noun whatever the model says ("a **bookshelf**" read as a pronoun). ("left" read as the verb
+article is a noun whatever the model says ("a **bookshelf**" read as a pronoun). "a bungalow
+**made** of bricks" with "made" read as the noun and "bungalow" as its adjective is the noun and
+its participle. ("left" read as the verb
 *leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
 """
 
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import POSITION_VERBS, singular
+from .lexicon import MADE_WORDS, POSITION_VERBS, singular
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -33,6 +35,7 @@ def fix_modal_nouns(block: Block) -> None:
 def repair_tags(block: Block) -> None:
     """Undo the small model's known mis-tags in one block."""
     fix_pronouns_after_articles(block)
+    fix_made_of(block)
     fix_modal_nouns(block)
     fix_nouns_read_as_verbs(block)
     fix_position_verbs(block)
@@ -59,6 +62,21 @@ def fix_pronouns_after_articles(block: Block) -> None:
             and w.text.isalpha()
         ):
             w.pos, w.tag = "NOUN", "NN"
+
+
+def fix_made_of(block: Block) -> None:
+    """ "a bungalow made of red bricks" read as the adjective "bungalow" before the noun "made": a
+    material participle ("made", "built", "carved" before "of" / "out of") is a verb, and the word
+    the model read as its adjective is the noun it describes."""
+    words = block.words
+    for n in range(1, len(words) - 1):
+        w, nxt = words[n], words[n + 1]
+        if w.lower not in MADE_WORDS or w.pos not in ("NOUN", "PROPN", "ADJ") or nxt.lower not in ("of", "out"):
+            continue
+        w.pos, w.tag = "VERB", "VBN"
+        before = words[n - 1]
+        if before.pos == "ADJ" and before.head == n and before.text.isalpha():
+            before.pos, before.tag = "NOUN", "NN"
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:

@@ -229,6 +229,23 @@ def test_turned_away_adverbs_and_a_registry_without_the_relation():
     assert any("'facing directly away from the fireplace'" in m for m in unknown), unknown
 
 
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A cottage made of grey stones with a thatched roof.", "cottage"),
+        ("A bungalow made of wood.", "bungalow"),
+        ("A hut built of logs stands by the river.", "hut"),
+    ],
+)
+def test_a_thing_made_of_a_material_is_that_thing(text, noun):
+    """The small model reads "cottage made" as an adjective and a noun: the participle is repaired,
+    so the thing is the object and "made" is none."""
+    ir, _ = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert noun in nouns and "made" not in nouns and "built" not in nouns
+    assert not any(r.supporters == ["made"] for r in ir.relations)
+
+
 def test_made_out_of_is_a_material_not_outside():
     ir, _ = compile_text("A bench carved out of oak stands beside a lamp made out of brass.")
     assert not any(r.relation == "outside" for r in ir.relations)
