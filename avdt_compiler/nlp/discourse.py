@@ -194,6 +194,22 @@ class Discourse:
         self._supported.update(supporters)
         return True
 
+    def retract_relation(self, dep: Obj, name: str, supporters: tuple[str, ...]) -> Rel | None:
+        """Take `dep name supporters` back (the linker hands it to another object); the relation, or None."""
+        key = (dep.id, name, supporters)
+        rel = next((r for r in self.relations if r.key == key), None)
+        if rel is None:
+            return None
+        self.relations[:] = [r for r in self.relations if r.key != key]
+        self._keys.discard(key)
+        dep.dependent_of.discard((name, supporters))
+        same = self._by_relation.get((dep.noun, name, supporters), [])
+        if dep in same:
+            same.remove(dep)
+        self._supporters[dep.id] = {s for r in self.relations if r.dependent == dep.id for s in r.supporters}
+        self._supported = {s for r in self.relations for s in r.supporters}
+        return rel
+
     def support_of(self, obj: Obj) -> tuple[str, tuple[str, ...]] | None:
         """The support relation (on / in / under / above) that already holds `obj` up, if any."""
         for name, sups in sorted(obj.dependent_of):

@@ -40,8 +40,10 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
         return _name(registry.supporting("top") if lx.is_worn(held) else beside)
     if lx.is_container(holder):
         return _name(registry.supporting("inside"))
-    base = lx.kind_of(holder)
-    if base is None or not base.surface or fits_on_top(base, lx.kind_of(held)):
+    # sizes decide, so a kind the catalog gives through a hypernym or a compound's head counts
+    # ("a school desk with a chair" is a desk's size)
+    base = lx.kind_like(holder)
+    if base is None or not base.surface or fits_on_top(base, lx.kind_like(held)):
         return _name(registry.supporting("top"))  # an unknown holder keeps the old reading: on it
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
 

@@ -66,6 +66,12 @@ def kind_of(lemma: str):
     return _kind(lemma, modelled=True)
 
 
+def kind_like(lemma: str):
+    """The catalog Kind a noun becomes, also through a hypernym or a compound's head ("school
+    desk" is a desk), else None: for what sizes decide."""
+    return _kind(lemma)
+
+
 # Nouns that quantify the noun after "of": "a pair of shoes", "a stack of books"; a measure of a
 # mass ("a bar of soap", "a piece of cake", "two slices of bread") is one of it apiece.
 QUANTITY_NOUNS = {

@@ -368,7 +368,7 @@ class Linker:
                 and support != (t.name, t.ids)
                 and not self.state.all_parts(t.ids)
             ):
-                if self._hand_to_holder(support, t, span):
+                if self._hand_to_holder(support, t, span) or self._hand_down_to_holder(dep, support, t, span):
                     continue
                 self.sink.warning(
                     f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; '{t.name}' is ignored",
@@ -394,6 +394,28 @@ class Linker:
         ):
             return False
         self.state.add_relation(holder, t.name, t.ids, span)
+        return True
+
+    def _hand_down_to_holder(self, dep: Obj, support: tuple[str, tuple[str, ...]], t: Target, span: Span) -> bool:
+        """ "On the washbasin there is a toothbrush in a cup": the fronted support came first, so the
+        thing rests on the washbasin when its container is named; the container, held up by nothing
+        yet, takes that support and the thing goes in it (the other order is `_hand_to_holder`)."""
+        registry = self.state.registry
+        if getattr(registry.get(t.name), "support", None) != "inside" or len(t.ids) != 1 or support[1] == t.ids:
+            return False
+        holder = next((o for _, o in self._sentence_objs if o.id == t.ids[0]), None)  # named in this sentence
+        if (
+            holder is None
+            or not lx.is_container(holder.noun)
+            or self.state.support_of(holder) is not None
+            or self.state.would_cycle(holder, support[1])
+        ):
+            return False
+        old = self.state.retract_relation(dep, *support)
+        if old is None:
+            return False
+        self.state.add_relation(holder, support[0], support[1], old.span)
+        self.state.add_relation(dep, t.name, t.ids, span)
         return True
 
     def _wearer(self, holder: Obj) -> Obj | None:

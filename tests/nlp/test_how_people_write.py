@@ -246,6 +246,37 @@ def test_a_thing_made_of_a_material_is_that_thing(text, noun):
     assert not any(r.supporters == ["made"] for r in ir.relations)
 
 
+@pytest.mark.parametrize(
+    "text, inner, holder, base",
+    [
+        ("On the counter there is a spoon in a bowl.", "spoon", "bowl", "counter"),
+        ("On the desk there are pencils in a cup.", "pencil", "cup", "desk"),
+        ("On the windowsill stands a rose in a vase.", "rose", "vase", "windowsill"),
+    ],
+)
+def test_a_fronted_support_goes_to_the_container_named_after_it(text, inner, holder, base):
+    ir, sink = compile_text(text)
+    assert (inner, "in", (holder,)) in triples(ir)
+    assert (holder, "on", (base,)) in triples(ir)
+    assert (inner, "on", (base,)) not in triples(ir)
+    assert "nlp-second-support" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Ten school desks, each with a chair.", ("chair", "beside", ("school desk",))),
+        ("A kitchen table with one stool.", ("stool", "beside", ("kitchen table",))),
+        ("A school desk with a laptop.", ("laptop", "on", ("school desk",))),
+    ],
+)
+def test_with_on_a_compound_holder_reads_its_heads_size(text, expected):
+    """A companion too big for the holder's top stands beside it, also when the holder is a
+    compound the catalog knows by its head ("school desk" is a desk)."""
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
 def test_made_out_of_is_a_material_not_outside():
     ir, _ = compile_text("A bench carved out of oak stands beside a lamp made out of brass.")
     assert not any(r.relation == "outside" for r in ir.relations)
