@@ -120,6 +120,7 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         extra.append(Fact([], [], span, unknown=[(f"part of the {inner.lemma}", span)]))
         return inner
     if outer.drop == "part" or (outer.part and inner.drop != "room"):
+        inner.of_part = outer.lemma
         return inner  # "the edge of the desk", "the wall of the house": the desk, the house
     if outer.part:
         return outer  # "the corner of the bedroom": the room's corner

@@ -506,6 +506,9 @@ SPATIAL_HEADS = frozenset(
 )
 SPATIAL_HEAD_LINKS = frozenset({"of", "to", "from"})
 
+# Parts of a thing's top where what stands there is on it: "a cup at the edge of the table".
+TOP_EDGES = frozenset({"edge", "corner", "end", "rim", "border", "brink", "lip"})
+
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 

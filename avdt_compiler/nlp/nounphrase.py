@@ -42,6 +42,7 @@ class NounPosi:
     role: str = ""  # dependent | supporter, set by `posi`
     elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
+    of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
 
     @property
     def quantity(self) -> int:

@@ -255,6 +255,8 @@ def _assign_roles(
     if holder is not None:
         relations = bind_holder(holder, relations, candidates, held)
     dependents, standalone = _choose_dependents(items, candidates, relations)
+    for rel in relations:
+        rel.name = _on_an_edge(rel, dependents, registry)
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table
         relations[0].supporters, dependents = dependents, relations[0].supporters
@@ -286,6 +288,30 @@ def _along_a_wall(rel: RelationPosi, registry: Registry) -> str:
         return rel.name
     spec = registry.first(lambda s: s.wall_reading == "back" and s.arity == 1)
     return rel.name if spec is None else spec.name
+
+
+def _on_an_edge(rel: RelationPosi, dependents: list[NounPosi], registry: Registry) -> str:
+    """ "a cup at the edge of the table", "a candle near the corner of the desk": by the edge of a
+    thing's top is on that top, for what fits there; "a chair at the end of the table" stays at it."""
+    spec = registry.get(rel.name)
+    if (
+        spec is None
+        or spec.support
+        or spec.arity != 1
+        or spec.fixed_side is not None
+        or spec.groups
+        or len(rel.supporters) != 1
+        or rel.supporters[0].of_part not in lx.TOP_EDGES
+        or not dependents
+    ):
+        return rel.name
+    base = lx.kind_like(rel.supporters[0].lemma)
+    if base is None or not base.surface:
+        return rel.name
+    if any(lx.is_being(d.lemma) or not fits_on_top(base, lx.kind_like(d.lemma)) for d in dependents):
+        return rel.name
+    top = registry.supporting("top")
+    return rel.name if top is None else top.name
 
 
 def _is_wall(np: NounPosi) -> bool:

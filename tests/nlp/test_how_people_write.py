@@ -277,6 +277,21 @@ def test_with_on_a_compound_holder_reads_its_heads_size(text, expected):
     assert expected in triples(ir)
 
 
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A glass stands at the edge of the counter.", ("glass", "on", ("counter",))),
+        ("A candle burns near the corner of the desk.", ("candle", "on", ("desk",))),
+        ("A teapot sits at the end of the table.", ("teapot", "on", ("table",))),
+        ("A chair stands at the end of the table.", ("chair", "at", ("table",))),  # too big for its top
+        ("A boy stands at the corner of the desk.", ("boy", "at", ("desk",))),  # people stand by it
+    ],
+)
+def test_by_the_edge_of_a_top_is_on_it_for_what_fits(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
 def test_made_out_of_is_a_material_not_outside():
     ir, _ = compile_text("A bench carved out of oak stands beside a lamp made out of brass.")
     assert not any(r.relation == "outside" for r in ir.relations)
