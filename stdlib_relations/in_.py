@@ -44,6 +44,12 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
     from avdt_compiler.layout.rotation import multiply, random_quat, yaw_quat
 
     key = edge.supporters[0]
+    host = ctx.body(key).kind
+    if host.ground or (host.flat and host.surface and not host.container):
+        # "in the meadow", "in the courtyard": a ground has no inside; what is in it stands upright
+        # on its top, below the rim of its kerb or its grass (docs/architecture.md §5, §7)
+        yield from _on_top(ctx, item, key, rng, len(ctx.group(edge)))
+        return
     base = yaw_quat(ctx.yaw(key))
     tries = [0]
 
@@ -71,6 +77,18 @@ def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> 
         if up is not None:
             yield up
     yield from resting(ctx, item, cavity, rng, rotate, crowd=crowd, cursor="stacked", stack=True)
+
+
+def _on_top(ctx: PlacementContext, item: Item, key: str, rng: random.Random, crowd: int) -> Iterator[Candidate]:
+    """Random spots on the holding surface, turned like the supporter plus jitter (as `on` does)."""
+    from avdt_compiler.layout.placing import resting
+
+    yaw = ctx.yaw(key)
+
+    def orient(r):
+        return ctx.orient(item, yaw + (ctx.jitter(r) if r else 0.0))
+
+    yield from resting(ctx, item, ctx.surface(key), rng, orient, crowd=crowd, cursor="on", stack=True)
 
 
 def _standing(item: Item, cavity: Support) -> Quat | None:

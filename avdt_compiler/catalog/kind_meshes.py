@@ -17,6 +17,7 @@ import trimesh
 from .kind_types import Kind, Part
 from .prims import Piece, box, convex_hull
 from .shapes_furniture import RECIPES as _FURNITURE
+from .shapes_ground import RECIPES as _GROUND
 from .shapes_living import RECIPES as _LIVING
 from .shapes_objects import RECIPES as _OBJECTS
 from .shapes_outdoor import RECIPES as _OUTDOOR
@@ -27,7 +28,7 @@ from .shapes_transport import RECIPES as _TRANSPORT
 from .spec import Spec
 from .words import PALETTE
 
-RECIPES = {**_FURNITURE, **_OBJECTS, **_LIVING, **_OUTDOOR, **_PERSONAL, **_TEXTILES, **_TOOLS, **_TRANSPORT}
+RECIPES = {**_FURNITURE, **_GROUND, **_OBJECTS, **_LIVING, **_OUTDOOR, **_PERSONAL, **_TEXTILES, **_TOOLS, **_TRANSPORT}
 PLACEHOLDER_COLOR = (0.8, 0.2, 0.6)  # loud on purpose: an unknown noun should be seen
 
 

@@ -40,6 +40,10 @@ class Kind:
     inner_floor: float = 0.0  # container inner bottom as a fraction of dims[2]
     hangs: bool = False  # lamps, pictures: static when above something
     flat: bool = False  # carpets and rugs: lie flat, others stand on them
+    # A piece of ground or a landform (a hill, a terrace, a meadow): things stand on it upright,
+    # "in" it too, and it grows in plan for all the text puts on it (docs/architecture.md §6, §7).
+    ground: bool = False
+    plateau: float | None = None  # share of the footprint (each axis) its level top covers (a hill's)
     rolls: bool = False  # round objects: rolling friction in physics
     folds: bool = False  # textiles: folded to fit the top they lie on (a towel on a stool, layout/folding.py)
     # Rooms (docs/architecture.md §13): how the kind meets the walls and the ceiling of a room.

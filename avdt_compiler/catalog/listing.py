@@ -22,7 +22,7 @@ def _flags(kind: Kind) -> str:
         out.append(f"container@{kind.inner_floor:g}")
     if kind.surface:
         out.append(f"surface@{kind.surface_height:g}")
-    out += [f for f in ("hangs", "flat", "rolls", "folds") if getattr(kind, f)]
+    out += [f for f in ("hangs", "flat", "ground", "rolls", "folds") if getattr(kind, f)]
     out += [
         word
         for f, word in (

@@ -17,6 +17,10 @@ GROWTH = "WHO child growth standards (median height)"
 BREED = "breed standards typical (FCI / AKC)"
 PRODUCE = "produce size grades typical (UNECE marketing standards)"
 NURSERY = "young garden tree / nursery stock typical"
+LANDSCAPE = (
+    "landscape and paving typical (patios 3–6 m, courtyards 8–12 m, town squares 10–50 m, sidewalks "
+    "1.5–2.5 m wide; kerbs 10–15 cm; a garden knoll 1–2 m high)"
+)
 VEHICLE = "manufacturer data typical (e.g. VW Golf, Ford Model A, MAN TGL)"
 STREET = "street furniture typical (EN 40 lighting columns, DIN street furniture)"
 HOUSE = "small detached house typical (Neufert)"
@@ -27,6 +31,14 @@ AIRCRAFT = (
 )
 RAIL = "locomotive data typical (Siemens Vectron: 19.0 m over buffers, 3.0 m wide, 4.25 m high)"
 SHIP = "short-sea coaster typical (50–90 m long, 10–13 m beam)"
+
+SUPER = 4.0  # a mound's outline (shapes_ground): a superellipse, a rounded square whose inscribed box is large
+
+
+def plateau_share(top: float) -> float:
+    """The share of a mound's footprint (each axis) that its level top covers: the box inscribed
+    in the top's superellipse outline of relative radius `top` (Kind.plateau)."""
+    return top * 0.5 ** (1.0 / SUPER)
 
 
 @dataclass(frozen=True)

@@ -145,7 +145,8 @@ class Checker:
         top = max(flats, key=lambda k: bodies[k].hi[2])
         flat = surface_of(bodies[top])
         flat.lo2 = None  # standing partly on a rug is fine: no region to stay inside
-        return cand.raised(float(bodies[top].hi[2]) - cand.lo[2], flat)
+        # its holding surface, not its box top: a lawn's blades rise above the turf one stands on
+        return cand.raised(flat.z - cand.lo[2], flat)
 
 
 def _holding(registry, relation: str) -> bool:

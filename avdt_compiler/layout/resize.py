@@ -33,8 +33,9 @@ class Resizer:
             or (size_word_too and a.size is not None)
         )
 
-    def resize(self, key: str, dims: tuple[float, float, float], why: str, code: str) -> None:
-        """Every instance of `key`'s object at `dims`; the warning reads "'noun' <why> (old → new)"."""
+    def resize(self, key: str, dims: tuple[float, float, float], why: str, code: str, note: bool = False) -> None:
+        """Every instance of `key`'s object at `dims`; the warning (a note with `note`) reads "'noun'
+        <why> (old → new)"."""
         inst, old = self.items[key].instance, self.items[key].model
         model = self.catalog.model_for(
             inst.noun, inst.attributes.model_copy(update={"dimensions": dims}), self.sink, inst.source
@@ -42,7 +43,8 @@ class Resizer:
         for k in self.by_object[inst.object_id]:
             it = self.items[k]
             self.items[k] = Item(k, it.instance, model, self.geoms.get(model), it.edges)
-        self.sink.warning(f"'{inst.noun}' {why} ({size_text(old.dims)} → {size_text(dims)})", inst.source, code=code)
+        report = self.sink.note if note else self.sink.warning
+        report(f"'{inst.noun}' {why} ({size_text(old.dims)} → {size_text(dims)})", inst.source, code=code)
 
 
 def size_text(dims) -> str:

@@ -96,9 +96,14 @@ def _covers(piece, centre) -> bool:
     return bool(piece.lo[0] <= centre[0] <= piece.hi[0] and piece.lo[1] <= centre[1] <= piece.hi[1])
 
 
-def _region(body, mode: str, level_local: float, rim_world: float | None) -> Support:
+def _region(body, mode: str, level_local: float, rim_world: float | None, plateau: float | None = None) -> Support:
+    """`plateau`: the share of the footprint that is level (a hill's top); its slopes hold nothing."""
     g = body.geom
     centre = (g.lo[:2] + g.hi[:2]) / 2
+    lo2, hi2 = g.lo[:2] + INSET, g.hi[:2] - INSET
+    if plateau is not None:
+        half = 0.5 * plateau * (g.hi[:2] - g.lo[:2])
+        lo2, hi2 = centre - half + INSET, centre + half - INSET
     level_local = _snap(level_local, g.pieces, centre)
     # A piece over the region's centre that rises above the level is the body itself (a solid
     # placeholder box, one merged hull): it cannot be a wall, so it does not block.
@@ -110,8 +115,8 @@ def _region(body, mode: str, level_local: float, rim_world: float | None) -> Sup
         rim_world,
         body.rot,
         body.pos,
-        g.lo[:2] + INSET,
-        g.hi[:2] - INSET,
+        lo2,
+        hi2,
         [p.moved(body.rot, body.pos) for p in rising],
     )
 
@@ -122,7 +127,7 @@ def surface_of(body) -> Support:
         return _flat_top(body, TOP)
     g, frac = body.geom, body.kind.surface_height
     level = g.hi[2] if frac is None else g.lo[2] + frac * g.size[2]
-    return _region(body, TOP, float(level), None)
+    return _region(body, TOP, float(level), None, body.kind.plateau)
 
 
 def cavity_of(body) -> Support:

@@ -34,6 +34,9 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if _is_building(holder) and _is_opening(held):
         return None  # "a house with two windows": the catalog's house is one model, its openings with it
     beside = registry.at_side(ANY_SIDE)
+    ground = lx.kind_of(held)
+    if ground is not None and ground.ground and not getattr(lx.kind_of(holder), "ground", False):
+        return _name(beside)  # "houses with a hill behind them": a hill is never on a house
     if lx.is_being(holder):
         if lx.is_person(holder) and lx.is_clothing(held) and not lx.is_worn(held):
             return WEAR

@@ -261,9 +261,11 @@ def is_worn(lemma: str) -> bool:
 
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
-    armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it."""
+    armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it. A ground
+    keeps the text's `in` ("in the meadow", "in the courtyard"): the layout stands what is in a
+    ground on its top (docs/architecture.md §6)."""
     k = _kind(lemma, modelled=True)
-    return k is not None and k.surface and not k.container
+    return k is not None and k.surface and not k.container and not k.ground
 
 
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────

@@ -81,9 +81,7 @@ PLACE_ROOTS = (
     ("floor", "noun.artifact", 1),  # the floor a room's things stand on
     ("ceiling", "noun.artifact", 1),  # what a lamp hangs from: the room's top, not an object
     ("floor", "noun.artifact", 2),  # the storeys: attic, basement, ground floor
-    ("courtyard", "noun.artifact", 1),
     ("corridor", "noun.artifact", 1),  # hallway, hall
-    ("patio", "noun.artifact", 1),
     ("dining area", "noun.artifact", 1),
     ("breakfast area", "noun.artifact", 1),
     ("balcony", "noun.artifact", 1),
@@ -92,13 +90,33 @@ PLACE_ROOTS = (
     ("road", "noun.artifact", 1),  # street, avenue, alley, driveway
     ("place of business", "noun.artifact", 1),  # shop, store, market
     ("land", "noun.object", 2),  # the ground itself, forest (as land), plain, marsh, island
-    ("geological formation", "noun.object", 1),  # hill, mountain, valley, beach, shore, cave
+    ("geological formation", "noun.object", 1),  # mountain, valley, cliff, shore, cave
+    ("coast", "noun.object", 1),  # filed under slope, but a coastline is a landscape, not a rise
     ("vegetation", "noun.group", 1),  # forest, jungle, grove (as plant communities)
     ("atmosphere", "noun.object", 1),  # the sky: the backdrop of an outdoor view, not a thing in it
     ("atmospheric phenomenon", "noun.phenomenon", 1),  # clouds, fog, mist: weather, not things
 )
-# Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places.
-PLACE_EXCLUDED = (("compartment", "noun.artifact", 2),)
+# Grounds: a landform that rises from the ground (a hill, a dune, a slope) or a bounded piece of
+# ground people stand on (a terrace, a square, a courtyard, a meadow, a beach). They are things
+# in the scene with what stands on them, not the area that encloses the whole scene (a garden, a
+# park, a yard, a street, a field, a mountain, a valley stay places): docs/architecture.md §6.
+GROUND_ROOTS = (
+    ("hill", "noun.object", 1),  # hills, hillocks, knolls, tors, buttes
+    ("slope", "noun.object", 1),  # slopes, hillsides, banks, ski slopes
+    ("dune", "noun.object", 1),
+    ("beach", "noun.object", 1),
+    ("patio", "noun.artifact", 1),  # patio, terrace
+    ("courtyard", "noun.artifact", 1),
+    ("quadrangle", "noun.artifact", 1),  # a college's quad
+    ("public square", "noun.location", 1),  # square, plaza, piazza
+    ("meadow", "noun.location", 1),
+    ("lawn", "noun.location", 1),
+    ("schoolyard", "noun.location", 1),  # a paved yard with its edges in view, unlike a backyard
+)
+# Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places;
+# grounds are objects too, however WordNet files them (the nearest of a root and an exclusion wins,
+# so a coast stays a place although WordNet files it under slope).
+PLACE_EXCLUDED = (("compartment", "noun.artifact", 2), *GROUND_ROOTS)
 
 # What holds things inside it, so that "with" or "of" on it reads as `in` (the front end's use).
 CONTAINER_ROOTS = (
@@ -182,6 +200,15 @@ def is_place(lemma: str) -> bool:
     return place > obj
 
 
+def is_ground(lemma: str) -> bool:
+    """Whether a noun's senses are mostly grounds (GROUND_ROOTS: a hill, a terrace, a square, a
+    meadow), which are objects that things stand on or in, not places that set the scene."""
+    senses = lookup_senses(lemma)
+    ground = sum(s.weight for s in senses if _in_subtree(s.synset, "ground"))
+    other = sum(s.weight for s in senses if sense_class(s) == PHYSICAL or _in_subtree(s.synset, "place"))
+    return ground > 0 and ground >= other - ground
+
+
 def is_time(lemma: str) -> bool:
     """Whether a noun's readings are mostly times (night, noon, dawn, moment): "at night", "in the
     morning" say when, not where."""
@@ -241,6 +268,8 @@ def _synset_class(synset: int, lexname: str) -> str:
     lineage = wn.ancestors(synset)
     if _anchor(wn, CONTAINERFUL) in lineage:
         return NEUTRAL  # "a mugful" only restates the container sense of "mug"
+    if lexname == "noun.location" and _in_subtree(synset, "ground"):
+        return PHYSICAL  # a square, a meadow, a lawn: WordNet's locations, but ground one stands on
     if lexname in ABSTRACT_LEXNAMES:
         # WordNet files publications under communication but places them below artifact
         # ("dictionary" → reference book → book → publication → … → artifact): a thing you hold.
@@ -325,6 +354,7 @@ def _in_subtree(synset: int, family: str) -> bool:
 
 _FAMILIES = {
     "place": (PLACE_ROOTS, PLACE_EXCLUDED),
+    "ground": (GROUND_ROOTS, ()),
     "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
     "clothing": (CLOTHING_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),

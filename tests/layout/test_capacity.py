@@ -13,17 +13,29 @@ sys.path.insert(0, str(Path(__file__).parents[1] / "e2e"))
 from test_compile_scenes import compile_case  # noqa: E402
 
 
-def model(dims, category="toy", inner_floor=0.05, flat=False):
+def model(dims, category="toy", inner_floor=0.05, flat=False, ground=False, plateau=None):
     return SimpleNamespace(
         dims=dims,
         kind=SimpleNamespace(
             inner_floor=inner_floor,
             flat=flat,
-            surface=flat,
+            surface=flat or ground,
+            ground=ground,
+            plateau=plateau,
             category=category,
             keeps_upright=category in ("animal", "furniture"),
         ),
     )
+
+
+def test_a_ground_grows_in_plan_for_what_stands_on_its_level_top():
+    knoll = model((4.0, 4.0, 1.0), category="garden", ground=True, plateau=0.5)  # a 2 x 2 m top
+    crowns = [model((3.0, 3.0, 5.0), category="plant")] * 2
+    scale = growth(knoll, crowns)
+    assert scale > 1.5  # one crown alone is wider than the top
+    assert growth(knoll, [model((0.5, 0.5, 0.9), category="furniture")]) == 1.0
+    many = [model((0.5, 0.5, 0.9), category="furniture")] * 1000
+    assert growth(model((6.0, 4.0, 0.15), ground=True), many) == 4.0  # at most GROUND_GROWTH
 
 
 def test_room_to_spare_needs_no_growth():

@@ -99,8 +99,14 @@ def test_a_region_after_a_supporter_places_the_supporter():
 
 
 def test_a_region_after_a_place_stays_with_the_thing():
-    ir, _ = compile_text("Some cabins on a slope in the background.")
+    ir, _ = compile_text("Some cabins in a valley in the background.")
     assert ("cabin", "in_background", ()) in triples(ir)
+
+
+def test_a_region_after_a_ground_takes_the_ground_and_what_stands_on_it():
+    # a slope is a thing (docs/architecture.md §6): the cabins on it go to the background with it
+    ir, _ = compile_text("Some cabins on a slope in the background.")
+    assert {("slope", "in_background", ()), ("cabin", "on", ("slope",))} <= triples(ir)
 
 
 def test_a_clause_placed_at_a_dropped_place_does_not_take_the_next_region():

@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from avdt_compiler.vocab import is_container, is_physical, is_place, lemmatize_noun
-from avdt_compiler.vocab.categories import ABSTRACT, NEUTRAL, PHYSICAL, sense_class
+from avdt_compiler.vocab.categories import ABSTRACT, NEUTRAL, PHYSICAL, is_ground, sense_class
 from avdt_compiler.vocab.table import wordnet
 
 
@@ -112,23 +112,49 @@ def test_sentence_nouns_from_spacy():
         "yard",
         "living room",
         "bedroom",
-        "courtyard",
         "hallway",
         "basement",
-        "lawn",
         "street",
         "field",
         "forest",
-        "patio",
         "floor",
         "ground",
-        "hill",
-        "beach",
         "shop",
     ],
 )
 def test_places(noun):
     assert is_place(noun)
+
+
+@pytest.mark.parametrize(
+    "noun",
+    [
+        "hill",
+        "knoll",
+        "dune",
+        "slope",
+        "hillside",
+        "terrace",
+        "patio",
+        "courtyard",
+        "square",
+        "piazza",
+        "meadow",
+        "lawn",
+        "beach",
+        "schoolyard",
+    ],
+)
+def test_grounds_are_things_not_places(noun):
+    # landforms and bounded grounds stand in the scene with what is on them (docs/architecture.md §6)
+    assert is_ground(noun) and not is_place(noun)
+
+
+@pytest.mark.parametrize(
+    "noun", ["garden", "park", "yard", "backyard", "street", "field", "mountain", "valley", "coast", "city", "forest"]
+)
+def test_enclosing_areas_are_no_grounds(noun):
+    assert not is_ground(noun)
 
 
 @pytest.mark.parametrize(
