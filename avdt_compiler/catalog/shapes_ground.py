@@ -35,9 +35,10 @@ def mound(w, d, h, kind, top=0.6):
     return [hull("mound", pts)]
 
 
-def paving(w, d, h, kind, kerb=0.12):
-    """A terrace, a square, a courtyard, a sidewalk: a paved slab inside a kerb that stands a
-    little above the paving (the slab's top is Kind.surface_height × h)."""
+def paving(w, d, h, kind, kerb=0.12, edge="stone"):
+    """A terrace, a square, a courtyard, a sidewalk, a platform: a slab (paving, or boards) inside
+    a kerb or trim (`edge` its colour) that stands a little above it (the slab's top is
+    Kind.surface_height × h)."""
     s = kind.surface_height * h
     k = min(kerb, 0.1 * min(w, d))
     out = [box("paving", -w / 2 + k, w / 2 - k, -d / 2 + k, d / 2 - k, 0, s)]
@@ -47,7 +48,7 @@ def paving(w, d, h, kind, kerb=0.12):
         (-w / 2, -w / 2 + k, -d / 2 + k, d / 2 - k),
         (w / 2 - k, w / 2, -d / 2 + k, d / 2 - k),
     ):
-        out.append(box("kerb", x0, x1, y0, y1, 0, h, color="stone"))
+        out.append(box("kerb", x0, x1, y0, y1, 0, h, color=edge))
     return out
 
 
