@@ -92,6 +92,7 @@ PLACE_ROOTS = (
     ("land", "noun.object", 2),  # the ground itself, forest (as land), plain, marsh, island
     ("geological formation", "noun.object", 1),  # mountain, valley, cliff, shore, cave
     ("coast", "noun.object", 1),  # filed under slope, but a coastline is a landscape, not a rise
+    ("bank", "noun.object", 1),  # a river's bank, like a shore (and "the bank" in a street is mostly the building)
     ("vegetation", "noun.group", 1),  # forest, jungle, grove (as plant communities)
     ("atmosphere", "noun.object", 1),  # the sky: the backdrop of an outdoor view, not a thing in it
     ("atmospheric phenomenon", "noun.phenomenon", 1),  # clouds, fog, mist: weather, not things

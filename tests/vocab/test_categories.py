@@ -151,7 +151,8 @@ def test_grounds_are_things_not_places(noun):
 
 
 @pytest.mark.parametrize(
-    "noun", ["garden", "park", "yard", "backyard", "street", "field", "mountain", "valley", "coast", "city", "forest"]
+    "noun",
+    ["garden", "park", "yard", "backyard", "street", "field", "mountain", "valley", "coast", "bank", "city", "forest"],
 )
 def test_enclosing_areas_are_no_grounds(noun):
     assert not is_ground(noun)
