@@ -74,6 +74,12 @@ ABSTRACTION = ("abstraction", "noun.Tops", 1)
 # Filed under physical entity by WordNet, but where things are or what happens, not things.
 NOT_THINGS = (("location", "noun.Tops", 1), ("process", "noun.Tops", 1))
 
+# Filed under slope, but the edge of a landscape, not a rise: places (and not grounds, below).
+SHORES = (
+    ("coast", "noun.object", 1),
+    ("bank", "noun.object", 1),  # a river's bank (and "the bank" in a street is mostly the building)
+)
+
 PLACE_ROOTS = (
     ("location", "noun.Tops", 1),  # regions, tracts, plots: garden, yard, park, field, lawn
     ("room", "noun.artifact", 1),  # kitchen, bedroom, living room
@@ -91,8 +97,7 @@ PLACE_ROOTS = (
     ("place of business", "noun.artifact", 1),  # shop, store, market
     ("land", "noun.object", 2),  # the ground itself, forest (as land), plain, marsh, island
     ("geological formation", "noun.object", 1),  # mountain, valley, cliff, shore, cave
-    ("coast", "noun.object", 1),  # filed under slope, but a coastline is a landscape, not a rise
-    ("bank", "noun.object", 1),  # a river's bank, like a shore (and "the bank" in a street is mostly the building)
+    *SHORES,
     ("vegetation", "noun.group", 1),  # forest, jungle, grove (as plant communities)
     ("atmosphere", "noun.object", 1),  # the sky: the backdrop of an outdoor view, not a thing in it
     ("atmospheric phenomenon", "noun.phenomenon", 1),  # clouds, fog, mist: weather, not things
@@ -116,7 +121,7 @@ GROUND_ROOTS = (
 )
 # Under "room" WordNet also files compartments: lockers, a car's trunk — objects, not places;
 # grounds are objects too, however WordNet files them (the nearest of a root and an exclusion wins,
-# so a coast stays a place although WordNet files it under slope).
+# so a coast or a bank stays a place although WordNet files it under slope).
 PLACE_EXCLUDED = (("compartment", "noun.artifact", 2), *GROUND_ROOTS)
 
 # What holds things inside it, so that "with" or "of" on it reads as `in` (the front end's use).
@@ -355,7 +360,7 @@ def _in_subtree(synset: int, family: str) -> bool:
 
 _FAMILIES = {
     "place": (PLACE_ROOTS, PLACE_EXCLUDED),
-    "ground": (GROUND_ROOTS, ()),
+    "ground": (GROUND_ROOTS, SHORES),
     "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
     "clothing": (CLOTHING_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
