@@ -75,6 +75,7 @@ _HELD = ("top", "inside")
 _SIDE_PREPOSITIONS = frozenset("on to at in".split())
 _SIDES_AFTER = {"left": "left", "right": "right", "back": "back", "front": "front"}
 _SIDES_AFTER |= {"background": "back", "foreground": "front"}  # "the wall in the background"
+_SIDED = frozenset({"wall", "corner"})  # the parts a side phrase after them names one of
 _SIZE_TAIL = tuple("in size large big".split())
 
 # Verbs whose "from" / "to" means `on`: "hangs from the ceiling", "mounted to the wall".
@@ -172,10 +173,15 @@ class RoomReader:
         self._split_glued(words)
         _merge_hands(words)
         rooms = self._room_nouns(words, sentence)
+        said = []  # "the wall in the background": the side phrase names the wall, it places nothing
         for k in self._part_heads(words):
             words[k].part = self._part_id(words, k)
             if words[k].part in WALLS:
                 self.last_wall = words[k].part
+            if words[k].part not in ("wall", "corner") and PART_NOUNS[words[k].lower] in _SIDED:
+                said += _side_phrase_after(words, k)[1]
+        if said:
+            _remove(words, said)
         self._openings(words)
         if self._last_only_room:  # "A bedroom. It is 4 m wide; in it stands a bed": "it" is the room
             for w in words:
@@ -274,6 +280,11 @@ class RoomReader:
             if lr:
                 last = self.last_wall if self.last_wall in ("wall_back", "wall_front") else "wall_back"
                 return f"corner_{bf or last.removeprefix('wall_')}_{lr}"
+            if bf and _side_phrase_after(words, k)[1]:
+                # "a corner at the back of the room": one of the back corners; the one by the side
+                # wall named last, else the left one (the reading order of the viewer's frame)
+                last = self.last_wall if self.last_wall in ("wall_left", "wall_right") else "wall_left"
+                return f"corner_{bf}_{last.removeprefix('wall_')}"
             return "corner"
         return base
 
@@ -473,18 +484,26 @@ def _determined(words: list[Word], k: int) -> bool:
 
 
 def _sides_after(words: list[Word], k: int) -> set[str]:
-    """ "the wall on the left", "the corner to the right", "the wall in the background" (without
-    "of", which makes a relation)."""
+    side, _ = _side_phrase_after(words, k)
+    return {side} if side else set()
+
+
+def _side_phrase_after(words: list[Word], k: int) -> tuple[str | None, list[int]]:
+    """The side and the word indices of "on the left", "to the right", "in the background" after
+    the part word at k: "the wall on the left", "a corner at the back of the room" (without "of"
+    but that of the room, which makes a relation: "the wall at the back of the house")."""
     run = [w.lower for w in words[k + 1 : k + 5]]
-    if (
-        len(run) >= 3
-        and run[0] in _SIDE_PREPOSITIONS
-        and run[1] in ("the", "your", "its")
-        and run[2] in _SIDES_AFTER
-        and (len(run) < 4 or run[3] != "of")
-    ):
-        return {_SIDES_AFTER[run[2]]}
-    return set()
+    if len(run) < 3 or run[0] not in _SIDE_PREPOSITIONS or run[1] not in ("the", "your", "its"):
+        return None, []
+    if run[2] not in _SIDES_AFTER:
+        return None, []
+    end = k + 4
+    if len(run) >= 4 and run[3] == "of":
+        room = next((j for j in range(k + 5, min(k + 8, len(words))) if words[j].part == "room"), None)
+        if room is None or not all(words[j].pos == "DET" for j in range(k + 5, room)):
+            return None, []
+        end = room + 1
+    return _SIDES_AFTER[run[2]], list(range(k + 1, end))
 
 
 def _opening_kind(w: Word) -> bool:
