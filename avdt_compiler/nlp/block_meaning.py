@@ -26,6 +26,7 @@ class RelationPosi:
     negated: bool = False  # "is not on the sofa": dropped with a warning when linked
     phrase: str = ""  # the relation phrase as matched ("in the middle of"), lower case
     each: bool = False  # "twelve desks, each with a chair": one dependent per supporter instance
+    participle: bool = False  # its phrase opens with a participle: "sitting at", "hanging above"
 
 
 @dataclass
@@ -40,9 +41,11 @@ class Fact:
     standalone: list[NounPosi] = field(default_factory=list)  # other nouns, kept without relations
     holder: NounPosi | None = None  # "the box has toys": fronted relations belong to the box
     after_and: bool = False  # its block followed "and"
+    and_right_before: bool = False  # the very cut before its block was "and" ("…, a river" is not)
     unknown: list[tuple[str, Span]] = field(default_factory=list)  # spatial phrases with no relation
     placed: bool = False  # a relation of it went with its place noun: "people in the street"
     of_place: bool = False  # its dependents were places only: "a blue sky in the background"
+    held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"
 
     @property
     def nouns(self) -> list[NounPosi]:

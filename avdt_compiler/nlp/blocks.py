@@ -27,6 +27,7 @@ class Block:
 
     words: list[Word]
     after_and: bool = False  # the cut before it was a conjunction: "..., and two pears in the basket"
+    and_right_before: bool = False  # the very cut before it was a conjunction, not a comma after one
 
     @property
     def span(self) -> Span:
@@ -86,7 +87,7 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
     two_place = {m.first for m in marks if (spec := registry.get(m.name)) is not None and spec.arity >= 2}
     blocks, current = [], []
     between_at = None  # inside "between X": the next "and" joins the second supporter
-    after_and = False
+    after_and = right_before = False
     for k, w in enumerate(words):
         if w.phrase_start:
             between_at = k if k in two_place else None
@@ -104,11 +105,12 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
             continue
         if is_cut(words, k):
             if current:
-                blocks.append(Block(current, after_and))
+                blocks.append(Block(current, after_and, right_before))
             current = []
+            right_before = w.pos == "CCONJ" or w.tag == "CC"
             after_and = w.pos == "CCONJ" or w.tag == "CC" or (after_and and w.text == ",")
         else:
             current.append(w)
     if current:
-        blocks.append(Block(current, after_and))
+        blocks.append(Block(current, after_and, right_before))
     return blocks

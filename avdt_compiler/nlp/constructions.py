@@ -13,8 +13,10 @@ Each becomes a `Fact` of its own next to the block's main fact.
 from __future__ import annotations
 
 from ..ir import Span
+from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .holding import held_relation
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -141,8 +143,10 @@ def _one_of(word: Word, inner: NounPosi) -> NounPosi:
     return inner
 
 
-def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
-    """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along."""
+def with_constructions(items: list[Item], extra: list[Fact], registry: Registry | None = None) -> list[Item]:
+    """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along.
+    A scene region right after NP2 places NP2, the nearest noun, unless NP2 is a part of NP1."""
+    regions = frozenset(s.name for s in registry if s.arity == 0) if registry is not None else frozenset()
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -162,9 +166,18 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
             continue
         held = items[k + step]
         holder = _holder_before(out)
+        if holder is not None and holder.drop == "building" and not _is_part(holder, held, registry):
+            holder = None  # "a school with ten pupils": a building's own parts only, no companions
         each = holder is None and _each_holder(out)
         holder = holder or each or None
         k += step + 1
+        if holder is None and (elided := _elided_holder(out)) is not None:
+            # "three houses, one with a red roof, the other with a grey one": the holder is a noun
+            # named before, which `coordination` finds; what it comes with is no co-dependent here
+            out = [x for x in out if not _is_elided_word(x)]
+            fact = _holding_fact(held, elided, HOLDING, make_span(elided.span.start, held.span.end))
+            extra.append(fact)
+            continue
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
@@ -179,11 +192,55 @@ def with_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         name, k = _held_relation(items, k)
         if name != HOLDING:
             holder = _subject_for_it(out, holder)
+        region = None
+        if name == HOLDING and k < len(items) and getattr(items[k], "name", None) in regions:
+            if not _is_part(holder, held, registry):
+                # "two girls with a mountain in the background": the mountain's, the nearest noun;
+                # "a house with a red roof in the background": the house's, the roof is of it
+                region = RelationPosi(items[k].name, [], items[k].span)
+                k += 1
         if held.drop is None and not is_mass(held):
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
+            if region is not None:
+                fact.relations.append(region)
+                fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+def _is_part(holder: NounPosi, held: NounPosi, registry: Registry | None) -> bool:
+    """Whether `held` is a part of `holder` ("a house with a red roof", "a church with windows")."""
+    if registry is None or held.pronoun or holder.pronoun:
+        return False
+    return held_relation(holder.lemma, held.lemma, held.quantity, registry) is None
+
+
+# "one with", "the other (one) with", "the rest with", "some with", "others with": the words of
+# a noun named before (English determiners and pronouns, not nouns of the scene)
+_ELIDED_WORDS = frozenset({"one", "other", "others", "rest", "some", "another"})
+_ELIDED_LEADS = frozenset({"the"})
+
+
+def _is_elided_word(x: Item) -> bool:
+    if isinstance(x, NounPosi):
+        return not x.pronoun and x.lemma in _ELIDED_WORDS
+    # "two with red roofs": a number standing for its noun
+    return isinstance(x, Word) and (x.lower in _ELIDED_WORDS | _ELIDED_LEADS or x.pos == "NUM")
+
+
+def _elided_holder(out: list[Item]) -> NounPosi | None:
+    """A stand-in holder for "one with a red roof", "the other one with …", "the rest with …" opening
+    a block: an elided noun (`NounPosi.elided`), named by `coordination` from the sentence before."""
+    if not out or len(out) > 3 or not all(_is_elided_word(x) for x in out):
+        return None
+    if not any((x.lemma if isinstance(x, NounPosi) else x.lower) != "the" for x in out):
+        return None
+    first, last = out[0], out[-1]
+    span = make_span(first.span.start if isinstance(first, NounPosi) else first.start, last.span.end)
+    at = first.first if isinstance(first, NounPosi) else first.i
+    end = last.last if isinstance(last, NounPosi) else last.i
+    return NounPosi(lemma="", span=span, noun_span=span, first=at, last=end, det="one", elided=True)
 
 
 def _each_holder(out: list[Item]) -> NounPosi | None:
@@ -203,7 +260,8 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
         tail.pop()
         while tail and isinstance(tail[-1], Word) and (tail[-1].is_verbish or tail[-1].pos == "ADV"):
             tail.pop()  # "the glass is (completely) filled with"
-    return tail[-1] if tail and isinstance(tail[-1], NounPosi) and not tail[-1].drop else None
+    # a building is an object here ("a church with two towers"), a place only to be inside
+    return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
 
 
 def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:

@@ -17,7 +17,8 @@ from __future__ import annotations
 from ..diagnostics import Sink
 from ..relations import Registry
 from . import lexicon as lx
-from .block_meaning import Fact
+from .block_meaning import HOLDING, Fact, RelationPosi
+from .holding import held_relation
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -39,6 +40,7 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
     with / of / has constructions) are cleaned too and come last, unjoined."""
     warned: set[int] = set()
+    _name_elided_holders(facts, extras, registry)
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned, registry)
         for phrase, span in fact.unknown:
@@ -47,15 +49,35 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
                 span,
                 code="nlp-unknown-relation",
             )
-    kept = [f for f in extras if f.dependents and f.relations]
+    kept = [f for f in extras if (f.dependents and f.relations) or (f.standalone and not f.relations)]
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    return _join(facts, sink) + kept + lost
+    return _join(facts, sink, registry) + kept + lost
 
 
 def _named(fact: Fact) -> list[NounPosi]:
     return [s for r in fact.relations for s in r.supporters if not (s.pronoun or s.part or s.drop)]
+
+
+def _name_elided_holders(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "three houses, one with a yellow roof, the other with a grey one": what "one" comes with
+    belongs to the noun named last before it. A part of that noun (a roof, a balcony) is no
+    object; anything else stays in the scene, unrelated (which one of them holds it is unsaid)."""
+    named = [np for f in facts for np in f.dependents if not (np.elided or np.pronoun or np.part or np.lemma == "")]
+    for fact in extras:
+        if len(fact.relations) < 1 or fact.relations[0].name != HOLDING or len(fact.relations[0].supporters) != 1:
+            continue
+        holder = fact.relations[0].supporters[0]
+        if not (holder.elided and holder.lemma == ""):
+            continue
+        before = [np for np in named if np.last < holder.first]
+        fact.relations.pop(0)
+        for held in fact.dependents:
+            if before and held_relation(before[-1].lemma, held.lemma, held.quantity, registry) is None:
+                held.drop = "part"  # "one with a red roof": the house's roof
+        if not fact.relations:
+            fact.standalone, fact.dependents = fact.dependents, []
 
 
 def _name_elided(facts: list[Fact]) -> None:
@@ -72,23 +94,44 @@ def _name_elided(facts: list[Fact]) -> None:
                 named = np
 
 
-def _join(facts: list[Fact], sink: Sink) -> list[Fact]:
+def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     _name_elided(facts)
     joined: list[Fact] = []
+    going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
     waiting_nouns: list[NounPosi] = []
-    for fact in facts:
+    for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
+        if joined and _goes_on_with_list(joined[-1], fact):
+            listed = _held_too(fact, joined[-1].held_by, registry)  # "a church with towers and windows"
+            going_on.update(id(f) for f in listed)
+            joined.extend(listed)
+            continue
         if _is_fragment(fact):
             if joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it
+            elif joined and id(joined[-1]) in going_on:
+                # "a castle with towers and arches, a river": the river is the sentence's, not the castle's
+                main = next((f for f in reversed(joined) if id(f) not in going_on), None)
+                if main is None:
+                    joined.append(fact)
+                else:
+                    _append_fragment(main, fact)
             elif joined:
                 _append_fragment(joined[-1], fact)
+            elif n + 1 < len(facts) and _goes_on_with_list(fact, facts[n + 1]):
+                # "a landscape with trees and houses in the background": what comes after the
+                # "with" list goes on with that list, not with the landscape
+                joined.append(fact)
             else:
                 waiting_nouns.extend(fact.dependents)
             continue
-        if waiting_nouns and _refers_back(fact):
+        if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact)):
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
+            waiting_nouns = []
+        elif waiting_nouns and _described_apart(waiting_nouns, fact):
+            # "a blackboard and more kids sitting at their desks": the participle is the kids'
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
             waiting_nouns = []
         elif waiting_nouns:
             fact.dependents[:0] = waiting_nouns
@@ -146,7 +189,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         lost = any(s.drop is not None for s in r.supporters)
         r.supporters = [s for s in r.supporters if s.drop is None]
         spec = registry.get(r.name)
-        if lost and not r.supporters and (region := _region_of_place(registry, r.phrase)) is not None:
+        if lost and not r.supporters and (region := region_of_place(registry, r.phrase)) is not None:
             # "in the middle of the room", "at the back of the garden": the scene's own region
             r.name = region
             kept.append(r)
@@ -161,7 +204,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
     fact.relations = kept
 
 
-def _region_of_place(registry: Registry, phrase: str) -> str | None:
+def region_of_place(registry: Registry, phrase: str) -> str | None:
     """The scene region (arity 0) whose phrase is `phrase` without its "of" ("in the middle of" →
     in_centre), when the place it names is the scene itself; None otherwise."""
     if not phrase.endswith(" of"):
@@ -172,6 +215,48 @@ def _region_of_place(registry: Registry, phrase: str) -> str | None:
         if candidate == bare and spec is not None and spec.arity == 0:
             return name
     return None
+
+
+def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
+    """A participle phrase after a coordination ("X and Y sitting at …") describes the nearest
+    noun, not X, when X is not the kind of noun Y is: a thing and people or animals, who sit,
+    stand and wait; "a man and a woman sitting at a table" are both at it."""
+    if not (fact.dependents and fact.relations and fact.relations[0].participle) or fact.has_verb:
+        return False
+    beings = {lx.is_being(np.lemma) for np in fact.dependents if not np.pronoun}
+    return len(beings) == 1 and all(not np.pronoun and lx.is_being(np.lemma) not in beings for np in nouns)
+
+
+def _goes_on_with_list(previous: Fact, fact: Fact) -> bool:
+    """A verbless block right after a "with" list names more of what the holder comes with ("a
+    church with towers and windows", "a field with bushes and barns in the background"): things,
+    not people or animals, which are the holder's companions in the clause ("a man with a hat
+    and a woman")."""
+    holder = previous.held_by
+    if holder is None or not holder.lemma or fact.has_verb or fact.standalone or not fact.dependents:
+        return False
+    if not fact.and_right_before:
+        return False  # "a castle with towers, a river and trees": after a comma, the sentence's own list
+    regions = all(not r.supporters for r in fact.relations)  # only scene regions, or none
+    if not regions:
+        return False  # "a sofa with cushions and a lamp beside it", "… and a table by the window"
+    return all(not (np.pronoun or np.part or np.elided) and not lx.is_being(np.lemma) for np in fact.dependents)
+
+
+def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
+    """The facts of a block that goes on with a "with" list: its parts of the holder are held by
+    it (the linker leaves them out with a note), with no region of their own (they are where
+    their holder is); its other nouns keep their own relations ("a landscape with trees and
+    houses in the background": the houses are in it), and the list goes on after both."""
+    parts = [np for np in fact.dependents if held_relation(holder.lemma, np.lemma, np.quantity, registry) is None]
+    others = [np for np in fact.dependents if np not in parts]
+    out = []
+    if parts:
+        out.append(Fact(parts, [RelationPosi(HOLDING, [holder], fact.span)], fact.span, held_by=holder))
+    if others:
+        fact.dependents, fact.held_by = others, holder
+        out.append(fact)
+    return out
 
 
 def _is_fragment(fact: Fact) -> bool:
@@ -191,6 +276,13 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
     # "two armchairs and a table between them": the armchairs are what the table is between
     placed = previous.placed or previous.unknown or _refers_back(fact)
     return bool(previous.dependents) and not previous.relations and previous.has_verb and not placed
+
+
+def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
+    """A supporter of the fact names one of `nouns` again ("two beds with a blanket and a lamp
+    in between the two beds"): those nouns are its landmarks, not its co-dependents."""
+    lemmas = {np.lemma for np in nouns if np.lemma and not np.pronoun}
+    return any(s.det == "def" and s.lemma in lemmas for r in fact.relations for s in r.supporters)
 
 
 def _refers_back(fact: Fact) -> bool:
@@ -223,7 +315,8 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     pending: list[Fact] = []
     for fact in facts:
         if fact.relations and not fact.dependents and fact.of_place:
-            if out and out[-1].dependents and not (out[-1].relations or out[-1].placed) and not pending:
+            listing = bool(out) and out[-1].held_by is not None  # "a church with towers and a sky in …"
+            if out and out[-1].dependents and not (out[-1].relations or out[-1].placed or listing) and not pending:
                 out[-1].relations.extend(fact.relations)  # "trees, rocks and a grey sky in the background"
             else:  # "palms in the foreground and a blue sky in the background": nobody else's relations
                 out.append(Fact([], [], fact.span, standalone=_named(fact)))

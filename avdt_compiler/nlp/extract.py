@@ -95,7 +95,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         repair_tags(block)
         items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
-        main.after_and = block.after_and
+        main.after_and, main.and_right_before = block.after_and, block.and_right_before
         mains.append(main)
         extras.extend(more)
     mains = continue_held_outfits(continue_outfits(mains, registry), extras)

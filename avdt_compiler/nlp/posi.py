@@ -15,6 +15,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
+from .coordination import region_of_place
 from .dress import dressed_in_colours, wear_marks
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -40,10 +41,21 @@ def _read_facts(
     items = _implicit_them(_reciprocals(items), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
-    items = with_constructions(items, extra)
+    last = max(_nps(items), key=lambda np: np.first, default=None)
+    before = len(extra)
+    items = with_constructions(items, extra, registry)
     holding = holding_subject(items)
     if holding is None:
-        return [_assign_roles(items, span, has_verb, registry, words, None, extra)] + extra
+        main = _assign_roles(items, span, has_verb, registry, words, None, extra)
+        main.held_by = next(
+            (
+                f.relations[0].supporters[0]
+                for f in extra[before:]
+                if f.dependents and f.dependents[0] is last and f.relations and f.relations[0].name == HOLDING
+            ),
+            None,
+        )
+        return [main] + extra
     holder, verb = holding
     own = items[:verb]  # "the bowl on the table (contains apples)": the holder's own relations
     if any(isinstance(x, RelationMark) for x in own):
@@ -203,6 +215,7 @@ def _assign_roles(
                 sups,
                 make_span(x.span.start, end),
                 phrase=" ".join(w.lower for w in words[x.first : x.last + 1]),
+                participle=words[x.first].tag in ("VBG", "VBN"),
             )
             rel.name = _along_a_wall(rel, registry)
             taken.update(id(s) for s in sups)
@@ -223,7 +236,9 @@ def _assign_roles(
             ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books;
                 # "clouds in a grey sky in the background": the sky is in the background;
-                # "women on a bench in front of a wall": the bench is in front of the wall
+                # "kids at their desks in the background": the desks are (the kids with them);
+                # "women on a bench in front of a wall": the bench is in front of the wall;
+                # "a man at a table in the middle of a square": the table is in the square's middle
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
@@ -309,14 +324,31 @@ def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -
 
 
 def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
-    """A scene region right after the supporter of a supporting relation places that supporter
-    (what rests on or in it is there too), unless the supporter is a place or a room part, which
-    the region cannot place (docs/architecture.md §15)."""
+    """A scene region right after the one supporter of a relation places that supporter, the
+    nearest noun (what rests on it, sits at it or stands by it is there too), unless the supporter
+    is a place or a room part, which the region cannot place (docs/architecture.md §15). "In the
+    middle of a square" after it is such a region too: the region of a place, read once the place
+    has left (`coordination`)."""
     spec, region = registry.get(first.name), registry.get(second.name)
-    if spec is None or region is None or spec.support is None or region.arity != 0 or len(first.supporters) != 1:
+    if spec is None or region is None or len(first.supporters) != 1:
+        return False
+    if region.arity != 0 and not _region_of_a_place(registry, second):
         return False
     holder = first.supporters[0]
-    return holder.drop is None and not holder.part and not holder.pronoun
+    inside = spec.support == "inside"  # "people in a church": the church is a place to be in
+    return (
+        (holder.drop is None or (holder.drop == "building" and not inside)) and not holder.part and not holder.pronoun
+    )
+
+
+def _region_of_a_place(registry: Registry, rel: RelationPosi) -> bool:
+    """ "in the middle of a square", "at the back of the room": a phrase that, with its place (or
+    the room) gone, names a scene region."""
+    return (
+        bool(rel.supporters)
+        and all(s.drop in ("place", "room") for s in rel.supporters)
+        and region_of_place(registry, rel.phrase) is not None
+    )
 
 
 def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
@@ -325,7 +357,10 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     wall" (the bench is in front of it), but "a lamp on the desk behind the laptop" (the laptop is
     on the desk as well, docs/architecture.md §7)."""
     spec, side = registry.get(first.name), registry.get(second.name)
-    if spec is None or side is None or spec.support not in ("top", "inside") or side.side is None:
+    if spec is None or side is None or side.side is None:
+        return False
+    close = spec.orients and spec.arity == 1 and spec.support is None and spec.side is None
+    if spec.support not in ("top", "inside") and not close:
         return False
     if len(first.supporters) != 1 or len(second.supporters) != 1:
         return False
@@ -338,10 +373,29 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
         or other.drop not in (None, "building")
     ):
         return False
+    if close:  # "a girl sitting at a desk in front of a building": the desk is in front of it
+        return _much_bigger(other.lemma, holder.lemma)
     base = lx.kind_of(holder.lemma)
     if base is None or not base.surface:
         return False
     return lx.is_building(other.lemma) or not fits_on_top(base, lx.kind_of(other.lemma))
+
+
+BIGGER = 2.0  # a landmark with this many times the footprint of another is a bigger landmark
+
+
+def _much_bigger(big: str, small: str) -> bool:
+    """Whether `big` is clearly a bigger landmark than `small`: a building beside a thing, or a
+    thing with BIGGER times the footprint (the catalog's); never a person or an animal, by whom
+    the dependent stands itself ("a boy at the desk beside his sister")."""
+    if lx.is_being(big) or lx.is_being(small):
+        return False
+    if lx.is_building(big):
+        return not lx.is_building(small)
+    a, b = lx.kind_of(big), lx.kind_of(small)
+    if a is None or b is None:
+        return False
+    return a.dims[0] * a.dims[1] >= BIGGER * b.dims[0] * b.dims[1]
 
 
 def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
