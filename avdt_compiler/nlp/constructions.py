@@ -153,18 +153,16 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         x = items[k]
         step = 2 if _is_word(x, "full") and k + 1 < len(items) and _is_word(items[k + 1], "of") else 1
         opens = _is_word(x, "with") or step == 2
-        while (
-            opens
-            and k + step < len(items)
-            and isinstance(items[k + step], Word)
-            and items[k + step].tag in ("VBN", "VBG", "JJ")
-        ):
+        while opens and k + step < len(items) and _modifier_left_out(items, k + step, k + 1):
             step += 1  # "with outstretched arms": a participle the noun phrase did not take in
         if not opens or k + step >= len(items) or not isinstance(items[k + step], NounPosi):
             out.append(x)
             k += 1
             continue
         held = items[k + step]
+        article = items[k + 1] if step > 1 and getattr(items[k + 1], "tag", None) == "DT" else None
+        if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
+            held.det = "indef" if article.lower in ("a", "an") else "def"
         holder = _holder_before(out)
         if holder is not None and holder.drop == "building" and not _is_part(holder, held, registry):
             holder = None  # "a school with ten pupils": a building's own parts only, no companions
@@ -207,6 +205,27 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+def _modifier_left_out(items: list[Item], j: int, first: int) -> bool:
+    """A word of the held noun phrase that the noun phrase reader did not take in: a participle
+    or an adjective ("with outstretched arms"), the article before them and the "and" between
+    them ("with a blue and white striped blanket")."""
+    x = items[j]
+    if not isinstance(x, Word):
+        return False
+    if x.tag in ("VBN", "VBG", "JJ"):
+        return True
+    if x.tag == "DT" and j == first:
+        return True
+    after = items[j + 1] if j + 1 < len(items) else None
+    return (
+        x.tag == "CC"
+        and j > first
+        and getattr(items[j - 1], "tag", None) == "JJ"
+        and isinstance(after, Word)
+        and after.tag in ("JJ", "VBN")
+    )
 
 
 def _is_part(holder: NounPosi, held: NounPosi, registry: Registry | None) -> bool:

@@ -274,15 +274,17 @@ def _completes_previous(joined: list[Fact], fact: Fact) -> bool:
     previous = joined[-1]
     # "people are in the street and a cloud in the background": the people have their place;
     # "two armchairs and a table between them": the armchairs are what the table is between
-    placed = previous.placed or previous.unknown or _refers_back(fact)
+    placed = previous.placed or previous.unknown or _refers_back(fact) or _names_again(previous.dependents, fact)
     return bool(previous.dependents) and not previous.relations and previous.has_verb and not placed
 
 
 def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
     """A supporter of the fact names one of `nouns` again ("two beds with a blanket and a lamp
     in between the two beds"): those nouns are its landmarks, not its co-dependents."""
-    lemmas = {np.lemma for np in nouns if np.lemma and not np.pronoun}
-    return any(s.det == "def" and s.lemma in lemmas for r in fact.relations for s in r.supporters)
+    heads = {np.lemma.split()[-1] for np in nouns if np.lemma and not np.pronoun}  # "single beds" … "the beds"
+    return any(
+        s.det == "def" and s.lemma and s.lemma.split()[-1] in heads for r in fact.relations for s in r.supporters
+    )
 
 
 def _refers_back(fact: Fact) -> bool:

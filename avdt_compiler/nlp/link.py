@@ -190,6 +190,8 @@ class Linker:
         if group is None and len(linked) >= 2:
             return linked[:2]  # already two objects ("two sofas face each other with a table between them")
         group = group or (linked[0] if linked else None)
+        if group is None and np.det == "def":
+            group = self.state.latest_of_head(np.lemma, np.attrs)  # "the beds" after "two single beds"
         if group is None:
             group = self._new(np, count=max(np.count or 2, 2))  # "between the houses": two
         if group.count >= 2:
