@@ -117,6 +117,19 @@ def test_a_list_after_a_with_phrase_still_shares_its_relation():
     assert {("bag", "on", ("table",)), ("pen", "on", ("table",)), ("book", "on", ("table",))} <= got
 
 
+def test_a_held_noun_after_an_article_and_coordinated_adjectives_is_held():
+    ir, _ = compile_text("A sofa with a blue and white striped cushion.")
+    assert "cushion" in {o.noun for o in ir.objects}
+    assert ("cushion", "on", ("sofa",)) in triples(ir)
+
+
+def test_between_the_plural_again_names_the_landmarks_not_co_dependents():
+    ir, _ = compile_text("Two narrow beds with a striped blanket and a small lamp in between the beds.")
+    got = triples(ir)
+    assert ("lamp", "between", ("narrow bed", "narrow bed")) in got or ("lamp", "between", ("bed", "bed")) in got
+    assert not any(dep.endswith("bed") and rel == "between" for dep, rel, _ in got)
+
+
 def test_chains_text_to_scene_golden():
     """The chain rules together in one text, as the whole canonical scene."""
     text = (GOLDEN / "chains.txt").read_text(encoding="utf-8")
