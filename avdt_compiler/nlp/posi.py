@@ -336,6 +336,8 @@ def _region_of_holder(registry: Registry, first: RelationPosi, second: RelationP
         return False
     holder = first.supporters[0]
     inside = spec.support == "inside"  # "people in a church": the church is a place to be in
+    if inside and lx.is_clothing(holder.lemma):
+        return False  # "a man in a red coat in the background": what he wears is where he is
     return (
         (holder.drop is None or (holder.drop == "building" and not inside)) and not holder.part and not holder.pronoun
     )

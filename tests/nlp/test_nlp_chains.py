@@ -37,6 +37,9 @@ CASES = [
         "A man in front of a cottage on the left.",
         {("man", "in_front_of", ("cottage",)), ("cottage", "on_left", ())},
     ),
+    # ... but what a person wears is where the person is
+    ("A woman in a long green coat in the foreground.", {("woman", "in_foreground", ())}),
+    ("A cat in a basket in the background.", {("cat", "in", ("basket",)), ("basket", "in_background", ())}),
     # "in the middle of" a place names the region of the landmark before it
     (
         "An old man is sitting at a bench in the middle of a market square.",
