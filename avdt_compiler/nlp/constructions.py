@@ -146,7 +146,6 @@ def _one_of(word: Word, inner: NounPosi) -> NounPosi:
 def with_constructions(items: list[Item], extra: list[Fact], registry: Registry | None = None) -> list[Item]:
     """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along.
     A scene region right after NP2 places NP2, the nearest noun, unless NP2 is a part of NP1."""
-    regions = frozenset(s.name for s in registry if s.arity == 0) if registry is not None else frozenset()
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -191,7 +190,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         if name != HOLDING:
             holder = _subject_for_it(out, holder)
         region = None
-        if name == HOLDING and k < len(items) and getattr(items[k], "name", None) in regions:
+        if name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
                 # "two girls with a mountain in the background": the mountain's, the nearest noun;
                 # "a house with a red roof in the background": the house's, the roof is of it
@@ -205,6 +204,12 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+def _is_region(x: Item, registry: Registry | None) -> bool:
+    """A relation phrase of a scene region (arity 0, docs/architecture.md §15)."""
+    spec = registry.get(x.name) if registry is not None and isinstance(x, RelationMark) else None
+    return spec is not None and spec.arity == 0
 
 
 def _modifier_left_out(items: list[Item], j: int, first: int) -> bool:
