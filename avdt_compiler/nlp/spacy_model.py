@@ -100,7 +100,7 @@ def _with_starts(doc, offset: int, starts: tuple[int, ...]):
     lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + len(doc.text))
     if lo == hi:
         return doc
-    at = [t.idx for t in doc]
+    at = doc.to_array("IDX").tolist()  # not `t.idx for t in doc`: that builds a `Token` per word
     for start in starts[lo:hi]:
         i = bisect.bisect_left(at, start - offset)
         while i < len(doc) and doc[i].is_space:
@@ -117,17 +117,14 @@ def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
     """The `Sentence`s of one spaCy `Doc` whose text starts at `offset`, whitespace tokens dropped.
 
     Reads the doc as one array (`Doc.to_array`) rather than token by token: a spaCy `Token` is
-    built on every access, which made this conversion a fifth of the front end's own time."""
+    built on every access, which made this conversion a fifth of the front end's own time. The
+    string hashes are decoded once per doc (a doc repeats few distinct strings), and a sentence's
+    text is cut out of the doc's text (`Span.text` builds a `Token` per word)."""
     array = doc.to_array(_ATTRS)
     rows, heads = array.tolist(), array[:, 5].astype("int64").tolist()
-    strings, names = doc.vocab.strings, {}
-
-    def name(h: int) -> str:
-        value = names.get(h)
-        if value is None:
-            value = names[h] = strings[h]
-        return value
-
+    strings = doc.vocab.strings
+    names = {h: strings[h] for h in set(array[:, [0, 1, 2, 3, 4]].ravel().tolist())}
+    text_of_doc = doc.text
     for sent in doc.sents:
         keep = [i for i in range(sent.start, sent.end) if not rows[i][8]]
         if not keep:
@@ -136,16 +133,16 @@ def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
         words = []
         for k, i in enumerate(keep):
             orth, lemma, pos, tag, dep, _, idx, stop, _, space = rows[i]
-            text = name(orth)
+            text = names[orth]
             start = offset + idx
             words.append(
                 Word(
                     i=k,
                     text=text,
-                    lemma=name(lemma),
-                    pos=name(pos),
-                    tag=name(tag),
-                    dep=name(dep),
+                    lemma=names[lemma],
+                    pos=names[pos],
+                    tag=names[tag],
+                    dep=names[dep],
                     head=position.get(i + heads[i], k),
                     start=start,
                     end=start + len(text),
@@ -153,5 +150,6 @@ def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
                     is_stop=bool(stop),
                 )
             )
-        yield Sentence(index=index, words=words, text=sent.text, start=words[0].start, end=words[-1].end)
+        text = text_of_doc[sent.start_char : sent.end_char]
+        yield Sentence(index=index, words=words, text=text, start=words[0].start, end=words[-1].end)
         index += 1
