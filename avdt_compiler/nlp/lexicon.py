@@ -125,6 +125,9 @@ def names_kind(phrase: str) -> bool:
     return " " in phrase and phrase in BUILTIN.entries
 
 
+# Cached: the answer depends on the lemma alone (the shipped WordNet table and the built-in catalog
+# do not change in a process) and the front end asks it for the same few nouns over and over.
+@functools.lru_cache(maxsize=8192)
 def is_physical(lemma: str) -> bool:
     # A noun the catalog models is an object whatever WordNet's commonest sense ("a sign").
     from ..vocab import is_physical as wordnet_physical
@@ -143,6 +146,8 @@ def has_physical_sense(lemma: str) -> bool:
     return bool(lemma) and any(s.lexname in THING_LEXNAMES for s in physical_senses(lemma))
 
 
+# Cached, like `is_physical`.
+@functools.lru_cache(maxsize=8192)
 def is_place(lemma: str) -> bool:
     # WordNet files "fire pit" and "bar" as locations; a noun the catalog models is an object.
     from ..vocab import is_place as wordnet_place
@@ -171,6 +176,8 @@ def is_part(lemma: str) -> bool:
 SHALLOW = 0.04  # metres of wall: a tray's rim holds things *on* it, a bowl's wall *in* it
 
 
+# Cached, like `is_physical`.
+@functools.lru_cache(maxsize=8192)
 def _kind(lemma: str, modelled: bool = False):
     """The catalog Kind a noun becomes (None for a placeholder or an abstract noun); `modelled`:
     only a kind the catalog has of this very noun (exact or synonym, not through a hypernym)."""
@@ -183,6 +190,8 @@ def _kind(lemma: str, modelled: bool = False):
     return spec(kind).kind
 
 
+# Cached, like `is_physical`.
+@functools.lru_cache(maxsize=8192)
 def _wordnet_is(lemma: str, lexnames: tuple[str, ...]) -> bool:
     """Whether every main WordNet reading of a noun is filed under one of `lexnames`."""
     from ..vocab.categories import readings
