@@ -71,6 +71,9 @@ class PhraseMatcher:
         return False
 
     def _longest_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
+        first = words[i]
+        if first.lower not in self.trie and first.lemma.lower() not in self.trie:
+            return None  # no phrase starts with this word (most words): the walk below would find none
         nodes, best = [self.trie], None
         for j in range(i, len(words)):
             # the text and, for a verb, its lemma ("leans on" is "lean on"); a position verb the
