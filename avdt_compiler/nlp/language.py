@@ -83,7 +83,7 @@ def _tables() -> tuple[frozenset[str], dict[str, tuple[str, ...]]]:
 
 def judge_words(words: list[str]) -> Verdict:
     """The verdict on one sentence given as its words in order (punctuation may be included)."""
-    alpha = [w for w in words if any(c.isalpha() for c in w)]
+    alpha = [w for w in words if w.isalpha() or any(c.isalpha() for c in w)]  # most words: one C call
     if not alpha:
         return Verdict(True)
     script = _script(alpha)
@@ -128,6 +128,8 @@ def _mostly_known(alpha: list[str], share: float = 0.5) -> bool:
 def _script(alpha: list[str]) -> str:
     """The language or script most letters are written in ("Chinese", "Cyrillic script") when that
     is not the Latin script; else ""."""
+    if all(w.isascii() for w in alpha):
+        return ""  # every letter is Latin: the common case, without a look at each character
     scripts: dict[str, int] = {}
     for w in alpha:
         for c in w:
