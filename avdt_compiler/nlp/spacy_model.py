@@ -86,45 +86,51 @@ def parse(text: str, nlp=None) -> Iterator[Sentence]:
     index = 0
     layout = sentence_starts(text)
     pieces = (
-        (_with_starts(nlp.make_doc(piece), offset, layout.starts), offset)
+        (_with_starts(nlp.make_doc(piece), offset, len(piece), layout.starts), (offset, piece))
         for offset, piece in split_chunks(layout.text)
     )
-    for doc, offset in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
-        for sentence in doc_sentences(doc, offset, index):
+    for doc, (offset, piece) in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
+        for sentence in doc_sentences(doc, offset, index, piece):
             yield sentence
             index += 1
 
 
-def _with_starts(doc, offset: int, starts: tuple[int, ...]):
-    """`doc` (a chunk at `offset`) with a sentence start on the first token at or after each of `starts`."""
-    lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + len(doc.text))
+def _with_starts(doc, offset: int, length: int, starts: tuple[int, ...]):
+    """`doc` (a chunk of `length` characters at `offset`) with a sentence start on the first token at
+    or after each of `starts`. (The length is given: `Doc.text` builds a `Token` per word.)"""
+    lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + length)
     if lo == hi:
         return doc
-    at = doc.to_array("IDX").tolist()  # not `t.idx for t in doc`: that builds a `Token` per word
+    # Read and written as arrays: `t.idx for t in doc` builds a `Token` per word, and each
+    # `Token.is_sent_start = True` scans the whole doc for a parse (quadratic in a chunk).
+    at, space = doc.to_array("IDX").tolist(), doc.to_array("IS_SPACE").tolist()
+    sent_start = doc.to_array("SENT_START")
+    n = len(at)
     for start in starts[lo:hi]:
         i = bisect.bisect_left(at, start - offset)
-        while i < len(doc) and doc[i].is_space:
+        while i < n and space[i]:
             i += 1
-        if 0 < i < len(doc):
-            doc[i].is_sent_start = True
-    return doc
+        if 0 < i < n:
+            sent_start[i] = 1
+    return doc.from_array(["SENT_START"], sent_start)
 
 
 _ATTRS = ["ORTH", "LEMMA", "POS", "TAG", "DEP", "HEAD", "IDX", "IS_STOP", "IS_SPACE", "SPACY"]
 
 
-def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
-    """The `Sentence`s of one spaCy `Doc` whose text starts at `offset`, whitespace tokens dropped.
+def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iterator[Sentence]:
+    """The `Sentence`s of one spaCy `Doc` whose text (`text`, when the caller has it) starts at
+    `offset`, whitespace tokens dropped.
 
     Reads the doc as one array (`Doc.to_array`) rather than token by token: a spaCy `Token` is
     built on every access, which made this conversion a fifth of the front end's own time. The
     string hashes are decoded once per doc (a doc repeats few distinct strings), and a sentence's
-    text is cut out of the doc's text (`Span.text` builds a `Token` per word)."""
+    text is cut out of the doc's text (`Span.text` and `Doc.text` build a `Token` per word)."""
     array = doc.to_array(_ATTRS)
     rows, heads = array.tolist(), array[:, 5].astype("int64").tolist()
     strings = doc.vocab.strings
     names = {h: strings[h] for h in set(array[:, [0, 1, 2, 3, 4]].ravel().tolist())}
-    text_of_doc = doc.text
+    text_of_doc = doc.text if text is None else text
     for sent in doc.sents:
         keep = [i for i in range(sent.start, sent.end) if not rows[i][8]]
         if not keep:
