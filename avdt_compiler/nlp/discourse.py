@@ -9,6 +9,7 @@ the linker dissolve linguistic cycles (paper Table 1, rule 6) before the IR is w
 
 from __future__ import annotations
 
+import functools
 import re
 import unicodedata
 from dataclasses import dataclass, field
@@ -227,6 +228,7 @@ class Discourse:
             del self.recent[:-8]
 
 
+@functools.lru_cache(maxsize=4096)  # a pure function of the noun, asked once per new object
 def identifier(noun: str) -> str:
     """A scene-language id from a noun: ASCII letters, digits and `_`, starting with a letter."""
     ascii_ = unicodedata.normalize("NFKD", noun).encode("ascii", "ignore").decode().lower()

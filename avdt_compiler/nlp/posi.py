@@ -277,7 +277,7 @@ def _is_wall(np: NounPosi) -> bool:
 def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
-    spatial = lx.SPATIAL_PREPOSITIONS | registry.one_word_phrases()
+    one_word = registry.one_word_phrases()  # with lx.SPATIAL_PREPOSITIONS: the words tested below
     unknown, heads = [], set()
     for head, before, np in zip(items, items[1:], items[2:]):
         if (  # "out of the car", "parallel to the wall": a two-word phrase no relation has
@@ -301,7 +301,7 @@ def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -
             and isinstance(before, Word)
             and before.relation is None
             and before.pos == "ADP"
-            and before.lower in spatial
+            and (before.lower in lx.SPATIAL_PREPOSITIONS or before.lower in one_word)
             and not approximates(words, before)
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))

@@ -20,6 +20,7 @@ import math
 import re
 from dataclasses import dataclass, field
 
+from ..catalog import lookup
 from ..catalog.rooms import INDEX, LONGEST, default_dims, room_kind, sized
 from ..diagnostics import Sink
 from ..ir import ROOM_PARTS, WALLS, Room, SceneIR, Span
@@ -488,8 +489,6 @@ def _sides_after(words: list[Word], k: int) -> set[str]:
 
 
 def _opening_kind(w: Word) -> bool:
-    from ..catalog import lookup
-
     kind, _ = lookup(w.lemma.lower())
     return kind in _OPENINGS
 
