@@ -7,7 +7,6 @@ model, and no spaCy object outlives its chunk (memory stays linear on long texts
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass
 
 from ..ir import Span
@@ -69,9 +68,6 @@ class Sentence:
         return " ".join(self.text.split())
 
 
-# Spans are frozen, so equal ones may be shared: the front end asks for the same few per word
-# again and again, and building a validated pydantic model costs far more than a cache hit.
-@functools.lru_cache(maxsize=1 << 16)
 def make_span(start: int, end: int) -> Span:
     return Span(start=start, end=end)
 
