@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import bisect
 import functools
+import gc
 import importlib.util
 import re
 from collections.abc import Iterator
@@ -47,7 +48,12 @@ def load_pipeline():
     import spacy
 
     name = model_name()
-    return spacy.load(name, exclude=list(UNUSED_COMPONENTS))
+    nlp = spacy.load(name, exclude=list(UNUSED_COMPONENTS))
+    # The model's ~60k Python objects live as long as the process: moved out of the cyclic garbage
+    # collector's sight, so that the full collections a long text's analysis triggers do not walk
+    # them every time (they were a few per cent of `extract`). Refcounting still frees everything.
+    gc.freeze()
+    return nlp
 
 
 def split_chunks(text: str, limit: int | None = None) -> Iterator[tuple[int, str]]:
@@ -127,33 +133,36 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
     string hashes are decoded once per doc (a doc repeats few distinct strings), and a sentence's
     text is cut out of the doc's text (`Span.text` and `Doc.text` build a `Token` per word)."""
     array = doc.to_array(_ATTRS)
-    rows, heads = array.tolist(), array[:, 5].astype("int64").tolist()
+    # column by column (`tolist` of the whole array made a list per token, which the garbage
+    # collector then walked while the chunk's sentences were analysed)
     strings = doc.vocab.strings
-    names = {h: strings[h] for h in set(array[:, [0, 1, 2, 3, 4]].ravel().tolist())}
+    names = {h: strings[h] for h in set(array[:, :5].ravel().tolist())}
+    orths, lemmas, poses, tags, deps = ([names[h] for h in column] for column in array[:, :5].T.tolist())
+    heads = array[:, 5].astype("int64").tolist()
+    idxs, stops, is_space, spaces = array[:, 6:].T.tolist()
     text_of_doc = doc.text if text is None else text
     for sent in doc.sents:
-        keep = [i for i in range(sent.start, sent.end) if not rows[i][8]]
+        keep = [i for i in range(sent.start, sent.end) if not is_space[i]]
         if not keep:
             continue
         position = {i: k for k, i in enumerate(keep)}
         words = []
         for k, i in enumerate(keep):
-            orth, lemma, pos, tag, dep, _, idx, stop, _, space = rows[i]
-            text = names[orth]
-            start = offset + idx
+            text = orths[i]
+            start = offset + idxs[i]
             words.append(
                 Word(
                     i=k,
                     text=text,
-                    lemma=names[lemma],
-                    pos=names[pos],
-                    tag=names[tag],
-                    dep=names[dep],
+                    lemma=lemmas[i],
+                    pos=poses[i],
+                    tag=tags[i],
+                    dep=deps[i],
                     head=position.get(i + heads[i], k),
                     start=start,
                     end=start + len(text),
-                    space_after=bool(space),
-                    is_stop=bool(stop),
+                    space_after=bool(spaces[i]),
+                    is_stop=bool(stops[i]),
                 )
             )
         text = text_of_doc[sent.start_char : sent.end_char]
