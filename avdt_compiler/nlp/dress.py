@@ -178,15 +178,16 @@ def dressed_in_colours(items: list[Item], registry: Registry) -> list[Item]:
     k = 0
     while k < len(items):
         x = items[k]
-        colour = _colour_word(items[k + 1]) if k + 1 < len(items) else None
+        # only a wearing phrase is looked at further (most items are not)
+        wearing = isinstance(x, RelationMark) and getattr(registry.get(x.name), "support", None) == WEARING
+        colour = _colour_word(items[k + 1]) if wearing and k + 1 < len(items) else None
         after = items[k + 2] if k + 2 < len(items) else None
-        owner = next((y for y in reversed(out) if isinstance(y, NounPosi) and not y.pronoun), None)
         if (
-            isinstance(x, RelationMark)
-            and getattr(registry.get(x.name), "support", None) == WEARING
+            wearing
             and colour is not None
             and not isinstance(after, NounPosi)  # "in red boots": the colour of the boots
         ):
+            owner = next((y for y in reversed(out) if isinstance(y, NounPosi) and not y.pronoun), None)
             if owner is not None:  # "some are dressed in blue": no noun to colour, and no object "blue"
                 owner.attrs.setdefault("color", colour)
             k += 2

@@ -611,7 +611,9 @@ def _measures(words: list[Word]) -> list[_Measure]:
     "12 square metres", "3 metres high"."""
     out, k = [], 0
     while k < len(words):
-        m = _measure_at(words, k)
+        lower = words[k].lower
+        # a size starts with a numeral or a number word (`_GLUED`, `_number`): skip the rest unread
+        m = _measure_at(words, k) if lower[:1].isdigit() or lower in lx.NUMBER_WORDS else None
         if m is None:
             k += 1
             continue
