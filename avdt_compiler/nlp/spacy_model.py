@@ -150,19 +150,21 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
         for k, i in enumerate(keep):
             text = orths[i]
             start = offset + idxs[i]
+            # positional, in the order of Word's fields (i, text, lemma, pos, tag, dep, head, start,
+            # end, space_after, is_stop): keyword arguments made this call three times as slow
             words.append(
                 Word(
-                    i=k,
-                    text=text,
-                    lemma=lemmas[i],
-                    pos=poses[i],
-                    tag=tags[i],
-                    dep=deps[i],
-                    head=position.get(i + heads[i], k),
-                    start=start,
-                    end=start + len(text),
-                    space_after=bool(spaces[i]),
-                    is_stop=bool(stops[i]),
+                    k,
+                    text,
+                    lemmas[i],
+                    poses[i],
+                    tags[i],
+                    deps[i],
+                    position.get(i + heads[i], k),
+                    start,
+                    start + len(text),
+                    bool(spaces[i]),
+                    bool(stops[i]),
                 )
             )
         text = text_of_doc[sent.start_char : sent.end_char]
