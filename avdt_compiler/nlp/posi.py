@@ -98,8 +98,9 @@ def _reciprocals(items: list[Item]) -> list[Item]:
     while k < len(items):
         x = items[k]
         pair = items[k : k + 2]
-        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair]
-        if k > 0 and isinstance(items[k - 1], RelationMark) and words in (["each", "other"], ["one", "another"]):
+        after_phrase = k > 0 and isinstance(items[k - 1], RelationMark)  # the words are read only there
+        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair] if after_phrase else []
+        if after_phrase and words in (["each", "other"], ["one", "another"]):
             last = pair[1]
             span = make_span(pair[0].span.start, last.span.end)
             out.append(
