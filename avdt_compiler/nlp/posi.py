@@ -128,8 +128,9 @@ def _reciprocals(items: list[Item]) -> list[Item]:
     while k < len(items):
         x = items[k]
         pair = items[k : k + 2]
-        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair]
-        if k > 0 and isinstance(items[k - 1], RelationMark) and words in (["each", "other"], ["one", "another"]):
+        after_phrase = k > 0 and isinstance(items[k - 1], RelationMark)  # the words are read only there
+        words = [getattr(y, "lower", None) or getattr(y, "lemma", None) for y in pair] if after_phrase else []
+        if after_phrase and words in (["each", "other"], ["one", "another"]):
             last = pair[1]
             span = make_span(pair[0].span.start, last.span.end)
             out.append(
@@ -336,7 +337,7 @@ def _is_wall(np: NounPosi) -> bool:
 def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
-    spatial = lx.SPATIAL_PREPOSITIONS | registry.one_word_phrases()
+    one_word = registry.one_word_phrases()  # with lx.SPATIAL_PREPOSITIONS: the words tested below
     unknown, heads = [], set()
     for head, before, np in zip(items, items[1:], items[2:]):
         if (  # "out of the car", "parallel to the wall": a two-word phrase no relation has
@@ -360,7 +361,7 @@ def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -
             and isinstance(before, Word)
             and before.relation is None
             and before.pos == "ADP"
-            and before.lower in spatial
+            and (before.lower in lx.SPATIAL_PREPOSITIONS or before.lower in one_word)
             and not approximates(words, before)
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))

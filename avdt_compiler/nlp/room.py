@@ -20,6 +20,7 @@ import math
 import re
 from dataclasses import dataclass, field
 
+from ..catalog import lookup
 from ..catalog.rooms import INDEX, LONGEST, default_dims, room_kind, sized
 from ..diagnostics import Sink
 from ..ir import ROOM_PARTS, WALLS, Room, SceneIR, Span
@@ -507,8 +508,6 @@ def _side_phrase_after(words: list[Word], k: int) -> tuple[str | None, list[int]
 
 
 def _opening_kind(w: Word) -> bool:
-    from ..catalog import lookup
-
     kind, _ = lookup(w.lemma.lower())
     return kind in _OPENINGS
 
@@ -631,7 +630,9 @@ def _measures(words: list[Word]) -> list[_Measure]:
     "12 square metres", "3 metres high"."""
     out, k = [], 0
     while k < len(words):
-        m = _measure_at(words, k)
+        lower = words[k].lower
+        # a size starts with a numeral or a number word (`_GLUED`, `_number`): skip the rest unread
+        m = _measure_at(words, k) if lower[:1].isdigit() or lower in lx.NUMBER_WORDS else None
         if m is None:
             k += 1
             continue

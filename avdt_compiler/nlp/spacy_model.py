@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import bisect
 import functools
+import gc
 import importlib.util
 import re
 from collections.abc import Iterator
@@ -47,7 +48,12 @@ def load_pipeline():
     import spacy
 
     name = model_name()
-    return spacy.load(name, exclude=list(UNUSED_COMPONENTS))
+    nlp = spacy.load(name, exclude=list(UNUSED_COMPONENTS))
+    # The model's ~60k Python objects live as long as the process: moved out of the cyclic garbage
+    # collector's sight, so that the full collections a long text's analysis triggers do not walk
+    # them every time (they were a few per cent of `extract`). Refcounting still frees everything.
+    gc.freeze()
+    return nlp
 
 
 def split_chunks(text: str, limit: int | None = None) -> Iterator[tuple[int, str]]:
@@ -86,72 +92,81 @@ def parse(text: str, nlp=None) -> Iterator[Sentence]:
     index = 0
     layout = sentence_starts(text)
     pieces = (
-        (_with_starts(nlp.make_doc(piece), offset, layout.starts), offset)
+        (_with_starts(nlp.make_doc(piece), offset, len(piece), layout.starts), (offset, piece))
         for offset, piece in split_chunks(layout.text)
     )
-    for doc, offset in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
-        for sentence in doc_sentences(doc, offset, index):
+    for doc, (offset, piece) in nlp.pipe(pieces, as_tuples=True, batch_size=PIPE_BATCH):
+        for sentence in doc_sentences(doc, offset, index, piece):
             yield sentence
             index += 1
 
 
-def _with_starts(doc, offset: int, starts: tuple[int, ...]):
-    """`doc` (a chunk at `offset`) with a sentence start on the first token at or after each of `starts`."""
-    lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + len(doc.text))
+def _with_starts(doc, offset: int, length: int, starts: tuple[int, ...]):
+    """`doc` (a chunk of `length` characters at `offset`) with a sentence start on the first token at
+    or after each of `starts`. (The length is given: `Doc.text` builds a `Token` per word.)"""
+    lo, hi = bisect.bisect_left(starts, offset), bisect.bisect_left(starts, offset + length)
     if lo == hi:
         return doc
-    at = [t.idx for t in doc]
+    # Read and written as arrays: `t.idx for t in doc` builds a `Token` per word, and each
+    # `Token.is_sent_start = True` scans the whole doc for a parse (quadratic in a chunk).
+    at, space = doc.to_array("IDX").tolist(), doc.to_array("IS_SPACE").tolist()
+    sent_start = doc.to_array("SENT_START")
+    n = len(at)
     for start in starts[lo:hi]:
         i = bisect.bisect_left(at, start - offset)
-        while i < len(doc) and doc[i].is_space:
+        while i < n and space[i]:
             i += 1
-        if 0 < i < len(doc):
-            doc[i].is_sent_start = True
-    return doc
+        if 0 < i < n:
+            sent_start[i] = 1
+    return doc.from_array(["SENT_START"], sent_start)
 
 
 _ATTRS = ["ORTH", "LEMMA", "POS", "TAG", "DEP", "HEAD", "IDX", "IS_STOP", "IS_SPACE", "SPACY"]
 
 
-def doc_sentences(doc, offset: int, index: int) -> Iterator[Sentence]:
-    """The `Sentence`s of one spaCy `Doc` whose text starts at `offset`, whitespace tokens dropped.
+def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iterator[Sentence]:
+    """The `Sentence`s of one spaCy `Doc` whose text (`text`, when the caller has it) starts at
+    `offset`, whitespace tokens dropped.
 
     Reads the doc as one array (`Doc.to_array`) rather than token by token: a spaCy `Token` is
-    built on every access, which made this conversion a fifth of the front end's own time."""
+    built on every access, which made this conversion a fifth of the front end's own time. The
+    string hashes are decoded once per doc (a doc repeats few distinct strings), and a sentence's
+    text is cut out of the doc's text (`Span.text` and `Doc.text` build a `Token` per word)."""
     array = doc.to_array(_ATTRS)
-    rows, heads = array.tolist(), array[:, 5].astype("int64").tolist()
-    strings, names = doc.vocab.strings, {}
-
-    def name(h: int) -> str:
-        value = names.get(h)
-        if value is None:
-            value = names[h] = strings[h]
-        return value
-
+    # column by column (`tolist` of the whole array made a list per token, which the garbage
+    # collector then walked while the chunk's sentences were analysed)
+    strings = doc.vocab.strings
+    names = {h: strings[h] for h in set(array[:, :5].ravel().tolist())}
+    orths, lemmas, poses, tags, deps = ([names[h] for h in column] for column in array[:, :5].T.tolist())
+    heads = array[:, 5].astype("int64").tolist()
+    idxs, stops, is_space, spaces = array[:, 6:].T.tolist()
+    text_of_doc = doc.text if text is None else text
     for sent in doc.sents:
-        keep = [i for i in range(sent.start, sent.end) if not rows[i][8]]
+        keep = [i for i in range(sent.start, sent.end) if not is_space[i]]
         if not keep:
             continue
         position = {i: k for k, i in enumerate(keep)}
         words = []
         for k, i in enumerate(keep):
-            orth, lemma, pos, tag, dep, _, idx, stop, _, space = rows[i]
-            text = name(orth)
-            start = offset + idx
+            text = orths[i]
+            start = offset + idxs[i]
+            # positional, in the order of Word's fields (i, text, lemma, pos, tag, dep, head, start,
+            # end, space_after, is_stop): keyword arguments made this call three times as slow
             words.append(
                 Word(
-                    i=k,
-                    text=text,
-                    lemma=name(lemma),
-                    pos=name(pos),
-                    tag=name(tag),
-                    dep=name(dep),
-                    head=position.get(i + heads[i], k),
-                    start=start,
-                    end=start + len(text),
-                    space_after=bool(space),
-                    is_stop=bool(stop),
+                    k,
+                    text,
+                    lemmas[i],
+                    poses[i],
+                    tags[i],
+                    deps[i],
+                    position.get(i + heads[i], k),
+                    start,
+                    start + len(text),
+                    bool(spaces[i]),
+                    bool(stops[i]),
                 )
             )
-        yield Sentence(index=index, words=words, text=sent.text, start=words[0].start, end=words[-1].end)
+        text = text_of_doc[sent.start_char : sent.end_char]
+        yield Sentence(index=index, words=words, text=text, start=words[0].start, end=words[-1].end)
         index += 1
