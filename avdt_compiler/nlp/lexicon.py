@@ -122,6 +122,11 @@ def plural_only(noun: str) -> bool:
         return False
     if noun in BUILTIN.entries:
         return singular(noun) not in BUILTIN.entries
+    # the catalog models the plural name but not its singular: "stairs" (a flight), not three stairs
+    from ..catalog import lookup
+
+    if lookup(noun)[1] in ("exact", "synonym") and lookup(singular(noun))[1] not in ("exact", "synonym"):
+        return True
     # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
     return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
 

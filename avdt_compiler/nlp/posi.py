@@ -251,6 +251,7 @@ def _assign_roles(
                 and (
                     _region_of_holder(registry, last_supporter[1], rel)
                     or _side_of_holder(registry, last_supporter[1], rel)
+                    or _ground_of_holder(registry, last_supporter[1], rel)
                 )
             ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books;
@@ -258,6 +259,7 @@ def _assign_roles(
                 # "kids at their desks in the background": the desks are (the kids with them);
                 # "women on a bench in front of a wall": the bench is in front of the wall;
                 # "a man at a table in the middle of a square": the table is in the square's middle
+                # (or, the square a ground of the scene, in the square)
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
@@ -426,6 +428,23 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     if base is None or not base.surface:
         return False
     return lx.is_building(other.lemma) or not fits_on_top(base, lx.kind_of(other.lemma))
+
+
+def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """A support phrase naming a ground (a square, a terrace, a lawn) right after the supporter of
+    a relation that does not hold its dependent up places that supporter: "a man sitting at a
+    bench in a square", "a dog beside a bench on the lawn" (the bench is in, on it; the man and the
+    dog stand by it, at its level)."""
+    spec, sup = registry.get(first.name), registry.get(second.name)
+    if spec is None or sup is None or spec.support or spec.arity != 1 or sup.support not in ("top", "inside"):
+        return False
+    if len(first.supporters) != 1 or len(second.supporters) != 1:
+        return False
+    holder, ground = first.supporters[0], second.supporters[0]
+    if holder.drop is not None or holder.part or holder.pronoun or lx.is_being(holder.lemma):
+        return False
+    kind = lx.kind_like(ground.lemma)
+    return ground.drop is None and not ground.pronoun and kind is not None and kind.ground
 
 
 BIGGER = 2.0  # a landmark with this many times the footprint of another is a bigger landmark

@@ -298,6 +298,13 @@ def test_by_the_edge_of_a_top_is_on_it_for_what_fits(text, expected):
     assert expected in triples(ir)
 
 
+def test_a_plural_name_the_catalog_models_is_one_thing():
+    """ "stairs" is one flight the catalog models; its singular names nothing it has: one object."""
+    ir, _ = compile_text("Four pupils sit on the stairs.")
+    assert counts(ir).get("stairs") == 1 and "stair" not in counts(ir)
+    assert ("pupil", "on", ("stairs",)) in triples(ir)
+
+
 def test_made_out_of_is_a_material_not_outside():
     ir, _ = compile_text("A bench carved out of oak stands beside a lamp made out of brass.")
     assert not any(r.relation == "outside" for r in ir.relations)

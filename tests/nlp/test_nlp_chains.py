@@ -42,9 +42,15 @@ CASES = [
     ("A cat in a basket in the background.", {("cat", "in", ("basket",)), ("basket", "in_background", ())}),
     # "in the middle of" a place names the region of the landmark before it
     (
-        "An old man is sitting at a bench in the middle of a market square.",
+        "An old man is sitting at a bench in the middle of the village.",
         {("man", "at", ("bench",)), ("bench", "in_centre", ())},
     ),
+    # ... and a ground (a square, a lawn: an object of the scene) holds that landmark
+    (
+        "An old man is sitting at a bench in the middle of a market square.",
+        {("man", "at", ("bench",)), ("bench", "in", ("market square",))},
+    ),
+    ("A dog lies beside a bench on the lawn.", {("dog", "beside", ("bench",)), ("bench", "on", ("lawn",))}),
     # a side phrase after `at`: the landmark's, when it is clearly the bigger one ...
     (
         "A boy is sitting at a desk in front of a church.",
