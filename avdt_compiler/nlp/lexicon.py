@@ -232,6 +232,11 @@ def is_being(lemma: str) -> bool:
     return k.category in ("person", "animal") if k is not None else _wordnet_is(lemma, ("noun.person", "noun.animal"))
 
 
+# "a bit shy", "a tad too big": with "a", a degree before an adjective ("a little" is ambiguous:
+# "a little red ball" is a small ball)
+DEGREE_NOUNS = frozenset({"bit", "tad", "trifle"})
+
+
 def is_person(lemma: str) -> bool:
     k = _kind(lemma)
     return k.category == "person" if k is not None else _wordnet_is(lemma, ("noun.person",))

@@ -66,6 +66,25 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
             items.append(mark)
             n += mark.last - mark.first + 1
             continue
+        if _degree_words(words, n):
+            # "a bit shy": a degree, no noun; "a bit faded hat": the hat, a bit faded
+            start = n + 2
+            while start < len(words) and (
+                (words[start].tag in ("VBN", "VBG", "RB") and words[start].relation is None)
+                or _hyphen_joined(words, start)
+            ):
+                start += 1  # "a bit faded hat", "a bit washed-out hat": a participle the phrase would not start with
+            end = _phrase_end(words, start) if start < len(words) else start
+            nouns = any(w.pos in ("NOUN", "PROPN") for w in words[n + 2 : end])
+            np = read_phrase([words[n], *words[n + 2 : end]]) if nouns else None
+            if np is None:
+                items += words[n : n + 2]
+                n += 2
+            else:
+                np.block = block
+                items.append(np)
+                n = end
+            continue
         end = _phrase_end(words, n)
         np = read_phrase(words[n:end]) if end > n else None
         if np is None:
@@ -76,6 +95,22 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
             items.append(np)
             n = end
     return items
+
+
+def _degree_words(words: list[Word], n: int) -> bool:
+    """ "a bit", "a little", "a tad" before an adjective or a participle: how much, not a thing."""
+    if not (n + 2 < len(words) and words[n].lower == "a" and words[n + 1].lower in lx.DEGREE_NOUNS):
+        return False
+    after = words[n + 2]
+    return after.pos in ("ADJ", "ADV") or after.tag in ("JJ", "JJR", "RB", "RBR", "VBN", "VBG")
+
+
+def _hyphen_joined(words: list[Word], k: int) -> bool:
+    """A hyphen inside a word, or the word it joins ("washed-out": "-", "out")."""
+    w, prev = words[k], words[k - 1] if k else None
+    if w.text == "-":
+        return prev is not None and not prev.space_after and not w.space_after
+    return prev is not None and prev.text == "-" and not prev.space_after
 
 
 def _starts_phrase(w: Word) -> bool:

@@ -84,6 +84,12 @@ def test_with_parts_are_not_objects(text, part):
         ("Close-up photo of a workbench with a vice.", "photo"),
         ("Wide view of a garage with a car and a bicycle beside it.", "view"),
         ("Two children on a sofa are waving at the camera.", "camera"),
+        # modifiers before the framing noun, a relation word among them
+        ("Backlit photograph of a lighthouse in the mist, with rocks to its right.", "photograph"),
+        ("indoor photo of a hall with a blue rug.", "photo"),
+        ("Outside shot of a barn with two tractors in front of it.", "shot"),
+        # the parse hangs the framing noun on a later verb
+        ("photo of a gym with some boys sitting on benches, others running along the wall.", "photo"),
     ],
 )
 def test_framing_nouns_are_not_objects(text, frame):
@@ -92,6 +98,33 @@ def test_framing_nouns_are_not_objects(text, frame):
     assert not any(frame in r.supporters for r in ir.relations)
     assert "nlp-frame" in codes(sink)
     assert ir.objects  # what the frame shows is still there
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a drawing of an owl on the wall.", {("drawing", "on", ("wall",))}),
+        ("A painting of three ships on the back wall.", {("painting", "on", ("wall_back",))}),
+    ],
+)
+def test_a_picture_of_something_on_a_wall_is_the_picture_on_the_wall(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-depicted" in codes(sink) and "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("one boy is a bit tired, lying on the bench.", {("boy", "on", ("bench",))}),
+        ("The lamp is a tad too bright, standing on the desk.", {("lamp", "on", ("desk",))}),
+        ("a girl with a bit worn-out green scarf sits on the stool.", {("girl", "on", ("stool",))}),
+    ],
+)
+def test_a_bit_before_an_adjective_is_a_degree_not_a_thing(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert "bit" not in counts(ir) and "tad" not in counts(ir)
 
 
 def test_a_picture_in_the_scene_is_an_object():
