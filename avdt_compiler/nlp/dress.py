@@ -32,6 +32,12 @@ def _clothing(x: Item) -> bool:
     return isinstance(x, NounPosi) and not x.pronoun and x.drop is None and lx.is_clothing(x.lemma)
 
 
+def _wearable(x: Item) -> bool:
+    """Clothing, or what a person said to be in it or to wear it, or listed with their clothes,
+    wears ("a cloak", "a hair band", "a tracksuit")."""
+    return isinstance(x, NounPosi) and not x.pronoun and x.drop is None and lx.can_wear(x.lemma)
+
+
 def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     """ "a boy wearing a cap": the verb becomes an `in` mark when clothes follow and a noun comes before."""
     spec = registry.supporting(WEARING)
@@ -44,7 +50,7 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
             and x.lemma.lower() in WEAR_VERBS
             and x.relation is None
             and k + 1 < len(items)
-            and _clothing(items[k + 1])
+            and _wearable(items[k + 1])
             # "a girl, wearing a skirt, …": a wear verb opening its block is the previous noun's
             and (k == 0 or any(isinstance(y, NounPosi) for y in items[:k]))
         ):
@@ -64,7 +70,7 @@ def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
             for r in fact.relations
             if getattr(registry.get(r.name), "support", None) == WEARING
             and r.supporters
-            and all(_clothing(s) for s in r.supporters)
+            and all(_wearable(s) for s in r.supporters)
         ),
         None,
     )
@@ -81,7 +87,7 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
         if wearer is not None and _wear_leading_garment(fact, wearer[1]):
             wearer = None  # "… and black pants with braces is sitting at her desk": the pants are worn
             continue
-        if wearer is not None and fact.holder is not None and _clothing(fact.holder):
+        if wearer is not None and fact.holder is not None and _wearable(fact.holder):
             _hand_holding_to_wearer(fact, wearer)  # "… and black boots is holding a cup"
             wearer = None
             continue
@@ -91,7 +97,7 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
         owner, worn = wearer
         worn.supporters.extend(fact.dependents)
         for r in fact.relations:
-            if all(_clothing(s) for s in r.supporters):
+            if all(_wearable(s) for s in r.supporters):
                 worn.supporters.extend(r.supporters)  # "a light shirt below a pink shirt": both worn
             else:
                 owner.relations.append(r)
@@ -101,10 +107,30 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
     return facts
 
 
+def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "a man wearing a shirt underneath a jacket": a worn garment's relation to another garment
+    layers the clothes, and the other garment is worn too — no relation between objects."""
+    outfits = [(fact, worn) for fact in facts if (worn := _outfit(fact, registry)) is not None]
+    for fact in facts + extras:
+        if not fact.dependents or fact.holder is not None:
+            continue
+        worn = next(
+            (w for _, w in outfits if all(any(d is s for s in w.supporters) for d in fact.dependents)),
+            None,
+        )
+        if worn is None or not fact.relations or not all(_wearable(s) for r in fact.relations for s in r.supporters):
+            continue
+        for r in fact.relations:
+            for garment in r.supporters:
+                garment.role = "supporter"
+                worn.supporters.append(garment)
+        fact.dependents, fact.relations = [], []
+
+
 def _wear_leading_garment(fact: Fact, worn: RelationPosi) -> bool:
     """The block goes on with a garment that the block's own reading left without a relation
     (its clause is about something else): the garment is worn too."""
-    if not fact.standalone or not _clothing(fact.standalone[0]):
+    if not fact.standalone or not _wearable(fact.standalone[0]):
         return False
     garment = fact.standalone[0]
     if any(np.first < garment.first for np in fact.dependents):
@@ -129,35 +155,64 @@ def _hand_holding_to_wearer(fact: Fact, wearer: tuple[Fact, RelationPosi]) -> No
         r.supporters = [person if s is garment else s for s in r.supporters]
 
 
-def _held_outfit(extra: Fact) -> NounPosi | None:
-    """The person of a construction fact "a man with a cap": clothes held by one person."""
+def _with_holder(extra: Fact) -> NounPosi | None:
+    """The one holder of a construction fact "X with Y" (Y held by X), else None."""
     if len(extra.relations) != 1 or extra.relations[0].name != HOLDING or len(extra.relations[0].supporters) != 1:
         return None
-    person = extra.relations[0].supporters[0]
-    if not lx.is_person(person.lemma) or not extra.dependents or not all(_clothing(d) for d in extra.dependents):
+    return extra.relations[0].supporters[0]
+
+
+def _held_outfit(extra: Fact) -> NounPosi | None:
+    """The person of a construction fact "a man with a cap": clothes held by one person."""
+    person = _with_holder(extra)
+    held = [d for d in extra.dependents if d.drop is None]  # "with a sceptic look, a cap and …": no thing
+    if person is None or not lx.is_person(person.lemma) or not all(_clothing(d) for d in held):
         return None
     return person
 
 
+def _held_by_garment(extra: Fact) -> NounPosi | None:
+    """The garment of a construction fact "a shirt with a collar": what it comes with is its part."""
+    garment = _with_holder(extra)
+    return garment if garment is not None and not lx.is_person(garment.lemma) and _wearable(garment) else None
+
+
 def _only_clothes(fact: Fact) -> bool:
     """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")?"""
-    return fact.holder is None and bool(fact.dependents) and all(_clothing(np) for np in fact.dependents)
+    return fact.holder is None and bool(fact.dependents) and all(_wearable(np) for np in fact.dependents)
+
+
+def _only_garment_parts(fact: Fact) -> bool:
+    """Does this block name clothes or parts of them and nothing else ("…, a white collar")?"""
+    return (
+        fact.holder is None
+        and bool(fact.dependents)
+        and all(_wearable(np) or (not np.pronoun and lx.is_component(np.lemma)) for np in fact.dependents)
+    )
 
 
 def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
     """ "a man with a cap, a coat and boots is standing by the door": the clothes listed after the
-    held ones are held too, and the relations of their blocks are the wearer's."""
+    held ones are held too, and the relations of their blocks are the wearer's. So are the parts
+    listed after what a garment comes with: "a boy in a shirt with short sleeves, a round collar
+    and a zip is standing by the door" — the collar and the zip are the shirt's, the boy stands."""
     by_person = {id(p): x for x in extras if (p := _held_outfit(x)) is not None}
-    wearer: tuple[Fact, Fact] | None = None
+    by_garment = {id(g): x for x in extras if (g := _held_by_garment(x)) is not None}
+    wearer: tuple[Fact, Fact, bool] | None = None
     for fact in facts:
         held = next((by_person[id(d)] for d in fact.dependents if id(d) in by_person), None)
         if held is not None and len(fact.dependents) == 1:
-            wearer = (fact, held)
+            wearer = (fact, held, False)
             continue
-        if wearer is None or not _only_clothes(fact):
+        named = [*fact.dependents, *(s for r in fact.relations for s in r.supporters)]
+        held = next((by_garment[id(g)] for g in named if id(g) in by_garment), None)
+        if held is not None:
+            wearer = (fact, held, True)
+            continue
+        if wearer is None or not (_only_garment_parts(fact) if wearer[2] else _only_clothes(fact)):
             wearer = None
             continue
-        owner, outfit = wearer
+        owner, outfit, _ = wearer
         outfit.dependents.extend(fact.dependents)
         owner.relations.extend(fact.relations)
         fact.dependents, fact.relations = [], []

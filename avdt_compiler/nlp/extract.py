@@ -25,7 +25,7 @@ from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
 from .coordination import join_sentence
 from .discourse import Discourse
-from .dress import continue_held_outfits, continue_outfits
+from .dress import continue_held_outfits, continue_outfits, wear_layers
 from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
@@ -99,6 +99,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         mains.append(main)
         extras.extend(more)
     mains = continue_held_outfits(continue_outfits(mains, registry), extras)
+    wear_layers(mains, extras, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )

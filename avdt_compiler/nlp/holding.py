@@ -3,8 +3,9 @@
 * a companion stands on the holder when it is small enough for its top ("a nightstand with a
   lamp"), in it when the holder is a container ("a vase with flowers"), and beside it otherwise
   ("a table with a chair"), around it when there are several ("a table with four chairs");
-* a person or an animal has its companions beside it ("a boy with a dog"), a hat on its head,
-  and the clothes it wears on it (`WEAR`: "a girl with a red scarf");
+* a person or an animal has its companions beside it ("a boy with a dog"); a person wears the
+  clothes it comes with, a hat too (`WEAR`: "a girl with a red scarf", "a boy with a cap": the
+  catalog's person is one figure); an animal has a hat on its head ("a dog with a party hat");
 * a part of the holder ("a house with a red roof", "a statue with spread arms", "a mug with a
   handle") is no object of its own: None, and the linker leaves it out with a note;
 * so are the doors and windows of a building ("a house with two windows"), and what a garment
@@ -35,7 +36,7 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
         return None  # "a house with two windows": the catalog's house is one model, its openings with it
     beside = registry.at_side(ANY_SIDE)
     if lx.is_being(holder):
-        if lx.is_person(holder) and lx.is_clothing(held) and not lx.is_worn(held):
+        if lx.is_person(holder) and lx.is_clothing(held):
             return WEAR
         return _name(registry.supporting("top") if lx.is_worn(held) else beside)
     if lx.is_container(holder):

@@ -250,6 +250,14 @@ def is_clothing(lemma: str) -> bool:
     return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
 
 
+def can_wear(lemma: str) -> bool:
+    """What a person said to be in it or to wear it wears: clothing, or a noun with a wearable
+    reading ("a cloak", "a large cloth", "a hair band", "a tracksuit")."""
+    from ..vocab.categories import is_wearable
+
+    return is_clothing(lemma) or (bool(lemma) and is_wearable(lemma))
+
+
 def shows_things(lemma: str) -> bool:
     """A picture, poster, map or statue: "a painting of a horse" shows the horse (WordNet's call)."""
     from ..vocab.categories import is_depiction

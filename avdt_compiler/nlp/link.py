@@ -348,7 +348,7 @@ class Linker:
                 how == "inside"
                 and len(t.supporters) == 1
                 and lx.is_person(dep.noun)
-                and lx.is_clothing(t.supporters[0].noun)
+                and lx.can_wear(t.supporters[0].noun)
                 and not t.supporters[0].was_dependent
             ):
                 self._wear(dep, t.supporters[0], np)

@@ -133,6 +133,12 @@ CLOTHING_ROOTS = (
     ("eyeglasses", "noun.artifact", 1),  # sunglasses, spectacles (the catalog's "glasses" is a drinking glass)
 )
 
+# What a person can be *in* when the text says so ("a girl in a cloak", "a boy wearing a
+# tracksuit"): clothing, and the cloth people wrap themselves in ("in a large pink cloth").
+WEARABLE_ROOTS = (*CLOTHING_ROOTS, ("cloth", "noun.artifact", 1))
+WEARABLE_SHARE = 0.1  # a wearable sense this share of the heaviest physical sense is a reading
+MIN_COMPOUND_PART = 3  # "tracksuit" reads as "suit"; shorter tails ("it", "ot") are no words
+
 # What shows something else: "a picture of a horse", "posters of cats", "a statue of a lion",
 # "a map of Peru" — the noun after "of" is what it shows, not a thing in the scene.
 DEPICTION_ROOTS = (
@@ -214,6 +220,60 @@ def is_clothing(lemma: str) -> bool:
     main, _fallback = readings(lemma)
     worn = sum(s.weight for s in main if _in_subtree(s.synset, "clothing"))
     return worn > sum(s.weight for s in main) / 2
+
+
+@functools.cache
+def is_wearable(lemma: str) -> bool:
+    """Whether a noun can name what a person wears, once the text says they are in it or wear it.
+
+    Weaker than `is_clothing`: a wearable sense counts when it weighs WEARABLE_SHARE of the
+    heaviest physical sense, so "cloak" (its garment sense behind the concealing covering) and
+    "top" are worn, "ring" (the hoop; the jewel is its eighth sense) is not. A thing named for the
+    body part it goes on is worn when the thing can be ("hair band", "headband": a band is also
+    a jewel), and a closed compound WordNet lacks reads as its tail ("tracksuit" as a suit)."""
+    if _on_body_part(lemma):
+        return True
+    senses = physical_senses(lemma)
+    if not senses:
+        tail = _compound_tail(lemma)
+        return tail is not None and is_wearable(tail)
+    top = senses[0].weight
+    return any(_wearable_sense(s) and s.weight >= WEARABLE_SHARE * top for s in senses)
+
+
+def _wearable_sense(sense: Sense) -> bool:
+    return _in_subtree(sense.synset, "wearable")
+
+
+def _compound_tail(lemma: str) -> str | None:
+    """The longest known tail of a closed compound WordNet lacks ("tracksuit" → "suit")."""
+    if " " in lemma or "-" in lemma:
+        return None
+    return next(
+        (lemma[k:] for k in range(1, len(lemma) - MIN_COMPOUND_PART + 1) if lookup_senses(lemma[k:])),
+        None,
+    )
+
+
+def _on_body_part(lemma: str) -> bool:
+    """ "hair band", "headband", "wristband": a body part, then a thing some sense of which is worn."""
+    words = lemma.replace("-", " ").split()
+    if len(words) == 2:
+        pairs = [(words[0], words[1])]
+    elif len(words) == 1:
+        pairs = [(lemma[:k], lemma[k:]) for k in range(MIN_COMPOUND_PART, len(lemma) - MIN_COMPOUND_PART + 1)]
+    else:
+        return False
+    return any(
+        _body_part(body) and any(_wearable_sense(s) for s in physical_senses(thing))
+        for body, thing in pairs
+        if wordnet().senses(body) and wordnet().senses(thing)
+    )
+
+
+def _body_part(word: str) -> bool:
+    main, _ = readings(word)
+    return bool(main) and main[0].lexname == "noun.body"
 
 
 def is_depiction(lemma: str) -> bool:
@@ -327,6 +387,7 @@ _FAMILIES = {
     "place": (PLACE_ROOTS, PLACE_EXCLUDED),
     "container": (CONTAINER_ROOTS, CONTAINER_EXCLUDED),
     "clothing": (CLOTHING_ROOTS, ()),
+    "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
 }
 

@@ -11,11 +11,12 @@ from nlp_helpers import codes, compile_text, counts, triples
 @pytest.mark.parametrize(
     "text, expected, n",
     [
-        # a list of clothes after "with": the coat and the boots are worn, not waiting by the bench
+        # a list of clothes after "with": the coat and the boots are worn, not waiting by the bench;
+        # the cap is worn too (the catalog's person is one figure)
         (
             "An old man with a grey cap, a brown coat and black boots is waiting next to the bench.",
-            {("cap", "on", ("man",)), ("man", "beside", ("bench",))},
-            {"man": 1, "cap": 1, "bench": 1},
+            {("man", "beside", ("bench",))},
+            {"man": 1, "bench": 1},
         ),
         # the last garment is the subject of the holding verb: the woman holds the umbrella
         (
@@ -36,6 +37,79 @@ def test_clothes_and_jewellery_are_worn_not_placed(text, expected, n):
     assert triples(ir) == expected
     assert counts(ir) == n
     assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # nouns that are not mostly clothes are worn once the text says a person is in them or wears them
+        ("A tall woman in a dark cloak waits by the gate.", {("woman", "beside", ("gate",))}, {"woman": 1, "gate": 1}),
+        ("A boy in a blue tracksuit sits on the bench.", {("boy", "on", ("bench",))}, {"boy": 1, "bench": 1}),
+        (
+            "An old man wearing a thin grey cloth is sitting on a stool.",
+            {("man", "on", ("stool",))},
+            {"man": 1, "stool": 1},
+        ),
+        # listed after a garment: the hair band is worn too
+        (
+            "A little girl in a green dress and a yellow hair band stands beside the piano.",
+            {("girl", "beside", ("piano",))},
+            {"girl": 1, "piano": 1},
+        ),
+        # a cap the person comes with is worn, as a cap the person wears
+        (
+            "A boy with a brown cap, an orange jumper and white sneakers is standing in front of the bookcase.",
+            {("boy", "in_front_of", ("bookcase",))},
+            {"boy": 1, "bookcase": 1},
+        ),
+    ],
+)
+def test_what_a_person_is_in_or_wears_is_worn(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A man wearing a striped shirt beneath a brown jacket sits on the sofa.", {("man", "on", ("sofa",))}),
+        (
+            "a woman in a white blouse under a grey cardigan, blue jeans and red boots is sitting at the desk.",
+            {("woman", "at", ("desk",))},
+        ),
+    ],
+)
+def test_layers_of_worn_clothes_are_no_relation(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert set(counts(ir)) == {noun for dep, _, sups in expected for noun in (dep, *sups)}
+
+
+def test_a_garment_under_a_garment_nobody_wears_is_a_relation():
+    ir, _ = compile_text("A folded shirt lies under a grey jacket.")
+    assert triples(ir) == {("shirt", "under", ("jacket",))}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # the parts listed after what a worn garment comes with are its parts; the relation is the wearer's
+        (
+            "a girl wearing a green hoodie with white sleeves, a red hood and a silver zip is standing by the window.",
+            {("girl", "beside", ("window",))},
+        ),
+        (
+            "A blue coat with a fur collar, big pockets and brass buttons hangs on the hook.",
+            {("coat", "on", ("hook",))},
+        ),
+    ],
+)
+def test_parts_listed_after_what_a_garment_comes_with_are_its_parts(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-part" in codes(sink)
 
 
 def test_what_a_worn_garment_comes_with_is_no_object():

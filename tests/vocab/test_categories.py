@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from avdt_compiler.vocab import is_container, is_physical, is_place, lemmatize_noun
-from avdt_compiler.vocab.categories import ABSTRACT, NEUTRAL, PHYSICAL, sense_class
+from avdt_compiler.vocab.categories import ABSTRACT, NEUTRAL, PHYSICAL, is_clothing, is_wearable, sense_class
 from avdt_compiler.vocab.table import wordnet
 
 
@@ -221,6 +221,39 @@ def test_containers(noun):
 )
 def test_not_containers(noun):
     assert not is_container(noun)
+
+
+@pytest.mark.parametrize(
+    "noun",
+    [
+        "cloak",
+        "cloth",
+        "top",
+        "shawl",
+        "tracksuit",
+        "jogsuit",
+        "hairclip",
+        "hair band",
+        "headband",
+        "wristband",
+        "overalls",
+    ],
+)
+def test_wearable_nouns(noun):
+    # what a person said to be in it or to wear it wears, though not all of these are mostly clothes
+    assert is_wearable(noun)
+
+
+@pytest.mark.parametrize(
+    "noun", ["ring", "band", "armchair", "backpack", "car", "boat", "tub", "hammock", "row", "queue"]
+)
+def test_not_wearable_nouns(noun):
+    # a person in a ring (of children), in an armchair, in a boat is placed, not dressed
+    assert not is_wearable(noun)
+
+
+def test_clothing_is_stricter_than_wearable():
+    assert not is_clothing("cloak") and not is_clothing("cloth") and is_clothing("pullover")
 
 
 def test_publications_filed_under_communication_are_physical():
