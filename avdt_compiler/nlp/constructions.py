@@ -4,8 +4,9 @@
   held (`in` a container, `on` anything else; a bare singular such as "water" is a substance);
 * "the desk has a monitor (on it)", "the bowl contains apples": the subject holds the object;
 * NP1 of NP2: a quantity ("a pair of shoes", "a dozen"), a part ("the edge of the desk" is the
-  desk), contents ("a vase of flowers"), a material ("made of oak"), or just the outer noun
-  ("two loaves of bread").
+  desk), contents ("a vase of flowers"), a material ("made of oak"), what a picture shows
+  ("pictures of cats, dogs and birds": the whole list), or just the outer noun ("two loaves of
+  bread").
 
 Each becomes a `Fact` of its own next to the block's main fact.
 """
@@ -280,3 +281,59 @@ def bind_holder(
     if not relations:
         relations = [RelationPosi(held, [holder], holder.span)]
     return relations
+
+
+def continue_depicted(facts: list[Fact], extras: list[Fact], words: list[Word]) -> list[Fact]:
+    """ "a sweater with prints of cars, boats and planes": the nouns listed right after what a
+    picture shows are shown too (their notes come with the join). A list that ends in a relation
+    with a plural verb is the subject of that verb: in "posters of horses, a lamp and a chair
+    stand in the corner" the lamp and the chair are things in the corner; with a singular verb
+    ("pictures of ducks, frogs and snails is sitting …") the list is shown and the relation is
+    someone else's."""
+    depicted = [np for x in extras for np in x.dependents if np.drop == "depicted"]
+    last: NounPosi | None = None
+    run: list[Fact] = []
+    for fact in [*facts, None]:
+        if fact is not None and last is not None and _lists_shown(fact, last):
+            run.append(fact)
+            last = fact.dependents[-1]
+            continue
+        if fact is not None and run and _ends_shown_list(fact, last, words):
+            run.append(fact)
+        elif fact is not None and run and fact.relations and not all(map(_worn_thing, fact.dependents)):
+            run = []  # the list goes on to the subject of a plural verb
+        for np in (np for f in run for np in f.dependents):
+            np.drop = "depicted"
+        run = []
+        nouns = fact.nouns if fact is not None else []
+        block = nouns[0].block if nouns else None
+        last = next((d for d in depicted if d.block == block and all(np.first < d.first for np in nouns)), None)
+    return facts
+
+
+def _ends_shown_list(fact: Fact, last: NounPosi, words: list[Word]) -> bool:
+    """ "… and snails is sitting on the sofa": the list's last block, its verb singular after a
+    plural noun (the list is no subject)."""
+    deps = fact.dependents
+    if len(deps) != 1 or not deps[0].plural or fact.holder is not None or deps[0].block != last.block + 1:
+        return False
+    if deps[0].pronoun or deps[0].drop or deps[0].part or _worn_thing(deps[0]):
+        return False
+    after = words[deps[0].last + 1 : deps[0].last + 3]
+    return any(w.tag == "VBZ" for w in after)
+
+
+def _lists_shown(fact: Fact, last: NounPosi) -> bool:
+    """Does this block only name more things, right after the block that ends with `last`?"""
+    return (
+        bool(fact.dependents)
+        and not fact.relations
+        and not fact.standalone
+        and fact.holder is None
+        and all(np.block == last.block + 1 for np in fact.dependents)
+        and not any(np.pronoun or np.drop or np.part or _worn_thing(np) for np in fact.dependents)
+    )
+
+
+def _worn_thing(np: NounPosi) -> bool:
+    return lx.is_clothing(np.lemma)

@@ -61,8 +61,13 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
 
 
 def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
-    """The wearing relation of a fact about one person: `in` with clothes only."""
-    if len(fact.dependents) != 1 or not lx.is_person(fact.dependents[0].lemma):
+    """The wearing relation of a fact about one person: `in` with clothes only. "The other one in a
+    green shirt": a noun left unsaid is a person when it is in clothes (not just wearable things)."""
+    if len(fact.dependents) != 1 or fact.dependents[0].pronoun:
+        return None
+    person = fact.dependents[0]
+    worn = _wearable if lx.is_person(person.lemma) else _clothing if not person.lemma else None
+    if worn is None:
         return None
     return next(
         (
@@ -70,7 +75,7 @@ def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
             for r in fact.relations
             if getattr(registry.get(r.name), "support", None) == WEARING
             and r.supporters
-            and all(_wearable(s) for s in r.supporters)
+            and all(worn(s) for s in r.supporters)
         ),
         None,
     )
@@ -80,6 +85,8 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
     """Clothes listed after an outfit are worn too; their block's other relations are the wearer's."""
     wearer: tuple[Fact, RelationPosi] | None = None
     for fact in facts:
+        if not fact.dependents and not fact.relations and not fact.standalone or _all_dropped(fact):
+            continue  # "… with prints of cars, boats and planes and grey shorts": the planes are shown
         outfit = _outfit(fact, registry)
         if outfit is not None:
             wearer = (fact, outfit)
@@ -105,6 +112,10 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
             np.role = "supporter"
         fact.dependents, fact.relations = [], []
     return facts
+
+
+def _all_dropped(fact: Fact) -> bool:
+    return bool(fact.nouns) and all(np.drop is not None for np in fact.nouns)
 
 
 def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
@@ -200,6 +211,8 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
     by_garment = {id(g): x for x in extras if (g := _held_by_garment(x)) is not None}
     wearer: tuple[Fact, Fact, bool] | None = None
     for fact in facts:
+        if not fact.dependents and not fact.relations and not fact.standalone:
+            continue  # a block whose garments went to the outfit before it
         held = next((by_person[id(d)] for d in fact.dependents if id(d) in by_person), None)
         if held is not None and len(fact.dependents) == 1:
             wearer = (fact, held, False)

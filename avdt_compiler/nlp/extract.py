@@ -23,6 +23,7 @@ from ..relations import Registry
 from .block_meaning import Fact
 from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
+from .constructions import continue_depicted
 from .coordination import join_sentence
 from .discourse import Discourse
 from .dress import continue_held_outfits, continue_outfits, wear_layers
@@ -98,7 +99,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and = block.after_and
         mains.append(main)
         extras.extend(more)
-    mains = continue_held_outfits(continue_outfits(mains, registry), extras)
+    mains = continue_held_outfits(continue_outfits(continue_depicted(mains, extras, sentence.words), registry), extras)
     wear_layers(mains, extras, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry

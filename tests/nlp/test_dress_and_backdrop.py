@@ -161,6 +161,38 @@ def test_what_a_picture_shows_is_not_in_the_scene(text, expected, shown):
     assert "nlp-depicted" in codes(sink)
 
 
+@pytest.mark.parametrize(
+    "text, expected, shown",
+    [
+        (
+            "a boy in a green sweater with prints of boats, fish and anchors and grey trousers.",
+            set(),
+            {"boat", "fish", "anchor"},
+        ),
+        (
+            "A girl in a blue dress with pictures of ducks, frogs and snails is sitting on the sofa.",
+            {("girl", "on", ("sofa",))},
+            {"duck", "frog", "snail"},
+        ),
+    ],
+)
+def test_the_list_a_picture_shows_is_shown_as_a_whole(text, expected, shown):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert not shown & set(counts(ir))
+    assert "nlp-depicted" in codes(sink)
+
+
+def test_a_list_that_goes_on_to_a_relation_is_of_things_in_the_scene():
+    ir, _ = compile_text("Three posters of horses, a lamp and a chair stand in the corner.")
+    assert {"poster", "lamp", "chair"} <= set(counts(ir))
+
+
+def test_clothes_of_someone_unsaid_are_no_relation_between_them():
+    ir, _ = compile_text("the other one in a yellow shirt and brown trousers is waving.")
+    assert not ir.relations
+
+
 def test_a_container_of_pictures_still_holds_them():
     ir, _ = compile_text("A box of old photos stands on the table.")
     assert ("photo", "in", ("box",)) in triples(ir)
