@@ -2,8 +2,8 @@
 
 A block is meant to hold one object-to-object relation. Three cuts would break a phrase and are
 not made: the "and" of "between X and Y" (a two-supporter relation), a conjunction or comma
-between adjectives of one noun ("a black and white cat", "a big, red ball"), and any token inside
-a relation phrase (the hyphen of "left-hand").
+between adjectives of one noun ("a black and white cat", "a big, red ball", "a blue-and-white
+scarf"), and any token inside a relation phrase (the hyphen of "left-hand").
 """
 
 from __future__ import annotations
@@ -49,8 +49,16 @@ def is_cut(words: list[Word], k: int) -> bool:
     if w.text in CUT_PUNCT or (w.text == "-" and w.space_after and k > 0 and words[k - 1].space_after):
         return not (w.text == "," and (_between_adjectives(words, k) or _each_with(words, k)))
     if w.pos == "CCONJ" or w.tag == "CC":
-        return not _between_adjectives(words, k)
+        return not (_between_adjectives(words, k) or _hyphenated(words, k))
     return False
+
+
+def _hyphenated(words: list[Word], k: int) -> bool:
+    """ "blue-and-white": a conjunction inside one hyphenated word."""
+    if k == 0 or k + 1 >= len(words):
+        return False
+    before, w, after = words[k - 1], words[k], words[k + 1]
+    return before.text == "-" and after.text == "-" and not before.space_after and not w.space_after
 
 
 def _between_adjectives(words: list[Word], k: int) -> bool:

@@ -163,8 +163,18 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
         return prev is None or prev.pos == "DET" or prev.lower == "half"  # "all the", "half a"
     if w.pos in ("NUM", "ADJ", "NOUN", "PROPN"):
         return True
+    if k > n and _hyphen_joined(words, k) and k + 1 < len(words):
+        return True  # "a blue-and-white scarf": one hyphenated word, its parts whatever their tags
     if w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"):
         return True  # "a sleeping cat", "a folded towel"
+    if (
+        w.tag in ("VBN", "VBD")
+        and k > n
+        and k + 1 < len(words)
+        and words[k + 1].pos == "NOUN"
+        and not words[k + 1].relation
+    ):
+        return True  # "a pink-and-white chequered shirt": the parser made the participle a conjunct
     nxt = words[k + 1] if k + 1 < len(words) else None
     if nxt is None or not (nxt.pos == "NUM" or _adjective_like(nxt)):
         return False

@@ -56,6 +56,12 @@ def test_clothes_and_jewellery_are_worn_not_placed(text, expected, n):
             {("girl", "beside", ("piano",))},
             {"girl": 1, "piano": 1},
         ),
+        # a colour word joined by hyphens is one word of the noun phrase, and the participle after it too
+        (
+            "A tall boy in an orange-and-grey striped jumper with a woolly scarf is standing by the gate.",
+            {("boy", "beside", ("gate",))},
+            {"boy": 1, "gate": 1},
+        ),
         # a cap the person comes with is worn, as a cap the person wears
         (
             "A boy with a brown cap, an orange jumper and white sneakers is standing in front of the bookcase.",
