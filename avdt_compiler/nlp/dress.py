@@ -98,6 +98,9 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
             _hand_holding_to_wearer(fact, wearer)  # "… and black boots is holding a cup"
             wearer = None
             continue
+        if wearer is not None and _companions(fact):
+            _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
+            continue
         if wearer is None or not _only_clothes(fact):
             wearer = None
             continue
@@ -136,6 +139,34 @@ def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> No
                 garment.role = "supporter"
                 worn.supporters.append(garment)
         fact.dependents, fact.relations = [], []
+
+
+def _companions(fact: Fact) -> bool:
+    """A bare list of things nobody wears, right after an outfit ("…, a dog and a cat")."""
+    return (
+        fact.holder is None
+        and bool(fact.dependents)
+        and not fact.relations
+        and not fact.standalone
+        and not fact.has_verb
+        and not any(np.pronoun or _wearable(np) for np in fact.dependents)
+    )
+
+
+def _list_with_wearer(fact: Fact, facts: list[Fact]) -> None:
+    """The list after an outfit names things beside the wearer, not more clothes: they are
+    subjects of the next clause's relation when the list goes on to one ("…, a man and a dog are
+    sitting on the bench"), else things of their own (the join would put them in the clothes)."""
+    later = facts[facts.index(fact) + 1 :]
+    for other in later:
+        if _companions(other):
+            continue
+        if other.relations and other.dependents and other.holder is None and not any(map(_wearable, other.dependents)):
+            other.dependents[:0] = fact.dependents
+            fact.dependents = []
+            return
+        break
+    fact.standalone, fact.dependents = fact.dependents, []
 
 
 def _wear_leading_garment(fact: Fact, worn: RelationPosi) -> bool:

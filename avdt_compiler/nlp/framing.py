@@ -65,7 +65,8 @@ def mark_frames(items: list[Item], words: list[Word]) -> None:
                 modifiers += [y for y in items[:k] if isinstance(y, RelationMark)]
         elif head in VIEWERS and k > 0 and _to_viewer(items[k - 1], words):
             x.drop = "frame"
-    items[:] = [y for y in items if not any(y is m for m in modifiers)]
+    if modifiers:
+        items[:] = [y for y in items if not any(y is m for m in modifiers)]
 
 
 def _frames(items: list[Item], k: int, words: list[Word]) -> bool:

@@ -93,6 +93,23 @@ def test_layers_of_worn_clothes_are_no_relation(text, expected):
     assert set(counts(ir)) == {noun for dep, _, sups in expected for noun in (dep, *sups)}
 
 
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        ("an old man in a brown coat, a goat and a lamb.", set(), {"man": 1, "goat": 1, "lamb": 1}),
+        (
+            "a girl in a yellow raincoat, a boy and a puppy are sitting on the sofa.",
+            {("boy", "on", ("sofa",)), ("puppy", "on", ("sofa",))},
+            {"girl": 1, "boy": 1, "puppy": 1, "sofa": 1},
+        ),
+    ],
+)
+def test_a_list_after_an_outfit_is_beside_the_wearer_not_in_the_clothes(text, expected, n):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+
+
 def test_a_garment_under_a_garment_nobody_wears_is_a_relation():
     ir, _ = compile_text("A folded shirt lies under a grey jacket.")
     assert triples(ir) == {("shirt", "under", ("jacket",))}
