@@ -62,14 +62,18 @@ def _name_elided(facts: list[Fact]) -> None:
     """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
     noun of the latest dependent before it in the sentence; with none, "the other" names nothing."""
     named: NounPosi | None = None
+    person: NounPosi | None = None  # "one man holds a spade, the other one is wearing a cap": a man
     for fact in facts:
+        dressed = any(r.supporters and all(lx.is_clothing(s.lemma) for s in r.supporters) for r in fact.relations)
         for np in list(fact.dependents):
-            if np.elided and named is not None:
-                np.lemma, np.plural, np.count, np.elided = named.lemma, False, None, False
+            antecedent = person if dressed and person is not None else named
+            if np.elided and antecedent is not None:
+                np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
             elif np.elided and not np.lemma:
                 fact.dependents.remove(np)
             elif not np.elided and not np.pronoun and np.drop is None:
                 named = np
+                person = np if lx.is_person(np.lemma) else person
 
 
 def _join(facts: list[Fact], sink: Sink) -> list[Fact]:

@@ -211,6 +211,16 @@ def test_a_list_that_goes_on_to_a_relation_is_of_things_in_the_scene():
     assert {"poster", "lamp", "chair"} <= set(counts(ir))
 
 
+def test_the_other_one_in_clothes_is_a_person_not_the_last_thing():
+    ir, sink = compile_text(
+        "one man in a green jacket and brown boots is carrying a ladder, the other one is wearing "
+        "a red scarf and a grey coat, and is walking to the gate."
+    )
+    assert triples(ir) == {("ladder", "beside", ("man",))}
+    assert "scarf" not in counts(ir) and "coat" not in counts(ir)
+    assert sum(d.code == "nlp-worn" for d in sink.items) == 4
+
+
 def test_clothes_of_someone_unsaid_are_no_relation_between_them():
     ir, _ = compile_text("the other one in a yellow shirt and brown trousers is waving.")
     assert not ir.relations
