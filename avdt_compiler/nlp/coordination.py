@@ -29,6 +29,7 @@ _DROP_MESSAGES = {
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
     "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
+    "worn": "'{}' is worn: clothes people wear are not modelled",
 }
 
 

@@ -258,7 +258,16 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
             continue
         owner, outfit, _ = wearer
         outfit.dependents.extend(fact.dependents)
-        owner.relations.extend(fact.relations)
+        for r in fact.relations:
+            if r.supporters and all(_wearable(s) for s in r.supporters):
+                for garment in r.supporters:  # "…, a vest under a large cloth": both worn
+                    if _clothing(garment):
+                        outfit.dependents.append(garment)
+                    else:
+                        garment.drop = "worn"  # "with" holds it only if it is clothes: worn all the same
+                        outfit.standalone.append(garment)  # for its note
+            else:
+                owner.relations.append(r)
         fact.dependents, fact.relations = [], []
     return facts
 

@@ -36,7 +36,7 @@ class NounPosi:
     ordinal: int | None = None  # 1-based; -1 for "last"
     pronoun: str | None = None  # it, they, them, he, she, which
     attrs: dict[str, str] = field(default_factory=dict)
-    drop: str | None = None  # why this is not an object: non-physical, place, part, negated, room, depicted
+    drop: str | None = None  # why this is not an object: non-physical, place, part, negated, room, depicted, worn
     part: str | None = None  # the room part it names (`wall_back`, `ceiling`; `room` for a room noun)
     block: int = 0  # index of its block in the text (paper Fig. 3)
     role: str = ""  # dependent | supporter, set by `posi`

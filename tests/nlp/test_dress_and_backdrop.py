@@ -85,6 +85,11 @@ def test_what_a_person_is_in_or_wears_is_worn(text, expected, n):
             "a woman in a white blouse under a grey cardigan, blue jeans and red boots is sitting at the desk.",
             {("woman", "at", ("desk",))},
         ),
+        # after "with", the layer over the last garment is worn though it is only wearable
+        (
+            "a small boy with a red cap and a blue shirt and a grey vest under a large brown cloth, sitting on a log.",
+            {("boy", "on", ("log",))},
+        ),
     ],
 )
 def test_layers_of_worn_clothes_are_no_relation(text, expected):
