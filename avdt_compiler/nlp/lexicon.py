@@ -254,6 +254,11 @@ def is_being(lemma: str) -> bool:
     return k.category in ("person", "animal") if k is not None else _wordnet_is(lemma, ("noun.person", "noun.animal"))
 
 
+# "a bit shy", "a tad too big": with "a", a degree before an adjective ("a little" is ambiguous:
+# "a little red ball" is a small ball)
+DEGREE_NOUNS = frozenset({"bit", "tad", "trifle"})
+
+
 def is_person(lemma: str) -> bool:
     k = _kind(lemma)
     return k.category == "person" if k is not None else _wordnet_is(lemma, ("noun.person",))
@@ -265,6 +270,14 @@ def is_clothing(lemma: str) -> bool:
 
     k = _kind(lemma, modelled=True)
     return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
+
+
+def can_wear(lemma: str) -> bool:
+    """What a person said to be in it or to wear it wears: clothing, or a noun with a wearable
+    reading ("a cloak", "a large cloth", "a hair band", "a tracksuit")."""
+    from ..vocab.categories import is_wearable
+
+    return is_clothing(lemma) or (bool(lemma) and is_wearable(lemma))
 
 
 def shows_things(lemma: str) -> bool:

@@ -11,11 +11,12 @@ from nlp_helpers import codes, compile_text, counts, triples
 @pytest.mark.parametrize(
     "text, expected, n",
     [
-        # a list of clothes after "with": the coat and the boots are worn, not waiting by the bench
+        # a list of clothes after "with": the coat and the boots are worn, not waiting by the bench;
+        # the cap is worn too (the catalog's person is one figure)
         (
             "An old man with a grey cap, a brown coat and black boots is waiting next to the bench.",
-            {("cap", "on", ("man",)), ("man", "beside", ("bench",))},
-            {"man": 1, "cap": 1, "bench": 1},
+            {("man", "beside", ("bench",))},
+            {"man": 1, "bench": 1},
         ),
         # the last garment is the subject of the holding verb: the woman holds the umbrella
         (
@@ -36,6 +37,107 @@ def test_clothes_and_jewellery_are_worn_not_placed(text, expected, n):
     assert triples(ir) == expected
     assert counts(ir) == n
     assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # nouns that are not mostly clothes are worn once the text says a person is in them or wears them
+        ("A tall woman in a dark cloak waits by the gate.", {("woman", "beside", ("gate",))}, {"woman": 1, "gate": 1}),
+        ("A boy in a blue tracksuit sits on the bench.", {("boy", "on", ("bench",))}, {"boy": 1, "bench": 1}),
+        (
+            "An old man wearing a thin grey cloth is sitting on a stool.",
+            {("man", "on", ("stool",))},
+            {"man": 1, "stool": 1},
+        ),
+        # listed after a garment: the hair band is worn too
+        (
+            "A little girl in a green dress and a yellow hair band stands beside the piano.",
+            {("girl", "beside", ("piano",))},
+            {"girl": 1, "piano": 1},
+        ),
+        # a colour word joined by hyphens is one word of the noun phrase, and the participle after it too
+        (
+            "A tall boy in an orange-and-grey striped jumper with a woolly scarf is standing by the gate.",
+            {("boy", "beside", ("gate",))},
+            {"boy": 1, "gate": 1},
+        ),
+        # a cap the person comes with is worn, as a cap the person wears
+        (
+            "A boy with a brown cap, an orange jumper and white sneakers is standing in front of the bookcase.",
+            {("boy", "in_front_of", ("bookcase",))},
+            {"boy": 1, "bookcase": 1},
+        ),
+    ],
+)
+def test_what_a_person_is_in_or_wears_is_worn(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A man wearing a striped shirt beneath a brown jacket sits on the sofa.", {("man", "on", ("sofa",))}),
+        (
+            "a woman in a white blouse under a grey cardigan, blue jeans and red boots is sitting at the desk.",
+            {("woman", "at", ("desk",))},
+        ),
+        # after "with", the layer over the last garment is worn though it is only wearable
+        (
+            "a small boy with a red cap and a blue shirt and a grey vest under a large brown cloth, sitting on a log.",
+            {("boy", "on", ("log",))},
+        ),
+    ],
+)
+def test_layers_of_worn_clothes_are_no_relation(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert set(counts(ir)) == {noun for dep, _, sups in expected for noun in (dep, *sups)}
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        ("an old man in a brown coat, a goat and a lamb.", set(), {"man": 1, "goat": 1, "lamb": 1}),
+        (
+            "a girl in a yellow raincoat, a boy and a puppy are sitting on the sofa.",
+            {("boy", "on", ("sofa",)), ("puppy", "on", ("sofa",))},
+            {"girl": 1, "boy": 1, "puppy": 1, "sofa": 1},
+        ),
+    ],
+)
+def test_a_list_after_an_outfit_is_beside_the_wearer_not_in_the_clothes(text, expected, n):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+
+
+def test_a_garment_under_a_garment_nobody_wears_is_a_relation():
+    ir, _ = compile_text("A folded shirt lies under a grey jacket.")
+    assert triples(ir) == {("shirt", "under", ("jacket",))}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # the parts listed after what a worn garment comes with are its parts; the relation is the wearer's
+        (
+            "a girl wearing a green hoodie with white sleeves, a red hood and a silver zip is standing by the window.",
+            {("girl", "beside", ("window",))},
+        ),
+        (
+            "A blue coat with a fur collar, big pockets and brass buttons hangs on the hook.",
+            {("coat", "on", ("hook",))},
+        ),
+    ],
+)
+def test_parts_listed_after_what_a_garment_comes_with_are_its_parts(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-part" in codes(sink)
 
 
 def test_what_a_worn_garment_comes_with_is_no_object():
@@ -85,6 +187,48 @@ def test_what_a_picture_shows_is_not_in_the_scene(text, expected, shown):
     assert triples(ir) == expected
     assert shown not in counts(ir)
     assert "nlp-depicted" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, shown",
+    [
+        (
+            "a boy in a green sweater with prints of boats, fish and anchors and grey trousers.",
+            set(),
+            {"boat", "fish", "anchor"},
+        ),
+        (
+            "A girl in a blue dress with pictures of ducks, frogs and snails is sitting on the sofa.",
+            {("girl", "on", ("sofa",))},
+            {"duck", "frog", "snail"},
+        ),
+    ],
+)
+def test_the_list_a_picture_shows_is_shown_as_a_whole(text, expected, shown):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert not shown & set(counts(ir))
+    assert "nlp-depicted" in codes(sink)
+
+
+def test_a_list_that_goes_on_to_a_relation_is_of_things_in_the_scene():
+    ir, _ = compile_text("Three posters of horses, a lamp and a chair stand in the corner.")
+    assert {"poster", "lamp", "chair"} <= set(counts(ir))
+
+
+def test_the_other_one_in_clothes_is_a_person_not_the_last_thing():
+    ir, sink = compile_text(
+        "one man in a green jacket and brown boots is carrying a ladder, the other one is wearing "
+        "a red scarf and a grey coat, and is walking to the gate."
+    )
+    assert triples(ir) == {("ladder", "beside", ("man",))}
+    assert "scarf" not in counts(ir) and "coat" not in counts(ir)
+    assert sum(d.code == "nlp-worn" for d in sink.items) == 4
+
+
+def test_clothes_of_someone_unsaid_are_no_relation_between_them():
+    ir, _ = compile_text("the other one in a yellow shirt and brown trousers is waving.")
+    assert not ir.relations
 
 
 def test_a_container_of_pictures_still_holds_them():
