@@ -29,6 +29,23 @@ def compile_text(text: str, name: str = "t.txt"):
     return extract(source, sink, registry()), sink
 
 
+def check_scene_golden(name: str) -> Sink:
+    """Compile `golden/NAME.txt` and compare its canonical scene with `golden/NAME.scene` (rewritten
+    instead with AVDTC_UPDATE_GOLDENS=1, after a reviewed change); the diagnostics, for more checks."""
+    import os
+
+    from avdt_compiler.dsl import format as format_scene
+
+    golden = HERE / "golden"
+    ir, sink = compile_text((golden / f"{name}.txt").read_text(encoding="utf-8"), name=f"{name}.txt")
+    got = format_scene(ir)
+    path = golden / f"{name}.scene"
+    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
+        path.write_text(got, encoding="utf-8")
+    assert got == path.read_text(encoding="utf-8")
+    return sink
+
+
 def sentence_of(text: str):
     """The first sentence of `text`, parsed, with its relation phrases marked; and the marks."""
     sentence = next(parse(text, load_pipeline()))

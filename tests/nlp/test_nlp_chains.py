@@ -8,15 +8,9 @@ room wall or corner names that wall. "with" lists hold their parts, so a part ge
 
 from __future__ import annotations
 
-import os
-
 import pytest
 
-from avdt_compiler.dsl import format as format_scene
-
-from nlp_helpers import HERE, codes, compile_text, triples
-
-GOLDEN = HERE / "golden"
+from nlp_helpers import check_scene_golden, codes, compile_text, triples
 
 CASES = [
     # a side phrase after a room wall or corner names that wall: no region for what is on it
@@ -141,10 +135,4 @@ def test_between_the_plural_again_names_the_landmarks_not_co_dependents():
 
 def test_chains_text_to_scene_golden():
     """The chain rules together in one text, as the whole canonical scene."""
-    text = (GOLDEN / "chains.txt").read_text(encoding="utf-8")
-    ir, _ = compile_text(text, name="chains.txt")
-    got = format_scene(ir)
-    path = GOLDEN / "chains.scene"
-    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
-        path.write_text(got, encoding="utf-8")
-    assert got == path.read_text(encoding="utf-8")
+    check_scene_golden("chains")

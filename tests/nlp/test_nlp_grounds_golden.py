@@ -6,23 +6,11 @@ Rewrite after a reviewed change with AVDTC_UPDATE_GOLDENS=1.
 
 from __future__ import annotations
 
-import os
-
-from avdt_compiler.dsl import format as format_scene
-
-from nlp_helpers import HERE, compile_text
-
-GOLDEN = HERE / "golden"
+from nlp_helpers import check_scene_golden, compile_text
 
 
 def test_grounds_text_to_scene_golden():
-    text = (GOLDEN / "grounds.txt").read_text(encoding="utf-8")
-    ir, sink = compile_text(text, name="grounds.txt")
-    got = format_scene(ir)
-    path = GOLDEN / "grounds.scene"
-    if os.environ.get("AVDTC_UPDATE_GOLDENS"):
-        path.write_text(got, encoding="utf-8")
-    assert got == path.read_text(encoding="utf-8")
+    sink = check_scene_golden("grounds")
     # only the two places are left out, each with a note
     notes = [d.message for d in sink.items]
     assert len(notes) == 2 and all("place that sets the scene" in n for n in notes), notes
