@@ -427,7 +427,12 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     base = lx.kind_of(holder.lemma)
     if base is None or not base.surface:
         return False
-    return lx.is_building(other.lemma) or not fits_on_top(base, lx.kind_of(other.lemma))
+    # a building or a ground (a terrace, a meadow) stands on no one's top: "sheep in the meadow
+    # behind the terrace" puts the meadow behind it
+    other_kind = lx.kind_like(other.lemma)
+    if lx.is_building(other.lemma) or (other_kind is not None and other_kind.ground):
+        return True
+    return not fits_on_top(base, lx.kind_of(other.lemma))
 
 
 def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -45,6 +45,11 @@ CASES = [
         {("man", "at", ("bench",)), ("bench", "in", ("market square",))},
     ),
     ("A dog lies beside a bench on the lawn.", {("dog", "beside", ("bench",)), ("bench", "on", ("lawn",))}),
+    # a side phrase after a ground names a ground: the first ground stands there, not on it
+    (
+        "Goats graze in the meadow behind the terrace.",
+        {("goat", "in", ("meadow",)), ("meadow", "behind", ("terrace",))},
+    ),
     # a side phrase after `at`: the landmark's, when it is clearly the bigger one ...
     (
         "A boy is sitting at a desk in front of a church.",
