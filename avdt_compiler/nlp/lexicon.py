@@ -248,6 +248,13 @@ def names_species(phrase: str) -> bool:
     return lemma is not None and _wordnet_is(lemma, ("noun.plant", "noun.animal"))
 
 
+def is_ground_kind(lemma: str) -> bool:
+    """A ground the catalog models (a terrace, a meadow, a hill, also through a compound's head):
+    it stands on the ground itself, on no one's top."""
+    k = _kind(lemma)
+    return k is not None and k.ground
+
+
 def is_being(lemma: str) -> bool:
     """A person or an animal (the catalog's kind, else WordNet's main readings)."""
     k = _kind(lemma)

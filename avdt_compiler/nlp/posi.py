@@ -429,8 +429,7 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
         return False
     # a building or a ground (a terrace, a meadow) stands on no one's top: "sheep in the meadow
     # behind the terrace" puts the meadow behind it
-    other_kind = lx.kind_like(other.lemma)
-    if lx.is_building(other.lemma) or (other_kind is not None and other_kind.ground):
+    if lx.is_building(other.lemma) or lx.is_ground_kind(other.lemma):
         return True
     return not fits_on_top(base, lx.kind_of(other.lemma))
 
@@ -448,8 +447,7 @@ def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationP
     holder, ground = first.supporters[0], second.supporters[0]
     if holder.drop is not None or holder.part or holder.pronoun or lx.is_being(holder.lemma):
         return False
-    kind = lx.kind_like(ground.lemma)
-    return ground.drop is None and not ground.pronoun and kind is not None and kind.ground
+    return ground.drop is None and not ground.pronoun and lx.is_ground_kind(ground.lemma)
 
 
 BIGGER = 2.0  # a landmark with this many times the footprint of another is a bigger landmark
