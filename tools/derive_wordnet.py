@@ -7,6 +7,8 @@ derived once from the Princeton WordNet 3.0 database files and committed with th
   (which is frequency order) and each sense's tag count from the SemCor-based counts;
 * every noun synset's lexicographer file (noun.artifact, noun.feeling, ...) and its hypernyms
   (class and instance hypernyms), as dense ids, so the run-time walks up to a catalog kind;
+* which synsets are instances (proper names: the Mobile River, Paris, Shakespeare): the table
+  writes every lemma in lower case, so only this mark tells "mobile" the river from a mobile;
 * the noun morphological exception list (noun.exc) for plural → singular.
 
 Regenerate (CI never needs to: the output is committed):
@@ -29,7 +31,7 @@ import sys
 from pathlib import Path
 from typing import NamedTuple
 
-FORMAT = 2
+FORMAT = 3
 DEFAULT_WORDNET = Path("/usr/share/wordnet")
 INPUTS = ("data.noun", "index.noun", "index.sense", "noun.exc")
 DEFAULT_OUTPUT = Path(__file__).resolve().parents[1] / "avdt_compiler/vocab/data/wordnet-nouns.json.gz"
@@ -44,10 +46,12 @@ LEXNAMES = (
 ).split()
 
 HYPERNYM_POINTERS = {"@", "@i"}  # class and instance hypernyms ("Eiffel Tower" → tower)
+INSTANCE_POINTER = "@i"
 
-# Table layout (format 2), synset ids dense 0..n-1 in data.noun offset order:
+# Table layout (format 3), synset ids dense 0..n-1 in data.noun offset order:
 #   lex     one character per synset: chr(LEX_BASE + lexicographer file number)
 #   hyp     per synset, its hypernym ids joined by ","; synsets joined by ";"
+#   inst    the ids of instance synsets (an instance hypernym: "Mobile River" → river), ascending, joined by ","
 #   lemmas  lemma → "id,count,position,id,count,position,…" in WordNet's sense order;
 #           position = the lemma's index among the synset's words (0 = head word)
 #   exc     inflected form → [base forms]
@@ -65,6 +69,7 @@ class Synset(NamedTuple):
     hypernyms: list[int]  # offsets
     words: list[str]  # lower case, underscores
     gloss: str
+    instance: bool = False  # an instance of its hypernym (a proper name), not a kind of thing
 
 
 def parse_data_noun(path: Path) -> dict[int, Synset]:
@@ -78,12 +83,13 @@ def parse_data_noun(path: Path) -> dict[int, Synset]:
         words = [fields[4 + 2 * i].lower() for i in range(word_count)]
         at = 4 + 2 * word_count  # skip the (word, lex_id) pairs
         pointer_count = int(fields[at])
-        hypernyms = []
+        hypernyms, instance = [], False
         for i in range(pointer_count):
             symbol, target, pos = fields[at + 1 + 4 * i : at + 4 + 4 * i]
             if symbol in HYPERNYM_POINTERS and pos == "n":
                 hypernyms.append(int(target))
-        synsets[offset] = Synset(lexfile, hypernyms, words, gloss.strip())
+                instance = instance or symbol == INSTANCE_POINTER
+        synsets[offset] = Synset(lexfile, hypernyms, words, gloss.strip(), instance)
     return synsets
 
 
@@ -201,6 +207,7 @@ def build_table(wordnet: Path) -> dict:
         "lexnames": LEXNAMES,
         "lex": "".join(chr(LEX_BASE + synsets[o].lexfile) for o in ordered),
         "hyp": ";".join(",".join(str(dense[h]) for h in hypernyms[o]) for o in ordered),
+        "inst": ",".join(str(dense[o]) for o in ordered if synsets[o].instance),
         "lemmas": lemmas,
         "exc": parse_exceptions(wordnet / "noun.exc"),
     }

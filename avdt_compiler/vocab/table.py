@@ -10,7 +10,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-TABLE_FORMAT = 2
+TABLE_FORMAT = 3
 TABLE_NAME = "wordnet-nouns.json.gz"
 LEX_BASE = 48  # must match tools/derive_wordnet.py
 
@@ -50,6 +50,7 @@ class WordNetTable:
         self._lexnames: list[str] = raw["lexnames"]
         self._lex: str = raw["lex"]
         self._hyp: list[str] = raw["hyp"].split(";")
+        self._instances = frozenset(int(i) for i in raw["inst"].split(",") if i)
         self._lemmas: dict[str, str] = raw["lemmas"]
         self._exceptions: dict[str, list[str]] = raw["exc"]
 
@@ -81,6 +82,11 @@ class WordNetTable:
 
     def lexname(self, synset: int) -> str:
         return self._lexnames[ord(self._lex[synset]) - LEX_BASE]
+
+    def is_instance(self, synset: int) -> bool:
+        """Whether synset is one named thing, an instance of its hypernym (the Mobile River, Mars,
+        Shakespeare), not a kind of thing: the lemmas are all lower case, so only this tells."""
+        return synset in self._instances
 
     def hypernyms(self, synset: int) -> tuple[int, ...]:
         encoded = self._hyp[synset]
