@@ -58,6 +58,21 @@ _IRREGULAR = {
 
 NOT_PHYSICAL = "not physical"  # the `how` of a noun WordNet files as abstract
 
+# The lexicographer class a category's kinds are filed in, for the open vocabulary: a catalog
+# name claims only WordNet senses of its kind's class (the mouse on the desk is no rodent, the
+# drill no baboon). A garden holds natural things and made ones (a boulder, a pond, a ladder):
+# there the kind's own main readings say. Any other category holds made things; containers and
+# clothes are WordNet families of them (the box is no theatre box, the skirt no machine's skirt).
+CATEGORY_CLASSES = {
+    "animal": "noun.animal",
+    "food": "noun.food",
+    "plant": "noun.plant",
+    "person": "noun.person",
+    "garden": "",
+    "container": "container",
+    "clothing": "clothing",
+}
+
 
 class Entry(NamedTuple):
     """What one name in a name table stands for: a kind (or asset noun), how a hit on the name
@@ -146,7 +161,7 @@ def resolve(noun: str, table: NameTable) -> tuple[Entry | None, str]:
         found = _wordnet(noun, table)
         # WordNet may know it without reaching a kind ("baby bed" is just furniture there): the
         # head then serves if WordNet files both alike (a bed is furniture; a dog is no food).
-        if found[0] is None and head[0] is not None and _same_class(noun, (head[0].target,)):
+        if found[0] is None and head[0] is not None and _same_class(noun, head[0].target):
             return head
         return found
     if head[0] is not None:
@@ -169,49 +184,45 @@ def _head(noun: str, table: NameTable) -> tuple[Entry | None, str]:
 def _wordnet(noun: str, table: NameTable) -> tuple[Entry | None, str]:
     from ..vocab import nearest_kind
 
-    found = nearest_kind(noun, {name: entry.target for name, entry in table.entries.items()})
+    targets = {name: entry.target for name, entry in table.entries.items()}
+    found = nearest_kind(noun, targets, _classes(frozenset(targets.values())))
     if found is None:
         return None, "placeholder"
     name, how = found
     entry = table.entries[name]
-    if how != "exact" and not _same_class(noun, (name, entry.target)):
+    if how != "exact" and not _same_class(noun, entry.target):
         return None, "placeholder"
     return entry, entry.how if how == "exact" else how
 
 
-def _same_class(noun: str, names: tuple[str, ...]) -> bool:
+@functools.lru_cache(maxsize=64)
+def _classes(targets: frozenset[str]) -> dict[str, str]:
+    """The lexicographer class of each built-in kind among targets (CATEGORY_CLASSES)."""
+    return {t: kind_class(t) for t in targets if t in SPECS}
+
+
+def kind_class(kind: str) -> str:
+    """The lexicographer class a built-in kind is declared in ("" = its WordNet readings say)."""
+    return CATEGORY_CLASSES.get(SPECS[kind].kind.category, "noun.artifact") if kind in SPECS else ""
+
+
+def _same_class(noun: str, kind: str) -> bool:
     """Whether WordNet files the noun's main readings in a class (food, animal, artifact, …)
-    that the main readings of the matched name and of its kind are also filed in.
+    of the kind's family (its declared class, or its name's main readings: not every sense of
+    its name, or a meat would be a bird, since "bird" also names the poultry).
 
     The walk may reach a kind through a catalog synonym's other sense or a rare reading of the
     noun: "salad" → dish → bowl (a dish of food is not a bowl), "frog" → pendant → pendant lamp
     (a frog is also a braid fastener). Such an answer is worse than a labelled placeholder.
     """
     from ..vocab.categories import readings
+    from ..vocab.hypernyms import family_class, kind_family
     from ..vocab.morphy import wordnet_lemma
 
-    main = {_class_of(s.synset, s.lexname) for s in readings(noun)[0]}
-    for name in dict.fromkeys(names):
-        lemma = wordnet_lemma(name)
-        found = {_class_of(s.synset, s.lexname) for s in sum(readings(lemma), [])} if lemma else set()
-        if main and found and not found & main:
-            return False
-    return True
-
-
-@functools.lru_cache(maxsize=4096)
-def _class_of(synset: int, lexname: str) -> str:
-    """A sense's lexicographer class; a top synset ("person", "plant") takes its hyponyms' class."""
-    if lexname != "noun.Tops":
-        return lexname
-    from collections import Counter
-
-    from ..vocab.table import wordnet
-
-    wn = wordnet()
-    kids = Counter(wn.lexname(c) for c in wn.children.get(synset, ()))
-    kids.pop("noun.Tops", None)
-    return kids.most_common(1)[0][0] if kids else lexname
+    main = {family_class(s.synset, s.lexname) for s in readings(noun)[0]}
+    if not main or (wordnet_lemma(kind) is None and kind not in SPECS):
+        return True
+    return bool(main & kind_family(kind, kind_class(kind)))
 
 
 @functools.lru_cache(maxsize=4096)

@@ -398,6 +398,11 @@ def _tops_class(synset: int) -> str:
     return ABSTRACT if _anchor(wn, ABSTRACTION) in lineage else NEUTRAL
 
 
+def in_subtree(synset: int, family: str) -> bool:
+    """Whether synset is in a family of roots (place, ground, container, clothing, …): see _in_subtree."""
+    return _in_subtree(synset, family)
+
+
 @functools.cache
 def _in_subtree(synset: int, family: str) -> bool:
     """Whether the nearest root or exclusion of a family at or above synset is a root.

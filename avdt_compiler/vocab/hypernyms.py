@@ -7,6 +7,11 @@ instrumentality, organism, …): an answer from there would say nothing about sh
 When no ancestor is a kind, a close cousin is tried: a kind that shares a small, specific
 ancestor with the noun a step or two up ("ottoman" and chair are both seats; "saucer" and
 plate are both dishes) or that lies just below the noun ("bin" → trash can).
+
+A kind's name claims only the senses of the kind's own family: its lexicographer class (an
+animal, a food, an artifact; see kind_family), never a named instance (the Mobile River is no
+mobile), never a place (the catalog's toilet is the fixture, not the room WordNet also calls
+a toilet).
 """
 
 from __future__ import annotations
@@ -15,14 +20,19 @@ import functools
 from collections.abc import Iterable, Mapping
 from typing import NamedTuple
 
-from avdt_compiler.vocab.categories import PROMINENT, physical_senses, readings
+from avdt_compiler.vocab.categories import ARTIFACT, PROMINENT, in_subtree, physical_senses, readings
 from avdt_compiler.vocab.morphy import lemmatize_noun, normalize, wordnet_lemma
 from avdt_compiler.vocab.table import Sense, WordNetTable, wordnet
 
 MAX_DEPTH = 10  # WordNet's physical branches are at most ~18 deep; kinds sit far below the top
 COUSIN_UP = 2  # how far above the noun a shared ancestor may be
-COUSIN_REACH = 3  # steps up to the shared ancestor plus steps down to the kind, at most
+COUSIN_REACH = 2  # steps up to the shared ancestor plus steps down to the kind, at most
+# WordNet files organisms under groupings an artifact's lineage lacks (a donkey is an ass, an ass
+# an equine, and a horse is an equine too): a cousin of an animal or a plant may share an
+# ancestor two steps up, when the kind lies right below it.
+ORGANISM_CLASSES = frozenset({"noun.animal", "noun.plant"})
 COUSIN_PENALTY = 1  # a cousin counts as this much farther than an ancestor as many steps away
+SECONDARY_REACH = 1  # steps from a reading of another class than the first to its kind, at most
 COUSIN_MAX_FAMILY = 200  # a shared ancestor with more descendants than this is too broad
 
 # Too generic to answer "what does it look like"; the walk stops there.
@@ -49,7 +59,13 @@ GENERIC = (
 )
 
 
-def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[str, str] | None:
+DEFAULT_CLASS = "noun.artifact"  # a kind WordNet does not know is taken for a made thing
+SUBTREE_FAMILIES = frozenset({"container", "clothing"})  # families of made things a catalog may declare
+
+
+def nearest_kind(
+    lemma: str, kinds: Iterable[str] | Mapping[str, str], classes: Mapping[str, str] | None = None
+) -> tuple[str, str] | None:
     """The catalog kind nearest to lemma, with how it was found, or None.
 
     ``kinds`` holds the names a catalog answers to (kind names and synonyms, spaces in compounds),
@@ -57,7 +73,10 @@ def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[
     as given, and how is "exact" (the noun or its singular is a name), "synonym" (a WordNet
     synonym is: couch → sofa) or "hypernym". With a mapping, a catalog synonym claims only the
     WordNet senses that are related to its kind's: "tower" naming the computer case must not
-    make every lighthouse and silo a computer.
+    make every lighthouse and silo a computer. ``classes`` may give a kind's lexicographer class
+    as the catalog knows it ("noun.animal" for its dog, "noun.artifact" for its mouse, or a family
+    of made things, "container" for its box): its names then claim only senses of that class
+    (see kind_family).
     """
     given = dict(kinds) if isinstance(kinds, Mapping) else {name: name for name in kinds}
     names = _normalized(tuple(given))
@@ -67,7 +86,9 @@ def nearest_kind(lemma: str, kinds: Iterable[str] | Mapping[str, str]) -> tuple[
             return names[form], "exact"
     wn = wordnet()
     keys = tuple(sorted(names))
-    index = _name_index(wn, keys, tuple(normalize(given[names[key]]) for key in keys))
+    declared = {normalize(k): c for k, c in (classes or {}).items()}
+    targets = tuple(normalize(given[names[key]]) for key in keys)
+    index = _name_index(wn, keys, targets, tuple(declared.get(t, "") for t in targets))
     main, demoted, fallback = _fruit_first(*readings(w))
     fallback = demoted + fallback
     synonym = {"main": _synonym(main, index), "fallback": _synonym(fallback, index)}
@@ -109,13 +130,23 @@ def _nearest(wn: WordNetTable, senses: list[Sense], index: NameIndex) -> tuple[s
     down to the kind plus COUSIN_PENALTY (so an ancestor wins a tie). A near cousin ("ottoman"
     → seat → chair) thus beats a far ancestor through another reading (an Ottoman Turk → … →
     person).
+
+    A reading of another class than the first (heaviest) one answers only through a kind at most
+    SECONDARY_REACH steps up or down: the rice in a scene is the food, and the rice plant's far
+    ancestor "plant" says nothing about it; the fox is no person, though WordNet also calls a sly
+    one a fox; but a seat is a chair before it is a backside. A kind that names the reading
+    itself still does.
     """
     best: tuple[int, int, int, str] | None = None
+    first = family_class(senses[0].synset, senses[0].lexname) if senses else ""
     for cousin, find in enumerate((_climb, _cousin)):
         if cousin and best is not None and best[0] <= 1 + COUSIN_PENALTY:
             break  # no cousin can be nearer (one step down at least); skip building the index
         for order, sense in enumerate(senses):
             found = find(wn, sense.synset, index)
+            reach = SECONDARY_REACH + cousin * COUSIN_PENALTY
+            if found is not None and found[1] > reach and family_class(sense.synset, sense.lexname) != first:
+                continue
             if found is not None and (best is None or (found[1], cousin, order) < best[:3]):
                 best = (found[1], cousin, order, found[0])
     return None if best is None else (best[3], best[0])
@@ -182,20 +213,27 @@ def _near_ancestors(wn: WordNetTable, synset: int) -> frozenset[int]:
 
 def _cousin(wn: WordNetTable, start: int, index: NameIndex) -> tuple[str, int] | None:
     """A kind below a close, specific ancestor of start (or below start itself: "bin" → trash
-    can), with its distance; the most common kind wins among equally near ones."""
+    can), with its distance; the most common kind wins among equally near ones.
+
+    Closer than an ancestor may be (COUSIN_REACH steps, more only for organisms), and only at a
+    synset that is the kind's own thing: a catalog synonym's broader sense ("swine" for the pig)
+    answers for what lies below it, not for its siblings (a llama is an even-toed ungulate too).
+    """
     generic = _generic(wn)
     children = wn.children
+    organism = wn.lexname(start) in ORGANISM_CLASSES
     level, seen = [start], {start}
     best: tuple[int, int, str] | None = None
     for up in range(COUSIN_UP + 1):
         if up:
             level = [p for s in level for p in wn.hypernyms(s) if p not in seen and p not in generic]
             seen.update(level)
+        reach = COUSIN_REACH - up if not (organism and up) else 1
         for ancestor in level:
-            if _family_size(wn, ancestor) > COUSIN_MAX_FAMILY:
+            if reach < 1 or _family_size(wn, ancestor) > COUSIN_MAX_FAMILY:
                 continue
-            for down, synset in _descendants(children, ancestor, COUSIN_REACH - up):
-                if synset in index.claims:
+            for down, synset in _descendants(children, ancestor, reach):
+                if synset in index.claims and synset not in index.broad:
                     name = index.claims[synset]
                     candidate = (up + down + COUSIN_PENALTY, -_tag_total(wn, name), name)
                     best = candidate if best is None or candidate < best else best
@@ -215,41 +253,110 @@ class NameIndex(NamedTuple):
 
     claims: dict[int, str]  # synset → name
     senses: dict[str, tuple[int, ...]]  # name → the synsets it claims
+    broad: frozenset[int] = frozenset()  # claimed by a synonym for more than its kind's thing
 
 
 @functools.lru_cache(maxsize=64)
-def _name_index(wn: WordNetTable, names: tuple[str, ...], kinds: tuple[str, ...]) -> NameIndex:
+def _name_index(
+    wn: WordNetTable, names: tuple[str, ...], kinds: tuple[str, ...], classes: tuple[str, ...]
+) -> NameIndex:
     """Synset → the kind name it realises, from each name's prominent physical senses.
 
     A name claims its main physical sense and the senses it heads (is the synset's first word
     of) that are tagged or weigh at least PROMINENT of the main one: kind "book" claims both
     the written work and the bound volume, kind "bowl" the dish but not the stadium WordNet
     also calls a bowl, kind "pot" the cooking pot but not the toilet ("toilet, …, pot, …").
+    Only senses of the kind's family count (kind_family: the catalog's mouse is no rodent, its
+    drill no baboon); never a named instance (Mobile River, Mars: WordNet's proper names),
+    never a place (the room WordNet calls a toilet, the pit it calls a fire pit): a kind is a
+    thing in the scene, and rooms and regions are where things are.
     A synonym (``kinds[i]`` differs from ``names[i]``) claims only senses akin to its kind's
-    (see _kin): the catalog means its own thing by it. A synset several names claim goes to
+    (see _kin): the catalog means its own thing by it; a kind WordNet lacks is represented by
+    the senses two of its synonyms share ("cell phone", "mobile phone" for a smartphone, so its
+    "mobile" does not claim the hanging sculpture). A synset several names claim goes to
     the name it is the more prominent sense of. A name WordNet lacks claims nothing: its senses
     would be its head word's, and "stuffed animal" is not what every animal is nearest to.
     """
-    claims: dict[int, tuple[float, str]] = {}
+    synonyms: dict[str, list[str]] = {}
     for name, kind in zip(names, kinds):
+        if name != kind:
+            synonyms.setdefault(kind, []).append(name)
+    claims: dict[int, tuple[float, str]] = {}
+    broad: set[int] = set()
+    for name, kind, declared in zip(names, kinds, classes):
         lemma = wordnet_lemma(name)
         senses = physical_senses(lemma) if lemma is not None else []
-        own = _kind_senses(kind) if kind != name else ()
+        family = kind_family(kind, declared)
+        within = declared if declared in SUBTREE_FAMILIES and _has_sense_in(kind, declared) else ""
+        own = _own_senses(kind, tuple(synonyms.get(kind, ()))) if kind != name else ()
         for sense in senses:
             share = sense.weight / senses[0].weight
             if share < 1.0 and not (sense.head and (sense.count > 0 or share >= PROMINENT)):
                 continue
+            if wn.is_instance(sense.synset) or family_class(sense.synset, sense.lexname) not in family:
+                continue
+            if within and not in_subtree(sense.synset, within):
+                continue  # the catalog's box is a container, not the theatre box WordNet also calls one
+            if in_subtree(sense.synset, "place"):
+                continue  # a kind is a thing in the scene; rooms and regions are where it is
             if own and not _akin_to_kind(wn, sense.synset, own):
                 continue
             if sense.synset not in claims or (share, name) > claims[sense.synset]:
                 claims[sense.synset] = (share, name)
+                if own and not any(k == sense.synset or k in wn.ancestors(sense.synset) for k in own):
+                    broad.add(sense.synset)  # "building" for the house, "swine" for the pig
+                else:
+                    broad.discard(sense.synset)
     by_name: dict[str, list[int]] = {}
     for synset, (_share, name) in claims.items():
         by_name.setdefault(name, []).append(synset)
     return NameIndex(
         {synset: claim[1] for synset, claim in claims.items()},
         {name: tuple(synsets) for name, synsets in by_name.items()},
+        frozenset(broad),
     )
+
+
+@functools.lru_cache(maxsize=1024)
+def kind_family(kind: str, declared: str = "") -> frozenset[str]:
+    """The lexicographer classes a kind's own thing is filed in (see family_class).
+
+    The class the catalog declares for the kind (its dog is an animal, its mouse an artifact),
+    when WordNet files some sense of the name there or does not know the name at all; else the
+    classes of the name's main readings (the catalog's lawn is a plant, WordNet's a location);
+    for a kind WordNet does not know and nothing is declared for, DEFAULT_CLASS. A declared
+    family of made things (SUBTREE_FAMILIES: "container", "clothing") is of class artifact, and
+    the kind's names then claim only senses in that family where the name has one.
+    """
+    if declared in SUBTREE_FAMILIES:
+        declared = DEFAULT_CLASS
+    senses = physical_senses(kind)
+    if declared and (not senses or any(family_class(s.synset, s.lexname) == declared for s in senses)):
+        return frozenset({declared})
+    main = frozenset(family_class(s.synset, s.lexname) for s in readings(kind)[0])
+    return main or frozenset({declared or DEFAULT_CLASS})
+
+
+@functools.lru_cache(maxsize=1024)
+def _has_sense_in(kind: str, family: str) -> bool:
+    return any(in_subtree(s.synset, family) for s in physical_senses(kind))
+
+
+@functools.lru_cache(maxsize=8192)
+def family_class(synset: int, lexname: str) -> str:
+    """A sense's lexicographer class for comparing families: its file, except that a top synset
+    ("person", "plant") takes its hyponyms' class and a publication (filed under communication,
+    but below artifact: a book, a magazine) counts as an artifact."""
+    wn = wordnet()
+    if lexname == "noun.communication" and wn.synset_of(*ARTIFACT) in wn.ancestors(synset):
+        return DEFAULT_CLASS
+    if lexname != "noun.Tops":
+        return lexname
+    from collections import Counter
+
+    kids = Counter(wn.lexname(c) for c in wn.children.get(synset, ()))
+    kids.pop("noun.Tops", None)
+    return kids.most_common(1)[0][0] if kids else lexname
 
 
 @functools.lru_cache(maxsize=1024)
@@ -257,6 +364,20 @@ def _kind_senses(kind: str) -> tuple[int, ...]:
     """The physical synsets of a kind's own name, or of its head word if WordNet lacks the
     name ("traffic cone" → cone); none if WordNet knows neither."""
     return tuple(s.synset for s in physical_senses(kind))
+
+
+def _own_senses(kind: str, synonyms: tuple[str, ...]) -> tuple[int, ...]:
+    """The synsets a kind stands for: its name's (_kind_senses), or, for a name WordNet lacks,
+    the main readings that at least two of its synonyms share."""
+    own = _kind_senses(kind)
+    if own or len(synonyms) < 2:
+        return own
+    votes: dict[int, int] = {}
+    for synonym in synonyms:
+        lemma = wordnet_lemma(synonym)
+        for synset in {s.synset for s in readings(lemma)[0]} if lemma is not None else ():
+            votes[synset] = votes.get(synset, 0) + 1
+    return tuple(synset for synset, n in votes.items() if n >= 2)
 
 
 def _akin_to_kind(wn: WordNetTable, synset: int, own: tuple[int, ...]) -> bool:
