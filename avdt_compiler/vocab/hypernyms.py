@@ -34,6 +34,9 @@ ORGANISM_CLASSES = frozenset({"noun.animal", "noun.plant"})
 COUSIN_PENALTY = 1  # a cousin counts as this much farther than an ancestor as many steps away
 SECONDARY_REACH = 1  # steps from a reading of another class than the first to its kind, at most
 COUSIN_MAX_FAMILY = 200  # a shared ancestor with more descendants than this is too broad
+# A kind below the noun answers for it only if the kind's family is this share of the noun's: a
+# vessel is mostly ships and boats, a seat chairs, but furniture is not mostly tables.
+COUSIN_DOWN_SHARE = 0.1
 
 # Too generic to answer "what does it look like"; the walk stops there.
 GENERIC = (
@@ -215,7 +218,8 @@ def _cousin(wn: WordNetTable, start: int, index: NameIndex) -> tuple[str, int] |
     """A kind below a close, specific ancestor of start (or below start itself: "bin" → trash
     can), with its distance; the most common kind wins among equally near ones.
 
-    Closer than an ancestor may be (COUSIN_REACH steps, more only for organisms), and only at a
+    Closer than an ancestor may be (COUSIN_REACH steps, more only for organisms); below the noun,
+    only a kind that is much of it (COUSIN_DOWN_SHARE); and only at a
     synset that is the kind's own thing: a catalog synonym's broader sense ("swine" for the pig)
     answers for what lies below it, not for its siblings (a llama is an even-toed ungulate too).
     """
@@ -233,6 +237,8 @@ def _cousin(wn: WordNetTable, start: int, index: NameIndex) -> tuple[str, int] |
             if reach < 1 or _family_size(wn, ancestor) > COUSIN_MAX_FAMILY:
                 continue
             for down, synset in _descendants(children, ancestor, reach):
+                if not up and _family_size(wn, synset) + 1 < COUSIN_DOWN_SHARE * _family_size(wn, ancestor):
+                    continue  # one arbitrary member of a broad noun ("furniture" → table)
                 if synset in index.claims and synset not in index.broad:
                     name = index.claims[synset]
                     candidate = (up + down + COUSIN_PENALTY, -_tag_total(wn, name), name)
