@@ -106,8 +106,8 @@ def nearest_kind(
         return names[near[0]], "hypernym"
     if synonym["fallback"] is not None:
         return names[synonym["fallback"]], "synonym"
-    if near is None:
-        near = _nearest(wn, fallback, index)
+    if near is None:  # the rarer readings, held to the main reading's class like its own others
+        near = _nearest(wn, fallback, index, main[0] if main else None)
     return None if near is None else (names[near[0]], "hypernym")
 
 
@@ -125,7 +125,9 @@ def _synonym(senses: list[Sense], index: NameIndex) -> str | None:
     return next((index.claims[s.synset] for s in senses if s.synset in index.claims), None)
 
 
-def _nearest(wn: WordNetTable, senses: list[Sense], index: NameIndex) -> tuple[str, int] | None:
+def _nearest(
+    wn: WordNetTable, senses: list[Sense], index: NameIndex, first: Sense | None = None
+) -> tuple[str, int] | None:
     """The kind at the least distance from any of senses, with that distance; ties go to the
     earlier sense.
 
@@ -134,21 +136,23 @@ def _nearest(wn: WordNetTable, senses: list[Sense], index: NameIndex) -> tuple[s
     → seat → chair) thus beats a far ancestor through another reading (an Ottoman Turk → … →
     person).
 
-    A reading of another class than the first (heaviest) one answers only through a kind at most
+    A reading of another class than the first (heaviest) one, or than ``first`` (the main reading,
+    when these are the fallbacks), answers only through a kind at most
     SECONDARY_REACH steps up or down: the rice in a scene is the food, and the rice plant's far
     ancestor "plant" says nothing about it; the fox is no person, though WordNet also calls a sly
     one a fox; but a seat is a chair before it is a backside. A kind that names the reading
     itself still does.
     """
     best: tuple[int, int, int, str] | None = None
-    first = family_class(senses[0].synset, senses[0].lexname) if senses else ""
+    first = first or (senses[0] if senses else None)
+    first_class = family_class(first.synset, first.lexname) if first else ""
     for cousin, find in enumerate((_climb, _cousin)):
         if cousin and best is not None and best[0] <= 1 + COUSIN_PENALTY:
             break  # no cousin can be nearer (one step down at least); skip building the index
         for order, sense in enumerate(senses):
             found = find(wn, sense.synset, index)
             reach = SECONDARY_REACH + cousin * COUSIN_PENALTY
-            if found is not None and found[1] > reach and family_class(sense.synset, sense.lexname) != first:
+            if found is not None and found[1] > reach and family_class(sense.synset, sense.lexname) != first_class:
                 continue
             if found is not None and (best is None or (found[1], cousin, order) < best[:3]):
                 best = (found[1], cousin, order, found[0])
