@@ -131,3 +131,41 @@ def test_a_fruit_named_like_its_tree_is_the_fruit_unless_the_tree_is_said():
     assert nearest_kind("lime", ("tree", *fruit))[0] in ("orange", "lemon")
     assert nearest_kind("oak", ("tree", *fruit)) == ("tree", "hypernym")  # no fruit reading at all
     assert nearest_kind("peach tree", ("tree", *fruit)) == ("tree", "hypernym")
+
+
+def test_a_declared_class_keeps_a_name_to_its_kinds_family():
+    # Without a class "mouse" and "drill" are also a rodent and a baboon; a catalog that says
+    # they are made things gets no rat → mouse, no baboon → drill.
+    assert nearest_kind("rat", ["mouse", "table"]) == ("mouse", "hypernym")
+    assert nearest_kind("rat", ["mouse", "table"], {"mouse": "noun.artifact"}) is None
+    assert nearest_kind("baboon", ["drill", "table"], {"drill": "noun.artifact"}) is None
+
+
+def test_a_kind_wordnet_lacks_stands_for_what_its_synonyms_share():
+    phone = {
+        "smartphone": "smartphone",
+        "mobile": "smartphone",
+        "cell phone": "smartphone",
+        "mobile phone": "smartphone",
+    }
+    assert nearest_kind("cellular telephone", phone) == ("mobile phone", "synonym")
+    # "mobile" is also the Mobile River, an instance: no catalog name claims one.
+    assert nearest_kind("danube", phone) is None
+
+
+def test_a_synonyms_broader_sense_answers_below_it_not_beside_it():
+    pig = {"pig": "pig", "swine": "pig"}
+    assert nearest_kind("warthog", pig) == ("swine", "hypernym")
+    assert nearest_kind("alpaca", pig) is None  # an even-toed ungulate beside the swine
+
+
+def test_cousins_are_nearer_than_ancestors_may_be():
+    # harbour → refuge → shelter → tent: three steps; a kind below a broad noun must be much of it.
+    assert nearest_kind("harbour", ["tent", "table"]) is None
+    assert nearest_kind("article", ["paper", "table"]) is None
+
+
+def test_a_rarer_reading_of_another_class_answers_only_from_near():
+    # Popcorn is mostly the food; the popcorn plant's far ancestor "plant" says nothing about it.
+    assert nearest_kind("popcorn", ["plant", "table"]) is None
+    assert nearest_kind("tulip", ["plant", "table"]) == ("plant", "hypernym")
