@@ -120,12 +120,14 @@ def plural_only(noun: str) -> bool:
 
     if not noun.endswith("s"):
         return False
+    # the singular even of a plural WordNet keeps as a noun of its own ("stairs" → stair)
+    one = singular_noun(noun) if singular_noun(noun) != noun else singular(noun)
     if noun in BUILTIN.entries:
-        return singular(noun) not in BUILTIN.entries
+        return one not in BUILTIN.entries
     # the catalog models the plural name but not its singular: "stairs" (a flight), not three stairs
     from ..catalog import lookup
 
-    if lookup(noun)[1] in ("exact", "synonym") and lookup(singular(noun))[1] not in ("exact", "synonym"):
+    if lookup(noun)[1] in ("exact", "synonym") and lookup(one)[1] not in ("exact", "synonym"):
         return True
     # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
     return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
@@ -606,6 +608,34 @@ def singular(plural: str) -> str:
     if w.endswith("s") and not w.endswith(("ss", "us", "is")):
         return w[:-1]
     return w
+
+
+@functools.lru_cache(maxsize=4096)
+def singular_noun(plural: str) -> str:
+    """The singular of a noun written in the plural, the lexicon's first: WordNet's morphy
+    ("taxis" → taxi, where the model keeps "taxis", WordNet's word for a movement), a plural
+    WordNet keeps as its own noun stays ("clothes", "species"), else the English rules."""
+    from ..vocab.morphy import SUPPLETIVE, lemmatize_noun, wordnet_lemma
+
+    w = plural.lower()
+    if w in IRREGULAR_PLURALS:
+        return IRREGULAR_PLURALS[w]
+    if w in SUPPLETIVE:
+        return w  # "people" is the noun people write, a lemma of its own (not "person")
+    lemma = lemmatize_noun(w)
+    if lemma != w and " " not in lemma:
+        return lemma
+    return w if wordnet_lemma(w) == w else singular(w)
+
+
+@functools.lru_cache(maxsize=4096)
+def reads_as_plural(word: str) -> bool:
+    """Whether WordNet's morphy reads a word as the plural of a commoner noun ("taxis" → taxi,
+    "buses" → bus), not as a noun of its own ("bus", "lens", "news", "species")."""
+    from ..vocab.morphy import lemmatize_noun, wordnet_lemma
+
+    lemma = lemmatize_noun(word)
+    return lemma != word and wordnet_lemma(lemma) == lemma
 
 
 def number_value(word: str) -> int | None:

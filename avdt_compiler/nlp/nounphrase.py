@@ -222,7 +222,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         noun_span=span_of(nouns),
         first=words[0].i,
         last=words[-1].i,
-        plural=body[head].tag in ("NNS", "NNPS"),
+        plural=body[head].tag in ("NNS", "NNPS") or _plural_left_singular(body[head]),
     )
     _read_determiner(np, words, bool(poss))
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
@@ -236,6 +236,12 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     np.part = body[head].part
     np.drop = "room" if np.part == "room" else drop_reason(np)
     return np
+
+
+def _plural_left_singular(w: Word) -> bool:
+    """A plural the model tagged and lemmatised as a singular noun of its own ("their taxis":
+    WordNet's taxis is a movement, its commoner reading the plural of taxi)."""
+    return w.tag == "NN" and w.lower.endswith("s") and w.lemma.lower() == w.lower and lx.reads_as_plural(w.lower)
 
 
 def _head_index(words: list[Word]) -> int | None:
@@ -274,6 +280,11 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     k = head
     while k > 0:
         prev = words[k - 1]
+        if _hyphen_glued(words, k - 1) and _has_letters(words[k - 2]):
+            # "a brief-case", "a glass-window", "a brick-wall": one written word is one noun,
+            # whatever the tags or the material of its first part (docs/architecture.md §4)
+            k -= 2
+            continue
         joiner = prev.text == "-" and not prev.space_after
         if not (
             joiner
@@ -286,6 +297,11 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     while k < head and words[k].text == "-":
         k += 1
     return words[k : head + 1]
+
+
+def _hyphen_glued(words: list[Word], k: int) -> bool:
+    """A hyphen at k with no space on either side, between two words ("brief-case")."""
+    return k > 0 and words[k].text == "-" and not words[k].space_after and not words[k - 1].space_after
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
@@ -338,7 +354,7 @@ def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:
     for w in nouns:
         text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
         if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS):
-            text = lx.singular(w.lower)  # the model left the plural ("pianos") or erred ("leaves")
+            text = lx.singular_noun(w.lower)  # the model left the plural ("pianos", "taxis") or erred ("leaves")
         if w.text == "-":
             glue = True
             continue

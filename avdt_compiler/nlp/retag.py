@@ -16,7 +16,7 @@ its participle. ("left" read as the verb
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import MADE_WORDS, POSITION_VERBS, singular
+from .lexicon import MADE_WORDS, POSITION_VERBS, singular_noun
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -94,7 +94,7 @@ def fix_nouns_read_as_verbs(block: Block) -> None:
                 before.pos == "NUM" or before.lower in ("some", "several", "many", "both", "few")
             )
             w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
-            w.lemma = singular(w.lower) if plural else w.lower
+            w.lemma = singular_noun(w.lower) if plural else w.lower
 
 
 def fix_position_verbs(block: Block) -> None:

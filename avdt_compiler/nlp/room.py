@@ -297,7 +297,7 @@ class RoomReader:
                 continue
             owner = _owner_after(words, k) or _possessor(words, k) or _compound_owner(words, k)
             if owner is None:
-                self.free_openings.add(w.start)
+                self.free_openings.add(_word_start(words, k))
 
     def _owner_is_room(self, words: list[Word], m: _Measure) -> bool:
         """A size before a noun is that noun's ("a 2 m tall wardrobe", "a 5 by 4 metre room");
@@ -510,6 +510,13 @@ def _side_phrase_after(words: list[Word], k: int) -> tuple[str | None, list[int]
 def _opening_kind(w: Word) -> bool:
     kind, _ = lookup(w.lemma.lower())
     return kind in _OPENINGS
+
+
+def _word_start(words: list[Word], k: int) -> int:
+    """Where the written word of token k starts: "glass-window" (one noun) at "glass"."""
+    while k >= 2 and words[k - 1].text == "-" and not words[k - 1].space_after and not words[k - 2].space_after:
+        k -= 2
+    return words[k].start
 
 
 def _owner_after(words: list[Word], k: int) -> Word | None:
