@@ -191,6 +191,13 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
+        if held.writing and not holder.writing:
+            # "a sign with the words Open Daily", "a cap with the script NY": what is written on a
+            # thing is part of it (`written`); "with the words … on it" says no more
+            held.drop, held.role = "written", "dependent"
+            extra.append(Fact([held], [], held.span))  # only for its note
+            _, k = _held_relation(items, k)
+            continue
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2

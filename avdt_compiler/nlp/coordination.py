@@ -31,10 +31,13 @@ _DROP_MESSAGES = {
     "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
+    "written": "'{}' is written on what has it (part of it), not an object of its own; it is left out",
+    "foreign": "'{}' is not English (words of another language where a noun would be), not an object; it is "
+    "left out of the scene with what the sentence says of it",
 }
 
 
-_INFORMATIONAL = {"place", "frame", "time", "depicted"}  # how the text was read, not a loss
+_INFORMATIONAL = {"place", "frame", "time", "depicted", "written"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
@@ -178,8 +181,14 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     had_dependents = bool(fact.dependents)
     places = bool(fact.dependents) and all(np.drop == "place" for np in fact.dependents)
+    foreign = had_dependents and all(np.drop == "foreign" for np in fact.dependents)
     # a wall or a corner is never an object: only a supporter
     fact.dependents = [np for np in fact.dependents if np.drop is None and not np.part]
+    if foreign:
+        # "higiene es salud on the side wall": the relations were the foreign words'; what they
+        # named stays in the scene, unrelated (no one else's dependent takes them)
+        fact.standalone += [s for r in fact.relations for s in r.supporters if not (s.pronoun or s.part or s.drop)]
+        fact.relations = []
     # "a blue sky in the background": the relations placed the place, which sets the scene
     fact.of_place = places and not fact.standalone
     fact.standalone = [np for np in fact.standalone if np.drop is None and not np.part]

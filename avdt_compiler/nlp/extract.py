@@ -38,6 +38,7 @@ from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
 from .spacy_model import ModelMissing, load_pipeline, parse
 from .tokens import Sentence
+from .written import mark_writing, report_writing
 
 MAX_FOREIGN_WARNINGS = 10
 LANG_CHECKS = ("error", "warn", "off")  # --lang-check (docs/architecture.md §11)
@@ -66,14 +67,15 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     sentences, blocks = 0, itertools.count()
     for sentence in parse(source.text, nlp):
         sentences += 1
-        if lang_check != "off" and not (verdict := judge_words([w.text for w in sentence.words])).english:
+        verdict = judge_words([w.text for w in sentence.words])
+        if lang_check != "off" and not verdict.english:
             foreign.append((sentence, verdict))
             continue
         expand_possessive_sides(sentence.words, matcher.phrase_set)
         rooms.read(sentence)
         marks = rooms.mark_mounting(sentence.words, mark_relations(sentence.words, matcher), registry)
         linker.start_sentence(sentence.comment)
-        for fact in analyse_sentence(sentence, marks, registry, sink, blocks):
+        for fact in analyse_sentence(sentence, marks, registry, sink, blocks, verdict.english):
             linker.link(fact)
     if foreign:
         _report_foreign(sink, foreign, sentences, lang_check)
@@ -86,11 +88,16 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     return rooms.finish(discourse_to_ir(state, source.name))
 
 
-def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, blocks=None) -> list[Fact]:
+def analyse_sentence(
+    sentence: Sentence, marks, registry: Registry, sink: Sink, blocks=None, english: bool = True
+) -> list[Fact]:
     """The facts of one sentence, joined across its blocks; construction facts come last.
-    `blocks` numbers the blocks through the whole text."""
+    `blocks` numbers the blocks through the whole text. In an `english` sentence, words of another
+    language are foreign words (nlp/written.py); a sentence read as English by --lang-check off
+    that is not has its words read as English ones."""
     by_first = {m.first: m for m in marks}
     blocks = blocks if blocks is not None else itertools.count()
+    report_writing(mark_writing(sentence.words, foreign=english), sentence.words, sink)
     mains, extras = [], []
     for block in cut_blocks(sentence.words, marks, registry):
         repair_tags(block)

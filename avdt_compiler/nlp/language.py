@@ -81,6 +81,11 @@ def _tables() -> tuple[frozenset[str], dict[str, tuple[str, ...]]]:
     return english, foreign
 
 
+def is_foreign_function_word(word: str) -> bool:
+    """A function word of one of the languages above that is no English word ("es", "und", "est")."""
+    return word.lower() in _tables()[1]
+
+
 def judge_words(words: list[str]) -> Verdict:
     """The verdict on one sentence given as its words in order (punctuation may be included)."""
     alpha = [w for w in words if w.isalpha() or any(c.isalpha() for c in w)]  # most words: one C call

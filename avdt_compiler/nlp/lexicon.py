@@ -312,6 +312,37 @@ def holds_on_top(lemma: str) -> bool:
     return k is not None and k.surface and not k.container and not k.ground
 
 
+@functools.lru_cache(maxsize=1)
+def _english_words() -> frozenset[str]:
+    """Every base form the English model's lemmatizer knows (WordNet's nouns, verbs, adjectives
+    and adverbs) and its stop words."""
+    from spacy.lang.en.stop_words import STOP_WORDS
+
+    from .spacy_model import load_pipeline
+
+    lookups = load_pipeline().get_pipe("lemmatizer").lookups
+    index = lookups.get_table("lemma_index") if "lemma_index" in lookups.tables else {}
+    return frozenset(w for pos in index.keys() for w in index[pos]) | frozenset(STOP_WORDS)
+
+
+@functools.lru_cache(maxsize=8192)
+def is_english_word(lower: str, lemma: str = "") -> bool:
+    """Whether English knows a word (lower case), as written or as its lemma: a stop word, a base
+    form of the model's lemmatizer or a noun of the shipped WordNet ("higiene", "salud" are not)."""
+    from ..vocab.morphy import lookup_senses
+
+    words = _english_words()
+    return lower in words or (bool(lemma) and lemma in words) or bool(lookup_senses(lower))
+
+
+def bears_writing(lemma: str) -> bool:
+    """A noun whose words set after it are what it says ("the letters Dios es amor", "a sign
+    Open Daily", "the writing Casa Nueva"): WordNet's writing, symbols, words and signs."""
+    from ..vocab.categories import bears_writing as wordnet_writing
+
+    return bool(lemma) and wordnet_writing(lemma)
+
+
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────
 
 COLORS = frozenset(

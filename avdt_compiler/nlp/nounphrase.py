@@ -43,6 +43,7 @@ class NounPosi:
     elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
+    writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
 
     @property
     def quantity(self) -> int:
@@ -62,6 +63,15 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
     n = 0
     while n < len(words):
         w = words[n]
+        if _in_writing(w):
+            # the words of a text or a name are no noun phrase; foreign words make one that says so
+            wr, end = w.writing, n
+            while end < len(words) and words[end].writing is wr:
+                end += 1
+            if wr.kind == "foreign" and w.i == wr.first:
+                items.append(_foreign_phrase(words[n:end], block))
+            n = end
+            continue
         if w.phrase_start and w.i in marks:
             mark = marks[w.i]
             items.append(mark)
@@ -96,6 +106,30 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
             items.append(np)
             n = end
     return items
+
+
+def _in_writing(w: Word) -> bool:
+    """A word of a text, a name or a foreign run (not the noun that says it)."""
+    return w.writing is not None and w.writing.owner != w.i
+
+
+def _foreign_phrase(words: list[Word], block: int) -> NounPosi:
+    """Foreign words where a noun would be: more of the writing named before them in the sentence
+    ("…, and higiene es salud on the side wall": letters), else a noun phrase left out."""
+    wr = words[0].writing
+    span = span_of(words)
+    if wr.again:
+        return NounPosi(
+            lemma=wr.again,
+            span=span,
+            noun_span=span,
+            first=wr.first,
+            last=wr.last,
+            det="indef",
+            writing=wr.text,
+            block=block,
+        )
+    return NounPosi(lemma=wr.text, span=span, noun_span=span, first=wr.first, last=wr.last, drop="foreign", block=block)
 
 
 def _degree_words(words: list[Word], n: int) -> bool:
@@ -141,7 +175,7 @@ def _phrase_end(words: list[Word], n: int) -> int:
     k, seen_noun = n, False
     while k < len(words):
         w = words[k]
-        if w.relation is not None:
+        if w.relation is not None or _in_writing(w):
             break
         if seen_noun:
             joins = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
@@ -235,6 +269,13 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     np.lemma = _lemma(nouns, body[head], looks_plural)
     np.part = body[head].part
     np.drop = "room" if np.part == "room" else drop_reason(np)
+    said = body[head].writing
+    if said is not None and said.owner == body[head].i and said.kind == "text":
+        # "the letters Dios es amor", "the words higiene es salud": one piece of writing, a thing
+        # on what it is written on (lettering on a wall), whatever WordNet's reading of the noun
+        np.writing, np.plural = said.text, False
+        if np.drop in ("non-physical", "abstract"):
+            np.drop = None
     return np
 
 

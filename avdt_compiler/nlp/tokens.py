@@ -12,6 +12,20 @@ from dataclasses import dataclass
 from ..ir import Span
 
 
+@dataclass(slots=True, eq=False)
+class Writing:
+    """Words that are written text or a name, not nouns of the scene (nlp/written.py): what a
+    noun right before them says or is called ("the letters Dios es amor", "the dog Rex"), or, with
+    no such noun, words of another language where a noun would be ("higiene es salud")."""
+
+    first: int  # sentence indices of its first and last word
+    last: int
+    text: str
+    kind: str  # text (a noun that bears writing says it) | name (a noun is called so) | foreign
+    owner: int | None = None  # the noun right before it that says it or is called so
+    again: str = ""  # foreign words after writing of that noun earlier in the sentence: more of it
+
+
 @dataclass(slots=True)
 class Word:
     """One token: text, tags, its head inside the sentence, and code-point offsets in the input."""
@@ -31,6 +45,7 @@ class Word:
     phrase_start: bool = False  # first token of a relation phrase
     lower: str = ""  # the text in lower case, filled in from `text`
     part: str | None = None  # the room part id this word heads ("wall_back"), "room" for a room noun (nlp/room.py)
+    writing: Writing | None = None  # the writing this word is a word of, or (its owner) says (nlp/written.py)
 
     def __post_init__(self) -> None:
         self.lower = self.text.lower()

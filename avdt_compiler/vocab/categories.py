@@ -172,6 +172,17 @@ DEPICTION_ROOTS = (
     ("poster", "noun.communication", 1),  # posters, placards
 )
 
+# What carries written words or a name, so that the words set after it are what it says, not
+# things of the scene: "the letters Dios es amor", "the writing Casa Nueva", "a sign Open Daily".
+WRITING_ROOTS = (
+    ("written communication", "noun.communication", 1),  # writing, script, text, lettering, inscription
+    ("symbol", "noun.communication", 1),  # letters of the alphabet, numerals, logos, labels
+    ("language unit", "noun.communication", 1),  # words, names
+    ("saying", "noun.communication", 1),  # mottos, slogans
+    ("sign", "noun.communication", 2),  # a public display of a message
+    ("signboard", "noun.artifact", 1),
+)
+
 
 def is_physical(lemma: str) -> bool:
     """Whether a noun names a physical thing that can be placed in a scene.
@@ -321,6 +332,13 @@ def is_depiction(lemma: str) -> bool:
     return mostly(readings(lemma)[0]) or mostly(wordnet().senses(lemma))
 
 
+@functools.lru_cache(maxsize=4096)
+def bears_writing(lemma: str) -> bool:
+    """Whether some reading of a noun is written words, a name or a sign that shows them ("letter",
+    "word", "writing", "script", "sign", "logo"): what is set right after it is what it says."""
+    return any(_in_subtree(s.synset, "writing") for s in wordnet().senses(lemma))
+
+
 def sense_class(sense: Sense) -> str:
     """PHYSICAL, ABSTRACT or NEUTRAL for one sense."""
     return _synset_class(sense.synset, sense.lexname)
@@ -425,6 +443,7 @@ _FAMILIES = {
     "clothing": (CLOTHING_ROOTS, ()),
     "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
+    "writing": (WRITING_ROOTS, ()),
 }
 
 

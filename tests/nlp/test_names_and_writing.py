@@ -8,7 +8,94 @@ from __future__ import annotations
 
 import pytest
 
-from nlp_helpers import compile_text, counts
+from nlp_helpers import codes, compile_text, counts, triples
+
+
+def _messages(sink, code: str) -> list[str]:
+    return [d.message for d in sink.items if d.code == code]
+
+
+@pytest.mark.parametrize(
+    "text, expected, text_said",
+    [
+        (
+            "There is a mirror above the sink, and the words Hola amigos between the mirror and the shelf.",
+            ("word", "between", ("mirror", "shelf")),
+            "Hola amigos",
+        ),
+        (
+            "The lettering Panaderia Central is above the counter.",
+            ("lettering", "above", ("counter",)),
+            "Panaderia Central",
+        ),
+        ("The inscription Ora et labora hangs over the gate.", ("inscription", "above", ("gate",)), "Ora et labora"),
+        ("The letters ABC stand on the shelf.", ("letter", "on", ("shelf",)), "ABC"),
+    ],
+)
+def test_the_text_after_a_noun_of_writing_is_no_object_and_the_relation_is_the_nouns(text, expected, text_said):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    nouns = {o.noun for o in ir.objects}
+    assert not any(w.lower() in nouns or any(w.lower() in n.split() for n in nouns) for w in text_said.split())
+    assert any(f"'{text_said}'" in m for m in _messages(sink, "nlp-text"))
+
+
+def test_written_words_are_one_piece_of_writing_not_three():
+    ir, _ = compile_text("The letters Feliz Navidad hang above the fireplace.")
+    assert counts(ir).get("letter") == 1
+
+
+def test_words_written_on_a_thing_are_part_of_it():
+    ir, sink = compile_text("A board with the words Fresh Bread stands beside the door.")
+    assert {o.noun for o in ir.objects} == {"board", "door"}
+    assert ("board", "beside", ("door",)) in triples(ir)
+    assert "nlp-written" in codes(sink) and "nlp-text" in codes(sink)
+
+
+def test_a_quoted_text_on_a_label_keeps_the_sentence_whole():
+    ir, sink = compile_text('A box with the label "Books and Toys" on it stands under the desk.')
+    assert triples(ir) == {("box", "under", ("desk",))}
+    assert any("'Books and Toys'" in m for m in _messages(sink, "nlp-text"))
+
+
+def test_a_name_set_after_a_noun_is_its_name():
+    ir, sink = compile_text("The cat Felix sleeps on the sofa.")
+    assert triples(ir) == {("cat", "on", ("sofa",))}
+    assert any("'Felix'" in m for m in _messages(sink, "nlp-name"))
+
+
+def test_a_heading_is_no_noun_with_a_name():
+    ir, sink = compile_text("Dining Room\n\nA table stands under the lamp.")
+    assert "nlp-name" not in codes(sink)
+
+
+def test_foreign_words_where_a_noun_would_be_are_no_silent_object():
+    ir, sink = compile_text("A poster hangs on the wall, and bonjour et bienvenue on the door.")
+    nouns = {o.noun for o in ir.objects}
+    assert not nouns & {"bonjour", "et", "bienvenue", "bonjour et bienvenue"}
+    assert ("poster", "on", ("door",)) not in triples(ir)
+    assert any("'bonjour et bienvenue'" in m for m in _messages(sink, "nlp-foreign"))
+
+
+def test_foreign_words_after_writing_are_more_of_it():
+    ir, sink = compile_text(
+        "A clock hangs above the door, and the words Buenos dias between the clock and the window, "
+        "and hasta luego y gracias on the left wall."
+    )
+    assert ("word", "between", ("clock", "window")) in triples(ir)
+    assert ("word", "on", ("wall_left",)) in triples(ir)
+    assert ("clock", "on", ("wall_left",)) not in triples(ir)
+
+
+def test_an_unknown_noun_with_an_article_is_still_a_noun():
+    ir, sink = compile_text("A Kachelofen stands beside the sofa.")
+    assert ("kachelofen", "beside", ("sofa",)) in triples(ir)
+    assert "nlp-foreign" not in codes(sink)
+
+
+def test_an_english_sentence_read_with_foreign_words_is_read_whole():
+    ir, sink = compile_text("The vase stands on the table and the cat sits under the chair.")
+    assert not {"nlp-foreign", "nlp-text", "nlp-name"} & set(codes(sink))
 
 
 @pytest.mark.parametrize(
