@@ -315,6 +315,8 @@ def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
     at = next((n for n, x in enumerate(out) if x is holder), None)
     if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
         return holder
+    if lx.can_wear(holder.lemma):
+        return holder  # "a boy in a jacket with a duck on it": on the jacket (`dress.on_worn_clothes`)
     for n, x in enumerate(out[:at]):
         if (
             isinstance(x, NounPosi)

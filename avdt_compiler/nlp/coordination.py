@@ -31,13 +31,15 @@ _DROP_MESSAGES = {
     "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
+    "on-clothes": "'{}' is on clothes someone wears (a print, a badge), part of them: clothes are not modelled; "
+    "it is left out",
     "written": "'{}' is written on what has it (part of it), not an object of its own; it is left out",
     "foreign": "'{}' is not English (words of another language where a noun would be), not an object; it is "
     "left out of the scene with what the sentence says of it",
 }
 
 
-_INFORMATIONAL = {"place", "frame", "time", "depicted", "written"}  # how the text was read, not a loss
+_INFORMATIONAL = {"place", "frame", "time", "depicted", "written", "on-clothes"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:

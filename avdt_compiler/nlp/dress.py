@@ -141,6 +141,42 @@ def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> No
         fact.dependents, fact.relations = [], []
 
 
+ON_CLOTHES = ("top", "inside")  # the supports of what is on a garment ("on it", "in its pocket")
+
+
+def on_worn_clothes(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "a girl in a pink pullover (with a smiling Mickey Mouse on it) is standing in front of a
+    wall": what is on a garment someone wears is printed, stitched or pinned on it, part of the
+    clothes (not modelled, `on-clothes`), not a thing of the scene; the relation of the clause
+    after it is the wearer's. "It" names the garment when a garment is the noun right before."""
+    garments = [g for fact in facts if (worn := _outfit(fact, registry)) is not None for g in worn.supporters]
+    if not garments:
+        return
+    nouns = sorted(
+        (np for f in facts + extras for np in f.nouns if not np.pronoun and np.lemma), key=lambda np: np.first
+    )
+    for fact in facts + extras:
+        if not fact.dependents or not fact.relations or fact.holder is not None or _outfit(fact, registry):
+            continue
+        if any(d.pronoun or any(d is g for g in garments) for d in fact.dependents):
+            continue  # "it is on the shirt", and the garments themselves (`wear_layers`)
+        if not all(_on_garment(r, garments, nouns, fact, registry) for r in fact.relations):
+            continue
+        for np in fact.dependents:
+            np.drop = "on-clothes"
+        fact.relations = []
+
+
+def _on_garment(r: RelationPosi, garments: list[NounPosi], nouns: list[NounPosi], fact: Fact, registry) -> bool:
+    if getattr(registry.get(r.name), "support", None) not in ON_CLOTHES or len(r.supporters) != 1:
+        return False
+    s = r.supporters[0]
+    if s.pronoun in lx.PRONOUNS_SINGULAR:  # "on it": the noun right before, not the fact's own
+        before = [np for np in nouns if np.last < s.first and not any(np is d for d in fact.dependents)]
+        s = before[-1] if before else s
+    return any(s is g for g in garments)
+
+
 def _companions(fact: Fact) -> bool:
     """A bare list of things nobody wears, right after an outfit ("…, a dog and a cat")."""
     return (

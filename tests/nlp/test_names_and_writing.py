@@ -99,6 +99,46 @@ def test_an_english_sentence_read_with_foreign_words_is_read_whole():
 
 
 @pytest.mark.parametrize(
+    "text, person, relation, landmark, printed",
+    [
+        (
+            "A boy in a green sweater (with a laughing Goofy on it) is standing in front of a door.",
+            "boy",
+            "in_front_of",
+            "door",
+            "goofy",
+        ),
+        (
+            "A woman in a yellow raincoat with a big flower on it is sitting on a bench.",
+            "woman",
+            "on",
+            "bench",
+            "flower",
+        ),
+        (
+            "A girl wearing a white cap with a red dragon on it stands next to a tree.",
+            "girl",
+            "beside",
+            "tree",
+            "dragon",
+        ),
+    ],
+)
+def test_what_is_on_worn_clothes_is_part_of_them_and_the_clause_is_the_wearers(
+    text, person, relation, landmark, printed
+):
+    ir, sink = compile_text(text)
+    assert (person, relation, (landmark,)) in triples(ir)
+    assert not any(printed in o.noun for o in ir.objects)
+    assert "nlp-on-clothes" in codes(sink)
+
+
+def test_a_thing_on_clothes_nobody_wears_stays():
+    ir, _ = compile_text("A jacket lies on the bed with a wallet on it.")
+    assert "wallet" in counts(ir)
+
+
+@pytest.mark.parametrize(
     "text, noun, n",
     [
         ("Some tourists are waiting beside their taxis.", "taxi", 3),
