@@ -335,6 +335,14 @@ def is_english_word(lower: str, lemma: str = "") -> bool:
     return lower in words or (bool(lemma) and lemma in words) or bool(lookup_senses(lower))
 
 
+@functools.lru_cache(maxsize=4096)
+def is_rare_word(lower: str) -> bool:
+    """A word with no tagged use as a WordNet noun ("amor", WordNet's god of love; not "bus")."""
+    from ..vocab.morphy import lookup_senses
+
+    return not any(s.count for s in lookup_senses(lower))
+
+
 def bears_writing(lemma: str) -> bool:
     """A noun whose words set after it are what it says ("the letters Dios es amor", "a sign
     Open Daily", "the writing Casa Nueva"): WordNet's writing, symbols, words and signs."""

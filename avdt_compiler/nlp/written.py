@@ -33,6 +33,7 @@ QUOTES = frozenset({'"', "“", "”", "'", "‘", "’", "«", "»"})
 BRIDGES = frozenset({"-", "&", "'", "’"})  # inside a name: "Casa Parroquial - Amor de Dios"
 _NOT_IN_TEXT = frozenset({"VERB", "AUX", "ADP", "CCONJ", "SCONJ", "DET", "PRON", "PART", "PUNCT"})
 MIN_FOREIGN = 2  # a single unknown word is an unknown noun (placed as a box, with a warning)
+MIN_UNMARKED = 3  # foreign words without a foreign function word or tag among them
 
 
 def mark_writing(words: list[Word], foreign: bool = True) -> list[Writing]:
@@ -155,7 +156,7 @@ def _text_run(words: list[Word], j: int) -> int:
     end = m = j + 1
     while m < len(words):
         w = words[m]
-        if _texty(words, m) or _lower_noun_in_text(w):
+        if _texty(words, m) or _lower_noun_in_text(w, words[m - 1]):
             m += 1
             end = m
             continue
@@ -166,9 +167,17 @@ def _text_run(words: list[Word], j: int) -> int:
     return end
 
 
-def _lower_noun_in_text(w: Word) -> bool:
-    """A lower-case noun or adjective inside a text ("Dios es amor": "amor" is some English noun)."""
-    return w.relation is None and w.text.isalpha() and not w.is_stop and w.pos in ("NOUN", "PROPN", "X", "NUM", "ADJ")
+def _lower_noun_in_text(w: Word, before: Word) -> bool:
+    """A lower-case noun or adjective inside a text: a rare one ("amor" is in WordNet, a name of no
+    tagged use) or one after a function word of another language ("Hola y adios"), not a common
+    one after a name or a number ("the number 7 bus": the bus)."""
+    return (
+        w.relation is None
+        and w.text.isalpha()
+        and not w.is_stop
+        and w.pos in ("NOUN", "PROPN", "X", "NUM", "ADJ")
+        and (lx.is_rare_word(w.lower) or is_foreign_function_word(before.lower))
+    )
 
 
 def _bridge(w: Word) -> bool:
@@ -212,7 +221,8 @@ def _foreign_run(words: list[Word], k: int, found: list[Writing]) -> Writing | N
             break
     run = [w for w in words[k:end] if _foreign_word(w)]
     marked = any(is_foreign_function_word(w.lower) or w.pos == "X" for w in run)
-    if len(run) < MIN_FOREIGN or not (marked or all(w.text.islower() for w in run)):
+    # unmarked, three words in lower case at least ("bienvenidos a casa"; "riding tuk tuks" names a thing)
+    if len(run) < MIN_FOREIGN or not (marked or (end - k >= MIN_UNMARKED and all(w.text.islower() for w in run))):
         return None
     texts = [wr for wr in found if wr.kind == "text" and wr.owner is not None]
     again = owner_lemma(words[texts[-1].owner]) if texts else ""

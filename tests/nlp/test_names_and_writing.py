@@ -40,6 +40,22 @@ def test_the_text_after_a_noun_of_writing_is_no_object_and_the_relation_is_the_n
     assert any(f"'{text_said}'" in m for m in _messages(sink, "nlp-text"))
 
 
+def test_a_common_noun_after_a_number_is_no_text():
+    ir, sink = compile_text("The number 9 bus waits beside the kiosk.")
+    assert "bus" in counts(ir)
+
+
+def test_after_a_foreign_function_word_the_text_goes_on():
+    ir, sink = compile_text("The words hola y adios are above the door.")
+    assert "adios" not in counts(ir) and "nlp-non-physical" not in codes(sink)
+    assert ("word", "above", ("door",)) in triples(ir)
+
+
+def test_two_unknown_words_in_lower_case_are_an_unknown_thing_not_foreign_words():
+    ir, sink = compile_text("Tourists riding tuk tuks are in front of the temple.")
+    assert "nlp-foreign" not in codes(sink)
+
+
 def test_written_words_are_one_piece_of_writing_not_three():
     ir, _ = compile_text("The letters Feliz Navidad hang above the fireplace.")
     assert counts(ir).get("letter") == 1
