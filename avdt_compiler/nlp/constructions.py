@@ -30,8 +30,9 @@ def _is_word(x: Item, *lowers: str) -> bool:
 
 
 def is_mass(np: NounPosi) -> bool:
-    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"."""
-    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun
+    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"; a
+    name written in the plural is a thing ("with jeans", "with sunglasses", "with binoculars")."""
+    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun and not lx.plural_only(np.lemma)
 
 
 def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fact:

@@ -129,8 +129,9 @@ def plural_only(noun: str) -> bool:
 
     if lookup(noun)[1] in ("exact", "synonym") and lookup(one)[1] not in ("exact", "synonym"):
         return True
-    # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
-    return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
+    # a plural WordNet keeps as its own lemma, whose singular is no noun ("scissors") or one it
+    # reads less often ("sunglasses": a sunglass is a burning glass)
+    return lemmatize_noun(noun) == noun and (wordnet_lemma(singular(noun)) is None or wordnet_lemma(noun) == noun)
 
 
 def names_kind(phrase: str) -> bool:
@@ -665,6 +666,11 @@ def singular_noun(plural: str) -> str:
     if lemma != w and " " not in lemma:
         return lemma
     return w if wordnet_lemma(w) == w else singular(w)
+
+
+def keeps_plural(plural: str) -> bool:
+    """A plural the lexicon keeps as a noun of its own ("sunglasses", "clothes", "binoculars")."""
+    return singular_noun(plural) == plural.lower()
 
 
 @functools.lru_cache(maxsize=4096)

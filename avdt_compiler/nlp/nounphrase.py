@@ -394,8 +394,10 @@ def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:
         return whole  # "trousers", not "trouser"
     for w in nouns:
         text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
-        if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS):
-            text = lx.singular_noun(w.lower)  # the model left the plural ("pianos", "taxis") or erred ("leaves")
+        if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS or lx.keeps_plural(w.lower)):
+            # the model left the plural ("pianos", "taxis") or erred ("leaves"; "sunglasses" are no
+            # two sunglass, WordNet's burning glass)
+            text = lx.singular_noun(w.lower)
         if w.text == "-":
             glue = True
             continue

@@ -166,6 +166,19 @@ def test_a_plural_is_read_as_its_singular_by_the_lexicon(text, noun, n):
     assert counts(ir).get(noun) == n
 
 
+@pytest.mark.parametrize(
+    "text, noun, code",
+    [
+        ("A woman with sunglasses is sitting on the bench.", "sunglasses", "nlp-worn"),
+        ("A boy with binoculars stands beside the fence.", "binoculars", None),
+    ],
+)
+def test_a_name_written_in_the_plural_after_with_is_a_thing_not_a_mass(text, noun, code):
+    ir, sink = compile_text(text)
+    assert noun in counts(ir) or any(noun in d.message for d in sink.items if d.code == code)
+    assert noun[:-1] not in counts(ir)
+
+
 def test_a_plural_of_its_own_stays():
     ir, _ = compile_text("Four pupils sit on the stairs. Some clothes lie on the chair.")
     assert counts(ir).get("stairs") == 1
