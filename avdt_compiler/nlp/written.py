@@ -32,6 +32,7 @@ from .tokens import Word, Writing, make_span
 QUOTES = frozenset({'"', "“", "”", "'", "‘", "’", "«", "»"})
 BRIDGES = frozenset({"-", "&", "'", "’"})  # inside a name: "Casa Parroquial - Amor de Dios"
 _NOT_IN_TEXT = frozenset({"VERB", "AUX", "ADP", "CCONJ", "SCONJ", "DET", "PRON", "PART", "PUNCT"})
+SAY_VERBS = frozenset({"say", "read"})  # "a sign saying …", "a banner that reads …"
 MIN_FOREIGN = 2  # a single unknown word is an unknown noun (placed as a box, with a warning)
 MIN_UNMARKED = 3  # foreign words without a foreign function word or tag among them
 
@@ -60,7 +61,8 @@ def report_writing(writings: list[Writing], words: list[Word], sink: Sink) -> No
     """A note for each text and name (avdtc does not model them); foreign words left out are
     warned about where their noun phrase is dropped (`coordination`)."""
     for wr in writings:
-        span = make_span(words[wr.first].start, words[wr.last].end)
+        first = wr.first + (_saying(words, wr.first) if wr.owner is not None else 0)  # the text, not "saying"
+        span = make_span(words[first].start, words[wr.last].end)
         if wr.kind == "text":
             noun = words[wr.owner].lower
             say = "say" if words[wr.owner].tag in ("NNS", "NNPS") else "says"
@@ -91,6 +93,13 @@ def _after_owner(words: list[Word], k: int) -> Writing | None:
     w = words[k]
     if not _common_noun(words, k) or k + 1 >= len(words):
         return None
+    said = _saying(words, k + 1)
+    if said:  # "a sign saying Open Daily", "a banner that reads "Happy Birthday"", "a shirt saying I love NY"
+        j = k + 1 + said
+        end = (_quoted(words, j) or _text_run(words, j)) if j < len(words) else 0
+        if end <= j:
+            return None
+        return Writing(k + 1, end - 1, _text_of(words[j:end]), "text", owner=k)
     if lx.bears_writing(owner_lemma(w)):
         end = _quoted(words, k + 1) or _text_run(words, k + 1)
         kind = "text"
@@ -102,6 +111,15 @@ def _after_owner(words: list[Word], k: int) -> Writing | None:
     if end <= k + 1:
         return None
     return Writing(k + 1, end - 1, _text_of(words[k + 1 : end]), kind, owner=k)
+
+
+def _saying(words: list[Word], j: int) -> int:
+    """How many words from j say that a text follows: "saying", "reading", "that says", "which reads"."""
+    n = 1 if j < len(words) and words[j].lower in ("that", "which") else 0
+    verb = words[j + n] if j + n < len(words) else None
+    if verb is None or verb.relation is not None or not verb.is_verbish or verb.lemma.lower() not in SAY_VERBS:
+        return 0
+    return n + 1
 
 
 def _common_noun(words: list[Word], k: int) -> bool:

@@ -74,6 +74,25 @@ def test_a_quoted_text_on_a_label_keeps_the_sentence_whole():
     assert any("'Books and Toys'" in m for m in _messages(sink, "nlp-text"))
 
 
+@pytest.mark.parametrize(
+    "text, expected, said",
+    [
+        ("A plate saying Welcome Home hangs above the door.", ("plate", "above", ("door",)), "Welcome Home"),
+        ("A flag that reads Go Team stands beside the gate.", ("flag", "beside", ("gate",)), "Go Team"),
+        ('A mug reading "Best Dad" is on the desk.', ("mug", "on", ("desk",)), "Best Dad"),
+    ],
+)
+def test_what_a_thing_says_after_a_verb_of_saying_is_its_text(text, expected, said):
+    ir, sink = compile_text(text)
+    assert triples(ir) == {expected}
+    assert any(f"'{said}'" in m for m in _messages(sink, "nlp-text"))
+
+
+def test_a_person_reading_a_book_reads_a_book():
+    ir, _ = compile_text("A girl reading a book sits on the sofa.")
+    assert "book" in counts(ir)
+
+
 def test_a_name_set_after_a_noun_is_its_name():
     ir, sink = compile_text("The cat Felix sleeps on the sofa.")
     assert triples(ir) == {("cat", "on", ("sofa",))}
