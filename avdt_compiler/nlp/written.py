@@ -32,6 +32,8 @@ from .tokens import Word, Writing, make_span
 QUOTES = frozenset({'"', "“", "”", "'", "‘", "’", "«", "»"})
 BRIDGES = frozenset({"-", "&", "'", "’"})  # inside a name: "Casa Parroquial - Amor de Dios"
 _NOT_IN_TEXT = frozenset({"VERB", "AUX", "ADP", "CCONJ", "SCONJ", "DET", "PRON", "PART", "PUNCT"})
+MAX_NAME_GLUE = 2  # "Cruz del Sur", "Puerto de la Cruz"
+MAX_GLUE_LETTERS = 3
 SAY_VERBS = frozenset({"say", "read"})  # "a sign saying …", "a banner that reads …"
 MIN_FOREIGN = 2  # a single unknown word is an unknown noun (placed as a box, with a warning)
 MIN_UNMARKED = 3  # foreign words without a foreign function word or tag among them
@@ -44,7 +46,7 @@ def mark_writing(words: list[Word], foreign: bool = True) -> list[Writing]:
     k = 0
     while k < len(words):
         w = words[k]
-        writing = _after_owner(words, k) or (_foreign_run(words, k, found) if foreign else None)
+        writing = _after_owner(words, k) or _name_tail(words, k) or (_foreign_run(words, k, found) if foreign else None)
         if writing is None:
             k += 1
             continue
@@ -71,6 +73,13 @@ def report_writing(writings: list[Writing], words: list[Word], sink: Sink) -> No
                 "it is left out",
                 span,
                 code="nlp-text",
+            )
+        elif wr.kind == "name" and words[wr.owner].text[:1].isupper():
+            head = words[wr.owner].text
+            sink.note(
+                f"'{wr.text}' is one name: the words after '{head}' are no object of their own; they are left out",
+                span,
+                code="nlp-name",
             )
         elif wr.kind == "name":
             noun = words[wr.owner].lower
@@ -111,6 +120,34 @@ def _after_owner(words: list[Word], k: int) -> Writing | None:
     if end <= k + 1:
         return None
     return Writing(k + 1, end - 1, _text_of(words[k + 1 : end]), kind, owner=k)
+
+
+def _name_tail(words: list[Word], k: int) -> Writing | None:
+    """ "the Plaza de Armas", "a bus of Cruz del Sur": a capitalised noun, a short lower-case word
+    that is no English function word, and capitalised words again are one name; its tail is no
+    second noun phrase."""
+    w = words[k]
+    if not (w.is_nounish and w.relation is None and w.text[:1].isupper() and w.text.isalpha()):
+        return None
+    j = k + 1
+    while j < len(words) and j - k <= MAX_NAME_GLUE and _name_glue(words[j]):
+        j += 1
+    if j == k + 1 or j >= len(words) or not (_inside(words, j) and words[j].is_nounish):
+        return None
+    end = _name_run(words, j)
+    return Writing(k + 1, end - 1, _text_of(words[k:end]), "name", owner=k)
+
+
+def _name_glue(w: Word) -> bool:
+    """ "de", "del", "la", "van": a short lower-case word inside a name, no English function word."""
+    return (
+        w.relation is None
+        and w.text.isalpha()
+        and w.text.islower()
+        and len(w.text) <= MAX_GLUE_LETTERS
+        and not w.is_stop
+        and not w.is_verbish
+    )
 
 
 def _saying(words: list[Word], j: int) -> int:

@@ -99,6 +99,13 @@ def test_a_name_set_after_a_noun_is_its_name():
     assert any("'Felix'" in m for m in _messages(sink, "nlp-name"))
 
 
+def test_a_name_with_a_short_word_inside_is_one_name():
+    ir, sink = compile_text("Pigeons sit on the Fuente de Neptuno beside the bench.")
+    assert "neptuno" not in counts(ir)
+    assert ("pigeon", "on", ("fuente",)) in triples(ir)
+    assert "nlp-name" in codes(sink)
+
+
 def test_a_heading_is_no_noun_with_a_name():
     ir, sink = compile_text("Dining Room\n\nA table stands under the lamp.")
     assert "nlp-name" not in codes(sink)
