@@ -141,7 +141,7 @@ def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> No
         fact.dependents, fact.relations = [], []
 
 
-ON_CLOTHES = ("top", "inside")  # the supports of what is on a garment ("on it", "in its pocket")
+ON_CLOTHES = ("top",)  # the support of what is on a garment ("on it"); what is in a worn bag is not printed
 
 
 def on_worn_clothes(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
