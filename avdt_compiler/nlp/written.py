@@ -197,8 +197,8 @@ def _texty(words: list[Word], k: int) -> bool:
 
 def _foreign_word(w: Word) -> bool:
     """Foreign by the tagger, a function word of another language, or a word English does not know."""
-    if not w.text.isalpha():
-        return False
+    if w.is_stop or not w.text.isalpha():
+        return False  # an English function word (the lists of other languages leave them out)
     return w.pos == "X" or is_foreign_function_word(w.lower) or not lx.is_english_word(w.lower, w.lemma.lower())
 
 
