@@ -30,8 +30,9 @@ def _is_word(x: Item, *lowers: str) -> bool:
 
 
 def is_mass(np: NounPosi) -> bool:
-    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"."""
-    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun
+    """A bare singular after "with" / "of" is a substance, not an object: "filled with water"; a
+    name written in the plural is a thing ("with jeans", "with sunglasses", "with binoculars")."""
+    return np.det == "bare" and not np.plural and np.count is None and not np.pronoun and not lx.plural_only(np.lemma)
 
 
 def _holding_fact(held: NounPosi, holder: NounPosi, name: str, span: Span) -> Fact:
@@ -191,6 +192,13 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
+        if held.writing and not holder.writing:
+            # "a sign with the words Open Daily", "a cap with the script NY": what is written on a
+            # thing is part of it (`written`); "with the words … on it" says no more
+            held.drop, held.role = "written", "dependent"
+            extra.append(Fact([held], [], held.span))  # only for its note
+            _, k = _held_relation(items, k)
+            continue
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2
@@ -308,6 +316,8 @@ def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
     at = next((n for n, x in enumerate(out) if x is holder), None)
     if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
         return holder
+    if lx.can_wear(holder.lemma):
+        return holder  # "a boy in a jacket with a duck on it": on the jacket (`dress.on_worn_clothes`)
     for n, x in enumerate(out[:at]):
         if (
             isinstance(x, NounPosi)

@@ -120,15 +120,18 @@ def plural_only(noun: str) -> bool:
 
     if not noun.endswith("s"):
         return False
+    # the singular even of a plural WordNet keeps as a noun of its own ("stairs" → stair)
+    one = singular_noun(noun) if singular_noun(noun) != noun else singular(noun)
     if noun in BUILTIN.entries:
-        return singular(noun) not in BUILTIN.entries
+        return one not in BUILTIN.entries
     # the catalog models the plural name but not its singular: "stairs" (a flight), not three stairs
     from ..catalog import lookup
 
-    if lookup(noun)[1] in ("exact", "synonym") and lookup(singular(noun))[1] not in ("exact", "synonym"):
+    if lookup(noun)[1] in ("exact", "synonym") and lookup(one)[1] not in ("exact", "synonym"):
         return True
-    # a plural WordNet keeps as its own lemma and whose singular is no noun: "scissors", "pliers"
-    return lemmatize_noun(noun) == noun and wordnet_lemma(singular(noun)) is None
+    # a plural WordNet keeps as its own lemma, whose singular is no noun ("scissors") or one it
+    # reads less often ("sunglasses": a sunglass is a burning glass)
+    return lemmatize_noun(noun) == noun and (wordnet_lemma(singular(noun)) is None or wordnet_lemma(noun) == noun)
 
 
 def names_kind(phrase: str) -> bool:
@@ -308,6 +311,45 @@ def holds_on_top(lemma: str) -> bool:
     ground on its top (docs/architecture.md §6)."""
     k = _kind(lemma, modelled=True)
     return k is not None and k.surface and not k.container and not k.ground
+
+
+@functools.lru_cache(maxsize=1)
+def _english_words() -> frozenset[str]:
+    """Every base form the English model's lemmatizer knows (WordNet's nouns, verbs, adjectives
+    and adverbs) and its stop words."""
+    from spacy.lang.en.stop_words import STOP_WORDS
+
+    from .spacy_model import load_pipeline
+
+    lookups = load_pipeline().get_pipe("lemmatizer").lookups
+    index = lookups.get_table("lemma_index") if "lemma_index" in lookups.tables else {}
+    return frozenset(w for pos in index.keys() for w in index[pos]) | frozenset(STOP_WORDS)
+
+
+@functools.lru_cache(maxsize=8192)
+def is_english_word(lower: str, lemma: str = "") -> bool:
+    """Whether English knows a word (lower case), as written or as its lemma: a stop word, a base
+    form of the model's lemmatizer or a noun of the shipped WordNet ("higiene", "salud" are not)."""
+    from ..vocab.morphy import lookup_senses
+
+    words = _english_words()
+    return lower in words or (bool(lemma) and lemma in words) or bool(lookup_senses(lower))
+
+
+@functools.lru_cache(maxsize=4096)
+def is_rare_word(lower: str) -> bool:
+    """A word with no tagged use as a WordNet noun ("amor", WordNet's god of love; not "bus")."""
+    from ..vocab.morphy import lookup_senses
+
+    return not any(s.count for s in lookup_senses(lower))
+
+
+def bears_writing(lemma: str) -> bool:
+    """A noun whose words set after it are what it says ("the letters Dios es amor", "a sign
+    Open Daily", "the writing Casa Nueva"): WordNet's writing, symbols, words and signs."""
+    from ..vocab.categories import bears_writing as wordnet_writing
+
+    return bool(lemma) and wordnet_writing(lemma)
 
 
 # ── adjectives ────────────────────────────────────────────────────────────────────────────────
@@ -606,6 +648,39 @@ def singular(plural: str) -> str:
     if w.endswith("s") and not w.endswith(("ss", "us", "is")):
         return w[:-1]
     return w
+
+
+@functools.lru_cache(maxsize=4096)
+def singular_noun(plural: str) -> str:
+    """The singular of a noun written in the plural, the lexicon's first: WordNet's morphy
+    ("taxis" → taxi, where the model keeps "taxis", WordNet's word for a movement), a plural
+    WordNet keeps as its own noun stays ("clothes", "species"), else the English rules."""
+    from ..vocab.morphy import SUPPLETIVE, lemmatize_noun, wordnet_lemma
+
+    w = plural.lower()
+    if w in IRREGULAR_PLURALS:
+        return IRREGULAR_PLURALS[w]
+    if w in SUPPLETIVE:
+        return w  # "people" is the noun people write, a lemma of its own (not "person")
+    lemma = lemmatize_noun(w)
+    if lemma != w and " " not in lemma:
+        return lemma
+    return w if wordnet_lemma(w) == w else singular(w)
+
+
+def keeps_plural(plural: str) -> bool:
+    """A plural the lexicon keeps as a noun of its own ("sunglasses", "clothes", "binoculars")."""
+    return singular_noun(plural) == plural.lower()
+
+
+@functools.lru_cache(maxsize=4096)
+def reads_as_plural(word: str) -> bool:
+    """Whether WordNet's morphy reads a word as the plural of a commoner noun ("taxis" → taxi,
+    "buses" → bus), not as a noun of its own ("bus", "lens", "news", "species")."""
+    from ..vocab.morphy import lemmatize_noun, wordnet_lemma
+
+    lemma = lemmatize_noun(word)
+    return lemma != word and wordnet_lemma(lemma) == lemma
 
 
 def number_value(word: str) -> int | None:

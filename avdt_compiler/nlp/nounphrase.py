@@ -43,6 +43,7 @@ class NounPosi:
     elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
+    writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
 
     @property
     def quantity(self) -> int:
@@ -62,6 +63,15 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
     n = 0
     while n < len(words):
         w = words[n]
+        if _in_writing(w):
+            # the words of a text or a name are no noun phrase; foreign words make one that says so
+            wr, end = w.writing, n
+            while end < len(words) and words[end].writing is wr:
+                end += 1
+            if wr.kind == "foreign" and w.i == wr.first:
+                items.append(_foreign_phrase(words[n:end], block))
+            n = end
+            continue
         if w.phrase_start and w.i in marks:
             mark = marks[w.i]
             items.append(mark)
@@ -96,6 +106,30 @@ def read_items(words: list[Word], marks: dict[int, RelationMark], block: int = 0
             items.append(np)
             n = end
     return items
+
+
+def _in_writing(w: Word) -> bool:
+    """A word of a text, a name or a foreign run (not the noun that says it)."""
+    return w.writing is not None and w.writing.owner != w.i
+
+
+def _foreign_phrase(words: list[Word], block: int) -> NounPosi:
+    """Foreign words where a noun would be: more of the writing named before them in the sentence
+    ("…, and higiene es salud on the side wall": letters), else a noun phrase left out."""
+    wr = words[0].writing
+    span = span_of(words)
+    if wr.again:
+        return NounPosi(
+            lemma=wr.again,
+            span=span,
+            noun_span=span,
+            first=wr.first,
+            last=wr.last,
+            det="indef",
+            writing=wr.text,
+            block=block,
+        )
+    return NounPosi(lemma=wr.text, span=span, noun_span=span, first=wr.first, last=wr.last, drop="foreign", block=block)
 
 
 def _degree_words(words: list[Word], n: int) -> bool:
@@ -141,7 +175,7 @@ def _phrase_end(words: list[Word], n: int) -> int:
     k, seen_noun = n, False
     while k < len(words):
         w = words[k]
-        if w.relation is not None:
+        if w.relation is not None or _in_writing(w):
             break
         if seen_noun:
             joins = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
@@ -222,7 +256,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         noun_span=span_of(nouns),
         first=words[0].i,
         last=words[-1].i,
-        plural=body[head].tag in ("NNS", "NNPS"),
+        plural=body[head].tag in ("NNS", "NNPS") or _plural_left_singular(body[head]),
     )
     _read_determiner(np, words, bool(poss))
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
@@ -235,7 +269,20 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     np.lemma = _lemma(nouns, body[head], looks_plural)
     np.part = body[head].part
     np.drop = "room" if np.part == "room" else drop_reason(np)
+    said = body[head].writing
+    if said is not None and said.owner == body[head].i and said.kind == "text":
+        # "the letters Dios es amor", "the words higiene es salud": one piece of writing, a thing
+        # on what it is written on (lettering on a wall), whatever WordNet's reading of the noun
+        np.writing, np.plural = said.text, False
+        if np.drop in ("non-physical", "abstract"):
+            np.drop = None
     return np
+
+
+def _plural_left_singular(w: Word) -> bool:
+    """A plural the model tagged and lemmatised as a singular noun of its own ("their taxis":
+    WordNet's taxis is a movement, its commoner reading the plural of taxi)."""
+    return w.tag == "NN" and w.lower.endswith("s") and w.lemma.lower() == w.lower and lx.reads_as_plural(w.lower)
 
 
 def _head_index(words: list[Word]) -> int | None:
@@ -274,6 +321,11 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     k = head
     while k > 0:
         prev = words[k - 1]
+        if _hyphen_glued(words, k - 1) and _has_letters(words[k - 2]):
+            # "a brief-case", "a glass-window", "a brick-wall": one written word is one noun,
+            # whatever the tags or the material of its first part (docs/architecture.md §4)
+            k -= 2
+            continue
         joiner = prev.text == "-" and not prev.space_after
         if not (
             joiner
@@ -286,6 +338,11 @@ def _noun_words(words: list[Word], head: int) -> list[Word]:
     while k < head and words[k].text == "-":
         k += 1
     return words[k : head + 1]
+
+
+def _hyphen_glued(words: list[Word], k: int) -> bool:
+    """A hyphen at k with no space on either side, between two words ("brief-case")."""
+    return k > 0 and words[k].text == "-" and not words[k].space_after and not words[k - 1].space_after
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
@@ -337,8 +394,10 @@ def _lemma(nouns: list[Word], head: Word, plural: bool) -> str:
         return whole  # "trousers", not "trouser"
     for w in nouns:
         text = (w.lemma if w is head and w.pos == "NOUN" else w.text).lower()
-        if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS):
-            text = lx.singular(w.lower)  # the model left the plural ("pianos") or erred ("leaves")
+        if w is head and plural and (text == w.lower or w.lower in lx.IRREGULAR_PLURALS or lx.keeps_plural(w.lower)):
+            # the model left the plural ("pianos", "taxis") or erred ("leaves"; "sunglasses" are no
+            # two sunglass, WordNet's burning glass)
+            text = lx.singular_noun(w.lower)
         if w.text == "-":
             glue = True
             continue
