@@ -194,7 +194,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2
-            if held.drop is None and not is_mass(held):
+            if _comes_along(held, extra):
                 extra.append(
                     _holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end))
                 )
@@ -209,7 +209,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 # "a house with a red roof in the background": the house's, the roof is of it
                 region = RelationPosi(items[k].name, [], items[k].span)
                 k += 1
-        if held.drop is None and not is_mass(held):
+        if _comes_along(held, extra):
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
             if region is not None:
@@ -217,6 +217,26 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+# Drop reasons `coordination` settles once the noun's role is known: a building or a noun with
+# a physical sense that a companion of something is an object ("a square with a church").
+_DECIDED_BY_ROLE = frozenset({"building", "abstract"})
+
+
+def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
+    """Whether the noun after "with" is an object that comes along with its holder. One that is
+    not still reaches the linker for its note, never silently: a place ("a lake with mountains"),
+    a substance written bare ("a glass with water": `drop` "substance"). A bare singular that is
+    no substance is a thing ("a plate with bread", "a stall with fruit")."""
+    if held.drop in _DECIDED_BY_ROLE:
+        return True
+    if held.drop is None and is_mass(held) and lx.is_substance(held.lemma):
+        held.drop = "substance"
+    if held.drop is not None:
+        extra.append(Fact([held], [], held.span))  # only for its note
+        return False
+    return True
 
 
 def _is_region(x: Item, registry: Registry | None) -> bool:

@@ -31,10 +31,11 @@ _DROP_MESSAGES = {
     "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
+    "substance": "'{}' is a substance, not an object to place; it is left out",
 }
 
 
-_INFORMATIONAL = {"place", "frame", "time", "depicted"}  # how the text was read, not a loss
+_INFORMATIONAL = {"place", "frame", "time", "depicted", "substance"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
@@ -104,10 +105,12 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
     waiting_nouns: list[NounPosi] = []
+    went_elsewhere = False  # the block before joined an earlier fact, not the latest one
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
-        if joined and _goes_on_with_list(joined[-1], fact):
+        after_elsewhere, went_elsewhere = went_elsewhere, False
+        if joined and not after_elsewhere and _goes_on_with_list(joined[-1], fact):
             listed = _held_too(fact, joined[-1].held_by, registry)  # "a church with towers and windows"
             going_on.update(id(f) for f in listed)
             joined.extend(listed)
@@ -122,6 +125,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact)
+                    went_elsewhere = True  # "…, a river and trees": the trees go on with the river
             elif joined:
                 _append_fragment(joined[-1], fact)
             elif n + 1 < len(facts) and _goes_on_with_list(fact, facts[n + 1]):
@@ -176,6 +180,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             # --Werror leaves alone; the other drops lose something the user wrote
             report = sink.note if np.drop in _INFORMATIONAL else sink.warning
             report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
+    _free_standing_walls(fact, registry)
     had_dependents = bool(fact.dependents)
     places = bool(fact.dependents) and all(np.drop == "place" for np in fact.dependents)
     # a wall or a corner is never an object: only a supporter
@@ -252,9 +257,12 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
     """The facts of a block that goes on with a "with" list: its parts of the holder are held by
     it (the linker leaves them out with a note), with no region of their own (they are where
     their holder is); its other nouns keep their own relations ("a landscape with trees and
-    houses in the background": the houses are in it), and the list goes on after both."""
+    houses in the background": the houses are in it), and the list goes on after both. Nouns
+    with no relation of their own are held like the first ("a table with a lamp and a book")."""
     parts = [np for np in fact.dependents if held_relation(holder.lemma, np.lemma, np.quantity, registry) is None]
     others = [np for np in fact.dependents if np not in parts]
+    if not fact.relations:
+        parts, others = parts + others, []
     out = []
     if parts:
         out.append(Fact(parts, [RelationPosi(HOLDING, [holder], fact.span)], fact.span, held_by=holder))
@@ -262,6 +270,28 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
         fact.dependents, fact.held_by = others, holder
         out.append(fact)
     return out
+
+
+def _free_standing_walls(fact: Fact, registry: Registry) -> None:
+    """A wall that is itself placed ("a house and a wall in front of it") or that people and
+    animals sit or stand on ("a woman sitting on a low wall") is a free-standing wall, the
+    catalog's kind: an object, not the room's wall (docs/architecture.md §13), which holds what
+    hangs on it and what stands against it. A wall the text names by its side stays the room's."""
+    named = [s for r in fact.relations for s in r.supporters if not s.part and s.drop is None]
+    for np in fact.dependents:
+        if np.part == "wall" and named:
+            np.part = None
+    on_top = registry.supporting("top")
+    beings = [np for np in fact.dependents if np.lemma and not np.pronoun]
+    if on_top is None or not beings or not all(lx.is_being(np.lemma) for np in beings):
+        return
+    if any(r.name == "above" for r in fact.relations):
+        return  # "a fan on the wall above the bed": hung on the room's wall over something (§13)
+    for r in fact.relations:
+        if r.name == on_top.name:
+            for s in r.supporters:
+                if s.part == "wall":
+                    s.part = None
 
 
 def _is_fragment(fact: Fact) -> bool:

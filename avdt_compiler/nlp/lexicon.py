@@ -168,6 +168,14 @@ def is_place(lemma: str) -> bool:
     return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
 
 
+def is_substance(lemma: str) -> bool:
+    """Stuff, not a thing ("with water", "with sand"): WordNet's heaviest reading is a substance or
+    a liquid, and the catalog has no model of this very noun (it has paper and glass)."""
+    from ..vocab.categories import is_substance as wordnet_substance
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_substance(lemma)
+
+
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""

@@ -309,6 +309,17 @@ def _body_part(word: str) -> bool:
     return bool(main) and main[0].lexname == "noun.body"
 
 
+# Drinks and other fluids, filed under food or substance: what a glass is filled with.
+LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
+
+
+def is_substance(lemma: str) -> bool:
+    """Whether a noun's heaviest reading is a substance or a liquid (water, sand, snow, milk):
+    stuff that fills or covers things, not a thing to place ("a glass with water")."""
+    main = readings(lemma)[0]
+    return bool(main) and (main[0].lexname == "noun.substance" or _in_subtree(main[0].synset, "liquid"))
+
+
 def is_depiction(lemma: str) -> bool:
     """Whether a noun's main readings, or else all its senses, are mostly things that show something
     (picture, painting, map). All senses count for a noun whose showing sense is not among the
@@ -425,6 +436,7 @@ _FAMILIES = {
     "clothing": (CLOTHING_ROOTS, ()),
     "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
+    "liquid": (LIQUID_ROOTS, ()),
 }
 
 

@@ -366,3 +366,61 @@ def test_the_wall_in_the_background_is_the_back_wall():
 def test_a_side_phrase_after_a_supporter_places_the_supporter_unless_it_could_share_its_top(text, expected):
     ir, _ = compile_text(text)
     assert triples(ir) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # every noun of a "with" list is held, not only the first
+        ("A counter with a kettle and a toaster.", {("kettle", "on", ("counter",)), ("toaster", "on", ("counter",))}),
+        # a bare singular that is a thing, not stuff, comes along too
+        ("A cart with hay and a pitchfork.", {("hay", "on", ("cart",)), ("pitchfork", "on", ("cart",))}),
+    ],
+)
+def test_everything_a_with_list_names_comes_along(text, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun, code",
+    [
+        ("A jug with milk stands on the table.", "milk", "nlp-substance"),
+        ("A bucket with sand.", "sand", "nlp-substance"),
+        ("A pond with snowy mountains in the background.", "mountain", "nlp-place"),
+    ],
+)
+def test_what_a_with_list_names_but_does_not_place_is_said(text, noun, code):
+    ir, sink = compile_text(text)
+    assert noun not in {o.noun for o in ir.objects}
+    said = [d for d in sink.items if d.code == code]
+    assert said and all(f"'{noun}'" in d.message for d in said)
+
+
+@pytest.mark.parametrize(
+    "text, who",
+    [
+        ("An old fisherman is sitting on a low stone wall by the harbour.", "fisherman"),
+        ("Two cats sleep on the garden wall.", "cat"),
+    ],
+)
+def test_people_and_animals_sit_on_a_free_standing_wall_not_a_room_wall(text, who):
+    ir, _ = compile_text(text)
+    assert ir.room is None  # no room made around the harbour
+    (rel,) = [r for r in ir.relations if r.dependent == who and r.relation == "on"]
+    wall = next(o for o in ir.objects if o.id == rel.supporters[0])
+    assert wall.noun.endswith("wall") and wall.id != "wall"  # an object, not the part id
+
+
+def test_a_wall_that_is_placed_itself_is_an_object():
+    ir, _ = compile_text("A farmhouse and a long wall in front of it.")
+    assert ir.room is None
+    (rel,) = [r for r in ir.relations if r.relation == "in_front_of"]
+    assert rel.supporters == ["farmhouse"]
+    assert next(o for o in ir.objects if o.id == rel.dependent).noun.endswith("wall")
+
+
+def test_what_hangs_on_the_wall_keeps_the_room_wall():
+    ir, _ = compile_text("A clock hangs on the wall above the sofa.")
+    assert ("clock", "on", ("wall",)) in triples(ir)
+    assert ir.room is not None
