@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import dressed_in_colours, wear_marks
+from .dress import WEARING, dressed_in_colours, wear_marks
 from .framing import mark_frames
 from .holding import fits_on_top
 from .nounphrase import Item, NounPosi
@@ -242,16 +242,21 @@ def _assign_roles(
             # "a balloon in the sky above the tree": a place sets the scene and is no object, so
             # the phrase after it places the balloon, not the sky
             stacked = last_supporter is not None and last_supporter[0] == k - 1 and items[k - 1].drop != "place"
+            worn = stacked and _worn_by_holder(registry, last_supporter[1], rel)
             if (
-                stacked
-                and _both_support(registry, last_supporter[1], rel)
-                and not places_dependent(last_supporter[1], rel, registry)
-            ) or (
-                stacked
-                and (
-                    _region_of_holder(registry, last_supporter[1], rel)
-                    or _side_of_holder(registry, last_supporter[1], rel)
-                    or _ground_of_holder(registry, last_supporter[1], rel)
+                worn
+                or (
+                    stacked
+                    and _both_support(registry, last_supporter[1], rel)
+                    and not places_dependent(last_supporter[1], rel, registry)
+                )
+                or (
+                    stacked
+                    and (
+                        _region_of_holder(registry, last_supporter[1], rel)
+                        or _side_of_holder(registry, last_supporter[1], rel)
+                        or _ground_of_holder(registry, last_supporter[1], rel)
+                    )
                 )
             ):
                 # "on the shelf above the desk": the second phrase places the shelf, not the books;
@@ -259,11 +264,14 @@ def _assign_roles(
                 # "kids at their desks in the background": the desks are (the kids with them);
                 # "women on a bench in front of a wall": the bench is in front of the wall;
                 # "a man at a table in the middle of a square": the table is in the square's middle
-                # (or, the square a ground of the scene, in the square)
+                # (or, the square a ground of the scene, in the square); "a dog next to a man in a
+                # coat": the man wears it
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
             else:
                 relations.append(rel)
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
+            if worn:
+                last_supporter = None  # "beside a woman in a poncho on a hill": the hill is not the poncho's
     candidates = [np for np in _nps(items) if id(np) not in taken]
     for np in candidates:
         if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
@@ -448,6 +456,20 @@ def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationP
     if holder.drop is not None or holder.part or holder.pronoun or lx.is_being(holder.lemma):
         return False
     return ground.drop is None and not ground.pronoun and lx.is_ground_kind(ground.lemma)
+
+
+def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """Clothes right after a person who is the landmark are what that person wears: "a dog sitting
+    next to a man in a red coat" (the man is in the coat, not the dog; nlp/dress.py)."""
+    spec, worn = registry.get(first.name), registry.get(second.name)
+    if spec is None or worn is None or worn.support != WEARING or len(first.supporters) != 1:
+        return False
+    person = first.supporters[0]
+    if person.drop is not None or person.part or person.pronoun or not lx.is_person(person.lemma):
+        return False
+    return bool(second.supporters) and all(
+        s.drop is None and not s.pronoun and lx.can_wear(s.lemma) for s in second.supporters
+    )
 
 
 BIGGER = 2.0  # a landmark with this many times the footprint of another is a bigger landmark

@@ -424,3 +424,22 @@ def test_what_hangs_on_the_wall_keeps_the_room_wall():
     ir, _ = compile_text("A clock hangs on the wall above the sofa.")
     assert ("clock", "on", ("wall",)) in triples(ir)
     assert ir.room is not None
+
+
+@pytest.mark.parametrize(
+    "text, who, worn, expected",
+    [
+        ("A cat sleeps next to an old man in a grey cardigan.", "man", "cardigan", {("cat", "beside", ("man",))}),
+        (
+            "A goat stands behind a farmer in a straw hat on the meadow.",
+            "farmer",
+            "straw hat",
+            {("goat", "behind", ("farmer",)), ("goat", "on", ("meadow",))},
+        ),
+    ],
+)
+def test_clothes_after_a_person_landmark_are_that_persons(text, who, worn, expected):
+    ir, sink = compile_text(text)
+    assert worn not in {o.noun for o in ir.objects}
+    assert any(d.code == "nlp-worn" and f"'{worn}'" in d.message and f"'{who}'" in d.message for d in sink.items)
+    assert triples(ir) == expected
