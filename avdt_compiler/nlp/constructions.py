@@ -188,6 +188,18 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
             fact = _holding_fact(held, elided, HOLDING, make_span(elided.span.start, held.span.end))
             extra.append(fact)
             continue
+        owner = holder or next((x for x in out if isinstance(x, NounPosi) and not x.pronoun), None)
+        if owner is not None and _posture(owner, held):
+            # "a boy standing with his hands in his pockets in front of a wall": how he holds
+            # himself; the phrase after the body part is its own, the rest of the clause his
+            posed = [held]
+            if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi):
+                posed.append(items[k + 1])
+                k += 2
+            for np in posed:
+                np.drop = "posture"
+            extra.append(Fact(posed, [], held.span))  # only for their notes
+            continue
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
@@ -222,6 +234,12 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
 # Drop reasons `coordination` settles once the noun's role is known: a building or a noun with
 # a physical sense that a companion of something is an object ("a square with a church").
 _DECIDED_BY_ROLE = frozenset({"building", "abstract"})
+
+
+def _posture(holder: NounPosi, held: NounPosi) -> bool:
+    """ "with his hands in his pockets", "with her arms crossed": a part of the holder's own body
+    named with its owner ("with a pigtail" is a part of the holder, `held_relation`'s)."""
+    return held.drop == "body" and lx.is_being(holder.lemma)
 
 
 def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
@@ -384,7 +402,11 @@ def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
 
 
 def bind_holder(
-    holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi], held: str = HOLDING
+    holder: NounPosi,
+    relations: list[RelationPosi],
+    candidates: list[NounPosi],
+    held: str = HOLDING,
+    extra: list[Fact] | None = None,
 ) -> list[RelationPosi]:
     """ "The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
     (`held`: `in` for "the suitcase contains a cat", else the holding the linker decides)."""
@@ -392,6 +414,11 @@ def bind_holder(
         candidates.remove(holder)
     for r in relations:
         r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
+    # "a girl holding a dog in her arms": what is in someone's hands or arms is held by them
+    body = [r for r in relations if r.supporters and all(s.drop == "body" for s in r.supporters)]
+    if extra is not None:
+        extra.extend(Fact(r.supporters, [], r.span) for r in body)  # only for their note
+    relations = [r for r in relations if r not in body]
     if not relations:
         relations = [RelationPosi(held, [holder], holder.span)]
     return relations

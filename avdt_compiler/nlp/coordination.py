@@ -32,10 +32,12 @@ _DROP_MESSAGES = {
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
     "substance": "'{}' is a substance, not an object to place; it is left out",
+    "body": "'{}' is a part of a body, not an object of its own; it is left out",
+    "posture": "'{}' says how someone holds themselves, not an object; it is left out",
 }
 
 
-_INFORMATIONAL = {"place", "frame", "time", "depicted", "substance"}  # how the text was read, not a loss
+_INFORMATIONAL = {"place", "frame", "time", "depicted", "substance", "posture"}  # how the text was read, not a loss
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
@@ -157,6 +159,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
 
 
 def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry) -> None:
+    _only_a_body_part(fact)
     for r in fact.relations:
         spec = registry.get(r.name)
         inside = spec is not None and spec.support == "inside"
@@ -181,7 +184,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             report = sink.note if np.drop in _INFORMATIONAL else sink.warning
             report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     _free_standing_walls(fact, registry)
-    had_dependents = bool(fact.dependents)
+    had_dependents = bool(fact.dependents) and not all(np.drop == "body" for np in fact.dependents)
     places = bool(fact.dependents) and all(np.drop == "place" for np in fact.dependents)
     # a wall or a corner is never an object: only a supporter
     fact.dependents = [np for np in fact.dependents if np.drop is None and not np.part]
@@ -270,6 +273,24 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
         fact.dependents, fact.held_by = others, holder
         out.append(fact)
     return out
+
+
+def _only_a_body_part(fact: Fact) -> None:
+    """ "…, having his hands in his pockets", "a kid holding her other hand": a clause about a part
+    of someone's body places nothing; its landmarks that are parts too (pockets) go with it, the
+    things and people it names stay in the scene, unrelated (not handed to the clause before)."""
+    if not fact.dependents or not all(np.drop == "body" for np in fact.dependents):
+        return
+    for r in fact.relations:
+        for s in r.supporters:
+            if s.drop is not None or s.pronoun or s.part:
+                continue
+            if lx.is_component(s.lemma):
+                s.drop = "posture"  # kept among the standalone nouns for its note only
+            if s not in fact.standalone:
+                fact.standalone.append(s)
+    fact.relations = []
+    fact.placed = True
 
 
 def _free_standing_walls(fact: Fact, registry: Registry) -> None:

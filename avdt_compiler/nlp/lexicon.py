@@ -56,6 +56,11 @@ COMPONENTS = frozenset(
 )
 
 
+def is_body_part(lemma: str) -> bool:
+    """A part of the body ("arm", "lap", "shoulder"): WordNet files every main reading so."""
+    return bool(lemma) and _wordnet_is(lemma, ("noun.body",))
+
+
 def is_component(lemma: str) -> bool:
     """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
     # the tagger leaves some plurals unlemmatised ("drawers"): their singular is the noun

@@ -235,7 +235,19 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     np.lemma = _lemma(nouns, body[head], looks_plural)
     np.part = body[head].part
     np.drop = "room" if np.part == "room" else drop_reason(np)
+    if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
+        np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
+
+
+POSSESSIVE_PRONOUNS = frozenset({"her", "his", "its", "their", "my", "your", "our"})
+
+
+def _owned_body_part(np: NounPosi, words: list[Word], possessed: bool) -> bool:
+    """A part of a person's body named with its owner ("her arms", "his back", "the girl's
+    hand"): where someone holds or carries a thing, not an object of the scene."""
+    owned = possessed or (words[0].tag == "PRP$" and words[0].lower in POSSESSIVE_PRONOUNS)
+    return owned and lx.is_body_part(np.lemma)
 
 
 def _head_index(words: list[Word]) -> int | None:

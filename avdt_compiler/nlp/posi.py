@@ -279,7 +279,7 @@ def _assign_roles(
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
-        relations = bind_holder(holder, relations, candidates, held)
+        relations = bind_holder(holder, relations, candidates, held, extra)
     dependents, standalone = _choose_dependents(items, candidates, relations)
     for rel in relations:
         rel.name = _on_an_edge(rel, dependents, registry)

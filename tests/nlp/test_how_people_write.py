@@ -443,3 +443,26 @@ def test_clothes_after_a_person_landmark_are_that_persons(text, who, worn, expec
     assert worn not in {o.noun for o in ir.objects}
     assert any(d.code == "nlp-worn" and f"'{worn}'" in d.message and f"'{who}'" in d.message for d in sink.items)
     assert triples(ir) == expected
+
+
+@pytest.mark.parametrize(
+    "text, held, holder",
+    [
+        ("A boy is holding a kitten in his arms.", "kitten", "boy"),
+        ("An old woman carries a bucket in her right hand.", "bucket", "woman"),
+    ],
+)
+def test_what_someone_holds_in_their_hands_is_beside_them_and_no_body_part_is_an_object(text, held, holder):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} >= {held, holder}
+    assert not {o.noun for o in ir.objects} & {"arm", "hand"}
+    (rel,) = [r for r in ir.relations if r.dependent == held]
+    assert rel.supporters == [holder] and rel.relation == "beside"
+    assert "nlp-body" in codes(sink)
+
+
+def test_a_posture_after_with_is_no_object_and_the_clause_stays_the_persons():
+    ir, sink = compile_text("A girl is waiting with her hands in her pockets beside the gate.")
+    assert {o.noun for o in ir.objects} == {"girl", "gate"}
+    assert triples(ir) == {("girl", "beside", ("gate",))}
+    assert codes(sink).count("nlp-posture") == 2  # the hands and the pockets, each said
