@@ -16,7 +16,7 @@ its participle. ("left" read as the verb
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import MADE_WORDS, POSITION_VERBS, singular
+from .lexicon import MADE_WORDS, POSITION_VERBS, number_value, singular
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -117,8 +117,20 @@ def _is_misread_verb(words: list[Word], n: int) -> bool:
     misread_noun = before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET"
     if not (before.is_nounish or before.pos == "PRON" or misread_noun):
         return False
+    if counted_compound(words, n):
+        return False
     if n + 1 == len(words):
         # "A lamp leans." is a sentence; "On the music stand" (a fronted supporter) is not
         return not any(x.relation for x in words[:n])
     after = words[n + 1]
     return after.relation is not None or after.pos in _PHRASE_STARTERS
+
+
+def counted_compound(words: list[Word], n: int) -> bool:
+    """ "two bell towers": a number above one before a singular noun needs a plural noun after it,
+    which "towers" is; as a verb it would need a plural subject ("two bells tower")."""
+    before = words[n - 1]
+    if n < 2 or before.tag != "NN" or not words[n].lower.endswith("s"):
+        return False
+    count = number_value(words[n - 2].lower) if words[n - 2].pos == "NUM" else None
+    return count is not None and count > 1

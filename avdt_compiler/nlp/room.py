@@ -27,6 +27,7 @@ from ..ir import ROOM_PARTS, WALLS, Room, SceneIR, Span
 from ..relations import Registry
 from . import lexicon as lx
 from .phrases import RelationMark
+from .retag import counted_compound
 from .tokens import Sentence, Word, make_span
 
 PART_NOUNS = {
@@ -441,7 +442,9 @@ def _heads_phrase(words: list[Word], k: int) -> bool:
     nxt = words[k + 1]
     if nxt.tag == "POS":
         return True
-    return not (nxt.is_nounish or nxt.text == "-") or nxt.lower in lx.POSITION_VERBS
+    return not (nxt.is_nounish or nxt.text == "-") or (
+        nxt.lower in lx.POSITION_VERBS and not counted_compound(words, k + 1)
+    )
 
 
 def _names_part_of_it(words: list[Word], k: int) -> bool:

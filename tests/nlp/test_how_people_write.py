@@ -466,3 +466,10 @@ def test_a_posture_after_with_is_no_object_and_the_clause_stays_the_persons():
     assert {o.noun for o in ir.objects} == {"girl", "gate"}
     assert triples(ir) == {("girl", "beside", ("gate",))}
     assert codes(sink).count("nlp-posture") == 2  # the hands and the pockets, each said
+
+
+@pytest.mark.parametrize("text, noun", [("Two bell towers.", "bell tower"), ("Three clock towers.", "clock tower")])
+def test_a_counted_compound_ending_in_a_position_verb_is_one_noun(text, noun):
+    ir, _ = compile_text(text)
+    assert counts(ir) == {noun: 2 if text.startswith("Two") else 3}
+    assert ir.room is None
