@@ -189,6 +189,18 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
             fact = _holding_fact(held, elided, HOLDING, make_span(elided.span.start, held.span.end))
             extra.append(fact)
             continue
+        owner = holder or next((x for x in out if isinstance(x, NounPosi) and not x.pronoun), None)
+        if owner is not None and _posture(owner, held):
+            # "a boy standing with his hands in his pockets in front of a wall": how he holds
+            # himself; the phrase after the body part is its own, the rest of the clause his
+            posed = [held]
+            if k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi):
+                posed.append(items[k + 1])
+                k += 2
+            for np in posed:
+                np.drop = "posture"
+            extra.append(Fact(posed, [], held.span))  # only for their notes
+            continue
         if holder is None:
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
@@ -202,7 +214,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2
-            if held.drop is None and not is_mass(held):
+            if _comes_along(held, extra):
                 extra.append(
                     _holding_fact(held, person, items[k - 2].name, make_span(held.span.start, person.span.end))
                 )
@@ -217,7 +229,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 # "a house with a red roof in the background": the house's, the roof is of it
                 region = RelationPosi(items[k].name, [], items[k].span)
                 k += 1
-        if held.drop is None and not is_mass(held):
+        if _comes_along(held, extra):
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
             if region is not None:
@@ -225,6 +237,32 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+# Drop reasons `coordination` settles once the noun's role is known: a building or a noun with
+# a physical sense that a companion of something is an object ("a square with a church").
+_DECIDED_BY_ROLE = frozenset({"building", "abstract"})
+
+
+def _posture(holder: NounPosi, held: NounPosi) -> bool:
+    """ "with his hands in his pockets", "with her arms crossed": a part of the holder's own body
+    named with its owner ("with a pigtail" is a part of the holder, `held_relation`'s)."""
+    return held.drop == "body" and lx.is_being(holder.lemma)
+
+
+def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
+    """Whether the noun after "with" is an object that comes along with its holder. One that is
+    not still reaches the linker for its note, never silently: a place ("a lake with mountains"),
+    a substance written bare ("a glass with water": `drop` "substance"). A bare singular that is
+    no substance is a thing ("a plate with bread", "a stall with fruit")."""
+    if held.drop in _DECIDED_BY_ROLE:
+        return True
+    if held.drop is None and is_mass(held) and lx.is_substance(held.lemma):
+        held.drop = "substance"
+    if held.drop is not None:
+        extra.append(Fact([held], [], held.span))  # only for its note
+        return False
+    return True
 
 
 def _is_region(x: Item, registry: Registry | None) -> bool:
@@ -374,7 +412,11 @@ def holding_subject(items: list[Item]) -> tuple[NounPosi, int] | None:
 
 
 def bind_holder(
-    holder: NounPosi, relations: list[RelationPosi], candidates: list[NounPosi], held: str = HOLDING
+    holder: NounPosi,
+    relations: list[RelationPosi],
+    candidates: list[NounPosi],
+    held: str = HOLDING,
+    extra: list[Fact] | None = None,
 ) -> list[RelationPosi]:
     """ "The desk has a monitor on it": the holder is the supporter of "it", or of a default relation
     (`held`: `in` for "the suitcase contains a cat", else the holding the linker decides)."""
@@ -382,6 +424,11 @@ def bind_holder(
         candidates.remove(holder)
     for r in relations:
         r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
+    # "a girl holding a dog in her arms": what is in someone's hands or arms is held by them
+    body = [r for r in relations if r.supporters and all(s.drop == "body" for s in r.supporters)]
+    if extra is not None:
+        extra.extend(Fact(r.supporters, [], r.span) for r in body)  # only for their note
+    relations = [r for r in relations if r not in body]
     if not relations:
         relations = [RelationPosi(held, [holder], holder.span)]
     return relations

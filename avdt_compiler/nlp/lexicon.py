@@ -56,6 +56,11 @@ COMPONENTS = frozenset(
 )
 
 
+def is_body_part(lemma: str) -> bool:
+    """A part of the body ("arm", "lap", "shoulder"): WordNet files every main reading so."""
+    return bool(lemma) and _wordnet_is(lemma, ("noun.body",))
+
+
 def is_component(lemma: str) -> bool:
     """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
     # the tagger leaves some plurals unlemmatised ("drawers"): their singular is the noun
@@ -169,6 +174,14 @@ def is_place(lemma: str) -> bool:
     from ..vocab import is_place as wordnet_place
 
     return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
+
+
+def is_substance(lemma: str) -> bool:
+    """Stuff, not a thing ("with water", "with sand"): WordNet's heaviest reading is a substance or
+    a liquid, and the catalog has no model of this very noun (it has paper and glass)."""
+    from ..vocab.categories import is_substance as wordnet_substance
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_substance(lemma)
 
 
 def is_time(lemma: str) -> bool:

@@ -276,6 +276,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         np.writing, np.plural = said.text, False
         if np.drop in ("non-physical", "abstract"):
             np.drop = None
+    if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
+        np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
 
 
@@ -283,6 +285,16 @@ def _plural_left_singular(w: Word) -> bool:
     """A plural the model tagged and lemmatised as a singular noun of its own ("their taxis":
     WordNet's taxis is a movement, its commoner reading the plural of taxi)."""
     return w.tag == "NN" and w.lower.endswith("s") and w.lemma.lower() == w.lower and lx.reads_as_plural(w.lower)
+
+
+POSSESSIVE_PRONOUNS = frozenset({"her", "his", "its", "their", "my", "your", "our"})
+
+
+def _owned_body_part(np: NounPosi, words: list[Word], possessed: bool) -> bool:
+    """A part of a person's body named with its owner ("her arms", "his back", "the girl's
+    hand"): where someone holds or carries a thing, not an object of the scene."""
+    owned = possessed or (words[0].tag == "PRP$" and words[0].lower in POSSESSIVE_PRONOUNS)
+    return owned and lx.is_body_part(np.lemma)
 
 
 def _head_index(words: list[Word]) -> int | None:

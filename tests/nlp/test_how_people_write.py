@@ -366,3 +366,110 @@ def test_the_wall_in_the_background_is_the_back_wall():
 def test_a_side_phrase_after_a_supporter_places_the_supporter_unless_it_could_share_its_top(text, expected):
     ir, _ = compile_text(text)
     assert triples(ir) == expected
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # every noun of a "with" list is held, not only the first
+        ("A counter with a kettle and a toaster.", {("kettle", "on", ("counter",)), ("toaster", "on", ("counter",))}),
+        # a bare singular that is a thing, not stuff, comes along too
+        ("A cart with hay and a pitchfork.", {("hay", "on", ("cart",)), ("pitchfork", "on", ("cart",))}),
+    ],
+)
+def test_everything_a_with_list_names_comes_along(text, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun, code",
+    [
+        ("A jug with milk stands on the table.", "milk", "nlp-substance"),
+        ("A bucket with sand.", "sand", "nlp-substance"),
+        ("A pond with snowy mountains in the background.", "mountain", "nlp-place"),
+    ],
+)
+def test_what_a_with_list_names_but_does_not_place_is_said(text, noun, code):
+    ir, sink = compile_text(text)
+    assert noun not in {o.noun for o in ir.objects}
+    said = [d for d in sink.items if d.code == code]
+    assert said and all(f"'{noun}'" in d.message for d in said)
+
+
+@pytest.mark.parametrize(
+    "text, who",
+    [
+        ("An old fisherman is sitting on a low stone wall by the harbour.", "fisherman"),
+        ("Two cats sleep on the garden wall.", "cat"),
+    ],
+)
+def test_people_and_animals_sit_on_a_free_standing_wall_not_a_room_wall(text, who):
+    ir, _ = compile_text(text)
+    assert ir.room is None  # no room made around the harbour
+    (rel,) = [r for r in ir.relations if r.dependent == who and r.relation == "on"]
+    wall = next(o for o in ir.objects if o.id == rel.supporters[0])
+    assert wall.noun.endswith("wall") and wall.id != "wall"  # an object, not the part id
+
+
+def test_a_wall_that_is_placed_itself_is_an_object():
+    ir, _ = compile_text("A farmhouse and a long wall in front of it.")
+    assert ir.room is None
+    (rel,) = [r for r in ir.relations if r.relation == "in_front_of"]
+    assert rel.supporters == ["farmhouse"]
+    assert next(o for o in ir.objects if o.id == rel.dependent).noun.endswith("wall")
+
+
+def test_what_hangs_on_the_wall_keeps_the_room_wall():
+    ir, _ = compile_text("A clock hangs on the wall above the sofa.")
+    assert ("clock", "on", ("wall",)) in triples(ir)
+    assert ir.room is not None
+
+
+@pytest.mark.parametrize(
+    "text, who, worn, expected",
+    [
+        ("A cat sleeps next to an old man in a grey cardigan.", "man", "cardigan", {("cat", "beside", ("man",))}),
+        (
+            "A goat stands behind a farmer in a straw hat on the meadow.",
+            "farmer",
+            "straw hat",
+            {("goat", "behind", ("farmer",)), ("goat", "on", ("meadow",))},
+        ),
+    ],
+)
+def test_clothes_after_a_person_landmark_are_that_persons(text, who, worn, expected):
+    ir, sink = compile_text(text)
+    assert worn not in {o.noun for o in ir.objects}
+    assert any(d.code == "nlp-worn" and f"'{worn}'" in d.message and f"'{who}'" in d.message for d in sink.items)
+    assert triples(ir) == expected
+
+
+@pytest.mark.parametrize(
+    "text, held, holder",
+    [
+        ("A boy is holding a kitten in his arms.", "kitten", "boy"),
+        ("An old woman carries a bucket in her right hand.", "bucket", "woman"),
+    ],
+)
+def test_what_someone_holds_in_their_hands_is_beside_them_and_no_body_part_is_an_object(text, held, holder):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} >= {held, holder}
+    assert not {o.noun for o in ir.objects} & {"arm", "hand"}
+    (rel,) = [r for r in ir.relations if r.dependent == held]
+    assert rel.supporters == [holder] and rel.relation == "beside"
+    assert "nlp-body" in codes(sink)
+
+
+def test_a_posture_after_with_is_no_object_and_the_clause_stays_the_persons():
+    ir, sink = compile_text("A girl is waiting with her hands in her pockets beside the gate.")
+    assert {o.noun for o in ir.objects} == {"girl", "gate"}
+    assert triples(ir) == {("girl", "beside", ("gate",))}
+    assert codes(sink).count("nlp-posture") == 2  # the hands and the pockets, each said
+
+
+@pytest.mark.parametrize("text, noun", [("Two bell towers.", "bell tower"), ("Three clock towers.", "clock tower")])
+def test_a_counted_compound_ending_in_a_position_verb_is_one_noun(text, noun):
+    ir, _ = compile_text(text)
+    assert counts(ir) == {noun: 2 if text.startswith("Two") else 3}
+    assert ir.room is None
