@@ -133,9 +133,50 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.drop = "depicted"
         extra.append(Fact([inner], [], inner.span))  # only for its note
         return outer
+    if outer.drop in _NO_THING and inner.drop in (None, "building") and not (inner.pronoun or inner.part):
+        # "a crowd of people", "a kind of bench", "the shadow of the tree": what is there is the second
+        if outer.drop == "non-physical":
+            outer.drop = "measure"  # nothing is lost: a note, not the warning of a dropped thing
+        extra.append(Fact([outer], [], outer.span))  # only for its note
+        inner.span = make_span(outer.span.start, inner.span.end)
+        return inner
     if inner.plural and inner.drop is None:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
+    elif _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer)):
+        # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
+        if lx.is_component(outer.lemma):
+            inner.of_part = outer.lemma
+            return inner  # "a bird on the roof of the house", "the wheel of the bicycle": the whole
+        # "the steps of a building", "the entrance of the hotel": both are things, the first by the second
+        extra.append(_holding_fact(outer, inner, HOLDING, make_span(outer.span.start, inner.span.end)))
+    elif inner.drop is None and is_mass(inner) and lx.is_substance(inner.lemma):
+        inner.drop = "substance"  # "a cup of tea": what the cup holds is said, not placed
+        extra.append(Fact([inner], [], inner.span))  # only for its note
+    elif inner.drop is None and not (inner.pronoun or inner.part or is_mass(inner)):
+        inner.drop = "of"  # "a model of a ship": said of the model, never silently gone
+        extra.append(Fact([inner], [], inner.span))  # only for its note
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
+
+
+_NO_THING = frozenset({"non-physical", "place"})  # drop reasons of an outer noun that names no thing
+
+
+def _whole_of(outer: NounPosi, inner: NounPosi) -> bool:
+    """ "the roof of the house", "the steps of a building": a singular thing of another thing (not
+    its contents, which are bare: "a bottle of wine"), which the text names and the scene keeps."""
+    if outer.drop is not None or outer.det != "def" or outer.pronoun or inner.pronoun or inner.part or inner.plural:
+        return False
+    return inner.drop in (None, "building") and inner.det != "bare"
+
+
+def _is_building_noun(np: NounPosi) -> bool:
+    kind = lx.kind_of(np.lemma)
+    return np.drop == "building" or lx.is_building(np.lemma) or (kind is not None and kind.category == "building")
+
+
+def _is_opening_noun(np: NounPosi) -> bool:
+    kind = lx.kind_of(np.lemma)
+    return kind is not None and kind.opening
 
 
 def _made_of(out: list[Item], material: NounPosi) -> None:

@@ -39,11 +39,24 @@ _DROP_MESSAGES = {
     "substance": "'{}' is a substance, not an object to place; it is left out",
     "body": "'{}' is a part of a body, not an object of its own; it is left out",
     "posture": "'{}' says how someone holds themselves, not an object; it is left out",
+    "measure": "'{}' says how what follows it comes (a crowd of, a kind of), not an object; it is left out",
+    "of": "'{}' is said of the noun before 'of', not an object of its own; it is left out",
 }
 
 
 # how the text was read, not a loss
-_INFORMATIONAL = {"place", "frame", "time", "depicted", "written", "on-clothes", "substance", "posture"}
+_INFORMATIONAL = {
+    "place",
+    "frame",
+    "time",
+    "depicted",
+    "written",
+    "on-clothes",
+    "substance",
+    "posture",
+    "measure",
+    "of",
+}
 
 
 def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:

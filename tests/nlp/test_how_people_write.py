@@ -473,3 +473,21 @@ def test_a_counted_compound_ending_in_a_position_verb_is_one_noun(text, noun):
     ir, _ = compile_text(text)
     assert counts(ir) == {noun: 2 if text.startswith("Two") else 3}
     assert ir.room is None
+
+
+@pytest.mark.parametrize(
+    "text, expected_nouns, code",
+    [
+        # the second noun is what is there: a group or a kind of it
+        ("A flock of sheep grazes on the hill.", {"sheep", "hill"}, "nlp-measure"),
+        # a part of a whole: the whole is the landmark
+        ("A crow sits on the roof of the barn.", {"crow", "barn"}, None),
+        # what a thing is of, and not placed, is said
+        ("A friend of the boy sits on the bench.", {"friend", "bench"}, "nlp-of"),
+    ],
+)
+def test_of_keeps_the_thing_that_is_there_and_says_what_it_leaves_out(text, expected_nouns, code):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} == expected_nouns
+    if code:
+        assert code in codes(sink)
