@@ -550,6 +550,16 @@ TOP_EDGES = frozenset({"edge", "corner", "end", "rim", "border", "brink", "lip"}
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 
+# Verbs whose subject shows its object: "the painting shows a sunset behind a hill" (what is shown
+# is what the relation after it places; a framing subject frames the description, nlp/framing.py).
+SHOWING_VERBS = frozenset({"show", "depict", "portray", "picture", "display", "represent", "illustrate", "capture"})
+# Verbs that put or keep their object somewhere: a relation after their object places the object,
+# not the subject ("a man puts a cup on the table", "a boy carries a bag on his back").
+PLACING_VERBS = SHOWING_VERBS | frozenset(
+    {"put", "place", "set", "lay", "hang", "lean", "stack", "pile", "arrange", "keep", "store", "hold", "carry"}
+    | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
+)
+
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
 # Of those, the verbs that say the object is inside the subject, whatever the subject's model.

@@ -272,7 +272,7 @@ def _assign_roles(
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
         relations = bind_holder(holder, relations, candidates, held)
-    dependents, standalone = _choose_dependents(items, candidates, relations)
+    dependents, standalone = _choose_dependents(items, candidates, relations, words, registry)
     for rel in relations:
         rel.name = _on_an_edge(rel, dependents, registry)
     if passive and len(relations) == 1 and dependents:
@@ -472,16 +472,116 @@ def _both_support(registry: Registry, first: RelationPosi, second: RelationPosi)
     return all(spec is not None and spec.support for spec in specs) and len(first.supporters) == 1
 
 
-def _choose_dependents(items: list[Item], candidates: list[NounPosi], relations: list[RelationPosi]):
-    """One dependent per block: the noun nearest before the first relation phrase, else the first after."""
+def _choose_dependents(
+    items: list[Item], candidates: list[NounPosi], relations: list[RelationPosi], words: list[Word], registry: Registry
+):
+    """One dependent per block: the noun nearest before the first relation phrase, else the first
+    after — unless that nearest noun belongs to a verb after the clause's subject and the phrase
+    does not (`_verb_subject`)."""
     if len(candidates) <= 1 or not relations:
         return candidates, []
-    first_mark = next((x.first for x in items if isinstance(x, RelationMark)), None)
-    if first_mark is None:
+    k = next((n for n, x in enumerate(items) if isinstance(x, RelationMark)), None)
+    if k is None:
         return candidates, []
+    first_mark = items[k].first
     before = [np for np in candidates if np.last < first_mark]
-    chosen = before[-1] if before else candidates[0]
+    chosen = before[-1] if before else _not_an_object(items, candidates, first_mark)
+    if before and (subject := _verb_subject(items, k, chosen, candidates, words, registry)) is not None:
+        chosen = subject
     return [chosen], [np for np in candidates if np is not chosen]
+
+
+def _not_an_object(items: list[Item], candidates: list[NounPosi], first_mark: int) -> NounPosi:
+    """The first noun after the phrase ("in the bowl lie 2 apples"), but not the object of a
+    participle after it: in "someone in the second row looking out of the window" the window is
+    what is looked out of, not what is in the row — the noun of another clause of the sentence."""
+    for np in candidates:
+        between = [x for x in items if isinstance(x, Word) and first_mark < x.i < np.first]
+        if not any(_is_participle(w) for w in between):
+            return np
+    return candidates[0]
+
+
+def _is_participle(w: Word) -> bool:
+    """A participle of its own ("looking", "holding"), not one a relation phrase or a noun holds."""
+    return w.relation is None and w.tag in ("VBG", "VBN") and w.dep != "amod"
+
+
+def _is_verb(w: Word) -> bool:
+    return w.relation is None and (w.is_verbish or w.tag.startswith("VB")) and w.dep not in ("amod", "compound")
+
+
+def _verb_subject(
+    items: list[Item], k: int, nearest: NounPosi, candidates: list[NounPosi], words: list[Word], registry: Registry
+) -> NounPosi | None:
+    """The subject a relation phrase belongs to when the noun nearest before it is inside the
+    phrase of a verb after that subject: "drivers are waiting for passengers outside of their
+    cars" (an argument of the verb: the drivers are outside), "a girl is reading a book on the
+    sofa" (a person doing something with a thing is where the thing is). None keeps the nearest
+    noun: what a verb puts, holds or shows is what the phrase places ("the painting shows a sunset
+    behind a hill", "a man puts a cup on the table"), a wearing relation is its garment's wearer's
+    ("talking to a woman in a red coat"), a person or an animal after the verb is where the phrase
+    says ("watching a bird on the fence"), and so is a thing on or in what is smaller than the
+    subject ("eating soup in a bowl") or in the air ("flying a kite above the trees"). Positions decide the shape (subject, verb, object, phrase);
+    the parse confirms that the verb is the subject's (its subject, or the participle on it) when
+    the words between do not, so no one dependency label decides (docs/architecture.md §6)."""
+    mark = items[k]
+    before = [np for np in candidates if np.last < nearest.first]
+    if not before:
+        return None
+    subject = before[-1]
+    verbs = [x for x in items[:k] if isinstance(x, Word) and subject.last < x.i < nearest.first and _is_verb(x)]
+    if not verbs or subject.pronoun or subject.drop is not None or nearest.pronoun:
+        return None
+    verb = verbs[-1]  # "is waiting", "are sitting and reading": the verb whose object the noun is
+    if not _verb_of(subject, verb, items, words, candidates):
+        return None
+    if any(isinstance(x, RelationMark) and verb.i < x.first < nearest.first for x in items):
+        return None  # the noun is a supporter's ("sitting at a table with a cup on it")
+    spec = registry.get(mark.name)
+    if spec is not None and spec.support == "inside" and lx.can_wear(_mark_noun(items, k)):
+        return None
+    if verb.lemma.lower() in lx.PLACING_VERBS or verb.lower in lx.PLACING_VERBS:
+        return None
+    if spec is not None and spec.support == "hanging":
+        return None  # "a girl is flying a kite above the trees": what is up there is the thing
+    between = [x for x in items if isinstance(x, Word) and verb.i < x.i < nearest.first]
+    if any(w.pos == "ADP" and w.lower not in lx.SPATIAL_PREPOSITIONS for w in between):
+        return subject  # "waiting for passengers": an argument of the verb, not a thing placed
+    if not lx.is_being(subject.lemma) or lx.is_being(nearest.lemma):
+        return None
+    if spec is not None and spec.support and _smaller_than(_mark_noun(items, k), subject.lemma):
+        return None
+    return subject
+
+
+def _verb_of(subject: NounPosi, verb: Word, items: list[Item], words: list[Word], candidates: list[NounPosi]) -> bool:
+    """Whether `verb` is the subject's: the words between are auxiliaries, adverbs and the
+    subject's own relation phrases ("a girl in the front row (is) watching"), or the parse says
+    so (the subject's head is the verb, or the verb a participle on the subject)."""
+    head = words[subject.last]
+    if head.head == verb.i or verb.head == subject.last:
+        return True
+    for x in items:
+        if isinstance(x, Word) and subject.last < x.i < verb.i:
+            if not (x.pos in ("AUX", "ADV", "PART") or x.tag in ("MD", "RB")):
+                return False
+        elif isinstance(x, NounPosi) and subject.last < x.first < verb.i and any(x is c for c in candidates):
+            return False
+    return True
+
+
+def _smaller_than(supporter: str, subject: str) -> bool:
+    """Whether the supporter's footprint (the catalog's) is smaller than the subject's."""
+    a, b = lx.kind_like(supporter) if supporter else None, lx.kind_like(subject)
+    if a is None or b is None:
+        return False
+    return a.dims[0] * a.dims[1] < b.dims[0] * b.dims[1]
+
+
+def _mark_noun(items: list[Item], k: int) -> str:
+    nxt = items[k + 1] if k + 1 < len(items) else None
+    return nxt.lemma if isinstance(nxt, NounPosi) and not nxt.pronoun else ""
 
 
 def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
