@@ -10,11 +10,21 @@ standing"), unless it is that verb's subject: "a picture of a cat hangs on the w
 in the scene, and so is "a picture of a cat on the wall" — what a picture shows is not mounted on
 a wall, the picture is. A relation word before the framing noun ("inside photograph") is one of
 its modifiers. Framing nouns are dropped with a note, and "X of Y" then reads as Y.
+
+A showing verb frames the same way: "the photo shows two dogs on a sofa", "the painting depicts a
+boat under a bridge" describe what is shown as the scene (the dogs are on the sofa), just as "a
+photo of two dogs on a sofa" does, when the framing noun opens the sentence and has no relation of
+its own. A painting is one of the framing nouns on purpose: a text that opens with what a painting
+shows is describing the painting's scene, which is the scene to build. A picture that is itself a
+thing of the scene — one with a relation of its own ("the photo on the desk shows two dogs"), or a
+depiction that is no framing noun ("a poster shows a horse", a map, a statue) — keeps its object,
+and what it shows is depicted, not an object of the scene (like "a poster of a horse").
 """
 
 from __future__ import annotations
 
 from ..ir import ROOM_PARTS
+from . import lexicon as lx
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word
@@ -67,6 +77,45 @@ def mark_frames(items: list[Item], words: list[Word]) -> None:
             x.drop = "frame"
     if modifiers:
         items[:] = [y for y in items if not any(y is m for m in modifiers)]
+    _mark_shown(items, words)
+
+
+def _mark_shown(items: list[Item], words: list[Word]) -> None:
+    """ "The photo shows two dogs on a sofa": the framing subject of a showing verb frames; a
+    depiction that is a thing of the scene shows what comes after the verb, which is depicted."""
+    k = next((n for n, x in enumerate(items) if isinstance(x, NounPosi)), None)
+    if k is None or items[k].pronoun or items[k].drop not in (None, "frame"):
+        return
+    subject = items[k]
+    verb = _showing_verb(items, k)
+    if verb is None:
+        return
+    head = subject.lemma.split()[-1] if subject.lemma else ""
+    own = any(isinstance(x, RelationMark) for x in items[k + 1 : verb])  # "the photo on the desk shows"
+    if head in FRAMES and not own and not _nouns_before(words, subject.first):
+        subject.drop = "frame"
+        return
+    if subject.drop is None and (head in FRAMES or lx.shows_things(subject.lemma)):
+        for x in items[verb + 1 :]:
+            if isinstance(x, NounPosi) and not x.pronoun and not x.part:
+                x.drop = "depicted"
+
+
+def _showing_verb(items: list[Item], k: int) -> int | None:
+    """The index of a showing verb after item k, with only auxiliaries, adverbs and the subject's
+    own relation phrases and their nouns between, and a noun after it."""
+    for n in range(k + 1, len(items)):
+        x = items[n]
+        if (
+            isinstance(x, Word)
+            and x.relation is None
+            and x.tag.startswith("VB")
+            and x.lemma.lower() in lx.SHOWING_VERBS
+        ):
+            return n if any(isinstance(y, NounPosi) for y in items[n + 1 :]) else None
+        if isinstance(x, Word) and not (x.pos in ("AUX", "ADV", "PART") or x.tag in ("MD", "RB")):
+            return None
+    return None
 
 
 def _frames(items: list[Item], k: int, words: list[Word]) -> bool:
