@@ -54,7 +54,21 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    return _join(facts, sink, registry) + kept + lost
+    return _drop_parts(_join(facts, sink, registry), sink) + kept + lost
+
+
+def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:
+    """A room part a fragment named that the join did not make a supporter ("a sofa, and a wall")
+    is no object: left out, with a warning, never silently."""
+    for fact in facts:
+        for np in [np for np in fact.dependents if np.part]:
+            fact.dependents.remove(np)
+            sink.warning(
+                f"'{np.lemma}' is a part of the room, not an object of its own; it is left out",
+                np.noun_span,
+                code="nlp-part",
+            )
+    return [f for f in facts if f.dependents or f.relations or f.standalone]
 
 
 def _named(fact: Fact) -> list[NounPosi]:
@@ -177,16 +191,25 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             report = sink.note if np.drop in _INFORMATIONAL else sink.warning
             report(template.format(np.lemma, np.lemma), np.noun_span, code=f"nlp-{np.drop}")
     had_dependents = bool(fact.dependents)
+    shown = any(np.drop == "depicted" for np in fact.dependents)
     places = bool(fact.dependents) and all(np.drop == "place" for np in fact.dependents)
-    # a wall or a corner is never an object: only a supporter
-    fact.dependents = [np for np in fact.dependents if np.drop is None and not np.part]
+    # a wall or a corner is never an object: only a supporter; a bare fragment keeps it, for the
+    # join may make it one ("in front of a brick wall and a blue wall", `_drop_parts`)
+    fragment = _is_fragment(fact)
+    fact.dependents = [np for np in fact.dependents if np.drop is None and not (np.part and not fragment)]
     # "a blue sky in the background": the relations placed the place, which sets the scene
     fact.of_place = places and not fact.standalone
     fact.standalone = [np for np in fact.standalone if np.drop is None and not np.part]
-    if had_dependents and not fact.dependents and fact.standalone and fact.relations:
+    opens = min((r.span.start for r in fact.relations), default=0)
+    # only a noun before the relations: "someone in the second row looking out of the window" —
+    # the window, the object of a later participle, is not in the row; nor does a picture take
+    # over the relations of what it shows ("a poster shows a horse in front of a barn")
+    heirs = [np for np in fact.standalone if np.span.end <= opens]
+    if had_dependents and not fact.dependents and heirs and fact.relations and not shown:
         # "A lamp hangs from the ceiling above the table": with the place gone, the relation is
         # the lamp's (the thing the clause is about), not lost with the place
-        np = fact.standalone.pop()
+        np = heirs[-1]
+        fact.standalone.remove(np)
         np.role = "dependent"
         fact.dependents = [np]
     kept = []
@@ -333,6 +356,9 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 out[-1].relations.extend(fact.relations)
             else:
                 pending.append(fact)
+            if fact.standalone:  # its other nouns stay in the scene, whoever takes its relations
+                out.append(Fact([], [], fact.span, standalone=fact.standalone))
+                fact.standalone = []
             continue
         if pending and fact.dependents:
             borrowed = [r for p in pending for r in p.relations]
