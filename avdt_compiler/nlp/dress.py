@@ -81,8 +81,9 @@ def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
     )
 
 
-def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
-    """Clothes listed after an outfit are worn too; their block's other relations are the wearer's."""
+def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | None = None) -> list[Fact]:
+    """Clothes listed after an outfit are worn too; their block's other relations are the wearer's.
+    So is a noun the list makes a garment (`_worn_in_list`: "a coat and runners")."""
     wearer: tuple[Fact, RelationPosi] | None = None
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone or _all_dropped(fact):
@@ -101,10 +102,13 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
         if wearer is not None and _companions(fact):
             _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
             continue
-        if wearer is None or not _only_clothes(fact):
+        if wearer is None or not _only_clothes(fact, words, wearer[0].dependents[0]):
             wearer = None
             continue
         owner, worn = wearer
+        for np in fact.dependents:
+            if not _wearable(np):
+                np.drop = "worn"  # "runners": a garment here, which the lexicon does not know; its note says so
         worn.supporters.extend(fact.dependents)
         for r in fact.relations:
             if all(_wearable(s) for s in r.supporters):
@@ -219,9 +223,34 @@ def _held_by_garment(extra: Fact) -> NounPosi | None:
     return garment if garment is not None and not lx.is_person(garment.lemma) and _wearable(garment) else None
 
 
-def _only_clothes(fact: Fact) -> bool:
+def _only_clothes(fact: Fact, words: list[Word] | None = None, wearer: NounPosi | None = None) -> bool:
     """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")?"""
-    return fact.holder is None and bool(fact.dependents) and all(_wearable(np) for np in fact.dependents)
+    if fact.holder is not None or not fact.dependents:
+        return False
+    return all(
+        _wearable(np) or (words is not None and wearer is not None and _worn_in_list(np, words, wearer))
+        for np in fact.dependents
+    )
+
+
+def _worn_in_list(np: NounPosi, words: list[Word], wearer: NounPosi) -> bool:
+    """ "a man wearing a blue coat and runners is standing at a kiosk": a noun whose main readings
+    are people ("runner", "trainer") but which also names a made thing is a garment in a list of
+    clothes when the sentence says it is no one of its own: the parse joins it to a garment
+    ("coat … and runners"), or a plural noun goes on with a singular verb ("runners is standing":
+    the subject is the wearer). A person after a garment is a person ("a coat and a boy are …"),
+    and so are plural ones a plural verb makes the wearer's company ("a woman wearing a dress and
+    two runners are standing …": one woman is no "are")."""
+    if np.pronoun or np.drop is not None or not lx.is_artifact_too(np.lemma):
+        return False
+    after = next((x for x in words[np.last + 1 :] if x.tag.startswith("VB") or x.pos in ("VERB", "AUX")), None)
+    one_wearer = not wearer.plural and (wearer.count or 1) == 1
+    if after is not None and after.tag == "VBP" and one_wearer:
+        return False
+    w = words[np.last]
+    if w.dep == "conj" and 0 <= w.head < len(words) and w.head != w.i and lx.can_wear(words[w.head].lemma.lower()):
+        return True
+    return np.plural and after is not None and after.tag == "VBZ"
 
 
 def _only_garment_parts(fact: Fact) -> bool:

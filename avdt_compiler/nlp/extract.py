@@ -99,7 +99,9 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
         main.after_and, main.and_right_before = block.after_and, block.and_right_before
         mains.append(main)
         extras.extend(more)
-    mains = continue_held_outfits(continue_outfits(continue_depicted(mains, extras, sentence.words), registry), extras)
+    mains = continue_held_outfits(
+        continue_outfits(continue_depicted(mains, extras, sentence.words), registry, sentence.words), extras
+    )
     wear_layers(mains, extras, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry

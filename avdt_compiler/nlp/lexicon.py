@@ -287,6 +287,15 @@ def can_wear(lemma: str) -> bool:
     return is_clothing(lemma) or (bool(lemma) and is_wearable(lemma))
 
 
+@functools.lru_cache(maxsize=4096)
+def is_artifact_too(lemma: str) -> bool:
+    """Whether a noun has a made-thing reading among its physical senses, however minor ("runner",
+    "trainer": WordNet's main readings are people): what a wear list can make of it."""
+    from ..vocab.categories import physical_senses
+
+    return bool(lemma) and any(s.lexname == "noun.artifact" for s in physical_senses(lemma))
+
+
 def shows_things(lemma: str) -> bool:
     """A picture, poster, map or statue: "a painting of a horse" shows the horse (WordNet's call)."""
     from ..vocab.categories import is_depiction
