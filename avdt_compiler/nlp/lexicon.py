@@ -571,6 +571,9 @@ PLACING_VERBS = SHOWING_VERBS | frozenset(
 
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
+# Of those, the verbs of a person holding a thing in hand, where the person is where the thing is:
+# "a girl is holding a balloon beside a bench" (not "have": "two girls have a book on their desk").
+HOLDING_IN_HAND = frozenset({"hold", "carry", "bear"})
 # Of those, the verbs that say the object is inside the subject, whatever the subject's model.
 CONTAINING_VERBS = frozenset({"contain", "enclose"})
 

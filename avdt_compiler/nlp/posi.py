@@ -62,8 +62,19 @@ def _read_facts(
         extra.append(_assign_roles(own, span, has_verb, registry, words, None, extra))
     inside = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.CONTAINING_VERBS
     contains = registry.supporting("inside") if inside else None  # "the suitcase contains a cat": in it
+    rest = items[verb + 1 :]
+    # "a girl holding a balloon stands beside a bench": the later verb's relations are the girl's;
+    # "a girl is holding a balloon beside a bench": where a person holds a thing is where the person
+    # is, the thing held (a relation to "it", or one in the air, stays the thing's)
+    clause = _holders_clause(rest, words)
+    held_so = isinstance(items[verb], Word) and items[verb].lemma.lower() in lx.HOLDING_IN_HAND
+    if clause is None and held_so and lx.is_being(holder.lemma) and _holders_relations(rest, registry, words):
+        clause = next(k for k, x in enumerate(rest) if isinstance(x, RelationMark))
+    if clause is not None:
+        extra.append(_assign_roles([holder] + rest[clause:], span, has_verb, registry, words, None, extra))
+        rest = rest[:clause]
     main = _assign_roles(
-        [holder] + items[verb + 1 :],
+        [holder] + rest,
         span,
         has_verb,
         registry,
@@ -73,7 +84,42 @@ def _read_facts(
         contains.name if contains is not None else HOLDING,
     )
     main.holder = holder
+    if clause is None and not any(s is holder for r in main.relations for s in r.supporters):
+        main.standalone.append(holder)  # "a boy holds a kite above the trees": the boy stays in the scene
     return [main] + extra
+
+
+def _holders_clause(rest: list[Item], words: list[Word]) -> int | None:
+    """Where a later clause of the holder starts after what it holds: a verb, or a relation phrase
+    opening with a participle ("standing beside"), after a noun."""
+    seen = False
+    for j, x in enumerate(rest):
+        if isinstance(x, NounPosi):
+            seen = True
+        elif seen and isinstance(x, Word) and _is_verb(x) and x.tag != "VBN":
+            return j
+        elif seen and isinstance(x, RelationMark) and words[x.first].tag in ("VBG", "VBZ", "VBP", "VBD"):
+            return j
+        elif isinstance(x, RelationMark):
+            return None
+    return None
+
+
+def _holders_relations(rest: list[Item], registry: Registry, words: list[Word]) -> bool:
+    """Whether the relation phrases after what a person holds are the person's: none is to "it"
+    or "them" (the held thing's holder) or to what the holder has ("in her left hand"), none puts
+    a thing in the air, and a noun is held before them."""
+    marks = [(k, x) for k, x in enumerate(rest) if isinstance(x, RelationMark)]
+    if not marks or not any(isinstance(x, NounPosi) for x in rest[: marks[0][0]]):
+        return False
+    for k, mark in marks:
+        spec = registry.get(mark.name)
+        nxt = rest[k + 1] if k + 1 < len(rest) else None
+        if spec is None or spec.support == "hanging" or (isinstance(nxt, NounPosi) and nxt.pronoun):
+            return False
+        if isinstance(nxt, NounPosi) and words[nxt.first].tag == "PRP$":
+            return False
+    return True
 
 
 def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tuple[list[Item], list]:

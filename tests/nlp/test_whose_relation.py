@@ -150,3 +150,31 @@ def test_two_supporters_after_in_front_of_both_relate():
     got = triples(ir)
     assert ("dog", "in_front_of", ("armchair",)) in got
     assert ("dog", "in_front_of", ("sofa",)) in got
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A boy carrying a satchel is standing next to a lamppost.",
+        "A boy who is carrying a satchel stands next to a lamppost.",
+        "A boy is carrying a satchel next to a lamppost.",
+    ],
+)
+def test_a_person_who_holds_something_keeps_the_relation_and_the_object(text):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert ("boy", "beside", ("lamppost",)) in got
+    assert counts(ir).get("boy") == 1 and counts(ir).get("satchel") == 1
+    assert ("satchel", "beside", ("lamppost",)) not in got
+
+
+def test_a_holder_whose_thing_is_in_the_air_stays_in_the_scene():
+    ir, _ = compile_text("A girl holds a balloon above the hedge.")
+    assert ("balloon", "above", ("hedge",)) in triples(ir)
+    assert counts(ir).get("girl") == 1
+
+
+def test_what_people_have_on_their_own_things_stays_the_things_and_the_people_stay():
+    ir, _ = compile_text("Three boys have a map on their table.")
+    assert ("map", "on", ("table",)) in triples(ir)
+    assert counts(ir).get("boy") == 3
