@@ -60,12 +60,17 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     return out
 
 
-def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
+def _outfit(fact: Fact, registry: Registry, antecedent: NounPosi | None = None) -> RelationPosi | None:
     """The wearing relation of a fact about one person: `in` with clothes only. "The other one in a
-    green shirt": a noun left unsaid is a person when it is in clothes (not just wearable things)."""
-    if len(fact.dependents) != 1 or fact.dependents[0].pronoun:
+    green shirt": a noun left unsaid is a person when it is in clothes (not just wearable things).
+    "A man who is wearing a coat": the relative pronoun's person is its `antecedent`."""
+    if len(fact.dependents) != 1:
         return None
     person = fact.dependents[0]
+    if person.pronoun in lx.RELATIVE_PRONOUNS and antecedent is not None:
+        person = antecedent
+    elif person.pronoun:
+        return None
     worn = _wearable if lx.is_person(person.lemma) else _clothing if not person.lemma else None
     if worn is None:
         return None
@@ -85,12 +90,16 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
     """Clothes listed after an outfit are worn too; their block's other relations are the wearer's.
     So is a noun the list makes a garment (`_worn_in_list`: "a coat and runners")."""
     wearer: tuple[Fact, RelationPosi] | None = None
+    person: NounPosi | None = None  # the wearer's noun ("a man who is wearing …": the man)
+    named: NounPosi | None = None  # the last noun named before, for a relative pronoun
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone or _all_dropped(fact):
             continue  # "… with prints of cars, boats and planes and grey shorts": the planes are shown
-        outfit = _outfit(fact, registry)
+        outfit = _outfit(fact, registry, named)
+        previous, named = named, next((d for d in reversed(fact.dependents) if not d.pronoun), named)
         if outfit is not None:
             wearer = (fact, outfit)
+            person = fact.dependents[0] if not fact.dependents[0].pronoun else previous
             continue
         if wearer is not None and _wear_leading_garment(fact, wearer[1]):
             wearer = None  # "… and black pants with braces is sitting at her desk": the pants are worn
@@ -102,7 +111,7 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
         if wearer is not None and _companions(fact):
             _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
             continue
-        if wearer is None or not _only_clothes(fact, words, wearer[0].dependents[0]):
+        if wearer is None or not _only_clothes(fact, words, person):
             wearer = None
             continue
         owner, worn = wearer

@@ -178,3 +178,17 @@ def test_what_people_have_on_their_own_things_stays_the_things_and_the_people_st
     ir, _ = compile_text("Three boys have a map on their table.")
     assert ("map", "on", ("table",)) in triples(ir)
     assert counts(ir).get("boy") == 3
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("A woman who is wearing a cardigan and sandals is sitting at the piano.", 1),
+        ("Two girls who are wearing skirts and trainers are sitting at the piano.", 2),
+    ],
+)
+def test_a_relative_clause_of_clothes_hands_the_relation_after_them_to_the_wearer(text, n):
+    ir, _ = compile_text(text)
+    person = "woman" if "woman" in text else "girl"
+    assert (person, "at", ("piano",)) in triples(ir)
+    assert counts(ir) == {person: n, "piano": 1}
