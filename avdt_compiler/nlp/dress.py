@@ -341,3 +341,46 @@ def dressed_in_colours(items: list[Item], registry: Registry) -> list[Item]:
         out.append(x)
         k += 1
     return out
+
+
+def hand_worn_relations(facts: list[Fact], registry: Registry) -> list[Fact]:
+    """Worn things are never the dependent: "a girl in white a shirt and black pants with braces is
+    standing between a desk and a wall" — when the outfit's reading broke (a typo, a mis-tag), a
+    block of clothes only that comes before its person's predicate holds the relation the person
+    stands in. Its clothes are worn by the person named last before it, whose block has no verb
+    and no relation but wearing yet, and its relations are that person's. A garment after a person
+    whose clause is done is a thing of its own ("a girl sits on the bed and a coat lies on the chair")."""
+    spec = registry.supporting(WEARING)
+    if spec is None:
+        return facts
+    waiting: Fact | None = None  # the fact of a person whose predicate is still to come
+    for fact in facts:
+        people = [d for d in fact.dependents if not d.pronoun and lx.is_person(d.lemma)]
+        if len(fact.dependents) == 1 and people:
+            outfit = _outfit(fact, registry)
+            own = [r for r in fact.relations if r is not outfit and r.supporters]  # "in white a shirt": none
+            waiting = None if fact.has_verb or own else fact
+            continue
+        garments = fact.dependents
+        if (
+            waiting is None
+            or fact.holder is not None
+            or not garments
+            or not all(_clothing(d) for d in garments)
+            or not fact.relations
+            or any(r.supporters and all(_wearable(x) for x in r.supporters) for r in fact.relations)
+        ):
+            if fact.dependents or fact.relations:
+                waiting = None
+            continue
+        outfit = _outfit(waiting, registry)
+        if outfit is None:
+            outfit = RelationPosi(spec.name, [], garments[0].span)
+            waiting.relations.insert(0, outfit)
+        for g in garments:
+            g.role = "supporter"
+        outfit.supporters.extend(garments)
+        waiting.relations.extend(fact.relations)
+        fact.dependents, fact.relations = [], []
+        waiting = None
+    return facts

@@ -26,7 +26,7 @@ from .both_sides import both_sides_starts, split_both_sides
 from .constructions import continue_depicted
 from .coordination import join_sentence
 from .discourse import Discourse
-from .dress import continue_held_outfits, continue_outfits, wear_layers
+from .dress import continue_held_outfits, continue_outfits, hand_worn_relations, wear_layers
 from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
@@ -102,6 +102,7 @@ def analyse_sentence(sentence: Sentence, marks, registry: Registry, sink: Sink, 
     mains = continue_held_outfits(
         continue_outfits(continue_depicted(mains, extras, sentence.words), registry, sentence.words), extras
     )
+    mains = hand_worn_relations(mains, registry)
     wear_layers(mains, extras, registry)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry

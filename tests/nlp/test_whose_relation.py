@@ -192,3 +192,19 @@ def test_a_relative_clause_of_clothes_hands_the_relation_after_them_to_the_weare
     person = "woman" if "woman" in text else "girl"
     assert (person, "at", ("piano",)) in triples(ir)
     assert counts(ir) == {person: n, "piano": 1}
+
+
+def test_clothes_before_the_predicate_hand_it_to_the_person_when_the_outfit_reading_broke():
+    # "in blue a sweater": a slip of the pen breaks the outfit; the shorts still do not stand there
+    ir, _ = compile_text(
+        "a boy in blue a sweater and grey shorts with a brown belt is standing between a bench and a tree in the garden ."
+    )
+    got = triples(ir)
+    assert ("boy", "between", ("bench", "tree")) in got
+    assert "short" not in counts(ir) and "shorts" not in counts(ir)
+
+
+def test_a_garment_after_a_finished_clause_is_a_thing_of_its_own():
+    ir, _ = compile_text("A girl sits on the bed and a scarf lies on the chair.")
+    assert ("scarf", "on", ("chair",)) in triples(ir)
+    assert ("girl", "on", ("bed",)) in triples(ir)
