@@ -39,7 +39,7 @@ def root_spot(engine, item, waiting_only: bool = False):
         return first_free(
             engine, item, spiral(engine, item, q, (0.0, 0.0), 0.0, step, GROUND, bound(engine, (0, 0), item))
         )
-    for spots in (_between_spots(engine, item, q), _for_waiting(engine, item)):
+    for spots in (_between_spots(engine, item, q), _same_side_spots(engine, item, q), _for_waiting(engine, item)):
         got = first_free(engine, item, spots)
         if got is not None:
             return got
@@ -85,6 +85,41 @@ def _between_spots(engine, item, q):
         for sign in (1, -1):
             cx = (a.hi[0] + gap + half_b) if sign > 0 else (a.lo[0] - gap - half_b)
             yield engine.ctx.pose(item, q, float(cx), float(a.centre[1]), GROUND.z, GROUND, stack=True)
+
+
+SIDE_BY_SIDE_GAP = 0.05  # between two landmarks a dependent stands on the same side of
+
+
+def _same_side_spots(engine, item, q):
+    """The second landmark of one side relation ("in front of the sofa and the chair"): beside the
+    first, across the side's axis, its face on that side level with the first's and a small gap
+    between, so that one spot on that side is on the side of both (the dependent straddles it)."""
+    for dep, edge in _waiting_edges(engine, item):
+        rel = engine.registry.get(edge.relation)
+        if rel is None or rel.arity != 1 or not isinstance(rel.side, tuple):
+            continue
+        axis, sign = rel.side
+        firsts = [
+            e.supporters[0]
+            for e in dep.edges
+            if e.relation == edge.relation and len(e.supporters) == 1 and e.supporters[0] != item.key
+        ]
+        a = engine.bodies.get(firsts[0]) if firsts else None
+        if a is None or is_part(firsts[0]) or a.support is None or a.support.mode != "ground":
+            continue  # a landmark on a table or a wall: the root, on the ground, would not be beside it
+        lo, hi = engine.ctx.extents(item, q)
+        size = hi - lo
+        across = 1 - axis
+        face = a.lo[axis] if sign < 0 else a.hi[axis]  # the first landmark's face on that side
+        depth = face + size[axis] / 2 if sign < 0 else face - size[axis] / 2
+        for toward in (1, -1):
+            c = (
+                a.hi[across] + SIDE_BY_SIDE_GAP + size[across] / 2
+                if toward > 0
+                else a.lo[across] - SIDE_BY_SIDE_GAP - size[across] / 2
+            )
+            xy = (c, depth) if across == 0 else (depth, c)
+            yield engine.ctx.pose(item, q, float(xy[0]), float(xy[1]), GROUND.z, GROUND, stack=True)
 
 
 def _for_waiting(engine, item):

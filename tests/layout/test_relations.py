@@ -57,6 +57,16 @@ def test_relation_holds_with_the_embedded_catalog(name, seed):
     assert_clean(layout, graph, sink)
 
 
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("relation", ("in_front_of", "behind", "left_of"))
+def test_one_side_of_two_landmarks_holds_for_both(relation, seed):
+    """ "A dog is lying in front of the sofa and the chair": the second landmark stands beside the
+    first, so that one spot is on that side of both."""
+    objs = [("sofa", "sofa", 1), ("chair", "chair", 1), ("dog", "dog", 1)]
+    layout, graph, sink = lay(scene(objs, [("dog", relation, "sofa"), ("dog", relation, "chair")]), seed=seed)
+    assert_clean(layout, graph, sink)
+
+
 def test_side_dependents_face_their_supporter():
     """Rotation heuristic: a chair left of the desk turns its front (−Y at yaw 0) towards +X."""
     for seed in SEEDS:
