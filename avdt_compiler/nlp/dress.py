@@ -60,12 +60,17 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     return out
 
 
-def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
+def _outfit(fact: Fact, registry: Registry, antecedent: NounPosi | None = None) -> RelationPosi | None:
     """The wearing relation of a fact about one person: `in` with clothes only. "The other one in a
-    green shirt": a noun left unsaid is a person when it is in clothes (not just wearable things)."""
-    if len(fact.dependents) != 1 or fact.dependents[0].pronoun:
+    green shirt": a noun left unsaid is a person when it is in clothes (not just wearable things).
+    "A man who is wearing a coat": the relative pronoun's person is its `antecedent`."""
+    if len(fact.dependents) != 1:
         return None
     person = fact.dependents[0]
+    if person.pronoun in lx.RELATIVE_PRONOUNS and antecedent is not None:
+        person = antecedent
+    elif person.pronoun:
+        return None
     worn = _wearable if lx.is_person(person.lemma) else _clothing if not person.lemma else None
     if worn is None:
         return None
@@ -81,15 +86,20 @@ def _outfit(fact: Fact, registry: Registry) -> RelationPosi | None:
     )
 
 
-def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
-    """Clothes listed after an outfit are worn too; their block's other relations are the wearer's."""
+def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | None = None) -> list[Fact]:
+    """Clothes listed after an outfit are worn too; their block's other relations are the wearer's.
+    So is a noun the list makes a garment (`_worn_in_list`: "a coat and runners")."""
     wearer: tuple[Fact, RelationPosi] | None = None
+    person: NounPosi | None = None  # the wearer's noun ("a man who is wearing …": the man)
+    named: NounPosi | None = None  # the last noun named before, for a relative pronoun
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone or _all_dropped(fact):
             continue  # "… with prints of cars, boats and planes and grey shorts": the planes are shown
-        outfit = _outfit(fact, registry)
+        outfit = _outfit(fact, registry, named)
+        previous, named = named, next((d for d in reversed(fact.dependents) if not d.pronoun), named)
         if outfit is not None:
             wearer = (fact, outfit)
+            person = fact.dependents[0] if not fact.dependents[0].pronoun else previous
             continue
         if wearer is not None and _wear_leading_garment(fact, wearer[1]):
             wearer = None  # "… and black pants with braces is sitting at her desk": the pants are worn
@@ -101,10 +111,13 @@ def continue_outfits(facts: list[Fact], registry: Registry) -> list[Fact]:
         if wearer is not None and _companions(fact):
             _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
             continue
-        if wearer is None or not _only_clothes(fact):
+        if wearer is None or not _only_clothes(fact, words, person):
             wearer = None
             continue
         owner, worn = wearer
+        for np in fact.dependents:
+            if not _wearable(np):
+                np.drop = "worn"  # "runners": a garment here, which the lexicon does not know; its note says so
         worn.supporters.extend(fact.dependents)
         for r in fact.relations:
             if all(_wearable(s) for s in r.supporters):
@@ -255,9 +268,34 @@ def _held_by_garment(extra: Fact) -> NounPosi | None:
     return garment if garment is not None and not lx.is_person(garment.lemma) and _wearable(garment) else None
 
 
-def _only_clothes(fact: Fact) -> bool:
+def _only_clothes(fact: Fact, words: list[Word] | None = None, wearer: NounPosi | None = None) -> bool:
     """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")?"""
-    return fact.holder is None and bool(fact.dependents) and all(_wearable(np) for np in fact.dependents)
+    if fact.holder is not None or not fact.dependents:
+        return False
+    return all(
+        _wearable(np) or (words is not None and wearer is not None and _worn_in_list(np, words, wearer))
+        for np in fact.dependents
+    )
+
+
+def _worn_in_list(np: NounPosi, words: list[Word], wearer: NounPosi) -> bool:
+    """ "a man wearing a blue coat and runners is standing at a kiosk": a noun whose main readings
+    are people ("runner", "trainer") but which also names a made thing is a garment in a list of
+    clothes when the sentence says it is no one of its own: the parse joins it to a garment
+    ("coat … and runners"), or a plural noun goes on with a singular verb ("runners is standing":
+    the subject is the wearer). A person after a garment is a person ("a coat and a boy are …"),
+    and so are plural ones a plural verb makes the wearer's company ("a woman wearing a dress and
+    two runners are standing …": one woman is no "are")."""
+    if np.pronoun or np.drop is not None or not lx.is_artifact_too(np.lemma):
+        return False
+    after = next((x for x in words[np.last + 1 :] if x.tag.startswith("VB") or x.pos in ("VERB", "AUX")), None)
+    one_wearer = not wearer.plural and (wearer.count or 1) == 1
+    if after is not None and after.tag == "VBP" and one_wearer:
+        return False
+    w = words[np.last]
+    if w.dep == "conj" and 0 <= w.head < len(words) and w.head != w.i and lx.can_wear(words[w.head].lemma.lower()):
+        return True
+    return np.plural and after is not None and after.tag == "VBZ"
 
 
 def _only_garment_parts(fact: Fact) -> bool:
@@ -339,3 +377,46 @@ def dressed_in_colours(items: list[Item], registry: Registry) -> list[Item]:
         out.append(x)
         k += 1
     return out
+
+
+def hand_worn_relations(facts: list[Fact], registry: Registry) -> list[Fact]:
+    """Worn things are never the dependent: "a girl in white a shirt and black pants with braces is
+    standing between a desk and a wall" — when the outfit's reading broke (a typo, a mis-tag), a
+    block of clothes only that comes before its person's predicate holds the relation the person
+    stands in. Its clothes are worn by the person named last before it, whose block has no verb
+    and no relation but wearing yet, and its relations are that person's. A garment after a person
+    whose clause is done is a thing of its own ("a girl sits on the bed and a coat lies on the chair")."""
+    spec = registry.supporting(WEARING)
+    if spec is None:
+        return facts
+    waiting: Fact | None = None  # the fact of a person whose predicate is still to come
+    for fact in facts:
+        people = [d for d in fact.dependents if not d.pronoun and lx.is_person(d.lemma)]
+        if len(fact.dependents) == 1 and people:
+            outfit = _outfit(fact, registry)
+            own = [r for r in fact.relations if r is not outfit and r.supporters]  # "in white a shirt": none
+            waiting = None if fact.has_verb or own else fact
+            continue
+        garments = fact.dependents
+        if (
+            waiting is None
+            or fact.holder is not None
+            or not garments
+            or not all(_clothing(d) for d in garments)
+            or not fact.relations
+            or any(r.supporters and all(_wearable(x) for x in r.supporters) for r in fact.relations)
+        ):
+            if fact.dependents or fact.relations:
+                waiting = None
+            continue
+        outfit = _outfit(waiting, registry)
+        if outfit is None:
+            outfit = RelationPosi(spec.name, [], garments[0].span)
+            waiting.relations.insert(0, outfit)
+        for g in garments:
+            g.role = "supporter"
+        outfit.supporters.extend(garments)
+        waiting.relations.extend(fact.relations)
+        fact.dependents, fact.relations = [], []
+        waiting = None
+    return facts

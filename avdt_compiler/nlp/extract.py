@@ -26,7 +26,7 @@ from .both_sides import both_sides_starts, split_both_sides
 from .constructions import continue_depicted
 from .coordination import join_sentence
 from .discourse import Discourse
-from .dress import continue_held_outfits, continue_outfits, on_worn_clothes, wear_layers
+from .dress import continue_held_outfits, continue_outfits, hand_worn_relations, on_worn_clothes, wear_layers
 from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
@@ -106,7 +106,10 @@ def analyse_sentence(
         main.after_and, main.and_right_before = block.after_and, block.and_right_before
         mains.append(main)
         extras.extend(more)
-    mains = continue_held_outfits(continue_outfits(continue_depicted(mains, extras, sentence.words), registry), extras)
+    mains = continue_held_outfits(
+        continue_outfits(continue_depicted(mains, extras, sentence.words), registry, sentence.words), extras
+    )
+    mains = hand_worn_relations(mains, registry)
     wear_layers(mains, extras, registry)
     on_worn_clothes(mains, extras, registry)
     facts = split_both_sides(

@@ -303,6 +303,15 @@ def can_wear(lemma: str) -> bool:
     return is_clothing(lemma) or (bool(lemma) and is_wearable(lemma))
 
 
+@functools.lru_cache(maxsize=4096)
+def is_artifact_too(lemma: str) -> bool:
+    """Whether a noun has a made-thing reading among its physical senses, however minor ("runner",
+    "trainer": WordNet's main readings are people): what a wear list can make of it."""
+    from ..vocab.categories import physical_senses
+
+    return bool(lemma) and any(s.lexname == "noun.artifact" for s in physical_senses(lemma))
+
+
 def shows_things(lemma: str) -> bool:
     """A picture, poster, map or statue: "a painting of a horse" shows the horse (WordNet's call)."""
     from ..vocab.categories import is_depiction
@@ -605,8 +614,21 @@ TOP_EDGES = frozenset({"edge", "corner", "end", "rim", "border", "brink", "lip"}
 # Participles before "of" that name a material: "a table made of oak".
 MADE_WORDS = frozenset({"made", "built", "carved", "crafted", "cast"})
 
+# Verbs whose subject shows its object: "the painting shows a sunset behind a hill" (what is shown
+# is what the relation after it places; a framing subject frames the description, nlp/framing.py).
+SHOWING_VERBS = frozenset({"show", "depict", "portray", "picture", "display", "represent", "illustrate", "capture"})
+# Verbs that put or keep their object somewhere: a relation after their object places the object,
+# not the subject ("a man puts a cup on the table", "a boy carries a bag on his back").
+PLACING_VERBS = SHOWING_VERBS | frozenset(
+    {"put", "place", "set", "lay", "hang", "lean", "stack", "pile", "arrange", "keep", "store", "hold", "carry"}
+    | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
+)
+
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
+# Of those, the verbs of a person holding a thing in hand, where the person is where the thing is:
+# "a girl is holding a balloon beside a bench" (not "have": "two girls have a book on their desk").
+HOLDING_IN_HAND = frozenset({"hold", "carry", "bear"})
 # Of those, the verbs that say the object is inside the subject, whatever the subject's model.
 CONTAINING_VERBS = frozenset({"contain", "enclose"})
 
