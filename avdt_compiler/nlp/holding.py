@@ -1,8 +1,11 @@
 """English front end: what "with" (and "has", "holds") makes of the noun it adds to its holder.
 
-* a companion stands on the holder when it is small enough for its top ("a nightstand with a
-  lamp"), in it when the holder is a container ("a vase with flowers"), and beside it otherwise
-  ("a table with a chair"), around it when there are several ("a table with four chairs");
+* a companion stands on the holder when the holder has a top that things stand on (the catalog's
+  holding surface, `lexicon.has_usable_top`) and it is small enough for that top ("a nightstand
+  with a lamp"), in it when the holder is a container ("a vase with flowers"), and beside it
+  otherwise ("a table with a chair", "a locomotive with a carriage": a vehicle's, a building's, a
+  tree's top holds nothing), around it when there are several ("a table with four chairs", "an
+  office building with palm trees"); an unknown holder is the catalog's placeholder box;
 * a person or an animal has its companions beside it ("a boy with a dog"); a person wears the
   clothes it comes with, a hat too (`WEAR`: "a girl with a red scarf", "a boy with a cap": the
   catalog's person is one figure); an animal has a hat on its head ("a dog with a party hat");
@@ -15,6 +18,9 @@
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass
+
 from ..relations import ANY_SIDE, Registry, RelationSpec
 from . import lexicon as lx
 
@@ -22,6 +28,19 @@ WEAR = "<wear>"  # the held noun is clothing its holder wears: not an object (se
 
 ON_TOP_SHARE = 1.0  # a companion no wider (both ways) than the holder's top stands on it
 NOT_ON_TOP = frozenset({"furniture", "person", "animal", "vehicle", "building"})
+
+
+@dataclass(frozen=True)
+class _Box:
+    dims: tuple[float, float, float]
+
+
+@functools.cache
+def _placeholder() -> _Box:
+    """The box an unknown holder becomes (the catalog's placeholder; imported late, it is heavy)."""
+    from ..catalog.catalog import PLACEHOLDER_SIZE
+
+    return _Box((PLACEHOLDER_SIZE,) * 3)
 
 
 def held_relation(holder: str, held: str, count: int, registry: Registry) -> str | None:
@@ -32,8 +51,10 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
         return None
     if lx.is_clothing(holder):
         return WEAR if lx.is_clothing(held) else None
-    if _is_building(holder) and _is_opening(held):
-        return None  # "a house with two windows": the catalog's house is one model, its openings with it
+    if _is_opening(held):
+        # "a house with two windows": the catalog's house is one model, its openings with it;
+        # "the car has a red door": set into what holds it, as a window is on a wall
+        return None if _is_building(holder) else _name(registry.supporting("top"))
     beside = registry.at_side(ANY_SIDE)
     ground = lx.kind_of(held)
     if ground is not None and ground.ground and not getattr(lx.kind_of(holder), "ground", False):
@@ -45,10 +66,18 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if lx.is_container(holder):
         return _name(registry.supporting("inside"))
     # sizes decide, so a kind the catalog gives through a hypernym or a compound's head counts
-    # ("a school desk with a chair" is a desk's size)
-    base = lx.kind_like(holder)
-    if base is None or not base.surface or fits_on_top(base, lx.kind_like(held)):
-        return _name(registry.supporting("top"))  # an unknown holder keeps the old reading: on it
+    # ("a school desk with a chair" is a desk's size); an unknown holder is the catalog's
+    # placeholder box ("a flagpole with flags": on it; "a swimming pool with deck chairs": around)
+    if lx.is_ground_kind(holder):
+        return _name(registry.supporting("top"))  # a ground grows for all that stands on it: "a meadow with a tent"
+    top = lx.has_usable_top(holder)
+    kind = lx.kind_like(held)
+    if not top and kind is not None and (kind.wall_mount or kind.mountable):
+        return _name(registry.supporting("top"))  # "a wooden wall with pictures": they hang on it
+    if top and fits_on_top(lx.kind_like(holder) or _placeholder(), kind):
+        return _name(registry.supporting("top"))
+    # no top that things stand on (a building, a tree, a vehicle, a dam) or too small a one:
+    # "an office building with two palm trees", "a locomotive with one carriage"
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
 
 

@@ -301,6 +301,15 @@ def is_worn(lemma: str) -> bool:
     return k is not None and k.name == "hat"
 
 
+def has_usable_top(lemma: str) -> bool:
+    """Whether things stand on this noun's top: a catalog kind with a holding surface (a table, a
+    shelf, a tray, a hill; also through a hypernym or a compound's head), not a building, a tree, a
+    person, a vehicle or a dam, whose tops hold nothing. An unknown noun is the catalog's
+    placeholder box, which has one."""
+    k = _kind(lemma)
+    return k is None or k.surface
+
+
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
     armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it. A ground
