@@ -24,12 +24,25 @@ BOTH = (
     "at each side of",
     "on either side",
     "on both sides",
+    "on each side",
+    "at either side",
+    "at both sides",
+    "at each side",
 )
+LONGEST = max(len(p.split()) for p in BOTH)
 
 
 def both_sides_starts(words: list[Word], marks) -> set[int]:
-    """Start offsets of the relation phrases that mean both sides."""
-    return {m.span.start for m in marks if " ".join(w.lower for w in words[m.first : m.last + 1]) in BOTH}
+    """Start offsets of the relation phrases that mean both sides, also when the phrase ends in a
+    side noun that names the landmark left unsaid ("a bed with a lamp on each side", `ellipsis`)."""
+    return {
+        m.span.start
+        for m in marks
+        if any(
+            " ".join(w.lower for w in words[m.first : m.last + 1 + more]) in BOTH
+            for more in range(LONGEST - (m.last - m.first))
+        )
+    }
 
 
 def split_both_sides(facts: list[Fact], starts: set[int], registry: Registry) -> list[Fact]:

@@ -176,7 +176,10 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
         holder = _holder_before(out)
-        if holder is not None and holder.drop == "building" and not _is_part(holder, held, registry):
+        # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
+        # thing is, or where the building stands, makes the building an object to stand by
+        placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)
+        if holder is not None and holder.drop == "building" and not placed and not _is_part(holder, held, registry):
             holder = None  # "a school with ten pupils": a building's own parts only, no companions
         each = holder is None and _each_holder(out)
         holder = holder or each or None
@@ -200,7 +203,9 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 )
             continue
         name, k = _held_relation(items, k)
-        if name != HOLDING:
+        if name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
+            name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
+        elif name != HOLDING:
             holder = _subject_for_it(out, holder)
         region = None
         if name == HOLDING and k < len(items) and _is_region(items[k], registry):
@@ -209,14 +214,28 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 # "a house with a red roof in the background": the house's, the roof is of it
                 region = RelationPosi(items[k].name, [], items[k].span)
                 k += 1
-        if held.drop is None and not is_mass(held):
+        if held.drop in (None, "building") and not is_mass(held):  # "a house with a shed behind"
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
+            if name != HOLDING and items[k - 1].ellipsis is not None:
+                # "a bed with a nightstand on each side": the phrase's own span, which says both sides
+                fact.relations[0].span = items[k - 2].span
             if region is not None:
                 fact.relations.append(region)
                 fact.span = make_span(fact.span.start, region.span.end)
             extra.append(fact)
     return out
+
+
+def _ground_after(items: list[Item], k: int) -> bool:
+    """A relation phrase and a ground the catalog models (a hill, a lawn, a square) at `k`."""
+    return (
+        k + 1 < len(items)
+        and isinstance(items[k], RelationMark)
+        and isinstance(items[k + 1], NounPosi)
+        and items[k + 1].drop is None
+        and lx.is_ground_kind(items[k + 1].lemma)
+    )
 
 
 def _is_region(x: Item, registry: Registry | None) -> bool:
@@ -371,10 +390,16 @@ def bind_holder(
     if holder in candidates:
         candidates.remove(holder)
     for r in relations:
-        r.supporters = [holder if s.pronoun in _IT else s for s in r.supporters]
+        # "the desk has a lamp on top": the landmark left unsaid is the holder too, but not a scene
+        # region's ("… having a hat on its head at the front": the picture's front)
+        r.supporters = [holder if s.pronoun in _IT and not _region_stand_in(s) else s for s in r.supporters]
     if not relations:
         relations = [RelationPosi(held, [holder], holder.span)]
     return relations
+
+
+def _region_stand_in(np: NounPosi) -> bool:
+    return np.ellipsis is not None and np.ellipsis.region
 
 
 def continue_depicted(facts: list[Fact], extras: list[Fact], words: list[Word]) -> list[Fact]:

@@ -18,6 +18,7 @@ from ..diagnostics import Sink
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .ellipsis import bind_ellipses
 from .holding import held_relation
 from .nounphrase import NounPosi
 
@@ -41,6 +42,7 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
     with / of / has constructions) are cleaned too and come last, unjoined."""
     warned: set[int] = set()
+    bind_ellipses(facts, extras, registry)  # "… with palm trees, lamps and flags in front": of the holder
     _name_elided_holders(facts, extras, registry)
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned, registry)
@@ -288,7 +290,10 @@ def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
     in between the two beds"): those nouns are its landmarks, not its co-dependents."""
     heads = {np.lemma.split()[-1] for np in nouns if np.lemma and not np.pronoun}  # "single beds" … "the beds"
     return any(
-        s.det == "def" and s.lemma and s.lemma.split()[-1] in heads for r in fact.relations for s in r.supporters
+        any(s is np for np in nouns)  # "a building with lamps and flags in front": of the building itself
+        or (s.det == "def" and s.lemma and s.lemma.split()[-1] in heads)
+        for r in fact.relations
+        for s in r.supporters
     )
 
 

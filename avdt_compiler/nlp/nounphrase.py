@@ -43,6 +43,7 @@ class NounPosi:
     elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
+    ellipsis: object | None = None  # a stand-in "it" for a landmark left unsaid ("in front"): `ellipsis.Ellipsis`
 
     @property
     def quantity(self) -> int:

@@ -17,6 +17,7 @@ from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
 from .dress import dressed_in_colours, wear_marks
+from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
 from .nounphrase import Item, NounPosi
@@ -42,6 +43,7 @@ def _read_facts(
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
+    items = mark_ellipses(items, words, registry)
     before = len(extra)
     items = with_constructions(items, extra, registry)
     holding = holding_subject(items)

@@ -366,3 +366,110 @@ def test_the_wall_in_the_background_is_the_back_wall():
 def test_a_side_phrase_after_a_supporter_places_the_supporter_unless_it_could_share_its_top(text, expected):
     ir, _ = compile_text(text)
     assert triples(ir) == expected
+
+
+# ── "X with Y": companions, the landmark left unsaid, a place after the list ──────────────────
+
+
+@pytest.mark.parametrize(
+    "text, expected, not_expected",
+    [
+        # no top that things stand on: a vehicle, a building, a dam, a tree stand beside or around
+        ("A delivery truck with three crates.", ("crate", "around", ("delivery truck",)), "on"),
+        ("A tall house with four birch trees.", ("birch tree", "around", ("house",)), "on"),
+        ("A tractor with a trailer.", ("trailer", "beside", ("tractor",)), "on"),
+        # an unknown holder is the catalog's placeholder box: too small for deck chairs
+        ("A jacuzzi with four deck chairs.", ("deck chair", "around", ("jacuzzi",)), "on"),
+        # a top that holds things, and the companion fits it
+        ("A bookshelf with a vase.", ("vase", "on", ("bookshelf",)), "beside"),
+        ("A kitchen counter with a kettle.", ("kettle", "on", ("kitchen counter",)), "beside"),
+        # a ground holds what stands on it, whatever its size; a wall what hangs on it
+        ("A meadow with a big tent.", ("tent", "on", ("meadow",)), "beside"),
+        ("A brick wall with two posters.", ("poster", "on", ("brick wall",)), "around"),
+    ],
+)
+def test_a_companion_stands_on_its_holder_only_on_a_top_that_holds_it(text, expected, not_expected):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got, got
+    assert (expected[0], not_expected, expected[2]) not in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A white villa with two cypresses, a bench and a statue in front.",
+            {
+                ("cypress", "in_front_of", ("villa",)),
+                ("bench", "in_front_of", ("villa",)),
+                ("statue", "in_front_of", ("villa",)),
+            },
+        ),
+        ("A cottage with a shed behind.", {("shed", "behind", ("cottage",))}),
+        ("A desk with a monitor on top.", {("monitor", "on", ("desk",))}),
+        ("A hut with a pond nearby.", {("pond", "beside", ("hut",))}),
+        ("A crate with a kitten inside.", {("kitten", "in", ("crate",))}),
+        ("A cabin with a barn at the back.", {("barn", "behind", ("cabin",))}),
+        ("A garage with a van next to it.", {("van", "beside", ("garage",))}),
+        ("A sofa with a lamp on each side.", {("lamp", "left_of", ("sofa",)), ("lamp", "right_of", ("sofa",))}),
+        (
+            "A piano with a stool and a plant behind.",
+            {("stool", "behind", ("piano",)), ("plant", "behind", ("piano",))},
+        ),
+    ],
+)
+def test_the_landmark_left_unsaid_after_a_with_list_is_its_holder(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected, (triples(ir), [d.message for d in sink.items])
+    assert not {"nlp-part", "nlp-no-supporter", "nlp-pronoun"} & set(codes(sink))
+
+
+def test_a_landmark_left_unsaid_without_a_with_list_still_warns():
+    ir, sink = compile_text("A woman waits in front.")
+    assert not ir.relations and "nlp-part" in codes(sink)
+    ir, sink = compile_text("A dog sleeps behind.")
+    assert not ir.relations and "nlp-no-supporter" in codes(sink)
+    ir, _ = compile_text("A piano at the back.")  # the scene's back, a region (docs/architecture.md §15)
+    assert triples(ir) == {("piano", "in_background", ())}
+
+
+def test_a_part_of_the_holder_on_top_stays_a_part():
+    ir, sink = compile_text("A cottage with two chimneys on top.")
+    assert {o.noun for o in ir.objects} == {"cottage"}
+    assert "nlp-part" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, wrong",
+    [
+        # the companion cannot stand on the holder: the place is the holder's, the companions by it
+        (
+            "A big tent with three bicycles on a meadow.",
+            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",))},
+            ("bicycle", "on", ("tent",)),
+        ),
+        (
+            "A barn with three horses on a hill.",
+            {("barn", "on", ("hill",)), ("horse", "around", ("barn",))},
+            ("horse", "on", ("hill",)),
+        ),
+        # small things go on what holds them, the holder on the ground
+        (
+            "Three flagpoles with banners on a lawn.",
+            {("flagpole", "on", ("lawn",)), ("banner", "on", ("flagpole",))},
+            ("banner", "on", ("lawn",)),
+        ),
+        # what fits the holder's top stays there ("a nightstand with a lamp")
+        (
+            "A coffee table with a vase on a rug.",
+            {("coffee table", "on", ("rug",)), ("vase", "on", ("coffee table",))},
+            ("vase", "on", ("rug",)),
+        ),
+    ],
+)
+def test_a_place_after_a_with_list_places_the_holder(text, expected, wrong):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected <= got, got
+    assert wrong not in got

@@ -1,0 +1,172 @@
+"""English front end: a landmark left unsaid after a "with" list ("a house with a garden behind").
+
+People name what a thing comes with and where, and leave the landmark out because it is the
+holder: "a tall building with palm trees, lamps and flags in front", "a desk with a lamp on top",
+"a hut with a pond nearby", "a bed with a nightstand on each side", "a cabin with a lake at the
+back". The relation phrase then ends the block, or is followed by a side noun with no "of"
+("front", "top", "back", "side"), which alone names no object.
+
+* `mark_ellipses` (per block, before the with constructions; only after a "with" or a holding verb
+  in the sentence, where a holder can be the landmark) reads such a phrase as the relation the
+  registry has for it with "of" ("in front" is `in front of`, "on top" `on top of`, "at the back"
+  `at the back of`), and puts a stand-in "it" after it: `Ellipsis`. In the block of the "with",
+  the with construction binds that "it" to the holder ("with X REL it"); after "has", to the
+  subject ("the desk has a lamp on top").
+* `bind_ellipses` (per sentence, before the joins) binds a stand-in in a block that goes on with
+  the "with" list ("…, lamps and flags in front") to its holder, and gives every companion the
+  list named since the "with" the same relation: they are all in front of the building.
+* A stand-in that no "with" list takes is undone, so the sentence reads as it did without it:
+  "a man stands in front" leaves "front" out with a warning, "a boy sits behind" warns that
+  "behind" has no object after it.
+
+Scene regions stay regions ("in the background", "on the left", docs/architecture.md §15); only
+the region phrases that name a side of a thing ("at the back", "at the front") are read as that
+side of the holder.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..relations import Registry
+from . import lexicon as lx
+from .block_meaning import HOLDING, Fact, RelationPosi
+from .holding import held_relation
+from .nounphrase import Item, NounPosi
+from .phrases import RelationMark
+from .tokens import Word, make_span
+
+# The side nouns that, right after a relation phrase and with no "of", name a side of the
+# landmark left unsaid ("in front", "on top", "at the back", "on each side").
+SIDE_NOUNS = frozenset({"front", "back", "top", "side", "sides", "rear"})
+
+
+@dataclass
+class Ellipsis:
+    """What a stand-in "it" replaced: the relation phrase's own relation and its side noun."""
+
+    name: str
+    part: NounPosi | None
+    region: bool  # the phrase was a scene region's ("at the back")
+
+
+def mark_ellipses(items: list[Item], words: list[Word], registry: Registry) -> list[Item]:
+    """Each relation phrase whose landmark is left unsaid, as its relation and a stand-in "it"."""
+    names: dict[str, str] | None = None
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        if not isinstance(x, RelationMark) or not out or not _after_with(words, x):
+            out.append(x)
+            k += 1
+            continue
+        spec = registry.get(x.name)
+        side = _side_noun(nxt)
+        region = spec is not None and spec.arity == 0
+        bare = nxt is None and spec is not None and spec.arity == 1 and not region
+        if region:
+            side = None  # a region's own words: "at the back"
+        if side is None and not bare and not (region and _names_side(words, x)):
+            out.append(x)
+            k += 1
+            continue
+        last = side.last if side is not None else x.last
+        if names is None:
+            names = dict(registry.phrases())
+        phrase = " ".join(w.lower for w in words[x.first : last + 1])
+        name = names.get(f"{phrase} of") or (x.name if bare else None)
+        target = registry.get(name) if name is not None else None
+        if target is None or target.arity != 1:
+            out.append(x)
+            k += 1
+            continue
+        end = side.span.end if side is not None else x.span.end
+        span = make_span(x.span.start, end)
+        out.append(RelationMark(x.first, last, name, span))
+        ellipsis = Ellipsis(x.name, side, region)
+        out.append(
+            NounPosi(
+                lemma="", span=span, noun_span=span, first=last, last=last, det="def", pronoun="it", ellipsis=ellipsis
+            )
+        )
+        k += 2 if side is not None else 1
+    return out
+
+
+def _side_noun(x: Item | None) -> NounPosi | None:
+    if isinstance(x, NounPosi) and x.drop == "part" and not x.of_part and x.lemma in SIDE_NOUNS:
+        return x
+    return None
+
+
+def _after_with(words: list[Word], mark: RelationMark) -> bool:
+    """Whether a "with" or a holding verb ("has", "holds") comes before the phrase in its sentence:
+    only a holder there can be the landmark left unsaid ("the desk has a lamp on top")."""
+    return any(w.lower == "with" or w.lemma.lower() in lx.HOLDING_VERBS for w in words[: mark.first])
+
+
+def _names_side(words: list[Word], mark: RelationMark) -> bool:
+    """A region phrase that names a side of a thing ("at the back")."""
+    return any(w.lower in SIDE_NOUNS for w in words[mark.first : mark.last + 1])
+
+
+def is_stand_in(np: NounPosi) -> bool:
+    return np.ellipsis is not None
+
+
+def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """Bind the stand-ins of the blocks that go on with a "with" list to its holder (the list's
+    companions get their relation too), then undo the stand-ins nobody took."""
+    holder: NounPosi | None = None
+    run: list[Fact] = []  # the list so far: the with construction's fact, then bare noun blocks
+    for fact in facts:
+        if fact.held_by is not None and fact.held_by.lemma:
+            holder = fact.held_by
+            run = [f for f in extras if _holds(f, holder)]
+            continue
+        if holder is None or fact.has_verb or fact.standalone or not fact.dependents:
+            holder, run = None, []
+            continue
+        if not fact.relations:
+            run.append(fact)
+            continue
+        if all(r.supporters and all(map(is_stand_in, r.supporters)) for r in fact.relations):
+            relations = list(fact.relations)
+            for r in relations:
+                r.supporters = [holder]
+            for f in run + [fact]:  # "two palm trees, lamps and flags in front": all of them
+                if _parts_of(f, holder, registry):
+                    f.relations = [RelationPosi(HOLDING, [holder], f.span)]  # "towers and a spire on top": its own
+                elif f is not fact:
+                    f.relations = [RelationPosi(r.name, [holder], r.span, phrase=r.phrase) for r in relations]
+        holder, run = None, []
+    for fact in facts + extras:
+        for r in fact.relations:
+            if any(is_stand_in(s) for s in r.supporters):
+                _undo(r)
+
+
+def _parts_of(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """Whether the fact's nouns are parts of the holder ("a church with towers and a spire on top")."""
+    return all(held_relation(holder.lemma, np.lemma, np.quantity, registry) is None for np in fact.dependents)
+
+
+def _holds(fact: Fact, holder: NounPosi) -> bool:
+    return (
+        len(fact.relations) == 1
+        and fact.relations[0].name == HOLDING
+        and len(fact.relations[0].supporters) == 1
+        and fact.relations[0].supporters[0] is holder
+        and bool(fact.dependents)
+    )
+
+
+def _undo(r: RelationPosi) -> None:
+    """The relation as it was read without the stand-in: its own name, its side noun (which then
+    leaves with its warning), or no supporter (which the joins report)."""
+    stand_in = next(s for s in r.supporters if is_stand_in(s))
+    e: Ellipsis = stand_in.ellipsis
+    r.name = e.name
+    r.supporters = [e.part] if e.part is not None else []
