@@ -105,12 +105,23 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     _name_elided(facts)
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
+    closed: set[int] = set()  # the holders whose "with" list an "and" went on with
+    broken: set[int] = set()  # the holders whose list the sentence's own list came after
     waiting_nouns: list[NounPosi] = []
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
-        if joined and _goes_on_with_list(joined[-1], fact):
-            listed = _held_too(fact, joined[-1].held_by, registry)  # "a church with towers and windows"
+        holder = joined[-1].held_by if joined else None
+        # "a building with palm trees, benches and flags": a list after a comma is the holder's
+        # while its "with" list has no "and" yet and the list goes on to one
+        comma = holder is not None and id(holder) not in closed and _list_ahead(facts, n, holder)
+        if joined and _goes_on_with_list(joined[-1], fact, comma):
+            # the list's own nouns are held, up to its first "and": "with columns and arches and the
+            # high-rise buildings of a city" names the city's buildings, no companions of its own
+            hold = id(holder) not in broken and id(holder) not in closed
+            if fact.and_right_before:
+                closed.add(id(holder))
+            listed = _held_too(fact, holder, registry, hold)  # "a church with towers and windows"
             going_on.update(id(f) for f in listed)
             joined.extend(listed)
             continue
@@ -120,13 +131,17 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             elif joined and id(joined[-1]) in going_on:
                 # "a castle with towers and arches, a river": the river is the sentence's, not the castle's
                 main = next((f for f in reversed(joined) if id(f) not in going_on), None)
+                if joined[-1].held_by is not None:
+                    broken.add(id(joined[-1].held_by))  # "… and trees": the river's list, not the castle's
                 if main is None:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact)
             elif joined:
                 _append_fragment(joined[-1], fact)
-            elif n + 1 < len(facts) and _goes_on_with_list(fact, facts[n + 1]):
+            elif n + 1 < len(facts) and _goes_on_with_list(
+                fact, facts[n + 1], fact.held_by is not None and _list_ahead(facts, n + 1, fact.held_by)
+            ):
                 # "a landscape with trees and houses in the background": what comes after the
                 # "with" list goes on with that list, not with the landscape
                 joined.append(fact)
@@ -234,27 +249,44 @@ def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
     return len(beings) == 1 and all(not np.pronoun and lx.is_being(np.lemma) not in beings for np in nouns)
 
 
-def _goes_on_with_list(previous: Fact, fact: Fact) -> bool:
+def _goes_on_with_list(previous: Fact, fact: Fact, comma: bool = False) -> bool:
     """A verbless block right after a "with" list names more of what the holder comes with ("a
     church with towers and windows", "a field with bushes and barns in the background"): things,
     not people or animals, which are the holder's companions in the clause ("a man with a hat
-    and a woman")."""
+    and a woman"). After a comma only when `comma` (`_list_ahead`)."""
     holder = previous.held_by
     if holder is None or not holder.lemma or fact.has_verb or fact.standalone or not fact.dependents:
         return False
-    if not fact.and_right_before:
-        return False  # "a castle with towers, a river and trees": after a comma, the sentence's own list
+    if not (fact.and_right_before or comma):
+        return False  # "a castle with towers and arches, a river and trees": the sentence's own list
     regions = all(not r.supporters for r in fact.relations)  # only scene regions, or none
     if not regions:
         return False  # "a sofa with cushions and a lamp beside it", "… and a table by the window"
     return all(not (np.pronoun or np.part or np.elided) and not lx.is_being(np.lemma) for np in fact.dependents)
 
 
-def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
+def _list_ahead(facts: list[Fact], n: int, holder: NounPosi) -> bool:
+    """Whether the blocks from the `n`-th on are a bare list of things that ends after an "and"
+    ("…, benches and flags", "…, lamps and flags in front" once that names the holder), with no
+    verb, no relation of its own (a scene region aside) and no people or animals."""
+    for fact in facts[n:]:
+        if fact.has_verb or fact.standalone or not fact.dependents:
+            return False
+        if any(r.supporters and not all(s is holder for s in r.supporters) for r in fact.relations):
+            return False  # "a bag with boxes of tea, a pen and a card on a table": the sentence's
+        if any(np.pronoun or np.part or np.elided or lx.is_being(np.lemma) for np in fact.dependents):
+            return False
+        if fact.and_right_before:
+            return True
+    return False
+
+
+def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True) -> list[Fact]:
     """The facts of a block that goes on with a "with" list: its parts of the holder are held by
     it (the linker leaves them out with a note), with no region of their own (they are where
     their holder is); its other nouns keep their own relations ("a landscape with trees and
-    houses in the background": the houses are in it), and the list goes on after both."""
+    houses in the background": the houses are in it), or, with none, are held too when `hold`
+    ("a desk with a laptop and a mug": on it), and the list goes on after both."""
     parts = [np for np in fact.dependents if held_relation(holder.lemma, np.lemma, np.quantity, registry) is None]
     others = [np for np in fact.dependents if np not in parts]
     out = []
@@ -262,6 +294,8 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry) -> list[Fact]:
         out.append(Fact(parts, [RelationPosi(HOLDING, [holder], fact.span)], fact.span, held_by=holder))
     if others:
         fact.dependents, fact.held_by = others, holder
+        if hold and not fact.relations:  # "a desk with a laptop, a mug and a lamp": all of them the desk's
+            fact.relations = [RelationPosi(HOLDING, [holder], fact.span)]
         out.append(fact)
     return out
 

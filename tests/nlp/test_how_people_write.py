@@ -473,3 +473,34 @@ def test_a_place_after_a_with_list_places_the_holder(text, expected, wrong):
     got = triples(ir)
     assert expected <= got, got
     assert wrong not in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A workbench with a clamp, a hammer and a drill.",
+            {("clamp", "on", ("workbench",)), ("hammer", "on", ("workbench",)), ("drill", "on", ("workbench",))},
+        ),
+        (
+            "A small cottage with three birches, a bench and a wheelbarrow.",
+            {
+                ("birch", "around", ("cottage",)),
+                ("bench", "beside", ("cottage",)),
+                ("wheelbarrow", "beside", ("cottage",)),
+            },
+        ),
+        (
+            "A nightstand with a clock and a glass.",
+            {("clock", "on", ("nightstand",)), ("glass", "on", ("nightstand",))},
+        ),
+    ],
+)
+def test_every_companion_of_a_with_list_is_the_holders(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+
+
+def test_a_list_after_a_closed_with_list_is_the_sentences_own():
+    ir, _ = compile_text("A long table with a jug and two cups, a sofa and an armchair.")
+    assert triples(ir) == {("jug", "on", ("table",)), ("cup", "on", ("table",))}
