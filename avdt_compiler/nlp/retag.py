@@ -9,7 +9,8 @@ trash **can** is behind the mailbox", "a **can** of paint" read as the modal ver
 followed by a verb in its base form, so a "can" that is not is the noun; and a word after an
 article is a noun whatever the model says ("a **bookshelf**" read as a pronoun). "a bungalow
 **made** of bricks" with "made" read as the noun and "bungalow" as its adjective is the noun and
-its participle. ("left" read as the verb
+its participle; "a steam **locomotive**" read as an adjective after the noun "steam" is the head
+of that compound noun. ("left" read as the verb
 *leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
 """
 
@@ -37,6 +38,7 @@ def repair_tags(block: Block) -> None:
     fix_pronouns_after_articles(block)
     fix_made_of(block)
     fix_modal_nouns(block)
+    fix_compound_heads(block)
     fix_nouns_read_as_verbs(block)
     fix_position_verbs(block)
 
@@ -77,6 +79,27 @@ def fix_made_of(block: Block) -> None:
         before = words[n - 1]
         if before.pos == "ADJ" and before.head == n and before.text.isalpha():
             before.pos, before.tag = "NOUN", "NN"
+
+
+def fix_compound_heads(block: Block) -> None:
+    """ "a steam locomotive with one carriage" with "locomotive" read as an adjective after the
+    noun "steam": an adjective that ends a noun phrase right after a noun, when the two are a
+    compound noun WordNet knows, is the compound's head ("the floor clean" is no compound)."""
+    from ..vocab.morphy import wordnet_lemma
+
+    words = block.words
+    for n in range(1, len(words)):
+        w, before = words[n], words[n - 1]
+        after = words[n + 1] if n + 1 < len(words) else None
+        if (
+            w.pos == "ADJ"
+            and w.relation is None
+            and before.pos == "NOUN"
+            and w.text.isalpha()
+            and (after is None or after.pos not in ("NOUN", "PROPN", "ADJ"))
+            and wordnet_lemma(f"{before.lower} {w.lower}") is not None
+        ):
+            w.pos, w.tag, w.lemma = "NOUN", "NN", w.lower
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:

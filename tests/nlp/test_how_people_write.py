@@ -504,3 +504,10 @@ def test_every_companion_of_a_with_list_is_the_holders(text, expected):
 def test_a_list_after_a_closed_with_list_is_the_sentences_own():
     ir, _ = compile_text("A long table with a jug and two cups, a sofa and an armchair.")
     assert triples(ir) == {("jug", "on", ("table",)), ("cup", "on", ("table",))}
+
+
+def test_a_compound_head_read_as_an_adjective_is_the_holder():
+    ir, _ = compile_text("A long diesel locomotive with two wagons.")
+    assert ("wagon", "around", ("diesel locomotive",)) in triples(ir)
+    ir, _ = compile_text("The sofa is new and the carpet clean.")  # an adjective, no compound
+    assert "carpet clean" not in {o.noun for o in ir.objects}
