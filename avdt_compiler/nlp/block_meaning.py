@@ -46,6 +46,7 @@ class Fact:
     placed: bool = False  # a relation of it went with its place noun: "people in the street"
     of_place: bool = False  # its dependents were places only: "a blue sky in the background"
     held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"
+    list_holder: NounPosi | None = None  # the same, also for a with noun with its own relation ("with a TV on top")
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -122,8 +122,8 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
     holder: NounPosi | None = None
     run: list[Fact] = []  # the list so far: the with construction's fact, then bare noun blocks
     for fact in facts:
-        if fact.held_by is not None and fact.held_by.lemma:
-            holder = fact.held_by
+        if fact.list_holder is not None and fact.list_holder.lemma:
+            holder = fact.list_holder
             run = [f for f in extras if _holds(f, holder)]
             continue
         if holder is None or fact.has_verb or fact.standalone or not fact.dependents:
@@ -141,6 +141,8 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
                     f.relations = [RelationPosi(HOLDING, [holder], f.span)]  # "towers and a spire on top": its own
                 elif f is not fact:
                     f.relations = [RelationPosi(r.name, [holder], r.span, phrase=r.phrase) for r in relations]
+            run = []  # "…, a chair in front and a bin nearby": the list goes on
+            continue
         holder, run = None, []
     for fact in facts + extras:
         for r in fact.relations:

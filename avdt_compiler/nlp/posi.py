@@ -44,6 +44,7 @@ def _read_facts(
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
     items = mark_ellipses(items, words, registry)
+    named = max((np for np in _nps(items) if np.ellipsis is None), key=lambda np: np.first, default=None)
     before = len(extra)
     items = with_constructions(items, extra, registry)
     holding = holding_subject(items)
@@ -54,6 +55,15 @@ def _read_facts(
                 f.relations[0].supporters[0]
                 for f in extra[before:]
                 if f.dependents and f.dependents[0] is last and f.relations and f.relations[0].name == HOLDING
+            ),
+            None,
+        )
+        # "a cabinet with a TV on top (and a plant beside)": the holder of the list the block ends in
+        main.list_holder = main.held_by or next(
+            (
+                f.relations[0].supporters[0]
+                for f in extra[before:]
+                if f.dependents and f.dependents[0] is named and f.relations and len(f.relations[0].supporters) == 1
             ),
             None,
         )

@@ -414,6 +414,14 @@ def test_a_companion_stands_on_its_holder_only_on_a_top_that_holds_it(text, expe
         ("A garage with a van next to it.", {("van", "beside", ("garage",))}),
         ("A sofa with a lamp on each side.", {("lamp", "left_of", ("sofa",)), ("lamp", "right_of", ("sofa",))}),
         (
+            "A dresser with a mirror on top, a stool in front and a basket nearby.",
+            {
+                ("mirror", "on", ("dresser",)),
+                ("stool", "in_front_of", ("dresser",)),
+                ("basket", "beside", ("dresser",)),
+            },
+        ),
+        (
             "A piano with a stool and a plant behind.",
             {("stool", "behind", ("piano",)), ("plant", "behind", ("piano",))},
         ),
