@@ -318,9 +318,27 @@ class Linker:
                 return None
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
+            name = self._share_ring(holder, name, t.span)
             if name == WEAR or name in registry:
                 out.append(replace(t, name=name))
         return out
+
+    def _share_ring(self, holder: Obj, name: str, span: Span) -> str:
+        """ "an office building with palm trees, benches and flags": the group the text names first
+        stands around its holder, evenly; the others beside it, not crowding that ring (the list's
+        later groups may be linked first, so a ring taken by a later one is handed over)."""
+        registry = self.state.registry
+        spec, beside = registry.get(name), registry.at_side(ANY_SIDE)
+        if spec is None or not spec.groups or beside is None:
+            return name
+        ring = [r for r in self.state.relations if r.name == name and r.supporters == (holder.id,)]
+        if any(r.span.end <= span.end for r in ring):
+            return beside.name
+        for r in ring:
+            dep = self.state.by_id[r.dependent]
+            if self.state.retract_relation(dep, r.name, r.supporters) is not None:
+                self.state.add_relation(dep, beside.name, r.supporters, r.span)
+        return name
 
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         registry = self.state.registry

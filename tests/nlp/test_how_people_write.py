@@ -519,3 +519,9 @@ def test_a_compound_head_read_as_an_adjective_is_the_holder():
     assert ("wagon", "around", ("diesel locomotive",)) in triples(ir)
     ir, _ = compile_text("The sofa is new and the carpet clean.")  # an adjective, no compound
     assert "carpet clean" not in {o.noun for o in ir.objects}
+
+
+def test_the_first_group_of_a_with_list_takes_the_ring_around_its_holder():
+    """Two groups around one holder would share one ring, and neither would be evenly around it."""
+    ir, _ = compile_text("A round table with six chairs and two stools.")
+    assert triples(ir) == {("chair", "around", ("table",)), ("stool", "beside", ("table",))}
