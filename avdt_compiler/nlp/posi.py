@@ -85,6 +85,7 @@ def _read_facts(
         contains.name if contains is not None else HOLDING,
     )
     main.holder = holder
+    main.list_holder = holder  # "the shelf holds books on top and boxes inside": the shelf's too
     return [main] + extra
 
 

@@ -525,3 +525,9 @@ def test_the_first_group_of_a_with_list_takes_the_ring_around_its_holder():
     """Two groups around one holder would share one ring, and neither would be evenly around it."""
     ir, _ = compile_text("A round table with six chairs and two stools.")
     assert triples(ir) == {("chair", "around", ("table",)), ("stool", "beside", ("table",))}
+
+
+def test_a_landmark_left_unsaid_after_has_is_the_subject_in_the_whole_list():
+    ir, sink = compile_text("The cupboard holds plates on top and bowls inside.")
+    assert triples(ir) == {("plate", "on", ("cupboard",)), ("bowl", "in", ("cupboard",))}
+    assert "nlp-no-supporter" not in codes(sink)
