@@ -87,8 +87,9 @@ def _is_building(lemma: str) -> bool:
 
 
 def _is_opening(lemma: str) -> bool:
-    """A door or a window (the catalog's openings, which a room's walls hold)."""
-    kind = lx.kind_of(lemma)
+    """A door or a window (the catalog's openings, which a room's walls hold), also through a
+    hypernym or a compound's head ("an entrance", "a shop window")."""
+    kind = lx.kind_like(lemma)
     return kind is not None and kind.opening
 
 

@@ -531,3 +531,9 @@ def test_a_landmark_left_unsaid_after_has_is_the_subject_in_the_whole_list():
     ir, sink = compile_text("The cupboard holds plates on top and bowls inside.")
     assert triples(ir) == {("plate", "on", ("cupboard",)), ("bowl", "in", ("cupboard",))}
     assert "nlp-no-supporter" not in codes(sink)
+
+
+def test_an_opening_the_catalog_knows_through_a_hypernym_is_a_part_of_its_building():
+    ir, sink = compile_text("A grey cottage with a wide entrance.")
+    assert {o.noun for o in ir.objects} == {"cottage"}
+    assert "nlp-part" in codes(sink)
