@@ -31,7 +31,7 @@ from dataclasses import dataclass
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
-from .holding import held_relation
+from .holding import WEAR, held_relation
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -137,8 +137,9 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
             for r in relations:
                 r.supporters = [holder]
             for f in run + [fact]:  # "two palm trees, lamps and flags in front": all of them
-                if _parts_of(f, holder, registry):
-                    f.relations = [RelationPosi(HOLDING, [holder], f.span)]  # "towers and a spire on top": its own
+                if _parts_or_worn(f, holder, registry):
+                    # "towers and a spire on top", "a man with a hat and a dog behind": its own, worn
+                    f.relations = [RelationPosi(HOLDING, [holder], f.span)]
                 elif f is not fact:
                     f.relations = [RelationPosi(r.name, [holder], r.span, phrase=r.phrase) for r in relations]
             run = []  # "…, a chair in front and a bin nearby": the list goes on
@@ -150,9 +151,10 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
                 _undo(r)
 
 
-def _parts_of(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
-    """Whether the fact's nouns are parts of the holder ("a church with towers and a spire on top")."""
-    return all(held_relation(holder.lemma, np.lemma, np.quantity, registry) is None for np in fact.dependents)
+def _parts_or_worn(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """Whether the fact's nouns are parts of the holder ("a church with towers and a spire on top")
+    or clothes it wears ("a man with a hat and a dog behind"): held, wherever the rest stands."""
+    return all(held_relation(holder.lemma, np.lemma, np.quantity, registry) in (None, WEAR) for np in fact.dependents)
 
 
 def _holds(fact: Fact, holder: NounPosi) -> bool:

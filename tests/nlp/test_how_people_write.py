@@ -537,3 +537,9 @@ def test_an_opening_the_catalog_knows_through_a_hypernym_is_a_part_of_its_buildi
     ir, sink = compile_text("A grey cottage with a wide entrance.")
     assert {o.noun for o in ir.objects} == {"cottage"}
     assert "nlp-part" in codes(sink)
+
+
+def test_what_a_holder_wears_stays_worn_when_the_list_ends_in_a_landmark_left_unsaid():
+    ir, sink = compile_text("An old woman with a shawl and a goat behind.")
+    assert triples(ir) == {("goat", "behind", ("woman",))}
+    assert "nlp-worn" in codes(sink)
