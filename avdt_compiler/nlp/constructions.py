@@ -203,21 +203,28 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 )
             continue
         name, k = _held_relation(items, k)
-        if name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
+        kept = held.drop in (None, "building") and not is_mass(held)
+        stand_in = items[k - 1].ellipsis if name != HOLDING else None
+        region = None
+        if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
+            # "a stage with drums at the back": at the back on the stage, which is the scene's back
+            name, region = HOLDING, RelationPosi(stand_in.name, [], items[k - 2].span)
+        elif name != HOLDING and items[k - 1].ellipsis is not None and not kept:
+            name, k = HOLDING, k - 2  # no object to place there: the phrase stays the block's, and is reported
+        elif name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
             name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
         elif name != HOLDING:
             holder = _subject_for_it(out, holder)
-        region = None
-        if name == HOLDING and k < len(items) and _is_region(items[k], registry):
+        if region is None and name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
                 # "two girls with a mountain in the background": the mountain's, the nearest noun;
                 # "a house with a red roof in the background": the house's, the roof is of it
                 region = RelationPosi(items[k].name, [], items[k].span)
                 k += 1
-        if held.drop in (None, "building") and not is_mass(held):  # "a house with a shed behind"
+        if kept:  # "a house with a shed behind": a building too
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
-            if name != HOLDING and items[k - 1].ellipsis is not None:
+            if name != HOLDING and stand_in is not None:
                 # "a bed with a nightstand on each side": the phrase's own span, which says both sides
                 fact.relations[0].span = items[k - 2].span
             if region is not None:

@@ -132,7 +132,7 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
         if not fact.relations:
             run.append(fact)
             continue
-        if all(r.supporters and all(map(is_stand_in, r.supporters)) for r in fact.relations):
+        if all(r.supporters and all(map(_takes(holder), r.supporters)) for r in fact.relations):
             relations = list(fact.relations)
             for r in relations:
                 r.supporters = [holder]
@@ -149,6 +149,16 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
         for r in fact.relations:
             if any(is_stand_in(s) for s in r.supporters):
                 _undo(r)
+
+
+def _takes(holder: NounPosi):
+    """Whether a stand-in is the holder's: a side of it, not the back of a ground ("a stage with a
+    piano and drums at the back" is the scene's back, where the stage is)."""
+
+    def takes(np: NounPosi) -> bool:
+        return is_stand_in(np) and not (np.ellipsis.region and lx.is_ground_kind(holder.lemma))
+
+    return takes
 
 
 def _parts_or_worn(fact: Fact, holder: NounPosi, registry: Registry) -> bool:

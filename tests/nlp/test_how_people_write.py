@@ -543,3 +543,14 @@ def test_what_a_holder_wears_stays_worn_when_the_list_ends_in_a_landmark_left_un
     ir, sink = compile_text("An old woman with a shawl and a goat behind.")
     assert triples(ir) == {("goat", "behind", ("woman",))}
     assert "nlp-worn" in codes(sink)
+
+
+def test_at_the_back_of_a_ground_is_the_scenes_back_where_the_ground_is():
+    ir, _ = compile_text("A wooden stage with a drum kit at the back.")
+    got = triples(ir)
+    assert ("drum kit", "on", ("stage",)) in got and ("drum kit", "behind", ("stage",)) not in got
+
+
+def test_a_landmark_left_unsaid_after_a_dropped_noun_is_still_reported():
+    ir, sink = compile_text("A glass with water inside.")
+    assert "nlp-no-supporter" in codes(sink)
