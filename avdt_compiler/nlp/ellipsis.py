@@ -1,4 +1,4 @@
-"""English front end: a landmark left unsaid after a "with" list ("a house with a garden behind").
+"""English front end: a landmark left unsaid after a "with" list ("a house with a shed behind").
 
 People name what a thing comes with and where, and leave the landmark out because it is the
 holder: "a tall building with palm trees, lamps and flags in front", "a desk with a lamp on top",
@@ -21,7 +21,9 @@ back". The relation phrase then ends the block, or is followed by a side noun wi
 
 Scene regions stay regions ("in the background", "on the left", docs/architecture.md §15); only
 the region phrases that name a side of a thing ("at the back", "at the front") are read as that
-side of the holder.
+side of the holder, unless the holder is a ground ("a stage with drums at the back": the scene's
+back, where the stage is). Nothing is bound when the noun before the phrase is left out ("a glass
+with water inside"): the phrase is the block's again, and reported.
 """
 
 from __future__ import annotations
