@@ -44,6 +44,7 @@ class NounPosi:
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
     writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
+    ellipsis: object | None = None  # a stand-in "it" for a landmark left unsaid ("in front"): `ellipsis.Ellipsis`
 
     @property
     def quantity(self) -> int:

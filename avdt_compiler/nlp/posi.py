@@ -17,6 +17,7 @@ from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
 from .dress import WEARING, dressed_in_colours, wear_marks
+from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
 from .nounphrase import Item, NounPosi
@@ -42,6 +43,8 @@ def _read_facts(
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
+    items = mark_ellipses(items, words, registry)
+    named = max((np for np in _nps(items) if np.ellipsis is None), key=lambda np: np.first, default=None)
     before = len(extra)
     items = with_constructions(items, extra, registry)
     holding = holding_subject(items)
@@ -52,6 +55,15 @@ def _read_facts(
                 f.relations[0].supporters[0]
                 for f in extra[before:]
                 if f.dependents and f.dependents[0] is last and f.relations and f.relations[0].name == HOLDING
+            ),
+            None,
+        )
+        # "a cabinet with a TV on top (and a plant beside)": the holder of the list the block ends in
+        main.list_holder = main.held_by or next(
+            (
+                f.relations[0].supporters[0]
+                for f in extra[before:]
+                if f.dependents and f.dependents[0] is named and f.relations and len(f.relations[0].supporters) == 1
             ),
             None,
         )
@@ -86,6 +98,7 @@ def _read_facts(
     main.holder = holder
     if clause is None and not any(s is holder for r in main.relations for s in r.supporters):
         main.standalone.append(holder)  # "a boy holds a kite above the trees": the boy stays in the scene
+    main.list_holder = holder  # "the shelf holds books on top and boxes inside": the shelf's too
     return [main] + extra
 
 

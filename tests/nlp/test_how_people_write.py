@@ -374,7 +374,7 @@ def test_a_side_phrase_after_a_supporter_places_the_supporter_unless_it_could_sh
         # every noun of a "with" list is held, not only the first
         ("A counter with a kettle and a toaster.", {("kettle", "on", ("counter",)), ("toaster", "on", ("counter",))}),
         # a bare singular that is a thing, not stuff, comes along too
-        ("A cart with hay and a pitchfork.", {("hay", "on", ("cart",)), ("pitchfork", "on", ("cart",))}),
+        ("A counter with bread and a knife.", {("bread", "on", ("counter",)), ("knife", "on", ("counter",))}),
     ],
 )
 def test_everything_a_with_list_names_comes_along(text, expected):
@@ -491,3 +491,191 @@ def test_of_keeps_the_thing_that_is_there_and_says_what_it_leaves_out(text, expe
     assert {o.noun for o in ir.objects} == expected_nouns
     if code:
         assert code in codes(sink)
+
+
+# ── "X with Y": companions, the landmark left unsaid, a place after the list ──────────────────
+
+
+@pytest.mark.parametrize(
+    "text, expected, not_expected",
+    [
+        # no top that things stand on: a vehicle, a building, a dam, a tree stand beside or around
+        ("A delivery truck with three crates.", ("crate", "around", ("delivery truck",)), "on"),
+        ("A tall house with four birch trees.", ("birch tree", "around", ("house",)), "on"),
+        ("A tractor with a trailer.", ("trailer", "beside", ("tractor",)), "on"),
+        # an unknown holder is the catalog's placeholder box: too small for deck chairs
+        ("A jacuzzi with four deck chairs.", ("deck chair", "around", ("jacuzzi",)), "on"),
+        # a top that holds things, and the companion fits it
+        ("A bookshelf with a vase.", ("vase", "on", ("bookshelf",)), "beside"),
+        ("A kitchen counter with a kettle.", ("kettle", "on", ("kitchen counter",)), "beside"),
+        # a ground holds what stands on it, whatever its size; a wall what hangs on it
+        ("A meadow with a big tent.", ("tent", "on", ("meadow",)), "beside"),
+        ("A brick wall with two posters.", ("poster", "on", ("brick wall",)), "around"),
+    ],
+)
+def test_a_companion_stands_on_its_holder_only_on_a_top_that_holds_it(text, expected, not_expected):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got, got
+    assert (expected[0], not_expected, expected[2]) not in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A white villa with two cypresses, a bench and a statue in front.",
+            {
+                ("cypress", "in_front_of", ("villa",)),
+                ("bench", "in_front_of", ("villa",)),
+                ("statue", "in_front_of", ("villa",)),
+            },
+        ),
+        ("A cottage with a shed behind.", {("shed", "behind", ("cottage",))}),
+        ("A desk with a monitor on top.", {("monitor", "on", ("desk",))}),
+        ("A hut with a pond nearby.", {("pond", "beside", ("hut",))}),
+        ("A crate with a kitten inside.", {("kitten", "in", ("crate",))}),
+        ("A cabin with a barn at the back.", {("barn", "behind", ("cabin",))}),
+        ("A garage with a van next to it.", {("van", "beside", ("garage",))}),
+        ("A sofa with a lamp on each side.", {("lamp", "left_of", ("sofa",)), ("lamp", "right_of", ("sofa",))}),
+        (
+            "A dresser with a mirror on top, a stool in front and a basket nearby.",
+            {
+                ("mirror", "on", ("dresser",)),
+                ("stool", "in_front_of", ("dresser",)),
+                ("basket", "beside", ("dresser",)),
+            },
+        ),
+        (
+            "A piano with a stool and a plant behind.",
+            {("stool", "behind", ("piano",)), ("plant", "behind", ("piano",))},
+        ),
+    ],
+)
+def test_the_landmark_left_unsaid_after_a_with_list_is_its_holder(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected, (triples(ir), [d.message for d in sink.items])
+    assert not {"nlp-part", "nlp-no-supporter", "nlp-pronoun"} & set(codes(sink))
+
+
+def test_a_landmark_left_unsaid_without_a_with_list_still_warns():
+    ir, sink = compile_text("A woman waits in front.")
+    assert not ir.relations and "nlp-part" in codes(sink)
+    ir, sink = compile_text("A dog sleeps behind.")
+    assert not ir.relations and "nlp-no-supporter" in codes(sink)
+    ir, _ = compile_text("A piano at the back.")  # the scene's back, a region (docs/architecture.md §15)
+    assert triples(ir) == {("piano", "in_background", ())}
+
+
+def test_a_part_of_the_holder_on_top_stays_a_part():
+    ir, sink = compile_text("A cottage with two chimneys on top.")
+    assert {o.noun for o in ir.objects} == {"cottage"}
+    assert "nlp-part" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, wrong",
+    [
+        # the companion cannot stand on the holder: the place is the holder's, the companions by it
+        (
+            "A big tent with three bicycles on a meadow.",
+            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",))},
+            ("bicycle", "on", ("tent",)),
+        ),
+        (
+            "A barn with three horses on a hill.",
+            {("barn", "on", ("hill",)), ("horse", "around", ("barn",))},
+            ("horse", "on", ("hill",)),
+        ),
+        # small things go on what holds them, the holder on the ground
+        (
+            "Three flagpoles with banners on a lawn.",
+            {("flagpole", "on", ("lawn",)), ("banner", "on", ("flagpole",))},
+            ("banner", "on", ("lawn",)),
+        ),
+        # what fits the holder's top stays there ("a nightstand with a lamp")
+        (
+            "A coffee table with a vase on a rug.",
+            {("coffee table", "on", ("rug",)), ("vase", "on", ("coffee table",))},
+            ("vase", "on", ("rug",)),
+        ),
+    ],
+)
+def test_a_place_after_a_with_list_places_the_holder(text, expected, wrong):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected <= got, got
+    assert wrong not in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A workbench with a clamp, a hammer and a drill.",
+            {("clamp", "on", ("workbench",)), ("hammer", "on", ("workbench",)), ("drill", "on", ("workbench",))},
+        ),
+        (
+            "A small cottage with three birches, a bench and a wheelbarrow.",
+            {
+                ("birch", "around", ("cottage",)),
+                ("bench", "beside", ("cottage",)),
+                ("wheelbarrow", "beside", ("cottage",)),
+            },
+        ),
+        (
+            "A nightstand with a clock and a glass.",
+            {("clock", "on", ("nightstand",)), ("glass", "on", ("nightstand",))},
+        ),
+    ],
+)
+def test_every_companion_of_a_with_list_is_the_holders(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+
+
+def test_a_list_after_a_closed_with_list_is_the_sentences_own():
+    ir, _ = compile_text("A long table with a jug and two cups, a sofa and an armchair.")
+    assert triples(ir) == {("jug", "on", ("table",)), ("cup", "on", ("table",))}
+
+
+def test_a_compound_head_read_as_an_adjective_is_the_holder():
+    ir, _ = compile_text("A long diesel locomotive with two wagons.")
+    assert ("wagon", "around", ("diesel locomotive",)) in triples(ir)
+    ir, _ = compile_text("The sofa is new and the carpet clean.")  # an adjective, no compound
+    assert "carpet clean" not in {o.noun for o in ir.objects}
+
+
+def test_the_first_group_of_a_with_list_takes_the_ring_around_its_holder():
+    """Two groups around one holder would share one ring, and neither would be evenly around it."""
+    ir, _ = compile_text("A round table with six chairs and two stools.")
+    assert triples(ir) == {("chair", "around", ("table",)), ("stool", "beside", ("table",))}
+
+
+def test_a_landmark_left_unsaid_after_has_is_the_subject_in_the_whole_list():
+    ir, sink = compile_text("The cupboard holds plates on top and bowls inside.")
+    assert triples(ir) == {("plate", "on", ("cupboard",)), ("bowl", "in", ("cupboard",))}
+    assert "nlp-no-supporter" not in codes(sink)
+
+
+def test_an_opening_the_catalog_knows_through_a_hypernym_is_a_part_of_its_building():
+    ir, sink = compile_text("A grey cottage with a wide entrance.")
+    assert {o.noun for o in ir.objects} == {"cottage"}
+    assert "nlp-part" in codes(sink)
+
+
+def test_what_a_holder_wears_stays_worn_when_the_list_ends_in_a_landmark_left_unsaid():
+    ir, sink = compile_text("An old woman with a shawl and a goat behind.")
+    assert triples(ir) == {("goat", "behind", ("woman",))}
+    assert "nlp-worn" in codes(sink)
+
+
+def test_at_the_back_of_a_ground_is_the_scenes_back_where_the_ground_is():
+    ir, _ = compile_text("A wooden stage with a drum kit at the back.")
+    got = triples(ir)
+    assert ("drum kit", "on", ("stage",)) in got and ("drum kit", "behind", ("stage",)) not in got
+
+
+def test_a_landmark_left_unsaid_after_a_dropped_noun_is_still_reported():
+    ir, sink = compile_text("A glass with water inside.")
+    assert "nlp-no-supporter" in codes(sink)
