@@ -384,7 +384,7 @@ def _free_standing_walls(fact: Fact, registry: Registry) -> None:
     beings = [np for np in fact.dependents if np.lemma and not np.pronoun]
     if on_top is None or not beings or not all(lx.is_being(np.lemma) for np in beings):
         return
-    if any(r.name == "above" for r in fact.relations):
+    if any(getattr(registry.get(r.name), "support", None) == "hanging" for r in fact.relations):
         return  # "a fan on the wall above the bed": hung on the room's wall over something (§13)
     for r in fact.relations:
         if r.name == on_top.name:
