@@ -56,6 +56,7 @@ COMPONENTS = frozenset(
 )
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_component(lemma: str) -> bool:
     """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
     # the tagger leaves some plurals unlemmatised ("drawers"): their singular is the noun
@@ -151,6 +152,7 @@ def is_physical(lemma: str) -> bool:
 THING_LEXNAMES = ("noun.artifact", "noun.object", "noun.plant", "noun.animal", "noun.food")
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def has_physical_sense(lemma: str) -> bool:
     """Whether some WordNet reading of a noun is a thing to place (a wrench the tool, a kite the
     toy); a rare person reading of an abstract noun ("hope") is a metaphor, not a thing."""
@@ -168,6 +170,7 @@ def is_place(lemma: str) -> bool:
     return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""
@@ -213,6 +216,7 @@ def _wordnet_is(lemma: str, lexnames: tuple[str, ...]) -> bool:
     return bool(main) and all(s.lexname in lexnames for s in main)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_container(lemma: str) -> bool:
     """ "with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
     and deeper than a tray's rim); any other noun is WordNet's call (containers, storage)."""
@@ -232,6 +236,7 @@ MIDDLE_WORDS = frozenset({"middle", "centre", "center"})
 INTERIOR_WORDS = frozenset({"inside", "within", "into", "enclosed", "contained"})
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def encloses(lemma: str) -> bool:
     """A thing WordNet knows as a container whatever the catalog's model (a fridge, an oven, a
     wardrobe): "in" it is inside, not on its top."""
@@ -240,6 +245,7 @@ def encloses(lemma: str) -> bool:
     return bool(lemma) and wordnet_container(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def names_species(phrase: str) -> bool:
     """A compound WordNet knows as a plant or an animal ("oak tree", "cherry tree", "silver birch")."""
     from ..vocab.morphy import wordnet_lemma
@@ -248,6 +254,7 @@ def names_species(phrase: str) -> bool:
     return lemma is not None and _wordnet_is(lemma, ("noun.plant", "noun.animal"))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_ground_kind(lemma: str) -> bool:
     """A ground the catalog models (a terrace, a meadow, a hill, also through a compound's head):
     it stands on the ground itself, on no one's top."""
@@ -255,6 +262,7 @@ def is_ground_kind(lemma: str) -> bool:
     return k is not None and k.ground
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_being(lemma: str) -> bool:
     """A person or an animal (the catalog's kind, else WordNet's main readings)."""
     k = _kind(lemma)
@@ -266,11 +274,13 @@ def is_being(lemma: str) -> bool:
 DEGREE_NOUNS = frozenset({"bit", "tad", "trifle"})
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_person(lemma: str) -> bool:
     k = _kind(lemma)
     return k.category == "person" if k is not None else _wordnet_is(lemma, ("noun.person",))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_clothing(lemma: str) -> bool:
     """Something people wear: the catalog's clothing, else WordNet's ("a red vest", "a tee-shirt")."""
     from ..vocab.categories import is_clothing as wordnet_clothing
@@ -279,6 +289,7 @@ def is_clothing(lemma: str) -> bool:
     return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def can_wear(lemma: str) -> bool:
     """What a person said to be in it or to wear it wears: clothing, or a noun with a wearable
     reading ("a cloak", "a large cloth", "a hair band", "a tracksuit")."""
@@ -287,6 +298,7 @@ def can_wear(lemma: str) -> bool:
     return is_clothing(lemma) or (bool(lemma) and is_wearable(lemma))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def shows_things(lemma: str) -> bool:
     """A picture, poster, map or statue: "a painting of a horse" shows the horse (WordNet's call)."""
     from ..vocab.categories import is_depiction
@@ -294,6 +306,7 @@ def shows_things(lemma: str) -> bool:
     return bool(lemma) and is_depiction(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
@@ -301,6 +314,7 @@ def is_worn(lemma: str) -> bool:
     return k is not None and k.name == "hat"
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
     armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it. A ground

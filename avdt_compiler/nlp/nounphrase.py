@@ -10,6 +10,7 @@ and material adjectives, compound modifiers and the head noun, whose lemma names
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 from ..ir import Span
@@ -256,6 +257,9 @@ def _head_index(words: list[Word]) -> int | None:
     return None
 
 
+# Cached: a pure question about the lower-case word (the lexicon's tables do not change), asked
+# for the same few words over and over.
+@functools.lru_cache(maxsize=8192)
 def _is_modifier_word(lower: str) -> bool:
     return bool(
         lx.size_of(lower)
@@ -313,11 +317,16 @@ def _compound_with(prev: Word, rest: list[Word]) -> str | None:
 
 
 def _has_letters(w: Word) -> bool:
-    return any(c.isalpha() for c in w.text)  # "@@@" or "#" tagged NOUN names nothing
+    # "@@@" or "#" tagged NOUN names nothing (`isalpha` answers most words in one C call)
+    return w.text.isalpha() or any(c.isalpha() for c in w.text)
 
 
 def _is_compound_part(w: Word) -> bool:
-    lower = w.lower
+    return _compound_part_word(w.lower)
+
+
+@functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
+def _compound_part_word(lower: str) -> bool:
     return not (
         lower in lx.MULTIPLIERS
         or lower in lx.QUANTITY_NOUNS

@@ -47,8 +47,12 @@ class PhraseMatcher:
         self.regions = frozenset(s.name for s in registry if s.arity == 0)
 
     def find(self, words: list[Word]) -> list[RelationMark]:
-        marks, i = [], 0
+        marks, i, trie = [], 0, self.trie
         while i < len(words):
+            first = words[i]
+            if first.lower not in trie and first.lemma.lower() not in trie:
+                i += 1  # no phrase starts with this word (most words), as `_longest_at` says
+                continue
             match = self._match_at(words, i)
             if match is not None and not self._overlapped(words, i, match[0]):
                 end, name = match

@@ -264,7 +264,8 @@ def _assign_roles(
             else:
                 relations.append(rel)
             last_supporter = (k + len(sups) * 2 - 1, rel) if sups else None
-    candidates = [np for np in _nps(items) if id(np) not in taken]
+    nps = _nps(items)  # the list of items is not changed below
+    candidates = [np for np in nps if id(np) not in taken]
     for np in candidates:
         if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
             np.elided, np.drop = True, None
@@ -284,12 +285,11 @@ def _assign_roles(
         for s in r.supporters:
             s.role = "supporter"
     negated = any(isinstance(x, Word) and (x.lower in lx.NEGATIONS or x.dep == "neg") for x in items) or any(
-        np.det == "none" for np in _nps(items)
+        np.det == "none" for np in nps
     )
     for r in relations:
         r.negated = negated
     _predicative_attributes(items, dependents)
-    nps = _nps(items)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
     fact.unknown = _unknown_phrases(items, registry, words)
@@ -339,6 +339,10 @@ def _is_wall(np: NounPosi) -> bool:
 def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
     """ "through the ring", "across the river": a spatial preposition that names no relation, with
     its noun, so that the linker's caller can say so (the noun is still placed, unrelated)."""
+    if not any(
+        isinstance(x, Word) and x.relation is None and (x.pos == "ADP" or x.lower in lx.SPATIAL_HEADS) for x in items
+    ):
+        return []  # no word either loop below starts from: most blocks
     one_word = registry.one_word_phrases()  # with lx.SPATIAL_PREPOSITIONS: the words tested below
     unknown, heads = [], set()
     for head, before, np in zip(items, items[1:], items[2:]):

@@ -196,15 +196,18 @@ class RoomReader:
             self.area = m.area if m.area is not None else self.area
         if measures:
             _remove(words, sorted({k for m in measures for k in m.tokens}))
-        nouns = [w for w in words if w.is_nounish and w.part != "room"]
-        self._last_only_room = bool(rooms) and not nouns
+        self._last_only_room = bool(rooms) and not any(w.is_nounish and w.part != "room" for w in words)
 
     def _room_nouns(self, words: list[Word], sentence: Sentence) -> list[int]:
         found = []
         k = 0
         while k < len(words):
+            w = words[k]
+            if not w.is_nounish and w.lower not in _FIRST_WORDS and w.lemma.lower() not in _FIRST_WORDS:
+                k += 1  # starts no room noun and is no building noun (most words): `_room_name_at` is 0
+                continue
             n = _room_name_at(words, k)
-            if n == 0 and not _names_building(words[k]):
+            if n == 0 and not _names_building(w):
                 k += 1
                 continue
             head = k + max(n, 1) - 1
@@ -316,7 +319,8 @@ class RoomReader:
         """ "5m" and "4x3m" are tokens spaCy may keep whole: their numbers and units are read by
         `_measures`, which sees the token text, so nothing is rebuilt here but the tags."""
         for w in words:
-            if _GLUED.match(w.lower) and not w.lower.isdigit():
+            # `_GLUED` starts with a digit: the other words are answered without the expression
+            if w.lower[:1].isdigit() and _GLUED.match(w.lower) and not w.lower.isdigit():
                 w.pos, w.tag = "NUM", "CD"
 
     # ── after the relation phrases ────────────────────────────────────────────────────────────
