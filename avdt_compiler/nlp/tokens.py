@@ -68,8 +68,13 @@ class Sentence:
         return " ".join(self.text.split())
 
 
+# The model's validator itself: `Span(start=…, end=…)` is the same call behind a Python-level
+# `__init__`, and the front end makes a span for every phrase it reads (a third of the time of each).
+_validate_span = Span.__pydantic_validator__.validate_python
+
+
 def make_span(start: int, end: int) -> Span:
-    return Span(start=start, end=end)
+    return _validate_span({"start": start, "end": end})
 
 
 def span_of(words: list[Word]) -> Span:
