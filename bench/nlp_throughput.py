@@ -7,6 +7,9 @@ pipeline:
 * spaCy: `nlp.pipe` over the chunks the front end feeds it, docs consumed;
 * avdtc: `nlp.extract` (the same spaCy work, plus phrase marking, blocks, POSIs, linking, IR).
 
+Both run with the cyclic garbage collector paused, as `extract` reads a text (`collector_paused`):
+the same spaCy work under the same collector, so that the ratio measures the front end's own work.
+
 It prints sentences per second for both and the ratio spaCy time / avdtc time (target ≥ 0.7:
 the analysis after spaCy adds at most 43 % to spaCy's own time), in CPU time of the process
 (robust on a shared machine) and in wall time. Not a timed test.
@@ -132,7 +135,7 @@ def main() -> None:
 
     from avdt_compiler.diagnostics import Sink, Source
     from avdt_compiler.nlp import extract
-    from avdt_compiler.nlp.spacy_model import PIPE_BATCH, load_pipeline, split_chunks
+    from avdt_compiler.nlp.spacy_model import PIPE_BATCH, collector_paused, load_pipeline, split_chunks
     from avdt_compiler.relations import load_registry
 
     text = generate(args.sentences)
@@ -141,8 +144,9 @@ def main() -> None:
 
     def spacy_only() -> None:
         n = 0
-        for doc in nlp.pipe((piece for _, piece in split_chunks(text)), batch_size=PIPE_BATCH):
-            n += sum(1 for _ in doc.sents)
+        with collector_paused():  # as `extract` runs its spaCy work
+            for doc in nlp.pipe((piece for _, piece in split_chunks(text)), batch_size=PIPE_BATCH):
+                n += sum(1 for _ in doc.sents)
         counted.append(n)
 
     def front_end() -> None:

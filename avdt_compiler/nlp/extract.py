@@ -36,7 +36,7 @@ from .possessive import expand_possessive_sides
 from .retag import repair_tags
 from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
-from .spacy_model import ModelMissing, load_pipeline, parse
+from .spacy_model import ModelMissing, collector_paused, load_pipeline, parse
 from .tokens import Sentence
 
 MAX_FOREIGN_WARNINGS = 10
@@ -50,6 +50,11 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     default) reports one error and raises CompileError, "warn" skips its non-English sentences
     with a warning each, "off" reads every sentence as English. Non-English sentences of an
     English text are skipped with a warning under "error" and "warn"."""
+    with collector_paused():
+        return _extract(source, sink, registry, lang_check)
+
+
+def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) -> SceneIR:
     if not source.text.strip():
         sink.warning("the text is empty; the scene has no objects", None, code="nlp-empty")  # nothing to point at
         return SceneIR(header=[header_line(source.name)])

@@ -11,6 +11,7 @@ plain `Sentence` records and dropped, so time and memory stay linear in the text
 from __future__ import annotations
 
 import bisect
+import contextlib
 import functools
 import gc
 import importlib.util
@@ -54,6 +55,24 @@ def load_pipeline():
     # them every time (they were a few per cent of `extract`). Refcounting still frees everything.
     gc.freeze()
     return nlp
+
+
+@contextlib.contextmanager
+def collector_paused() -> Iterator[None]:
+    """The cyclic garbage collector off while a text is read, back as it was after.
+
+    The front end's records (words, noun POSIs, facts, the discourse state) hold no reference
+    cycles, so refcounting frees them; the collector's passes while a text is read only walked them
+    again and again (a full pass walks the whole discourse state, which grows with the text), about
+    a tenth of `extract`'s time after spaCy. What cycles a read leaves (spaCy's parser keeps a few
+    per batch: 18 objects on a text of 2,000 sentences) the first pass after it frees."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def split_chunks(text: str, limit: int | None = None) -> Iterator[tuple[int, str]]:
