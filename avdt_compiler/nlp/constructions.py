@@ -43,6 +43,8 @@ def as_part_phrases(items: list[Item], extra: list[Fact]) -> list[Item]:
     """ "The bicycle has as a part the wheel": a part-of relation, which avdtc does not have; the
     phrase is reported (an extra fact's unknown phrase) and the nouns are placed without it, not
     the wheel on the bicycle as "has" alone would say."""
+    if not any(_is_word(x, "as") for x in items):
+        return list(items)  # the phrase needs its "as": most blocks
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -68,6 +70,8 @@ def as_part_phrases(items: list[Item], extra: list[Fact]) -> list[Item]:
 
 def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
+    if not any(_is_word(x, "of") for x in items):
+        return list(items)  # every construction below has its "of": most blocks
     out: list[Item] = []
     k = 0
     while k < len(items):

@@ -633,8 +633,9 @@ def number_value(word: str) -> int | None:
 def ordinal_value(word: str) -> int | None:
     """1 for "first" or "1st", ..., -1 for "last"; None for other words."""
     w = word.lower()
-    if w in _ORDINALS:
-        return _ORDINALS[w]
-    if len(w) > 2 and w[:-2].isdigit() and w[-2:] in ("st", "nd", "rd", "th"):
+    value = _ORDINALS.get(w)
+    if value is not None:
+        return value
+    if len(w) > 2 and w[-2:] in ("st", "nd", "rd", "th") and w[:-2].isdigit():
         return int(w[:-2])
     return None

@@ -390,8 +390,8 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
             quantity = (quantity or 1) * lx.MULTIPLIERS[lower]
         elif lower == "half":
             half = True
-        elif lx.ordinal_value(lower) is not None:
-            np.ordinal = lx.ordinal_value(lower)
+        elif (ordinal := lx.ordinal_value(lower)) is not None:
+            np.ordinal = ordinal
         elif lower in lx.VAGUE_QUANTIFIERS and w.pos != "NOUN":
             np.plural = True
         else:

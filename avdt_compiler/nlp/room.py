@@ -139,6 +139,7 @@ _AXES = {
 }
 _BY = frozenset({"by", "x", "×", "*", "times"})
 _SQUARE = frozenset({"square", "sq", "sq.", "m2", "m²", "sqm"})
+_MEASURE_WORDS = frozenset(lx.NUMBER_WORDS) - {"a", "an", "single"}  # the number words `_number` reads
 _GLUED = re.compile(r"^(\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?(?:[x×](\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?)?$")
 
 
@@ -635,8 +636,9 @@ def _measures(words: list[Word]) -> list[_Measure]:
     out, k = [], 0
     while k < len(words):
         lower = words[k].lower
-        # a size starts with a numeral or a number word (`_GLUED`, `_number`): skip the rest unread
-        m = _measure_at(words, k) if lower[:1].isdigit() or lower in lx.NUMBER_WORDS else None
+        # a size starts with a numeral or a number word (`_GLUED`, `_number`; not "a", "an", "single",
+        # which `_number` does not read): skip the rest unread
+        m = _measure_at(words, k) if lower[:1].isdigit() or lower in _MEASURE_WORDS else None
         if m is None:
             k += 1
             continue
