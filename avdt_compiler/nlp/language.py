@@ -92,7 +92,9 @@ def judge_words(words: list[str]) -> Verdict:
     english, foreign = _tables()
     en, fo, found = 0, 0, {}
     for i, w in enumerate(alpha):
-        low = w.lower().replace("’", "'")
+        low = w.lower()
+        if "’" in low:
+            low = low.replace("’", "'")
         if low in english:
             en += 1
         elif low in foreign and (i == 0 or not w[0].isupper()):

@@ -412,11 +412,17 @@ def _add_number(quantity: int | None, value: int) -> int:
 
 
 def _read_attribute(np: NounPosi, w: Word) -> None:
-    for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-        value = reader(w.text)
-        if value is not None and key not in np.attrs:
+    for key, value in _attributes_of(w.text):
+        if key not in np.attrs:
             np.attrs[key] = value
             return
+
+
+@functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
+def _attributes_of(text: str) -> tuple[tuple[str, str], ...]:
+    """The (attribute, value) pairs a word can say, colour first, then size, then material."""
+    readers = (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of))
+    return tuple((key, value) for key, reader in readers if (value := reader(text)) is not None)
 
 
 def drop_reason(np: NounPosi) -> str | None:

@@ -69,6 +69,9 @@ class PhraseMatcher:
     def _overlapped(self, words: list[Word], i: int, end: int) -> bool:
         """A longer phrase starting inside this one wins: "(was) left to the rear of" is `behind`."""
         for j in range(i + 1, end + 1):
+            w = words[j]
+            if w.lower not in self.trie and w.lemma.lower() not in self.trie:
+                continue  # no phrase starts here (`_longest_at`)
             other = self._match_at(words, j)
             if other is not None and other[0] > end and other[0] - j > end - i:
                 return True
