@@ -389,6 +389,8 @@ def continue_depicted(facts: list[Fact], extras: list[Fact], words: list[Word]) 
     ("pictures of ducks, frogs and snails is sitting …") the list is shown and the relation is
     someone else's."""
     depicted = [np for x in extras for np in x.dependents if np.drop == "depicted"]
+    if not depicted:
+        return facts  # no picture showed anything: no list can go on from one (most sentences)
     last: NounPosi | None = None
     run: list[Fact] = []
     for fact in [*facts, None]:

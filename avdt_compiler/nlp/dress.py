@@ -125,6 +125,8 @@ def wear_layers(facts: list[Fact], extras: list[Fact], registry: Registry) -> No
     """ "a man wearing a shirt underneath a jacket": a worn garment's relation to another garment
     layers the clothes, and the other garment is worn too — no relation between objects."""
     outfits = [(fact, worn) for fact in facts if (worn := _outfit(fact, registry)) is not None]
+    if not outfits:
+        return  # nothing worn: nothing to layer
     for fact in facts + extras:
         if not fact.dependents or fact.holder is not None:
             continue
@@ -240,6 +242,8 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
     and a zip is standing by the door" — the collar and the zip are the shirt's, the boy stands."""
     by_person = {id(p): x for x in extras if (p := _held_outfit(x)) is not None}
     by_garment = {id(g): x for x in extras if (g := _held_by_garment(x)) is not None}
+    if not by_person and not by_garment:
+        return facts  # no one and nothing holds clothes or parts: no list to go on with
     wearer: tuple[Fact, Fact, bool] | None = None
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone:
