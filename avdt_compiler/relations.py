@@ -335,6 +335,14 @@ class Registry:
             self._answers[key] = frozenset(p for p, _ in self.phrases() if " " not in p)
         return self._answers[key]
 
+    def derived(self, key: str, make: Callable[[Registry], Any]) -> Any:
+        """`make(self)`, made once per registry state: a table built from the relations (the front
+        end's phrase matcher), dropped when a relation is registered."""
+        memo = ("derived", key)
+        if memo not in self._answers:
+            self._answers[memo] = make(self)
+        return self._answers[memo]
+
     def first(self, test: Callable[[RelationSpec], bool]) -> RelationSpec | None:
         """The relation that passes `test` — the standard library's before a plug-in's, then by name —
         for the front end's choices by meaning: what holds a thing inside, which relation is left."""

@@ -63,7 +63,7 @@ def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) ->
     except ModelMissing as exc:
         sink.error(str(exc), code="nlp-model")
         raise CompileError() from exc
-    matcher = PhraseMatcher(registry)
+    matcher = PhraseMatcher.of(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
     rooms = RoomReader(sink, registry)

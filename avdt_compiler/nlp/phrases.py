@@ -46,6 +46,12 @@ class PhraseMatcher:
         # Scene regions take no supporter: their phrase ends on its own noun ("in the background").
         self.regions = frozenset(s.name for s in registry if s.arity == 0)
 
+    @classmethod
+    def of(cls, registry: Registry) -> PhraseMatcher:
+        """The matcher of `registry`, built once per registry state (it reads every phrase: a
+        sixth of the time `extract` takes on a one-sentence text)."""
+        return registry.derived("phrase matcher", cls)
+
     def find(self, words: list[Word]) -> list[RelationMark]:
         marks, i, trie = [], 0, self.trie
         while i < len(words):
