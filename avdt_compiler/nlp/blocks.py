@@ -106,7 +106,7 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
                 between_at = None
                 current.append(w)
                 continue
-        if _opens_relative_clause(w) and current:
+        if w.pos == "PRON" and _opens_relative_clause(w) and current:
             blocks.append(Block(current, after_and))  # "the box that is on the table": its own block
             after_and = False
             current = [w]

@@ -204,8 +204,13 @@ class RoomReader:
         k = 0
         while k < len(words):
             w = words[k]
-            if not w.is_nounish and w.lower not in _FIRST_WORDS and w.lemma.lower() not in _FIRST_WORDS:
-                k += 1  # starts no room noun and is no building noun (most words): `_room_name_at` is 0
+            lemma = w.lemma.lower()
+            if (
+                w.lower not in _FIRST_WORDS
+                and lemma not in _FIRST_WORDS
+                and not (w.is_nounish and w.part is None and lx.is_building(lemma))
+            ):
+                k += 1  # starts no room noun and is no building (most words): `_room_name_at` is 0
                 continue
             n = _room_name_at(words, k)
             if n == 0 and not _names_building(w):
