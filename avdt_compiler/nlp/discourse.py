@@ -138,8 +138,9 @@ class Discourse:
     ) -> Obj | None:
         """The most recently mentioned object of this noun that fits `attrs` (and `count`)."""
         index = self._only_supporting if only_supporting else self._recent_by_noun
+        said = attrs.items()
         for o in reversed(index.get(noun, {}).values()):
-            if all(o.attrs.get(k, v) == v for k, v in attrs.items()) and (count is None or o.count == count):
+            if (count is None or o.count == count) and (not said or all(o.attrs.get(k, v) == v for k, v in said)):
                 return o
         return None
 
