@@ -158,7 +158,8 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
     names = {h: strings[h] for h in set(array[:, :5].ravel().tolist())}
     orths, lemmas, poses, tags, deps = ([names[h] for h in column] for column in array[:, :5].T.tolist())
     heads = array[:, 5].astype("int64").tolist()
-    idxs, stops, is_space, spaces = array[:, 6:].T.tolist()
+    idxs, is_space = array[:, 6].tolist(), array[:, 8].tolist()
+    stops, spaces = array[:, [7, 9]].astype(bool).T.tolist()  # Python bools, made in one C call
     text_of_doc = doc.text if text is None else text
     for sent in doc.sents:
         keep = [i for i in range(sent.start, sent.end) if not is_space[i]]
@@ -182,8 +183,8 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
                     position.get(i + heads[i], k),
                     start,
                     start + len(text),
-                    bool(spaces[i]),
-                    bool(stops[i]),
+                    spaces[i],
+                    stops[i],
                 )
             )
         text = text_of_doc[sent.start_char : sent.end_char]
