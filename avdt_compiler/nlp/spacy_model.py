@@ -63,9 +63,10 @@ def collector_paused() -> Iterator[None]:
 
     The front end's records (words, noun POSIs, facts, the discourse state) hold no reference
     cycles, so refcounting frees them; the collector's passes while a text is read only walked them
-    again and again (a full pass walks the whole discourse state, which grows with the text), about
-    a tenth of `extract`'s time after spaCy. What cycles a read leaves (spaCy's parser keeps a few
-    per batch: 18 objects on a text of 2,000 sentences) the first pass after it frees."""
+    again and again (a full pass walks the whole discourse state, which grows with the text): a
+    twentieth to a tenth of `extract`'s time after spaCy, measured on the bench's text. What
+    cycles a read leaves (spaCy's parser keeps a few per batch: 18 objects on a text of 2,000
+    sentences) the first pass after it frees."""
     enabled = gc.isenabled()
     gc.disable()
     try:
