@@ -200,7 +200,6 @@ def _supporters_after(items: list[Item], k: int, registry: Registry) -> list[Nou
         return sups
     if k + 1 < len(items) and isinstance(items[k + 1], NounPosi):
         sups.append(items[k + 1])
-        spec = registry.get(items[k].name)
         if (
             spec is not None
             and spec.arity >= 2
@@ -233,11 +232,11 @@ def _assign_roles(
                 x.name,
                 sups,
                 make_span(x.span.start, end),
-                phrase=" ".join(w.lower for w in words[x.first : x.last + 1]),
+                phrase=" ".join([w.lower for w in words[x.first : x.last + 1]]),
                 participle=words[x.first].tag in ("VBG", "VBN"),
             )
             rel.name = _along_a_wall(rel, registry)
-            taken.update(id(s) for s in sups)
+            taken.update(map(id, sups))
             passive = passive or is_passive(words, x, registry)
             # "a balloon in the sky above the tree": a place sets the scene and is no object, so
             # the phrase after it places the balloon, not the sky
