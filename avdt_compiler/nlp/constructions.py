@@ -44,6 +44,8 @@ def as_part_phrases(items: list[Item], extra: list[Fact]) -> list[Item]:
     """ "The bicycle has as a part the wheel": a part-of relation, which avdtc does not have; the
     phrase is reported (an extra fact's unknown phrase) and the nouns are placed without it, not
     the wheel on the bicycle as "has" alone would say."""
+    if not any(_is_word(x, "as") for x in items):
+        return list(items)  # the phrase needs its "as": most blocks
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -69,6 +71,8 @@ def as_part_phrases(items: list[Item], extra: list[Fact]) -> list[Item]:
 
 def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
     """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
+    if not any(_is_word(x, "of") for x in items):
+        return list(items)  # every construction below has its "of": most blocks
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -515,6 +519,8 @@ def continue_depicted(facts: list[Fact], extras: list[Fact], words: list[Word]) 
     ("pictures of ducks, frogs and snails is sitting …") the list is shown and the relation is
     someone else's."""
     depicted = [np for x in extras for np in x.dependents if np.drop == "depicted"]
+    if not depicted:
+        return facts  # no picture showed anything: no list can go on from one (most sentences)
     last: NounPosi | None = None
     run: list[Fact] = []
     for fact in [*facts, None]:

@@ -36,7 +36,7 @@ from .possessive import expand_possessive_sides
 from .retag import repair_tags
 from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
-from .spacy_model import ModelMissing, load_pipeline, parse
+from .spacy_model import ModelMissing, collector_paused, load_pipeline, parse
 from .tokens import Sentence
 from .written import mark_writing, report_writing
 
@@ -51,6 +51,11 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     default) reports one error and raises CompileError, "warn" skips its non-English sentences
     with a warning each, "off" reads every sentence as English. Non-English sentences of an
     English text are skipped with a warning under "error" and "warn"."""
+    with collector_paused():
+        return _extract(source, sink, registry, lang_check)
+
+
+def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) -> SceneIR:
     if not source.text.strip():
         sink.warning("the text is empty; the scene has no objects", None, code="nlp-empty")  # nothing to point at
         return SceneIR(header=[header_line(source.name)])
@@ -59,7 +64,7 @@ def extract(source: Source, sink: Sink, registry: Registry, lang_check: str = "e
     except ModelMissing as exc:
         sink.error(str(exc), code="nlp-model")
         raise CompileError() from exc
-    matcher = PhraseMatcher(registry)
+    matcher = PhraseMatcher.of(registry)
     state = Discourse(registry)
     linker = Linker(state, sink)
     rooms = RoomReader(sink, registry)

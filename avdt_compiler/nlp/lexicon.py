@@ -61,6 +61,7 @@ def is_body_part(lemma: str) -> bool:
     return bool(lemma) and _wordnet_is(lemma, ("noun.body",))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_component(lemma: str) -> bool:
     """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
     # the tagger leaves some plurals unlemmatised ("drawers"): their singular is the noun
@@ -159,6 +160,7 @@ def is_physical(lemma: str) -> bool:
 THING_LEXNAMES = ("noun.artifact", "noun.object", "noun.plant", "noun.animal", "noun.food")
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def has_physical_sense(lemma: str) -> bool:
     """Whether some WordNet reading of a noun is a thing to place (a wrench the tool, a kite the
     toy); a rare person reading of an abstract noun ("hope") is a metaphor, not a thing."""
@@ -184,6 +186,7 @@ def is_substance(lemma: str) -> bool:
     return bool(lemma) and not _modelled(lemma) and wordnet_substance(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""
@@ -229,6 +232,7 @@ def _wordnet_is(lemma: str, lexnames: tuple[str, ...]) -> bool:
     return bool(main) and all(s.lexname in lexnames for s in main)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_container(lemma: str) -> bool:
     """ "with" / "of" on it means `in`. A noun the catalog models answers with its model (open,
     and deeper than a tray's rim); any other noun is WordNet's call (containers, storage)."""
@@ -248,6 +252,7 @@ MIDDLE_WORDS = frozenset({"middle", "centre", "center"})
 INTERIOR_WORDS = frozenset({"inside", "within", "into", "enclosed", "contained"})
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def encloses(lemma: str) -> bool:
     """A thing WordNet knows as a container whatever the catalog's model (a fridge, an oven, a
     wardrobe): "in" it is inside, not on its top."""
@@ -256,6 +261,7 @@ def encloses(lemma: str) -> bool:
     return bool(lemma) and wordnet_container(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def names_species(phrase: str) -> bool:
     """A compound WordNet knows as a plant or an animal ("oak tree", "cherry tree", "silver birch")."""
     from ..vocab.morphy import wordnet_lemma
@@ -264,6 +270,7 @@ def names_species(phrase: str) -> bool:
     return lemma is not None and _wordnet_is(lemma, ("noun.plant", "noun.animal"))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_ground_kind(lemma: str) -> bool:
     """A ground the catalog models (a terrace, a meadow, a hill, also through a compound's head):
     it stands on the ground itself, on no one's top."""
@@ -271,6 +278,7 @@ def is_ground_kind(lemma: str) -> bool:
     return k is not None and k.ground
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_being(lemma: str) -> bool:
     """A person or an animal (the catalog's kind, else WordNet's main readings)."""
     k = _kind(lemma)
@@ -282,11 +290,13 @@ def is_being(lemma: str) -> bool:
 DEGREE_NOUNS = frozenset({"bit", "tad", "trifle"})
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_person(lemma: str) -> bool:
     k = _kind(lemma)
     return k.category == "person" if k is not None else _wordnet_is(lemma, ("noun.person",))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_clothing(lemma: str) -> bool:
     """Something people wear: the catalog's clothing, else WordNet's ("a red vest", "a tee-shirt")."""
     from ..vocab.categories import is_clothing as wordnet_clothing
@@ -295,6 +305,7 @@ def is_clothing(lemma: str) -> bool:
     return k.category == "clothing" if k is not None else bool(lemma) and wordnet_clothing(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def can_wear(lemma: str) -> bool:
     """What a person said to be in it or to wear it wears: clothing, or a noun with a wearable
     reading ("a cloak", "a large cloth", "a hair band", "a tracksuit")."""
@@ -312,6 +323,7 @@ def is_artifact_too(lemma: str) -> bool:
     return bool(lemma) and any(s.lexname == "noun.artifact" for s in physical_senses(lemma))
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def shows_things(lemma: str) -> bool:
     """A picture, poster, map or statue: "a painting of a horse" shows the horse (WordNet's call)."""
     from ..vocab.categories import is_depiction
@@ -319,6 +331,7 @@ def shows_things(lemma: str) -> bool:
     return bool(lemma) and is_depiction(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
@@ -335,6 +348,7 @@ def has_usable_top(lemma: str) -> bool:
     return k is None or k.surface
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def holds_on_top(lemma: str) -> bool:
     """A noun the catalog models with a top that holds things but no inside (a table, a bed, an
     armchair, a rug): "in the middle of the table", "in the armchair" put a thing on it. A ground
@@ -738,8 +752,9 @@ def number_value(word: str) -> int | None:
 def ordinal_value(word: str) -> int | None:
     """1 for "first" or "1st", ..., -1 for "last"; None for other words."""
     w = word.lower()
-    if w in _ORDINALS:
-        return _ORDINALS[w]
-    if len(w) > 2 and w[:-2].isdigit() and w[-2:] in ("st", "nd", "rd", "th"):
+    value = _ORDINALS.get(w)
+    if value is not None:
+        return value
+    if len(w) > 2 and w[-2:] in ("st", "nd", "rd", "th") and w[:-2].isdigit():
         return int(w[:-2])
     return None

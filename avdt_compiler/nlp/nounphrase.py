@@ -10,6 +10,7 @@ and material adjectives, compound modifiers and the head noun, whose lemma names
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 from ..ir import Span
@@ -316,6 +317,9 @@ def _head_index(words: list[Word]) -> int | None:
     return None
 
 
+# Cached: a pure question about the lower-case word (the lexicon's tables do not change), asked
+# for the same few words over and over.
+@functools.lru_cache(maxsize=8192)
 def _is_modifier_word(lower: str) -> bool:
     return bool(
         lx.size_of(lower)
@@ -383,11 +387,16 @@ def _compound_with(prev: Word, rest: list[Word]) -> str | None:
 
 
 def _has_letters(w: Word) -> bool:
-    return any(c.isalpha() for c in w.text)  # "@@@" or "#" tagged NOUN names nothing
+    # "@@@" or "#" tagged NOUN names nothing (`isalpha` answers most words in one C call)
+    return w.text.isalpha() or any(c.isalpha() for c in w.text)
 
 
 def _is_compound_part(w: Word) -> bool:
-    lower = w.lower
+    return _compound_part_word(w.lower)
+
+
+@functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
+def _compound_part_word(lower: str) -> bool:
     return not (
         lower in lx.MULTIPLIERS
         or lower in lx.QUANTITY_NOUNS
@@ -453,8 +462,8 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
             quantity = (quantity or 1) * lx.MULTIPLIERS[lower]
         elif lower == "half":
             half = True
-        elif lx.ordinal_value(lower) is not None:
-            np.ordinal = lx.ordinal_value(lower)
+        elif (ordinal := lx.ordinal_value(lower)) is not None:
+            np.ordinal = ordinal
         elif lower in lx.VAGUE_QUANTIFIERS and w.pos != "NOUN":
             np.plural = True
         else:
@@ -475,11 +484,17 @@ def _add_number(quantity: int | None, value: int) -> int:
 
 
 def _read_attribute(np: NounPosi, w: Word) -> None:
-    for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-        value = reader(w.text)
-        if value is not None and key not in np.attrs:
+    for key, value in _attributes_of(w.text):
+        if key not in np.attrs:
             np.attrs[key] = value
             return
+
+
+@functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
+def _attributes_of(text: str) -> tuple[tuple[str, str], ...]:
+    """The (attribute, value) pairs a word can say, colour first, then size, then material."""
+    readers = (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of))
+    return tuple((key, value) for key, reader in readers if (value := reader(text)) is not None)
 
 
 def drop_reason(np: NounPosi) -> str | None:

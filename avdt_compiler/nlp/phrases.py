@@ -46,9 +46,19 @@ class PhraseMatcher:
         # Scene regions take no supporter: their phrase ends on its own noun ("in the background").
         self.regions = frozenset(s.name for s in registry if s.arity == 0)
 
+    @classmethod
+    def of(cls, registry: Registry) -> PhraseMatcher:
+        """The matcher of `registry`, built once per registry state (it reads every phrase: a
+        sixth of the time `extract` takes on a one-sentence text)."""
+        return registry.derived("phrase matcher", cls)
+
     def find(self, words: list[Word]) -> list[RelationMark]:
-        marks, i = [], 0
+        marks, i, trie = [], 0, self.trie
         while i < len(words):
+            first = words[i]
+            if first.lower not in trie and first.lemma.lower() not in trie:
+                i += 1  # no phrase starts with this word (most words), as `_longest_at` says
+                continue
             match = self._match_at(words, i)
             if match is not None and not self._overlapped(words, i, match[0]):
                 end, name = match
@@ -65,6 +75,9 @@ class PhraseMatcher:
     def _overlapped(self, words: list[Word], i: int, end: int) -> bool:
         """A longer phrase starting inside this one wins: "(was) left to the rear of" is `behind`."""
         for j in range(i + 1, end + 1):
+            w = words[j]
+            if w.lower not in self.trie and w.lemma.lower() not in self.trie:
+                continue  # no phrase starts here (`_longest_at`)
             other = self._match_at(words, j)
             if other is not None and other[0] > end and other[0] - j > end - i:
                 return True

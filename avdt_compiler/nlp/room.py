@@ -140,6 +140,7 @@ _AXES = {
 }
 _BY = frozenset({"by", "x", "×", "*", "times"})
 _SQUARE = frozenset({"square", "sq", "sq.", "m2", "m²", "sqm"})
+_MEASURE_WORDS = frozenset(lx.NUMBER_WORDS) - {"a", "an", "single"}  # the number words `_number` reads
 _GLUED = re.compile(r"^(\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?(?:[x×](\d+(?:[.,]\d+)?)(m|cm|mm|ft|')?)?$")
 
 
@@ -197,15 +198,23 @@ class RoomReader:
             self.area = m.area if m.area is not None else self.area
         if measures:
             _remove(words, sorted({k for m in measures for k in m.tokens}))
-        nouns = [w for w in words if w.is_nounish and w.part != "room"]
-        self._last_only_room = bool(rooms) and not nouns
+        self._last_only_room = bool(rooms) and not any(w.is_nounish and w.part != "room" for w in words)
 
     def _room_nouns(self, words: list[Word], sentence: Sentence) -> list[int]:
         found = []
         k = 0
         while k < len(words):
+            w = words[k]
+            lemma = w.lemma.lower()
+            if (
+                w.lower not in _FIRST_WORDS
+                and lemma not in _FIRST_WORDS
+                and not (w.is_nounish and w.part is None and lx.is_building(lemma))
+            ):
+                k += 1  # starts no room noun and is no building (most words): `_room_name_at` is 0
+                continue
             n = _room_name_at(words, k)
-            if n == 0 and not _names_building(words[k]):
+            if n == 0 and not _names_building(w):
                 k += 1
                 continue
             head = k + max(n, 1) - 1
@@ -317,7 +326,8 @@ class RoomReader:
         """ "5m" and "4x3m" are tokens spaCy may keep whole: their numbers and units are read by
         `_measures`, which sees the token text, so nothing is rebuilt here but the tags."""
         for w in words:
-            if _GLUED.match(w.lower) and not w.lower.isdigit():
+            # `_GLUED` starts with a digit: the other words are answered without the expression
+            if w.lower[:1].isdigit() and _GLUED.match(w.lower) and not w.lower.isdigit():
                 w.pos, w.tag = "NUM", "CD"
 
     # ── after the relation phrases ────────────────────────────────────────────────────────────
@@ -641,8 +651,9 @@ def _measures(words: list[Word]) -> list[_Measure]:
     out, k = [], 0
     while k < len(words):
         lower = words[k].lower
-        # a size starts with a numeral or a number word (`_GLUED`, `_number`): skip the rest unread
-        m = _measure_at(words, k) if lower[:1].isdigit() or lower in lx.NUMBER_WORDS else None
+        # a size starts with a numeral or a number word (`_GLUED`, `_number`; not "a", "an", "single",
+        # which `_number` does not read): skip the rest unread
+        m = _measure_at(words, k) if lower[:1].isdigit() or lower in _MEASURE_WORDS else None
         if m is None:
             k += 1
             continue

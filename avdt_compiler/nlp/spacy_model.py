@@ -11,6 +11,7 @@ plain `Sentence` records and dropped, so time and memory stay linear in the text
 from __future__ import annotations
 
 import bisect
+import contextlib
 import functools
 import gc
 import importlib.util
@@ -54,6 +55,25 @@ def load_pipeline():
     # them every time (they were a few per cent of `extract`). Refcounting still frees everything.
     gc.freeze()
     return nlp
+
+
+@contextlib.contextmanager
+def collector_paused() -> Iterator[None]:
+    """The cyclic garbage collector off while a text is read, back as it was after.
+
+    The front end's records (words, noun POSIs, facts, the discourse state) hold no reference
+    cycles, so refcounting frees them; the collector's passes while a text is read only walked them
+    again and again (a full pass walks the whole discourse state, which grows with the text): a
+    twentieth to a tenth of `extract`'s time after spaCy, measured on the bench's text. What
+    cycles a read leaves (spaCy's parser keeps a few per batch: 18 objects on a text of 2,000
+    sentences) the first pass after it frees."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def split_chunks(text: str, limit: int | None = None) -> Iterator[tuple[int, str]]:
@@ -139,7 +159,8 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
     names = {h: strings[h] for h in set(array[:, :5].ravel().tolist())}
     orths, lemmas, poses, tags, deps = ([names[h] for h in column] for column in array[:, :5].T.tolist())
     heads = array[:, 5].astype("int64").tolist()
-    idxs, stops, is_space, spaces = array[:, 6:].T.tolist()
+    idxs, is_space = array[:, 6].tolist(), array[:, 8].tolist()
+    stops, spaces = array[:, [7, 9]].astype(bool).T.tolist()  # Python bools, made in one C call
     text_of_doc = doc.text if text is None else text
     for sent in doc.sents:
         keep = [i for i in range(sent.start, sent.end) if not is_space[i]]
@@ -163,8 +184,8 @@ def doc_sentences(doc, offset: int, index: int, text: str | None = None) -> Iter
                     position.get(i + heads[i], k),
                     start,
                     start + len(text),
-                    bool(spaces[i]),
-                    bool(stops[i]),
+                    spaces[i],
+                    stops[i],
                 )
             )
         text = text_of_doc[sent.start_char : sent.end_char]
