@@ -17,7 +17,7 @@ of that compound noun. ("left" read as the verb
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import MADE_WORDS, POSITION_VERBS, number_value, singular_noun
+from .lexicon import MADE_WORDS, POSITION_VERBS, kind_of, number_value, singular_noun
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -126,21 +126,22 @@ def fix_position_verbs(block: Block) -> None:
         return
     words = block.words
     for n, w in enumerate(words):
-        if n > 0 and _is_misread_verb(words, n):
+        if n > 0 and _is_misread_verb(words, n, block.after_and):
             w.pos = "VERB"
             w.tag = "VBZ" if w.lower.endswith("s") else "VBP"
             return
 
 
-def _is_misread_verb(words: list[Word], n: int) -> bool:
+def _is_misread_verb(words: list[Word], n: int, after_and: bool = False) -> bool:
     w, before = words[n], words[n - 1]
     if w.pos != "NOUN" or w.lower not in POSITION_VERBS:
         return False
     # it must follow a noun phrase; "the aquarium" may itself be read as an adjective
-    misread_noun = before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET"
+    # (a word the catalog models: "a small tower with pinnacles" has a real adjective and a noun)
+    misread_noun = before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET" and kind_of(before.lower) is not None
     if not (before.is_nounish or before.pos == "PRON" or misread_noun):
         return False
-    if counted_compound(words, n):
+    if counted_compound(words, n) or (not after_and and _disagrees(words, n)):
         return False
     if n + 1 == len(words):
         # "A lamp leans." is a sentence; "On the music stand" (a fronted supporter) is not
@@ -150,12 +151,36 @@ def _is_misread_verb(words: list[Word], n: int) -> bool:
 
 
 def counted_compound(words: list[Word], n: int) -> bool:
-    """ "two bell towers": a number above one before a singular noun needs a plural noun after it,
-    which "towers" is; as a verb it would need a plural subject ("two bells tower")."""
+    """ "two bell towers", "two light brown church towers with pinnacles": a number above one before
+    a singular noun needs a plural noun after it, which "towers" is; as a verb it would need a plural
+    subject ("two bells tower"). A relation phrase after the word makes it a verb after all: "the
+    number 9 bus waits beside the kiosk"."""
     before = words[n - 1]
     if n < 2 or before.tag != "NN" or not words[n].lower.endswith("s"):
         return False
-    if n + 1 < len(words) and words[n + 1].pos != "PUNCT":
-        return False  # "the number 9 bus waits beside the kiosk": a verb with its phrase after it
-    count = number_value(words[n - 2].lower) if words[n - 2].pos == "NUM" else None
+    if n + 1 < len(words) and words[n + 1].relation is not None:
+        return False
+    k = n - 2
+    while k >= 0 and words[k].pos in ("ADJ", "NOUN") and words[k].tag != "NNS":
+        k -= 1  # the words of the noun phrase between the number and the noun
+    count = number_value(words[k].lower) if k >= 0 and words[k].pos == "NUM" else None
     return count is not None and count > 1
+
+
+_NOUN_PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON"})
+_PLURAL_DETS = frozenset({"these", "those", "many", "several", "some", "few", "both", "all", "most", "other"})
+
+
+def _disagrees(words: list[Word], n: int) -> bool:
+    """ "a slender tower with a clock": after a singular noun a present-tense verb ends in -s ("a lamp
+    leans"); the bare form is a verb only when its subject follows ("in the bowl lie 2 apples") or
+    is more than one noun (a block after "and": "a pen and a notebook lie on the desk")."""
+    w, before = words[n], words[n - 1]
+    if before.tag != "NN" or w.lower.endswith("s"):
+        return False
+    if any((x.pos == "NUM" and (number_value(x.lower) or 2) > 1) or x.lower in _PLURAL_DETS for x in words[:n]):
+        return False  # "two sheep graze in the meadow": a plural the noun's form does not show
+    # a relation phrase after it keeps the verb, which careless English also writes bare ("a dog
+    # lie under the table")
+    after = words[n + 1] if n + 1 < len(words) else None
+    return after is not None and after.relation is None and after.pos not in _NOUN_PHRASE_STARTERS

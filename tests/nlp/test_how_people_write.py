@@ -679,3 +679,23 @@ def test_at_the_back_of_a_ground_is_the_scenes_back_where_the_ground_is():
 def test_a_landmark_left_unsaid_after_a_dropped_noun_is_still_reported():
     ir, sink = compile_text("A glass with water inside.")
     assert "nlp-no-supporter" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        # "tower" is also a position verb: after a real adjective it is the noun
+        ("A slender tower with a clock.", "tower"),
+        # a number before the words of the phrase needs the plural noun at its end
+        ("Three old farm towers with flags.", "farm tower"),
+    ],
+)
+def test_a_noun_that_is_also_a_position_verb_stays_the_noun(text, noun):
+    ir, _ = compile_text(text)
+    assert any(n.endswith(noun) for n in counts(ir))  # the model may tag an adjective as a noun
+    assert ("clock" if "clock" in text else "flag") in counts(ir)
+
+
+def test_a_bare_position_verb_before_a_relation_phrase_is_still_the_verb():
+    ir, _ = compile_text("A goat lie under the cart.")  # careless English keeps its meaning
+    assert ("goat", "under", ("cart",)) in triples(ir)
