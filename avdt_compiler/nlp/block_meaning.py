@@ -27,6 +27,7 @@ class RelationPosi:
     phrase: str = ""  # the relation phrase as matched ("in the middle of"), lower case
     each: bool = False  # "twelve desks, each with a chair": one dependent per supporter instance
     participle: bool = False  # its phrase opens with a participle: "sitting at", "hanging above"
+    passive: bool = False  # "…, surrounded by four chairs": its supporters stand so to the dependent it finds
 
 
 @dataclass

@@ -202,7 +202,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
         joined.append(fact)
     if waiting_nouns:
         joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
-    return _share_dependents(joined, sink)
+    return _turn_passives(_share_dependents(joined, sink))
 
 
 def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry) -> None:
@@ -446,6 +446,23 @@ def _append_fragment(previous: Fact, fragment: Fact) -> None:
             np.role = "supporter"
     else:
         previous.dependents.extend(fragment.dependents)
+
+
+def _turn_passives(facts: list[Fact]) -> list[Fact]:
+    """A passive phrase that found its dependent in another block ("the table is in the middle of
+    the room, surrounded by four chairs", "a pond, surrounded by reeds") turns round there: the
+    chairs are around the table, which keeps its other relations."""
+    out: list[Fact] = []
+    for fact in facts:
+        out.append(fact)
+        turned = [r for r in fact.relations if r.passive and r.supporters and fact.dependents]
+        for r in turned:
+            fact.relations.remove(r)
+            others, r.supporters, r.passive = r.supporters, list(fact.dependents), False
+            for np in others:
+                np.role = "dependent"
+            out.append(Fact(others, [r], r.span))
+    return out
 
 
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:

@@ -296,7 +296,9 @@ def _assign_roles(
             )
             rel.name = _along_a_wall(rel, registry)
             taken.update(map(id, sups))
-            passive = passive or is_passive(words, x, registry)
+            if is_passive(words, x, registry):
+                passive = passive or rel  # the relation a passive ("surrounded by") names the other way
+                rel.passive = True
             # "a balloon in the sky above the tree": a place sets the scene and is no object, so
             # the phrase after it places the balloon, not the sky
             stacked = last_supporter is not None and last_supporter[0] == k - 1 and items[k - 1].drop != "place"
@@ -345,6 +347,16 @@ def _assign_roles(
     if passive and len(relations) == 1 and dependents:
         # "the table is surrounded by chairs": the chairs are around the table
         relations[0].supporters, dependents = dependents, relations[0].supporters
+        relations[0].passive = False  # turned round here
+    elif passive and passive in relations and passive.supporters and dependents:
+        # "the table is in the middle of the room, surrounded by four chairs": only the passive
+        # phrase turns round; the table keeps its place
+        relations.remove(passive)
+        passive.passive = False
+        others, passive.supporters = passive.supporters, list(dependents)
+        for np in others:
+            np.role = "dependent"
+        extra.append(Fact(others, [passive], passive.span))
     for np in dependents + standalone:
         np.role = "dependent"
     for r in relations:

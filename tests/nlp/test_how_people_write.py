@@ -699,3 +699,19 @@ def test_a_noun_that_is_also_a_position_verb_stays_the_noun(text, noun):
 def test_a_bare_position_verb_before_a_relation_phrase_is_still_the_verb():
     ir, _ = compile_text("A goat lie under the cart.")  # careless English keeps its meaning
     assert ("goat", "under", ("cart",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "The desk is in the middle of the office, surrounded by three chairs.",
+            {("desk", "in_centre", ()), ("chair", "around", ("desk",))},
+        ),
+        ("A small pond, surrounded by stones.", {("stone", "around", ("pond",))}),
+    ],
+)
+def test_a_passive_phrase_in_its_own_block_turns_round_where_it_lands(text, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+    assert not any(r.relation == "around" and r.dependent in ("desk", "pond") for r in ir.relations)
