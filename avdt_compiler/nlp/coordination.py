@@ -40,6 +40,7 @@ _DROP_MESSAGES = {
     "substance": "'{}' is a substance, not an object to place; it is left out",
     "body": "'{}' is a part of a body, not an object of its own; it is left out",
     "posture": "'{}' says how someone holds themselves, not an object; it is left out",
+    "condition": "'{}' says how it is lit or what the weather is, not where it is; it is left out",
     "measure": "'{}' says how what follows it comes (a crowd of, a kind of), not an object; it is left out",
     "of": "'{}' is said of the noun before 'of', not an object of its own; it is left out",
 }
@@ -57,6 +58,7 @@ _INFORMATIONAL = {
     "posture",
     "measure",
     "of",
+    "condition",
 }
 
 
@@ -215,6 +217,8 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
             elif s.drop == "non-physical" and lx.is_time(s.lemma):
                 s.drop = "time"  # "at night", "in the morning": when, not where
+            elif inside and s.drop in (None, "non-physical") and not (s.pronoun or s.part) and lx.is_condition(s.lemma):
+                s.drop = "condition"  # "a church in the sun", "a gate in the shade": light, not a place
     for np in fact.nouns:
         if np.drop == "abstract":
             # a noun with a physical reading that stands in a spatial relation means that reading

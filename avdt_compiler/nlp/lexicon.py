@@ -187,6 +187,15 @@ def is_substance(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_condition(lemma: str) -> bool:
+    """Light or weather, not a place to be inside ("in the sun", "in the shade", "in the rain"):
+    WordNet reads it so often enough, the catalog has no model of it, and it holds nothing."""
+    from ..vocab.categories import is_condition as wordnet_condition
+
+    return bool(lemma) and not _modelled(lemma) and not is_container(lemma) and wordnet_condition(lemma)
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""

@@ -240,6 +240,17 @@ def is_time(lemma: str) -> bool:
     return total > 0 and sum(s.weight for s in senses if s.lexname == "noun.time") >= 0.5 * total
 
 
+CONDITION_LEXNAMES = frozenset({"noun.phenomenon", "noun.state"})
+
+
+def is_condition(lemma: str) -> bool:
+    """Whether a noun can name light or weather one is in ("in the sun", "in the shade", "in the
+    rain"): its phenomenon and state senses weigh at least PROMINENT of its heaviest sense."""
+    senses = lookup_senses(lemma)
+    top = max((s.weight for s in senses), default=0.0)
+    return top > 0 and sum(s.weight for s in senses if s.lexname in CONDITION_LEXNAMES) >= PROMINENT * top
+
+
 def is_container(lemma: str) -> bool:
     """Whether a noun's main readings are mostly containers (cup, bowl, box, basket, vase, pot).
 

@@ -715,3 +715,18 @@ def test_a_passive_phrase_in_its_own_block_turns_round_where_it_lands(text, expe
     ir, _ = compile_text(text)
     assert expected <= triples(ir)
     assert not any(r.relation == "around" and r.dependent in ("desk", "pond") for r in ir.relations)
+
+
+@pytest.mark.parametrize(
+    "text, thing, light",
+    [("A red barn stands in the sun.", "barn", "sun"), ("Two cows rest in the shade.", "cow", "shade")],
+)
+def test_light_and_weather_one_is_in_are_no_objects(text, thing, light):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} == {thing}
+    assert any(d.code == "nlp-condition" and f"'{light}'" in d.message for d in sink.items)
+
+
+def test_a_container_or_a_body_of_water_is_still_a_place_to_be_in():
+    ir, _ = compile_text("A boy swims in the lake and a frog sits in the bucket.")
+    assert {("boy", "in", ("lake",)), ("frog", "in", ("bucket",))} <= triples(ir)
