@@ -17,7 +17,7 @@ from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
-from .holding import held_relation
+from .holding import held_relation, is_building_kind
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -174,8 +174,7 @@ def _whole_of(outer: NounPosi, inner: NounPosi) -> bool:
 
 
 def _is_building_noun(np: NounPosi) -> bool:
-    kind = lx.kind_of(np.lemma)
-    return np.drop == "building" or lx.is_building(np.lemma) or (kind is not None and kind.category == "building")
+    return np.drop == "building" or is_building_kind(np.lemma)
 
 
 def _is_opening_noun(np: NounPosi) -> bool:

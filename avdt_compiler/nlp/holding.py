@@ -54,7 +54,7 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if _is_opening(held):
         # "a house with two windows": the catalog's house is one model, its openings with it;
         # "the car has a red door": set into what holds it, as a window is on a wall
-        return None if _is_building(holder) else _name(registry.supporting("top"))
+        return None if is_building_kind(holder) else _name(registry.supporting("top"))
     beside = registry.at_side(ANY_SIDE)
     ground = lx.kind_of(held)
     if ground is not None and ground.ground and not getattr(lx.kind_of(holder), "ground", False):
@@ -81,7 +81,8 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
 
 
-def _is_building(lemma: str) -> bool:
+def is_building_kind(lemma: str) -> bool:
+    """A building by the lexicon or by the catalog kind it becomes."""
     kind = lx.kind_of(lemma)
     return lx.is_building(lemma) or (kind is not None and kind.category == "building")
 

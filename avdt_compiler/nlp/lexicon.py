@@ -66,7 +66,7 @@ def is_component(lemma: str) -> bool:
     """A part of what it comes with: a component noun, or a body part ("spread arms", "pigtails")."""
     # the tagger leaves some plurals unlemmatised ("drawers"): their singular is the noun
     head = lemma.split()[-1] if lemma else lemma  # "a straw roof": a roof
-    return head in COMPONENTS or singular(head) in COMPONENTS or _wordnet_is(lemma, ("noun.body",))
+    return head in COMPONENTS or singular(head) in COMPONENTS or is_body_part(lemma)
 
 
 def kind_of(lemma: str):
