@@ -29,7 +29,7 @@ _DROP_MESSAGES = {
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
-    "frame": "'{}' frames the description (the picture or the viewer), not an object in it; it is left out",
+    "frame": "'{}' frames the description (the picture, the view or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
     "on-clothes": "'{}' is on clothes someone wears (a print, a badge), part of them: clothes are not modelled; "

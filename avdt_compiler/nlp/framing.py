@@ -68,7 +68,7 @@ def mark_frames(items: list[Item], words: list[Word]) -> None:
         if not isinstance(x, NounPosi) or x.pronoun:
             continue
         head = x.lemma.split()[-1] if x.lemma else ""
-        if head in FRAMES and _frames(items, k, words) and not _hung(items, k):
+        if _framing(head, items, k, words) and _frames(items, k, words) and not _hung(items, k):
             x.drop = "frame"
             if not any(isinstance(y, NounPosi) for y in items[:k]) and not _nouns_before(words, x.first):
                 # "inside photograph", "against-the-light photo": the relation words say what kind of photo
@@ -118,9 +118,34 @@ def _showing_verb(items: list[Item], k: int) -> int | None:
     return None
 
 
-def _frames(items: list[Item], k: int, words: list[Word]) -> bool:
-    if not (k + 1 < len(items) and isinstance(items[k + 1], Word) and items[k + 1].lower == "of"):
+def _framing(head: str, items: list[Item], k: int, words: list[Word]) -> bool:
+    """Whether noun k is a framing noun by its word and the word after it: a picture or a view
+    before "of" ("a photo of a room", "a landscape of rolling hills"); a view, or a framing noun
+    that is no picture to hang, before "with" ("a flat landscape with trees", "an exterior shot,
+    with grass in the background"), unless what it comes with is a part of it ("a photo with a
+    torn corner"): then it is a thing of the scene."""
+    link = _link_after(items, k, words)
+    if link == "of":
+        return head in FRAMES or lx.is_view(head)
+    if link != "with" or not (lx.is_view(head) or (head in FRAMES and not lx.shows_things(head))):
         return False
+    held = next((y for y in items[k + 2 :] if isinstance(y, NounPosi)), None)
+    return held is None or not (held.drop == "part" or held.part or lx.is_component(held.lemma))
+
+
+def _link_after(items: list[Item], k: int, words: list[Word]) -> str | None:
+    """ "of" or "with" right after noun k, in its block or, when the noun ends its block, after a
+    comma that cut the block ("exterior shot, with some grass in the background")."""
+    if k + 1 < len(items):
+        after = items[k + 1]
+        return after.lower if isinstance(after, Word) and after.lower in ("of", "with") else None
+    j = items[k].last + 1
+    while j < len(words) and words[j].lower == ",":
+        j += 1
+    return "with" if j > items[k].last + 1 and j < len(words) and words[j].lower == "with" else None
+
+
+def _frames(items: list[Item], k: int, words: list[Word]) -> bool:
     head = words[items[k].last]
     if head.dep == "ROOT":
         return True

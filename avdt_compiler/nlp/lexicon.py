@@ -340,6 +340,16 @@ def shows_things(lemma: str) -> bool:
     return bool(lemma) and is_depiction(lemma)
 
 
+@functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
+def is_view(lemma: str) -> bool:
+    """A view, the scenery or a photograph of it, not a thing in it ("a flat landscape with trees",
+    "a view with two houses", "background scenery with stones"): WordNet's call, whatever model
+    the catalog has for the noun (its landscape is a painting, the noun's lesser reading)."""
+    from ..vocab.categories import is_view as wordnet_view
+
+    return bool(lemma) and wordnet_view(lemma)
+
+
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the

@@ -172,6 +172,15 @@ DEPICTION_ROOTS = (
     ("poster", "noun.communication", 1),  # posters, placards
 )
 
+# What the description itself looks at, not a thing in it: "a flat landscape with trees", "a view
+# with two houses", "background scenery with stones", "a snapshot of a dog" (`is_view`).
+VIEW_ROOTS = (
+    ("scenery", "noun.location", 1),  # landscape, seascape: how a stretch of country looks
+    ("visual percept", "noun.cognition", 1),  # view, panorama, vista, prospect, scene, background
+    ("photograph", "noun.artifact", 1),  # photo, snapshot, still, close-up, the film's shot
+    ("set", "noun.artifact", 1),  # the stage set: scenery, a backdrop (a painted view)
+)
+
 # What carries written words or a name, so that the words set after it are what it says, not
 # things of the scene: "the letters Dios es amor", "the writing Casa Nueva", "a sign Open Daily".
 WRITING_ROOTS = (
@@ -355,6 +364,20 @@ def is_depiction(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=4096)
+def is_view(lemma: str) -> bool:
+    """Whether a noun mostly names a view, the scenery or a photograph of it rather than a thing in
+    it (landscape, scenery, view, panorama, vista, backdrop, snapshot): its view senses (VIEW_ROOTS)
+    weigh at least PROMINENT of its heaviest sense and at least as much as its other physical senses
+    (a frame is mostly the framework, its film frame a lesser reading; a landscape is mostly the
+    scenery, its painting senses lesser ones)."""
+    senses = lookup_senses(lemma)
+    top = max((s.weight for s in senses), default=0.0)
+    view = sum(s.weight for s in senses if _in_subtree(s.synset, "view"))
+    things = sum(s.weight for s in senses if sense_class(s) == PHYSICAL and not _in_subtree(s.synset, "view"))
+    return view > 0 and view >= PROMINENT * top and view >= things
+
+
+@functools.lru_cache(maxsize=4096)
 def bears_writing(lemma: str) -> bool:
     """Whether some reading of a noun is written words, a name or a sign that shows them ("letter",
     "word", "writing", "script", "sign", "logo"): what is set right after it is what it says."""
@@ -471,6 +494,7 @@ _FAMILIES = {
     "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
     "writing": (WRITING_ROOTS, ()),
+    "view": (VIEW_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
 }
 

@@ -730,3 +730,67 @@ def test_light_and_weather_one_is_in_are_no_objects(text, thing, light):
 def test_a_container_or_a_body_of_water_is_still_a_place_to_be_in():
     ir, _ = compile_text("A boy swims in the lake and a frog sits in the bucket.")
     assert {("boy", "in", ("lake",)), ("frog", "in", ("bucket",))} <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, view, expected",
+    [
+        # a scenery noun opening the description: the view itself, its companions the scene's objects
+        ("A hilly landscape with pine trees and a windmill.", "landscape", {("pine tree", None), ("windmill", None)}),
+        ("Coastal scenery with dunes and a lighthouse.", "scenery", {("dune", None), ("lighthouse", None)}),
+        # the region after the list is the companions', as after any "with" list
+        (
+            "A barren landscape with a single oak in the background.",
+            "landscape",
+            {("oak", "in_background")},
+        ),
+        ("Panorama of a bay with sailing boats.", "panorama", {("bay", None), ("sailing boat", "around")}),
+        # a framing noun before "with", a comma between or not
+        ("Interior shot, with a piano in the foreground.", "shot", {("piano", "in_foreground")}),
+        (
+            "A wide shot with a tractor and a barn in the background.",
+            "shot",
+            {("tractor", "in_background"), ("barn", "in_background")},
+        ),
+        ("A misty vista with a castle on a hill.", "vista", {("castle", "on"), ("hill", None)}),
+    ],
+)
+def test_a_view_that_frames_the_description_is_no_object(text, view, expected):
+    ir, sink = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert not any(n.split()[-1] == view for n in nouns)
+    assert not any(view in " ".join(supporters) for _, _, supporters in triples(ir))
+    assert any(d.code == "nlp-frame" and f"'{view}'" in d.message for d in sink.items)
+    for noun, relation in expected:
+        assert noun in nouns
+        mine = {name for dependent, name, _ in triples(ir) if dependent == noun}
+        assert (relation in mine) if relation else not mine
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a picture of a view is the picture, the view what it shows
+        ("A landscape painting hangs above the fireplace.", {("landscape painting", "above", ("fireplace",))}),
+        ("A painting of a landscape hangs above the fireplace.", {("painting", "above", ("fireplace",))}),
+        # a verb places the view: it is a thing of the scene (the catalog's landscape is a painting)
+        ("A landscape with a mill hangs over the fireplace.", {("landscape", "above", ("fireplace",))}),
+    ],
+)
+def test_a_view_a_picture_shows_or_a_verb_places_stays_the_picture(text, expected):
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "nlp-frame" not in codes(sink)
+
+
+def test_a_photo_with_a_part_of_its_own_is_the_photo():
+    ir, sink = compile_text("A snapshot with a torn edge.")
+    assert [o.noun for o in ir.objects] == ["snapshot"]
+    assert "nlp-frame" not in codes(sink)
+
+
+def test_a_picture_that_comes_with_things_still_holds_them():
+    # "with" after a picture to hang says what it has, not what a view shows
+    ir, sink = compile_text("A drawing with a gilt frame above the desk.")
+    assert ("drawing", "above", ("desk",)) in triples(ir)
+    assert "nlp-frame" not in codes(sink)

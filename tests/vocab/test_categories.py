@@ -14,6 +14,7 @@ from avdt_compiler.vocab.categories import (
     PHYSICAL,
     is_clothing,
     is_ground,
+    is_view,
     is_wearable,
     sense_class,
 )
@@ -285,6 +286,20 @@ def test_wearable_nouns(noun):
 def test_not_wearable_nouns(noun):
     # a person in a ring (of children), in an armchair, in a boat is placed, not dressed
     assert not is_wearable(noun)
+
+
+@pytest.mark.parametrize(
+    "noun", ["landscape", "seascape", "scenery", "view", "panorama", "vista", "backdrop", "snapshot", "photograph"]
+)
+def test_views(noun):
+    # the scenery or the photograph of it that a description looks at, not a thing in it
+    assert is_view(noun)
+
+
+@pytest.mark.parametrize("noun", ["frame", "painting", "picture", "set", "hill", "lake", "garden", "poster"])
+def test_not_views(noun):
+    # a frame is mostly the framework, its film frame a lesser reading; a painting is a thing
+    assert not is_view(noun)
 
 
 def test_clothing_is_stricter_than_wearable():
