@@ -68,15 +68,18 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     warned: set[int] = set()
     bind_ellipses(facts, extras, registry)  # "… with palm trees, lamps and flags in front": of the holder
     _name_elided_holders(facts, extras, registry)
+    placed = {id(np) for f in facts + extras for np in f.dependents}  # nouns a relation of their own places
     for fact in facts + extras:
-        _drop_non_objects(fact, sink, warned, registry)
+        _drop_non_objects(fact, sink, warned, registry, placed)
         for phrase, span in fact.unknown:
             sink.warning(
                 f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
                 span,
                 code="nlp-unknown-relation",
             )
-    kept = [f for f in extras if (f.dependents and f.relations) or (f.standalone and not f.relations)]
+    # a construction whose holder went ("in a hilly landscape with a river"): what it held stays
+    # in the scene, without the relation
+    kept = [f for f in extras if (f.dependents and (f.relations or f.placed)) or (f.standalone and not f.relations)]
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
@@ -207,7 +210,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     return _turn_passives(_share_dependents(joined, sink))
 
 
-def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry) -> None:
+def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry, placed: set[int]) -> None:
     _only_a_body_part(fact)
     for r in fact.relations:
         spec = registry.get(r.name)
@@ -219,6 +222,10 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 s.drop = "time"  # "at night", "in the morning": when, not where
             elif inside and s.drop in (None, "non-physical") and not (s.pronoun or s.part) and lx.is_condition(s.lemma):
                 s.drop = "condition"  # "a church in the sun", "a gate in the shade": light, not a place
+            elif inside and _the_view(s, placed):
+                # "cows in a green landscape", "a deer in the scenery", "a girl in the photo": the
+                # view itself, whatever the catalog models for the noun (its landscape is a painting)
+                s.drop = "frame"
     for np in fact.nouns:
         if np.drop == "abstract":
             # a noun with a physical reading that stands in a spatial relation means that reading
@@ -281,6 +288,12 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
     fact.relations = kept
+
+
+def _the_view(np: NounPosi, placed: set[int]) -> bool:
+    """A view (`lexicon.is_view`) things are in, which no relation of its own places: the view the
+    text describes ("cows in the landscape"), not a photo that is a thing ("in the photo on the desk")."""
+    return np.drop is None and not (np.pronoun or np.part) and id(np) not in placed and lx.is_view(np.lemma.split()[-1])
 
 
 def region_of_place(registry: Registry, phrase: str) -> str | None:

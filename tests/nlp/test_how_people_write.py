@@ -794,3 +794,30 @@ def test_a_picture_that_comes_with_things_still_holds_them():
     ir, sink = compile_text("A drawing with a gilt frame above the desk.")
     assert ("drawing", "above", ("desk",)) in triples(ir)
     assert "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, things, view",
+    [
+        ("Three horses graze in a wide landscape.", {"horse"}, "landscape"),
+        ("A fox hides in the scenery.", {"fox"}, "scenery"),
+        # what the view came with stays in the scene, unrelated, not silently gone with it
+        ("A cottage stands in a rolling landscape with a stream.", {"cottage", "stream"}, "landscape"),
+    ],
+)
+def test_things_in_a_view_are_in_the_scene_not_in_a_box(text, things, view):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} == things
+    assert not ir.relations
+    assert any(d.code == "nlp-frame" and f"'{view}'" in d.message for d in sink.items)
+
+
+def test_a_photo_a_relation_places_is_still_a_thing_things_are_in():
+    ir, sink = compile_text("A woman in the photograph on the shelf is waving.")
+    assert ("photograph", "on", ("shelf",)) in triples(ir)
+    assert "nlp-frame" not in codes(sink)
+
+
+def test_what_surrounds_a_place_that_went_stays_in_the_scene():
+    ir, _ = compile_text("A shallow pit in the ground surrounded by pebbles.")
+    assert "pebble" in {o.noun for o in ir.objects}
