@@ -68,7 +68,8 @@ def mark_frames(items: list[Item], words: list[Word]) -> None:
         if not isinstance(x, NounPosi) or x.pronoun:
             continue
         head = x.lemma.split()[-1] if x.lemma else ""
-        if _framing(head, items, k, words) and _frames(items, k, words) and not _hung(items, k):
+        framing = _framing(head, items, k, words)
+        if framing and (_frames(items, k, words) or _shown_by_frame(items, k, head)) and not _hung(items, k):
             x.drop = "frame"
             if not any(isinstance(y, NounPosi) for y in items[:k]) and not _nouns_before(words, x.first):
                 # "inside photograph", "against-the-light photo": the relation words say what kind of photo
@@ -127,6 +128,10 @@ def _framing(head: str, items: list[Item], k: int, words: list[Word]) -> bool:
     link = _link_after(items, k, words)
     if link == "of":
         return head in FRAMES or lx.is_view(head)
+    if link == ",":
+        # "a snowy landscape, two skiers in the foreground": a view alone in the sentence's first
+        # block, what the rest of the sentence shows after it
+        return len(items) == 1 and lx.is_view(head) and _noun_after(words, items[k].last)
     if link != "with" or not (lx.is_view(head) or (head in FRAMES and not lx.shows_things(head))):
         return False
     held = next((y for y in items[k + 2 :] if isinstance(y, NounPosi)), None)
@@ -140,9 +145,30 @@ def _link_after(items: list[Item], k: int, words: list[Word]) -> str | None:
         after = items[k + 1]
         return after.lower if isinstance(after, Word) and after.lower in ("of", "with") else None
     j = items[k].last + 1
-    while j < len(words) and words[j].lower == ",":
+    while j < len(words) and words[j].lower in _CUTS:
         j += 1
-    return "with" if j > items[k].last + 1 and j < len(words) and words[j].lower == "with" else None
+    if j == items[k].last + 1 or j >= len(words):
+        return None
+    return "with" if words[j].lower == "with" else ","
+
+
+_CUTS = frozenset({",", ";", ":", "-", "–", "—"})  # punctuation that cut the block after a noun
+
+
+def _noun_after(words: list[Word], i: int) -> bool:
+    return any(w.pos in ("NOUN", "PROPN") and w.relation is None for w in words[i + 1 :])
+
+
+def _shown_by_frame(items: list[Item], k: int, head: str) -> bool:
+    """ "a view of a landscape with cows": a view right after a framing noun's "of" frames too."""
+    return (
+        k >= 2
+        and lx.is_view(head)
+        and isinstance(items[k - 1], Word)
+        and items[k - 1].lower == "of"
+        and isinstance(items[k - 2], NounPosi)
+        and items[k - 2].drop == "frame"
+    )
 
 
 def _frames(items: list[Item], k: int, words: list[Word]) -> bool:

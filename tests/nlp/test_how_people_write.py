@@ -821,3 +821,28 @@ def test_a_photo_a_relation_places_is_still_a_thing_things_are_in():
 def test_what_surrounds_a_place_that_went_stays_in_the_scene():
     ir, _ = compile_text("A shallow pit in the ground surrounded by pebbles.")
     assert "pebble" in {o.noun for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, view, expected",
+    [
+        # a view alone before the comma, what the rest of the sentence shows after it
+        ("A foggy landscape, three deer in the foreground.", "landscape", {("deer", "in_foreground", ())}),
+        ("Autumn scenery; a bench under a maple.", "autumn scenery", {("bench", "under", ("maple",))}),
+        # a view after a framing noun's "of" is the same view
+        ("An aerial view of a landscape with two barns.", "landscape", set()),
+    ],
+)
+def test_a_view_heading_the_sentence_frames_what_follows(text, view, expected):
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert not any(view in o.noun for o in ir.objects)
+    assert any(d.code == "nlp-frame" and f"'{view}'" in d.message for d in sink.items)
+    assert ir.objects
+
+
+def test_a_view_that_is_the_whole_description_stays():
+    # nothing else is said: the noun is all there is to place
+    ir, sink = compile_text("A peaceful landscape.")
+    assert [o.noun for o in ir.objects] == ["landscape"]
+    assert "nlp-frame" not in codes(sink)
