@@ -131,7 +131,7 @@ def _framing(head: str, items: list[Item], k: int, words: list[Word]) -> bool:
     if link == ",":
         # "a snowy landscape, two skiers in the foreground": a view alone in the sentence's first
         # block, what the rest of the sentence shows after it
-        return len(items) == 1 and lx.is_view(head) and _noun_after(words, items[k].last)
+        return len(items) == 1 and lx.is_scenery(head) and _noun_after(words, items[k].last)
     if link != "with" or not (lx.is_view(head) or (head in FRAMES and not lx.shows_things(head))):
         return False
     held = next((y for y in items[k + 2 :] if isinstance(y, NounPosi)), None)

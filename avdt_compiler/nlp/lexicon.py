@@ -350,6 +350,15 @@ def is_view(lemma: str) -> bool:
     return bool(lemma) and wordnet_view(lemma)
 
 
+@functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
+def is_scenery(lemma: str) -> bool:
+    """A view that is the scenery itself, not a photograph of it ("a foggy landscape", "a vista";
+    a photo is a thing one lists with others: "a photo, a lamp and a clock")."""
+    from ..vocab.categories import is_scenery as wordnet_scenery
+
+    return bool(lemma) and wordnet_scenery(lemma)
+
+
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_worn(lemma: str) -> bool:
     """Headwear: "a girl with a red hat" wears it, on her head (the layout puts `on` things on the

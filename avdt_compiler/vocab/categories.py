@@ -174,12 +174,12 @@ DEPICTION_ROOTS = (
 
 # What the description itself looks at, not a thing in it: "a flat landscape with trees", "a view
 # with two houses", "background scenery with stones", "a snapshot of a dog" (`is_view`).
-VIEW_ROOTS = (
+SCENERY_ROOTS = (
     ("scenery", "noun.location", 1),  # landscape, seascape: how a stretch of country looks
     ("visual percept", "noun.cognition", 1),  # view, panorama, vista, prospect, scene, background
-    ("photograph", "noun.artifact", 1),  # photo, snapshot, still, close-up, the film's shot
     ("set", "noun.artifact", 1),  # the stage set: scenery, a backdrop (a painted view)
 )
+VIEW_ROOTS = (*SCENERY_ROOTS, ("photograph", "noun.artifact", 1))  # photo, snapshot, still, close-up, a shot
 
 # What carries written words or a name, so that the words set after it are what it says, not
 # things of the scene: "the letters Dios es amor", "the writing Casa Nueva", "a sign Open Daily".
@@ -370,10 +370,21 @@ def is_view(lemma: str) -> bool:
     weigh at least PROMINENT of its heaviest sense and at least as much as its other physical senses
     (a frame is mostly the framework, its film frame a lesser reading; a landscape is mostly the
     scenery, its painting senses lesser ones)."""
+    return _mostly_view(lemma, "view")
+
+
+@functools.lru_cache(maxsize=4096)
+def is_scenery(lemma: str) -> bool:
+    """Whether a noun mostly names a view as `is_view` does, the scenery itself and not a photograph
+    of it (a landscape, a vista, scenery; not a photo or a snapshot, which are things one lists)."""
+    return _mostly_view(lemma, "scenery")
+
+
+def _mostly_view(lemma: str, family: str) -> bool:
     senses = lookup_senses(lemma)
     top = max((s.weight for s in senses), default=0.0)
-    view = sum(s.weight for s in senses if _in_subtree(s.synset, "view"))
-    things = sum(s.weight for s in senses if sense_class(s) == PHYSICAL and not _in_subtree(s.synset, "view"))
+    view = sum(s.weight for s in senses if _in_subtree(s.synset, family))
+    things = sum(s.weight for s in senses if sense_class(s) == PHYSICAL and not _in_subtree(s.synset, family))
     return view > 0 and view >= PROMINENT * top and view >= things
 
 
@@ -495,6 +506,7 @@ _FAMILIES = {
     "depiction": (DEPICTION_ROOTS, ()),
     "writing": (WRITING_ROOTS, ()),
     "view": (VIEW_ROOTS, ()),
+    "scenery": (SCENERY_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
 }
 

@@ -846,3 +846,17 @@ def test_a_view_that_is_the_whole_description_stays():
     ir, sink = compile_text("A peaceful landscape.")
     assert [o.noun for o in ir.objects] == ["landscape"]
     assert "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, photo",
+    [
+        ("A photo, a mug and a stapler on the desk.", "photo"),
+        ("A snapshot, a candle and two keys lie on the dresser.", "snapshot"),
+    ],
+)
+def test_a_photo_listed_first_with_other_things_is_one_of_them(text, photo):
+    # a photograph is a thing one lists; only the scenery itself frames before a comma
+    ir, sink = compile_text(text)
+    assert photo in {o.noun for o in ir.objects}
+    assert "nlp-frame" not in codes(sink)

@@ -14,6 +14,7 @@ from avdt_compiler.vocab.categories import (
     PHYSICAL,
     is_clothing,
     is_ground,
+    is_scenery,
     is_view,
     is_wearable,
     sense_class,
@@ -300,6 +301,11 @@ def test_views(noun):
 def test_not_views(noun):
     # a frame is mostly the framework, its film frame a lesser reading; a painting is a thing
     assert not is_view(noun)
+
+
+def test_scenery_is_a_view_that_is_no_photograph():
+    assert is_scenery("landscape") and is_scenery("vista") and is_scenery("scenery")
+    assert is_view("snapshot") and not is_scenery("snapshot") and not is_scenery("photo")
 
 
 def test_clothing_is_stricter_than_wearable():
