@@ -48,6 +48,7 @@ class Fact:
     of_place: bool = False  # its dependents were places only: "a blue sky in the background"
     held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"
     list_holder: NounPosi | None = None  # the same, also for a with noun with its own relation ("with a TV on top")
+    noted_for: NounPosi | None = None  # a note's "with" noun is no object ("a girl with a happy smile"): its holder
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -267,7 +267,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
                 )
             continue
         name, k = _held_relation(items, k)
-        kept = _comes_along(held, extra)
+        kept = _comes_along(held, extra, holder)
         stand_in = items[k - 1].ellipsis if name != HOLDING else None
         region = None
         if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
@@ -309,7 +309,7 @@ def _posture(holder: NounPosi, held: NounPosi) -> bool:
     return held.drop == "body" and lx.is_being(holder.lemma)
 
 
-def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
+def _comes_along(held: NounPosi, extra: list[Fact], holder: NounPosi | None = None) -> bool:
     """Whether the noun after "with" is an object that comes along with its holder. One that is
     not still reaches the linker for its note, never silently: a place ("a lake with mountains"),
     a substance written bare ("a glass with water": `drop` "substance"). A bare singular that is
@@ -319,7 +319,8 @@ def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
     if held.drop is None and is_mass(held) and lx.is_substance(held.lemma):
         held.drop = "substance"
     if held.drop is not None:
-        extra.append(Fact([held], [], held.span))  # only for its note
+        # only for its note; its holder's "with" list may go on ("with a happy smile, a red cap and …")
+        extra.append(Fact([held], [], held.span, noted_for=holder))
         return False
     return True
 
@@ -344,7 +345,8 @@ def _is_region(x: Item, registry: Registry | None) -> bool:
 def _modifier_left_out(items: list[Item], j: int, first: int) -> bool:
     """A word of the held noun phrase that the noun phrase reader did not take in: a participle
     or an adjective ("with outstretched arms"), the article before them and the "and" between
-    them ("with a blue and white striped blanket")."""
+    them ("with a blue and white striped blanket"), and an adverb grading the participle or
+    adjective after it ("with a slightly torn sleeve")."""
     x = items[j]
     if not isinstance(x, Word):
         return False
@@ -353,6 +355,8 @@ def _modifier_left_out(items: list[Item], j: int, first: int) -> bool:
     if x.tag == "DT" and j == first:
         return True
     after = items[j + 1] if j + 1 < len(items) else None
+    if x.tag == "RB" and isinstance(after, Word) and after.tag in ("VBN", "VBG", "JJ"):
+        return True
     return (
         x.tag == "CC"
         and j > first

@@ -115,10 +115,11 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             wearer = None
             continue
         owner, worn = wearer
-        for np in fact.dependents:
+        clothes = _take_clothes(fact)
+        for np in clothes:
             if not _wearable(np):
                 np.drop = "worn"  # "runners": a garment here, which the lexicon does not know; its note says so
-        worn.supporters.extend(fact.dependents)
+        worn.supporters.extend(clothes)
         for r in fact.relations:
             if all(_wearable(s) for s in r.supporters):
                 worn.supporters.extend(r.supporters)  # "a light shirt below a pink shirt": both worn
@@ -126,7 +127,7 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
                 owner.relations.append(r)
         for np in worn.supporters:
             np.role = "supporter"
-        fact.dependents, fact.relations = [], []
+        fact.relations = []
     return facts
 
 
@@ -256,9 +257,12 @@ def _with_holder(extra: Fact) -> NounPosi | None:
 
 
 def _held_outfit(extra: Fact) -> NounPosi | None:
-    """The person of a construction fact "a man with a cap": clothes held by one person."""
-    person = _with_holder(extra)
-    held = [d for d in extra.dependents if d.drop is None]  # "with a sceptic look, a cap and …": no thing
+    """The person of a construction fact "a man with a cap": clothes held by one person. A "with"
+    list that opens with no thing ("with a sceptic look, a cap and …", the note's `noted_for`) or
+    with the person's own body ("with curly hair, a cap and …") may go on with clothes too."""
+    person = _with_holder(extra) or extra.noted_for
+    # "with a sceptic look": no thing; "with long hair": the person's own
+    held = [d for d in extra.dependents if d.drop is None and not lx.is_body_part(d.lemma)]
     if person is None or not lx.is_person(person.lemma) or not all(_clothing(d) for d in held):
         return None
     return person
@@ -271,13 +275,24 @@ def _held_by_garment(extra: Fact) -> NounPosi | None:
 
 
 def _only_clothes(fact: Fact, words: list[Word] | None = None, wearer: NounPosi | None = None) -> bool:
-    """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")?"""
-    if fact.holder is not None or not fact.dependents:
+    """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")? A
+    word read as a noun that names no thing is no else ("a claret vest": a colour, left for its
+    note, `_take_clothes`)."""
+    things = [np for np in fact.dependents if np.drop is None]
+    if fact.holder is not None or not things:
         return False
     return all(
         _wearable(np) or (words is not None and wearer is not None and _worn_in_list(np, words, wearer))
-        for np in fact.dependents
+        for np in things
     )
+
+
+def _take_clothes(fact: Fact) -> list[NounPosi]:
+    """The clothes of a block of clothes (`_only_clothes`), which leaves it; the words that name no
+    thing stay its dependents, without relations, for their notes."""
+    things = [np for np in fact.dependents if np.drop is None]
+    fact.dependents = [np for np in fact.dependents if np.drop is not None]
+    return things
 
 
 def _worn_in_list(np: NounPosi, words: list[Word], wearer: NounPosi) -> bool:
@@ -322,6 +337,8 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone:
             continue  # a block whose garments went to the outfit before it
+        if wearer is not None and not wearer[2] and _all_dropped(fact) and not fact.relations:
+            continue  # "with a red cap, a big smile and a coat": the smile is no thing, the list goes on
         held = next((by_person[id(d)] for d in fact.dependents if id(d) in by_person), None)
         if held is not None and len(fact.dependents) == 1:
             wearer = (fact, held, False)
@@ -335,7 +352,15 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
             wearer = None
             continue
         owner, outfit, _ = wearer
-        outfit.dependents.extend(fact.dependents)
+        if not outfit.relations:  # the list opened with no thing (`noted_for`): the clothes are held from here
+            person = outfit.noted_for
+            outfit = Fact([], [RelationPosi(HOLDING, [person], fact.span)], fact.span)
+            extras.append(outfit)
+            wearer = (owner, outfit, False)
+        parts = wearer[2]  # "a shirt with short sleeves, a round collar": all the shirt's
+        outfit.dependents.extend(fact.dependents if parts else _take_clothes(fact))
+        if parts:
+            fact.dependents = []
         for r in fact.relations:
             if r.supporters and all(_wearable(s) for s in r.supporters):
                 for garment in r.supporters:  # "…, a vest under a large cloth": both worn
@@ -346,7 +371,7 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
                         outfit.standalone.append(garment)  # for its note
             else:
                 owner.relations.append(r)
-        fact.dependents, fact.relations = [], []
+        fact.relations = []
     return facts
 
 

@@ -354,3 +354,65 @@ def test_a_verb_that_turns_someone_to_the_camera_turns_them_to_the_viewer(text, 
 def test_a_camera_beside_something_is_a_thing():
     ir, _ = compile_text("The tripod stands next to the camera.")
     assert triples(ir) == {("tripod", "beside", ("camera",))}
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # the "with" list opens with no thing (a smile, a look): the clothes after it are still worn
+        (
+            "A little girl with a shy smile, yellow hat and green coat standing in front of a wooden gate.",
+            {("girl", "in_front_of", ("gate",))},
+            {"girl": 1, "gate": 1},
+        ),
+        (
+            "A tall man with a friendly look, a black cap and a brown jacket is waiting beside the car.",
+            {("man", "beside", ("car",))},
+            {"man": 1, "car": 1},
+        ),
+        # ... or with the person's own body: the hair is no garment, and no thing that stops the list
+        (
+            "An old woman with grey hair, a blue scarf and a long coat sitting on a bench.",
+            {("woman", "on", ("bench",))},
+            {"woman": 1, "bench": 1},
+        ),
+        # an adverb grading the participle before the first garment ("slightly faded")
+        (
+            "A fair-haired boy with a slightly faded red cap, grey shirt and blue shorts, behind a low fence.",
+            {("boy", "behind", ("fence",))},
+            {"boy": 1, "fence": 1},
+        ),
+    ],
+)
+def test_clothes_listed_after_a_with_that_opens_with_no_garment_are_worn(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+def test_a_big_smile_in_the_middle_of_a_with_list_does_not_end_it():
+    ir, sink = compile_text("A boy with a red cap, a big smile and a green coat, standing by the door.")
+    assert triples(ir) == {("boy", "beside", ("door",))}
+    assert "coat" not in counts(ir)
+
+
+def test_a_word_read_as_a_noun_that_names_no_thing_stays_out_of_a_list_of_clothes():
+    """ "…, white shirt and a claret vest pullover": the tagger made the colour a noun of its own;
+    the block is still clothes, the pullover worn, and the colour word stays for its note."""
+    from avdt_compiler.ir import Span
+    from avdt_compiler.nlp.block_meaning import HOLDING, Fact, RelationPosi
+    from avdt_compiler.nlp.dress import continue_held_outfits
+    from avdt_compiler.nlp.nounphrase import NounPosi
+
+    def noun(lemma, at, drop=None):
+        span = Span(start=at, end=at + 1)
+        return NounPosi(lemma=lemma, span=span, noun_span=span, first=at, last=at, drop=drop)
+
+    boy, cap, colour, pullover = noun("boy", 1), noun("cap", 4), noun("claret", 7, "abstract"), noun("pullover", 8)
+    span = Span(start=0, end=9)
+    held = Fact([cap], [RelationPosi(HOLDING, [boy], span)], span)
+    mains = [Fact([boy], [], span), Fact([colour, pullover], [], span)]
+    continue_held_outfits(mains, [held])
+    assert held.dependents == [cap, pullover]
+    assert mains[1].dependents == [colour]
