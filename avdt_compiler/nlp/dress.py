@@ -17,6 +17,8 @@ turns into wearing. Two things need more than one block:
 
 from __future__ import annotations
 
+import itertools
+
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
@@ -44,20 +46,36 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     if spec is None:
         return items
     out: list[Item] = []
-    for k, x in enumerate(items):
+    k = 0
+    while k < len(items):
+        x = items[k]
+        wear = isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS and x.relation is None
+        j = _garment_after(items, k + 1) if wear else k + 1
         if (
-            isinstance(x, Word)
-            and x.lemma.lower() in WEAR_VERBS
-            and x.relation is None
-            and k + 1 < len(items)
-            and _wearable(items[k + 1])
+            wear
+            and j < len(items)
+            and _wearable(items[j])
             # "a girl, wearing a skirt, …": a wear verb opening its block is the previous noun's
             and (k == 0 or any(isinstance(y, NounPosi) for y in items[:k]))
         ):
             out.append(RelationMark(x.i, x.i, spec.name, x.span))
+            k = j  # the words of the noun phrase its reader left out are the garment's
         else:
             out.append(x)
+            k += 1
     return out
+
+
+_LEFT_OUT = frozenset({"DT", "PDT", "RB", "JJ", "VBN", "VBG"})
+
+
+def _garment_after(items: list[Item], j: int) -> int:
+    """Where the noun after a wear verb is: past the words of its phrase that the noun phrase
+    reader left out ("wearing a slightly torn coat", "a woolly hat" tagged as an adverb)."""
+    k = j
+    while k < len(items) and k - j < 3 and isinstance(items[k], Word) and items[k].tag in _LEFT_OUT:
+        k += 1
+    return k if k < len(items) and isinstance(items[k], NounPosi) else j
 
 
 def _outfit(fact: Fact, registry: Registry, antecedent: NounPosi | None = None) -> RelationPosi | None:
@@ -107,6 +125,9 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
         if wearer is not None and fact.holder is not None and _wearable(fact.holder):
             _hand_holding_to_wearer(fact, wearer)  # "… and black boots is holding a cup"
             wearer = None
+            continue
+        if wearer is not None and _wear_leading_clothes(fact, wearer[1], words):
+            wearer = None  # "… and black jeans is watching her": the jeans are worn, she is watched
             continue
         if wearer is not None and _companions(fact):
             _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
@@ -232,6 +253,25 @@ def _wear_leading_garment(fact: Fact, worn: RelationPosi) -> bool:
     fact.standalone.remove(garment)
     worn.supporters.append(garment)
     garment.role = "supporter"
+    return True
+
+
+def _wear_leading_clothes(fact: Fact, worn: RelationPosi, words: list[Word] | None) -> bool:
+    """The block goes on with garments, then a verb and its object ("… and black jeans is watching
+    her"): the garments are worn too, and only the object after the verb is the block's own."""
+    if words is None or fact.holder is not None or not fact.has_verb:
+        return False
+    lead = list(itertools.takewhile(_wearable, fact.dependents))
+    rest = fact.dependents[len(lead) :]
+    if not lead or not rest:
+        return False
+    verb = next((w for w in words[lead[-1].last + 1 :] if w.pos in ("VERB", "AUX") or w.tag.startswith("VB")), None)
+    if verb is None or any(np.first < verb.i for np in rest):
+        return False
+    for garment in lead:
+        garment.role = "supporter"
+    worn.supporters.extend(lead)
+    fact.dependents = rest
     return True
 
 

@@ -416,3 +416,38 @@ def test_a_word_read_as_a_noun_that_names_no_thing_stays_out_of_a_list_of_clothe
     continue_held_outfits(mains, [held])
     assert held.dependents == [cap, pullover]
     assert mains[1].dependents == [colour]
+
+
+@pytest.mark.parametrize(
+    "text, garment",
+    [
+        # the garment after "in a X and" is worn too, though its block goes on with a verb and its object
+        ("The woman in a yellow blouse and grey trousers is greeting him.", "trousers"),
+        ("A boy in a green hoodie and brown boots is chasing her.", "boot"),
+        # the wearer left unsaid ("the other one"): the clothes stay, but no garment is in the other
+        ("The other one in a blue coat and white sneakers is calling them.", None),
+    ],
+)
+def test_the_last_garment_before_a_verb_and_its_object_is_worn(text, garment):
+    ir, sink = compile_text(text)
+    assert not ir.relations
+    if garment is not None:
+        assert garment not in counts(ir)
+        assert any(d.code == "nlp-worn" and f"'{garment}'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A jacket on the chair.", {("jacket", "on", ("chair",))}),
+        ("A woolly hat lies on the bed.", {("hat", "on", ("bed",))}),
+        (
+            "A girl sits on the sofa and a coat hangs behind the door.",
+            {("girl", "on", ("sofa",)), ("coat", "behind", ("door",))},
+        ),
+    ],
+)
+def test_a_garment_nobody_wears_keeps_its_place_phrase(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-worn" not in codes(sink)
