@@ -140,6 +140,8 @@ def _name_elided(facts: list[Fact]) -> None:
 
 
 def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
+    # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
+    picking = {id(f) for f in facts if any(np.elided and np.det in ("one", "def") for np in f.dependents)}
     _name_elided(facts)
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
@@ -186,7 +188,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             else:
                 waiting_nouns.extend(fact.dependents)
             continue
-        if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact)):
+        if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact) or id(fact) in picking):
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
             waiting_nouns = []
         elif waiting_nouns and _described_apart(waiting_nouns, fact):

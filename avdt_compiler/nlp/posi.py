@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import WEARING, dressed_in_colours, wear_marks
+from .dress import WEAR_VERBS, WEARING, dressed_in_colours, wear_marks
 from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -39,7 +39,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _implicit_them(_reciprocals(items), registry)
+    items = _implicit_them(_reciprocals(_elided_one(items, registry)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -236,6 +236,53 @@ def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
     return out
 
 
+def _elided_one(items: list[Item], registry: Registry) -> list[Item]:
+    """ "two men, one in a red shirt …", "the first one wearing a cap": "one" opening a block right
+    before a relation phrase or a wear verb, in a block that dresses someone, stands for a noun named
+    before (an elided noun, named by `coordination`, a person: `_name_elided`), and the phrase is
+    about it — not about the next noun, a garment."""
+    lead: list[Word] = []
+    for x in items:
+        if not isinstance(x, Word):
+            break
+        lead.append(x)
+    k = 1 if lead and lead[0].lower in lx.DEFINITE_DETS else 0
+    ordinal = lx.ordinal_value(lead[k].lower) if k < len(lead) else None
+    k += ordinal is not None
+    if k >= len(lead) or lead[k].lower != "one":
+        return items
+    j = k + 1
+    while j < len(items) and isinstance(items[j], Word) and items[j].lemma.lower() == "be":
+        j += 1  # "one is wearing a cap"
+    after = items[j] if j < len(items) else None
+    if not (isinstance(after, RelationMark) or (isinstance(after, Word) and after.lemma.lower() in WEAR_VERBS)):
+        return items
+    if not _dresses(items[j:], registry):
+        return items  # "one on the table": whose one is for the linker's other readings
+    span = make_span(lead[0].start, lead[k].end)
+    det = "def" if ordinal is not None else "one"  # "the first one": that one; "(the) one": one of them
+    one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=lead[k].i, det=det, elided=True)
+    one.ordinal = ordinal
+    return [one, *items[k + 1 :]]
+
+
+def _dresses(items: list[Item], registry: Registry) -> bool:
+    """Whether the items wear something: a wear verb, or a wearing phrase ("in") before clothes."""
+    for k, x in enumerate(items):
+        if isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS:
+            return True
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        if (
+            isinstance(x, RelationMark)
+            and getattr(registry.get(x.name), "support", None) == WEARING
+            and isinstance(nxt, NounPosi)
+            and not nxt.pronoun
+            and lx.is_clothing(nxt.lemma)
+        ):
+            return True
+    return False
+
+
 def _the_other(items: list[Item]) -> NounPosi | None:
     """ "the other" opening a block with no noun of its own: an elided noun, named before."""
     if len(items) < 3 or not all(isinstance(x, Word) for x in items[:2]):
@@ -337,6 +384,10 @@ def _assign_roles(
     for np in candidates:
         if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
             np.elided, np.drop = True, None
+        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None and _dresses(items, registry):
+            # "the one in the front", "the second one wearing a hat": one of the nouns named before
+            np.elided, np.drop = True, None
+            np.det = "def" if np.ordinal is not None else "one"
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:

@@ -437,6 +437,34 @@ def test_the_last_garment_before_a_verb_and_its_object_is_worn(text, garment):
 
 
 @pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # "one" opening a block that dresses someone is one of the people named before
+        (
+            "Two men, one in a brown jacket and black jeans is standing by the van.",
+            {("man", "beside", ("van",))},
+            {"man": 2, "van": 1},
+        ),
+        (
+            "Three girls, the second one wearing a straw hat and a coat, standing behind the hedge.",
+            {("girl", "behind", ("hedge",))},
+            {"girl": 3, "hedge": 1},
+        ),
+        # a garment worn by that one is no dependent of the wear verb after it
+        ("Two boys, one in a grey beanie wearing a scarf, the other in a red coat.", set(), {"boy": 2}),
+        # the words of the garment's phrase the noun phrase reader left out are the garment's
+        ("A man wearing a slightly torn coat is standing by the gate.", {("man", "beside", ("gate",))}, None),
+    ],
+)
+def test_one_of_several_people_in_clothes_takes_the_place_phrase(text, expected, n):
+    ir, sink = compile_text(text)
+    assert {(d.split("_")[0], r, tuple(s.split("_")[0] for s in ss)) for d, r, ss in triples(ir)} == expected
+    if n is not None:
+        assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
     "text, expected",
     [
         ("A jacket on the chair.", {("jacket", "on", ("chair",))}),
