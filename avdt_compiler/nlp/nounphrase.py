@@ -213,6 +213,11 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
     ):
         return True  # "a pink-and-white chequered shirt": the parser made the participle a conjunct
     nxt = words[k + 1] if k + 1 < len(words) else None
+    if w.pos == "ADV" and k > n and nxt is not None and nxt.relation is None:
+        if nxt.pos in ("NOUN", "PROPN") and (w.dep == "amod" or w.head == nxt.i):
+            return True  # "a woolly hat": an adjective the tagger made an adverb, its parse the noun's
+        if nxt.tag in ("VBN", "VBG") and nxt.dep in ("amod", "compound"):
+            return True  # "a slightly torn coat": a degree of the participle
     if nxt is None or not (nxt.pos == "NUM" or _adjective_like(nxt)):
         return False
     if w.pos == "ADV":

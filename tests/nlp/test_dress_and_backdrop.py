@@ -479,3 +479,22 @@ def test_a_garment_nobody_wears_keeps_its_place_phrase(text, expected):
     ir, sink = compile_text(text)
     assert triples(ir) == expected
     assert "nlp-worn" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "woolly" tagged an adverb: still a word of the scarf's phrase, not the end of a phrase "a knitted"
+        (
+            "A girl wearing a knitted woolly scarf and a light and dark blue striped sweater with a black zip, "
+            "leaning on a railing.",
+            {("girl", "against", ("railing",))},
+        ),
+        # a degree of the participle before the noun
+        ("A woman wearing a partly faded apron stands by the door.", {("woman", "beside", ("door",))}),
+    ],
+)
+def test_an_adverb_inside_a_garments_phrase_keeps_the_phrase_whole(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert set(counts(ir)) == {d for d, _, _ in expected} | {s for _, _, ss in expected for s in ss}
