@@ -176,9 +176,9 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                 if main is None:
                     joined.append(fact)
                 else:
-                    _append_fragment(main, fact)
+                    _append_fragment(main, fact, registry)
             elif joined:
-                _append_fragment(joined[-1], fact)
+                _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
                 fact, facts[n + 1], fact.held_by is not None and _list_ahead(facts, n + 1, fact.held_by)
             ):
@@ -445,13 +445,31 @@ def _after_part(previous: Fact, fragment: Fact) -> bool:
     )
 
 
-def _append_fragment(previous: Fact, fragment: Fact) -> None:
-    if previous.relations and previous.last_role == "supporter":
+def _append_fragment(previous: Fact, fragment: Fact, registry: Registry) -> None:
+    if (
+        previous.relations
+        and previous.last_role == "supporter"
+        and _wears_no_being(previous.relations[-1], fragment, registry)
+    ):
+        previous.standalone.extend(fragment.dependents)  # "… wearing a hat (except for two kids)": no kid worn
+    elif previous.relations and previous.last_role == "supporter":
         previous.relations[-1].supporters.extend(fragment.dependents)
         for np in fragment.dependents:
             np.role = "supporter"
     else:
         previous.dependents.extend(fragment.dependents)
+
+
+def _wears_no_being(r: RelationPosi, fragment: Fact, registry: Registry) -> bool:
+    """The last relation dresses someone in clothes, and the fragment after it names people or
+    animals: no one wears them, they are in the scene of their own."""
+    return (
+        getattr(registry.get(r.name), "support", None) == "inside"
+        and bool(r.supporters)
+        and all(not s.pronoun and lx.can_wear(s.lemma) for s in r.supporters)
+        and bool(fragment.dependents)
+        and all(not np.pronoun and lx.is_being(np.lemma) for np in fragment.dependents)
+    )
 
 
 def _turn_passives(facts: list[Fact]) -> list[Fact]:

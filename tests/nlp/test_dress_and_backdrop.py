@@ -498,3 +498,12 @@ def test_an_adverb_inside_a_garments_phrase_keeps_the_phrase_whole(text, expecte
     ir, sink = compile_text(text)
     assert triples(ir) == expected
     assert set(counts(ir)) == {d for d, _, _ in expected} | {s for _, _, ss in expected for s in ss}
+
+
+def test_people_named_after_a_wearing_phrase_are_not_worn():
+    ir, sink = compile_text(
+        "The pupils are sitting at long benches, most of them wearing a yellow cap (except for three girls)."
+    )
+    assert ("pupil", "at", ("bench",)) in triples(ir)
+    assert not any(r.supporters and r.supporters[0].startswith("girl") for r in ir.relations)
+    assert counts(ir).get("girl") == 3
