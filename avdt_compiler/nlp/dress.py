@@ -297,13 +297,13 @@ def _with_holder(extra: Fact) -> NounPosi | None:
 
 
 def _held_outfit(extra: Fact) -> NounPosi | None:
-    """The person of a construction fact "a man with a cap": clothes held by one person. A "with"
-    list that opens with no thing ("with a sceptic look, a cap and …", the note's `noted_for`) or
-    with the person's own body ("with curly hair, a cap and …") may go on with clothes too."""
+    """The person of a construction fact "a man with a cap": what one person comes with, a list
+    that may go on with clothes ("with a cap, a coat and boots"). So does a list that opens with
+    no thing ("with a sceptic look, a cap and …", the note's `noted_for`), with the person's own
+    body ("with curly hair, …") or with what the person carries ("with a backpack, a cap and
+    jeans"): the linker tells what is worn from what is carried (`holding.held_relation`)."""
     person = _with_holder(extra) or extra.noted_for
-    # "with a sceptic look": no thing; "with long hair": the person's own
-    held = [d for d in extra.dependents if d.drop is None and not lx.is_body_part(d.lemma)]
-    if person is None or not lx.is_person(person.lemma) or not all(_clothing(d) for d in held):
+    if person is None or not lx.is_person(person.lemma):
         return None
     return person
 

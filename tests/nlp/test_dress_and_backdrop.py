@@ -376,6 +376,12 @@ def test_a_camera_beside_something_is_a_thing():
             {("woman", "on", ("bench",))},
             {"woman": 1, "bench": 1},
         ),
+        # ... or with what the person carries: the backpack is beside the boy, the cap and jeans worn
+        (
+            "A boy with a school bag, a green cap and jeans is waiting in front of the bus.",
+            {("boy", "in_front_of", ("bus",)), ("school bag", "beside", ("boy",))},
+            {"boy": 1, "bus": 1, "school bag": 1},
+        ),
         # an adverb grading the participle before the first garment ("slightly faded")
         (
             "A fair-haired boy with a slightly faded red cap, grey shirt and blue shorts, behind a low fence.",
