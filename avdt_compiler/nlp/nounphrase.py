@@ -376,8 +376,9 @@ def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
 
 def _names_a_species(prev: Word, rest: list[Word]) -> bool:
     """ "an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
-    the species WordNet names with the compound, not what the thing is made of."""
-    if not lx.material_of(prev.lower):
+    the species WordNet names with the compound, not what the thing is made of. A garment is no
+    living thing: "a leather jacket" is of leather (WordNet's leatherjacket is a fish)."""
+    if not lx.material_of(prev.lower) or lx.is_clothing(rest[-1].lemma.lower()):
         return False
     compound = _compound_with(prev, rest)
     return compound is not None and lx.names_species(compound)

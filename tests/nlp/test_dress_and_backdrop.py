@@ -513,3 +513,12 @@ def test_people_named_after_a_wearing_phrase_are_not_worn():
     assert ("pupil", "at", ("bench",)) in triples(ir)
     assert not any(r.supporters and r.supporters[0].startswith("girl") for r in ir.relations)
     assert counts(ir).get("girl") == 3
+
+
+def test_a_garment_of_a_material_is_that_garment_not_a_species():
+    ir, sink = compile_text("A man with a beard, a grey hat and a leather jacket is leaning against the fence.")
+    assert triples(ir) == {("man", "against", ("fence",))}
+    ir, _ = compile_text("A leather jacket lies on the sofa.")
+    assert triples(ir) == {("jacket", "on", ("sofa",))}
+    (jacket,) = [o for o in ir.objects if o.noun == "jacket"]
+    assert jacket.attributes.material == "leather"
