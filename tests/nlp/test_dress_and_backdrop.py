@@ -522,3 +522,11 @@ def test_a_garment_of_a_material_is_that_garment_not_a_species():
     assert triples(ir) == {("jacket", "on", ("sofa",))}
     (jacket,) = [o for o in ir.objects if o.noun == "jacket"]
     assert jacket.attributes.material == "leather"
+
+
+def test_a_garment_named_in_the_plural_whose_singular_is_none_is_one_garment():
+    ir, sink = compile_text("A young woman wearing a sun hat and red shorts is sitting on a rock.")
+    assert triples(ir) == {("woman", "on", ("rock",))} or triples(ir) == {("young woman", "on", ("rock",))}
+    assert any(d.code == "nlp-worn" and "'shorts'" in d.message for d in sink.items)
+    ir, _ = compile_text("Some grey shorts lie on the bed.")
+    assert counts(ir).get("shorts") == 1
