@@ -18,6 +18,7 @@ turns into wearing. Two things need more than one block:
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 
 from ..relations import Registry
 from . import lexicon as lx
@@ -150,6 +151,33 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             np.role = "supporter"
         fact.relations = []
     return facts
+
+
+def share_with_dressed_company(facts: list[Fact], registry: Registry, words: list[Word]) -> None:
+    """ "a woman in a red coat and a man in a grey suit are sitting on a bench": the wearing phrase
+    keeps the first person's block from being a bare noun the join gives the clause to; the plural
+    verb says the clause is both people's, so the first takes its relations too."""
+    for first, fact in zip(facts, facts[1:]):
+        outfit = _outfit(first, registry)
+        if (
+            outfit is None
+            or first.has_verb
+            or first.dependents[0].pronoun
+            or not lx.is_person(first.dependents[0].lemma)
+            or any(r is not outfit for r in first.relations)
+            or not fact.and_right_before
+            or not fact.has_verb
+            or not fact.dependents
+            or fact.dependents[0].pronoun
+            or not lx.is_person(fact.dependents[0].lemma)
+        ):
+            continue
+        person = fact.dependents[0]
+        verb = next((w for w in words[person.last + 1 :] if w.pos in ("VERB", "AUX")), None)
+        if verb is None or not (verb.tag == "VBP" or verb.lower == "were"):
+            continue  # "… and a man in a grey suit is sitting on a bench": his alone
+        own = _outfit(fact, registry)
+        first.relations.extend(replace(r, supporters=list(r.supporters)) for r in fact.relations if r is not own)
 
 
 def _all_dropped(fact: Fact) -> bool:

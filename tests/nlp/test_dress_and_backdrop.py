@@ -530,3 +530,23 @@ def test_a_garment_named_in_the_plural_whose_singular_is_none_is_one_garment():
     assert any(d.code == "nlp-worn" and "'shorts'" in d.message for d in sink.items)
     ir, _ = compile_text("Some grey shorts lie on the bed.")
     assert counts(ir).get("shorts") == 1
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "An old woman in a green coat and a boy in a red jumper are sitting on a bench.",
+            {("woman", "on", ("bench",)), ("boy", "on", ("bench",))},
+        ),
+        # a singular verb: the clause is the boy's alone
+        (
+            "An old woman in a green coat and a boy in a red jumper is sitting on a bench.",
+            {("boy", "on", ("bench",))},
+        ),
+    ],
+)
+def test_two_people_in_clothes_share_the_clause_of_a_plural_verb(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir)["bench"] == 1
