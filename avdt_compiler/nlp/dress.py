@@ -344,7 +344,7 @@ def _held_by_garment(extra: Fact) -> NounPosi | None:
 
 def _only_clothes(fact: Fact, words: list[Word] | None = None, wearer: NounPosi | None = None) -> bool:
     """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")? A
-    word read as a noun that names no thing is no else ("a claret vest": a colour, left for its
+    word read as a noun that names no thing does not count ("a claret vest": a colour, left for its
     note, `_take_clothes`)."""
     things = [np for np in fact.dependents if np.drop is None]
     if fact.holder is not None or not things:
