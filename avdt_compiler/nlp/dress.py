@@ -17,6 +17,9 @@ turns into wearing. Two things need more than one block:
 
 from __future__ import annotations
 
+import itertools
+from dataclasses import replace
+
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
@@ -44,20 +47,36 @@ def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     if spec is None:
         return items
     out: list[Item] = []
-    for k, x in enumerate(items):
+    k = 0
+    while k < len(items):
+        x = items[k]
+        wear = isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS and x.relation is None
+        j = _garment_after(items, k + 1) if wear else k + 1
         if (
-            isinstance(x, Word)
-            and x.lemma.lower() in WEAR_VERBS
-            and x.relation is None
-            and k + 1 < len(items)
-            and _wearable(items[k + 1])
+            wear
+            and j < len(items)
+            and _wearable(items[j])
             # "a girl, wearing a skirt, …": a wear verb opening its block is the previous noun's
             and (k == 0 or any(isinstance(y, NounPosi) for y in items[:k]))
         ):
             out.append(RelationMark(x.i, x.i, spec.name, x.span))
+            k = j  # the words of the noun phrase its reader left out are the garment's
         else:
             out.append(x)
+            k += 1
     return out
+
+
+_LEFT_OUT = frozenset({"DT", "PDT", "RB", "JJ", "VBN", "VBG"})
+
+
+def _garment_after(items: list[Item], j: int) -> int:
+    """Where the noun after a wear verb is: past the words of its phrase that the noun phrase
+    reader left out ("wearing a slightly torn coat", "a woolly hat" tagged as an adverb)."""
+    k = j
+    while k < len(items) and k - j < 3 and isinstance(items[k], Word) and items[k].tag in _LEFT_OUT:
+        k += 1
+    return k if k < len(items) and isinstance(items[k], NounPosi) else j
 
 
 def _outfit(fact: Fact, registry: Registry, antecedent: NounPosi | None = None) -> RelationPosi | None:
@@ -108,6 +127,9 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             _hand_holding_to_wearer(fact, wearer)  # "… and black boots is holding a cup"
             wearer = None
             continue
+        if wearer is not None and _wear_leading_clothes(fact, wearer[1], words):
+            wearer = None  # "… and black jeans is watching her": the jeans are worn, she is watched
+            continue
         if wearer is not None and _companions(fact):
             _list_with_wearer(fact, facts)  # "a man in a coat, a dog and a cat": no dog in the coat
             continue
@@ -115,10 +137,11 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             wearer = None
             continue
         owner, worn = wearer
-        for np in fact.dependents:
+        clothes = _take_clothes(fact)
+        for np in clothes:
             if not _wearable(np):
                 np.drop = "worn"  # "runners": a garment here, which the lexicon does not know; its note says so
-        worn.supporters.extend(fact.dependents)
+        worn.supporters.extend(clothes)
         for r in fact.relations:
             if all(_wearable(s) for s in r.supporters):
                 worn.supporters.extend(r.supporters)  # "a light shirt below a pink shirt": both worn
@@ -126,8 +149,35 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
                 owner.relations.append(r)
         for np in worn.supporters:
             np.role = "supporter"
-        fact.dependents, fact.relations = [], []
+        fact.relations = []
     return facts
+
+
+def share_with_dressed_company(facts: list[Fact], registry: Registry, words: list[Word]) -> None:
+    """ "a woman in a red coat and a man in a grey suit are sitting on a bench": the wearing phrase
+    keeps the first person's block from being a bare noun the join gives the clause to; the plural
+    verb says the clause is both people's, so the first takes its relations too."""
+    for first, fact in zip(facts, facts[1:]):
+        outfit = _outfit(first, registry)
+        if (
+            outfit is None
+            or first.has_verb
+            or first.dependents[0].pronoun
+            or not lx.is_person(first.dependents[0].lemma)
+            or any(r is not outfit for r in first.relations)
+            or not fact.and_right_before
+            or not fact.has_verb
+            or not fact.dependents
+            or fact.dependents[0].pronoun
+            or not lx.is_person(fact.dependents[0].lemma)
+        ):
+            continue
+        person = fact.dependents[0]
+        verb = next((w for w in words[person.last + 1 :] if w.pos in ("VERB", "AUX")), None)
+        if verb is None or not (verb.tag == "VBP" or verb.lower == "were"):
+            continue  # "… and a man in a grey suit is sitting on a bench": his alone
+        own = _outfit(fact, registry)
+        first.relations.extend(replace(r, supporters=list(r.supporters)) for r in fact.relations if r is not own)
 
 
 def _all_dropped(fact: Fact) -> bool:
@@ -234,6 +284,25 @@ def _wear_leading_garment(fact: Fact, worn: RelationPosi) -> bool:
     return True
 
 
+def _wear_leading_clothes(fact: Fact, worn: RelationPosi, words: list[Word] | None) -> bool:
+    """The block goes on with garments, then a verb and its object ("… and black jeans is watching
+    her"): the garments are worn too, and only the object after the verb is the block's own."""
+    if words is None or fact.holder is not None or not fact.has_verb:
+        return False
+    lead = list(itertools.takewhile(_wearable, fact.dependents))
+    rest = fact.dependents[len(lead) :]
+    if not lead or not rest:
+        return False
+    verb = next((w for w in words[lead[-1].last + 1 :] if w.pos in ("VERB", "AUX") or w.tag.startswith("VB")), None)
+    if verb is None or any(np.first < verb.i for np in rest):
+        return False
+    for garment in lead:
+        garment.role = "supporter"
+    worn.supporters.extend(lead)
+    fact.dependents = rest
+    return True
+
+
 def _hand_holding_to_wearer(fact: Fact, wearer: tuple[Fact, RelationPosi]) -> None:
     """The last garment of an outfit is the subject of a holding verb: the garment is worn, the
     person holds the thing."""
@@ -256,10 +325,13 @@ def _with_holder(extra: Fact) -> NounPosi | None:
 
 
 def _held_outfit(extra: Fact) -> NounPosi | None:
-    """The person of a construction fact "a man with a cap": clothes held by one person."""
-    person = _with_holder(extra)
-    held = [d for d in extra.dependents if d.drop is None]  # "with a sceptic look, a cap and …": no thing
-    if person is None or not lx.is_person(person.lemma) or not all(_clothing(d) for d in held):
+    """The person of a construction fact "a man with a cap": what one person comes with, a list
+    that may go on with clothes ("with a cap, a coat and boots"). So does a list that opens with
+    no thing ("with a sceptic look, a cap and …", the note's `noted_for`), with the person's own
+    body ("with curly hair, …") or with what the person carries ("with a backpack, a cap and
+    jeans"): the linker tells what is worn from what is carried (`holding.held_relation`)."""
+    person = _with_holder(extra) or extra.noted_for
+    if person is None or not lx.is_person(person.lemma):
         return None
     return person
 
@@ -271,13 +343,24 @@ def _held_by_garment(extra: Fact) -> NounPosi | None:
 
 
 def _only_clothes(fact: Fact, words: list[Word] | None = None, wearer: NounPosi | None = None) -> bool:
-    """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")?"""
-    if fact.holder is not None or not fact.dependents:
+    """Does this block name clothes and nothing else, held by no one ("…, a coat and boots")? A
+    word read as a noun that names no thing does not count ("a claret vest": a colour, left for its
+    note, `_take_clothes`)."""
+    things = [np for np in fact.dependents if np.drop is None]
+    if fact.holder is not None or not things:
         return False
     return all(
         _wearable(np) or (words is not None and wearer is not None and _worn_in_list(np, words, wearer))
-        for np in fact.dependents
+        for np in things
     )
+
+
+def _take_clothes(fact: Fact) -> list[NounPosi]:
+    """The clothes of a block of clothes (`_only_clothes`), which leaves it; the words that name no
+    thing stay its dependents, without relations, for their notes."""
+    things = [np for np in fact.dependents if np.drop is None]
+    fact.dependents = [np for np in fact.dependents if np.drop is not None]
+    return things
 
 
 def _worn_in_list(np: NounPosi, words: list[Word], wearer: NounPosi) -> bool:
@@ -322,6 +405,8 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
     for fact in facts:
         if not fact.dependents and not fact.relations and not fact.standalone:
             continue  # a block whose garments went to the outfit before it
+        if wearer is not None and not wearer[2] and _all_dropped(fact) and not fact.relations:
+            continue  # "with a red cap, a big smile and a coat": the smile is no thing, the list goes on
         held = next((by_person[id(d)] for d in fact.dependents if id(d) in by_person), None)
         if held is not None and len(fact.dependents) == 1:
             wearer = (fact, held, False)
@@ -335,7 +420,15 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
             wearer = None
             continue
         owner, outfit, _ = wearer
-        outfit.dependents.extend(fact.dependents)
+        if not outfit.relations:  # the list opened with no thing (`noted_for`): the clothes are held from here
+            person = outfit.noted_for
+            outfit = Fact([], [RelationPosi(HOLDING, [person], fact.span)], fact.span)
+            extras.append(outfit)
+            wearer = (owner, outfit, False)
+        parts = wearer[2]  # "a shirt with short sleeves, a round collar": all the shirt's
+        outfit.dependents.extend(fact.dependents if parts else _take_clothes(fact))
+        if parts:
+            fact.dependents = []
         for r in fact.relations:
             if r.supporters and all(_wearable(s) for s in r.supporters):
                 for garment in r.supporters:  # "…, a vest under a large cloth": both worn
@@ -346,7 +439,7 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
                         outfit.standalone.append(garment)  # for its note
             else:
                 owner.relations.append(r)
-        fact.dependents, fact.relations = [], []
+        fact.relations = []
     return facts
 
 

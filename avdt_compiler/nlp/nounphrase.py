@@ -213,6 +213,11 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
     ):
         return True  # "a pink-and-white chequered shirt": the parser made the participle a conjunct
     nxt = words[k + 1] if k + 1 < len(words) else None
+    if w.pos == "ADV" and k > n and nxt is not None and nxt.relation is None:
+        if nxt.pos in ("NOUN", "PROPN") and (w.dep == "amod" or w.head == nxt.i):
+            return True  # "a woolly hat": an adjective the tagger made an adverb, its parse the noun's
+        if nxt.tag in ("VBN", "VBG") and nxt.dep in ("amod", "compound"):
+            return True  # "a slightly torn coat": a degree of the participle
     if nxt is None or not (nxt.pos == "NUM" or _adjective_like(nxt)):
         return False
     if w.pos == "ADV":
@@ -371,8 +376,9 @@ def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
 
 def _names_a_species(prev: Word, rest: list[Word]) -> bool:
     """ "an oak tree", "a cherry tree", "a rubber plant": a material word before a living thing is
-    the species WordNet names with the compound, not what the thing is made of."""
-    if not lx.material_of(prev.lower):
+    the species WordNet names with the compound, not what the thing is made of. A garment is no
+    living thing: "a leather jacket" is of leather (WordNet's leatherjacket is a fish)."""
+    if not lx.material_of(prev.lower) or lx.is_clothing(rest[-1].lemma.lower()):
         return False
     compound = _compound_with(prev, rest)
     return compound is not None and lx.names_species(compound)

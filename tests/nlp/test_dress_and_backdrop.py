@@ -354,3 +354,199 @@ def test_a_verb_that_turns_someone_to_the_camera_turns_them_to_the_viewer(text, 
 def test_a_camera_beside_something_is_a_thing():
     ir, _ = compile_text("The tripod stands next to the camera.")
     assert triples(ir) == {("tripod", "beside", ("camera",))}
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # the "with" list opens with no thing (a smile, a look): the clothes after it are still worn
+        (
+            "A little girl with a shy smile, yellow hat and green coat standing in front of a wooden gate.",
+            {("girl", "in_front_of", ("gate",))},
+            {"girl": 1, "gate": 1},
+        ),
+        (
+            "A tall man with a friendly look, a black cap and a brown jacket is waiting beside the car.",
+            {("man", "beside", ("car",))},
+            {"man": 1, "car": 1},
+        ),
+        # ... or with the person's own body: the hair is no garment, and no thing that stops the list
+        (
+            "An old woman with grey hair, a blue scarf and a long coat sitting on a bench.",
+            {("woman", "on", ("bench",))},
+            {"woman": 1, "bench": 1},
+        ),
+        # ... or with what the person carries: the backpack is beside the boy, the cap and jeans worn
+        (
+            "A boy with a school bag, a green cap and jeans is waiting in front of the bus.",
+            {("boy", "in_front_of", ("bus",)), ("school bag", "beside", ("boy",))},
+            {"boy": 1, "bus": 1, "school bag": 1},
+        ),
+        # an adverb grading the participle before the first garment ("slightly faded")
+        (
+            "A fair-haired boy with a slightly faded red cap, grey shirt and blue shorts, behind a low fence.",
+            {("boy", "behind", ("fence",))},
+            {"boy": 1, "fence": 1},
+        ),
+    ],
+)
+def test_clothes_listed_after_a_with_that_opens_with_no_garment_are_worn(text, expected, n):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+def test_a_big_smile_in_the_middle_of_a_with_list_does_not_end_it():
+    ir, sink = compile_text("A boy with a red cap, a big smile and a green coat, standing by the door.")
+    assert triples(ir) == {("boy", "beside", ("door",))}
+    assert "coat" not in counts(ir)
+
+
+def test_a_word_read_as_a_noun_that_names_no_thing_stays_out_of_a_list_of_clothes():
+    """ "…, white shirt and a claret vest pullover": the tagger made the colour a noun of its own;
+    the block is still clothes, the pullover worn, and the colour word stays for its note."""
+    from avdt_compiler.ir import Span
+    from avdt_compiler.nlp.block_meaning import HOLDING, Fact, RelationPosi
+    from avdt_compiler.nlp.dress import continue_held_outfits
+    from avdt_compiler.nlp.nounphrase import NounPosi
+
+    def noun(lemma, at, drop=None):
+        span = Span(start=at, end=at + 1)
+        return NounPosi(lemma=lemma, span=span, noun_span=span, first=at, last=at, drop=drop)
+
+    boy, cap, colour, pullover = noun("boy", 1), noun("cap", 4), noun("claret", 7, "abstract"), noun("pullover", 8)
+    span = Span(start=0, end=9)
+    held = Fact([cap], [RelationPosi(HOLDING, [boy], span)], span)
+    mains = [Fact([boy], [], span), Fact([colour, pullover], [], span)]
+    continue_held_outfits(mains, [held])
+    assert held.dependents == [cap, pullover]
+    assert mains[1].dependents == [colour]
+
+
+@pytest.mark.parametrize(
+    "text, garment",
+    [
+        # the garment after "in a X and" is worn too, though its block goes on with a verb and its object
+        ("The woman in a yellow blouse and grey trousers is greeting him.", "trousers"),
+        ("A boy in a green hoodie and brown boots is chasing her.", "boot"),
+        # the wearer left unsaid ("the other one"): the clothes stay, but no garment is in the other
+        ("The other one in a blue coat and white sneakers is calling them.", None),
+    ],
+)
+def test_the_last_garment_before_a_verb_and_its_object_is_worn(text, garment):
+    ir, sink = compile_text(text)
+    assert not ir.relations
+    if garment is not None:
+        assert garment not in counts(ir)
+        assert any(d.code == "nlp-worn" and f"'{garment}'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected, n",
+    [
+        # "one" opening a block that dresses someone is one of the people named before
+        (
+            "Two men, one in a brown jacket and black jeans is standing by the van.",
+            {("man", "beside", ("van",))},
+            {"man": 2, "van": 1},
+        ),
+        (
+            "Three girls, the second one wearing a straw hat and a coat, standing behind the hedge.",
+            {("girl", "behind", ("hedge",))},
+            {"girl": 3, "hedge": 1},
+        ),
+        # a garment worn by that one is no dependent of the wear verb after it
+        ("Two boys, one in a grey beanie wearing a scarf, the other in a red coat.", set(), {"boy": 2}),
+        # the words of the garment's phrase the noun phrase reader left out are the garment's
+        ("A man wearing a slightly torn coat is standing by the gate.", {("man", "beside", ("gate",))}, None),
+    ],
+)
+def test_one_of_several_people_in_clothes_takes_the_place_phrase(text, expected, n):
+    ir, sink = compile_text(text)
+    assert {(d.split("_")[0], r, tuple(s.split("_")[0] for s in ss)) for d, r, ss in triples(ir)} == expected
+    if n is not None:
+        assert counts(ir) == n
+    assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A jacket on the chair.", {("jacket", "on", ("chair",))}),
+        ("A woolly hat lies on the bed.", {("hat", "on", ("bed",))}),
+        (
+            "A girl sits on the sofa and a coat hangs behind the door.",
+            {("girl", "on", ("sofa",)), ("coat", "behind", ("door",))},
+        ),
+    ],
+)
+def test_a_garment_nobody_wears_keeps_its_place_phrase(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert "nlp-worn" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # "woolly" tagged an adverb: still a word of the scarf's phrase, not the end of a phrase "a knitted"
+        (
+            "A girl wearing a knitted woolly scarf and a light and dark blue striped sweater with a black zip, "
+            "leaning on a railing.",
+            {("girl", "against", ("railing",))},
+        ),
+        # a degree of the participle before the noun
+        ("A woman wearing a partly faded apron stands by the door.", {("woman", "beside", ("door",))}),
+    ],
+)
+def test_an_adverb_inside_a_garments_phrase_keeps_the_phrase_whole(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert set(counts(ir)) == {d for d, _, _ in expected} | {s for _, _, ss in expected for s in ss}
+
+
+def test_people_named_after_a_wearing_phrase_are_not_worn():
+    ir, sink = compile_text(
+        "The pupils are sitting at long benches, most of them wearing a yellow cap (except for three girls)."
+    )
+    assert ("pupil", "at", ("bench",)) in triples(ir)
+    assert not any(r.supporters and r.supporters[0].startswith("girl") for r in ir.relations)
+    assert counts(ir).get("girl") == 3
+
+
+def test_a_garment_of_a_material_is_that_garment_not_a_species():
+    ir, sink = compile_text("A man with a beard, a grey hat and a leather jacket is leaning against the fence.")
+    assert triples(ir) == {("man", "against", ("fence",))}
+    ir, _ = compile_text("A leather jacket lies on the sofa.")
+    assert triples(ir) == {("jacket", "on", ("sofa",))}
+    (jacket,) = [o for o in ir.objects if o.noun == "jacket"]
+    assert jacket.attributes.material == "leather"
+
+
+def test_a_garment_named_in_the_plural_whose_singular_is_none_is_one_garment():
+    ir, sink = compile_text("A young woman wearing a sun hat and red shorts is sitting on a rock.")
+    assert triples(ir) == {("woman", "on", ("rock",))} or triples(ir) == {("young woman", "on", ("rock",))}
+    assert any(d.code == "nlp-worn" and "'shorts'" in d.message for d in sink.items)
+    ir, _ = compile_text("Some grey shorts lie on the bed.")
+    assert counts(ir).get("shorts") == 1
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "An old woman in a green coat and a boy in a red jumper are sitting on a bench.",
+            {("woman", "on", ("bench",)), ("boy", "on", ("bench",))},
+        ),
+        # a singular verb: the clause is the boy's alone
+        (
+            "An old woman in a green coat and a boy in a red jumper is sitting on a bench.",
+            {("boy", "on", ("bench",))},
+        ),
+    ],
+)
+def test_two_people_in_clothes_share_the_clause_of_a_plural_verb(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == expected
+    assert counts(ir)["bench"] == 1
