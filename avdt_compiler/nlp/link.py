@@ -64,6 +64,13 @@ class Linker:
         """Link one fact: its supporters, then its dependents, then record the relations."""
         for np in fact.nouns:
             self._singular_of_known(np)
+        named = [np for np in fact.dependents if not np.elided or self._name_elided(np)]
+        if fact.dependents and not named and not fact.standalone:
+            for r in fact.relations:  # what "another one" was placed by is said, not dropped
+                self.sink.warning(
+                    f"the relation '{r.name}' has no dependent object; it is ignored", r.span, code="nlp-no-dependent"
+                )
+        fact.dependents = named
         targets: list[Target] = []
         reciprocal = [
             r for r in fact.relations if r.supporters and all(s.pronoun == lx.RECIPROCAL for s in r.supporters)
@@ -240,7 +247,8 @@ class Linker:
         latest = self.state.latest(np.lemma, np.attrs)
         if latest is None and np.det == "def":
             latest = self.state.latest_of_head(np.lemma, np.attrs)  # "the bed" after "a double bed"
-        if latest is None:
+        if latest is None or (np.det == "other" and sum(o.count for o in self.state.of_noun(np.lemma, {})) == 1):
+            # "a girl reads; the other one walks": with one girl known, the other is a second girl
             return [self._new(np)]
         if np.det in ("def", "other", "each") or (np.det == "bare" and not np.plural):
             return [self._fresh_if_conflict(latest, np, targets)]  # "the lamp", "each lamp": known
@@ -515,6 +523,20 @@ class Linker:
         for o in found:
             self._seen(o, np)
         return found
+
+    def _name_elided(self, np: NounPosi) -> bool:
+        """ "A girl sits on the bed. Another one stands by the window.": a "one" whose sentence names
+        no noun before it is of the latest dependent's noun (`coordination` names it inside its
+        sentence); False, with a warning, when nothing was placed yet."""
+        for dependents, _, _ in reversed(self.state.recent):
+            named = [o for o in dependents if not o.part]
+            if named:
+                np.lemma, np.plural, np.count, np.elided = named[-1].noun, False, None, False
+                return True
+        self.sink.warning(
+            f"cannot tell what '{np.lemma or 'one'}' stands for; it is left out", np.span, code="nlp-pronoun"
+        )
+        return False
 
     def _owned(self, np: NounPosi) -> Obj:
         """ "There are twelve desks. The teacher's desk is …": a thing named by its owner is not one

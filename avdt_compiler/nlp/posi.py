@@ -335,7 +335,9 @@ def _assign_roles(
     nps = _nps(items)  # the list of items is not changed below
     candidates = [np for np in nps if id(np) not in taken]
     for np in candidates:
-        if np.lemma == "one" and np.det == "other":  # "the other one is standing": a noun named before
+        if np.lemma == "one" and np.det in ("other", "another"):
+            # "the other one is standing", "another one is walking": a noun named before (a new
+            # one of it after "another", docs/architecture.md §6)
             np.elided, np.drop = True, None
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
