@@ -17,6 +17,7 @@ from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .ellipsis import list_ends_in_ellipsis
 from .holding import held_relation, is_building_kind
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
@@ -201,9 +202,12 @@ def _one_of(word: Word, inner: NounPosi) -> NounPosi:
     return inner
 
 
-def with_constructions(items: list[Item], extra: list[Fact], registry: Registry | None = None) -> list[Item]:
+def with_constructions(
+    items: list[Item], extra: list[Fact], registry: Registry | None = None, words: list[Word] | None = None
+) -> list[Item]:
     """NP1 [filled] with NP2 [REL it]: NP2 in/on NP1. Without NP1 right before, NP2 just comes along.
-    A scene region right after NP2 places NP2, the nearest noun, unless NP2 is a part of NP1."""
+    A scene region right after NP2 places NP2, the nearest noun, unless NP2 is a part of NP1.
+    `words` (the sentence) let a list that goes on in later blocks say where it is."""
     out: list[Item] = []
     k = 0
     while k < len(items):
@@ -224,6 +228,8 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
         # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
         # thing is, or where the building stands, makes the building an object to stand by
         placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)
+        # "a hotel with palm trees, lamps and flags in front": the list ends where they are
+        placed = placed or (words is not None and isinstance(x, Word) and list_ends_in_ellipsis(words, x.i))
         if holder is not None and holder.drop == "building" and not placed and not _is_part(holder, held, registry):
             holder = None  # "a school with ten pupils": a building's own parts only, no companions
         each = holder is None and _each_holder(out)

@@ -97,6 +97,30 @@ def mark_ellipses(items: list[Item], words: list[Word], registry: Registry) -> l
     return out
 
 
+_LIST_TAGS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "CCONJ", "ADV"})  # noun phrases, "and"
+
+
+def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
+    """Whether the "with" list after words[start] ends in a relation phrase whose landmark is left
+    unsaid, across its commas and "and"s ("a hotel with palm trees, lamps and flags in front"):
+    noun phrases, then the phrase, then the end of the clause or a side noun with no "of"."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if words[j].pos not in _LIST_TAGS and words[j].text not in (",", "-"):
+            return False  # a verb or a preposition of its own: the list is not only nouns
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return False
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    if j < len(words) and words[j].lower in SIDE_NOUNS and words[j].relation is None:
+        j += 1  # "in front", "on top"
+        if j < len(words) and words[j].lower == "of":
+            return False
+    return j >= len(words) or words[j].pos in ("PUNCT", "CCONJ")
+
+
 def _side_noun(x: Item | None) -> NounPosi | None:
     if isinstance(x, NounPosi) and x.drop == "part" and not x.of_part and x.lemma in SIDE_NOUNS:
         return x

@@ -252,6 +252,9 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if head is None:
         return None
     nouns = _noun_words(body, head)
+    before_noun = body[: len(body) - len(nouns)]
+    if measure := _measure_noun(before_noun, nouns):
+        before_noun, nouns = before_noun[:-measure], nouns[1:]  # "a 12 story hotel": one hotel
     np = NounPosi(
         lemma="",
         span=span_of(words),
@@ -263,7 +266,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     _read_determiner(np, words, bool(poss))
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
-    _read_modifiers(np, body[: len(body) - len(nouns)])
+    _read_modifiers(np, before_noun)
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
         np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
@@ -281,6 +284,22 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
         np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
+
+
+def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:
+    """ "a 12 story hotel", "an 18-storey building", "a three seat sofa": after "a", a number and
+    a singular noun before a singular head say how the one thing is (its storeys, seats, length),
+    not how many there are; the number and that noun are no count and no part of the noun. How
+    many words before the noun the number takes (with its hyphen), 0 when there is none."""
+    taken = 2 if before_noun and before_noun[-1].text == "-" and not before_noun[-1].space_after else 1
+    if len(nouns) < 2 or len(before_noun) < taken + 1 or before_noun[0].lower not in ("a", "an"):
+        return 0
+    number = before_noun[-taken]
+    if number.pos != "NUM" and number.lower not in lx.NUMBER_WORDS:
+        return 0
+    first, head = nouns[0], nouns[-1]
+    measured = lx.number_value(number.lower) is not None and first.tag == "NN" and head.tag == "NN"
+    return taken if measured and first.text.isalpha() else 0
 
 
 def _plural_left_singular(w: Word) -> bool:

@@ -46,7 +46,7 @@ def _read_facts(
     items = mark_ellipses(items, words, registry)
     named = max((np for np in _nps(items) if np.ellipsis is None), key=lambda np: np.first, default=None)
     before = len(extra)
-    items = with_constructions(items, extra, registry)
+    items = with_constructions(items, extra, registry, words)
     holding = holding_subject(items)
     if holding is None:
         main = _assign_roles(items, span, has_verb, registry, words, None, extra)
