@@ -80,7 +80,22 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    return _drop_parts(_join(facts, sink, registry), sink) + kept + lost
+    return _drop_parts(_walls_named_apart(_join(facts, sink, registry)), sink) + kept + lost
+
+
+def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
+    """ "in front of a brick wall and a blue wall": two walls one relation names side by side are
+    two walls, which the room's one unspecific `wall` cannot be (a wall named by its side is that
+    wall): free-standing walls, the catalog's kind, like a wall that is itself placed
+    (`_free_standing_walls`, docs/architecture.md §13)."""
+    for fact in facts:
+        for r in fact.relations:
+            # "a red brick wall and a blue wall": a brick wall is the catalog's kind already
+            walls = [s for s in r.supporters if not s.pronoun and (s.part or s.lemma).split()[-1] == "wall"]
+            if len(walls) >= 2:
+                for s in walls:
+                    s.part = None if s.part == "wall" else s.part
+    return facts
 
 
 def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:

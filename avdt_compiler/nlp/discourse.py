@@ -93,12 +93,14 @@ class Discourse:
 
     def _fresh_id(self, noun: str, number: int | None) -> str:
         base = identifier(noun)
-        if base in RESERVED or base in self.registry or base in ROOM_PARTS:
-            base += "_1"  # a keyword, a relation or a room part id cannot name an object ("the wall of a house")
+        # a keyword, a relation or a room part id cannot name an object ("the wall of a house"):
+        # its first is base_1, the next base_2 ("a brick wall and a blue wall")
+        reserved = base in RESERVED or base in self.registry or base in ROOM_PARTS
         if number is not None and number >= 2 and f"{base}_{number}" not in self.by_id:
             return f"{base}_{number}"
-        if base not in self.by_id:
-            return base
+        first = f"{base}_1" if reserved else base
+        if first not in self.by_id:
+            return first
         k = self._next_index.get(base, 2)
         while f"{base}_{k}" in self.by_id:
             k += 1

@@ -97,6 +97,11 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             continue  # "… with prints of cars, boats and planes and grey shorts": the planes are shown
         outfit = _outfit(fact, registry, named)
         previous, named = named, next((d for d in reversed(fact.dependents) if not d.pronoun), named)
+        if outfit is not None and _goes_on_after_the_clothes(fact, outfit, facts):
+            # "a boy in a jumper stands in front of a brick wall and a blue wall": what follows
+            # "and" goes on with the block's last phrase, not with the clothes
+            wearer = None
+            continue
         if outfit is not None:
             wearer = (fact, outfit)
             person = fact.dependents[0] if not fact.dependents[0].pronoun else previous
@@ -128,6 +133,15 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
             np.role = "supporter"
         fact.dependents, fact.relations = [], []
     return facts
+
+
+def _goes_on_after_the_clothes(fact: Fact, outfit: RelationPosi, facts: list[Fact]) -> bool:
+    """Whether the block of an outfit ends with a phrase of its own, not the clothes, and the
+    next block, right after "and", is a bare noun phrase that goes on with that phrase."""
+    if fact.relations[-1] is outfit or fact.last_role != "supporter":
+        return False
+    after = facts[facts.index(fact) + 1 :]
+    return bool(after) and after[0].after_and and not after[0].relations and not after[0].has_verb
 
 
 def _all_dropped(fact: Fact) -> bool:

@@ -130,11 +130,12 @@ class Linker:
                 )
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        targets = [
-            Target(r.name, (o,), r.span, np.det == "each" or r.each)
-            for np in r.supporters
-            for o in self._supporter(np, r.name)
-        ]
+        targets, named = [], set()
+        for np in r.supporters:
+            # "in front of a wooden table and a green table": two tables, not one named twice
+            for o in self._supporter(np, r.name, frozenset(named)):
+                targets.append(Target(r.name, (o,), r.span, np.det == "each" or r.each))
+                named.add(o.id)
         registry = self.state.registry
         on_top = registry.supporting("top")
         if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
@@ -154,7 +155,9 @@ class Linker:
             ]
         return [t for t in targets if t.held or t.name in registry]
 
-    def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
+    def _supporter(self, np: NounPosi, relation: str = "", named: frozenset[str] = frozenset()) -> list[Obj]:
+        """The objects a supporter phrase names; one that another phrase of the same relation
+        named (`named`) is not what a second noun phrase names again: that is a new one."""
         if np.part:
             return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
@@ -167,9 +170,13 @@ class Linker:
             objs = found or [self._new(np)]
         elif np.det != "another" and (picked := self._pick(np)) is not None:
             objs = [picked]
-        elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None:
+        elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None and known.id not in named:
             objs = [known]
-        elif np.det == "def" and (known := state.latest_of_head(np.lemma, np.attrs)) is not None:
+        elif (
+            np.det == "def"
+            and (known := state.latest_of_head(np.lemma, np.attrs)) is not None
+            and known.id not in named
+        ):
             objs = [known]  # "the bed" after "a double bed"
         else:
             objs = [self._new(np)]
