@@ -316,6 +316,7 @@ def _assign_roles(
                         _region_of_holder(registry, last_supporter[1], rel)
                         or _side_of_holder(registry, last_supporter[1], rel)
                         or _ground_of_holder(registry, last_supporter[1], rel)
+                        or _support_of_what_is_faced(registry, last_supporter[1], rel)
                     )
                 )
             ):
@@ -323,7 +324,8 @@ def _assign_roles(
                 # "clouds in a grey sky in the background": the sky is in the background;
                 # "kids at their desks in the background": the desks are (the kids with them);
                 # "women on a bench in front of a wall": the bench is in front of the wall;
-                # "a man at a table in the middle of a square": the table is in the square's middle
+                # "a man at a table in the middle of a square": the table is in the square's middle;
+                # "kids looking at a poster on the wall": the poster is on it
                 # (or, the square a ground of the scene, in the square); "a dog next to a man in a
                 # coat": the man wears it
                 extra.append(Fact([items[k - 1]], [rel], rel.span))
@@ -532,6 +534,34 @@ def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationP
     if holder.drop is not None or holder.part or holder.pronoun or lx.is_being(holder.lemma):
         return False
     return ground.drop is None and not ground.pronoun and lx.is_ground_kind(ground.lemma)
+
+
+def _support_of_what_is_faced(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """A support phrase right after what a relation turns the dependent to from a distance
+    (facing, opposite: "looking at", "watching") places that thing, when it can be so placed:
+    "three kids looking at a poster on the wall", "a man looks at a photo of his dog on the desk",
+    "a cat watching a bird in the cage" (the poster is on the wall, the kids look at it), but "a
+    cat facing the window on the sofa" (no window stands on a sofa: the cat is on it)."""
+    spec, sup = registry.get(first.name), registry.get(second.name)
+    if spec is None or sup is None or spec.wall_reading not in ("face", "across") or sup.support is None:
+        return False
+    if len(first.supporters) != 1 or len(second.supporters) != 1:
+        return False
+    faced, place = first.supporters[0], second.supporters[0]
+    if faced.drop is not None or faced.part or faced.pronoun or place.pronoun or place.drop is not None:
+        return False
+    if place.part:
+        return place.part != "floor"  # a thing on a wall, under the ceiling; on the floor is anyone's
+    base, kind = lx.kind_of(place.lemma), lx.kind_of(faced.lemma)
+    if sup.support == "top":
+        return base is not None and base.surface and fits_on_top(base, kind)
+    if sup.support == "inside":
+        return base is not None and kind is not None and _footprint(kind) < _footprint(base)
+    return True  # under, above: what is looked at is there
+
+
+def _footprint(kind) -> float:
+    return kind.dims[0] * kind.dims[1]
 
 
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
