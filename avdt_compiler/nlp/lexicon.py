@@ -209,6 +209,15 @@ def is_building(lemma: str) -> bool:
     return bool(lemma) and lemma.split()[-1] in BUILDINGS
 
 
+@functools.lru_cache(maxsize=4096)
+def reads_as_building(lemma: str) -> bool:
+    """A building by the list above or by WordNet's main reading ("cathedral", "basilica",
+    "palace"): what a name after "of" can be the name of ("the cathedral of Santa Maria")."""
+    from ..vocab.categories import in_subtree, readings
+
+    return is_building(lemma) or (bool(lemma) and any(in_subtree(s.synset, "building") for s in readings(lemma)[0]))
+
+
 def is_part(lemma: str) -> bool:
     """Regions of another thing ("the edge of the desk"), which name no object of their own."""
     return lemma in PARTS
@@ -388,6 +397,20 @@ def is_english_word(lower: str, lemma: str = "") -> bool:
 
     words = _english_words()
     return lower in words or (bool(lemma) and lemma in words) or bool(lookup_senses(lower))
+
+
+@functools.lru_cache(maxsize=4096)
+def is_name_word(lower: str) -> bool:
+    """A word (lower case) that names one thing, no kind of thing: no noun WordNet tags in use
+    ("sacher", "pietro"), no reading as a thing to place ("bristol", "london"), or a named one
+    first ("paris" the city before the plant genus). "bridge", "tower", "duck" are kinds."""
+    from ..vocab.morphy import lookup_senses
+    from ..vocab.table import wordnet
+
+    senses = lookup_senses(lower)
+    if not senses or is_rare_word(lower) or not has_physical_sense(lower):
+        return True
+    return wordnet().is_instance(senses[0].synset)
 
 
 @functools.lru_cache(maxsize=4096)

@@ -325,11 +325,13 @@ class Linker:
             else:
                 name = held_relation(holder.noun, np.lemma, np.quantity, registry)
             if name is None:
-                self.sink.warning(
-                    f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; it is left out",
-                    np.noun_span,
-                    code="nlp-part",
-                )
+                if any(pos == np.first for pos, _ in self._sentence_objs):
+                    # "a bus in front of the entrance of the hotel": the entrance the bus is by
+                    # is an object already; only its relation to the whole is left out
+                    message = f"is read as a part of '{holder.id}': it stays, with no relation to '{holder.id}'"
+                else:
+                    message = f"is read as a part of '{holder.id}', not an object of its own; it is left out"
+                self.sink.warning(f"'{np.lemma}' {message}", np.noun_span, code="nlp-part")
                 return None
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it

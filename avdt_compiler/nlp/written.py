@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from ..diagnostics import Sink
 from . import lexicon as lx
+from .holding import is_building_kind
 from .language import is_foreign_function_word
 from .tokens import Word, Writing, make_span
 
@@ -64,6 +65,7 @@ def report_writing(writings: list[Writing], words: list[Word], sink: Sink) -> No
     warned about where their noun phrase is dropped (`coordination`)."""
     for wr in writings:
         first = wr.first + (_saying(words, wr.first) if wr.owner is not None else 0)  # the text, not "saying"
+        first += 1 if wr.kind == "name" and words[first].lower == "of" else 0  # the name, not its "of"
         span = make_span(words[first].start, words[wr.last].end)
         if wr.kind == "text":
             noun = words[wr.owner].lower
@@ -74,7 +76,7 @@ def report_writing(writings: list[Writing], words: list[Word], sink: Sink) -> No
                 span,
                 code="nlp-text",
             )
-        elif wr.kind == "name" and words[wr.owner].text[:1].isupper():
+        elif wr.kind == "name" and words[wr.owner].text[:1].isupper() and wr.text.split()[0] == words[wr.owner].text:
             head = words[wr.owner].text
             sink.note(
                 f"'{wr.text}' is one name: the words after '{head}' are no object of their own; they are left out",
@@ -100,7 +102,11 @@ def owner_lemma(w: Word) -> str:
 def _after_owner(words: list[Word], k: int) -> Writing | None:
     """The text or name right after the common noun at k, if one is there."""
     w = words[k]
-    if not _common_noun(words, k) or k + 1 >= len(words):
+    if k + 1 >= len(words):
+        return None
+    if _titled_common_noun(words, k):
+        return _name_after(words, k, k + 1) or _name_of(words, k)
+    if not _common_noun(words, k):
         return None
     said = _saying(words, k + 1)
     if said:  # "a sign saying Open Daily", "a banner that reads "Happy Birthday"", "a shirt saying I love NY"
@@ -116,10 +122,45 @@ def _after_owner(words: list[Word], k: int) -> Writing | None:
         end = _name_run(words, k + 1)  # "the dog Rex", not a heading "Living Room"
         kind = "name"
     else:
-        return None
+        return _name_of(words, k)
     if end <= k + 1:
-        return None
+        return _name_of(words, k) if kind == "name" else None
     return Writing(k + 1, end - 1, _text_of(words[k + 1 : end]), kind, owner=k)
+
+
+def _titled_common_noun(words: list[Word], k: int) -> bool:
+    """ "the Hotel Bristol", "in front of Museum Folkwang": a common noun written with a capital
+    inside the sentence, as the first word of a name, after a determiner or a preposition."""
+    w = words[k]
+    if not (w.is_nounish and w.relation is None and w.part is None and w.text.isalpha() and _inside(words, k)):
+        return False
+    if w.text.isupper() or not (_determined(words, k) or words[k - 1].pos == "ADP" or words[k - 1].relation):
+        return False
+    lower = owner_lemma(w)
+    return lx.is_physical(lower) and not lx.is_name_word(lower)
+
+
+def _name_after(words: list[Word], k: int, j: int) -> Writing | None:
+    """The name that starts at j, of the noun at k: capitalised words with a name among them
+    ("Hotel Bristol", "Church San Pietro"); "Tower Bridge" is a bridge, its last word a kind."""
+    end = _name_run(words, j)
+    if end <= j or not any(lx.is_name_word(x.lower) for x in words[j:end]):
+        return None
+    return Writing(j if j == k + 1 else k + 1, end - 1, _text_of(words[j:end]), "name", owner=k)
+
+
+def _name_of(words: list[Word], k: int) -> Writing | None:
+    """ "the church of San Marco", "the Palace of Westminster": a name after "of" and a building
+    (or a place) named in the singular is that building's name, no second thing."""
+    w = words[k]
+    if k + 2 >= len(words) or words[k + 1].lower != "of" or words[k + 1].relation is not None:
+        return None
+    lemma = owner_lemma(w)
+    if w.tag not in ("NN", "NNP") or not (is_building_kind(lemma) or lx.reads_as_building(lemma) or lx.is_place(lemma)):
+        return None
+    if not (_inside(words, k + 2) and words[k + 2].text.isalpha()):
+        return None
+    return _name_after(words, k, k + 2)
 
 
 def _name_tail(words: list[Word], k: int) -> Writing | None:

@@ -174,6 +174,8 @@ DEPICTION_ROOTS = (
 
 # What carries written words or a name, so that the words set after it are what it says, not
 # things of the scene: "the letters Dios es amor", "the writing Casa Nueva", "a sign Open Daily".
+BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, towers
+
 WRITING_ROOTS = (
     ("written communication", "noun.communication", 1),  # writing, script, text, lettering, inscription
     ("symbol", "noun.communication", 1),  # letters of the alphabet, numerals, logos, labels
@@ -471,6 +473,7 @@ _FAMILIES = {
     "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
     "writing": (WRITING_ROOTS, ()),
+    "building": (BUILDING_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
 }
 
