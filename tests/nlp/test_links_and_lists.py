@@ -80,3 +80,90 @@ def test_a_number_and_a_measure_noun_after_a_describe_one_thing(text, noun):
 def test_a_number_before_a_plural_compound_still_counts():
     ir, _ = compile_text("a hundred garden chairs stand on the lawn.")
     assert counts(ir).get("garden chair") == 100
+
+
+# ── two walls (two things) named side by side are two ────────────────────────────────────────
+def test_two_walls_named_apart_are_two_walls_the_dependent_is_in_front_of_both():
+    ir, _ = compile_text("a girl is sitting in front of a wooden wall and a green wall.")
+    walls = [o for o in ir.objects if o.noun == "wall"]
+    assert len(walls) == 2 and {o.id for o in walls} == {"wall_1", "wall_2"}
+    fronted = {s for r in ir.relations if r.dependent == "girl" and r.relation == "in_front_of" for s in r.supporters}
+    assert fronted == {o.id for o in walls}
+    assert ir.room is None  # free-standing walls, not the room's one unspecific wall
+
+
+def test_walls_named_by_their_side_stay_the_rooms():
+    ir, _ = compile_text("a bed stands between the left wall and the right wall.")
+    assert ("bed", "between", ("wall_left", "wall_right")) in triples(ir)
+
+
+def test_two_things_of_one_noun_named_apart_after_one_phrase_are_two():
+    ir, _ = compile_text("a dog sleeps in front of an oak cupboard and a white cupboard.")
+    assert counts(ir)["cupboard"] == 2
+    assert sum(1 for r in ir.relations if r.dependent == "dog" and r.relation == "in_front_of") == 2
+
+
+# ── a proper name after a common noun is its name ────────────────────────────────────────────
+@pytest.mark.parametrize(
+    "text, whole",
+    [
+        ("a van waits in front of the gate of the Hotel Sacher.", "hotel"),
+        ("a van waits in front of the gate of the Museum Folkwang.", "museum"),
+        ("a van waits in front of the gate of the basilica of San Pietro.", "basilica"),
+    ],
+)
+def test_a_name_after_a_building_noun_names_it_and_the_part_is_of_it(text, whole):
+    ir, sink = compile_text(text)
+    assert ("van", "in_front_of", ("gate",)) in triples(ir)
+    assert set(counts(ir)) == {"van", "gate", whole}
+    assert {n for _, _, s in triples(ir) for n in s} <= {"gate", whole}  # the gate is by it, not by a name
+    assert "nlp-name" in codes(sink)
+
+
+def test_a_name_after_a_building_noun_alone():
+    ir, _ = compile_text("two taxis stand in front of the Hotel Adlon.")
+    assert ("taxi", "in_front_of", ("hotel",)) in triples(ir)
+
+
+def test_a_capitalised_kind_after_a_noun_is_the_head_of_one_name():
+    ir, _ = compile_text("a ferry passes under the Tower Bridge.")
+    assert [d for d, r, s in triples(ir) if r == "under"] == ["ferry"]
+    assert all(s[0].endswith("bridge") for d, r, s in triples(ir) if r == "under")
+
+
+# ── a place phrase after what someone looks at places that thing ─────────────────────────────
+@pytest.mark.parametrize(
+    "text, looked_at, rel, place",
+    [
+        ("two girls are looking at a poster of Mickey Mouse on the wall.", "poster", "on", "wall"),
+        ("three pupils looking at a map on the wall.", "map", "on", "wall"),
+        ("a woman looks at a photo of her cat on the shelf.", "photo", "on", "shelf"),
+        ("two men are looking at the lamp above the table.", "lamp", "above", "table"),
+    ],
+)
+def test_the_place_after_what_is_looked_at_is_that_things(text, looked_at, rel, place):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (looked_at, rel, (place,)) in got
+    lookers = {d for d, r, s in got if r == "facing" and s == (looked_at,)}
+    assert lookers and not any(d in lookers and r == rel for d, r, _ in got)
+
+
+def test_a_place_that_cannot_hold_what_is_looked_at_is_the_lookers():
+    ir, _ = compile_text("a cat facing the window on the sofa.")
+    assert ("cat", "on", ("sofa",)) in triples(ir)
+    assert ("window", "on", ("sofa",)) not in triples(ir)
+
+
+def test_walls_after_an_outfit_go_on_with_the_last_phrase_not_the_clothes():
+    ir, _ = compile_text("a girl in a yellow raincoat is waiting in front of a stone wall and a green wall.")
+    walls = {o.id for o in ir.objects if o.noun.split()[-1] == "wall"}
+    fronted = {s for r in ir.relations if r.dependent == "girl" and r.relation == "in_front_of" for s in r.supporters}
+    assert len(walls) == 2 and fronted == walls
+    assert ir.room is None
+
+
+def test_a_list_of_companions_after_an_outfit_stays_apart():
+    ir, _ = compile_text("a man in a long coat, a dog and a cat.")
+    assert set(counts(ir)) == {"man", "dog", "cat"}
+    assert not triples(ir)
