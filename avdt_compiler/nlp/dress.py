@@ -135,10 +135,13 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
     return facts
 
 
-def _goes_on_after_the_clothes(fact: Fact, outfit: RelationPosi, facts: list[Fact]) -> bool:
-    """Whether the block of an outfit ends with a phrase of its own, not the clothes, and the
-    next block, right after "and", is a bare noun phrase that goes on with that phrase."""
-    if fact.relations[-1] is outfit or fact.last_role != "supporter":
+def _goes_on_after_the_clothes(fact: Fact, outfit: RelationPosi | None, facts: list[Fact], garment=None) -> bool:
+    """Whether the block of an outfit (or one naming a `garment`) ends with a phrase of its own,
+    not the clothes, and the next block, right after "and", is a bare noun phrase that goes on
+    with that phrase."""
+    if not fact.relations or fact.relations[-1] is outfit or fact.last_role != "supporter":
+        return False
+    if garment is not None and any(s is garment for s in fact.relations[-1].supporters):
         return False
     after = facts[facts.index(fact) + 1 :]
     return bool(after) and after[0].after_and and not after[0].relations and not after[0].has_verb
@@ -341,9 +344,12 @@ def continue_held_outfits(facts: list[Fact], extras: list[Fact]) -> list[Fact]:
             wearer = (fact, held, False)
             continue
         named = [*fact.dependents, *(s for r in fact.relations for s in r.supporters)]
-        held = next((by_garment[id(g)] for g in named if id(g) in by_garment), None)
-        if held is not None:
-            wearer = (fact, held, True)
+        garment = next((g for g in named if id(g) in by_garment), None)
+        if garment is not None and _goes_on_after_the_clothes(fact, None, facts, garment):
+            wearer = None  # "… in a jumper with a hood stands in front of a brick wall and a blue wall"
+            continue
+        if garment is not None:
+            wearer = (fact, by_garment[id(garment)], True)
             continue
         if wearer is None or not (_only_garment_parts(fact) if wearer[2] else _only_clothes(fact)):
             wearer = None

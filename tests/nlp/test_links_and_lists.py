@@ -155,8 +155,15 @@ def test_a_place_that_cannot_hold_what_is_looked_at_is_the_lookers():
     assert ("window", "on", ("sofa",)) not in triples(ir)
 
 
-def test_walls_after_an_outfit_go_on_with_the_last_phrase_not_the_clothes():
-    ir, _ = compile_text("a girl in a yellow raincoat is waiting in front of a stone wall and a green wall.")
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a girl in a yellow raincoat is waiting in front of a stone wall and a green wall.",
+        "a girl in a yellow raincoat with a hood is waiting in front of a stone wall and a green wall.",
+    ],
+)
+def test_walls_after_an_outfit_go_on_with_the_last_phrase_not_the_clothes(text):
+    ir, _ = compile_text(text)
     walls = {o.id for o in ir.objects if o.noun.split()[-1] == "wall"}
     fronted = {s for r in ir.relations if r.dependent == "girl" and r.relation == "in_front_of" for s in r.supporters}
     assert len(walls) == 2 and fronted == walls
