@@ -255,6 +255,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     before_noun = body[: len(body) - len(nouns)]
     if measure := _measure_noun(before_noun, nouns):
         before_noun, nouns = before_noun[:-measure], nouns[1:]  # "a 12 story hotel": one hotel
+    elif _glued_measure(before_noun, nouns):
+        nouns = nouns[3:]  # "an eighteen-story hotel", "a two-storey house": a house
     np = NounPosi(
         lemma="",
         span=span_of(words),
@@ -300,6 +302,16 @@ def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:
     first, head = nouns[0], nouns[-1]
     measured = lx.number_value(number.lower) is not None and first.tag == "NN" and head.tag == "NN"
     return taken if measured and first.text.isalpha() else 0
+
+
+def _glued_measure(before_noun: list[Word], nouns: list[Word]) -> bool:
+    """ "an eighteen-story hotel": the number word glued to the measure noun by its hyphen, which
+    the noun reader took in as one written word (`_noun_words`); the same as "a 12 story hotel"."""
+    if len(nouns) < 4 or not before_noun or before_noun[0].lower not in ("a", "an") or nouns[1].text != "-":
+        return False
+    first, head = nouns[2], nouns[-1]
+    number = lx.number_value(nouns[0].lower) is not None
+    return number and first.text.isalpha() and first.tag == "NN" and head.tag == "NN"
 
 
 def _plural_left_singular(w: Word) -> bool:

@@ -70,6 +70,8 @@ def test_a_building_with_people_and_no_place_for_them_keeps_them_unrelated():
         ("a 12 story hotel stands by the river.", "hotel"),
         ("an 18-storey tower stands by the river.", "tower"),
         ("a three seat sofa stands by the window.", "sofa"),
+        ("an eighteen-story hotel stands by the river.", "hotel"),
+        ("a two-storey house stands by the river.", "house"),
     ],
 )
 def test_a_number_and_a_measure_noun_after_a_describe_one_thing(text, noun):
