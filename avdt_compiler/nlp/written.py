@@ -137,6 +137,8 @@ def _titled_common_noun(words: list[Word], k: int) -> bool:
     if w.text.isupper() or not (_determined(words, k) or words[k - 1].pos == "ADP" or words[k - 1].relation):
         return False
     lower = owner_lemma(w)
+    if w.tag == "NNPS" or lx.reads_as_plural(w.lower):
+        return False  # "a poster of Bugs Bunny": a plural opens no "the Hotel X"
     return lx.is_physical(lower) and not lx.is_name_word(lower)
 
 

@@ -176,3 +176,8 @@ def test_a_list_of_companions_after_an_outfit_stays_apart():
     ir, _ = compile_text("a man in a long coat, a dog and a cat.")
     assert set(counts(ir)) == {"man", "dog", "cat"}
     assert not triples(ir)
+
+
+def test_what_a_picture_shows_stays_one_depicted_name():
+    _, sink = compile_text("two girls looking at a poster of Bugs Bunny on the wall.")
+    assert "nlp-depicted" in codes(sink) and "nlp-name" not in codes(sink)
