@@ -174,8 +174,6 @@ DEPICTION_ROOTS = (
 
 # What carries written words or a name, so that the words set after it are what it says, not
 # things of the scene: "the letters Dios es amor", "the writing Casa Nueva", "a sign Open Daily".
-BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, towers
-
 WRITING_ROOTS = (
     ("written communication", "noun.communication", 1),  # writing, script, text, lettering, inscription
     ("symbol", "noun.communication", 1),  # letters of the alphabet, numerals, logos, labels
@@ -335,6 +333,7 @@ def _body_part(word: str) -> bool:
 
 # Drinks and other fluids, filed under food or substance: what a glass is filled with.
 LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
+BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, palaces
 
 
 def is_substance(lemma: str) -> bool:
@@ -473,8 +472,8 @@ _FAMILIES = {
     "wearable": (WEARABLE_ROOTS, ()),
     "depiction": (DEPICTION_ROOTS, ()),
     "writing": (WRITING_ROOTS, ()),
-    "building": (BUILDING_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
+    "building": (BUILDING_ROOTS, ()),
 }
 
 
