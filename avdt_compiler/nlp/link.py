@@ -64,6 +64,13 @@ class Linker:
         """Link one fact: its supporters, then its dependents, then record the relations."""
         for np in fact.nouns:
             self._singular_of_known(np)
+        named = [np for np in fact.dependents if not np.elided or self._name_elided(np)]
+        if fact.dependents and not named and not fact.standalone:
+            for r in fact.relations:  # what "another one" was placed by is said, not dropped
+                self.sink.warning(
+                    f"the relation '{r.name}' has no dependent object; it is ignored", r.span, code="nlp-no-dependent"
+                )
+        fact.dependents = named
         targets: list[Target] = []
         reciprocal = [
             r for r in fact.relations if r.supporters and all(s.pronoun == lx.RECIPROCAL for s in r.supporters)
@@ -123,11 +130,12 @@ class Linker:
                 )
                 return []
             return [Target(r.name, tuple(pair), r.span)]
-        targets = [
-            Target(r.name, (o,), r.span, np.det == "each" or r.each)
-            for np in r.supporters
-            for o in self._supporter(np, r.name)
-        ]
+        targets, named = [], set()
+        for np in r.supporters:
+            # "in front of a wooden table and a green table": two tables, not one named twice
+            for o in self._supporter(np, r.name, frozenset(named)):
+                targets.append(Target(r.name, (o,), r.span, np.det == "each" or r.each))
+                named.add(o.id)
         registry = self.state.registry
         on_top = registry.supporting("top")
         if r.name == HOLDING:  # "with", "has": decided per held noun (`_held_targets`)
@@ -147,7 +155,9 @@ class Linker:
             ]
         return [t for t in targets if t.held or t.name in registry]
 
-    def _supporter(self, np: NounPosi, relation: str = "") -> list[Obj]:
+    def _supporter(self, np: NounPosi, relation: str = "", named: frozenset[str] = frozenset()) -> list[Obj]:
+        """The objects a supporter phrase names; one that another phrase of the same relation
+        named (`named`) is not what a second noun phrase names again: that is a new one."""
         if np.part:
             return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
@@ -160,9 +170,13 @@ class Linker:
             objs = found or [self._new(np)]
         elif np.det != "another" and (picked := self._pick(np)) is not None:
             objs = [picked]
-        elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None:
+        elif np.det != "another" and (known := state.latest(np.lemma, np.attrs)) is not None and known.id not in named:
             objs = [known]
-        elif np.det == "def" and (known := state.latest_of_head(np.lemma, np.attrs)) is not None:
+        elif (
+            np.det == "def"
+            and (known := state.latest_of_head(np.lemma, np.attrs)) is not None
+            and known.id not in named
+        ):
             objs = [known]  # "the bed" after "a double bed"
         else:
             objs = [self._new(np)]
@@ -240,7 +254,8 @@ class Linker:
         latest = self.state.latest(np.lemma, np.attrs)
         if latest is None and np.det == "def":
             latest = self.state.latest_of_head(np.lemma, np.attrs)  # "the bed" after "a double bed"
-        if latest is None:
+        if latest is None or (np.det == "other" and sum(o.count for o in self.state.of_noun(np.lemma, {})) == 1):
+            # "a girl reads; the other one walks": with one girl known, the other is a second girl
             return [self._new(np)]
         if np.det in ("def", "other", "each") or (np.det == "bare" and not np.plural):
             return [self._fresh_if_conflict(latest, np, targets)]  # "the lamp", "each lamp": known
@@ -310,11 +325,13 @@ class Linker:
             else:
                 name = held_relation(holder.noun, np.lemma, np.quantity, registry)
             if name is None:
-                self.sink.warning(
-                    f"'{np.lemma}' is read as a part of '{holder.id}', not an object of its own; it is left out",
-                    np.noun_span,
-                    code="nlp-part",
-                )
+                if any(pos == np.first for pos, _ in self._sentence_objs):
+                    # "a bus in front of the entrance of the hotel": the entrance the bus is by
+                    # is an object already; only its relation to the whole is left out
+                    message = f"is read as a part of '{holder.id}': it stays, with no relation to '{holder.id}'"
+                else:
+                    message = f"is read as a part of '{holder.id}', not an object of its own; it is left out"
+                self.sink.warning(f"'{np.lemma}' {message}", np.noun_span, code="nlp-part")
                 return None
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
@@ -515,6 +532,20 @@ class Linker:
         for o in found:
             self._seen(o, np)
         return found
+
+    def _name_elided(self, np: NounPosi) -> bool:
+        """ "A girl sits on the bed. Another one stands by the window.": a "one" whose sentence names
+        no noun before it is of the latest dependent's noun (`coordination` names it inside its
+        sentence); False, with a warning, when nothing was placed yet."""
+        for dependents, _, _ in reversed(self.state.recent):
+            named = [o for o in dependents if not o.part]
+            if named:
+                np.lemma, np.plural, np.count, np.elided = named[-1].noun, False, None, False
+                return True
+        self.sink.warning(
+            f"cannot tell what '{np.lemma or 'one'}' stands for; it is left out", np.span, code="nlp-pronoun"
+        )
+        return False
 
     def _owned(self, np: NounPosi) -> Obj:
         """ "There are twelve desks. The teacher's desk is …": a thing named by its owner is not one

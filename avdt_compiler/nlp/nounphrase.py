@@ -257,6 +257,11 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if head is None:
         return None
     nouns = _noun_words(body, head)
+    before_noun = body[: len(body) - len(nouns)]
+    if measure := _measure_noun(before_noun, nouns):
+        before_noun, nouns = before_noun[:-measure], nouns[1:]  # "a 12 story hotel": one hotel
+    elif _glued_measure(before_noun, nouns):
+        nouns = nouns[3:]  # "an eighteen-story hotel", "a two-storey house": a house
     np = NounPosi(
         lemma="",
         span=span_of(words),
@@ -268,7 +273,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     _read_determiner(np, words, bool(poss))
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
-    _read_modifiers(np, body[: len(body) - len(nouns)])
+    _read_modifiers(np, before_noun)
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
         np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
@@ -286,6 +291,32 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
         np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
+
+
+def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:
+    """ "a 12 story hotel", "an 18-storey building", "a three seat sofa": after "a", a number and
+    a singular noun before a singular head say how the one thing is (its storeys, seats, length),
+    not how many there are; the number and that noun are no count and no part of the noun. How
+    many words before the noun the number takes (with its hyphen), 0 when there is none."""
+    taken = 2 if before_noun and before_noun[-1].text == "-" and not before_noun[-1].space_after else 1
+    if len(nouns) < 2 or len(before_noun) < taken + 1 or before_noun[0].lower not in ("a", "an"):
+        return 0
+    number = before_noun[-taken]
+    if number.pos != "NUM" and number.lower not in lx.NUMBER_WORDS:
+        return 0
+    first, head = nouns[0], nouns[-1]
+    measured = lx.number_value(number.lower) is not None and first.tag == "NN" and head.tag == "NN"
+    return taken if measured and first.text.isalpha() else 0
+
+
+def _glued_measure(before_noun: list[Word], nouns: list[Word]) -> bool:
+    """ "an eighteen-story hotel": the number word glued to the measure noun by its hyphen, which
+    the noun reader took in as one written word (`_noun_words`); the same as "a 12 story hotel"."""
+    if len(nouns) < 4 or not before_noun or before_noun[0].lower not in ("a", "an") or nouns[1].text != "-":
+        return False
+    first, head = nouns[2], nouns[-1]
+    number = lx.number_value(nouns[0].lower) is not None
+    return number and first.text.isalpha() and first.tag == "NN" and head.tag == "NN"
 
 
 def _plural_left_singular(w: Word) -> bool:

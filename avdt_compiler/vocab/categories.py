@@ -342,6 +342,7 @@ def _body_part(word: str) -> bool:
 
 # Drinks and other fluids, filed under food or substance: what a glass is filled with.
 LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
+BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, palaces
 
 
 def is_substance(lemma: str) -> bool:
@@ -508,6 +509,7 @@ _FAMILIES = {
     "view": (VIEW_ROOTS, ()),
     "scenery": (SCENERY_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
+    "building": (BUILDING_ROOTS, ()),
 }
 
 
