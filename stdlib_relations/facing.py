@@ -28,6 +28,26 @@ PHRASES = (
     "pointed towards",
     "facing to",
 )
+# Gaze and gesture verbs aimed at someone or something ("a girl smiling at a boy", "a man waving
+# at a dog", "a child points at a bird"): turned to it, as "looks at" is (docs/architecture.md §14).
+# A call or a bark at a thing may say where one is ("a dog barks at the gate"): those stay `at`.
+# The lemma ("smile at") matches every form the tagger reads as a verb; the -s and -ing forms are
+# listed too, for the small model tags them as nouns in fragments ("a baby pointing at …").
+AIMED = (
+    ("smile", "smiles", "smiling"),
+    ("grin", "grins", "grinning"),
+    ("laugh", "laughs", "laughing"),
+    ("wave", "waves", "waving"),
+    ("point", "points", "pointing"),
+    ("stare", "stares", "staring"),
+    ("gaze", "gazes", "gazing"),
+    ("glance", "glances", "glancing"),
+    ("peer", "peers", "peering"),
+    ("glare", "glares", "glaring"),
+    ("wink", "winks", "winking"),
+    ("nod", "nods", "nodding"),
+)
+PHRASES += tuple(f"{form} at" for forms in AIMED for form in forms if f"{form} at" not in PHRASES)
 
 
 def place(ctx, item, edge, rng):

@@ -154,7 +154,9 @@ def _to_viewer(before: Item, words: list[Word]) -> bool:
             return True
         # "facing the camera", "looking at the camera", "turned towards the camera": a verb phrase
         # that turns someone to the camera turns them to the viewer ("next to the camera" does not);
-        # the phrase matcher retags its words, the fine tag keeps the verb
-        verb = words[before.first].tag.startswith("VB")
+        # the phrase matcher retags its words, the fine tag keeps the verb (or its -ing form does,
+        # where the small model tagged it as a noun: "a baby pointing at the camera")
+        first = words[before.first]
+        verb = first.tag.startswith("VB") or (before.last > before.first and first.lower.endswith("ing"))
         return verb and (before.first == before.last or words[before.last].lower in TO_VIEWER)
     return False

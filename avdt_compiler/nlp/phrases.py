@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..ir import Span
 from ..relations import Registry
+from . import lexicon as lx
 from .lexicon import MADE_WORDS, POSITION_VERBS
 from .tokens import Word, make_span
 
@@ -115,7 +116,7 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
     if first > 0 and words[first].lower == "out" and words[first - 1].lower in MADE_WORDS:
         return False  # "made out of oak": a material (constructions.of_constructions), not `out of`
     if last > first:
-        return True
+        return not _names_a_thing(words, first)
     w = words[first]
     if w.pos in _NOT_PREPOSITION:
         return False
@@ -125,6 +126,17 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
         return False
     # "a painting by Picasso" names a painter; "placed by the window" stays spatial
     return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
+
+
+def _names_a_thing(words: list[Word], first: int) -> bool:
+    """A phrase that opens with a verb's form ("waves at", "barks at") is no phrase where that word
+    is a noun after an article, an adjective or a number: "big waves at the beach", "the bark at
+    the foot of the tree" name things. A side or a part ("the far left of") still opens one."""
+    w = words[first]
+    if first == 0 or w.pos not in ("NOUN", "PROPN") or not w.tag.startswith("NN") or w.lower in lx.PARTS:
+        return False
+    before = words[first - 1]
+    return before.relation is None and before.pos in ("DET", "ADJ", "NUM")
 
 
 def _idiom(words: list[Word], first: int) -> bool:

@@ -1,0 +1,38 @@
+"""English front end: prepositions that are no spatial relation in context, and relations no one
+would mean. A gaze or a gesture "at" someone turns to them; "out of" after eating is where one
+eats from; "side by side", "arm in arm" are together; "in the shape of" is a shape; people are
+not hung on walls. Own sentences of the kinds the external sets show."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlp_helpers import codes, compile_text, counts, triples
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("An old woman is smiling at the baby.", ("woman", "facing", ("baby",))),
+        ("A farmer waves at his neighbour.", ("farmer", "facing", ("neighbour",))),
+        ("Two puppies stare at a goose.", ("puppy", "facing", ("goose",))),
+        ("A toddler points at a pigeon.", ("toddler", "facing", ("pigeon",))),
+        ("The students are laughing at the clown.", ("student", "facing", ("clown",))),
+    ],
+)
+def test_a_gaze_or_gesture_at_someone_turns_to_them_as_looking_at_does(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    assert not any(r == "at" for _, r, _ in triples(ir))
+
+
+def test_a_noun_that_is_also_a_gesture_verb_stays_a_noun():
+    ir, _ = compile_text("A small boat rides the big waves at the harbour.")
+    assert not any(r == "facing" for _, r, _ in triples(ir))
+
+
+@pytest.mark.parametrize("text", ["A toddler pointing at the camera.", "Three girls waving at the camera."])
+def test_a_gesture_at_the_camera_is_at_the_viewer(text):
+    ir, sink = compile_text(text)
+    assert "camera" not in counts(ir)
+    assert "nlp-frame" in codes(sink)
