@@ -27,6 +27,12 @@ PHRASES = (
     "connected to",
     "fixed to",
     "fastened to",
+    # up what one climbs is on it ("a boy climbing up a ladder", "a cat climbs up the tree"); the
+    # -ing form too, for a fragment's participle the small model tags as a noun
+    "climb up",
+    "climbs up",
+    "climbing up",
+    "climbed up",
 )
 
 

@@ -36,3 +36,16 @@ def test_a_gesture_at_the_camera_is_at_the_viewer(text):
     ir, sink = compile_text(text)
     assert "camera" not in counts(ir)
     assert "nlp-frame" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A painter is climbing up a ladder.", ("painter", "on", ("ladder",))),
+        ("A squirrel climbs up the oak.", ("squirrel", "on", ("oak",))),
+    ],
+)
+def test_what_one_climbs_up_one_is_on(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-unknown-relation" not in codes(sink)
