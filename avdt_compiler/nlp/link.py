@@ -90,24 +90,32 @@ class Linker:
 
     def _reciprocal(self, dependents: list[Obj], r: RelationPosi) -> None:
         """ "Two sofas face each other": the second stands in the relation to the first. One way
-        only (the other way would close a cycle); placed so, the first faces the second too."""
+        only (the other way would close a cycle); placed so, the first faces the second too. Three
+        or more "next to each other" (a relation of any free side) stand in a row, each beside the
+        one before: "three boys stand side by side"."""
         spec = self.state.registry.get(r.name)
         if spec is None or spec.arity != 1 or r.negated:
             return
+        singles = all(o.count == 1 for o in dependents)
         if len(dependents) == 1 and dependents[0].count == 2:
             first = dependents[0]
-            pair = [first, self.state.split(first)]
-        elif len(dependents) == 2 and all(o.count == 1 for o in dependents):
-            pair = dependents
+            row = [first, self.state.split(first)]
+        elif len(dependents) == 2 and singles:
+            row = dependents
+        elif spec.side == ANY_SIDE and len(dependents) == 1 and dependents[0].count > 2:
+            first = dependents[0]
+            row = [first] + [self.state.split(first) for _ in range(first.count - 1)]
+        elif spec.side == ANY_SIDE and len(dependents) > 2 and singles:
+            row = dependents
         else:
             self.sink.warning(
                 f"'{r.name} each other' needs two objects; the relation is ignored", r.span, code="nlp-arity"
             )
             return
-        first, second = pair
-        self._sentence_objs += [(pos, second) for pos, o in list(self._sentence_objs) if o is first][:1]
-        if not self.state.would_cycle(second, (first.id,)):
-            self.state.add_relation(second, r.name, (first.id,), r.span)
+        for first, second in zip(row, row[1:]):
+            self._sentence_objs += [(pos, second) for pos, o in list(self._sentence_objs) if o is row[0]][:1]
+            if not self.state.would_cycle(second, (first.id,)):
+                self.state.add_relation(second, r.name, (first.id,), r.span)
 
     # ── supporters (rules 1, 2, 4) ───────────────────────────────────────────────────────────
     def _targets(self, r: RelationPosi) -> list[Target]:

@@ -11,7 +11,7 @@ relations negated. With / of / has constructions are read first (`constructions`
 from __future__ import annotations
 
 from ..ir import Span
-from ..relations import Registry
+from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
@@ -39,7 +39,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _implicit_them(_reciprocals(items), registry)
+    items = _implicit_them(_reciprocals(_twin_idioms(items, registry, words, extra)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -178,6 +178,67 @@ def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tu
         away.append((f"{phrase} the {noun}".strip(), make_span(head.span.start, end)))
         del out[j:]  # both phrases go; the noun stays, unrelated
     return out, away
+
+
+def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:
+    """ "two girls walk arm in arm", "they stand side by side", "hand in hand": a body part or a
+    side, a preposition and the same noun again, bare, is an idiom of being close together, not a
+    thing in another: the nouns before it stand beside each other (the relation of the idiom with
+    "with" after it when the registry has one: "face to face" as "face to face with"). With no
+    noun before it in its block (", arm in arm") it names no one: left out, with a warning."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        twin = _twin_at(items, k, words)
+        if twin is None:
+            out.append(items[k])
+            k += 1
+            continue
+        a, b = items[k], items[k + 2]
+        span = make_span(a.span.start, b.span.end)
+        phrase = " ".join(w.lower for w in words[a.first : b.last + 1])
+        name = dict(registry.phrases()).get(f"{phrase} with")
+        beside = registry.at_side(ANY_SIDE)
+        name = name or (beside.name if beside is not None else None)
+        after = items[k + 3] if k + 3 < len(items) else None
+        if name is not None and isinstance(after, Word) and after.lower == "with" and after.i == b.last + 1:
+            # "a bench stands side by side with a table": beside the table
+            out.append(RelationMark(a.first, after.i, name, make_span(a.span.start, after.end)))
+            k += 4
+            continue
+        if name is None or not any(isinstance(x, NounPosi) and x.drop != "frame" for x in out):
+            a.lemma, a.drop, a.noun_span = phrase, "idiom", span
+            extra.append(Fact([a], [], span))  # only for its warning
+        else:
+            out.append(RelationMark(a.first, b.last, name, span))
+            out.append(
+                NounPosi(
+                    lemma="", span=span, noun_span=span, first=b.first, last=b.last, det="def", pronoun=lx.RECIPROCAL
+                )
+            )
+        k += 3
+    return out
+
+
+def _twin_at(items: list[Item], k: int, words: list[Word]) -> bool | None:
+    """Whether items k, k+1, k+2 are one bare singular noun, a one-word preposition and that noun
+    again, word after word, the noun a body part or a side ("arm in arm", "side by side")."""
+    if k + 2 >= len(items):
+        return None
+    a, mid, b = items[k], items[k + 1], items[k + 2]
+    if not (isinstance(a, NounPosi) and isinstance(b, NounPosi)) or a.pronoun or b.pronoun:
+        return None
+    if isinstance(mid, RelationMark):
+        first, last = mid.first, mid.last
+    elif isinstance(mid, Word) and mid.pos == "ADP":
+        first = last = mid.i
+    else:
+        return None
+    if not (first == last and a.last + 1 == first and last + 1 == b.first and a.first == a.last == b.first - 2):
+        return None
+    if a.lemma != b.lemma or a.det != "bare" or b.det != "bare" or a.plural or b.plural or a.count or b.count:
+        return None
+    return True if a.lemma in lx.PARTS or lx.is_body_part(a.lemma) else None
 
 
 def _reciprocals(items: list[Item]) -> list[Item]:

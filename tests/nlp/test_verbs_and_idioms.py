@@ -49,3 +49,34 @@ def test_what_one_climbs_up_one_is_on(text, expected):
     ir, sink = compile_text(text)
     assert expected in triples(ir)
     assert "nlp-unknown-relation" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Two sisters are walking arm in arm.", {("sister", "beside", ("sister",))}),
+        ("A grandfather and a boy walk hand in hand.", {("boy", "beside", ("grandfather",))}),
+        ("Two horses graze side by side.", {("horse", "beside", ("horse",))}),
+        ("A bicycle stands side by side with a scooter.", {("bicycle", "beside", ("scooter",))}),
+        # an idiom whose phrase with "with" names a relation: that relation
+        ("Two wrestlers stand face to face.", {("wrestler", "opposite", ("wrestler",))}),
+    ],
+)
+def test_a_body_part_or_side_twice_around_a_preposition_is_being_close_together(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected
+    assert not any(n in counts(ir) for n in ("arm", "hand", "side", "face"))
+    assert "nlp-arity" not in codes(sink)
+
+
+def test_three_side_by_side_stand_in_a_row():
+    ir, sink = compile_text("Three soldiers stand shoulder to shoulder.")
+    assert counts(ir) == {"soldier": 3}
+    assert len([r for r in ir.relations if r.relation == "beside"]) == 2
+    assert "nlp-arity" not in codes(sink)
+
+
+def test_an_idiom_of_closeness_that_names_no_one_is_said():
+    ir, sink = compile_text("The guide leads a visitor, arm in arm.")
+    assert "arm" not in counts(ir)
+    assert "nlp-idiom" in codes(sink)
