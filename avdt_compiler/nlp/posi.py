@@ -189,8 +189,7 @@ def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra
     out: list[Item] = []
     k = 0
     while k < len(items):
-        twin = _twin_at(items, k, words)
-        if twin is None:
+        if not _twin_at(items, k):
             out.append(items[k])
             k += 1
             continue
@@ -220,25 +219,25 @@ def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra
     return out
 
 
-def _twin_at(items: list[Item], k: int, words: list[Word]) -> bool | None:
+def _twin_at(items: list[Item], k: int) -> bool:
     """Whether items k, k+1, k+2 are one bare singular noun, a one-word preposition and that noun
     again, word after word, the noun a body part or a side ("arm in arm", "side by side")."""
     if k + 2 >= len(items):
-        return None
+        return False
     a, mid, b = items[k], items[k + 1], items[k + 2]
     if not (isinstance(a, NounPosi) and isinstance(b, NounPosi)) or a.pronoun or b.pronoun:
-        return None
+        return False
     if isinstance(mid, RelationMark):
         first, last = mid.first, mid.last
     elif isinstance(mid, Word) and mid.pos == "ADP":
         first = last = mid.i
     else:
-        return None
+        return False
     if not (first == last and a.last + 1 == first and last + 1 == b.first and a.first == a.last == b.first - 2):
-        return None
+        return False
     if a.lemma != b.lemma or a.det != "bare" or b.det != "bare" or a.plural or b.plural or a.count or b.count:
-        return None
-    return True if a.lemma in lx.PARTS or lx.is_body_part(a.lemma) else None
+        return False
+    return a.lemma in lx.PARTS or lx.is_body_part(a.lemma)
 
 
 def _reciprocals(items: list[Item]) -> list[Item]:
