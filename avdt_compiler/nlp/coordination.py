@@ -43,6 +43,7 @@ _DROP_MESSAGES = {
     "condition": "'{}' says how it is lit or what the weather is, not where it is; it is left out",
     "measure": "'{}' says how what follows it comes (a crowd of, a kind of), not an object; it is left out",
     "of": "'{}' is said of the noun before 'of', not an object of its own; it is left out",
+    "look": "'{}' says how something looks (a shape, a style), which avdtc does not model; it is left out",
     "idiom": "'{}' says that some are close together, but names no one before it to be so; it is left out",
 }
 

@@ -196,6 +196,16 @@ def is_condition(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_look(lemma: str) -> bool:
+    """How a thing looks, not a thing ("in the shape of a heart", "in the form of a star"): WordNet
+    reads it so often enough, the catalog has no model of it, and it is no light or weather
+    ("in the light of the lamp" is `is_condition`'s)."""
+    from ..vocab.categories import is_look as wordnet_look
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_look(lemma) and not is_condition(lemma)
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""

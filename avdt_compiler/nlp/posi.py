@@ -39,7 +39,8 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _implicit_them(_reciprocals(_twin_idioms(items, registry, words, extra)), registry)
+    items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
+    items = _implicit_them(_reciprocals(items), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -178,6 +179,38 @@ def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tu
         away.append((f"{phrase} the {noun}".strip(), make_span(head.span.start, end)))
         del out[j:]  # both phrases go; the noun stays, unrelated
     return out, away
+
+
+def _looks(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:
+    """ "a flag in the shape of a heart", "a cake in the form of a star", "a villa in the style of
+    a castle": "in" a noun of how a thing looks, "of" and a noun is the thing's look, no place (the
+    heart is no object to put the flag in); avdtc models no shapes, so the phrase is left out with
+    a warning. A group's noun ("in a line of cars", "in a circle of chairs") stays a group."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        spec = registry.get(x.name) if isinstance(x, RelationMark) and x.first == x.last else None
+        if spec is not None and spec.support == "inside" and k + 3 < len(items):
+            look, of, what = items[k + 1], items[k + 2], items[k + 3]
+            if (
+                isinstance(look, NounPosi)
+                and isinstance(of, Word)
+                and of.lower == "of"
+                and isinstance(what, NounPosi)
+                and not (look.pronoun or look.part or what.pronoun or what.part)
+                and look.lemma not in lx.QUANTITY_NOUNS
+                and lx.is_look(look.lemma)
+            ):
+                span = make_span(x.span.start, what.span.end)
+                what.lemma = " ".join(w.lower for w in words[x.first : what.last + 1])
+                what.drop, what.noun_span = "look", span
+                extra.append(Fact([what], [], span))  # only for its warning
+                k += 4
+                continue
+        out.append(x)
+        k += 1
+    return out
 
 
 def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:

@@ -251,6 +251,18 @@ def is_condition(lemma: str) -> bool:
     return top > 0 and sum(s.weight for s in senses if s.lexname in CONDITION_LEXNAMES) >= PROMINENT * top
 
 
+LOOK_LEXNAMES = frozenset({"noun.attribute", "noun.shape"})
+
+
+def is_look(lemma: str) -> bool:
+    """Whether a noun can name how a thing looks ("in the shape of a heart", "in the form of a
+    star", "in the style of a castle"): its attribute and shape senses weigh at least PROMINENT of
+    its heaviest sense."""
+    senses = lookup_senses(lemma)
+    top = max((s.weight for s in senses), default=0.0)
+    return top > 0 and sum(s.weight for s in senses if s.lexname in LOOK_LEXNAMES) >= PROMINENT * top
+
+
 def is_container(lemma: str) -> bool:
     """Whether a noun's main readings are mostly containers (cup, bowl, box, basket, vase, pot).
 

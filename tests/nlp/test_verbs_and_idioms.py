@@ -80,3 +80,24 @@ def test_an_idiom_of_closeness_that_names_no_one_is_said():
     ir, sink = compile_text("The guide leads a visitor, arm in arm.")
     assert "arm" not in counts(ir)
     assert "nlp-idiom" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, thing, look, expected",
+    [
+        ("A pillow in the shape of a star lies on the bed.", "pillow", "star", {("pillow", "on", ("bed",))}),
+        ("A hedge in the form of a swan.", "hedge", "swan", set()),
+        ("A cottage in the style of a chalet.", "cottage", "chalet", set()),
+    ],
+)
+def test_in_the_shape_of_is_how_a_thing_looks_not_a_place(text, thing, look, expected):
+    ir, sink = compile_text(text)
+    assert thing in counts(ir) and look not in counts(ir)
+    assert triples(ir) == expected
+    assert "nlp-look" in codes(sink)
+
+
+def test_a_group_noun_after_in_stays_a_group():
+    ir, sink = compile_text("A goose waits in a row of ducks.")
+    assert "duck" in counts(ir)
+    assert "nlp-look" not in codes(sink)
