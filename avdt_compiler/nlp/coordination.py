@@ -82,7 +82,42 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    return _drop_parts(_join(facts, sink, registry), sink) + kept + lost
+    return _not_hung_with(_drop_parts(_join(facts, sink, registry), sink), sink, registry) + kept + lost
+
+
+def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
+    """ "kids and posters on the wall", "two men and a clock on the wall": people listed with
+    things on the room's wall (the wall is the room's because things are on it,
+    `_free_standing_walls`) are not hung there with them; they keep the clause's other relations,
+    and the wall one is left out for them, with a warning."""
+    on_top = registry.supporting("top")
+    out: list[Fact] = []
+    for fact in facts:
+        out.append(fact)
+        if on_top is None or len(fact.dependents) < 2:
+            continue
+        walls = [
+            r
+            for r in fact.relations
+            if r.name == on_top.name and r.supporters and all(_on_a_wall(s) for s in r.supporters)
+        ]
+        people = [np for np in fact.dependents if not np.pronoun and lx.is_person(np.lemma)]
+        if not walls or not people or not any(not lx.is_being(np.lemma) for np in fact.dependents if np not in people):
+            continue
+        fact.dependents = [np for np in fact.dependents if np not in people]
+        for np in people:
+            sink.warning(
+                f"'{np.lemma}' is a person, listed with things on the wall: not hung there too; "
+                f"'{walls[0].phrase} the wall' is left out for it",
+                np.noun_span,
+                code="nlp-implausible",
+            )
+        out.append(Fact(people, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
+    return out
+
+
+def _on_a_wall(np: NounPosi) -> bool:
+    return bool(np.part) and np.part.split("_")[0] == "wall"
 
 
 def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:

@@ -358,6 +358,18 @@ def is_worn(lemma: str) -> bool:
     return k is not None and k.name == "hat"
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def hangs_on_wall(lemma: str) -> bool:
+    """A thing hung on a wall, always or when the text says so (a picture, a poster, a clock, a
+    mirror, a TV: the catalog's wall-mount and mountable kinds, also through a hypernym or a
+    compound's head); a noun the catalog has no kind for, when WordNet reads it as a picture
+    ("a map", "a chart", "a drawing")."""
+    k = _kind(lemma)
+    if k is not None:
+        return k.wall_mount or k.mountable
+    return shows_things(lemma)
+
+
 def has_usable_top(lemma: str) -> bool:
     """Whether things stand on this noun's top: a catalog kind with a holding surface (a table, a
     shelf, a tray, a hill; also through a hypernym or a compound's head), not a building, a tree, a

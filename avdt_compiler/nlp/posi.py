@@ -409,6 +409,7 @@ def _assign_roles(
                         _region_of_holder(registry, last_supporter[1], rel)
                         or _side_of_holder(registry, last_supporter[1], rel)
                         or _ground_of_holder(registry, last_supporter[1], rel)
+                        or _hung_on_the_wall(registry, last_supporter[1], rel, items)
                     )
                 )
             ):
@@ -625,6 +626,24 @@ def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationP
     return ground.drop is None and not ground.pronoun and lx.is_ground_kind(ground.lemma)
 
 
+def _hung_on_the_wall(registry: Registry, first: RelationPosi, second: RelationPosi, items: list[Item]) -> bool:
+    """ "three boys looking at a picture on the wall", "a sofa under a painting on the wall": "on"
+    a room's wall right after a thing that hangs on walls hangs that thing there, unless the
+    clause is about a thing that hangs on walls itself ("a mirror above the shelf on the wall":
+    the mirror is on it, docs/architecture.md §13). People and sofas are not mounted on walls."""
+    spec = registry.get(second.name)
+    if spec is None or spec.support != "top" or not second.supporters or not all(map(_is_wall, second.supporters)):
+        return False
+    if len(first.supporters) != 1:
+        return False
+    thing = first.supporters[0]
+    if thing.drop is not None or thing.part or thing.pronoun or not lx.hangs_on_wall(thing.lemma):
+        return False
+    mark = next((n for n, x in enumerate(items) if isinstance(x, RelationMark)), len(items))
+    subject = next((x for x in reversed(items[:mark]) if isinstance(x, NounPosi) and not x.pronoun), None)
+    return subject is None or not lx.hangs_on_wall(subject.lemma)
+
+
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
     """Clothes right after a person who is the landmark are what that person wears: "a dog sitting
     next to a man in a red coat" (the man is in the coat, not the dog; nlp/dress.py)."""
@@ -730,6 +749,8 @@ def _verb_subject(
     spec = registry.get(mark.name)
     if spec is not None and spec.support == "inside" and lx.can_wear(_mark_noun(items, k)):
         return None
+    if spec is not None and spec.support == "top" and _on_a_wall(items, k) and lx.hangs_on_wall(nearest.lemma):
+        return None  # "a boy is painting a picture on the wall": the picture is on it, not the boy
     if verb.lemma.lower() in lx.PLACING_VERBS or verb.lower in lx.PLACING_VERBS:
         return None
     if spec is not None and spec.support == "hanging":
@@ -766,6 +787,11 @@ def _smaller_than(supporter: str, subject: str) -> bool:
     if a is None or b is None:
         return False
     return a.dims[0] * a.dims[1] < b.dims[0] * b.dims[1]
+
+
+def _on_a_wall(items: list[Item], k: int) -> bool:
+    nxt = items[k + 1] if k + 1 < len(items) else None
+    return isinstance(nxt, NounPosi) and _is_wall(nxt)
 
 
 def _mark_noun(items: list[Item], k: int) -> str:

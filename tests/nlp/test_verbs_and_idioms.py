@@ -101,3 +101,42 @@ def test_a_group_noun_after_in_stays_a_group():
     ir, sink = compile_text("A goose waits in a row of ducks.")
     assert "duck" in counts(ir)
     assert "nlp-look" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, hung, landmark_relation",
+    [
+        ("Two girls are admiring a poster on the wall.", "poster", None),
+        ("Four pupils stand in front of a blackboard on the wall.", "blackboard", ("pupil", "in_front_of")),
+        ("An armchair stands below a mirror on the wall.", "mirror", ("armchair", "under")),
+        ("A woman is pointing at a chart on the wall.", "chart", ("woman", "facing")),
+        ("The boy is drawing a picture on the wall.", "picture", None),
+    ],
+)
+def test_on_the_wall_after_a_thing_that_hangs_there_hangs_that_thing(text, hung, landmark_relation):
+    ir, _ = compile_text(text)
+    on_wall = {d for d, r, s in triples(ir) if r == "on" and s and s[0].startswith("wall")}
+    assert on_wall == {hung}
+    assert ir.room is not None  # the room's wall, not a free-standing one
+    if landmark_relation is not None:
+        assert (*landmark_relation, (hung,)) in triples(ir)
+
+
+def test_a_thing_that_hangs_on_the_wall_keeps_it_after_another_such_thing():
+    ir, _ = compile_text("A small clock hangs above the mirror on the wall.")
+    assert ("clock", "on", ("wall",)) in triples(ir)
+
+
+def test_people_listed_with_what_hangs_on_the_wall_are_not_hung_there():
+    ir, sink = compile_text("Pupils and drawings on the wall.")
+    assert ("drawing", "on", ("wall",)) in triples(ir)
+    assert not any(d == "pupil" for d, _, _ in triples(ir))
+    assert "nlp-implausible" in codes(sink)
+
+
+@pytest.mark.parametrize("text", ["Three girls are sitting on the wall.", "A man is reading a newspaper on the wall."])
+def test_people_on_a_wall_with_nothing_hung_sit_on_a_free_standing_wall(text):
+    ir, sink = compile_text(text)
+    (rel,) = [r for r in ir.relations if r.relation == "on"]
+    assert rel.supporters[0] != "wall" and rel.supporters[0].startswith("wall")
+    assert "nlp-implausible" not in codes(sink)
