@@ -14,6 +14,9 @@ from .nounphrase import NounPosi
 # The relation of "with" / "has" / "of": `in` for what a container holds, `on` for what anything
 # else carries; decided by the linker once the holder's noun is known ("It contains pears").
 HOLDING = "<holding>"
+# What one eats, drinks or takes from ("kids eating out of bowls", "drinking from a bottle"): the
+# supporter goes with the dependent, on what the dependent is at or beside it (Linker._source).
+SOURCE = "<source>"
 
 
 @dataclass

@@ -678,6 +678,14 @@ PLACING_VERBS = SHOWING_VERBS | frozenset(
     | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
 )
 
+# Verbs of eating, drinking and taking: "out of" or "from" after them is what it is done from ("kids
+# eating out of bowls", "a girl drinks from a bottle", "takes a cookie out of the jar"), which is
+# with the one who does it, not a place the subject is out of.
+SOURCE_VERBS = frozenset(
+    {"eat", "drink", "sip", "slurp", "gulp", "munch", "nibble", "lap", "dine", "feed", "snack", "spoon"}
+    | {"take", "grab", "pick", "scoop", "ladle", "pour", "fetch"}
+)
+
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
 # Of those, the verbs of a person holding a thing in hand, where the person is where the thing is:

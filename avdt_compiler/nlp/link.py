@@ -23,9 +23,9 @@ from ..diagnostics import Sink
 from ..ir import MAX_COUNT, Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
-from .block_meaning import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .discourse import Discourse, Obj
-from .holding import WEAR, held_relation
+from .holding import WEAR, fits_on_top, held_relation
 from .nounphrase import NounPosi
 from .tokens import make_span
 
@@ -55,6 +55,7 @@ class Linker:
         self.sink = sink
         self.comment = ""
         self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
+        self._sourcing = False  # the fact being linked has SOURCE relations (`_source`)
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
@@ -68,25 +69,80 @@ class Linker:
         reciprocal = [
             r for r in fact.relations if r.supporters and all(s.pronoun == lx.RECIPROCAL for s in r.supporters)
         ]
+        sources = [r for r in fact.relations if r.name == SOURCE and not r.negated]
         for r in fact.relations:
-            if r in reciprocal and not r.negated:
+            if (r in reciprocal or r in sources) and not r.negated:
                 continue
             if r.negated:
-                name = "has" if r.name == HOLDING else r.name
+                name = "has" if r.name == HOLDING else r.phrase if r.name == SOURCE else r.name
                 self.sink.warning(f"negated relation '{name}' is left out of the scene", r.span, code="nlp-negation")
                 for np in r.supporters:
                     self._supporter(np)  # the objects still exist: "the cat is not on the sofa"
             else:
                 targets.extend(self._targets(r))
         dependents: list[Obj] = []
+        self._sourcing = bool(sources)  # "he eats out of a bowl": a pronoun with only that still names him
         for np in fact.dependents:
             dependents.extend(self._link_dependent(np, targets))
+        self._sourcing = False
+        eaters = list(dependents)
         for np in fact.standalone:
             dependents.extend(self._link_dependent(np, []))
+        froms = [(np, o, r) for r in sources for np in r.supporters for o in self._supporter(np)]
         supporters = list({o.id: o for t in targets for o in t.supporters}.values())
+        supporters += [o for _, o, _ in froms if o not in supporters]
         self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
         for r in reciprocal:
             self._reciprocal(dependents, r)
+        for np, source, r in froms:
+            self._source(eaters, source, np, r)
+
+    def _source(self, eaters: list[Obj], source: Obj, np: NounPosi, r: RelationPosi) -> None:
+        """ "kids sitting at a table, eating out of bowls": what they eat, drink or take from stands
+        on what they are at (a top it fits on), else it goes with them as a thing they hold
+        (`holding.held_relation`: beside a person); said in a note. A source already placed by the
+        text stays where it is."""
+        if not eaters or source.part or self.state.support_of(source) is not None or source.was_dependent:
+            return
+        eater = eaters[0]
+        top = self._top_at(eater, source)
+        if top is not None:
+            on_top = self.state.registry.supporting("top")
+            self.state.add_relation(source, on_top.name, (top.id,), r.span)
+            where = f"on '{top.id}', which '{eater.id}' is at"
+        else:
+            held = self._held_targets(np, [Target(HOLDING, (eater,), r.span, held=True)])
+            if not held:
+                return
+            self._relate(source, np, held)
+            where = f"with '{eater.id}'"
+        self.sink.note(
+            f"'{r.phrase}' after a verb of eating, drinking or taking says what it is done from, not a place "
+            f"out of it: '{source.id}' is placed {where}",
+            r.span,
+            code="nlp-source",
+        )
+
+    def _top_at(self, eater: Obj, source: Obj) -> Obj | None:
+        """The thing `eater` stands at or by, turned to it (a table, a counter), when `source` fits
+        on its top; else None."""
+        registry = self.state.registry
+        on_top = registry.supporting("top")
+        if on_top is None:
+            return None
+        for rel in self.state.relations:
+            spec = registry.get(rel.name)
+            if rel.dependent != eater.id or spec is None or len(rel.supporters) != 1:
+                continue
+            if not (spec.orients and spec.arity == 1 and spec.support is None and spec.side is None):
+                continue
+            top = self.state.by_id.get(rel.supporters[0])
+            if top is None or top.part or lx.is_being(top.noun) or self.state.would_cycle(source, (top.id,)):
+                continue
+            base = lx.kind_like(top.noun)
+            if base is not None and base.surface and fits_on_top(base, lx.kind_like(source.noun)):
+                return top
+        return None
 
     def _reciprocal(self, dependents: list[Obj], r: RelationPosi) -> None:
         """ "Two sofas face each other": the second stands in the relation to the first. One way
@@ -235,7 +291,7 @@ class Linker:
 
     def _dependents(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
         if np.pronoun:
-            if not targets:
+            if not targets and not self._sourcing:
                 return []  # "It was a quiet evening": nothing to place
             return [self._fresh_if_conflict(o, np, targets) for o in self._antecedent(np)]
         if np.det == "another":

@@ -13,7 +13,7 @@ from __future__ import annotations
 from ..ir import Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
-from .block_meaning import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
 from .dress import WEARING, dressed_in_colours, wear_marks
@@ -39,7 +39,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
+    items = _twin_idioms(_looks(_sources(items, words), registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(items), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
@@ -179,6 +179,46 @@ def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tu
         away.append((f"{phrase} the {noun}".strip(), make_span(head.span.start, end)))
         del out[j:]  # both phrases go; the noun stays, unrelated
     return out, away
+
+
+SOURCE_PHRASES = (("out", "of"), ("from",))
+
+
+def _sources(items: list[Item], words: list[Word]) -> list[Item]:
+    """ "kids eating out of bowls", "a girl drinks from a bottle", "a man takes a cake out of the
+    box": "out of" or "from" after a verb of eating, drinking or taking (its object between, or
+    none) is what it is done from, SOURCE (the linker puts that with the one who does it), not
+    `outside` nor a phrase without a relation."""
+    out: list[Item] = []
+    for k, x in enumerate(items):
+        first, last = (
+            (x.first, x.last) if isinstance(x, RelationMark) else (x.i, x.i) if isinstance(x, Word) else (0, -1)
+        )
+        said = tuple(w.lower for w in words[first : last + 1])
+        if (
+            said in SOURCE_PHRASES
+            and (isinstance(x, RelationMark) or x.relation is None)
+            and _after_source_verb(items, k)
+        ):
+            out.append(RelationMark(first, last, SOURCE, make_span(words[first].start, words[last].end)))
+            continue
+        out.append(x)
+    return out
+
+
+def _after_source_verb(items: list[Item], k: int) -> bool:
+    """Whether item k follows a verb of eating, drinking or taking, with at most its object between."""
+    nouns = 0
+    for x in reversed(items[:k]):
+        if isinstance(x, NounPosi):
+            nouns += 1
+            if nouns > 1 or lx.shows_things(x.lemma):
+                return False  # "she takes a photo from the bridge": where she takes it from
+        elif isinstance(x, RelationMark):
+            return False
+        elif isinstance(x, Word) and (x.is_verbish or x.tag.startswith("VB")) and x.pos != "AUX":
+            return x.lemma.lower() in lx.SOURCE_VERBS or x.lower in lx.SOURCE_VERBS
+    return False
 
 
 def _looks(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:
@@ -738,6 +778,10 @@ def _verb_subject(
     if not before:
         return None
     subject = before[-1]
+    if mark.name == SOURCE and subject.drop is None and not nearest.pronoun:
+        # "a man eats soup out of a bowl", "he drinks tea from a cup": what he eats or drinks from
+        # (`_sources` found the verb, whatever the parse made of it: "a dog drinks water")
+        return subject
     verbs = [x for x in items[:k] if isinstance(x, Word) and subject.last < x.i < nearest.first and _is_verb(x)]
     if not verbs or subject.pronoun or subject.drop is not None or nearest.pronoun:
         return None

@@ -140,3 +140,31 @@ def test_people_on_a_wall_with_nothing_hung_sit_on_a_free_standing_wall(text):
     (rel,) = [r for r in ir.relations if r.relation == "on"]
     assert rel.supporters[0] != "wall" and rel.supporters[0].startswith("wall")
     assert "nlp-implausible" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Three children are eating out of paper bowls.", ("paper bowl", "beside", ("child",))),
+        ("A calf is drinking from a bucket.", ("bucket", "beside", ("calf",))),
+        ("An old man eats rice out of a pot.", ("pot", "beside", ("man",))),
+        # at a table, what one eats from stands on it
+        ("Four girls sit at a long table and eat out of plates.", ("plate", "on", ("table",))),
+    ],
+)
+def test_out_of_after_eating_or_drinking_is_what_one_eats_from_and_goes_with_the_eater(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert not any(r in ("outside", "far_from") for _, r, _ in triples(ir))
+    assert "nlp-source" in codes(sink) and "nlp-unknown-relation" not in codes(sink)
+
+
+def test_out_of_after_other_verbs_is_still_outside():
+    ir, sink = compile_text("A puppy is climbing out of a basket.")
+    assert ("puppy", "outside", ("basket",)) in triples(ir)
+    assert "nlp-source" not in codes(sink)
+
+
+def test_a_pronoun_that_only_eats_from_something_is_still_its_antecedent():
+    ir, _ = compile_text("A fisherman sits on the pier. He drinks out of a flask.")
+    assert ("flask", "beside", ("fisherman",)) in triples(ir)
