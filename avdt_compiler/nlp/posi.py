@@ -450,6 +450,7 @@ def _assign_roles(
                         or _side_of_holder(registry, last_supporter[1], rel)
                         or _ground_of_holder(registry, last_supporter[1], rel)
                         or _hung_on_the_wall(registry, last_supporter[1], rel, items)
+                        or _seen_from_afar(registry, last_supporter[1], rel)
                     )
                 )
             ):
@@ -682,6 +683,25 @@ def _hung_on_the_wall(registry: Registry, first: RelationPosi, second: RelationP
     mark = next((n for n, x in enumerate(items) if isinstance(x, RelationMark)), len(items))
     subject = next((x for x in reversed(items[:mark]) if isinstance(x, NounPosi) and not x.pronoun), None)
     return subject is None or not lx.hangs_on_wall(subject.lemma)
+
+
+def _seen_from_afar(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """ "a man looks at a cat in a basket", "a girl smiling at a boy on a bench", "looking at a bird
+    on the fence": a support phrase right after the landmark of a relation that turns its
+    dependent to it from across a distance (its wall reading faces the wall or stands across from
+    it: `facing`, `opposite`) places that landmark, when it is smaller than the new supporter;
+    the one who looks stands off, not on or in it too."""
+    spec, support = registry.get(first.name), registry.get(second.name)
+    if spec is None or support is None or support.support not in ("top", "inside"):
+        return False
+    if not (spec.orients and spec.arity == 1 and spec.support is None and spec.wall_reading in ("face", "across")):
+        return False
+    if len(first.supporters) != 1 or len(second.supporters) != 1:
+        return False
+    seen, base = first.supporters[0], second.supporters[0]
+    if seen.drop is not None or seen.part or seen.pronoun or base.pronoun or base.drop not in (None, "building"):
+        return False
+    return base.part is not None or not _smaller_than(base.lemma, seen.lemma)
 
 
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

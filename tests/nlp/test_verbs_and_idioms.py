@@ -168,3 +168,22 @@ def test_out_of_after_other_verbs_is_still_outside():
 def test_a_pronoun_that_only_eats_from_something_is_still_its_antecedent():
     ir, _ = compile_text("A fisherman sits on the pier. He drinks out of a flask.")
     assert ("flask", "beside", ("fisherman",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected, looker",
+    [
+        ("An old man watches, looking at a kitten in a box.", ("kitten", "in", ("box",)), "man"),
+        ("A girl is staring at a parrot on the branch.", ("parrot", "on", ("branch",)), "girl"),
+        ("The armchair faces a television on the dresser.", ("television", "on", ("dresser",)), "armchair"),
+    ],
+)
+def test_a_support_phrase_after_what_one_looks_at_places_that_not_the_one_who_looks(text, expected, looker):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    assert not any(d == looker and r in ("on", "in") for d, r, _ in triples(ir))
+
+
+def test_a_support_phrase_after_a_side_landmark_still_places_both():
+    ir, _ = compile_text("A toddler stands next to his grandmother on the terrace.")
+    assert ("toddler", "on", ("terrace",)) in triples(ir)
