@@ -191,18 +191,17 @@ def _sources(items: list[Item], words: list[Word]) -> list[Item]:
     `outside` nor a phrase without a relation."""
     out: list[Item] = []
     for k, x in enumerate(items):
-        first, last = (
-            (x.first, x.last) if isinstance(x, RelationMark) else (x.i, x.i) if isinstance(x, Word) else (0, -1)
-        )
-        said = tuple(w.lower for w in words[first : last + 1])
-        if (
-            said in SOURCE_PHRASES
-            and (isinstance(x, RelationMark) or x.relation is None)
-            and _after_source_verb(items, k)
-        ):
-            out.append(RelationMark(first, last, SOURCE, make_span(words[first].start, words[last].end)))
+        if isinstance(x, RelationMark) and words[x.first].lower == "out":
+            first, last = x.first, x.last
+        elif isinstance(x, Word) and x.lower == "from" and x.relation is None:
+            first = last = x.i
+        else:
+            out.append(x)
             continue
-        out.append(x)
+        if tuple(w.lower for w in words[first : last + 1]) in SOURCE_PHRASES and _after_source_verb(items, k):
+            out.append(RelationMark(first, last, SOURCE, make_span(words[first].start, words[last].end)))
+        else:
+            out.append(x)
     return out
 
 
