@@ -82,6 +82,7 @@ def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) ->
         linker.start_sentence(sentence.comment)
         for fact in analyse_sentence(sentence, marks, registry, sink, blocks, verdict.english):
             linker.link(fact)
+        linker.end_sentence()
     if foreign:
         _report_foreign(sink, foreign, sentences, lang_check)
     if not state.objects:

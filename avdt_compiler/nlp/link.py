@@ -56,6 +56,7 @@ class Linker:
         self.comment = ""
         self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
         self._sourcing = False  # the fact being linked has SOURCE relations (`_source`)
+        self._sources: list[tuple[list[Obj], Obj, NounPosi, RelationPosi]] = []  # placed at the sentence's end
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
@@ -94,19 +95,27 @@ class Linker:
         self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
         for r in reciprocal:
             self._reciprocal(dependents, r)
-        for np, source, r in froms:
+        self._sources += [(eaters, source, np, r) for np, source, r in froms]
+
+    def end_sentence(self) -> None:
+        """What the sentence's eaters eat from, once the whole sentence is linked: "two kids eat out
+        of a bowl on the table" puts the bowl on the table (a later fact), not beside them."""
+        for eaters, source, np, r in self._sources:
             self._source(eaters, source, np, r)
+        self._sources = []
 
     def _source(self, eaters: list[Obj], source: Obj, np: NounPosi, r: RelationPosi) -> None:
         """ "kids sitting at a table, eating out of bowls": what they eat, drink or take from stands
         on what they are at (a top it fits on), else it goes with them as a thing they hold
         (`holding.held_relation`: beside a person); said in a note. A source already placed by the
         text stays where it is."""
-        if not eaters or source.part or self.state.support_of(source) is not None or source.was_dependent:
+        if not eaters:
             return
         eater = eaters[0]
-        top = self._top_at(eater, source)
-        if top is not None:
+        top = None if source.was_dependent or source.part else self._top_at(eater, source)
+        if source.was_dependent or source.part:
+            where = "where the text puts it"  # "two kids eat out of a bowl on the table", "from the floor"
+        elif top is not None:
             on_top = self.state.registry.supporting("top")
             self.state.add_relation(source, on_top.name, (top.id,), r.span)
             where = f"on '{top.id}', which '{eater.id}' is at"

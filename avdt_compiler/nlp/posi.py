@@ -450,6 +450,7 @@ def _assign_roles(
                         or _ground_of_holder(registry, last_supporter[1], rel)
                         or _hung_on_the_wall(registry, last_supporter[1], rel, items)
                         or _seen_from_afar(registry, last_supporter[1], rel)
+                        or _source_placed(registry, last_supporter[1], rel)
                     )
                 )
             ):
@@ -701,6 +702,19 @@ def _seen_from_afar(registry: Registry, first: RelationPosi, second: RelationPos
     if seen.drop is not None or seen.part or seen.pronoun or base.pronoun or base.drop not in (None, "building"):
         return False
     return base.part is not None or not _smaller_than(base.lemma, seen.lemma)
+
+
+def _source_placed(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """ "two kids eat out of a bowl on the table": a support phrase right after what one eats or
+    drinks from (SOURCE) places that thing, not the eaters (the linker leaves a placed source
+    where the text put it)."""
+    support = registry.get(second.name)
+    if first.name != SOURCE or support is None or support.support not in ("top", "inside"):
+        return False
+    if len(first.supporters) != 1 or not second.supporters:
+        return False
+    source = first.supporters[0]
+    return source.drop is None and not source.pronoun and all(s.drop in (None, "building") for s in second.supporters)
 
 
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -187,3 +187,10 @@ def test_a_support_phrase_after_what_one_looks_at_places_that_not_the_one_who_lo
 def test_a_support_phrase_after_a_side_landmark_still_places_both():
     ir, _ = compile_text("A toddler stands next to his grandmother on the terrace.")
     assert ("toddler", "on", ("terrace",)) in triples(ir)
+
+
+def test_what_one_eats_from_keeps_the_place_the_text_gives_it():
+    ir, sink = compile_text("Two puppies eat out of a dish on the rug.")
+    assert triples(ir) == {("dish", "on", ("rug",))}
+    assert counts(ir)["dish"] == 1
+    assert "nlp-source" in codes(sink)
