@@ -199,6 +199,16 @@ def is_condition(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_look(lemma: str) -> bool:
+    """How a thing looks, not a thing ("in the shape of a heart", "in the form of a star"): WordNet
+    reads it so often enough, the catalog has no model of it, and it is no light or weather
+    ("in the light of the lamp" is `is_condition`'s)."""
+    from ..vocab.categories import is_look as wordnet_look
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_look(lemma) and not is_condition(lemma)
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
     the catalog's kinds is called so."""
@@ -377,6 +387,18 @@ def is_worn(lemma: str) -> bool:
     top of a person's box, which is right for a hat and wrong for a backpack or a shirt)."""
     k = _kind(lemma)
     return k is not None and k.name == "hat"
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def hangs_on_wall(lemma: str) -> bool:
+    """A thing hung on a wall, always or when the text says so (a picture, a poster, a clock, a
+    mirror, a TV: the catalog's wall-mount and mountable kinds, also through a hypernym or a
+    compound's head); a noun the catalog has no kind for, when WordNet reads it as a picture
+    ("a map", "a chart", "a drawing")."""
+    k = _kind(lemma)
+    if k is not None:
+        return k.wall_mount or k.mountable
+    return shows_things(lemma)
 
 
 def has_usable_top(lemma: str) -> bool:
@@ -699,6 +721,14 @@ SHOWING_VERBS = frozenset({"show", "depict", "portray", "picture", "display", "r
 PLACING_VERBS = SHOWING_VERBS | frozenset(
     {"put", "place", "set", "lay", "hang", "lean", "stack", "pile", "arrange", "keep", "store", "hold", "carry"}
     | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
+)
+
+# Verbs of eating, drinking and taking: "out of" or "from" after them is what it is done from ("kids
+# eating out of bowls", "a girl drinks from a bottle", "takes a cookie out of the jar"), which is
+# with the one who does it, not a place the subject is out of.
+SOURCE_VERBS = frozenset(
+    {"eat", "drink", "sip", "slurp", "gulp", "munch", "nibble", "lap", "dine", "feed", "snack", "spoon"}
+    | {"take", "grab", "pick", "scoop", "ladle", "pour", "fetch"}
 )
 
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".

@@ -11,9 +11,9 @@ relations negated. With / of / has constructions are read first (`constructions`
 from __future__ import annotations
 
 from ..ir import Span
-from ..relations import Registry
+from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
-from .block_meaning import HOLDING, Fact, RelationPosi
+from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
 from .dress import WEAR_VERBS, WEARING, dressed_in_colours, wear_marks
@@ -39,6 +39,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
+    items = _twin_idioms(_looks(_sources(items, words), registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items, registry)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra)
@@ -178,6 +179,137 @@ def _turned_away(items: list[Item], registry: Registry, words: list[Word]) -> tu
         away.append((f"{phrase} the {noun}".strip(), make_span(head.span.start, end)))
         del out[j:]  # both phrases go; the noun stays, unrelated
     return out, away
+
+
+SOURCE_PHRASES = (("out", "of"), ("from",))
+
+
+def _sources(items: list[Item], words: list[Word]) -> list[Item]:
+    """ "kids eating out of bowls", "a girl drinks from a bottle", "a man takes a cake out of the
+    box": "out of" or "from" after a verb of eating, drinking or taking (its object between, or
+    none) is what it is done from, SOURCE (the linker puts that with the one who does it), not
+    `outside` nor a phrase without a relation."""
+    out: list[Item] = []
+    for k, x in enumerate(items):
+        if isinstance(x, RelationMark) and words[x.first].lower == "out":
+            first, last = x.first, x.last
+        elif isinstance(x, Word) and x.lower == "from" and x.relation is None:
+            first = last = x.i
+        else:
+            out.append(x)
+            continue
+        if tuple(w.lower for w in words[first : last + 1]) in SOURCE_PHRASES and _after_source_verb(items, k):
+            out.append(RelationMark(first, last, SOURCE, make_span(words[first].start, words[last].end)))
+        else:
+            out.append(x)
+    return out
+
+
+def _after_source_verb(items: list[Item], k: int) -> bool:
+    """Whether item k follows a verb of eating, drinking or taking, with at most its object between."""
+    nouns = 0
+    for x in reversed(items[:k]):
+        if isinstance(x, NounPosi):
+            nouns += 1
+            if nouns > 1 or lx.shows_things(x.lemma):
+                return False  # "she takes a photo from the bridge": where she takes it from
+        elif isinstance(x, RelationMark):
+            return False
+        elif isinstance(x, Word) and (x.is_verbish or x.tag.startswith("VB")) and x.pos != "AUX":
+            return x.lemma.lower() in lx.SOURCE_VERBS or x.lower in lx.SOURCE_VERBS
+    return False
+
+
+def _looks(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:
+    """ "a flag in the shape of a heart", "a cake in the form of a star", "a villa in the style of
+    a castle": "in" a noun of how a thing looks, "of" and a noun is the thing's look, no place (the
+    heart is no object to put the flag in); avdtc models no shapes, so the phrase is left out with
+    a warning. A group's noun ("in a line of cars", "in a circle of chairs") stays a group."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        x = items[k]
+        spec = registry.get(x.name) if isinstance(x, RelationMark) and x.first == x.last else None
+        if spec is not None and spec.support == "inside" and k + 3 < len(items):
+            look, of, what = items[k + 1], items[k + 2], items[k + 3]
+            if (
+                isinstance(look, NounPosi)
+                and isinstance(of, Word)
+                and of.lower == "of"
+                and isinstance(what, NounPosi)
+                and not (look.pronoun or look.part or what.pronoun or what.part)
+                and look.lemma not in lx.QUANTITY_NOUNS
+                and lx.is_look(look.lemma)
+            ):
+                span = make_span(x.span.start, what.span.end)
+                what.lemma = " ".join(w.lower for w in words[x.first : what.last + 1])
+                what.drop, what.noun_span = "look", span
+                extra.append(Fact([what], [], span))  # only for its warning
+                k += 4
+                continue
+        out.append(x)
+        k += 1
+    return out
+
+
+def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra: list[Fact]) -> list[Item]:
+    """ "two girls walk arm in arm", "they stand side by side", "hand in hand": a body part or a
+    side, a preposition and the same noun again, bare, is an idiom of being close together, not a
+    thing in another: the nouns before it stand beside each other (the relation of the idiom with
+    "with" after it when the registry has one: "face to face" as "face to face with"). With no
+    noun before it in its block (", arm in arm") it names no one: left out, with a warning."""
+    out: list[Item] = []
+    k = 0
+    while k < len(items):
+        if not _twin_at(items, k):
+            out.append(items[k])
+            k += 1
+            continue
+        a, b = items[k], items[k + 2]
+        span = make_span(a.span.start, b.span.end)
+        phrase = " ".join(w.lower for w in words[a.first : b.last + 1])
+        name = dict(registry.phrases()).get(f"{phrase} with")
+        beside = registry.at_side(ANY_SIDE)
+        name = name or (beside.name if beside is not None else None)
+        after = items[k + 3] if k + 3 < len(items) else None
+        if name is not None and isinstance(after, Word) and after.lower == "with" and after.i == b.last + 1:
+            # "a bench stands side by side with a table": beside the table
+            out.append(RelationMark(a.first, after.i, name, make_span(a.span.start, after.end)))
+            k += 4
+            continue
+        if name is None or not any(isinstance(x, NounPosi) and x.drop != "frame" for x in out):
+            a.lemma, a.drop, a.noun_span = phrase, "idiom", span
+            extra.append(Fact([a], [], span))  # only for its warning
+        else:
+            out.append(RelationMark(a.first, b.last, name, span))
+            out.append(
+                NounPosi(
+                    lemma="", span=span, noun_span=span, first=b.first, last=b.last, det="def", pronoun=lx.RECIPROCAL
+                )
+            )
+        k += 3
+    return out
+
+
+def _twin_at(items: list[Item], k: int) -> bool:
+    """Whether items k, k+1, k+2 are one bare singular noun, a one-word preposition and that noun
+    again, word after word, the noun a body part or a side ("arm in arm", "side by side")."""
+    if k + 2 >= len(items):
+        return False
+    a, mid, b = items[k], items[k + 1], items[k + 2]
+    if not (isinstance(a, NounPosi) and isinstance(b, NounPosi)) or a.pronoun or b.pronoun:
+        return False
+    if isinstance(mid, RelationMark):
+        first, last = mid.first, mid.last
+    elif isinstance(mid, Word) and mid.pos == "ADP":
+        first = last = mid.i
+    else:
+        return False
+    if not (first == last and a.last + 1 == first and last + 1 == b.first and a.first == a.last == b.first - 2):
+        return False
+    if a.lemma != b.lemma or a.det != "bare" or b.det != "bare" or a.plural or b.plural or a.count or b.count:
+        return False
+    return a.lemma in lx.PARTS or lx.is_body_part(a.lemma)
 
 
 def _reciprocals(items: list[Item]) -> list[Item]:
@@ -364,6 +496,8 @@ def _assign_roles(
                         or _side_of_holder(registry, last_supporter[1], rel)
                         or _ground_of_holder(registry, last_supporter[1], rel)
                         or _support_of_what_is_faced(registry, last_supporter[1], rel)
+                        or _hung_on_the_wall(registry, last_supporter[1], rel, items)
+                        or _source_placed(registry, last_supporter[1], rel)
                     )
                 )
             ):
@@ -603,16 +737,43 @@ def _support_of_what_is_faced(registry: Registry, first: RelationPosi, second: R
         return False
     if place.part:
         return place.part != "floor"  # a thing on a wall, under the ceiling; on the floor is anyone's
-    base, kind = lx.kind_of(place.lemma), lx.kind_of(faced.lemma)
-    if sup.support == "top":
-        return base is not None and base.surface and fits_on_top(base, kind)
-    if sup.support == "inside":
-        return base is not None and kind is not None and _footprint(kind) < _footprint(base)
+    kind = lx.kind_of(faced.lemma)
+    if kind is not None and kind.opening:
+        return False  # a window or a door stands on nothing: "a cat facing the window on the sofa"
+    if sup.support in ("top", "inside"):
+        return not _smaller_than(place.lemma, faced.lemma)  # "a parrot on the branch", "a TV on the dresser"
     return True  # under, above: what is looked at is there
 
 
-def _footprint(kind) -> float:
-    return kind.dims[0] * kind.dims[1]
+def _hung_on_the_wall(registry: Registry, first: RelationPosi, second: RelationPosi, items: list[Item]) -> bool:
+    """ "three boys looking at a picture on the wall", "a sofa under a painting on the wall": "on"
+    a room's wall right after a thing that hangs on walls hangs that thing there, unless the
+    clause is about a thing that hangs on walls itself ("a mirror above the shelf on the wall":
+    the mirror is on it, docs/architecture.md §13). People and sofas are not mounted on walls."""
+    spec = registry.get(second.name)
+    if spec is None or spec.support != "top" or not second.supporters or not all(map(_is_wall, second.supporters)):
+        return False
+    if len(first.supporters) != 1:
+        return False
+    thing = first.supporters[0]
+    if thing.drop is not None or thing.part or thing.pronoun or not lx.hangs_on_wall(thing.lemma):
+        return False
+    mark = next((n for n, x in enumerate(items) if isinstance(x, RelationMark)), len(items))
+    subject = next((x for x in reversed(items[:mark]) if isinstance(x, NounPosi) and not x.pronoun), None)
+    return subject is None or not lx.hangs_on_wall(subject.lemma)
+
+
+def _source_placed(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """ "two kids eat out of a bowl on the table": a support phrase right after what one eats or
+    drinks from (SOURCE) places that thing, not the eaters (the linker leaves a placed source
+    where the text put it)."""
+    support = registry.get(second.name)
+    if first.name != SOURCE or support is None or support.support not in ("top", "inside"):
+        return False
+    if len(first.supporters) != 1 or not second.supporters:
+        return False
+    source = first.supporters[0]
+    return source.drop is None and not source.pronoun and all(s.drop in (None, "building") for s in second.supporters)
 
 
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
@@ -709,6 +870,10 @@ def _verb_subject(
     if not before:
         return None
     subject = before[-1]
+    if mark.name == SOURCE and subject.drop is None and not nearest.pronoun:
+        # "a man eats soup out of a bowl", "he drinks tea from a cup": what he eats or drinks from
+        # (`_sources` found the verb, whatever the parse made of it: "a dog drinks water")
+        return subject
     verbs = [x for x in items[:k] if isinstance(x, Word) and subject.last < x.i < nearest.first and _is_verb(x)]
     if not verbs or subject.pronoun or subject.drop is not None or nearest.pronoun:
         return None
@@ -720,6 +885,8 @@ def _verb_subject(
     spec = registry.get(mark.name)
     if spec is not None and spec.support == "inside" and lx.can_wear(_mark_noun(items, k)):
         return None
+    if spec is not None and spec.support == "top" and _on_a_wall(items, k) and lx.hangs_on_wall(nearest.lemma):
+        return None  # "a boy is painting a picture on the wall": the picture is on it, not the boy
     if verb.lemma.lower() in lx.PLACING_VERBS or verb.lower in lx.PLACING_VERBS:
         return None
     if spec is not None and spec.support == "hanging":
@@ -756,6 +923,11 @@ def _smaller_than(supporter: str, subject: str) -> bool:
     if a is None or b is None:
         return False
     return a.dims[0] * a.dims[1] < b.dims[0] * b.dims[1]
+
+
+def _on_a_wall(items: list[Item], k: int) -> bool:
+    nxt = items[k + 1] if k + 1 < len(items) else None
+    return isinstance(nxt, NounPosi) and _is_wall(nxt)
 
 
 def _mark_noun(items: list[Item], k: int) -> str:
