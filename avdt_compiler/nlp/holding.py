@@ -6,6 +6,8 @@
   otherwise ("a table with a chair", "a locomotive with a carriage": a vehicle's, a building's, a
   tree's top holds nothing), around it when there are several ("a table with four chairs", "an
   office building with palm trees"); an unknown holder is the catalog's placeholder box;
+* a flat ground has its companions in it ("a meadow with sheep", "a courtyard with a fountain":
+  as "in the courtyard" reads), a raised one on it ("a hill with a chapel");
 * a person or an animal has its companions beside it ("a boy with a dog"); a person wears the
   clothes it comes with, a hat too (`WEAR`: "a girl with a red scarf", "a boy with a cap": the
   catalog's person is one figure); an animal has a hat on its head ("a dog with a party hat");
@@ -69,7 +71,9 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     # ("a school desk with a chair" is a desk's size); an unknown holder is the catalog's
     # placeholder box ("a flagpole with flags": on it; "a swimming pool with deck chairs": around)
     if lx.is_ground_kind(holder):
-        return _name(registry.supporting("top"))  # a ground grows for all that stands on it: "a meadow with a tent"
+        # a ground grows for all that stands on it: "a meadow with a tent" is a tent in the meadow,
+        # as "a fountain in the courtyard" is; a raised one holds it on top ("a hill with a tower")
+        return _name(registry.supporting("top" if _raised(holder) else "inside"))
     top = lx.has_usable_top(holder)
     kind = lx.kind_like(held)
     if not top and kind is not None and (kind.wall_mount or kind.mountable):
@@ -79,6 +83,16 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     # no top that things stand on (a building, a tree, a vehicle, a dam) or too small a one:
     # "an office building with two palm trees", "a locomotive with one carriage"
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
+
+
+RAISED_GROUND = 0.2  # metres: a ground higher than a kerb (a hill, a stage) is one things are on
+
+
+def _raised(lemma: str) -> bool:
+    """A ground that rises above the land around it (a hill, a dune, a stage), not flat land one
+    is in (a meadow, a courtyard, a lawn, a square): the catalog kind's height."""
+    kind = lx.kind_like(lemma)
+    return kind is not None and kind.dims[2] > RAISED_GROUND
 
 
 def is_building_kind(lemma: str) -> bool:

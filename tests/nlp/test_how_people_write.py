@@ -508,8 +508,10 @@ def test_of_keeps_the_thing_that_is_there_and_says_what_it_leaves_out(text, expe
         # a top that holds things, and the companion fits it
         ("A bookshelf with a vase.", ("vase", "on", ("bookshelf",)), "beside"),
         ("A kitchen counter with a kettle.", ("kettle", "on", ("kitchen counter",)), "beside"),
-        # a ground holds what stands on it, whatever its size; a wall what hangs on it
-        ("A meadow with a big tent.", ("tent", "on", ("meadow",)), "beside"),
+        # a ground holds what stands on it, whatever its size: flat land has it in it (as "in
+        # the meadow" reads), a raised one on it; a wall what hangs on it
+        ("A meadow with a big tent.", ("tent", "in", ("meadow",)), "beside"),
+        ("A hill with a big tent.", ("tent", "on", ("hill",)), "in"),
         ("A brick wall with two posters.", ("poster", "on", ("brick wall",)), "around"),
     ],
 )
