@@ -218,7 +218,7 @@ def circle(ctx, item, edge, rng):
     sup = ctx.body(edge.supporters[0])
     members = ctx.group(edge)
     n, i = len(members), members.index(item.key)
-    levels = ctx.levels(sup.key, item)
+    levels = own_support(ctx, item, sup.key) + ctx.levels(sup.key, item)
     memo = ctx.memo.setdefault(("circle", edge.relation, edge.supporters), {})
     if not memo:
         memo.update(_plan_circle(ctx, sup, members, levels[0], rng))
@@ -231,6 +231,21 @@ def circle(ctx, item, edge, rng):
             x, y = centre[0] + rr * math.cos(a), centre[1] + rr * math.sin(a)
             q = ctx.orient(item, facing_yaw((x, y), centre) + ctx.jitter(rng))
             yield ctx.pose(item, q, x, y, level.z, level, stack=True)
+
+
+def own_support(ctx, item, sup_key: str) -> list:
+    """The top the item itself stands on by another of its relations, when that is not what its
+    supporter stands on ("four chairs on the rug around the table", "benches in the courtyard
+    around the fountain"): its circle lies there first. A container's inside is no such top."""
+    out = []
+    for e in item.edges:
+        spec = ctx.spec(e.relation)
+        if spec is None or len(e.supporters) != 1 or e.supporters[0] == sup_key:
+            continue
+        host = ctx.body(e.supporters[0]).kind
+        if spec.support == "top" or (spec.support == "inside" and (host.ground or (host.flat and host.surface))):
+            out.append(ctx.surface(e.supporters[0]))
+    return out
 
 
 def _plan_circle(ctx, sup, members, level, rng) -> dict:
@@ -257,7 +272,10 @@ def _plan_circle(ctx, sup, members, level, rng) -> dict:
 def _slot_free(ctx, item, centre, r, a, level) -> bool:
     x, y = centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
     q = ctx.orient(item, facing_yaw((x, y), centre))
-    return ctx.fits(item, ctx.pose(item, q, x, y, level.z, level, stack=True))
+    cand = ctx.pose(item, q, x, y, level.z, level, stack=True)
+    # a circle on a top of its own stays over it ("benches in the courtyard around the fountain")
+    on_level = level.host is None or level.carries_pose(item.geom, cand.rot, cand.pos, "centre")
+    return on_level and ctx.fits(item, cand)
 
 
 def against_spots(ctx, item, sup_key: str, rng, level, tries: int = 12):
