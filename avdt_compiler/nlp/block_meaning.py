@@ -28,6 +28,9 @@ class RelationPosi:
     each: bool = False  # "twelve desks, each with a chair": one dependent per supporter instance
     participle: bool = False  # its phrase opens with a participle: "sitting at", "hanging above"
     passive: bool = False  # "…, surrounded by four chairs": its supporters stand so to the dependent it finds
+    # the holder's support, which what it comes with shares when that stands beside or around it
+    # ("a pool with sun loungers on a terrace": the loungers are on the terrace too), not on it
+    inherited: bool = False
 
 
 @dataclass

@@ -80,7 +80,40 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    return _drop_parts(_join(facts, sink, registry), sink) + kept + lost
+    joined = _drop_parts(_join(facts, sink, registry), sink)
+    _share_holders_support(joined, kept, registry)
+    return joined + kept + lost
+
+
+_STANDS = frozenset({"top", "inside"})  # the supports a thing stands on or in
+
+
+def _share_holders_support(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "a pool with sun loungers on a terrace": what the holder stands on or in, its companions
+    stand on or in too when they are beside or around it (the linker decides:
+    `RelationPosi.inherited`); plates that are on the table are not on the rug the table is on."""
+    supports: dict[int, list[RelationPosi]] = {}
+    for fact in facts + extras:
+        for r in fact.relations:
+            if (
+                r.supporters
+                and not r.negated
+                and getattr(registry.get(r.name), "support", None) in _STANDS
+                and not any(s.pronoun for s in r.supporters)
+            ):
+                for np in fact.dependents:
+                    supports.setdefault(id(np), []).append(r)
+    if not supports:
+        return  # most sentences
+    for fact in facts + extras:
+        if not (fact.dependents and fact.relations and fact.relations[0].name == HOLDING) or fact.holder is not None:
+            continue  # what someone holds or carries ("a girl holding a teddy") is in hand, not by them
+        holders = fact.relations[0].supporters
+        if len(holders) == 1 and id(holders[0]) in supports and _by_its_side(holders[0], fact.dependents, registry):
+            fact.relations += [
+                RelationPosi(r.name, list(r.supporters), r.span, phrase=r.phrase, inherited=True)
+                for r in supports[id(holders[0])]
+            ]
 
 
 def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:
@@ -336,6 +369,18 @@ def _list_ahead(facts: list[Fact], n: int, holder: NounPosi) -> bool:
         if fact.and_right_before:
             return True
     return False
+
+
+def _by_its_side(holder: NounPosi, held: list[NounPosi], registry: Registry) -> bool:
+    """Whether what a holder comes with stands beside or around it, not on or in it, nor worn."""
+    if holder.pronoun:
+        return True  # the linker knows what "it" is, and decides
+    for np in held:
+        name = held_relation(holder.lemma, np.lemma, np.quantity, registry)
+        spec = registry.get(name) if name else None
+        if spec is None or spec.support:
+            return False
+    return True
 
 
 def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True) -> list[Fact]:

@@ -42,6 +42,7 @@ class Target:
     each: bool = False
     ids: tuple[str, ...] = ()
     held: bool = False  # from "with" / "has": the relation was chosen by the supporter's kind
+    inherited: bool = False  # the holder's support, kept when the held relation is a side one
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ids", tuple(o.id for o in self.supporters))
@@ -124,7 +125,7 @@ class Linker:
                 return []
             return [Target(r.name, tuple(pair), r.span)]
         targets = [
-            Target(r.name, (o,), r.span, np.det == "each" or r.each)
+            Target(r.name, (o,), r.span, np.det == "each" or r.each, inherited=r.inherited)
             for np in r.supporters
             for o in self._supporter(np, r.name)
         ]
@@ -296,9 +297,17 @@ class Linker:
 
     def _held_targets(self, np: NounPosi, targets: list[Target]) -> list[Target] | None:
         """ "with" / "has" targets for this held noun, their relation chosen by holder and held
-        (`holding.held_relation`); None when the noun is a part of its holder ("with a red roof")."""
+        (`holding.held_relation`); None when the noun is a part of its holder ("with a red roof").
+        A companion the text places itself ("a house with trees on the left", "… with a hill in
+        the background") is not also beside or around its holder: only on or in it ("a stage
+        with drums at the back"). One beside or around its holder stands where the holder stands
+        (`RelationPosi.inherited`: "a pool with sun loungers on a terrace"), one on it does not."""
+        own = any(not (t.held and t.name == HOLDING) and not t.inherited for t in targets)
         out = []
+        beside_holder = False
         for t in targets:
+            if t.inherited:
+                continue
             if not (t.held and t.name == HOLDING):
                 out.append(t)
                 continue
@@ -318,9 +327,16 @@ class Linker:
                 return None
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
+            spec = registry.get(name) if name != WEAR else None
+            if spec is not None and not spec.support:
+                if own:
+                    continue  # the text says where it is: there, not also at the holder's side
+                beside_holder = True
             name = self._share_ring(holder, name, t.span)
             if name == WEAR or name in registry:
                 out.append(replace(t, name=name))
+        if beside_holder:
+            out += [t for t in targets if t.inherited]
         return out
 
     def _share_ring(self, holder: Obj, name: str, span: Span) -> str:

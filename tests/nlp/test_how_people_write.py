@@ -578,16 +578,17 @@ def test_a_part_of_the_holder_on_top_stays_a_part():
 @pytest.mark.parametrize(
     "text, expected, wrong",
     [
-        # the companion cannot stand on the holder: the place is the holder's, the companions by it
+        # the companion cannot stand on the holder: the place is the holder's, the companions by
+        # it, and where it stands they stand too
         (
             "A big tent with three bicycles on a meadow.",
-            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",))},
+            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",)), ("bicycle", "on", ("meadow",))},
             ("bicycle", "on", ("tent",)),
         ),
         (
             "A barn with three horses on a hill.",
-            {("barn", "on", ("hill",)), ("horse", "around", ("barn",))},
-            ("horse", "on", ("hill",)),
+            {("barn", "on", ("hill",)), ("horse", "around", ("barn",)), ("horse", "on", ("hill",))},
+            ("horse", "on", ("barn",)),
         ),
         # small things go on what holds them, the holder on the ground
         (
@@ -732,3 +733,56 @@ def test_light_and_weather_one_is_in_are_no_objects(text, thing, light):
 def test_a_container_or_a_body_of_water_is_still_a_place_to_be_in():
     ir, _ = compile_text("A boy swims in the lake and a frog sits in the bucket.")
     assert {("boy", "in", ("lake",)), ("frog", "in", ("bucket",))} <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected, wrong",
+    [
+        # a companion the text places itself is there, not also by its holder
+        ("Four tents with a large dune in the background.", {("dune", "in_background", ())}, "dune"),
+        ("An old barn with a haystack on the left.", {("haystack", "on_left", ())}, "haystack"),
+        ("A white cabin with some tall pines on the right.", {("pine", "on_right", ())}, "pine"),
+    ],
+)
+def test_a_companion_placed_by_the_text_is_not_also_beside_its_holder(text, expected, wrong):
+    got = triples(compile_text(text)[0])
+    assert expected <= got, got
+    assert not any(t[0] == wrong and t[1] in ("beside", "around") for t in got), got
+
+
+def test_a_companion_on_its_holder_keeps_that_with_a_region():
+    # on the stage and at the scene's back: the region says where on it
+    got = triples(compile_text("A wide stage with a piano at the back.")[0])
+    assert {("piano", "on", ("stage",)), ("piano", "in_background", ())} <= got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # by its holder, where its holder stands
+        (
+            "A tent with two bicycles on a sandy beach.",
+            {("tent", "on", ("sandy beach",)), ("bicycle", "around", ("tent",)), ("bicycle", "on", ("sandy beach",))},
+        ),
+        (
+            "A tractor with a trailer in a meadow.",
+            {("tractor", "in", ("meadow",)), ("trailer", "beside", ("tractor",)), ("trailer", "in", ("meadow",))},
+        ),
+        ("A girl with a dog on a wooden deck.", {("dog", "beside", ("girl",)), ("dog", "on", ("deck",))}),
+    ],
+)
+def test_companions_by_their_holder_stand_where_it_stands(text, expected):
+    got = triples(compile_text(text)[0])
+    assert expected <= got, got
+
+
+def test_what_stands_on_its_holder_or_is_held_in_hand_does_not_take_the_holders_place():
+    got = triples(compile_text("A small desk with two mugs stands on a rug.")[0])
+    assert ("mug", "on", ("desk",)) in got and ("mug", "on", ("rug",)) not in got, got
+    got = triples(compile_text("A boy holding a kite is standing on a hill.")[0])
+    assert ("kite", "on", ("hill",)) not in got, got
+
+
+def test_what_a_flat_ground_comes_with_is_in_it():
+    got = triples(compile_text("A courtyard with a well and two benches.")[0])
+    assert {("well", "in", ("courtyard",)), ("bench", "in", ("courtyard",))} <= got, got

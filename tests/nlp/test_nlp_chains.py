@@ -61,11 +61,9 @@ CASES = [
         {("boy", "at", ("desk",)), ("boy", "beside", ("sister",))},
     ),
     ("A woman sits at the table beside a lamp.", {("woman", "at", ("table",)), ("woman", "beside", ("lamp",))}),
-    # "X with Y in the background": the region is Y's, the nearest noun ...
-    (
-        "A picture of three boys with a lake in the background.",
-        {("lake", "beside", ("boy",)), ("lake", "in_background", ())},
-    ),
+    # "X with Y in the background": the region is Y's, the nearest noun (and only the region:
+    # the text says where the lake is, not beside the boys) ...
+    ("A picture of three boys with a lake in the background.", {("lake", "in_background", ())}),
     # ... unless Y is a part of X, which is where X is
     ("A hut with a green roof in the background.", {("hut", "in_background", ())}),
     ("A yellow church with white pillars on the right.", {("church", "on_right", ())}),
