@@ -12,7 +12,8 @@
   clothes it comes with, a hat too (`WEAR`: "a girl with a red scarf", "a boy with a cap": the
   catalog's person is one figure); an animal has a hat on its head ("a dog with a party hat");
 * a part of the holder ("a house with a red roof", "a statue with spread arms", "a mug with a
-  handle") is no object of its own: None, and the linker leaves it out with a note;
+  handle") is no object of its own: None, and the linker leaves it out with a note; so is what a
+  building is built of ("a cottage with grey bricks");
 * so are the doors and windows of a building ("a house with two windows"), and what a garment
   comes with ("a pullover with a name tag"), unless that is worn too ("jeans
   with braces", "a vest with a brooch"): WEAR, and the linker dresses the garment's wearer.
@@ -51,6 +52,8 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     thing on a top or inside, the side relation of any free side, the one that groups around."""
     if lx.is_component(held):
         return None
+    if lx.is_building_material(held) and is_building_kind(holder):
+        return None  # "a house with red bricks": what it is built of
     if lx.is_clothing(holder):
         return WEAR if lx.is_clothing(held) else None
     if _is_opening(held):

@@ -187,6 +187,14 @@ def is_substance(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_building_material(lemma: str) -> bool:
+    """What a building is built of ("bricks", "planks"): WordNet's heaviest reading."""
+    from ..vocab.categories import is_building_material as wordnet_building_material
+
+    return bool(lemma) and wordnet_building_material(singular(lemma.split()[-1]))
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_condition(lemma: str) -> bool:
     """Light or weather, not a place to be inside ("in the sun", "in the shade", "in the rain"):
     WordNet reads it so often enough, the catalog has no model of it, and it holds nothing."""

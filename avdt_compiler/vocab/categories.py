@@ -333,6 +333,7 @@ def _body_part(word: str) -> bool:
 
 # Drinks and other fluids, filed under food or substance: what a glass is filled with.
 LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
+BUILDING_MATERIAL_ROOTS = (("building material", "noun.substance", 1),)  # bricks, planks, concrete, lumber
 
 
 def is_substance(lemma: str) -> bool:
@@ -340,6 +341,13 @@ def is_substance(lemma: str) -> bool:
     stuff that fills or covers things, not a thing to place ("a glass with water")."""
     main = readings(lemma)[0]
     return bool(main) and (main[0].lexname == "noun.substance" or _in_subtree(main[0].synset, "liquid"))
+
+
+def is_building_material(lemma: str) -> bool:
+    """Whether a noun's heaviest reading is what buildings are built of (brick, plank, concrete,
+    lumber): "a house with red bricks" says what the house is made of. Stone is first a rock."""
+    main = readings(lemma)[0]
+    return bool(main) and _in_subtree(main[0].synset, "building material")
 
 
 def is_depiction(lemma: str) -> bool:
@@ -472,6 +480,7 @@ _FAMILIES = {
     "depiction": (DEPICTION_ROOTS, ()),
     "writing": (WRITING_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
+    "building material": (BUILDING_MATERIAL_ROOTS, ()),
 }
 
 
