@@ -17,7 +17,7 @@ from ..ir import Span
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
-from .holding import held_relation, is_building_kind
+from .holding import held_relation, is_building_kind, is_own_part
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -268,6 +268,19 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
             continue
         name, k = _held_relation(items, k)
         kept = _comes_along(held, extra)
+        if not kept and held.drop == "part":
+            extra[-1].held_by = holder  # "a house with a blue front, red doors …": the list goes on
+        if name == HOLDING and (kept or held.drop == "part") and _by_a_part(holder, items, k):
+            # "a cottage with shutters beside the windows": where a part is on its holder, which the
+            # part's landmark is a part of too, says nothing of where the holder is
+            phrase = make_span(items[k].span.start, items[k + 1].span.end)
+            target = extra[-1] if not kept else None
+            k += 2
+            if target is None:
+                target = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
+                extra.append(target)
+            target.with_part.append((held.lemma, holder.lemma, phrase))
+            continue
         stand_in = items[k - 1].ellipsis if name != HOLDING else None
         region = None
         if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
@@ -322,6 +335,19 @@ def _comes_along(held: NounPosi, extra: list[Fact]) -> bool:
         extra.append(Fact([held], [], held.span))  # only for its note
         return False
     return True
+
+
+def _by_a_part(holder: NounPosi, items: list[Item], k: int) -> bool:
+    """A relation phrase at `k` whose landmark is a part of the holder ("a house with bricks below
+    the windows", "a chapel with a chimney on the roof", "a cottage with ivy on the walls"): it
+    says where on the holder, not where the holder is."""
+    if not (k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi)):
+        return False
+    landmark = items[k + 1]
+    if landmark.pronoun or holder.pronoun:
+        return False
+    side = landmark.drop == "part" and not landmark.part  # "on the front", "at the top"
+    return side or is_own_part(holder.lemma, landmark.lemma, bool(landmark.part))
 
 
 def _ground_after(items: list[Item], k: int) -> bool:

@@ -19,7 +19,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import held_relation
+from .holding import held_relation, is_own_part
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -76,11 +76,14 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
                 span,
                 code="nlp-unknown-relation",
             )
+        _report_with_part(fact, sink)
     kept = [f for f in extras if (f.dependents and f.relations) or (f.standalone and not f.relations)]
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
     joined = _drop_parts(_join(facts, sink, registry), sink)
+    for fact in joined:
+        _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
     return joined + kept + lost
 
@@ -114,6 +117,17 @@ def _share_holders_support(facts: list[Fact], extras: list[Fact], registry: Regi
                 RelationPosi(r.name, list(r.supporters), r.span, phrase=r.phrase, inherited=True)
                 for r in supports[id(holders[0])]
             ]
+
+
+def _report_with_part(fact: Fact, sink: Sink) -> None:
+    for part, holder, span in fact.with_part:
+        sink.warning(
+            f"this says where '{part}' is by a part of '{holder}', which is no object of its own; "
+            f"'{part}' is read as with '{holder}', without this",
+            span,
+            code="nlp-part",
+        )
+    fact.with_part = []
 
 
 def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:
@@ -185,8 +199,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
         holder = joined[-1].held_by if joined else None
         # "a building with palm trees, benches and flags": a list after a comma is the holder's
         # while its "with" list has no "and" yet and the list goes on to one
-        comma = holder is not None and id(holder) not in closed and _list_ahead(facts, n, holder)
-        if joined and _goes_on_with_list(joined[-1], fact, comma):
+        comma = holder is not None and id(holder) not in closed and _list_ahead(facts, n, holder, registry)
+        if joined and _goes_on_with_list(joined[-1], fact, registry, comma):
             # the list's own nouns are held, up to its first "and": "with columns and arches and the
             # high-rise buildings of a city" names the city's buildings, no companions of its own
             hold = id(holder) not in broken and id(holder) not in closed
@@ -211,7 +225,10 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             elif joined:
                 _append_fragment(joined[-1], fact)
             elif n + 1 < len(facts) and _goes_on_with_list(
-                fact, facts[n + 1], fact.held_by is not None and _list_ahead(facts, n + 1, fact.held_by)
+                fact,
+                facts[n + 1],
+                registry,
+                fact.held_by is not None and _list_ahead(facts, n + 1, fact.held_by, registry),
             ):
                 # "a landscape with trees and houses in the background": what comes after the
                 # "with" list goes on with that list, not with the landscape
@@ -339,7 +356,7 @@ def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
     return len(beings) == 1 and all(not np.pronoun and lx.is_being(np.lemma) not in beings for np in nouns)
 
 
-def _goes_on_with_list(previous: Fact, fact: Fact, comma: bool = False) -> bool:
+def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:
     """A verbless block right after a "with" list names more of what the holder comes with ("a
     church with towers and windows", "a field with bushes and barns in the background"): things,
     not people or animals, which are the holder's companions in the clause ("a man with a hat
@@ -350,24 +367,26 @@ def _goes_on_with_list(previous: Fact, fact: Fact, comma: bool = False) -> bool:
     if not (fact.and_right_before or comma):
         return False  # "a castle with towers and arches, a river and trees": the sentence's own list
     regions = all(not r.supporters for r in fact.relations)  # only scene regions, or none
-    if not regions:
+    if not regions and not _among_parts(fact, holder, registry):
         return False  # "a sofa with cushions and a lamp beside it", "… and a table by the window"
     return all(not (np.pronoun or np.part or np.elided) and not lx.is_being(np.lemma) for np in fact.dependents)
 
 
-def _list_ahead(facts: list[Fact], n: int, holder: NounPosi) -> bool:
+def _list_ahead(facts: list[Fact], n: int, holder: NounPosi, registry: Registry) -> bool:
     """Whether the blocks from the `n`-th on are a bare list of things that ends after an "and"
     ("…, benches and flags", "…, lamps and flags in front" once that names the holder), with no
     verb, no relation of its own (a scene region aside) and no people or animals."""
     for fact in facts[n:]:
         if fact.has_verb or fact.standalone or not fact.dependents:
             return False
-        if any(r.supporters and not all(s is holder for s in r.supporters) for r in fact.relations):
+        if any(r.supporters and not all(s is holder for s in r.supporters) for r in fact.relations) and not (
+            _among_parts(fact, holder, registry)
+        ):
             return False  # "a bag with boxes of tea, a pen and a card on a table": the sentence's
         if any(np.pronoun or np.part or np.elided or lx.is_being(np.lemma) for np in fact.dependents):
             return False
-        if fact.and_right_before:
-            return True
+        if fact.and_right_before or _all_parts(fact, holder, registry):
+            return True  # "…, red doors, …": the holder's parts are in no list but the holder's
     return False
 
 
@@ -383,17 +402,48 @@ def _by_its_side(holder: NounPosi, held: list[NounPosi], registry: Registry) -> 
     return True
 
 
+def _all_parts(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """Whether the block names only parts of the holder (a body part only of a being: a leaflet
+    in a bag is no part of it)."""
+    return bool(holder.lemma) and all(
+        not np.pronoun
+        and held_relation(holder.lemma, np.lemma, np.quantity, registry) is None
+        and (lx.is_being(holder.lemma) or not lx.is_body_part(np.lemma))
+        for np in fact.dependents
+    )
+
+
+def _among_parts(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """A block of parts of the holder placed against its parts ("…, red doors and brown bricks
+    below the windows"): where on the holder they are, which makes it a part of the holder's list."""
+    if holder.pronoun or not holder.lemma or not fact.dependents or not fact.relations:
+        return False
+    return _all_parts(fact, holder, registry) and all(
+        r.supporters and all(_own_part(holder, s) for s in r.supporters) for r in fact.relations
+    )
+
+
+def _own_part(holder: NounPosi, np: NounPosi) -> bool:
+    if np.pronoun:
+        return False
+    return (np.drop == "part" and not np.part) or is_own_part(holder.lemma, np.lemma, bool(np.part))
+
+
 def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True) -> list[Fact]:
     """The facts of a block that goes on with a "with" list: its parts of the holder are held by
     it (the linker leaves them out with a note), with no region of their own (they are where
     their holder is); its other nouns keep their own relations ("a landscape with trees and
     houses in the background": the houses are in it), or, with none, are held too when `hold`
     ("a desk with a laptop and a mug": on it), and the list goes on after both."""
+    among = _among_parts(fact, holder, registry)
     parts = [np for np in fact.dependents if held_relation(holder.lemma, np.lemma, np.quantity, registry) is None]
     others = [np for np in fact.dependents if np not in parts]
     out = []
     if parts:
         out.append(Fact(parts, [RelationPosi(HOLDING, [holder], fact.span)], fact.span, held_by=holder))
+        if among:  # "… brown bricks below the windows": where on the holder, left out with them
+            out[-1].with_part = [(parts[0].lemma, holder.lemma, r.span) for r in fact.relations]
+            fact.relations = []
     if others:
         fact.dependents, fact.held_by = others, holder
         if hold and not fact.relations:  # "a desk with a laptop, a mug and a lamp": all of them the desk's

@@ -98,6 +98,20 @@ def _raised(lemma: str) -> bool:
     return kind is not None and kind.dims[2] > RAISED_GROUND
 
 
+def is_own_part(holder: str, lemma: str, room_part: bool = False) -> bool:
+    """A part of the holder wherever the text names it, also as a landmark ("… below the
+    windows", "… on the roof"): a component, or a building's opening or material (not just
+    anything a garment comes with, which `held_relation` leaves out too). A noun that names a part
+    of the room (`room_part`: "in front of a grey wall") is the room's, unless a building holds it."""
+    from .room import PART_NOUNS
+
+    if (room_part or lemma.split()[-1] in PART_NOUNS) and not is_building_kind(holder):
+        return False
+    if lx.is_component(lemma):
+        return True
+    return is_building_kind(holder) and (_is_opening(lemma) or lx.is_building_material(lemma))
+
+
 def is_building_kind(lemma: str) -> bool:
     """A building by the lexicon or by the catalog kind it becomes."""
     kind = lx.kind_of(lemma)

@@ -50,13 +50,19 @@ def _read_facts(
     holding = holding_subject(items)
     if holding is None:
         main = _assign_roles(items, span, has_verb, registry, words, None, extra)
-        main.held_by = next(
-            (
-                f.relations[0].supporters[0]
-                for f in extra[before:]
-                if f.dependents and f.dependents[0] is last and f.relations and f.relations[0].name == HOLDING
-            ),
-            None,
+        main.held_by = (
+            next(
+                (
+                    f.relations[0].supporters[0]
+                    for f in extra[before:]
+                    if f.dependents and f.dependents[0] is last and f.relations and f.relations[0].name == HOLDING
+                ),
+                None,
+            )
+            or next(  # "a house with a blue front, …": a side of the holder, left out, opens its list too
+                (f.held_by for f in extra[before:] if f.dependents and f.dependents[0] is last and f.held_by),
+                None,
+            )
         )
         # "a cabinet with a TV on top (and a plant beside)": the holder of the list the block ends in
         main.list_holder = main.held_by or next(

@@ -786,3 +786,31 @@ def test_what_stands_on_its_holder_or_is_held_in_hand_does_not_take_the_holders_
 def test_what_a_flat_ground_comes_with_is_in_it():
     got = triples(compile_text("A courtyard with a well and two benches.")[0])
     assert {("well", "in", ("courtyard",)), ("bench", "in", ("courtyard",))} <= got, got
+
+
+@pytest.mark.parametrize(
+    "text, objects",
+    [
+        # parts of the holder placed against its parts: where on the holder, not where anything is
+        ("A cottage with green shutters beside the windows.", {"cottage"}),
+        ("A chapel with a small chimney on the roof.", {"chapel"}),
+        # a side of it opens the list too; what a building is built of is a part of it
+        ("A villa with a white front, green doors and red bricks around the windows.", {"villa"}),
+    ],
+)
+def test_a_part_takes_the_phrase_that_places_it_on_its_holder_along(text, objects):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} == objects
+    assert ir.relations == [] and ir.room is None
+    assert "nlp-part" in codes(sink)
+
+
+def test_a_companion_placed_by_a_part_of_its_holder_stays_by_the_holder():
+    ir, sink = compile_text("A farmhouse with a wooden bench under the big window.")
+    assert triples(ir) == {("bench", "beside", ("farmhouse",))} and ir.room is None
+    assert "nlp-part" in codes(sink)
+
+
+def test_a_phrase_after_a_part_with_a_landmark_of_its_own_places_the_holder():
+    got = triples(compile_text("A shed with a tin roof under an old walnut tree.")[0])
+    assert ("shed", "under", ("walnut tree",)) in got, got
