@@ -48,8 +48,8 @@ class Fact:
     and_right_before: bool = False  # the very cut before its block was "and" ("…, a river" is not)
     unknown: list[tuple[str, Span]] = field(default_factory=list)  # spatial phrases with no relation
     # phrases that said where a part of a holder is ("a cottage with shutters beside the windows"):
-    # (part, holder, span), left out with the part
-    with_part: list[tuple[str, str, Span]] = field(default_factory=list)
+    # (noun, holder, span, whether the noun is a part too), left out
+    with_part: list[tuple[str, str, Span, bool]] = field(default_factory=list)
     placed: bool = False  # a relation of it went with its place noun: "people in the street"
     of_place: bool = False  # its dependents were places only: "a blue sky in the background"
     held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"

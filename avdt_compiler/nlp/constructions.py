@@ -279,7 +279,7 @@ def with_constructions(items: list[Item], extra: list[Fact], registry: Registry 
             if target is None:
                 target = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
                 extra.append(target)
-            target.with_part.append((held.lemma, holder.lemma, phrase))
+            target.with_part.append((held.lemma, holder.lemma, phrase, not kept or _is_part(holder, held, registry)))
             continue
         stand_in = items[k - 1].ellipsis if name != HOLDING else None
         region = None
@@ -344,10 +344,9 @@ def _by_a_part(holder: NounPosi, items: list[Item], k: int) -> bool:
     if not (k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi)):
         return False
     landmark = items[k + 1]
-    if landmark.pronoun or holder.pronoun:
-        return False
-    side = landmark.drop == "part" and not landmark.part  # "on the front", "at the top"
-    return side or is_own_part(holder.lemma, landmark.lemma, bool(landmark.part))
+    if landmark.pronoun or holder.pronoun or landmark.drop is not None:
+        return False  # "on the edge", "in her hair": a side or a body part, left out with its own note
+    return is_own_part(holder.lemma, landmark.lemma, bool(landmark.part))
 
 
 def _ground_after(items: list[Item], k: int) -> bool:

@@ -120,13 +120,15 @@ def _share_holders_support(facts: list[Fact], extras: list[Fact], registry: Regi
 
 
 def _report_with_part(fact: Fact, sink: Sink) -> None:
-    for part, holder, span in fact.with_part:
-        sink.warning(
-            f"this says where '{part}' is by a part of '{holder}', which is no object of its own; "
-            f"'{part}' is read as with '{holder}', without this",
-            span,
-            code="nlp-part",
-        )
+    for noun, holder, span, part in fact.with_part:
+        if part:  # "a cottage with shutters beside the windows"
+            message = f"this says where on '{holder}' its part '{noun}' is; it is left out with '{noun}'"
+        else:  # "a farmhouse with a bench under the window"
+            message = (
+                f"this places '{noun}' by a part of '{holder}', which is no object of its own; "
+                f"'{noun}' goes with '{holder}' without it"
+            )
+        sink.warning(message, span, code="nlp-part")
     fact.with_part = []
 
 
@@ -426,7 +428,7 @@ def _among_parts(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
 def _own_part(holder: NounPosi, np: NounPosi) -> bool:
     if np.pronoun:
         return False
-    return (np.drop == "part" and not np.part) or is_own_part(holder.lemma, np.lemma, bool(np.part))
+    return np.drop is None and is_own_part(holder.lemma, np.lemma, bool(np.part))
 
 
 def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True) -> list[Fact]:
@@ -442,7 +444,7 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = Tru
     if parts:
         out.append(Fact(parts, [RelationPosi(HOLDING, [holder], fact.span)], fact.span, held_by=holder))
         if among:  # "… brown bricks below the windows": where on the holder, left out with them
-            out[-1].with_part = [(parts[0].lemma, holder.lemma, r.span) for r in fact.relations]
+            out[-1].with_part = [(parts[0].lemma, holder.lemma, r.span, True) for r in fact.relations]
             fact.relations = []
     if others:
         fact.dependents, fact.held_by = others, holder
