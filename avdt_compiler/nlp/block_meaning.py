@@ -31,6 +31,9 @@ class RelationPosi:
     each: bool = False  # "twelve desks, each with a chair": one dependent per supporter instance
     participle: bool = False  # its phrase opens with a participle: "sitting at", "hanging above"
     passive: bool = False  # "…, surrounded by four chairs": its supporters stand so to the dependent it finds
+    # the holder's support, which what it comes with shares when that stands beside or around it
+    # ("a pool with sun loungers on a terrace": the loungers are on the terrace too), not on it
+    inherited: bool = False
 
 
 @dataclass
@@ -47,6 +50,9 @@ class Fact:
     after_and: bool = False  # its block followed "and"
     and_right_before: bool = False  # the very cut before its block was "and" ("…, a river" is not)
     unknown: list[tuple[str, Span]] = field(default_factory=list)  # spatial phrases with no relation
+    # phrases that said where a part of a holder is ("a cottage with shutters beside the windows"):
+    # (noun, holder, span, whether the noun is a part too), left out
+    with_part: list[tuple[str, str, Span, bool]] = field(default_factory=list)
     placed: bool = False  # a relation of it went with its place noun: "people in the street"
     of_place: bool = False  # its dependents were places only: "a blue sky in the background"
     held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"

@@ -18,7 +18,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import list_ends_in_ellipsis
-from .holding import held_relation, is_building_kind
+from .holding import held_relation, is_building_kind, is_own_part
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -274,6 +274,19 @@ def with_constructions(
             continue
         name, k = _held_relation(items, k)
         kept = _comes_along(held, extra, holder)
+        if not kept and held.drop == "part":
+            extra[-1].held_by = holder  # "a house with a blue front, red doors …": the list goes on
+        if name == HOLDING and (kept or held.drop == "part") and _by_a_part(holder, items, k):
+            # "a cottage with shutters beside the windows": where a part is on its holder, which the
+            # part's landmark is a part of too, says nothing of where the holder is
+            phrase = make_span(items[k].span.start, items[k + 1].span.end)
+            target = extra[-1] if not kept else None
+            k += 2
+            if target is None:
+                target = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
+                extra.append(target)
+            target.with_part.append((held.lemma, holder.lemma, phrase, not kept or _is_part(holder, held, registry)))
+            continue
         stand_in = items[k - 1].ellipsis if name != HOLDING else None
         region = None
         if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
@@ -329,6 +342,18 @@ def _comes_along(held: NounPosi, extra: list[Fact], holder: NounPosi | None = No
         extra.append(Fact([held], [], held.span, noted_for=holder))
         return False
     return True
+
+
+def _by_a_part(holder: NounPosi, items: list[Item], k: int) -> bool:
+    """A relation phrase at `k` whose landmark is a part of the holder ("a house with bricks below
+    the windows", "a chapel with a chimney on the roof", "a cottage with ivy on the walls"): it
+    says where on the holder, not where the holder is."""
+    if not (k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi)):
+        return False
+    landmark = items[k + 1]
+    if landmark.pronoun or holder.pronoun or landmark.drop is not None:
+        return False  # "on the edge", "in her hair": a side or a body part, left out with its own note
+    return is_own_part(holder.lemma, landmark.lemma, bool(landmark.part))
 
 
 def _ground_after(items: list[Item], k: int) -> bool:

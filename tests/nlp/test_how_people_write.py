@@ -508,8 +508,10 @@ def test_of_keeps_the_thing_that_is_there_and_says_what_it_leaves_out(text, expe
         # a top that holds things, and the companion fits it
         ("A bookshelf with a vase.", ("vase", "on", ("bookshelf",)), "beside"),
         ("A kitchen counter with a kettle.", ("kettle", "on", ("kitchen counter",)), "beside"),
-        # a ground holds what stands on it, whatever its size; a wall what hangs on it
-        ("A meadow with a big tent.", ("tent", "on", ("meadow",)), "beside"),
+        # a ground holds what stands on it, whatever its size: flat land has it in it (as "in
+        # the meadow" reads), a raised one on it; a wall what hangs on it
+        ("A meadow with a big tent.", ("tent", "in", ("meadow",)), "beside"),
+        ("A hill with a big tent.", ("tent", "on", ("hill",)), "in"),
         ("A brick wall with two posters.", ("poster", "on", ("brick wall",)), "around"),
     ],
 )
@@ -576,16 +578,17 @@ def test_a_part_of_the_holder_on_top_stays_a_part():
 @pytest.mark.parametrize(
     "text, expected, wrong",
     [
-        # the companion cannot stand on the holder: the place is the holder's, the companions by it
+        # the companion cannot stand on the holder: the place is the holder's, the companions by
+        # it, and where it stands they stand too
         (
             "A big tent with three bicycles on a meadow.",
-            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",))},
+            {("tent", "on", ("meadow",)), ("bicycle", "around", ("tent",)), ("bicycle", "on", ("meadow",))},
             ("bicycle", "on", ("tent",)),
         ),
         (
             "A barn with three horses on a hill.",
-            {("barn", "on", ("hill",)), ("horse", "around", ("barn",))},
-            ("horse", "on", ("hill",)),
+            {("barn", "on", ("hill",)), ("horse", "around", ("barn",)), ("horse", "on", ("hill",))},
+            ("horse", "on", ("barn",)),
         ),
         # small things go on what holds them, the holder on the ground
         (
@@ -860,3 +863,84 @@ def test_a_photo_listed_first_with_other_things_is_one_of_them(text, photo):
     ir, sink = compile_text(text)
     assert photo in {o.noun for o in ir.objects}
     assert "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, wrong",
+    [
+        # a companion the text places itself is there, not also by its holder
+        ("Four tents with a large dune in the background.", {("dune", "in_background", ())}, "dune"),
+        ("An old barn with a haystack on the left.", {("haystack", "on_left", ())}, "haystack"),
+        ("A white cabin with some tall pines on the right.", {("pine", "on_right", ())}, "pine"),
+    ],
+)
+def test_a_companion_placed_by_the_text_is_not_also_beside_its_holder(text, expected, wrong):
+    got = triples(compile_text(text)[0])
+    assert expected <= got, got
+    assert not any(t[0] == wrong and t[1] in ("beside", "around") for t in got), got
+
+
+def test_a_companion_on_its_holder_keeps_that_with_a_region():
+    # on the stage and at the scene's back: the region says where on it
+    got = triples(compile_text("A wide stage with a piano at the back.")[0])
+    assert {("piano", "on", ("stage",)), ("piano", "in_background", ())} <= got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # by its holder, where its holder stands
+        (
+            "A tent with two bicycles on a sandy beach.",
+            {("tent", "on", ("sandy beach",)), ("bicycle", "around", ("tent",)), ("bicycle", "on", ("sandy beach",))},
+        ),
+        (
+            "A tractor with a trailer in a meadow.",
+            {("tractor", "in", ("meadow",)), ("trailer", "beside", ("tractor",)), ("trailer", "in", ("meadow",))},
+        ),
+        ("A girl with a dog on a wooden deck.", {("dog", "beside", ("girl",)), ("dog", "on", ("deck",))}),
+    ],
+)
+def test_companions_by_their_holder_stand_where_it_stands(text, expected):
+    got = triples(compile_text(text)[0])
+    assert expected <= got, got
+
+
+def test_what_stands_on_its_holder_or_is_held_in_hand_does_not_take_the_holders_place():
+    got = triples(compile_text("A small desk with two mugs stands on a rug.")[0])
+    assert ("mug", "on", ("desk",)) in got and ("mug", "on", ("rug",)) not in got, got
+    got = triples(compile_text("A boy holding a kite is standing on a hill.")[0])
+    assert ("kite", "on", ("hill",)) not in got, got
+
+
+def test_what_a_flat_ground_comes_with_is_in_it():
+    got = triples(compile_text("A courtyard with a well and two benches.")[0])
+    assert {("well", "in", ("courtyard",)), ("bench", "in", ("courtyard",))} <= got, got
+
+
+@pytest.mark.parametrize(
+    "text, objects",
+    [
+        # parts of the holder placed against its parts: where on the holder, not where anything is
+        ("A cottage with green shutters beside the windows.", {"cottage"}),
+        ("A chapel with a small chimney on the roof.", {"chapel"}),
+        # a side of it opens the list too; what a building is built of is a part of it
+        ("A villa with a white front, green doors and red bricks around the windows.", {"villa"}),
+    ],
+)
+def test_a_part_takes_the_phrase_that_places_it_on_its_holder_along(text, objects):
+    ir, sink = compile_text(text)
+    assert {o.noun for o in ir.objects} == objects
+    assert ir.relations == [] and ir.room is None
+    assert "nlp-part" in codes(sink)
+
+
+def test_a_companion_placed_by_a_part_of_its_holder_stays_by_the_holder():
+    ir, sink = compile_text("A farmhouse with a wooden bench under the big window.")
+    assert triples(ir) == {("bench", "beside", ("farmhouse",))} and ir.room is None
+    assert "nlp-part" in codes(sink)
+
+
+def test_a_phrase_after_a_part_with_a_landmark_of_its_own_places_the_holder():
+    got = triples(compile_text("A shed with a tin roof under an old walnut tree.")[0])
+    assert ("shed", "under", ("walnut tree",)) in got, got
