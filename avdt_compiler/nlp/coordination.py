@@ -166,6 +166,15 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             going_on.update(id(f) for f in listed)
             joined.extend(listed)
             continue
+        if _is_fragment(fact) and fact.placed:
+            # "a man on a street, a forest in the background", "a bench on the left, two dogs in the
+            # park": the place that went placed its block's nouns (and the bare nouns waiting before
+            # them, "a boy and a girl on the street"); they wait for no later relation, and are no
+            # supporters of the block before
+            fact.dependents[:0] = waiting_nouns
+            waiting_nouns = []
+            joined.append(fact)
+            continue
         if _is_fragment(fact):
             if joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it

@@ -860,3 +860,28 @@ def test_a_photo_listed_first_with_other_things_is_one_of_them(text, photo):
     ir, sink = compile_text(text)
     assert photo in {o.noun for o in ir.objects}
     assert "nlp-frame" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, placed, expected",
+    [
+        # the place that went placed the block's nouns: the next block's relation is its own
+        ("A jogger on a road, a pine forest in the background.", {"jogger"}, set()),
+        ("Two nuns in an alley, an old tower on the right.", {"nun"}, {("tower", "on_right", ())}),
+        (
+            "A tractor and a trailer on a dirt road, a barn on the left.",
+            {"tractor", "trailer"},
+            {("barn", "on_left", ())},
+        ),
+        # nor are they supporters of the block before
+        ("A bench on the left, three pigeons in the park.", {"pigeon"}, {("bench", "on_left", ())}),
+        ("A woman in front of a fountain and a boy in the street.", {"boy"}, {("woman", "in_front_of", ("fountain",))}),
+    ],
+)
+def test_nouns_a_place_that_went_placed_take_no_later_relation(text, placed, expected):
+    ir, sink = compile_text(text)
+    related = {d for d, _, s in triples(ir)} | {n for _, _, s in triples(ir) for n in s}
+    assert placed <= {o.noun for o in ir.objects}
+    assert not placed & related
+    assert expected <= triples(ir)
+    assert "nlp-place" in codes(sink)
