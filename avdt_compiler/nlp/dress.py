@@ -17,6 +17,8 @@ turns into wearing. Two things need more than one block:
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
@@ -424,3 +426,54 @@ def hand_worn_relations(facts: list[Fact], registry: Registry) -> list[Fact]:
         fact.dependents, fact.relations = [], []
         waiting = None
     return facts
+
+
+SINGULAR_VERB = "VBZ"
+FINITE_VERBS = frozenset({"VBZ", "VBP", "VBD", "MD"})
+
+
+def share_dressed_predicate(facts: list[Fact], registry: Registry, words: list[Word]) -> list[Fact]:
+    """ "a man in a grey coat and a woman in a red dress are sitting on a bench": each person's
+    outfit is their own, but the predicate after the last of them is all of theirs, as with
+    "a man with a hat and a woman with a bag are sitting on a bench". The people dressed before
+    the "and" (and the commas before it) whose blocks say nothing but what they wear, with no verb,
+    share the relations of the block after it, whose people are the subjects of a plural verb, a
+    participle ("… standing in front of a car") or no verb at all ("… in front of a church").
+    A singular verb ("and a woman in a dress is sitting …") is hers alone; so is a relation to a
+    pronoun ("… standing behind her"), which names one of them."""
+    for n, fact in enumerate(facts):
+        if n == 0 or not fact.after_and or fact.holder is not None or not fact.dependents:
+            continue
+        if not all(not d.pronoun and lx.is_being(d.lemma) for d in fact.dependents):
+            continue
+        outfit = _outfit(fact, registry)
+        shared = [r for r in fact.relations if r is not outfit]
+        if not shared or any(s.pronoun for r in shared for s in r.supporters) or _singular_verb(fact, words):
+            continue
+        for other in reversed(facts[:n]):
+            if not _only_dressed(other, registry):
+                break
+            other.relations.extend(replace(r, supporters=list(r.supporters)) for r in shared)
+    return facts
+
+
+def _only_dressed(fact: Fact, registry: Registry) -> bool:
+    """A block that names one person (or group) and what they wear, nothing else: "a man in a coat"."""
+    outfit = _outfit(fact, registry)
+    return (
+        outfit is not None
+        and fact.relations == [outfit]
+        and not (fact.has_verb or fact.holder or fact.standalone or fact.unknown or fact.placed)
+        and lx.is_person(fact.dependents[0].lemma)
+    )
+
+
+def _singular_verb(fact: Fact, words: list[Word]) -> bool:
+    """Whether the first finite verb of the fact's block is singular ("is sitting", "sits")."""
+    verbs = (
+        w
+        for w in words
+        if fact.span.start <= w.start < fact.span.end and w.is_verbish and w.relation is None and w.tag in FINITE_VERBS
+    )
+    first = next(verbs, None)
+    return first is not None and first.tag == SINGULAR_VERB

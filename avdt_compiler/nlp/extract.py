@@ -26,7 +26,14 @@ from .both_sides import both_sides_starts, split_both_sides
 from .constructions import continue_depicted
 from .coordination import join_sentence
 from .discourse import Discourse
-from .dress import continue_held_outfits, continue_outfits, hand_worn_relations, on_worn_clothes, wear_layers
+from .dress import (
+    continue_held_outfits,
+    continue_outfits,
+    hand_worn_relations,
+    on_worn_clothes,
+    share_dressed_predicate,
+    wear_layers,
+)
 from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
@@ -117,6 +124,7 @@ def analyse_sentence(
     mains = hand_worn_relations(mains, registry)
     wear_layers(mains, extras, registry)
     on_worn_clothes(mains, extras, registry)
+    mains = share_dressed_predicate(mains, registry, sentence.words)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )

@@ -885,3 +885,52 @@ def test_nouns_a_place_that_went_placed_take_no_later_relation(text, placed, exp
     assert not placed & related
     assert expected <= triples(ir)
     assert "nlp-place" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, people, expected",
+    [
+        # each outfit is its wearer's, the predicate after the last of them all of theirs
+        (
+            "A boy in a green anorak and a girl in a yellow scarf are waiting at the gate.",
+            {"boy", "girl"},
+            {("boy", "at", ("gate",)), ("girl", "at", ("gate",))},
+        ),
+        (
+            "An old man in a brown coat and his wife in a grey cardigan sitting on a sofa.",
+            {"man", "wife"},
+            {("man", "on", ("sofa",)), ("wife", "on", ("sofa",))},
+        ),
+        (
+            "A waiter in a white shirt, a cook in an apron and two guests standing behind the counter.",
+            {"waiter", "cook", "guest"},
+            {("waiter", "behind", ("counter",)), ("cook", "behind", ("counter",)), ("guest", "behind", ("counter",))},
+        ),
+        # the last person need not be dressed
+        (
+            "A woman in a long skirt and a child are walking beside a fence.",
+            {"woman", "child"},
+            {("woman", "beside", ("fence",)), ("child", "beside", ("fence",))},
+        ),
+    ],
+)
+def test_people_dressed_one_by_one_share_the_predicate_after_them(text, people, expected):
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert people <= {o.noun for o in ir.objects}
+    assert not any(s for _, _, s in triples(ir) if set(s) & {"anorak", "scarf", "coat", "cardigan", "apron"})
+
+
+@pytest.mark.parametrize(
+    "text, alone, other",
+    [
+        # a singular verb is the last person's alone
+        ("A man in a black coat and a woman in a red dress is dancing on the stage.", "man", "woman"),
+        # a pronoun names one of them
+        ("A girl in a blue pullover and a boy in a cap standing behind her.", "girl", "boy"),
+    ],
+)
+def test_a_singular_verb_or_a_pronoun_keeps_the_predicate_to_the_last(text, alone, other):
+    ir, _ = compile_text(text)
+    assert any(d == other for d, _, _ in triples(ir))
+    assert not any(d == alone for d, _, _ in triples(ir))
