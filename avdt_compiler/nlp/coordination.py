@@ -149,6 +149,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     closed: set[int] = set()  # the holders whose "with" list an "and" went on with
     broken: set[int] = set()  # the holders whose list the sentence's own list came after
     waiting_nouns: list[NounPosi] = []
+    waiting_closed = False  # the waiting list ended in an "and": "sofas and armchairs"
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
@@ -197,12 +198,18 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                 joined.append(fact)
             else:
                 waiting_nouns.extend(fact.dependents)
+                waiting_closed = fact.and_right_before
             continue
         if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact)):
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
             waiting_nouns = []
         elif waiting_nouns and _described_apart(waiting_nouns, fact):
             # "a blackboard and more kids sitting at their desks": the participle is the kids'
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+            waiting_nouns = []
+        elif waiting_nouns and _item_of_its_own(fact, waiting_closed, facts[n + 1 :]):
+            # "a hall with sofas and armchairs, a piano on the left", "a wardrobe, a lamp on the desk
+            # and a rug on the floor": the place is the piano's, the lamp's, not the whole list's
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
             waiting_nouns = []
         elif waiting_nouns:
@@ -326,6 +333,26 @@ def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
         return False
     beings = {lx.is_being(np.lemma) for np in fact.dependents if not np.pronoun}
     return len(beings) == 1 and all(not np.pronoun and lx.is_being(np.lemma) not in beings for np in nouns)
+
+
+def _item_of_its_own(fact: Fact, closed: bool, later: list[Fact]) -> bool:
+    """A comma sets the fact apart from the bare nouns waiting before it, and its relation is its
+    own item's, not the whole list's: the waiting list was `closed` by an "and" ("sofas and
+    armchairs, a piano on the left"), or an "and" goes on after it with one more item that has
+    its own place ("a wardrobe, a lamp on the desk and a rug on the floor"). With no comma the
+    list shares it ("sand, stones and boulders in the background")."""
+    if fact.and_right_before or fact.has_verb or not fact.dependents:
+        return False
+    if closed:
+        return True
+    following = next((f for f in later if f.dependents or f.relations or f.standalone), None)
+    return bool(
+        following is not None
+        and following.and_right_before
+        and following.dependents
+        and (following.relations or following.placed)
+        and not following.has_verb
+    )
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, comma: bool = False) -> bool:

@@ -934,3 +934,41 @@ def test_a_singular_verb_or_a_pronoun_keeps_the_predicate_to_the_last(text, alon
     ir, _ = compile_text(text)
     assert any(d == other for d, _, _ in triples(ir))
     assert not any(d == alone for d, _, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, unplaced, expected",
+    [
+        # a list closed by "and", then a comma: the relation after it is the next item's
+        (
+            "A lounge with leather sofas and armchairs, a grand piano on the right.",
+            {"sofa", "armchair"},
+            {("piano", "on_right", ())},
+        ),
+        ("A barn and two sheds, a tractor on the left.", {"barn", "shed"}, {("tractor", "on_left", ())}),
+        # items with places of their own after a bare one: the bare one has none
+        (
+            "A study with a bookcase, a globe on the desk and a rug under the chair.",
+            {"bookcase"},
+            {("globe", "on", ("desk",)), ("rug", "under", ("chair",))},
+        ),
+    ],
+)
+def test_a_relation_after_a_comma_is_its_own_items_not_the_whole_lists(text, unplaced, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+    assert unplaced <= {o.noun for o in ir.objects}
+    assert not any(d in unplaced for d, _, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, shared",
+    [
+        # no comma between the list and its relation: the whole list shares it
+        ("Pebbles, shells and driftwood on the sand.", {"pebble", "shell", "driftwood"}),
+        ("A spoon and a fork on the napkin and a cup on the saucer.", {"spoon", "fork"}),
+    ],
+)
+def test_a_list_right_before_its_relation_still_shares_it(text, shared):
+    ir, _ = compile_text(text)
+    assert shared <= {d for d, _, _ in triples(ir)}
