@@ -137,7 +137,11 @@ def plural_only(noun: str) -> bool:
         return True
     # a plural WordNet keeps as its own lemma, whose singular is no noun ("scissors") or one it
     # reads less often ("sunglasses": a sunglass is a burning glass)
-    return lemmatize_noun(noun) == noun and (wordnet_lemma(singular(noun)) is None or wordnet_lemma(noun) == noun)
+    if lemmatize_noun(noun) == noun and (wordnet_lemma(singular(noun)) is None or wordnet_lemma(noun) == noun):
+        return True
+    # a garment WordNet names in the plural whose singular is no garment: "shorts" (a short is a
+    # short circuit or a short film), "briefs"
+    return wordnet_lemma(noun) == noun and is_clothing(noun) and not is_clothing(one)
 
 
 def names_kind(phrase: str) -> bool:

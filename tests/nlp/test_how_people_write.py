@@ -972,3 +972,18 @@ def test_a_relation_after_a_comma_is_its_own_items_not_the_whole_lists(text, unp
 def test_a_list_right_before_its_relation_still_shares_it(text, shared):
     ir, _ = compile_text(text)
     assert shared <= {d for d, _, _ in triples(ir)}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Hikers in shorts and caps standing in front of a hut.", ("hiker", "in_front_of", ("hut",))),
+        ("A lifeguard in red shorts is sitting on a tower.", ("lifeguard", "on", ("tower",))),
+    ],
+)
+def test_a_garment_named_in_the_plural_is_worn_not_its_singular(text, expected):
+    # "shorts" is one garment; its singular "short" (a short circuit, a short film) is none
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-place" not in codes(sink)
+    assert any("'shorts'" in d.message for d in sink.items)
