@@ -10,7 +10,8 @@ followed by a verb in its base form, so a "can" that is not is the noun; and a w
 article is a noun whatever the model says ("a **bookshelf**" read as a pronoun). "a bungalow
 **made** of bricks" with "made" read as the noun and "bungalow" as its adjective is the noun and
 its participle; "a steam **locomotive**" read as an adjective after the noun "steam" is the head
-of that compound noun. ("left" read as the verb
+of that compound noun; "close" of a lower-case "close-up" opening the text, read as an adverb,
+is the first half of the noun WordNet knows. ("left" read as the verb
 *leave* in "left to" needs no repair: relation phrases are matched on the text, see `phrases`.)
 """
 
@@ -39,6 +40,7 @@ def repair_tags(block: Block) -> None:
     fix_made_of(block)
     fix_modal_nouns(block)
     fix_compound_heads(block)
+    fix_hyphened_nouns(block)
     fix_nouns_read_as_verbs(block)
     fix_position_verbs(block)
 
@@ -100,6 +102,28 @@ def fix_compound_heads(block: Block) -> None:
             and wordnet_lemma(f"{before.lower} {w.lower}") is not None
         ):
             w.pos, w.tag, w.lemma = "NOUN", "NN", w.lower
+
+
+def fix_hyphened_nouns(block: Block) -> None:
+    """ "close-up of a cake", "a pick-up in front of the barn": the first half of a hyphened noun
+    WordNet knows as one, read as an adverb, a particle or a verb ("close" opening the sentence),
+    is part of that noun, not a word before it (the noun would be "up")."""
+    from ..vocab.morphy import wordnet_lemma
+
+    words = block.words
+    for n in range(1, len(words) - 1):
+        before, hyphen, head = words[n - 1], words[n], words[n + 1]
+        if (
+            hyphen.text == "-"
+            and not before.space_after
+            and not hyphen.space_after
+            and before.pos in ("ADV", "ADP", "PART", "VERB", "ADJ")
+            and before.relation is None
+            and head.pos in ("NOUN", "PROPN")
+            and before.text.isalpha()
+            and wordnet_lemma(f"{before.lower}-{head.lower}") is not None
+        ):
+            before.pos, before.tag, before.lemma = "NOUN", "NN", before.lower
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:

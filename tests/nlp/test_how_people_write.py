@@ -987,3 +987,19 @@ def test_a_garment_named_in_the_plural_is_worn_not_its_singular(text, expected):
     assert expected in triples(ir)
     assert "nlp-place" not in codes(sink)
     assert any("'shorts'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # written in lower case, as many descriptions are
+        ("close-up of a kitten on a cushion.", {("kitten", "on", ("cushion",))}),
+        ("close-up of a teapot on a tray .", {("teapot", "on", ("tray",))}),
+    ],
+)
+def test_a_hyphened_framing_noun_opening_the_text_is_one_noun(text, expected):
+    # a lower-case "close" opening the sentence is read as an adverb: the noun would be "up"
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "up" not in {o.noun for o in ir.objects}
+    assert any(d.code == "nlp-frame" and "'close-up'" in d.message for d in sink.items)
