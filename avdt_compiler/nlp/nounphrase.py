@@ -158,6 +158,9 @@ def _starts_phrase(w: Word) -> bool:
         or w.tag in _DET_TAGS
         or _is_pronoun(w)
         or lx.ordinal_value(w.text) is not None
+        # "a row of parked cars", "smiling children in front of a bus": a participle the parser
+        # made the noun's modifier opens its phrase, as it goes on one ("a sleeping cat")
+        or (w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"))
     )
 
 

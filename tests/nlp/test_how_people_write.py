@@ -1003,3 +1003,18 @@ def test_a_hyphened_framing_noun_opening_the_text_is_one_noun(text, expected):
     assert expected <= triples(ir)
     assert "up" not in {o.noun for o in ir.objects}
     assert any(d.code == "nlp-frame" and "'close-up'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, noun, relation, measure",
+    [
+        ("a row of parked bicycles beside a fence .", "bicycle", ("bicycle", "beside", ("fence",)), "row"),
+        ("a group of smiling tourists on a bridge .", "tourist", ("tourist", "on", ("bridge",)), "group"),
+    ],
+)
+def test_a_participle_before_the_noun_after_of_is_its_modifier(text, noun, relation, measure):
+    # "of parked bicycles": the noun phrase after "of" opens with its participle
+    ir, sink = compile_text(text)
+    assert relation in triples(ir)
+    assert {o.noun for o in ir.objects} == {noun, relation[2][0]}
+    assert not any(f"'{measure}'" in d.message for d in sink.warnings)
