@@ -8,7 +8,8 @@ Runs on each sentence's words before the relation phrases are matched, and annot
   whose head word gets its part id (`wall_back`, `corner_back_left`, …): a supporter, never an object;
 * the room's size ("a 5 by 4 metre room", "five metres wide and four deep", "a small kitchen") is
   read and its words removed, so "metres" is no object and "by" no relation;
-* a door or window that is not part of something else ("the door of the house") makes a room.
+* a door or window that is not part of something else ("the door of the house", "a house with a
+  bench in front of the door": a building's "with" named before it) makes a room.
 
 `mark_mounting` reads "hangs from the ceiling" and "mounted to the wall" as `on`; `finish` writes
 the room into the IR. The room kinds and their sizes are the catalog's (`catalog/rooms.py`).
@@ -305,7 +306,7 @@ class RoomReader:
         for k, w in enumerate(words):
             if not (w.is_nounish and _heads_phrase(words, k) and _opening_kind(w)):
                 continue
-            owner = _owner_after(words, k) or _possessor(words, k) or _compound_owner(words, k)
+            owner = _owner_after(words, k) or _possessor(words, k) or _compound_owner(words, k) or _with_owner(words, k)
             if owner is None:
                 self.free_openings.add(_word_start(words, k))
 
@@ -539,6 +540,20 @@ def _owner_after(words: list[Word], k: int) -> Word | None:
             if w.is_nounish and _heads_phrase(words, w.i):
                 return None if w.part == "room" or room_kind(w.lemma.lower()) else w
     return None
+
+
+def _with_owner(words: list[Word], k: int) -> Word | None:
+    """ "a house with a bench in front of the door", "a church with a clock above the entrance":
+    a door or window named after the "with" of a building (not a room noun) is that building's."""
+    from .holding import is_building_kind
+
+    at = next((j for j in range(k - 1, 0, -1) if words[j].lower == "with"), None)
+    if at is None:
+        return None
+    head = words[words[at].head] if 0 <= words[at].head < len(words) else None
+    if head is None or not head.is_nounish or head.part is not None or room_kind(head.lemma.lower()) is not None:
+        return None
+    return head if is_building_kind(head.lemma.lower()) else None
 
 
 def _possessor(words: list[Word], k: int) -> Word | None:

@@ -1018,3 +1018,17 @@ def test_a_participle_before_the_noun_after_of_is_its_modifier(text, noun, relat
     assert relation in triples(ir)
     assert {o.noun for o in ir.objects} == {noun, relation[2][0]}
     assert not any(f"'{measure}'" in d.message for d in sink.warnings)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a farmhouse with a bench in front of the door .",
+        "a chapel with a bell above the entrance .",
+        "a barn with a ladder under the window .",
+    ],
+)
+def test_a_door_named_after_a_buildings_with_is_the_buildings_no_room(text):
+    # the building comes with what stands at its own door or window: an outdoor scene
+    ir, _ = compile_text(text)
+    assert ir.room is None
