@@ -551,6 +551,8 @@ def _with_owner(words: list[Word], k: int) -> Word | None:
     if at is None:
         return None
     head = words[words[at].head] if 0 <= words[at].head < len(words) else None
+    if head is not None and head.is_nounish and not is_building_kind(head.lemma.lower()):
+        head = _owner_after(words, head.i) or head  # "the facade of a church with a clock above the door"
     if head is None or not head.is_nounish or head.part is not None or room_kind(head.lemma.lower()) is not None:
         return None
     return head if is_building_kind(head.lemma.lower()) else None

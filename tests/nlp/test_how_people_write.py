@@ -1026,6 +1026,7 @@ def test_a_participle_before_the_noun_after_of_is_its_modifier(text, noun, relat
         "a farmhouse with a bench in front of the door .",
         "a chapel with a bell above the entrance .",
         "a barn with a ladder under the window .",
+        "the front of a red barn with a tractor beside the door .",
     ],
 )
 def test_a_door_named_after_a_buildings_with_is_the_buildings_no_room(text):
