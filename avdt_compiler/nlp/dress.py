@@ -158,33 +158,6 @@ def continue_outfits(facts: list[Fact], registry: Registry, words: list[Word] | 
     return facts
 
 
-def share_with_dressed_company(facts: list[Fact], registry: Registry, words: list[Word]) -> None:
-    """ "a woman in a red coat and a man in a grey suit are sitting on a bench": the wearing phrase
-    keeps the first person's block from being a bare noun the join gives the clause to; the plural
-    verb says the clause is both people's, so the first takes its relations too."""
-    for first, fact in zip(facts, facts[1:]):
-        outfit = _outfit(first, registry)
-        if (
-            outfit is None
-            or first.has_verb
-            or first.dependents[0].pronoun
-            or not lx.is_person(first.dependents[0].lemma)
-            or any(r is not outfit for r in first.relations)
-            or not fact.and_right_before
-            or not fact.has_verb
-            or not fact.dependents
-            or fact.dependents[0].pronoun
-            or not lx.is_person(fact.dependents[0].lemma)
-        ):
-            continue
-        person = fact.dependents[0]
-        verb = next((w for w in words[person.last + 1 :] if w.pos in ("VERB", "AUX")), None)
-        if verb is None or not (verb.tag == "VBP" or verb.lower == "were"):
-            continue  # "… and a man in a grey suit is sitting on a bench": his alone
-        own = _outfit(fact, registry)
-        first.relations.extend(replace(r, supporters=list(r.supporters)) for r in fact.relations if r is not own)
-
-
 def _goes_on_after_the_clothes(fact: Fact, outfit: RelationPosi | None, facts: list[Fact], garment=None) -> bool:
     """Whether the block of an outfit (or one naming a `garment`) ends with a phrase of its own,
     not the clothes, and the next block, right after "and", is a bare noun phrase that goes on
@@ -537,3 +510,54 @@ def hand_worn_relations(facts: list[Fact], registry: Registry) -> list[Fact]:
         fact.dependents, fact.relations = [], []
         waiting = None
     return facts
+
+
+SINGULAR_VERB = "VBZ"
+FINITE_VERBS = frozenset({"VBZ", "VBP", "VBD", "MD"})
+
+
+def share_dressed_predicate(facts: list[Fact], registry: Registry, words: list[Word]) -> list[Fact]:
+    """ "a man in a grey coat and a woman in a red dress are sitting on a bench": each person's
+    outfit is their own, but the predicate after the last of them is all of theirs, as with
+    "a man with a hat and a woman with a bag are sitting on a bench". The people dressed before
+    the "and" (and the commas before it) whose blocks say nothing but what they wear, with no verb,
+    share the relations of the block after it, whose people are the subjects of a plural verb, a
+    participle ("… standing in front of a car") or no verb at all ("… in front of a church").
+    A singular verb ("and a woman in a dress is sitting …") is hers alone; so is a relation to a
+    pronoun ("… standing behind her"), which names one of them."""
+    for n, fact in enumerate(facts):
+        if n == 0 or not fact.after_and or fact.holder is not None or not fact.dependents:
+            continue
+        if not all(not d.pronoun and lx.is_being(d.lemma) for d in fact.dependents):
+            continue
+        outfit = _outfit(fact, registry)
+        shared = [r for r in fact.relations if r is not outfit]
+        if not shared or any(s.pronoun for r in shared for s in r.supporters) or _singular_verb(fact, words):
+            continue
+        for other in reversed(facts[:n]):
+            if not _only_dressed(other, registry):
+                break
+            other.relations.extend(replace(r, supporters=list(r.supporters)) for r in shared)
+    return facts
+
+
+def _only_dressed(fact: Fact, registry: Registry) -> bool:
+    """A block that names one person (or group) and what they wear, nothing else: "a man in a coat"."""
+    outfit = _outfit(fact, registry)
+    return (
+        outfit is not None
+        and fact.relations == [outfit]
+        and not (fact.has_verb or fact.holder or fact.standalone or fact.unknown or fact.placed)
+        and lx.is_person(fact.dependents[0].lemma)
+    )
+
+
+def _singular_verb(fact: Fact, words: list[Word]) -> bool:
+    """Whether the first finite verb of the fact's block is singular ("is sitting", "sits")."""
+    verbs = (
+        w
+        for w in words
+        if fact.span.start <= w.start < fact.span.end and w.is_verbish and w.relation is None and w.tag in FINITE_VERBS
+    )
+    first = next(verbs, None)
+    return first is not None and first.tag == SINGULAR_VERB

@@ -31,7 +31,7 @@ from .dress import (
     continue_outfits,
     hand_worn_relations,
     on_worn_clothes,
-    share_with_dressed_company,
+    share_dressed_predicate,
     wear_layers,
 )
 from .language import Verdict, judge_words
@@ -125,7 +125,7 @@ def analyse_sentence(
     mains = hand_worn_relations(mains, registry)
     wear_layers(mains, extras, registry)
     on_worn_clothes(mains, extras, registry)
-    share_with_dressed_company(mains, registry, sentence.words)
+    mains = share_dressed_predicate(mains, registry, sentence.words)
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )

@@ -139,8 +139,9 @@ def plural_only(noun: str) -> bool:
     # reads less often ("sunglasses": a sunglass is a burning glass)
     if lemmatize_noun(noun) == noun and (wordnet_lemma(singular(noun)) is None or wordnet_lemma(noun) == noun):
         return True
-    # a garment named in the plural whose singular is none ("shorts": a short is a film)
-    return " " not in noun and is_clothing(noun) and not is_clothing(one)
+    # a garment WordNet names in the plural whose singular is no garment: "shorts" (a short is a
+    # short circuit or a short film), "briefs"
+    return wordnet_lemma(noun) == noun and is_clothing(noun) and not is_clothing(one)
 
 
 def names_kind(phrase: str) -> bool:

@@ -944,3 +944,176 @@ def test_a_companion_placed_by_a_part_of_its_holder_stays_by_the_holder():
 def test_a_phrase_after_a_part_with_a_landmark_of_its_own_places_the_holder():
     got = triples(compile_text("A shed with a tin roof under an old walnut tree.")[0])
     assert ("shed", "under", ("walnut tree",)) in got, got
+
+
+@pytest.mark.parametrize(
+    "text, placed, expected",
+    [
+        # the place that went placed the block's nouns: the next block's relation is its own
+        ("A jogger on a road, a pine forest in the background.", {"jogger"}, set()),
+        ("Two nuns in an alley, an old tower on the right.", {"nun"}, {("tower", "on_right", ())}),
+        (
+            "A tractor and a trailer on a dirt road, a barn on the left.",
+            {"tractor", "trailer"},
+            {("barn", "on_left", ())},
+        ),
+        # nor are they supporters of the block before
+        ("A bench on the left, three pigeons in the park.", {"pigeon"}, {("bench", "on_left", ())}),
+        ("A woman in front of a fountain and a boy in the street.", {"boy"}, {("woman", "in_front_of", ("fountain",))}),
+    ],
+)
+def test_nouns_a_place_that_went_placed_take_no_later_relation(text, placed, expected):
+    ir, sink = compile_text(text)
+    related = {d for d, _, s in triples(ir)} | {n for _, _, s in triples(ir) for n in s}
+    assert placed <= {o.noun for o in ir.objects}
+    assert not placed & related
+    assert expected <= triples(ir)
+    assert "nlp-place" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, people, expected",
+    [
+        # each outfit is its wearer's, the predicate after the last of them all of theirs
+        (
+            "A boy in a green anorak and a girl in a yellow scarf are waiting at the gate.",
+            {"boy", "girl"},
+            {("boy", "at", ("gate",)), ("girl", "at", ("gate",))},
+        ),
+        (
+            "An old man in a brown coat and his wife in a grey cardigan sitting on a sofa.",
+            {"man", "wife"},
+            {("man", "on", ("sofa",)), ("wife", "on", ("sofa",))},
+        ),
+        (
+            "A waiter in a white shirt, a cook in an apron and two guests standing behind the counter.",
+            {"waiter", "cook", "guest"},
+            {("waiter", "behind", ("counter",)), ("cook", "behind", ("counter",)), ("guest", "behind", ("counter",))},
+        ),
+        # the last person need not be dressed
+        (
+            "A woman in a long skirt and a child are walking beside a fence.",
+            {"woman", "child"},
+            {("woman", "beside", ("fence",)), ("child", "beside", ("fence",))},
+        ),
+    ],
+)
+def test_people_dressed_one_by_one_share_the_predicate_after_them(text, people, expected):
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert people <= {o.noun for o in ir.objects}
+    assert not any(s for _, _, s in triples(ir) if set(s) & {"anorak", "scarf", "coat", "cardigan", "apron"})
+
+
+@pytest.mark.parametrize(
+    "text, alone, other",
+    [
+        # a singular verb is the last person's alone
+        ("A man in a black coat and a woman in a red dress is dancing on the stage.", "man", "woman"),
+        # a pronoun names one of them
+        ("A girl in a blue pullover and a boy in a cap standing behind her.", "girl", "boy"),
+    ],
+)
+def test_a_singular_verb_or_a_pronoun_keeps_the_predicate_to_the_last(text, alone, other):
+    ir, _ = compile_text(text)
+    assert any(d == other for d, _, _ in triples(ir))
+    assert not any(d == alone for d, _, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, unplaced, expected",
+    [
+        # a list closed by "and", then a comma: the relation after it is the next item's
+        (
+            "A lounge with leather sofas and armchairs, a grand piano on the right.",
+            {"sofa", "armchair"},
+            {("piano", "on_right", ())},
+        ),
+        ("A barn and two sheds, a tractor on the left.", {"barn", "shed"}, {("tractor", "on_left", ())}),
+        # items with places of their own after a bare one: the bare one has none
+        (
+            "A study with a bookcase, a globe on the desk and a rug under the chair.",
+            {"bookcase"},
+            {("globe", "on", ("desk",)), ("rug", "under", ("chair",))},
+        ),
+    ],
+)
+def test_a_relation_after_a_comma_is_its_own_items_not_the_whole_lists(text, unplaced, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+    assert unplaced <= {o.noun for o in ir.objects}
+    assert not any(d in unplaced for d, _, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, shared",
+    [
+        # no comma between the list and its relation: the whole list shares it
+        ("Pebbles, shells and driftwood on the sand.", {"pebble", "shell", "driftwood"}),
+        ("A spoon and a fork on the napkin and a cup on the saucer.", {"spoon", "fork"}),
+    ],
+)
+def test_a_list_right_before_its_relation_still_shares_it(text, shared):
+    ir, _ = compile_text(text)
+    assert shared <= {d for d, _, _ in triples(ir)}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Hikers in shorts and caps standing in front of a hut.", ("hiker", "in_front_of", ("hut",))),
+        ("A lifeguard in red shorts is sitting on a tower.", ("lifeguard", "on", ("tower",))),
+    ],
+)
+def test_a_garment_named_in_the_plural_is_worn_not_its_singular(text, expected):
+    # "shorts" is one garment; its singular "short" (a short circuit, a short film) is none
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-place" not in codes(sink)
+    assert any("'shorts'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # written in lower case, as many descriptions are
+        ("close-up of a kitten on a cushion.", {("kitten", "on", ("cushion",))}),
+        ("close-up of a teapot on a tray .", {("teapot", "on", ("tray",))}),
+    ],
+)
+def test_a_hyphened_framing_noun_opening_the_text_is_one_noun(text, expected):
+    # a lower-case "close" opening the sentence is read as an adverb: the noun would be "up"
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "up" not in {o.noun for o in ir.objects}
+    assert any(d.code == "nlp-frame" and "'close-up'" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, noun, relation, measure",
+    [
+        ("a row of parked bicycles beside a fence .", "bicycle", ("bicycle", "beside", ("fence",)), "row"),
+        ("a group of smiling tourists on a bridge .", "tourist", ("tourist", "on", ("bridge",)), "group"),
+    ],
+)
+def test_a_participle_before_the_noun_after_of_is_its_modifier(text, noun, relation, measure):
+    # "of parked bicycles": the noun phrase after "of" opens with its participle
+    ir, sink = compile_text(text)
+    assert relation in triples(ir)
+    assert {o.noun for o in ir.objects} == {noun, relation[2][0]}
+    assert not any(f"'{measure}'" in d.message for d in sink.warnings)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a farmhouse with a bench in front of the door .",
+        "a chapel with a bell above the entrance .",
+        "a barn with a ladder under the window .",
+        "the front of a red barn with a tractor beside the door .",
+    ],
+)
+def test_a_door_named_after_a_buildings_with_is_the_buildings_no_room(text):
+    # the building comes with what stands at its own door or window: an outdoor scene
+    ir, _ = compile_text(text)
+    assert ir.room is None
