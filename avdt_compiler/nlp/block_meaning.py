@@ -58,6 +58,7 @@ class Fact:
     held_by: NounPosi | None = None  # its block ended in a "with" list of this holder: "a church with towers"
     list_holder: NounPosi | None = None  # the same, also for a with noun with its own relation ("with a TV on top")
     noted_for: NounPosi | None = None  # a note's "with" noun is no object ("a girl with a happy smile"): its holder
+    verb_at: int | None = None  # word index of its block's first verb: nouns before it are the subject
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -687,6 +687,18 @@ def _turn_passives(facts: list[Fact]) -> list[Fact]:
     return out
 
 
+def _subjects_only(previous: Fact, fact: Fact) -> list[NounPosi] | None:
+    """The subject of the clause before, when a clause with a verb and no subject of its own
+    follows one whose verb also has objects ("… are preparing food using bowls, two are standing
+    behind them"); None when the clause before has no verb, or names only its subject."""
+    if not (fact.has_verb and previous.has_verb and previous.verb_at is not None and previous.dependents):
+        return None
+    if previous.relations or previous.holder is not None:
+        return None  # what the clause before says of its objects stays theirs
+    subjects = [d for d in previous.dependents if d.last < previous.verb_at]
+    return subjects if subjects and len(subjects) < len(previous.dependents) else None
+
+
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
     out: list[Fact] = []
@@ -700,7 +712,15 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 out.append(Fact([], [], fact.span, standalone=_named(fact)))
             continue
         if fact.relations and not fact.dependents:
-            if out and out[-1].dependents and not pending:
+            subjects = _subjects_only(out[-1], fact) if out and not pending else None
+            if subjects:
+                # "two of them are preparing food using four bowls, two are standing behind them":
+                # a clause of its own with no subject is about the subject before, not the verb's objects
+                previous = out[-1]
+                previous.standalone += [d for d in previous.dependents if d not in subjects]
+                previous.dependents = subjects
+                previous.relations.extend(fact.relations)
+            elif out and out[-1].dependents and not pending:
                 out[-1].relations.extend(fact.relations)
             else:
                 pending.append(fact)

@@ -566,6 +566,8 @@ def _assign_roles(
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
     fact.unknown = _unknown_phrases(items, registry, words)
+    if has_verb:
+        fact.verb_at = next((x.i for x in items if isinstance(x, Word) and x.is_verbish and x.relation is None), None)
     return fact
 
 

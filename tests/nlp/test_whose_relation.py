@@ -208,3 +208,24 @@ def test_a_garment_after_a_finished_clause_is_a_thing_of_its_own():
     ir, _ = compile_text("A girl sits on the bed and a scarf lies on the chair.")
     assert ("scarf", "on", ("chair",)) in triples(ir)
     assert ("girl", "on", ("bed",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, subject, objects, supporter",
+    [
+        ("An old man is feeding the pigeons, and is sitting on a bench.", "man", {"pigeon"}, "bench"),
+        ("A boy is reading a book, and is sitting on a chair.", "boy", {"book"}, "chair"),
+        (
+            "Three cooks are chopping onions with two knives, two are standing behind the counter.",
+            "cook",
+            {"onion", "knife"},
+            "counter",
+        ),
+    ],
+)
+def test_a_clause_with_no_subject_after_a_verb_with_objects_is_about_the_subject(text, subject, objects, supporter):
+    # the clause before names a subject and what its verb does to; the next clause's relation is
+    # the subject's ("… and is sitting on a bench"), the pigeons and the book stay where they are
+    got = triples(compile_text(text)[0])
+    assert any(d == subject and supporter in s for d, _, s in got), got
+    assert not any(d in objects and supporter in s for d, _, s in got), got
