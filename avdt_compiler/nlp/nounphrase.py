@@ -205,6 +205,8 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
         return True
     if k > n and _hyphen_joined(words, k) and k + 1 < len(words):
         return True  # "a blue-and-white scarf": one hyphenated word, its parts whatever their tags
+    if k > n and k + 2 < len(words) and _hyphen_joined(words, k + 1):
+        return True  # "a well-known church": the first part of a hyphenated word, an adverb too
     if w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"):
         return True  # "a sleeping cat", "a folded towel"
     if (

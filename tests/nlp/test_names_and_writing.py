@@ -228,3 +228,18 @@ def test_a_hyphenated_noun_is_the_whole_word(text, noun):
 def test_a_hyphenated_window_is_still_a_window_of_the_room():
     ir, _ = compile_text("A desk stands under the glass-window.")
     assert ir.room is not None
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A well-known chapel stands on the hill.", ("chapel", "on", ("hill",))),
+        ("A well-preserved church is behind the fountain.", ("church", "behind", ("fountain",))),
+    ],
+)
+def test_an_adverb_hyphened_to_a_participle_is_inside_the_noun_phrase(text, expected):
+    # "a well-known chapel" is one phrase with its article: read as a bare "chapel" it was the
+    # situation "at chapel", a place, and the chapel left the scene
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-place" not in codes(sink)
