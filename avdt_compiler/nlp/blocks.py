@@ -66,7 +66,10 @@ def _between_adjectives(words: list[Word], k: int) -> bool:
     """ "black and white", "big, red": the cut would split the adjectives of one noun."""
     if k == 0 or k + 1 >= len(words):
         return False
-    return _is_adjective(words[k - 1]) and _is_adjective(words[k + 1])
+    before = words[k - 1]
+    # "light-skinned, fair-haired": a participle glued by a hyphen is an adjective's last part
+    hyphened = k >= 2 and words[k - 2].text == "-" and not words[k - 2].space_after and before.tag in ("VBN", "VBD")
+    return (_is_adjective(before) or hyphened) and _is_adjective(words[k + 1])
 
 
 def _each_with(words: list[Word], k: int) -> bool:

@@ -182,6 +182,10 @@ def _phrase_end(words: list[Word], n: int) -> int:
         w = words[k]
         if w.relation is not None or _in_writing(w):
             break
+        if seen_noun and _hyphened_participle(words, k):
+            seen_noun = False  # "a light-skinned boy": the noun was the first part of an adjective
+            k += 1
+            continue
         if seen_noun:
             joins = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
             joined = words[k - 1].text == "-" and not words[k - 1].space_after  # "t-shirt"
@@ -205,8 +209,8 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
         return True
     if k > n and _hyphen_joined(words, k) and k + 1 < len(words):
         return True  # "a blue-and-white scarf": one hyphenated word, its parts whatever their tags
-    if k > n and k + 2 < len(words) and _hyphen_joined(words, k + 1):
-        return True  # "a well-known church": the first part of a hyphenated word, an adverb too
+    if k > n and k + 3 < len(words) and _hyphen_joined(words, k + 1) and words[k + 3].is_nounish:
+        return True  # "a well-known church": the first part of a hyphenated word before its noun
     if w.tag in ("VBN", "VBG") and w.dep in ("amod", "compound"):
         return True  # "a sleeping cat", "a folded towel"
     if (
@@ -229,8 +233,20 @@ def _inside_phrase(words: list[Word], k: int, n: int) -> bool:
         return True  # "very big", "about five"
     if w.text == "-" and prev is not None and not prev.space_after and not w.space_after:
         return True  # "twenty-one"
-    # "a big, amber vase", "a black and white cat"
-    return prev is not None and _adjective_like(prev) and (w.pos == "CCONJ" or w.text == ",")
+    # "a big, amber vase", "a black and white cat", "a light-skinned, fair-haired boy"
+    before = prev is not None and (_adjective_like(prev) or _hyphened_participle(words, k - 2))
+    return before and (w.pos == "CCONJ" or w.text == ",")
+
+
+def _hyphened_participle(words: list[Word], k: int) -> bool:
+    """Whether words[k] is a hyphen glued to a participle after it: "-skinned", "-haired"."""
+    return (
+        0 < k < len(words) - 1
+        and words[k].text == "-"
+        and not words[k].space_after
+        and not words[k - 1].space_after
+        and words[k + 1].tag in ("VBN", "VBD")
+    )
 
 
 def _adjective_like(w: Word) -> bool:

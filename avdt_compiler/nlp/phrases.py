@@ -115,6 +115,8 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
     """A one-word match must be used as a preposition (or a verb such as "surround")."""
     if first > 0 and words[first].lower == "out" and words[first - 1].lower in MADE_WORDS:
         return False  # "made out of oak": a material (constructions.of_constructions), not `out of`
+    if first > 0 and words[first - 1].text == "-" and not words[first - 1].space_after:
+        return False  # "a pale-faced boy", "a left-handed girl": the second part of a hyphenated word
     if last > first:
         return not _names_a_thing(words, first)
     w = words[first]

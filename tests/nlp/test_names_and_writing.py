@@ -243,3 +243,18 @@ def test_an_adverb_hyphened_to_a_participle_is_inside_the_noun_phrase(text, expe
     ir, sink = compile_text(text)
     assert expected in triples(ir)
     assert "nlp-place" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A light-skinned, fair-haired boy is standing in front of the gate.",
+        "A pale-faced boy is standing in front of the gate.",
+    ],
+)
+def test_hyphened_adjectives_make_no_noun_and_no_relation(text):
+    # "light-skinned, fair-haired": two adjectives of the boy, the first one's "light" no lamp and
+    # the comma no cut; "pale-faced": the "faced" of an adjective, no `facing`
+    ir, sink = compile_text(text)
+    assert triples(ir) == {("boy", "in_front_of", ("gate",))}
+    assert {o.noun for o in ir.objects} == {"boy", "gate"}
