@@ -380,7 +380,7 @@ SPECS = [
         color="grass",
         flat=True,
         surface=True,
-        surface_height=0.3,
+        surface_height=0.5,  # 6 cm: what stands on it is "on" it (at least min(5 cm, h/2) up, §5)
         ground=True,
         p={"tuft": "leaf", "spacing": 0.8},
     ),

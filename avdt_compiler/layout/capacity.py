@@ -9,12 +9,18 @@ widest of them; a warning says so. A size the user gave is never changed. A floo
 carpet: a flat kind with a surface) grows the same way for what stands `on` it ("two armchairs
 stand on the rug"), one layer deep, its whole footprint usable. A ground (a hill, a terrace, a
 meadow) grows in plan only, for what stands on or in it, on its level top, up to GROUND_GROWTH
-times: a square has no typical size to keep, so a note says so, not a warning.
+times: a square has no typical size to keep, so a note says so, not a warning. A rug or a ground
+that carries a holder and the ring round it ("a table with six chairs on the rug", layout.rings)
+grows in plan until the ring fits on it, within the same limits; an enlarging size word ("a big
+rug") does not stop that, a shrinking one does.
 """
 
 from __future__ import annotations
 
 import math
+
+from ..catalog.words import size_factors
+from .rings import ring_needs
 
 MAX_GROWTH = 2.0  # a fruit bowl may become a big bowl, not a bathtub
 MIN_GROWTH = 1.15  # below this the layout's own packing copes (and the model keeps its typical size)
@@ -71,9 +77,24 @@ def _resting(model) -> tuple[float, float, float]:
     return w * d, h, min(w, d)
 
 
-def grow_containers(resizer) -> None:
-    """Scale every container whose contents need more room (see the module docstring)."""
+def ring_growth(support, reach: float) -> float:
+    """The scale in plan at which the region `support` (an ObjectModel: a rug, a ground's level
+    top) holds a ring reaching `reach` from its centre (layout.rings), within the kind's limit."""
+    w, d, _ = support.dims
+    share = (support.kind.plateau or 1.0) if support.kind.ground else 1.0
+    if w <= 0 or d <= 0:
+        return 1.0
+    scale = 2 * reach / (share * min(w, d))
+    return min(GROUND_GROWTH if support.kind.ground else MAX_GROWTH, max(1.0, scale))
+
+
+def grow_containers(resizer, c_d: float = 1.7) -> None:
+    """Scale every container whose contents need more room (see the module docstring), and every
+    rug or ground whose ring of things around a holder on it needs more (layout.rings)."""
     items = resizer.items
+    rings: dict[str, tuple[float, str]] = {}  # support → (reach, holder noun) of its widest ring
+    for holder, (support, reach) in ring_needs(items, resizer.registry, c_d).items():
+        rings[support] = max(rings.get(support, (0.0, "")), (reach, items[holder].instance.noun))
     contents: dict[str, list] = {}
     for it in items.values():
         for e in it.edges:
@@ -86,12 +107,20 @@ def grow_containers(resizer) -> None:
         item = items[key]
         oid, model = item.instance.object_id, item.model
         kind = model.kind
-        if oid in done or not (kind.container or _covering(kind) or kind.ground) or resizer.fixed(item, True):
+        spread = kind.ground or _covering(kind)  # a ring may stand on it
+        if oid in done or not (kind.container or spread) or resizer.fixed(item, True):
+            if oid not in done and spread and not resizer.fixed(item) and _enlarged(item):
+                done.add(oid)  # "a big rug": a ring on it may still make it bigger
+                _grow_for_ring(resizer, key, _ring_of(rings, resizer, oid))
             continue
         done.add(oid)
         # the fullest instance of the object decides (each instance of "2 boxes" gets its own contents)
         scale = max(growth(model, contents.get(k, [])) for k in resizer.by_object[oid])
-        if scale >= MIN_GROWTH and kind.ground:
+        ring = _ring_of(rings, resizer, oid) if spread else None
+        ring_scale = ring_growth(model, ring[0]) if ring is not None else 1.0
+        if ring_scale > 1.0 and (ring_scale >= scale or scale < MIN_GROWTH):
+            _grow_for_ring(resizer, key, ring)
+        elif scale >= MIN_GROWTH and kind.ground:
             w, d, h = model.dims
             resizer.resize(
                 key,
@@ -120,3 +149,35 @@ def _carried(kind) -> tuple[str, ...]:
 def _covering(kind) -> bool:
     """A floor covering: flat, and things stand on it (a rug, a carpet, a mat; not a blanket)."""
     return kind.flat and kind.surface
+
+
+def _grow_for_ring(resizer, key: str, ring) -> None:
+    """`key`'s object scaled (in plan for a ground) until `ring` = (reach, holder noun) fits on it."""
+    if ring is None:
+        return
+    model = resizer.items[key].model
+    scale = ring_growth(model, ring[0])
+    if scale <= 1.0:
+        return
+    w, d, h = model.dims  # in plan only: a rug as thin as before
+    code = "ground-grown" if model.kind.ground else "container-grown"
+    resizer.resize(
+        key,
+        (round(w * scale, 4), round(d * scale, 4), h),
+        f"made {scale:.2f}× its width and depth to carry what the text puts around the '{ring[1]}' on it",
+        code,
+        note=model.kind.ground,
+    )
+
+
+def _ring_of(rings, resizer, oid: str):
+    """The widest ring (reach, holder noun) on any instance of the object, or None."""
+    got = [rings[k] for k in resizer.by_object[oid] if k in rings]
+    return max(got) if got else None
+
+
+def _enlarged(item) -> bool:
+    """A size word that makes it no smaller in plan ("a big rug", not "a small rug")."""
+    size = item.instance.attributes.size
+    factors = size_factors(size) if size else None
+    return factors is not None and min(factors[:2]) >= 1.0

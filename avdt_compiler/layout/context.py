@@ -173,6 +173,12 @@ class PlaceContext:
             sup = host.support
         return out + [GROUND]
 
+    def ring_reach(self, item: Item, support: Support) -> float | None:
+        """How far from `item`'s centre the ring of its grouping dependents reaches when they stand
+        on `support` with it (layout.rings: the chairs round the table on the rug), else None."""
+        got = self._engine.plan.rings.get(item.key)
+        return got[1] if got is not None and support.host == got[0] and support.bounded else None
+
     def group(self, edge) -> list[str]:
         """Dependents that share `edge`'s relation and supporters (an around circle), in order."""
         return self._engine.groups.get((edge.relation, edge.supporters), [edge.dependent])

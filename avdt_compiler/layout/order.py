@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..resolve.graph import Edge
+from .rings import ring_needs
 
 GAP = 0.04  # lateral gap the look-ahead reserves next to an object (the smallest side_spots uses)
 SURFACES = ("top", "inside")  # support kinds whose surface a side relation's reference may join
@@ -20,6 +21,7 @@ class Plan:
     max_reach: float = 0.0  # the largest reach of any instance
     gaps: dict[frozenset, float] = field(default_factory=dict)  # the two ends of a between → room for it
     gap_of: dict[str, list[tuple[str, float]]] = field(default_factory=dict)  # the same, by either end
+    rings: dict[str, tuple[str, float]] = field(default_factory=dict)  # holder → (its support, ring reach)
 
 
 def plan(graph, items, registry) -> Plan:
@@ -34,6 +36,7 @@ def plan(graph, items, registry) -> Plan:
     }
     out.needs, out.reach = _room(graph, items, registry, graph.settings.c_r)
     out.max_reach = max(out.reach.values(), default=0.0)
+    out.rings = ring_needs(items, registry, graph.settings.c_d)  # chairs round the table, both on the rug
     for e in graph.edges:
         if len(e.supporters) == 2 and _arity(registry, e.relation) == 2:  # it stands between the two
             pair = frozenset(e.supporters)

@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from .predicates import near_gap
+from .rings import ring_radius
 from .rotation import facing_yaw, multiply, yaw_quat
 
 RANDOM_TRIES = 40  # random spots before the dense lattice
@@ -24,6 +25,9 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
     another share a lattice under the name `cursor` and go on where the previous one stopped."""
     q0 = rotate(None)
     half0 = ctx.half_in(item, q0, support)
+    if ctx.ring_reach(item, support) is not None:  # its ring stands here too: the middle leaves most room
+        mid = support.to_world((support.lo2 + support.hi2) / 2)
+        yield ctx.pose(item, q0, mid[0], mid[1], support.z, support, **flags)
     area = float(np.prod(np.maximum(support.hi2 - support.lo2, 1e-6)))
     fill = crowd * float(np.prod(2 * half0)) / area if crowd > 1 else 0.0
     dense = fill > 0.1  # random spots would leave gaps the later siblings cannot use
@@ -253,9 +257,7 @@ def _plan_circle(ctx, sup, members, level, rng) -> dict:
     half = max(float(np.hypot(*g.size[:2])) / 2 for g in geoms)
     dim = max(g.footprint() for g in geoms)
     sbox = sup.box
-    r = math.hypot(sbox.size(0), sbox.size(1)) / 2 + half + 0.05  # clear of the box at any angle
-    r += ctx.distance(dim, max(sbox.size(0), sbox.size(1)))
-    r = max(r, len(members) * (dim + 0.05) / (2 * math.pi))  # room for all of them on the circle
+    r = ring_radius(sbox.size(0), sbox.size(1), half, dim, len(members), ctx.c_d)
     phase0 = rng.uniform(0.0, 2 * math.pi)
     step = 2 * math.pi / len(members)
     centre = sup.centre[:2]

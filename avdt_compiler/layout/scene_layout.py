@@ -521,7 +521,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
 
     resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
-    grow_containers(resizer)
+    grow_containers(resizer, graph.settings.c_d)
     return items
 
 

@@ -11,6 +11,7 @@ import numpy as np
 from . import room_place
 from .boxes import Box
 from .predicates import above, under_thin
+from .rings import fits_in
 from .room import is_opening
 from .room_place import names_part
 
@@ -164,6 +165,9 @@ def room_ok(engine, item, cand) -> bool:
             return False  # something goes between the two: "a small table between the armchairs"
     needs = engine.plan.needs.get(item.key)
     sup = cand.support
+    reach = engine.ctx.ring_reach(item, sup) if sup is not None else None
+    if reach is not None and not fits_in(sup, (sup.rot.T @ (cand.pos - sup.pos))[:2], reach):
+        return False  # the chairs round the table must find room on the rug too (layout.rings)
     if not needs or sup is None:
         return True
     host = sup.host
