@@ -13,8 +13,10 @@ Each becomes a `Fact` of its own next to the block's main fact.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..ir import Span
-from ..relations import Registry
+from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import list_ends_in_ellipsis
@@ -70,7 +72,7 @@ def as_part_phrases(items: list[Item], extra: list[Fact]) -> list[Item]:
     return out
 
 
-def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
+def of_constructions(items: list[Item], extra: list[Fact], registry: Registry | None = None) -> list[Item]:
     """NP1 of NP2: a quantity ("a pair of shoes"), a part ("the edge of the desk"), contents."""
     if not any(_is_word(x, "of") for x in items):
         return list(items)  # every construction below has its "of": most blocks
@@ -92,7 +94,10 @@ def of_constructions(items: list[Item], extra: list[Fact]) -> list[Item]:
         if k + 2 < len(items) and _is_word(items[k + 1], "of") and isinstance(items[k + 2], NounPosi):
             inner = items[k + 2]
             if isinstance(x, NounPosi) and not x.pronoun:
-                out.append(_of_pair(x, inner, extra))
+                got = _of_pair(x, inner, extra)
+                if got is inner and x.drop in _NAMED_NO_THING and registry is not None:
+                    _by_what_it_is_of(out, registry)
+                out.append(got)
                 k += 3
                 continue
             if isinstance(x, Word) and (x.pos == "NUM" or x.lower in lx.DISTRIBUTIVE_DETS):
@@ -138,9 +143,13 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.drop = "depicted"
         extra.append(Fact([inner], [], inner.span))  # only for its note
         return outer
-    if outer.drop in _NO_THING and inner.drop in (None, "building") and not (inner.pronoun or inner.part):
-        # "a crowd of people", "a kind of bench", "the shadow of the tree": what is there is the second
-        if outer.drop == "non-physical":
+    light = outer.drop in (None, "non-physical") and not outer.pronoun and lx.is_condition(outer.lemma)
+    if (outer.drop in _NO_THING or light) and inner.drop in (None, "building") and not (inner.pronoun or inner.part):
+        # "a crowd of people", "a kind of bench", "the shadow of the tree", "the shade of a palm":
+        # what is there is the second
+        if light:
+            outer.drop = "condition"  # light or weather one is in (`lexicon.is_condition`): a note
+        elif outer.drop == "non-physical":
             outer.drop = "measure"  # nothing is lost: a note, not the warning of a dropped thing
         extra.append(Fact([outer], [], outer.span))  # only for its note
         inner.span = make_span(outer.span.start, inner.span.end)
@@ -164,6 +173,18 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
 
 
 _NO_THING = frozenset({"non-physical", "place"})  # drop reasons of an outer noun that names no thing
+_NAMED_NO_THING = frozenset({"measure", "place", "condition"})  # the same, once `_of_pair` has read the outer noun
+
+
+def _by_what_it_is_of(out: list[Item], registry: Registry) -> None:
+    """ "a girl in the backyard of a house", "a cat in the shadow of the car", "a man in a crowd of
+    people": in a place or a stretch that is no object, of a thing, is by that thing, not inside it
+    (the outer noun went for the second, `_of_pair`)."""
+    mark = out[-1] if out else None
+    spec = registry.get(mark.name) if isinstance(mark, RelationMark) else None
+    beside = registry.at_side(ANY_SIDE)
+    if spec is not None and spec.support == "inside" and beside is not None:
+        out[-1] = replace(mark, name=beside.name)
 
 
 def _whole_of(outer: NounPosi, inner: NounPosi) -> bool:

@@ -42,7 +42,7 @@ def _read_facts(
     items = _twin_idioms(_looks(_sources(items, words), registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items, registry)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
-    items = of_constructions(as_part_phrases(items, extra), extra)
+    items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
     items = mark_ellipses(items, words, registry)
     named = max((np for np in _nps(items) if np.ellipsis is None), key=lambda np: np.first, default=None)

@@ -1117,3 +1117,18 @@ def test_a_door_named_after_a_buildings_with_is_the_buildings_no_room(text):
     # the building comes with what stands at its own door or window: an outdoor scene
     ir, _ = compile_text(text)
     assert ir.room is None
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A girl stands in the backyard of a cottage.", ("girl", "beside", ("cottage",))),
+        ("A cat sits in the shadow of the van.", ("cat", "beside", ("van",))),
+        ("A dog dozes in the shade of an old oak.", ("dog", "beside", ("oak",))),
+    ],
+)
+def test_in_a_place_or_shade_of_a_thing_is_by_that_thing_not_inside_it(text, expected):
+    # the yard, the shadow, the shade are no objects: what is in them is by the thing they are of
+    got = triples(compile_text(text)[0])
+    assert expected in got, got
+    assert not any(r == "in" for _, r, _ in got), got
