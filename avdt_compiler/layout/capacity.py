@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 
 from ..catalog.words import size_factors
+from ..ir import DEFAULT_DISTANCE
 from .rings import ring_needs
 
 MAX_GROWTH = 2.0  # a fruit bowl may become a big bowl, not a bathtub
@@ -88,7 +89,7 @@ def ring_growth(support, reach: float) -> float:
     return min(GROUND_GROWTH if support.kind.ground else MAX_GROWTH, max(1.0, scale))
 
 
-def grow_containers(resizer, c_d: float = 1.7) -> None:
+def grow_containers(resizer, c_d: float = DEFAULT_DISTANCE) -> None:
     """Scale every container whose contents need more room (see the module docstring), and every
     rug or ground whose ring of things around a holder on it needs more (layout.rings)."""
     items = resizer.items

@@ -120,9 +120,7 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         if on_top is None or len(fact.dependents) < 2:
             continue
         walls = [
-            r
-            for r in fact.relations
-            if r.name == on_top.name and r.supporters and all(_on_a_wall(s) for s in r.supporters)
+            r for r in fact.relations if r.name == on_top.name and r.supporters and all(s.is_wall for s in r.supporters)
         ]
         people = [np for np in fact.dependents if not np.pronoun and lx.is_person(np.lemma)]
         if not walls or not people or not any(not lx.is_being(np.lemma) for np in fact.dependents if np not in people):
@@ -137,10 +135,6 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
             )
         out.append(Fact(people, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
-
-
-def _on_a_wall(np: NounPosi) -> bool:
-    return bool(np.part) and np.part.split("_")[0] == "wall"
 
 
 _STANDS = frozenset({"top", "inside"})  # the supports a thing stands on or in

@@ -54,6 +54,11 @@ class NounPosi:
             return self.count
         return lx.DEFAULT_PLURAL if self.plural else 1
 
+    @property
+    def is_wall(self) -> bool:
+        """A wall of the room (`wall`, `wall_back`, …: its part id), not a free-standing one."""
+        return bool(self.part) and self.part.split("_")[0] == "wall"
+
 
 Item = NounPosi | RelationMark | Word
 

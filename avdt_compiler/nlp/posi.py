@@ -577,7 +577,7 @@ ALONG = frozenset({"along", "alongside"})
 def _along_a_wall(rel: RelationPosi, registry: Registry) -> str:
     """ "a bathtub along the back wall": along a wall is with the back to it, touching it (the
     relation whose wall reading that is, docs/architecture.md §13); along a thing is beside it."""
-    if rel.phrase not in ALONG or not rel.supporters or not all(_is_wall(s) for s in rel.supporters):
+    if rel.phrase not in ALONG or not rel.supporters or not all(s.is_wall for s in rel.supporters):
         return rel.name
     spec = registry.first(lambda s: s.wall_reading == "back" and s.arity == 1)
     return rel.name if spec is None else spec.name
@@ -605,10 +605,6 @@ def _on_an_edge(rel: RelationPosi, dependents: list[NounPosi], registry: Registr
         return rel.name
     top = registry.supporting("top")
     return rel.name if top is None else top.name
-
-
-def _is_wall(np: NounPosi) -> bool:
-    return bool(np.part) and np.part.split("_")[0] == "wall"
 
 
 def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -> list[tuple[str, Span]]:
@@ -759,7 +755,7 @@ def _hung_on_the_wall(registry: Registry, first: RelationPosi, second: RelationP
     clause is about a thing that hangs on walls itself ("a mirror above the shelf on the wall":
     the mirror is on it, docs/architecture.md §13). People and sofas are not mounted on walls."""
     spec = registry.get(second.name)
-    if spec is None or spec.support != "top" or not second.supporters or not all(map(_is_wall, second.supporters)):
+    if spec is None or spec.support != "top" or not second.supporters or not all(s.is_wall for s in second.supporters):
         return False
     if len(first.supporters) != 1:
         return False
@@ -935,7 +931,7 @@ def _smaller_than(supporter: str, subject: str) -> bool:
 
 def _on_a_wall(items: list[Item], k: int) -> bool:
     nxt = items[k + 1] if k + 1 < len(items) else None
-    return isinstance(nxt, NounPosi) and _is_wall(nxt)
+    return isinstance(nxt, NounPosi) and nxt.is_wall
 
 
 def _mark_noun(items: list[Item], k: int) -> str:

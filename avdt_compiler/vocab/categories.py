@@ -255,9 +255,7 @@ CONDITION_LEXNAMES = frozenset({"noun.phenomenon", "noun.state"})
 def is_condition(lemma: str) -> bool:
     """Whether a noun can name light or weather one is in ("in the sun", "in the shade", "in the
     rain"): its phenomenon and state senses weigh at least PROMINENT of its heaviest sense."""
-    senses = lookup_senses(lemma)
-    top = max((s.weight for s in senses), default=0.0)
-    return top > 0 and sum(s.weight for s in senses if s.lexname in CONDITION_LEXNAMES) >= PROMINENT * top
+    return _prominent_in(lemma, CONDITION_LEXNAMES)
 
 
 LOOK_LEXNAMES = frozenset({"noun.attribute", "noun.shape"})
@@ -267,9 +265,14 @@ def is_look(lemma: str) -> bool:
     """Whether a noun can name how a thing looks ("in the shape of a heart", "in the form of a
     star", "in the style of a castle"): its attribute and shape senses weigh at least PROMINENT of
     its heaviest sense."""
+    return _prominent_in(lemma, LOOK_LEXNAMES)
+
+
+def _prominent_in(lemma: str, lexnames: frozenset[str]) -> bool:
+    """Whether a noun's senses filed under `lexnames` weigh at least PROMINENT of its heaviest sense."""
     senses = lookup_senses(lemma)
     top = max((s.weight for s in senses), default=0.0)
-    return top > 0 and sum(s.weight for s in senses if s.lexname in LOOK_LEXNAMES) >= PROMINENT * top
+    return top > 0 and sum(s.weight for s in senses if s.lexname in lexnames) >= PROMINENT * top
 
 
 def is_container(lemma: str) -> bool:
