@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import WEAR_VERBS, WEARING, dressed_in_colours, wear_marks
+from .dress import WEAR_VERBS, WEARING, dressed_in_colours, dresses, wear_marks
 from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -395,30 +395,13 @@ def _elided_one(items: list[Item], registry: Registry) -> list[Item]:
     after = items[j] if j < len(items) else None
     if not (isinstance(after, RelationMark) or (isinstance(after, Word) and after.lemma.lower() in WEAR_VERBS)):
         return items
-    if not _dresses(items[j:], registry):
+    if not dresses(items[j:], registry):
         return items  # "one on the table": whose one is for the linker's other readings
     span = make_span(lead[0].start, lead[k].end)
     det = "def" if ordinal is not None else "one"  # "the first one": that one; "(the) one": one of them
     one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=lead[k].i, det=det, elided=True)
     one.ordinal = ordinal
     return [one, *items[k + 1 :]]
-
-
-def _dresses(items: list[Item], registry: Registry) -> bool:
-    """Whether the items wear something: a wear verb, or a wearing phrase ("in") before clothes."""
-    for k, x in enumerate(items):
-        if isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS:
-            return True
-        nxt = items[k + 1] if k + 1 < len(items) else None
-        if (
-            isinstance(x, RelationMark)
-            and getattr(registry.get(x.name), "support", None) == WEARING
-            and isinstance(nxt, NounPosi)
-            and not nxt.pronoun
-            and lx.is_clothing(nxt.lemma)
-        ):
-            return True
-    return False
 
 
 def _the_other(items: list[Item]) -> NounPosi | None:
@@ -528,7 +511,7 @@ def _assign_roles(
             # "the other one is standing", "another one is walking": a noun named before (a new
             # one of it after "another", docs/architecture.md §6)
             np.elided, np.drop = True, None
-        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None and _dresses(items, registry):
+        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None and dresses(items, registry):
             # "the one in the front", "the second one wearing a hat": one of the nouns named before
             np.elided, np.drop = True, None
             np.det = "def" if np.ordinal is not None else "one"
