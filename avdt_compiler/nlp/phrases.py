@@ -90,6 +90,7 @@ class PhraseMatcher:
             return None  # no phrase starts with this word (most words): the walk below would find none
         nodes, best = [self.trie], None
         for j in range(i, len(words)):
+            before = nodes  # the trie nodes the phrase's words so far reached
             # the text and, for a verb, its lemma ("leans on" is "lean on"); a position verb the
             # small model tagged as a noun ("a bicycle leans on") is still a verb
             w = words[j]
@@ -99,9 +100,31 @@ class PhraseMatcher:
             if not nodes:
                 break
             done = next((n for n in nodes if "" in n), None)  # the text's own phrase first
-            if done is not None and not (done[""] in self.regions and _modifies_a_later_noun(words, j)):
+            if done is not None and not (
+                done[""] in self.regions and _modifies_a_later_noun(words, j) and not _region_ends(words, j, before)
+            ):
                 best = (j, done[""])
         return best
+
+
+def _region_ends(words: list[Word], j: int, before: list[dict]) -> bool:
+    """A scene region's side word the parser hung on a noun after it ("on the left a wooden desk",
+    "small bikes on the left and big bikes on the right": "left" an adjective of "desk", or
+    coordinated with "big") ends its phrase all the same when no noun phrase can go on from it: the
+    next word is an article or a number, a punctuation mark or a parenthesis, a verb, or nothing; or
+    a conjunction whose next word is no other side of the same phrase ("on the left and right
+    walls" names two walls, "on the left wall" one)."""
+    if j + 1 == len(words):
+        return True
+    nxt = words[j + 1]
+    if nxt.pos == "PUNCT":
+        return nxt.text not in ("-", "/") or words[j].space_after  # "left-hand", "left/right": one word
+    if nxt.pos in ("DET", "VERB", "AUX") or (nxt.pos == "NUM" and nxt.lower not in ("one", "ones")):
+        return True
+    if nxt.pos == "CCONJ":
+        other = words[j + 2].lower if j + 2 < len(words) else None
+        return not any(other in n and "" in n[other] for n in before)
+    return False
 
 
 def _modifies_a_later_noun(words: list[Word], j: int) -> bool:
