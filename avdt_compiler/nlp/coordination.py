@@ -285,6 +285,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact, registry)
+            elif joined and _fronted_dependent(joined, facts, n):
+                joined.append(fact)  # "On the shelf, a box.": the relations before are the box's (`_share_dependents`)
             elif joined:
                 _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
@@ -625,6 +627,25 @@ def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
 def _refers_back(fact: Fact) -> bool:
     """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
     return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
+
+
+def _fronted_dependent(joined: list[Fact], facts: list[Fact], n: int) -> bool:
+    """The fragment `facts[n]` is what fronted relations place: every fact before it in the
+    sentence is a relation with no dependent and no verb ("On the shelf, a box.", "on the left
+    (next to the door) a desk"), and no "and" joins it to their last landmark ("in front of the
+    sofa and the armchair" names two). A list after a comma that a later comma ends names
+    landmarks ("next to the sofa, the chair and the lamp, a rug"): the rug is the dependent."""
+    fragment = facts[n]
+    if fragment.and_right_before or not all(
+        f.relations and not (f.dependents or f.standalone or f.has_verb or f.unknown) for f in joined
+    ):
+        return False
+    for later in facts[n + 1 :]:
+        if not _is_fragment(later):
+            return True
+        if not later.and_right_before:
+            return False  # "…, the chair and the lamp, a rug": the rug is what they place
+    return True
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
