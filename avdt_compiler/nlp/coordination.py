@@ -420,11 +420,19 @@ def region_of_place(registry: Registry, phrase: str) -> str | None:
     if not phrase.endswith(" of"):
         return None
     bare = phrase[: -len(" of")]
+    # "along the left side of the road" is no region's phrase, but "the left side" is only
+    # "on the left side" or "at the left side": that region's (`phrases.side_tails`)
+    tail = bare.split(" ", 1)[-1] if bare.count(" ") >= 2 else None
+    tails = set()
     for candidate, name in registry.phrases():
         spec = registry.get(name)
-        if candidate == bare and spec is not None and spec.arity == 0:
+        if spec is None or spec.arity != 0:
+            continue
+        if candidate == bare:
             return name
-    return None
+        if tail is not None and candidate.split(" ", 1)[-1] == tail:
+            tails.add(name)
+    return tails.pop() if len(tails) == 1 else None
 
 
 def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:

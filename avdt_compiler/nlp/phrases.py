@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass
 
 from ..ir import Span
-from ..relations import Registry
+from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .lexicon import MADE_WORDS, POSITION_VERBS
 from .tokens import Word, make_span
@@ -46,6 +46,8 @@ class PhraseMatcher:
             node.setdefault("", name)  # phrases() is longest first, so the first name stays
         # Scene regions take no supporter: their phrase ends on its own noun ("in the background").
         self.regions = frozenset(s.name for s in registry if s.arity == 0)
+        self.any_side = frozenset(s.name for s in registry if s.side == ANY_SIDE)
+        self.side_tails = side_tails(registry)
 
     @classmethod
     def of(cls, registry: Registry) -> PhraseMatcher:
@@ -62,12 +64,24 @@ class PhraseMatcher:
                 continue
             match = self._match_at(words, i)
             if match is not None and not self._overlapped(words, i, match[0]):
-                end, name = match
+                end, name = self._on_a_side(words, *match)
                 marks.append(RelationMark(i, end, name, make_span(words[i].start, words[end].end)))
                 i = end + 1
             else:
                 i += 1
         return marks
+
+    def _on_a_side(self, words: list[Word], end: int, name: str) -> tuple[int, str]:
+        """ "along the left side of the car", "by the right of the door", "near the back of the
+        shed": a phrase of any free side before a fixed side's own words (`side_tails`) is that
+        side of the landmark, not any side of it; the phrase takes the side's words."""
+        if name not in self.any_side or end + 2 >= len(words) or words[end + 1].lower != "the":
+            return end, name
+        for tail, side in self.side_tails.get(words[end + 2].lower, ()):
+            after = words[end + 1 : end + 1 + len(tail)]
+            if len(after) == len(tail) and all(w.lower == t for w, t in zip(after, tail)):
+                return end + len(tail), side
+        return end, name
 
     def _match_at(self, words: list[Word], i: int) -> tuple[int, str] | None:
         match = self._longest_at(words, i)
@@ -125,6 +139,25 @@ def _region_ends(words: list[Word], j: int, before: list[dict]) -> bool:
         other = words[j + 2].lower if j + 2 < len(words) else None
         return not any(other in n and "" in n[other] for n in before)
     return False
+
+
+def side_tails(registry: Registry) -> dict[str, list[tuple[tuple[str, ...], str]]]:
+    """The words after the preposition of a fixed side's phrases that name the side and the
+    landmark's "of" ("the left side of" of "on the left side of", "at the left side of"), with
+    that side's relation, longest first, by their word after the article: only words that every
+    phrase ending in them gives to the same relation, and that open with an article ("in front
+    of" has no such words)."""
+    names: dict[tuple[str, ...], set[str]] = {}
+    for phrase, name in registry.phrases():
+        tokens = tuple(_PHRASE_TOKEN.findall(phrase.lower()))
+        if len(tokens) >= 4 and tokens[1] == "the" and tokens[-1] == "of":
+            names.setdefault(tokens[1:], set()).add(name)
+    out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    for tail, found in sorted(names.items(), key=lambda tf: -len(tf[0])):
+        spec = registry.get(next(iter(found)))
+        if len(found) == 1 and spec is not None and spec.fixed_side is not None:
+            out.setdefault(tail[1], []).append((tail, spec.name))
+    return out
 
 
 def _modifies_a_later_noun(words: list[Word], j: int) -> bool:
