@@ -34,6 +34,9 @@ class RelationPosi:
     # the holder's support, which what it comes with shares when that stands beside or around it
     # ("a pool with sun loungers on a terrace": the loungers are on the terrace too), not on it
     inherited: bool = False
+    # a side of the scene said with its other axis ("a sofa with a table on the left in the
+    # background"): a cell of the picture, never read as a side of a "with" holder
+    in_scene: bool = False
 
 
 @dataclass

@@ -313,6 +313,7 @@ def with_constructions(
         if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
             # "a stage with drums at the back": at the back on the stage, which is the scene's back
             name, region = HOLDING, RelationPosi(stand_in.name, [], items[k - 2].span)
+            region.in_scene = _region_at(items, k, registry)  # "on the left at the back"
         elif name != HOLDING and items[k - 1].ellipsis is not None and not kept:
             name, k = HOLDING, k - 2  # no object to place there: the phrase stays the block's, and is reported
         elif name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
@@ -325,6 +326,7 @@ def with_constructions(
                 # "a house with a red roof in the background": the house's, the roof is of it
                 region = RelationPosi(items[k].name, [], items[k].span)
                 k += 1
+                region.in_scene = _region_at(items, k, registry)  # "on the left at the back"
         if kept:  # "a house with a shed behind": a building too
             fact = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
             fact.relations[0].each = each is holder
@@ -392,6 +394,16 @@ def _is_region(x: Item, registry: Registry | None) -> bool:
     """A relation phrase of a scene region (arity 0, docs/architecture.md §15)."""
     spec = registry.get(x.name) if registry is not None and isinstance(x, RelationMark) else None
     return spec is not None and spec.arity == 0
+
+
+def _region_at(items: list[Item], k: int, registry: Registry | None) -> bool:
+    """A scene region's phrase at `k`, or one `ellipsis` read as a side of a holder left unsaid
+    ("at the back" before its stand-in "it")."""
+    if k >= len(items):
+        return False
+    after = items[k + 1] if k + 1 < len(items) else None
+    stand_in = getattr(after, "ellipsis", None) if isinstance(items[k], RelationMark) else None
+    return _is_region(items[k], registry) or (stand_in is not None and stand_in.region)
 
 
 def _modifier_left_out(items: list[Item], j: int, first: int) -> bool:

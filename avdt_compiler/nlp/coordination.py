@@ -19,7 +19,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import held_relation, is_own_part
+from .holding import held_relation, is_own_part, region_side
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -557,6 +557,10 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = Tru
         fact.dependents, fact.held_by = others, holder
         if hold and not fact.relations:  # "a desk with a laptop, a mug and a lamp": all of them the desk's
             fact.relations = [RelationPosi(HOLDING, [holder], fact.span)]
+        elif hold and all(region_side(registry.get(r.name)) is not None for r in fact.relations):
+            # "a van with small bikes on the left and big bikes on the right": the holder's too,
+            # on its right (the linker reads the side against the holder: `Linker._sides_of_holder`)
+            fact.relations[:0] = [RelationPosi(HOLDING, [holder], fact.span)]
         out.append(fact)
     return out
 

@@ -138,3 +138,12 @@ def fits_on_top(base, kind) -> bool:
     w, d = sorted(kind.dims[:2])
     bw, bd = sorted(base.dims[:2])
     return w <= ON_TOP_SHARE * bw and d <= ON_TOP_SHARE * bd
+
+
+def region_side(spec: RelationSpec | None) -> tuple[int, int] | None:
+    """The side of a holder that a left or right scene region names when a companion of that
+    holder has it ("a van with bikes on the left": (0, -1), the side of `left_of`); None for any
+    other relation (a row of the scene, its middle, a relation with a supporter)."""
+    if spec is None or spec.region is None or spec.region[1] is not None or spec.region[0] not in (0, 2):
+        return None
+    return (0, -1) if spec.region[0] == 0 else (0, 1)

@@ -25,7 +25,7 @@ from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .discourse import Discourse, Obj
-from .holding import WEAR, fits_on_top, held_relation
+from .holding import WEAR, fits_on_top, held_relation, region_side
 from .nounphrase import NounPosi
 from .tokens import make_span
 
@@ -43,6 +43,7 @@ class Target:
     ids: tuple[str, ...] = ()
     held: bool = False  # from "with" / "has": the relation was chosen by the supporter's kind
     inherited: bool = False  # the holder's support, kept when the held relation is a side one
+    in_scene: bool = False  # a scene region said with the scene's other axis (`RelationPosi.in_scene`)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ids", tuple(o.id for o in self.supporters))
@@ -195,7 +196,7 @@ class Linker:
         """What a dependent of this relation is related to: one target per supporter object."""
         spec = self.state.registry.get(r.name)
         if spec is not None and spec.arity == 0:  # a scene region: related to the scene itself
-            return [Target(r.name, (), r.span)]
+            return [Target(r.name, (), r.span, inherited=r.inherited, in_scene=r.in_scene)]
         if spec is not None and spec.arity >= 2:
             pair = self._pair(r.supporters)
             if pair is None:
@@ -393,6 +394,7 @@ class Linker:
         own = any(not (t.held and t.name == HOLDING) and not t.inherited for t in targets)
         out = []
         beside_holder = False
+        holder_at: tuple[Target, bool] | None = None  # the holding target, and whether on or in its holder
         for t in targets:
             if t.inherited:
                 continue
@@ -418,6 +420,7 @@ class Linker:
             if name != WEAR and name not in registry and registry.at_side(ANY_SIDE) is not None:
                 name = registry.at_side(ANY_SIDE).name  # a registry without that relation: beside it
             spec = registry.get(name) if name != WEAR else None
+            holder_at = holder_at or (replace(t, name=name), spec is None or spec.support is not None)
             if spec is not None and not spec.support:
                 if own:
                     continue  # the text says where it is: there, not also at the holder's side
@@ -427,6 +430,40 @@ class Linker:
                 out.append(replace(t, name=name))
         if beside_holder:
             out += [t for t in targets if t.inherited]
+        return out if holder_at is None else self._sides_of_holder(np, out, *holder_at)
+
+    def _sides_of_holder(self, np: NounPosi, targets: list[Target], holder: Target, on_it: bool) -> list[Target]:
+        """ "a van with bikes on the left", "a house with trees on the right": a companion's bare
+        side of the scene is a side of its holder (how people read "a street with shops on the
+        right"): `left_of` the van. A companion on or in its holder ("a desk with a lamp on the
+        left") stays there: the side of its top is not modelled, and a scene region would
+        contradict it, so it goes with a note. Only a bare left or right (a scene region with no row,
+        and no other region with it: "on the left in the background" is the scene's); a holder the
+        text dropped (a street, a place) leaves the region as it is."""
+        registry = self.state.registry
+        regions = [
+            t for t in targets if not (t.supporters or t.inherited) and region_side(registry.get(t.name)) is not None
+        ]
+        if not regions or len(holder.supporters) != 1 or holder.name == WEAR:
+            return targets  # a worn thing goes with its wearer (`_wear`), its region too
+        if any(t.in_scene for t in regions) or any(not t.supporters and t not in regions for t in targets):
+            return targets  # "on the left in the background": a cell of the scene, not a side of the holder
+        out = []
+        for t in targets:
+            if t not in regions:
+                out.append(t)
+                continue
+            side = registry.at_side(region_side(registry.get(t.name)))
+            if on_it or side is None:
+                self.sink.note(
+                    f"this is read as a side of '{holder.ids[0]}', which '{np.lemma}' comes with and stands "
+                    f"{holder.name}: a side of its top is not modelled, so '{np.lemma}' is {holder.name} "
+                    f"'{holder.ids[0]}' without the scene region '{t.name}'",
+                    t.span,
+                    code="nlp-side-of-holder",
+                )
+                continue
+            out.append(Target(side.name, holder.supporters, t.span))
         return out
 
     def _share_ring(self, holder: Obj, name: str, span: Span) -> str:

@@ -870,8 +870,9 @@ def test_a_photo_listed_first_with_other_things_is_one_of_them(text, photo):
     [
         # a companion the text places itself is there, not also by its holder
         ("Four tents with a large dune in the background.", {("dune", "in_background", ())}, "dune"),
-        ("An old barn with a haystack on the left.", {("haystack", "on_left", ())}, "haystack"),
-        ("A white cabin with some tall pines on the right.", {("pine", "on_right", ())}, "pine"),
+        # a bare side is the holder's side ("a street with shops on the right"), not beside it too
+        ("An old barn with a haystack on the left.", {("haystack", "left_of", ("barn",))}, "haystack"),
+        ("A white cabin with some tall pines on the right.", {("pine", "right_of", ("cabin",))}, "pine"),
     ],
 )
 def test_a_companion_placed_by_the_text_is_not_also_beside_its_holder(text, expected, wrong):
