@@ -14,6 +14,8 @@ phrases apart; this stage puts them back together, sentence by sentence:
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..diagnostics import Sink
 from ..relations import Registry
 from . import lexicon as lx
@@ -90,7 +92,31 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     for fact in joined:
         _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
+    _region_of_the_list(joined, kept, registry)
     return joined + kept + lost
+
+
+def _region_of_the_list(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "a house and a green fence with a gate in the background", "a barn and a shed with a
+    tractor on the left": a scene region after the "with" of a list's last noun ends the whole
+    list, and places each of its nouns (a single holder's companion keeps it alone: "two girls
+    with a mountain in the background"). The companion goes with its holder: it keeps the region
+    when it stands beside or around the holder, on the ground the region is on; on or in the
+    holder it is where the holder is (`RelationPosi.inherited`, the linker decides)."""
+    for fact in extras:
+        if not fact.relations or fact.relations[0].name != HOLDING or len(fact.relations[0].supporters) != 1:
+            continue
+        holder = fact.relations[0].supporters[0]
+        regions = [
+            r
+            for r in fact.relations[1:]
+            if not r.supporters and not r.negated and getattr(registry.get(r.name), "arity", None) == 0
+        ]
+        listing = next((f for f in facts if any(np is holder for np in f.dependents)), None)
+        if not regions or listing is None or len(listing.dependents) < 2 or listing.relations or listing.placed:
+            continue
+        listing.relations = [RelationPosi(r.name, [], r.span, phrase=r.phrase) for r in regions]
+        fact.relations = [r if r not in regions else replace(r, inherited=True) for r in fact.relations]
 
 
 def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
