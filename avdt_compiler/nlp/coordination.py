@@ -14,12 +14,14 @@ phrases apart; this stage puts them back together, sentence by sentence:
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..diagnostics import Sink
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import held_relation, is_own_part
+from .holding import held_relation, is_own_part, region_side
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -90,7 +92,31 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     for fact in joined:
         _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
+    _region_of_the_list(joined, kept, registry)
     return joined + kept + lost
+
+
+def _region_of_the_list(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
+    """ "a house and a green fence with a gate in the background", "a barn and a shed with a
+    tractor on the left": a scene region after the "with" of a list's last noun ends the whole
+    list, and places each of its nouns (a single holder's companion keeps it alone: "two girls
+    with a mountain in the background"). The companion goes with its holder: it keeps the region
+    when it stands beside or around the holder, on the ground the region is on; on or in the
+    holder it is where the holder is (`RelationPosi.inherited`, the linker decides)."""
+    for fact in extras:
+        if not fact.relations or fact.relations[0].name != HOLDING or len(fact.relations[0].supporters) != 1:
+            continue
+        holder = fact.relations[0].supporters[0]
+        regions = [
+            r
+            for r in fact.relations[1:]
+            if not r.supporters and not r.negated and getattr(registry.get(r.name), "arity", None) == 0
+        ]
+        listing = next((f for f in facts if any(np is holder for np in f.dependents)), None)
+        if not regions or listing is None or len(listing.dependents) < 2 or listing.relations or listing.placed:
+            continue
+        listing.relations = [RelationPosi(r.name, [], r.span, phrase=r.phrase) for r in regions]
+        fact.relations = [r if r not in regions else replace(r, inherited=True) for r in fact.relations]
 
 
 def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
@@ -285,6 +311,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact, registry)
+            elif joined and _fronted_dependent(joined, facts, n):
+                joined.append(fact)  # "On the shelf, a box.": the relations before are the box's (`_share_dependents`)
             elif joined:
                 _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
@@ -418,11 +446,19 @@ def region_of_place(registry: Registry, phrase: str) -> str | None:
     if not phrase.endswith(" of"):
         return None
     bare = phrase[: -len(" of")]
+    # "along the left side of the road" is no region's phrase, but "the left side" is only
+    # "on the left side" or "at the left side": that region's (`phrases.side_tails`)
+    tail = bare.split(" ", 1)[-1] if bare.count(" ") >= 2 else None
+    tails = set()
     for candidate, name in registry.phrases():
         spec = registry.get(name)
-        if candidate == bare and spec is not None and spec.arity == 0:
+        if spec is None or spec.arity != 0:
+            continue
+        if candidate == bare:
             return name
-    return None
+        if tail is not None and candidate.split(" ", 1)[-1] == tail:
+            tails.add(name)
+    return tails.pop() if len(tails) == 1 else None
 
 
 def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
@@ -547,6 +583,10 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = Tru
         fact.dependents, fact.held_by = others, holder
         if hold and not fact.relations:  # "a desk with a laptop, a mug and a lamp": all of them the desk's
             fact.relations = [RelationPosi(HOLDING, [holder], fact.span)]
+        elif hold and all(region_side(registry.get(r.name)) is not None for r in fact.relations):
+            # "a van with small bikes on the left and big bikes on the right": the holder's too,
+            # on its right (the linker reads the side against the holder: `Linker._sides_of_holder`)
+            fact.relations[:0] = [RelationPosi(HOLDING, [holder], fact.span)]
         out.append(fact)
     return out
 
@@ -625,6 +665,25 @@ def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
 def _refers_back(fact: Fact) -> bool:
     """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
     return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
+
+
+def _fronted_dependent(joined: list[Fact], facts: list[Fact], n: int) -> bool:
+    """The fragment `facts[n]` is what fronted relations place: every fact before it in the
+    sentence is a relation with no dependent and no verb ("On the shelf, a box.", "on the left
+    (next to the door) a desk"), and no "and" joins it to their last landmark ("in front of the
+    sofa and the armchair" names two). A list after a comma that a later comma ends names
+    landmarks ("next to the sofa, the chair and the lamp, a rug"): the rug is the dependent."""
+    fragment = facts[n]
+    if fragment.and_right_before or not all(
+        f.relations and not (f.dependents or f.standalone or f.has_verb or f.unknown) for f in joined
+    ):
+        return False
+    for later in facts[n + 1 :]:
+        if not _is_fragment(later):
+            return True
+        if not later.and_right_before:
+            return False  # "…, the chair and the lamp, a rug": the rug is what they place
+    return True
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
