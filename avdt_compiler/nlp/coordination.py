@@ -109,10 +109,10 @@ def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
 
 
 def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
-    """ "kids and posters on the wall", "two men and a clock on the wall": people listed with
-    things on the room's wall (the wall is the room's because things are on it,
-    `_free_standing_walls`) are not hung there with them; they keep the clause's other relations,
-    and the wall one is left out for them, with a warning."""
+    """ "kids and posters on the wall", "rows of desks and a map on the wall": people and
+    floor-standing things (`_stands_on_the_floor`) listed with things on the room's wall (the wall
+    is the room's because things are on it, `_free_standing_walls`) are not hung there with them;
+    they keep the clause's other relations, and the wall one is left out for them, with a warning."""
     on_top = registry.supporting("top")
     out: list[Fact] = []
     for fact in facts:
@@ -122,19 +122,37 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         walls = [
             r for r in fact.relations if r.name == on_top.name and r.supporters and all(s.is_wall for s in r.supporters)
         ]
-        people = [np for np in fact.dependents if not np.pronoun and lx.is_person(np.lemma)]
-        if not walls or not people or not any(not lx.is_being(np.lemma) for np in fact.dependents if np not in people):
+        if not walls:
             continue
-        fact.dependents = [np for np in fact.dependents if np not in people]
-        for np in people:
+        standing = [np for np in fact.dependents if not np.pronoun and _stands_on_the_floor(np.lemma)]
+        if not standing or not any(np not in standing and not lx.is_being(np.lemma) for np in fact.dependents):
+            continue
+        fact.dependents = [np for np in fact.dependents if np not in standing]
+        for np in standing:
+            what = "a person" if lx.is_person(np.lemma) else "a thing that stands on the floor"
             sink.warning(
-                f"'{np.lemma}' is a person, listed with things on the wall: not hung there too; "
+                f"'{np.lemma}' is {what}, listed with things on the wall: not hung there too; "
                 f"'{walls[0].phrase} the wall' is left out for it",
                 np.noun_span,
                 code="nlp-implausible",
             )
-        out.append(Fact(people, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
+        out.append(Fact(standing, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
+
+
+def _stands_on_the_floor(lemma: str) -> bool:
+    """A person, or a thing the catalog stands on the floor that never hangs on a wall (a desk, a
+    bed, a wardrobe: furniture, vehicles, buildings; not a shelf or a TV, which may, nor a window
+    or a door, which are set into the wall)."""
+    if lx.is_person(lemma):
+        return True
+    kind = lx.kind_like(lemma)
+    return (
+        kind is not None
+        and not lx.hangs_on_wall(lemma)
+        and not kind.opening
+        and (kind.backs_to_wall or kind.category in ("furniture", "vehicle", "building"))
+    )
 
 
 _STANDS = frozenset({"top", "inside"})  # the supports a thing stands on or in

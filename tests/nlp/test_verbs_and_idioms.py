@@ -134,6 +134,28 @@ def test_people_listed_with_what_hangs_on_the_wall_are_not_hung_there():
     assert "nlp-implausible" in codes(sink)
 
 
+@pytest.mark.parametrize(
+    "text, standing, hung",
+    [
+        ("A lecture hall with rows of benches and a screen on the wall.", "bench", "screen"),
+        ("A wardrobe and two posters on the wall.", "wardrobe", "poster"),
+    ],
+)
+def test_floor_furniture_listed_with_what_hangs_on_the_wall_stands_on_the_floor(text, standing, hung):
+    ir, sink = compile_text(text)
+    assert (hung, "on", ("wall",)) in triples(ir)
+    assert not any(d == standing for d, _, _ in triples(ir))
+    assert any(o.noun == standing for o in ir.objects)
+    assert "nlp-implausible" in codes(sink)
+
+
+@pytest.mark.parametrize("text", ["A shelf and a mirror on the wall.", "A window and a clock on the wall."])
+def test_what_may_hang_or_is_set_into_the_wall_is_on_it_with_the_rest(text):
+    ir, sink = compile_text(text)
+    assert sum(1 for _, rel, sups in triples(ir) if rel == "on" and sups == ("wall",)) == 2
+    assert "nlp-implausible" not in codes(sink)
+
+
 @pytest.mark.parametrize("text", ["Three girls are sitting on the wall.", "A man is reading a newspaper on the wall."])
 def test_people_on_a_wall_with_nothing_hung_sit_on_a_free_standing_wall(text):
     ir, sink = compile_text(text)
