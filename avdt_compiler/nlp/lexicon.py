@@ -834,6 +834,14 @@ def reads_as_plural(word: str) -> bool:
     return lemma != word and wordnet_lemma(lemma) == lemma
 
 
+def is_noun_of_its_own(word: str) -> bool:
+    """Whether WordNet has this very word as a noun lemma ("bus", "data"), not only as an
+    inflected form of another ("cacti")."""
+    from ..vocab.morphy import wordnet_lemma
+
+    return wordnet_lemma(word) == word
+
+
 def number_value(word: str) -> int | None:
     """The value of a number word or numeral ("three", "12", "1,000"), else None."""
     w = word.lower().replace(",", "")

@@ -347,8 +347,11 @@ def _glued_measure(before_noun: list[Word], nouns: list[Word]) -> bool:
 
 def _plural_left_singular(w: Word) -> bool:
     """A plural the model tagged and lemmatised as a singular noun of its own ("their taxis":
-    WordNet's taxis is a movement, its commoner reading the plural of taxi)."""
-    return w.tag == "NN" and w.lower.endswith("s") and w.lemma.lower() == w.lower and lx.reads_as_plural(w.lower)
+    WordNet's taxis is a movement, its commoner reading the plural of taxi), or a Latin or Greek
+    plural it did not know ("cacti", "octopi": tagged NN or NNP, no noun of their own)."""
+    if w.tag not in ("NN", "NNP") or w.lemma.lower() != w.lower or not lx.reads_as_plural(w.lower):
+        return False
+    return w.tag == "NN" if w.lower.endswith("s") else not lx.is_noun_of_its_own(w.lower)
 
 
 POSSESSIVE_PRONOUNS = frozenset({"her", "his", "its", "their", "my", "your", "our"})

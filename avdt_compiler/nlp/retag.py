@@ -165,13 +165,23 @@ def _is_misread_verb(words: list[Word], n: int, after_and: bool = False) -> bool
     misread_noun = before.pos == "ADJ" and n > 1 and words[n - 2].pos == "DET" and kind_of(before.lower) is not None
     if not (before.is_nounish or before.pos == "PRON" or misread_noun):
         return False
-    if counted_compound(words, n) or (not after_and and _disagrees(words, n)):
+    if counted_compound(words, n) or _modelled_compound_head(words, n) or (not after_and and _disagrees(words, n)):
         return False
     if n + 1 == len(words):
         # "A lamp leans." is a sentence; "On the music stand" (a fronted supporter) is not
         return not any(x.relation for x in words[:n])
     after = words[n + 1]
     return after.relation is not None or after.pos in _PHRASE_STARTERS
+
+
+def _modelled_compound_head(words: list[Word], n: int) -> bool:
+    """ "a church tower behind the trees": the parser's compound of a singular noun and the bare
+    form of a word the catalog models as a thing is that thing; as a verb after a singular
+    subject it would end in -s ("the church towers over the square")."""
+    w, before = words[n], words[n - 1]
+    return (
+        before.tag == "NN" and before.dep == "compound" and not w.lower.endswith("s") and kind_of(w.lower) is not None
+    )
 
 
 def counted_compound(words: list[Word], n: int) -> bool:

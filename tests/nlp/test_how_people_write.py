@@ -476,6 +476,33 @@ def test_a_counted_compound_ending_in_a_position_verb_is_one_noun(text, noun):
 
 
 @pytest.mark.parametrize(
+    "text, noun, triple",
+    [
+        ("A water tower.", "water tower", None),
+        ("A stone church tower behind two pine trees.", "church tower", ("church tower", "behind", ("pine tree",))),
+    ],
+)
+def test_a_compound_ending_in_a_modelled_position_verb_is_one_noun(text, noun, triple):
+    ir, _ = compile_text(text)
+    assert noun in {o.noun for o in ir.objects}
+    assert triple is None or triple in triples(ir)
+
+
+def test_the_verb_after_a_singular_noun_still_ends_in_s():
+    ir, _ = compile_text("The old church towers over the market square.")
+    assert "church" in {o.noun for o in ir.objects}
+    assert not any(o.noun.endswith("tower") for o in ir.objects)
+
+
+@pytest.mark.parametrize(
+    "text, noun, count", [("A desert with cacti.", "cactus", 3), ("Two octopi in a tank.", "octopus", 2)]
+)
+def test_a_latin_plural_the_tagger_left_singular_is_plural(text, noun, count):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == count
+
+
+@pytest.mark.parametrize(
     "text, expected_nouns, code",
     [
         # the second noun is what is there: a group or a kind of it
