@@ -24,6 +24,13 @@ PHRASES = (
     "at each side of",
     "at either side of",
     "at both sides of",
+    # what is tied to a thing is right by it, not on it ("a boat tied to a post", "a dog chained to
+    # a tree"); what is attached or fixed to a thing is on it (`on`)
+    "tied to",
+    "tied up to",
+    "chained to",
+    "moored to",
+    "tethered to",
 )
 
 

@@ -216,3 +216,16 @@ def test_what_one_eats_from_keeps_the_place_the_text_gives_it():
     assert triples(ir) == {("dish", "on", ("rug",))}
     assert counts(ir)["dish"] == 1
     assert "nlp-source" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A rowing boat is tied to a wooden post.", ("rowing boat", "beside", ("post",))),
+        ("A goat chained to a fence.", ("goat", "beside", ("fence",))),
+        ("A sign is attached to the fence.", ("sign", "on", ("fence",))),
+    ],
+)
+def test_what_is_tied_to_a_thing_is_by_it_and_what_is_attached_is_on_it(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
