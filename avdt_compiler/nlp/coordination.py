@@ -19,7 +19,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import held_relation, is_own_part
+from .holding import fits_on_top, held_relation, is_own_part
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -259,6 +259,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
     picking = {id(f) for f in facts if any(np.elided and np.det in ("one", "def") for np in f.dependents)}
     _name_elided(facts)
+    _hand_place_to_holder(facts, registry)
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
     closed: set[int] = set()  # the holders whose "with" list an "and" went on with
@@ -471,6 +472,63 @@ def _item_of_its_own(fact: Fact, closed: bool, later: list[Fact]) -> bool:
         and (following.relations or following.placed)
         and not following.has_verb
     )
+
+
+def _hand_place_to_holder(facts: list[Fact], registry: Registry) -> None:
+    """ "a bowl with apples and bananas on the table", "a vase with roses and tulips on the
+    windowsill": after a "with" list, "and" and one more thing the holder holds on or in it, the
+    place is the holder's (a bowl stands on a table), and the thing goes on with the list (in the
+    bowl); only where the holder plausibly takes that place (`_takes_support`), so "a stall with
+    fruit and vegetables in baskets" keeps the baskets for the vegetables."""
+    for previous, fact in zip(facts, facts[1:]):
+        holder = previous.held_by
+        if (
+            holder is None
+            or holder not in previous.dependents
+            or previous.relations
+            or previous.has_verb
+            or not fact.and_right_before
+            or fact.has_verb
+            or fact.standalone
+            or not fact.dependents
+            or not fact.relations
+        ):
+            continue
+        if lx.is_being(holder.lemma) or any(np.pronoun or np.part or lx.is_being(np.lemma) for np in fact.dependents):
+            continue
+        if not all(_held_on_or_in(holder, np, registry) for np in fact.dependents):
+            continue
+        if not all(_takes_support(holder, r, registry) for r in fact.relations):
+            continue
+        previous.relations, fact.relations = fact.relations, [RelationPosi(HOLDING, [holder], fact.span)]
+        fact.held_by = holder
+
+
+def _held_on_or_in(holder: NounPosi, np: NounPosi, registry: Registry) -> bool:
+    name = held_relation(holder.lemma, np.lemma, np.quantity, registry)
+    return getattr(registry.get(name) if name else None, "support", None) in _STANDS
+
+
+def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> bool:
+    """Whether the holder, a thing the catalog knows, stands on or in the relation's one supporter,
+    a thing the catalog knows with a top or an inside it fits on or in."""
+    support = getattr(registry.get(r.name), "support", None)
+    if support not in _STANDS or r.negated or len(r.supporters) != 1:
+        return False
+    s = r.supporters[0]
+    kind = lx.kind_like(holder.lemma)
+    if s.pronoun or s.drop is not None or kind is None:
+        return False
+    if s.part:
+        return s.part == "floor" or s.part.startswith("corner")  # "… and books in the corner": the box's
+    base = lx.kind_like(s.lemma)
+    if base is None:
+        return False
+    if base.flat or base.ground:
+        return True  # a rug, a terrace, a meadow: what stands on the floor stands on it
+    if support == "top":
+        return base.surface and fits_on_top(base, kind)
+    return base.container and all(k <= b for k, b in zip(sorted(kind.dims[:2]), sorted(base.dims[:2])))
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:

@@ -181,3 +181,46 @@ def test_a_list_of_companions_after_an_outfit_stays_apart():
 def test_what_a_picture_shows_stays_one_depicted_name():
     _, sink = compile_text("two girls looking at a poster of Bugs Bunny on the wall.")
     assert "nlp-depicted" in codes(sink) and "nlp-name" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, holder_place, held",
+    [
+        (
+            "A blue bowl with oranges and lemons on a round table.",
+            ("bowl", "on", ("table",)),
+            [("orange", "in", ("bowl",)), ("lemon", "in", ("bowl",))],
+        ),
+        (
+            "A basket with bread and cheese on the floor.",
+            ("basket", "on", ("floor",)),
+            [("bread", "in", ("basket",)), ("cheese", "in", ("basket",))],
+        ),
+        (
+            "A writing desk with a laptop and a mug on the rug.",
+            ("writing desk", "on", ("rug",)),
+            [("laptop", "on", ("writing desk",)), ("mug", "on", ("writing desk",))],
+        ),
+    ],
+)
+def test_the_place_after_a_with_list_and_one_more_held_thing_is_the_holders(text, holder_place, held):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert holder_place in got
+    for t in held:
+        assert t in got
+    assert not any(d == held[-1][0] and sups == holder_place[2] for d, _, sups in got)
+
+
+@pytest.mark.parametrize(
+    "text, kept",
+    [
+        # the holder does not fit in a basket: the baskets stay the last thing's
+        ("A wardrobe with shirts and socks in boxes.", ("sock", "in", ("box",))),
+        # chairs stand around a table, not on it: they keep the terrace as before
+        ("A table with a jug and four chairs on the patio.", ("chair", "on", ("patio",))),
+    ],
+)
+def test_a_place_the_holder_cannot_take_stays_with_the_last_thing(text, kept):
+    ir, _ = compile_text(text)
+    assert kept in triples(ir)
