@@ -245,7 +245,7 @@ def with_constructions(
         article = items[k + 1] if step > 1 and getattr(items[k + 1], "tag", None) == "DT" else None
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
-        holder = _holder_before(out)
+        holder = _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING) or _holder_before(out)
         # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
         # thing is, or where the building stands, makes the building an object to stand by
         placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)
@@ -471,6 +471,25 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _whose_own(out: list[Item], held: NounPosi, words: list[Word] | None, bare: bool) -> NounPosi | None:
+    """The person or animal named last before "with" whose companion `held` is, though another noun
+    comes right before "with": a thing with a person's possessive ("a girl sitting on the grass
+    with her dog", "an old man on a bench with his newspaper": not the grass's, the bench's), or,
+    with no relation phrase of its own (`bare`), a person after what someone wears ("a woman in a
+    red jacket with two children": no part of the jacket)."""
+    nouns = [x for x in out if isinstance(x, NounPosi) and not x.pronoun and x.drop is None]
+    if not nouns or lx.is_being(nouns[-1].lemma):
+        return None  # the noun right before is the owner already
+    owned = words is not None and 0 <= held.first < len(words) and words[held.first].lower in ("her", "his", "their")
+    # a person: an animal may be a print ("a pullover with a white elephant"); "a coat with a hood":
+    # WordNet's hood is a person too
+    worn_before = bare and lx.can_wear(nouns[-1].lemma) and not held.pronoun and lx.is_person(held.lemma)
+    worn_before = worn_before and not lx.is_component(held.lemma)
+    if not (owned or worn_before):
+        return None
+    return next((x for x in reversed(nouns) if lx.is_being(x.lemma)), None)
 
 
 def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:

@@ -169,7 +169,7 @@ def _share_holders_support(facts: list[Fact], extras: list[Fact], registry: Regi
                 r.supporters
                 and not r.negated
                 and getattr(registry.get(r.name), "support", None) in _STANDS
-                and not any(s.pronoun for s in r.supporters)
+                and not any(s.pronoun or lx.is_clothing(s.lemma) for s in r.supporters)  # "in a dress": worn
             ):
                 for np in fact.dependents:
                     supports.setdefault(id(np), []).append(r)

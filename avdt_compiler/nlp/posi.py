@@ -471,6 +471,9 @@ def _assign_roles(
             # the phrase after it places the balloon, not the sky
             stacked = last_supporter is not None and last_supporter[0] == k - 1 and items[k - 1].drop != "place"
             worn = stacked and _worn_by_holder(registry, last_supporter[1], rel)
+            # "a woman in a red jacket on a bench": what someone wears is on no bench, the woman is
+            # ("a shirt underneath a pullover": a layer under another one stays the garment's)
+            stacked = stacked and not (_dresses(registry, last_supporter[1]) and not _dresses_too(rel))
             if (
                 worn
                 or (
@@ -761,6 +764,21 @@ def _source_placed(registry: Registry, first: RelationPosi, second: RelationPosi
         return False
     source = first.supporters[0]
     return source.drop is None and not source.pronoun and all(s.drop in (None, "building") for s in second.supporters)
+
+
+def _dresses(registry: Registry, r: RelationPosi) -> bool:
+    """A relation that puts its dependent in clothes ("in a red jacket"; nlp/dress.py reads it)."""
+    spec = registry.get(r.name)
+    return (
+        spec is not None
+        and spec.support == WEARING
+        and bool(r.supporters)
+        and all(s.drop is None and not s.pronoun and lx.can_wear(s.lemma) for s in r.supporters)
+    )
+
+
+def _dresses_too(r: RelationPosi) -> bool:
+    return bool(r.supporters) and all(not s.pronoun and lx.can_wear(s.lemma) for s in r.supporters)
 
 
 def _worn_by_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -550,3 +550,29 @@ def test_two_people_in_clothes_share_the_clause_of_a_plural_verb(text, expected)
     ir, _ = compile_text(text)
     assert triples(ir) == expected
     assert counts(ir)["bench"] == 1
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("An old man in a grey coat on a park bench.", ("man", "on", ("park bench",))),
+        ("A girl in a yellow raincoat under an umbrella.", ("girl", "under", ("umbrella",))),
+    ],
+)
+def test_a_place_after_what_someone_wears_is_the_wearers(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    assert len(ir.relations) == 1  # nothing of the coat's, nothing lost
+
+
+@pytest.mark.parametrize(
+    "text, companion, owner",
+    [
+        ("A woman in a red anorak with two small children.", "child", "woman"),
+        ("A woman sitting on the lawn with her cat.", "cat", "woman"),
+        ("An old man on a bench with his dog.", "dog", "man"),
+    ],
+)
+def test_a_companion_after_clothes_or_with_a_possessive_is_the_persons(text, companion, owner):
+    ir, _ = compile_text(text)
+    assert (companion, "beside", (owner,)) in triples(ir)
