@@ -110,6 +110,8 @@ GROUND_ROOTS = (
     ("hill", "noun.object", 1),  # hills, hillocks, knolls, tors, buttes
     ("slope", "noun.object", 1),  # slopes, hillsides, banks, ski slopes
     ("dune", "noun.object", 1),
+    ("cliff", "noun.object", 1),  # cliffs, bluffs, precipices: a lighthouse on a cliff stands on it
+    ("island", "noun.object", 1),  # an island in a lake carries what is on it, like a hill
     ("beach", "noun.object", 1),
     ("patio", "noun.artifact", 1),  # patio, terrace
     ("courtyard", "noun.artifact", 1),

@@ -1159,3 +1159,16 @@ def test_in_a_place_or_shade_of_a_thing_is_by_that_thing_not_inside_it(text, exp
     got = triples(compile_text(text)[0])
     assert expected in got, got
     assert not any(r == "in" for _, r, _ in got), got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A lighthouse stands on a steep cliff.", ("lighthouse", "on", ("cliff",))),
+        ("A fisherman's hut on a tiny island.", ("hut", "on", ("island",))),
+    ],
+)
+def test_a_cliff_or_an_island_is_a_ground_things_stand_on(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "place" not in " ".join(d.message for d in sink.items)
