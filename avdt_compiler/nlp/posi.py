@@ -692,6 +692,11 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     # behind the terrace" puts the meadow behind it
     if lx.is_building(other.lemma) or lx.is_ground_kind(other.lemma):
         return True
+    if base.ground or base.flat:
+        # "a girl on the grass next to her dog": the dog is on the grass as well; "men on a lawn
+        # in front of a house": a house stands on no lawn, the lawn is in front of it
+        kind = lx.kind_like(other.lemma)
+        return kind is not None and kind.category == "building"
     return not fits_on_top(base, lx.kind_of(other.lemma))
 
 

@@ -1172,3 +1172,18 @@ def test_a_cliff_or_an_island_is_a_ground_things_stand_on(text, expected):
     ir, sink = compile_text(text)
     assert expected in triples(ir)
     assert "place" not in " ".join(d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # what stands by someone on the grass stands on the grass too: the side phrase is theirs
+        ("A boy lying on the lawn next to his bicycle.", ("boy", "beside", ("bicycle",))),
+        ("A dog on the carpet in front of the fireplace.", ("dog", "in_front_of", ("fireplace",))),
+        # a building stands on no lawn: the lawn is in front of it
+        ("Two men on a lawn in front of a farmhouse.", ("lawn", "in_front_of", ("farmhouse",))),
+    ],
+)
+def test_a_side_phrase_after_a_ground_places_what_stands_on_it_unless_a_building(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
