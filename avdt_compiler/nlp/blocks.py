@@ -93,6 +93,9 @@ def _could_be_noun(w: Word) -> bool:
     return w.is_nounish or w.pos == "PRON" or (w.text.isalpha() and w.pos not in ("DET", "ADP"))
 
 
+_PLURAL_PRONOUNS = frozenset({"them", "these", "those", "both"})
+
+
 def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry) -> list[Block]:
     """The blocks of one sentence, in order; empty blocks are dropped."""
     two_place = {m.first for m in marks if (spec := registry.get(m.name)) is not None and spec.arity >= 2}
@@ -102,8 +105,9 @@ def cut_blocks(words: list[Word], marks: list[RelationMark], registry: Registry)
     for k, w in enumerate(words):
         if w.phrase_start:
             between_at = k if k in two_place else None
-        if between_at is not None and w.tag == "NNS":
-            between_at = None  # "between the two sofas": the plural names both supporters
+        if between_at is not None and (w.tag == "NNS" or (w.pos == "PRON" and w.lower in _PLURAL_PRONOUNS)):
+            # "between the two sofas", "between them": the plural names both supporters
+            between_at = None
         if between_at is not None and (w.pos == "CCONJ" or w.tag == "CC"):
             if any(_could_be_noun(x) for x in words[between_at:k]):
                 between_at = None
