@@ -304,6 +304,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact, registry)
+            elif joined and _placed_item_before(joined[-1], registry):
+                joined.append(fact)  # "a shower on the left, a toilet and a sink": the toilet is not on the left
             elif joined:
                 _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
@@ -711,6 +713,26 @@ def _after_part(previous: Fact, fragment: Fact) -> bool:
         and all(s.part for s in previous.relations[-1].supporters)
         and not any(np.part for np in fragment.dependents)
     )
+
+
+def _placed_item_before(previous: Fact, registry: Registry) -> bool:
+    """Whether the fact before a bare noun phrase is an item of a list that its own relation placed,
+    written after its noun ("a shower on the left", "a vase on the table"): the noun phrase after
+    it is the next item, not one more thing in the same place nor a second thing the vase stands
+    on. A fronted relation ("on the left a shower, a toilet …"), a relation after a verb, or a side
+    phrase whose landmarks the list goes on with ("a cat next to the sofa, the bed and the lamp")
+    shares its place with what follows."""
+    if previous.has_verb or previous.holder is not None or not previous.relations or not previous.dependents:
+        return False
+    last = previous.relations[-1]
+    if (
+        previous.last_role == "supporter"
+        and last.supporters
+        and getattr(registry.get(last.name), "support", None) is None
+    ):
+        return False
+    first_relation = min(r.span.start for r in previous.relations)
+    return all(np.span.end <= first_relation for np in previous.dependents)
 
 
 def _append_fragment(previous: Fact, fragment: Fact, registry: Registry) -> None:

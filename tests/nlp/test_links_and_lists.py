@@ -224,3 +224,42 @@ def test_the_place_after_a_with_list_and_one_more_held_thing_is_the_holders(text
 def test_a_place_the_holder_cannot_take_stays_with_the_last_thing(text, kept):
     ir, _ = compile_text(text)
     assert kept in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, placed, free",
+    [
+        (
+            "A washroom with a bathtub on the right, a toilet and a sink.",
+            ("bathtub", "on_right", ()),
+            ["toilet", "sink"],
+        ),
+        ("A teapot on the tray, a sugar bowl and a jug.", ("teapot", "on", ("tray",)), ["sugar bowl", "jug"]),
+    ],
+)
+def test_a_noun_phrase_after_an_item_its_relation_placed_is_the_next_item(text, placed, free):
+    ir, sink = compile_text(text)
+    assert placed in triples(ir)
+    assert not any(d in free for d, _, _ in triples(ir))
+    assert {o.noun for o in ir.objects} >= set(free)
+    assert "nlp-second-support" not in codes(sink)  # the sugar bowl and the jug are no second tray
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("On the right a bathtub, a toilet and a sink.", ("toilet", "on_right", ())),
+        ("A dog next to the sofa, the armchair and the lamp.", ("dog", "beside", ("armchair",))),
+    ],
+)
+def test_a_fronted_place_or_a_side_phrase_goes_on_with_the_list(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+def test_between_them_and_a_next_item_names_no_third_landmark():
+    ir, _ = compile_text("A guest room with two sofas, a low table between them and a clock on the wall.")
+    got = triples(ir)
+    assert ("table", "between", ("sofa", "sofa")) in got
+    assert ("clock", "on", ("wall",)) in got
+    assert not any(d == "table" and r == "on" for d, r, _ in got)
