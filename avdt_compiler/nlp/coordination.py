@@ -21,7 +21,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import held_relation, is_own_part, region_side
+from .holding import fits_on_top, held_relation, is_own_part, region_side
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -135,10 +135,10 @@ def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
 
 
 def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
-    """ "kids and posters on the wall", "two men and a clock on the wall": people listed with
-    things on the room's wall (the wall is the room's because things are on it,
-    `_free_standing_walls`) are not hung there with them; they keep the clause's other relations,
-    and the wall one is left out for them, with a warning."""
+    """ "kids and posters on the wall", "rows of desks and a map on the wall": people and
+    floor-standing things (`_stands_on_the_floor`) listed with things on the room's wall (the wall
+    is the room's because things are on it, `_free_standing_walls`) are not hung there with them;
+    they keep the clause's other relations, and the wall one is left out for them, with a warning."""
     on_top = registry.supporting("top")
     out: list[Fact] = []
     for fact in facts:
@@ -148,19 +148,37 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         walls = [
             r for r in fact.relations if r.name == on_top.name and r.supporters and all(s.is_wall for s in r.supporters)
         ]
-        people = [np for np in fact.dependents if not np.pronoun and lx.is_person(np.lemma)]
-        if not walls or not people or not any(not lx.is_being(np.lemma) for np in fact.dependents if np not in people):
+        if not walls:
             continue
-        fact.dependents = [np for np in fact.dependents if np not in people]
-        for np in people:
+        standing = [np for np in fact.dependents if not np.pronoun and _stands_on_the_floor(np.lemma)]
+        if not standing or not any(np not in standing and not lx.is_being(np.lemma) for np in fact.dependents):
+            continue
+        fact.dependents = [np for np in fact.dependents if np not in standing]
+        for np in standing:
+            what = "a person" if lx.is_person(np.lemma) else "a thing that stands on the floor"
             sink.warning(
-                f"'{np.lemma}' is a person, listed with things on the wall: not hung there too; "
+                f"'{np.lemma}' is {what}, listed with things on the wall: not hung there too; "
                 f"'{walls[0].phrase} the wall' is left out for it",
                 np.noun_span,
                 code="nlp-implausible",
             )
-        out.append(Fact(people, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
+        out.append(Fact(standing, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
+
+
+def _stands_on_the_floor(lemma: str) -> bool:
+    """A person, or a thing the catalog stands on the floor that never hangs on a wall (a desk, a
+    bed, a wardrobe: furniture, vehicles, buildings; not a shelf or a TV, which may, nor a window
+    or a door, which are set into the wall)."""
+    if lx.is_person(lemma):
+        return True
+    kind = lx.kind_like(lemma)
+    return (
+        kind is not None
+        and not lx.hangs_on_wall(lemma)
+        and not kind.opening
+        and (kind.backs_to_wall or kind.category in ("furniture", "vehicle", "building"))
+    )
 
 
 _STANDS = frozenset({"top", "inside"})  # the supports a thing stands on or in
@@ -177,7 +195,7 @@ def _share_holders_support(facts: list[Fact], extras: list[Fact], registry: Regi
                 r.supporters
                 and not r.negated
                 and getattr(registry.get(r.name), "support", None) in _STANDS
-                and not any(s.pronoun for s in r.supporters)
+                and not any(s.pronoun or lx.is_clothing(s.lemma) for s in r.supporters)  # "in a dress": worn
             ):
                 for np in fact.dependents:
                     supports.setdefault(id(np), []).append(r)
@@ -267,6 +285,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
     picking = {id(f) for f in facts if any(np.elided and np.det in ("one", "def") for np in f.dependents)}
     _name_elided(facts)
+    _hand_place_to_holder(facts, registry)
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
     closed: set[int] = set()  # the holders whose "with" list an "and" went on with
@@ -313,6 +332,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     _append_fragment(main, fact, registry)
             elif joined and _fronted_dependent(joined, facts, n):
                 joined.append(fact)  # "On the shelf, a box.": the relations before are the box's (`_share_dependents`)
+            elif joined and _placed_item_before(joined[-1], registry):
+                joined.append(fact)  # "a shower on the left, a toilet and a sink": the toilet is not on the left
             elif joined:
                 _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
@@ -489,6 +510,63 @@ def _item_of_its_own(fact: Fact, closed: bool, later: list[Fact]) -> bool:
         and (following.relations or following.placed)
         and not following.has_verb
     )
+
+
+def _hand_place_to_holder(facts: list[Fact], registry: Registry) -> None:
+    """ "a bowl with apples and bananas on the table", "a vase with roses and tulips on the
+    windowsill": after a "with" list, "and" and one more thing the holder holds on or in it, the
+    place is the holder's (a bowl stands on a table), and the thing goes on with the list (in the
+    bowl); only where the holder plausibly takes that place (`_takes_support`), so "a stall with
+    fruit and vegetables in baskets" keeps the baskets for the vegetables."""
+    for previous, fact in zip(facts, facts[1:]):
+        holder = previous.held_by
+        if (
+            holder is None
+            or holder not in previous.dependents
+            or previous.relations
+            or previous.has_verb
+            or not fact.and_right_before
+            or fact.has_verb
+            or fact.standalone
+            or not fact.dependents
+            or not fact.relations
+        ):
+            continue
+        if lx.is_being(holder.lemma) or any(np.pronoun or np.part or lx.is_being(np.lemma) for np in fact.dependents):
+            continue
+        if not all(_held_on_or_in(holder, np, registry) for np in fact.dependents):
+            continue
+        if not all(_takes_support(holder, r, registry) for r in fact.relations):
+            continue
+        previous.relations, fact.relations = fact.relations, [RelationPosi(HOLDING, [holder], fact.span)]
+        fact.held_by = holder
+
+
+def _held_on_or_in(holder: NounPosi, np: NounPosi, registry: Registry) -> bool:
+    name = held_relation(holder.lemma, np.lemma, np.quantity, registry)
+    return getattr(registry.get(name) if name else None, "support", None) in _STANDS
+
+
+def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> bool:
+    """Whether the holder, a thing the catalog knows, stands on or in the relation's one supporter,
+    a thing the catalog knows with a top or an inside it fits on or in."""
+    support = getattr(registry.get(r.name), "support", None)
+    if support not in _STANDS or r.negated or len(r.supporters) != 1:
+        return False
+    s = r.supporters[0]
+    kind = lx.kind_like(holder.lemma)
+    if s.pronoun or s.drop is not None or kind is None:
+        return False
+    if s.part:
+        return s.part == "floor" or s.part.startswith("corner")  # "… and books in the corner": the box's
+    base = lx.kind_like(s.lemma)
+    if base is None:
+        return False
+    if base.flat or base.ground:
+        return True  # a rug, a terrace, a meadow: what stands on the floor stands on it
+    if support == "top":
+        return base.surface and fits_on_top(base, kind)
+    return base.container and all(k <= b for k, b in zip(sorted(kind.dims[:2]), sorted(base.dims[:2])))
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:
@@ -694,6 +772,26 @@ def _after_part(previous: Fact, fragment: Fact) -> bool:
         and all(s.part for s in previous.relations[-1].supporters)
         and not any(np.part for np in fragment.dependents)
     )
+
+
+def _placed_item_before(previous: Fact, registry: Registry) -> bool:
+    """Whether the fact before a bare noun phrase is an item of a list that its own relation placed,
+    written after its noun ("a shower on the left", "a vase on the table"): the noun phrase after
+    it is the next item, not one more thing in the same place nor a second thing the vase stands
+    on. A fronted relation ("on the left a shower, a toilet …"), a relation after a verb, or a side
+    phrase whose landmarks the list goes on with ("a cat next to the sofa, the bed and the lamp")
+    shares its place with what follows."""
+    if previous.has_verb or previous.holder is not None or not previous.relations or not previous.dependents:
+        return False
+    last = previous.relations[-1]
+    if (
+        previous.last_role == "supporter"
+        and last.supporters
+        and getattr(registry.get(last.name), "support", None) is None
+    ):
+        return False
+    first_relation = min(r.span.start for r in previous.relations)
+    return all(np.span.end <= first_relation for np in previous.dependents)
 
 
 def _append_fragment(previous: Fact, fragment: Fact, registry: Registry) -> None:

@@ -476,6 +476,33 @@ def test_a_counted_compound_ending_in_a_position_verb_is_one_noun(text, noun):
 
 
 @pytest.mark.parametrize(
+    "text, noun, triple",
+    [
+        ("A water tower.", "water tower", None),
+        ("A stone church tower behind two pine trees.", "church tower", ("church tower", "behind", ("pine tree",))),
+    ],
+)
+def test_a_compound_ending_in_a_modelled_position_verb_is_one_noun(text, noun, triple):
+    ir, _ = compile_text(text)
+    assert noun in {o.noun for o in ir.objects}
+    assert triple is None or triple in triples(ir)
+
+
+def test_the_verb_after_a_singular_noun_still_ends_in_s():
+    ir, _ = compile_text("The old church towers over the market square.")
+    assert "church" in {o.noun for o in ir.objects}
+    assert not any(o.noun.endswith("tower") for o in ir.objects)
+
+
+@pytest.mark.parametrize(
+    "text, noun, count", [("A desert with cacti.", "cactus", 3), ("Two octopi in a tank.", "octopus", 2)]
+)
+def test_a_latin_plural_the_tagger_left_singular_is_plural(text, noun, count):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == count
+
+
+@pytest.mark.parametrize(
     "text, expected_nouns, code",
     [
         # the second noun is what is there: a group or a kind of it
@@ -1133,3 +1160,31 @@ def test_in_a_place_or_shade_of_a_thing_is_by_that_thing_not_inside_it(text, exp
     got = triples(compile_text(text)[0])
     assert expected in got, got
     assert not any(r == "in" for _, r, _ in got), got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A lighthouse stands on a steep cliff.", ("lighthouse", "on", ("cliff",))),
+        ("A fisherman's hut on a tiny island.", ("hut", "on", ("island",))),
+    ],
+)
+def test_a_cliff_or_an_island_is_a_ground_things_stand_on(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "place" not in " ".join(d.message for d in sink.items)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # what stands by someone on the grass stands on the grass too: the side phrase is theirs
+        ("A boy lying on the lawn next to his bicycle.", ("boy", "beside", ("bicycle",))),
+        ("A dog on the carpet in front of the fireplace.", ("dog", "in_front_of", ("fireplace",))),
+        # a building stands on no lawn: the lawn is in front of it
+        ("Two men on a lawn in front of a farmhouse.", ("lawn", "in_front_of", ("farmhouse",))),
+    ],
+)
+def test_a_side_phrase_after_a_ground_places_what_stands_on_it_unless_a_building(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
