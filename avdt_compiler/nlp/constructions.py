@@ -114,6 +114,16 @@ def of_constructions(items: list[Item], extra: list[Fact], registry: Registry | 
 
 
 def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
+    if outer.lemma in _HEAPS and inner.drop is None and is_mass(inner):
+        material = lx.material_of(inner.lemma)
+        if material or lx.is_substance(inner.lemma):
+            # "a pile of wood", "a heap of sand": a stuff has no count, the heap is the thing there
+            # (made of the stuff when that is a material); "a pile of bricks" is bricks
+            if material:
+                outer.attrs.setdefault("material", material)
+            inner.drop = "substance"
+            extra.append(Fact([inner], [], inner.span))  # only for its note
+            return outer
     if outer.lemma in lx.QUANTITY_NOUNS:
         per = lx.QUANTITY_NOUNS[outer.lemma]
         if outer.lemma == "pair" and lx.plural_only(inner.lemma):
@@ -172,6 +182,7 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
 
 
+_HEAPS = frozenset({"pile", "heap", "stack", "mound"})  # quantity nouns that are things of their own for a stuff
 _NO_THING = frozenset({"non-physical", "place"})  # drop reasons of an outer noun that names no thing
 _NAMED_NO_THING = frozenset({"measure", "place", "condition"})  # the same, once `_of_pair` has read the outer noun
 

@@ -1188,3 +1188,21 @@ def test_a_cliff_or_an_island_is_a_ground_things_stand_on(text, expected):
 def test_a_side_phrase_after_a_ground_places_what_stands_on_it_unless_a_building(text, expected):
     ir, _ = compile_text(text)
     assert expected in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, heap, triple",
+    [
+        ("Two kids in front of a big pile of wood.", "pile", ("kid", "in_front_of", ("pile",))),
+        ("A heap of sand beside a cement mixer.", "heap", ("heap", "beside", ("cement mixer",))),
+    ],
+)
+def test_a_heap_of_a_stuff_is_the_heap(text, heap, triple):
+    ir, _ = compile_text(text)
+    assert heap in {o.noun for o in ir.objects}
+    assert triple in triples(ir)
+
+
+def test_a_pile_of_things_is_the_things():
+    ir, _ = compile_text("A pile of old crates behind the garage.")
+    assert ("crate", "behind", ("garage",)) in triples(ir)
