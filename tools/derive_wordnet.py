@@ -9,7 +9,10 @@ derived once from the Princeton WordNet 3.0 database files and committed with th
   (class and instance hypernyms), as dense ids, so the run-time walks up to a catalog kind;
 * which synsets are instances (proper names: the Mobile River, Paris, Shakespeare): the table
   writes every lemma in lower case, so only this mark tells "mobile" the river from a mobile;
-* the noun morphological exception list (noun.exc) for plural → singular.
+* the noun morphological exception list (noun.exc) for plural → singular;
+* every noun synset's part and substance holonyms (what it is a part of, what it is the stuff
+  of: a storey → building, a window → building, car, bus), so the run-time tells a part of the
+  thing a noun comes "with" from a companion.
 
 Regenerate (CI never needs to: the output is committed):
 
@@ -31,7 +34,7 @@ import sys
 from pathlib import Path
 from typing import NamedTuple
 
-FORMAT = 3
+FORMAT = 4
 DEFAULT_WORDNET = Path("/usr/share/wordnet")
 INPUTS = ("data.noun", "index.noun", "index.sense", "noun.exc")
 DEFAULT_OUTPUT = Path(__file__).resolve().parents[1] / "avdt_compiler/vocab/data/wordnet-nouns.json.gz"
@@ -47,14 +50,16 @@ LEXNAMES = (
 
 HYPERNYM_POINTERS = {"@", "@i"}  # class and instance hypernyms ("Eiffel Tower" → tower)
 INSTANCE_POINTER = "@i"
+HOLONYM_POINTERS = {"#p", "#s"}  # part and substance holonyms (member holonyms are groups: a flock)
 
-# Table layout (format 3), synset ids dense 0..n-1 in data.noun offset order:
+# Table layout (format 4), synset ids dense 0..n-1 in data.noun offset order:
 #   lex     one character per synset: chr(LEX_BASE + lexicographer file number)
 #   hyp     per synset, its hypernym ids joined by ","; synsets joined by ";"
 #   inst    the ids of instance synsets (an instance hypernym: "Mobile River" → river), ascending, joined by ","
 #   lemmas  lemma → "id,count,position,id,count,position,…" in WordNet's sense order;
 #           position = the lemma's index among the synset's words (0 = head word)
 #   exc     inflected form → [base forms]
+#   hol     "id:holonym,holonym;id:…" for the synsets that are a part or the substance of others, ascending
 LEX_BASE = 48  # "0"; the 29 file numbers map to printable ASCII
 
 
@@ -70,6 +75,7 @@ class Synset(NamedTuple):
     words: list[str]  # lower case, underscores
     gloss: str
     instance: bool = False  # an instance of its hypernym (a proper name), not a kind of thing
+    holonyms: tuple[int, ...] = ()  # offsets of what it is a part or the substance of
 
 
 def parse_data_noun(path: Path) -> dict[int, Synset]:
@@ -83,13 +89,15 @@ def parse_data_noun(path: Path) -> dict[int, Synset]:
         words = [fields[4 + 2 * i].lower() for i in range(word_count)]
         at = 4 + 2 * word_count  # skip the (word, lex_id) pairs
         pointer_count = int(fields[at])
-        hypernyms, instance = [], False
+        hypernyms, instance, holonyms = [], False, []
         for i in range(pointer_count):
             symbol, target, pos = fields[at + 1 + 4 * i : at + 4 + 4 * i]
             if symbol in HYPERNYM_POINTERS and pos == "n":
                 hypernyms.append(int(target))
                 instance = instance or symbol == INSTANCE_POINTER
-        synsets[offset] = Synset(lexfile, hypernyms, words, gloss.strip(), instance)
+            elif symbol in HOLONYM_POINTERS and pos == "n" and int(target) not in holonyms:
+                holonyms.append(int(target))
+        synsets[offset] = Synset(lexfile, hypernyms, words, gloss.strip(), instance, tuple(holonyms))
     return synsets
 
 
@@ -210,6 +218,9 @@ def build_table(wordnet: Path) -> dict:
         "inst": ",".join(str(dense[o]) for o in ordered if synsets[o].instance),
         "lemmas": lemmas,
         "exc": parse_exceptions(wordnet / "noun.exc"),
+        "hol": ";".join(
+            f"{dense[o]}:{','.join(str(dense[h]) for h in synsets[o].holonyms)}" for o in ordered if synsets[o].holonyms
+        ),
     }
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-TABLE_FORMAT = 3
+TABLE_FORMAT = 4
 TABLE_NAME = "wordnet-nouns.json.gz"
 LEX_BASE = 48  # must match tools/derive_wordnet.py
 
@@ -53,6 +53,7 @@ class WordNetTable:
         self._instances = frozenset(int(i) for i in raw["inst"].split(",") if i)
         self._lemmas: dict[str, str] = raw["lemmas"]
         self._exceptions: dict[str, list[str]] = raw["exc"]
+        self._hol: str = raw["hol"]
 
     def __contains__(self, lemma: str) -> bool:
         return lemma in self._lemmas
@@ -91,6 +92,20 @@ class WordNetTable:
     def hypernyms(self, synset: int) -> tuple[int, ...]:
         encoded = self._hyp[synset]
         return tuple(int(h) for h in encoded.split(",")) if encoded else ()
+
+    @functools.cached_property
+    def _holonyms(self) -> dict[int, tuple[int, ...]]:
+        """Synset → what it is a part or the substance of (built on first use, a few ms)."""
+        found: dict[int, tuple[int, ...]] = {}
+        for entry in self._hol.split(";") if self._hol else ():
+            synset, _, wholes = entry.partition(":")
+            found[int(synset)] = tuple(int(h) for h in wholes.split(","))
+        return found
+
+    def holonyms(self, synset: int) -> tuple[int, ...]:
+        """What synset is a part or the substance of (WordNet's part and substance holonyms: a
+        storey → building, a car window → car, bus); () for most synsets."""
+        return self._holonyms.get(synset, ())
 
     def exceptions(self, word: str) -> list[str]:
         """Base forms of an irregular plural from WordNet's noun.exc ("mice" → ["mouse"])."""

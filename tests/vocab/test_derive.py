@@ -48,7 +48,7 @@ def test_committed_table_is_the_scripts_output_byte_for_byte(derived):
 def test_shipped_table_is_compact_and_self_describing():
     assert SHIPPED.stat().st_size < 3_000_000
     table = json.loads(gzip.decompress(SHIPPED.read_bytes()))
-    assert set(table) == {"format", "source", "lexnames", "lex", "hyp", "inst", "lemmas", "exc"}
+    assert set(table) == {"format", "source", "lexnames", "lex", "hyp", "inst", "lemmas", "exc", "hol"}
     assert len(table["lex"]) == len(table["hyp"].split(";"))
     instances = [int(i) for i in table["inst"].split(",")]
     assert instances == sorted(instances) and 5000 < len(instances) < len(table["lex"]) // 10
