@@ -20,7 +20,7 @@ from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import list_ends_in_ellipsis
-from .holding import held_relation, is_building_kind, is_own_part
+from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -158,9 +158,12 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     elif _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer)):
         # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
-        if lx.is_component(outer.lemma):
+        if lx.is_component(outer.lemma) or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma)):
             inner.of_part = outer.lemma
-            return inner  # "a bird on the roof of the house", "the wheel of the bicycle": the whole
+            # "a bird on the roof of the house", "the wheel of the bicycle", "on the brickwork of a
+            # house" (what it is built of): the whole; a part WordNet alone knows stays a landmark
+            # by its whole ("the flag at the stern of the boat")
+            return inner
         # "the steps of a building", "the entrance of the hotel": both are things, the first by the second
         extra.append(_holding_fact(outer, inner, HOLDING, make_span(outer.span.start, inner.span.end)))
     elif inner.drop is None and is_mass(inner) and lx.is_substance(inner.lemma):
@@ -285,6 +288,8 @@ def with_constructions(
             extra.append(Fact([held], [], held.span))  # only for its note
             _, k = _held_relation(items, k)
             continue
+        if held.drop == "place" and is_wordnet_part(holder.lemma, held.lemma):
+            held.drop = None  # "a house with five storeys": a part of it (the linker's note), no scene-setting place
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2

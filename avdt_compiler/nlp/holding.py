@@ -12,8 +12,10 @@
   clothes it comes with, a hat too (`WEAR`: "a girl with a red scarf", "a boy with a cap": the
   catalog's person is one figure); an animal has a hat on its head ("a dog with a party hat");
 * a part of the holder ("a house with a red roof", "a statue with spread arms", "a mug with a
-  handle") is no object of its own: None, and the linker leaves it out with a note; so is what a
-  building is built of ("a cottage with grey bricks");
+  handle", WordNet's meronymy: "a tower with three levels") is no object of its own: None, and
+  the linker leaves it out with a note; so is what a building is built of ("a cottage with grey
+  bricks"), and the window of a door ("a red door with a glass window");
+* cloth that folds lies on any top ("a bed with a bedspread", "a stool with a towel");
 * so are the doors and windows of a building ("a house with two windows"), and what a garment
   comes with ("a pullover with a name tag"), unless that is worn too ("jeans
   with braces", "a vest with a brooch"): WEAR, and the linker dresses the garment's wearer.
@@ -57,9 +59,10 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if lx.is_clothing(holder):
         return WEAR if lx.is_clothing(held) else None
     if _is_opening(held):
-        # "a house with two windows": the catalog's house is one model, its openings with it;
+        # "a house with two windows": the catalog's house is one model, its openings with it, and
+        # so is a door's ("a red door with a glass window": its pane, not a window of the room);
         # "the car has a red door": set into what holds it, as a window is on a wall
-        return None if is_building_kind(holder) else _name(registry.supporting("top"))
+        return None if is_building_kind(holder) or _is_opening(holder) else _name(registry.supporting("top"))
     beside = registry.at_side(ANY_SIDE)
     ground = lx.kind_of(held)
     if ground is not None and ground.ground and not getattr(lx.kind_of(holder), "ground", False):
@@ -68,6 +71,8 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
         if lx.is_person(holder) and lx.is_clothing(held):
             return WEAR
         return _name(registry.supporting("top") if lx.is_worn(held) else beside)
+    if is_wordnet_part(holder, held):
+        return None  # "a tower with three levels", "a bookcase with four shelves": parts of it
     if lx.is_container(holder):
         return _name(registry.supporting("inside"))
     # sizes decide, so a kind the catalog gives through a hypernym or a compound's head counts
@@ -107,9 +112,19 @@ def is_own_part(holder: str, lemma: str, room_part: bool = False) -> bool:
 
     if (room_part or lemma.split()[-1] in PART_NOUNS) and not is_building_kind(holder):
         return False
-    if lx.is_component(lemma):
+    if lx.is_component(lemma) or (not lx.is_being(holder) and is_wordnet_part(holder, lemma)):
         return True
     return is_building_kind(holder) and (_is_opening(lemma) or lx.is_building_material(lemma))
+
+
+def is_wordnet_part(holder: str, held: str) -> bool:
+    """Whether WordNet reads `held` as a part of `holder` (`lexicon.is_part_of`): a storey of a
+    tower (the catalog's building), a shelf of a bookcase, the trunk of a tree. A ground the
+    catalog models is a place of its own ("a house with a courtyard"), never a part."""
+    if not holder or not held or lx.is_ground_kind(held):
+        return False
+    kind = lx.kind_like(holder)  # "a lighthouse with three storeys": the catalog's tower, a building
+    return lx.is_part_of(held, holder, building=is_building_kind(holder) or getattr(kind, "category", "") == "building")
 
 
 def is_building_kind(lemma: str) -> bool:
@@ -120,8 +135,10 @@ def is_building_kind(lemma: str) -> bool:
 
 def _is_opening(lemma: str) -> bool:
     """A door or a window (the catalog's openings, which a room's walls hold), also through a
-    hypernym or a compound's head ("an entrance", "a shop window")."""
+    hypernym or a compound's head ("an entrance", "a shop window", "a glasswindow")."""
     kind = lx.kind_like(lemma)
+    if kind is None and (tail := lx.closed_compound_tail(lemma)) is not None:
+        kind = lx.kind_like(tail)
     return kind is not None and kind.opening
 
 
@@ -135,6 +152,8 @@ def fits_on_top(base, kind) -> bool:
         return True
     if kind.category in NOT_ON_TOP:
         return False
+    if kind.folds:
+        return True  # cloth lies folded to fit the top ("a bed with a blanket", layout/folding.py)
     w, d = sorted(kind.dims[:2])
     bw, bd = sorted(base.dims[:2])
     return w <= ON_TOP_SHARE * bw and d <= ON_TOP_SHARE * bd

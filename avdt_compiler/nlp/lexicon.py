@@ -226,6 +226,36 @@ def is_time(lemma: str) -> bool:
     return bool(lemma) and not _modelled(lemma) and wordnet_time(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_part_of(part: str, whole: str, building: bool = False) -> bool:
+    """Whether WordNet reads `part` as a part or the substance of `whole` (a handle of a mug, a
+    storey of a building, in any of its senses: the whole picks it, a level of a tower is a
+    storey), `building`: `whole` is a building by the catalog (a tower). A noun the catalog
+    models is an object of its own ("a computer with a keyboard", which WordNet counts as a part
+    of the computer; the catalog's computer is the tower), unless its kind is the whole's (a
+    lampshade is the catalog's lamp, a mantelpiece its fireplace)."""
+    from ..vocab.categories import is_part_of as wordnet_part_of
+
+    if not part or not whole:
+        return False
+    own = _kind(part, modelled=True)
+    if own is not None and own != _kind(whole):
+        return False
+    return wordnet_part_of(part, whole, every_sense=own is None, also=("building",) if building else ())
+
+
+@functools.lru_cache(maxsize=4096)
+def closed_compound_tail(lemma: str) -> str | None:
+    """The known tail of a closed compound that neither WordNet nor the catalog knows
+    ("glasswindow" → "window", "tracksuit" → "suit"), else None."""
+    from ..vocab.categories import _compound_tail
+    from ..vocab.morphy import lookup_senses
+
+    if not lemma or lookup_senses(lemma) or _kind(lemma) is not None:
+        return None
+    return _compound_tail(lemma)
+
+
 def is_building(lemma: str) -> bool:
     """Buildings, which are places to be in but objects to stand beside."""
     return bool(lemma) and lemma.split()[-1] in BUILDINGS

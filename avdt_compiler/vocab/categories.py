@@ -358,7 +358,8 @@ def _body_part(word: str) -> bool:
 # Drinks and other fluids, filed under food or substance: what a glass is filled with.
 LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
 BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, palaces
-BUILDING_MATERIAL_ROOTS = (("building material", "noun.substance", 1),)  # bricks, planks, concrete, lumber
+# bricks, planks, concrete, lumber; and masonry, the structure built of stone or brick (brickwork, stonework)
+BUILDING_MATERIAL_ROOTS = (("building material", "noun.substance", 1), ("masonry", "noun.artifact", 1))
 
 
 def is_substance(lemma: str) -> bool:
@@ -373,6 +374,24 @@ def is_building_material(lemma: str) -> bool:
     lumber): "a house with red bricks" says what the house is made of. Stone is first a rock."""
     main = readings(lemma)[0]
     return bool(main) and _in_subtree(main[0].synset, "building material")
+
+
+@functools.lru_cache(maxsize=8192)
+def is_part_of(part: str, whole: str, every_sense: bool = False, also: tuple[str, ...] = ()) -> bool:
+    """Whether WordNet has a reading of `part` as a part or the substance of what `whole` mainly
+    means, or of a kind of thing it is ("a tower with three levels": a storey is a part of a
+    building; "a mug with a handle", "a car with a window"). `whole`'s main readings and their
+    hypernyms count, with the main readings of the nouns in `also` (a kind the catalog files it
+    under: a tower is a building); of `part` its main readings, or with `every_sense` all its
+    physical senses (a noun the whole picks the sense of: a level of a tower is a storey, not a
+    spirit level). A closed compound WordNet lacks reads as its tail ("glasswindow")."""
+    wn = wordnet()
+    roots = [s.synset for noun in (whole, *also) for s in readings(noun)[0]]
+    wholes = set(roots).union(*(wn.ancestors(r) for r in roots))
+    senses = physical_senses(part) if every_sense else readings(part)[0]
+    if not senses and (tail := _compound_tail(part)) is not None:
+        senses = physical_senses(tail) if every_sense else readings(tail)[0]
+    return any(h in wholes for s in senses for h in wn.holonyms(s.synset))
 
 
 def is_depiction(lemma: str) -> bool:
