@@ -288,8 +288,11 @@ def with_constructions(
             extra.append(Fact([held], [], held.span))  # only for its note
             _, k = _held_relation(items, k)
             continue
-        if held.drop == "place" and is_wordnet_part(holder.lemma, held.lemma):
-            held.drop = None  # "a house with five storeys": a part of it (the linker's note), no scene-setting place
+        room_part = held.part not in (None, "room")  # "a house with a kitchen" is the scene's room
+        if (held.drop == "place" or room_part) and holder.drop != "room" and is_wordnet_part(holder.lemma, held.lemma):
+            # "a house with five storeys": a part of it (the linker's note), no scene-setting place;
+            # "a house with three floors": its storeys, not the room's floor
+            held.drop, held.part = None, None
         person = _person_after(items, k)
         if person is not None:  # "… under a tree with her dog beside her": beside the person she is
             k += 2

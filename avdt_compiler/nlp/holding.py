@@ -121,7 +121,7 @@ def is_wordnet_part(holder: str, held: str) -> bool:
     """Whether WordNet reads `held` as a part of `holder` (`lexicon.is_part_of`): a storey of a
     tower (the catalog's building), a shelf of a bookcase, the trunk of a tree. A ground the
     catalog models is a place of its own ("a house with a courtyard"), never a part."""
-    if not holder or not held or lx.is_ground_kind(held):
+    if not holder or not held or getattr(lx.kind_of(held), "ground", False):
         return False
     kind = lx.kind_like(holder)  # "a lighthouse with three storeys": the catalog's tower, a building
     return lx.is_part_of(held, holder, building=is_building_kind(holder) or getattr(kind, "category", "") == "building")

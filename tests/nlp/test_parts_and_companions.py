@@ -20,6 +20,7 @@ from nlp_helpers import codes, compile_text, counts, triples
         ("A clock tower with four levels stands beside a lake.", "clock tower", "level"),
         ("An old lighthouse with three storeys stands on a rock.", "lighthouse", "storey"),
         ("A narrow brick house with three storeys.", "brick house", "storey"),
+        ("A tall office building with twelve floors.", "office building", "floor"),  # not the room's
         # a window of a door is its pane, not a window of the room (also run together)
         ("A green door with a small glass window.", "door", "window"),
         ("A shed door with a glasswindow.", "door", "glasswindow"),
