@@ -384,14 +384,22 @@ def is_part_of(part: str, whole: str, every_sense: bool = False, also: tuple[str
     hypernyms count, with the main readings of the nouns in `also` (a kind the catalog files it
     under: a tower is a building); of `part` its main readings, or with `every_sense` all its
     physical senses (a noun the whole picks the sense of: a level of a tower is a storey, not a
-    spirit level). A closed compound WordNet lacks reads as its tail ("glasswindow")."""
+    spirit level), and then also what its main readings are kinds of (a mast is a spar, a part of
+    a ship). A whole too generic to say what a thing looks like (hypernyms.GENERIC: a whole, an
+    object) does not count: every thing has a segment. A closed compound WordNet lacks reads as
+    its tail ("glasswindow")."""
+    from avdt_compiler.vocab.hypernyms import generic_synsets
+
     wn = wordnet()
     roots = [s.synset for noun in (whole, *also) for s in readings(noun)[0]]
-    wholes = set(roots).union(*(wn.ancestors(r) for r in roots))
-    senses = physical_senses(part) if every_sense else readings(part)[0]
-    if not senses and (tail := _compound_tail(part)) is not None:
-        senses = physical_senses(tail) if every_sense else readings(tail)[0]
-    return any(h in wholes for s in senses for h in wn.holonyms(s.synset))
+    wholes = set(roots).union(*(wn.ancestors(r) for r in roots)) - generic_synsets()
+    if not lookup_senses(part) and (tail := _compound_tail(part)) is not None:
+        part = tail
+    main = readings(part)[0]
+    synsets = [s.synset for s in (physical_senses(part) if every_sense else main)]
+    if every_sense:
+        synsets += [h for s in main for h in wn.hypernyms(s.synset)]
+    return any(h in wholes for s in synsets for h in wn.holonyms(s))
 
 
 def is_depiction(lemma: str) -> bool:

@@ -407,6 +407,11 @@ def _generic(wn: WordNetTable) -> frozenset[int]:
     return frozenset(wn.synset_of(*name) for name in GENERIC)
 
 
+def generic_synsets() -> frozenset[int]:
+    """The synsets too generic to say what a thing is (GENERIC): an object, a whole, a part."""
+    return _generic(wordnet())
+
+
 @functools.lru_cache(maxsize=4096)
 def _family_size(wn: WordNetTable, synset: int) -> int:
     """How many synsets lie below synset (one reached by two paths counts twice: a rough size)."""

@@ -21,6 +21,8 @@ from nlp_helpers import codes, compile_text, counts, triples
         ("An old lighthouse with three storeys stands on a rock.", "lighthouse", "storey"),
         ("A narrow brick house with three storeys.", "brick house", "storey"),
         ("A tall office building with twelve floors.", "office building", "floor"),  # not the room's
+        # a mast is a spar, which WordNet has as a part of a ship
+        ("A sailboat with a tall mast lies in the harbour.", "sailboat", "mast"),
         # a window of a door is its pane, not a window of the room (also run together)
         ("A green door with a small glass window.", "door", "window"),
         ("A shed door with a glasswindow.", "door", "glasswindow"),
@@ -76,6 +78,8 @@ def test_wordnet_meronymy_picks_the_sense_of_the_part_by_its_whole():
     assert not is_part_of("level", "tower", also=("building",))  # a spirit level, first
     assert not is_part_of("chair", "table", every_sense=True)
     assert not is_part_of("lamp", "nightstand", every_sense=True)
+    # every made thing has segments and pieces: a whole that generic says nothing
+    assert not is_part_of("segment", "table", every_sense=True)
 
 
 def test_a_part_the_catalog_models_as_a_thing_of_its_own_is_an_object():
