@@ -333,7 +333,10 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         inside = spec is not None and spec.support == "inside"
         for s in r.supporters:
             if s.drop == "building":
-                s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
+                # "in the library" vs "behind the garage"; "at the bakery" too is where one is, for
+                # an establishment WordNet reads as a place ("a taxi at the hotel" stands by a building)
+                at_place = r.name == "at" and lx.is_establishment(s.lemma)
+                s.drop = "place" if inside or at_place else None
             elif s.drop == "non-physical" and lx.is_time(s.lemma):
                 s.drop = "time"  # "at night", "in the morning": when, not where
             elif inside and s.drop in (None, "non-physical") and not (s.pronoun or s.part) and lx.is_condition(s.lemma):

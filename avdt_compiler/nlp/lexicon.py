@@ -182,6 +182,17 @@ def is_place(lemma: str) -> bool:
     return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
 
 
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_establishment(lemma: str) -> bool:
+    """A place whose place reading is an establishment (a shop, a bakery, a pharmacy, a market):
+    the scene's setting when one is in or at it, a building in the street otherwise; not a street,
+    a park or a garden, which are places whatever their role (docs/architecture.md §6)."""
+    from ..vocab import is_place as wordnet_place
+    from ..vocab.categories import is_establishment as wordnet_establishment
+
+    return bool(lemma) and wordnet_place(lemma) and wordnet_establishment(lemma)
+
+
 def is_substance(lemma: str) -> bool:
     """Stuff, not a thing ("with water", "with sand"): WordNet's heaviest reading is a substance or
     a liquid, and the catalog has no model of this very noun (it has paper and glass)."""

@@ -569,7 +569,9 @@ def drop_reason(np: NounPosi) -> str | None:
     if lx.is_part(np.lemma):  # "the edge of", "the left of": grammar words before WordNet's reading
         return "part"
     if lx.is_place(np.lemma):  # a park or a street sets the scene, whatever WordNet's first reading
-        return "place"
+        # a shop or a bakery sets it when one is in or at it, but stands in the street as a building
+        # ("a man in front of a shop"): decided once its role is known, like the other buildings
+        return "building" if lx.is_establishment(np.lemma) or lx.is_building(np.lemma) else "place"
     if np.det == "bare" and not np.plural and np.lemma in lx.SITUATIONS:
         return "place"  # "at home", "at school": where someone is, no thing to stand by
     if not lx.is_physical(np.lemma):

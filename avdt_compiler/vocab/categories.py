@@ -220,7 +220,8 @@ def is_place(lemma: str) -> bool:
     Place senses (locations, rooms, courtyards, patios, roads, shops, woodland) are weighed
     against the senses that are physical objects; abstract senses do not count, so "yard" is a
     place although its most frequent sense is the unit of length. "bed" (furniture, 52) stays an
-    object despite its flower-bed sense (3).
+    object despite its flower-bed sense (3). A shop is a place to be in ("in the shop" sets the
+    scene) but a building to stand in front of: `is_establishment` tells those places apart.
     """
     senses = lookup_senses(lemma)
     place = obj = 0.0
@@ -230,6 +231,23 @@ def is_place(lemma: str) -> bool:
         elif sense_class(sense) == PHYSICAL:
             obj += sense.weight
     return place > obj
+
+
+def is_establishment(lemma: str) -> bool:
+    """Whether a place noun's place reading is an establishment: a structure that houses a business
+    or an institution (ESTABLISHMENT_ROOTS: a shop, a store, a bakery, a pharmacy, a market), which
+    stands in a street as a building, unlike the grounds, roads and regions that are places too
+    (a street, a park, a garden, a yard, a field) and the rooms inside a building (a kitchen, a
+    library's reading room). Its establishment senses outweigh its other place senses."""
+    establishment = other = 0.0
+    for sense in lookup_senses(lemma):
+        if not _in_subtree(sense.synset, "place"):
+            continue
+        if _in_subtree(sense.synset, "establishment"):
+            establishment += sense.weight
+        else:
+            other += sense.weight
+    return establishment > other
 
 
 def is_ground(lemma: str) -> bool:
@@ -357,6 +375,10 @@ def _body_part(word: str) -> bool:
 
 # Drinks and other fluids, filed under food or substance: what a glass is filled with.
 LIQUID_ROOTS = (("beverage", "noun.food", 1), ("fluid", "noun.substance", 1))
+# WordNet's establishment is "a public or private structure (business or governmental or
+# educational) including buildings and equipment": what a place of business is (shops, stores,
+# markets, offices), under structure, not under location (regions, tracts) or way (roads).
+ESTABLISHMENT_ROOTS = (("establishment", "noun.artifact", 1),)
 BUILDING_ROOTS = (("building", "noun.artifact", 1),)  # houses, churches, cathedrals, hotels, palaces
 BUILDING_MATERIAL_ROOTS = (("building material", "noun.substance", 1),)  # bricks, planks, concrete, lumber
 
@@ -533,6 +555,7 @@ _FAMILIES = {
     "scenery": (SCENERY_ROOTS, ()),
     "liquid": (LIQUID_ROOTS, ()),
     "building": (BUILDING_ROOTS, ()),
+    "establishment": (ESTABLISHMENT_ROOTS, ()),
     "building material": (BUILDING_MATERIAL_ROOTS, ()),
 }
 
