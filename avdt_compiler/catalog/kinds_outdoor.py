@@ -688,6 +688,20 @@ SPECS = [
         color="white",
         p={"walls": 0.62, "floors": 2},
     ),
+    # A shop in a street: one storey with a shop front (Neufert: a unit 6 m wide, 8 m deep, 3.5 m
+    # to the eaves); what WordNet files under shop (a bakery, a pharmacy, a bookshop) is one too.
+    k(
+        "shop",
+        (6.0, 8.0, 5.5),
+        "house",
+        "small high-street shop unit typical (Neufert)",
+        "store, boutique, storefront, shopfront",
+        cat=B,
+        mass=70000,
+        material="brick",
+        color="cream",
+        p={"walls": 0.65, "chimney": False},
+    ),
     k(
         "shed",
         (2.5, 2.0, 2.3),

@@ -279,7 +279,8 @@ def _name_index(
     Only senses of the kind's family count (kind_family: the catalog's mouse is no rodent, its
     drill no baboon); never a named instance (Mobile River, Mars: WordNet's proper names),
     never a place (the room WordNet calls a toilet, the pit it calls a fire pit): a kind is a
-    thing in the scene, and rooms and regions are where things are.
+    thing in the scene, and rooms and regions are where things are; an establishment (a shop, a
+    bakery) is a place one is in but a building one stands by, so a kind may claim it.
     A synonym (``kinds[i]`` differs from ``names[i]``) claims only senses akin to its kind's
     (see _kin): the catalog means its own thing by it; a kind WordNet lacks is represented by
     the senses two of its synonyms share ("cell phone", "mobile phone" for a smartphone, so its
@@ -307,8 +308,10 @@ def _name_index(
                 continue
             if within and not in_subtree(sense.synset, within):
                 continue  # the catalog's box is a container, not the theatre box WordNet also calls one
-            if in_subtree(sense.synset, "place"):
-                continue  # a kind is a thing in the scene; rooms and regions are where it is
+            if in_subtree(sense.synset, "place") and not in_subtree(sense.synset, "establishment"):
+                # a kind is a thing in the scene; rooms and regions are where it is (a shop, which
+                # one is in too, is a building to stand by: nlp decides by its role)
+                continue
             if own and not _akin_to_kind(wn, sense.synset, own):
                 continue
             if sense.synset not in claims or (share, name) > claims[sense.synset]:

@@ -228,3 +228,18 @@ def test_wordnet_answers_are_checked_against_the_class_of_the_noun():
     # reaches no kind, the head serves if WordNet files both alike (a baby bed is furniture).
     assert lookup("hot dog")[0] != "dog" and lookup("fire engine") == ("truck", "synonym")
     assert lookup("baby bed") == ("bed", "hypernym")
+
+
+@pytest.mark.parametrize("noun", ["bakery", "pharmacy", "bookshop", "grocery", "supermarket", "boutique"])
+def test_what_wordnet_files_under_shop_is_the_shop_building(noun):
+    # WordNet reads a shop as a place of business (a place one is in), but one that stands in a
+    # street is a building: a kind may claim it, so a bakery is no 0.5 m box
+    kind, how = lookup(noun)
+    assert kind == "shop" and how in ("synonym", "hypernym")
+    assert SPECS["shop"].kind.category == "building"
+
+
+def test_rooms_and_regions_are_still_claimed_by_no_kind():
+    # the place senses a kind's name has stay unclaimed: the catalog's toilet is no washroom
+    assert lookup("street")[0] is None and lookup("garden")[0] is None
+    assert lookup("kitchen")[0] is None
