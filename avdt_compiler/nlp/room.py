@@ -224,7 +224,12 @@ class RoomReader:
             building = kind is None or kind.building  # a building the catalog has no room kind for
             if (
                 (_heads_phrase(words, head) or _names_part_of_it(words, head))
-                and (not building or _after_inside(words, k, self._inside_words()) or _holds_things(words, head))
+                and (
+                    not building
+                    or _after_inside(words, k, self._inside_words())
+                    or _holds_things(words, head)
+                    or _furnished_with(words, head)
+                )
                 and (name != "room" or _determined(words, k))
             ):
                 words[head].part = "room"
@@ -444,6 +449,28 @@ def _holds_things(words: list[Word], k: int) -> bool:
         and words[j].lemma.lower() in lx.HOLDING_VERBS
         and any(w.is_nounish for w in words[j + 1 :])
     )
+
+
+def _furnished_with(words: list[Word], k: int) -> bool:
+    """ "A school with a big blackboard", "a bar with a long counter": the building at k, named as a
+    thing (no landmark: "in front of a school with …" stands by it), comes with what only a room's
+    walls hold — a thing mounted on a wall or one that backs onto a wall (docs/architecture.md
+    §13) — and nothing says where that is: the text looks inside the building, its room."""
+    mods = _premodifiers(words, k)
+    at = k - len(mods) - 1
+    if (at >= 0 and words[at].pos == "ADP") or k + 2 >= len(words) or words[k + 1].lower != "with":
+        return False
+    j = k + 2
+    while j < len(words) and not words[j].is_nounish and words[j].pos in _NP_WORDS:
+        j += 1
+    while j + 1 < len(words) and words[j + 1].is_nounish:
+        j += 1  # the head of a compound: "a chalk board"
+    if j >= len(words) or not words[j].is_nounish:
+        return False
+    if j + 1 < len(words) and words[j + 1].pos == "ADP":
+        return False  # "a school with a blackboard in front of it": placed where it stands
+    kind = lx.kind_like(words[j].lemma.lower())
+    return kind is not None and (kind.wall_mount or kind.backs_to_wall)
 
 
 def _heads_phrase(words: list[Word], k: int) -> bool:

@@ -73,6 +73,34 @@ def test_a_building_stood_beside_stays_an_object():
 
 
 @pytest.mark.parametrize(
+    "text, noun, held",
+    [
+        ("A little school with a green chalkboard.", "school", "chalkboard"),
+        ("An old church with a piano.", "church", "piano"),
+        ("The library with two tall bookcases and a lamp.", "library", "bookcase"),
+    ],
+)
+def test_a_building_with_what_only_a_rooms_walls_hold_is_the_room(text, noun, held):
+    # a thing mounted on a wall or backing onto one is inside: the text looks into the building
+    ir, _ = compile_text(text)
+    assert ir.room is not None and ir.room.noun == noun
+    assert noun not in counts(ir) and held in counts(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A school with twenty pupils.", "school"),  # people may stand outside too
+        ("A church with a bench in front of it.", "church"),  # the text says where it is
+        ("Two girls stand behind a school with a whiteboard.", "school"),  # a landmark
+    ],
+)
+def test_a_building_with_companions_or_stood_by_stays_outdoors(text, noun):
+    ir, _ = compile_text(text)
+    assert ir.room is None and counts(ir).get(noun) == 1
+
+
+@pytest.mark.parametrize(
     "text, expected",
     [
         ("Two sofas stand by the window with a low table in between.", ("table", "between", ("sofa", "sofa"))),
