@@ -166,8 +166,10 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
     elif inner.drop is None and is_mass(inner) and lx.is_substance(inner.lemma):
         inner.drop = "substance"  # "a cup of tea": what the cup holds is said, not placed
         extra.append(Fact([inner], [], inner.span))  # only for its note
-    elif inner.drop is None and not (inner.pronoun or inner.part or is_mass(inner)):
-        inner.drop = "of"  # "a model of a ship": said of the model, never silently gone
+    elif inner.drop in (None, "building") and not (inner.pronoun or inner.part or is_mass(inner)):
+        # "a model of a ship": said of the model; "the door of the bakery": of a building, which
+        # names the door's owner; never silently gone
+        inner.drop = "of"
         extra.append(Fact([inner], [], inner.span))  # only for its note
     return outer  # "loaves of bread", "a cup of tea": the outer noun is the object
 

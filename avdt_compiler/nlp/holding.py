@@ -113,9 +113,10 @@ def is_own_part(holder: str, lemma: str, room_part: bool = False) -> bool:
 
 
 def is_building_kind(lemma: str) -> bool:
-    """A building by the lexicon or by the catalog kind it becomes."""
+    """A building by the lexicon (an establishment too: "a bakery with a red door") or by the
+    catalog kind it becomes."""
     kind = lx.kind_of(lemma)
-    return lx.is_building(lemma) or (kind is not None and kind.category == "building")
+    return lx.is_building(lemma) or lx.is_establishment(lemma) or (kind is not None and kind.category == "building")
 
 
 def _is_opening(lemma: str) -> bool:

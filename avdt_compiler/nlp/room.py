@@ -561,11 +561,13 @@ def _word_start(words: list[Word], k: int) -> int:
 
 
 def _owner_after(words: list[Word], k: int) -> Word | None:
-    """ "the door of the house": the house (a room owns nothing: "the door of the kitchen")."""
+    """ "the door of the house", "the door of the shop": the building (a room owns nothing: "the
+    door of the kitchen"; a building that is a room kind too owns it unless it is the room)."""
     if k + 1 < len(words) and words[k + 1].lower == "of":
         for w in words[k + 2 : k + 7]:
             if w.is_nounish and _heads_phrase(words, w.i):
-                return None if w.part == "room" or room_kind(w.lemma.lower()) else w
+                kind = room_kind(w.lemma.lower())
+                return None if w.part == "room" or (kind is not None and not kind.building) else w
     return None
 
 

@@ -98,3 +98,17 @@ def test_a_room_noun_still_sets_the_room():
     assert ir.room is not None and ir.room.noun == "kitchen"
     assert "kitchen" not in counts(ir)
     assert ("lamp", "beside", ("sofa",)) in triples(ir)
+
+
+def test_the_doors_and_windows_of_an_establishment_are_its_own():
+    ir, _ = compile_text("A pharmacy with a green door and three windows.")
+    assert counts(ir) == {"pharmacy": 1}
+    assert ir.room is None
+
+
+@pytest.mark.parametrize("noun", ["bookshop", "shop"])
+def test_the_door_of_an_establishment_makes_no_room_and_names_its_owner(noun):
+    ir, sink = compile_text(f"A cat is sleeping in front of the door of the {noun}.")
+    assert ir.room is None  # the building's door, not a room's
+    assert ("cat", "in_front_of", ("door",)) in triples(ir)
+    assert "nlp-of" in codes(sink)  # the building is said, not silently gone
