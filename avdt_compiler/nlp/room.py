@@ -224,7 +224,12 @@ class RoomReader:
             building = kind is None or kind.building  # a building the catalog has no room kind for
             if (
                 (_heads_phrase(words, head) or _names_part_of_it(words, head))
-                and (not building or _after_inside(words, k, self._inside_words()) or _holds_things(words, head))
+                and (
+                    not building
+                    or _after_inside(words, k, self._inside_words())
+                    or _holds_things(words, head)
+                    or _furnished_with(words, head)
+                )
                 and (name != "room" or _determined(words, k))
             ):
                 words[head].part = "room"
@@ -446,6 +451,28 @@ def _holds_things(words: list[Word], k: int) -> bool:
     )
 
 
+def _furnished_with(words: list[Word], k: int) -> bool:
+    """ "A school with a big blackboard", "a bar with a long counter": the building at k, named as a
+    thing (no landmark: "in front of a school with …" stands by it), comes with what only a room's
+    walls hold — a thing mounted on a wall or one that backs onto a wall (docs/architecture.md
+    §13) — and nothing says where that is: the text looks inside the building, its room."""
+    mods = _premodifiers(words, k)
+    at = k - len(mods) - 1
+    if (at >= 0 and words[at].pos == "ADP") or k + 2 >= len(words) or words[k + 1].lower != "with":
+        return False
+    j = k + 2
+    while j < len(words) and not words[j].is_nounish and words[j].pos in _NP_WORDS:
+        j += 1
+    while j + 1 < len(words) and words[j + 1].is_nounish:
+        j += 1  # the head of a compound: "a chalk board"
+    if j >= len(words) or not words[j].is_nounish:
+        return False
+    if j + 1 < len(words) and words[j + 1].pos == "ADP":
+        return False  # "a school with a blackboard in front of it": placed where it stands
+    kind = lx.kind_like(words[j].lemma.lower())
+    return kind is not None and (kind.wall_mount or kind.backs_to_wall)
+
+
 def _heads_phrase(words: list[Word], k: int) -> bool:
     """The word ends its noun phrase: "the kitchen" and "the kitchen's door", not "the kitchen table"."""
     if k + 1 >= len(words):
@@ -534,11 +561,13 @@ def _word_start(words: list[Word], k: int) -> int:
 
 
 def _owner_after(words: list[Word], k: int) -> Word | None:
-    """ "the door of the house": the house (a room owns nothing: "the door of the kitchen")."""
+    """ "the door of the house", "the door of the shop": the building (a room owns nothing: "the
+    door of the kitchen"; a building that is a room kind too owns it unless it is the room)."""
     if k + 1 < len(words) and words[k + 1].lower == "of":
         for w in words[k + 2 : k + 7]:
             if w.is_nounish and _heads_phrase(words, w.i):
-                return None if w.part == "room" or room_kind(w.lemma.lower()) else w
+                kind = room_kind(w.lemma.lower())
+                return None if w.part == "room" or (kind is not None and not kind.building) else w
     return None
 
 
