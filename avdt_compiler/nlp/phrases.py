@@ -164,10 +164,6 @@ def _modifies_a_later_noun(words: list[Word], j: int) -> bool:
     """The phrase's last word modifies a noun after it ("in the front right corner", "on the left
     wall"): the noun phrase goes on, so this is no scene region but a preposition and a landmark."""
     w = words[j]
-    if j + 2 < len(words) and words[j + 1].pos == "CCONJ" and words[j + 2].lower not in lx.PARTS:
-        # "tall trees on the right and small trees on the left": the parser took "right" for an
-        # adjective of the trees after "and"; only another side ("the left and right walls") goes on
-        return False
     return w.head > j and w.dep in ("compound", "amod", "nmod") and words[w.head].pos in ("NOUN", "PROPN")
 
 

@@ -25,10 +25,11 @@ CASES = [
     ("The two players sit face to face with the chessboard.", {("player", "opposite", ("chessboard",))}),
     ("A caravan is parked far from the river.", {("caravan", "far_from", ("river",))}),
     ("A shed stands away from the house.", {("shed", "far_from", ("house",))}),
-    # the parser reads "the right and green ones" as one noun phrase: the side ends at "and"
+    # the parser reads "the right and green ones" as one noun phrase: the side ends at "and";
     (
+        # and it is the side of a with-holder that is an object (a lane is no dropped place): its side
         "A lane with red tents on the right and green tents on the left.",
-        {("tent", "on_right", ()), ("tent", "on_left", ())},
+        {("tent", "right_of", ("lane",)), ("tent", "left_of", ("lane",))},
     ),
 ]
 
