@@ -88,7 +88,8 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    joined = _not_hung_with(_drop_parts(_walls_named_apart(_join(facts, sink, registry)), sink), sink, registry)
+    joined = _drop_parts(_walls_named_apart(_join(facts, sink, registry)), sink)
+    joined = _not_in_what_is_smaller(_not_hung_with(joined, sink, registry), sink, registry)
     for fact in joined:
         _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
@@ -164,6 +165,50 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
             )
         out.append(Fact(standing, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
+
+
+def _not_in_what_is_smaller(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
+    """ "a market stall with fruit and vegetables in baskets": a thing listed with others in or on
+    something far smaller than itself (the catalog's sizes: a stall in no basket) is not there with
+    them; it keeps the clause's other relations, and that one is left out for it, with a warning."""
+    out: list[Fact] = []
+    for fact in facts:
+        out.append(fact)
+        if len(fact.dependents) < 2:
+            continue
+        small = [r for r in fact.relations if _smaller_support(r, registry)]
+        if not small:
+            continue
+        big = [np for np in fact.dependents if not np.pronoun and any(_too_big_for(np, r) for r in small)]
+        if not big or len(big) == len(fact.dependents):
+            continue
+        fact.dependents = [np for np in fact.dependents if np not in big]
+        for np in big:
+            r = next(r for r in small if _too_big_for(np, r))
+            sink.warning(
+                f"'{np.lemma}' is far bigger than '{r.supporters[0].lemma}', listed with things {r.phrase} it: "
+                f"not {r.phrase} it too; '{r.phrase} the {r.supporters[0].lemma}' is left out for it",
+                np.noun_span,
+                code="nlp-implausible",
+            )
+        out.append(Fact(big, [r for r in fact.relations if not any(_too_big_for(np, r) for np in big)], fact.span))
+    return out
+
+
+def _smaller_support(r: RelationPosi, registry: Registry) -> bool:
+    """A relation that holds its dependent on or in one known thing that is no ground nor rug."""
+    if getattr(registry.get(r.name), "support", None) not in _STANDS or r.negated or len(r.supporters) != 1:
+        return False
+    s = r.supporters[0]
+    base = None if (s.pronoun or s.part or s.drop is not None) else lx.kind_like(s.lemma)
+    return base is not None and not (base.flat or base.ground)
+
+
+def _too_big_for(np: NounPosi, r: RelationPosi) -> bool:
+    kind, base = lx.kind_like(np.lemma), lx.kind_like(r.supporters[0].lemma)
+    if kind is None or base is None:
+        return False
+    return all(k > 1.5 * b for k, b in zip(sorted(kind.dims[:2]), sorted(base.dims[:2])))
 
 
 def _stands_on_the_floor(lemma: str) -> bool:

@@ -263,3 +263,17 @@ def test_between_them_and_a_next_item_names_no_third_landmark():
     assert ("table", "between", ("sofa", "sofa")) in got
     assert ("clock", "on", ("wall",)) in got
     assert not any(d == "table" and r == "on" for d, r, _ in got)
+
+
+def test_a_thing_far_bigger_than_what_the_list_is_in_is_not_in_it():
+    ir, sink = compile_text("A wardrobe and two shirts in a cardboard box.")
+    got = triples(ir)
+    assert ("shirt", "in", ("box",)) in got  # cardboard is its material
+    assert not any(d == "wardrobe" for d, _, _ in got)
+    assert "nlp-implausible" in codes(sink)
+
+
+def test_things_that_fit_share_what_they_are_in():
+    ir, sink = compile_text("Three apples and two pears lie in the fruit bowl.")
+    assert {("apple", "in", ("fruit bowl",)), ("pear", "in", ("fruit bowl",))} <= triples(ir)
+    assert "nlp-implausible" not in codes(sink)
