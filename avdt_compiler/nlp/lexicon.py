@@ -175,11 +175,12 @@ def has_physical_sense(lemma: str) -> bool:
 
 # Cached, like `is_physical`.
 @functools.lru_cache(maxsize=8192)
-def is_place(lemma: str) -> bool:
+def is_place(lemma: str, named: bool = True) -> bool:
+    """A room or a place that sets the scene (`vocab.is_place`; a named place only when `named`)."""
     # WordNet files "fire pit" and "bar" as locations; a noun the catalog models is an object.
     from ..vocab import is_place as wordnet_place
 
-    return bool(lemma) and wordnet_place(lemma) and not _modelled(lemma) and not is_part(lemma)
+    return bool(lemma) and wordnet_place(lemma, named) and not _modelled(lemma) and not is_part(lemma)
 
 
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`

@@ -306,7 +306,9 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     looks_plural = np.plural or ((np.count or 1) > 1 and body[head].lower.endswith("s"))
     np.lemma = _lemma(nouns, body[head], looks_plural)
     np.part = body[head].part
-    np.drop = "room" if np.part == "room" else drop_reason(np)
+    # a capital inside the sentence may name a place ("in Tyre"); "old tyres" names none
+    named = body[head].i > 0 and body[head].text[:1].isupper()
+    np.drop = "room" if np.part == "room" else drop_reason(np, named)
     said = body[head].writing
     if said is not None and said.owner == body[head].i and said.kind == "text":
         # "the letters Dios es amor", "the words higiene es salud": one piece of writing, a thing
@@ -563,15 +565,16 @@ def _attributes_of(text: str) -> tuple[tuple[str, str], ...]:
     return tuple((key, value) for key, reader in readers if (value := reader(text)) is not None)
 
 
-def drop_reason(np: NounPosi) -> str | None:
-    """Why a noun phrase names no object to place, or None when it does."""
+def drop_reason(np: NounPosi, named: bool = True) -> str | None:
+    """Why a noun phrase names no object to place, or None when it does; a named place (a city)
+    only when `named` (`lexicon.is_place`)."""
     if np.pronoun or np.part:  # a part of the room is a supporter, never an object
         return None
     if np.det == "none" or np.count == 0:
         return "negated"
     if lx.is_part(np.lemma):  # "the edge of", "the left of": grammar words before WordNet's reading
         return "part"
-    if lx.is_place(np.lemma):  # a park or a street sets the scene, whatever WordNet's first reading
+    if lx.is_place(np.lemma, named):  # a park or a street sets the scene, whatever WordNet's first reading
         # a shop or a bakery sets it when one is in or at it, but stands in the street as a building
         # ("a man in front of a shop"): decided once its role is known, like the other buildings
         return "building" if lx.is_establishment(np.lemma) or lx.is_building(np.lemma) else "place"

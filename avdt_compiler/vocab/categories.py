@@ -216,7 +216,7 @@ def is_physical(lemma: str) -> bool:
     return weights[PHYSICAL] > 0 and weights[PHYSICAL] * ABSTRACT_ODDS >= weights[ABSTRACT]
 
 
-def is_place(lemma: str) -> bool:
+def is_place(lemma: str, named: bool = True) -> bool:
     """Whether a noun names a room or place that sets the scene (kitchen, garden, park, yard).
 
     Place senses (locations, rooms, courtyards, patios, roads, shops, woodland) are weighed
@@ -224,10 +224,15 @@ def is_place(lemma: str) -> bool:
     place although its most frequent sense is the unit of length. "bed" (furniture, 52) stays an
     object despite its flower-bed sense (3). A shop is a place to be in ("in the shop" sets the
     scene) but a building to stand in front of: `is_establishment` tells those places apart.
+    Unless `named` (the text wrote it with a capital), a named place (WordNet's instances: the
+    city of Tyre, China) is no reading of the word: "old tyres", "a china cup".
     """
     senses = lookup_senses(lemma)
     place = obj = 0.0
+    table = None if named else wordnet()
     for sense in senses:
+        if table is not None and table.is_instance(sense.synset):
+            continue
         if _in_subtree(sense.synset, "place"):
             place += sense.weight
         elif sense_class(sense) == PHYSICAL:

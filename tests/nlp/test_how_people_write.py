@@ -1234,3 +1234,20 @@ def test_a_heap_of_a_stuff_is_the_heap(text, heap, triple):
 def test_a_pile_of_things_is_the_things():
     ir, _ = compile_text("A pile of old crates behind the garage.")
     assert ("crate", "behind", ("garage",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, thing, place",
+    [
+        ("Some old tyres are lying behind the shed.", "tyre", None),
+        ("Tourists in front of a cathedral in Tyre.", "cathedral", "tyre"),
+    ],
+)
+def test_a_named_place_is_a_place_only_when_the_text_names_it(text, thing, place):
+    ir, sink = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert thing in nouns
+    if place is None:
+        assert ("tyre", "behind", ("shed",)) in triples(ir)
+    else:
+        assert place not in nouns and "nlp-place" in codes(sink)
