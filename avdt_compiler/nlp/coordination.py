@@ -274,7 +274,12 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             joined.append(fact)
             continue
         if _is_fragment(fact):
-            if joined and _after_part(joined[-1], fact):
+            if joined and _after_fronted(joined, fact):
+                # "On the table, a vase", "on the left (before the man) a desk and a vase": the
+                # phrases set in front are the fragment's; it is no further supporter of the last one
+                fact.last_role = "dependent"
+                joined.append(fact)
+            elif joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it
             elif joined and id(joined[-1]) in going_on:
                 # "a castle with towers and arches, a river": the river is the sentence's, not the castle's
@@ -625,6 +630,18 @@ def _names_again(nouns: list[NounPosi], fact: Fact) -> bool:
 def _refers_back(fact: Fact) -> bool:
     """A supporter of the fact is a pronoun ("between them", "on it"): the nouns before are its antecedents."""
     return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
+
+
+def _after_fronted(joined: list[Fact], fragment: Fact) -> bool:
+    """A bare noun phrase after a comma or a bracket that follows only relation phrases set in
+    front of the sentence ("On the table, a vase", "in front of the house (under a tree) a
+    bench"): it is what they place, not one more of their supporters, which an "and" would join
+    ("in front of the sofa and the armchair")."""
+    if fragment.and_right_before or fragment.has_verb:
+        return False
+    return all(
+        f.relations and not f.dependents and not f.has_verb and f.holder is None and f.held_by is None for f in joined
+    )
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
