@@ -442,6 +442,34 @@ def _english_words() -> frozenset[str]:
     return frozenset(w for pos in index.keys() for w in index[pos]) | frozenset(STOP_WORDS)
 
 
+@functools.lru_cache(maxsize=1)
+def _verb_lemmas() -> frozenset[str]:
+    """The base forms the English model's lemmatizer knows as verbs (WordNet's)."""
+    from .spacy_model import load_pipeline
+
+    lookups = load_pipeline().get_pipe("lemmatizer").lookups
+    index = lookups.get_table("lemma_index") if "lemma_index" in lookups.tables else {}
+    return frozenset(index["verb"]) if "verb" in index else frozenset()
+
+
+def is_verb_lemma(lemma: str) -> bool:
+    """Whether English knows `lemma` as the base form of a verb ("bench", "kneel"; not "lamp")."""
+    return lemma in _verb_lemmas()
+
+
+@functools.lru_cache(maxsize=4096)
+def participle_stem(word: str) -> str | None:
+    """The verb an -ing form is of ("kneeling" → kneel, "squatting" → squat, "smiling" → smile),
+    by the regular spelling rules, when the lemmatizer knows that verb; else None."""
+    if not word.endswith("ing") or len(word) < 6:
+        return None
+    stem = word[:-3]
+    candidates = [stem, stem + "e"]
+    if len(stem) > 2 and stem[-1] == stem[-2]:
+        candidates.insert(0, stem[:-1])  # "squatting"
+    return next((c for c in candidates if is_verb_lemma(c)), None)
+
+
 @functools.lru_cache(maxsize=8192)
 def is_english_word(lower: str, lemma: str = "") -> bool:
     """Whether English knows a word (lower case), as written or as its lemma: a stop word, a base

@@ -18,7 +18,17 @@ is the first half of the noun WordNet knows. ("left" read as the verb
 from __future__ import annotations
 
 from .blocks import Block
-from .lexicon import MADE_WORDS, POSITION_VERBS, kind_of, number_value, singular_noun
+from .lexicon import (
+    MADE_WORDS,
+    POSITION_VERBS,
+    has_physical_sense,
+    is_being,
+    is_verb_lemma,
+    kind_of,
+    number_value,
+    participle_stem,
+    singular_noun,
+)
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
@@ -42,6 +52,8 @@ def repair_tags(block: Block) -> None:
     fix_compound_heads(block)
     fix_hyphened_nouns(block)
     fix_nouns_read_as_verbs(block)
+    fix_plural_opening_read_as_verb(block)
+    fix_participles_read_as_nouns(block)
     fix_position_verbs(block)
 
 
@@ -142,6 +154,57 @@ def fix_nouns_read_as_verbs(block: Block) -> None:
             )
             w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
             w.lemma = singular_noun(w.lower) if plural else w.lower
+
+
+def fix_plural_opening_read_as_verb(block: Block) -> None:
+    """ "streetlamps at the gate", "benches under the trees": a sentence's first word read as a
+    verb in -s right before a relation phrase has no subject, so it is a plural noun when its
+    singular names a thing or English knows no such verb (a position verb stays: "Stands …")."""
+    words = block.words
+    if len(words) < 2 or words[0].i != 0:
+        return
+    w = words[0]
+    if not (
+        w.pos == "VERB"
+        and w.tag == "VBZ"
+        and w.relation is None
+        and w.text.isalpha()
+        and w.lower.endswith("s")
+        and w.lower not in POSITION_VERBS
+        and words[1].phrase_start
+    ):
+        return
+    one = singular_noun(w.lower)
+    if has_physical_sense(one) or not (is_verb_lemma(w.lemma) or is_verb_lemma(one)):
+        w.pos, w.tag, w.lemma = "NOUN", "NNS", one
+
+
+def fix_participles_read_as_nouns(block: Block) -> None:
+    """ "the volunteer kneeing in front of him", "a girl smiling at the dog" with the -ing word read
+    as a noun (a compound with the person): an -ing word right after a person or an animal and
+    right before a relation phrase is what they do, when it names no thing and is a verb's form or
+    no noun English knows ("kneeing", misspelt); "a boy painting on the wall" keeps its painting."""
+    from ..vocab.morphy import lookup_senses
+
+    words = block.words
+    for n in range(1, len(words) - 1):
+        w, before, after = words[n], words[n - 1], words[n + 1]
+        if not (
+            w.pos == "NOUN"
+            and w.tag == "NN"
+            and w.relation is None
+            and w.text.isalpha()
+            and w.lower.endswith("ing")
+            and after.phrase_start
+            and before.pos == "NOUN"
+            and before.relation is None
+            and is_being(before.lemma)
+            and not has_physical_sense(w.lower)
+        ):
+            continue
+        stem = participle_stem(w.lower)
+        if stem is not None or not lookup_senses(w.lower):
+            w.pos, w.tag, w.lemma = "VERB", "VBG", stem or w.lower
 
 
 def fix_position_verbs(block: Block) -> None:

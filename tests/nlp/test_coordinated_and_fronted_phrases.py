@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import pytest
 
-from nlp_helpers import codes, compile_text, triples
+from avdt_compiler.nlp.blocks import cut_blocks
+from avdt_compiler.nlp.retag import repair_tags
+
+from nlp_helpers import codes, compile_text, counts, registry, sentence_of, triples
 
 
 @pytest.mark.parametrize(
@@ -41,3 +44,71 @@ def test_phrases_set_in_front_place_the_noun_phrase_after_the_comma(text, expect
 def test_an_and_after_a_fronted_phrase_still_names_a_second_supporter():
     ir, _ = compile_text("behind the bed and the wardrobe, a cat.")
     assert triples(ir) == {("cat", "behind", ("bed",)), ("cat", "behind", ("wardrobe",))}
+
+
+@pytest.mark.parametrize(
+    "text, noun, expected",
+    [
+        # a plural opening the sentence, read as a verb in -s
+        ("lampposts at the gate and beside the bridge.", "lamppost", {"at", "beside"}),
+        ("torches at the entrance and beside the stairs.", "torch", {"at", "beside"}),
+        ("benches under the lime trees and beside the pond.", "bench", {"under", "beside"}),
+    ],
+)
+def test_a_plural_opening_the_sentence_before_its_phrases_is_the_dependent(text, noun, expected):
+    ir, sink = compile_text(text)
+    assert counts(ir)[noun] > 1
+    assert {rel for d, rel, _ in triples(ir) if d == noun} == expected
+    assert len([1 for d, _, _ in triples(ir) if d == noun]) == 2
+    assert "nlp-no-dependent" not in codes(sink)
+
+
+def test_a_position_verb_opening_the_sentence_stays_a_verb():
+    ir, _ = compile_text("Stands a statue in front of the museum.")
+    assert ("statue", "in_front_of", ("museum",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, word, verb",
+    [
+        ("a gift from the nurse kneeing beside the bed.", "kneeing", "kneeing"),  # misspelt: no noun, no verb
+        ("a gift from the nurse squatting beside the bed.", "squatting", "squat"),
+        ("a dog near the farmer crouching behind the tractor.", "crouching", "crouch"),
+    ],
+)
+def test_an_ing_word_read_as_a_noun_after_a_person_before_a_phrase_is_a_participle(text, word, verb):
+    # the small model reads such a word as the head of a compound with the person ("volunteer
+    # kneeing") in some contexts; the repair must not depend on which, so the mis-tag is set here
+    sentence, marks = sentence_of(text)
+    w = next(w for w in sentence.words if w.lower == word)
+    w.pos, w.tag, w.dep = "NOUN", "NN", "pobj"
+    for block in cut_blocks(sentence.words, marks, registry()):
+        repair_tags(block)
+    assert (w.pos, w.tag, w.lemma) == ("VERB", "VBG", verb)
+
+
+def test_an_ing_noun_after_a_person_that_names_a_thing_is_kept():
+    sentence, marks = sentence_of("a boy with the girl painting on the easel.")
+    w = next(w for w in sentence.words if w.lower == "painting")
+    w.pos, w.tag = "NOUN", "NN"
+    for block in cut_blocks(sentence.words, marks, registry()):
+        repair_tags(block)
+    assert w.pos == "NOUN"
+
+
+@pytest.mark.parametrize(
+    "text, who, rel, whom",
+    [
+        ("the nurse kneeing beside the bed.", "nurse", "beside", "bed"),  # misspelt, read as a compound
+        ("the farmer crouching behind the tractor.", "farmer", "behind", "tractor"),
+    ],
+)
+def test_an_ing_word_after_a_person_before_a_phrase_is_what_they_do(text, who, rel, whom):
+    ir, _ = compile_text(text)
+    assert set(counts(ir)) == {who, whom}
+    assert (who, rel, (whom,)) in triples(ir)
+
+
+def test_an_ing_noun_that_names_a_thing_stays_a_noun():
+    ir, _ = compile_text("a girl stands next to the railing by the lake.")
+    assert "railing" in counts(ir)
