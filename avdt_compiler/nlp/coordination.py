@@ -353,6 +353,15 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             related = bool(fact.relations) and (np in fact.dependents or np.role == "supporter")
             np.drop = None if related else "non-physical"
     for np in fact.nouns:
+        if np.likeness is not None and np.drop is None:
+            like, span = np.likeness
+            np.likeness = None  # said once
+            sink.note(
+                f"'{like}' says what '{np.lemma}' looks like, which avdtc does not model; it is left out",
+                span,
+                code="nlp-look",
+            )
+    for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
         if np.drop is not None and id(np) not in warned and _DROP_MESSAGES[np.drop] is not None:

@@ -46,6 +46,7 @@ class NounPosi:
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
     writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
     ellipsis: object | None = None  # a stand-in "it" for a landmark left unsaid ("in front"): `ellipsis.Ellipsis`
+    likeness: tuple[str, Span] | None = None  # "a tent-like roof": what it looks like, left out with a note
 
     @property
     def quantity(self) -> int:
@@ -187,8 +188,9 @@ def _phrase_end(words: list[Word], n: int) -> int:
         w = words[k]
         if w.relation is not None or _in_writing(w):
             break
-        if seen_noun and _hyphened_participle(words, k):
-            seen_noun = False  # "a light-skinned boy": the noun was the first part of an adjective
+        if seen_noun and (_hyphened_participle(words, k) or _hyphened_adjective(words, k)):
+            # "a light-skinned boy", "a tent-like roof": the noun was the first part of an adjective
+            seen_noun = False
             k += 1
             continue
         if seen_noun:
@@ -254,6 +256,21 @@ def _hyphened_participle(words: list[Word], k: int) -> bool:
     )
 
 
+def _hyphened_adjective(words: list[Word], k: int) -> bool:
+    """Whether words[k] is a hyphen glued to an adjective after it that goes on to a noun: "-like"
+    in "a tent-like roof", "-famous" in "a world-famous bridge"."""
+    return (
+        0 < k < len(words) - 2
+        and words[k].text == "-"
+        and not words[k].space_after
+        and not words[k - 1].space_after
+        and words[k + 1].pos == "ADJ"
+        and words[k + 1].relation is None
+        and (words[k + 2].is_nounish or _adjective_like(words[k + 2]))
+        and words[k + 2].relation is None
+    )
+
+
 def _adjective_like(w: Word) -> bool:
     return w.pos == "ADJ" or lx.describes(w.text)
 
@@ -297,6 +314,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         plural=body[head].tag in ("NNS", "NNPS") or _plural_left_singular(body[head]),
     )
     _read_determiner(np, words, bool(poss))
+    before_noun = _without_likeness(np, before_noun)
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
     _read_modifiers(np, before_noun)
@@ -317,6 +335,29 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
         np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
+
+
+# the words that glued to a noun by a hyphen say what a thing looks like, not what it is
+_LIKENESS_WORDS = frozenset({"like", "shaped"})
+
+
+def _without_likeness(np: NounPosi, before_noun: list[Word]) -> list[Word]:
+    """The words before the noun without a likeness ("a tent-like roof", "a heart-shaped box"): the
+    thing it looks like is no attribute (a "silver-like" vase is not made of silver) and no object;
+    `np.likeness` keeps it for its note."""
+    for k in range(len(before_noun) - 2):
+        first, hyphen, last = before_noun[k : k + 3]
+        if (
+            (first.is_nounish or first.pos == "ADJ")
+            and first.text.isalpha()
+            and hyphen.text == "-"
+            and not first.space_after
+            and not hyphen.space_after
+            and last.lower in _LIKENESS_WORDS
+        ):
+            np.likeness = (f"{first.text}-{last.text}", span_of([first, hyphen, last]))
+            return before_noun[:k] + before_noun[k + 3 :]
+    return before_noun
 
 
 def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:

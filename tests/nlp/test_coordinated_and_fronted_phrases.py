@@ -112,3 +112,33 @@ def test_an_ing_word_after_a_person_before_a_phrase_is_what_they_do(text, who, r
 def test_an_ing_noun_that_names_a_thing_stays_a_noun():
     ir, _ = compile_text("a girl stands next to the railing by the lake.")
     assert "railing" in counts(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun, like",
+    [
+        ("a cone-like hat on the scarecrow.", "hat", "cone"),
+        ("a dome-like tent beside the lake.", "tent", "dome"),
+        ("a star-shaped cushion on the sofa.", "cushion", "star"),
+    ],
+)
+def test_what_a_thing_looks_like_is_no_object_and_is_said_in_a_note(text, noun, like):
+    ir, sink = compile_text(text)
+    assert noun in counts(ir)
+    assert like not in counts(ir)
+    assert all(like not in s for _, _, s in triples(ir))
+    notes = [d for d in sink.items if d.code == "nlp-look"]
+    assert len(notes) == 1 and f"'{like}-" in notes[0].message
+
+
+def test_a_likeness_of_a_noun_left_out_goes_with_it():
+    ir, sink = compile_text("children sit in a horseshoe-like arrangement around the teacher.")
+    assert set(counts(ir)) == {"child", "teacher"}
+    assert ("child", "around", ("teacher",)) in triples(ir)
+    assert "nlp-look" not in codes(sink)  # the arrangement's own warning says it is left out
+
+
+def test_a_likeness_of_a_material_is_no_material():
+    ir, _ = compile_text("a glass-like bowl on the table.")
+    bowl = next(o for o in ir.objects if o.noun == "bowl")
+    assert bowl.attributes.material is None
