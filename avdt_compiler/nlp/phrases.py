@@ -153,8 +153,12 @@ def _idiom(words: list[Word], first: int) -> bool:
 
 
 def approximates(words: list[Word], w: Word) -> bool:
-    """ "around 30 pupils", "over 20 chairs": the word modifies a number (about so many), no place."""
-    return w.dep in ("advmod", "quantmod") and 0 <= w.head < len(words) and words[w.head].pos == "NUM"
+    """ "around 30 pupils", "over 20 chairs", "around a dozen boats": the word modifies a number
+    (about so many), no place; "around two tables" (a preposition's object) stays a place."""
+    if w.dep not in ("advmod", "quantmod") or not 0 <= w.head < len(words):
+        return False
+    head = words[w.head]
+    return head.pos == "NUM" or (head.lower in lx.MULTIPLIERS and w.head == w.i + 2 and words[w.i + 1].lower == "a")
 
 
 def mark_relations(words: list[Word], matcher: PhraseMatcher) -> list[RelationMark]:
