@@ -15,6 +15,7 @@ phrases apart; this stage puts them back together, sentence by sentence:
 from __future__ import annotations
 
 from ..diagnostics import Sink
+from ..ir import ROOM_PARTS
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
@@ -402,7 +403,8 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         fact.dependents = [np]
     kept = []
     for r in fact.relations:
-        lost = any(s.drop is not None for s in r.supporters)
+        gone = [s for s in r.supporters if s.drop is not None]
+        lost = bool(gone)
         r.supporters = [s for s in r.supporters if s.drop is None]
         spec = registry.get(r.name)
         if lost and not r.supporters and (region := region_of_place(registry, r.phrase)) is not None:
@@ -411,13 +413,37 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             kept.append(r)
         elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
+        elif lost and (region := _region_of_a_places_part(registry, r, gone)) is not None:
+            r.name = region  # "at the centre of the square": the scene's own centre
+            kept.append(r)
         elif lost:
             fact.placed = True
+            for s in gone:
+                if s.of_part and s.drop in _NO_OBJECT_PLACES:
+                    # "lanterns at the corners of the yard": no room's corners, no object's corners
+                    room = f" (nor is it a room's {s.of_part})" if s.of_part in ROOM_PARTS else ""
+                    sink.warning(
+                        f"the {s.of_part} of the {s.lemma}, which sets the scene, is no object to place by{room}; "
+                        f"'{r.phrase}' is left out",
+                        r.span,
+                        code="nlp-place-part",
+                    )
         else:
             sink.warning(
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
     fact.relations = kept
+
+
+_NO_OBJECT_PLACES = frozenset({"place", "frame"})  # the scene itself or the view of it: no object to be by
+
+
+def _region_of_a_places_part(registry: Registry, r: RelationPosi, gone: list[NounPosi]) -> str | None:
+    """The scene region a part of a place that sets the scene names with the relation's phrase
+    ("at the centre of the square", "on the left side of the park"), when there is one."""
+    if r.supporters or not gone or any(not (s.of_part and s.drop in _NO_OBJECT_PLACES) for s in gone):
+        return None
+    return region_of_place(registry, f"{r.phrase} the {gone[0].of_part} of")
 
 
 def _the_view(np: NounPosi, placed: set[int]) -> bool:

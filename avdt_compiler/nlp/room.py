@@ -489,7 +489,17 @@ def _after_inside(words: list[Word], k: int, inside: frozenset[str]) -> bool:
     mods = _premodifiers(words, k)
     at = k - len(mods) - 1
     if at >= 1 and words[at].lower == "of":
-        return words[at - 1].lower in _INSIDE_OF
+        part = at - 1
+        if words[part].lower not in _INSIDE_OF:
+            return False
+        if PART_NOUNS.get(words[part].lower) in _SIDED:
+            # "a bench at the corner of the church", "a ladder against the wall of the barn": a
+            # corner or a wall a building also has outside; inside it only after an inside phrase
+            # ("in the corner of the barn") or "on" ("a poster on the wall of the shed")
+            before = part - len(_premodifiers(words, part)) - 1
+            if before >= 0 and (words[before].pos == "ADP" or words[before].tag == "IN"):
+                return words[before].lower in inside or words[before].lower == "on"
+        return True
     return at >= 0 and words[at].lower in inside
 
 

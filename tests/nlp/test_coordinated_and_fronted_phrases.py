@@ -142,3 +142,87 @@ def test_a_likeness_of_a_material_is_no_material():
     ir, _ = compile_text("a glass-like bowl on the table.")
     bowl = next(o for o in ir.objects if o.noun == "bowl")
     assert bowl.attributes.material is None
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("torches at the bridge and at the corners of the courtyard garden.", "torch"),
+        ("a swing in the corner of the playground.", "swing"),
+        ("a lamppost at the edge of the park.", "lamppost"),
+    ],
+)
+def test_a_part_of_a_place_that_sets_the_scene_is_said_to_be_left_out(text, noun):
+    ir, sink = compile_text(text)
+    assert all(not s or s[0] != "corner" for d, _, s in triples(ir))  # no room corner (nor a room)
+    assert ir.room is None
+    lost = [d for d in sink.items if d.code == "nlp-place-part"]
+    assert len(lost) == 1 and lost[0].severity == "warning"
+    assert noun in counts(ir)
+
+
+def test_the_centre_of_a_place_is_the_scenes_centre():
+    ir, sink = compile_text("a fountain at the centre of the plaza.")
+    assert ("fountain", "in_centre", ()) in triples(ir)
+    assert "nlp-place-part" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, room",
+    [
+        # a corner or a wall a building has outside: by the building, no room of it
+        ("a goat stands at the corner of the barn.", ("goat", "at", ("barn",)), None),
+        ("a rake leans against the wall of the shed.", ("rake", "against", ("shed",)), None),
+        # inside it: the building is the room
+        ("a goat sleeps in the corner of the barn.", ("goat", "in", ("corner",)), "barn"),
+        ("a fern stands in the corner of the study.", ("fern", "in", ("corner",)), "study"),
+    ],
+)
+def test_the_corner_of_a_building_is_its_rooms_only_from_inside(text, expected, room):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    assert (ir.room.noun if ir.room else None) == room
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a fountain before the museum.", ("fountain", "in_front_of", ("museum",))),
+        ("a dog lies before the fireplace.", ("dog", "in_front_of", ("fireplace",))),
+        ("in the foreground (before the tent) a campfire.", ("campfire", "in_front_of", ("tent",))),
+    ],
+)
+def test_before_a_thing_is_in_front_of_it(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("a boy waits on the steps before noon.", "noon"),
+        ("two girls sit on a bench before sunset.", "sunset"),
+        ("a man reads on the sofa before dinner.", "dinner"),
+    ],
+)
+def test_before_a_time_places_nothing(text, noun):
+    ir, sink = compile_text(text)
+    assert noun not in counts(ir)
+    assert all(rel != "in_front_of" for _, rel, _ in triples(ir))
+    assert any(noun in d.message for d in sink.items)  # left out, and said so
+
+
+@pytest.mark.parametrize(
+    "text, noun, n, expected",
+    [
+        ("around 40 pupils stand in front of the school building.", "pupil", 40, "in_front_of"),
+        ("about 15 sheep graze near the fence.", "sheep", 15, "beside"),
+        ("around a dozen boats lie on the beach.", "boat", 12, "on"),
+        ("About six chairs stand around the table.", "chair", 6, "around"),
+    ],
+)
+def test_around_or_about_before_a_number_is_how_many_not_a_relation(text, noun, n, expected):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == n
+    rels = {(d, rel) for d, rel, _ in triples(ir)}
+    assert rels == {(noun, expected)}
