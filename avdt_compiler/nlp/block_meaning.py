@@ -34,6 +34,9 @@ class RelationPosi:
     # the holder's support, which what it comes with shares when that stands beside or around it
     # ("a pool with sun loungers on a terrace": the loungers are on the terrace too), not on it
     inherited: bool = False
+    # its block came after an "and" that set it beside the clause's other relations ("cups in the
+    # sink and on the shelf"): a place of its own, not one to hand to what the clause is in
+    coordinated: bool = False
 
 
 @dataclass

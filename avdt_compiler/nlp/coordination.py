@@ -745,11 +745,22 @@ def _subjects_only(previous: Fact, fact: Fact) -> list[NounPosi] | None:
     return subjects if subjects and len(subjects) < len(previous.dependents) else None
 
 
+def _listed_before_and(facts: list[Fact], n: int) -> bool:
+    """The n-th fact, phrases only, is an item of a list of phrases closed by "and" after it ("on the
+    table, on the shelf and on the sill": the shelf's)."""
+    for fact in facts[n + 1 :]:
+        if fact.dependents or fact.has_verb or not fact.relations:
+            return False
+        if fact.and_right_before:
+            return True
+    return False
+
+
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
     out: list[Fact] = []
     pending: list[Fact] = []
-    for fact in facts:
+    for n, fact in enumerate(facts):
         if fact.relations and not fact.dependents and fact.of_place:
             listing = bool(out) and out[-1].held_by is not None  # "a church with towers and a sky in …"
             if out and out[-1].dependents and not (out[-1].relations or out[-1].placed or listing) and not pending:
@@ -767,6 +778,11 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 previous.dependents = subjects
                 previous.relations.extend(fact.relations)
             elif out and out[-1].dependents and not pending:
+                if fact.after_and or _listed_before_and(facts, n):
+                    # "cups in the sink and on the shelf", "on the bed, on the chair and on the
+                    # floor": a place of its own, side by side with the first
+                    for r in fact.relations:
+                        r.coordinated = True
                 out[-1].relations.extend(fact.relations)
             else:
                 pending.append(fact)

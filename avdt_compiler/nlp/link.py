@@ -43,9 +43,13 @@ class Target:
     ids: tuple[str, ...] = ()
     held: bool = False  # from "with" / "has": the relation was chosen by the supporter's kind
     inherited: bool = False  # the holder's support, kept when the held relation is a side one
+    coordinated: bool = False  # set beside the clause's other relations by "and" (`RelationPosi.coordinated`)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ids", tuple(o.id for o in self.supporters))
+
+
+_STANDS = frozenset({"top", "inside"})  # the supports a thing stands on or in: one at a time
 
 
 class Linker:
@@ -208,7 +212,16 @@ class Linker:
         for np in r.supporters:
             # "in front of a wooden table and a green table": two tables, not one named twice
             for o in self._supporter(np, r.name, frozenset(named)):
-                targets.append(Target(r.name, (o,), r.span, np.det == "each" or r.each, inherited=r.inherited))
+                targets.append(
+                    Target(
+                        r.name,
+                        (o,),
+                        r.span,
+                        np.det == "each" or r.each,
+                        inherited=r.inherited,
+                        coordinated=r.coordinated,
+                    )
+                )
                 named.add(o.id)
         registry = self.state.registry
         on_top = registry.supporting("top")
@@ -449,6 +462,7 @@ class Linker:
     def _relate(self, dep: Obj, np: NounPosi, targets: list[Target]) -> None:
         registry = self.state.registry
         beside = registry.at_side(ANY_SIDE)
+        rested: tuple[str, tuple[str, ...]] | None = None  # the support this call gave `dep`
         for t in targets:
             if t.name == WEAR:
                 wearer = self._wearer(t.supporters[0])
@@ -494,7 +508,16 @@ class Linker:
                 and support != (t.name, t.ids)
                 and not self.state.all_parts(t.ids)
             ):
-                if self._hand_to_holder(support, t, span) or self._hand_down_to_holder(dep, support, t, span):
+                if not t.coordinated and (
+                    self._hand_to_holder(support, t, span) or self._hand_down_to_holder(dep, support, t, span)
+                ):
+                    continue  # not "cups in the sink and on the shelf": two places, no chain
+                if (
+                    support == rested
+                    and t.coordinated
+                    and spec.support in _STANDS
+                    and self._split_between_supports(dep, np, t, span)
+                ):
                     continue
                 self.sink.warning(
                     f"'{dep.id}' already rests {support[0]} {' '.join(support[1])}; '{t.name}' is ignored",
@@ -503,6 +526,33 @@ class Linker:
                 )
                 continue
             self.state.add_relation(dep, t.name, t.ids, span)
+            if spec is not None and spec.support in _STANDS and support is None:
+                rested = (t.name, t.ids)
+
+    def _split_between_supports(self, dep: Obj, np: NounPosi, t: Target, span: Span) -> bool:
+        """ "flags on the roof and on the tower", "cups in the sink and on the shelf": a group the
+        same clause stands on or in two things, the second after "and" (`Target.coordinated`), is
+        some on each (`_STANDS`; under a tree and on a terrace is no choice of places); an explicit
+        number is shared out, a bare plural is several on each. The others are an object of their
+        own, with a note."""
+        if dep.count < 2 or np.pronoun or not (np.plural or (np.count or 1) > 1):
+            return False
+        if self.state.would_cycle(dep, t.ids):
+            return False
+        if np.count is not None:
+            count = dep.count // 2
+            dep.count -= count
+        else:
+            count = dep.count
+        other = self._new(np, count=count, like=dep)
+        self.state.add_relation(other, t.name, t.ids, span)
+        self.sink.note(
+            f"'{dep.noun}' stands in two places: some {self.state.support_of(dep)[0]} "
+            f"{' '.join(self.state.support_of(dep)[1])}, the others ('{other.id}') {t.name} {' '.join(t.ids)}",
+            span,
+            code="nlp-split-support",
+        )
+        return True
 
     def _hand_to_holder(self, support: tuple[str, tuple[str, ...]], t: Target, span: Span) -> bool:
         """ "A toothbrush in a cup stands on the washbasin": the thing already rests in its holder,

@@ -226,3 +226,58 @@ def test_around_or_about_before_a_number_is_how_many_not_a_relation(text, noun, 
     assert counts(ir)[noun] == n
     rels = {(d, rel) for d, rel, _ in triples(ir)}
     assert rels == {(noun, expected)}
+
+
+def test_a_group_on_two_things_at_once_is_some_on_each():
+    ir, sink = compile_text("Eight mugs stand on the counter and on the windowsill.")
+    on = {s: o.count for o in ir.objects for r in ir.relations if r.dependent == o.id for s in r.supporters}
+    assert sorted(on) == ["counter", "windowsill"] and sum(on.values()) == 8
+    assert "nlp-split-support" in codes(sink) and "nlp-second-support" not in codes(sink)
+
+
+def test_a_bare_plural_on_two_things_is_several_on_each():
+    ir, _ = compile_text("books lie on the bed, and on the chair.")
+    assert {("book", "on", ("bed",)), ("book", "on", ("chair",))} <= triples(ir)
+    assert all(o.count > 1 for o in ir.objects if o.noun == "book")
+
+
+def test_one_thing_on_two_things_keeps_the_first_and_says_so():
+    ir, sink = compile_text("a kitten sleeps on the rug and also on the cushion.")
+    assert triples(ir) == {("kitten", "on", ("rug",))}
+    assert "nlp-second-support" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, first, second",
+    [
+        ("jars in the cupboard and on the counter.", ("jar", "in", ("cupboard",)), ("jar", "on", ("counter",))),
+        ("ducks on the jetty and in the boats.", ("duck", "on", ("jetty",)), ("duck", "in", ("boat",))),
+    ],
+)
+def test_two_places_joined_by_and_are_no_chain_of_holders(text, first, second):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert first in got and second in got
+    holders = {first[2][0], second[2][0]}
+    assert not any(d in holders for d, _, _ in got)  # the cupboard is not on the counter
+
+
+def test_a_thing_in_its_holder_on_a_support_is_still_a_chain():
+    ir, _ = compile_text("A pencil in a mug stands on the desk.")
+    assert triples(ir) == {("pencil", "in", ("mug",)), ("mug", "on", ("desk",))}
+
+
+def test_a_list_of_places_closed_by_and_is_some_on_each():
+    ir, sink = compile_text("candles stand on the piano, on the mantelpiece and on the sideboard.")
+    assert {s for d, rel, s in triples(ir) if d == "candle" and rel == "on"} == {
+        ("piano",),
+        ("mantelpiece",),
+        ("sideboard",),
+    }
+    assert "nlp-second-support" not in codes(sink)
+
+
+def test_a_support_the_text_did_not_coordinate_is_no_second_place():
+    # the clothes' phrase of 'others' is no second place of the kids
+    ir, _ = compile_text("pupils on a big lawn, some dressed in green, others in yellow.")
+    assert sum(o.count for o in ir.objects if o.noun == "pupil") <= 3
