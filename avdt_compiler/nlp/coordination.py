@@ -278,7 +278,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             if joined and _after_fronted(joined, fact):
                 # "On the table, a vase", "on the left (before the man) a desk and a vase": the
                 # phrases set in front are the fragment's; it is no further supporter of the last one
-                fact.last_role = "dependent"
+                fact.last_role, fact.fronted = "dependent", True
                 joined.append(fact)
             elif joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it
@@ -338,7 +338,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         spec = registry.get(r.name)
         inside = spec is not None and spec.support == "inside"
         for s in r.supporters:
-            if s.drop == "building":
+            if r.phrase in lx.TEMPORAL_PREPOSITIONS and _an_occasion(s):
+                s.drop = "time"  # "before noon", "before the match", "before dinner": when, not where
+            elif s.drop == "building":
                 s.drop = "place" if inside else None  # "in the library" vs "behind the garage"
             elif s.drop == "non-physical" and lx.is_time(s.lemma):
                 s.drop = "time"  # "at night", "in the morning": when, not where
@@ -444,6 +446,17 @@ def _region_of_a_places_part(registry: Registry, r: RelationPosi, gone: list[Nou
     if r.supporters or not gone or any(not (s.of_part and s.drop in _NO_OBJECT_PLACES) for s in gone):
         return None
     return region_of_place(registry, f"{r.phrase} the {gone[0].of_part} of")
+
+
+def _an_occasion(np: NounPosi) -> bool:
+    """A time or an event after a preposition that says when too (`lexicon.TEMPORAL_PREPOSITIONS`):
+    one WordNet reads so ("the wedding", "the match"), or a bare situation ("before dinner",
+    "before school"), not a thing the catalog models ("before the fire")."""
+    if np.pronoun or np.part:
+        return False
+    if np.drop == "place":  # "sunset" is a place too (the west), but mostly a time
+        return (np.det == "bare" and np.lemma in lx.SITUATIONS) or lx.is_time(np.lemma)
+    return np.drop in (None, "non-physical", "abstract", "time") and lx.is_occasion(np.lemma)
 
 
 def _the_view(np: NounPosi, placed: set[int]) -> bool:
@@ -668,15 +681,26 @@ def _refers_back(fact: Fact) -> bool:
 
 
 def _after_fronted(joined: list[Fact], fragment: Fact) -> bool:
-    """A bare noun phrase after a comma or a bracket that follows only relation phrases set in
-    front of the sentence ("On the table, a vase", "in front of the house (under a tree) a
-    bench"): it is what they place, not one more of their supporters, which an "and" would join
-    ("in front of the sofa and the armchair")."""
+    """A bare noun phrase after a comma or a bracket that follows only relation phrases, set in
+    front of the sentence or of a clause of their own ("On the table, a vase", "in front of the
+    house (under a tree) a bench", "…, a lamp, and behind it, a chair"): it is what they place, not
+    one more of their supporters, which an "and" would join ("in front of the sofa and the armchair")."""
     if fragment.and_right_before or fragment.has_verb:
         return False
-    return all(
-        f.relations and not f.dependents and not f.has_verb and f.holder is None and f.held_by is None for f in joined
-    )
+    run = 0
+    for f in reversed(joined):
+        if not (f.relations and not f.dependents and not f.has_verb and f.holder is None and f.held_by is None):
+            break
+        run += 1
+    return run > 0 and (run == len(joined) or joined[-run].after_and)
+
+
+def _before_fronted(facts: list[Fact], n: int) -> bool:
+    """The n-th fact, phrases only, is set in front of the bare noun phrase they place (`Fact.fronted`)."""
+    for fact in facts[n + 1 :]:
+        if fact.dependents or not fact.relations:
+            return fact.fronted
+    return False
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
@@ -777,7 +801,7 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 previous.standalone += [d for d in previous.dependents if d not in subjects]
                 previous.dependents = subjects
                 previous.relations.extend(fact.relations)
-            elif out and out[-1].dependents and not pending:
+            elif out and out[-1].dependents and not pending and not _before_fronted(facts, n):
                 if fact.after_and or _listed_before_and(facts, n):
                     # "cups in the sink and on the shelf", "on the bed, on the chair and on the
                     # floor": a place of its own, side by side with the first

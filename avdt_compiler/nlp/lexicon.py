@@ -217,6 +217,20 @@ def is_look(lemma: str) -> bool:
     return bool(lemma) and not _modelled(lemma) and wordnet_look(lemma) and not is_condition(lemma)
 
 
+# Prepositions that say when as well as where: "before the house" is in front of it, "before
+# noon" is a time. The relation phrase is the registry's (in_front_of has "before").
+TEMPORAL_PREPOSITIONS = frozenset({"before", "after", "until", "till", "during"})
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_occasion(lemma: str) -> bool:
+    """A time or an event one can be before ("the wedding", "the match", "sunrise"): WordNet reads
+    it so often enough, and none of the catalog's kinds is called so ("before the fire" is by a fire)."""
+    from ..vocab.categories import is_occasion as wordnet_occasion
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_occasion(lemma)
+
+
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of

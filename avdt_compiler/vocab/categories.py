@@ -249,6 +249,15 @@ def is_time(lemma: str) -> bool:
     return total > 0 and sum(s.weight for s in senses if s.lexname == "noun.time") >= 0.5 * total
 
 
+OCCASION_LEXNAMES = frozenset({"noun.time", "noun.event", "noun.act"})
+
+
+def is_occasion(lemma: str) -> bool:
+    """Whether a noun can name a time or an event ("noon", "the wedding", "the match", "the
+    fire"): its time, event and act senses weigh at least PROMINENT of its heaviest sense."""
+    return _prominent_in(lemma, OCCASION_LEXNAMES)
+
+
 CONDITION_LEXNAMES = frozenset({"noun.phenomenon", "noun.state"})
 
 

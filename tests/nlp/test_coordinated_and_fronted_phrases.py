@@ -41,6 +41,12 @@ def test_phrases_set_in_front_place_the_noun_phrase_after_the_comma(text, expect
     assert "nlp-no-dependent" not in codes(sink)
 
 
+def test_phrases_set_in_front_of_a_second_clause_place_its_noun_phrase():
+    ir, _ = compile_text("Beside the sink, a towel rail, and above it, a small mirror.")
+    assert ("towel rail", "beside", ("sink",)) in triples(ir)
+    assert {d for d, rel, _ in triples(ir) if rel == "above"} == {"mirror"}
+
+
 def test_an_and_after_a_fronted_phrase_still_names_a_second_supporter():
     ir, _ = compile_text("behind the bed and the wardrobe, a cat.")
     assert triples(ir) == {("cat", "behind", ("bed",)), ("cat", "behind", ("wardrobe",))}
@@ -203,13 +209,21 @@ def test_before_a_thing_is_in_front_of_it(text, expected):
         ("a boy waits on the steps before noon.", "noon"),
         ("two girls sit on a bench before sunset.", "sunset"),
         ("a man reads on the sofa before dinner.", "dinner"),
+        ("two boys kick a ball on the lawn before the match.", "match"),  # a physical reading too
+        ("a limousine waits beside the chapel before the ceremony.", "ceremony"),
     ],
 )
 def test_before_a_time_places_nothing(text, noun):
     ir, sink = compile_text(text)
     assert noun not in counts(ir)
     assert all(rel != "in_front_of" for _, rel, _ in triples(ir))
-    assert any(noun in d.message for d in sink.items)  # left out, and said so
+    said = [d for d in sink.items if noun in d.message]
+    assert [d.code for d in said] == ["nlp-time"] and said[0].severity == "note"
+
+
+def test_before_a_thing_the_catalog_models_stays_a_place():
+    ir, _ = compile_text("a cat sleeps before the fire.")
+    assert ("cat", "in_front_of", ("fire",)) in triples(ir)
 
 
 @pytest.mark.parametrize(
