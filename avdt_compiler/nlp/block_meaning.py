@@ -37,6 +37,9 @@ class RelationPosi:
     # a side of the scene said with its other axis ("a sofa with a table on the left in the
     # background"): a cell of the picture, never read as a side of a "with" holder
     in_scene: bool = False
+    # its block came after an "and" that set it beside the clause's other relations ("cups in the
+    # sink and on the shelf"): a place of its own, not one to hand to what the clause is in
+    coordinated: bool = False
 
 
 @dataclass
@@ -62,6 +65,7 @@ class Fact:
     list_holder: NounPosi | None = None  # the same, also for a with noun with its own relation ("with a TV on top")
     noted_for: NounPosi | None = None  # a note's "with" noun is no object ("a girl with a happy smile"): its holder
     verb_at: int | None = None  # word index of its block's first verb: nouns before it are the subject
+    fronted: bool = False  # a bare noun phrase the phrases before it place: "On the desk, a lamp"
 
     @property
     def nouns(self) -> list[NounPosi]:

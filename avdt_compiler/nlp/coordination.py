@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..diagnostics import Sink
+from ..ir import ROOM_PARTS
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
@@ -364,7 +365,12 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             joined.append(fact)
             continue
         if _is_fragment(fact):
-            if joined and _after_part(joined[-1], fact):
+            if joined and _after_fronted(joined, fact):
+                # "On the table, a vase", "on the left (before the man) a desk and a vase": the
+                # phrases set in front are the fragment's; it is no further supporter of the last one
+                fact.last_role, fact.fronted = "dependent", True
+                joined.append(fact)
+            elif joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it
             elif joined and id(joined[-1]) in going_on:
                 # "a castle with towers and arches, a river": the river is the sentence's, not the castle's
@@ -375,8 +381,6 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
                     joined.append(fact)
                 else:
                     _append_fragment(main, fact, registry)
-            elif joined and _fronted_dependent(joined, facts, n):
-                joined.append(fact)  # "On the shelf, a box.": the relations before are the box's (`_share_dependents`)
             elif joined and _placed_item_before(joined[-1], registry):
                 joined.append(fact)  # "a shower on the left, a toilet and a sink": the toilet is not on the left
             elif joined:
@@ -426,7 +430,9 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         spec = registry.get(r.name)
         inside = spec is not None and spec.support == "inside"
         for s in r.supporters:
-            if s.drop == "building":
+            if r.phrase in lx.TEMPORAL_PREPOSITIONS and _an_occasion(s):
+                s.drop = "time"  # "before noon", "before the match", "before dinner": when, not where
+            elif s.drop == "building":
                 # "in the library" vs "behind the garage"; "at the bakery" too is where one is, for
                 # an establishment WordNet reads as a place ("a taxi at the hotel" stands by a building)
                 at_place = r.name == "at" and lx.is_establishment(s.lemma)
@@ -444,6 +450,15 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             # a noun with a physical reading that stands in a spatial relation means that reading
             related = bool(fact.relations) and (np in fact.dependents or np.role == "supporter")
             np.drop = None if related else "non-physical"
+    for np in fact.nouns:
+        if np.likeness is not None and np.drop is None:
+            like, span = np.likeness
+            np.likeness = None  # said once
+            sink.note(
+                f"'{like}' says what '{np.lemma}' looks like, which avdtc does not model; it is left out",
+                span,
+                code="nlp-look",
+            )
     for np in fact.nouns:
         if np.drop == "building":
             np.drop = None
@@ -485,7 +500,8 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
         fact.dependents = [np]
     kept = []
     for r in fact.relations:
-        lost = any(s.drop is not None for s in r.supporters)
+        gone = [s for s in r.supporters if s.drop is not None]
+        lost = bool(gone)
         r.supporters = [s for s in r.supporters if s.drop is None]
         spec = registry.get(r.name)
         if lost and not r.supporters and (region := region_of_place(registry, r.phrase)) is not None:
@@ -494,13 +510,48 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             kept.append(r)
         elif r.supporters or (spec is not None and spec.arity == 0):
             kept.append(r)
+        elif lost and (region := _region_of_a_places_part(registry, r, gone)) is not None:
+            r.name = region  # "at the centre of the square": the scene's own centre
+            kept.append(r)
         elif lost:
             fact.placed = True
+            for s in gone:
+                if s.of_part and s.drop in _NO_OBJECT_PLACES:
+                    # "lanterns at the corners of the yard": no room's corners, no object's corners
+                    room = f" (nor is it a room's {s.of_part})" if s.of_part in ROOM_PARTS else ""
+                    sink.warning(
+                        f"the {s.of_part} of the {s.lemma}, which sets the scene, is no object to place by{room}; "
+                        f"'{r.phrase}' is left out",
+                        r.span,
+                        code="nlp-place-part",
+                    )
         else:
             sink.warning(
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
     fact.relations = kept
+
+
+_NO_OBJECT_PLACES = frozenset({"place", "frame"})  # the scene itself or the view of it: no object to be by
+
+
+def _region_of_a_places_part(registry: Registry, r: RelationPosi, gone: list[NounPosi]) -> str | None:
+    """The scene region a part of a place that sets the scene names with the relation's phrase
+    ("at the centre of the square", "on the left side of the park"), when there is one."""
+    if r.supporters or not gone or any(not (s.of_part and s.drop in _NO_OBJECT_PLACES) for s in gone):
+        return None
+    return region_of_place(registry, f"{r.phrase} the {gone[0].of_part} of")
+
+
+def _an_occasion(np: NounPosi) -> bool:
+    """A time or an event after a preposition that says when too (`lexicon.TEMPORAL_PREPOSITIONS`):
+    one WordNet reads so ("the wedding", "the match"), or a bare situation ("before dinner",
+    "before school"), not a thing the catalog models ("before the fire")."""
+    if np.pronoun or np.part:
+        return False
+    if np.drop == "place":  # "sunset" is a place too (the west), but mostly a time
+        return (np.det == "bare" and np.lemma in lx.SITUATIONS) or lx.is_time(np.lemma)
+    return np.drop in (None, "non-physical", "abstract", "time") and lx.is_occasion(np.lemma)
 
 
 def _the_view(np: NounPosi, placed: set[int]) -> bool:
@@ -793,23 +844,27 @@ def _refers_back(fact: Fact) -> bool:
     return any(s.pronoun not in (None, lx.RECIPROCAL) for r in fact.relations for s in r.supporters)
 
 
-def _fronted_dependent(joined: list[Fact], facts: list[Fact], n: int) -> bool:
-    """The fragment `facts[n]` is what fronted relations place: every fact before it in the
-    sentence is a relation with no dependent and no verb ("On the shelf, a box.", "on the left
-    (next to the door) a desk"), and no "and" joins it to their last landmark ("in front of the
-    sofa and the armchair" names two). A list after a comma that a later comma ends names
-    landmarks ("next to the sofa, the chair and the lamp, a rug"): the rug is the dependent."""
-    fragment = facts[n]
-    if fragment.and_right_before or not all(
-        f.relations and not (f.dependents or f.standalone or f.has_verb or f.unknown) for f in joined
-    ):
+def _after_fronted(joined: list[Fact], fragment: Fact) -> bool:
+    """A bare noun phrase after a comma or a bracket that follows only relation phrases, set in
+    front of the sentence or of a clause of their own ("On the table, a vase", "in front of the
+    house (under a tree) a bench", "…, a lamp, and behind it, a chair"): it is what they place, not
+    one more of their supporters, which an "and" would join ("in front of the sofa and the armchair")."""
+    if fragment.and_right_before or fragment.has_verb:
         return False
-    for later in facts[n + 1 :]:
-        if not _is_fragment(later):
-            return True
-        if not later.and_right_before:
-            return False  # "…, the chair and the lamp, a rug": the rug is what they place
-    return True
+    run = 0
+    for f in reversed(joined):
+        if not (f.relations and not f.dependents and not f.has_verb and f.holder is None and f.held_by is None):
+            break
+        run += 1
+    return run > 0 and (run == len(joined) or joined[-run].after_and)
+
+
+def _before_fronted(facts: list[Fact], n: int) -> bool:
+    """The n-th fact, phrases only, is set in front of the bare noun phrase they place (`Fact.fronted`)."""
+    for fact in facts[n + 1 :]:
+        if fact.dependents or not fact.relations:
+            return fact.fronted
+    return False
 
 
 def _after_part(previous: Fact, fragment: Fact) -> bool:
@@ -898,11 +953,22 @@ def _subjects_only(previous: Fact, fact: Fact) -> list[NounPosi] | None:
     return subjects if subjects and len(subjects) < len(previous.dependents) else None
 
 
+def _listed_before_and(facts: list[Fact], n: int) -> bool:
+    """The n-th fact, phrases only, is an item of a list of phrases closed by "and" after it ("on the
+    table, on the shelf and on the sill": the shelf's)."""
+    for fact in facts[n + 1 :]:
+        if fact.dependents or fact.has_verb or not fact.relations:
+            return False
+        if fact.and_right_before:
+            return True
+    return False
+
+
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
     out: list[Fact] = []
     pending: list[Fact] = []
-    for fact in facts:
+    for n, fact in enumerate(facts):
         if fact.relations and not fact.dependents and fact.of_place:
             listing = bool(out) and out[-1].held_by is not None  # "a church with towers and a sky in …"
             if out and out[-1].dependents and not (out[-1].relations or out[-1].placed or listing) and not pending:
@@ -919,7 +985,12 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 previous.standalone += [d for d in previous.dependents if d not in subjects]
                 previous.dependents = subjects
                 previous.relations.extend(fact.relations)
-            elif out and out[-1].dependents and not pending:
+            elif out and out[-1].dependents and not pending and not _before_fronted(facts, n):
+                if fact.after_and or _listed_before_and(facts, n):
+                    # "cups in the sink and on the shelf", "on the bed, on the chair and on the
+                    # floor": a place of its own, side by side with the first
+                    for r in fact.relations:
+                        r.coordinated = True
                 out[-1].relations.extend(fact.relations)
             else:
                 pending.append(fact)

@@ -229,6 +229,20 @@ def is_look(lemma: str) -> bool:
     return bool(lemma) and not _modelled(lemma) and wordnet_look(lemma) and not is_condition(lemma)
 
 
+# Prepositions that say when as well as where: "before the house" is in front of it, "before
+# noon" is a time. The relation phrase is the registry's (in_front_of has "before").
+TEMPORAL_PREPOSITIONS = frozenset({"before", "after", "until", "till", "during"})
+
+
+@functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
+def is_occasion(lemma: str) -> bool:
+    """A time or an event one can be before ("the wedding", "the match", "sunrise"): WordNet reads
+    it so often enough, and none of the catalog's kinds is called so ("before the fire" is by a fire)."""
+    from ..vocab.categories import is_occasion as wordnet_occasion
+
+    return bool(lemma) and not _modelled(lemma) and wordnet_occasion(lemma)
+
+
 @functools.lru_cache(maxsize=8192)  # cached, like `is_physical`
 def is_time(lemma: str) -> bool:
     """A time, not a thing ("at night", "at noon"): WordNet's readings are mostly times and none of
@@ -482,6 +496,34 @@ def _english_words() -> frozenset[str]:
     lookups = load_pipeline().get_pipe("lemmatizer").lookups
     index = lookups.get_table("lemma_index") if "lemma_index" in lookups.tables else {}
     return frozenset(w for pos in index.keys() for w in index[pos]) | frozenset(STOP_WORDS)
+
+
+@functools.lru_cache(maxsize=1)
+def _verb_lemmas() -> frozenset[str]:
+    """The base forms the English model's lemmatizer knows as verbs (WordNet's)."""
+    from .spacy_model import load_pipeline
+
+    lookups = load_pipeline().get_pipe("lemmatizer").lookups
+    index = lookups.get_table("lemma_index") if "lemma_index" in lookups.tables else {}
+    return frozenset(index["verb"]) if "verb" in index else frozenset()
+
+
+def is_verb_lemma(lemma: str) -> bool:
+    """Whether English knows `lemma` as the base form of a verb ("bench", "kneel"; not "lamp")."""
+    return lemma in _verb_lemmas()
+
+
+@functools.lru_cache(maxsize=4096)
+def participle_stem(word: str) -> str | None:
+    """The verb an -ing form is of ("kneeling" → kneel, "squatting" → squat, "smiling" → smile),
+    by the regular spelling rules, when the lemmatizer knows that verb; else None."""
+    if not word.endswith("ing") or len(word) < 6:
+        return None
+    stem = word[:-3]
+    candidates = [stem, stem + "e"]
+    if len(stem) > 2 and stem[-1] == stem[-2]:
+        candidates.insert(0, stem[:-1])  # "squatting"
+    return next((c for c in candidates if is_verb_lemma(c)), None)
 
 
 @functools.lru_cache(maxsize=8192)
