@@ -594,20 +594,17 @@ def _described_apart(nouns: list[NounPosi], fact: Fact) -> bool:
 def _item_of_its_own(fact: Fact, closed: bool, later: list[Fact]) -> bool:
     """A comma sets the fact apart from the bare nouns waiting before it, and its relation is its
     own item's, not the whole list's: the waiting list was `closed` by an "and" ("sofas and
-    armchairs, a piano on the left"), or an "and" goes on after it with one more item that has
-    its own place ("a wardrobe, a lamp on the desk and a rug on the floor"). With no comma the
-    list shares it ("sand, stones and boulders in the background")."""
+    armchairs, a piano on the left"), or an "and" goes on after it with one more item, which makes
+    it a middle item of the list ("a wardrobe, a lamp on the desk and a rug on the floor", "a
+    stove, a sink under the window and a fridge"). After the list's last item the list shares it
+    ("sand, stones and boulders in the background")."""
     if fact.and_right_before or fact.has_verb or not fact.dependents:
         return False
     if closed:
         return True
     following = next((f for f in later if f.dependents or f.relations or f.standalone), None)
     return bool(
-        following is not None
-        and following.and_right_before
-        and following.dependents
-        and (following.relations or following.placed)
-        and not following.has_verb
+        following is not None and following.and_right_before and following.dependents and not following.has_verb
     )
 
 

@@ -277,3 +277,25 @@ def test_things_that_fit_share_what_they_are_in():
     ir, sink = compile_text("Three apples and two pears lie in the fruit bowl.")
     assert {("apple", "in", ("fruit bowl",)), ("pear", "in", ("fruit bowl",))} <= triples(ir)
     assert "nlp-implausible" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, own, free",
+    [
+        (
+            "A kitchen with a cooker, a sink under the window and a dishwasher.",
+            ("sink", "under", ("window",)),
+            ["cooker"],
+        ),
+        ("A teddy, a doll on the shelf and a ball.", ("doll", "on", ("shelf",)), ["teddy", "ball"]),
+    ],
+)
+def test_a_relation_of_a_middle_list_item_is_that_items(text, own, free):
+    ir, _ = compile_text(text)
+    assert own in triples(ir)
+    assert not any(d in free for d, _, _ in triples(ir))
+
+
+def test_a_relation_after_the_last_list_item_is_the_whole_lists():
+    ir, _ = compile_text("Pebbles, shells and driftwood on the beach.")
+    assert {("pebble", "on", ("beach",)), ("shell", "on", ("beach",))} <= triples(ir)
