@@ -69,7 +69,17 @@ def _between_adjectives(words: list[Word], k: int) -> bool:
     before = words[k - 1]
     # "light-skinned, fair-haired": a participle glued by a hyphen is an adjective's last part
     hyphened = k >= 2 and words[k - 2].text == "-" and not words[k - 2].space_after and before.tag in ("VBN", "VBD")
-    return (_is_adjective(before) or hyphened) and _is_adjective(words[k + 1])
+    return (_is_adjective(before) or hyphened) and (_is_adjective(words[k + 1]) or _measure_ahead(words, k + 1))
+
+
+def _measure_ahead(words: list[Word], k: int) -> bool:
+    """ "a large, brown, 18 story building", "an old, 12-storey hotel": a number, a singular
+    measure noun (with or without a hyphen) and the singular head: more of the same noun phrase."""
+    j = k + 1
+    if j < len(words) and words[j].text == "-":
+        j += 1
+    # (the head may still be tagged as the -ing verb the retagger turns back into the noun)
+    return words[k].pos == "NUM" and j + 1 < len(words) and words[j].tag == "NN" and words[j + 1].tag in ("NN", "VBG")
 
 
 def _each_with(words: list[Word], k: int) -> bool:

@@ -154,6 +154,16 @@ def fix_nouns_read_as_verbs(block: Block) -> None:
             )
             w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
             w.lemma = singular_noun(w.lower) if plural else w.lower
+        elif (
+            w.relation is None
+            and w.tag == "VBG"
+            and before.tag == "NN"
+            and before.dep == "compound"
+            and kind_of(w.lower)
+        ):
+            # "an 18 story building with …": the parser's compound before an -ing word the catalog
+            # models as a thing (a building, a painting) makes it that thing, the compound's head
+            w.pos, w.tag, w.lemma = "NOUN", "NN", w.lower
 
 
 def fix_plural_opening_read_as_verb(block: Block) -> None:

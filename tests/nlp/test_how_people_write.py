@@ -1251,3 +1251,19 @@ def test_a_named_place_is_a_place_only_when_the_text_names_it(text, thing, place
         assert ("tyre", "behind", ("shed",)) in triples(ir)
     else:
         assert place not in nouns and "nlp-place" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun, attrs",
+    [
+        ("A tall, grey, 20 story building with flags in front.", "building", {"color": "grey"}),
+        ("An old, 12-storey hotel.", "hotel", {}),
+    ],
+)
+def test_a_measure_after_comma_separated_adjectives_is_one_thing(text, noun, attrs):
+    ir, _ = compile_text(text)
+    (obj,) = [o for o in ir.objects if o.noun == noun]
+    assert obj.count == 1
+    assert all(getattr(obj.attributes, k) == v for k, v in attrs.items())
+    if "flags" in text:
+        assert ("flag", "in_front_of", (noun,)) in triples(ir)
