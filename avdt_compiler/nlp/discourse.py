@@ -34,6 +34,7 @@ class Obj:
     worn_by: str | None = None  # clothing a person wears ("a man in a red dress"): not an object
     part: bool = False  # a part of the room (`wall_back`): a supporter only, never written as an object
     owner: str = ""  # "the teacher's desk": who it belongs to; only that possessive names it again
+    origin: str = ""  # the id of the group it was split out of ("two cups, one on the table"), or ""
 
 
 @dataclass
@@ -67,7 +68,7 @@ class Discourse:
         self.clock = 0
         # (dependents, supporters, the relations that placed them) of the latest facts
         self.recent: list[tuple[list[Obj], list[Obj], frozenset[str]]] = []
-        self.singled: dict[str, str] = {}  # noun -> id of the instance last picked by ordinal / "one"
+        self.picked: set[str] = set()  # ids of the instances picked by an ordinal, "one" or "the other"
         self.parts: dict[str, Obj] = {}  # part id -> the room part as a supporter
 
     # ── objects ──────────────────────────────────────────────────────────────────────────────
@@ -166,19 +167,37 @@ class Discourse:
         seen = 0
         for o in objs:
             if k <= seen + o.count:
-                return self.split(o, k)
+                return self.split(o, k, at=k - seen)
             seen += o.count
         return None
 
-    def split(self, group: Obj, number: int | None = None) -> Obj:
-        """One instance of `group` as an object of its own, with copies of the group's relations."""
-        if group.count == 1:
+    def split(self, group: Obj, number: int | None = None, at: int | None = None) -> Obj:
+        """One instance of `group` as an object of its own, with copies of the group's relations:
+        its `at`-th (1-based; the last when not said). Ordinals go on counting the noun's instances
+        in order: the first keeps the group's object and the rest become a group after it ("the
+        first box"), a middle one comes between the instances before it (the group) and those
+        after it (a new group of their own)."""
+        total = group.count
+        if total == 1:
             return group
-        group.count -= 1
-        obj = self.new_object(group.noun, 1, group.attrs, group.span, group.comment, after=group, number=number)
-        if group.was_dependent:
+        at = total if at is None else at
+        if at == 1:
+            group.count = 1
+            self._copy(group, total - 1, group)
+            return group
+        group.count = at - 1
+        obj = self._copy(group, 1, group, number)
+        if at < total:
+            self._copy(group, total - at, obj)  # "the second of three boxes": the third comes after it
+        return obj
+
+    def _copy(self, like: Obj, count: int, after: Obj, number: int | None = None) -> Obj:
+        """A new object of `count` instances like `like` (its attributes and relations), after `after`."""
+        obj = self.new_object(like.noun, count, like.attrs, like.span, like.comment, after=after, number=number)
+        obj.origin = like.origin or like.id
+        if like.was_dependent:
             self.mark_dependent(obj)
-        for rel in [r for r in self.relations if r.dependent == group.id]:
+        for rel in [r for r in self.relations if r.dependent == like.id]:
             self.add_relation(obj, rel.name, rel.supporters, rel.span)
         return obj
 

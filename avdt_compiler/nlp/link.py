@@ -56,12 +56,14 @@ class Linker:
         self.sink = sink
         self.comment = ""
         self._sentence_objs: list[tuple[int, Obj]] = []  # (word index, object): what "which" refers to
+        self._picked: dict[tuple[int, int], Obj] = {}  # (first, last word) of a phrase -> the instance it picked
         self._sourcing = False  # the fact being linked has SOURCE relations (`_source`)
         self._sources: list[tuple[list[Obj], Obj, NounPosi, RelationPosi]] = []  # placed at the sentence's end
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
         self._sentence_objs = []
+        self._picked = {}
 
     def link(self, fact: Fact) -> None:
         """Link one fact: its supporters, then its dependents, then record the relations."""
@@ -100,7 +102,11 @@ class Linker:
         froms = [(np, o, r) for r in sources for np in r.supporters for o in self._supporter(np)]
         supporters = list({o.id: o for t in targets for o in t.supporters}.values())
         supporters += [o for _, o, _ in froms if o not in supporters]
-        self.state.remember(dependents, supporters, frozenset(t.name for t in targets))
+        # what a verb had besides its subject ("two are preparing food using bowls") is no
+        # dependent "they" names before the subject: it comes after the supporters
+        aside = [o for o in dependents[len(eaters) :] if o not in supporters] if eaters else []
+        said = eaters if eaters else dependents
+        self.state.remember(said, supporters + aside, frozenset(t.name for t in targets))
         for r in reciprocal:
             self._reciprocal(dependents, r)
         self._sources += [(eaters, source, np, r) for np, source, r in froms]
@@ -236,6 +242,8 @@ class Linker:
             return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
             return self._antecedent(np, relation)
+        if np.elided and not self._name_elided(np):
+            return []  # "The other one holds a lamp." with nothing named before: warned
         state = self.state
         if np.owner:
             objs = [self._owned(np)]
@@ -322,7 +330,7 @@ class Linker:
             return [self._new(np)]
         if np.owner:
             return [self._fresh_if_conflict(self._owned(np), np, targets)]
-        picked = self._pick(np)
+        picked = self._pick(np, targets)
         if picked is not None:
             return [self._fresh_if_conflict(picked, np, targets)]
         latest = self.state.latest(np.lemma, np.attrs)
@@ -376,6 +384,7 @@ class Linker:
             if (
                 spec is not None
                 and spec.support
+                and not _worn(obj, t, spec.support)  # "the boy is wearing a cap": no second support
                 and support is not None
                 and support != (t.name, t.ids)
                 and not self.state.all_parts(t.ids)
@@ -470,13 +479,7 @@ class Linker:
                 # "a boy with a dog", "he holds a bag": at the side of a person, not on the head
                 t = replace(t, name=beside.name)
                 how = None
-            if (
-                how == "inside"
-                and len(t.supporters) == 1
-                and lx.is_person(dep.noun)
-                and lx.can_wear(t.supporters[0].noun)
-                and not t.supporters[0].was_dependent
-            ):
+            if _worn(dep, t, how):
                 self._wear(dep, t.supporters[0], np)
                 continue
             span = make_span(min(t.span.start, np.noun_span.start), max(t.span.end, np.noun_span.end))
@@ -564,29 +567,57 @@ class Linker:
         )
 
     # ── picking instances, pronouns, new objects ─────────────────────────────────────────────
-    def _pick(self, np: NounPosi) -> Obj | None:
-        """ "the third box", "the other chair", "one chair" (of a known group): one instance."""
+    def _pick(self, np: NounPosi, targets: list[Target] | None = None) -> Obj | None:
+        """ "the third box", "the other chair", "one chair" (of a known group): one instance; a
+        phrase that two facts of its sentence share ("the one on the right is holding a book": on
+        the right, and the holder) is the instance it picked the first time. "one" and "the
+        other" are of the instances the fact's relations (`targets`) fit (`_fitting_instances`)."""
         state, obj = self.state, None
+        if (np.first, np.last) in self._picked:
+            return self._picked[(np.first, np.last)]
         if np.ordinal is not None:
             obj = state.instance(np.lemma, np.attrs, np.ordinal)
         elif np.det == "other":
-            obj = self._other(np)
-        elif np.det == "one" and sum(o.count for o in state.of_noun(np.lemma, np.attrs)) >= 2:
-            obj = state.instance(np.lemma, np.attrs, 1)
+            obj = self._other(np, targets or [])
+        elif np.det == "one":
+            obj = self._one(np, targets or [])
         if obj is not None:
-            state.singled[np.lemma] = obj.id
+            state.picked.add(obj.id)
+            self._picked[(np.first, np.last)] = obj
         return obj
 
-    def _other(self, np: NounPosi) -> Obj | None:
+    def _unpicked(self, np: NounPosi, targets: list[Target]) -> tuple[list[Obj], list[Obj]]:
+        """The objects of the noun no ordinal, "one" or "the other" picked yet and no landmark of
+        the fact ("…, and one next to them"), those of the group mentioned last first ("two cups,
+        one on the table and one on the shelf": the second "one" is the cup not on the table);
+        and of them those the fact's relations fit (no second support, no cycle: "two cups on the
+        shelf, one on the table" is a third cup)."""
+        landmarks = {i for t in targets for i in t.ids}
+        objs = [o for o in self.state.of_noun(np.lemma, np.attrs) if o.id not in self.state.picked | landmarks]
+        latest = self.state.latest(np.lemma, np.attrs)
+        if latest is not None:
+            family = latest.origin or latest.id
+            objs = [o for o in objs if (o.origin or o.id) == family] + [o for o in objs if (o.origin or o.id) != family]
+        return objs, [o for o in objs if not self._conflicts(o, targets)]
+
+    def _one(self, np: NounPosi, targets: list[Target]) -> Obj | None:
+        """ "one" of a group of two or more known: the first instance not picked yet that fits."""
+        if sum(o.count for o in self.state.of_noun(np.lemma, np.attrs)) < 2:
+            return None
+        rest, fitting = self._unpicked(np, targets)
+        if not rest:
+            return self.state.instance(np.lemma, np.attrs, 1)
+        return self.state.split(fitting[0], at=1) if fitting else None
+
+    def _other(self, np: NounPosi, targets: list[Target]) -> Obj | None:
         objs = self.state.of_noun(np.lemma, np.attrs)
         if sum(o.count for o in objs) < 2:
             return None
-        singled = self.state.singled.get(np.lemma)
-        rest = [o for o in objs if o.id != singled]
-        if singled is None or not rest:
+        rest, fitting = self._unpicked(np, targets)
+        if len(rest) == len(objs) or not rest:
             # "a chair … another chair … the other chair": the later one
             return self.state.instance(np.lemma, np.attrs, -1)
-        return self.state.split(rest[0])
+        return self.state.split((fitting or rest)[0])
 
     def _antecedent(self, np: NounPosi, relation: str = "") -> list[Obj]:
         """ "it": the latest single dependent; "they": the latest group; "which": the noun before it.
@@ -632,7 +663,9 @@ class Linker:
                 np.lemma, np.plural, np.count, np.elided = named[-1].noun, False, None, False
                 return True
         self.sink.warning(
-            f"cannot tell what '{np.lemma or 'one'}' stands for; it is left out", np.span, code="nlp-pronoun"
+            f"cannot tell what '{'the other' if np.det == 'other' else 'one'}' stands for; it is left out",
+            np.span,
+            code="nlp-pronoun",
         )
         return False
 
@@ -680,6 +713,18 @@ class Linker:
         for key, value in np.attrs.items():
             obj.attrs.setdefault(key, value)
         self._sentence_objs.append((np.first, obj))
+
+
+def _worn(dep: Obj, t: Target, how: str | None) -> bool:
+    """Whether the target dresses the dependent: a person in (`how`: the relation's support) one
+    garment no one placed ("a man in a red coat", "the boy is wearing a cap")."""
+    return (
+        how == "inside"
+        and len(t.supporters) == 1
+        and lx.is_person(dep.noun)
+        and lx.can_wear(t.supporters[0].noun)
+        and not t.supporters[0].was_dependent
+    )
 
 
 def _fitting(objs: list[Obj], pronoun: str | None) -> list[Obj]:
