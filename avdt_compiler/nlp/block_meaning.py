@@ -59,6 +59,7 @@ class Fact:
     list_holder: NounPosi | None = None  # the same, also for a with noun with its own relation ("with a TV on top")
     noted_for: NounPosi | None = None  # a note's "with" noun is no object ("a girl with a happy smile"): its holder
     verb_at: int | None = None  # word index of its block's first verb: nouns before it are the subject
+    plural_verb: bool = False  # its block's first finite verb is plural: "(…,) are standing by the van"
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -221,26 +221,59 @@ def _name_elided_holders(facts: list[Fact], extras: list[Fact], registry: Regist
 
 def _name_elided(facts: list[Fact]) -> None:
     """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
-    noun of the latest dependent before it in the sentence; with none, "the other" names nothing."""
+    noun of the latest dependent before it in the sentence; with none, "the other" names nothing.
+    A "one" that picks one of several ("two cups, one on the table", "the one on the left") is
+    one of the latest plural or counted noun before it, a subject before an object of a verb
+    ("five women …, two are preparing food using bowls, one is …": a woman); a "one" who is
+    dressed ("one in a red shirt") or holds something ("the other one is holding a spade") is
+    of the latest person, when one was named."""
     named: NounPosi | None = None
     person: NounPosi | None = None  # "one man holds a spade, the other one is wearing a cap": a man
+    group: NounPosi | None = None  # the latest plural or counted subject: what "one" is one of
+    objects: NounPosi | None = None  # the same among the objects of verbs ("holding two books")
+
+    def name(np: NounPosi, dressed: bool) -> bool:
+        if dressed and person is not None:
+            antecedent = person
+        elif np.det in ("one", "def"):
+            antecedent = group or objects or named
+        else:
+            antecedent = named
+        if antecedent is None:
+            np.lemma = np.lemma or "one"  # the linker names it from the sentences before, or warns
+            return False
+        np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
+        np.antecedent = antecedent
+        return True
+
     for fact in facts:
         dressed = any(r.supporters and all(lx.is_clothing(s.lemma) for s in r.supporters) for r in fact.relations)
-        for np in list(fact.dependents):
-            antecedent = person if dressed and person is not None else named
-            if np.elided and antecedent is not None:
-                np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
-            elif np.elided and not np.lemma:
-                fact.dependents.remove(np)
-            elif not np.elided and not np.pronoun and np.drop is None:
+        if fact.holder is not None and fact.holder.elided:
+            name(fact.holder, True)  # "…, the one on the right is holding a book": the holder
+        for np in fact.dependents:
+            if np.elided:
+                name(np, dressed)
+            elif not np.pronoun and np.drop is None:
                 named = np
                 person = np if lx.is_person(np.lemma) else person
+                if np.quantity >= 2 and (fact.verb_at is None or np.first < fact.verb_at):
+                    group = np
+                elif np.quantity >= 2:
+                    objects = np
 
 
 def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
-    # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
-    picking = {id(f) for f in facts if any(np.elided and np.det in ("one", "def") for np in f.dependents)}
     _name_elided(facts)
+    # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
+    # ("a blue car and a red one are parked …" is)
+    picking = {
+        id(f)
+        for f in facts
+        if any(
+            np.det in ("one", "def") and np.antecedent is not None and np.antecedent.quantity >= 2
+            for np in f.dependents
+        )
+    }
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
     closed: set[int] = set()  # the holders whose "with" list an "and" went on with
@@ -693,6 +726,20 @@ def _subjects_only(previous: Fact, fact: Fact) -> list[NounPosi] | None:
     return subjects if subjects and len(subjects) < len(previous.dependents) else None
 
 
+def _whole_of_picked(out: list[Fact], fact: Fact) -> Fact | None:
+    """ "two men, one in a red shirt, are standing by the van": a clause with a plural verb and no
+    subject after one picked out of a plural ("one", "the one on the left") is about the plural,
+    the clause that named it; a singular verb ("…, one in a red shirt, is standing …") is the
+    one's. The fact whose dependent that plural is, or None."""
+    if not (fact.plural_verb and out and out[-1].dependents):
+        return None
+    picked = out[-1].dependents
+    whole = picked[0].antecedent
+    if whole is None or not all(np.antecedent is whole for np in picked) or whole.quantity < 2:
+        return None
+    return next((f for f in reversed(out[:-1]) if any(np is whole for np in f.dependents)), None)
+
+
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
     out: list[Fact] = []
@@ -714,6 +761,8 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 previous.standalone += [d for d in previous.dependents if d not in subjects]
                 previous.dependents = subjects
                 previous.relations.extend(fact.relations)
+            elif (whole := _whole_of_picked(out, fact)) is not None:
+                whole.relations.extend(fact.relations)  # "two men, one in a red shirt, are standing …"
             elif out and out[-1].dependents and not pending:
                 out[-1].relations.extend(fact.relations)
             else:

@@ -41,17 +41,6 @@ def _wearable(x: Item) -> bool:
     return isinstance(x, NounPosi) and not x.pronoun and x.drop is None and lx.can_wear(x.lemma)
 
 
-def dresses(items: list[Item], registry: Registry) -> bool:
-    """Whether the items wear something: a wear verb, or a wearing phrase ("in") before clothes."""
-    for k, x in enumerate(items):
-        if isinstance(x, Word) and x.lemma.lower() in WEAR_VERBS:
-            return True
-        nxt = items[k + 1] if k + 1 < len(items) else None
-        if isinstance(x, RelationMark) and getattr(registry.get(x.name), "support", None) == WEARING and _clothing(nxt):
-            return True
-    return False
-
-
 def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     """ "a boy wearing a cap": the verb becomes an `in` mark when clothes follow and a noun comes before."""
     spec = registry.supporting(WEARING)

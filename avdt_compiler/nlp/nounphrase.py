@@ -42,6 +42,8 @@ class NounPosi:
     block: int = 0  # index of its block in the text (paper Fig. 3)
     role: str = ""  # dependent | supporter, set by `posi`
     elided: bool = False  # "the other (one)": the noun is the one the sentence named before (`coordination`)
+    # the noun phrase an elided "one" was named after ("two men, one in a red shirt": the men)
+    antecedent: NounPosi | None = field(default=None, repr=False, compare=False)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
     writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)

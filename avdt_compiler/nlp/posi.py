@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import WEAR_VERBS, WEARING, dressed_in_colours, dresses, wear_marks
+from .dress import FINITE_VERBS, WEARING, dressed_in_colours, wear_marks
 from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -40,7 +40,7 @@ def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
     items = _twin_idioms(_looks(_sources(items, words), registry, words, extra), registry, words, extra)
-    items = _implicit_them(_reciprocals(_elided_one(items, registry)), registry)
+    items = _implicit_them(_reciprocals(_elided_one(items)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -374,33 +374,54 @@ def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
     return out
 
 
-def _elided_one(items: list[Item], registry: Registry) -> list[Item]:
-    """ "two men, one in a red shirt …", "the first one wearing a cap": "one" opening a block right
-    before a relation phrase or a wear verb, in a block that dresses someone, stands for a noun named
-    before (an elided noun, named by `coordination`, a person: `_name_elided`), and the phrase is
-    about it — not about the next noun, a garment."""
+def _elided_one(items: list[Item]) -> list[Item]:
+    """ "two cups, one on the table", "two men, one in a red shirt …", "the first one wearing a
+    cap", "the other one is holding a spade", "one is red", "the fourth wearing a cap": "one"
+    opening a block (after "the", an ordinal, "other" or "another"; "the" and an ordinal or
+    "other" need none) right before a relation phrase, a verb or a colour, size or
+    material word stands for a noun named before (an elided noun, named by `coordination`:
+    `_name_elided`, else by the linker from the sentences before), and the phrase is about it —
+    not about the next noun, a garment. "one" (or "the one") picks one of a plural named before,
+    "the first one" that one, "the other one" the one not yet picked, "another one" a new one."""
     lead: list[Word] = []
     for x in items:
         if not isinstance(x, Word):
             break
         lead.append(x)
-    k = 1 if lead and lead[0].lower in lx.DEFINITE_DETS else 0
+    definite = bool(lead) and lead[0].lower in lx.DEFINITE_DETS
+    k = 1 if definite or (lead and lead[0].lower in ("a", "an")) else 0
     ordinal = lx.ordinal_value(lead[k].lower) if k < len(lead) else None
-    k += ordinal is not None
-    if k >= len(lead) or lead[k].lower != "one":
+    other = (
+        k < len(lead)
+        and ordinal is None
+        and lead[k].lower in (("other",) if definite else ("another",) if k == 0 else ())
+    )
+    det = "def" if ordinal is not None else lead[k].lower if other else "one"
+    k += ordinal is not None or other
+    attrs: dict[str, str] = {}
+    while k < len(lead) and lx.describes(lead[k].text):  # "a red one", "the big one"
+        for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
+            if key not in attrs and (value := reader(lead[k].text)) is not None:
+                attrs[key] = value
+                break
+        k += 1
+    if k < len(lead) and lead[k].lower == "one" and (attrs or lead[0].lower not in ("a", "an")):
+        j = k + 1
+    elif k == 2 and definite and (ordinal is not None or other):
+        k, j = 1, 2  # "the fourth wearing a cap", "the other in a red coat": no "one" said
+    else:
         return items
-    j = k + 1
     while j < len(items) and isinstance(items[j], Word) and items[j].lemma.lower() == "be":
         j += 1  # "one is wearing a cap"
     after = items[j] if j < len(items) else None
-    if not (isinstance(after, RelationMark) or (isinstance(after, Word) and after.lemma.lower() in WEAR_VERBS)):
+    if not (
+        isinstance(after, RelationMark)
+        or (isinstance(after, Word) and (_is_verb(after) or (j > k + 1 and lx.describes(after.text))))
+    ):
         return items
-    if not dresses(items[j:], registry):
-        return items  # "one on the table": whose one is for the linker's other readings
     span = make_span(lead[0].start, lead[k].end)
-    det = "def" if ordinal is not None else "one"  # "the first one": that one; "(the) one": one of them
     one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=lead[k].i, det=det, elided=True)
-    one.ordinal = ordinal
+    one.ordinal, one.attrs = ordinal, attrs
     return [one, *items[k + 1 :]]
 
 
@@ -511,7 +532,7 @@ def _assign_roles(
             # "the other one is standing", "another one is walking": a noun named before (a new
             # one of it after "another", docs/architecture.md §6)
             np.elided, np.drop = True, None
-        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None and dresses(items, registry):
+        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None:
             # "the one in the front", "the second one wearing a hat": one of the nouns named before
             np.elided, np.drop = True, None
             np.det = "def" if np.ordinal is not None else "one"
@@ -551,6 +572,7 @@ def _assign_roles(
     fact.unknown = _unknown_phrases(items, registry, words)
     if has_verb:
         fact.verb_at = next((x.i for x in items if isinstance(x, Word) and x.is_verbish and x.relation is None), None)
+        fact.plural_verb = _plural_verb(items)
     return fact
 
 
@@ -920,6 +942,16 @@ def _on_a_wall(items: list[Item], k: int) -> bool:
 def _mark_noun(items: list[Item], k: int) -> str:
     nxt = items[k + 1] if k + 1 < len(items) else None
     return nxt.lemma if isinstance(nxt, NounPosi) and not nxt.pronoun else ""
+
+
+def _plural_verb(items: list[Item]) -> bool:
+    """Whether the first finite verb of the items is plural: "are", "were", "stand" (not "is",
+    "sits", "can sit"); a bare form with no subject before it ("…, sit on the bench") is the
+    model's imperative, a plural present here."""
+    for x in items:
+        if isinstance(x, Word) and x.relation is None and (x.tag in FINITE_VERBS or x.tag == "VB"):
+            return x.tag in ("VBP", "VB") or (x.tag == "VBD" and x.lower == "were")
+    return False
 
 
 def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
