@@ -158,8 +158,21 @@ class Discourse:
         return self._by_relation.get((noun, name, supporters), [])
 
     def instance(self, noun: str, attrs: dict[str, str], k: int) -> Obj | None:
-        """The k-th instance (1-based; -1 is the last) of a noun, split out of its group if needed."""
-        objs = self.of_noun(noun, attrs)
+        """The k-th instance (1-based; -1 is the last) of a noun, split out of its group if needed.
+        The count runs over all the noun's instances ("the fourth chair is blue": the colour is
+        what is said of it, no chair is blue yet), and over those whose attributes fit when the
+        k-th of all does not ("the second red chair")."""
+        found = self._nth(self.of_noun(noun, {}), k)
+        if found is None or not all(found[0].attrs.get(key, v) == v for key, v in attrs.items()):
+            found = self._nth(self.of_noun(noun, attrs), k)
+        if found is None:
+            return None
+        group, k, at = found
+        return self.split(group, k, at=at)
+
+    @staticmethod
+    def _nth(objs: list[Obj], k: int) -> tuple[Obj, int, int] | None:
+        """The object of `objs` with their k-th instance, k (the last for -1) and which of its own it is."""
         total = sum(o.count for o in objs)
         k = total if k == -1 else k
         if not 1 <= k <= total:
@@ -167,7 +180,7 @@ class Discourse:
         seen = 0
         for o in objs:
             if k <= seen + o.count:
-                return self.split(o, k, at=k - seen)
+                return o, k, k - seen
             seen += o.count
         return None
 

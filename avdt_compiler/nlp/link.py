@@ -601,8 +601,9 @@ class Linker:
         return objs, [o for o in objs if not self._conflicts(o, targets)]
 
     def _one(self, np: NounPosi, targets: list[Target]) -> Obj | None:
-        """ "one" of a group of two or more known: the first instance not picked yet that fits."""
-        if sum(o.count for o in self.state.of_noun(np.lemma, np.attrs)) < 2:
+        """ "one" of a group of two or more known: the first instance not picked yet that fits
+        ("two cars, a red one and a blue one": the blue one is the car not red)."""
+        if sum(o.count for o in self.state.of_noun(np.lemma, {})) < 2:
             return None
         rest, fitting = self._unpicked(np, targets)
         if not rest:
