@@ -306,6 +306,9 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             waiting_nouns = []
             joined.append(fact)
             continue
+        if _is_fragment(fact) and id(fact) in picking:
+            joined.append(fact)  # "two cars …, a red one and a blue one": each is one of them
+            continue
         if _is_fragment(fact):
             if joined and _after_part(joined[-1], fact):
                 joined.append(fact)  # "a whiteboard on the front wall and twenty desks": the desks are not on it

@@ -417,6 +417,7 @@ def _elided_one(items: list[Item]) -> list[Item]:
     if not (
         isinstance(after, RelationMark)
         or (isinstance(after, Word) and (_is_verb(after) or (j > k + 1 and lx.describes(after.text))))
+        or (after is None and attrs)  # "…, a red one and a blue one."
     ):
         return items
     span = make_span(lead[0].start, lead[k].end)
@@ -532,10 +533,12 @@ def _assign_roles(
             # "the other one is standing", "another one is walking": a noun named before (a new
             # one of it after "another", docs/architecture.md §6)
             np.elided, np.drop = True, None
-        elif np.lemma == "one" and np.det == "def" and not np.plural and np.count is None:
-            # "the one in the front", "the second one wearing a hat": one of the nouns named before
-            np.elided, np.drop = True, None
-            np.det = "def" if np.ordinal is not None else "one"
+        elif np.lemma == "one" and (np.det == "def" or (np.det == "indef" and np.attrs)) and not np.plural:
+            # "the one in the front", "the second one wearing a hat", "a yellow one": one of the
+            # nouns named before
+            if np.count is None or np.det == "indef":
+                np.elided, np.drop, np.count = True, None, None
+                np.det = "def" if np.ordinal is not None else "one"
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:

@@ -181,3 +181,126 @@ def test_a_list_of_companions_after_an_outfit_stays_apart():
 def test_what_a_picture_shows_stays_one_depicted_name():
     _, sink = compile_text("two girls looking at a poster of Bugs Bunny on the wall.")
     assert "nlp-depicted" in codes(sink) and "nlp-name" not in codes(sink)
+
+
+# ── "one", "the one on the left", "the other": instances of a plural named before ───────────
+def _instances(ir, noun):
+    return [o for o in ir.objects if o.noun == noun]
+
+
+def _rels_of(ir, obj_id):
+    return {(r.relation, tuple(r.supporters)) for r in ir.relations if r.dependent == obj_id}
+
+
+@pytest.mark.parametrize(
+    "text, noun, places",
+    [
+        ("two vases, one on the table and one on the dresser.", "vase", {"table", "dresser"}),
+        ("there are two plants: one on the shelf, the other on the desk.", "plant", {"shelf", "desk"}),
+        ("Two lamps: one is on the desk and the other one is on the cabinet.", "lamp", {"desk", "cabinet"}),
+        ("three mugs, one on the tray, one on the stool and one on the bench.", "mug", {"tray", "stool", "bench"}),
+    ],
+)
+def test_one_and_the_other_each_take_an_instance_of_the_plural_before(text, noun, places):
+    ir, sink = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == len(places) and all(o.count == 1 for o in objs)
+    on = [{s for r, ss in _rels_of(ir, o.id) for s in ss if r == "on"} for o in objs]
+    assert all(len(s) == 1 for s in on) and set().union(*on) == places  # each on one place, all taken
+    assert "nlp-second-support" not in codes(sink)
+
+
+def test_a_plural_verb_after_one_picked_out_is_the_whole_plurals():
+    ir, _ = compile_text("two women, one in a green coat, are waiting by the bus.")
+    women = _instances(ir, "woman")
+    assert sum(o.count for o in women) == 2
+    assert all(("beside", ("bus",)) in _rels_of(ir, o.id) for o in women)
+    assert sum(o.attributes.color == "green" for o in women) == 1  # the coat dresses one of them
+
+
+def test_a_singular_verb_after_one_picked_out_is_that_ones():
+    ir, _ = compile_text("two women, one in a green coat, is waiting by the bus.")
+    women = _instances(ir, "woman")
+    assert sum(o.count for o in women) == 2
+    by_bus = [o for o in women if ("beside", ("bus",)) in _rels_of(ir, o.id)]
+    assert len(by_bus) == 1 and by_bus[0].count == 1 and by_bus[0].attributes.color == "green"
+
+
+@pytest.mark.parametrize(
+    "text, noun, n, support, side",
+    [
+        ("four girls are sitting on a sofa, the one on the right is laughing.", "girl", 4, "sofa", "on_right"),
+        (
+            "three men are standing on a bridge, the one on the left is wearing a black hat.",
+            "man",
+            3,
+            "bridge",
+            "on_left",
+        ),
+    ],
+)
+def test_the_one_on_a_side_is_one_instance_of_the_group(text, noun, n, support, side):
+    ir, sink = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == n
+    assert all(("on", (support,)) in _rels_of(ir, o.id) for o in objs)
+    sided = [o for o in objs if (side, ()) in _rels_of(ir, o.id)]
+    assert len(sided) == 1 and sided[0].count == 1
+    assert "one" not in counts(ir) and "nlp-non-physical" not in codes(sink)
+
+
+def test_the_one_on_a_side_who_holds_something_holds_it():
+    ir, _ = compile_text("two boys on a rug, the one on the left is holding a kite.")
+    boys = _instances(ir, "boy")
+    assert sum(o.count for o in boys) == 2 and "one" not in counts(ir)
+    (left,) = [o for o in boys if ("on_left", ()) in _rels_of(ir, o.id)]
+    assert _rels_of(ir, "kite") == {("beside", (left.id,))}
+
+
+def test_one_in_the_next_sentence_is_one_of_the_plural_before():
+    ir, _ = compile_text("Two boys sit on the bench. One is holding a ball. The other one is wearing a cap.")
+    boys = _instances(ir, "boy")
+    assert sum(o.count for o in boys) == 2 and all(o.count == 1 for o in boys)
+    holder = {ss for r, ss in _rels_of(ir, "ball")}
+    assert len(holder) == 1 and next(iter(holder))[0] in {o.id for o in boys}
+
+
+def test_wearing_is_no_second_support_for_a_definite_re_mention():
+    ir, _ = compile_text("A girl is sitting on the wall. The girl is wearing a scarf.")
+    assert counts(ir)["girl"] == 1
+
+
+def test_ordinals_count_the_instances_in_order_whatever_was_picked_before():
+    ir, _ = compile_text(
+        "Four chairs stand by the wall. The first chair is red. The fourth chair is blue. The second one is green."
+    )
+    chairs = _instances(ir, "chair")
+    assert [o.count for o in chairs] == [1, 1, 1, 1]
+    assert [o.attributes.color for o in chairs] == ["red", "green", None, "blue"]  # declaration order
+    assert len({frozenset(_rels_of(ir, o.id)) for o in chairs}) == 1  # all still by the wall
+
+
+@pytest.mark.parametrize(
+    "text, noun, n, colour",
+    [
+        ("three apples are in the bowl, one is green.", "apple", 3, "green"),
+        ("two cars are parked by the house, a red one and a blue one.", "car", 2, "red"),
+    ],
+)
+def test_a_coloured_one_is_one_of_the_plural(text, noun, n, colour):
+    ir, _ = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == n
+    assert [o.count for o in objs if o.attributes.color == colour] == [1]
+
+
+def test_a_coloured_one_after_a_single_thing_is_a_second_one_sharing_the_plural_verb():
+    ir, _ = compile_text("a green bike and a yellow one are parked by the fence.")
+    bikes = _instances(ir, "bike")
+    assert sorted(o.attributes.color for o in bikes) == ["green", "yellow"]
+    assert all(("beside", ("fence",)) in _rels_of(ir, o.id) for o in bikes)
+
+
+def test_one_with_nothing_named_before_is_warned_not_dropped_silently():
+    ir, sink = compile_text("The other is by the door.")
+    assert "nlp-pronoun" in codes(sink)
