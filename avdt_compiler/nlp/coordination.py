@@ -307,6 +307,9 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             joined.append(fact)
             continue
         if _is_fragment(fact) and id(fact) in picking:
+            if waiting_nouns:  # "two chairs: one red, one blue": the chairs come first
+                joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+                waiting_nouns = []
             joined.append(fact)  # "two cars …, a red one and a blue one": each is one of them
             continue
         if _is_fragment(fact):

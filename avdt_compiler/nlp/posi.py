@@ -383,6 +383,12 @@ def _elided_one(items: list[Item]) -> list[Item]:
     `_name_elided`, else by the linker from the sentences before), and the phrase is about it —
     not about the next noun, a garment. "one" (or "the one") picks one of a plural named before,
     "the first one" that one, "the other one" the one not yet picked, "another one" a new one."""
+    if len(items) == 1 and _coloured_one(items[0]):
+        np = items[0]  # "two chairs: one red, one blue", "the second one metal": the model's noun "red"
+        np.attrs, np.lemma, np.count, np.elided = _attributes_of_words([np]), "", None, True
+        np.drop = None  # no "yellow" thing, so the reader dropped it
+        np.det = "def" if np.ordinal is not None else "one"
+        return items
     lead: list[Word] = []
     for x in items:
         if not isinstance(x, Word):
@@ -398,32 +404,59 @@ def _elided_one(items: list[Item]) -> list[Item]:
     )
     det = "def" if ordinal is not None else lead[k].lower if other else "one"
     k += ordinal is not None or other
-    attrs: dict[str, str] = {}
+    start = k
     while k < len(lead) and lx.describes(lead[k].text):  # "a red one", "the big one"
-        for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-            if key not in attrs and (value := reader(lead[k].text)) is not None:
-                attrs[key] = value
-                break
         k += 1
+    attrs = _attributes_of_words(lead[start:k])
+    end = k  # the item the phrase ends with
     if k < len(lead) and lead[k].lower == "one" and (attrs or lead[0].lower not in ("a", "an")):
         j = k + 1
+        pronoun = items[j + 1] if j + 1 < len(items) and j == len(lead) - 1 and lead[j].lower == "of" else None
+        if isinstance(pronoun, NounPosi) and pronoun.pronoun in lx.PRONOUNS_PLURAL and not (ordinal or other):
+            end, j = j + 1, j + 2  # "one of them is holding a box"
     elif k == 2 and definite and (ordinal is not None or other):
-        k, j = 1, 2  # "the fourth wearing a cap", "the other in a red coat": no "one" said
+        k = end = 1  # "the fourth wearing a cap", "the other in a red coat": no "one" said
+        j = 2
     else:
         return items
     while j < len(items) and isinstance(items[j], Word) and items[j].lemma.lower() == "be":
         j += 1  # "one is wearing a cap"
-    after = items[j] if j < len(items) else None
+    said = items[j:]
+    if said and all(isinstance(x, Word) and lx.describes(x.text) for x in said):
+        attrs = {**_attributes_of_words(said), **attrs}  # "two chairs: one red, one blue"
+        said = []
+    after = said[0] if said else None
     if not (
         isinstance(after, RelationMark)
         or (isinstance(after, Word) and (_is_verb(after) or (j > k + 1 and lx.describes(after.text))))
-        or (after is None and attrs)  # "…, a red one and a blue one."
+        or (after is None and attrs)  # "…, a red one and a blue one.", "one red"
     ):
         return items
-    span = make_span(lead[0].start, lead[k].end)
-    one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=lead[k].i, det=det, elided=True)
+    last = items[end]
+    span = make_span(lead[0].start, last.span.end if isinstance(last, NounPosi) else last.end)
+    one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=span_last(last), det=det, elided=True)
     one.ordinal, one.attrs = ordinal, attrs
-    return [one, *items[k + 1 :]]
+    return [one, *items[end + 1 :]]
+
+
+def _coloured_one(x: Item) -> bool:
+    """A block that is only "one" and a colour, size or material word the model read as a noun
+    ("one red", "the second one metal"), which names no thing of the catalog ("one orange" may)."""
+    if not isinstance(x, NounPosi) or x.pronoun or x.count != 1 or " " in x.lemma or not lx.describes(x.lemma):
+        return False
+    return (x.det == "one" or x.ordinal is not None) and lx.kind_of(x.lemma) is None
+
+
+def _attributes_of_words(words: list[Item]) -> dict[str, str]:
+    """The colour, size and material the words say ("big red"), the first of each."""
+    attrs: dict[str, str] = {}
+    for w in words:
+        text = w.lemma if isinstance(w, NounPosi) else w.text
+        for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
+            if key not in attrs and (value := reader(text)) is not None:
+                attrs[key] = value
+                break
+    return attrs
 
 
 def _the_other(items: list[Item]) -> NounPosi | None:

@@ -304,3 +304,18 @@ def test_a_coloured_one_after_a_single_thing_is_a_second_one_sharing_the_plural_
 def test_one_with_nothing_named_before_is_warned_not_dropped_silently():
     ir, sink = compile_text("The other is by the door.")
     assert "nlp-pronoun" in codes(sink)
+
+
+def test_one_of_them_holding_something_is_one_of_the_group():
+    ir, _ = compile_text("four girls are standing by the fountain, one of them is holding a balloon.")
+    girls = _instances(ir, "girl")
+    assert sum(o.count for o in girls) == 4
+    assert all(("beside", ("fountain",)) in _rels_of(ir, o.id) for o in girls)
+    (holder,) = {ss for _, ss in _rels_of(ir, "balloon")}
+    assert next(o for o in girls if o.id == holder[0]).count == 1
+
+
+def test_one_and_a_colour_alone_is_one_of_the_plural_in_that_colour():
+    ir, _ = compile_text("Two mugs: one white, one yellow.")
+    assert sorted(o.attributes.color for o in _instances(ir, "mug")) == ["white", "yellow"]
+    assert set(counts(ir)) == {"mug"}
