@@ -86,11 +86,15 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    joined = _not_hung_with(_drop_parts(_walls_named_apart(_join(facts, sink, registry)), sink), sink, registry)
+    joined = _not_hung_with(_drop_parts(_walls_named_apart(_join(facts, sink, registry, extras)), sink), sink, registry)
     for fact in joined:
         _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
-    return joined + kept + lost
+    # "a bowl with two apples, one is red": the one is linked once what it is one of is
+    held = {id(np) for f in kept for np in f.dependents}
+    later = [f for f in joined if any(id(np.antecedent) in held for np in f.dependents if np.antecedent)]
+    moved = {id(f) for f in later}
+    return [f for f in joined if id(f) not in moved] + kept + later + lost
 
 
 def _walls_named_apart(facts: list[Fact]) -> list[Fact]:
@@ -219,51 +223,57 @@ def _name_elided_holders(facts: list[Fact], extras: list[Fact], registry: Regist
             fact.standalone, fact.dependents = fact.dependents, []
 
 
-def _name_elided(facts: list[Fact]) -> None:
+def _name_elided(facts: list[Fact], extras: list[Fact]) -> None:
     """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
     noun of the latest dependent before it in the sentence; with none, "the other" names nothing.
     A "one" that picks one of several ("two cups, one on the table", "the one on the left") is
     one of the latest plural or counted noun before it, a subject before an object of a verb
-    ("five women …, two are preparing food using bowls, one is …": a woman); a "one" who is
-    dressed ("one in a red shirt") or holds something ("the other one is holding a spade") is
-    of the latest person, when one was named."""
-    named: NounPosi | None = None
-    person: NounPosi | None = None  # "one man holds a spade, the other one is wearing a cap": a man
-    group: NounPosi | None = None  # the latest plural or counted subject: what "one" is one of
-    objects: NounPosi | None = None  # the same among the objects of verbs ("holding two books")
+    ("five women …, two are preparing food using bowls, one is …": a woman), what a "with" holds
+    too ("a bowl with two apples, one is red"); one after nouns named together ("a man and a
+    woman are on the bench, one is reading") is the latest of them, no new one. A "one" who is
+    dressed ("one in a red shirt") or holds something ("the other one is holding a spade") is of
+    the latest person, when one was named."""
+    mentions: list[tuple[NounPosi, bool, bool]] = []  # (noun, a subject, named with others)
+    for n, fact in enumerate(facts + extras):
+        # "a boy and a girl are …": the nouns of one list, in one fact or a fragment and the next
+        together = len(fact.dependents) > 1 or (
+            n < len(facts) and fact.after_and and n > 0 and _is_fragment(facts[n - 1])
+        )
+        for np in fact.dependents:
+            if not (np.elided or np.pronoun) and np.drop is None:
+                mentions.append((np, fact.verb_at is None or np.first < fact.verb_at, together))
+    mentions.sort(key=lambda m: m[0].first)
 
-    def name(np: NounPosi, dressed: bool) -> bool:
-        if dressed and person is not None:
-            antecedent = person
-        elif np.det in ("one", "def"):
-            antecedent = group or objects or named
+    def name(np: NounPosi, dressed: bool) -> None:
+        before = [m for m in mentions if m[0].last < np.first]
+        people = [m for m in before if lx.is_person(m[0].lemma)]
+        groups = [m for m in before if m[0].quantity >= 2]
+        if dressed and people:
+            found = people[-1]
+        elif np.det in ("one", "def") and groups:
+            found = ([m for m in groups if m[1]] or groups)[-1]
         else:
-            antecedent = named
-        if antecedent is None:
+            found = before[-1] if before else None
+        if found is None:
             np.lemma = np.lemma or "one"  # the linker names it from the sentences before, or warns
-            return False
+            return
+        antecedent, _, together = found
         np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
         np.antecedent = antecedent
-        return True
+        if np.det == "one" and antecedent.quantity == 1 and together and not np.attrs:
+            np.det = "def"  # "a man and a woman …, one is reading": one of them, the woman
 
     for fact in facts:
         dressed = any(r.supporters and all(lx.is_clothing(s.lemma) for s in r.supporters) for r in fact.relations)
         if fact.holder is not None and fact.holder.elided:
             name(fact.holder, True)  # "…, the one on the right is holding a book": the holder
-        for np in fact.dependents:
+        for np in fact.dependents + fact.standalone:
             if np.elided:
                 name(np, dressed)
-            elif not np.pronoun and np.drop is None:
-                named = np
-                person = np if lx.is_person(np.lemma) else person
-                if np.quantity >= 2 and (fact.verb_at is None or np.first < fact.verb_at):
-                    group = np
-                elif np.quantity >= 2:
-                    objects = np
 
 
-def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
-    _name_elided(facts)
+def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] | None = None) -> list[Fact]:
+    _name_elided(facts, extras or [])
     # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
     # ("a blue car and a red one are parked …" is)
     picking = {

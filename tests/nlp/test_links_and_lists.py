@@ -319,3 +319,27 @@ def test_one_and_a_colour_alone_is_one_of_the_plural_in_that_colour():
     ir, _ = compile_text("Two mugs: one white, one yellow.")
     assert sorted(o.attributes.color for o in _instances(ir, "mug")) == ["white", "yellow"]
     assert set(counts(ir)) == {"mug"}
+
+
+def test_one_of_what_a_with_holds_is_one_of_those():
+    ir, _ = compile_text("a vase on the shelf with three roses, one is white.")
+    roses = _instances(ir, "rose")
+    assert sum(o.count for o in roses) == 3
+    assert [o.count for o in roses if o.attributes.color == "white"] == [1]
+    assert counts(ir)["vase"] == 1
+
+
+def test_one_after_nouns_named_together_is_one_of_them_not_a_new_one():
+    ir, _ = compile_text("a boy and a girl are on the swing, one is laughing.")
+    assert counts(ir) == {"boy": 1, "girl": 1, "swing": 1}
+
+
+def test_the_other_one_in_the_same_clause_is_no_object_named_one():
+    ir, _ = compile_text("one dog is barking while the other one sleeps on the mat.")
+    assert "one" not in counts(ir) and counts(ir)["dog"] == 2
+
+
+def test_one_is_of_the_subjects_before_not_of_what_their_verb_has():
+    ir, _ = compile_text("four men are near the truck, two of them are loading crates, one is standing by the gate.")
+    assert {d for d, r, s in triples(ir) if s == ("gate",)} == {"man"}
+    assert sum(o.count for o in _instances(ir, "man")) == 4
