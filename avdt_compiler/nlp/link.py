@@ -10,8 +10,9 @@ Supporters are linked first, dependents second (docs/architecture.md §6):
 * rule 6 — a definite re-mention ("the flower", "it") that would get a second support relation
   (on / in / under / above), or would close a cycle, is a second object; a side relation on a
   re-mention is the same object;
-* "another" is always new; "the third box", "the other chair", "one of the chairs" pick an
-  instance and split it out of its group; "each desk" gives one dependent per desk instance;
+* "another" is always new; "the third box", "the other chair", "one of the chairs", "(the)
+  one on the left" pick an instance and split it out of its group (one not picked yet, which
+  the fact's relations fit; the instances stay in order for ordinals); "each desk" gives one dependent per desk instance;
   "between the two sofas" names two instances.
 """
 
