@@ -208,6 +208,11 @@ class Discourse:
         """A new object of `count` instances like `like` (its attributes and relations), after `after`."""
         obj = self.new_object(like.noun, count, like.attrs, like.span, like.comment, after=after, number=number)
         obj.origin = like.origin or like.id
+        for said in (objs for dependents, supporters, _ in self.recent for objs in (dependents, supporters)):
+            if like in said and obj not in said:
+                said.insert(
+                    said.index(after) + 1 if after in said else said.index(like) + 1, obj
+                )  # "they": all of them
         if like.was_dependent:
             self.mark_dependent(obj)
         for rel in [r for r in self.relations if r.dependent == like.id]:
@@ -275,7 +280,7 @@ class Discourse:
         "it" and "they" later."""
         supporters = [o for o in supporters if not o.part]  # "it" is never a wall
         if dependents or supporters:
-            self.recent.append((dependents, supporters, relations))
+            self.recent.append((list(dependents), supporters, relations))
             del self.recent[:-8]
 
 

@@ -343,3 +343,9 @@ def test_one_is_of_the_subjects_before_not_of_what_their_verb_has():
     ir, _ = compile_text("four men are near the truck, two of them are loading crates, one is standing by the gate.")
     assert {d for d, r, s in triples(ir) if s == ("gate",)} == {"man"}
     assert sum(o.count for o in _instances(ir, "man")) == 4
+
+
+def test_they_after_one_was_picked_out_are_all_of_the_group():
+    ir, _ = compile_text("Two cats sit on the sofa. One is black. Next to them is a lamp.")
+    cats = {o.id for o in _instances(ir, "cat")}
+    assert len(cats) == 2 and {ss[0] for r, ss in _rels_of(ir, "lamp") if r == "beside"} == cats
