@@ -66,6 +66,7 @@ class Fact:
     noted_for: NounPosi | None = None  # a note's "with" noun is no object ("a girl with a happy smile"): its holder
     verb_at: int | None = None  # word index of its block's first verb: nouns before it are the subject
     fronted: bool = False  # a bare noun phrase the phrases before it place: "On the desk, a lamp"
+    plural_verb: bool = False  # its block's first finite verb is plural: "(…,) are standing by the van"
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -89,13 +89,17 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     # a construction whose dependent went ("clouds with a plane above the roofs"): what it named
     # after its relation phrases stays in the scene, without the relation
     lost = [Fact([], [], f.span, standalone=_named(f)) for f in extras if not f.dependents and _named(f)]
-    joined = _drop_parts(_walls_named_apart(_join(facts, sink, registry)), sink)
+    joined = _drop_parts(_walls_named_apart(_join(facts, sink, registry, extras)), sink)
     joined = _not_in_what_is_smaller(_not_hung_with(joined, sink, registry), sink, registry)
     for fact in joined:
         _report_with_part(fact, sink)  # "…, red doors and brown bricks below the windows"
     _share_holders_support(joined, kept, registry)
     _region_of_the_list(joined, kept, registry)
-    return joined + kept + lost
+    # "a bowl with two apples, one is red": the one is linked once what it is one of is
+    held = {id(np) for f in kept for np in f.dependents}
+    later = [f for f in joined if any(id(np.antecedent) in held for np in f.dependents if np.antecedent)]
+    moved = {id(f) for f in later}
+    return [f for f in joined if id(f) not in moved] + kept + later + lost
 
 
 def _region_of_the_list(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
@@ -309,28 +313,67 @@ def _name_elided_holders(facts: list[Fact], extras: list[Fact], registry: Regist
             fact.standalone, fact.dependents = fact.dependents, []
 
 
-def _name_elided(facts: list[Fact]) -> None:
+def _name_elided(facts: list[Fact], extras: list[Fact]) -> None:
     """ "One bed stands under the window, the other by the door": "the other" (one) is a bed, the
-    noun of the latest dependent before it in the sentence; with none, "the other" names nothing."""
-    named: NounPosi | None = None
-    person: NounPosi | None = None  # "one man holds a spade, the other one is wearing a cap": a man
+    noun of the latest dependent before it in the sentence; with none, "the other" names nothing.
+    A "one" that picks one of several ("two cups, one on the table", "the one on the left") is
+    one of the latest plural or counted noun before it, a subject before an object of a verb
+    ("five women …, two are preparing food using bowls, one is …": a woman), what a "with" holds
+    too ("a bowl with two apples, one is red"); one after nouns named together ("a man and a
+    woman are on the bench, one is reading") is the latest of them, no new one. A "one" who is
+    dressed ("one in a red shirt") or holds something ("the other one is holding a spade") is of
+    the latest person, when one was named."""
+    mentions: list[tuple[NounPosi, bool, bool]] = []  # (noun, a subject, named with others)
+    for n, fact in enumerate(facts + extras):
+        # "a boy and a girl are …": the nouns of one list, in one fact or a fragment and the next
+        together = len(fact.dependents) > 1 or (
+            n < len(facts) and fact.after_and and n > 0 and _is_fragment(facts[n - 1])
+        )
+        for np in fact.dependents:
+            if not (np.elided or np.pronoun) and np.drop is None:
+                mentions.append((np, fact.verb_at is None or np.first < fact.verb_at, together))
+    mentions.sort(key=lambda m: m[0].first)
+
+    def name(np: NounPosi, dressed: bool) -> None:
+        before = [m for m in mentions if m[0].last < np.first]
+        people = [m for m in before if lx.is_person(m[0].lemma)]
+        groups = [m for m in before if m[0].quantity >= 2]
+        if dressed and people:
+            found = people[-1]
+        elif np.det in ("one", "def") and groups:
+            found = ([m for m in groups if m[1]] or groups)[-1]
+        else:
+            found = before[-1] if before else None
+        if found is None:
+            np.lemma = np.lemma or "one"  # the linker names it from the sentences before, or warns
+            return
+        antecedent, _, together = found
+        np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
+        np.antecedent = antecedent
+        if np.det == "one" and antecedent.quantity == 1 and together and not np.attrs:
+            np.det = "def"  # "a man and a woman …, one is reading": one of them, the woman
+
     for fact in facts:
         dressed = any(r.supporters and all(lx.is_clothing(s.lemma) for s in r.supporters) for r in fact.relations)
-        for np in list(fact.dependents):
-            antecedent = person if dressed and person is not None else named
-            if np.elided and antecedent is not None:
-                np.lemma, np.plural, np.count, np.elided = antecedent.lemma, False, None, False
-            elif np.elided and not np.lemma:
-                fact.dependents.remove(np)
-            elif not np.elided and not np.pronoun and np.drop is None:
-                named = np
-                person = np if lx.is_person(np.lemma) else person
+        if fact.holder is not None and fact.holder.elided:
+            name(fact.holder, True)  # "…, the one on the right is holding a book": the holder
+        for np in fact.dependents + fact.standalone:
+            if np.elided:
+                name(np, dressed)
 
 
-def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
+def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] | None = None) -> list[Fact]:
+    _name_elided(facts, extras or [])
     # "two men, one in a red shirt …": the elided one is one of the nouns before, no co-dependent
-    picking = {id(f) for f in facts if any(np.elided and np.det in ("one", "def") for np in f.dependents)}
-    _name_elided(facts)
+    # ("a blue car and a red one are parked …" is)
+    picking = {
+        id(f)
+        for f in facts
+        if any(
+            np.det in ("one", "def") and np.antecedent is not None and np.antecedent.quantity >= 2
+            for np in f.dependents
+        )
+    }
     _hand_place_to_holder(facts, registry)
     joined: list[Fact] = []
     going_on: set[int] = set()  # the facts that go on with a "with" list (`_goes_on_with_list`)
@@ -363,6 +406,12 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
             joined.append(fact)
+            continue
+        if _is_fragment(fact) and id(fact) in picking:
+            if waiting_nouns:  # "two chairs: one red, one blue": the chairs come first
+                joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+                waiting_nouns = []
+            joined.append(fact)  # "two cars …, a red one and a blue one": each is one of them
             continue
         if _is_fragment(fact):
             if joined and _after_fronted(joined, fact):
@@ -961,6 +1010,20 @@ def _listed_before_and(facts: list[Fact], n: int) -> bool:
     return False
 
 
+def _whole_of_picked(out: list[Fact], fact: Fact) -> Fact | None:
+    """ "two men, one in a red shirt, are standing by the van": a clause with a plural verb and no
+    subject after one picked out of a plural ("one", "the one on the left") is about the plural,
+    the clause that named it; a singular verb ("…, one in a red shirt, is standing …") is the
+    one's. The fact whose dependent that plural is, or None."""
+    if not (fact.plural_verb and out and out[-1].dependents):
+        return None
+    picked = out[-1].dependents
+    whole = picked[0].antecedent
+    if whole is None or not all(np.antecedent is whole for np in picked) or whole.quantity < 2:
+        return None
+    return next((f for f in reversed(out[:-1]) if any(np is whole for np in f.dependents)), None)
+
+
 def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
     """Relations with no dependent go to the previous clause's dependent, else to the next one's."""
     out: list[Fact] = []
@@ -982,6 +1045,8 @@ def _share_dependents(facts: list[Fact], sink: Sink) -> list[Fact]:
                 previous.standalone += [d for d in previous.dependents if d not in subjects]
                 previous.dependents = subjects
                 previous.relations.extend(fact.relations)
+            elif (whole := _whole_of_picked(out, fact)) is not None:
+                whole.relations.extend(fact.relations)  # "two men, one in a red shirt, are standing …"
             elif out and out[-1].dependents and not pending and not _before_fronted(facts, n):
                 if fact.after_and or _listed_before_and(facts, n):
                     # "cups in the sink and on the shelf", "on the bed, on the chair and on the

@@ -299,3 +299,171 @@ def test_a_relation_of_a_middle_list_item_is_that_items(text, own, free):
 def test_a_relation_after_the_last_list_item_is_the_whole_lists():
     ir, _ = compile_text("Pebbles, shells and driftwood on the beach.")
     assert {("pebble", "on", ("beach",)), ("shell", "on", ("beach",))} <= triples(ir)
+
+
+# ── "one", "the one on the left", "the other": instances of a plural named before ───────────
+def _instances(ir, noun):
+    return [o for o in ir.objects if o.noun == noun]
+
+
+def _rels_of(ir, obj_id):
+    return {(r.relation, tuple(r.supporters)) for r in ir.relations if r.dependent == obj_id}
+
+
+@pytest.mark.parametrize(
+    "text, noun, places",
+    [
+        ("two vases, one on the table and one on the dresser.", "vase", {"table", "dresser"}),
+        ("there are two plants: one on the shelf, the other on the desk.", "plant", {"shelf", "desk"}),
+        ("Two lamps: one is on the desk and the other one is on the cabinet.", "lamp", {"desk", "cabinet"}),
+        ("three mugs, one on the tray, one on the stool and one on the bench.", "mug", {"tray", "stool", "bench"}),
+    ],
+)
+def test_one_and_the_other_each_take_an_instance_of_the_plural_before(text, noun, places):
+    ir, sink = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == len(places) and all(o.count == 1 for o in objs)
+    on = [{s for r, ss in _rels_of(ir, o.id) for s in ss if r == "on"} for o in objs]
+    assert all(len(s) == 1 for s in on) and set().union(*on) == places  # each on one place, all taken
+    assert "nlp-second-support" not in codes(sink)
+
+
+def test_a_plural_verb_after_one_picked_out_is_the_whole_plurals():
+    ir, _ = compile_text("two women, one in a green coat, are waiting by the bus.")
+    women = _instances(ir, "woman")
+    assert sum(o.count for o in women) == 2
+    assert all(("beside", ("bus",)) in _rels_of(ir, o.id) for o in women)
+    assert sum(o.attributes.color == "green" for o in women) == 1  # the coat dresses one of them
+
+
+def test_a_singular_verb_after_one_picked_out_is_that_ones():
+    ir, _ = compile_text("two women, one in a green coat, is waiting by the bus.")
+    women = _instances(ir, "woman")
+    assert sum(o.count for o in women) == 2
+    by_bus = [o for o in women if ("beside", ("bus",)) in _rels_of(ir, o.id)]
+    assert len(by_bus) == 1 and by_bus[0].count == 1 and by_bus[0].attributes.color == "green"
+
+
+@pytest.mark.parametrize(
+    "text, noun, n, support, side",
+    [
+        ("four girls are sitting on a sofa, the one on the right is laughing.", "girl", 4, "sofa", "on_right"),
+        (
+            "three men are standing on a bridge, the one on the left is wearing a black hat.",
+            "man",
+            3,
+            "bridge",
+            "on_left",
+        ),
+    ],
+)
+def test_the_one_on_a_side_is_one_instance_of_the_group(text, noun, n, support, side):
+    ir, sink = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == n
+    assert all(("on", (support,)) in _rels_of(ir, o.id) for o in objs)
+    sided = [o for o in objs if (side, ()) in _rels_of(ir, o.id)]
+    assert len(sided) == 1 and sided[0].count == 1
+    assert "one" not in counts(ir) and "nlp-non-physical" not in codes(sink)
+
+
+def test_the_one_on_a_side_who_holds_something_holds_it():
+    ir, _ = compile_text("two boys on a rug, the one on the left is holding a kite.")
+    boys = _instances(ir, "boy")
+    assert sum(o.count for o in boys) == 2 and "one" not in counts(ir)
+    (left,) = [o for o in boys if ("on_left", ()) in _rels_of(ir, o.id)]
+    assert _rels_of(ir, "kite") == {("beside", (left.id,))}
+
+
+def test_one_in_the_next_sentence_is_one_of_the_plural_before():
+    ir, _ = compile_text("Two boys sit on the bench. One is holding a ball. The other one is wearing a cap.")
+    boys = _instances(ir, "boy")
+    assert sum(o.count for o in boys) == 2 and all(o.count == 1 for o in boys)
+    holder = {ss for r, ss in _rels_of(ir, "ball")}
+    assert len(holder) == 1 and next(iter(holder))[0] in {o.id for o in boys}
+
+
+def test_wearing_is_no_second_support_for_a_definite_re_mention():
+    ir, _ = compile_text("A girl is sitting on the wall. The girl is wearing a scarf.")
+    assert counts(ir)["girl"] == 1
+
+
+def test_ordinals_count_the_instances_in_order_whatever_was_picked_before():
+    ir, _ = compile_text(
+        "Four chairs stand by the wall. The first chair is red. The fourth chair is blue. The second one is green."
+    )
+    chairs = _instances(ir, "chair")
+    assert [o.count for o in chairs] == [1, 1, 1, 1]
+    assert [o.attributes.color for o in chairs] == ["red", "green", None, "blue"]  # declaration order
+    assert len({frozenset(_rels_of(ir, o.id)) for o in chairs}) == 1  # all still by the wall
+
+
+@pytest.mark.parametrize(
+    "text, noun, n, colour",
+    [
+        ("three apples are in the bowl, one is green.", "apple", 3, "green"),
+        ("two cars are parked by the house, a red one and a blue one.", "car", 2, "red"),
+    ],
+)
+def test_a_coloured_one_is_one_of_the_plural(text, noun, n, colour):
+    ir, _ = compile_text(text)
+    objs = _instances(ir, noun)
+    assert sum(o.count for o in objs) == n
+    assert [o.count for o in objs if o.attributes.color == colour] == [1]
+
+
+def test_a_coloured_one_after_a_single_thing_is_a_second_one_sharing_the_plural_verb():
+    ir, _ = compile_text("a green bike and a yellow one are parked by the fence.")
+    bikes = _instances(ir, "bike")
+    assert sorted(o.attributes.color for o in bikes) == ["green", "yellow"]
+    assert all(("beside", ("fence",)) in _rels_of(ir, o.id) for o in bikes)
+
+
+def test_one_with_nothing_named_before_is_warned_not_dropped_silently():
+    ir, sink = compile_text("The other is by the door.")
+    assert "nlp-pronoun" in codes(sink)
+
+
+def test_one_of_them_holding_something_is_one_of_the_group():
+    ir, _ = compile_text("four girls are standing by the fountain, one of them is holding a balloon.")
+    girls = _instances(ir, "girl")
+    assert sum(o.count for o in girls) == 4
+    assert all(("beside", ("fountain",)) in _rels_of(ir, o.id) for o in girls)
+    (holder,) = {ss for _, ss in _rels_of(ir, "balloon")}
+    assert next(o for o in girls if o.id == holder[0]).count == 1
+
+
+def test_one_and_a_colour_alone_is_one_of_the_plural_in_that_colour():
+    ir, _ = compile_text("Two mugs: one white, one yellow.")
+    assert sorted(o.attributes.color for o in _instances(ir, "mug")) == ["white", "yellow"]
+    assert set(counts(ir)) == {"mug"}
+
+
+def test_one_of_what_a_with_holds_is_one_of_those():
+    ir, _ = compile_text("a vase on the shelf with three roses, one is white.")
+    roses = _instances(ir, "rose")
+    assert sum(o.count for o in roses) == 3
+    assert [o.count for o in roses if o.attributes.color == "white"] == [1]
+    assert counts(ir)["vase"] == 1
+
+
+def test_one_after_nouns_named_together_is_one_of_them_not_a_new_one():
+    ir, _ = compile_text("a boy and a girl are on the swing, one is laughing.")
+    assert counts(ir) == {"boy": 1, "girl": 1, "swing": 1}
+
+
+def test_the_other_one_in_the_same_clause_is_no_object_named_one():
+    ir, _ = compile_text("one dog is barking while the other one sleeps on the mat.")
+    assert "one" not in counts(ir) and counts(ir)["dog"] == 2
+
+
+def test_one_is_of_the_subjects_before_not_of_what_their_verb_has():
+    ir, _ = compile_text("four men are near the truck, two of them are loading crates, one is standing by the gate.")
+    assert {d for d, r, s in triples(ir) if s == ("gate",)} == {"man"}
+    assert sum(o.count for o in _instances(ir, "man")) == 4
+
+
+def test_they_after_one_was_picked_out_are_all_of_the_group():
+    ir, _ = compile_text("Two cats sit on the sofa. One is black. Next to them is a lamp.")
+    cats = {o.id for o in _instances(ir, "cat")}
+    assert len(cats) == 2 and {ss[0] for r, ss in _rels_of(ir, "lamp") if r == "beside"} == cats
