@@ -190,31 +190,34 @@ def fix_plural_opening_read_as_verb(block: Block) -> None:
 
 
 def fix_participles_read_as_nouns(block: Block) -> None:
-    """ "the volunteer kneeing in front of him", "a girl smiling at the dog" with the -ing word read
-    as a noun (a compound with the person): an -ing word right after a person or an animal and
-    right before a relation phrase is what they do, when it names no thing and is a verb's form or
-    no noun English knows ("kneeing", misspelt); "a boy painting on the wall" keeps its painting."""
+    """ "the volunteer kneeing in front of him", "a girl smiling at the dog", "a cyclist riding past
+    a house" with the -ing word read as a noun (a compound with the person, whose head it would
+    be): an -ing word right after a person or an animal is what they do, when it names no thing
+    and is a verb's form or no noun English knows ("kneeing", misspelt); "a boy painting on the
+    wall" keeps its painting."""
     from ..vocab.morphy import lookup_senses
 
     words = block.words
-    for n in range(1, len(words) - 1):
-        w, before, after = words[n], words[n - 1], words[n + 1]
+    for n in range(1, len(words)):
+        w, before = words[n], words[n - 1]
         if not (
             w.pos == "NOUN"
             and w.tag == "NN"
             and w.relation is None
             and w.text.isalpha()
             and w.lower.endswith("ing")
-            and after.phrase_start
-            and before.pos == "NOUN"
+            # the person may be read as an adjective of the -ing word too ("a cyclist riding")
+            and (before.pos == "NOUN" or (before.pos == "ADJ" and before.text.isalpha()))
             and before.relation is None
-            and is_being(before.lemma)
+            and is_being(before.lemma.lower())
             and not has_physical_sense(w.lower)
         ):
             continue
         stem = participle_stem(w.lower)
         if stem is not None or not lookup_senses(w.lower):
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem or w.lower
+            if before.pos == "ADJ":
+                before.pos, before.tag, before.lemma = "NOUN", "NN", before.lower
 
 
 def fix_position_verbs(block: Block) -> None:

@@ -229,3 +229,15 @@ def test_what_one_eats_from_keeps_the_place_the_text_gives_it():
 def test_what_is_tied_to_a_thing_is_by_it_and_what_is_attached_is_on_it(text, expected):
     ir, _ = compile_text(text)
     assert expected in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, person",
+    [
+        ("A cyclist riding past an old farmhouse.", "cyclist"),
+        ("A jogger running.", "jogger"),
+    ],
+)
+def test_an_ing_word_after_a_person_misread_as_their_noun_leaves_the_person(text, person):
+    ir, _ = compile_text(text)
+    assert person in {o.noun for o in ir.objects}
