@@ -48,6 +48,7 @@ _DROP_MESSAGES = {
     "of": "'{}' is said of the noun before 'of', not an object of its own; it is left out",
     "look": "'{}' says how something looks (a shape, a style), which avdtc does not model; it is left out",
     "idiom": "'{}' says that some are close together, but names no one before it to be so; it is left out",
+    "formation": "'{}' says how they are arranged (in a row, in a circle), not an object; it is left out",
 }
 
 
@@ -64,6 +65,7 @@ _INFORMATIONAL = {
     "measure",
     "of",
     "condition",
+    "formation",
 }
 
 
@@ -507,6 +509,18 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 f"'{like}' says what '{np.lemma}' looks like, which avdtc does not model; it is left out",
                 span,
                 code="nlp-look",
+            )
+        if np.body_of is not None and np.drop is None:
+            part, span = np.body_of
+            np.body_of = None  # said once
+            for r in fact.relations:
+                if r.name == "in" and np in r.supporters:
+                    r.name = HOLDING  # "a baby in the woman's arms": held by her, not inside her
+            sink.note(
+                f"'{part}' is a part of the body of '{np.lemma}', which avdtc does not model; "
+                f"the relation is to '{np.lemma}'",
+                span,
+                code="nlp-body-owner",
             )
     for np in fact.nouns:
         if np.drop == "building":

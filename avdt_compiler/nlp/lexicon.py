@@ -381,6 +381,26 @@ def is_being(lemma: str) -> bool:
     return k.category in ("person", "animal") if k is not None else _wordnet_is(lemma, ("noun.person", "noun.animal"))
 
 
+@functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
+def is_formation(lemma: str) -> bool:
+    """A noun whose first WordNet reading is a formation ("a row", "a line", "a queue") or a shape
+    ("a circle", "a semicircle"), not a kind the catalog models: after "in" it says how people or
+    things are arranged ("standing in a row"), not a thing they are in."""
+    from ..vocab.categories import wordnet
+
+    if not lemma or " " in lemma or _kind(lemma, modelled=True) is not None or is_place(lemma, False):
+        return False
+    wn = wordnet()
+    senses = wn.senses(lemma)
+    if not senses:
+        return False
+    first = max(senses, key=lambda s: s.count) if any(s.count for s in senses) else senses[0]
+    if first.lexname == "noun.shape":
+        return True
+    formation = wn.synset_of("formation", "noun.group", 1)
+    return first.lexname == "noun.group" and formation in wn.ancestors(first.synset)
+
+
 # "a bit shy", "a tad too big": with "a", a degree before an adjective ("a little" is ambiguous:
 # "a little red ball" is a small ball)
 DEGREE_NOUNS = frozenset({"bit", "tad", "trifle"})

@@ -49,6 +49,8 @@ class NounPosi:
     writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
     ellipsis: object | None = None  # a stand-in "it" for a landmark left unsaid ("in front"): `ellipsis.Ellipsis`
     likeness: tuple[str, Span] | None = None  # "a tent-like roof": what it looks like, left out with a note
+    # "on her father's shoulders": the body part the phrase named its owner through, for its note
+    body_of: tuple[str, Span] | None = None
 
     @property
     def quantity(self) -> int:
@@ -337,8 +339,23 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         if np.drop in ("non-physical", "abstract"):
             np.drop = None
     if np.drop in (None, "part") and not np.part and _owned_body_part(np, words, bool(poss)):
+        if poss and body[head].dep == "pobj" and (owner := _body_owner(words, poss[-1])) is not None:
+            # "on her father's shoulders", "in the woman's arms": the person whose body it is is
+            # the landmark (not so a subject: "the man's hand holds a cup" is no relation to him)
+            owner.span, owner.last = np.span, np.last
+            owner.body_of = (" ".join(w.text for w in nouns), np.noun_span)
+            return owner
         np.drop = "body"  # "a dog in her arms", "a bag in his hand": held by someone, not in a thing
     return np
+
+
+def _body_owner(words: list[Word], poss: int) -> NounPosi | None:
+    """The owner of a body part named with a possessive noun ("her father's shoulders", "the
+    girl's lap"): a being of its own the relation is to, else None."""
+    owner = read_phrase(words[:poss])
+    if owner is None or owner.pronoun or owner.drop is not None or not lx.is_being(owner.lemma):
+        return None
+    return owner
 
 
 # the words that glued to a noun by a hyphen say what a thing looks like, not what it is

@@ -109,6 +109,27 @@ def _read_facts(
     return [main] + extra
 
 
+# what a phrase after it does not place: a place that sets the scene, an arrangement
+_NO_PLACE = frozenset({"place", "formation"})
+
+
+def _a_formation(np: NounPosi) -> bool:
+    """ "in a row", "in a long queue": how some stand; "in the last row", "in the second row" is a
+    row of seats one sits in, a place in a room or a bus."""
+    if np.drop not in (None, "non-physical") or np.pronoun or np.part or np.ordinal is not None:
+        return False
+    return np.det in ("indef", "bare") and lx.is_formation(np.lemma)
+
+
+def _owned_body(np: NounPosi, words: list[Word]) -> bool:
+    """A part of a person's body named with a possessive pronoun of a person ("on his back", "in
+    her arms"; "its head" may be an animal's or a picture's)."""
+    return np.drop == "body" and words[np.first].tag == "PRP$" and words[np.first].lower in _PERSONS_POSSESSIVES
+
+
+_PERSONS_POSSESSIVES = frozenset({"his", "her", "their", "my", "your", "our"})
+
+
 def _holders_clause(rest: list[Item], words: list[Word]) -> int | None:
     """Where a later clause of the holder starts after what it holds: a verb, or a relation phrase
     opening with a participle ("standing beside"), after a noun."""
@@ -519,16 +540,29 @@ def _assign_roles(
             )
             rel.name = _along_a_wall(rel, registry)
             taken.update(map(id, sups))
+            if rel.name == "in" and sups and all(_a_formation(s) for s in sups):
+                for s in sups:
+                    s.drop = "formation"  # "children sitting in a row (on a wall)": how they sit
             if is_passive(words, x, registry):
                 passive = passive or rel  # the relation a passive ("surrounded by") names the other way
                 rel.passive = True
             # "a balloon in the sky above the tree": a place sets the scene and is no object, so
             # the phrase after it places the balloon, not the sky
-            stacked = last_supporter is not None and last_supporter[0] == k - 1 and items[k - 1].drop != "place"
+            stacked = last_supporter is not None and last_supporter[0] == k - 1 and items[k - 1].drop not in _NO_PLACE
             worn = stacked and _worn_by_holder(registry, last_supporter[1], rel)
             # "a woman in a red jacket on a bench": what someone wears is on no bench, the woman is
             # ("a shirt underneath a pullover": a layer under another one stays the garment's)
             stacked = stacked and not (_dresses(registry, last_supporter[1]) and not _dresses_too(rel))
+            if stacked and _owned_body(items[k - 1], words):
+                # "a man carrying a girl on his shoulders on a bridge", "a man with a boy on his
+                # lap on a bench": the second phrase places the one whose body it is (the holder,
+                # else the clause's own dependent), not his shoulders, nor the boy he holds
+                if holder is not None and not holder.pronoun and lx.is_being(holder.lemma):
+                    extra.append(Fact([holder], [rel], rel.span))
+                else:
+                    relations.append(rel)
+                last_supporter = None
+                continue
             if (
                 worn
                 or (

@@ -1267,3 +1267,72 @@ def test_a_measure_after_comma_separated_adjectives_is_one_thing(text, noun, att
     assert all(getattr(obj.attributes, k) == v for k, v in attrs.items())
     if "flags" in text:
         assert ("flag", "in_front_of", (noun,)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A toddler perched on his uncle's shoulders beside a pond.", {("toddler", "on", ("uncle",))}),
+        ("A little boy asleep on the old woman's lap.", {("boy", "on", ("woman",))}),
+        ("A puppy cradled in the farmer's arms.", {("puppy", "beside", ("farmer",))}),
+    ],
+)
+def test_a_body_part_of_a_named_person_is_a_relation_to_that_person(text, expected):
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "nlp-body-owner" in codes(sink) and "nlp-body" not in codes(sink)
+
+
+def test_a_body_part_of_a_thing_is_still_no_owner():
+    ir, sink = compile_text("A fly sits on the chair's leg.")
+    assert "chair" not in {o.noun for o in ir.objects}
+    assert "nlp-body-owner" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "A father carrying his son on his back next to a barn.",
+            {("father", "beside", ("barn",)), ("son", "beside", ("father",))},
+        ),
+        (
+            "A grandmother with a baby on her knees on a sofa.",
+            {("grandmother", "on", ("sofa",))},
+        ),
+        (
+            "A girl holding a lamb in her arms in front of a stable.",
+            {("girl", "in_front_of", ("stable",)), ("lamb", "beside", ("girl",))},
+        ),
+    ],
+)
+def test_a_phrase_after_the_holders_own_body_part_places_the_holder(text, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, person, expected",
+    [
+        ("Five pupils standing in a row on the steps of a school.", "pupil", ("pupil", "on", ("steps",))),
+        ("Some pilgrims waiting in a queue beside a gate.", "pilgrim", ("pilgrim", "beside", ("gate",))),
+    ],
+)
+def test_a_formation_people_stand_in_is_no_object_and_the_next_phrase_places_them(text, person, expected):
+    ir, sink = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert "row" not in nouns and "queue" not in nouns
+    assert expected in triples(ir)
+    assert "nlp-formation" in codes(sink)
+
+
+def test_a_row_of_things_is_still_the_things():
+    ir, sink = compile_text("A row of bikes in front of a shop.")
+    assert ("bike", "in_front_of", ("shop",)) in triples(ir)
+    assert "nlp-formation" not in codes(sink)
+
+
+def test_a_row_named_as_a_place_of_seats_is_kept():
+    ir, sink = compile_text("A boy with a red scarf is sitting in the last row.")
+    assert "nlp-formation" not in codes(sink)
+    assert ("boy", "in", ("row",)) in triples(ir)
