@@ -116,7 +116,7 @@ _NO_PLACE = frozenset({"place", "formation"})
 def _a_formation(np: NounPosi) -> bool:
     """ "in a row", "in a long queue": how some stand; "in the last row", "in the second row" is a
     row of seats one sits in, a place in a room or a bus."""
-    if np.drop not in (None, "non-physical") or np.pronoun or np.part or np.ordinal is not None:
+    if np.drop not in (None, "non-physical", "abstract") or np.pronoun or np.part or np.ordinal is not None:
         return False
     return np.det in ("indef", "bare") and lx.is_formation(np.lemma)
 

@@ -1316,12 +1316,13 @@ def test_a_phrase_after_the_holders_own_body_part_places_the_holder(text, expect
     [
         ("Five pupils standing in a row on the steps of a school.", "pupil", ("pupil", "on", ("steps",))),
         ("Some pilgrims waiting in a queue beside a gate.", "pilgrim", ("pilgrim", "beside", ("gate",))),
+        ("Six scouts sitting in a circle around a campfire.", "scout", ("scout", "around", ("campfire",))),
     ],
 )
 def test_a_formation_people_stand_in_is_no_object_and_the_next_phrase_places_them(text, person, expected):
     ir, sink = compile_text(text)
     nouns = {o.noun for o in ir.objects}
-    assert "row" not in nouns and "queue" not in nouns
+    assert not {"row", "queue", "circle"} & nouns
     assert expected in triples(ir)
     assert "nlp-formation" in codes(sink)
 
