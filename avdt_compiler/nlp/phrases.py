@@ -178,12 +178,29 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
     w = words[first]
     if w.pos in _NOT_PREPOSITION:
         return False
-    if w.pos == "ADJ" and w.dep == "amod":
+    if w.pos == "ADJ" and (w.dep == "amod" or _inside_noun_phrase(words, first)):
         return False
     if approximates(words, w) or _idiom(words, first):
         return False
     # "a painting by Picasso" names a painter; "placed by the window" stays spatial
     return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
+
+
+def _inside_noun_phrase(words: list[Word], first: int) -> bool:
+    """ "a round table, a sofa and a clock", "with a round table and a clock": an adjective the
+    parser hung on the noun after it, after an article, an adjective or a number and before no
+    article, is a word of that noun phrase (its shape), not the preposition it can also be."""
+    w = words[first]
+    if w.dep != "compound" or first == 0 or first + 1 >= len(words):
+        return False
+    before, nxt = words[first - 1], words[first + 1]
+    return (
+        before.relation is None
+        and before.pos in ("DET", "ADJ", "NUM")
+        and nxt.pos not in ("DET", "NUM", "PRON")
+        and w.head > first
+        and words[w.head].pos in ("NOUN", "PROPN")
+    )
 
 
 def _names_a_thing(words: list[Word], first: int) -> bool:

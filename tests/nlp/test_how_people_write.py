@@ -1267,3 +1267,19 @@ def test_a_measure_after_comma_separated_adjectives_is_one_thing(text, noun, att
     assert all(getattr(obj.attributes, k) == v for k, v in attrs.items())
     if "flags" in text:
         assert ("flag", "in_front_of", (noun,)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a round table, two stools and a vase",
+        "a dining room with a round table and a sideboard",
+        "a patio with a round table and a parasol",
+    ],
+)
+def test_round_before_a_noun_is_its_shape_not_around(text):
+    # "a round table": the shape word inside a noun phrase is no preposition, so nothing is around it
+    ir, sink = compile_text(text)
+    assert not [t for t in triples(ir) if t[1] == "around"]
+    assert "table" in counts(ir)
+    assert not [d for d in sink.items if "around" in d.message]
