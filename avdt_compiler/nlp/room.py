@@ -207,11 +207,7 @@ class RoomReader:
         while k < len(words):
             w = words[k]
             lemma = w.lemma.lower()
-            if (
-                w.lower not in _FIRST_WORDS
-                and lemma not in _FIRST_WORDS
-                and not (w.is_nounish and w.part is None and lx.is_building(lemma))
-            ):
+            if w.lower not in _FIRST_WORDS and lemma not in _FIRST_WORDS and not _names_building(w):
                 k += 1  # starts no room noun and is no building (most words): `_room_name_at` is 0
                 continue
             n = _room_name_at(words, k)
@@ -229,6 +225,7 @@ class RoomReader:
                     or _after_inside(words, k, self._inside_words())
                     or _holds_things(words, head)
                     or _furnished_with(words, head)
+                    or _furnished_by_its_walls(words, head)
                 )
                 and (name != "room" or _determined(words, k))
             ):
@@ -429,7 +426,10 @@ def _room_name_at(words: list[Word], k: int) -> int:
 
 def _names_building(w: Word) -> bool:
     """ "the warehouse", "the barn": a building (lexicon), a room once it is entered or holds things."""
-    return w.is_nounish and w.part is None and lx.is_building(w.lemma.lower())
+    if not (w.is_nounish and w.part is None):
+        return False
+    lemma = w.lemma.lower()
+    return lx.is_building(lemma) or lx.is_establishment(lemma)
 
 
 def _holds_things(words: list[Word], k: int) -> bool:
@@ -471,6 +471,28 @@ def _furnished_with(words: list[Word], k: int) -> bool:
         return False  # "a school with a blackboard in front of it": placed where it stands
     kind = lx.kind_like(words[j].lemma.lower())
     return kind is not None and (kind.wall_mount or kind.backs_to_wall)
+
+
+def _furnished_by_its_walls(words: list[Word], k: int) -> bool:
+    """ "A restaurant with round tables and a bar along the back wall", "a bookshop with shelves
+    along the walls", "a shop with a mirror on the right wall": the building at k, named as a thing
+    (no landmark), comes with things the same clause places against a part of a room (a wall, a
+    corner, the ceiling, the floor: the object of a preposition, not "with white walls"): the
+    text is inside the building, its room, not looking at it in a room (docs/architecture.md §13)."""
+    mods = _premodifiers(words, k)
+    at = k - len(mods) - 1
+    if (at >= 0 and words[at].pos == "ADP") or k + 2 >= len(words) or words[k + 1].lower != "with":
+        return False
+    for j in range(k + 2, len(words)):
+        w = words[j]
+        if w.tag in ("VBZ", "VBP", "VBD") or w.lower in (";", "."):
+            return False  # a clause of its own: what it places is its own
+        if w.lower not in PART_NOUNS or not w.is_nounish or not _heads_phrase(words, j):
+            continue
+        b = j - len(_premodifiers(words, j)) - 1
+        if b > k + 1 and (words[b].pos == "ADP" or words[b].tag == "IN") and words[b].lower not in ("of", "with"):
+            return True
+    return False
 
 
 def _heads_phrase(words: list[Word], k: int) -> bool:

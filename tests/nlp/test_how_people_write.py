@@ -1283,3 +1283,35 @@ def test_round_before_a_noun_is_its_shape_not_around(text):
     assert not [t for t in triples(ir) if t[1] == "around"]
     assert "table" in counts(ir)
     assert not [d for d in sink.items if "around" in d.message]
+
+
+@pytest.mark.parametrize(
+    "text, noun, placed",
+    [
+        (
+            "a pharmacy with a counter opposite the door and posters on the walls",
+            "pharmacy",
+            ("poster", "on", ("wall",)),
+        ),
+        ("a busy restaurant with a piano in the far corner", "restaurant", ("piano", "in", ("corner",))),
+        ("a bakery with a long counter along the left wall", "bakery", ("counter", "against", ("wall_left",))),
+    ],
+)
+def test_a_building_with_things_placed_at_its_walls_is_the_room(text, noun, placed):
+    # the with-list places things against the walls, corners, floor or ceiling: the text is inside
+    ir, _ = compile_text(text)
+    assert ir.room is not None and ir.room.noun == noun
+    assert noun not in counts(ir)
+    assert placed in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A shop with grey walls and a bicycle.", "shop"),  # its walls are what it has, nothing placed there
+        ("A cat sleeps beside a bakery with a poster on the wall.", "bakery"),  # a landmark
+    ],
+)
+def test_a_building_whose_walls_are_only_named_stays_an_object(text, noun):
+    ir, _ = compile_text(text)
+    assert counts(ir).get(noun) == 1
