@@ -544,6 +544,7 @@ def _assign_roles(
                         or _ground_of_holder(registry, last_supporter[1], rel)
                         or _support_of_what_is_faced(registry, last_supporter[1], rel)
                         or _hung_on_the_wall(registry, last_supporter[1], rel, items)
+                        or _holder_backs_to_wall(registry, last_supporter[1], rel)
                         or _source_placed(registry, last_supporter[1], rel)
                     )
                 )
@@ -814,6 +815,23 @@ def _hung_on_the_wall(registry: Registry, first: RelationPosi, second: RelationP
     mark = next((n for n, x in enumerate(items) if isinstance(x, RelationMark)), len(items))
     subject = next((x for x in reversed(items[:mark]) if isinstance(x, NounPosi) and not x.pronoun), None)
     return subject is None or not lx.hangs_on_wall(subject.lemma)
+
+
+def _holder_backs_to_wall(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
+    """ "books on a shelf against the wall", "a vase on a table along the left wall", "cups in a
+    cabinet against the back wall": a relation that puts a thing's back to a room's wall, right
+    after the one supporter a thing stands on or in, places that supporter (what stands on a top
+    or in a container touches no wall of the room: its holder does, docs/architecture.md §13). Not a
+    verb's ("a photo on the shelf leaning against the wall" leans), nor the floor's."""
+    spec, back = registry.get(first.name), registry.get(second.name)
+    if spec is None or back is None or spec.support not in ("top", "inside") or back.wall_reading != "back":
+        return False
+    if second.participle or len(first.supporters) != 1 or not second.supporters:
+        return False
+    if not all(s.is_wall for s in second.supporters):
+        return False
+    holder = first.supporters[0]
+    return holder.drop is None and not holder.part and not holder.pronoun and lx.kind_like(holder.lemma) is not None
 
 
 def _source_placed(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:

@@ -1315,3 +1315,24 @@ def test_a_building_with_things_placed_at_its_walls_is_the_room(text, noun, plac
 def test_a_building_whose_walls_are_only_named_stays_an_object(text, noun):
     ir, _ = compile_text(text)
     assert counts(ir).get(noun) == 1
+
+
+@pytest.mark.parametrize(
+    "text, holder, wall, held",
+    [
+        ("Two tins stand on a rack against the right wall.", "rack", "wall_right", "tin"),
+        ("a kitchen with plates in a cupboard along the back wall", "cupboard", "wall_back", "plate"),
+        ("There are folders on a shelf against the wall.", "shelf", "wall", "folder"),
+    ],
+)
+def test_against_a_wall_after_a_things_holder_places_the_holder(text, holder, wall, held):
+    # what stands on a top or in a container touches no wall: its holder stands against it
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (holder, "against", (wall,)) in got
+    assert not [t for t in got if t[0] == held and t[1] == "against"]
+
+
+def test_leaning_against_a_wall_after_a_holder_stays_the_things_own():
+    ir, _ = compile_text("A framed photo on the dresser is leaning against the wall.")
+    assert ("photo", "against", ("wall",)) in triples(ir)
