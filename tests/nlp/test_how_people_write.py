@@ -1337,3 +1337,72 @@ def test_a_row_named_as_a_place_of_seats_is_kept():
     ir, sink = compile_text("A boy with a red scarf is sitting in the last row.")
     assert "nlp-formation" not in codes(sink)
     assert ("boy", "in", ("row",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a round table, two stools and a vase",
+        "a dining room with a round table and a sideboard",
+        "a patio with a round table and a parasol",
+    ],
+)
+def test_round_before_a_noun_is_its_shape_not_around(text):
+    # "a round table": the shape word inside a noun phrase is no preposition, so nothing is around it
+    ir, sink = compile_text(text)
+    assert not [t for t in triples(ir) if t[1] == "around"]
+    assert "table" in counts(ir)
+    assert not [d for d in sink.items if "around" in d.message]
+
+
+@pytest.mark.parametrize(
+    "text, noun, placed",
+    [
+        (
+            "a pharmacy with a counter opposite the door and posters on the walls",
+            "pharmacy",
+            ("poster", "on", ("wall",)),
+        ),
+        ("a busy restaurant with a piano in the far corner", "restaurant", ("piano", "in", ("corner",))),
+        ("a bakery with a long counter along the left wall", "bakery", ("counter", "against", ("wall_left",))),
+    ],
+)
+def test_a_building_with_things_placed_at_its_walls_is_the_room(text, noun, placed):
+    # the with-list places things against the walls, corners, floor or ceiling: the text is inside
+    ir, _ = compile_text(text)
+    assert ir.room is not None and ir.room.noun == noun
+    assert noun not in counts(ir)
+    assert placed in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("A shop with grey walls and a bicycle.", "shop"),  # its walls are what it has, nothing placed there
+        ("A cat sleeps beside a bakery with a poster on the wall.", "bakery"),  # a landmark
+    ],
+)
+def test_a_building_whose_walls_are_only_named_stays_an_object(text, noun):
+    ir, _ = compile_text(text)
+    assert counts(ir).get(noun) == 1
+
+
+@pytest.mark.parametrize(
+    "text, holder, wall, held",
+    [
+        ("Two tins stand on a rack against the right wall.", "rack", "wall_right", "tin"),
+        ("a kitchen with plates in a cupboard along the back wall", "cupboard", "wall_back", "plate"),
+        ("There are folders on a shelf against the wall.", "shelf", "wall", "folder"),
+    ],
+)
+def test_against_a_wall_after_a_things_holder_places_the_holder(text, holder, wall, held):
+    # what stands on a top or in a container touches no wall: its holder stands against it
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (holder, "against", (wall,)) in got
+    assert not [t for t in got if t[0] == held and t[1] == "against"]
+
+
+def test_leaning_against_a_wall_after_a_holder_stays_the_things_own():
+    ir, _ = compile_text("A framed photo on the dresser is leaning against the wall.")
+    assert ("photo", "against", ("wall",)) in triples(ir)
