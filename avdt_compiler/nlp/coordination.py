@@ -514,7 +514,7 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
             part, span = np.body_of
             np.body_of = None  # said once
             for r in fact.relations:
-                if r.name == "in" and np in r.supporters:
+                if getattr(registry.get(r.name), "support", None) == "inside" and np in r.supporters:
                     r.name = HOLDING  # "a baby in the woman's arms": held by her, not inside her
             sink.note(
                 f"'{part}' is a part of the body of '{np.lemma}', which avdtc does not model; "

@@ -540,7 +540,8 @@ def _assign_roles(
             )
             rel.name = _along_a_wall(rel, registry)
             taken.update(map(id, sups))
-            if rel.name == "in" and sups and all(_a_formation(s) for s in sups):
+            inside = getattr(registry.get(rel.name), "support", None) == "inside"
+            if inside and sups and all(_a_formation(s) for s in sups):
                 for s in sups:
                     s.drop = "formation"  # "children sitting in a row (on a wall)": how they sit
             if is_passive(words, x, registry):

@@ -222,7 +222,7 @@ class RoomReader:
                 (_heads_phrase(words, head) or _names_part_of_it(words, head))
                 and (
                     not building
-                    or _after_inside(words, k, self._inside_words())
+                    or _after_inside(words, k, self._inside_words(), self._top_words())
                     or _holds_things(words, head)
                     or _furnished_with(words, head)
                     or _furnished_by_its_walls(words, head)
@@ -236,7 +236,14 @@ class RoomReader:
         return found
 
     def _inside_words(self) -> frozenset[str]:
-        spec = self.registry.supporting(_INSIDE_SUPPORT)
+        return self._one_words(_INSIDE_SUPPORT)
+
+    def _top_words(self) -> frozenset[str]:
+        return self._one_words("top")
+
+    def _one_words(self, support: str) -> frozenset[str]:
+        """The one-word phrases of the relation that holds its dependent `support` (inside, top)."""
+        spec = self.registry.supporting(support)
         return frozenset(p for p in (spec.phrases if spec is not None else ()) if " " not in p)
 
     def _set_room(self, name: str, words: list[Word], first: int, head: int, sentence: Sentence) -> None:
@@ -534,7 +541,7 @@ def _premodifiers(words: list[Word], k: int) -> list[Word]:
     return words[j:k]
 
 
-def _after_inside(words: list[Word], k: int, inside: frozenset[str]) -> bool:
+def _after_inside(words: list[Word], k: int, inside: frozenset[str], top: frozenset[str] = frozenset()) -> bool:
     mods = _premodifiers(words, k)
     at = k - len(mods) - 1
     if at >= 1 and words[at].lower == "of":
@@ -547,7 +554,7 @@ def _after_inside(words: list[Word], k: int, inside: frozenset[str]) -> bool:
             # ("in the corner of the barn") or "on" ("a poster on the wall of the shed")
             before = part - len(_premodifiers(words, part)) - 1
             if before >= 0 and (words[before].pos == "ADP" or words[before].tag == "IN"):
-                return words[before].lower in inside or words[before].lower == "on"
+                return words[before].lower in inside or words[before].lower in top
         return True
     return at >= 0 and words[at].lower in inside
 
