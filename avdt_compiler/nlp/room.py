@@ -166,6 +166,7 @@ class RoomReader:
     size_words: list[str] = field(default_factory=list)
     dims: dict[int, float] = field(default_factory=dict)
     area: float | None = None
+    buildings: bool = False  # the text names a building that is not the room (`_openings`)
     free_openings: set[int] = field(default_factory=set)  # start offsets of door/window words of no owner
     _last_only_room: bool = False  # the previous sentence named the room and nothing else ("It is 4 m wide")
     last_wall: str | None = None  # the last wall the text named by its side ("the left wall"): `_part_id`
@@ -222,6 +223,7 @@ class RoomReader:
             name = _joined(words[k : head + 1])
             kind = room_kind(name)
             building = kind is None or kind.building  # a building the catalog has no room kind for
+            building = building or _compound_building(words, k, name)
             if (
                 (_heads_phrase(words, head) or _names_part_of_it(words, head))
                 and (
@@ -309,6 +311,8 @@ class RoomReader:
         """Door and window words that belong to nothing else: "the door of the house", "the car's
         window", "a garage door" belong to the house, the car, the garage."""
         for k, w in enumerate(words):
+            if w.is_nounish and w.part is None and _heads_phrase(words, k) and lx.reads_as_building(w.lemma.lower()):
+                self.buildings = True  # "shutters on the windows of yellow houses": an outdoor scene
             if not (w.is_nounish and _heads_phrase(words, k) and _opening_kind(w)):
                 continue
             owner = _owner_after(words, k) or _possessor(words, k) or _compound_owner(words, k) or _with_owner(words, k)
@@ -399,6 +403,10 @@ class RoomReader:
             for r in ir.relations
             if self._support(r.relation) in _HELD and not all(s in ROOM_PARTS for s in r.supporters)
         }
+        if self.buildings or any(lx.reads_as_building(o.noun) for o in ir.objects):
+            # "an alley with yellow houses and shutters on the windows": the windows and doors of
+            # an outdoor scene with buildings in it are the buildings', no room's
+            return False
         return any(
             o.source is not None and o.source.start in self.free_openings and o.id not in held for o in ir.objects
         )
@@ -425,6 +433,16 @@ def _room_name_at(words: list[Word], k: int) -> int:
         if run[-1].is_nounish and room_kind(_joined(run)) is not None:
             return n
     return 0
+
+
+def _compound_building(words: list[Word], k: int, name: str) -> bool:
+    """ "a town hall", "the guild hall": the noun before the room noun at k makes a compound that
+    WordNet reads as a building, not a room kind of the catalog: a building to stand in front of,
+    a room only once it is entered or holds things, like any building."""
+    if k == 0 or not words[k - 1].is_nounish or words[k - 1].part is not None:
+        return False
+    compound = f"{words[k - 1].lower} {name}"
+    return room_kind(compound) is None and lx.reads_as_building(compound)
 
 
 def _names_building(w: Word) -> bool:

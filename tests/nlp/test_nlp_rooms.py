@@ -54,3 +54,20 @@ def test_compounds_of_room_words_are_objects():
     ir, _ = compile_text("A floor lamp stands next to the kitchen table. A wall clock is above the ceiling fan.\n")
     assert counts(ir) == {"floor lamp": 1, "kitchen table": 1, "wall clock": 1, "ceiling fan": 1}
     assert ir.room is None  # "the kitchen table" names no room, "a floor lamp" no floor
+
+
+def test_a_compound_wordnet_reads_as_a_building_is_no_room():
+    # "hall" is a room kind, "a city hall" a building: standing in front of it is a relation
+    ir, sink = compile_text("A stone fountain stands in front of the old city hall.\n")
+    assert ir.room is None
+    assert _triples(ir) == {("fountain", "in_front_of", ("city hall",))}
+
+
+def test_windows_of_an_outdoor_scene_with_buildings_make_no_room():
+    # the windows and the door are the houses' (and the church's), not those of a room around them
+    ir, _ = compile_text("Two red houses with flower boxes under the windows stand next to a small church.\n")
+    assert ir.room is None
+    ir, _ = compile_text("A bicycle leans under a window beside the blue door of a little house.\n")
+    assert ir.room is None
+    ir, _ = compile_text("A cat sleeps under the window.\n")
+    assert ir.room is not None  # a window of nothing named is still the room's
