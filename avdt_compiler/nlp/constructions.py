@@ -262,6 +262,8 @@ def with_constructions(
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
         holder = _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING) or _holder_before(out)
+        if holder is None and _held_relation(items, k + step + 1)[0] != HOLDING:
+            holder = _subject_of_a_place(out)  # "boats in a harbour with a castle behind them": the boats
         # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
         # thing is, or where the building stands, makes the building an object to stand by
         placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)
@@ -504,6 +506,16 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _subject_of_a_place(out: list[Item]) -> NounPosi | None:
+    """The subject of a clause whose relation phrase right before "with" names a place that sets
+    the scene ("boats in a harbour with a castle behind them"): what "it" / "them" after the held
+    noun's relation phrase is, the place being no object (`_subject_for_it`); None otherwise."""
+    if not (out and isinstance(out[-1], NounPosi) and out[-1].drop == "place"):
+        return None
+    subject = _subject_for_it(out, out[-1])
+    return subject if subject is not out[-1] else None
 
 
 def _whose_own(out: list[Item], held: NounPosi, words: list[Word] | None, bare: bool) -> NounPosi | None:

@@ -1267,3 +1267,24 @@ def test_a_measure_after_comma_separated_adjectives_is_one_thing(text, noun, att
     assert all(getattr(obj.attributes, k) == v for k, v in attrs.items())
     if "flags" in text:
         assert ("flag", "in_front_of", (noun,)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, held, relation, subject",
+    [
+        (
+            "Three sailing boats in a little harbour with a red lighthouse behind them.",
+            "lighthouse",
+            "behind",
+            "sailing boat",
+        ),
+        ("An old bench on a quiet street with a lamp post next to it.", "lamp post", "beside", "bench"),
+    ],
+)
+def test_it_after_with_and_a_place_is_the_clause_subject(text, held, relation, subject):
+    # the place before "with" sets the scene; "it" / "them" is what stands there, and the held
+    # thing keeps its own relation to it instead of handing it to the subject
+    ir, sink = compile_text(text)
+    assert "nlp-place" in codes(sink) and "nlp-pronoun" not in codes(sink)
+    assert (held, relation, (subject,)) in triples(ir)
+    assert not any(d == subject and s == (subject,) for d, _, s in triples(ir))
