@@ -262,8 +262,10 @@ def with_constructions(
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
         holder = _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING) or _holder_before(out)
-        if holder is None and _held_relation(items, k + step + 1)[0] != HOLDING:
-            holder = _subject_of_a_place(out)  # "boats in a harbour with a castle behind them": the boats
+        to_it = _held_relation(items, k + step + 1)[0] != HOLDING or _person_after(items, k + step + 1) is not None
+        if holder is None and to_it:
+            # "boats in a harbour with a castle behind them", "a man in the street with a dog beside him"
+            holder = _subject_of_a_place(out)
         # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
         # thing is, or where the building stands, makes the building an object to stand by
         placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)

@@ -1279,6 +1279,7 @@ def test_a_measure_after_comma_separated_adjectives_is_one_thing(text, noun, att
             "sailing boat",
         ),
         ("An old bench on a quiet street with a lamp post next to it.", "lamp post", "beside", "bench"),
+        ("A fisherman in the old harbour with a net beside him.", "net", "beside", "fisherman"),
     ],
 )
 def test_it_after_with_and_a_place_is_the_clause_subject(text, held, relation, subject):
