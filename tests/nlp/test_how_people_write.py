@@ -1406,3 +1406,25 @@ def test_against_a_wall_after_a_things_holder_places_the_holder(text, holder, wa
 def test_leaning_against_a_wall_after_a_holder_stays_the_things_own():
     ir, _ = compile_text("A framed photo on the dresser is leaning against the wall.")
     assert ("photo", "against", ("wall",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, held, relation, subject",
+    [
+        (
+            "Three sailing boats in a little harbour with a red lighthouse behind them.",
+            "lighthouse",
+            "behind",
+            "sailing boat",
+        ),
+        ("An old bench on a quiet street with a lamp post next to it.", "lamp post", "beside", "bench"),
+        ("A fisherman in the old harbour with a net beside him.", "net", "beside", "fisherman"),
+    ],
+)
+def test_it_after_with_and_a_place_is_the_clause_subject(text, held, relation, subject):
+    # the place before "with" sets the scene; "it" / "them" is what stands there, and the held
+    # thing keeps its own relation to it instead of handing it to the subject
+    ir, sink = compile_text(text)
+    assert "nlp-place" in codes(sink) and "nlp-pronoun" not in codes(sink)
+    assert (held, relation, (subject,)) in triples(ir)
+    assert not any(d == subject and s == (subject,) for d, _, s in triples(ir))
