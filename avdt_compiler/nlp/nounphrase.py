@@ -583,6 +583,8 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
     quantity, half = None, False
     for w in before_noun:
         lower = w.lower
+        if w.measure:
+            continue  # "a two metre high wall": how high, not how many (`retag.fix_measures_before_nouns`)
         value = lx.number_value(lower) if w.pos == "NUM" or lower in lx.NUMBER_WORDS else None
         if value is not None and not (lower in ("a", "an") and w.pos == "DET"):
             quantity = _add_number(quantity, value)

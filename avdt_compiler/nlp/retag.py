@@ -55,6 +55,7 @@ def repair_tags(block: Block) -> None:
     fix_plural_opening_read_as_verb(block)
     fix_participles_read_as_nouns(block)
     fix_position_verbs(block)
+    fix_measures_before_nouns(block)
 
 
 # Words after which a verb cannot follow: articles, quantifiers, and numbers.
@@ -218,6 +219,31 @@ def fix_participles_read_as_nouns(block: Block) -> None:
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem or w.lower
             if before.pos == "ADJ":
                 before.pos, before.tag, before.lemma = "NOUN", "NN", before.lower
+
+
+MEASURE_UNITS = frozenset({"m", "metre", "metres", "meter", "meters", "cm", "foot", "feet", "ft", "inch", "inches"})
+DIMENSION_WORDS = frozenset({"high", "tall", "long", "wide", "deep", "thick"})
+
+
+def fix_measures_before_nouns(block: Block) -> None:
+    """ "in front of a two metre high wall", "a 2 m tall wardrobe": a number, a unit and a
+    dimension adjective before a noun say how big the thing is; the unit is no noun of its own (it
+    was the landmark, "metre", left out, and the wall lost the relation). The unit and the number
+    become modifiers (`nounphrase` reads no count from them)."""
+    words = block.words
+    for k in range(len(words) - 3):
+        number, unit, dim, nxt = words[k], words[k + 1], words[k + 2], words[k + 3]
+        if nxt.text == "," and k + 4 < len(words):
+            nxt = words[k + 4]  # "an about one metre high, red brick wall"
+        if (
+            (number.pos == "NUM" or number_value(number.lower) is not None)
+            and unit.lower in MEASURE_UNITS
+            and dim.lower in DIMENSION_WORDS
+            and nxt.pos in ("NOUN", "PROPN", "ADJ")
+        ):
+            number.pos, number.tag = "ADJ", "JJ"
+            unit.pos, unit.tag = "ADJ", "JJ"
+            number.measure = unit.measure = True
 
 
 def fix_position_verbs(block: Block) -> None:

@@ -46,6 +46,7 @@ class Word:
     lower: str = ""  # the text in lower case, filled in from `text`
     part: str | None = None  # the room part id this word heads ("wall_back"), "room" for a room noun (nlp/room.py)
     writing: Writing | None = None  # the writing this word is a word of, or (its owner) says (nlp/written.py)
+    measure: bool = False  # a number or unit of a size before a noun ("a two metre high wall", `retag`)
 
     def __post_init__(self) -> None:
         self.lower = self.text.lower()

@@ -1428,3 +1428,17 @@ def test_it_after_with_and_a_place_is_the_clause_subject(text, held, relation, s
     assert "nlp-place" in codes(sink) and "nlp-pronoun" not in codes(sink)
     assert (held, relation, (subject,)) in triples(ir)
     assert not any(d == subject and s == (subject,) for d, _, s in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, expected, counted",
+    [
+        ("A goat in front of a three metre high fence.", ("goat", "in_front_of", ("fence",)), ("fence", 1)),
+        ("Two 4 m long canoes on the lake shore.", None, ("canoe", 2)),
+    ],
+)
+def test_a_size_before_a_noun_is_no_object_and_no_count(text, expected, counted):
+    ir, sink = compile_text(text)
+    assert expected is None or expected in triples(ir)
+    assert counts(ir)[counted[0]] == counted[1]
+    assert "nlp-non-physical" not in codes(sink)  # no 'metre' object left out
