@@ -22,7 +22,7 @@ from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .ellipsis import bind_ellipses
-from .holding import fits_on_top, held_relation, is_own_part, region_side
+from .holding import fits_on_top, footprint_ratios, held_relation, is_own_part, region_side
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -174,6 +174,9 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
     return out
 
 
+FAR_BIGGER = 1.5  # a thing wider both ways than this many times a holder is far bigger than it
+
+
 def _not_in_what_is_smaller(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fact]:
     """ "a market stall with fruit and vegetables in baskets": a thing listed with others in or on
     something far smaller than itself (the catalog's sizes: a stall in no basket) is not there with
@@ -215,7 +218,7 @@ def _too_big_for(np: NounPosi, r: RelationPosi) -> bool:
     kind, base = lx.kind_like(np.lemma), lx.kind_like(r.supporters[0].lemma)
     if kind is None or base is None:
         return False
-    return all(k > 1.5 * b for k, b in zip(sorted(kind.dims[:2]), sorted(base.dims[:2])))
+    return min(footprint_ratios(kind, base)) > FAR_BIGGER
 
 
 def _stands_on_the_floor(lemma: str) -> bool:
@@ -725,7 +728,7 @@ def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> boo
         return True  # a rug, a terrace, a meadow: what stands on the floor stands on it
     if support == "top":
         return base.surface and fits_on_top(base, kind)
-    return base.container and all(k <= b for k, b in zip(sorted(kind.dims[:2]), sorted(base.dims[:2])))
+    return base.container and max(footprint_ratios(kind, base)) <= 1.0
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:

@@ -155,9 +155,16 @@ def fits_on_top(base, kind) -> bool:
         return False
     if kind.folds:
         return True  # cloth lies folded to fit the top ("a bed with a blanket", layout/folding.py)
+    return max(footprint_ratios(kind, base)) <= ON_TOP_SHARE
+
+
+def footprint_ratios(kind, base) -> tuple[float, float]:
+    """How many times the narrower and the wider side of `kind`'s footprint go into `base`'s (both
+    sorted, so a table turned either way compares alike): what "fits on", "fits in" and "far
+    bigger than" ask of the catalog's sizes."""
     w, d = sorted(kind.dims[:2])
     bw, bd = sorted(base.dims[:2])
-    return w <= ON_TOP_SHARE * bw and d <= ON_TOP_SHARE * bd
+    return w / bw, d / bd
 
 
 def region_side(spec: RelationSpec | None) -> tuple[int, int] | None:
