@@ -12,6 +12,7 @@ its worker again is recorded as crashed and all the others get their real result
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
 import os
 import time
@@ -88,13 +89,24 @@ class LocalExecutor:
         window = 2 * self.jobs  # enough queued to keep every worker busy, few bytes held in memory
         inflight: dict = {}
         while True:
-            for job in _take(pending, window - len(inflight)):
+            broken = False
+            batch = _take(pending, window - len(inflight))
+            for n, job in enumerate(batch):
                 self._pool = self._pool or self._new_pool(self.jobs)  # after a crash, only if work is left
-                inflight[self._pool.submit(self.task, job, self.settings)] = job
+                try:
+                    inflight[self._pool.submit(self.task, job, self.settings)] = job
+                except BrokenProcessPool:
+                    # a worker died while the caller held the last result: these files were never
+                    # handed out, so they go back to the queue for the next pool, not to the suspects
+                    pending = itertools.chain(batch[n:], pending)
+                    broken = True
+                    break
             if not inflight:
+                if broken:
+                    self._close()
+                    continue
                 return
             done, _ = wait(inflight, return_when=FIRST_COMPLETED)
-            broken = False
             for fut in done:
                 job = inflight.pop(fut)
                 try:

@@ -2,6 +2,7 @@
 
 import contextlib
 import os
+import time
 from pathlib import Path
 
 from avdt_compiler.batch.work import Job, Result, Settings
@@ -9,8 +10,11 @@ from avdt_compiler.commands.batch import batch_command
 
 
 def echo_or_die(job: Job, settings: Settings) -> Result:
-    """Echo the input back as its json output; a file reading DIE kills its worker outright."""
-    if job.data.strip() == b"DIE":
+    """Echo the input back as its json output; a file reading DIE kills its worker outright, one
+    reading SLOWDIE kills it a moment later (while other files finish and more are handed out)."""
+    if job.data.strip() == b"SLOWDIE":
+        time.sleep(0.3)
+    if job.data.strip() in (b"DIE", b"SLOWDIE"):
         os._exit(3)  # what a segfault in a native library looks like to the pool
     return Result(job.input, "ok", outputs={"json": job.data}, sha256=job.sha256)
 

@@ -1,6 +1,7 @@
 """Batch stage: the local executor survives a worker that dies, and a job never raises."""
 
 import hashlib
+import time
 
 from avdt_compiler.batch.local import CRASHED, LocalExecutor
 from avdt_compiler.batch.work import Job, Settings, compile_job
@@ -25,6 +26,21 @@ def test_a_worker_that_dies_fails_only_its_own_file():
         if j.input != "f3.scene":
             assert results[j.input].status == "ok", results[j.input].diagnostics
             assert results[j.input].outputs == {"json": j.data}
+
+
+def test_a_pool_that_breaks_while_results_are_read_loses_no_file():
+    # the first result comes back while SLOWDIE is still running; the reader holds on to it until
+    # that worker has died, so the next files are handed to a pool that is already broken
+    jobs = [_job("slow.scene", b"SLOWDIE")] + [_job(f"f{i}.scene", f"x{i}".encode()) for i in range(9)]
+    results = {}
+    with LocalExecutor(SETTINGS, 2, warm_nlp=False, task=batch_helpers.echo_or_die) as ex:
+        for r in ex.map(jobs):
+            if not results:
+                time.sleep(1.0)
+            results[r.input] = r
+    assert sorted(results) == sorted(j.input for j in jobs)
+    assert results["slow.scene"].status == "failed" and CRASHED in results["slow.scene"].diagnostics
+    assert all(results[j.input].status == "ok" for j in jobs[1:]), {k: r.diagnostics for k, r in results.items()}
 
 
 def test_start_up_brings_up_every_worker_before_work_starts():
