@@ -173,11 +173,11 @@ def test_an_edit_on_disk_is_picked_up_and_announced(server):
         server.path.write_text(text)
         got = wait_for(lambda: current(server)["version"] > doc["version"] and current(server))
         assert got["text"] == text and any(o["id"] == "plant" for o in got["objects"])
-        assert wait_for(lambda: got["version"] in events.versions, timeout=5)
+        assert wait_for(lambda: got["version"] in events.versions)
         # a PUT made against the version before the disk edit is stale
         assert server.request("PUT", "/api/scene", {"text": "x\n", "version": doc["version"]}).status == 409
         put = server.request("PUT", "/api/scene", {"text": doc["text"], "version": got["version"]}).json
-        assert wait_for(lambda: put["version"] in events.versions, timeout=5)
+        assert wait_for(lambda: put["version"] in events.versions)
     finally:
         events.close()
 
