@@ -543,6 +543,14 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
     # a wall or a corner is never an object: only a supporter; a bare fragment keeps it, for the
     # join may make it one ("in front of a brick wall and a blue wall", `_drop_parts`)
     fragment = _is_fragment(fact)
+    for np in fact.dependents:
+        if np.drop is None and np.part and not fragment and np.part != "room":
+            # "the walls are painted blue": what the clause says of the room's part is not modelled
+            sink.warning(
+                f"'{np.lemma}' is a part of the room, not an object of its own; what this says of it is left out",
+                np.noun_span,
+                code="nlp-part",
+            )
     fact.dependents = [np for np in fact.dependents if np.drop is None and not (np.part and not fragment)]
     if foreign:
         # "higiene es salud on the side wall": the relations were the foreign words'; what they
@@ -854,7 +862,9 @@ def _free_standing_walls(fact: Fact, registry: Registry) -> None:
     animals sit or stand on ("a woman sitting on a low wall") is a free-standing wall, the
     catalog's kind: an object, not the room's wall (docs/architecture.md §13), which holds what
     hangs on it and what stands against it. A wall the text names by its side stays the room's."""
-    named = [s for r in fact.relations for s in r.supporters if not s.part and s.drop is None]
+    # an outdoor place that sets the scene ("a wall in the garden", "along the road") places it
+    # too: such a place sets no room (§13), so the wall cannot be a room's
+    named = [s for r in fact.relations for s in r.supporters if not s.part and s.drop in (None, "place")]
     for np in fact.dependents:
         if np.part == "wall" and named:
             np.part = None

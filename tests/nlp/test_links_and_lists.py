@@ -467,3 +467,24 @@ def test_they_after_one_was_picked_out_are_all_of_the_group():
     ir, _ = compile_text("Two cats sit on the sofa. One is black. Next to them is a lamp.")
     cats = {o.id for o in _instances(ir, "cat")}
     assert len(cats) == 2 and {ss[0] for r, ss in _rels_of(ir, "lamp") if r == "beside"} == cats
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "An old brick-coloured wall stands in the orchard.",
+        "A long wall runs along the lane, with a wooden gate.",
+        "A tall wall in the park.",
+    ],
+)
+def test_a_wall_an_outdoor_place_holds_is_a_free_standing_wall(text):
+    # the orchard, the lane, the park set the scene and no room (§13): the wall is the catalog's
+    ir, sink = compile_text(text)
+    assert counts(ir).get("wall") == 1 and ir.room is None
+    assert not any(r.supporters and r.supporters[0] in ("wall", "room") for r in ir.relations)
+
+
+def test_what_a_clause_says_of_the_rooms_walls_is_left_out_with_a_warning_not_silently():
+    ir, sink = compile_text("A desk stands in the study. The walls are painted green.")
+    assert counts(ir) == {"desk": 1} and ir.room is not None
+    assert "nlp-part" in codes(sink)
