@@ -777,7 +777,7 @@ POSITION_VERBS = frozenset(
     crouch crouches kneel kneels sprawl sprawls loom looms tower towers rise rises park parks
     stretch stretches lounge lounges recline reclines squat squats nestle nestles hide hides
     glow glows shine shines burn burns bloom blooms dangle dangles swing swings sit stand lie
-    stick sticks rest rests lean leans swim swims graze grazes play plays
+    stick sticks rest rests lean leans swim swims graze grazes play plays run runs flow flows wind winds
 """.split()
 )
 

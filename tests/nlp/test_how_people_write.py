@@ -516,6 +516,19 @@ def test_a_compound_ending_in_a_modelled_position_verb_is_one_noun(text, noun, t
     assert triple is None or triple in triples(ir)
 
 
+@pytest.mark.parametrize(
+    "text, noun, triple",
+    [
+        ("A white picket fence runs beside the cottage.", "picket fence", ("picket fence", "beside", ("cottage",))),
+        ("A brook flows under the footbridge.", "brook", ("brook", "under", ("footbridge",))),
+    ],
+)
+def test_a_verb_of_a_line_or_a_stream_the_tagger_read_as_a_noun_is_the_verb(text, noun, triple):
+    # "fence runs" read as one plural noun gave three 'fence run's and lost the relation
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == 1 and triple in triples(ir)
+
+
 def test_the_verb_after_a_singular_noun_still_ends_in_s():
     ir, _ = compile_text("The old church towers over the market square.")
     assert "church" in {o.noun for o in ir.objects}
