@@ -67,6 +67,7 @@ class Fact:
     verb_at: int | None = None  # word index of its block's first verb: nouns before it are the subject
     fronted: bool = False  # a bare noun phrase the phrases before it place: "On the desk, a lamp"
     plural_verb: bool = False  # its block's first finite verb is plural: "(…,) are standing by the van"
+    described: list[str] = field(default_factory=list)  # room parts it describes ("the back wall is white"): "it" later
 
     @property
     def nouns(self) -> list[NounPosi]:

@@ -291,7 +291,7 @@ def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:
                 np.noun_span,
                 code="nlp-part",
             )
-    return [f for f in facts if f.dependents or f.relations or f.standalone]
+    return [f for f in facts if f.dependents or f.relations or f.standalone or f.described]
 
 
 def _named(fact: Fact) -> list[NounPosi]:
@@ -388,6 +388,8 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
     waiting_closed = False  # the waiting list ended in an "and": "sofas and armchairs"
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
+            if fact.described:
+                joined.append(fact)  # "the back wall is white": nothing to place, a wall for "it"
             continue  # "In the garden," once the place has left
         holder = joined[-1].held_by if joined else None
         # "a building with palm trees, benches and flags": a list after a comma is the holder's
@@ -551,6 +553,8 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 np.noun_span,
                 code="nlp-part",
             )
+            if not (np.plural or (np.count or 1) > 1):  # "the walls are white": no one wall for "it"
+                fact.described.append(np.part)  # "… and a clock hangs on it": the wall
     fact.dependents = [np for np in fact.dependents if np.drop is None and not (np.part and not fragment)]
     if foreign:
         # "higiene es salud on the side wall": the relations were the foreign words'; what they

@@ -73,6 +73,10 @@ class Linker:
 
     def link(self, fact: Fact) -> None:
         """Link one fact: its supporters, then its dependents, then record the relations."""
+        if fact.described and not (fact.dependents or fact.relations or fact.standalone):
+            # "the back wall is white and a clock hangs on it": the wall the clause was about
+            self.state.recent.append(([self.state.part(p) for p in fact.described], [], frozenset()))
+            return
         for np in fact.nouns:
             self._singular_of_known(np)
         named = [np for np in fact.dependents if not np.elided or self._name_elided(np)]

@@ -488,3 +488,22 @@ def test_what_a_clause_says_of_the_rooms_walls_is_left_out_with_a_warning_not_si
     ir, sink = compile_text("A desk stands in the study. The walls are painted green.")
     assert counts(ir) == {"desk": 1} and ir.room is not None
     assert "nlp-part" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, triple",
+    [
+        ("The far wall is painted white and a wall clock hangs on it.", ("wall clock", "on", ("wall_back",))),
+        ("The right wall is bare. A small shelf is mounted on it.", ("shelf", "on", ("wall_right",))),
+        ("The ceiling is low; a paper lantern hangs from it.", ("paper lantern", "on", ("ceiling",))),
+    ],
+)
+def test_it_after_a_clause_about_a_room_part_is_that_part(text, triple):
+    ir, sink = compile_text(text)
+    assert triple in triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_it_passes_over_the_rooms_walls_said_together_to_the_thing_before():
+    ir, _ = compile_text("A dresser stands by the door. The walls are grey. A vase is on it.")
+    assert ("vase", "on", ("dresser",)) in triples(ir)
