@@ -21,6 +21,7 @@ from .blocks import Block
 from .lexicon import (
     MADE_WORDS,
     POSITION_VERBS,
+    color_of,
     has_physical_sense,
     is_being,
     is_verb_lemma,
@@ -56,6 +57,7 @@ def repair_tags(block: Block) -> None:
     fix_participles_read_as_nouns(block)
     fix_position_verbs(block)
     fix_measures_before_nouns(block)
+    fix_colour_nouns_after_linking_verbs(block)
 
 
 # Words after which a verb cannot follow: articles, quantifiers, and numbers.
@@ -320,3 +322,29 @@ def _disagrees(words: list[Word], n: int) -> bool:
     # lie under the table")
     after = words[n + 1] if n + 1 < len(words) else None
     return after is not None and after.relation is None and after.pos not in _NOUN_PHRASE_STARTERS
+
+
+# Verbs after which a bare colour word says the subject's colour: the linking verbs and the verbs
+# of colouring ("the cabinet is painted cream", "the chair is navy", "the door turned olive green").
+_COLOURING_VERBS = frozenset("be paint colour color dye stain tint seem look appear turn become remain".split())
+
+
+def fix_colour_nouns_after_linking_verbs(block: Block) -> None:
+    """ "the cabinet is painted cream", "the chair is navy": a colour word the model read as a noun
+    (cream, navy, ivory, olive) after a linking or colouring verb, with no article or number and
+    no noun after it, is the subject's colour, as "red" is; a noun before it in the same run is
+    its shade ("sky blue"). Read as a noun it made an object 'cream' or was dropped."""
+    words = block.words
+    for n, w in enumerate(words):
+        if not (w.is_nounish and w.tag == "NN" and color_of(w.lower) is not None):
+            continue
+        if n + 1 < len(words) and words[n + 1].is_nounish:
+            continue  # "is cream cheese", "painted olive green doors"
+        k = n - 1
+        while k >= 0 and words[k].pos in ("NOUN", "ADJ", "ADV", "CCONJ", "PUNCT") and words[k].relation is None:
+            k -= 1  # "olive green", "light and dark blue", "sky blue"
+        if k < 0 or not (words[k].is_verbish and words[k].lemma.lower() in _COLOURING_VERBS):
+            continue
+        for x in words[k + 1 : n + 1]:
+            if x.is_nounish:
+                x.pos, x.tag = "ADJ", "JJ"

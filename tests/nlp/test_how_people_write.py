@@ -1455,3 +1455,24 @@ def test_a_size_before_a_noun_is_no_object_and_no_count(text, expected, counted)
     assert expected is None or expected in triples(ir)
     assert counts(ir)[counted[0]] == counted[1]
     assert "nlp-non-physical" not in codes(sink)  # no 'metre' object left out
+
+
+@pytest.mark.parametrize(
+    "text, noun, colour",
+    [
+        ("The wardrobe is painted ivory.", "wardrobe", "ivory"),
+        ("The old armchair is navy.", "armchair", "navy"),
+        ("The bench in the hall is painted olive green.", "bench", "olive"),
+    ],
+)
+def test_a_colour_word_read_as_a_noun_after_a_linking_verb_is_the_subjects_colour(text, noun, colour):
+    # "painted ivory" made an object 'ivory'; "is navy" dropped 'navy' as no physical object
+    ir, sink = compile_text(text)
+    assert counts(ir) == {noun: 1}
+    (obj,) = ir.objects
+    assert obj.attributes.color == colour
+
+
+def test_a_colour_word_that_names_a_thing_after_another_verb_stays_a_thing():
+    ir, _ = compile_text("A waiter is carrying cream and a cake.")
+    assert {"cream", "cake", "waiter"} <= set(counts(ir))
