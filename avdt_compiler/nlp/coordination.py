@@ -401,7 +401,13 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             hold = id(holder) not in broken and id(holder) not in closed
             if fact.and_right_before:
                 closed.add(id(holder))
-            listed = _held_too(fact, holder, registry, hold)  # "a church with towers and windows"
+            # "two desks, each with a lamp and a chair": one of every listed noun apiece, too
+            each = any(
+                r.name == HOLDING and r.each and len(r.supporters) == 1 and r.supporters[0] is holder
+                for f in extras or []
+                for r in f.relations
+            )
+            listed = _held_too(fact, holder, registry, hold, each)  # "a church with towers and windows"
             going_on.update(id(f) for f in listed)
             joined.extend(listed)
             continue
@@ -816,7 +822,7 @@ def _own_part(holder: NounPosi, np: NounPosi) -> bool:
     return np.drop is None and is_own_part(holder.lemma, np.lemma, bool(np.part))
 
 
-def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True) -> list[Fact]:
+def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = True, each: bool = False) -> list[Fact]:
     """The facts of a block that goes on with a "with" list: its parts of the holder are held by
     it (the linker leaves them out with a note), with no region of their own (they are where
     their holder is); its other nouns keep their own relations ("a landscape with trees and
@@ -834,11 +840,11 @@ def _held_too(fact: Fact, holder: NounPosi, registry: Registry, hold: bool = Tru
     if others:
         fact.dependents, fact.held_by = others, holder
         if hold and not fact.relations:  # "a desk with a laptop, a mug and a lamp": all of them the desk's
-            fact.relations = [RelationPosi(HOLDING, [holder], fact.span)]
+            fact.relations = [RelationPosi(HOLDING, [holder], fact.span, each=each)]
         elif hold and all(region_side(registry.get(r.name)) is not None for r in fact.relations):
             # "a van with small bikes on the left and big bikes on the right": the holder's too,
             # on its right (the linker reads the side against the holder: `Linker._sides_of_holder`)
-            fact.relations[:0] = [RelationPosi(HOLDING, [holder], fact.span)]
+            fact.relations[:0] = [RelationPosi(HOLDING, [holder], fact.span, each=each)]
         out.append(fact)
     return out
 

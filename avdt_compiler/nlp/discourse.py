@@ -184,6 +184,11 @@ class Discourse:
             seen += o.count
         return None
 
+    def instances_of_group(self, obj: Obj) -> list[Obj]:
+        """The objects one noun phrase's group was split into (`split`), in order; `obj` alone if none."""
+        origin = obj.origin or obj.id
+        return [o for o in self.objects if (o.origin or o.id) == origin] or [obj]
+
     def split(self, group: Obj, number: int | None = None, at: int | None = None) -> Obj:
         """One instance of `group` as an object of its own, with copies of the group's relations:
         its `at`-th (1-based; the last when not said). Ordinals go on counting the noun's instances

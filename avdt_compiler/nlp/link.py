@@ -223,7 +223,10 @@ class Linker:
         targets, named = [], set()
         for np in r.supporters:
             # "in front of a wooden table and a green table": two tables, not one named twice
-            for o in self._supporter(np, r.name, frozenset(named)):
+            found = self._supporter(np, r.name, frozenset(named))
+            if r.each and not np.pronoun and len(found) == 1:
+                found = self.state.instances_of_group(found[0])  # "two desks face each other, each with …"
+            for o in found:
                 targets.append(
                     Target(
                         r.name,

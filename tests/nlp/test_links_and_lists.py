@@ -507,3 +507,18 @@ def test_it_after_a_clause_about_a_room_part_is_that_part(text, triple):
 def test_it_passes_over_the_rooms_walls_said_together_to_the_thing_before():
     ir, _ = compile_text("A dresser stands by the door. The walls are grey. A vase is on it.")
     assert ("vase", "on", ("dresser",)) in triples(ir)
+
+
+def test_each_with_a_list_gives_every_holder_one_of_every_listed_noun():
+    ir, _ = compile_text("Six benches line the platform, each with a bin and a small sign.")
+    c = counts(ir)
+    assert c["bench"] == 6 and c["bin"] == 6 and c["sign"] == 6
+
+
+def test_each_with_after_each_other_gives_both_of_the_pair_their_own():
+    ir, _ = compile_text("Two armchairs face each other, each with a cushion and a footstool.")
+    chairs = _ids_of(ir, "armchair")
+    assert len(chairs) == 2
+    for noun in ("cushion", "footstool"):
+        holders = {r.supporters[0] for r in ir.relations if r.dependent in _ids_of(ir, noun)}
+        assert holders == set(chairs), noun
