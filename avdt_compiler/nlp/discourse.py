@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from ..ir import ROOM_PARTS, Span
 from ..relations import RESERVED, Registry
+from ..vocab.categories import is_kind_of
 
 
 @dataclass
@@ -148,9 +149,14 @@ class Discourse:
         return None
 
     def latest_of_head(self, noun: str, attrs: dict[str, str]) -> Obj | None:
-        """ "the bed" after "a double bed": the latest object whose compound noun has this head, when
-        exactly one noun of the scene does (then nothing else can be meant)."""
-        nouns = [n for n in self.by_noun if n.endswith(" " + noun)]
+        """ "the bed" after "a double bed", "the fire" after "a campfire": the latest object whose
+        compound noun, open or closed (a kind of the head by WordNet), has this head, when exactly
+        one noun of the scene does (then nothing else can be meant)."""
+        nouns = [
+            n
+            for n in self.by_noun
+            if n.endswith(" " + noun) or (n.endswith(noun) and n != noun and " " not in n and is_kind_of(n, noun))
+        ]
         return self.latest(nouns[0], attrs) if len(nouns) == 1 else None
 
     def with_relation(self, noun: str, name: str, supporters: tuple[str, ...]) -> list[Obj]:

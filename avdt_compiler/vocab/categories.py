@@ -440,6 +440,18 @@ def is_part_of(part: str, whole: str, every_sense: bool = False, also: tuple[str
     return any(h in wholes for s in synsets for h in wn.holonyms(s))
 
 
+@functools.lru_cache(maxsize=4096)
+def is_kind_of(lemma: str, other: str) -> bool:
+    """Whether a reading of `lemma` is a kind of a reading of `other` by WordNet's
+    hypernyms ("campfire" of "fire", "armchair" of "chair", "bookshelf" of "shelf"); an
+    "ashtray" is no tray, a "ladybird" no bird."""
+    if not lookup_senses(lemma):  # a closed compound WordNet lacks reads as its tail ("campfire")
+        return _compound_tail(lemma) == other
+    wn = wordnet()
+    others = {s.synset for s in lookup_senses(other)}
+    return bool(others) and any(others & wn.ancestors(s.synset) for s in lookup_senses(lemma))
+
+
 def is_depiction(lemma: str) -> bool:
     """Whether a noun's main readings, or else all its senses, are mostly things that show something
     (picture, painting, map). All senses count for a noun whose showing sense is not among the

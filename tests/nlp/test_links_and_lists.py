@@ -522,3 +522,23 @@ def test_each_with_after_each_other_gives_both_of_the_pair_their_own():
     for noun in ("cushion", "footstool"):
         holders = {r.supporters[0] for r in ir.relations if r.dependent in _ids_of(ir, noun)}
         assert holders == set(chairs), noun
+
+
+@pytest.mark.parametrize(
+    "text, compound, head",
+    [
+        ("A campfire burns near the tent. Three stools stand around the fire.", "campfire", "fire"),
+        ("An armchair stands by the lamp. A blanket lies on the chair.", "armchair", "chair"),
+        ("A bookshelf stands in the corner. A radio is on the shelf.", "bookshelf", "shelf"),
+    ],
+)
+def test_the_head_of_a_closed_compound_names_it_again(text, compound, head):
+    # a closed compound is a kind of its head (WordNet): "the fire" is the campfire, no second thing
+    ir, _ = compile_text(text)
+    assert head not in counts(ir) and counts(ir)[compound] == 1
+    assert any(r.supporters == [compound] for r in ir.relations if r.dependent != compound)
+
+
+def test_a_closed_compound_that_is_no_kind_of_its_tail_is_not_named_by_it():
+    ir, _ = compile_text("A ladybird sits on a leaf. A bird sits on the fence.")
+    assert counts(ir)["ladybird"] == 1 and counts(ir)["bird"] == 1
