@@ -542,3 +542,23 @@ def test_the_head_of_a_closed_compound_names_it_again(text, compound, head):
 def test_a_closed_compound_that_is_no_kind_of_its_tail_is_not_named_by_it():
     ir, _ = compile_text("A ladybird sits on a leaf. A bird sits on the fence.")
     assert counts(ir)["ladybird"] == 1 and counts(ir)["bird"] == 1
+
+
+@pytest.mark.parametrize(
+    "text, holder, held",
+    [
+        ("A sideboard by the door with a radio and a fruit bowl on it.", "sideboard", ("radio", "fruit bowl")),
+        ("A rug on the lawn with a thermos and two mugs on it.", "rug", ("thermos", "mug")),
+    ],
+)
+def test_a_with_list_ending_in_on_it_is_all_on_it(text, holder, held):
+    # the first listed noun was the companion of the noun right before "with" (the door, the lawn)
+    ir, _ = compile_text(text)
+    for noun in held:
+        assert (noun, "on", (holder,)) in triples(ir), noun
+
+
+def test_a_side_phrase_ending_a_with_list_places_only_its_last_noun():
+    ir, _ = compile_text("A sofa with a cushion and a floor lamp beside it.")
+    assert ("floor lamp", "beside", ("sofa",)) in triples(ir)
+    assert ("cushion", "on", ("sofa",)) in triples(ir)
