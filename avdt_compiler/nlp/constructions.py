@@ -344,7 +344,7 @@ def with_constructions(
         elif name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
             name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
         elif name != HOLDING:
-            holder = _subject_for_it(out, holder)
+            holder = _subject_for_it(out, holder, getattr(items[k - 1], "pronoun", None))
         if region is None and name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
                 # "two girls with a mountain in the background": the mountain's, the nearest noun;
@@ -539,10 +539,11 @@ def _whose_own(out: list[Item], held: NounPosi, words: list[Word] | None, bare: 
     return next((x for x in reversed(nouns) if lx.is_being(x.lemma)), None)
 
 
-def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
+def _subject_for_it(out: list[Item], holder: NounPosi, pronoun: str | None = None) -> NounPosi:
     """ "A coat rack stands by the door with two jackets hanging on it": where the noun before
     "with" is the object of a relation phrase, "it" is the clause's subject (the coat rack), not
-    that object; "a vase with flowers in it" keeps the vase."""
+    that object; "a vase with flowers in it" keeps the vase. "It" (the `pronoun`) names no person
+    ("a man stands behind a counter with bottles on it": on the counter)."""
     at = next((n for n, x in enumerate(out) if x is holder), None)
     if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
         return holder
@@ -555,7 +556,7 @@ def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
             and x.drop is None
             and not (n > 0 and isinstance(out[n - 1], RelationMark))
         ):
-            return x
+            return holder if pronoun in lx.PRONOUNS_SINGULAR and lx.is_person(x.lemma) else x
     return holder
 
 

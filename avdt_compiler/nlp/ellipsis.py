@@ -146,14 +146,28 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
     """Bind the stand-ins of the blocks that go on with a "with" list to its holder (the list's
     companions get their relation too), then undo the stand-ins nobody took."""
     holder: NounPosi | None = None
+    it: NounPosi | None = None  # what "it" after the list is: the holder, or the clause's subject
     run: list[Fact] = []  # the list so far: the with construction's fact, then bare noun blocks
     for fact in facts:
         if fact.list_holder is not None and fact.list_holder.lemma:
-            holder = fact.list_holder
+            holder, it = fact.list_holder, _it_of(fact, fact.list_holder)
             run = [f for f in extras if _holds(f, holder)]
             continue
+        if holder is not None and it is not None and _ends_list_on_it(fact):
+            # "a table with plates, cups and a basket on it", "a rack by the door with two coats and
+            # a hat hanging on it": "it" is what the list is with, and what the list is on or in
+            relations = list(fact.relations)
+            for r in relations:
+                r.supporters = [it]
+            spec = registry.get(relations[0].name)
+            if len(relations) == 1 and spec is not None and spec.support in ("top", "inside"):
+                for f in run:
+                    if not _parts_or_worn(f, holder, registry):
+                        f.relations = [RelationPosi(r.name, [it], r.span, phrase=r.phrase) for r in relations]
+            holder, it, run = None, None, []
+            continue
         if holder is None or fact.has_verb or fact.standalone or not fact.dependents:
-            holder, run = None, []
+            holder, it, run = None, None, []
             continue
         if not fact.relations:
             run.append(fact)
@@ -170,11 +184,40 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
                     f.relations = [RelationPosi(r.name, [holder], r.span, phrase=r.phrase) for r in relations]
             run = []  # "…, a chair in front and a bin nearby": the list goes on
             continue
-        holder, run = None, []
+        holder, it, run = None, None, []
     for fact in facts + extras:
         for r in fact.relations:
             if any(is_stand_in(s) for s in r.supporters):
                 _undo(r)
+
+
+def _it_of(fact: Fact, holder: NounPosi) -> NounPosi | None:
+    """What "it" after the "with" list of `fact` names: the holder, or, when the holder is the
+    landmark of the clause's relation, the clause's subject ("a coat rack by the door with coats
+    on it"), which no person is ("a man behind a counter with bottles on it": the counter's);
+    None for a person holder, whom "it" does not name."""
+    if lx.is_person(holder.lemma):
+        return None
+    subject = next((d for d in fact.dependents if not d.pronoun and d.drop is None and d.lemma), None)
+    landmark = any(holder in r.supporters for r in fact.relations)
+    if landmark and subject is not None and subject is not holder and not lx.is_person(subject.lemma):
+        return subject
+    return holder
+
+
+def _ends_list_on_it(fact: Fact) -> bool:
+    """A block after an "and" that names more things and places them against a plain "it" ("and a
+    basket on it", "and a hat hanging on it")."""
+    return (
+        fact.and_right_before
+        and bool(fact.dependents)
+        and not fact.standalone
+        and len(fact.relations) == 1
+        and len(fact.relations[0].supporters) == 1
+        and fact.relations[0].supporters[0].pronoun in lx.PRONOUNS_SINGULAR
+        and not is_stand_in(fact.relations[0].supporters[0])
+        and not any(np.pronoun or lx.is_being(np.lemma) for np in fact.dependents)
+    )
 
 
 def _takes(holder: NounPosi):

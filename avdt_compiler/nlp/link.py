@@ -817,10 +817,11 @@ def _worn(dep: Obj, t: Target, how: str | None) -> bool:
 
 
 def _fitting(objs: list[Obj], pronoun: str | None) -> list[Obj]:
-    """What "it" (the last single object) or "they" (a group, or several objects) can be in `objs`."""
+    """What "it" (the last single object) or "they" (a group, or several objects) can be in `objs`.
+    "It" names no person: "A boy sits at the desk. On it is a lamp." is on the desk."""
     if pronoun in lx.PRONOUNS_PLURAL:
         return objs if len(objs) > 1 or (objs and objs[0].count > 1) else []
-    singles = [o for o in objs if o.count == 1]
+    singles = [o for o in objs if o.count == 1 and not (pronoun in lx.PRONOUNS_SINGULAR and lx.is_person(o.noun))]
     return singles[-1:]
 
 

@@ -1442,3 +1442,58 @@ def test_a_size_before_a_noun_is_no_object_and_no_count(text, expected, counted)
     assert expected is None or expected in triples(ir)
     assert counts(ir)[counted[0]] == counted[1]
     assert "nlp-non-physical" not in codes(sink)  # no 'metre' object left out
+
+
+@pytest.mark.parametrize(
+    "text, expected, person",
+    [
+        # "it" after the with list of the landmark, the subject a person: the landmark's
+        ("A cook is standing behind a bar with glasses on it.", ("glass", "on", ("bar",)), "cook"),
+        ("A nurse waits next to a trolley with a tray on it.", ("tray", "on", ("trolley",)), "nurse"),
+        # "it" in a later sentence: the person's landmark, not the person
+        ("A student sits at the bench. On it is a notebook.", ("notebook", "on", ("bench",)), "student"),
+    ],
+)
+def test_it_names_no_person(text, expected, person):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(s == (person,) and r == expected[1] for _, r, s in got)
+
+
+def test_it_after_with_and_a_thing_still_names_the_clause_subject():
+    # the coat rack, not the door (the subject is a thing, which "it" may name)
+    ir, _ = compile_text("A hat stand is by the gate with a scarf hanging on it.")
+    assert ("scarf", "on", ("hat stand",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "a wide bench with mugs , spoons and a kettle on it .",
+            {("mug", "on", ("bench",)), ("spoon", "on", ("bench",)), ("kettle", "on", ("bench",))},
+        ),
+        (
+            "a pupil is sitting at a desk with pencils and a ruler on it .",
+            {("pencil", "on", ("desk",)), ("ruler", "on", ("desk",)), ("pupil", "at", ("desk",))},
+        ),
+        (
+            "A towel rail stands by the shower with two towels and a robe hanging on it.",
+            {("towel", "on", ("towel rail",)), ("robe", "on", ("towel rail",))},
+        ),
+    ],
+)
+def test_it_that_ends_a_with_list_is_what_the_list_is_with(text, expected):
+    # "and Z on it" after "with X, Y": "it" is the holder, and X and Y are on it too
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_a_side_of_it_after_a_with_list_is_not_shared_by_the_list():
+    # beside the armchair; the cushions the armchair came with are still on it
+    ir, _ = compile_text("an armchair with two cushions and a lamp next to it .")
+    got = triples(ir)
+    assert ("lamp", "beside", ("armchair",)) in got
+    assert ("cushion", "on", ("armchair",)) in got
