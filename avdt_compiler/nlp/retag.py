@@ -140,18 +140,21 @@ def fix_hyphened_nouns(block: Block) -> None:
 
 
 def fix_nouns_read_as_verbs(block: Block) -> None:
-    """ "two rakes lie", "three stands are", "a saw": after an article or a number comes a noun."""
+    """ "two rakes lie", "three stands are", "a saw": after an article or a number comes a noun; so
+    does it after its own adjective ("blankets and woven bags hanging on a rope" with "bags" read as
+    a verb that "woven" modifies: a verb has no adjective of its own)."""
     words = block.words
     for n in range(1, len(words)):
         w, before = words[n], words[n - 1]
+        described = before.dep == "amod" and before.head == w.i and w.tag in ("VBZ", "VBP") and w.text.isalpha()
         if (
             w.relation is None
             and w.pos == "VERB"
             and w.tag in ("VBZ", "VBP", "VB", "VBD")
-            and (before.pos == "NUM" or before.lower in _NOUN_BEFORE)
+            and (before.pos == "NUM" or before.lower in _NOUN_BEFORE or described)
         ):
             plural = w.lower.endswith("s") and (
-                before.pos == "NUM" or before.lower in ("some", "several", "many", "both", "few")
+                before.pos == "NUM" or before.lower in ("some", "several", "many", "both", "few") or described
             )
             w.pos, w.tag = "NOUN", "NNS" if plural else "NN"
             w.lemma = singular_noun(w.lower) if plural else w.lower
@@ -219,6 +222,44 @@ def fix_participles_read_as_nouns(block: Block) -> None:
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem or w.lower
             if before.pos == "ADJ":
                 before.pos, before.tag, before.lemma = "NOUN", "NN", before.lower
+    fix_participles_after_things(block)
+
+
+# WordNet's readings of a noun that is only the doing of a verb ("riding", "sitting"), no thing
+_VERBAL_NOUN_LEXNAMES = frozenset({"noun.act", "noun.event", "noun.process", "noun.state"})
+
+
+def fix_participles_after_things(block: Block) -> None:
+    """ "a man on a bicycle riding past the houses", "a scarf hanging on the hook" with the -ing
+    word read as the head of a compound with the thing before it ("bicycle riding"): an -ing word
+    that ends the noun phrase before a preposition, names no thing the catalog models, makes no
+    compound WordNet knows with that noun, and is a verb's form whose noun readings are only the
+    doing of it (or a position verb's: "hanging") is the verb; "a wall hanging above the sofa", "a
+    summer evening in the park" and "a brick building behind the church" keep their nouns."""
+    from ..vocab.morphy import lookup_senses, wordnet_lemma
+
+    words = block.words
+    for n in range(1, len(words) - 1):
+        w, before, after = words[n], words[n - 1], words[n + 1]
+        if not (
+            w.pos == "NOUN"
+            and w.tag == "NN"
+            and w.relation is None
+            and w.text.isalpha()
+            and w.lower.endswith("ing")
+            and before.pos == "NOUN"
+            and before.relation is None
+            and before.text.isalpha()
+            and (after.phrase_start or after.pos == "ADP")
+            and not is_being(before.lemma.lower())
+        ):
+            continue
+        stem = participle_stem(w.lower)
+        if stem is None or kind_of(w.lower) is not None or wordnet_lemma(f"{before.lower} {w.lower}") is not None:
+            continue
+        verbal = all(sense.lexname in _VERBAL_NOUN_LEXNAMES for sense in lookup_senses(w.lower))
+        if verbal or stem in POSITION_VERBS:
+            w.pos, w.tag, w.lemma = "VERB", "VBG", stem
 
 
 MEASURE_UNITS = frozenset({"m", "metre", "metres", "meter", "meters", "cm", "foot", "feet", "ft", "inch", "inches"})

@@ -1497,3 +1497,32 @@ def test_a_side_of_it_after_a_with_list_is_not_shared_by_the_list():
     got = triples(ir)
     assert ("lamp", "beside", ("armchair",)) in got
     assert ("cushion", "on", ("armchair",)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected, noun",
+    [
+        ("a woman on a scooter riding past a row of shops .", ("woman", "on", ("scooter",)), "scooter"),
+        ("a girl on a tricycle riding past a kiosk .", ("girl", "on", ("tricycle",)), "tricycle"),
+        ("A coat stand is by the stairs with a shawl hanging on it.", ("shawl", "on", ("coat stand",)), "shawl"),
+    ],
+)
+def test_an_ing_word_after_a_thing_before_a_preposition_is_a_verb(text, expected, noun):
+    # not the head of a compound "motorbike riding" (non-physical, left out with its relation)
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert noun in counts(ir)
+    assert "nlp-non-physical" not in codes(sink)
+
+
+@pytest.mark.parametrize("text, noun", [("a brick building behind the church .", "brick building")])
+def test_an_ing_noun_the_catalog_models_stays_a_noun(text, noun):
+    ir, _ = compile_text(text)
+    assert (noun, "behind", ("church",)) in triples(ir)
+
+
+def test_a_word_its_own_adjective_describes_is_a_noun_not_a_verb():
+    # "woven bags" with "bags" read as a verb: the bags were lost with their relation
+    ir, _ = compile_text("striped ponchos and woven bags hanging on a wire above the counter .")
+    got = triples(ir)
+    assert ("bag", "on", ("wire",)) in got and ("poncho", "on", ("wire",)) in got
