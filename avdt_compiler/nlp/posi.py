@@ -48,7 +48,6 @@ def _read_facts(
     named = max((np for np in _nps(items) if np.ellipsis is None), key=lambda np: np.first, default=None)
     before = len(extra)
     items = with_constructions(items, extra, registry, words)
-    items = _holder_said_before(items, words)
     holding = holding_subject(items)
     if holding is None:
         main = _assign_roles(items, span, has_verb, registry, words, None, extra)
@@ -490,44 +489,6 @@ def _the_other(items: list[Item]) -> NounPosi | None:
         return None
     span = make_span(the.start, other.end)
     return NounPosi(lemma="", span=span, noun_span=span, first=the.i, last=other.i, det="other", elided=True)
-
-
-def _holder_said_before(items: list[Item], words: list[Word]) -> list[Item]:
-    """ "a boy wearing a red cap, holding a kite", "the women are wearing hats and carrying
-    baskets": a block that opens with a person's holding verb in -ing and names no noun before it
-    holds what follows for the person the sentence named last before it (a stand-in "him" or
-    "them" before the verb, which the linker resolves, `holding_subject` then reads as the holder);
-    a sentence with no person before keeps the block as it was."""
-    k = next((n for n, x in enumerate(items) if not (isinstance(x, Word) and x.pos in ("ADV", "CCONJ", "PART"))), None)
-    if k is None or k + 1 >= len(items):
-        return items
-    verb = items[k]
-    if not (
-        isinstance(verb, Word)
-        and verb.tag == "VBG"
-        and verb.relation is None
-        and verb.lemma.lower() in lx.HOLDING_IN_HAND
-        and any(isinstance(x, NounPosi) for x in items[k + 1 :])
-    ):
-        return items
-    person = next(
-        (w for w in reversed(words[: verb.i]) if w.is_nounish and w.relation is None and lx.is_person(w.lemma.lower())),
-        None,
-    )
-    if person is None:
-        return items
-    plural = person.tag in ("NNS", "NNPS")
-    span = make_span(verb.start, verb.start)
-    stand_in = NounPosi(
-        lemma="",
-        span=span,
-        noun_span=span,
-        first=verb.i,
-        last=verb.i,
-        det="def",
-        pronoun="them" if plural else "him",
-    )
-    return items[:k] + [stand_in] + items[k:]
 
 
 def _nps(items: list[Item]) -> list[NounPosi]:

@@ -1526,24 +1526,3 @@ def test_a_word_its_own_adjective_describes_is_a_noun_not_a_verb():
     ir, _ = compile_text("striped ponchos and woven bags hanging on a wire above the counter .")
     got = triples(ir)
     assert ("bag", "on", ("wire",)) in got and ("poncho", "on", ("wire",)) in got
-
-
-@pytest.mark.parametrize(
-    "text, held, person",
-    [
-        ("a girl wearing a green skirt and a white blouse , holding a kite .", "kite", "girl"),
-        ("the boys are wearing caps and carrying footballs under their arms .", "football", "boy"),
-        ("an old man is sitting on a step , holding a lantern .", "lantern", "man"),
-    ],
-)
-def test_a_holding_clause_with_no_subject_holds_for_the_person_before(text, held, person):
-    # "…, holding X" / "and carrying X": the person named before holds it (by their side)
-    ir, sink = compile_text(text)
-    assert (held, "beside", (person,)) in triples(ir)
-    assert "nlp-pronoun" not in codes(sink)
-
-
-def test_a_holding_clause_with_no_person_before_is_left_as_it_was():
-    ir, sink = compile_text("a shelf with a radio , holding old records .")
-    assert not any(d == "record" for d, _, _ in triples(ir))
-    assert "nlp-pronoun" not in codes(sink)
