@@ -698,7 +698,7 @@ def _hand_place_to_holder(facts: list[Fact], registry: Registry) -> None:
             continue
         if not all(_held_on_or_in(holder, np, registry) for np in fact.dependents):
             continue
-        if not all(_takes_support(holder, r, registry) for r in fact.relations):
+        if not all(_takes_support(holder, r, registry) or _stands_by(holder, r, registry) for r in fact.relations):
             continue
         previous.relations, fact.relations = fact.relations, [RelationPosi(HOLDING, [holder], fact.span)]
         fact.held_by = holder
@@ -729,6 +729,25 @@ def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> boo
     if support == "top":
         return base.surface and fits_on_top(base, kind)
     return base.container and max(footprint_ratios(kind, base)) <= 1.0
+
+
+def _stands_by(holder: NounPosi, r: RelationPosi, registry: Registry) -> bool:
+    """Whether the relation is a side one ("next to", "in front of") to one supporter that would not
+    fit on the holder's top, a thing the catalog knows or a window or door: "a desk with a lamp and
+    a telephone next to the window" is a desk by the window (the telephone is on it); "a table with
+    a cup and a plate next to the vase" keeps the plate by the vase, on the table."""
+    spec = registry.get(r.name)
+    if spec is None or spec.side is None or spec.support or r.negated or len(r.supporters) != 1:
+        return False
+    s, kind = r.supporters[0], lx.kind_like(holder.lemma)
+    if s is holder or s.pronoun or s.drop is not None or kind is None or kind.ground or kind.flat:
+        return False
+    if s.part:
+        return False
+    base = lx.kind_like(s.lemma)
+    if base is None or base.ground:
+        return False
+    return not fits_on_top(kind, base) or base.name in ("window", "door") or base.wall_mount
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:

@@ -1526,3 +1526,34 @@ def test_a_word_its_own_adjective_describes_is_a_noun_not_a_verb():
     ir, _ = compile_text("striped ponchos and woven bags hanging on a wire above the counter .")
     got = triples(ir)
     assert ("bag", "on", ("wire",)) in got and ("poncho", "on", ("wire",)) in got
+
+
+@pytest.mark.parametrize(
+    "text, holder, place, held",
+    [
+        (
+            "a writing desk with a lamp and a radio next to the window .",
+            "writing desk",
+            ("beside", ("window",)),
+            {"lamp", "radio"},
+        ),
+        (
+            "an armchair with a cushion and a blanket in front of the fireplace .",
+            "armchair",
+            ("in_front_of", ("fireplace",)),
+            {"cushion", "blanket"},
+        ),
+    ],
+)
+def test_a_side_after_a_with_list_of_small_things_is_the_holders(text, holder, place, held):
+    # the last thing the holder carries does not stand by the window alone: the holder does
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (holder, *place) in got
+    assert {d for d, r, s in got if r == "on" and s == (holder,)} == held
+
+
+def test_a_side_after_a_with_list_to_what_fits_on_the_holder_stays_the_things():
+    # a vase fits on the counter: the jug may well stand by it there
+    ir, _ = compile_text("a counter with a bowl and a jug next to the vase .")
+    assert ("jug", "beside", ("vase",)) in triples(ir)
