@@ -261,7 +261,11 @@ def with_constructions(
         article = items[k + 1] if step > 1 and getattr(items[k + 1], "tag", None) == "DT" else None
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
-        holder = _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING) or _holder_before(out)
+        holder = (
+            _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING)
+            or _filled_held(items, k, out)
+            or _holder_before(out)
+        )
         to_it = _held_relation(items, k + step + 1)[0] != HOLDING or _person_after(items, k + step + 1) is not None
         if holder is None and to_it:
             # "boats in a harbour with a castle behind them", "a man in the street with a dog beside him"
@@ -508,6 +512,23 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _filled_held(items: list[Item], k: int, out: list[Item]) -> NounPosi | None:
+    """ "a vendor with a cart full of corn", "a table with a bowl filled with apples": the noun that
+    a "with" before made the holder's companion (so it is not in `out`), right before "full of" /
+    "[is] filled with" at `k`, holds what follows; not the first holder."""
+    j = k - 1
+    if j >= 0 and isinstance(items[j], Word) and items[j].lower in lx.FILLING_WORDS:
+        j -= 1
+        while j >= 0 and isinstance(items[j], Word) and (items[j].is_verbish or items[j].pos == "ADV"):
+            j -= 1  # "a bowl (that is) completely filled with"
+    elif not (isinstance(items[k], Word) and items[k].lower == "full"):
+        return None
+    x = items[j] if j >= 0 else None
+    if isinstance(x, NounPosi) and not x.pronoun and x.drop is None and not any(y is x for y in out):
+        return x
+    return None
 
 
 def _subject_of_a_place(out: list[Item]) -> NounPosi | None:

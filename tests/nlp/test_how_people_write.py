@@ -1557,3 +1557,19 @@ def test_a_side_after_a_with_list_to_what_fits_on_the_holder_stays_the_things():
     # a vase fits on the counter: the jug may well stand by it there
     ir, _ = compile_text("a counter with a bowl and a jug next to the vase .")
     assert ("jug", "beside", ("vase",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected, person",
+    [
+        ("a fisherman with a bucket full of crabs .", ("crab", "in", ("bucket",)), "fisherman"),
+        ("a sideboard with a vase filled with tulips .", ("tulip", "in", ("vase",)), "sideboard"),
+        ("a girl with a basket full of eggs is standing at the gate .", ("egg", "in", ("basket",)), "girl"),
+    ],
+)
+def test_full_of_after_a_with_companion_fills_the_companion(text, expected, person):
+    # not the first holder: the crabs are in the bucket, not by the fisherman
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(d == expected[0] and s == (person,) for d, _, s in got)
