@@ -146,8 +146,10 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
     """ "kids and posters on the wall", "rows of desks and a map on the wall": people and
     floor-standing things (`_stands_on_the_floor`) listed with things on the room's wall (the wall
     is the room's because things are on it, `_free_standing_walls`) are not hung there with them;
-    they keep the clause's other relations, and the wall one is left out for them, with a warning."""
-    on_top = registry.supporting("top")
+    they keep the clause's other relations, and the wall one is left out for them, with a warning.
+    So with the relation that holds things in the air: "a shower, a sink and a small window above
+    the toilet", "a table and a lamp above it" put no shower, sink or table in the air."""
+    on_top, in_air = registry.supporting("top"), registry.supporting("hanging")
     out: list[Fact] = []
     for fact in facts:
         out.append(fact)
@@ -156,6 +158,9 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         walls = [
             r for r in fact.relations if r.name == on_top.name and r.supporters and all(s.is_wall for s in r.supporters)
         ]
+        air = in_air is not None and not walls
+        if air:
+            walls = [r for r in fact.relations if r.name == in_air.name and r.supporters and not r.negated]
         if not walls:
             continue
         standing = [np for np in fact.dependents if not np.pronoun and _stands_on_the_floor(np.lemma)]
@@ -164,14 +169,22 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         fact.dependents = [np for np in fact.dependents if np not in standing]
         for np in standing:
             what = "a person" if lx.is_person(np.lemma) else "a thing that stands on the floor"
+            landmark = "the wall" if not air else _landmark_words(walls[0])
+            where = (
+                "on the wall: not hung there too" if not air else f"{walls[0].phrase} {landmark}: not in the air too"
+            )
             sink.warning(
-                f"'{np.lemma}' is {what}, listed with things on the wall: not hung there too; "
-                f"'{walls[0].phrase} the wall' is left out for it",
+                f"'{np.lemma}' is {what}, listed with things {where}; '{walls[0].phrase} {landmark}' is left out for it",
                 np.noun_span,
                 code="nlp-implausible",
             )
         out.append(Fact(standing, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
+
+
+def _landmark_words(r: RelationPosi) -> str:
+    """ "the toilet", "it": how a warning names the relation's landmarks."""
+    return " and ".join(s.pronoun or f"the {s.lemma}" for s in r.supporters)
 
 
 FAR_BIGGER = 1.5  # a thing wider both ways than this many times a holder is far bigger than it

@@ -1573,3 +1573,26 @@ def test_full_of_after_a_with_companion_fills_the_companion(text, expected, pers
     got = triples(ir)
     assert expected in got
     assert not any(d == expected[0] and s == (person,) for d, _, s in got)
+
+
+@pytest.mark.parametrize(
+    "text, aloft, standing",
+    [
+        ("a laundry room with a washing machine , a dryer and a shelf above the sink .", "shelf", {"washing machine"}),
+        ("a wardrobe , a bed and a lamp above the nightstand .", "lamp", {"wardrobe", "bed"}),
+    ],
+)
+def test_floor_standing_things_listed_with_things_in_the_air_are_not_in_the_air(text, aloft, standing):
+    # the list's last item is above it; furniture listed before it is not held in the air with it
+    ir, sink = compile_text(text)
+    got = triples(ir)
+    above = {d for d, r, _ in got if r == "above"}
+    assert aloft in above and not (standing & above)
+    assert "nlp-implausible" in codes(sink)
+
+
+def test_things_that_may_hang_listed_above_a_thing_all_stay_above_it():
+    ir, sink = compile_text("a lantern and a fan above the dining table .")
+    got = triples(ir)
+    assert {("lantern", "above", ("dining table",)), ("fan", "above", ("dining table",))} <= got
+    assert "nlp-implausible" not in codes(sink)
