@@ -258,6 +258,7 @@ def with_constructions(
             k += 1
             continue
         held = items[k + step]
+        filled = _is_word(x, "full") or _after_filling(out)  # "full of", "loaded with": on it or in it
         article = items[k + 1] if step > 1 and getattr(items[k + 1], "tag", None) == "DT" else None
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
@@ -323,6 +324,8 @@ def with_constructions(
                 )
             continue
         name, k = _held_relation(items, k)
+        if name == HOLDING and filled:
+            name = _filled_relation(holder, held, registry)
         kept = _comes_along(held, extra, holder)
         if not kept and held.drop == "part":
             extra[-1].held_by = holder  # "a house with a blue front, red doors …": the list goes on
@@ -512,6 +515,28 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _after_filling(out: list[Item]) -> bool:
+    """Whether the "with" follows a filling word ("loaded with", "is completely covered with")."""
+    tail = list(out)
+    while tail and isinstance(tail[-1], Word) and tail[-1].pos == "ADV":
+        tail.pop()
+    return bool(tail) and isinstance(tail[-1], Word) and tail[-1].lower in lx.FILLING_WORDS
+
+
+def _filled_relation(holder: NounPosi, held: NounPosi, registry: Registry | None) -> str:
+    """What "full of" / "loaded with" holds things by: what "with" would (in a container, on a
+    top), but on what has no top to stand things on either ("a truck loaded with sacks", "a cart
+    full of corn": no sacks around the truck, a being's companions aside)."""
+    if registry is None or holder.pronoun or held.pronoun or lx.is_being(holder.lemma) or lx.is_being(held.lemma):
+        return HOLDING
+    name = held_relation(holder.lemma, held.lemma, held.quantity, registry)
+    spec = registry.get(name) if name else None
+    on_top = registry.supporting("top")
+    if spec is None or spec.support is not None or on_top is None or lx.kind_like(holder.lemma) is None:
+        return HOLDING
+    return on_top.name
 
 
 def _filled_held(items: list[Item], k: int, out: list[Item]) -> NounPosi | None:

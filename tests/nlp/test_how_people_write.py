@@ -1596,3 +1596,25 @@ def test_things_that_may_hang_listed_above_a_thing_all_stay_above_it():
     got = triples(ir)
     assert {("lantern", "above", ("dining table",)), ("fan", "above", ("dining table",))} <= got
     assert "nlp-implausible" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a lorry loaded with crates in front of the warehouse .", ("crate", "on", ("lorry",))),
+        ("a trolley full of suitcases .", ("suitcase", "on", ("trolley",))),
+        ("a bucket full of shells .", ("shell", "in", ("bucket",))),
+    ],
+)
+def test_full_of_or_loaded_with_holds_on_or_in_never_around(text, expected):
+    # 'loaded with' / 'full of' never stand the things around what has no top for them
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(d == expected[0] and r in ("around", "beside") for d, r, _ in got)
+
+
+def test_a_vehicle_full_of_people_keeps_them_by_it():
+    # people are not stood on a vehicle's roof
+    ir, _ = compile_text("a minibus full of pupils .")
+    assert not any(d == "pupil" and r == "on" for d, r, _ in triples(ir))
