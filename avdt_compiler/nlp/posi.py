@@ -616,6 +616,8 @@ def _assign_roles(
     if holder is not None:
         relations = bind_holder(holder, relations, candidates, held, extra)
     dependents, standalone = _choose_dependents(items, candidates, relations, words, registry)
+    if holder is not None:
+        dependents, standalone = _not_held_past(items, dependents, standalone)
     for rel in relations:
         rel.name = _on_an_edge(rel, dependents, registry)
     if passive and len(relations) == 1 and dependents:
@@ -950,6 +952,28 @@ def _choose_dependents(
     if before and (subject := _verb_subject(items, k, chosen, candidates, words, registry)) is not None:
         chosen = subject
     return [chosen], [np for np in candidates if np is not chosen]
+
+
+def _not_held_past(
+    items: list[Item], dependents: list[NounPosi], standalone: list[NounPosi]
+) -> tuple[list[NounPosi], list[NounPosi]]:
+    """ "a waiter carrying a tray through the restaurant", "a woman carrying a jug past the well":
+    a noun after a spatial preposition that names no relation is where one goes, not what the
+    holder holds; it stays in the scene unrelated (its phrase is reported), the held thing before
+    it keeps the holding."""
+    after_preposition = {
+        id(np)
+        for prev, np in zip(items, items[1:])
+        if isinstance(np, NounPosi)
+        and isinstance(prev, Word)
+        and prev.relation is None
+        and prev.pos == "ADP"
+        and prev.lower in lx.SPATIAL_PREPOSITIONS
+    }
+    held = [np for np in dependents if id(np) not in after_preposition]
+    if not held or len(held) == len(dependents):
+        return dependents, standalone
+    return held, standalone + [np for np in dependents if id(np) in after_preposition]
 
 
 def _not_an_object(items: list[Item], candidates: list[NounPosi], first_mark: int) -> NounPosi:

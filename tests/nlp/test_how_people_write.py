@@ -1618,3 +1618,19 @@ def test_a_vehicle_full_of_people_keeps_them_by_it():
     # people are not stood on a vehicle's roof
     ir, _ = compile_text("a minibus full of pupils .")
     assert not any(d == "pupil" and r == "on" for d, r, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, held, person, passed",
+    [
+        ("a porter carrying a suitcase through the gate .", "suitcase", "porter", "gate"),
+        ("an old woman carrying a bucket past a fountain .", "bucket", "woman", "fountain"),
+    ],
+)
+def test_what_one_carries_something_through_or_past_is_not_carried(text, held, person, passed):
+    # the place passed stays unrelated, its phrase reported; only the suitcase is carried
+    ir, sink = compile_text(text)
+    got = triples(ir)
+    assert (held, "beside", (person,)) in got
+    assert passed in counts(ir) and not any(passed in (d, *s) for d, _, s in got)
+    assert "nlp-unknown-relation" in codes(sink)
