@@ -399,6 +399,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
     broken: set[int] = set()  # the holders whose list the sentence's own list came after
     waiting_nouns: list[NounPosi] = []
     waiting_closed = False  # the waiting list ended in an "and": "sofas and armchairs"
+    holders: set[int] = set()  # the waiting nouns that hold a "with" list: "a lake with reeds …"
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             continue  # "In the garden," once the place has left
@@ -464,6 +465,16 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             else:
                 waiting_nouns.extend(fact.dependents)
                 waiting_closed = fact.and_right_before
+                if fact.held_by is not None or fact.list_holder is not None:
+                    holders.update(id(np) for np in fact.dependents)
+            continue
+        if waiting_nouns and fact.of_place and not fact.dependents and any(id(np) in holders for np in waiting_nouns):
+            # "a lake with reeds in the foreground and snowy peaks in the background": the region
+            # was the peaks', which set the scene; not the lake's, whose list it ends (as after a
+            # holder that has its place, `_share_dependents`)
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+            joined.append(Fact([], [], fact.span, standalone=_named(fact)))
+            waiting_nouns = []
             continue
         if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact) or id(fact) in picking):
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"

@@ -1634,3 +1634,22 @@ def test_what_one_carries_something_through_or_past_is_not_carried(text, held, p
     assert (held, "beside", (person,)) in got
     assert passed in counts(ir) and not any(passed in (d, *s) for d, _, s in got)
     assert "nlp-unknown-relation" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, holder",
+    [
+        ("a pond with ducks in the foreground and high mountains in the background .", "pond"),
+        ("a hut with a fence in front and a forest in the background .", "hut"),
+    ],
+)
+def test_a_region_of_a_place_that_ends_a_with_list_is_not_the_holders(text, holder):
+    # the mountains set the scene and leave; their region does not move the pond to the back
+    ir, sink = compile_text(text)
+    assert not any(d == holder for d, _, _ in triples(ir))
+    assert "nlp-place" in codes(sink)
+
+
+def test_a_region_after_a_bare_list_and_a_place_is_still_the_lists():
+    ir, _ = compile_text("bushes , stones and a cloudy sky in the background .")
+    assert {("bush", "in_background", ()), ("stone", "in_background", ())} <= triples(ir)
