@@ -52,6 +52,9 @@ ROOM_KINDS: tuple[RoomKind, ...] = (
     _r("meeting room", 6.0, 4.0, 2.7, "conference room, boardroom, board room"),
     _r("waiting room", 5.0, 4.0, 2.7, "reception room"),
     _r("classroom", 9.0, 7.0, 3.0, "class room, schoolroom, school room", src=BB103),
+    # a school for the youngest: its group room, a room only when something is in it ("in the
+    # kindergarten"), the building otherwise
+    _r("kindergarten", 9.0, 7.0, 3.0, "preschool, nursery school, playschool", building=True, src=BB103),
     _r("hall", 5.0, 3.0, 2.7, "entrance hall, foyer, vestibule"),
     _r("hallway", 6.0, 1.8, 2.6, "corridor, landing"),
     _r("attic", 6.0, 4.0, 2.4, "loft, garret"),

@@ -1653,3 +1653,18 @@ def test_a_region_of_a_place_that_ends_a_with_list_is_not_the_holders(text, hold
 def test_a_region_after_a_bare_list_and_a_place_is_still_the_lists():
     ir, _ = compile_text("bushes , stones and a cloudy sky in the background .")
     assert {("bush", "in_background", ()), ("stone", "in_background", ())} <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("toddlers sitting on the floor of a kindergarten around a teacher .", ("toddler", "on", ("floor",))),
+        ("two volunteers and some kids with crayons at a table in a kindergarten .", ("kid", "at", ("table",))),
+    ],
+)
+def test_a_kindergarten_with_people_in_it_is_the_room(text, expected):
+    # WordNet's kindergarten is its group of children: it was no physical object, and its floor none
+    ir, sink = compile_text(text)
+    assert ir.room is not None and ir.room.noun == "kindergarten"
+    assert expected in triples(ir)
+    assert "nlp-non-physical" not in codes(sink)
