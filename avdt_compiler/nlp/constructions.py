@@ -258,10 +258,15 @@ def with_constructions(
             k += 1
             continue
         held = items[k + step]
+        filled = _is_word(x, "full") or _after_filling(out)  # "full of", "loaded with": on it or in it
         article = items[k + 1] if step > 1 and getattr(items[k + 1], "tag", None) == "DT" else None
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
-        holder = _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING) or _holder_before(out)
+        holder = (
+            _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING)
+            or _filled_held(items, k, out)
+            or _holder_before(out)
+        )
         to_it = _held_relation(items, k + step + 1)[0] != HOLDING or _person_after(items, k + step + 1) is not None
         if holder is None and to_it:
             # "boats in a harbour with a castle behind them", "a man in the street with a dog beside him"
@@ -319,6 +324,8 @@ def with_constructions(
                 )
             continue
         name, k = _held_relation(items, k)
+        if name == HOLDING and filled:
+            name = _filled_relation(holder, held, registry)
         kept = _comes_along(held, extra, holder)
         if not kept and held.drop == "part":
             extra[-1].held_by = holder  # "a house with a blue front, red doors …": the list goes on
@@ -344,7 +351,7 @@ def with_constructions(
         elif name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
             name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
         elif name != HOLDING:
-            holder = _subject_for_it(out, holder)
+            holder = _subject_for_it(out, holder, getattr(items[k - 1], "pronoun", None))
         if region is None and name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
                 # "two girls with a mountain in the background": the mountain's, the nearest noun;
@@ -510,6 +517,45 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
 
 
+def _after_filling(out: list[Item]) -> bool:
+    """Whether the "with" follows a filling word ("loaded with", "is completely covered with")."""
+    tail = list(out)
+    while tail and isinstance(tail[-1], Word) and tail[-1].pos == "ADV":
+        tail.pop()
+    return bool(tail) and isinstance(tail[-1], Word) and tail[-1].lower in lx.FILLING_WORDS
+
+
+def _filled_relation(holder: NounPosi, held: NounPosi, registry: Registry | None) -> str:
+    """What "full of" / "loaded with" holds things by: what "with" would (in a container, on a
+    top), but on what has no top to stand things on either ("a truck loaded with sacks", "a cart
+    full of corn": no sacks around the truck, a being's companions aside)."""
+    if registry is None or holder.pronoun or held.pronoun or lx.is_being(holder.lemma) or lx.is_being(held.lemma):
+        return HOLDING
+    name = held_relation(holder.lemma, held.lemma, held.quantity, registry)
+    spec = registry.get(name) if name else None
+    on_top = registry.supporting("top")
+    if spec is None or spec.support is not None or on_top is None or lx.kind_like(holder.lemma) is None:
+        return HOLDING
+    return on_top.name
+
+
+def _filled_held(items: list[Item], k: int, out: list[Item]) -> NounPosi | None:
+    """ "a vendor with a cart full of corn", "a table with a bowl filled with apples": the noun that
+    a "with" before made the holder's companion (so it is not in `out`), right before "full of" /
+    "[is] filled with" at `k`, holds what follows; not the first holder."""
+    j = k - 1
+    if j >= 0 and isinstance(items[j], Word) and items[j].lower in lx.FILLING_WORDS:
+        j -= 1
+        while j >= 0 and isinstance(items[j], Word) and (items[j].is_verbish or items[j].pos == "ADV"):
+            j -= 1  # "a bowl (that is) completely filled with"
+    elif not (isinstance(items[k], Word) and items[k].lower == "full"):
+        return None
+    x = items[j] if j >= 0 else None
+    if isinstance(x, NounPosi) and not x.pronoun and x.drop is None and not any(y is x for y in out):
+        return x
+    return None
+
+
 def _subject_of_a_place(out: list[Item]) -> NounPosi | None:
     """The subject of a clause whose relation phrase right before "with" names a place that sets
     the scene ("boats in a harbour with a castle behind them"): what "it" / "them" after the held
@@ -539,10 +585,11 @@ def _whose_own(out: list[Item], held: NounPosi, words: list[Word] | None, bare: 
     return next((x for x in reversed(nouns) if lx.is_being(x.lemma)), None)
 
 
-def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
+def _subject_for_it(out: list[Item], holder: NounPosi, pronoun: str | None = None) -> NounPosi:
     """ "A coat rack stands by the door with two jackets hanging on it": where the noun before
     "with" is the object of a relation phrase, "it" is the clause's subject (the coat rack), not
-    that object; "a vase with flowers in it" keeps the vase."""
+    that object; "a vase with flowers in it" keeps the vase. "It" (the `pronoun`) names no person
+    ("a man stands behind a counter with bottles on it": on the counter)."""
     at = next((n for n, x in enumerate(out) if x is holder), None)
     if at is None or at == 0 or not isinstance(out[at - 1], RelationMark):
         return holder
@@ -555,7 +602,7 @@ def _subject_for_it(out: list[Item], holder: NounPosi) -> NounPosi:
             and x.drop is None
             and not (n > 0 and isinstance(out[n - 1], RelationMark))
         ):
-            return x
+            return holder if pronoun in lx.PRONOUNS_SINGULAR and lx.is_person(x.lemma) else x
     return holder
 
 

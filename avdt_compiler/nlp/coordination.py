@@ -179,8 +179,10 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
     """ "kids and posters on the wall", "rows of desks and a map on the wall": people and
     floor-standing things (`_stands_on_the_floor`) listed with things on the room's wall (the wall
     is the room's because things are on it, `_free_standing_walls`) are not hung there with them;
-    they keep the clause's other relations, and the wall one is left out for them, with a warning."""
-    on_top = registry.supporting("top")
+    they keep the clause's other relations, and the wall one is left out for them, with a warning.
+    So with the relation that holds things in the air: "a shower, a sink and a small window above
+    the toilet", "a table and a lamp above it" put no shower, sink or table in the air."""
+    on_top, in_air = registry.supporting("top"), registry.supporting("hanging")
     out: list[Fact] = []
     for fact in facts:
         out.append(fact)
@@ -189,6 +191,9 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         walls = [
             r for r in fact.relations if r.name == on_top.name and r.supporters and all(s.is_wall for s in r.supporters)
         ]
+        air = in_air is not None and not walls
+        if air:
+            walls = [r for r in fact.relations if r.name == in_air.name and r.supporters and not r.negated]
         if not walls:
             continue
         standing = [np for np in fact.dependents if not np.pronoun and _stands_on_the_floor(np.lemma)]
@@ -197,14 +202,22 @@ def _not_hung_with(facts: list[Fact], sink: Sink, registry: Registry) -> list[Fa
         fact.dependents = [np for np in fact.dependents if np not in standing]
         for np in standing:
             what = "a person" if lx.is_person(np.lemma) else "a thing that stands on the floor"
+            landmark = "the wall" if not air else _landmark_words(walls[0])
+            where = (
+                "on the wall: not hung there too" if not air else f"{walls[0].phrase} {landmark}: not in the air too"
+            )
             sink.warning(
-                f"'{np.lemma}' is {what}, listed with things on the wall: not hung there too; "
-                f"'{walls[0].phrase} the wall' is left out for it",
+                f"'{np.lemma}' is {what}, listed with things {where}; '{walls[0].phrase} {landmark}' is left out for it",
                 np.noun_span,
                 code="nlp-implausible",
             )
         out.append(Fact(standing, [r for r in fact.relations if r not in walls], fact.span, fact.has_verb))
     return out
+
+
+def _landmark_words(r: RelationPosi) -> str:
+    """ "the toilet", "it": how a warning names the relation's landmarks."""
+    return " and ".join(s.pronoun or f"the {s.lemma}" for s in r.supporters)
 
 
 FAR_BIGGER = 1.5  # a thing wider both ways than this many times a holder is far bigger than it
@@ -419,6 +432,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
     broken: set[int] = set()  # the holders whose list the sentence's own list came after
     waiting_nouns: list[NounPosi] = []
     waiting_closed = False  # the waiting list ended in an "and": "sofas and armchairs"
+    holders: set[int] = set()  # the waiting nouns that hold a "with" list: "a lake with reeds …"
     for n, fact in enumerate(facts):
         if not (fact.dependents or fact.relations or fact.standalone):
             if fact.described:
@@ -492,6 +506,16 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             else:
                 waiting_nouns.extend(fact.dependents)
                 waiting_closed = fact.and_right_before
+                if fact.held_by is not None or fact.list_holder is not None:
+                    holders.update(id(np) for np in fact.dependents)
+            continue
+        if waiting_nouns and fact.of_place and not fact.dependents and any(id(np) in holders for np in waiting_nouns):
+            # "a lake with reeds in the foreground and snowy peaks in the background": the region
+            # was the peaks', which set the scene; not the lake's, whose list it ends (as after a
+            # holder that has its place, `_share_dependents`)
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+            joined.append(Fact([], [], fact.span, standalone=_named(fact)))
+            waiting_nouns = []
             continue
         if waiting_nouns and (_refers_back(fact) or _names_again(waiting_nouns, fact) or id(fact) in picking):
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))  # "a sofa and a TV, and between them …"
@@ -749,7 +773,7 @@ def _hand_place_to_holder(facts: list[Fact], registry: Registry) -> None:
             continue
         if not all(_held_on_or_in(holder, np, registry) for np in fact.dependents):
             continue
-        if not all(_takes_support(holder, r, registry) for r in fact.relations):
+        if not all(_takes_support(holder, r, registry) or _stands_by(holder, r, registry) for r in fact.relations):
             continue
         previous.relations, fact.relations = fact.relations, [RelationPosi(HOLDING, [holder], fact.span)]
         fact.held_by = holder
@@ -780,6 +804,25 @@ def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> boo
     if support == "top":
         return base.surface and fits_on_top(base, kind)
     return base.container and max(footprint_ratios(kind, base)) <= 1.0
+
+
+def _stands_by(holder: NounPosi, r: RelationPosi, registry: Registry) -> bool:
+    """Whether the relation is a side one ("next to", "in front of") to one supporter that would not
+    fit on the holder's top, a thing the catalog knows or a window or door: "a desk with a lamp and
+    a telephone next to the window" is a desk by the window (the telephone is on it); "a table with
+    a cup and a plate next to the vase" keeps the plate by the vase, on the table."""
+    spec = registry.get(r.name)
+    if spec is None or spec.side is None or spec.support or r.negated or len(r.supporters) != 1:
+        return False
+    s, kind = r.supporters[0], lx.kind_like(holder.lemma)
+    if s is holder or s.pronoun or s.drop is not None or kind is None or kind.ground or kind.flat:
+        return False
+    if s.part:
+        return False
+    base = lx.kind_like(s.lemma)
+    if base is None or base.ground:
+        return False
+    return not fits_on_top(kind, base) or base.name in ("window", "door") or base.wall_mount
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:

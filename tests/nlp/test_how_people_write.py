@@ -1476,3 +1476,229 @@ def test_a_colour_word_read_as_a_noun_after_a_linking_verb_is_the_subjects_colou
 def test_a_colour_word_that_names_a_thing_after_another_verb_stays_a_thing():
     ir, _ = compile_text("A waiter is carrying cream and a cake.")
     assert {"cream", "cake", "waiter"} <= set(counts(ir))
+
+
+@pytest.mark.parametrize(
+    "text, expected, person",
+    [
+        # "it" after the with list of the landmark, the subject a person: the landmark's
+        ("A cook is standing behind a bar with glasses on it.", ("glass", "on", ("bar",)), "cook"),
+        ("A nurse waits next to a trolley with a tray on it.", ("tray", "on", ("trolley",)), "nurse"),
+        # "it" in a later sentence: the person's landmark, not the person
+        ("A student sits at the bench. On it is a notebook.", ("notebook", "on", ("bench",)), "student"),
+    ],
+)
+def test_it_names_no_person(text, expected, person):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(s == (person,) and r == expected[1] for _, r, s in got)
+
+
+def test_it_after_with_and_a_thing_still_names_the_clause_subject():
+    # the coat rack, not the door (the subject is a thing, which "it" may name)
+    ir, _ = compile_text("A hat stand is by the gate with a scarf hanging on it.")
+    assert ("scarf", "on", ("hat stand",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "a wide bench with mugs , spoons and a kettle on it .",
+            {("mug", "on", ("bench",)), ("spoon", "on", ("bench",)), ("kettle", "on", ("bench",))},
+        ),
+        (
+            "a pupil is sitting at a desk with pencils and a ruler on it .",
+            {("pencil", "on", ("desk",)), ("ruler", "on", ("desk",)), ("pupil", "at", ("desk",))},
+        ),
+        (
+            "A towel rail stands by the shower with two towels and a robe hanging on it.",
+            {("towel", "on", ("towel rail",)), ("robe", "on", ("towel rail",))},
+        ),
+    ],
+)
+def test_it_that_ends_a_with_list_is_what_the_list_is_with(text, expected):
+    # "and Z on it" after "with X, Y": "it" is the holder, and X and Y are on it too
+    ir, sink = compile_text(text)
+    assert expected <= triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
+
+
+def test_a_side_of_it_after_a_with_list_is_not_shared_by_the_list():
+    # beside the armchair; the cushions the armchair came with are still on it
+    ir, _ = compile_text("an armchair with two cushions and a lamp next to it .")
+    got = triples(ir)
+    assert ("lamp", "beside", ("armchair",)) in got
+    assert ("cushion", "on", ("armchair",)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected, noun",
+    [
+        ("a woman on a scooter riding past a row of shops .", ("woman", "on", ("scooter",)), "scooter"),
+        ("a girl on a tricycle riding past a kiosk .", ("girl", "on", ("tricycle",)), "tricycle"),
+        ("A coat stand is by the stairs with a shawl hanging on it.", ("shawl", "on", ("coat stand",)), "shawl"),
+    ],
+)
+def test_an_ing_word_after_a_thing_before_a_preposition_is_a_verb(text, expected, noun):
+    # not the head of a compound "motorbike riding" (non-physical, left out with its relation)
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert noun in counts(ir)
+    assert "nlp-non-physical" not in codes(sink)
+
+
+@pytest.mark.parametrize("text, noun", [("a brick building behind the church .", "brick building")])
+def test_an_ing_noun_the_catalog_models_stays_a_noun(text, noun):
+    ir, _ = compile_text(text)
+    assert (noun, "behind", ("church",)) in triples(ir)
+
+
+def test_a_word_its_own_adjective_describes_is_a_noun_not_a_verb():
+    # "woven bags" with "bags" read as a verb: the bags were lost with their relation
+    ir, _ = compile_text("striped ponchos and woven bags hanging on a wire above the counter .")
+    got = triples(ir)
+    assert ("bag", "on", ("wire",)) in got and ("poncho", "on", ("wire",)) in got
+
+
+@pytest.mark.parametrize(
+    "text, holder, place, held",
+    [
+        (
+            "a writing desk with a lamp and a radio next to the window .",
+            "writing desk",
+            ("beside", ("window",)),
+            {"lamp", "radio"},
+        ),
+        (
+            "an armchair with a cushion and a blanket in front of the fireplace .",
+            "armchair",
+            ("in_front_of", ("fireplace",)),
+            {"cushion", "blanket"},
+        ),
+    ],
+)
+def test_a_side_after_a_with_list_of_small_things_is_the_holders(text, holder, place, held):
+    # the last thing the holder carries does not stand by the window alone: the holder does
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (holder, *place) in got
+    assert {d for d, r, s in got if r == "on" and s == (holder,)} == held
+
+
+def test_a_side_after_a_with_list_to_what_fits_on_the_holder_stays_the_things():
+    # a vase fits on the counter: the jug may well stand by it there
+    ir, _ = compile_text("a counter with a bowl and a jug next to the vase .")
+    assert ("jug", "beside", ("vase",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected, person",
+    [
+        ("a fisherman with a bucket full of crabs .", ("crab", "in", ("bucket",)), "fisherman"),
+        ("a sideboard with a vase filled with tulips .", ("tulip", "in", ("vase",)), "sideboard"),
+        ("a girl with a basket full of eggs is standing at the gate .", ("egg", "in", ("basket",)), "girl"),
+    ],
+)
+def test_full_of_after_a_with_companion_fills_the_companion(text, expected, person):
+    # not the first holder: the crabs are in the bucket, not by the fisherman
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(d == expected[0] and s == (person,) for d, _, s in got)
+
+
+@pytest.mark.parametrize(
+    "text, aloft, standing",
+    [
+        ("a laundry room with a washing machine , a dryer and a shelf above the sink .", "shelf", {"washing machine"}),
+        ("a wardrobe , a bed and a lamp above the nightstand .", "lamp", {"wardrobe", "bed"}),
+    ],
+)
+def test_floor_standing_things_listed_with_things_in_the_air_are_not_in_the_air(text, aloft, standing):
+    # the list's last item is above it; furniture listed before it is not held in the air with it
+    ir, sink = compile_text(text)
+    got = triples(ir)
+    above = {d for d, r, _ in got if r == "above"}
+    assert aloft in above and not (standing & above)
+    assert "nlp-implausible" in codes(sink)
+
+
+def test_things_that_may_hang_listed_above_a_thing_all_stay_above_it():
+    ir, sink = compile_text("a lantern and a fan above the dining table .")
+    got = triples(ir)
+    assert {("lantern", "above", ("dining table",)), ("fan", "above", ("dining table",))} <= got
+    assert "nlp-implausible" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a lorry loaded with crates in front of the warehouse .", ("crate", "on", ("lorry",))),
+        ("a trolley full of suitcases .", ("suitcase", "on", ("trolley",))),
+        ("a bucket full of shells .", ("shell", "in", ("bucket",))),
+    ],
+)
+def test_full_of_or_loaded_with_holds_on_or_in_never_around(text, expected):
+    # 'loaded with' / 'full of' never stand the things around what has no top for them
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(d == expected[0] and r in ("around", "beside") for d, r, _ in got)
+
+
+def test_a_vehicle_full_of_people_keeps_them_by_it():
+    # people are not stood on a vehicle's roof
+    ir, _ = compile_text("a minibus full of pupils .")
+    assert not any(d == "pupil" and r == "on" for d, r, _ in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, held, person, passed",
+    [
+        ("a porter carrying a suitcase through the gate .", "suitcase", "porter", "gate"),
+        ("an old woman carrying a bucket past a fountain .", "bucket", "woman", "fountain"),
+    ],
+)
+def test_what_one_carries_something_through_or_past_is_not_carried(text, held, person, passed):
+    # the place passed stays unrelated, its phrase reported; only the suitcase is carried
+    ir, sink = compile_text(text)
+    got = triples(ir)
+    assert (held, "beside", (person,)) in got
+    assert passed in counts(ir) and not any(passed in (d, *s) for d, _, s in got)
+    assert "nlp-unknown-relation" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, holder",
+    [
+        ("a pond with ducks in the foreground and high mountains in the background .", "pond"),
+        ("a hut with a fence in front and a forest in the background .", "hut"),
+    ],
+)
+def test_a_region_of_a_place_that_ends_a_with_list_is_not_the_holders(text, holder):
+    # the mountains set the scene and leave; their region does not move the pond to the back
+    ir, sink = compile_text(text)
+    assert not any(d == holder for d, _, _ in triples(ir))
+    assert "nlp-place" in codes(sink)
+
+
+def test_a_region_after_a_bare_list_and_a_place_is_still_the_lists():
+    ir, _ = compile_text("bushes , stones and a cloudy sky in the background .")
+    assert {("bush", "in_background", ()), ("stone", "in_background", ())} <= triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("toddlers sitting on the floor of a kindergarten around a teacher .", ("toddler", "on", ("floor",))),
+        ("two volunteers and some kids with crayons at a table in a kindergarten .", ("kid", "at", ("table",))),
+    ],
+)
+def test_a_kindergarten_with_people_in_it_is_the_room(text, expected):
+    # WordNet's kindergarten is its group of children: it was no physical object, and its floor none
+    ir, sink = compile_text(text)
+    assert ir.room is not None and ir.room.noun == "kindergarten"
+    assert expected in triples(ir)
+    assert "nlp-non-physical" not in codes(sink)
