@@ -75,7 +75,6 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     warned: set[int] = set()
     bind_ellipses(facts, extras, registry)  # "… with palm trees, lamps and flags in front": of the holder
     _name_elided_holders(facts, extras, registry)
-    extras = _list_takes_its_last_phrase(facts, extras, registry)
     placed = {id(np) for f in facts + extras for np in f.dependents}  # nouns a relation of their own places
     for fact in facts + extras:
         _drop_non_objects(fact, sink, warned, registry, placed)
@@ -103,38 +102,6 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     later = [f for f in joined if any(id(np.antecedent) in held for np in f.dependents if np.antecedent)]
     moved = {id(f) for f in later}
     return [f for f in joined if id(f) not in moved] + kept + later + lost
-
-
-def _list_takes_its_last_phrase(facts: list[Fact], extras: list[Fact], registry: Registry) -> list[Fact]:
-    """ "a desk by the window with a laptop and a mug on it": a "with" list that ends in "on it"
-    or "in them" is placed by that phrase as a whole; the first noun was its holder's companion
-    (here the window's, the noun right before "with"), the later ones the phrase's. The first goes
-    into the later noun's fact, so one "it" (the desk) places them all. A side phrase is the last
-    noun's only ("a bed with a pillow and a lamp beside it": the pillow is on the bed)."""
-    held = {getattr(registry.supporting(support), "name", None) for support in ("top", "inside")} - {None}
-    out = []
-    for extra in extras:
-        rel = extra.relations[0] if len(extra.relations) == 1 else None
-        later = next((f for f in facts if f.span.start >= extra.span.end), None) if rel is not None else None
-        if (
-            rel is not None
-            and rel.name == HOLDING
-            and not any(lx.is_clothing(s.lemma) for s in rel.supporters)  # "a shirt with a print …": worn
-            and later is not None
-            and later.and_right_before
-            and not later.has_verb
-            and later.dependents
-            and later.relations
-            and all(r.name in held for r in later.relations)
-            and all(
-                s.pronoun in lx.PRONOUNS_SINGULAR | lx.PRONOUNS_PLURAL for r in later.relations for s in r.supporters
-            )
-            and not any(extra.span.end <= np.span.start < later.span.start for f in facts for np in f.nouns)
-        ):
-            later.dependents[:0] = extra.dependents
-            continue
-        out.append(extra)
-    return out
 
 
 def _region_of_the_list(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
