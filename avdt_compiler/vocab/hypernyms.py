@@ -107,7 +107,11 @@ def nearest_kind(
     if synonym["fallback"] is not None:
         return names[synonym["fallback"]], "synonym"
     if near is None:  # the rarer readings, held to the main reading's class like its own others
-        near = _nearest(wn, fallback, index, main[0] if main else None)
+        # Only the tagged ones (and a fruit's tree) climb: an untagged reading is WordNet's order
+        # alone, too weak to outvote a tagged main reading that reaches no kind ("flag" the banner
+        # is not a stone for its paving-stone reading; a labelled placeholder is the better answer).
+        rarer = [s for s in fallback if s.count or s in demoted]
+        near = _nearest(wn, rarer, index, main[0] if main else None)
     return None if near is None else (names[near[0]], "hypernym")
 
 

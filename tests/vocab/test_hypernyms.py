@@ -169,3 +169,12 @@ def test_a_rarer_reading_of_another_class_answers_only_from_near():
     # Popcorn is mostly the food; the popcorn plant's far ancestor "plant" says nothing about it.
     assert nearest_kind("popcorn", ["plant", "table"]) is None
     assert nearest_kind("tulip", ["plant", "table"]) == ("plant", "hypernym")
+
+
+def test_an_untagged_rare_reading_does_not_answer_for_a_tagged_main_one():
+    # A flag is the banner (tagged 31 times); the untagged paving-stone reading must not make it a
+    # stone when the banner reaches no kind. A labelled placeholder is the better answer.
+    assert nearest_kind("flag", ["stone", "table"]) is None
+    assert nearest_kind("bell", ["window", "table"]) is None
+    # A tagged rarer reading still answers when the main one reaches nothing.
+    assert nearest_kind("tulip", ["plant", "table"]) == ("plant", "hypernym")
