@@ -194,6 +194,7 @@ MATERIALS: dict[str, Material] = {
         Material("aluminium", 2700, 0.4, 0.3, 1.0, COLORS["silver"]),
         Material("brass", 8500, 0.4, 0.3, 1.0, COLORS["gold"]),
         Material("copper", 8940, 0.4, 0.3, 1.0, COLORS["copper"]),
+        Material("bronze", 8800, 0.4, 0.35, 1.0, COLORS["bronze"]),
         Material("gold", 19300, 0.4, 0.2, 1.0, COLORS["gold"]),
         Material("silver", 10490, 0.4, 0.2, 1.0, COLORS["silver"]),
         Material("glass", 2500, 0.35, 0.05, 0.0, PALETTE["glass"], 0.4),

@@ -513,6 +513,14 @@ def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Regist
                 span,
                 code="nlp-look",
             )
+        if np.unshown_colour is not None and np.drop is None:
+            words, span = np.unshown_colour
+            np.unshown_colour = None  # said once
+            sink.warning(
+                f"'{words}' names no one colour avdtc can show; '{np.lemma}' keeps its own colour",
+                span,
+                code="nlp-colour",
+            )
         if np.body_of is not None and np.drop is None:
             part, span = np.body_of
             np.body_of = None  # said once

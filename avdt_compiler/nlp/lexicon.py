@@ -665,6 +665,14 @@ _MATERIALS = {
     "porcelain": "porcelain",
     "wicker": "wicker",
     "brass": "brass",
+    # a metal's name is its colour too ("a copper pot", "a silver spoon"): `attribute_readings`
+    # reads the metal, whose colour comes with it
+    "bronze": "bronze",
+    "copper": "copper",
+    "silver": "silver",
+    "gold": "gold",
+    "aluminium": "aluminium",
+    "aluminum": "aluminium",
     "concrete": "concrete",
     "cardboard": "cardboard",
     "woolen": "wool",
@@ -687,8 +695,42 @@ def describes(word: str) -> bool:
 
 
 def color_of(word: str) -> str | None:
+    """The colour a word names ("grey" for "gray"), a colour with "-ish" too ("bluish",
+    "reddish", "purplish": roughly that colour), or None."""
     w = word.lower()
-    return _COLOR_CANON.get(w, w) if w in COLORS else None
+    if w in COLORS:
+        return _COLOR_CANON.get(w, w)
+    return _ish_colour(w) if w.endswith("ish") else None
+
+
+def _ish_colour(w: str) -> str | None:
+    stem = w[:-3]
+    # "reddish" doubles the consonant, "bluish" and "purplish" drop an e (and an l-e)
+    for base in (stem, stem + "e", stem[:-1], stem + "le"):
+        if base in COLORS:
+            return _COLOR_CANON.get(base, base)
+    return None
+
+
+def is_colour_like(word: str) -> bool:
+    """A word about colour that names no one colour ("colourful", "multicoloured", "coloured",
+    "discoloured"): said, but not a colour attribute avdtc can show."""
+    w = word.lower()
+    return ("colour" in w or "color" in w) and color_of(w) is None
+
+
+def attribute_readings(word: str) -> tuple[tuple[str, str], ...]:
+    """The (attribute, value) pairs a word can say, colour first, then size, then material; a
+    word that names a material and a colour (a metal: "bronze", "copper", "silver") says the
+    material first, whose look and colour come with it ("a copper pot" is made of copper)."""
+    pairs = tuple(
+        (key, value)
+        for key, reader in (("color", color_of), ("size", size_of), ("material", material_of))
+        if (value := reader(word)) is not None
+    )
+    if len(pairs) > 1 and pairs[0][0] == "color" and pairs[-1][0] == "material":
+        pairs = (pairs[-1], *pairs[:-1])
+    return pairs
 
 
 def size_of(word: str) -> str | None:

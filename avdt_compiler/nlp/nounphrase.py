@@ -51,6 +51,8 @@ class NounPosi:
     likeness: tuple[str, Span] | None = None  # "a tent-like roof": what it looks like, left out with a note
     # "on her father's shoulders": the body part the phrase named its owner through, for its note
     body_of: tuple[str, Span] | None = None
+    # "a colourful vase", "a multi-coloured rug": colour words that name no one colour, warned about
+    unshown_colour: tuple[str, Span] | None = None
 
     @property
     def quantity(self) -> int:
@@ -322,6 +324,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
     _read_modifiers(np, before_noun)
+    np.unshown_colour = _unshown_colour(before_noun)
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
         np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
@@ -379,6 +382,24 @@ def _without_likeness(np: NounPosi, before_noun: list[Word]) -> list[Word]:
             np.likeness = (f"{first.text}-{last.text}", span_of([first, hyphen, last]))
             return before_noun[:k] + before_noun[k + 3 :]
     return before_noun
+
+
+def _unshown_colour(before_noun: list[Word]) -> tuple[str, Span] | None:
+    """The first colour word before the noun that names no one colour ("colourful",
+    "multi-coloured", "brightly coloured"), with the words glued to it by a hyphen and an adverb
+    right before it: said about the object, but no colour attribute to give it."""
+    for k, w in enumerate(before_noun):
+        if not lx.is_colour_like(w.lower):
+            continue
+        first = k
+        while first >= 2 and before_noun[first - 1].text == "-" and _hyphen_glued(before_noun, first - 1):
+            first -= 2
+        if first >= 1 and before_noun[first - 1].pos == "ADV" and before_noun[first - 1].text.isalpha():
+            first -= 1  # "brightly coloured"
+        words = before_noun[first : k + 1]
+        text = "".join(x.text + (" " if x.space_after else "") for x in words).strip()
+        return text, span_of(words)
+    return None
 
 
 def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:
@@ -622,9 +643,8 @@ def _read_attribute(np: NounPosi, w: Word) -> None:
 
 @functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
 def _attributes_of(text: str) -> tuple[tuple[str, str], ...]:
-    """The (attribute, value) pairs a word can say, colour first, then size, then material."""
-    readers = (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of))
-    return tuple((key, value) for key, reader in readers if (value := reader(text)) is not None)
+    """The (attribute, value) pairs a word can say (`lexicon.attribute_readings`)."""
+    return lx.attribute_readings(text)
 
 
 def drop_reason(np: NounPosi, named: bool = True) -> str | None:

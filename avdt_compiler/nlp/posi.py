@@ -473,8 +473,8 @@ def _attributes_of_words(words: list[Item]) -> dict[str, str]:
     attrs: dict[str, str] = {}
     for w in words:
         text = w.lemma if isinstance(w, NounPosi) else w.text
-        for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-            if key not in attrs and (value := reader(text)) is not None:
+        for key, value in lx.attribute_readings(text):
+            if key not in attrs:
                 attrs[key] = value
                 break
     return attrs
@@ -611,6 +611,7 @@ def _assign_roles(
             if np.count is None or np.det == "indef":
                 np.elided, np.drop, np.count = True, None, None
                 np.det = "def" if np.ordinal is not None else "one"
+    candidates = _predicate_stuff(items, candidates)
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
@@ -1066,6 +1067,26 @@ def _plural_verb(items: list[Item]) -> bool:
     return False
 
 
+def _predicate_stuff(items: list[Item], candidates: list[NounPosi]) -> list[NounPosi]:
+    """ "The kettle is copper", "the statue is bronze": a bare material or colour noun right after
+    "be" says what the noun before is made of (or its colour), no second object."""
+    for k, x in enumerate(items):
+        if not (isinstance(x, NounPosi) and x in candidates and k > 0 and candidates.index(x) > 0):
+            continue
+        verb = items[k - 1]
+        if not (isinstance(verb, Word) and verb.is_verbish and verb.lemma == "be"):
+            continue
+        if x.det != "bare" or x.plural or x.count is not None or x.pronoun or " " in x.lemma:
+            continue
+        attrs = lx.attribute_readings(x.lemma)[:1]  # a metal's colour comes with it
+        if not attrs:
+            continue
+        owner = candidates[candidates.index(x) - 1]
+        owner.attrs.setdefault(*attrs[0])
+        return [np for np in candidates if np is not x]
+    return candidates
+
+
 def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
     """ "The mouse is black": a colour or size after the verb describes the block's one dependent."""
     if len(dependents) != 1:
@@ -1075,6 +1096,5 @@ def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> No
         if isinstance(x, Word) and x.is_verbish:
             after_verb = True
         elif isinstance(x, Word) and after_verb and x.pos == "ADJ":
-            for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-                if (value := reader(x.text)) is not None:
-                    dependents[0].attrs.setdefault(key, value)
+            for key, value in lx.attribute_readings(x.text)[:1]:  # a metal's colour comes with it
+                dependents[0].attrs.setdefault(key, value)

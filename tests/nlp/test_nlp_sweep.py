@@ -170,9 +170,11 @@ def test_every_colour_with_a_size(form):
         size = sizes[i % len(sizes)]
         ir, _ = compile_text(form.format(s=size, c=colour))
         vase = next((o for o in ir.objects if o.noun == "vase"), None)
+        # a metal's name ("bronze", "silver") says the material, whose colour comes with it
+        key, value = lx.attribute_readings(colour)[0]
         if (
             vase is None
-            or vase.attributes.color != lx.color_of(colour)
+            or getattr(vase.attributes, key) != value
             or ("{s} {c}" in form or "{s}, {c}" in form)
             and vase.attributes.size != lx.size_of(size)
         ):
