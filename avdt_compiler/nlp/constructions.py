@@ -296,6 +296,8 @@ def with_constructions(
             extra.append(Fact(posed, [], held.span))  # only for their notes
             continue
         if holder is None:
+            if to_it:
+                _pronoun_is_the_place(items, k, out)
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
         if held.writing and not holder.writing:
@@ -508,6 +510,30 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _pronoun_is_the_place(items: list[Item], k: int, out: list[Item]) -> None:
+    """ "a harbour with boats around it", "a village with fields around it": with no subject
+    before it, the place that sets the scene right before "with" is what "it" / "them" after the
+    held noun's relation phrase is. The place is no object (its note says so), so neither is the
+    pronoun: it stands for the place, and the relation goes with it, as "boats near the harbour"."""
+    place = out[-1] if out and isinstance(out[-1], NounPosi) and out[-1].drop == "place" else None
+    if place is None or k + 1 >= len(items) or not isinstance(items[k], RelationMark):
+        return
+    pronoun = items[k + 1]
+    if not (isinstance(pronoun, NounPosi) and pronoun.pronoun in ("it", "them")):
+        return
+    if (pronoun.pronoun == "them") != (place.plural or place.quantity > 1):
+        return
+    items[k + 1] = replace(
+        place,
+        span=pronoun.span,
+        noun_span=pronoun.noun_span,
+        first=pronoun.first,
+        last=pronoun.last,
+        attrs={},
+        drop="said place",
+    )
 
 
 def _subject_of_a_place(out: list[Item]) -> NounPosi | None:

@@ -32,6 +32,7 @@ _DROP_MESSAGES = {
     "part": "'{}' names a part or side of something, not an object; it is left out",
     "negated": "'{}' is negated ('no {}'); it is left out of the scene",
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
+    "said place": None,  # "it" for a place that sets the scene (`constructions`): the place's note says it
     "frame": "'{}' frames the description (the picture, the view or the viewer), not an object in it; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
@@ -49,6 +50,8 @@ _DROP_MESSAGES = {
     "look": "'{}' says how something looks (a shape, a style), which avdtc does not model; it is left out",
     "idiom": "'{}' says that some are close together, but names no one before it to be so; it is left out",
     "formation": "'{}' says how they are arranged (in a row, in a circle), not an object; it is left out",
+    "purpose": "'{}' is whom or what it is meant for ('set for', 'for four'), not an object in the scene; it is "
+    "left out",
 }
 
 
@@ -66,6 +69,7 @@ _INFORMATIONAL = {
     "of",
     "condition",
     "formation",
+    "purpose",
 }
 
 

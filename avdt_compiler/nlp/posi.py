@@ -612,6 +612,7 @@ def _assign_roles(
                 np.elided, np.drop, np.count = True, None, None
                 np.det = "def" if np.ordinal is not None else "one"
     candidates = _predicate_stuff(items, candidates)
+    _meant_for(items)
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
@@ -1065,6 +1066,26 @@ def _plural_verb(items: list[Item]) -> bool:
         if isinstance(x, Word) and x.relation is None and (x.tag in FINITE_VERBS or x.tag == "VB"):
             return x.tag in ("VBP", "VB") or (x.tag == "VBD" and x.lower == "were")
     return False
+
+
+def _meant_for(items: list[Item]) -> None:
+    """ "a table set for four people", "a bed made up for the guests", "a table for six people":
+    after a participle, or with a count of people or animals, "for" names whom or what the thing
+    is meant for, not a thing in the scene (they sit there only if the text says so)."""
+    for k in range(1, len(items)):
+        np, before = items[k], items[k - 1]
+        if not (isinstance(np, NounPosi) and isinstance(before, Word) and before.lower == "for"):
+            continue
+        if before.relation is not None or np.pronoun or np.part:
+            continue
+        j = k - 3 if k >= 3 and isinstance(items[k - 2], Word) and items[k - 2].tag == "RP" else k - 2
+        verb = items[j] if j >= 0 else None  # "made up for": the participle and its particle
+        after_participle = isinstance(verb, Word) and verb.tag == "VBN" and verb.relation is None
+        # "a table for six people" (not "waiting for two friends", "except for three girls")
+        after_thing = isinstance(verb, NounPosi) and not verb.pronoun and not lx.is_being(verb.lemma)
+        counted = np.count is not None and np.count > 1 and lx.is_being(np.lemma)
+        if after_participle or (after_thing and counted):
+            np.drop = "purpose"
 
 
 def _predicate_stuff(items: list[Item], candidates: list[NounPosi]) -> list[NounPosi]:

@@ -56,6 +56,7 @@ def repair_tags(block: Block) -> None:
     fix_participles_read_as_nouns(block)
     fix_position_verbs(block)
     fix_measures_before_nouns(block)
+    fix_irregular_plurals_read_as_adjectives(block)
 
 
 # Words after which a verb cannot follow: articles, quantifiers, and numbers.
@@ -320,3 +321,20 @@ def _disagrees(words: list[Word], n: int) -> bool:
     # lie under the table")
     after = words[n + 1] if n + 1 < len(words) else None
     return after is not None and after.relation is None and after.pos not in _NOUN_PHRASE_STARTERS
+
+
+def fix_irregular_plurals_read_as_adjectives(block: Block) -> None:
+    """ "a pond with geese around it", "two mice": an irregular plural WordNet lists as a noun's
+    ("geese" → goose) read as an adjective with no noun after it to describe is that noun."""
+    from ..vocab.table import wordnet
+
+    words = block.words
+    for n, w in enumerate(words):
+        if w.pos != "ADJ" or w.relation is not None or not w.text.isalpha():
+            continue
+        after = words[n + 1] if n + 1 < len(words) else None
+        if after is not None and after.pos in ("NOUN", "PROPN", "ADJ", "NUM"):
+            continue  # it describes what follows
+        base = wordnet().exceptions(w.lower)
+        if base and base[0] != w.lower:
+            w.pos, w.tag, w.lemma = "NOUN", "NNS", base[0]

@@ -55,3 +55,55 @@ def test_a_metal_word_after_is_is_no_second_object_but_a_plain_noun_is():
     assert attrs_of(ir, "bucket").material == "copper"
     assert {o.noun for o in ir.objects} >= {"bucket", "woman", "gardener"}
     assert "copper" not in {o.noun for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, thing, whom",
+    [
+        ("A kitchen table set for six guests stands by the wall.", "kitchen table", "guest"),
+        ("The long table is laid for eight people.", "table", "people"),
+        ("A round table for four people is in the corner.", "table", "people"),
+        ("There is a sofa bed made up for two children.", "sofa bed", "child"),
+    ],
+)
+def test_whom_a_thing_is_set_for_is_no_object(text, thing, whom):
+    ir, sink = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert thing in nouns and whom not in nouns and "person" not in nouns
+    assert any(d.code == "nlp-purpose" and f"'{whom}'" in d.message for d in sink.items)
+
+
+def test_for_after_a_verb_of_waiting_keeps_its_noun():
+    ir, _ = compile_text("Two girls are waiting for a taxi next to the fence.")
+    assert "taxi" in {o.noun for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, held",
+    [
+        ("A small harbour with sailing boats around it.", "sailing boat"),
+        ("An old port with two ships in front of it.", "ship"),
+    ],
+)
+def test_it_after_with_is_the_place_before_with_when_nothing_else_is_there(text, held):
+    # the place sets the scene (its note says so); "it" is that place, so the relation goes with
+    # it, as "boats near the harbour" does, and no pronoun is left unexplained
+    ir, sink = compile_text(text)
+    assert held in {o.noun for o in ir.objects}
+    assert "nlp-place" in codes(sink) and "nlp-pronoun" not in codes(sink)
+    assert not [r for r in ir.relations if r.dependent.startswith(held.replace(" ", "_"))]
+
+
+@pytest.mark.parametrize(
+    "text, held, relation, places",
+    [
+        ("A lake with geese around it.", "goose", "around", {"lake"}),
+        ("A church on a hill with pine trees behind it.", "pine tree", "behind", {"church", "hill"}),
+    ],
+)
+def test_it_after_with_is_the_thing_before_with(text, held, relation, places):
+    ir, sink = compile_text(text)
+    by_id = {o.id: o.noun for o in ir.objects}
+    found = {(by_id[r.dependent], r.relation, by_id.get(r.supporters[0])) for r in ir.relations}
+    assert any(d == held and rel == relation and s in places for d, rel, s in found), found
+    assert "nlp-pronoun" not in codes(sink)
