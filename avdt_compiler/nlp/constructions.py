@@ -168,7 +168,11 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     elif _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer)):
         # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
-        if lx.is_component(outer.lemma) or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma)):
+        if (
+            lx.is_component(outer.lemma)
+            or lx.builds_part(inner.lemma, outer.lemma)  # "the shelves of the bookcase": its own model's
+            or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma))
+        ):
             inner.of_part = outer.lemma
             # "a bird on the roof of the house", "the wheel of the bicycle", "on the brickwork of a
             # house" (what it is built of): the whole; a part WordNet alone knows stays a landmark

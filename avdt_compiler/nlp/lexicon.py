@@ -264,10 +264,32 @@ def is_part_of(part: str, whole: str, building: bool = False) -> bool:
 
     if not part or not whole:
         return False
+    if builds_part(whole, part):
+        return True  # the catalog's model of the whole has them ("a bookshelf with five shelves")
     own = _kind(part, modelled=True)
     if own is not None and own != _kind(whole):
         return False
     return wordnet_part_of(part, whole, every_sense=own is None, also=("building",) if building else ())
+
+
+@functools.lru_cache(maxsize=4096)
+def builds_part(whole: str, part: str) -> bool:
+    """Whether the catalog kind of `whole` builds `part` into its own model: one of its shape
+    parameters counts or sizes them ("shelves" of the bookcase, "seats" of a bench), so "a
+    bookcase with three shelves" names its shelves, though the catalog has a shelf of its own.
+    A yes/no parameter ("books" a bookcase shows) is decoration: the text's books are objects."""
+    from ..catalog.index import lookup, spec
+
+    kind, _how = lookup(whole) if whole else (None, "")
+    if kind is None or not part:
+        return False
+    last = part.split()[-1]
+    for key, value in spec(kind).params:
+        if isinstance(value, bool) or not isinstance(value, int | float) or value <= 0:
+            continue
+        if key == last or singular_noun(key) == last:
+            return True
+    return False
 
 
 @functools.lru_cache(maxsize=4096)

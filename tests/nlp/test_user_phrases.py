@@ -107,3 +107,29 @@ def test_it_after_with_is_the_thing_before_with(text, held, relation, places):
     found = {(by_id[r.dependent], r.relation, by_id.get(r.supporters[0])) for r in ir.relations}
     assert any(d == held and rel == relation and s in places for d, rel, s in found), found
     assert "nlp-pronoun" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "A bookshelf with five shelves stands against the wall.",
+        "Next to the bed is a narrow bookcase with four shelves.",
+    ],
+)
+def test_shelves_a_bookcase_is_built_with_are_its_parts(text):
+    ir, sink = compile_text(text)
+    assert "shelf" not in {o.noun for o in ir.objects}
+    assert "nlp-part" in codes(sink)
+
+
+def test_things_on_the_shelves_of_a_bookcase_are_on_the_bookcase():
+    ir, _ = compile_text("Some old records lie on the shelves of the bookcase.")
+    by_id = {o.id: o.noun for o in ir.objects}
+    assert "shelf" not in by_id.values()
+    assert any(by_id[r.dependent] == "record" and by_id[r.supporters[0]] == "bookcase" for r in ir.relations)
+
+
+def test_a_shelf_of_its_own_and_books_a_bookcase_shows_stay_objects():
+    ir, _ = compile_text("A shelf hangs above the desk. A bookcase with books stands by the door.")
+    nouns = {o.noun for o in ir.objects}
+    assert {"shelf", "book", "bookcase"} <= nouns
