@@ -302,6 +302,7 @@ def with_constructions(
         if holder is None:
             if to_it:
                 _pronoun_is_the_place(items, k, out)
+                _side_of_the_room(items, k, out)
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
         if held.writing and not holder.writing:
@@ -516,6 +517,39 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
 
 
+LONG_ROOM = 1.6  # a room this many times wider than deep is long (a hallway, a hall): its sides are its long walls
+
+
+def _side_of_the_room(items: list[Item], k: int, out: list[Item]) -> None:
+    """ "a corridor with doors on both sides", "a hall with windows on each side": after a room
+    noun, the sides left unsaid are the room's (`room_sides`)."""
+    room = out[-1] if out and isinstance(out[-1], NounPosi) else None
+    if room is None or k + 1 >= len(items) or not isinstance(items[k], RelationMark):
+        return
+    stand_in = items[k + 1]
+    if isinstance(stand_in, NounPosi) and (walls := room_sides(stand_in, room)) is not None:
+        items[k + 1] = walls
+
+
+def room_sides(stand_in: NounPosi, room: NounPosi) -> NounPosi | None:
+    """The walls a stand-in for "sides" left unsaid after a room noun names ("on both sides",
+    "on each side"; `both_sides` puts the things on each of them), else None. A long room's
+    sides are its long walls: a corridor's are its back and front ones (the front one is the
+    viewer's, which holds doors and windows too); any other room's the viewer's left and right."""
+    from ..catalog.rooms import default_dims, room_kind
+
+    # a room noun (not yet set as the scene's room in a "has" clause: a place then), not a thing
+    # named like a room ("a bar with stools on both sides": the counter)
+    if room.pronoun or room.plural or room.drop not in ("room", "place") or room_kind(room.lemma) is None:
+        return None
+    side = stand_in.ellipsis.part if stand_in.ellipsis is not None else None
+    if side is None or side.lemma not in ("side", "sides"):
+        return None
+    width, depth, _height = default_dims(room.lemma)
+    sides = ("wall_back", "wall_front") if width >= LONG_ROOM * depth else ("wall_left", "wall_right")
+    return replace(stand_in, lemma="wall", part="wall", pronoun=None, ellipsis=None, drop=None, sides=sides)
+
+
 def _pronoun_is_the_place(items: list[Item], k: int, out: list[Item]) -> None:
     """ "a harbour with boats around it", "a village with fields around it": with no subject
     before it, the place that sets the scene right before "with" is what "it" / "them" after the
@@ -647,7 +681,10 @@ def bind_holder(
     for r in relations:
         # "the desk has a lamp on top": the landmark left unsaid is the holder too, but not a scene
         # region's ("… having a hat on its head at the front": the picture's front)
-        r.supporters = [holder if s.pronoun in _IT and not _region_stand_in(s) else s for s in r.supporters]
+        r.supporters = [
+            room_sides(s, holder) or (holder if s.pronoun in _IT and not _region_stand_in(s) else s)
+            for s in r.supporters
+        ]
     # "a girl holding a dog in her arms": what is in someone's hands or arms is held by them
     body = [r for r in relations if r.supporters and all(s.drop == "body" for s in r.supporters)]
     if extra is not None:

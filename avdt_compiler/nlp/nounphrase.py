@@ -53,6 +53,8 @@ class NounPosi:
     body_of: tuple[str, Span] | None = None
     # "a colourful vase", "a multi-coloured rug": colour words that name no one colour, warned about
     unshown_colour: tuple[str, Span] | None = None
+    # "a corridor with doors on both sides": the two walls of the room the sides are (`both_sides`)
+    sides: tuple[str, str] | None = None
 
     @property
     def quantity(self) -> int:

@@ -133,3 +133,40 @@ def test_a_shelf_of_its_own_and_books_a_bookcase_shows_stay_objects():
     ir, _ = compile_text("A shelf hangs above the desk. A bookcase with books stands by the door.")
     nouns = {o.noun for o in ir.objects}
     assert {"shelf", "book", "bookcase"} <= nouns
+
+
+def walls_of(ir, noun):
+    by_id = {o.id: o for o in ir.objects}
+    return {
+        (r.relation, r.supporters[0]): by_id[r.dependent].count
+        for r in ir.relations
+        if by_id[r.dependent].noun == noun and r.supporters
+    }
+
+
+@pytest.mark.parametrize(
+    "text, noun, relation",
+    [
+        ("A narrow hallway with doors on both sides.", "door", "on"),
+        ("A long corridor with windows on either side.", "window", "on"),
+        ("The corridor has posters on both sides.", "poster", "on"),
+    ],
+)
+def test_things_on_both_sides_of_a_corridor_are_on_its_two_long_walls(text, noun, relation):
+    ir, sink = compile_text(text)
+    assert ir.room is not None
+    walls = walls_of(ir, noun)
+    assert set(walls) == {(relation, "wall_back"), (relation, "wall_front")}, walls
+    assert "nlp-part" not in codes(sink)
+
+
+def test_two_on_both_sides_of_a_room_are_one_on_each_and_more_are_on_each():
+    ir, _ = compile_text("A hallway with two doors on each side.")
+    assert walls_of(ir, "door") == {("on", "wall_back"): 1, ("on", "wall_front"): 1}
+    ir, _ = compile_text("A hallway with three windows on both sides.")
+    assert walls_of(ir, "window") == {("on", "wall_back"): 3, ("on", "wall_front"): 3}
+
+
+def test_a_square_rooms_sides_are_the_viewers_left_and_right_walls():
+    ir, _ = compile_text("A bedroom with lamps on both sides.")
+    assert {w for _, w in walls_of(ir, "lamp")} == {"wall_left", "wall_right"}
