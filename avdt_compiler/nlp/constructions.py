@@ -19,6 +19,7 @@ from ..ir import Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .both_sides import side_walls
 from .ellipsis import list_ends_in_ellipsis
 from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part
 from .nounphrase import Item, NounPosi
@@ -517,9 +518,6 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
 
 
-LONG_ROOM = 1.6  # a room this many times wider than deep is long (a hallway, a hall): its sides are its long walls
-
-
 def _side_of_the_room(items: list[Item], k: int, out: list[Item]) -> None:
     """ "a corridor with doors on both sides", "a hall with windows on each side": after a room
     noun, the sides left unsaid are the room's (`room_sides`)."""
@@ -533,21 +531,11 @@ def _side_of_the_room(items: list[Item], k: int, out: list[Item]) -> None:
 
 def room_sides(stand_in: NounPosi, room: NounPosi) -> NounPosi | None:
     """The walls a stand-in for "sides" left unsaid after a room noun names ("on both sides",
-    "on each side"; `both_sides` puts the things on each of them), else None. A long room's
-    sides are its long walls: a corridor's are its back and front ones (the front one is the
-    viewer's, which holds doors and windows too); any other room's the viewer's left and right."""
-    from ..catalog.rooms import default_dims, room_kind
-
-    # a room noun (not yet set as the scene's room in a "has" clause: a place then), not a thing
-    # named like a room ("a bar with stools on both sides": the counter)
-    if room.pronoun or room.plural or room.drop not in ("room", "place") or room_kind(room.lemma) is None:
-        return None
+    "on each side"; `both_sides.side_walls`), else None."""
     side = stand_in.ellipsis.part if stand_in.ellipsis is not None else None
     if side is None or side.lemma not in ("side", "sides"):
         return None
-    width, depth, _height = default_dims(room.lemma)
-    sides = ("wall_back", "wall_front") if width >= LONG_ROOM * depth else ("wall_left", "wall_right")
-    return replace(stand_in, lemma="wall", part="wall", pronoun=None, ellipsis=None, drop=None, sides=sides)
+    return side_walls(room, stand_in)
 
 
 def _pronoun_is_the_place(items: list[Item], k: int, out: list[Item]) -> None:

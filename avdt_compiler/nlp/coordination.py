@@ -21,6 +21,7 @@ from ..ir import ROOM_PARTS
 from ..relations import Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .both_sides import is_both_sides, side_walls
 from .ellipsis import bind_ellipses
 from .holding import fits_on_top, footprint_ratios, held_relation, is_own_part, region_side
 from .nounphrase import NounPosi
@@ -80,8 +81,9 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     bind_ellipses(facts, extras, registry)  # "… with palm trees, lamps and flags in front": of the holder
     _name_elided_holders(facts, extras, registry)
     placed = {id(np) for f in facts + extras for np in f.dependents}  # nouns a relation of their own places
+    room = _room_noun(facts + extras)
     for fact in facts + extras:
-        _drop_non_objects(fact, sink, warned, registry, placed)
+        _drop_non_objects(fact, sink, warned, registry, placed, room)
         for phrase, span in fact.unknown:
             sink.warning(
                 f"'{phrase}': avdtc has no relation for this spatial phrase; it is placed without it",
@@ -482,8 +484,18 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
     return _turn_passives(_share_dependents(joined, sink))
 
 
-def _drop_non_objects(fact: Fact, sink: Sink, warned: set[int], registry: Registry, placed: set[int]) -> None:
+def _drop_non_objects(
+    fact: Fact, sink: Sink, warned: set[int], registry: Registry, placed: set[int], room: NounPosi | None = None
+) -> None:
     _only_a_body_part(fact)
+    for r in fact.relations:
+        if is_both_sides(r.phrase):  # "on both sides of the corridor"
+            r.supporters = [(side_walls(s, s) if s.part == "room" else None) or s for s in r.supporters]
+        elif room is not None and not fact.standalone and sink.source is not None:
+            # "in the corridor, benches on both sides": a room's sides only where nothing else in
+            # the clause may be what has them ("a bed stands with a nightstand on each side")
+            text = sink.source.text
+            r.supporters = [(side_walls(room, s) if _names_both_sides(r, s, text) else None) or s for s in r.supporters]
     for r in fact.relations:
         spec = registry.get(r.name)
         inside = spec is not None and spec.support == "inside"
@@ -619,6 +631,22 @@ def _region_of_a_places_part(registry: Registry, r: RelationPosi, gone: list[Nou
     if r.supporters or not gone or any(not (s.of_part and s.drop in _NO_OBJECT_PLACES) for s in gone):
         return None
     return region_of_place(registry, f"{r.phrase} the {gone[0].of_part} of")
+
+
+def _names_both_sides(r: RelationPosi, np: NounPosi, text: str) -> bool:
+    """Whether a relation phrase and its side noun with no "of" say both sides ("on both sides")."""
+    if np.drop != "part" or np.of_part or np.pronoun or np.lemma not in ("side", "sides"):
+        return False
+    return is_both_sides(f"{r.phrase} {' '.join(text[np.span.start : np.span.end].lower().split())}")
+
+
+def _room_noun(facts: list[Fact]) -> NounPosi | None:
+    """The room noun a sentence names ("in the corridor"), if any."""
+    for fact in facts:
+        for np in [*fact.dependents, *fact.standalone, *(s for r in fact.relations for s in r.supporters)]:
+            if np.part == "room" and not np.pronoun:
+                return np
+    return None
 
 
 def _an_occasion(np: NounPosi) -> bool:

@@ -170,3 +170,23 @@ def test_two_on_both_sides_of_a_room_are_one_on_each_and_more_are_on_each():
 def test_a_square_rooms_sides_are_the_viewers_left_and_right_walls():
     ir, _ = compile_text("A bedroom with lamps on both sides.")
     assert {w for _, w in walls_of(ir, "lamp")} == {"wall_left", "wall_right"}
+
+
+@pytest.mark.parametrize(
+    "text, noun, relation",
+    [
+        ("Posters hang on both sides of the hallway.", "poster", "on"),
+        ("In the corridor, plants stand on either side.", "plant", "beside"),
+    ],
+)
+def test_both_sides_of_a_room_named_after_of_or_before_are_its_walls(text, noun, relation):
+    ir, sink = compile_text(text)
+    assert {w for _, w in walls_of(ir, noun)} == {"wall_back", "wall_front"}
+    assert {rel for rel, _ in walls_of(ir, noun)} == {relation}
+    assert "nlp-part" not in codes(sink)
+
+
+def test_sides_in_a_room_sentence_with_a_thing_to_have_them_are_not_the_walls():
+    ir, _ = compile_text("In the bedroom, a bed stands with a nightstand on each side.")
+    assert "bed" in {o.noun for o in ir.objects}
+    assert not any(r.supporters and r.supporters[0].startswith("wall") for r in ir.relations)
