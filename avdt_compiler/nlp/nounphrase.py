@@ -391,8 +391,8 @@ def _unshown_colour(before_noun: list[Word]) -> tuple[str, Span] | None:
     "multi-coloured", "brightly coloured"), with the words glued to it by a hyphen and an adverb
     right before it: said about the object, but no colour attribute to give it."""
     for k, w in enumerate(before_noun):
-        if not lx.is_colour_like(w.lower):
-            continue
+        if w.is_nounish or not lx.is_colour_like(w.lower):
+            continue  # "a watercolour painting", "a colour photo": a kind of picture, no colour
         first = k
         while first >= 2 and before_noun[first - 1].text == "-" and _hyphen_glued(before_noun, first - 1):
             first -= 2

@@ -190,3 +190,9 @@ def test_sides_in_a_room_sentence_with_a_thing_to_have_them_are_not_the_walls():
     ir, _ = compile_text("In the bedroom, a bed stands with a nightstand on each side.")
     assert "bed" in {o.noun for o in ir.objects}
     assert not any(r.supporters and r.supporters[0].startswith("wall") for r in ir.relations)
+
+
+def test_a_noun_about_colour_is_no_colour_word_to_warn_about():
+    ir, sink = compile_text("A watercolour painting hangs above a colour television.")
+    assert "nlp-colour" not in codes(sink)
+    assert len(ir.objects) == 2
