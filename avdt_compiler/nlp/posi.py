@@ -1103,6 +1103,8 @@ def _predicate_stuff(items: list[Item], candidates: list[NounPosi]) -> list[Noun
         if not attrs:
             continue
         owner = candidates[candidates.index(x) - 1]
+        if owner.part or owner.pronoun:
+            continue  # "the floor is wood": a room part has no attributes to keep
         owner.attrs.setdefault(*attrs[0])
         return [np for np in candidates if np is not x]
     return candidates
