@@ -134,16 +134,22 @@ class Discourse:
 
     def of_noun(self, noun: str, attrs: dict[str, str]) -> list[Obj]:
         """Objects of this noun whose attributes do not contradict `attrs`, in creation order."""
-        return [o for o in self.by_noun.get(noun, ()) if all(o.attrs.get(k, v) == v for k, v in attrs.items())]
+        return [o for o in self.by_noun.get(noun, ()) if attrs_fit(o.attrs, attrs)]
 
     def latest(
-        self, noun: str, attrs: dict[str, str], only_supporting: bool = False, count: int | None = None
+        self,
+        noun: str,
+        attrs: dict[str, str],
+        only_supporting: bool = False,
+        count: int | None = None,
+        shade: bool = True,
     ) -> Obj | None:
-        """The most recently mentioned object of this noun that fits `attrs` (and `count`)."""
+        """The most recently mentioned object of this noun that fits `attrs` (and `count`; a
+        colour said without the object's shade too, unless not `shade`: `attrs_fit`)."""
         index = self._only_supporting if only_supporting else self._recent_by_noun
         said = attrs.items()
         for o in reversed(index.get(noun, {}).values()):
-            if (count is None or o.count == count) and (not said or all(o.attrs.get(k, v) == v for k, v in said)):
+            if (count is None or o.count == count) and (not said or attrs_fit(o.attrs, attrs, shade)):
                 return o
         return None
 
@@ -163,7 +169,7 @@ class Discourse:
         what is said of it, no chair is blue yet), and over those whose attributes fit when the
         k-th of all does not ("the second red chair")."""
         found = self._nth(self.of_noun(noun, {}), k)
-        if found is None or not all(found[0].attrs.get(key, v) == v for key, v in attrs.items()):
+        if found is None or not attrs_fit(found[0].attrs, attrs):
             found = self._nth(self.of_noun(noun, attrs), k)
         if found is None:
             return None
@@ -292,3 +298,15 @@ def identifier(noun: str) -> str:
     if not ident:
         return "object"
     return ident if ident[0].isalpha() else f"n_{ident}"
+
+
+def attrs_fit(have: dict[str, str], said: dict[str, str], shade: bool = True) -> bool:
+    """Whether what is said of a noun does not contradict what an object has: each attribute is
+    the same, or a colour said without the shade the object has ("the green vase" is the dark
+    green one named before; "a dark green vase" is not the green one); without `shade`, the same
+    colour only (an indefinite "a green vase" after "a dark green vase" is another one)."""
+    for key, value in said.items():
+        own = have.get(key, value)
+        if own != value and not (shade and key == "color" and own.split()[-1] == value):
+            return False
+    return True

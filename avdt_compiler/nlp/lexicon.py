@@ -734,6 +734,10 @@ def _ish_colour(w: str) -> str | None:
     return None
 
 
+# Words that make a colour darker or lighter ("dark green", "light-blue"); the catalog reads them.
+SHADES = frozenset({"dark", "deep", "light", "pale", "bright", "pastel"})
+
+
 def is_colour_like(word: str) -> bool:
     """A word about colour that names no one colour ("colourful", "multicoloured", "coloured",
     "discoloured"): said, but not a colour attribute avdtc can show."""

@@ -367,7 +367,7 @@ class Linker:
             )
             return []
         # rule 5: "On the table is a plate. A table stands on the rug." is the same table
-        latest = self.state.latest(np.lemma, np.attrs, only_supporting=True, count=np.quantity)
+        latest = self.state.latest(np.lemma, np.attrs, only_supporting=True, count=np.quantity, shade=False)
         if latest is not None and not self._conflicts(latest, targets):
             self._seen(latest, np)
             return [latest]

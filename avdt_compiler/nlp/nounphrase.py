@@ -621,6 +621,7 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
             np.plural = True
         else:
             _read_attribute(np, w)
+    _read_shade(np, before_noun)
     if quantity is not None:
         np.count = max(1, quantity // 2) if half else quantity
         if np.det == "bare" and quantity == 1 and before_noun[0].lower == "one":
@@ -634,6 +635,21 @@ def _add_number(quantity: int | None, value: int) -> int:
     if quantity is not None and quantity >= 20 and quantity % 10 == 0 and value < 10:
         return quantity + value
     return value
+
+
+def _read_shade(np: NounPosi, before_noun: list[Word]) -> None:
+    """ "a dark green vase", "a light-blue rug": a shade word right before the colour the phrase
+    says (a hyphen between them too) is part of that colour, which the catalog shows."""
+    colour = np.attrs.get("color")
+    if colour is None:
+        return
+    for k, w in enumerate(before_noun):
+        if lx.color_of(w.lower) != colour:
+            continue
+        j = k - 2 if k >= 2 and _hyphen_glued(before_noun, k - 1) else k - 1
+        if j >= 0 and before_noun[j].lower in lx.SHADES:
+            np.attrs["color"] = f"{before_noun[j].lower} {colour}"
+        return
 
 
 def _read_attribute(np: NounPosi, w: Word) -> None:

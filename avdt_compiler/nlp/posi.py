@@ -1115,9 +1115,14 @@ def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> No
     if len(dependents) != 1:
         return
     after_verb = False
+    shade = None  # "the rug is dark blue": the shade word before the colour
     for x in items:
         if isinstance(x, Word) and x.is_verbish:
             after_verb = True
         elif isinstance(x, Word) and after_verb and x.pos == "ADJ":
             for key, value in lx.attribute_readings(x.text)[:1]:  # a metal's colour comes with it
+                if key == "color" and shade is not None:
+                    value = f"{shade} {value}"
                 dependents[0].attrs.setdefault(key, value)
+        if not (isinstance(x, Word) and x.text == "-" and shade is not None):  # "dark-red"
+            shade = x.lower if isinstance(x, Word) and after_verb and x.lower in lx.SHADES else None

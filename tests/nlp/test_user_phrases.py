@@ -196,3 +196,26 @@ def test_a_noun_about_colour_is_no_colour_word_to_warn_about():
     ir, sink = compile_text("A watercolour painting hangs above a colour television.")
     assert "nlp-colour" not in codes(sink)
     assert len(ir.objects) == 2
+
+
+@pytest.mark.parametrize(
+    "text, noun, colour",
+    [
+        ("A dark green bottle stands on the shelf.", "bottle", "dark green"),
+        ("There is a light-blue towel on the chair.", "towel", "light blue"),
+        ("The carpet is pale yellow.", "carpet", "pale yellow"),
+    ],
+)
+def test_a_shade_before_a_colour_is_part_of_the_colour(text, noun, colour):
+    ir, _ = compile_text(text)
+    assert attrs_of(ir, noun).color == colour
+
+
+def test_a_colour_said_without_its_shade_is_the_same_thing_but_an_indefinite_one_is_another():
+    ir, _ = compile_text("A dark blue cup stands on the table. The blue cup is full of tea.")
+    assert [o.attributes.color for o in ir.objects if o.noun == "cup"] == ["dark blue"]
+    ir, _ = compile_text("A dark blue cup and a blue cup. The blue cup is on the table.")
+    cups = {o.id: o.attributes.color for o in ir.objects if o.noun == "cup"}
+    assert sorted(cups.values()) == ["blue", "dark blue"]
+    on_table = [r.dependent for r in ir.relations if r.supporters == ["table"]]
+    assert [cups[d] for d in on_table] == ["blue"]
