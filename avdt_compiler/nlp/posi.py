@@ -611,7 +611,7 @@ def _assign_roles(
             if np.count is None or np.det == "indef":
                 np.elided, np.drop, np.count = True, None, None
                 np.det = "def" if np.ordinal is not None else "one"
-    candidates = _predicate_stuff(items, candidates)
+    candidates = _predicate_material(items, candidates)
     _meant_for(items)
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
@@ -1088,7 +1088,7 @@ def _meant_for(items: list[Item]) -> None:
             np.drop = "purpose"
 
 
-def _predicate_stuff(items: list[Item], candidates: list[NounPosi]) -> list[NounPosi]:
+def _predicate_material(items: list[Item], candidates: list[NounPosi]) -> list[NounPosi]:
     """ "The kettle is copper", "the statue is bronze": a bare material or colour noun right after
     "be" says what the noun before is made of (or its colour), no second object."""
     for k, x in enumerate(items):
