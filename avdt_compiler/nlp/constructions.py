@@ -19,6 +19,7 @@ from ..ir import Span
 from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
+from .both_sides import side_walls
 from .ellipsis import list_ends_in_ellipsis
 from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part
 from .nounphrase import Item, NounPosi
@@ -168,7 +169,11 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
     elif _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer)):
         # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
-        if lx.is_component(outer.lemma) or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma)):
+        if (
+            lx.is_component(outer.lemma)
+            or lx.builds_part(inner.lemma, outer.lemma)  # "the shelves of the bookcase": its own model's
+            or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma))
+        ):
             inner.of_part = outer.lemma
             # "a bird on the roof of the house", "the wheel of the bicycle", "on the brickwork of a
             # house" (what it is built of): the whole; a part WordNet alone knows stays a landmark
@@ -301,6 +306,9 @@ def with_constructions(
             extra.append(Fact(posed, [], held.span))  # only for their notes
             continue
         if holder is None:
+            if to_it:
+                _pronoun_is_the_place(items, k, out)
+                _side_of_the_room(items, k, out)
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
         if held.writing and not holder.writing:
@@ -556,6 +564,50 @@ def _filled_held(items: list[Item], k: int, out: list[Item]) -> NounPosi | None:
     return None
 
 
+def _side_of_the_room(items: list[Item], k: int, out: list[Item]) -> None:
+    """ "a corridor with doors on both sides", "a hall with windows on each side": after a room
+    noun, the sides left unsaid are the room's (`room_sides`)."""
+    room = out[-1] if out and isinstance(out[-1], NounPosi) else None
+    if room is None or k + 1 >= len(items) or not isinstance(items[k], RelationMark):
+        return
+    stand_in = items[k + 1]
+    if isinstance(stand_in, NounPosi) and (walls := room_sides(stand_in, room)) is not None:
+        items[k + 1] = walls
+
+
+def room_sides(stand_in: NounPosi, room: NounPosi) -> NounPosi | None:
+    """The walls a stand-in for "sides" left unsaid after a room noun names ("on both sides",
+    "on each side"; `both_sides.side_walls`), else None."""
+    side = stand_in.ellipsis.part if stand_in.ellipsis is not None else None
+    if side is None or side.lemma not in ("side", "sides"):
+        return None
+    return side_walls(room, stand_in)
+
+
+def _pronoun_is_the_place(items: list[Item], k: int, out: list[Item]) -> None:
+    """ "a harbour with boats around it", "a village with fields around it": with no subject
+    before it, the place that sets the scene right before "with" is what "it" / "them" after the
+    held noun's relation phrase is. The place is no object (its note says so), so neither is the
+    pronoun: it stands for the place, and the relation goes with it, as "boats near the harbour"."""
+    place = out[-1] if out and isinstance(out[-1], NounPosi) and out[-1].drop == "place" else None
+    if place is None or k + 1 >= len(items) or not isinstance(items[k], RelationMark):
+        return
+    pronoun = items[k + 1]
+    if not (isinstance(pronoun, NounPosi) and pronoun.pronoun in ("it", "them")):
+        return
+    if (pronoun.pronoun == "them") != (place.plural or place.quantity > 1):
+        return
+    items[k + 1] = replace(
+        place,
+        span=pronoun.span,
+        noun_span=pronoun.noun_span,
+        first=pronoun.first,
+        last=pronoun.last,
+        attrs={},
+        drop="said place",
+    )
+
+
 def _subject_of_a_place(out: list[Item]) -> NounPosi | None:
     """The subject of a clause whose relation phrase right before "with" names a place that sets
     the scene ("boats in a harbour with a castle behind them"): what "it" / "them" after the held
@@ -664,7 +716,10 @@ def bind_holder(
     for r in relations:
         # "the desk has a lamp on top": the landmark left unsaid is the holder too, but not a scene
         # region's ("… having a hat on its head at the front": the picture's front)
-        r.supporters = [holder if s.pronoun in _IT and not _region_stand_in(s) else s for s in r.supporters]
+        r.supporters = [
+            room_sides(s, holder) or (holder if s.pronoun in _IT and not _region_stand_in(s) else s)
+            for s in r.supporters
+        ]
     # "a girl holding a dog in her arms": what is in someone's hands or arms is held by them
     body = [r for r in relations if r.supporters and all(s.drop == "body" for s in r.supporters)]
     if extra is not None:

@@ -264,10 +264,32 @@ def is_part_of(part: str, whole: str, building: bool = False) -> bool:
 
     if not part or not whole:
         return False
+    if builds_part(whole, part):
+        return True  # the catalog's model of the whole has them ("a bookshelf with five shelves")
     own = _kind(part, modelled=True)
     if own is not None and own != _kind(whole):
         return False
     return wordnet_part_of(part, whole, every_sense=own is None, also=("building",) if building else ())
+
+
+@functools.lru_cache(maxsize=4096)
+def builds_part(whole: str, part: str) -> bool:
+    """Whether the catalog kind of `whole` builds `part` into its own model: one of its shape
+    parameters counts or sizes them ("shelves" of the bookcase, "seats" of a bench), so "a
+    bookcase with three shelves" names its shelves, though the catalog has a shelf of its own.
+    A yes/no parameter ("books" a bookcase shows) is decoration: the text's books are objects."""
+    from ..catalog.index import lookup, spec
+
+    kind, _how = lookup(whole) if whole else (None, "")
+    if kind is None or not part:
+        return False
+    last = part.split()[-1]
+    for key, value in spec(kind).params:
+        if isinstance(value, bool) or not isinstance(value, int | float) or value <= 0:
+            continue
+        if key == last or singular_noun(key) == last:
+            return True
+    return False
 
 
 @functools.lru_cache(maxsize=4096)
@@ -665,6 +687,14 @@ _MATERIALS = {
     "porcelain": "porcelain",
     "wicker": "wicker",
     "brass": "brass",
+    # a metal's name is its colour too ("a copper pot", "a silver spoon"): `attribute_readings`
+    # reads the metal, whose colour comes with it
+    "bronze": "bronze",
+    "copper": "copper",
+    "silver": "silver",
+    "gold": "gold",
+    "aluminium": "aluminium",
+    "aluminum": "aluminium",
     "concrete": "concrete",
     "cardboard": "cardboard",
     "woolen": "wool",
@@ -687,8 +717,46 @@ def describes(word: str) -> bool:
 
 
 def color_of(word: str) -> str | None:
+    """The colour a word names ("grey" for "gray"), a colour with "-ish" too ("bluish",
+    "reddish", "purplish": roughly that colour), or None."""
     w = word.lower()
-    return _COLOR_CANON.get(w, w) if w in COLORS else None
+    if w in COLORS:
+        return _COLOR_CANON.get(w, w)
+    return _ish_colour(w) if w.endswith("ish") else None
+
+
+def _ish_colour(w: str) -> str | None:
+    stem = w[:-3]
+    # "reddish" doubles the consonant, "bluish" and "purplish" drop an e (and an l-e)
+    for base in (stem, stem + "e", stem[:-1], stem + "le"):
+        if base in COLORS:
+            return _COLOR_CANON.get(base, base)
+    return None
+
+
+# Words that make a colour darker or lighter ("dark green", "light-blue"); the catalog reads them.
+SHADES = frozenset({"dark", "deep", "light", "pale", "bright", "pastel"})
+
+
+def is_colour_like(word: str) -> bool:
+    """A word about colour that names no one colour ("colourful", "multicoloured", "coloured",
+    "discoloured"): said, but not a colour attribute avdtc can show."""
+    w = word.lower()
+    return ("colour" in w or "color" in w) and color_of(w) is None
+
+
+def attribute_readings(word: str) -> tuple[tuple[str, str], ...]:
+    """The (attribute, value) pairs a word can say, colour first, then size, then material; a
+    word that names a material and a colour (a metal: "bronze", "copper", "silver") says the
+    material first, whose look and colour come with it ("a copper pot" is made of copper)."""
+    pairs = tuple(
+        (key, value)
+        for key, reader in (("color", color_of), ("size", size_of), ("material", material_of))
+        if (value := reader(word)) is not None
+    )
+    if len(pairs) > 1 and pairs[0][0] == "color" and pairs[-1][0] == "material":
+        pairs = (pairs[-1], *pairs[:-1])
+    return pairs
 
 
 def size_of(word: str) -> str | None:

@@ -51,6 +51,10 @@ class NounPosi:
     likeness: tuple[str, Span] | None = None  # "a tent-like roof": what it looks like, left out with a note
     # "on her father's shoulders": the body part the phrase named its owner through, for its note
     body_of: tuple[str, Span] | None = None
+    # "a colourful vase", "a multi-coloured rug": colour words that name no one colour, warned about
+    unshown_colour: tuple[str, Span] | None = None
+    # "a corridor with doors on both sides": the two walls of the room the sides are (`both_sides`)
+    sides: tuple[str, str] | None = None
 
     @property
     def quantity(self) -> int:
@@ -322,6 +326,7 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
     _read_modifiers(np, before_noun)
+    np.unshown_colour = _unshown_colour(before_noun)
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
         np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural
     # a number above one makes the noun plural whatever its tag ("two pianos" tagged NN)
@@ -379,6 +384,24 @@ def _without_likeness(np: NounPosi, before_noun: list[Word]) -> list[Word]:
             np.likeness = (f"{first.text}-{last.text}", span_of([first, hyphen, last]))
             return before_noun[:k] + before_noun[k + 3 :]
     return before_noun
+
+
+def _unshown_colour(before_noun: list[Word]) -> tuple[str, Span] | None:
+    """The first colour word before the noun that names no one colour ("colourful",
+    "multi-coloured", "brightly coloured"), with the words glued to it by a hyphen and an adverb
+    right before it: said about the object, but no colour attribute to give it."""
+    for k, w in enumerate(before_noun):
+        if w.is_nounish or not lx.is_colour_like(w.lower):
+            continue  # "a watercolour painting", "a colour photo": a kind of picture, no colour
+        first = k
+        while first >= 2 and before_noun[first - 1].text == "-" and _hyphen_glued(before_noun, first - 1):
+            first -= 2
+        if first >= 1 and before_noun[first - 1].pos == "ADV" and before_noun[first - 1].text.isalpha():
+            first -= 1  # "brightly coloured"
+        words = before_noun[first : k + 1]
+        text = "".join(x.text + (" " if x.space_after else "") for x in words).strip()
+        return text, span_of(words)
+    return None
 
 
 def _measure_noun(before_noun: list[Word], nouns: list[Word]) -> int:
@@ -598,6 +621,7 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
             np.plural = True
         else:
             _read_attribute(np, w)
+    _read_shade(np, before_noun)
     if quantity is not None:
         np.count = max(1, quantity // 2) if half else quantity
         if np.det == "bare" and quantity == 1 and before_noun[0].lower == "one":
@@ -613,6 +637,21 @@ def _add_number(quantity: int | None, value: int) -> int:
     return value
 
 
+def _read_shade(np: NounPosi, before_noun: list[Word]) -> None:
+    """ "a dark green vase", "a light-blue rug": a shade word right before the colour the phrase
+    says (a hyphen between them too) is part of that colour, which the catalog shows."""
+    colour = np.attrs.get("color")
+    if colour is None:
+        return
+    for k, w in enumerate(before_noun):
+        if lx.color_of(w.lower) != colour:
+            continue
+        j = k - 2 if k >= 2 and _hyphen_glued(before_noun, k - 1) else k - 1
+        if j >= 0 and before_noun[j].lower in lx.SHADES:
+            np.attrs["color"] = f"{before_noun[j].lower} {colour}"
+        return
+
+
 def _read_attribute(np: NounPosi, w: Word) -> None:
     for key, value in _attributes_of(w.text):
         if key not in np.attrs:
@@ -622,9 +661,8 @@ def _read_attribute(np: NounPosi, w: Word) -> None:
 
 @functools.lru_cache(maxsize=8192)  # a question about the word alone, like `_is_modifier_word`
 def _attributes_of(text: str) -> tuple[tuple[str, str], ...]:
-    """The (attribute, value) pairs a word can say, colour first, then size, then material."""
-    readers = (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of))
-    return tuple((key, value) for key, reader in readers if (value := reader(text)) is not None)
+    """The (attribute, value) pairs a word can say (`lexicon.attribute_readings`)."""
+    return lx.attribute_readings(text)
 
 
 def drop_reason(np: NounPosi, named: bool = True) -> str | None:

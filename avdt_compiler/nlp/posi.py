@@ -473,8 +473,8 @@ def _attributes_of_words(words: list[Item]) -> dict[str, str]:
     attrs: dict[str, str] = {}
     for w in words:
         text = w.lemma if isinstance(w, NounPosi) else w.text
-        for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-            if key not in attrs and (value := reader(text)) is not None:
+        for key, value in lx.attribute_readings(text):
+            if key not in attrs:
                 attrs[key] = value
                 break
     return attrs
@@ -611,6 +611,8 @@ def _assign_roles(
             if np.count is None or np.det == "indef":
                 np.elided, np.drop, np.count = True, None, None
                 np.det = "def" if np.ordinal is not None else "one"
+    candidates = _predicate_material(items, candidates)
+    _meant_for(items)
     if not candidates and relations and (other := _the_other(items)) is not None:
         candidates = [other]  # "one bed stands under the window, the other by the door"
     if holder is not None:
@@ -1090,15 +1092,61 @@ def _plural_verb(items: list[Item]) -> bool:
     return False
 
 
+def _meant_for(items: list[Item]) -> None:
+    """ "a table set for four people", "a bed made up for the guests", "a table for six people":
+    after a participle, or with a count of people or animals, "for" names whom or what the thing
+    is meant for, not a thing in the scene (they sit there only if the text says so)."""
+    for k in range(1, len(items)):
+        np, before = items[k], items[k - 1]
+        if not (isinstance(np, NounPosi) and isinstance(before, Word) and before.lower == "for"):
+            continue
+        if before.relation is not None or np.pronoun or np.part:
+            continue
+        j = k - 3 if k >= 3 and isinstance(items[k - 2], Word) and items[k - 2].tag == "RP" else k - 2
+        verb = items[j] if j >= 0 else None  # "made up for": the participle and its particle
+        after_participle = isinstance(verb, Word) and verb.tag == "VBN" and verb.relation is None
+        # "a table for six people" (not "waiting for two friends", "except for three girls")
+        after_thing = isinstance(verb, NounPosi) and not verb.pronoun and not lx.is_being(verb.lemma)
+        counted = np.count is not None and np.count > 1 and lx.is_being(np.lemma)
+        if after_participle or (after_thing and counted):
+            np.drop = "purpose"
+
+
+def _predicate_material(items: list[Item], candidates: list[NounPosi]) -> list[NounPosi]:
+    """ "The kettle is copper", "the statue is bronze": a bare material or colour noun right after
+    "be" says what the noun before is made of (or its colour), no second object."""
+    for k, x in enumerate(items):
+        if not (isinstance(x, NounPosi) and x in candidates and k > 0 and candidates.index(x) > 0):
+            continue
+        verb = items[k - 1]
+        if not (isinstance(verb, Word) and verb.is_verbish and verb.lemma == "be"):
+            continue
+        if x.det != "bare" or x.plural or x.count is not None or x.pronoun or " " in x.lemma:
+            continue
+        attrs = lx.attribute_readings(x.lemma)[:1]  # a metal's colour comes with it
+        if not attrs:
+            continue
+        owner = candidates[candidates.index(x) - 1]
+        if owner.part or owner.pronoun:
+            continue  # "the floor is wood": a room part has no attributes to keep
+        owner.attrs.setdefault(*attrs[0])
+        return [np for np in candidates if np is not x]
+    return candidates
+
+
 def _predicative_attributes(items: list[Item], dependents: list[NounPosi]) -> None:
     """ "The mouse is black": a colour or size after the verb describes the block's one dependent."""
     if len(dependents) != 1:
         return
     after_verb = False
+    shade = None  # "the rug is dark blue": the shade word before the colour
     for x in items:
         if isinstance(x, Word) and x.is_verbish:
             after_verb = True
         elif isinstance(x, Word) and after_verb and x.pos == "ADJ":
-            for key, reader in (("color", lx.color_of), ("size", lx.size_of), ("material", lx.material_of)):
-                if (value := reader(x.text)) is not None:
-                    dependents[0].attrs.setdefault(key, value)
+            for key, value in lx.attribute_readings(x.text)[:1]:  # a metal's colour comes with it
+                if key == "color" and shade is not None:
+                    value = f"{shade} {value}"
+                dependents[0].attrs.setdefault(key, value)
+        if not (isinstance(x, Word) and x.text == "-" and shade is not None):  # "dark-red"
+            shade = x.lower if isinstance(x, Word) and after_verb and x.lower in lx.SHADES else None
