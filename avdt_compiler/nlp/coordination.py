@@ -553,22 +553,24 @@ def _drop_non_objects(
             related = bool(fact.relations) and (np in fact.dependents or np.role == "supporter")
             np.drop = None if related else "non-physical"
     for np in fact.nouns:
-        if np.likeness is not None and np.drop is None:
-            like, span = np.likeness
-            np.likeness = None  # said once
-            sink.note(
-                f"'{like}' says what '{np.lemma}' looks like, which avdtc does not model; it is left out",
-                span,
-                code="nlp-look",
-            )
-        if np.unshown_colour is not None and np.drop is None:
-            words, span = np.unshown_colour
-            np.unshown_colour = None  # said once
-            sink.warning(
-                f"'{words}' names no one colour avdtc can show; '{np.lemma}' keeps its own colour",
-                span,
-                code="nlp-colour",
-            )
+        for attr, report, code, message in (
+            (
+                "likeness",
+                sink.note,
+                "nlp-look",
+                "'{}' says what '{}' looks like, which avdtc does not model; it is left out",
+            ),
+            (
+                "unshown_colour",
+                sink.warning,
+                "nlp-colour",
+                "'{}' names no one colour avdtc can show; '{}' keeps its own colour",
+            ),
+        ):
+            said = getattr(np, attr)
+            if said is not None and np.drop is None:
+                setattr(np, attr, None)  # said once
+                report(message.format(said[0], np.lemma), said[1], code=code)
         if np.body_of is not None and np.drop is None:
             part, span = np.body_of
             np.body_of = None  # said once
