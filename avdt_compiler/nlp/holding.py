@@ -58,6 +58,10 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
         return None  # "a house with red bricks": what it is built of
     if lx.is_clothing(holder):
         return WEAR if lx.is_clothing(held) else None
+    if lx.kind_of(held) is None and is_wordnet_part(holder, held):
+        # "a bed with a headboard": a part of it the catalog has no kind of its own for, whatever
+        # kind a hypernym reaches (a headboard is a panel, as a windowpane is: no window)
+        return None
     if _is_opening(held):
         # "a house with two windows": the catalog's house is one model, its openings with it, and
         # so is a door's ("a red door with a glass window": its pane, not a window of the room);

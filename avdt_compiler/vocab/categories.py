@@ -437,7 +437,9 @@ def is_part_of(part: str, whole: str, every_sense: bool = False, also: tuple[str
     synsets = [s.synset for s in (physical_senses(part) if every_sense else main)]
     if every_sense:
         synsets += [h for s in main for h in wn.hypernyms(s.synset)]
-    return any(h in wholes for s in synsets for h in wn.holonyms(s))
+    # a part of a part is the whole's too: a headboard is a part of the bedstead, which is the bed's
+    holonyms = {h for s in synsets for h in wn.holonyms(s)}
+    return bool(holonyms & wholes) or any(h in wholes for p in holonyms for h in wn.holonyms(p))
 
 
 @functools.lru_cache(maxsize=4096)

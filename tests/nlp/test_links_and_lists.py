@@ -562,3 +562,18 @@ def test_a_side_phrase_ending_a_with_list_places_only_its_last_noun():
     ir, _ = compile_text("A sofa with a cushion and a floor lamp beside it.")
     assert ("floor lamp", "beside", ("sofa",)) in triples(ir)
     assert ("cushion", "on", ("sofa",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, whole, part",
+    [
+        ("A cot with a padded headboard stands by the wall.", "cot", "headboard"),
+        ("A bed with its headboard against the wall.", "bed", "headboard"),
+    ],
+)
+def test_a_part_of_a_part_of_the_holder_is_its_part_not_an_object(text, whole, part):
+    # WordNet: a headboard is part of the bedstead, the bed's; its hypernym (a panel) reached the
+    # catalog's window, and it stood on the bed as a window would
+    ir, sink = compile_text(text)
+    assert part not in counts(ir) and whole in counts(ir)
+    assert "nlp-part" in codes(sink)
