@@ -610,9 +610,10 @@ def _pronoun_is_the_place(items: list[Item], k: int, out: list[Item]) -> None:
 
 def _subject_of_a_place(out: list[Item]) -> NounPosi | None:
     """The subject of a clause whose relation phrase right before "with" names a place that sets
-    the scene ("boats in a harbour with a castle behind them"): what "it" / "them" after the held
-    noun's relation phrase is, the place being no object (`_subject_for_it`); None otherwise."""
-    if not (out and isinstance(out[-1], NounPosi) and out[-1].drop == "place"):
+    the scene ("boats in a harbour with a castle behind them") or the room ("a sofa in the living
+    room with two cushions on it"): what "it" / "them" after the held noun's relation phrase is,
+    the place or room being no object (`_subject_for_it`); None otherwise."""
+    if not (out and isinstance(out[-1], NounPosi) and out[-1].drop in ("place", "room")):
         return None
     subject = _subject_for_it(out, out[-1])
     return subject if subject is not out[-1] else None

@@ -577,3 +577,17 @@ def test_a_part_of_a_part_of_the_holder_is_its_part_not_an_object(text, whole, p
     ir, sink = compile_text(text)
     assert part not in counts(ir) and whole in counts(ir)
     assert "nlp-part" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, triple",
+    [
+        ("An armchair in the lounge with a folded blanket on it.", ("blanket", "on", ("armchair",))),
+        ("A crib stands in the nursery with a mobile above it.", ("mobile", "above", ("crib",))),
+    ],
+)
+def test_it_after_with_following_a_room_is_the_clauses_subject(text, triple):
+    # the room is no object: "it" is what stands in it, not "cannot tell what 'it' refers to"
+    ir, sink = compile_text(text)
+    assert triple in triples(ir)
+    assert "nlp-pronoun" not in codes(sink)
