@@ -19,7 +19,8 @@ SIDE_TRIES = 24  # per side and level
 def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, cursor: str = "", **flags):
     """Spots on `support` with the whole footprint inside: random ones and a packed lattice (the
     lattice first when `crowd` siblings will hardly fit: eggs in a carton); then against its edges
-    (most room left on the other side); then, for an item bigger than the region (a cat on a chair
+    (most room left on the other side); then random spots turned a quarter (a dog lies along a
+    sofa's seat, clear of its backrest); then, for an item bigger than the region (a cat on a chair
     seat, a TV on a narrow shelf), spots with only its centre over the region. `rotate(rng)` draws
     a rotation, `rotate(None)` is the aligned one the lattice packs with. Siblings placed one after
     another share a lattice under the name `cursor` and go on where the previous one stopped."""
@@ -42,6 +43,11 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
     if not dense:
         yield from _lattice(ctx, item, support, rng, q0, cursor, flags)
     yield from _edge_spots(ctx, item, support, q0, half0, flags)
+    for _ in range(tries):  # whole, turned a quarter, before only its centre over it: a dog along a sofa's seat
+        q = multiply(yaw_quat(90.0), rotate(rng))
+        xy = support.sample(rng, ctx.half_in(item, q, support))
+        if xy is not None:
+            yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
     yield from _overhanging(ctx, item, support, rng, q0, tries, flags)
 
 

@@ -45,7 +45,7 @@ def _short_axes(engine) -> set[int]:
     (two beds against the back wall need a wider room); anything else grows both."""
     if engine.overflow:
         return {0, 1}
-    axes: set[int] = set()
+    axes: set[int] = set(engine.short_axes)  # a between with both ends at one wall, no room between
     for key in engine.cramped:
         for e in engine.items[key].edges:
             for s in e.supporters:

@@ -19,7 +19,7 @@ import numpy as np
 from ..resolve.graph import Edge
 from .context import Body
 from .fallback import bound, first_free, spiral
-from .room import is_part
+from .room import WALL_AXES, along_axis, inward_yaw, is_backed, is_part
 from .search import holds
 from .support import GROUND
 
@@ -79,6 +79,8 @@ def _between_spots(engine, item, q):
         if spec is None or spec.arity != 2:  # the second end of a relation that stands between two
             continue
         a = engine.bodies[next(s for s in edge.supporters if s != item.key)]
+        if engine.room is not None:
+            yield from _along_wall_spots(engine, item, dep, a)
         lo, hi = engine.ctx.extents(item, q)
         half_a, half_b = float(a.hi[0] - a.lo[0]) / 2, float(hi[0] - lo[0]) / 2
         gap = max(dep.geom.footprint() + 0.25, (0.2 * half_a - 0.8 * half_b) / 0.3 + 0.1)
@@ -86,6 +88,38 @@ def _between_spots(engine, item, q):
             cx = (a.hi[0] + gap + half_b) if sign > 0 else (a.lo[0] - gap - half_b)
             yield engine.ctx.pose(item, q, float(cx), float(a.centre[1]), GROUND.z, GROUND, stack=True)
 
+
+def _along_wall_spots(engine, item, dep, a):
+    """In a room, the second end of a `between` whose first end stands at a wall stands at that
+    wall too, turned the same way, beside the first with the gap the in-between object needs ("a
+    nightstand between the beds": the beds side by side, their heads to the wall). When the wall
+    is too short for both and the gap, the room is noted as short along it: it grows if the
+    in-between object then finds no spot (layout.room_grow)."""
+    frame = engine.room
+    w = frame.nearest_wall(a.lo, a.hi)
+    if abs(frame.wall_gap(w, a.lo, a.hi)) > AT_WALL or float(a.lo[2]) > AT_WALL:
+        return
+    ctx = engine.ctx
+    axis, sign = WALL_AXES[w]
+    al = along_axis(w)
+    q = ctx.orient(item, inward_yaw(w) if is_backed(item.kind) else ctx.yaw(a.key))
+    lo, hi = ctx.extents(item, q)
+    ext = hi - lo
+    gap = engine.plan.gaps.get(frozenset((a.key, item.key)), dep.geom.footprint() + 0.2)
+    fits = False
+    for toward in (1, -1):
+        c = [0.0, 0.0]
+        c[al] = float(a.hi[al]) + gap + ext[al] / 2 if toward > 0 else float(a.lo[al]) - gap - ext[al] / 2
+        c[axis] = frame.plane(w) - sign * (0.002 + ext[axis] / 2)
+        cand = ctx.pose(item, q, c[0], c[1], GROUND.z, GROUND, stack=True)
+        if frame.inside(cand.lo, cand.hi):
+            fits = True
+            yield cand
+    if not fits:
+        engine.short_walls.setdefault(frozenset((a.key, item.key)), set()).add(al)
+
+
+AT_WALL = 0.05  # a first end this close to a wall (and on the floor) stands at it
 
 SIDE_BY_SIDE_GAP = 0.05  # between two landmarks a dependent stands on the same side of
 

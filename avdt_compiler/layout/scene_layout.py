@@ -69,6 +69,9 @@ class Engine:
         self.room_check = True  # off only while a spot is sought for what no longer fits the room
         self.overflow: list[str] = []  # instances that found no spot inside the room
         self.cramped: list[str] = []  # instances whose wall or corner had no room left for them
+        # the two ends of a `between` whose wall was too short for both and the gap → its axis
+        self.short_walls: dict[frozenset, set[int]] = {}
+        self.short_axes: set[int] = set()  # axes along which such a between then found no spot
         self.rng = random.Random(seed)  # the generator of the instance being placed (see _rng_for)
         self.items = _items(graph, catalog, sink, registry)
         if room is not None:
@@ -335,7 +338,17 @@ class Engine:
                     lambda: fallback.nearest_free(self, item, anchor) if anchor is not None else self._room_root(item),
                 )
             self.warnings.add("no-free-spot", first, item.key)
+        if self.short_walls:
+            self._note_short(item, chosen)
         self._accept(item, chosen)
+
+    def _note_short(self, item: Item, chosen) -> None:
+        """A `between` that does not hold where its ends stand on a wall too short for both and
+        the gap: the room is short along that wall (layout.room_grow)."""
+        for e in item.edges:
+            axes = self.short_walls.get(frozenset(e.supporters))
+            if axes and (chosen is None or not holds(self, e, chosen)):
+                self.short_axes |= axes
 
     def _place_root(self, item: Item) -> None:
         self.rng = self._rng_for(item.key)

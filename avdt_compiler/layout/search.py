@@ -4,7 +4,7 @@ fallbacks (with a warning) when not everything can hold at once."""
 
 from __future__ import annotations
 
-from itertools import islice
+from itertools import chain, islice
 
 import numpy as np
 
@@ -17,6 +17,8 @@ from .room_place import names_part
 
 VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
 WALL_ABOVE_REACH = 0.12  # how far past its supporter's footprint a thing on a wall may be "above" it
+OVERHANG = 0.25  # how far (a share of its own size) an implied root may reach out over its host's outline
+END_STEP, END_STEPS = 0.05, 12  # the first end of a between on a top: tried from either end inwards
 MAX_CANDIDATES = 400  # per relation; hooks propose their best first, so few are ever looked at
 
 
@@ -34,8 +36,11 @@ def search(engine, item, strict: bool):
             spec = registry.get(gen.relation)
             if not names_part(gen) and (spec is None or spec.place is None):
                 continue
-            for cand in islice(_proposals(engine, spec, item, gen), MAX_CANDIDATES):
-                if strict and cand.fit != "full":
+            proposals = _proposals(engine, spec, item, gen)
+            if strict:  # the second end of a `between` on the same top: beyond the gap from the first
+                proposals = chain(_across_gap(engine, item, gen), proposals)
+            for cand in islice(proposals, MAX_CANDIDATES):
+                if strict and not _whole_on_host(engine, cand):
                     continue  # an implied support holds only when the root fits on it whole
                 cand = _oriented(engine, item, gen, cand)
                 cand = engine.checker.admit(item, cand, siblings_ok=rounds)
@@ -160,11 +165,14 @@ def room_ok(engine, item, cand) -> bool:
     hooks place) — and between it and the other end of a `between`."""
     if engine.room is not None and not room_place.keeps_mount_room(engine, item, cand):
         return False  # the mirror above the desk needs a span of the wall beside the window
-    for other, gap in engine.plan.gap_of.get(item.key, ()):
-        if other in engine.bodies and _plan_gap(cand, engine.bodies[other]) < gap:
-            return False  # something goes between the two: "a small table between the armchairs"
-    needs = engine.plan.needs.get(item.key)
     sup = cand.support
+    for other, gap in engine.plan.gap_of.get(item.key, ()):
+        if other in engine.bodies:
+            if _plan_gap(cand, engine.bodies[other]) < gap:
+                return False  # something goes between the two: "a small table between the armchairs"
+        elif not _leaves_room_for(engine, cand, other, gap):
+            return False  # the other end goes on the same top, beyond the gap: "between two dogs on the sofa"
+    needs = engine.plan.needs.get(item.key)
     reach = engine.ctx.ring_reach(item, sup) if sup is not None else None
     if reach is not None and not fits_in(sup, (sup.rot.T @ (cand.pos - sup.pos))[:2], reach):
         return False  # the chairs round the table must find room on the rug too (layout.rings)
@@ -186,6 +194,100 @@ def room_ok(engine, item, cand) -> bool:
         ):
             return False
     return True
+
+
+def _across_gap(engine, item, edge):
+    """Spots on the top `edge` holds `item` on when it is an end of a `between` whose other end
+    rests there too: beside the other end with the gap the in-between object needs, or, while the
+    other end is still to come, at either end of the top, leaving it the rest. Along either axis
+    of the top, aligned with the host or turned a quarter, level with the other end or at the
+    top's front, out over its edge by up to OVERHANG (a sitting dog clear of the sofa's backrest)."""
+    host = edge.supporters[0] if edge.supporters else None
+    if host not in engine.bodies:
+        return
+    ctx = engine.ctx
+    for other, gap in engine.plan.gap_of.get(item.key, ()):
+        body = engine.bodies.get(other)
+        if body is None:
+            implied = engine.plan.implied.get(other)
+            if implied is None or implied.supporters != (host,):
+                continue
+        elif body.support is None or body.support.host != host:
+            continue
+        sup = ctx.surface(host)
+        if not sup.bounded:
+            continue
+        yaw = ctx.yaw(host)
+        for q in (ctx.orient(item, yaw), ctx.orient(item, yaw + 90.0)):
+            half = ctx.half_in(item, q, sup)
+            for a in (0, 1):
+                b = 1 - a
+                for sign in (1, -1):
+                    if body is not None:
+                        olo, ohi = _local_box(sup, body)
+                        # a little over the gap: boxes of a turned top measure it in world axes
+                        alongs = [
+                            ohi[a] + gap + m + half[a] if sign > 0 else olo[a] - gap - m - half[a] for m in (0.03, 0.08)
+                        ]
+                        level = [(olo[b] + ohi[b]) / 2]
+                    else:  # from that end inwards
+                        end = sup.hi2[a] - half[a] if sign > 0 else sup.lo2[a] + half[a]
+                        alongs = [end - sign * END_STEP * k for k in range(END_STEPS)]
+                        level = []
+                    for along in alongs:
+                        for across in level + [sup.lo2[b] + half[b] * (1.0 - f) for f in (0.0, 0.2, 0.4, 0.6)]:
+                            c = np.zeros(2)
+                            c[a], c[b] = along, across
+                            if not (sup.lo2 <= c).all() or not (c <= sup.hi2).all():
+                                continue
+                            whole = bool(np.all(c - half >= sup.lo2 - 1e-9) and np.all(c + half <= sup.hi2 + 1e-9))
+                            xy = sup.to_world(c)
+                            yield ctx.pose(item, q, xy[0], xy[1], sup.z, sup, fit="full" if whole else "centre")
+
+
+def _whole_on_host(engine, cand) -> bool:
+    """Does the candidate rest on its host whole: its footprint inside the holding region, or
+    (a dog sitting on a sofa's seat, clear of the backrest) its centre over the region and its
+    footprint out over the host's outline by at most OVERHANG of its own size?"""
+    if cand.fit == "full":
+        return True
+    sup = cand.support
+    if cand.fit != "centre" or sup is None or sup.host not in engine.bodies:
+        return False
+    host = engine.bodies[sup.host]
+    out = OVERHANG * (cand.hi[:2] - cand.lo[:2]) + 1e-6
+    return bool(np.all(cand.lo[:2] >= host.lo[:2] - out) and np.all(cand.hi[:2] <= host.hi[:2] + out))
+
+
+def _leaves_room_for(engine, cand, other: str, gap: float) -> bool:
+    """The first end of a `between` whose other end is implied onto the same bounded top leaves
+    room on that top, on some side, for the gap and the other end (its narrower side)."""
+    sup = cand.support
+    implied = engine.plan.implied.get(other)
+    if sup is None or not sup.bounded or implied is None or implied.supporters != (sup.host,):
+        return True
+    need = gap + float(min(engine.items[other].geom.size[:2]))
+    lo, hi = _local_box(sup, cand)
+    walls = [_local_box(sup, p) for p in sup.blockers]  # a sofa's arms and backrest
+    for a in (0, 1):
+        for sign in (1, -1):
+            strip_lo, strip_hi = lo.copy(), hi.copy()
+            if sign > 0:
+                strip_lo[a], strip_hi[a] = hi[a], hi[a] + need
+            else:
+                strip_lo[a], strip_hi[a] = lo[a] - need, lo[a]
+            if strip_lo[a] < sup.lo2[a] - 1e-9 or strip_hi[a] > sup.hi2[a] + 1e-9:
+                continue
+            if not any(np.all(np.minimum(strip_hi, whi) - np.maximum(strip_lo, wlo) > 1e-3) for wlo, whi in walls):
+                return True
+    return False
+
+
+def _local_box(sup, box):
+    """The world footprint (lo, hi) of a candidate or a piece in the support's frame (its box there)."""
+    corners = np.array([[x, y] for x in (box.lo[0], box.hi[0]) for y in (box.lo[1], box.hi[1])])
+    local = (corners - sup.pos[:2]) @ sup.rot[:2, :2]
+    return local.min(0), local.max(0)
 
 
 def _sides(axis, sign):
