@@ -123,6 +123,7 @@ class Geom:
             _piece(self.points) or Piece(self.points, _box_planes(self.lo, self.hi), self.lo, self.hi)
         ]
         self.size = self.hi - self.lo
+        self._ridge = False  # the band along its ridge, once layout.support asked (None: no ridge)
 
     def box(self, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Tight box offsets (lo, hi) of the model turned by `rot`, relative to its origin."""

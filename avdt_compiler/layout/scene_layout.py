@@ -433,6 +433,8 @@ class Engine:
         static = cand.static or item.instance.at is not None or item.instance.yaw is not None
         if not item.edges and (max(item.geom.size) >= BIG_ROOT or item.kind.hangs):
             static = True  # a house or a tree must not tip over; a wall shelf is fixed to its wall
+        if cand.support is not None and cand.support.peaked:
+            static = True  # on a ridge (three men on the roof): it would slide down the slope
         body = Body(
             item,
             normalised(cand.q),

@@ -29,6 +29,7 @@ class Support:
     lo2: np.ndarray | None = None  # region in the host frame
     hi2: np.ndarray | None = None
     blockers: list[Piece] = field(default_factory=list)  # world pieces rising above the level
+    peaked: bool = False  # the band along a ridge (a gable roof): what stands there is held in place
 
     @property
     def bounded(self) -> bool:
@@ -122,12 +123,53 @@ def _region(body, mode: str, level_local: float, rim_world: float | None, platea
 
 
 def surface_of(body) -> Support:
-    """The holding surface of `body` (TOP): Kind.surface_height × h, else its top."""
+    """The holding surface of `body` (TOP): Kind.surface_height × h, else its top — or, when the
+    top under its centre is a ridge (a gable roof, below its chimney), the band along the ridge."""
     if not body.upright:
         return _flat_top(body, TOP)
     g, frac = body.geom, body.kind.surface_height
+    if frac is None and body.kind.plateau is None:
+        ridge = _ridge(g)
+        if ridge is not None:
+            level, lo2, hi2 = ridge
+            sup = _region(body, TOP, level, None)
+            sup.lo2, sup.hi2 = np.maximum(sup.lo2, lo2 + INSET), np.minimum(sup.hi2, hi2 - INSET)
+            sup.peaked = True
+            return sup
     level = g.hi[2] if frac is None else g.lo[2] + frac * g.size[2]
     return _region(body, TOP, float(level), None, body.kind.plateau)
+
+
+RIDGE_DROP = 0.12  # the band along a ridge: where the roof lies at most this far below it
+RIDGE_GRID = 161  # samples per axis of a piece's footprint (once per model: a house of 9 m, every 6 cm)
+
+
+def _ridge(g):
+    """(level, lo2, hi2) of the band along the top of the highest piece over the model's centre,
+    when that top is a ridge (its band covers less than half the piece's footprint), else None.
+    Cached on the geometry."""
+    got = getattr(g, "_ridge", False)
+    if got is not False:
+        return got
+    got = None
+    centre = (g.lo[:2] + g.hi[:2]) / 2
+    under = [p for p in g.pieces if _covers(p, centre) and p.hi[2] > g.lo[2] + 0.5 * g.size[2]]
+    if under:
+        p = max(under, key=lambda q: float(q.hi[2]))
+        planes = p.planes
+        up = planes[planes[:, 2] > 1e-6]
+        if len(up):
+            xs = np.linspace(p.lo[0], p.hi[0], RIDGE_GRID)
+            ys = np.linspace(p.lo[1], p.hi[1], RIDGE_GRID)
+            X, Y = np.meshgrid(xs, ys)
+            pts = np.column_stack([X.ravel(), Y.ravel()])
+            tops = ((-up[:, 3][None, :] - pts @ up[:, :2].T) / up[:, 2][None, :]).min(axis=1)
+            band = tops >= float(p.hi[2]) - RIDGE_DROP
+            if 0 < band.sum() < 0.5 * len(pts):
+                lo2, hi2 = pts[band].min(0), pts[band].max(0)
+                got = (float(p.hi[2]), lo2, hi2)
+    g._ridge = got
+    return got
 
 
 def cavity_of(body) -> Support:
