@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..ir import WALLS
 from ..resolve.graph import Edge
 from .rings import ring_needs
 
@@ -89,7 +90,51 @@ def _implied(graph, edges_of, registry, items) -> dict[str, Edge]:
                 if not _smaller(items[ref].geom, items[host].geom):
                     continue
                 implied[ref] = Edge(ref, holding.relation, (host,), e.source)
+    if any(e.supporters and e.supporters[0] in _WALL_PARTS for edges in edges_of.values() for e in edges):
+        _at_the_wall(edges_of, registry, items, implied)
     return implied
+
+
+_WALL_PARTS = (*WALLS, "wall")
+AT_WALL_READINGS = ("back", "near")  # against a wall, by it: what stands beside such a thing stands there too
+
+
+def _at_the_wall(edges_of, registry, items, implied) -> None:
+    """ "A guitar leans against the wall next to an amplifier": the amplifier, a free root the
+    dependent stands beside (or left or right of: along a wall), stands at that wall too, in the
+    same way (against it, by it; furniture with a back against it), unless its kind hangs on a
+    wall or from the ceiling (docs/architecture.md §7, §13)."""
+    from .room import is_backed, is_opening
+    from .room_rules import mounts
+
+    against = registry.first(lambda spec: spec.wall_reading == "back")
+
+    for edges in edges_of.values():
+        wall = next(
+            (
+                e
+                for e in edges
+                if e.supporters
+                and e.supporters[0] in _WALL_PARTS
+                and (spec := registry.get(e.relation)) is not None
+                and spec.wall_reading in AT_WALL_READINGS
+            ),
+            None,
+        )
+        if wall is None:
+            continue
+        for e in edges:
+            side = _side(registry, e.relation) if is_side(e.relation, registry) else None
+            if side is None or (isinstance(side, tuple) and side[0] != 0):
+                continue  # in front of / behind something at a wall is away from the wall
+            for ref in e.supporters:
+                item = items.get(ref)
+                if item is None or ref in implied or edges_of.get(ref) or is_opening(item.kind) or mounts(item):
+                    continue
+                how = wall.relation
+                if is_backed(item.kind) and against is not None:
+                    how = against.name  # a cabinet by the wall stands with its back to it
+                implied[ref] = Edge(ref, how, wall.supporters, e.source)
 
 
 def _smaller(g, host) -> bool:
