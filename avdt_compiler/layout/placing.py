@@ -43,11 +43,18 @@ def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM
     if not dense:
         yield from _lattice(ctx, item, support, rng, q0, cursor, flags)
     yield from _edge_spots(ctx, item, support, q0, half0, flags)
-    for _ in range(tries):  # whole, turned a quarter, before only its centre over it: a dog along a sofa's seat
-        q = multiply(yaw_quat(90.0), rotate(rng))
-        xy = support.sample(rng, ctx.half_in(item, q, support))
-        if xy is not None:
-            yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
+    turned = multiply(yaw_quat(90.0), q0)
+    half_t = ctx.half_in(item, turned, support)
+    if not np.any(support.lo2 + half_t > support.hi2 - half_t + 1e-9):
+        # whole, turned a quarter, before only its centre over it: a dog along a sofa's seat, a
+        # bird along a small stone (its middle first: a small top may be rounded)
+        mid = support.to_world((support.lo2 + support.hi2) / 2)
+        yield ctx.pose(item, turned, mid[0], mid[1], support.z, support, **flags)
+        for _ in range(tries):
+            q = multiply(yaw_quat(90.0), rotate(rng))
+            xy = support.sample(rng, ctx.half_in(item, q, support))
+            if xy is not None:
+                yield ctx.pose(item, q, xy[0], xy[1], support.z, support, **flags)
     yield from _overhanging(ctx, item, support, rng, q0, tries, flags)
 
 
