@@ -84,7 +84,8 @@ def test_a_wall_too_short_for_both_ends_and_the_gap_grows_the_room():
 
 @pytest.mark.parametrize("seed", range(4))
 @pytest.mark.parametrize(
-    "dep, how, ref", [("guitar", "against", "amplifier"), ("ladder", "against", "box"), ("bicycle", "beside", "cabinet")]
+    "dep, how, ref",
+    [("guitar", "against", "amplifier"), ("ladder", "against", "box"), ("bicycle", "beside", "cabinet")],
 )
 def test_what_stands_at_a_wall_brings_its_free_neighbour_to_that_wall(seed, dep, how, ref):
     """ "a ladder leans against the wall next to a box": the box, free, stands at that wall too,
@@ -119,8 +120,6 @@ def test_a_picture_beside_a_thing_at_the_wall_still_hangs_and_in_front_of_one_st
 def test_all_of_a_count_stand_on_a_gable_roof_along_its_ridge_and_stay(seed, n, who, roof):
     """ "three men are standing on the roof of the house": all three on the ridge (below the
     chimney, not on the box top above it), held in place: a roof's slope would shed them."""
-    from avdt_compiler.layout.support import surface_of
-
     ir = scene([("h", roof, 1), ("w", who, n)], [("w", "on", "h")])
     layout, _, sink = lay(ir, seed=seed, catalog=real_catalog())
     b = boxes(layout)
@@ -144,3 +143,16 @@ def test_a_flat_top_is_no_ridge():
         assert _ridge(Geom(cat.model_for(noun, Attributes(), sink))) is None, noun
     level, lo2, hi2 = _ridge(Geom(cat.model_for("house", Attributes(), sink)))
     assert hi2[1] - lo2[1] < 0.6 and hi2[0] - lo2[0] > 5.0  # a band along the ridge (X)
+
+
+def test_what_fits_a_small_top_only_turned_stands_on_its_middle():
+    """A bird as long as a small stone is wide stands on it turned a quarter, on its middle (a
+    random spot on a small rounded top tips it over)."""
+    ir = scene([("s", "stone", 1), ("b", "bird", 1)], [("b", "on", "s")])
+    for seed in range(3):
+        layout, _, _ = lay(ir, seed=seed, catalog=real_catalog())
+        b = boxes(layout)
+        assert predicates.on(b["b#1"], b["s#1"])
+        stone, bird = b["s#1"], b["b#1"]
+        assert bird.size(0) > bird.size(1)  # turned: it is longer than the stone is deep
+        assert abs(bird.c[0] - stone.c[0]) < 0.02 and abs(bird.c[1] - stone.c[1]) < 0.02
