@@ -151,6 +151,14 @@ def names_kind(phrase: str) -> bool:
     return " " in phrase and phrase in BUILTIN.entries
 
 
+@functools.lru_cache(maxsize=4096)
+def is_wordnet_compound(phrase: str) -> bool:
+    """A multi-word noun WordNet knows whole ("sleeping bag", "rocking chair")."""
+    from ..vocab.morphy import wordnet_lemma
+
+    return " " in phrase and wordnet_lemma(phrase) is not None
+
+
 # Cached: the answer depends on the lemma alone (the shipped WordNet table and the built-in catalog
 # do not change in a process) and the front end asks it for the same few nouns over and over.
 @functools.lru_cache(maxsize=8192)

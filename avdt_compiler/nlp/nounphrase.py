@@ -513,10 +513,15 @@ def _hyphen_glued(words: list[Word], k: int) -> bool:
 
 
 def _names_a_kind(prev: Word, rest: list[Word]) -> bool:
+    """A modifier that makes a compound of the catalog ("pendant lamp"), or an -ing word that makes
+    one WordNet knows ("a sleeping bag", "two rocking chairs", "a frying pan": no bag to sleep in a
+    pan that fries; "a sleeping cat" is a cat)."""
     if prev.pos not in ("ADJ", "VERB") or _is_modifier_word(prev.lower):  # "wooden chair": wood, no kind
         return False
     compound = _compound_with(prev, rest)
-    return compound is not None and lx.names_kind(compound)
+    if compound is None:
+        return False
+    return lx.names_kind(compound) or (prev.lower.endswith("ing") and lx.is_wordnet_compound(compound))
 
 
 def _names_a_species(prev: Word, rest: list[Word]) -> bool:

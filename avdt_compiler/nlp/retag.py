@@ -164,6 +164,16 @@ def fix_nouns_read_as_verbs(block: Block) -> None:
         elif (
             w.relation is None
             and w.tag == "VBG"
+            and (before.pos == "NUM" or before.lower in _NOUN_BEFORE)
+            and n + 1 < len(words)
+            and words[n + 1].is_nounish
+        ):
+            # "two rocking chairs", "a sleeping dog": an -ing word between a number or an article
+            # and a noun describes the noun (the model made "rocking" the verb and lost the count)
+            w.pos, w.tag = "ADJ", "JJ"
+        elif (
+            w.relation is None
+            and w.tag == "VBG"
             and before.tag == "NN"
             and before.dep == "compound"
             and kind_of(w.lower)

@@ -1702,3 +1702,23 @@ def test_a_kindergarten_with_people_in_it_is_the_room(text, expected):
     assert ir.room is not None and ir.room.noun == "kindergarten"
     assert expected in triples(ir)
     assert "nlp-non-physical" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun, count",
+    [
+        ("Three rocking chairs stand on the veranda.", "rocking chair", 3),
+        ("Two sleeping bags lie in the tent.", "sleeping bag", 2),
+        ("A frying pan hangs above the stove.", "frying pan", 1),
+    ],
+)
+def test_an_ing_word_before_a_noun_makes_the_compound_wordnet_knows_and_keeps_the_count(text, noun, count):
+    # the model read "rocking" as the sentence's verb after "three" (the count was lost: x3 for
+    # "two"), and "a sleeping bag" was a bag
+    ir, _ = compile_text(text)
+    assert counts(ir).get(noun) == count
+
+
+def test_an_ing_word_before_a_noun_wordnet_has_no_compound_for_describes_it():
+    ir, _ = compile_text("Two sleeping cats lie on the sofa.")
+    assert counts(ir).get("cat") == 2
