@@ -70,8 +70,12 @@ _ARTICLE_PRONOUNS = frozenset({"one", "ones", "other", "others"})  # "the one", 
 
 
 def fix_pronouns_after_articles(block: Block) -> None:
-    """ "a bookshelf stands …" with "bookshelf" read as a pronoun: after an article comes a noun."""
+    """ "a bookshelf stands …" with "bookshelf" read as a pronoun: after an article comes a noun.
+    An article itself is never the noun ("the the the", "a an the" in junk text)."""
     words = block.words
+    for w in words:
+        if w.is_nounish and w.lower in _ARTICLES:
+            w.pos, w.tag = "DET", "DT"
     for n in range(1, len(words)):
         w = words[n]
         if (
@@ -79,6 +83,7 @@ def fix_pronouns_after_articles(block: Block) -> None:
             and w.relation is None
             and words[n - 1].lower in _ARTICLES
             and w.lower not in _ARTICLE_PRONOUNS
+            and w.lower not in _NOUN_BEFORE  # "the the the": a repeated article is no noun
             and w.text.isalpha()
         ):
             w.pos, w.tag = "NOUN", "NN"

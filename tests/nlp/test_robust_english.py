@@ -168,3 +168,10 @@ def test_a_non_physical_dependent_leaves_its_supporter_in_the_scene():
 def test_an_empty_result_from_a_non_empty_text_is_a_warning():
     ir, sink = compile_text("Joy and hope.")
     assert not ir.objects and "nlp-no-objects" in codes(sink)
+
+
+@pytest.mark.parametrize("text", ["The the the.", "A a an the."])
+def test_repeated_articles_name_no_object(text):
+    # the tagger read the last article as a pronoun, which the article before it made a noun 'the'
+    ir, sink = compile_text(text)
+    assert not ir.objects and "nlp-no-objects" in codes(sink)
