@@ -271,6 +271,7 @@ def with_constructions(
             _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING)
             or _filled_held(items, k, out)
             or _holder_before(out)
+            or _holder_before_verb(out, items, k + step + 1)
         )
         to_it = _held_relation(items, k + step + 1)[0] != HOLDING or _person_after(items, k + step + 1) is not None
         if holder is None and to_it:
@@ -523,6 +524,29 @@ def _holder_before(out: list[Item]) -> NounPosi | None:
             tail.pop()  # "the glass is (completely) filled with"
     # a building is an object here ("a church with two towers"), a place only to be inside
     return tail[-1] if tail and isinstance(tail[-1], NounPosi) and tail[-1].drop in (None, "building") else None
+
+
+def _holder_before_verb(out: list[Item], items: list[Item], k: int) -> NounPosi | None:
+    """The subject right before a verb of stance and "with" ("a bed stands with a lamp on each
+    side", "a sofa is placed with a cushion on top") when what comes with it is placed against a
+    landmark left unsaid (a stand-in "it", `ellipsis`): the stand-in can only be the subject's.
+    With a landmark named ("a man stands with a dog beside the car") the held noun is a co-dependent."""
+    j = k
+    while j < len(items) and isinstance(items[j], Word) and items[j].tag in ("VBG", "VBN"):
+        j += 1
+    after = items[j + 1] if j + 1 < len(items) else None
+    if not (isinstance(items[j] if j < len(items) else None, RelationMark) and isinstance(after, NounPosi)):
+        return None
+    if after.ellipsis is None:
+        return None
+    tail = list(out)
+    verbs = 0
+    while tail and isinstance(tail[-1], Word) and (tail[-1].is_verbish or tail[-1].pos == "ADV"):
+        verbs += tail[-1].is_verbish
+        tail.pop()  # "stands", "is (neatly) placed"
+    if not verbs or not tail or not isinstance(tail[-1], NounPosi) or tail[-1].pronoun:
+        return None
+    return tail[-1] if tail[-1].drop in (None, "building") else None
 
 
 def _after_filling(out: list[Item]) -> bool:

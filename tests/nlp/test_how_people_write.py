@@ -1702,3 +1702,32 @@ def test_a_kindergarten_with_people_in_it_is_the_room(text, expected):
     assert ir.room is not None and ir.room.noun == "kindergarten"
     assert expected in triples(ir)
     assert "nlp-non-physical" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, holder, held",
+    [
+        ("In the guest room, a sofa stands with a small lamp on each side.", "sofa", "lamp"),
+        ("A wide bed is placed with a chair on either side.", "bed", "chair"),
+    ],
+)
+def test_a_verb_between_the_holder_and_with_keeps_both_sides_the_holders(text, holder, held):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (held, "left_of", (holder,)) in got
+    assert (held, "right_of", (holder,)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected, absent",
+    [
+        ("A cupboard stands with a vase on top.", ("vase", "on", ("cupboard",)), None),
+        # a landmark named: the held noun is placed by it, the subject has no part in it
+        ("A boy stands with a kite beside the fence.", None, ("kite", "beside", ("boy",))),
+    ],
+)
+def test_a_stand_in_after_a_verb_and_with_is_the_subjects(text, expected, absent):
+    got = triples(compile_text(text)[0])
+    assert expected is None or expected in got
+    if absent is not None:
+        assert absent not in got
