@@ -912,6 +912,14 @@ SOURCE_VERBS = frozenset(
     | {"take", "grab", "pick", "scoop", "ladle", "pour", "fetch"}
 )
 
+# Verbs of making marks on a surface (or keys): "a teacher is writing on the board", "a woman paints
+# on a canvas", "a boy is typing on a keyboard": "on" after them is where the marks go, and the one
+# who makes them stands before it, not on it.
+WRITING_VERBS = frozenset(
+    {"write", "draw", "paint", "sketch", "scribble", "scrawl", "doodle", "chalk", "type", "print", "sign"}
+    | {"colour", "color", "trace", "engrave", "carve", "note", "jot", "calculate"}
+)
+
 # Verbs whose subject holds their object: "The desk has a monitor (on it)".
 HOLDING_VERBS = frozenset({"have", "hold", "contain", "carry", "bear", "house", "feature", "support", "enclose"})
 # Of those, the verbs of a person holding a thing in hand, where the person is where the thing is:

@@ -39,7 +39,8 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _twin_idioms(_looks(_sources(items, words), registry, words, extra), registry, words, extra)
+    items = _writing_surfaces(_sources(items, words), registry, words)
+    items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
@@ -244,6 +245,49 @@ def _after_source_verb(items: list[Item], k: int) -> bool:
             return False
         elif isinstance(x, Word) and (x.is_verbish or x.tag.startswith("VB")) and x.pos != "AUX":
             return x.lemma.lower() in lx.SOURCE_VERBS or x.lower in lx.SOURCE_VERBS
+    return False
+
+
+def _writing_surfaces(items: list[Item], registry: Registry, words: list[Word]) -> list[Item]:
+    """ "a teacher is writing on the blackboard", "a woman paints on a canvas": "on" right after a
+    verb of making marks is the surface the marks go on; the one who
+    makes them stands in front of it, never on it. A ground ("drawing on the floor", "chalk on the
+    pavement") is where one kneels or stands: "on" stays."""
+    front: str | None = None
+    out: list[Item] = []
+    for k, x in enumerate(items):
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if (
+            spec is None
+            or spec.support != "top"
+            or words[x.first].lower not in ("on", "upon")
+            or x.first != x.last
+            or not isinstance(nxt, NounPosi)
+            or nxt.pronoun
+            or nxt.drop is not None
+            or lx.is_ground_kind(nxt.lemma)
+            or not _after_writing_verb(items, k)
+        ):
+            out.append(x)
+            continue
+        if front is None:
+            front = dict(registry.phrases()).get("in front of", "")
+        out.append(RelationMark(x.first, x.last, front, x.span) if front else x)
+    return out
+
+
+def _after_writing_verb(items: list[Item], k: int) -> bool:
+    """Whether item k follows right after a verb of making marks in the active ("writes", "is
+    drawing"; not "painted on the wall", what is on it). With its object between ("drawing a
+    picture on the wall") the phrase is the object's, which other rules place."""
+    for x in reversed(items[:k]):
+        if isinstance(x, NounPosi):
+            return False
+        elif isinstance(x, RelationMark):
+            return False
+        elif isinstance(x, Word) and (x.is_verbish or x.tag.startswith("VB")) and x.pos != "AUX":
+            return x.tag != "VBN" and x.lemma.lower() in lx.WRITING_VERBS
     return False
 
 

@@ -1731,3 +1731,28 @@ def test_a_stand_in_after_a_verb_and_with_is_the_subjects(text, expected, absent
     assert expected is None or expected in got
     if absent is not None:
         assert absent not in got
+
+
+@pytest.mark.parametrize(
+    "text, person, surface",
+    [
+        ("The lecturer is writing on the whiteboard.", "lecturer", "whiteboard"),
+        ("An old painter paints on a large canvas.", "painter", "canvas"),
+        ("A pupil quickly scribbles on the chalkboard.", "pupil", "chalkboard"),
+    ],
+)
+def test_who_writes_on_a_surface_stands_before_it_not_on_it(text, person, surface):
+    got = triples(compile_text(text)[0])
+    assert (person, "on", (surface,)) not in got
+    assert (person, "in_front_of", (surface,)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A little boy is drawing on the floor.", ("boy", "on", ("floor",))),  # where he kneels
+        ("A mural painted on the wall.", ("mural", "on", ("wall",))),  # what is on it
+    ],
+)
+def test_on_a_ground_or_after_a_passive_of_writing_stays_on(text, expected):
+    assert expected in triples(compile_text(text)[0])
