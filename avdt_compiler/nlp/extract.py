@@ -20,6 +20,7 @@ import itertools
 from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
 from ..relations import Registry
+from . import lexicon as lx
 from .block_meaning import Fact
 from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
@@ -129,12 +130,40 @@ def analyse_sentence(
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )
+    facts = _with_lists_before_their_pronouns(facts, len(mains))
     lowers = {w.lower for w in sentence.words}
     if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."
         for fact in facts:
             for r in fact.relations:
                 r.negated = True
     return facts
+
+
+def _with_lists_before_their_pronouns(facts: list[Fact], mains: int) -> list[Fact]:
+    """ "a long table with benches, and people sitting at them": construction facts come last, so
+    "them" in a later block would find only the table; the construction fact of the nearest plural
+    written before the pronoun ("benches") is moved right before the fact that says it."""
+    out = list(facts)
+    for fact in list(out):
+        pronoun = next(
+            (s for r in fact.relations for s in r.supporters if s.pronoun in lx.PRONOUNS_PLURAL and not s.lemma), None
+        )
+        if pronoun is None:
+            continue
+        at = out.index(fact)
+        if any(_plural_before(f, pronoun.first) for f in out[:at]):
+            continue  # a plural said before it is seen already
+        later = [f for f in out[at + 1 :] if f.span.end <= pronoun.span.start and _plural_before(f, pronoun.first)]
+        if not later:
+            continue
+        nearest = max(later, key=lambda f: max(np.last for np in f.dependents))
+        out.remove(nearest)
+        out.insert(at, nearest)
+    return out
+
+
+def _plural_before(fact: Fact, first: int) -> bool:
+    return any((np.plural or (np.count or 1) > 1) and np.last < first and not np.pronoun for np in fact.dependents)
 
 
 def _report_foreign(sink: Sink, foreign: list[tuple[Sentence, Verdict]], sentences: int, lang_check: str) -> None:

@@ -1756,3 +1756,16 @@ def test_who_writes_on_a_surface_stands_before_it_not_on_it(text, person, surfac
 )
 def test_on_a_ground_or_after_a_passive_of_writing_stays_on(text, expected):
     assert expected in triples(compile_text(text)[0])
+
+
+@pytest.mark.parametrize(
+    "text, them, placed",
+    [
+        ("There is a low counter with stools, and two men sitting on them.", "stool", "man"),
+        ("A round table with chairs, and guests sitting at them.", "chair", "guest"),
+    ],
+)
+def test_them_after_a_with_list_in_an_earlier_block_is_the_lists_plural(text, them, placed):
+    ir, sink = compile_text(text)
+    assert any(d == placed and s and s[0] == them for d, _, s in triples(ir))
+    assert "nlp-pronoun" not in codes(sink)
