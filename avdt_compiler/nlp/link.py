@@ -345,8 +345,11 @@ class Linker:
 
     def _dependents(self, np: NounPosi, targets: list[Target]) -> list[Obj]:
         if np.pronoun:
-            if not targets and not self._sourcing:
+            if not targets and not self._sourcing and not np.attrs:
                 return []  # "It was a quiet evening": nothing to place
+            if not targets and not self._sourcing:
+                # "A kettle stands on the stove. It is copper.": what is said of "it" is its antecedent's
+                return list(self._antecedent(np))
             return [self._fresh_if_conflict(o, np, targets) for o in self._antecedent(np)]
         if np.det == "another":
             return [self._new(np)]

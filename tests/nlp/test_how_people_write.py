@@ -1769,3 +1769,23 @@ def test_them_after_a_with_list_in_an_earlier_block_is_the_lists_plural(text, th
     ir, sink = compile_text(text)
     assert any(d == placed and s and s[0] == them for d, _, s in triples(ir))
     assert "nlp-pronoun" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun, key, value",
+    [
+        ("A pan hangs above the sink. It is copper.", "pan", "material", "copper"),
+        ("A stool stands by the bar. It is green.", "stool", "color", "green"),
+        ("Three vases stand on the sill. They are white.", "vase", "color", "white"),
+    ],
+)
+def test_a_colour_or_material_said_of_a_pronoun_is_its_antecedents(text, noun, key, value):
+    ir, sink = compile_text(text)
+    assert counts(ir)[noun] >= 1
+    assert [getattr(o.attributes, key) for o in ir.objects if o.noun == noun] == [value]
+    assert len(ir.objects) == 2  # no object of its own for "it"
+
+
+def test_a_colour_said_of_it_with_nothing_before_is_reported():
+    ir, sink = compile_text("It is blue.")
+    assert "nlp-pronoun" in codes(sink)
