@@ -265,7 +265,7 @@ def _writing_surfaces(items: list[Item], registry: Registry, words: list[Word]) 
             or x.first != x.last
             or not isinstance(nxt, NounPosi)
             or nxt.pronoun
-            or nxt.drop is not None
+            or nxt.drop not in (None, "abstract")  # "on the form": a thing, once its role is known
             or lx.is_ground_kind(nxt.lemma)
             or not _after_writing_verb(items, k)
         ):
@@ -279,10 +279,11 @@ def _writing_surfaces(items: list[Item], registry: Registry, words: list[Word]) 
 
 def _after_writing_verb(items: list[Item], k: int) -> bool:
     """Whether item k follows right after a verb of making marks in the active ("writes", "is
-    drawing"; not "painted on the wall", what is on it). With its object between ("drawing a
-    picture on the wall") the phrase is the object's, which other rules place."""
+    drawing"; not "painted on the wall", what is on it), or after its object when that is no thing
+    to place ("writing a sentence on the board", left out with its note). With a thing between
+    ("drawing a picture on the wall", "writes a letter on the desk") the phrase is the thing's."""
     for x in reversed(items[:k]):
-        if isinstance(x, NounPosi):
+        if isinstance(x, NounPosi) and x.drop in (None, "abstract", "part", "building", "place", "room", "body"):
             return False
         elif isinstance(x, RelationMark):
             return False
@@ -1080,6 +1081,8 @@ def _verb_subject(
         return None  # "a boy is painting a picture on the wall": the picture is on it, not the boy
     if verb.lemma.lower() in lx.PLACING_VERBS or verb.lower in lx.PLACING_VERBS:
         return None
+    if spec is not None and spec.support == "top" and verb.lemma.lower() in lx.WRITING_VERBS:
+        return None  # "a man writes a letter on the desk": what he writes is on it, not he
     if spec is not None and spec.support == "hanging":
         return None  # "a girl is flying a kite above the trees": what is up there is the thing
     between = [x for x in items if isinstance(x, Word) and verb.i < x.i < nearest.first]

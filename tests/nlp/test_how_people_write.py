@@ -1789,3 +1789,19 @@ def test_a_colour_or_material_said_of_a_pronoun_is_its_antecedents(text, noun, k
 def test_a_colour_said_of_it_with_nothing_before_is_reported():
     ir, sink = compile_text("It is blue.")
     assert "nlp-pronoun" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, absent",
+    [
+        # what is written is no thing: the writer stands before the surface
+        ("The tutor is writing a question on the whiteboard.", ("tutor", "in_front_of", ("whiteboard",)), None),
+        # a thing written or drawn is on the surface, its writer not
+        ("A clerk writes a letter on the counter.", ("letter", "on", ("counter",)), ("clerk", "on", ("counter",))),
+    ],
+)
+def test_what_is_written_between_the_verb_and_on_decides_who_is_on_the_surface(text, expected, absent):
+    got = triples(compile_text(text)[0])
+    assert expected in got
+    if absent is not None:
+        assert absent not in got
