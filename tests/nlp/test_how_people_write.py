@@ -1722,3 +1722,106 @@ def test_an_ing_word_before_a_noun_makes_the_compound_wordnet_knows_and_keeps_th
 def test_an_ing_word_before_a_noun_wordnet_has_no_compound_for_describes_it():
     ir, _ = compile_text("Two sleeping cats lie on the sofa.")
     assert counts(ir).get("cat") == 2
+
+
+@pytest.mark.parametrize(
+    "text, holder, held",
+    [
+        ("In the guest room, a sofa stands with a small lamp on each side.", "sofa", "lamp"),
+        ("A wide bed is placed with a chair on either side.", "bed", "chair"),
+    ],
+)
+def test_a_verb_between_the_holder_and_with_keeps_both_sides_the_holders(text, holder, held):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert (held, "left_of", (holder,)) in got
+    assert (held, "right_of", (holder,)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected, absent",
+    [
+        ("A cupboard stands with a vase on top.", ("vase", "on", ("cupboard",)), None),
+        # a landmark named: the held noun is placed by it, the subject has no part in it
+        ("A boy stands with a kite beside the fence.", None, ("kite", "beside", ("boy",))),
+    ],
+)
+def test_a_stand_in_after_a_verb_and_with_is_the_subjects(text, expected, absent):
+    got = triples(compile_text(text)[0])
+    assert expected is None or expected in got
+    if absent is not None:
+        assert absent not in got
+
+
+@pytest.mark.parametrize(
+    "text, person, surface",
+    [
+        ("The lecturer is writing on the whiteboard.", "lecturer", "whiteboard"),
+        ("An old painter paints on a large canvas.", "painter", "canvas"),
+        ("A pupil quickly scribbles on the chalkboard.", "pupil", "chalkboard"),
+    ],
+)
+def test_who_writes_on_a_surface_stands_before_it_not_on_it(text, person, surface):
+    got = triples(compile_text(text)[0])
+    assert (person, "on", (surface,)) not in got
+    assert (person, "in_front_of", (surface,)) in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("A little boy is drawing on the floor.", ("boy", "on", ("floor",))),  # where he kneels
+        ("A mural painted on the wall.", ("mural", "on", ("wall",))),  # what is on it
+    ],
+)
+def test_on_a_ground_or_after_a_passive_of_writing_stays_on(text, expected):
+    assert expected in triples(compile_text(text)[0])
+
+
+@pytest.mark.parametrize(
+    "text, them, placed",
+    [
+        ("There is a low counter with stools, and two men sitting on them.", "stool", "man"),
+        ("A round table with chairs, and guests sitting at them.", "chair", "guest"),
+    ],
+)
+def test_them_after_a_with_list_in_an_earlier_block_is_the_lists_plural(text, them, placed):
+    ir, sink = compile_text(text)
+    assert any(d == placed and s and s[0] == them for d, _, s in triples(ir))
+    assert "nlp-pronoun" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun, key, value",
+    [
+        ("A pan hangs above the sink. It is copper.", "pan", "material", "copper"),
+        ("A stool stands by the bar. It is green.", "stool", "color", "green"),
+        ("Three vases stand on the sill. They are white.", "vase", "color", "white"),
+    ],
+)
+def test_a_colour_or_material_said_of_a_pronoun_is_its_antecedents(text, noun, key, value):
+    ir, sink = compile_text(text)
+    assert counts(ir)[noun] >= 1
+    assert [getattr(o.attributes, key) for o in ir.objects if o.noun == noun] == [value]
+    assert len(ir.objects) == 2  # no object of its own for "it"
+
+
+def test_a_colour_said_of_it_with_nothing_before_is_reported():
+    ir, sink = compile_text("It is blue.")
+    assert "nlp-pronoun" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected, absent",
+    [
+        # what is written is no thing: the writer stands before the surface
+        ("The tutor is writing a question on the whiteboard.", ("tutor", "in_front_of", ("whiteboard",)), None),
+        # a thing written or drawn is on the surface, its writer not
+        ("A clerk writes a letter on the counter.", ("letter", "on", ("counter",)), ("clerk", "on", ("counter",))),
+    ],
+)
+def test_what_is_written_between_the_verb_and_on_decides_who_is_on_the_surface(text, expected, absent):
+    got = triples(compile_text(text)[0])
+    assert expected in got
+    if absent is not None:
+        assert absent not in got
