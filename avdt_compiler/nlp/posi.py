@@ -261,8 +261,7 @@ def _writing_surfaces(items: list[Item], registry: Registry, words: list[Word]) 
         if (
             spec is None
             or spec.support != "top"
-            or words[x.first].lower not in ("on", "upon")
-            or x.first != x.last
+            or x.first != x.last  # one word of the relation of a top: "on", "upon", "onto"
             or not isinstance(nxt, NounPosi)
             or nxt.pronoun
             or nxt.drop not in (None, "abstract")  # "on the form": a thing, once its role is known
