@@ -39,7 +39,7 @@ def read_facts(items: list[Item], span: Span, has_verb: bool, registry: Registry
 def _read_facts(
     items: list[Item], span: Span, has_verb: bool, registry: Registry, words: list[Word], extra: list[Fact]
 ) -> list[Fact]:
-    items = _writing_surfaces(_sources(items, words), registry, words)
+    items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items)), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
@@ -248,7 +248,7 @@ def _after_source_verb(items: list[Item], k: int) -> bool:
     return False
 
 
-def _writing_surfaces(items: list[Item], registry: Registry, words: list[Word]) -> list[Item]:
+def _writing_surfaces(items: list[Item], registry: Registry) -> list[Item]:
     """ "a teacher is writing on the blackboard", "a woman paints on a canvas": "on" right after a
     verb of making marks is the surface the marks go on; the one who
     makes them stands in front of it, never on it. A ground ("drawing on the floor", "chalk on the

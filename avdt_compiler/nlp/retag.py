@@ -55,6 +55,7 @@ def repair_tags(block: Block) -> None:
     fix_nouns_read_as_verbs(block)
     fix_plural_opening_read_as_verb(block)
     fix_participles_read_as_nouns(block)
+    fix_participles_after_things(block)
     fix_position_verbs(block)
     fix_measures_before_nouns(block)
     fix_colour_nouns_after_linking_verbs(block)
@@ -223,11 +224,7 @@ def fix_participles_read_as_nouns(block: Block) -> None:
     for n in range(1, len(words)):
         w, before = words[n], words[n - 1]
         if not (
-            w.pos == "NOUN"
-            and w.tag == "NN"
-            and w.relation is None
-            and w.text.isalpha()
-            and w.lower.endswith("ing")
+            _ing_noun(w)
             # the person may be read as an adjective of the -ing word too ("a cyclist riding")
             and (before.pos == "NOUN" or (before.pos == "ADJ" and before.text.isalpha()))
             and before.relation is None
@@ -240,7 +237,11 @@ def fix_participles_read_as_nouns(block: Block) -> None:
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem or w.lower
             if before.pos == "ADJ":
                 before.pos, before.tag, before.lemma = "NOUN", "NN", before.lower
-    fix_participles_after_things(block)
+
+
+def _ing_noun(w: Word) -> bool:
+    """A word in -ing the model read as a singular noun and no relation phrase took."""
+    return w.pos == "NOUN" and w.tag == "NN" and w.relation is None and w.text.isalpha() and w.lower.endswith("ing")
 
 
 # WordNet's readings of a noun that is only the doing of a verb ("riding", "sitting"), no thing
@@ -260,11 +261,7 @@ def fix_participles_after_things(block: Block) -> None:
     for n in range(1, len(words) - 1):
         w, before, after = words[n], words[n - 1], words[n + 1]
         if not (
-            w.pos == "NOUN"
-            and w.tag == "NN"
-            and w.relation is None
-            and w.text.isalpha()
-            and w.lower.endswith("ing")
+            _ing_noun(w)
             and before.pos == "NOUN"
             and before.relation is None
             and before.text.isalpha()
