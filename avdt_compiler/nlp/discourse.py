@@ -297,8 +297,15 @@ class Discourse:
         "it" and "they" later."""
         supporters = [o for o in supporters if not o.part]  # "it" is never a wall
         if dependents or supporters:
-            self.recent.append((list(dependents), supporters, relations))
-            del self.recent[:-8]
+            self._recent_fact(list(dependents), supporters, relations)
+
+    def remember_described(self, parts: list[Obj]) -> None:
+        """The room parts a clause was about ("the back wall is white"): "it" later is that wall."""
+        self._recent_fact(parts, [], frozenset())
+
+    def _recent_fact(self, dependents: list[Obj], supporters: list[Obj], relations: frozenset[str]) -> None:
+        self.recent.append((dependents, supporters, relations))
+        del self.recent[:-8]
 
 
 @functools.lru_cache(maxsize=4096)  # a pure function of the noun, asked once per new object

@@ -130,7 +130,7 @@ def analyse_sentence(
     facts = split_both_sides(
         join_sentence(mains, extras, sink, registry), both_sides_starts(sentence.words, marks), registry
     )
-    facts = _with_lists_before_their_pronouns(facts, len(mains))
+    facts = _with_lists_before_their_pronouns(facts)
     lowers = {w.lower for w in sentence.words}
     if "neither" in lowers and "nor" in lowers:  # "Neither the lamp nor the clock is on the desk."
         for fact in facts:
@@ -139,7 +139,7 @@ def analyse_sentence(
     return facts
 
 
-def _with_lists_before_their_pronouns(facts: list[Fact], mains: int) -> list[Fact]:
+def _with_lists_before_their_pronouns(facts: list[Fact]) -> list[Fact]:
     """ "a long table with benches, and people sitting at them": construction facts come last, so
     "them" in a later block would find only the table; the construction fact of the nearest plural
     written before the pronoun ("benches") is moved right before the fact that says it."""

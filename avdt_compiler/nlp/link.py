@@ -75,7 +75,7 @@ class Linker:
         """Link one fact: its supporters, then its dependents, then record the relations."""
         if fact.described and not (fact.dependents or fact.relations or fact.standalone):
             # "the back wall is white and a clock hangs on it": the wall the clause was about
-            self.state.recent.append(([self.state.part(p) for p in fact.described], [], frozenset()))
+            self.state.remember_described([self.state.part(p) for p in fact.described])
             return
         for np in fact.nouns:
             self._singular_of_known(np)
