@@ -824,14 +824,12 @@ def _stands_by(holder: NounPosi, r: RelationPosi, registry: Registry) -> bool:
     if spec is None or spec.side is None or spec.support or r.negated or len(r.supporters) != 1:
         return False
     s, kind = r.supporters[0], lx.kind_like(holder.lemma)
-    if s is holder or s.pronoun or s.drop is not None or kind is None or kind.ground or kind.flat:
-        return False
-    if s.part:
+    if s is holder or s.pronoun or s.part or s.drop is not None or kind is None or kind.ground or kind.flat:
         return False
     base = lx.kind_like(s.lemma)
     if base is None or base.ground:
         return False
-    return not fits_on_top(kind, base) or base.name in ("window", "door") or base.wall_mount
+    return not fits_on_top(kind, base) or base.opening or base.wall_mount
 
 
 def _goes_on_with_list(previous: Fact, fact: Fact, registry: Registry, comma: bool = False) -> bool:
