@@ -64,10 +64,10 @@ ANY_SIDE = "any"  # `side` of a relation that takes whichever side of its suppor
 SideSpec = Side | Literal["any"]
 # How a relation reads against a room part or a thing on a wall (docs/architecture.md §13), the
 # values of `RelationSpec.wall_reading`; see its docstring.
-WallReading = Literal["mount", "back", "face", "across", "below", "near"]
-WALL_READINGS: tuple[str, ...] = ("mount", "back", "face", "across", "below", "near")
-# The readings that fix the dependent's turn at a wall (its back to it, or its front to it).
-TURNING_READINGS = frozenset({"mount", "back", "face", "across"})
+WallReading = Literal["mount", "back", "face", "across", "below", "near", "along", "end"]
+WALL_READINGS: tuple[str, ...] = ("mount", "back", "face", "across", "below", "near", "along", "end")
+# The readings that fix the dependent's turn at a wall (its back or front to it, its length along it or across it).
+TURNING_READINGS = frozenset({"mount", "back", "face", "across", "along", "end"})
 Cell = tuple[
     int | None, int | None
 ]  # a scene region's thirds: (0 left, 1 middle, 2 right | None, 0 front … 2 back | None)
@@ -160,8 +160,10 @@ class RelationSpec:
       "back" (on the floor, its back to the wall, touching it: against), "face" (its front turned
       to the wall: facing), "across" (facing the wall from at least 0.3 m: opposite), "below" (under
       a thing on a wall: on the floor by that wall, below it, along it: "a desk under the
-      window"), or "near" (the default: on the floor within 0.6 m of the wall, its front into the
-      room: beside, left of, a plug-in's relation). All but "near" and "below" fix its turn.
+      window"), "along" / "end" (on the floor within 0.6 m of the wall, its long side along the
+      wall / across it: parallel_to, perpendicular_to), or "near" (the default: on the floor within
+      0.6 m of the wall, its front into the room: beside, left of, a plug-in's relation). All but
+      "near" and "below" fix its turn.
     * `place`, `holds` — the layout's placement hook and the geometric predicate (docs/architecture.md §5, §7).
     """
 

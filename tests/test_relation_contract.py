@@ -34,7 +34,9 @@ def quoted_relation_names(path: Path, root: Path = PACKAGE) -> list[str]:
 
 def test_the_core_quotes_almost_no_relation_name():
     hits = [h for p in sorted(PACKAGE.rglob("*.py")) for h in quoted_relation_names(p)]
-    assert len(hits) <= 5, "\n".join(hits)
+    # English words that are also relation names ("off", "outside", "opposite": the preposition
+    # lists of nlp/lexicon.py, --lang-check's value "off", the room's "facing wall"), each commented
+    assert len(hits) <= 9, "\n".join(hits)
     # each one that is left says why it is no test of a relation's name
     assert all("#" in h for h in hits), "\n".join(h for h in hits if "#" not in h)
 
@@ -83,7 +85,15 @@ def test_the_standard_relations_describe_themselves():
     }
     assert [s.name for s in reg if s.groups] == ["around"]
     assert {s.name for s in reg if s.own_frame} == {"in_front_of", "behind"}
-    assert {s.name for s in reg if s.orients} == {"against", "at", "facing", "facing_away", "opposite"}
+    assert {s.name for s in reg if s.orients} == {
+        "against",
+        "at",
+        "facing",
+        "facing_away",
+        "opposite",
+        "parallel_to",
+        "perpendicular_to",
+    }
     assert {s.name for s in reg if s.arity == 0} == {
         "on_left",
         "on_right",
@@ -99,6 +109,8 @@ def test_the_standard_relations_describe_themselves():
         "facing": "face",
         "opposite": "across",
         "under": "below",
+        "parallel_to": "along",
+        "perpendicular_to": "end",
     }
 
 

@@ -48,7 +48,7 @@ def add_lang_check(p: argparse.ArgumentParser) -> None:
     """--lang-check, shared by the commands that compile English (docs/architecture.md §11)."""
     p.add_argument(
         "--lang-check",
-        choices=("error", "warn", "off"),
+        choices=("error", "warn", "off"),  # --lang-check's values, not the relation `off`
         default="error",
         help="a text that is not English: an error (default), a warning per skipped sentence (warn), "
         "or read as English anyway (off)",

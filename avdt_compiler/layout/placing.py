@@ -118,9 +118,12 @@ def lowest_fit(ctx, item, cand, top: float, steps: int = 7):
     return cand.raised(hi_z - float(cand.lo[2]))
 
 
-def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries: int = SIDE_TRIES):
+def side_spots(
+    ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries: int = SIDE_TRIES, yaw: float | None = None
+):
     """Spots on one side of the supporter's box at `level`: facing it (plus jitter), at the
-    distance heuristic's gap, sliding along the side while the two still overlap."""
+    distance heuristic's gap, sliding along the side while the two still overlap. `yaw`: a turn
+    the relation fixes itself (parallel_to), kept on every spot instead."""
     sbox = ctx.body(sup_key).box
     toward = [0.0, 0.0]
     toward[axis] = -sign  # from the dependent to the supporter
@@ -130,7 +133,10 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         # lets a long spoon lie along the plate on a crowded table rather than fall to the floor.
         turn = 90.0 if i >= tries - tries // 3 else 0.0
         calm = 1.0 if i < tries // 3 else 0.25  # less untidiness where it is tight (a pan by the pot)
-        q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + calm * ctx.jitter(rng))
+        if yaw is not None:
+            q = ctx.orient(item, yaw)
+        else:
+            q = ctx.orient(item, facing_yaw((0.0, 0.0), toward) + turn + calm * ctx.jitter(rng))
         lo, hi = ctx.extents(item, q)
         ext = hi - lo
         gap = _side_gap(ctx, item, sup_key, sbox, ext, i, tries, rng)

@@ -123,6 +123,46 @@ def angle_between(u, src, dst) -> float:
     return math.degrees(math.acos(cos))
 
 
+ELONGATED = 1.15  # a box whose long side is this much longer than its short side has a long axis
+
+
+def long_axis(b) -> tuple[float, float] | None:
+    """The direction on XY of the box's long horizontal side in its own frame; None when it is
+    about square, or turned near 45° (where its world box cannot tell its width from its depth).
+
+    With a front f, its width w (across the front) and depth d (along it) follow from the world
+    extents: X = w·|fy| + d·|fx| and Y = w·|fx| + d·|fy|."""
+    sx, sy = b.size(0), b.size(1)
+    if b.front is None:
+        if max(sx, sy) < ELONGATED * min(sx, sy):
+            return None
+        return (1.0, 0.0) if sx > sy else (0.0, 1.0)
+    fx, fy = abs(b.front[0]), abs(b.front[1])
+    det = fy * fy - fx * fx
+    if abs(det) < 0.2:
+        return None
+    w, d = (sx * fy - sy * fx) / det, (sy * fy - sx * fx) / det
+    if max(w, d) < ELONGATED * max(min(w, d), 1e-6):
+        return None
+    f = b.front
+    return (f[0], f[1]) if d > w else (-f[1], f[0])
+
+
+def main_axis(b) -> tuple[float, float] | None:
+    """The axis `parallel_to` and `perpendicular_to` compare: the long side's, or for a square
+    box with a front, its width's (across the front, as the layout turns it); None for neither."""
+    a = long_axis(b)
+    if a is None and b.front is not None:
+        return (-b.front[1], b.front[0])
+    return a
+
+
+def axes_angle(u, v) -> float:
+    """Degrees between two undirected axes on XY, from 0 (parallel) to 90 (perpendicular)."""
+    cos = abs(u[0] * v[0] + u[1] * v[1]) / ((math.hypot(*u) * math.hypot(*v)) or 1.0)
+    return math.degrees(math.acos(min(1.0, cos)))
+
+
 OWN_FRAME_CONE = 45.0  # degrees off the supporter's own side still read as that side
 
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..ir import CORNERS, WALLS
 from ..relations import TURNING_READINGS
+from .predicates import ELONGATED
 from .room import (
     CORNER_PREFERENCE,
     CORNER_WALLS,
@@ -78,6 +79,9 @@ def propose(engine, item, edge):
         elif how in ("face", "across"):
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.6, 2.2), inward_yaw(w) + 180.0, 6.0)
+        elif how in ("along", "end"):  # parallel to the wall, or at right angles to it
+            for w in walls:
+                yield from floor_wall_spots(engine, item, w, (0.05, 0.45), inward_yaw(w) + _length_turn(item, how), 3.0)
         else:  # beside, near, left of … a wall: close to it, the front into the room
             for w in walls:
                 yield from floor_wall_spots(engine, item, w, (0.05, 0.45), inward_yaw(w), engine.ctx.c_r)
@@ -445,6 +449,8 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
             elif how in ("face", "across"):
                 faces = -(front @ _inward(w)) >= math.cos(math.radians(FACING_DEG - 5))
                 ok = faces and (how == "face" or g >= ACROSS)
+            elif how in ("along", "end"):
+                ok = -tol <= g <= NEAR - tol and _lies(how, w, lo, hi)
             else:
                 ok = -tol <= g <= NEAR - tol
             if ok:
@@ -460,6 +466,22 @@ def holds(engine, edge, cand, tol: float = 0.01) -> bool:
     if part == "floor" and how == "mount":  # on the floor: resting on it
         return float(lo[2]) <= 0.05
     return True
+
+
+def _length_turn(item, how: str) -> float:
+    """The turn, from front-into-the-room, that lays the item's long side along the wall ("along")
+    or across it ("end"); a square thing keeps its width along the wall for "along"."""
+    wide = item.geom.size[0] >= item.geom.size[1] / ELONGATED  # its long side is its width (model X)
+    return 0.0 if wide == (how == "along") else 90.0
+
+
+def _lies(how: str, w: str, lo, hi) -> bool:
+    """Its long side along wall `w` ("along") or across it ("end"); a square box either way."""
+    a = along_axis(w)
+    run, out = float(hi[a] - lo[a]), float(hi[1 - a] - lo[1 - a])
+    if max(run, out) < ELONGATED * min(run, out):
+        return True
+    return (run > out) == (how == "along")
 
 
 def cand_kind(engine, edge):

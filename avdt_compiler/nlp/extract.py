@@ -81,7 +81,7 @@ def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) ->
     for sentence in parse(source.text, nlp):
         sentences += 1
         verdict = judge_words([w.text for w in sentence.words])
-        if lang_check != "off" and not verdict.english:
+        if lang_check != "off" and not verdict.english:  # the option's value, not the relation `off`
             foreign.append((sentence, verdict))
             continue
         expand_possessive_sides(sentence.words, matcher.phrase_set)

@@ -875,7 +875,7 @@ SPATIAL_PREPOSITIONS = frozenset(
         "beyond",
         "amid",
         "out",
-        "off",
+        "off",  # English words, not relation names (as "outside" below)
         "up",
         "down",
         "onto",

@@ -178,12 +178,22 @@ def _is_preposition(words: list[Word], first: int, last: int) -> bool:
     w = words[first]
     if w.pos in _NOT_PREPOSITION:
         return False
+    if not w.space_after and first + 1 < len(words) and words[first + 1].text == "-":
+        return False  # "an off-white sofa", "an on-site crane": the first part of a hyphenated word
+    if is_particle(words, w):
+        return False
     if w.pos == "ADJ" and (w.dep == "amod" or _inside_noun_phrase(words, first)):
         return False
     if approximates(words, w) or _idiom(words, first):
         return False
     # "a painting by Picasso" names a painter; "placed by the window" stays spatial
     return not (w.lower == "by" and first + 1 < len(words) and words[first + 1].pos == "PROPN")
+
+
+def is_particle(words: list[Word], w: Word) -> bool:
+    """ "took off his hat", "turned on the lamp", "put on a coat": the particle of a phrasal verb,
+    whose noun is the verb's object, not a place ("jumping off a sofa" keeps its place)."""
+    return w.dep == "prt" and any(v.dep == "dobj" and v.head == w.head for v in words[w.i + 1 : w.i + 6])
 
 
 def _inside_noun_phrase(words: list[Word], first: int) -> bool:

@@ -21,7 +21,7 @@ from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
 from .nounphrase import Item, NounPosi
-from .phrases import RelationMark, approximates, is_passive
+from .phrases import RelationMark, approximates, is_particle, is_passive
 from .room import places_dependent
 from .tokens import Word, make_span
 
@@ -768,6 +768,7 @@ def _unknown_phrases(items: list[Item], registry: Registry, words: list[Word]) -
             and before.pos == "ADP"
             and (before.lower in lx.SPATIAL_PREPOSITIONS or before.lower in one_word)
             and not approximates(words, before)
+            and not is_particle(words, before)
         ):
             unknown.append((f"{before.lower} the {np.lemma}", make_span(before.start, np.span.end)))
     return unknown

@@ -1825,3 +1825,43 @@ def test_what_is_written_between_the_verb_and_on_decides_who_is_on_the_surface(t
     assert expected in got
     if absent is not None:
         assert absent not in got
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("The wooden bench is parallel to the garden table.", ("bench", "parallel_to", ("garden table",))),
+        ("A kayak lies parallel with the jetty.", ("kayak", "parallel_to", ("jetty",))),
+        ("The desk stands perpendicular to the sofa.", ("desk", "perpendicular_to", ("sofa",))),
+        ("A ladder lies at right angles to the fence.", ("ladder", "perpendicular_to", ("fence",))),
+        ("The bed is parallel to the back wall.", ("bed", "parallel_to", ("wall_back",))),
+        ("The kitten jumped off the armchair.", ("kitten", "off", ("armchair",))),
+        ("A spoon has fallen off the tray.", ("spoon", "off", ("tray",))),
+    ],
+)
+def test_parallel_perpendicular_and_off_are_relations(text, expected):
+    """They were reported as phrases no relation has ("parallel to the bench") and placed without."""
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, noun",
+    [
+        ("The girl took off her scarf and sat on the stool.", "scarf"),
+        ("A boy puts on a jacket next to the bed.", "jacket"),
+    ],
+)
+def test_a_phrasal_verbs_particle_is_no_relation_and_no_unknown_phrase(text, noun):
+    """ "took off her scarf": the scarf is what she took off, not where she is; nothing to report."""
+    ir, sink = compile_text(text)
+    assert not any(noun in sups for _, _, sups in triples(ir))
+    assert not any(dep == "girl" and rel == "off" for dep, rel, _ in triples(ir))
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+def test_the_first_part_of_a_hyphenated_word_is_no_relation():
+    ir, sink = compile_text("An off-white armchair stands beside the lamp.")
+    assert triples(ir) == {("armchair", "beside", ("lamp",))}
+    assert not [d for d in sink.items if "off" in d.message]
