@@ -243,3 +243,24 @@ def test_rooms_and_regions_are_still_claimed_by_no_kind():
     # the place senses a kind's name has stay unclaimed: the catalog's toilet is no washroom
     assert lookup("street")[0] is None and lookup("garden")[0] is None
     assert lookup("kitchen")[0] is None
+
+
+@pytest.mark.parametrize(
+    "noun, kind",
+    [
+        ("outlet", "power socket"),
+        ("power outlet", "power socket"),
+        ("wall socket", "power socket"),
+        ("socket", "power socket"),
+        ("light switch", "light switch"),
+    ],
+)
+def test_outlets_and_switches_are_small_things_on_a_wall(noun, kind):
+    """WordNet's first sense of "outlet" is a shop (a lamp next to the outlet grew the bedroom to
+    8 × 7 m round a shop), and a socket reached a tray: they are the plates on a wall."""
+    from avdt_compiler.catalog.index import SPECS as specs
+
+    found, _ = lookup(noun)
+    assert found == kind
+    spec = specs[kind]
+    assert spec.kind.wall_mount and max(spec.kind.dims) < 0.1
