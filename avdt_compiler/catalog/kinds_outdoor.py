@@ -732,6 +732,33 @@ SPECS = [
         color="cream",
         p={"walls": 0.65, "chimney": False},
     ),
+    # A market stall is a trestle table a vendor stands behind (about 2 m by 1 m, at counter height);
+    # a kiosk a hut with a hatch. WordNet files both under shop, whose 6 x 8 m unit they are not.
+    k(
+        "market stall",
+        (2.0, 1.0, 0.85),
+        "table",
+        "market trestle table, typical (2 m x 1 m, counter height)",
+        "stall, fruit stall, food stall, street stall, vegetable stall, fish stall, flower stall, "
+        "market table, vendor stall",
+        cat=B,
+        mass=25,
+        material="wood",
+        color="light wood",
+        surface=True,
+    ),
+    k(
+        "kiosk",
+        (2.0, 2.0, 2.6),
+        "house",
+        HOUSE,
+        "newsstand, news stand, newspaper kiosk, ticket booth, ticket office, snack bar",
+        cat=B,
+        mass=600,
+        material="wood",
+        color="green",
+        p={"walls": 0.8, "overhang": 0.15, "chimney": False},
+    ),
     k(
         "shed",
         (2.5, 2.0, 2.3),

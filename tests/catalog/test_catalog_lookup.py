@@ -264,3 +264,17 @@ def test_outlets_and_switches_are_small_things_on_a_wall(noun, kind):
     assert found == kind
     spec = specs[kind]
     assert spec.kind.wall_mount and max(spec.kind.dims) < 0.1
+
+
+@pytest.mark.parametrize(
+    "noun, kind, most",
+    [("stall", "market stall", 2.5), ("fruit stall", "market stall", 2.5), ("newsstand", "kiosk", 3.0)],
+)
+def test_stalls_and_kiosks_are_not_shop_buildings(noun, kind, most):
+    """WordNet files a stall and a newsstand under shop: "a woman behind a fruit stall" stood
+    behind a 6 x 8 m building."""
+    from avdt_compiler.catalog.index import SPECS as specs
+
+    found, _ = lookup(noun)
+    assert found == kind
+    assert max(specs[kind].kind.dims) <= most

@@ -20,7 +20,6 @@ NOT = {
     "seine": "smartphone",
     "classroom": "toilet",
     "ballroom": "toilet",
-    "kiosk": "toilet",
     "pork": "bird",
     "veal": "bird",
     "mutton": "bird",
