@@ -305,7 +305,7 @@ def test_a_measure_of_a_mass_is_that_mass(text, noun, n):
     "text, phrase",
     [
         ("The thread runs through the ring.", "through the ring"),
-        ("The rug is parallel to the sofa.", "parallel to the sofa"),
+        ("A ball rolls down the slide.", "down the slide"),
         ("The handle is part of the drawer.", "part of the drawer"),
         ("The dog runs past the bench.", "past the bench"),
         ("The ferry sails across the lake.", "across the lake"),
