@@ -26,12 +26,9 @@ PHRASES = ("off", "off of", "down off")
 
 def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """Close by, at the level the supporter stands on (then the one below): the spots of `beside`."""
-    from avdt_compiler.layout.placing import side_spots, sides_in_order
+    from avdt_compiler.layout.placing import side_place
 
-    key = edge.supporters[0]
-    for level in ctx.levels(key, item):
-        for axis, sign in sides_in_order(ctx, item, key, rng):
-            yield from side_spots(ctx, item, key, axis, sign, rng, level, tries=12)
+    yield from side_place(ctx, item, edge, rng)  # it has no fixed side: beside's free sides, level by level
 
 
 def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:

@@ -37,12 +37,9 @@ NEAR = 3.0  # the predicate's largest gap (or the supporter's own size, if large
 def place(ctx: PlacementContext, item: Item, edge: Edge, rng: random.Random) -> Iterator[Candidate]:
     """Close by, out of it: the spots of `beside` (a free side, unused sides first, at the gap the
     distance heuristic gives), on the level the supporter stands on, then the one below it."""
-    from avdt_compiler.layout.placing import side_spots, sides_in_order
+    from avdt_compiler.layout.placing import side_place
 
-    key = edge.supporters[0]
-    for level in ctx.levels(key, item):
-        for axis, sign in sides_in_order(ctx, item, key, rng):
-            yield from side_spots(ctx, item, key, axis, sign, rng, level, tries=12)
+    yield from side_place(ctx, item, edge, rng)  # it has no fixed side: beside's free sides, level by level
 
 
 def holds(d: Box, sups: Sequence[Box], group: Sequence[Box] | None = None, tol: float = 0.02) -> bool:
