@@ -360,6 +360,11 @@ def _name_elided(facts: list[Fact], extras: list[Fact]) -> None:
 
     def name(np: NounPosi, dressed: bool) -> None:
         before = [m for m in mentions if m[0].last < np.first]
+        # "two men sitting on chairs in front of a shop, another one is standing at the door": a
+        # landmark that a later phrase placed ("the chairs are in front of the shop") is where the
+        # clause's things are, not one of them: "one" is of what the text is about, when it named one
+        placed = [m for m in before if m[0].role != "supporter"]
+        before = placed or before
         people = [m for m in before if lx.is_person(m[0].lemma)]
         groups = [m for m in before if m[0].quantity >= 2]
         if dressed and people:
