@@ -150,8 +150,8 @@ class Linker:
             self._relate(source, np, held)
             where = f"with '{eater.id}'"
         self.sink.note(
-            f"'{r.phrase}' after a verb of eating, drinking or taking says what it is done from, not a place "
-            f"out of it: '{source.id}' is placed {where}",
+            f"'{r.phrase}' after a verb of eating, drinking or taking (or of writing) says what it is done "
+            f"from (or in), not a place: '{source.id}' is placed {where}",
             r.span,
             code="nlp-source",
         )

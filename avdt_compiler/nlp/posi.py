@@ -258,6 +258,12 @@ def _writing_surfaces(items: list[Item], registry: Registry) -> list[Item]:
     for k, x in enumerate(items):
         nxt = items[k + 1] if k + 1 < len(items) else None
         spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if _written_in(items, k, spec):
+            # "a girl writing in her exercise book", "drawing in a sketchbook": what one writes in
+            # is what it is done in (SOURCE: on what the writer is at, else with the writer), no
+            # place the writer is in
+            out.append(RelationMark(x.first, x.last, SOURCE, x.span))
+            continue
         if (
             spec is None
             or spec.support != "top"
@@ -274,6 +280,27 @@ def _writing_surfaces(items: list[Item], registry: Registry) -> list[Item]:
             front = dict(registry.phrases()).get("in front of", "")
         out.append(RelationMark(x.first, x.last, front, x.span) if front else x)
     return out
+
+
+def _written_in(items: list[Item], k: int, spec) -> bool:
+    """Whether item k is the one word of the relation of an inside ("in") right after a verb of
+    making marks, before a thing smaller than a person: "writing in her notebook" (but "writing
+    in the car", "drawing in the sand": there the one who writes is)."""
+    x, nxt = items[k], items[k + 1] if k + 1 < len(items) else None
+    return (
+        spec is not None
+        and spec.support == "inside"
+        and x.first == x.last
+        and isinstance(nxt, NounPosi)
+        and not nxt.pronoun
+        and nxt.drop is None
+        and not lx.is_ground_kind(nxt.lemma)
+        and _smaller_than(nxt.lemma, WRITER)
+        and _after_writing_verb(items, k)
+    )
+
+
+WRITER = "person"  # the catalog kind of one who writes (what is written in is smaller)
 
 
 def _after_writing_verb(items: list[Item], k: int) -> bool:
@@ -804,42 +831,51 @@ def _region_of_a_place(registry: Registry, rel: RelationPosi) -> bool:
 
 
 def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
-    """A side phrase right after the supporter of a supporting relation places that supporter,
-    unless what it names could stand on that supporter too: "three women on a bench in front of a
-    wall" (the bench is in front of it), but "a lamp on the desk behind the laptop" (the laptop is
-    on the desk as well, docs/architecture.md §7)."""
+    """A side phrase (or "between") right after the supporter of a supporting relation places that
+    supporter, unless what it names could stand on that supporter too: "three women on a bench in
+    front of a wall" (the bench is in front of it), "a man on a motorbike in front of a shop", "a
+    man in a hammock between two palm trees" (what has no top that things stand on holds only its
+    own dependent), but "a lamp on the desk behind the laptop" (the laptop is on the desk as well,
+    docs/architecture.md §7). After what one sits or stands at, a much bigger landmark beside or
+    above it places that thing: "a girl at a desk in front of a building", "tourists at a table
+    under a tree"."""
     spec, side = registry.get(first.name), registry.get(second.name)
-    if spec is None or side is None or side.side is None:
+    if spec is None or side is None:
         return False
+    sided = side.side is not None or (side.arity == 2 and side.support is None and not side.groups)
     close = spec.orients and spec.arity == 1 and spec.support is None and spec.side is None
+    if not (sided or (close and side.support == "below")):
+        return False
     if spec.support not in ("top", "inside") and not close:
         return False
-    if len(first.supporters) != 1 or len(second.supporters) != 1:
+    if len(first.supporters) != 1 or not second.supporters or (len(second.supporters) != 1 and side.arity != 2):
         return False
-    holder, other = first.supporters[0], second.supporters[0]
-    if (
-        holder.drop is not None
-        or holder.part
-        or holder.pronoun
-        or other.pronoun
-        or other.drop not in (None, "building")
-    ):
+    holder, others = first.supporters[0], second.supporters
+    if holder.drop is not None or holder.part or holder.pronoun:
         return False
+    if any(o.pronoun or o.drop not in (None, "building") for o in others):
+        return False
+    if close and side.support == "below":
+        # "tourists at a table under a tree", "a boy at the desk under the window": what one sits
+        # at stands under it (a person or a door one stands at is under nothing of its own)
+        kind = lx.kind_like(holder.lemma)
+        return kind is not None and not kind.opening and not lx.is_being(holder.lemma)
     if close:  # "a girl sitting at a desk in front of a building": the desk is in front of it
-        return _much_bigger(other.lemma, holder.lemma)
-    base = lx.kind_of(holder.lemma)
-    if base is None or not base.surface:
+        return all(_much_bigger(o.lemma, holder.lemma) for o in others)
+    base = lx.kind_like(holder.lemma)
+    if base is None:
         return False
     # a building or a ground (a terrace, a meadow) stands on no one's top: "sheep in the meadow
     # behind the terrace" puts the meadow behind it
-    if lx.is_building(other.lemma) or lx.is_ground_kind(other.lemma):
+    if all(lx.is_building(o.lemma) or lx.is_ground_kind(o.lemma) for o in others):
         return True
     if base.ground or base.flat:
         # "a girl on the grass next to her dog": the dog is on the grass as well; "men on a lawn
         # in front of a house": a house stands on no lawn, the lawn is in front of it
-        kind = lx.kind_like(other.lemma)
-        return kind is not None and kind.category == "building"
-    return not fits_on_top(base, lx.kind_of(other.lemma))
+        return all((kind := lx.kind_like(o.lemma)) is not None and kind.category == "building" for o in others)
+    if not base.surface:
+        return True  # "a man on a horse next to a fountain": nothing else stands on a horse
+    return not any(fits_on_top(base, lx.kind_like(o.lemma)) for o in others)
 
 
 def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
@@ -970,7 +1006,7 @@ def _much_bigger(big: str, small: str) -> bool:
         return False
     if lx.is_building(big):
         return not lx.is_building(small)
-    a, b = lx.kind_of(big), lx.kind_of(small)
+    a, b = lx.kind_like(big), lx.kind_like(small)  # sizes decide: "a picnic table" is a table's
     if a is None or b is None:
         return False
     return a.dims[0] * a.dims[1] >= BIGGER * b.dims[0] * b.dims[1]

@@ -1,0 +1,86 @@
+"""English front end on descriptions of people and what is around them, in the style of image
+captions: "another one" after a landmark, writing in a notebook, chains of phrases after a seat.
+Own sentences; each is a mechanism that failed before."""
+
+from __future__ import annotations
+
+import pytest
+
+from nlp_helpers import codes, compile_text, triples
+
+
+@pytest.mark.parametrize(
+    "text, one, where",
+    [
+        (
+            "two old men sitting on wooden chairs in front of a shop , another one is standing at the door .",
+            "man",
+            ("at", ("door",)),
+        ),
+        (
+            "three girls sitting on a bench in front of the school , another one is leaning against the fence .",
+            "girl",
+            ("against", ("fence",)),
+        ),
+    ],
+)
+def test_another_one_after_a_placed_landmark_is_of_the_people(text, one, where):
+    ir, _ = compile_text(text)
+    rel, sups = where
+    assert (one, rel, sups) in triples(ir)
+    assert not any(r == rel and s == sups and d != one for d, r, s in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, writer, book",
+    [
+        ("a pupil is sitting at a desk , drawing in his sketchbook .", "pupil", "sketchbook"),
+        ("an old man writing in a notebook .", "man", "notebook"),
+    ],
+)
+def test_what_one_writes_in_is_no_place_one_is_in(text, writer, book):
+    ir, sink = compile_text(text)
+    assert not any(d == writer and r == "in" for d, r, _ in triples(ir))
+    assert any(book in (d, *s) for d, _, s in triples(ir))  # on the desk, or with the writer
+    assert "nlp-source" in codes(sink)
+
+
+def test_writing_in_a_car_is_still_in_it():
+    ir, _ = compile_text("a woman is writing in her car .")
+    assert ("woman", "in", ("car",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, placed",
+    [
+        # what has no top that things stand on holds only its own dependent
+        ("an old man sitting on a donkey in front of a small church .", ("donkey", "in_front_of", ("church",))),
+        ("a boy standing on a ladder next to a tree .", ("ladder", "beside", ("tree",))),
+        ("kids sitting in a car in front of a house .", ("car", "in_front_of", ("house",))),
+        # "between" after the holder places the holder too
+        ("two girls lying in a hammock between two trees .", ("hammock", "between", ("tree", "tree"))),
+        # a building the catalog knows through its kind is still a building
+        ("four women sitting on stools in front of a bakery .", ("stool", "in_front_of", ("bakery",))),
+        # what one sits at stands under what is above
+        ("a family sitting at a picnic table under an old oak .", ("picnic table", "under", ("oak",))),
+        ("a boy sitting at the desk under the window .", ("desk", "under", ("window",))),
+    ],
+)
+def test_a_phrase_after_a_seat_or_a_table_places_it(text, placed):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert placed in got
+    dependent = next(d for d, r, s in got if r in ("on", "in", "at") and s == (placed[0],))
+    assert (dependent, placed[1], placed[2]) not in got
+
+
+@pytest.mark.parametrize(
+    "text, kept",
+    [
+        ("a cat on the desk behind the laptop .", ("cat", "behind", ("laptop",))),
+        ("a man standing at the door under the lamp .", ("man", "under", ("lamp",))),
+    ],
+)
+def test_a_phrase_after_a_top_that_holds_it_too_or_a_door_stays_the_dependents(text, kept):
+    ir, _ = compile_text(text)
+    assert kept in triples(ir)
