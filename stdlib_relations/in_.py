@@ -25,6 +25,7 @@ PHRASES = (
     "within",
     "into",
     "in the middle of",
+    "in the back of",  # "sitting in the back of a truck": in it (of a room: its region, `coordination`)
     "in the inside of",
     "in the center of",
     "in the centre of",

@@ -203,6 +203,15 @@ def _phrase_end(words: list[Word], n: int) -> int:
             continue
         if seen_noun:
             joins = w.text == "-" and not w.space_after and k + 1 < len(words) and words[k + 1].is_nounish
+            # "a pick-up truck", "a walk-in closet": a particle glued on by a hyphen, a noun after it
+            joins = joins or (
+                w.text == "-"
+                and not w.space_after
+                and not words[k - 1].space_after
+                and k + 2 < len(words)
+                and words[k + 1].pos in ("ADP", "ADV", "PART")
+                and words[k + 2].is_nounish
+            )
             joined = words[k - 1].text == "-" and not words[k - 1].space_after  # "t-shirt"
             if not (w.is_nounish or w.tag == "POS" or joins or joined):
                 break

@@ -873,8 +873,10 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
         # "a girl on the grass next to her dog": the dog is on the grass as well; "men on a lawn
         # in front of a house": a house stands on no lawn, the lawn is in front of it
         return all((kind := lx.kind_like(o.lemma)) is not None and kind.category == "building" for o in others)
-    if not base.surface:
+    if not base.surface and spec.support == "top":
         return True  # "a man on a horse next to a fountain": nothing else stands on a horse
+    # "kids in a car in front of a house" (the car is), "a dog in the car next to a suitcase" (a
+    # suitcase is in a car too: the dog is beside it)
     return not any(fits_on_top(base, lx.kind_like(o.lemma)) for o in others)
 
 

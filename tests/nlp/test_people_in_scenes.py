@@ -79,8 +79,36 @@ def test_a_phrase_after_a_seat_or_a_table_places_it(text, placed):
     [
         ("a cat on the desk behind the laptop .", ("cat", "behind", ("laptop",))),
         ("a man standing at the door under the lamp .", ("man", "under", ("lamp",))),
+        # a suitcase is in a car too
+        ("a dog lying in the car next to a suitcase .", ("dog", "beside", ("suitcase",))),
     ],
 )
 def test_a_phrase_after_a_top_that_holds_it_too_or_a_door_stays_the_dependents(text, kept):
     ir, _ = compile_text(text)
     assert kept in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("two kids sitting in the back of a van .", ("kid", "in", ("van",))),
+        ("a teacher standing in the back of the classroom .", ("teacher", "in_background", ())),
+    ],
+)
+def test_in_the_back_of_a_thing_is_in_it_of_the_room_its_region(text, expected):
+    ir, _ = compile_text(text)
+    assert triples(ir) == {expected}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a pick-up truck is parked next to a barn .", ("truck", "beside", ("barn",))),
+        ("two kids sitting on a pick-up truck .", ("kid", "on", ("truck",))),
+    ],
+)
+def test_a_particle_glued_by_a_hyphen_stays_in_its_noun(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == {expected}
+    assert "pick" not in {o.noun for o in ir.objects}
+    assert "nlp-unknown-relation" not in codes(sink)
