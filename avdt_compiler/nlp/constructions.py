@@ -136,9 +136,9 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         inner.det = outer.det if outer.det != "bare" else "indef"
         inner.span = make_span(outer.span.start, inner.span.end)
         return inner
-    if outer.drop == "frame":
+    if outer.drop in ("frame", "taken"):
         extra.append(Fact([outer], [], outer.span))  # only for its note: the sentence drops it
-        return inner  # "a photo of a room": the room
+        return inner  # "a photo of a room", "taking a photo of a girl": the room, the girl
     if outer.lemma == "part" and outer.det == "bare" and not outer.plural:
         # "the wheel is part of the bicycle": a part-of relation, which avdtc does not have
         span = make_span(outer.span.start, inner.span.end)

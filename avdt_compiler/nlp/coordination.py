@@ -35,6 +35,7 @@ _DROP_MESSAGES = {
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
     "said place": None,  # "it" for a place that sets the scene (`constructions`): the place's note says it
     "frame": "'{}' frames the description (the picture, the view or the viewer), not an object in it; it is left out",
+    "taken": "'{}' is the photograph someone is taking, not an object of the scene; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
     "on-clothes": "'{}' is on clothes someone wears (a print, a badge), part of them: clothes are not modelled; "
@@ -60,6 +61,7 @@ _DROP_MESSAGES = {
 _INFORMATIONAL = {
     "place",
     "frame",
+    "taken",
     "time",
     "depicted",
     "written",

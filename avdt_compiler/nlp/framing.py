@@ -14,7 +14,8 @@ its modifiers. Framing nouns are dropped with a note, and "X of Y" then reads as
 A showing verb frames the same way: "the photo shows two dogs on a sofa", "the painting depicts a
 boat under a bridge" describe what is shown as the scene (the dogs are on the sofa), just as "a
 photo of two dogs on a sofa" does, when the framing noun opens the sentence and has no relation of
-its own. A painting is one of the framing nouns on purpose: a text that opens with what a painting
+its own. A photo that someone is taking ("a tourist taking a photo of a girl") is no thing of the
+scene either (`drop = "taken"`), and what it is of is there. A painting is one of the framing nouns on purpose: a text that opens with what a painting
 shows is describing the painting's scene, which is the scene to build. A picture that is itself a
 thing of the scene — one with a relation of its own ("the photo on the desk shows two dogs"), or a
 depiction that is no framing noun ("a poster shows a horse", a map, a statue) — keeps its object,
@@ -76,9 +77,22 @@ def mark_frames(items: list[Item], words: list[Word]) -> None:
                 modifiers += [y for y in items[:k] if isinstance(y, RelationMark)]
         elif head in VIEWERS and k > 0 and _to_viewer(items[k - 1], words):
             x.drop = "frame"
+        elif x.drop is None and k > 0 and _taking(items[k - 1]) and lx.is_photograph(head):
+            x.drop = "taken"  # "a tourist taking a photo of a girl": the girl is there, no photo
     if modifiers:
         items[:] = [y for y in items if not any(y is m for m in modifiers)]
     _mark_shown(items, words)
+
+
+def _taking(x: Item) -> bool:
+    """A verb of taking a photograph in the active ("taking", "snaps"; not "taken", a photo that is)."""
+    return (
+        isinstance(x, Word)
+        and x.relation is None
+        and x.tag.startswith("VB")
+        and x.tag != "VBN"
+        and x.lemma.lower() in lx.PHOTOGRAPHING_VERBS
+    )
 
 
 def _mark_shown(items: list[Item], words: list[Word]) -> None:

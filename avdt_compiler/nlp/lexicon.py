@@ -478,6 +478,19 @@ def shows_things(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
+def is_photograph(lemma: str) -> bool:
+    """A noun with a reading that is a photograph ("photo", "picture", "snapshot", "shot"; not a
+    painting or a drawing): WordNet's photograph and what is below it."""
+    from ..vocab.categories import wordnet
+
+    if not lemma:
+        return False
+    wn = wordnet()
+    photo = wn.synset_of("photograph", "noun.artifact", 1)
+    return any(s.synset == photo or photo in wn.ancestors(s.synset) for s in wn.senses(lemma))
+
+
+@functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
 def is_view(lemma: str) -> bool:
     """A view, the scenery or a photograph of it, not a thing in it ("a flat landscape with trees",
     "a view with two houses", "background scenery with stones"): WordNet's call, whatever model
@@ -911,6 +924,10 @@ PLACING_VERBS = SHOWING_VERBS | frozenset(
     {"put", "place", "set", "lay", "hang", "lean", "stack", "pile", "arrange", "keep", "store", "hold", "carry"}
     | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
 )
+
+# Verbs of taking a photograph: "a tourist taking a photo of a girl", "snapping a picture": the
+# photo is being taken, no object of the scene, and what it is of is there (nlp/framing.py).
+PHOTOGRAPHING_VERBS = frozenset({"take", "snap", "shoot"})
 
 # Verbs of eating, drinking and taking: "out of" or "from" after them is what it is done from ("kids
 # eating out of bowls", "a girl drinks from a bottle", "takes a cookie out of the jar"), which is

@@ -112,3 +112,23 @@ def test_a_particle_glued_by_a_hyphen_stays_in_its_noun(text, expected):
     assert triples(ir) == {expected}
     assert "pick" not in {o.noun for o in ir.objects}
     assert "nlp-unknown-relation" not in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, there, photo",
+    [
+        ("a girl is taking a picture of her little brother in a red cap .", {"girl", "brother"}, "picture"),
+        ("an old man snaps a photo of the fountain .", {"man", "fountain"}, "photo"),
+    ],
+)
+def test_a_photo_someone_takes_is_no_object_what_it_is_of_is_there(text, there, photo):
+    ir, sink = compile_text(text)
+    nouns = {o.noun for o in ir.objects}
+    assert there <= nouns and photo not in nouns
+    assert not any(r == "in" for _, r, _ in triples(ir))  # the cap is worn, by no photo
+    assert "nlp-unknown-relation" not in codes(sink)
+
+
+def test_a_photo_hanging_on_the_wall_stays_a_thing():
+    ir, _ = compile_text("a photo of a girl hangs on the wall above the sofa .")
+    assert "photo" in {o.noun for o in ir.objects}
