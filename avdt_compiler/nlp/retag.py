@@ -25,6 +25,7 @@ from .lexicon import (
     has_physical_sense,
     is_being,
     is_verb_lemma,
+    kind_like,
     kind_of,
     number_value,
     participle_stem,
@@ -56,6 +57,7 @@ def repair_tags(block: Block) -> None:
     fix_plural_opening_read_as_verb(block)
     fix_participles_read_as_nouns(block)
     fix_participles_after_things(block)
+    fix_lone_participles(block)
     fix_position_verbs(block)
     fix_measures_before_nouns(block)
     fix_colour_nouns_after_linking_verbs(block)
@@ -275,6 +277,22 @@ def fix_participles_after_things(block: Block) -> None:
         verbal = all(sense.lexname in _VERBAL_NOUN_LEXNAMES for sense in lookup_senses(w.lower))
         if verbal or stem in POSITION_VERBS:
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem
+
+
+def fix_lone_participles(block: Block) -> None:
+    """ "an old woman sitting on a chair in front of her hut, knitting", "…, sewing": an -ing word
+    that is a whole block after a comma (with adverbs at most: "still knitting"), read as a bare
+    noun, is what the one before does when it is a verb's form and no thing the catalog has ("…,
+    a painting", "…, bedding" stay things; so does a word after "and": "chairs and seating")."""
+    words = [w for w in block.words if w.pos != "ADV"]
+    if len(words) != 1 or block.after_and or block.words[0].i == 0:
+        return
+    w = words[0]
+    if not _ing_noun(w):
+        return
+    stem = participle_stem(w.lower)
+    if stem is not None and is_verb_lemma(stem) and kind_like(w.lower) is None:
+        w.pos, w.tag, w.lemma = "VERB", "VBG", stem
 
 
 MEASURE_UNITS = frozenset({"m", "metre", "metres", "meter", "meters", "cm", "foot", "feet", "ft", "inch", "inches"})
