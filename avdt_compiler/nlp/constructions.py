@@ -268,7 +268,13 @@ def with_constructions(
         if article is not None and held.det == "bare":  # "with a blue and white blanket": one blanket
             held.det = "indef" if article.lower in ("a", "an") else "def"
         holder = (
-            _whose_own(out, held, words, _held_relation(items, k + step + 1)[0] == HOLDING)
+            _whose_own(
+                out,
+                held,
+                words,
+                _held_relation(items, k + step + 1)[0] == HOLDING,
+                _on_a_body(items, k + step + 1, words),
+            )
             or _filled_held(items, k, out)
             or _holder_before(out)
             or _holder_before_verb(out, items, k + step + 1)
@@ -333,6 +339,7 @@ def with_constructions(
                 )
             continue
         name, k = _held_relation(items, k)
+        said = name != HOLDING  # "with a vase on it": the text's own relation, not what filling holds by
         if name == HOLDING and filled:
             name = _filled_relation(holder, held, registry)
         kept = _comes_along(held, extra, holder)
@@ -349,17 +356,19 @@ def with_constructions(
                 extra.append(target)
             target.with_part.append((held.lemma, holder.lemma, phrase, not kept or _is_part(holder, held, registry)))
             continue
-        stand_in = items[k - 1].ellipsis if name != HOLDING else None
+        stand_in = items[k - 1].ellipsis if said else None
         region = None
         if stand_in is not None and stand_in.region and lx.is_ground_kind(holder.lemma):
             # "a stage with drums at the back": at the back on the stage, which is the scene's back
             name, region = HOLDING, RelationPosi(stand_in.name, [], items[k - 2].span)
             region.in_scene = _region_at(items, k, registry)  # "on the left at the back"
-        elif name != HOLDING and items[k - 1].ellipsis is not None and not kept:
+        elif said and items[k - 1].ellipsis is not None and not kept:
             name, k = HOLDING, k - 2  # no object to place there: the phrase stays the block's, and is reported
-        elif name != HOLDING and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
+        elif said and items[k - 1].ellipsis is not None and _is_part(holder, held, registry):
             name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
-        elif name != HOLDING:
+        elif said:
+            # "a coat rack by the door with jackets hanging on it": "it" may be the clause's subject;
+            # "a woman in front of a stall full of vegetables" is the stall's, which nothing names
             holder = _subject_for_it(out, holder, getattr(items[k - 1], "pronoun", None))
         if region is None and name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
@@ -643,16 +652,35 @@ def _subject_of_a_place(out: list[Item]) -> NounPosi | None:
     return subject if subject is not out[-1] else None
 
 
-def _whose_own(out: list[Item], held: NounPosi, words: list[Word] | None, bare: bool) -> NounPosi | None:
+def _on_a_body(items: list[Item], k: int, words: list[Word] | None) -> bool:
+    """Whether a relation phrase at `k` has a part of a person's body named with a possessive
+    pronoun as its landmark: "with a cat on her lap", "with a baby on her back"."""
+    if words is None or k + 1 >= len(items) or not isinstance(items[k], RelationMark):
+        return False
+    body = items[k + 1]
+    return (
+        isinstance(body, NounPosi)
+        and body.drop == "body"
+        and 0 <= body.first < len(words)
+        and words[body.first].tag == "PRP$"
+        and words[body.first].lower in ("her", "his", "their")
+    )
+
+
+def _whose_own(
+    out: list[Item], held: NounPosi, words: list[Word] | None, bare: bool, on_body: bool = False
+) -> NounPosi | None:
     """The person or animal named last before "with" whose companion `held` is, though another noun
     comes right before "with": a thing with a person's possessive ("a girl sitting on the grass
-    with her dog", "an old man on a bench with his newspaper": not the grass's, the bench's), or,
+    with her dog", "an old man on a bench with his newspaper": not the grass's, the bench's), or on
+    a part of a person's body (`on_body`: "a woman on a chair with a cat on her lap"), or,
     with no relation phrase of its own (`bare`), a person after what someone wears ("a woman in a
     red jacket with two children": no part of the jacket)."""
     nouns = [x for x in out if isinstance(x, NounPosi) and not x.pronoun and x.drop is None]
     if not nouns or lx.is_being(nouns[-1].lemma):
         return None  # the noun right before is the owner already
     owned = words is not None and 0 <= held.first < len(words) and words[held.first].lower in ("her", "his", "their")
+    owned = owned or on_body
     # a person: an animal may be a print ("a pullover with a white elephant"); "a coat with a hood":
     # WordNet's hood is a person too
     worn_before = bare and lx.can_wear(nouns[-1].lemma) and not held.pronoun and lx.is_person(held.lemma)

@@ -132,3 +132,42 @@ def test_a_photo_someone_takes_is_no_object_what_it_is_of_is_there(text, there, 
 def test_a_photo_hanging_on_the_wall_stays_a_thing():
     ir, _ = compile_text("a photo of a girl hangs on the wall above the sofa .")
     assert "photo" in {o.noun for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, verb",
+    [
+        ("two girls sitting on the floor , knitting .", "knitting"),
+        ("an old woman sitting on a low chair in front of her hut , knitting .", "knitting"),
+        ("two women sitting on the steps , still sewing .", "sewing"),
+    ],
+)
+def test_a_lone_ing_word_after_a_comma_is_what_they_do(text, verb):
+    ir, _ = compile_text(text)
+    assert verb not in {o.noun for o in ir.objects}
+    assert not any(verb in (d, *s) for d, _, s in triples(ir))
+
+
+def test_a_lone_thing_in_ing_after_a_comma_stays_a_thing():
+    ir, _ = compile_text("a woman on a bench , a painting .")
+    assert "painting" in {o.noun for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a man standing in front of a cart full of melons .", ("melon", "on", ("cart",))),
+        ("a girl waiting next to a basket filled with apples .", ("apple", "in", ("basket",))),
+    ],
+)
+def test_what_a_landmark_is_full_of_is_its_own_not_the_subjects(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    person = text.split()[1]
+    assert not any(d == expected[0] and s == (person,) for d, _, s in triples(ir))
+
+
+def test_what_lies_on_a_persons_lap_is_hers_not_her_seats_companion():
+    ir, _ = compile_text("an old woman sitting on a bench with a kitten on her lap .")
+    assert ("kitten", "beside", ("woman",)) in triples(ir)
+    assert ("kitten", "beside", ("bench",)) not in triples(ir)
