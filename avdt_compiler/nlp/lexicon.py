@@ -902,6 +902,9 @@ SPATIAL_PREPOSITIONS = frozenset(
     }
 )
 
+# Prepositions of where one goes: "a waiter carrying plates to a table" (the table is not held).
+GOAL_PREPOSITIONS = frozenset({"to"})
+
 # Words that make a spatial phrase with "of" / "to" / "from" after them ("out of the box", "parallel
 # to the wall"), when no relation has that phrase: reported like the prepositions above.
 SPATIAL_HEADS = frozenset(

@@ -157,7 +157,9 @@ def _holders_relations(rest: list[Item], registry: Registry, words: list[Word]) 
     for k, mark in marks:
         spec = registry.get(mark.name)
         nxt = rest[k + 1] if k + 1 < len(rest) else None
-        if spec is None or spec.support == "hanging" or (isinstance(nxt, NounPosi) and nxt.pronoun):
+        # "at the back": a scene region's stand-in, no "it" of the held thing
+        region = isinstance(nxt, NounPosi) and nxt.ellipsis is not None and nxt.ellipsis.region
+        if spec is None or spec.support == "hanging" or (isinstance(nxt, NounPosi) and nxt.pronoun and not region):
             return False
         if isinstance(nxt, NounPosi) and words[nxt.first].tag == "PRP$":
             return False
@@ -1041,7 +1043,8 @@ def _choose_dependents(
 def _not_held_past(
     items: list[Item], dependents: list[NounPosi], standalone: list[NounPosi]
 ) -> tuple[list[NounPosi], list[NounPosi]]:
-    """ "a waiter carrying a tray through the restaurant", "a woman carrying a jug past the well":
+    """ "a waiter carrying a tray through the restaurant", "a woman carrying a jug past the well",
+    "a boy carrying plates to the table":
     a noun after a spatial preposition that names no relation is where one goes, not what the
     holder holds; it stays in the scene unrelated (its phrase is reported), the held thing before
     it keeps the holding."""
@@ -1052,7 +1055,7 @@ def _not_held_past(
         and isinstance(prev, Word)
         and prev.relation is None
         and prev.pos == "ADP"
-        and prev.lower in lx.SPATIAL_PREPOSITIONS
+        and (prev.lower in lx.SPATIAL_PREPOSITIONS or prev.lower in lx.GOAL_PREPOSITIONS)
     }
     held = [np for np in dependents if id(np) not in after_preposition]
     if not held or len(held) == len(dependents):

@@ -171,3 +171,15 @@ def test_what_lies_on_a_persons_lap_is_hers_not_her_seats_companion():
     ir, _ = compile_text("an old woman sitting on a bench with a kitten on her lap .")
     assert ("kitten", "beside", ("woman",)) in triples(ir)
     assert ("kitten", "beside", ("bench",)) not in triples(ir)
+
+
+def test_where_one_carries_a_thing_to_is_not_held():
+    ir, _ = compile_text("a young waiter is carrying two cups to a table .")
+    got = triples(ir)
+    assert ("cup", "beside", ("waiter",)) in got
+    assert not any(d == "table" for d, _, _ in got)
+
+
+def test_at_the_back_after_what_a_person_carries_places_the_person():
+    ir, _ = compile_text("an old man carrying a sack at the back .")
+    assert triples(ir) == {("man", "in_background", ()), ("sack", "beside", ("man",))}
