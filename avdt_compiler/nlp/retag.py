@@ -57,6 +57,7 @@ def repair_tags(block: Block) -> None:
     fix_plural_opening_read_as_verb(block)
     fix_participles_read_as_nouns(block)
     fix_participles_after_things(block)
+    fix_participles_between_nouns(block)
     fix_lone_participles(block)
     fix_position_verbs(block)
     fix_measures_before_nouns(block)
@@ -276,6 +277,41 @@ def fix_participles_after_things(block: Block) -> None:
             continue
         verbal = all(sense.lexname in _VERBAL_NOUN_LEXNAMES for sense in lookup_senses(w.lower))
         if verbal or stem in POSITION_VERBS:
+            w.pos, w.tag, w.lemma = "VERB", "VBG", stem
+
+
+def fix_participles_between_nouns(block: Block) -> None:
+    """ "two men sitting at a table playing cards", "kids at their desks reading books" with the
+    -ing word read inside one compound ("table playing cards"): an -ing word between the landmark
+    of a relation phrase and a noun is what the people named before the phrase do, when it is a
+    verb's form, names no thing the catalog models and makes no compound WordNet knows with the
+    landmark, which is a thing the catalog models ("a kitchen washing machine": a place names
+    what the machine is for; "a girl at a dining table" has no noun before the -ing word)."""
+    from ..vocab.morphy import wordnet_lemma
+
+    words = block.words
+    for n in range(1, len(words) - 1):
+        w, before, after = words[n], words[n - 1], words[n + 1]
+        if not (
+            _ing_noun(w)
+            and before.pos == "NOUN"
+            and before.relation is None
+            and before.text.isalpha()
+            and after.pos == "NOUN"
+            and not is_being(before.lemma.lower())
+        ):
+            continue
+        stem = participle_stem(w.lower)
+        if stem is None or not is_verb_lemma(stem) or kind_of(w.lower) is not None:
+            continue
+        if wordnet_lemma(f"{before.lower} {w.lower}") is not None or kind_of(before.lemma.lower()) is None:
+            continue  # a place before it ("a kitchen washing machine") names what the thing is for
+        k = n - 1  # back to the relation phrase the landmark's noun phrase follows
+        while k >= 0 and words[k].relation is None and words[k].pos in ("NOUN", "PROPN", "ADJ", "DET", "NUM"):
+            k -= 1
+        if k < 0 or words[k].relation is None:
+            continue
+        if any(x.pos == "NOUN" and x.relation is None and is_being(x.lemma.lower()) for x in words[:k]):
             w.pos, w.tag, w.lemma = "VERB", "VBG", stem
 
 

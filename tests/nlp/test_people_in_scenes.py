@@ -183,3 +183,21 @@ def test_where_one_carries_a_thing_to_is_not_held():
 def test_at_the_back_after_what_a_person_carries_places_the_person():
     ir, _ = compile_text("an old man carrying a sack at the back .")
     assert triples(ir) == {("man", "in_background", ()), ("sack", "beside", ("man",))}
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("three old men sitting at a table playing dominoes .", ("man", "at", ("table",))),
+        ("two girls sitting on a sofa watching television .", ("girl", "on", ("sofa",))),
+    ],
+)
+def test_an_ing_word_after_a_landmark_is_what_the_people_do(text, expected):
+    ir, _ = compile_text(text)
+    assert expected in triples(ir)
+    assert expected[2][0] in {o.noun for o in ir.objects}
+
+
+def test_a_place_before_an_ing_compound_stays_its_modifier():
+    ir, _ = compile_text("a woman standing next to a kitchen washing machine .")
+    assert any(r == "beside" and "washing machine" in s[0] for _, r, s in triples(ir))
