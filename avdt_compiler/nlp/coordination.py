@@ -584,9 +584,9 @@ def _drop_non_objects(
             for r in fact.relations:
                 if getattr(registry.get(r.name), "support", None) == "inside" and np in r.supporters:
                     r.name = HOLDING  # "a baby in the woman's arms": held by her, not inside her
+            who = f"'{np.lemma}'" if np.lemma else f"the one '{np.pronoun}' names"  # "at his feet"
             sink.note(
-                f"'{part}' is a part of the body of '{np.lemma}', which avdtc does not model; "
-                f"the relation is to '{np.lemma}'",
+                f"'{part}' is a part of the body of {who}, which avdtc does not model; the relation is to {who}",
                 span,
                 code="nlp-body-owner",
             )

@@ -708,6 +708,7 @@ def _assign_roles(
         for np in others:
             np.role = "dependent"
         extra.append(Fact(others, [passive], passive.span))
+    _to_body_owners(relations, dependents, words)
     for np in dependents + standalone:
         np.role = "dependent"
     for r in relations:
@@ -726,6 +727,37 @@ def _assign_roles(
         fact.verb_at = next((x.i for x in items if isinstance(x, Word) and x.is_verbish and x.relation is None), None)
         fact.plural_verb = _plural_verb(items)
     return fact
+
+
+_OWNER_PRONOUNS = {"his": "him", "her": "her", "their": "them"}
+
+
+def _to_body_owners(relations: list[RelationPosi], dependents: list[NounPosi], words: list[Word]) -> None:
+    """ "his dog lying at his feet", "a cat sleeping on her lap": a relation to a part of a
+    person's body named with a possessive pronoun is to that person (the pronoun's), when what it
+    places is no person, whose body it would be ("a man lying on his back" says how he lies; the
+    part is left out with its note). avdtc does not model bodies (`NounPosi.body_of`)."""
+    if not dependents or any(d.pronoun or lx.is_person(d.lemma) for d in dependents):
+        return
+    for rel in relations:
+        if len(rel.supporters) != 1 or not _owned_body(rel.supporters[0], words):
+            continue
+        part = rel.supporters[0]
+        pronoun = _OWNER_PRONOUNS.get(words[part.first].lower)
+        if pronoun is None:
+            continue
+        owner = NounPosi(
+            lemma="",
+            span=part.span,
+            noun_span=part.span,
+            first=part.first,
+            last=part.last,
+            det="def",
+            pronoun=pronoun,
+            block=part.block,
+            body_of=(part.lemma, part.noun_span),
+        )
+        rel.supporters = [owner]
 
 
 ALONG = frozenset({"along", "alongside"})

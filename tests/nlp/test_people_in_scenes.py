@@ -201,3 +201,21 @@ def test_an_ing_word_after_a_landmark_is_what_the_people_do(text, expected):
 def test_a_place_before_an_ing_compound_stays_its_modifier():
     ir, _ = compile_text("a woman standing next to a kitchen washing machine .")
     assert any(r == "beside" and "washing machine" in s[0] for _, r, s in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a fisherman sitting on a crate , his dog lying at his feet .", ("dog", "at", ("fisherman",))),
+        ("a grandmother in an armchair , a kitten sleeping on her lap .", ("kitten", "on", ("grandmother",))),
+    ],
+)
+def test_a_thing_at_a_part_of_someone_elses_body_is_at_that_person(text, expected):
+    ir, sink = compile_text(text)
+    assert expected in triples(ir)
+    assert "nlp-body-owner" in codes(sink)
+
+
+def test_a_person_on_a_part_of_their_own_body_has_no_relation_to_anyone():
+    ir, _ = compile_text("a young man lying on his back on the grass .")
+    assert not any(s == ("man",) for _, _, s in triples(ir))
