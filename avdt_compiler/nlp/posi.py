@@ -872,7 +872,8 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     own dependent), but "a lamp on the desk behind the laptop" (the laptop is on the desk as well,
     docs/architecture.md §7). After what one sits or stands at, a much bigger landmark beside or
     above it places that thing: "a girl at a desk in front of a building", "tourists at a table
-    under a tree"."""
+    under a tree". After "around" a thing, the phrase places the thing, the ring with it: "chairs
+    around a table by the window", "tourists around a guide in front of the cathedral"."""
     spec, side = registry.get(first.name), registry.get(second.name)
     if spec is None or side is None:
         return False
@@ -880,7 +881,8 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
     close = spec.orients and spec.arity == 1 and spec.support is None and spec.side is None
     if not (sided or (close and side.support == "below")):
         return False
-    if spec.support not in ("top", "inside") and not close:
+    ring = spec.groups and spec.arity == 1 and sided  # "tourists around a guide in front of the cathedral"
+    if spec.support not in ("top", "inside") and not close and not ring:
         return False
     if len(first.supporters) != 1 or not second.supporters or (len(second.supporters) != 1 and side.arity != 2):
         return False
@@ -889,6 +891,8 @@ def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPos
         return False
     if any(o.pronoun or o.drop not in (None, "building") for o in others):
         return False
+    if ring:  # what stands around a thing goes with it: the thing is there ("chairs around a table by the window")
+        return True
     if close and side.support == "below":
         # "tourists at a table under a tree", "a boy at the desk under the window": what one sits
         # at stands under it (a person or a door one stands at is under nothing of its own)

@@ -219,3 +219,20 @@ def test_a_thing_at_a_part_of_someone_elses_body_is_at_that_person(text, expecte
 def test_a_person_on_a_part_of_their_own_body_has_no_relation_to_anyone():
     ir, _ = compile_text("a young man lying on his back on the grass .")
     assert not any(s == ("man",) for _, _, s in triples(ir))
+
+
+@pytest.mark.parametrize(
+    "text, placed",
+    [
+        (
+            "a crowd of pilgrims standing around a priest in front of the chapel .",
+            ("priest", "in_front_of", ("chapel",)),
+        ),
+        ("kids sitting around a campfire behind the tent .", ("campfire", "behind", ("tent",))),
+    ],
+)
+def test_a_side_phrase_after_around_places_what_they_are_around(text, placed):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert placed in got
+    assert not any(r == placed[1] and s == placed[2] and d != placed[0] for d, r, s in got)
