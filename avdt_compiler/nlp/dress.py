@@ -41,6 +41,35 @@ def _wearable(x: Item) -> bool:
     return isinstance(x, NounPosi) and not x.pronoun and x.drop is None and lx.can_wear(x.lemma)
 
 
+def worn_plurals(items: list[Item], words: list[Word]) -> list[Item]:
+    """ "a man wearing glasses", "a woman with glasses": a plural that WordNet has as a noun of its
+    own one wears, whose singular is no such thing ("glasses", not two drinking glasses), is that
+    one worn thing after a wear verb, or after "with" / "in" that follow a person; elsewhere ("glasses
+    on the shelf") the plural of its singular."""
+    for k, x in enumerate(items):
+        if not (isinstance(x, NounPosi) and x.plural and x.count is None and not x.pronoun and k > 0):
+            continue
+        after = items[k + 1] if k + 1 < len(items) else None
+        placed = isinstance(after, RelationMark) and not words[after.first].tag.startswith("VB")  # not "sitting at"
+        if (isinstance(after, Word) and after.lower == "of") or placed:
+            continue  # "glasses of juice", "a waiter with glasses on a tray": what is drunk from
+        before = items[k - 1]
+        if isinstance(before, RelationMark):
+            said = " ".join(w.lower for w in words[before.first : before.last + 1])
+        elif isinstance(before, Word) and before.relation is None:
+            said = before.lower
+        else:
+            continue
+        wear = isinstance(before, Word) and before.lemma.lower() in WEAR_VERBS
+        person = any(isinstance(y, NounPosi) and not y.pronoun and lx.is_person(y.lemma) for y in items[: k - 1])
+        if not (wear or (said in ("with", "in") and person)):
+            continue
+        written = words[x.last].lower if 0 <= x.last < len(words) else ""
+        if written and written != x.lemma and lx.is_worn_plural(written):
+            x.lemma, x.plural = written, False
+    return items
+
+
 def wear_marks(items: list[Item], registry: Registry) -> list[Item]:
     """ "a boy wearing a cap": the verb becomes an `in` mark when clothes follow and a noun comes before."""
     spec = registry.supporting(WEARING)

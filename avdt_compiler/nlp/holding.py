@@ -72,8 +72,8 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     if ground is not None and ground.ground and not getattr(lx.kind_of(holder), "ground", False):
         return _name(beside)  # "houses with a hill behind them": a hill is never on a house
     if lx.is_being(holder):
-        if lx.is_person(holder) and lx.is_clothing(held):
-            return WEAR
+        if lx.is_person(holder) and (lx.is_clothing(held) or lx.is_worn_plural(held)):
+            return WEAR  # "a girl with a red scarf", "a man with glasses"
         return _name(registry.supporting("top") if lx.is_worn(held) else beside)
     if is_wordnet_part(holder, held):
         return None  # "a tower with three levels", "a bookcase with four shelves": parts of it

@@ -1027,6 +1027,13 @@ def singular_noun(plural: str) -> str:
     return w if wordnet_lemma(w) == w else singular(w)
 
 
+def is_worn_plural(written: str) -> bool:
+    """A plural WordNet has as a noun of its own that one wears, whose singular is no such thing:
+    "glasses" (spectacles; a glass is drunk from)."""
+    one = singular(written)
+    return one != written and is_noun_of_its_own(written) and can_wear(written) and not can_wear(one)
+
+
 def keeps_plural(plural: str) -> bool:
     """A plural the lexicon keeps as a noun of its own ("sunglasses", "clothes", "binoculars")."""
     return singular_noun(plural) == plural.lower()

@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import FINITE_VERBS, WEARING, dressed_in_colours, wear_marks
+from .dress import FINITE_VERBS, WEARING, dressed_in_colours, wear_marks, worn_plurals
 from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -42,7 +42,7 @@ def _read_facts(
     items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items)), registry)
-    items = wear_marks(dressed_in_colours(items, registry), registry)
+    items = wear_marks(dressed_in_colours(worn_plurals(items, words), registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
     items = mark_ellipses(items, words, registry)

@@ -236,3 +236,23 @@ def test_a_side_phrase_after_around_places_what_they_are_around(text, placed):
     got = triples(ir)
     assert placed in got
     assert not any(r == placed[1] and s == placed[2] and d != placed[0] for d, r, s in got)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "an old man wearing glasses sitting at a desk .",
+        "a woman with glasses standing next to the door .",
+        "a young teacher in glasses standing in front of the blackboard .",
+    ],
+)
+def test_glasses_a_person_wears_are_no_drinking_glasses(text):
+    ir, sink = compile_text(text)
+    assert "glass" not in {o.noun for o in ir.objects}
+    assert "nlp-worn" in codes(sink)
+
+
+@pytest.mark.parametrize("text", ["glasses on the shelf .", "a waiter with glasses on a tray ."])
+def test_glasses_that_stand_somewhere_are_glasses(text):
+    ir, _ = compile_text(text)
+    assert "glass" in {o.noun for o in ir.objects}
