@@ -41,7 +41,7 @@ def _wearable(x: Item) -> bool:
     return isinstance(x, NounPosi) and not x.pronoun and x.drop is None and lx.can_wear(x.lemma)
 
 
-def worn_plurals(items: list[Item], words: list[Word]) -> list[Item]:
+def worn_plurals(items: list[Item], words: list[Word], registry: Registry) -> list[Item]:
     """ "a man wearing glasses", "a woman with glasses": a plural that WordNet has as a noun of its
     own one wears, whose singular is no such thing ("glasses", not two drinking glasses), is that
     one worn thing after a wear verb, or after "with" / "in" that follow a person; elsewhere ("glasses
@@ -54,15 +54,16 @@ def worn_plurals(items: list[Item], words: list[Word]) -> list[Item]:
         if (isinstance(after, Word) and after.lower == "of") or placed:
             continue  # "glasses of juice", "a waiter with glasses on a tray": what is drunk from
         before = items[k - 1]
-        if isinstance(before, RelationMark):
-            said = " ".join(w.lower for w in words[before.first : before.last + 1])
-        elif isinstance(before, Word) and before.relation is None:
-            said = before.lower
-        else:
-            continue
-        wear = isinstance(before, Word) and before.lemma.lower() in WEAR_VERBS
+        # "in glasses": the one word of the relation a person is dressed by (WEARING)
+        dressed = (
+            isinstance(before, RelationMark)
+            and before.first == before.last
+            and getattr(registry.get(before.name), "support", None) == WEARING
+        )
+        plain = isinstance(before, Word) and before.relation is None
+        wear = plain and before.lemma.lower() in WEAR_VERBS
         person = any(isinstance(y, NounPosi) and not y.pronoun and lx.is_person(y.lemma) for y in items[: k - 1])
-        if not (wear or (said in ("with", "in") and person)):
+        if not (wear or ((dressed or (plain and before.lower == "with")) and person)):
             continue
         written = words[x.last].lower if 0 <= x.last < len(words) else ""
         if written and written != x.lemma and lx.is_worn_plural(written):

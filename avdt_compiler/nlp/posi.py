@@ -42,7 +42,7 @@ def _read_facts(
     items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items)), registry)
-    items = wear_marks(dressed_in_colours(worn_plurals(items, words), registry), registry)
+    items = wear_marks(dressed_in_colours(worn_plurals(items, words, registry), registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
     items = mark_ellipses(items, words, registry)
