@@ -1,6 +1,8 @@
 """English front end on descriptions of people and what is around them, in the style of image
-captions: "another one" after a landmark, writing in a notebook, chains of phrases after a seat.
-Own sentences; each is a mechanism that failed before."""
+captions: "another one" after a landmark, writing in a notebook, chains of phrases after a seat,
+a photo being taken, a lone participle, "full of" after a landmark, a body part of someone else,
+glasses one wears. Own sentences; each mechanism tested failed before, and the guards beside
+them (a lamp on the desk behind the laptop, writing in a car, glasses on a shelf) say what stays."""
 
 from __future__ import annotations
 
