@@ -35,6 +35,7 @@ _DROP_MESSAGES = {
     "room": None,  # the room noun sets the scene's room (nlp/room.py): nothing is lost, nothing to say
     "said place": None,  # "it" for a place that sets the scene (`constructions`): the place's note says it
     "frame": "'{}' frames the description (the picture, the view or the viewer), not an object in it; it is left out",
+    "taken": "'{}' is the photograph someone is taking, not an object of the scene; it is left out",
     "depicted": "'{}' is what a picture (a poster, a map, a statue) shows, not an object of its own; it is left out",
     "worn": "'{}' is worn: clothes people wear are not modelled",
     "on-clothes": "'{}' is on clothes someone wears (a print, a badge), part of them: clothes are not modelled; "
@@ -60,6 +61,7 @@ _DROP_MESSAGES = {
 _INFORMATIONAL = {
     "place",
     "frame",
+    "taken",
     "time",
     "depicted",
     "written",
@@ -360,6 +362,11 @@ def _name_elided(facts: list[Fact], extras: list[Fact]) -> None:
 
     def name(np: NounPosi, dressed: bool) -> None:
         before = [m for m in mentions if m[0].last < np.first]
+        # "two men sitting on chairs in front of a shop, another one is standing at the door": a
+        # landmark that a later phrase placed ("the chairs are in front of the shop") is where the
+        # clause's things are, not one of them: "one" is of what the text is about, when it named one
+        placed = [m for m in before if m[0].role != "supporter"]
+        before = placed or before
         people = [m for m in before if lx.is_person(m[0].lemma)]
         groups = [m for m in before if m[0].quantity >= 2]
         if dressed and people:
@@ -577,9 +584,9 @@ def _drop_non_objects(
             for r in fact.relations:
                 if getattr(registry.get(r.name), "support", None) == "inside" and np in r.supporters:
                     r.name = HOLDING  # "a baby in the woman's arms": held by her, not inside her
+            who = f"'{np.lemma}'" if np.lemma else f"the one '{np.pronoun}' names"  # "at his feet"
             sink.note(
-                f"'{part}' is a part of the body of '{np.lemma}', which avdtc does not model; "
-                f"the relation is to '{np.lemma}'",
+                f"'{part}' is a part of the body of {who}, which avdtc does not model; the relation is to {who}",
                 span,
                 code="nlp-body-owner",
             )

@@ -478,6 +478,19 @@ def shows_things(lemma: str) -> bool:
 
 
 @functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
+def is_photograph(lemma: str) -> bool:
+    """A noun with a reading that is a photograph ("photo", "picture", "snapshot", "shot"; not a
+    painting or a drawing): WordNet's photograph and what is below it."""
+    from ..vocab.categories import wordnet
+
+    if not lemma:
+        return False
+    wn = wordnet()
+    photo = wn.synset_of("photograph", "noun.artifact", 1)
+    return any(s.synset == photo or photo in wn.ancestors(s.synset) for s in wn.senses(lemma))
+
+
+@functools.lru_cache(maxsize=4096)  # cached, like `is_physical`
 def is_view(lemma: str) -> bool:
     """A view, the scenery or a photograph of it, not a thing in it ("a flat landscape with trees",
     "a view with two houses", "background scenery with stones"): WordNet's call, whatever model
@@ -889,6 +902,9 @@ SPATIAL_PREPOSITIONS = frozenset(
     }
 )
 
+# Prepositions of where one goes: "a waiter carrying plates to a table" (the table is not held).
+GOAL_PREPOSITIONS = frozenset({"to"})
+
 # Words that make a spatial phrase with "of" / "to" / "from" after them ("out of the box", "parallel
 # to the wall"), when no relation has that phrase: reported like the prepositions above.
 SPATIAL_HEADS = frozenset(
@@ -911,6 +927,10 @@ PLACING_VERBS = SHOWING_VERBS | frozenset(
     {"put", "place", "set", "lay", "hang", "lean", "stack", "pile", "arrange", "keep", "store", "hold", "carry"}
     | {"leave", "drop", "throw", "push", "pull", "drag", "park", "plant", "mount", "spread", "feature", "have"}
 )
+
+# Verbs of taking a photograph: "a tourist taking a photo of a girl", "snapping a picture": the
+# photo is being taken, no object of the scene, and what it is of is there (nlp/framing.py).
+PHOTOGRAPHING_VERBS = frozenset({"take", "snap", "shoot"})
 
 # Verbs of eating, drinking and taking: "out of" or "from" after them is what it is done from ("kids
 # eating out of bowls", "a girl drinks from a bottle", "takes a cookie out of the jar"), which is
@@ -1005,6 +1025,13 @@ def singular_noun(plural: str) -> str:
     if lemma != w and " " not in lemma:
         return lemma
     return w if wordnet_lemma(w) == w else singular(w)
+
+
+def is_worn_plural(written: str) -> bool:
+    """A plural WordNet has as a noun of its own that one wears, whose singular is no such thing:
+    "glasses" (spectacles; a glass is drunk from)."""
+    one = singular(written)
+    return one != written and is_noun_of_its_own(written) and can_wear(written) and not can_wear(one)
 
 
 def keeps_plural(plural: str) -> bool:

@@ -16,7 +16,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, SOURCE, Fact, RelationPosi
 from .constructions import as_part_phrases, bind_holder, holding_subject, of_constructions, with_constructions
 from .coordination import region_of_place
-from .dress import FINITE_VERBS, WEARING, dressed_in_colours, wear_marks
+from .dress import FINITE_VERBS, WEARING, dressed_in_colours, wear_marks, worn_plurals
 from .ellipsis import mark_ellipses
 from .framing import mark_frames
 from .holding import fits_on_top
@@ -42,7 +42,7 @@ def _read_facts(
     items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
     items = _implicit_them(_reciprocals(_elided_one(items)), registry)
-    items = wear_marks(dressed_in_colours(items, registry), registry)
+    items = wear_marks(dressed_in_colours(worn_plurals(items, words, registry), registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
     items = mark_ellipses(items, words, registry)
@@ -157,7 +157,9 @@ def _holders_relations(rest: list[Item], registry: Registry, words: list[Word]) 
     for k, mark in marks:
         spec = registry.get(mark.name)
         nxt = rest[k + 1] if k + 1 < len(rest) else None
-        if spec is None or spec.support == "hanging" or (isinstance(nxt, NounPosi) and nxt.pronoun):
+        # "at the back": a scene region's stand-in, no "it" of the held thing
+        region = isinstance(nxt, NounPosi) and nxt.ellipsis is not None and nxt.ellipsis.region
+        if spec is None or spec.support == "hanging" or (isinstance(nxt, NounPosi) and nxt.pronoun and not region):
             return False
         if isinstance(nxt, NounPosi) and words[nxt.first].tag == "PRP$":
             return False
@@ -258,6 +260,12 @@ def _writing_surfaces(items: list[Item], registry: Registry) -> list[Item]:
     for k, x in enumerate(items):
         nxt = items[k + 1] if k + 1 < len(items) else None
         spec = registry.get(x.name) if isinstance(x, RelationMark) else None
+        if _written_in(items, k, spec):
+            # "a girl writing in her exercise book", "drawing in a sketchbook": what one writes in
+            # is what it is done in (SOURCE: on what the writer is at, else with the writer), no
+            # place the writer is in
+            out.append(RelationMark(x.first, x.last, SOURCE, x.span))
+            continue
         if (
             spec is None
             or spec.support != "top"
@@ -274,6 +282,27 @@ def _writing_surfaces(items: list[Item], registry: Registry) -> list[Item]:
             front = dict(registry.phrases()).get("in front of", "")
         out.append(RelationMark(x.first, x.last, front, x.span) if front else x)
     return out
+
+
+def _written_in(items: list[Item], k: int, spec) -> bool:
+    """Whether item k is the one word of the relation of an inside ("in") right after a verb of
+    making marks, before a thing smaller than a person: "writing in her notebook" (but "writing
+    in the car", "drawing in the sand": there the one who writes is)."""
+    x, nxt = items[k], items[k + 1] if k + 1 < len(items) else None
+    return (
+        spec is not None
+        and spec.support == "inside"
+        and x.first == x.last
+        and isinstance(nxt, NounPosi)
+        and not nxt.pronoun
+        and nxt.drop is None
+        and not lx.is_ground_kind(nxt.lemma)
+        and _smaller_than(nxt.lemma, WRITER)
+        and _after_writing_verb(items, k)
+    )
+
+
+WRITER = "person"  # the catalog kind of one who writes (what is written in is smaller)
 
 
 def _after_writing_verb(items: list[Item], k: int) -> bool:
@@ -679,6 +708,7 @@ def _assign_roles(
         for np in others:
             np.role = "dependent"
         extra.append(Fact(others, [passive], passive.span))
+    _to_body_owners(relations, dependents, words)
     for np in dependents + standalone:
         np.role = "dependent"
     for r in relations:
@@ -697,6 +727,37 @@ def _assign_roles(
         fact.verb_at = next((x.i for x in items if isinstance(x, Word) and x.is_verbish and x.relation is None), None)
         fact.plural_verb = _plural_verb(items)
     return fact
+
+
+_OWNER_PRONOUNS = {"his": "him", "her": "her", "their": "them"}
+
+
+def _to_body_owners(relations: list[RelationPosi], dependents: list[NounPosi], words: list[Word]) -> None:
+    """ "his dog lying at his feet", "a cat sleeping on her lap": a relation to a part of a
+    person's body named with a possessive pronoun is to that person (the pronoun's), when what it
+    places is no person, whose body it would be ("a man lying on his back" says how he lies; the
+    part is left out with its note). avdtc does not model bodies (`NounPosi.body_of`)."""
+    if not dependents or any(d.pronoun or lx.is_person(d.lemma) for d in dependents):
+        return
+    for rel in relations:
+        if len(rel.supporters) != 1 or not _owned_body(rel.supporters[0], words):
+            continue
+        part = rel.supporters[0]
+        pronoun = _OWNER_PRONOUNS.get(words[part.first].lower)
+        if pronoun is None:
+            continue
+        owner = NounPosi(
+            lemma="",
+            span=part.span,
+            noun_span=part.span,
+            first=part.first,
+            last=part.last,
+            det="def",
+            pronoun=pronoun,
+            block=part.block,
+            body_of=(part.lemma, part.noun_span),
+        )
+        rel.supporters = [owner]
 
 
 ALONG = frozenset({"along", "alongside"})
@@ -805,42 +866,57 @@ def _region_of_a_place(registry: Registry, rel: RelationPosi) -> bool:
 
 
 def _side_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
-    """A side phrase right after the supporter of a supporting relation places that supporter,
-    unless what it names could stand on that supporter too: "three women on a bench in front of a
-    wall" (the bench is in front of it), but "a lamp on the desk behind the laptop" (the laptop is
-    on the desk as well, docs/architecture.md §7)."""
+    """A side phrase (or "between") right after the supporter of a supporting relation places that
+    supporter, unless what it names could stand on that supporter too: "three women on a bench in
+    front of a wall" (the bench is in front of it), "a man on a motorbike in front of a shop", "a
+    man in a hammock between two palm trees" (what has no top that things stand on holds only its
+    own dependent), but "a lamp on the desk behind the laptop" (the laptop is on the desk as well,
+    docs/architecture.md §7). After what one sits or stands at, a much bigger landmark beside or
+    above it places that thing: "a girl at a desk in front of a building", "tourists at a table
+    under a tree". After "around" a thing, the phrase places the thing, the ring with it: "chairs
+    around a table by the window", "tourists around a guide in front of the cathedral"."""
     spec, side = registry.get(first.name), registry.get(second.name)
-    if spec is None or side is None or side.side is None:
+    if spec is None or side is None:
         return False
+    sided = side.side is not None or (side.arity == 2 and side.support is None and not side.groups)
     close = spec.orients and spec.arity == 1 and spec.support is None and spec.side is None
-    if spec.support not in ("top", "inside") and not close:
+    if not (sided or (close and side.support == "below")):
         return False
-    if len(first.supporters) != 1 or len(second.supporters) != 1:
+    ring = spec.groups and spec.arity == 1 and sided  # "tourists around a guide in front of the cathedral"
+    if spec.support not in ("top", "inside") and not close and not ring:
         return False
-    holder, other = first.supporters[0], second.supporters[0]
-    if (
-        holder.drop is not None
-        or holder.part
-        or holder.pronoun
-        or other.pronoun
-        or other.drop not in (None, "building")
-    ):
+    if len(first.supporters) != 1 or not second.supporters or (len(second.supporters) != 1 and side.arity != 2):
         return False
+    holder, others = first.supporters[0], second.supporters
+    if holder.drop is not None or holder.part or holder.pronoun:
+        return False
+    if any(o.pronoun or o.drop not in (None, "building") for o in others):
+        return False
+    if ring:  # what stands around a thing goes with it: the thing is there ("chairs around a table by the window")
+        return True
+    if close and side.support == "below":
+        # "tourists at a table under a tree", "a boy at the desk under the window": what one sits
+        # at stands under it (a person or a door one stands at is under nothing of its own)
+        kind = lx.kind_like(holder.lemma)
+        return kind is not None and not kind.opening and not lx.is_being(holder.lemma)
     if close:  # "a girl sitting at a desk in front of a building": the desk is in front of it
-        return _much_bigger(other.lemma, holder.lemma)
-    base = lx.kind_of(holder.lemma)
-    if base is None or not base.surface:
+        return all(_much_bigger(o.lemma, holder.lemma) for o in others)
+    base = lx.kind_like(holder.lemma)
+    if base is None:
         return False
     # a building or a ground (a terrace, a meadow) stands on no one's top: "sheep in the meadow
     # behind the terrace" puts the meadow behind it
-    if lx.is_building(other.lemma) or lx.is_ground_kind(other.lemma):
+    if all(lx.is_building(o.lemma) or lx.is_ground_kind(o.lemma) for o in others):
         return True
     if base.ground or base.flat:
         # "a girl on the grass next to her dog": the dog is on the grass as well; "men on a lawn
         # in front of a house": a house stands on no lawn, the lawn is in front of it
-        kind = lx.kind_like(other.lemma)
-        return kind is not None and kind.category == "building"
-    return not fits_on_top(base, lx.kind_of(other.lemma))
+        return all((kind := lx.kind_like(o.lemma)) is not None and kind.category == "building" for o in others)
+    if not base.surface and spec.support == "top":
+        return True  # "a man on a horse next to a fountain": nothing else stands on a horse
+    # "kids in a car in front of a house" (the car is), "a dog in the car next to a suitcase" (a
+    # suitcase is in a car too: the dog is beside it)
+    return not any(fits_on_top(base, lx.kind_like(o.lemma)) for o in others)
 
 
 def _ground_of_holder(registry: Registry, first: RelationPosi, second: RelationPosi) -> bool:
@@ -971,7 +1047,7 @@ def _much_bigger(big: str, small: str) -> bool:
         return False
     if lx.is_building(big):
         return not lx.is_building(small)
-    a, b = lx.kind_of(big), lx.kind_of(small)
+    a, b = lx.kind_like(big), lx.kind_like(small)  # sizes decide: "a picnic table" is a table's
     if a is None or b is None:
         return False
     return a.dims[0] * a.dims[1] >= BIGGER * b.dims[0] * b.dims[1]
@@ -1004,7 +1080,8 @@ def _choose_dependents(
 def _not_held_past(
     items: list[Item], dependents: list[NounPosi], standalone: list[NounPosi]
 ) -> tuple[list[NounPosi], list[NounPosi]]:
-    """ "a waiter carrying a tray through the restaurant", "a woman carrying a jug past the well":
+    """ "a waiter carrying a tray through the restaurant", "a woman carrying a jug past the well",
+    "a boy carrying plates to the table":
     a noun after a spatial preposition that names no relation is where one goes, not what the
     holder holds; it stays in the scene unrelated (its phrase is reported), the held thing before
     it keeps the holding."""
@@ -1015,7 +1092,7 @@ def _not_held_past(
         and isinstance(prev, Word)
         and prev.relation is None
         and prev.pos == "ADP"
-        and prev.lower in lx.SPATIAL_PREPOSITIONS
+        and (prev.lower in lx.SPATIAL_PREPOSITIONS or prev.lower in lx.GOAL_PREPOSITIONS)
     }
     held = [np for np in dependents if id(np) not in after_preposition]
     if not held or len(held) == len(dependents):
