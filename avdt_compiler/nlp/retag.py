@@ -25,6 +25,7 @@ from .lexicon import (
     has_physical_sense,
     is_being,
     is_verb_lemma,
+    is_wordnet_compound,
     kind_of,
     number_value,
     participle_stem,
@@ -52,6 +53,7 @@ def repair_tags(block: Block) -> None:
     fix_modal_nouns(block)
     fix_compound_heads(block)
     fix_hyphened_nouns(block)
+    fix_compound_halves_read_as_verbs(block)
     fix_nouns_read_as_verbs(block)
     fix_plural_opening_read_as_verb(block)
     fix_participles_read_as_nouns(block)
@@ -123,6 +125,27 @@ def fix_compound_heads(block: Block) -> None:
             and (after is None or after.pos not in ("NOUN", "PROPN", "ADJ"))
             and wordnet_lemma(f"{before.lower} {w.lower}") is not None
         ):
+            w.pos, w.tag, w.lemma = "NOUN", "NN", w.lower
+
+
+# What may come before the first half of a compound noun inside its noun phrase (no subject).
+_BEFORE_COMPOUND = frozenset({"DET", "NUM", "ADJ", "CCONJ", "PUNCT"})
+
+
+def fix_compound_halves_read_as_verbs(block: Block) -> None:
+    """ "a beach with umbrellas and deck chairs": the first half of a compound noun WordNet knows
+    whole, read as a verb in its base form with the compound's head as its object, is part of that
+    noun when nothing before it in the block could be the verb's subject (a noun or a pronoun)."""
+    words = block.words
+    for n in range(len(words) - 1):
+        w, head = words[n], words[n + 1]
+        if w.pos != "VERB" or w.tag not in ("VB", "VBP") or w.relation is not None or not w.text.isalpha():
+            continue
+        if head.pos != "NOUN" or head.relation is not None or not head.text.isalpha():
+            continue
+        if any(x.pos not in _BEFORE_COMPOUND for x in words[:n]):
+            continue
+        if is_wordnet_compound(f"{w.lower} {head.lemma}"):
             w.pos, w.tag, w.lemma = "NOUN", "NN", w.lower
 
 

@@ -294,10 +294,16 @@ def _name_run(words: list[Word], j: int) -> int:
     """One past the last capitalised word of the name that starts at j ("the dog Rex")."""
     m = j
     while m < len(words) and words[m].is_nounish and words[m].text.isalpha() and _inside(words, m):
-        if words[m].relation is not None:
+        if words[m].relation is not None or _modelled_acronym(words[m]):
             break
         m += 1
     return m
+
+
+def _modelled_acronym(w: Word) -> bool:
+    """ "a flat screen TV": a word in capitals that names a thing the catalog models is the noun
+    itself, written as its abbreviation, not a name."""
+    return len(w.text) > 1 and w.text.isupper() and lx.kind_of(w.lower) is not None
 
 
 def _foreign_run(words: list[Word], k: int, found: list[Writing]) -> Writing | None:
