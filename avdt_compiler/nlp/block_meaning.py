@@ -68,6 +68,7 @@ class Fact:
     fronted: bool = False  # a bare noun phrase the phrases before it place: "On the desk, a lamp"
     plural_verb: bool = False  # its block's first finite verb is plural: "(…,) are standing by the van"
     described: list[str] = field(default_factory=list)  # room parts it describes ("the back wall is white"): "it" later
+    opens_with: bool = False  # its block opens with "with": ", with a lamp on top" (its holder is the clause before's)
 
     @property
     def nouns(self) -> list[NounPosi]:

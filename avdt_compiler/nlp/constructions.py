@@ -21,7 +21,7 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .both_sides import side_walls
 from .ellipsis import list_ends_in_ellipsis
-from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part
+from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part, middle_relation
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
 from .tokens import Word, make_span
@@ -165,20 +165,22 @@ def _of_pair(outer: NounPosi, inner: NounPosi, extra: list[Fact]) -> NounPosi:
         extra.append(Fact([outer], [], outer.span))  # only for its note
         inner.span = make_span(outer.span.start, inner.span.end)
         return inner
+    whole = _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer))
+    # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
+    if whole and (
+        lx.is_component(outer.lemma)
+        or lx.builds_part(inner.lemma, outer.lemma)  # "the shelves of the bookcase": its own model's
+        or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma))
+    ):
+        inner.of_part = outer.lemma
+        # "a bird on the roof of the house", "the wheel of the bicycle", "on the brickwork of a
+        # house" (what it is built of), "snow on the roofs of the houses" (several wholes, no
+        # contents): the whole; a part WordNet alone knows stays a landmark by its whole ("the
+        # flag at the stern of the boat")
+        return inner
     if inner.plural and inner.drop is None:
         extra.append(_holding_fact(inner, outer, HOLDING, make_span(outer.span.start, inner.span.end)))
-    elif _whole_of(outer, inner) and not (_is_building_noun(inner) and _is_opening_noun(outer)):
-        # ("the door of the house is red": the door, the house's opening, docs/architecture.md §13)
-        if (
-            lx.is_component(outer.lemma)
-            or lx.builds_part(inner.lemma, outer.lemma)  # "the shelves of the bookcase": its own model's
-            or (lx.is_building_material(outer.lemma) and is_building_kind(inner.lemma))
-        ):
-            inner.of_part = outer.lemma
-            # "a bird on the roof of the house", "the wheel of the bicycle", "on the brickwork of a
-            # house" (what it is built of): the whole; a part WordNet alone knows stays a landmark
-            # by its whole ("the flag at the stern of the boat")
-            return inner
+    elif whole:
         # "the steps of a building", "the entrance of the hotel": both are things, the first by the second
         extra.append(_holding_fact(outer, inner, HOLDING, make_span(outer.span.start, inner.span.end)))
     elif inner.drop is None and is_mass(inner) and lx.is_substance(inner.lemma):
@@ -210,8 +212,11 @@ def _by_what_it_is_of(out: list[Item], registry: Registry) -> None:
 
 def _whole_of(outer: NounPosi, inner: NounPosi) -> bool:
     """ "the roof of the house", "the steps of a building": a singular thing of another thing (not
-    its contents, which are bare: "a bottle of wine"), which the text names and the scene keeps."""
-    if outer.drop is not None or outer.det != "def" or outer.pronoun or inner.pronoun or inner.part or inner.plural:
+    its contents, which are bare: "a bottle of wine"), which the text names and the scene keeps;
+    also of several definite ones ("the roofs of the houses"), which no contents are."""
+    if outer.drop is not None or outer.det != "def" or outer.pronoun or inner.pronoun or inner.part:
+        return False
+    if inner.plural and inner.det != "def":
         return False
     return inner.drop in (None, "building") and inner.det != "bare"
 
@@ -310,6 +315,8 @@ def with_constructions(
             if to_it:
                 _pronoun_is_the_place(items, k, out)
                 _side_of_the_room(items, k, out)
+            if not any(isinstance(y, NounPosi) for y in out):
+                _stand_in_as_it(items, k)
             out.append(held)  # "a man stands with a dog beside the car": a co-dependent
             continue
         if held.writing and not holder.writing:
@@ -320,7 +327,10 @@ def with_constructions(
             _, k = _held_relation(items, k)
             continue
         room_part = held.part not in (None, "room")  # "a house with a kitchen" is the scene's room
-        if (held.drop == "place" or room_part) and holder.drop != "room" and is_wordnet_part(holder.lemma, held.lemma):
+        own = is_wordnet_part(holder.lemma, held.lemma) or (
+            held.drop == "place" and is_building_kind(holder.lemma) and is_own_part(holder.lemma, held.lemma)
+        )  # "a house with a balcony": the building's own, no place that sets the scene
+        if (held.drop == "place" or room_part) and holder.drop != "room" and own:
             # "a house with five storeys": a part of it (the linker's note), no scene-setting place;
             # "a house with three floors": its storeys, not the room's floor
             held.drop, held.part = None, None
@@ -361,6 +371,17 @@ def with_constructions(
             name = HOLDING  # "a house with a chimney on top": a part of the house wherever it is
         elif name != HOLDING:
             holder = _subject_for_it(out, holder, getattr(items[k - 1], "pronoun", None))
+        if (
+            region is None
+            and name == HOLDING
+            and k < len(items)
+            and not _is_part(holder, held, registry)  # "a tower with two windows in the centre": its own
+            and (middle := _middle_of(holder, items[k], registry))
+        ):
+            # "a lake with an island in the middle", "a table with a vase in the centre": the
+            # middle of the holder, not of the scene; in or on it (DESIGN §15: "in the middle of
+            # the table" is on the table)
+            name, k = middle, k + 1
         if region is None and name == HOLDING and k < len(items) and _is_region(items[k], registry):
             if not _is_part(holder, held, registry):
                 # "two girls with a mountain in the background": the mountain's, the nearest noun;
@@ -435,6 +456,33 @@ def _is_region(x: Item, registry: Registry | None) -> bool:
     """A relation phrase of a scene region (arity 0, docs/architecture.md §15)."""
     spec = registry.get(x.name) if registry is not None and isinstance(x, RelationMark) else None
     return spec is not None and spec.arity == 0
+
+
+def _stand_in_as_it(items: list[Item], k: int) -> None:
+    """ "a small table by the window, with a lamp on top": a "with" that opens its block after a
+    comma has its holder in the clause before, so the landmark it leaves unsaid (`ellipsis`'s
+    stand-in) is read as a plain "it", as "with a lamp on it" is: what that clause is about."""
+    j = k
+    while j < len(items) and isinstance(items[j], Word) and items[j].tag in ("VBG", "VBN"):
+        j += 1
+    if j + 1 < len(items) and isinstance(items[j], RelationMark) and isinstance(items[j + 1], NounPosi):
+        stand_in = items[j + 1]
+        if stand_in.ellipsis is not None and not stand_in.ellipsis.region:
+            stand_in.ellipsis = None
+
+
+def _middle_of(holder: NounPosi, x: Item, registry: Registry | None) -> str | None:
+    """The relation that puts a companion in the middle of its holder, when `x` is the scene region
+    of the middle ("in the middle", "in the centre") and the holder a thing the catalog models (no
+    place, room, view or being, whose middle is the scene's): `holding.middle_relation`."""
+    spec = registry.get(x.name) if registry is not None and isinstance(x, RelationMark) else None
+    if spec is None or spec.arity != 0 or spec.region != (1, 1):
+        return None
+    if holder.pronoun or holder.part or holder.drop is not None or not holder.lemma:
+        return None
+    if lx.is_being(holder.lemma) or lx.is_view(holder.lemma) or lx.kind_like(holder.lemma) is None:
+        return None
+    return middle_relation(holder.lemma, registry)
 
 
 def _region_at(items: list[Item], k: int, registry: Registry | None) -> bool:

@@ -78,6 +78,7 @@ def join_sentence(facts: list[Fact], extras: list[Fact], sink: Sink, registry: R
     """The facts of one sentence after dropping non-objects and joining fragments; `extras` (from
     with / of / has constructions) are cleaned too and come last, unjoined."""
     warned: set[int] = set()
+    _holders_before_commas(facts)  # "a small table by the window, with a lamp and a clock on top"
     bind_ellipses(facts, extras, registry)  # "… with palm trees, lamps and flags in front": of the holder
     _name_elided_holders(facts, extras, registry)
     placed = {id(np) for f in facts + extras for np in f.dependents}  # nouns a relation of their own places
@@ -214,8 +215,9 @@ def _not_in_what_is_smaller(facts: list[Fact], sink: Sink, registry: Registry) -
         fact.dependents = [np for np in fact.dependents if np not in big]
         for np in big:
             r = next(r for r in small if _too_big_for(np, r))
+            why = "is set into a wall" if _an_opening(np) else f"is far bigger than '{r.supporters[0].lemma}'"
             sink.warning(
-                f"'{np.lemma}' is far bigger than '{r.supporters[0].lemma}', listed with things {r.phrase} it: "
+                f"'{np.lemma}' {why}, listed with things {r.phrase} it: "
                 f"not {r.phrase} it too; '{r.phrase} the {r.supporters[0].lemma}' is left out for it",
                 np.noun_span,
                 code="nlp-implausible",
@@ -234,10 +236,17 @@ def _smaller_support(r: RelationPosi, registry: Registry) -> bool:
 
 
 def _too_big_for(np: NounPosi, r: RelationPosi) -> bool:
+    """Whether the noun cannot be on or in the relation's one thing with the others listed there: it
+    is far bigger (a stall in no basket), or it is an opening set into a wall ("a shop window with
+    shoes and bags on shelves": the window is on no shelf)."""
     kind, base = lx.kind_like(np.lemma), lx.kind_like(r.supporters[0].lemma)
     if kind is None or base is None:
         return False
-    return min(footprint_ratios(kind, base)) > FAR_BIGGER
+    return kind.opening or min(footprint_ratios(kind, base)) > FAR_BIGGER
+
+
+def _an_opening(np: NounPosi) -> bool:
+    return bool(getattr(lx.kind_like(np.lemma), "opening", False))
 
 
 def _stands_on_the_floor(lemma: str) -> bool:
@@ -315,6 +324,36 @@ def _drop_parts(facts: list[Fact], sink: Sink) -> list[Fact]:
 
 def _named(fact: Fact) -> list[NounPosi]:
     return [s for r in fact.relations for s in r.supporters if not (s.pronoun or s.part or s.drop)]
+
+
+def _holders_before_commas(facts: list[Fact]) -> None:
+    """ "a small table by the window, with a lamp and a clock on top", "a white cloth on the table,
+    with two glasses": a block that opens with "with" and names things, no relation of their own,
+    has its holder in the clause before, that clause's subject (not the last landmark: the lamp is
+    not by the window, nor a further landmark of it); its list goes on as any "with" list."""
+    for n, (previous, fact) in enumerate(zip(facts, facts[1:]), start=1):
+        if not fact.opens_with or fact.relations or fact.has_verb or fact.standalone or not fact.dependents:
+            continue
+        if _list_ends_in_a_region(facts[n + 1 :]):
+            continue  # "houses in the foreground, with a hill and rocks in the background": the scene's
+        if any(np.pronoun or np.part or np.elided for np in fact.dependents):
+            continue
+        holder = next((np for np in previous.dependents if not (np.pronoun or np.part or np.elided)), None)
+        if holder is None or not holder.lemma or holder.drop not in (None, "building"):
+            continue
+        fact.relations = [RelationPosi(HOLDING, [holder], fact.span)]
+        fact.held_by = fact.list_holder = holder
+
+
+def _list_ends_in_a_region(later: list[Fact]) -> bool:
+    """Whether the bare noun blocks that go on after an "and" end in a block placed by scene regions
+    only ("…, with a hill and rocks in the background")."""
+    for fact in later:
+        if not fact.and_right_before or fact.has_verb:
+            return False
+        if fact.relations:
+            return all(not r.supporters and not r.negated for r in fact.relations)
+    return False
 
 
 def _name_elided_holders(facts: list[Fact], extras: list[Fact], registry: Registry) -> None:
@@ -447,7 +486,12 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             joined.append(fact)  # "two cars …, a red one and a blue one": each is one of them
             continue
         if _is_fragment(fact):
-            if joined and _after_fronted(joined, fact):
+            if fact.opens_with and not waiting_nouns and _list_ends_in_a_region(facts[n + 1 :]):
+                # "cottages in the foreground, with a lake and hills in the background": the list's
+                # region is the lake's too, the scene's parts the "with" adds
+                waiting_nouns.extend(fact.dependents)
+                waiting_closed = fact.and_right_before
+            elif joined and _after_fronted(joined, fact):
                 # "On the table, a vase", "on the left (before the man) a desk and a vase": the
                 # phrases set in front are the fragment's; it is no further supporter of the last one
                 fact.last_role, fact.fronted = "dependent", True
@@ -465,7 +509,13 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
                     _append_fragment(main, fact, registry)
             elif joined and _placed_item_before(joined[-1], registry):
                 joined.append(fact)  # "a shower on the left, a toilet and a sink": the toilet is not on the left
-            elif joined:
+            elif joined and joined[-1].relations and joined[-1].last_role == "supporter" and _has_company(fact, extras):
+                # "a bookshelf next to the door, an armchair with a lamp behind it": a noun its own
+                # "with" places things by is an item of its own, no further landmark of the last
+                joined.append(fact)
+            elif joined and not (joined[-1].placed and not joined[-1].relations):
+                # (after nouns placed where avdtc cannot say, the fragment waits for its own list:
+                # "the roofs below, the sea and two islands in the distance")
                 _append_fragment(joined[-1], fact, registry)
             elif n + 1 < len(facts) and _goes_on_with_list(
                 fact,
@@ -497,11 +547,21 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             # "a blackboard and more kids sitting at their desks": the participle is the kids'
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
             waiting_nouns = []
-        elif waiting_nouns and _item_of_its_own(fact, waiting_closed, facts[n + 1 :]):
+        elif waiting_nouns and (
+            _item_of_its_own(fact, waiting_closed, facts[n + 1 :]) or _placed_its_company(waiting_nouns, fact, extras)
+        ):
             # "a hall with sofas and armchairs, a piano on the left", "a wardrobe, a lamp on the desk
             # and a rug on the floor": the place is the piano's, the lamp's, not the whole list's
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
             waiting_nouns = []
+        elif waiting_nouns and (by_part := _holder_by_its_part(waiting_nouns, holders, fact, sink)) is not None:
+            # "a car with bikes and boxes on the roof", "a house with a bench and pots under the
+            # window": where on its holder the list's last item is, which says nothing of where the
+            # holder is (as `constructions` reads one item); the holder is not on its own roof
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+            waiting_nouns = []
+            fact.with_part = [(fact.dependents[0].lemma, by_part.lemma, r.span, False) for r in fact.relations]
+            fact.relations, fact.held_by = [RelationPosi(HOLDING, [by_part], fact.span)], by_part
         elif waiting_nouns:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
@@ -663,6 +723,9 @@ def _drop_non_objects(
             sink.warning(
                 f"the relation '{r.name}' has no object after it; it is ignored", r.span, code="nlp-no-supporter"
             )
+            # "the roofs of the old town below, the sea and two islands in the distance": the text
+            # said where its nouns are, unmodelled; they are no items of the list after them
+            fact.placed = bool(fact.dependents)
     fact.relations = kept
 
 
@@ -1076,6 +1139,56 @@ def _append_fragment(previous: Fact, fragment: Fact, registry: Registry) -> None
             np.role = "supporter"
     else:
         previous.dependents.extend(fragment.dependents)
+
+
+def _has_company(fragment: Fact, extras: list[Fact] | None) -> bool:
+    """Whether a "with" construction (`extras`) places things by a noun of the fragment."""
+    nouns = {id(np) for np in fragment.dependents}
+    return any(
+        id(s) in nouns for f in extras or [] if f.dependents for r in f.relations if not r.negated for s in r.supporters
+    )
+
+
+def _holder_by_its_part(nouns: list[NounPosi], holders: set[int], fact: Fact, sink: Sink) -> NounPosi | None:
+    """The waiting holder of a "with" list that the fact goes on with after an "and", when every
+    landmark of the fact is a part of that holder ("… and boxes on the roof" of a car) or its own
+    ("a cupboard with plates and cups on its shelves"); else None."""
+    holder = nouns[-1]
+    if id(holder) not in holders or holder.pronoun or not holder.lemma or lx.is_being(holder.lemma):
+        return None
+    if not fact.and_right_before or fact.has_verb or fact.standalone or not fact.dependents or not fact.relations:
+        return None
+    if any(np.pronoun or np.part or lx.is_being(np.lemma) for np in fact.dependents):
+        return None
+    landmarks = [s for r in fact.relations for s in r.supporters]
+    if not landmarks or any(not r.supporters or r.negated for r in fact.relations):
+        return None
+    text = sink.source.text if sink.source is not None else ""
+    return holder if all(_own_part(holder, s) or _its_own(s, text) for s in landmarks) else None
+
+
+def _its_own(np: NounPosi, text: str) -> bool:
+    """A noun phrase that opens with "its" ("on its shelves"): the thing's own, said of what "it" is."""
+    words = text[np.span.start : np.span.end].lower().split()
+    return bool(words) and words[0] == "its"
+
+
+def _placed_its_company(nouns: list[NounPosi], fact: Fact, extras: list[Fact] | None) -> bool:
+    """ "a pier with boats on the left, a hotel on the right": the last waiting noun holds a "with"
+    list that its block already placed (a region or a relation of the companions' own), so the
+    block said where its things are and is an item of its own; the relation after the comma is
+    the next item's, not the whole list's ("sand, stones and boulders in the background")."""
+    if fact.and_right_before or fact.has_verb or not fact.dependents or not nouns:
+        return False
+    last = nouns[-1]
+    return any(
+        f.relations
+        and f.relations[0].name == HOLDING
+        and len(f.relations[0].supporters) == 1
+        and f.relations[0].supporters[0] is last
+        and any(r.name != HOLDING and not r.inherited and not r.negated for r in f.relations[1:])
+        for f in extras or []
+    )
 
 
 def _wears_no_being(r: RelationPosi, fragment: Fact, registry: Registry) -> bool:

@@ -151,7 +151,8 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
     for fact in facts:
         if fact.list_holder is not None and fact.list_holder.lemma:
             holder, it = fact.list_holder, _it_of(fact, fact.list_holder)
-            run = [f for f in extras if _holds(f, holder)]
+            # ", with a mirror and a clock on top": a block that opened with "with" holds its own list
+            run = [f for f in extras if _holds(f, holder)] + ([fact] if _holds(fact, holder) else [])
             continue
         if holder is not None and it is not None and _ends_list_on_it(fact):
             # "a table with plates, cups and a basket on it", "a rack by the door with two coats and

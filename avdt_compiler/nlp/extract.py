@@ -118,6 +118,7 @@ def analyse_sentence(
         items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         main.after_and, main.and_right_before = block.after_and, block.and_right_before
+        main.opens_with = bool(block.words) and block.words[0].lower == "with"
         mains.append(main)
         extras.extend(more)
     mains = continue_held_outfits(

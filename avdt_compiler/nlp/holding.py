@@ -97,6 +97,18 @@ def held_relation(holder: str, held: str, count: int, registry: Registry) -> str
     return _name(registry.first(lambda s: s.groups) if count >= 2 else beside)
 
 
+def middle_relation(holder: str, registry: Registry) -> str | None:
+    """The relation of a thing in the middle of `holder` ("a lake with an island in the middle"):
+    as `held_relation` holds things by a ground, inside one that is flat land (a square, a
+    meadow), on top of a raised one (a hill) or of any other thing with a top to use (a table, a
+    pond the catalog models flat), else inside it."""
+    if lx.is_ground_kind(holder):
+        top = _raised(holder)
+    else:
+        top = lx.has_usable_top(holder)
+    return _name(registry.supporting("top" if top else "inside"))
+
+
 RAISED_GROUND = 0.2  # metres: a ground higher than a kerb (a hill, a stage) is one things are on
 
 

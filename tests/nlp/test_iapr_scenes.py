@@ -9,6 +9,20 @@ import pytest
 from nlp_helpers import codes, compile_text, counts, triples
 
 
+def test_a_holder_whose_companions_have_a_region_is_an_item_of_its_own():
+    # the region after the comma is the hotel's, not the whole list's: the jetty is not on the right
+    ir, _ = compile_text("a jetty with two rowing boats on the left , a small hotel on the right .")
+    got = triples(ir)
+    assert ("hotel", "on_right", ()) in got
+    assert not any(d == "jetty" and r == "on_right" for d, r, _ in got)
+
+
+def test_a_bare_list_before_a_region_still_shares_it():
+    ir, _ = compile_text("pebbles , shells and driftwood in the foreground .")
+    got = triples(ir)
+    assert {("pebble", "in_foreground", ()), ("shell", "in_foreground", ())} <= got
+
+
 @pytest.mark.parametrize(
     "text, noun",
     [
@@ -22,6 +36,58 @@ def test_the_first_half_of_a_compound_read_as_a_verb_is_part_of_the_noun(text, n
     assert any(d == noun for d, _, _ in triples(ir))  # a companion of the holder, placed
 
 
+def test_a_with_list_that_goes_on_by_a_part_of_the_holder_does_not_move_the_holder():
+    ir, sink = compile_text("a van with ladders and boxes on the roof .")
+    got = triples(ir)
+    assert not any(d == "van" for d, _, _ in got)  # the van is on nothing
+    assert any(d == "box" and s == ("van",) for d, _, s in got)
+    assert "roof" not in counts(ir)
+    assert "nlp-part" in codes(sink)  # said, not silently dropped
+
+
+def test_a_with_list_that_goes_on_under_a_window_of_the_house():
+    ir, _ = compile_text("a cottage with a bench and flower pots under the window .")
+    got = triples(ir)
+    assert not any(d == "cottage" for d, _, _ in got)
+    assert "window" not in counts(ir)
+
+
+def test_an_opening_is_not_on_the_shelves_its_goods_are_on():
+    ir, sink = compile_text("a shop window with hats and scarves on glass shelves .")
+    got = triples(ir)
+    assert not any(d == "shop window" and s == ("shelf",) for d, _, s in got)
+    assert ("scarf", "on", ("shelf",)) in got
+    assert "nlp-implausible" in codes(sink)
+
+
+def test_a_fragment_with_its_own_companions_is_no_further_landmark():
+    ir, _ = compile_text("a wardrobe next to the door , a sofa with a floor lamp behind it .")
+    got = triples(ir)
+    assert ("wardrobe", "beside", ("door",)) in got
+    assert ("floor lamp", "behind", ("sofa",)) in got
+    assert not any(d == "wardrobe" and "sofa" in s for d, _, s in got)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("a pond with a small fountain in the middle .", ("fountain", "on", ("pond",))),
+        ("a town square with a bronze statue in the centre .", ("statue", "in", ("town square",))),
+        ("a coffee table with a bowl of fruit in the middle .", ("bowl", "on", ("coffee table",))),
+    ],
+)
+def test_in_the_middle_after_a_companion_is_the_middle_of_its_holder(text, expected):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected in got
+    assert not any(r == "in_centre" for _, r, _ in got)
+
+
+def test_in_the_middle_after_a_place_stays_the_scenes_middle():
+    ir, _ = compile_text("a wide field with a lone oak tree in the middle .")
+    assert any(r == "in_centre" for _, r, _ in triples(ir))
+
+
 def test_a_thing_in_capitals_the_catalog_models_is_the_noun_not_a_name():
     ir, sink = compile_text("a large plasma TV on the wall opposite the sofa .")
     got = triples(ir)
@@ -33,3 +99,72 @@ def test_a_name_in_capitals_after_a_noun_stays_a_name():
     ir, sink = compile_text("the ferry Stella is moored next to the pier .")
     assert ("ferry", "beside", ("pier",)) in triples(ir)
     assert "nlp-name" in codes(sink)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "an old oak chest under the window , with a folded quilt on top .",
+            {("chest", "under", ("window",)), ("quilt", "on", ("chest",))},
+        ),
+        (
+            "a low dresser next to the bed , with a mirror and a clock on top .",
+            {("dresser", "beside", ("bed",)), ("mirror", "on", ("dresser",)), ("clock", "on", ("dresser",))},
+        ),
+        (
+            "a narrow bench by the door , with a basket .",
+            {("bench", "beside", ("door",)), ("basket", "on", ("bench",))},
+        ),
+    ],
+)
+def test_a_with_after_a_comma_is_the_clause_befores_subject(text, expected):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert expected <= got
+    assert not any(
+        d in ("chest", "dresser", "bench") and s in (("basket",), ("mirror",), ("quilt",)) for d, _, s in got
+    )
+
+
+def test_a_list_after_fronted_phrases_keeps_them_when_its_last_noun_holds_something():
+    ir, _ = compile_text("On the right ( behind the sofa ) a tall lamp and a jug with tulips .")
+    got = triples(ir)
+    assert ("jug", "on_right", ()) in got and ("lamp", "on_right", ()) in got
+
+
+def test_nouns_placed_by_a_phrase_without_landmark_are_no_items_of_the_next_list():
+    ir, sink = compile_text("red fishing boats below , a chapel and a lighthouse in the distance .")
+    got = triples(ir)
+    assert {("chapel", "in_background", ()), ("lighthouse", "in_background", ())} <= got
+    assert not any(d == "fishing boat" for d, _, _ in got)
+    assert "nlp-no-supporter" in codes(sink)
+
+
+def test_a_with_list_after_a_comma_that_ends_in_a_region_is_the_scenes():
+    ir, _ = compile_text("a stone bridge in the foreground , with a mill and tall poplars in the background .")
+    got = triples(ir)
+    assert {("mill", "in_background", ()), ("poplar", "in_background", ())} <= got
+    assert not any(d in ("mill", "poplar") and s == ("bridge",) for d, _, s in got)
+
+
+def test_parts_of_several_wholes_name_the_wholes():
+    ir, _ = compile_text("three pigeons on the roofs of the cottages .")
+    got = triples(ir)
+    assert ("pigeon", "on", ("cottage",)) in got
+    assert "roof" not in counts(ir)
+
+
+def test_a_with_list_that_goes_on_to_its_own_shelves_keeps_the_holder_in_place():
+    ir, _ = compile_text("a dresser with jugs and bowls on its shelves .")
+    got = triples(ir)
+    assert not any(d == "dresser" for d, _, _ in got)
+    assert any(d == "bowl" and s == ("dresser",) for d, _, s in got)
+
+
+def test_a_balcony_of_a_building_is_its_part_not_a_place_or_a_room():
+    ir, sink = compile_text("a pink villa with a balcony on the upper floor .")
+    assert ir.room is None
+    assert "villa" in counts(ir) and "balcony" not in counts(ir)
+    assert not any(d == "villa" for d, _, _ in triples(ir))
+    assert "nlp-part" in codes(sink)
