@@ -738,10 +738,16 @@ class Linker:
                 found = found or people(dependents + supporters)[:1]
         else:
             found = []
+            spec = self.state.registry.get(relation) if relation else None
+            on_top = spec is not None and spec.support == "top"
             for dependents, supporters, relations in reversed(self.state.recent):
                 opposite = np.pronoun == "its" and _other_side(self.state.registry, relation) in relations
                 first, then = (supporters, dependents) if opposite else (dependents, supporters)
-                found = _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
+                if on_top:
+                    # "a photo on the wall above the fireplace, candles on top of it": what hangs on a
+                    # wall with no top to use holds nothing on it; the fireplace does
+                    found = _fitting(self._with_tops(first), np.pronoun) or _fitting(self._with_tops(then), np.pronoun)
+                found = found or _fitting(first, np.pronoun) or _fitting(then, np.pronoun)
                 if not found and np.pronoun in lx.PRONOUNS_PLURAL:  # "a car next to a truck … behind them"
                     found = _fitting(dependents + [o for o in supporters if o not in dependents], np.pronoun)
                 if found:
@@ -751,6 +757,18 @@ class Linker:
         for o in found:
             self._seen(o, np)
         return found
+
+    def _with_tops(self, objs: list[Obj]) -> list[Obj]:
+        """The objects that do not hang on a wall without a top to use (a picture, a photo)."""
+        return [o for o in objs if not self._hung_without_top(o)]
+
+    def _hung_without_top(self, obj: Obj) -> bool:
+        registry = self.state.registry
+        on_wall = any(
+            getattr(registry.get(name), "support", None) == "top" and sups and all(s.startswith("wall") for s in sups)
+            for name, sups in obj.dependent_of
+        )
+        return on_wall and not obj.part and not lx.has_usable_top(obj.noun)
 
     def _name_elided(self, np: NounPosi) -> bool:
         """ "A girl sits on the bed. Another one stands by the window.": a "one" whose sentence names

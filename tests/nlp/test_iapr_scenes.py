@@ -168,3 +168,15 @@ def test_a_balcony_of_a_building_is_its_part_not_a_place_or_a_room():
     assert "villa" in counts(ir) and "balcony" not in counts(ir)
     assert not any(d == "villa" for d, _, _ in triples(ir))
     assert "nlp-part" in codes(sink)
+
+
+def test_on_top_of_it_skips_what_hangs_on_a_wall_without_a_top():
+    ir, _ = compile_text("a large painting on the wall above the chest of drawers , two vases on top of it .")
+    got = triples(ir)
+    assert not any(d == "vase" and s == ("painting",) for d, _, s in got)
+    assert any(d == "vase" and r == "on" for d, r, _ in got)
+
+
+def test_on_it_still_names_a_shelf_on_the_wall():
+    ir, _ = compile_text("a narrow shelf on the wall above the desk , three books on it .")
+    assert ("book", "on", ("shelf",)) in triples(ir)
