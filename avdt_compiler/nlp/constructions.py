@@ -285,6 +285,9 @@ def with_constructions(
         # "a shed with a bike behind (it)", "a barn with three horses on a hill": where the held
         # thing is, or where the building stands, makes the building an object to stand by
         placed = _held_relation(items, k + step + 1)[0] != HOLDING or _ground_after(items, k + step + 1)
+        # "taxis in front of a hotel with a sign above the entrance": where the held thing is, by a
+        # thing named after it, when the building is itself a landmark of its block
+        placed = placed or _placed_after_a_landmark(out, items, k + step + 1)
         # "a hotel with palm trees, lamps and flags in front": the list ends where they are
         placed = placed or (words is not None and isinstance(x, Word) and list_ends_in_ellipsis(words, x.i))
         if holder is not None and holder.drop == "building" and not placed and not _is_part(holder, held, registry):
@@ -358,6 +361,13 @@ def with_constructions(
                 target = _holding_fact(held, holder, name, make_span(holder.span.start, held.span.end))
                 extra.append(target)
             target.with_part.append((held.lemma, holder.lemma, phrase, not kept or _is_part(holder, held, registry)))
+            continue
+        if name == HOLDING and kept and (own := _held_own_relation(out, holder, items, k, registry, words)) is not None:
+            # "taxis in front of a hotel with a sign above the entrance": the phrase after the
+            # held noun of a holder that is itself a landmark places the held noun, not the taxis
+            extra.append(Fact([held], [own], make_span(held.span.start, own.span.end)))
+            held.role = "dependent"
+            k += 2
             continue
         stand_in = items[k - 1].ellipsis if name != HOLDING else None
         region = None
@@ -456,6 +466,39 @@ def _is_region(x: Item, registry: Registry | None) -> bool:
     """A relation phrase of a scene region (arity 0, docs/architecture.md §15)."""
     spec = registry.get(x.name) if registry is not None and isinstance(x, RelationMark) else None
     return spec is not None and spec.arity == 0
+
+
+def _placed_after_a_landmark(out: list[Item], items: list[Item], k: int) -> bool:
+    """A relation phrase and a named noun at `k`, in a block whose last noun before the "with" is a
+    landmark (a relation phrase comes before it)."""
+    if not (k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi)):
+        return False
+    if items[k + 1].pronoun or items[k + 1].ellipsis is not None:
+        return False
+    nouns = [n for n, y in enumerate(out) if isinstance(y, NounPosi)]
+    return bool(nouns) and any(isinstance(y, RelationMark) for y in out[: nouns[-1]])
+
+
+def _held_own_relation(
+    out: list[Item], holder: NounPosi, items: list[Item], k: int, registry: Registry | None, words: list[Word] | None
+) -> RelationPosi | None:
+    """The relation of a phrase and its noun right after a "with" noun, when the holder is a
+    landmark of its block (a relation phrase comes before it) and the phrase places something by a
+    named thing, no scene region nor "it": the held noun's own, not the block's dependent's."""
+    if not (k + 1 < len(items) and isinstance(items[k], RelationMark) and isinstance(items[k + 1], NounPosi)):
+        return None
+    landmark = items[k + 1]
+    if landmark.pronoun or landmark.ellipsis is not None or _is_region(items[k], registry):
+        return None
+    if k + 2 < len(items) and _is_word(items[k + 2], "of"):
+        return None  # "… on the corner of the street": the of-construction is read later
+    at = next((n for n, y in enumerate(out) if y is holder), None)
+    if at is None or not any(isinstance(y, RelationMark) for y in out[:at]):
+        return None
+    mark = items[k]
+    landmark.role = "supporter"
+    phrase = " ".join(w.lower for w in words[mark.first : mark.last + 1]) if words is not None else ""
+    return RelationPosi(mark.name, [landmark], make_span(mark.span.start, landmark.span.end), phrase=phrase)
 
 
 def _stand_in_as_it(items: list[Item], k: int) -> None:

@@ -180,3 +180,17 @@ def test_on_top_of_it_skips_what_hangs_on_a_wall_without_a_top():
 def test_on_it_still_names_a_shelf_on_the_wall():
     ir, _ = compile_text("a narrow shelf on the wall above the desk , three books on it .")
     assert ("book", "on", ("shelf",)) in triples(ir)
+
+
+@pytest.mark.parametrize(
+    "text, held, wrong",
+    [
+        ("two vans in front of a bakery with a green awning above the door .", "awning", "van"),
+        ("a bench in front of a cottage with a wheelbarrow next to the shed .", "wheelbarrow", "bench"),
+    ],
+)
+def test_a_phrase_after_the_with_noun_of_a_landmark_is_not_the_blocks_dependents(text, held, wrong):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert any(d == held for d, _, _ in got)
+    assert not any(d == wrong and r != "in_front_of" for d, r, _ in got)
