@@ -65,11 +65,14 @@ class Linker:
         self._picked: dict[tuple[int, int], Obj] = {}  # (first, last word) of a phrase -> the instance it picked
         self._sourcing = False  # the fact being linked has SOURCE relations (`_source`)
         self._sources: list[tuple[list[Obj], Obj, NounPosi, RelationPosi]] = []  # placed at the sentence's end
+        # the landmark "it" named last in this sentence, and the latest remembered fact before it
+        self._landmark_it: tuple[str, list[Obj], object] | None = None
 
     def start_sentence(self, comment: str) -> None:
         self.comment = comment
         self._sentence_objs = []
         self._picked = {}
+        self._landmark_it = None
 
     def link(self, fact: Fact) -> None:
         """Link one fact: its supporters, then its dependents, then record the relations."""
@@ -263,7 +266,7 @@ class Linker:
         if np.part:
             return [self.state.part(np.part)]  # the room's wall, corner, ceiling: no object of its own
         if np.pronoun:
-            return self._antecedent(np, relation)
+            return self._landmark_antecedent(np, relation)
         if np.elided and not self._name_elided(np):
             return []  # "The other one holds a lamp." with nothing named before: warned
         state = self.state
@@ -718,6 +721,28 @@ class Linker:
             return self.state.instance(np.lemma, np.attrs, -1)
         return self.state.split((fitting or rest)[0])
 
+    def _landmark_antecedent(self, np: NounPosi, relation: str) -> list[Obj]:
+        """ "a bed in the corner, a small window above it and a wardrobe next to it": a landmark "it"
+        right after a fact whose landmark was "it" too (no other fact between, same sentence) names
+        the same thing, not that fact's dependent; else `_antecedent`."""
+        recent = self.state.recent
+        said = self._landmark_it
+        if (
+            said is not None
+            and said[0] == np.pronoun
+            and np.pronoun in lx.PRONOUNS_SINGULAR
+            and len(recent) >= 2
+            and recent[-2] is said[2]
+            and all(o.id in self.state.by_id for o in said[1])
+        ):
+            found = said[1]
+            for o in found:
+                self._seen(o, np)
+        else:
+            found = self._antecedent(np, relation)
+        self._landmark_it = (np.pronoun, found, recent[-1] if recent else None) if found else None
+        return found
+
     def _antecedent(self, np: NounPosi, relation: str = "") -> list[Obj]:
         """ "it": the latest single dependent; "they": the latest group; "which": the noun before it.
         A fact whose dependents do not fit offers its supporters ("Two cats sleep on the sofa.
@@ -752,11 +777,26 @@ class Linker:
                     found = _fitting(dependents + [o for o in supporters if o not in dependents], np.pronoun)
                 if found:
                     break
+            if np.pronoun in lx.PRONOUNS_PLURAL and not found:
+                found = self._items_of_this_sentence()
         if not found:
             self.sink.warning(f"cannot tell what '{np.pronoun}' refers to; it is left out", np.span, code="nlp-pronoun")
         for o in found:
             self._seen(o, np)
         return found
+
+    def _items_of_this_sentence(self) -> list[Obj]:
+        """ "a glass building on the left, a stone church on the right and a tram in front of them":
+        "them" with no group in one fact names the single dependents of the facts just before, one
+        apiece, when this sentence named them (two at least)."""
+        here = {id(o) for _, o in self._sentence_objs}
+        items: list[Obj] = []
+        for dependents, _, _ in reversed(self.state.recent):
+            if len(dependents) != 1 or id(dependents[0]) not in here or dependents[0].part:
+                break
+            if dependents[0] not in items:
+                items.insert(0, dependents[0])
+        return items if len(items) >= 2 else []
 
     def _with_tops(self, objs: list[Obj]) -> list[Obj]:
         """The objects that do not hang on a wall without a top to use (a picture, a photo)."""

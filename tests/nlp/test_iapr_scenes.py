@@ -194,3 +194,28 @@ def test_a_phrase_after_the_with_noun_of_a_landmark_is_not_the_blocks_dependents
     got = triples(ir)
     assert any(d == held for d, _, _ in got)
     assert not any(d == wrong and r != "in_front_of" for d, r, _ in got)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "a cot by the wall , a shelf above it and a small rug next to it .",
+            {("shelf", "above", ("cot",)), ("rug", "beside", ("cot",))},
+        ),
+        (
+            "a tall palm in the courtyard , a bench under it and a bicycle behind it .",
+            {("bench", "under", ("palm",)), ("bicycle", "behind", ("palm",))},
+        ),
+    ],
+)
+def test_a_second_landmark_it_in_a_sentence_names_what_the_first_named(text, expected):
+    ir, _ = compile_text(text)
+    assert expected <= triples(ir)
+
+
+def test_them_after_items_placed_one_by_one_names_those_items():
+    ir, sink = compile_text("a street lamp on the left , a white van on the right and a wooden bench between them .")
+    got = triples(ir)
+    assert ("bench", "between", ("street lamp", "van")) in got
+    assert "nlp-pronoun" not in codes(sink)
