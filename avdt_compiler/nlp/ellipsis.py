@@ -121,6 +121,25 @@ def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
     return j >= len(words) or words[j].pos in ("PUNCT", "CCONJ")
 
 
+def list_ends_on_it(words: list[Word], start: int) -> bool:
+    """Whether the "with" list after words[start] ends in a relation phrase to a plain "it" or
+    "them" that ends the clause ("a cafe with tables and parasols in front of it"): noun phrases,
+    commas and "and"s, then the phrase and the pronoun."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if words[j].pos not in _LIST_TAGS and words[j].text not in (",", "-"):
+            return False
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return False
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    if j >= len(words) or words[j].lower not in ("it", "them"):
+        return False
+    return j + 1 >= len(words) or words[j + 1].pos in ("PUNCT", "CCONJ")
+
+
 def _side_noun(x: Item | None) -> NounPosi | None:
     if isinstance(x, NounPosi) and x.drop == "part" and not x.of_part and x.lemma in SIDE_NOUNS:
         return x
@@ -164,6 +183,12 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
             if len(relations) == 1 and spec is not None and spec.support in ("top", "inside"):
                 for f in run:
                     if not _parts_or_worn(f, holder, registry):
+                        f.relations = [RelationPosi(r.name, [it], r.span, phrase=r.phrase) for r in relations]
+            elif len(relations) == 1 and spec is not None and spec.side is not None and it is holder:
+                # "a cafe with tables and parasols in front of it": what stands by the holder anyway
+                # (no top or inside holds it) stands where the last of the list does
+                for f in run:
+                    if _by_its_side(f, holder, registry):
                         f.relations = [RelationPosi(r.name, [it], r.span, phrase=r.phrase) for r in relations]
             holder, it, run = None, None, []
             continue
@@ -235,6 +260,16 @@ def _parts_or_worn(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
     """Whether the fact's nouns are parts of the holder ("a church with towers and a spire on top")
     or clothes it wears ("a man with a hat and a dog behind"): held, wherever the rest stands."""
     return all(held_relation(holder.lemma, np.lemma, np.quantity, registry) in (None, WEAR) for np in fact.dependents)
+
+
+def _by_its_side(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """Whether every noun of the fact stands by the holder when held (no support relation holds it)."""
+    for np in fact.dependents:
+        name = held_relation(holder.lemma, np.lemma, np.quantity, registry)
+        spec = registry.get(name) if name else None
+        if spec is None or spec.support:
+            return False
+    return bool(fact.dependents)
 
 
 def _holds(fact: Fact, holder: NounPosi) -> bool:

@@ -219,3 +219,16 @@ def test_them_after_items_placed_one_by_one_names_those_items():
     got = triples(ir)
     assert ("bench", "between", ("street lamp", "van")) in got
     assert "nlp-pronoun" not in codes(sink)
+
+
+def test_a_with_list_on_it_by_a_side_takes_the_side_for_all_that_stand_by_the_holder():
+    ir, _ = compile_text("a small pub with benches and flower tubs in front of it .")
+    got = triples(ir)
+    assert ("bench", "in_front_of", ("pub",)) in got
+    assert ("flower tub", "in_front_of", ("pub",)) in got
+
+
+def test_a_with_list_on_it_by_a_side_keeps_what_stands_on_the_holder():
+    ir, _ = compile_text("a desk with two books and a stool in front of it .")
+    got = triples(ir)
+    assert ("book", "on", ("desk",)) in got and ("stool", "in_front_of", ("desk",)) in got
