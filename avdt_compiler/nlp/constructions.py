@@ -20,7 +20,7 @@ from ..relations import ANY_SIDE, Registry
 from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .both_sides import side_walls
-from .ellipsis import list_ends_in_ellipsis, list_ends_on_it
+from .ellipsis import list_ends_in_ellipsis, list_ends_on_ground, list_ends_on_it
 from .holding import held_relation, is_building_kind, is_own_part, is_wordnet_part, middle_relation
 from .nounphrase import Item, NounPosi
 from .phrases import RelationMark
@@ -292,6 +292,8 @@ def with_constructions(
         placed = placed or (words is not None and isinstance(x, Word) and list_ends_in_ellipsis(words, x.i))
         # "a cafe with tables and parasols in front of it": the list ends where they all are
         placed = placed or (words is not None and isinstance(x, Word) and list_ends_on_it(words, x.i))
+        # "a restaurant with tables and chairs on a terrace": the list ends on a ground, as one item does
+        placed = placed or (words is not None and isinstance(x, Word) and list_ends_on_ground(words, x.i))
         if holder is not None and holder.drop == "building" and not placed and not _is_part(holder, held, registry):
             holder = None  # "a school with ten pupils": a building's own parts only, no companions
         each = holder is None and _each_holder(out)

@@ -23,7 +23,15 @@ from . import lexicon as lx
 from .block_meaning import HOLDING, Fact, RelationPosi
 from .both_sides import is_both_sides, side_walls
 from .ellipsis import bind_ellipses
-from .holding import fits_on_top, footprint_ratios, held_relation, is_own_part, region_side
+from .holding import (
+    fits_on_top,
+    footprint_ratios,
+    held_relation,
+    is_building_kind,
+    is_own_part,
+    is_raised_ground,
+    region_side,
+)
 from .nounphrase import NounPosi
 
 _DROP_MESSAGES = {
@@ -562,6 +570,11 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             waiting_nouns = []
             fact.with_part = [(fact.dependents[0].lemma, by_part.lemma, r.span, False) for r in fact.relations]
             fact.relations, fact.held_by = [RelationPosi(HOLDING, [by_part], fact.span)], by_part
+        elif waiting_nouns and _support_not_for_holder(waiting_nouns, holders, fact, registry):
+            # "a restaurant with tables and chairs on a terrace": the list's last things stand on
+            # what the holder does not stand on (`_takes_support`); the holder stays out of it
+            joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
+            waiting_nouns = []
         elif waiting_nouns:
             fact.dependents[:0] = waiting_nouns
             waiting_nouns = []
@@ -871,6 +884,11 @@ def _takes_support(holder: NounPosi, r: RelationPosi, registry: Registry) -> boo
     base = lx.kind_like(s.lemma)
     if base is None:
         return False
+    building = is_building_kind(holder.lemma) or kind.category == "building"  # "an inn": the catalog's house
+    if base.ground and building and not is_raised_ground(s.lemma):
+        # "a restaurant with tables and chairs on a terrace": a building's flat ground (a terrace, a
+        # courtyard) is where its list stands, not what the building stands on (a hill is)
+        return False
     if base.flat or base.ground:
         return True  # a rug, a terrace, a meadow: what stands on the floor stands on it
     if support == "top":
@@ -1139,6 +1157,18 @@ def _append_fragment(previous: Fact, fragment: Fact, registry: Registry) -> None
             np.role = "supporter"
     else:
         previous.dependents.extend(fragment.dependents)
+
+
+def _support_not_for_holder(nouns: list[NounPosi], holders: set[int], fact: Fact, registry: Registry) -> bool:
+    """Whether the fact goes on with the "with" list of the waiting holder after an "and" and holds
+    its things on or in one thing the holder would not stand on or in (`_takes_support`)."""
+    holder = nouns[-1]
+    if id(holder) not in holders or holder.pronoun or not holder.lemma or lx.is_being(holder.lemma):
+        return False
+    if not fact.and_right_before or fact.has_verb or not fact.dependents or not fact.relations:
+        return False
+    supports = [r for r in fact.relations if getattr(registry.get(r.name), "support", None) in _STANDS]
+    return len(supports) == len(fact.relations) and not any(_takes_support(holder, r, registry) for r in supports)
 
 
 def _has_company(fragment: Fact, extras: list[Fact] | None) -> bool:

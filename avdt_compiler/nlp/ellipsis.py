@@ -100,13 +100,29 @@ def mark_ellipses(items: list[Item], words: list[Word], registry: Registry) -> l
 _LIST_TAGS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "CCONJ", "ADV"})  # noun phrases, "and"
 
 
+def _list_word(words: list[Word], j: int) -> bool:
+    """A word of a list of noun phrases: a noun phrase's word, a comma, an "and", or the first half
+    of a compound noun the tagger read as a verb ("deck chairs", `retag` mends it in its block)."""
+    w = words[j]
+    if w.pos in _LIST_TAGS or w.text in (",", "-"):
+        return True
+    after = words[j + 1] if j + 1 < len(words) else None
+    return (
+        w.pos == "VERB"
+        and w.tag in ("VB", "VBP")
+        and after is not None
+        and after.pos == "NOUN"
+        and lx.is_wordnet_compound(f"{w.lower} {after.lemma.lower()}")
+    )
+
+
 def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
     """Whether the "with" list after words[start] ends in a relation phrase whose landmark is left
     unsaid, across its commas and "and"s ("a hotel with palm trees, lamps and flags in front"):
     noun phrases, then the phrase, then the end of the clause or a side noun with no "of"."""
     j = start + 1
     while j < len(words) and words[j].relation is None:
-        if words[j].pos not in _LIST_TAGS and words[j].text not in (",", "-"):
+        if not _list_word(words, j):
             return False  # a verb or a preposition of its own: the list is not only nouns
         j += 1
     if j >= len(words) or j == start + 1:
@@ -127,7 +143,7 @@ def list_ends_on_it(words: list[Word], start: int) -> bool:
     commas and "and"s, then the phrase and the pronoun."""
     j = start + 1
     while j < len(words) and words[j].relation is None:
-        if words[j].pos not in _LIST_TAGS and words[j].text not in (",", "-"):
+        if not _list_word(words, j):
             return False
         j += 1
     if j >= len(words) or j == start + 1:
@@ -138,6 +154,25 @@ def list_ends_on_it(words: list[Word], start: int) -> bool:
     if j >= len(words) or words[j].lower not in ("it", "them"):
         return False
     return j + 1 >= len(words) or words[j + 1].pos in ("PUNCT", "CCONJ")
+
+
+def list_ends_on_ground(words: list[Word], start: int) -> bool:
+    """Whether the "with" list after words[start] ends in a relation phrase to a ground the catalog
+    models ("a restaurant with tables and chairs on a terrace"): noun phrases, commas and "and"s,
+    the phrase, then a noun phrase whose noun is a ground."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if not _list_word(words, j):
+            return False
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return False
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    while j < len(words) and words[j].pos in ("DET", "NUM", "ADJ"):
+        j += 1
+    return j < len(words) and words[j].pos == "NOUN" and lx.is_ground_kind(words[j].lemma.lower())
 
 
 def _side_noun(x: Item | None) -> NounPosi | None:

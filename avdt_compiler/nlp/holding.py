@@ -112,6 +112,11 @@ def middle_relation(holder: str, registry: Registry) -> str | None:
 RAISED_GROUND = 0.2  # metres: a ground higher than a kerb (a hill, a stage) is one things are on
 
 
+def is_raised_ground(lemma: str) -> bool:
+    """A ground that rises above the land around it (`_raised`): a hill, a dune, a stage."""
+    return lx.is_ground_kind(lemma) and _raised(lemma)
+
+
 def _raised(lemma: str) -> bool:
     """A ground that rises above the land around it (a hill, a dune, a stage), not flat land one
     is in (a meadow, a courtyard, a lawn, a square): the catalog kind's height."""

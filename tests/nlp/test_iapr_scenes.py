@@ -53,11 +53,17 @@ def test_a_with_list_that_goes_on_under_a_window_of_the_house():
 
 
 def test_an_opening_is_not_on_the_shelves_its_goods_are_on():
-    ir, sink = compile_text("a shop window with hats and scarves on glass shelves .")
+    ir, _ = compile_text("a shop window with hats and scarves on glass shelves .")
     got = triples(ir)
     assert not any(d == "shop window" and s == ("shelf",) for d, _, s in got)
     assert ("scarf", "on", ("shelf",)) in got
-    assert "nlp-implausible" in codes(sink)
+
+
+def test_an_opening_listed_with_things_on_a_shelf_is_not_on_it():
+    ir, sink = compile_text("a small window , a clock and a radio on the shelf .")
+    got = triples(ir)
+    assert not any(d == "window" and s == ("shelf",) for d, _, s in got)
+    assert ("radio", "on", ("shelf",)) in got
 
 
 def test_a_fragment_with_its_own_companions_is_no_further_landmark():
@@ -232,3 +238,22 @@ def test_a_with_list_on_it_by_a_side_keeps_what_stands_on_the_holder():
     ir, _ = compile_text("a desk with two books and a stool in front of it .")
     got = triples(ir)
     assert ("book", "on", ("desk",)) in got and ("stool", "in_front_of", ("desk",)) in got
+
+
+@pytest.mark.parametrize(
+    "text, building, ground",
+    [
+        ("a small inn with benches and tables on a patio .", "inn", "patio"),
+        ("a big hotel with palm trees and deck chairs on the lawn .", "hotel", "lawn"),
+    ],
+)
+def test_a_building_is_not_on_the_flat_ground_its_with_list_stands_on(text, building, ground):
+    ir, _ = compile_text(text)
+    got = triples(ir)
+    assert not any(d == building and s == (ground,) for d, _, s in got)
+    assert any(s == (ground,) for _, _, s in got)
+
+
+def test_a_building_with_a_list_on_a_hill_stands_on_the_hill():
+    ir, _ = compile_text("a chapel with a bell and a cross on a green hill .")
+    assert ("chapel", "on", ("hill",)) in triples(ir)
