@@ -100,13 +100,29 @@ def mark_ellipses(items: list[Item], words: list[Word], registry: Registry) -> l
 _LIST_TAGS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "CCONJ", "ADV"})  # noun phrases, "and"
 
 
+def _list_word(words: list[Word], j: int) -> bool:
+    """A word of a list of noun phrases: a noun phrase's word, a comma, an "and", or the first half
+    of a compound noun the tagger read as a verb ("deck chairs", `retag` mends it in its block)."""
+    w = words[j]
+    if w.pos in _LIST_TAGS or w.text in (",", "-"):
+        return True
+    after = words[j + 1] if j + 1 < len(words) else None
+    return (
+        w.pos == "VERB"
+        and w.tag in ("VB", "VBP")
+        and after is not None
+        and after.pos == "NOUN"
+        and lx.is_wordnet_compound(f"{w.lower} {after.lemma.lower()}")
+    )
+
+
 def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
     """Whether the "with" list after words[start] ends in a relation phrase whose landmark is left
     unsaid, across its commas and "and"s ("a hotel with palm trees, lamps and flags in front"):
     noun phrases, then the phrase, then the end of the clause or a side noun with no "of"."""
     j = start + 1
     while j < len(words) and words[j].relation is None:
-        if words[j].pos not in _LIST_TAGS and words[j].text not in (",", "-"):
+        if not _list_word(words, j):
             return False  # a verb or a preposition of its own: the list is not only nouns
         j += 1
     if j >= len(words) or j == start + 1:
@@ -119,6 +135,44 @@ def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
         if j < len(words) and words[j].lower == "of":
             return False
     return j >= len(words) or words[j].pos in ("PUNCT", "CCONJ")
+
+
+def list_ends_on_it(words: list[Word], start: int) -> bool:
+    """Whether the "with" list after words[start] ends in a relation phrase to a plain "it" or
+    "them" that ends the clause ("a cafe with tables and parasols in front of it"): noun phrases,
+    commas and "and"s, then the phrase and the pronoun."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if not _list_word(words, j):
+            return False
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return False
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    if j >= len(words) or words[j].lower not in ("it", "them"):
+        return False
+    return j + 1 >= len(words) or words[j + 1].pos in ("PUNCT", "CCONJ")
+
+
+def list_ends_on_ground(words: list[Word], start: int) -> bool:
+    """Whether the "with" list after words[start] ends in a relation phrase to a ground the catalog
+    models ("a restaurant with tables and chairs on a terrace"): noun phrases, commas and "and"s,
+    the phrase, then a noun phrase whose noun is a ground."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if not _list_word(words, j):
+            return False
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return False
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    while j < len(words) and words[j].pos in ("DET", "NUM", "ADJ"):
+        j += 1
+    return j < len(words) and words[j].pos == "NOUN" and lx.is_ground_kind(words[j].lemma.lower())
 
 
 def _side_noun(x: Item | None) -> NounPosi | None:
@@ -151,7 +205,8 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
     for fact in facts:
         if fact.list_holder is not None and fact.list_holder.lemma:
             holder, it = fact.list_holder, _it_of(fact, fact.list_holder)
-            run = [f for f in extras if _holds(f, holder)]
+            # ", with a mirror and a clock on top": a block that opened with "with" holds its own list
+            run = [f for f in extras if _holds(f, holder)] + ([fact] if _holds(fact, holder) else [])
             continue
         if holder is not None and it is not None and _ends_list_on_it(fact):
             # "a table with plates, cups and a basket on it", "a rack by the door with two coats and
@@ -163,6 +218,12 @@ def bind_ellipses(facts: list[Fact], extras: list[Fact], registry: Registry) -> 
             if len(relations) == 1 and spec is not None and spec.support in ("top", "inside"):
                 for f in run:
                     if not _parts_or_worn(f, holder, registry):
+                        f.relations = [RelationPosi(r.name, [it], r.span, phrase=r.phrase) for r in relations]
+            elif len(relations) == 1 and spec is not None and spec.side is not None and it is holder:
+                # "a cafe with tables and parasols in front of it": what stands by the holder anyway
+                # (no top or inside holds it) stands where the last of the list does
+                for f in run:
+                    if _by_its_side(f, holder, registry):
                         f.relations = [RelationPosi(r.name, [it], r.span, phrase=r.phrase) for r in relations]
             holder, it, run = None, None, []
             continue
@@ -234,6 +295,16 @@ def _parts_or_worn(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
     """Whether the fact's nouns are parts of the holder ("a church with towers and a spire on top")
     or clothes it wears ("a man with a hat and a dog behind"): held, wherever the rest stands."""
     return all(held_relation(holder.lemma, np.lemma, np.quantity, registry) in (None, WEAR) for np in fact.dependents)
+
+
+def _by_its_side(fact: Fact, holder: NounPosi, registry: Registry) -> bool:
+    """Whether every noun of the fact stands by the holder when held (no support relation holds it)."""
+    for np in fact.dependents:
+        name = held_relation(holder.lemma, np.lemma, np.quantity, registry)
+        spec = registry.get(name) if name else None
+        if spec is None or spec.support:
+            return False
+    return bool(fact.dependents)
 
 
 def _holds(fact: Fact, holder: NounPosi) -> bool:
