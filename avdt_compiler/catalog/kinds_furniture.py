@@ -660,7 +660,7 @@ SPECS = [
         (0.085, 0.015, 0.085),
         "picture",
         NEUFERT,
-        "switch, wall switch, light switches, dimmer switch",
+        "wall switch, light switches",
         cat=F,
         mass=0.1,
         material="plastic",

@@ -266,6 +266,13 @@ def test_outlets_and_switches_are_small_things_on_a_wall(noun, kind):
     assert spec.kind.wall_mount and max(spec.kind.dims) < 0.1
 
 
+@pytest.mark.parametrize("noun", ["bell", "bells", "doorbell", "button", "switch"])
+def test_a_plain_switch_draws_no_bells_in(noun):
+    """WordNet's switch is a push button's and a doorbell's ancestor: as a synonym of the light
+    switch it made "a chapel with a bell" a room with a light switch in it."""
+    assert lookup(noun)[0] != "light switch"
+
+
 @pytest.mark.parametrize(
     "noun, kind, most",
     [("stall", "market stall", 2.5), ("fruit stall", "market stall", 2.5), ("newsstand", "kiosk", 3.0)],
