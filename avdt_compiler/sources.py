@@ -45,17 +45,33 @@ def read_bytes(path: str) -> bytes:
         raise UsageError(f"{path}: cannot read: {exc.strerror}") from None
 
 
+_UTF16_BOMS = ((b"\xff\xfe", "utf-16-le"), (b"\xfe\xff", "utf-16-be"))
+
+
 def decode(name: str, data: bytes | str, sink_for: Callable[[Source], Sink]) -> Source | None:
-    """Decode an input as UTF-8 (a leading BOM dropped, CRLF read as LF); undecodable bytes and NUL
-    bytes are errors with a position, reported to `sink_for(source)`, and give None."""
+    """Decode an input as UTF-8 (a leading BOM dropped; CRLF and a lone CR, old Mac line ends,
+    read as LF). A file with a UTF-16 byte order mark (Windows Notepad's "Unicode") is decoded as
+    UTF-16 with a warning; undecodable bytes and NUL bytes are errors with a position, reported to
+    `sink_for(source)`, and give None."""
+    utf16 = None
     if isinstance(data, str):
         text = data
     else:
         if data.startswith(b"\xef\xbb\xbf"):
             data = data[3:]
+        utf16 = next((enc for bom, enc in _UTF16_BOMS if data.startswith(bom)), None)
         try:
-            text = data.decode("utf-8")
+            text = data[2:].decode(utf16) if utf16 else data.decode("utf-8")
         except UnicodeDecodeError as exc:
+            if utf16:
+                good = data[2 : 2 + exc.start - exc.start % 2].decode(utf16)
+                sink_for(Source(name, good + "\ufffd")).error(
+                    f"invalid UTF-16 (the file starts with a UTF-16 byte order mark): bytes at byte offset "
+                    f"{exc.start + 2} cannot be decoded (save the file as UTF-8)",
+                    Span(start=len(good), end=len(good) + 1),
+                    code="invalid-utf16",
+                )
+                return None
             good = data[: exc.start].decode("utf-8")
             sink_for(Source(name, good + "\ufffd")).error(
                 f"invalid UTF-8: byte 0x{data[exc.start]:02x} at byte offset {exc.start} cannot be decoded "
@@ -67,10 +83,32 @@ def decode(name: str, data: bytes | str, sink_for: Callable[[Source], Sink]) -> 
     if "\x00" in text:
         i = text.index("\x00")
         sink_for(Source(name, text)).error(
-            "NUL byte in input: this is not a text file", Span(start=i, end=i + 1), code="binary-input"
+            "NUL byte in input: " + (_utf16_hint(data) or "this is not a text file"),
+            Span(start=i, end=i + 1),
+            code="binary-input",
         )
         return None
-    return Source(name, text.replace("\r\n", "\n"))
+    source = Source(name, text.replace("\r\n", "\n").replace("\r", "\n"))
+    if utf16:
+        sink_for(source).warning(
+            f"the file is UTF-16 ({utf16[-2:].upper()}, by its byte order mark); it was read as such, but avdtc "
+            "expects UTF-8 (save the file as UTF-8)",
+            Span(start=0, end=min(1, len(source.text))),
+            code="utf16-input",
+        )
+    return source
+
+
+def _utf16_hint(data: bytes | str) -> str:
+    """What to say of NUL bytes in a file that looks like UTF-16 without a byte order mark (every
+    other byte NUL, as ASCII text saved as UTF-16), else ''."""
+    if isinstance(data, str) or len(data) < 2:
+        return ""
+    even, odd = data[0::2], data[1::2]
+    for nuls, chars, kind in ((odd, even, "LE"), (even, odd, "BE")):
+        if nuls.count(0) >= 0.9 * len(nuls) and chars.count(0) < 0.1 * len(chars):
+            return f"the file looks like UTF-16 ({kind}) without a byte order mark; save it as UTF-8"
+    return ""
 
 
 def read_source(path: str, sink_for: Callable[[Source], Sink]) -> Source | None:

@@ -34,3 +34,25 @@ def test_unchecked_compiles_stop_after_the_front_end_and_layout_runs_on_request(
     assert not unchecked.failed and unchecked.outputs["dsl"] == b"bowl  on tabel\n"
     staged = compile_text("g.scene", "table\nbowl on table\n", "scene", [], layout=True, options=Options(physics=False))
     assert staged.layout is not None and {p.instance.noun for p in staged.layout.placed} == {"table", "bowl"}
+
+
+def test_a_lone_cr_ends_a_line_as_lf_does():
+    result = compile_text("mac.scene", b"table\rbowl on table\r", "scene", ["dsl"])
+    assert not result.failed and result.outputs["dsl"] == b"table\nbowl  on table\n"
+
+
+def test_utf16_with_a_byte_order_mark_is_read_with_a_positioned_warning():
+    for data in ("table\nbowl on table\n".encode("utf-16"), b"\xfe\xff" + "table\nbowl on table\n".encode("utf-16-be")):
+        result = compile_text("notepad.scene", data, "scene", ["dsl"])
+        assert not result.failed and result.outputs["dsl"] == b"table\nbowl  on table\n"
+        (diag,) = result.sinks[0].items
+        assert diag.code == "utf16-input" and diag.severity.value == "warning" and diag.span.start == 0
+
+
+def test_utf16_without_a_byte_order_mark_is_an_error_that_says_so():
+    result = compile_text("nobom.scene", "table\n".encode("utf-16-le"), "scene", ["dsl"])
+    assert result.failed and result.outputs == {}
+    (diag,) = result.sinks[0].items
+    assert diag.code == "binary-input" and "UTF-16" in diag.message and diag.span.start == 1
+    result = compile_text("bin.scene", b"\x00\x01\x02\x03table", "scene", ["dsl"])
+    assert "UTF-16" not in result.sinks[0].items[0].message
