@@ -39,6 +39,7 @@ from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
+from .plain import plain_text
 from .posi import read_facts
 from .possessive import expand_possessive_sides
 from .retag import repair_tags
@@ -78,7 +79,7 @@ def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) ->
     rooms = RoomReader(sink, registry)
     foreign: list[tuple[Sentence, Verdict]] = []
     sentences, blocks = 0, itertools.count()
-    for sentence in parse(source.text, nlp):
+    for sentence in parse(plain_text(source.text, sink), nlp):
         sentences += 1
         verdict = judge_words([w.text for w in sentence.words])
         if lang_check != "off" and not verdict.english:
