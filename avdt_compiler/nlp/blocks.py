@@ -45,7 +45,7 @@ class Block:
 def is_cut(words: list[Word], k: int) -> bool:
     """Whether token k ends a block (before the two-supporter exception)."""
     w = words[k]
-    if w.relation is not None or (w.writing is not None and w.writing.owner != w.i):
+    if w.relation is not None or w.approximate or (w.writing is not None and w.writing.owner != w.i):
         return False  # a quotation mark or a hyphen of a text: 'the label "Fragile" on it'
     if w.text in CUT_PUNCT or (w.text == "-" and w.space_after and k > 0 and words[k - 1].space_after):
         return not (w.text == "," and (_between_adjectives(words, k) or _each_with(words, k)))

@@ -571,6 +571,19 @@ def _drop_non_objects(
             if said is not None and np.drop is None:
                 setattr(np, attr, None)  # said once
                 report(message.format(said[0], np.lemma), said[1], code=code)
+        if np.count_said is not None and np.drop is None:
+            said, span = np.count_said
+            np.count_said = None  # said once
+            if np.count_rounded:  # "2.5 apples": no whole count was said
+                sink.warning(
+                    f"'{said}' is no whole number of things; avdtc makes {np.quantity} '{np.lemma}'",
+                    span,
+                    code="nlp-count-rounded",
+                )
+            else:  # "twenty or so", "20-30": a rough count, read as its number (the larger of a range)
+                sink.note(
+                    f"'{said}' is a rough count; avdtc makes {np.quantity} '{np.lemma}'", span, code="nlp-count-rough"
+                )
         if np.body_of is not None and np.drop is None:
             part, span = np.body_of
             np.body_of = None  # said once

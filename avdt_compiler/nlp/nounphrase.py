@@ -11,6 +11,7 @@ and material adjectives, compound modifiers and the head noun, whose lemma names
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass, field
 
 from ..ir import Span
@@ -55,6 +56,10 @@ class NounPosi:
     unshown_colour: tuple[str, Span] | None = None
     # "a corridor with doors on both sides": the two walls of the room the sides are (`both_sides`)
     sides: tuple[str, str] | None = None
+    # "twenty or so chairs", "3-5 apples", "2.5 apples": how the count was said and why it is read
+    # as the number it is, for its diagnostic (`coordination`); and whether it needs a warning
+    count_said: tuple[str, Span] | None = None
+    count_rounded: bool = False
 
     @property
     def quantity(self) -> int:
@@ -609,11 +614,16 @@ def _read_determiner(np: NounPosi, words: list[Word], possessed: bool) -> None:
 def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
     """Quantity, ordinal and attributes from the words before the noun (material compounds too)."""
     quantity, half = None, False
+    rough = [w for w in before_noun if w.approximate]
     for w in before_noun:
         lower = w.lower
-        if w.measure:
+        if w.measure or w.approximate:
             continue  # "a two metre high wall": how high, not how many (`retag.fix_measures_before_nouns`)
         value = lx.number_value(lower) if w.pos == "NUM" or lower in lx.NUMBER_WORDS else None
+        if value is None and (written := _written_count(lower)) is not None:
+            value, rounded = written
+            rough.append(w)
+            np.count_rounded = np.count_rounded or rounded
         if value is not None and not (lower in ("a", "an") and w.pos == "DET"):
             quantity = _add_number(quantity, value)
         elif lower in lx.MULTIPLIERS:
@@ -629,10 +639,33 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
     _read_shade(np, before_noun)
     if quantity is not None:
         np.count = max(1, quantity // 2) if half else quantity
+        if rough:
+            at = [k for k, w in enumerate(before_noun) if w in rough or (_counts(w) and not w.measure)]
+            said = before_noun[min(at) : max(at) + 1]
+            np.count_said = ("".join(w.text + (" " if w.space_after else "") for w in said).strip(), span_of(said))
         if np.det == "bare" and quantity == 1 and before_noun[0].lower == "one":
             np.det = "one"
         elif np.det == "bare":
             np.det = "indef"
+
+
+_RANGE = re.compile(r"(\d+)\s*[-–—]\s*(\d+)")
+_DECIMAL = re.compile(r"\d*\.\d+|\d+\.\d*")
+
+
+def _written_count(lower: str) -> tuple[int, bool] | None:
+    """A count written as one token that `number_value` does not read: a range ("20-30", "3–5";
+    the larger number) or a decimal ("2.5": rounded to a whole count, at least one); with
+    whether it was rounded. None for anything else."""
+    if m := _RANGE.fullmatch(lower):
+        return max(int(m.group(1)), int(m.group(2))), False
+    if _DECIMAL.fullmatch(lower):
+        return max(1, int(float(lower) + 0.5)), True
+    return None
+
+
+def _counts(w: Word) -> bool:
+    return w.pos == "NUM" or w.lower in lx.NUMBER_WORDS or w.lower in lx.MULTIPLIERS
 
 
 def _add_number(quantity: int | None, value: int) -> int:

@@ -20,6 +20,7 @@ from __future__ import annotations
 from .blocks import Block
 from .lexicon import (
     MADE_WORDS,
+    MULTIPLIERS,
     POSITION_VERBS,
     color_of,
     has_physical_sense,
@@ -33,6 +34,46 @@ from .lexicon import (
 from .tokens import Word
 
 _PHRASE_STARTERS = frozenset({"DET", "NUM", "ADJ", "NOUN", "PROPN", "PRON", "ADV", "ADP"})
+
+
+_RANGE_WORDS = frozenset({"or", "to", "-", "–", "—"})  # "two or three", "20 to 30", "20-30"
+_VAGUE_TAILS = frozenset({"so", "more", "less", "fewer", "odd"})  # "a dozen or so", "ten or more"
+
+
+def _is_count_word(w: Word) -> bool:
+    return (w.pos == "NUM" or number_value(w.lower) is not None or w.lower in MULTIPLIERS) and w.lower not in (
+        "a",
+        "an",
+    )
+
+
+def mark_approximate_counts(words: list[Word]) -> None:
+    """ "twenty or so chairs", "a dozen or more eggs", "20 to 30 people", "3 - 5 apples": the words
+    of a count people give roughly are one count of the noun after them, not a coordination of two
+    noun phrases ("or" cut the block: "so chairs" lost its number, "dozen" became a noun). The
+    first number of a range and the words joining it are marked `approximate` (the noun phrase
+    reads the last number, and reports the approximation), and are no cut between blocks."""
+    for k in range(len(words) - 2):
+        w, joint, nxt = words[k], words[k + 1], words[k + 2]
+        if not _is_count_word(w) or joint.relation is not None or nxt.relation is not None:
+            continue
+        if joint.text == "-" and not w.space_after and not joint.space_after and w.text.isalpha():
+            continue  # "twenty-five": one number
+        if joint.lower == "or" and nxt.lower in _VAGUE_TAILS:
+            marked = (joint, nxt)
+        elif joint.lower in _RANGE_WORDS and _is_count_word(nxt) and k + 3 < len(words):
+            marked = (w, joint)
+        else:
+            continue
+        after = words[k + 3] if k + 3 < len(words) else None
+        if after is None or not (after.is_nounish or after.pos in ("ADJ", "NUM") or _is_count_word(after)):
+            continue  # "two or more" said of nothing after it
+        for x in marked:
+            x.approximate = True
+            x.pos, x.tag = "ADJ", "JJ"
+        for x in (w, nxt):
+            if x.is_nounish and not x.approximate:  # "a dozen or so": the multiplier is no noun here
+                x.pos, x.tag = "NUM", "CD"
 
 
 def fix_modal_nouns(block: Block) -> None:

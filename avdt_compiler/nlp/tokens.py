@@ -47,6 +47,9 @@ class Word:
     part: str | None = None  # the room part id this word heads ("wall_back"), "room" for a room noun (nlp/room.py)
     writing: Writing | None = None  # the writing this word is a word of, or (its owner) says (nlp/written.py)
     measure: bool = False  # a number or unit of a size before a noun ("a two metre high wall", `retag`)
+    # a word of an approximate count or a range ("a dozen or so", "20 to 30"): no count of its own,
+    # no cut between blocks (`retag.mark_approximate_counts`)
+    approximate: bool = False
 
     def __post_init__(self) -> None:
         self.lower = self.text.lower()

@@ -64,3 +64,40 @@ def test_emoji_are_left_out_with_a_warning_that_names_one():
     ir, sink = compile_text("A dog \U0001f415 sleeps on the rug \U0001f60d\u2764\ufe0f.")
     assert triples(ir) == {("dog", "on", ("rug",))} and set(counts(ir)) == {"dog", "rug"}
     assert "\U0001f415" in _warning(sink, "nlp-not-words").message
+
+
+@pytest.mark.parametrize(
+    "text, noun, count, said",
+    [
+        ("Thirty or so pigeons sit on the roof.", "pigeon", 30, "Thirty or so"),
+        ("A dozen or so eggs are in the basket.", "egg", 12, "A dozen or so"),
+        ("Six or more mugs are on the shelf.", "mug", 6, "Six or more"),
+        ("Four or five mugs are on the shelf.", "mug", 5, "Four or five"),
+        ("8 to 12 stools stand by the counter.", "stool", 12, "8 to 12"),
+        ("4\u20136 pears are in the basket.", "pear", 6, "4\u20136"),
+        ("10 - 15 crates stand by the wall.", "crate", 15, "10 - 15"),
+    ],
+)
+def test_a_rough_count_is_one_count_with_a_note(text, noun, count, said):
+    ir, sink = compile_text(text)
+    assert counts(ir)[noun] == count and len(ir.relations) == 1
+    (diag,) = [d for d in sink.items if d.code == "nlp-count-rough"]
+    assert diag.severity.value == "note" and text[diag.span.start : diag.span.end] == said
+    assert "nlp-non-physical" not in codes(sink)
+
+
+def test_a_hyphened_number_word_is_no_range():
+    ir, sink = compile_text("Thirty-two pigeons sit on the roof.")
+    assert counts(ir)["pigeon"] == 32 and "nlp-count-rough" not in codes(sink)
+
+
+def test_a_decimal_count_is_rounded_with_a_warning():
+    ir, sink = compile_text("3.5 pears are in the basket.")
+    assert counts(ir)["pear"] == 4
+    assert "3.5" in _warning(sink, "nlp-count-rounded").message
+
+
+def test_a_million_is_a_number_and_the_cap_says_so():
+    ir, sink = compile_text("A million pebbles lie on the path by the shed.")
+    assert counts(ir)["pebble"] == 10000
+    assert "1000000" in _warning(sink, "nlp-count").message
