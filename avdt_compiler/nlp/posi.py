@@ -689,6 +689,8 @@ def _assign_roles(
     )
     for r in relations:
         r.negated = negated
+    if negated:
+        _negated_existence(items, dependents + standalone, words)
     _predicative_attributes(items, dependents)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
@@ -697,6 +699,16 @@ def _assign_roles(
         fact.verb_at = next((x.i for x in items if isinstance(x, Word) and x.is_verbish and x.relation is None), None)
         fact.plural_verb = _plural_verb(items)
     return fact
+
+
+def _negated_existence(items: list[Item], nps: list[NounPosi], words: list[Word]) -> None:
+    """ "There aren't any chairs", "there is not a single cup on the desk", "no … nor any lamp": a
+    negated clause that says there is the thing, or names it with "any", says there is none of it
+    — as "no chairs" does. ("A lamp isn't on the desk" keeps the lamp: only its relation is negated.)"""
+    there = any(isinstance(x, Word) and x.lower == "there" and x.dep == "expl" for x in items)
+    for np in nps:
+        if np.drop is None and not np.pronoun and (there or words[np.first].lower == "any"):
+            np.det, np.drop = "none", "negated"
 
 
 ALONG = frozenset({"along", "alongside"})

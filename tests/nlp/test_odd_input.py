@@ -101,3 +101,22 @@ def test_a_million_is_a_number_and_the_cap_says_so():
     ir, sink = compile_text("A million pebbles lie on the path by the shed.")
     assert counts(ir)["pebble"] == 10000
     assert "1000000" in _warning(sink, "nlp-count").message
+
+
+@pytest.mark.parametrize(
+    "text, gone, kept",
+    [
+        ("There aren't any stools by the counter.", "stool", "counter"),
+        ("There is not a single mug on the shelf.", "mug", "shelf"),
+        ("No mug is on the shelf, and there are not any cushions on the sofa.", "cushion", "sofa"),
+    ],
+)
+def test_a_negated_there_is_or_any_says_there_is_none(text, gone, kept):
+    ir, sink = compile_text(text)
+    assert gone not in counts(ir) and kept in counts(ir)
+    assert "nlp-negated" in codes(sink)
+
+
+def test_a_negated_relation_of_a_named_thing_keeps_the_thing():
+    ir, sink = compile_text("A mug isn't on the shelf.")
+    assert counts(ir) == {"mug": 1, "shelf": 1} and "nlp-negation" in codes(sink)
