@@ -21,6 +21,7 @@ from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
 from ..relations import Registry
 from . import lexicon as lx
+from .asides import fold_asides
 from .block_meaning import Fact
 from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
@@ -113,15 +114,16 @@ def analyse_sentence(
     by_first = {m.first: m for m in marks}
     blocks = blocks if blocks is not None else itertools.count()
     report_writing(mark_writing(sentence.words, foreign=english), sentence.words, sink)
-    mains, extras = [], []
+    read, extras = [], []
     mark_approximate_counts(sentence.words)
     for block in cut_blocks(sentence.words, marks, registry):
         repair_tags(block)
         items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         main.after_and, main.and_right_before = block.after_and, block.and_right_before
-        mains.append(main)
+        read.append((block, main))
         extras.extend(more)
+    mains = fold_asides(sentence.words, read, sink)
     mains = continue_held_outfits(
         continue_outfits(continue_depicted(mains, extras, sentence.words), registry, sentence.words), extras
     )

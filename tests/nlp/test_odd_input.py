@@ -120,3 +120,55 @@ def test_a_negated_there_is_or_any_says_there_is_none(text, gone, kept):
 def test_a_negated_relation_of_a_named_thing_keeps_the_thing():
     ir, sink = compile_text("A mug isn't on the shelf.")
     assert counts(ir) == {"mug": 1, "shelf": 1} and "nlp-negation" in codes(sink)
+
+
+def _objects(ir):
+    return {o.noun: dict(o.attributes) for o in ir.objects}
+
+
+@pytest.mark.parametrize(
+    "text, noun, attrs",
+    [
+        ("A stool (tall) is by the counter.", "stool", {"size": "tall"}),
+        ("A crate [green] is by the counter.", "crate", {"color": "green"}),
+        ("A stool (a tall one) is by the counter.", "stool", {"size": "tall"}),
+        ("A bench \u2014 a long pine one \u2014 is by the counter.", "bench", {"size": "long", "material": "pine"}),
+    ],
+)
+def test_an_enclosed_aside_of_describing_words_describes_the_noun_before_it(text, noun, attrs):
+    ir, _ = compile_text(text)
+    assert counts(ir) == {noun: 1, "counter": 1}
+    assert triples(ir) == {(noun, "beside", ("counter",))}
+    assert attrs.items() <= _objects(ir)[noun].items()
+
+
+def test_what_is_put_on_an_aside_noun_goes_on_the_noun_it_describes():
+    ir, _ = compile_text("A bench \u2014 a long pine one \u2014 is by the counter. A jug is on it.")
+    assert ("jug", "on", ("bench",)) in triples(ir) and "pine" not in counts(ir)
+
+
+def test_an_aside_noun_is_another_word_for_the_thing_with_a_note():
+    text = "A fruit (a pear?) lies on the counter."
+    ir, sink = compile_text(text)
+    assert counts(ir) == {"pear": 1, "counter": 1} and triples(ir) == {("pear", "on", ("counter",))}
+    (diag,) = [d for d in sink.items if d.code == "nlp-aside"]
+    assert diag.severity.value == "note" and text[diag.span.start : diag.span.end] == "a pear"
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a clause in brackets is a clause
+        ("There is a crate. (A jug is on it.)", {("jug", "on", ("crate",))}),
+        # an aside with a relation keeps its relation
+        ("A stool (by the counter) is red.", {("stool", "beside", ("counter",))}),
+        # a dash that opens a list opens no aside
+        (
+            "By the counter \u2014 a stool, a crate.",
+            {("stool", "beside", ("counter",)), ("crate", "beside", ("counter",))},
+        ),
+    ],
+)
+def test_brackets_and_dashes_that_hold_no_aside_are_read_as_before(text, expected):
+    ir, sink = compile_text(text)
+    assert triples(ir) == expected and "nlp-aside" not in codes(sink)
