@@ -137,3 +137,15 @@ def test_the_batch_preload_chooses_egl_before_mujoco_without_a_display():
     code = "import os, avdt_compiler.batch.preload, sys; print(os.environ.get('MUJOCO_GL'), 'mujoco' in sys.modules)"
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
     assert proc.stdout.split() == ["egl", "True"], proc.stderr
+
+
+def test_a_flood_of_one_kind_of_warning_is_cut_to_a_count_and_json_keeps_them_all(tmp_path):
+    scene = tmp_path / "junk.scene"
+    scene.write_text("".join(f"zorbex{i}\n" for i in range(25)) + "table\n")
+    text = avdtc_in_process("check", scene)
+    assert text.returncode == 0
+    lines = [line for line in text.err.splitlines() if ": warning: " in line]
+    assert len(lines) == 10 and lines[-1].startswith(f"{scene}:10:1:")
+    (summary,) = [line for line in text.err.splitlines() if ": note: " in line]
+    assert summary.startswith(f"{scene}:11:1: note: 15 more warnings like the ones above")
+    assert len(avdtc_in_process("check", scene, "--diagnostics", "json").err.splitlines()) == 25

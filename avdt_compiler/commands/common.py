@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..diagnostics import Sink, Source, render, to_json
+from ..diagnostics import Diagnostic, Severity, Sink, Source, render, to_json
 from ..sources import UsageError
 
 
@@ -16,8 +16,14 @@ class Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
+MAX_ALIKE = 10  # warnings (or notes) of one kind shown as text; the rest are counted in one line
+
+
 class Reporter:
-    """Prints every sink's diagnostics to standard error, as text or JSON lines, in source order."""
+    """Prints every sink's diagnostics to standard error, as text or JSON lines, in source order.
+    As text, a kind of warning or note (its code) is shown MAX_ALIKE times per input, then one line
+    says how many more there are: 200 repeated sentences or 900 bodies held while settling must not
+    bury the one error or the other warnings. JSON lines carry every diagnostic."""
 
     def __init__(self, json_lines: bool, werror: bool) -> None:
         self.json_lines, self.werror = json_lines, werror
@@ -37,8 +43,25 @@ class Reporter:
         for s in self.sinks:
             if self.werror:
                 s.promote_warnings()
+            shown: dict[str, int] = {}
+            hidden: dict[str, list[Diagnostic]] = {}
             for d in s.in_order():
+                if not self.json_lines and d.code and d.severity is not Severity.ERROR:
+                    shown[d.code] = shown.get(d.code, 0) + 1
+                    if shown[d.code] > MAX_ALIKE:
+                        hidden.setdefault(d.code, []).append(d)
+                        continue
                 print(to_json(d, s.source) if self.json_lines else render(d, s.source), file=sys.stderr)
+            for code, more in hidden.items():
+                first = more[0]
+                kind = f"{first.severity.value}s" if len(more) > 1 else first.severity.value
+                summary = Diagnostic(
+                    Severity.NOTE,
+                    f"{len(more)} more {kind} like the ones above ({code}) are not shown, the first here "
+                    "(--diagnostics json lists them all)",
+                    first.span,
+                )
+                print(render(summary, s.source), file=sys.stderr)
             failed |= s.has_errors()
         self.sinks.clear()
         return failed
