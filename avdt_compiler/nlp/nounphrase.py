@@ -615,10 +615,12 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
     """Quantity, ordinal and attributes from the words before the noun (material compounds too)."""
     quantity, half = None, False
     rough = [w for w in before_noun if w.approximate]
-    for w in before_noun:
+    for k, w in enumerate(before_noun):
         lower = w.lower
         if w.measure or w.approximate:
             continue  # "a two metre high wall": how high, not how many (`retag.fix_measures_before_nouns`)
+        if k + 1 < len(before_noun) and before_noun[k + 1].lower in _PERCENT:
+            continue  # "a 100% wool blanket", "a 50 percent cotton shirt": how much of it, not how many
         value = lx.number_value(lower) if w.pos == "NUM" or lower in lx.NUMBER_WORDS else None
         if value is None and (written := _written_count(lower)) is not None:
             value, rounded = written
@@ -649,6 +651,7 @@ def _read_modifiers(np: NounPosi, before_noun: list[Word]) -> None:
             np.det = "indef"
 
 
+_PERCENT = frozenset({"%", "percent", "per", "pct"})
 _RANGE = re.compile(r"(\d+)\s*[-–—]\s*(\d+)")
 _DECIMAL = re.compile(r"\d*\.\d+|\d+\.\d*")
 

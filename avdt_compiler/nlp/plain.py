@@ -14,7 +14,10 @@ every offset still points into the user's file (as `lines` blanks list markers),
 * an ANSI escape sequence and any other control character blanked;
 * an invisible formatting character (zero-width space and joiner, soft hyphen, direction marks)
   taken out of its word, the word closed up and padded after its end ("ta\u200bble" → "table ");
-* an emoji blanked: avdtc reads words, not pictures.
+* an emoji blanked: avdtc reads words, not pictures; a web or mail address blanked too;
+* scare quotes round lower-case words inside a noun phrase ("a ‘vintage’ lamp") blanked;
+* fullwidth letters and signs ("Ａ table．") and hyphens written as U+2010, U+2011 or a minus sign
+  read as their ASCII forms (the same characters: no warning).
 
 Each kind that was found is reported once, with the position of its first occurrence, saying
 what avdtc did (a warning: the text was read, not as written). A text with none of them is
@@ -36,8 +39,23 @@ _ANSI = r"\x1b\[[0-9;?]*[ -/]*[@-~]"
 _CONTROL = r"[\x01-\x08\x0b\x0e-\x1f\x7f-\x9f]"  # NUL is refused by `sources.decode`; \t \n \f \r are white space
 _INVISIBLE = "\u00ad\u180e\u200b-\u200f\u202a-\u202e\u2060-\u2064\u2066-\u206f\ufeff"
 _EMOJI = "\u2600-\u27bf\u2b00-\u2bff\ufe0e\ufe0f\U0001f000-\U0001faff"
-_ANY = re.compile(f"{_ENTITY}|{_TAG}|{_ANSI}|{_CONTROL}|[{_INVISIBLE}{_EMOJI}]", re.S)
-_MARKUP = re.compile(f"(?P<entity>{_ENTITY})|(?P<tag>{_TAG})|(?P<ansi>{_ANSI})|(?P<control>{_CONTROL})", re.S)
+# a web or mail address, its closing punctuation left to the sentence ("see www.x.com.")
+_ADDRESS = r"(?:https?://|www\.)[^\s<>\"]*[^\s<>\".,;:!?)\]'’”]|[\w.+-]+@[\w-]+(?:\.[\w-]+)*\.[a-zA-Z]{2,}"
+# the same characters in another form: fullwidth ASCII ("Ａ", "．"), hyphens that are no
+# dashes (U+2010, U+2011 non-breaking, U+2212 minus): read as their ASCII forms, said by no warning
+_VARIANT = "\u2010\u2011\u2212\uff01-\uff5e"
+_ANY = re.compile(f"['‘\"“]|{_ENTITY}|{_TAG}|{_ANSI}|{_CONTROL}|{_ADDRESS}|[{_INVISIBLE}{_EMOJI}{_VARIANT}]", re.S)
+_MARKUP = re.compile(
+    f"(?P<entity>{_ENTITY})|(?P<tag>{_TAG})|(?P<ansi>{_ANSI})|(?P<control>{_CONTROL})|(?P<address>{_ADDRESS})", re.S
+)
+_VARIANTS = re.compile(f"[{_VARIANT}]")
+# "a ‘vintage’ lamp", "the 'rustic' chair": scare quotes round lower-case words between a
+# determiner and the rest of the noun phrase say how the word is meant, no writing (a capitalised
+# quotation, "a 'Fragile' label", may be the label's text: `written`); the marks are blanked
+_SCARE = re.compile(
+    r"(?i:\b(?:a|an|the|this|that|these|those|some|my|your|his|her|its|our|their))\s+"
+    r"(?P<open>['‘\"“])(?P<words>[a-z][a-z-]*(?: [a-z][a-z-]*){0,2})(?P<close>['’\"”])(?=\s+[a-z])"
+)
 _WORD_WITH_INVISIBLE = re.compile(f"[^\\s{_INVISIBLE}]*[{_INVISIBLE}][^\\s]*")
 _INVISIBLE_CHAR = re.compile(f"[{_INVISIBLE}]")
 _EMOJI_RUN = re.compile(f"[{_EMOJI}]+")
@@ -69,9 +87,13 @@ def plain_text(text: str, sink: Sink) -> str:
             name = _TAG_NAME.match(m.group())
             block = name is not None and name.group(1).lower() in BLOCK_TAGS
             put(start, end, "\n\n" if block and end - start >= 2 else "")
-        else:
+        else:  # an escape code, a control character, an address: no words of the scene
             put(start, end, "")
         first.setdefault(kind, (start, end, m.group()))
+    for m in _SCARE.finditer(text):
+        chars[m.start("open")] = chars[m.start("close")] = " "
+    for m in _VARIANTS.finditer(text):
+        chars[m.start()] = "-" if m.group() in "\u2010\u2011\u2212" else chr(ord(m.group()) - 0xFEE0)
     now = "".join(chars)
     for m in _WORD_WITH_INVISIBLE.finditer(now):
         word = m.group()
@@ -94,6 +116,7 @@ def _report(first: dict[str, tuple[int, int, str]], sink: Sink) -> None:
         "control": lambda s: f"control characters such as {_code(s)} were read as spaces",
         "invisible": lambda s: f"invisible characters such as {_code(s)} were taken out of the words they were in",
         "emoji": lambda s: f"emoji such as '{s}' were left out: avdtc reads words, not pictures",
+        "address": lambda s: f"web and mail addresses such as '{_short(s)}' were left out: they name no thing to place",
     }
     for kind, (start, end, seen) in sorted(first.items(), key=lambda kv: kv[1][0]):
         sink.warning(what[kind](seen), make_span(start, end), code="nlp-not-words")

@@ -172,3 +172,28 @@ def test_an_aside_noun_is_another_word_for_the_thing_with_a_note():
 def test_brackets_and_dashes_that_hold_no_aside_are_read_as_before(text, expected):
     ir, sink = compile_text(text)
     assert triples(ir) == expected and "nlp-aside" not in codes(sink)
+
+
+def test_web_and_mail_addresses_name_no_thing():
+    text = "A crate (see https://shop.example/crates?id=7) is by the door. A jug, www.jugs.example, is on it."
+    ir, sink = compile_text(text + " Ask kim@mail.example.")
+    assert set(counts(ir)) == {"crate", "door", "jug"} and ("jug", "on", ("crate",)) in triples(ir)
+    assert text[_warning(sink, "nlp-not-words").span.start :].startswith("https://shop.example/crates?id=7)")
+
+
+def test_fullwidth_forms_and_unicode_hyphens_are_their_ascii_characters():
+    ir, sink = compile_text("\uff21 kettle is on the stove\uff0e A half\u2011wall is by the stove.")
+    assert triples(ir) == {("kettle", "on", ("stove",)), ("half-wall", "beside", ("stove",))}
+    assert "nlp-not-words" not in codes(sink)
+
+
+@pytest.mark.parametrize("quoted", ["\u2018antique\u2019", "'antique'", "\u201cantique\u201d"])
+def test_scare_quotes_inside_a_noun_phrase_make_no_object(quoted):
+    plain, _ = compile_text("An antique clock is on the shelf.")
+    ir, _ = compile_text(f"An {quoted} clock is on the shelf.")
+    assert triples(ir) == triples(plain) and counts(ir) == counts(plain)
+
+
+def test_a_percentage_before_a_noun_is_no_count():
+    ir, _ = compile_text("A 100% cotton towel and two 80% wool rugs are on the bench.")
+    assert counts(ir)["towel"] == 1 and sum(n for noun, n in counts(ir).items() if "rug" in noun) == 2
