@@ -99,10 +99,35 @@ def read_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:
         from .dsl import parse
 
         ir = ctx.timed("parse", parse, source, sink, ctx.registry)
+        if sink.has_errors() and (first := _reads_as_english(source.text)) is not None:
+            sink.note(
+                "this file reads like English, not the scene language: English descriptions go in a .txt "
+                "file (or `--from text`)",
+                first,
+                code="scene-looks-english",
+            )
     if not ir.objects and ir.room is None and not sink.has_errors():  # as an empty English text warns
         span = Span(start=0, end=len(source.text)) if source.text.strip() else None
         sink.warning("the scene declares no objects; the stage is empty", span, code="scene-empty")
     return ir
+
+
+_ARTICLES = frozenset({"a", "an", "the", "is", "are", "there"})
+
+
+def _reads_as_english(text: str) -> Span | None:
+    """The first line of a `.scene` text that is English prose, when most of its lines are (they
+    end with a full stop or another sentence mark and have an article or "is" in them), else None."""
+    lines, at, first, prose = [], 0, None, 0
+    for line in text.split("\n"):
+        body = line.split("#", 1)[0].strip()
+        if body:
+            lines.append(body)
+            if body[-1] in ".!?" and _ARTICLES & set(body.lower().rstrip(".!?").split()):
+                prose += 1
+                first = first or Span(start=at, end=at + len(line))
+        at += len(line) + 1
+    return first if lines and 2 * prose > len(lines) else None
 
 
 def to_ir(source: Source, language: str, sink: Sink, ctx: Context) -> SceneIR:

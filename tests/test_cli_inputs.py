@@ -149,3 +149,24 @@ def test_a_flood_of_one_kind_of_warning_is_cut_to_a_count_and_json_keeps_them_al
     (summary,) = [line for line in text.err.splitlines() if ": note: " in line]
     assert summary.startswith(f"{scene}:11:1: note: 15 more warnings like the ones above")
     assert len(avdtc_in_process("check", scene, "--diagnostics", "json").err.splitlines()) == 25
+
+
+def test_scene_files_written_as_people_write_say_what_to_change(tmp_path):
+    cases = {
+        "curly.scene": (
+            "shelf\njar on shelf color \u201cblue\u201d\n",
+            "curly.scene:2:20: error:",
+            "straight double quotes",
+        ),
+        "list.scene": ("- shelf\n- jar on shelf\n", "list.scene:1:1: error:", "not a list marker"),
+        "caps.scene": ("SHELF\nJAR ON SHELF\n", "caps.scene:2:5: error:", "did you mean 'on'?"),
+        "prose.scene": ("A jar is on the shelf.\n", "prose.scene:1:1: note:", "reads like English"),
+    }
+    for name, (text, where, says) in cases.items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
+        proc = avdtc_in_process(tmp_path / name, "--emit", "dsl", "-o", tmp_path / f"{name}.out.scene")
+        line = next((line for line in proc.err.splitlines() if line.startswith(f"{tmp_path / where}")), "")
+        assert proc.returncode == 1 and says in line, proc.err
+        assert not (tmp_path / f"{name}.out.scene").exists()
+    proc = avdtc_in_process(tmp_path / "curly.scene", "--emit", "dsl")
+    assert "reads like English" not in proc.err

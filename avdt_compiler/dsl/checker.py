@@ -201,7 +201,8 @@ def _check_relation(r: Relation, declared: dict, registry: Registry, text: str |
 
 
 def relation_like(word: str, registry: Registry) -> str | None:
-    return suggest(word, registry.names(), NEARER)
+    """The relation name `word` is likely a misspelling of ("ON" of on: names are lower case)."""
+    return suggest(word, registry.names(), NEARER) or suggest(word.lower(), registry.names(), NEARER)
 
 
 def _unknown_relation(word: str, declared: dict, registry: Registry) -> str:

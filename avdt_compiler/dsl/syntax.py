@@ -213,6 +213,14 @@ def _bad_character(pos: int, line: str) -> LineSyntaxError:
         return LineSyntaxError(
             pos, pos + 1, f"unexpected character U+{ord(ch):04X} (not allowed outside a comment or a string)"
         )
+    if ch in "“”„‘’‚«»":
+        return LineSyntaxError(
+            pos, pos + 1, f"unexpected character '{ch}': strings take straight double quotes (\"red\")"
+        )
+    if ch in "-*•+" and not line[:pos].strip():
+        return LineSyntaxError(
+            pos, pos + 1, f"unexpected character '{ch}': a line starts with an id, not a list marker"
+        )
     if ch == "_" or ch.isdigit():
         return LineSyntaxError(pos, pos + 1, f"unexpected character '{ch}': names start with a letter")
     return LineSyntaxError(pos, pos + 1, f"unexpected character '{ch}'")
