@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
 import sys
 import tempfile
 from collections.abc import Callable
@@ -132,7 +133,16 @@ def language_of(path: str, from_: str | None) -> str:
 
 
 def atomic_write(path: Path, data: bytes) -> None:
-    """Write through a temporary file in the same folder and rename it: never a half-written file."""
+    """Write through a temporary file in the same folder and rename it: never a half-written file.
+    A path that is no regular file — a device (`-o /dev/null`, `/dev/stdout`) or a named pipe — is
+    written into as it is: renaming over it would replace the device with a file. A symbolic link is
+    written through, to the file it points at."""
+    if _is_special(path):
+        with open(path, "wb") as f:
+            f.write(data)
+        return
+    if path.is_symlink():
+        path = path.resolve()
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
@@ -160,9 +170,19 @@ def mark_generated(scene_text: str) -> str:
     return scene_text + f"{GENERATED_MARK}{body_hash(scene_text)}\n"
 
 
+def _is_special(path: Path) -> bool:
+    """Whether `path` exists and is neither a regular file nor a folder (a device, a pipe, a socket)."""
+    try:
+        mode = path.stat().st_mode
+    except OSError:
+        return False
+    return not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))
+
+
 def scene_edited(path: Path) -> str | None:
-    """Why overwriting `path` would lose the user's work, or None if it is safe."""
-    if not path.exists():
+    """Why overwriting `path` would lose the user's work, or None if it is safe. Only a regular file
+    is read: /dev/zero or /dev/full would be read forever, a named pipe would block."""
+    if not path.is_file():
         return None
     text = path.read_text(encoding="utf-8", errors="replace")
     marks = [line for line in text.splitlines() if line.startswith(GENERATED_MARK)]

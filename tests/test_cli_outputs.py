@@ -4,6 +4,7 @@ The rules are the command's, not the process's: its `main` runs in this process 
 the last test, standard input to a file in the working folder, runs the installed `avdtc`."""
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -77,3 +78,48 @@ def test_standard_input_without_o_says_where_it_wrote(tmp_path):
     proc = avdtc("-", "--from", "scene", "--no-physics", stdin=SCENE.encode(), cwd=tmp_path)
     assert proc.returncode == 0 and (tmp_path / "scene.usda").is_file()
     assert "avdtc: wrote scene.usda" in proc.err and "standard input" in proc.err
+
+
+def _read_in_background(path, got):
+    import threading
+
+    def read():
+        with open(path, "rb") as f:
+            got.append(f.read())
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    return reader
+
+
+def test_an_output_that_is_a_pipe_or_a_device_is_written_into_not_replaced(tmp_path):
+    import stat
+
+    from avdt_compiler.sources import atomic_write
+
+    fifo = tmp_path / "pipe.usda"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = _read_in_background(fifo, got)
+    atomic_write(fifo, b"#usda 1.0\n")
+    reader.join(timeout=10)
+    assert stat.S_ISFIFO(fifo.stat().st_mode) and got == [b"#usda 1.0\n"]
+    target = tmp_path / "real.json"
+    target.write_text("old")
+    (tmp_path / "link.json").symlink_to(target)
+    atomic_write(tmp_path / "link.json", b"new")
+    assert (tmp_path / "link.json").is_symlink() and target.read_text() == "new"
+
+
+def test_a_scene_output_that_is_no_regular_file_is_not_read_for_its_marker(tmp_path):
+    import threading
+
+    from avdt_compiler.sources import scene_edited
+
+    fifo = tmp_path / "pipe.scene"
+    os.mkfifo(fifo)  # reading it would wait for a writer (and /dev/zero would be read forever)
+    answer: list = []
+    asking = threading.Thread(target=lambda: answer.append(scene_edited(fifo)), daemon=True)
+    asking.start()
+    asking.join(timeout=10)
+    assert answer == [None]
