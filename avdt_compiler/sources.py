@@ -34,6 +34,17 @@ def display_name(path: str) -> str:
     return "<stdin>" if path == "-" else path
 
 
+def not_an_input(path: str) -> UsageError:
+    """The usage error for an input path that is no regular file: missing, or a folder, a device or
+    a pipe (which avdtc does not read: /dev/zero never ends; '-' reads standard input)."""
+    p = Path(path)
+    if not p.exists():
+        return UsageError(f"{path}: no such file")
+    if p.is_dir():
+        return UsageError(f"{path}: is a directory")
+    return UsageError(f"{path}: not a regular file (use - to read standard input)")
+
+
 def read_bytes(path: str) -> bytes:
     """The bytes of a file, or of standard input for '-'; a file that cannot be read is a usage error."""
     try:

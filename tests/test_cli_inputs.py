@@ -170,3 +170,15 @@ def test_scene_files_written_as_people_write_say_what_to_change(tmp_path):
         assert not (tmp_path / f"{name}.out.scene").exists()
     proc = avdtc_in_process(tmp_path / "curly.scene", "--emit", "dsl")
     assert "reads like English" not in proc.err
+
+
+def test_an_input_that_is_no_regular_file_is_a_usage_error_that_says_what_it_is(tmp_path):
+    os.mkfifo(tmp_path / "pipe.txt")
+    for args, says in (
+        ((tmp_path / "pipe.txt", "--emit", "dsl"), "not a regular file (use - to read standard input)"),
+        (("check", tmp_path / "pipe.txt"), "not a regular file"),
+        ((tmp_path, "--emit", "dsl"), "is a directory"),
+        ((tmp_path / "missing.txt",), "no such file"),
+    ):
+        proc = avdtc_in_process(*args)
+        assert proc.returncode == 2 and says in proc.err, proc.err

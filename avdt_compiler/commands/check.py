@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..sources import UsageError, display_name, language_of, read_bytes
+from ..sources import display_name, language_of, not_an_input, read_bytes
 from .common import Parser, Reporter
 
 
@@ -24,7 +24,7 @@ def run(argv: list[str]) -> int:
     ctx = Context()
     for i, path in enumerate(args.files):
         if path != "-" and not Path(path).is_file():
-            raise UsageError(f"{path}: no such file")
+            raise not_an_input(path)
         language = language_of(path, args.from_ or ("scene" if path == "-" else None))
         result = check_text(
             display_name(path), read_bytes(path), language, ctx=ctx, report_plugins=i == 0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from .. import __version__
-from ..sources import UsageError, display_name, read_bytes, scene_edited
+from ..sources import display_name, not_an_input, read_bytes, scene_edited
 from .common import Parser, Reporter, add_lang_check, parse_size
 from .outputs import choose_formats, output_paths, write_outputs
 
@@ -63,7 +63,7 @@ def run(argv: list[str]) -> int:
     args = parser().parse_args(argv)
     formats = choose_formats(args.emit, args.output)
     if args.input != "-" and not _is_file(args.input):
-        raise UsageError(f"{args.input}: no such file")
+        raise not_an_input(args.input)
     options = Options(
         seed=args.seed,
         physics=not args.no_physics,

@@ -9,7 +9,16 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..sources import UsageError, atomic_write, display_name, language_of, mark_generated, read_bytes, scene_edited
+from ..sources import (
+    UsageError,
+    atomic_write,
+    display_name,
+    language_of,
+    mark_generated,
+    not_an_input,
+    read_bytes,
+    scene_edited,
+)
 from .common import Parser, Reporter
 
 
@@ -30,7 +39,7 @@ def run(argv: list[str]) -> int:
         raise UsageError(f"--port {args.port}: expected 0..65535")
     path = Path(args.file)
     if not path.is_file():
-        raise UsageError(f"{args.file}: no such file")
+        raise not_an_input(args.file)
     try:
         import starlette  # noqa: F401
         import uvicorn  # noqa: F401

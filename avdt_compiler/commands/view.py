@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..sources import UsageError, display_name, language_of, read_bytes
+from ..sources import display_name, language_of, not_an_input, read_bytes
 from .common import Parser, Reporter
 
 
@@ -24,7 +24,7 @@ def view(args) -> int:
     from ..physics import viewer
 
     if args.input != "-" and not Path(args.input).is_file():  # a usage error (exit 2) comes first
-        raise UsageError(f"{args.input}: no such file")
+        raise not_an_input(args.input)
     if not viewer.has_display():
         print(
             "avdtc view: error: no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the interactive "
