@@ -384,6 +384,9 @@ def _name_elided(facts: list[Fact], extras: list[Fact]) -> None:
         for np in fact.dependents + fact.standalone:
             if np.elided:
                 name(np, dressed)
+        for np in (s for r in fact.relations for s in r.supporters):
+            if np.elided:  # "a small box is on the big one" (`posi._supporting_one`)
+                name(np, False)
 
 
 def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] | None = None) -> list[Fact]:

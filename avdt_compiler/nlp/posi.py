@@ -41,7 +41,7 @@ def _read_facts(
 ) -> list[Fact]:
     items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
-    items = _implicit_them(_reciprocals(_elided_one(items)), registry)
+    items = _implicit_them(_reciprocals(_supporting_one(_elided_one(items))), registry)
     items = wear_marks(dressed_in_colours(items, registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -502,6 +502,39 @@ def _elided_one(items: list[Item]) -> list[Item]:
     one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=span_last(last), det=det, elided=True)
     one.ordinal, one.attrs = ordinal, attrs
     return [one, *items[end + 1 :]]
+
+
+_ONE_DETS = frozenset({"the", "a", "an", "this", "that"})
+
+
+def _supporting_one(items: list[Item]) -> list[Item]:
+    """ "a small box is on the big one", "one chair is beside the other one", "the first cup is
+    beside the second one": "one" after a relation phrase, with "the", an ordinal, "other" or a
+    colour, size or material word before it, stands for a noun named before, as a supporter (an
+    elided noun, named by `coordination`); the relation had no supporter and was lost."""
+    out = list(items)
+    for n in range(len(out) - 1, 0, -1):
+        if not isinstance(out[n - 1], RelationMark):
+            continue
+        k = n
+        while k < len(out) and isinstance(out[k], Word) and out[k].lower != "one":
+            k += 1
+        if k >= len(out) or not isinstance(out[k], Word) or k == n:
+            continue
+        lead = [x for x in out[n:k] if isinstance(x, Word)]
+        rest = [w for w in lead if w.lower not in _ONE_DETS]
+        ordinal = next((v for w in rest if (v := lx.ordinal_value(w.lower)) is not None), None)
+        other = any(w.lower in ("other", "another") for w in rest)
+        shown = [w for w in rest if lx.describes(w.text)]
+        if len(rest) != len(shown) + (ordinal is not None) + other or not (rest or lead[0].lower == "the"):
+            continue  # "on one", "beside some one"
+        det = "another" if any(w.lower == "another" for w in rest) else "other" if other else "def"
+        last = out[k]
+        span = make_span(lead[0].start, last.end)
+        one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=last.i, det=det, elided=True)
+        one.ordinal, one.attrs = ordinal, _attributes_of_words(shown)
+        out[n : k + 1] = [one]
+    return out
 
 
 def _coloured_one(x: Item) -> bool:
