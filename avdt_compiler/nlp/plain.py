@@ -40,7 +40,11 @@ _CONTROL = r"[\x01-\x08\x0b\x0e-\x1f\x7f-\x9f]"  # NUL is refused by `sources.de
 _INVISIBLE = "\u00ad\u180e\u200b-\u200f\u202a-\u202e\u2060-\u2064\u2066-\u206f\ufeff"
 _EMOJI = "\u2600-\u27bf\u2b00-\u2bff\ufe0e\ufe0f\U0001f000-\U0001faff"
 # a web or mail address, its closing punctuation left to the sentence ("see www.x.com.")
-_ADDRESS = r"(?:https?://|www\.)[^\s<>\"]*[^\s<>\".,;:!?)\]'’”]|[\w.+-]+@[\w-]+(?:\.[\w-]+)*\.[a-zA-Z]{2,}"
+# (each starts where a word starts: tried inside every long word, it took time quadratic in its length)
+_ADDRESS = (
+    r"(?<![\w.+/-])(?:https?://|www\.)[^\s<>\"]*[^\s<>\".,;:!?)\]'’”]"
+    r"|(?<![\w.+-])[\w.+-]+@[\w-]+(?:\.[\w-]+)*\.[a-zA-Z]{2,}"
+)
 # the same characters in another form: fullwidth ASCII ("Ａ", "．"), hyphens that are no
 # dashes (U+2010, U+2011 non-breaking, U+2212 minus): read as their ASCII forms, said by no warning
 _VARIANT = "\u2010\u2011\u2212\uff01-\uff5e"
@@ -56,7 +60,7 @@ _SCARE = re.compile(
     r"(?i:\b(?:a|an|the|this|that|these|those|some|my|your|his|her|its|our|their))\s+"
     r"(?P<open>['‘\"“])(?P<words>[a-z][a-z-]*(?: [a-z][a-z-]*){0,2})(?P<close>['’\"”])(?=\s+[a-z])"
 )
-_WORD_WITH_INVISIBLE = re.compile(f"[^\\s{_INVISIBLE}]*[{_INVISIBLE}][^\\s]*")
+_WORD_WITH_INVISIBLE = re.compile(f"(?<!\\S)[^\\s{_INVISIBLE}]*[{_INVISIBLE}]\\S*")
 _INVISIBLE_CHAR = re.compile(f"[{_INVISIBLE}]")
 _EMOJI_RUN = re.compile(f"[{_EMOJI}]+")
 # Tags that end a line of text in a browser: one of them ends a sentence here as well.
@@ -95,7 +99,7 @@ def plain_text(text: str, sink: Sink) -> str:
     for m in _VARIANTS.finditer(text):
         chars[m.start()] = "-" if m.group() in "\u2010\u2011\u2212" else chr(ord(m.group()) - 0xFEE0)
     now = "".join(chars)
-    for m in _WORD_WITH_INVISIBLE.finditer(now):
+    for m in _WORD_WITH_INVISIBLE.finditer(now) if _INVISIBLE_CHAR.search(now) else ():
         word = m.group()
         put(m.start(), m.end(), _INVISIBLE_CHAR.sub("", word))
         at = _INVISIBLE_CHAR.search(word).start()

@@ -197,3 +197,34 @@ def test_scare_quotes_inside_a_noun_phrase_make_no_object(quoted):
 def test_a_percentage_before_a_noun_is_no_count():
     ir, _ = compile_text("A 100% cotton towel and two 80% wool rugs are on the bench.")
     assert counts(ir)["towel"] == 1 and sum(n for noun, n in counts(ir).items() if "rug" in noun) == 2
+
+
+def _ids(ir):
+    return {(r.dependent, r.relation, tuple(r.supporters)) for r in ir.relations}
+
+
+@pytest.mark.parametrize(
+    "text, relation",
+    [
+        ("A wide crate stands by the door. A narrow crate is on the wide one.", ("crate_2", "on", ("crate",))),
+        ("There are two stools. One stool is behind the other one.", ("stool", "behind", ("stool_2",))),
+        ("Two jugs are on the bench. The second jug is beside the first one.", ("jug_2", "beside", ("jug",))),
+        ("A green jug is on the bench. A white jug is beside the green one.", ("jug_2", "beside", ("jug",))),
+    ],
+)
+def test_one_after_a_relation_phrase_is_the_noun_named_before(text, relation):
+    ir, sink = compile_text(text)
+    assert relation in _ids(ir)
+    assert "nlp-no-supporter" not in codes(sink)
+
+
+def test_the_plain_text_pass_is_linear_on_one_enormous_word():
+    import time
+
+    from avdt_compiler.diagnostics import Sink
+    from avdt_compiler.nlp.plain import plain_text
+
+    for text in ("x" * 200_000, "it's " + "y" * 200_000 + "\u200b", "a." * 100_000):
+        t0 = time.perf_counter()
+        assert len(plain_text(text, Sink())) == len(text)
+        assert time.perf_counter() - t0 < 2.0  # the address and invisible patterns were quadratic: minutes
