@@ -65,6 +65,8 @@ def _fold(antecedent: NounPosi, block: Block, fact: Fact, sink: Sink) -> bool:
     """Fold the aside into `antecedent`; False when it is no aside of it (left as it is)."""
     said = [w for w in block.words if w.pos != "PUNCT" and w.lower not in _FILLERS and w.lower not in lx.DEFINITE_DETS]
     content = [w for w in block.words if w.pos != "PUNCT"]
+    if not content:
+        return False  # "(*)", "(x4)": signs only, nothing to fold
     # "(an orange)" names a thing, "(a tall one)" or "(orange)" describes one
     named = content[-1].lower != "one" and any(w.lower in ("a", "an") for w in content)
     if said and not named and all(lx.describes(w.text) for w in said):  # "(tall)", "— a big oak one —"
