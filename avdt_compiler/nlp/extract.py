@@ -43,7 +43,7 @@ from .phrases import PhraseMatcher, mark_relations
 from .plain import plain_text
 from .posi import read_facts
 from .possessive import expand_possessive_sides
-from .retag import mark_approximate_counts, repair_tags
+from .retag import mark_approximate_counts, mark_times, repair_tags
 from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
 from .spacy_model import ModelMissing, collector_paused, load_pipeline, parse
@@ -116,6 +116,7 @@ def analyse_sentence(
     report_writing(mark_writing(sentence.words, foreign=english), sentence.words, sink)
     read, extras = [], []
     mark_approximate_counts(sentence.words)
+    mark_times(sentence.words)
     for block in cut_blocks(sentence.words, marks, registry):
         repair_tags(block)
         items = read_items(block.words, by_first, next(blocks))

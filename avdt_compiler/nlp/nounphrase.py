@@ -331,6 +331,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
     _read_modifiers(np, before_noun)
+    if body[head].times and np.count is None:
+        np.count = body[head].times  # "a cup x2": two cups
     np.unshown_colour = _unshown_colour(before_noun)
     if np.plural and np.count is None and lx.plural_only(" ".join(w.lower for w in nouns)):
         np.plural = False  # "jeans lie on the chair", "the trousers": one garment named in the plural

@@ -17,6 +17,8 @@ is the first half of the noun WordNet knows. ("left" read as the verb
 
 from __future__ import annotations
 
+import re
+
 from .blocks import Block
 from .lexicon import (
     MADE_WORDS,
@@ -74,6 +76,24 @@ def mark_approximate_counts(words: list[Word]) -> None:
         for x in (w, nxt):
             if x.is_nounish and not x.approximate:  # "a dozen or so": the multiplier is no noun here
                 x.pos, x.tag = "NUM", "CD"
+
+
+_TIMES = re.compile(r"[x×](\d{1,6})")
+
+
+def mark_times(words: list[Word]) -> None:
+    """ "a cup x2", "plates x3", "a chair (x4)": a count written after a noun, as lists and
+    inventories write it, is that noun's count (`Word.times` on the noun); the "x2" is no noun
+    (it glued onto the noun: an unknown "cup x2")."""
+    for k, w in enumerate(words):
+        m = _TIMES.fullmatch(w.lower)
+        if m is None or k == 0:
+            continue
+        j = k - 1 if words[k - 1].text not in ("(", "[") else k - 2
+        if j < 0 or not words[j].is_nounish or words[j].times or _TIMES.fullmatch(words[j].lower):
+            continue
+        words[j].times = int(m.group(1))
+        w.pos, w.tag = "PUNCT", ":"
 
 
 def fix_modal_nouns(block: Block) -> None:

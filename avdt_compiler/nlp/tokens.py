@@ -50,6 +50,7 @@ class Word:
     # a word of an approximate count or a range ("a dozen or so", "20 to 30"): no count of its own,
     # no cut between blocks (`retag.mark_approximate_counts`)
     approximate: bool = False
+    times: int = 0  # "a cup x2", "plates (x3)": the count a list writes after its noun (`retag.mark_times`)
 
     def __post_init__(self) -> None:
         self.lower = self.text.lower()

@@ -228,3 +228,21 @@ def test_the_plain_text_pass_is_linear_on_one_enormous_word():
         t0 = time.perf_counter()
         assert len(plain_text(text, Sink())) == len(text)
         assert time.perf_counter() - t0 < 2.0  # the address and invisible patterns were quadratic: minutes
+
+
+def test_an_aside_of_signs_only_is_left_as_it_is():
+    ir, _ = compile_text("A stool (*) is by the counter. A crate (-) is by the stool.")
+    assert triples(ir) == {("stool", "beside", ("counter",)), ("crate", "beside", ("stool",))}
+
+
+@pytest.mark.parametrize(
+    "text, noun, count",
+    [
+        ("A jug x2 is on the bench.", "jug", 2),
+        ("Mugs x6 are on the shelf.", "mug", 6),
+        ("A stool (x3) stands by the counter.", "stool", 3),
+    ],
+)
+def test_a_count_written_after_its_noun_is_its_count(text, noun, count):
+    ir, _ = compile_text(text)
+    assert counts(ir)[noun] == count and len(ir.relations) == 1
