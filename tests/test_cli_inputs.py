@@ -137,3 +137,48 @@ def test_the_batch_preload_chooses_egl_before_mujoco_without_a_display():
     code = "import os, avdt_compiler.batch.preload, sys; print(os.environ.get('MUJOCO_GL'), 'mujoco' in sys.modules)"
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
     assert proc.stdout.split() == ["egl", "True"], proc.stderr
+
+
+def test_a_flood_of_one_kind_of_warning_is_cut_to_a_count_and_json_keeps_them_all(tmp_path):
+    scene = tmp_path / "junk.scene"
+    scene.write_text("".join(f"zorbex{i}\n" for i in range(25)) + "table\n")
+    text = avdtc_in_process("check", scene)
+    assert text.returncode == 0
+    lines = [line for line in text.err.splitlines() if ": warning: " in line]
+    assert len(lines) == 10 and lines[-1].startswith(f"{scene}:10:1:")
+    (summary,) = [line for line in text.err.splitlines() if ": note: " in line]
+    assert summary.startswith(f"{scene}:11:1: note: 15 more warnings like the ones above")
+    assert len(avdtc_in_process("check", scene, "--diagnostics", "json").err.splitlines()) == 25
+
+
+def test_scene_files_written_as_people_write_say_what_to_change(tmp_path):
+    cases = {
+        "curly.scene": (
+            "shelf\njar on shelf color \u201cblue\u201d\n",
+            "curly.scene:2:20: error:",
+            "straight double quotes",
+        ),
+        "list.scene": ("- shelf\n- jar on shelf\n", "list.scene:1:1: error:", "not a list marker"),
+        "caps.scene": ("SHELF\nJAR ON SHELF\n", "caps.scene:2:5: error:", "did you mean 'on'?"),
+        "prose.scene": ("A jar is on the shelf.\n", "prose.scene:1:1: note:", "reads like English"),
+    }
+    for name, (text, where, says) in cases.items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
+        proc = avdtc_in_process(tmp_path / name, "--emit", "dsl", "-o", tmp_path / f"{name}.out.scene")
+        line = next((line for line in proc.err.splitlines() if line.startswith(f"{tmp_path / where}")), "")
+        assert proc.returncode == 1 and says in line, proc.err
+        assert not (tmp_path / f"{name}.out.scene").exists()
+    proc = avdtc_in_process(tmp_path / "curly.scene", "--emit", "dsl")
+    assert "reads like English" not in proc.err
+
+
+def test_an_input_that_is_no_regular_file_is_a_usage_error_that_says_what_it_is(tmp_path):
+    os.mkfifo(tmp_path / "pipe.txt")
+    for args, says in (
+        ((tmp_path / "pipe.txt", "--emit", "dsl"), "not a regular file (use - to read standard input)"),
+        (("check", tmp_path / "pipe.txt"), "not a regular file"),
+        ((tmp_path, "--emit", "dsl"), "is a directory"),
+        ((tmp_path / "missing.txt",), "no such file"),
+    ):
+        proc = avdtc_in_process(*args)
+        assert proc.returncode == 2 and says in proc.err, proc.err

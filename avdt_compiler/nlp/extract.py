@@ -21,6 +21,7 @@ from ..diagnostics import CompileError, Sink, Source
 from ..ir import SceneIR, Span
 from ..relations import Registry
 from . import lexicon as lx
+from .asides import fold_asides
 from .block_meaning import Fact
 from .blocks import cut_blocks
 from .both_sides import both_sides_starts, split_both_sides
@@ -39,9 +40,10 @@ from .language import Verdict, judge_words
 from .link import Linker
 from .nounphrase import read_items
 from .phrases import PhraseMatcher, mark_relations
+from .plain import plain_text
 from .posi import read_facts
 from .possessive import expand_possessive_sides
-from .retag import repair_tags
+from .retag import mark_approximate_counts, mark_times, repair_tags
 from .room import RoomReader
 from .scene_ir import discourse_to_ir, header_line
 from .spacy_model import ModelMissing, collector_paused, load_pipeline, parse
@@ -78,7 +80,7 @@ def _extract(source: Source, sink: Sink, registry: Registry, lang_check: str) ->
     rooms = RoomReader(sink, registry)
     foreign: list[tuple[Sentence, Verdict]] = []
     sentences, blocks = 0, itertools.count()
-    for sentence in parse(source.text, nlp):
+    for sentence in parse(plain_text(source.text, sink), nlp):
         sentences += 1
         verdict = judge_words([w.text for w in sentence.words])
         if lang_check != "off" and not verdict.english:  # the option's value, not the relation `off`
@@ -112,15 +114,18 @@ def analyse_sentence(
     by_first = {m.first: m for m in marks}
     blocks = blocks if blocks is not None else itertools.count()
     report_writing(mark_writing(sentence.words, foreign=english), sentence.words, sink)
-    mains, extras = [], []
+    read, extras = [], []
+    mark_approximate_counts(sentence.words)
+    mark_times(sentence.words)
     for block in cut_blocks(sentence.words, marks, registry):
         repair_tags(block)
         items = read_items(block.words, by_first, next(blocks))
         main, *more = read_facts(items, block.span, block.has_verb, registry, sentence.words)
         main.after_and, main.and_right_before = block.after_and, block.and_right_before
         main.opens_with = bool(block.words) and block.words[0].lower == "with"
-        mains.append(main)
+        read.append((block, main))
         extras.extend(more)
+    mains = fold_asides(sentence.words, read, sink)
     mains = continue_held_outfits(
         continue_outfits(continue_depicted(mains, extras, sentence.words), registry, sentence.words), extras
     )

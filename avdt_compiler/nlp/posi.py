@@ -41,7 +41,7 @@ def _read_facts(
 ) -> list[Fact]:
     items = _writing_surfaces(_sources(items, words), registry)
     items = _twin_idioms(_looks(items, registry, words, extra), registry, words, extra)
-    items = _implicit_them(_reciprocals(_elided_one(items)), registry)
+    items = _implicit_them(_reciprocals(_supporting_one(_elided_one(items))), registry)
     items = wear_marks(dressed_in_colours(worn_plurals(items, words, registry), registry), registry)
     items = of_constructions(as_part_phrases(items, extra), extra, registry)
     last = max(_nps(items), key=lambda np: np.first, default=None)
@@ -533,6 +533,39 @@ def _elided_one(items: list[Item]) -> list[Item]:
     return [one, *items[end + 1 :]]
 
 
+_ONE_DETS = frozenset({"the", "a", "an", "this", "that"})
+
+
+def _supporting_one(items: list[Item]) -> list[Item]:
+    """ "a small box is on the big one", "one chair is beside the other one", "the first cup is
+    beside the second one": "one" after a relation phrase, with "the", an ordinal, "other" or a
+    colour, size or material word before it, stands for a noun named before, as a supporter (an
+    elided noun, named by `coordination`); the relation had no supporter and was lost."""
+    out = list(items)
+    for n in range(len(out) - 1, 0, -1):
+        if not isinstance(out[n - 1], RelationMark):
+            continue
+        k = n
+        while k < len(out) and isinstance(out[k], Word) and out[k].lower != "one":
+            k += 1
+        if k >= len(out) or not isinstance(out[k], Word) or k == n:
+            continue
+        lead = [x for x in out[n:k] if isinstance(x, Word)]
+        rest = [w for w in lead if w.lower not in _ONE_DETS]
+        ordinal = next((v for w in rest if (v := lx.ordinal_value(w.lower)) is not None), None)
+        other = any(w.lower in ("other", "another") for w in rest)
+        shown = [w for w in rest if lx.describes(w.text)]
+        if len(rest) != len(shown) + (ordinal is not None) + other or not (rest or lead[0].lower == "the"):
+            continue  # "on one", "beside some one"
+        det = "another" if any(w.lower == "another" for w in rest) else "other" if other else "def"
+        last = out[k]
+        span = make_span(lead[0].start, last.end)
+        one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=last.i, det=det, elided=True)
+        one.ordinal, one.attrs = ordinal, _attributes_of_words(shown)
+        out[n : k + 1] = [one]
+    return out
+
+
 def _coloured_one(x: Item) -> bool:
     """A block that is only "one" and a colour, size or material word the model read as a noun
     ("one red", "the second one metal"), which names no thing of the catalog ("one orange" may)."""
@@ -719,6 +752,8 @@ def _assign_roles(
     )
     for r in relations:
         r.negated = negated
+    if negated:
+        _negated_existence(items, dependents + standalone, words)
     _predicative_attributes(items, dependents)
     last_role = nps[-1].role if nps and nps[-1].role else "dependent"
     fact = Fact(dependents, relations, span, has_verb, last_role, standalone)
@@ -758,6 +793,16 @@ def _to_body_owners(relations: list[RelationPosi], dependents: list[NounPosi], w
             body_of=(part.lemma, part.noun_span),
         )
         rel.supporters = [owner]
+
+
+def _negated_existence(items: list[Item], nps: list[NounPosi], words: list[Word]) -> None:
+    """ "There aren't any chairs", "there is not a single cup on the desk", "no … nor any lamp": a
+    negated clause that says there is the thing, or names it with "any", says there is none of it
+    — as "no chairs" does. ("A lamp isn't on the desk" keeps the lamp: only its relation is negated.)"""
+    there = any(isinstance(x, Word) and x.lower == "there" and x.dep == "expl" for x in items)
+    for np in nps:
+        if np.drop is None and not np.pronoun and (there or words[np.first].lower == "any"):
+            np.det, np.drop = "none", "negated"
 
 
 ALONG = frozenset({"along", "alongside"})
