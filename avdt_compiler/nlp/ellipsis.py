@@ -141,17 +141,8 @@ def list_ends_on_it(words: list[Word], start: int) -> bool:
     """Whether the "with" list after words[start] ends in a relation phrase to a plain "it" or
     "them" that ends the clause ("a cafe with tables and parasols in front of it"): noun phrases,
     commas and "and"s, then the phrase and the pronoun."""
-    j = start + 1
-    while j < len(words) and words[j].relation is None:
-        if not _list_word(words, j):
-            return False
-        j += 1
-    if j >= len(words) or j == start + 1:
-        return False
-    j += 1
-    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
-        j += 1
-    if j >= len(words) or words[j].lower not in ("it", "them"):
+    j = _after_list_phrase(words, start)
+    if j is None or j >= len(words) or words[j].lower not in ("it", "them"):
         return False
     return j + 1 >= len(words) or words[j + 1].pos in ("PUNCT", "CCONJ")
 
@@ -160,19 +151,28 @@ def list_ends_on_ground(words: list[Word], start: int) -> bool:
     """Whether the "with" list after words[start] ends in a relation phrase to a ground the catalog
     models ("a restaurant with tables and chairs on a terrace"): noun phrases, commas and "and"s,
     the phrase, then a noun phrase whose noun is a ground."""
-    j = start + 1
-    while j < len(words) and words[j].relation is None:
-        if not _list_word(words, j):
-            return False
-        j += 1
-    if j >= len(words) or j == start + 1:
+    j = _after_list_phrase(words, start)
+    if j is None:
         return False
-    j += 1
-    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
-        j += 1
     while j < len(words) and words[j].pos in ("DET", "NUM", "ADJ"):
         j += 1
     return j < len(words) and words[j].pos == "NOUN" and lx.is_ground_kind(words[j].lemma.lower())
+
+
+def _after_list_phrase(words: list[Word], start: int) -> int | None:
+    """Where the landmark begins when the "with" list after words[start] (noun phrases, commas and
+    "and"s) ends in a relation phrase: the index after that phrase; None when it ends otherwise."""
+    j = start + 1
+    while j < len(words) and words[j].relation is None:
+        if not _list_word(words, j):
+            return None
+        j += 1
+    if j >= len(words) or j == start + 1:
+        return None
+    j += 1
+    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
+        j += 1
+    return j
 
 
 def _side_noun(x: Item | None) -> NounPosi | None:

@@ -331,6 +331,18 @@ def _ing_noun(w: Word) -> bool:
     return w.pos == "NOUN" and w.tag == "NN" and w.relation is None and w.text.isalpha() and w.lower.endswith("ing")
 
 
+def _ing_after_a_thing(w: Word, before: Word) -> bool:
+    """An -ing word read as a noun right after a noun of no person or animal, with which the model
+    made it one compound ("bicycle riding", "table playing")."""
+    return (
+        _ing_noun(w)
+        and before.pos == "NOUN"
+        and before.relation is None
+        and before.text.isalpha()
+        and not is_being(before.lemma.lower())
+    )
+
+
 # WordNet's readings of a noun that is only the doing of a verb ("riding", "sitting"), no thing
 _VERBAL_NOUN_LEXNAMES = frozenset({"noun.act", "noun.event", "noun.process", "noun.state"})
 
@@ -347,14 +359,7 @@ def fix_participles_after_things(block: Block) -> None:
     words = block.words
     for n in range(1, len(words) - 1):
         w, before, after = words[n], words[n - 1], words[n + 1]
-        if not (
-            _ing_noun(w)
-            and before.pos == "NOUN"
-            and before.relation is None
-            and before.text.isalpha()
-            and (after.phrase_start or after.pos == "ADP")
-            and not is_being(before.lemma.lower())
-        ):
+        if not (_ing_after_a_thing(w, before) and (after.phrase_start or after.pos == "ADP")):
             continue
         stem = participle_stem(w.lower)
         if stem is None or kind_of(w.lower) is not None or wordnet_lemma(f"{before.lower} {w.lower}") is not None:
@@ -376,14 +381,7 @@ def fix_participles_between_nouns(block: Block) -> None:
     words = block.words
     for n in range(1, len(words) - 1):
         w, before, after = words[n], words[n - 1], words[n + 1]
-        if not (
-            _ing_noun(w)
-            and before.pos == "NOUN"
-            and before.relation is None
-            and before.text.isalpha()
-            and after.pos == "NOUN"
-            and not is_being(before.lemma.lower())
-        ):
+        if not (_ing_after_a_thing(w, before) and after.pos == "NOUN"):
             continue
         stem = participle_stem(w.lower)
         if stem is None or not is_verb_lemma(stem) or kind_of(w.lower) is not None:
