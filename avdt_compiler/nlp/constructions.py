@@ -606,7 +606,7 @@ def _elided_holder(out: list[Item]) -> NounPosi | None:
     span = make_span(first.span.start if isinstance(first, NounPosi) else first.start, last.span.end)
     at = first.first if isinstance(first, NounPosi) else first.i
     end = last.last if isinstance(last, NounPosi) else last.i
-    return NounPosi(lemma="", span=span, noun_span=span, first=at, last=end, det="one", elided=True)
+    return NounPosi.unnamed(span, first=at, last=end, det="one", elided=True)
 
 
 def _each_holder(out: list[Item]) -> NounPosi | None:

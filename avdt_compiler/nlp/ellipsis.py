@@ -88,11 +88,7 @@ def mark_ellipses(items: list[Item], words: list[Word], registry: Registry) -> l
         span = make_span(x.span.start, end)
         out.append(RelationMark(x.first, last, name, span))
         ellipsis = Ellipsis(x.name, side, region)
-        out.append(
-            NounPosi(
-                lemma="", span=span, noun_span=span, first=last, last=last, det="def", pronoun="it", ellipsis=ellipsis
-            )
-        )
+        out.append(NounPosi.unnamed(span, first=last, last=last, det="def", pronoun="it", ellipsis=ellipsis))
         k += 2 if side is not None else 1
     return out
 

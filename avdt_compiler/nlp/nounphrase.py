@@ -61,6 +61,12 @@ class NounPosi:
     count_said: tuple[str, Span] | None = None
     count_rounded: bool = False
 
+    @classmethod
+    def unnamed(cls, span: Span, **fields) -> NounPosi:
+        """A POSI that names no noun of its own, a pronoun ("it", "them", "each other") or an elided
+        "one", whose noun span is its whole span."""
+        return cls(lemma="", span=span, noun_span=span, **fields)
+
     @property
     def quantity(self) -> int:
         """How many objects the phrase introduces: said, or more than one for a bare plural."""
@@ -305,10 +311,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         pronoun = (
             "which" if w.lower in lx.RELATIVE_PRONOUNS else "its" if w.dep == "poss" and w.lower == "it" else w.lower
         )
-        return NounPosi(
-            lemma="",
-            span=w.span,
-            noun_span=w.span,
+        return NounPosi.unnamed(
+            w.span,
             first=w.i,
             last=w.i,
             det="def",

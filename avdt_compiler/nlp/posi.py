@@ -382,11 +382,7 @@ def _twin_idioms(items: list[Item], registry: Registry, words: list[Word], extra
             extra.append(Fact([a], [], span))  # only for its warning
         else:
             out.append(RelationMark(a.first, b.last, name, span))
-            out.append(
-                NounPosi(
-                    lemma="", span=span, noun_span=span, first=b.first, last=b.last, det="def", pronoun=lx.RECIPROCAL
-                )
-            )
+            out.append(NounPosi.unnamed(span, first=b.first, last=b.last, det="def", pronoun=lx.RECIPROCAL))
         k += 3
     return out
 
@@ -425,10 +421,8 @@ def _reciprocals(items: list[Item]) -> list[Item]:
             last = pair[1]
             span = make_span(pair[0].span.start, last.span.end)
             out.append(
-                NounPosi(
-                    lemma="",
-                    span=span,
-                    noun_span=span,
+                NounPosi.unnamed(
+                    span,
                     first=items[k - 1].last + 1,
                     last=span_last(last),
                     det="def",
@@ -455,10 +449,8 @@ def _implicit_them(items: list[Item], registry: Registry) -> list[Item]:
         spec = registry.get(x.name) if isinstance(x, RelationMark) else None
         if spec is not None and spec.arity >= 2 and not any(isinstance(y, NounPosi) for y in items[k + 1 :]):
             out.append(
-                NounPosi(
-                    lemma="",
-                    span=x.span,
-                    noun_span=x.span,
+                NounPosi.unnamed(
+                    x.span,
                     first=x.last,
                     last=x.last,
                     det="def",
@@ -528,7 +520,7 @@ def _elided_one(items: list[Item]) -> list[Item]:
         return items
     last = items[end]
     span = make_span(lead[0].start, last.span.end if isinstance(last, NounPosi) else last.end)
-    one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=span_last(last), det=det, elided=True)
+    one = NounPosi.unnamed(span, first=lead[0].i, last=span_last(last), det=det, elided=True)
     one.ordinal, one.attrs = ordinal, attrs
     return [one, *items[end + 1 :]]
 
@@ -560,7 +552,7 @@ def _supporting_one(items: list[Item]) -> list[Item]:
         det = "another" if any(w.lower == "another" for w in rest) else "other" if other else "def"
         last = out[k]
         span = make_span(lead[0].start, last.end)
-        one = NounPosi(lemma="", span=span, noun_span=span, first=lead[0].i, last=last.i, det=det, elided=True)
+        one = NounPosi.unnamed(span, first=lead[0].i, last=last.i, det=det, elided=True)
         one.ordinal, one.attrs = ordinal, _attributes_of_words(shown)
         out[n : k + 1] = [one]
     return out
@@ -594,7 +586,7 @@ def _the_other(items: list[Item]) -> NounPosi | None:
     if the.lower not in lx.DEFINITE_DETS or other.lower != "other":
         return None
     span = make_span(the.start, other.end)
-    return NounPosi(lemma="", span=span, noun_span=span, first=the.i, last=other.i, det="other", elided=True)
+    return NounPosi.unnamed(span, first=the.i, last=other.i, det="other", elided=True)
 
 
 def _nps(items: list[Item]) -> list[NounPosi]:
@@ -781,10 +773,8 @@ def _to_body_owners(relations: list[RelationPosi], dependents: list[NounPosi], w
         pronoun = _OWNER_PRONOUNS.get(words[part.first].lower)
         if pronoun is None:
             continue
-        owner = NounPosi(
-            lemma="",
-            span=part.span,
-            noun_span=part.span,
+        owner = NounPosi.unnamed(
+            part.span,
             first=part.first,
             last=part.last,
             det="def",
