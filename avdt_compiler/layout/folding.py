@@ -58,3 +58,36 @@ def fold_textiles(resizer) -> None:
                 f"folded {folds} {'time' if folds == 1 else 'times'} to lie on a {size_text(top)} top",
                 "folded",
             )
+
+
+FULLNESS = 1.5  # the cloth n panels share at a window: its width this many times over
+
+
+def fit_panels(resizer) -> None:
+    """Panels hanging on a window or a door (curtains) share its width: n panels wider together
+    than FULLNESS × the opening's width are narrowed to that share, so that each hangs at it
+    (three 1.45 m curtains on a 1.2 m window are 0.6 m panels), with a note."""
+    from .room import is_opening
+    from .room_rules import mounts
+
+    items = resizer.items
+    done: set[str] = set()
+    for key, it in items.items():
+        oid = it.instance.object_id
+        kind = it.model.kind
+        if oid in done or not kind.hangs or mounts(it) != "wall" or resizer.fixed(it, size_word_too=True):
+            continue
+        for e in it.edges:
+            spec = resizer.registry.get(e.relation) if resizer.registry is not None else None
+            host = items.get(e.supporters[0]) if e.supporters else None
+            if spec is None or spec.support != "top" or host is None or not is_opening(host.model.kind):
+                continue
+            n = len(resizer.by_object[oid])
+            w, d, h = it.model.dims
+            share = FULLNESS * float(host.model.dims[0]) / n
+            if n > 1 and n * w > FULLNESS * float(host.model.dims[0]):
+                done.add(oid)
+                resizer.resize(
+                    key, (round(share, 4), d, h), f"narrowed to share a {host.instance.noun}", "fitted", True
+                )
+            break

@@ -14,6 +14,7 @@ from .rotation import facing_yaw, multiply, yaw_quat
 
 RANDOM_TRIES = 40  # random spots before the dense lattice
 SIDE_TRIES = 24  # per side and level
+SWEEP = 9  # then evenly along the side
 
 
 def resting(ctx, item, support, rng, rotate, crowd: int = 1, tries: int = RANDOM_TRIES, cursor: str = "", **flags):
@@ -138,6 +139,31 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         c[axis] = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
         c[other] = _slide(sbox, ext, other, _feasible(level, c[axis], axis, ext), i, tries, rng)
         yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
+    # Then evenly along the whole side (inside the room), close to it and further out: what
+    # siblings left free there (the second armchair in front of the fireplace, beside the first),
+    # which random spots seldom hit.
+    q = ctx.orient(item, facing_yaw((0.0, 0.0), toward))
+    lo, hi = ctx.extents(item, q)
+    ext = hi - lo
+    close = _side_gap(ctx, item, sup_key, sbox, ext, tries // 3, tries, rng)
+    limit = max(close, _reach(ext, sbox))
+    for gap in (close, (close + limit) / 2, limit):
+        c = [0.0, 0.0]
+        c[axis] = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
+        span_lo, span_hi = _span(sbox, ext, other, _feasible(level, c[axis], axis, ext), 0.05)
+        if ctx.room is not None:
+            half_room = ctx.room.dims[other] / 2 - ext[other] / 2
+            span_lo, span_hi = max(span_lo, -half_room), min(span_hi, half_room)
+        if span_lo > span_hi:
+            continue
+        for j in range(SWEEP):
+            c[other] = span_lo + (span_hi - span_lo) * j / (SWEEP - 1)
+            yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
+
+
+def _reach(ext, sbox) -> float:
+    """The largest gap the side predicate still reads as next to, minus slack (its near_gap)."""
+    return max(1.0, 0.75 * max(ext[0], ext[1], sbox.size(0), sbox.size(1))) - 0.05
 
 
 def _side_gap(ctx, item, sup_key, sbox, ext, i: int, tries: int, rng) -> float:
@@ -145,7 +171,7 @@ def _side_gap(ctx, item, sup_key, sbox, ext, i: int, tries: int, rng) -> float:
     a crowded surface, further out when the near band is taken, never beyond the predicate's
     reach."""
     dep_dim, sup_dim = max(ext[0], ext[1]), max(sbox.size(0), sbox.size(1))
-    limit = max(1.0, 0.75 * max(dep_dim, sup_dim)) - 0.05  # near_gap of the predicate, minus slack
+    limit = _reach(ext, sbox)
     base = rng.uniform(0.1, 0.3) * min(1.0, max(0.1, max(dep_dim, sup_dim)))
     spread = ctx.distance(dep_dim, sup_dim)
     if tries // 3 <= i < tries // 2:  # a crowded surface: as close as still reads "next to"
@@ -160,19 +186,26 @@ def _slide(sbox, ext, other: int, region, i: int, tries: int, rng) -> float:
     """Where along the side: centred first, then anywhere the two ranges still overlap by 30 %
     (at the end by 5 %: the predicate only asks for some overlap) — within the surface it stands
     on when that leaves a choice (a microwave beside the toaster, on the counter's depth)."""
-    slide = min(ext[other], sbox.size(other)) * (0.3 if i < tries - tries // 3 else 0.05)
-    span_lo = sbox.lo[other] - ext[other] / 2 + slide
-    span_hi = sbox.hi[other] + ext[other] / 2 - slide
-    if region is not None:
-        lo, hi = max(span_lo, region[0]), min(span_hi, region[1])
-        if lo <= hi:
-            span_lo, span_hi = lo, hi
+    span_lo, span_hi = _span(sbox, ext, other, region, 0.3 if i < tries - tries // 3 else 0.05)
     mid = min(max(sbox.c[other], span_lo), span_hi)
     if i == 0:
         return mid
     if i < tries // 3:
         return min(max(mid + rng.uniform(-0.25, 0.25) * (span_hi - span_lo), span_lo), span_hi)
     return rng.uniform(min(span_lo, span_hi), max(span_lo, span_hi))
+
+
+def _span(sbox, ext, other: int, region, share: float) -> tuple[float, float]:
+    """The range of box centres along the side whose ranges overlap the supporter's by `share`
+    of the smaller one, within `region` (the surface it stands on) when that leaves a choice."""
+    slide = min(ext[other], sbox.size(other)) * share
+    span_lo = sbox.lo[other] - ext[other] / 2 + slide
+    span_hi = sbox.hi[other] + ext[other] / 2 - slide
+    if region is not None:
+        lo, hi = max(span_lo, region[0]), min(span_hi, region[1])
+        if lo <= hi:
+            span_lo, span_hi = lo, hi
+    return span_lo, span_hi
 
 
 def _feasible(level, c_axis: float, axis: int, ext):

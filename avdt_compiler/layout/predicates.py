@@ -66,6 +66,17 @@ def under_thin(d, s, tol: float = TOL) -> bool:
     return d.hi[2] <= s.lo[2] + tol and d.overlap(s, along) > 0 and math.hypot(dx, dy) <= 0.6 - tol
 
 
+def on_mounted(d, s, tol: float = TOL) -> bool:
+    """On a thing mounted on a wall (curtains on the window, a poster on the door): hanging on the
+    same wall at it, overlapping it along the wall by a quarter of the narrower and in height,
+    within 0.3 m of it across."""
+    along = 0 if s.size(0) >= s.size(1) else 1
+    across = 1 - along
+    gap = max(s.lo[across] - d.hi[across], d.lo[across] - s.hi[across], 0.0)
+    share = 0.25 * min(d.size(along), s.size(along))
+    return d.overlap(s, along) >= share - tol and d.overlap(s, 2) > 0 and gap <= 0.3 - tol
+
+
 def above(d, s, tol: float = TOL, reach: float = 0.0) -> bool:
     """Bottom 5 cm over the top, centre over the footprint (a tenth of its size beyond it, plus
     `reach`: a mirror on the wall above a desk's end, docs/architecture.md §13)."""

@@ -37,6 +37,14 @@ FACING_DEG = 25.0
 AGAINST_DEG = 35.0
 MOUNT_DEG = 3.0  # a thing on a wall hangs flat on it (its own proposals turn it exactly)
 ACROSS = 0.3  # "opposite the wall": at least this far from it
+MOUNT_LOW = 0.3  # the lowest bottom of a thing on a wall (docs/architecture.md §13)
+CEILING_GAP = 0.05  # what a thing on a wall leaves free below the ceiling
+
+
+def lowest_mount(H: float, h: float) -> float:
+    """The lowest bottom a thing `h` tall may hang at on a wall of a room `H` high: 0.3 m up, or
+    lower for what is too tall for that (a floor-length curtain, 2.5 m, in a 2.6 m room)."""
+    return max(0.0, min(MOUNT_LOW, H - CEILING_GAP - h))
 
 
 def names_part(edge) -> bool:
@@ -187,9 +195,16 @@ def _along_targets(
                 continue
             b = engine.bodies[s]
             c = float(b.lo[a] + b.hi[a]) / 2
+            members = engine.ctx.group(e) if _centred(engine, e) else []
+            if len(members) > 1 and item.key in members:
+                # siblings share it from end to end: two curtains at a window's two sides
+                out.append(float(b.lo[a]) + float(b.hi[a] - b.lo[a]) * members.index(item.key) / (len(members) - 1))
             out.append(c)
             if _centred(engine, e):  # then flush with either end: above the desk, beside its window
                 out += [float(b.lo[a]) + half, float(b.hi[a]) - half]
+                # then evenly across it, out to half over either end: the third curtain at a window
+                lo_b, hi_b = float(b.lo[a]), float(b.hi[a])
+                out += [lo_b + (hi_b - lo_b) * (k / 8) + half * (k / 4 - 1) for k in range(9)]
             else:
                 for g in (0.05, 0.15, 0.3):
                     out += [float(b.lo[a]) - g - half, float(b.hi[a]) + g + half]
@@ -225,13 +240,17 @@ def mount_height(engine, item, h: float) -> float:
     above, else a picture's centre at about 1.5 m; always inside the wall's height."""
     H = engine.room.H
     kind = item.kind.name
-    if kind == "door" or (is_opening(item.kind) and h > 0.7 * H):
-        return 0.0
+    sill = getattr(item.kind, "sill", None)
+    if kind == "door" or (is_opening(item.kind) and sill is None and h > 0.7 * H):
+        return 0.0  # a tall opening of no known sill is a door
     if is_opening(item.kind):
-        sill = getattr(item.kind, "sill", None)
         if sill is not None and sill <= 0.05:
             return 0.0
-        return max(0.3, min(SILL if sill is None else sill, H - 0.2 - h))
+        sill = SILL if sill is None else sill
+        below = _below_heights(engine, item)
+        if below:  # "a bed under the window": the sill clears its headboard, if the wall allows
+            sill = max(sill, max(below) + 0.03)
+        return max(0.3, min(sill, H - 0.2 - h))
     centre = getattr(item.kind, "mount_z", None)
     bottom = (MOUNT_CENTRE if centre is None else centre) - h / 2
     tops = [
@@ -243,7 +262,21 @@ def mount_height(engine, item, h: float) -> float:
     ]
     if tops:
         bottom = max(tops) + 0.15
-    return max(0.3, min(bottom, H - 0.05 - h))
+    return max(lowest_mount(H, h), min(bottom, H - CEILING_GAP - h))
+
+
+def _below_heights(engine, item) -> list[float]:
+    """The heights of what the text puts under `item` (a window): their models' heights."""
+    out = []
+    for k in engine.dependents_of.get(item.key, ()):
+        dep = engine.items.get(k)
+        if dep is None:
+            continue
+        for e in dep.edges:
+            spec = engine.registry.get(e.relation)
+            if item.key in e.supporters and spec is not None and spec.wall_reading == "below":
+                out.append(float(dep.geom.size[2]))
+    return out
 
 
 def _hangs_above(engine, edge) -> bool:
@@ -421,8 +454,25 @@ def _inward(w: str) -> np.ndarray:
 
 def mounted_on(frame, w: str, lo, hi, opening: bool, door: bool, tol: float = 0.0) -> bool:
     g = frame.wall_gap(w, lo, hi)
-    high = float(lo[2]) <= 0.05 if door else float(lo[2]) >= 0.3 - tol
+    low = lowest_mount(frame.H, float(hi[2] - lo[2]))
+    high = float(lo[2]) <= 0.05 if door else float(lo[2]) >= low - tol - 1e-6
     return abs(g) <= (0.2 if opening else 0.05) + tol and high
+
+
+def backs_onto_wall(frame, lo, hi, rot, opening: bool) -> bool:
+    """Does a box stand with its back to some wall (within 5 cm, 20 cm for a window or a door set
+    into it), its front turned into the room (within 35°)? Such a thing's orientation is explicit
+    (docs/architecture.md §14), whether the text or the room's defaults put it there."""
+    f = rot[:2, :2] @ np.array([0.0, -1.0])
+    n = float(np.hypot(*f))
+    if n < 1e-9:
+        return False
+    f = f / n
+    reach = 0.2 if opening else AGAINST
+    return any(
+        abs(frame.wall_gap(w, lo, hi)) <= reach and f @ _inward(w) >= math.cos(math.radians(AGAINST_DEG))
+        for w in WALL_AXES
+    )
 
 
 def holds(engine, edge, cand, tol: float = 0.01) -> bool:

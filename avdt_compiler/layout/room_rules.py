@@ -118,8 +118,31 @@ def _at_wall(items, key: str) -> bool:
     if item is None:
         return False
     if not item.edges:
-        return is_backed(item.kind)
+        return is_backed(item.kind) or mounts(item) == "wall"
     return any(e.supporters and e.supporters[0] in WALLS + ("wall",) for e in item.edges)
+
+
+def _wall_thing(items, key: str) -> bool:
+    """Is `key` a thing that belongs on a wall by its kind (a window, a door, a picture)?"""
+    item = items.get(key)
+    return item is not None and mounts(item) == "wall"
+
+
+def _beside_only(item, items, registry) -> bool:
+    """Does the text relate a wall thing (a window, a picture) only to other things, never by
+    resting it on a floor-standing one: "a window behind the sofa", "a picture next to the
+    door", "curtains on the window" (a thing on a wall rests on nothing)?"""
+    if not item.edges or mounts(item) != "wall":
+        return False
+    for e in item.edges:
+        if not e.supporters or is_part(e.supporters[0]):
+            return False
+        spec = registry.get(e.relation)
+        if spec is None or spec.support == "hanging":
+            return False  # above something: the rule above decides
+        if spec.support and not all(_wall_thing(items, s) for s in e.supporters):
+            return False  # a picture on the table stands on it
+    return True
 
 
 def hung_variant(item, items, registry) -> str:
@@ -146,6 +169,11 @@ def implied_mounts(items, registry) -> None:
     if mount is None:
         return
     for item in items.values():
+        if _beside_only(item, items, registry):
+            # on the wall, found beside what it names: its wall mount proposes, its other
+            # relations choose ("a window behind the sofa" is in the sofa's wall at its sill)
+            item.edges.insert(0, Edge(item.key, mount.name, ("wall",), item.edges[0].source))
+            continue
         hung = _hung_on(item, registry)
         if not hung:
             continue

@@ -29,7 +29,7 @@ from .arrange import Arranger, ground_size
 from .capacity import grow_containers
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
-from .folding import fold_textiles
+from .folding import fit_panels, fold_textiles
 from .geometry import GeomCache
 from .grid import Grid
 from .order import plan
@@ -37,6 +37,7 @@ from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part, mounted_variant
+from .room_place import backs_onto_wall
 from .room_rules import hung_variant, implied_mounts, openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
@@ -451,6 +452,9 @@ class Engine:
         self.grid.insert(item.key, body.lo, body.hi)
         if self.room is not None:
             record_opening(self, body)
+            if not item.oriented and backs_onto_wall(self.room, body.lo, body.hi, body.rot, is_opening(item.kind)):
+                # a fireplace the room stood against a wall: "in front of it" is its front (§14)
+                item.oriented = True
         if item.key not in self._anchored:
             e, lo, hi = self._frame_ext, body.lo, body.hi
             self._frame_ext = (
@@ -536,6 +540,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
 
     resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
+    fit_panels(resizer)  # curtains share their window
     grow_containers(resizer, graph.settings.c_d)
     return items
 

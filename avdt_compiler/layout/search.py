@@ -10,7 +10,7 @@ import numpy as np
 
 from . import room_place
 from .boxes import Box
-from .predicates import above, under_thin
+from .predicates import above, on_mounted, under_thin
 from .rings import fits_in
 from .room import is_opening
 from .room_place import names_part
@@ -95,6 +95,13 @@ def holds(engine, edge, cand) -> bool:
     box = cand.box
     if spec.wall_reading == "below" and edge.supporters and _on_wall(engine, edge.supporters[0]):
         return under_thin(box, sups[0], VALIDATE_TOL)  # under the window: below it, along its wall
+    if (
+        spec.support == "top"
+        and sups
+        and _on_wall(engine, edge.supporters[0])
+        and _on_wall(engine, edge.dependent, cand)
+    ):
+        return on_mounted(box, sups[0], VALIDATE_TOL)  # curtains on the window hang at it, on its wall
     if spec.support == "hanging" and sups and _on_wall(engine, edge.dependent, cand):
         # a mirror on the wall above the desk may hang over its end, beside the window above it
         return above(box, sups[0], VALIDATE_TOL, reach=WALL_ABOVE_REACH)
@@ -124,7 +131,9 @@ def _on_wall(engine, key: str, cand=None) -> bool:
     w = engine.room.nearest_wall(body.lo, body.hi)
     return room_place.mounted_on(
         engine.room, w, body.lo, body.hi, is_opening(item.kind), item.kind.name == "door"
-    ) and (is_opening(item.kind) or body.lo[2] >= 0.3)
+    ) and (
+        is_opening(item.kind) or body.lo[2] >= room_place.lowest_mount(engine.room.H, body.hi[2] - body.lo[2]) - 1e-6
+    )
 
 
 def _oriented(engine, item, gen, cand):
