@@ -7,12 +7,11 @@ laid-out stage."""
 from __future__ import annotations
 
 import pytest
+from test_rooms import gap, lay, placed, scene
 
 from avdt_compiler.layout.boxes import Box, box_of
 from avdt_compiler.layout.predicates import on_mounted, side_holds
 from avdt_compiler.layout.room import WALL_AXES
-
-from test_rooms import gap, lay, placed, scene
 
 
 def _oriented(p) -> Box:
@@ -77,9 +76,7 @@ def test_a_picture_behind_the_bed_hangs_on_the_wall_over_it():
     # not inside the bed's box (it used to land on the floor under the bed)
     assert not all(pb.overlap(bb, k) > 0.01 for k in range(3))
     # behind it, read along the wall (§14: the same-level rule does not apply to a mounted thing)
-    level = Box(
-        (pb.lo[0], pb.lo[1], bb.lo[2]), (pb.hi[0], pb.hi[1], bb.lo[2] + pb.size(2)), pb.front, pb.oriented
-    )
+    level = Box((pb.lo[0], pb.lo[1], bb.lo[2]), (pb.hi[0], pb.hi[1], bb.lo[2] + pb.size(2)), pb.front, pb.oriented)
     assert side_holds((1, 1), True, level, _oriented(bed))
 
 
