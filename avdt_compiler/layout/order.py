@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..ir import WALLS
+from ..ir import CORNERS, WALLS
 from ..resolve.graph import Edge
 from .rings import ring_needs
 
@@ -23,6 +23,9 @@ class Plan:
     gaps: dict[frozenset, float] = field(default_factory=dict)  # the two ends of a between → room for it
     gap_of: dict[str, list[tuple[str, float]]] = field(default_factory=dict)  # the same, by either end
     rings: dict[str, tuple[str, float]] = field(default_factory=dict)  # holder → (its support, ring reach)
+    # supporter → (size, corners) of its side-dependents that also stand in a corner ("a plant in
+    # the corner next to the sofa"): the supporter leaves such a corner free beside it
+    corner_needs: dict[str, list[tuple[float, tuple[str, ...]]]] = field(default_factory=dict)
 
 
 def plan(graph, items, registry) -> Plan:
@@ -42,10 +45,28 @@ def plan(graph, items, registry) -> Plan:
         if len(e.supporters) == 2 and _arity(registry, e.relation) == 2:  # it stands between the two
             pair = frozenset(e.supporters)
             out.gaps[pair] = max(out.gaps.get(pair, 0.0), items[e.dependent].geom.footprint() + 0.2)
+    out.corner_needs = _corner_needs(edges_of, items, registry)
     for pair, gap in out.gaps.items():
         a, b = sorted(pair)
         out.gap_of.setdefault(a, []).append((b, gap))
         out.gap_of.setdefault(b, []).append((a, gap))
+    return out
+
+
+def _corner_needs(edges_of, items, registry) -> dict[str, list[tuple[float, tuple[str, ...]]]]:
+    out: dict[str, list[tuple[float, tuple[str, ...]]]] = {}
+    for key, edges in edges_of.items():
+        corners: tuple[str, ...] = ()
+        for e in edges:
+            part = e.supporters[0] if e.supporters else ""
+            if part == "corner" or part in CORNERS:
+                corners = CORNERS if part == "corner" else (part,)
+        if not corners:
+            continue
+        size = float(max(items[key].geom.size[:2]))
+        for e in edges:
+            if is_side(e.relation, registry) and len(e.supporters) == 1 and e.supporters[0] in items:
+                out.setdefault(e.supporters[0], []).append((size, corners))
     return out
 
 

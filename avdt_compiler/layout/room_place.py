@@ -142,6 +142,7 @@ def _claims(engine) -> dict[str, int]:
 
 def corner_order(engine, item, part: str) -> list[str]:
     """The unspecific `corner`: corners the text gives to nothing else first, and among them the
+    one nearest what the item also relates to ("a plant in the corner next to the sofa"), then the
     ones a person can still walk to (not boxed in behind a bed against the back wall)."""
     if part != "corner":
         return [part]
@@ -149,8 +150,18 @@ def corner_order(engine, item, part: str) -> list[str]:
     from .room_reach import corner_reached
 
     seen = corner_reached(engine)
+    targets = co_boxes(engine, item)
+
+    def near(c: str) -> float:
+        x, y = _corner_xy(engine, c)
+        return min(
+            (float(np.hypot(max(lo[0] - x, 0.0, x - hi[0]), max(lo[1] - y, 0.0, y - hi[1]))) for lo, hi in targets),
+            default=0.0,
+        )
+
     return sorted(
-        _memo_order(engine, item, "corners", CORNER_PREFERENCE), key=lambda c: (claims.get(c, 0), not seen(c))
+        _memo_order(engine, item, "corners", CORNER_PREFERENCE),
+        key=lambda c: (claims.get(c, 0), round(near(c), 1), not seen(c)),
     )
 
 

@@ -364,7 +364,19 @@ class Engine:
         from .fallback import first_free
 
         got = root_spot(self, item, waiting_only=True)
-        return got if got is not None else first_free(self, item, root_spots(self, item))
+        if got is not None:
+            return got
+        if item.key not in self.plan.corner_needs:
+            return first_free(self, item, root_spots(self, item))
+        from .search import corners_left
+
+        first = None  # the sofa with a plant in the corner next to it: not packed into that corner
+        for cand in root_spots(self, item):
+            got = self.checker.admit(item, cand)
+            if got is not None and corners_left(self, item, got):
+                return got
+            first = first or got
+        return first
 
     def _free_spot(self, item: Item, find):
         """`find()`, else — the room is full — the same search outside the room's walls, noted as

@@ -10,9 +10,9 @@ import numpy as np
 
 from . import room_place
 from .boxes import Box
-from .predicates import above, on_mounted, under_thin
+from .predicates import above, any_side, on_mounted, under_thin
 from .rings import fits_in
-from .room import is_opening
+from .room import CORNER_WALLS, WALL_AXES, is_opening
 from .room_place import names_part
 
 VALIDATE_TOL = 0.01  # half the checker's 2 cm: a little settling in physics keeps relations holding
@@ -181,6 +181,8 @@ def room_ok(engine, item, cand) -> bool:
                 return False  # something goes between the two: "a small table between the armchairs"
         elif not _leaves_room_for(engine, cand, other, gap):
             return False  # the other end goes on the same top, beyond the gap: "between two dogs on the sofa"
+    if not corners_left(engine, item, cand):
+        return False  # the plant in the corner next to the sofa: the sofa leaves it that corner
     needs = engine.plan.needs.get(item.key)
     reach = engine.ctx.ring_reach(item, sup) if sup is not None else None
     if reach is not None and not fits_in(sup, (sup.rot.T @ (cand.pos - sup.pos))[:2], reach):
@@ -203,6 +205,32 @@ def room_ok(engine, item, cand) -> bool:
         ):
             return False
     return True
+
+
+def corners_left(engine, item, cand) -> bool:
+    """In a room, does a candidate on the floor leave a corner free beside it for each of its
+    side-dependents that also stands in a corner ("a plant in the corner next to the sofa")?"""
+    sup = cand.support
+    if engine.room is None or sup is None or sup.bounded:
+        return True
+    return all(
+        any(_corner_free(engine, cand, c, size) for c in corners)
+        for size, corners in engine.plan.corner_needs.get(item.key, ())
+    )
+
+
+def _corner_free(engine, cand, corner: str, size: float) -> bool:
+    """Is the square `size` wide in `corner` free, and would a thing there stand beside `cand`?"""
+    lo, hi = np.zeros(3), np.zeros(3)
+    for w in CORNER_WALLS[corner]:
+        axis, sign = WALL_AXES[w]
+        plane = sign * engine.room.dims[axis] / 2
+        lo[axis], hi[axis] = (plane - size - 0.02, plane) if sign > 0 else (plane, plane + size + 0.02)
+    lo[2], hi[2] = float(cand.lo[2]), float(cand.lo[2]) + 0.3
+    spot = Box.of(lo, hi)
+    if not any_side(spot, cand.box, VALIDATE_TOL):
+        return False
+    return not engine.grid.overlapping(lo, hi, 1e-3)
 
 
 def _across_gap(engine, item, edge):

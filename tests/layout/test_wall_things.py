@@ -10,7 +10,7 @@ import pytest
 from test_rooms import gap, lay, placed, scene
 
 from avdt_compiler.layout.boxes import Box, box_of
-from avdt_compiler.layout.predicates import on_mounted, side_holds
+from avdt_compiler.layout.predicates import any_side, on_mounted, side_holds
 from avdt_compiler.layout.room import WALL_AXES
 
 
@@ -115,3 +115,37 @@ def test_the_sill_of_a_window_clears_the_bed_under_it():
     w = _wall_of(layout, wb)
     assert bb.hi[2] <= wb.lo[2] and bb.overlap(wb, 1 - WALL_AXES[w][0]) > 0 and abs(gap(layout, w, bb)) <= 0.6
     assert wb.hi[2] <= layout.room.dims[2]
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4])
+def test_in_the_corner_next_to_the_desk_is_the_desks_corner(seed):
+    # "a plant in the corner next to the desk": the desk leaves a corner free beside it
+    ir = scene(
+        [("desk", "desk", 1), ("plant", "plant", 1)],
+        [("desk", "against", ["wall_left"]), ("plant", "in", ["corner"]), ("plant", "beside", ["desk"])],
+        room=("office", (5.0, 5.0, 2.6)),
+        seed=seed,
+    )
+    layout, _ = lay(ir)
+    (desk,), (plant,) = placed(layout, "desk"), placed(layout, "plant")
+    db, pb = box_of(desk), box_of(plant)
+    walls = sorted(WALL_AXES, key=lambda w: gap(layout, w, pb))[:2]
+    assert all(gap(layout, w, pb) <= 0.3 for w in walls)  # in a corner
+    assert any_side(pb, db)  # and beside the desk
+    assert gap(layout, "wall_left", db) <= 0.05
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_a_free_sofa_leaves_the_corner_for_the_plant_next_to_it(seed):
+    ir = scene(
+        [("sofa", "sofa", 1), ("plant", "plant", 1)],
+        [("plant", "in", ["corner"]), ("plant", "beside", ["sofa"])],
+        room=("living room", None),
+        seed=seed,
+    )
+    layout, _ = lay(ir)
+    (sofa,), (plant,) = placed(layout, "sofa"), placed(layout, "plant")
+    sb, pb = box_of(sofa), box_of(plant)
+    walls = sorted(WALL_AXES, key=lambda w: gap(layout, w, pb))[:2]
+    assert all(gap(layout, w, pb) <= 0.3 for w in walls)
+    assert any_side(pb, sb)
