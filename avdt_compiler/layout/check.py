@@ -65,12 +65,16 @@ class Checker:
             if siblings_ok:
                 ignore.update(self.e.children.get(sup.host, ()))
         refs = self._side_refs(item)
+        below = self._held_by(item, sup.host) if sup is not None and sup.host is not None else ()
         for key in self.e.grid.overlapping(cand.lo, cand.hi, EPS, ignore):
             if key in refs and self._overlap_all(key, cand, SIDE_OVERLAP):
                 return None  # a side relation's two boxes must not interpenetrate (the checker's rule)
             # Contents of one container may share its room where their pieces stay apart (the
-            # stems and blooms of a bouquet); anything else must not overlap much even by box.
-            if (not self._same_container(key, sup) and self._too_deep(key, cand)) or mine.hit(self.world_pieces(key)):
+            # stems and blooms of a bouquet), and so may what rests on a thing with what holds
+            # that thing up (a cat on the cushion on the armchair, between its arms: the checker
+            # exempts such chains); anything else must not overlap much even by box.
+            deep = key not in below and not self._same_container(key, sup) and self._too_deep(key, cand)
+            if deep or mine.hit(self.world_pieces(key)):
                 return None
         return cand
 
@@ -83,6 +87,25 @@ class Checker:
             and other.mode == INSIDE
             and other.host == sup.host
         )
+
+    def _held_by(self, item, host: str) -> set[str]:
+        """What holds `host` up through the text's own support relations, when `item` rests on
+        `host` by one of its own (the chains the checker exempts from the overlap rule)."""
+        if not self._rests_on(item, host):
+            return set()
+        out: set[str] = set()
+        stack = [host]
+        while stack:
+            k = self.e.items.get(stack.pop())
+            if k is None:
+                continue
+            for e in k.edges:
+                if _holding(self.e.registry, e.relation):
+                    for s in e.supporters:
+                        if s not in out and s in self.e.items:
+                            out.add(s)
+                            stack.append(s)
+        return out
 
     def _rests_on(self, item, host: str) -> bool:
         return any(host in e.supporters and _holding(self.e.registry, e.relation) for e in item.edges)

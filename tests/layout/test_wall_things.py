@@ -10,7 +10,7 @@ import pytest
 from test_rooms import gap, lay, placed, scene
 
 from avdt_compiler.layout.boxes import Box, box_of
-from avdt_compiler.layout.predicates import any_side, on_mounted, side_holds
+from avdt_compiler.layout.predicates import any_side, on, on_mounted, side_holds
 from avdt_compiler.layout.room import WALL_AXES
 
 
@@ -149,3 +149,19 @@ def test_a_free_sofa_leaves_the_corner_for_the_plant_next_to_it(seed):
     walls = sorted(WALL_AXES, key=lambda w: gap(layout, w, pb))[:2]
     assert all(gap(layout, w, pb) <= 0.3 for w in walls)
     assert any_side(pb, sb)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
+def test_a_cat_on_the_cushion_on_the_armchair_lies_on_the_cushion(seed):
+    # the cat's box lies inside the armchair's (between its arms, below its backrest's top): that
+    # chain of support relations may overlap by box, as the checker allows, as long as no pieces do
+    ir = scene(
+        [("cushion", "cushion", 1), ("cat", "cat", 1), ("armchair", "armchair", 1)],
+        [("cushion", "on", ["armchair"]), ("cat", "on", ["cushion"])],
+        room=None,
+        seed=seed,
+    )
+    layout, sink = lay(ir)
+    (cat,), (cushion,) = placed(layout, "cat"), placed(layout, "cushion")
+    assert on(box_of(cat), box_of(cushion)), (box_of(cat), box_of(cushion))
+    assert not any("no free spot" in d.message for d in sink.items)
