@@ -139,13 +139,20 @@ def side_spots(ctx, item, sup_key: str, axis: int, sign: int, rng, level, tries:
         c[axis] = (sbox.lo[axis] - gap - ext[axis] / 2) if sign < 0 else (sbox.hi[axis] + gap + ext[axis] / 2)
         c[other] = _slide(sbox, ext, other, _feasible(level, c[axis], axis, ext), i, tries, rng)
         yield ctx.pose(item, q, c[0], c[1], level.z, level, stack=True, static=level.mode == "air")
-    # Then evenly along the whole side (inside the room), close to it and further out: what
-    # siblings left free there (the second armchair in front of the fireplace, beside the first),
-    # which random spots seldom hit.
+
+
+def side_sweep(ctx, item, sup_key: str, axis: int, sign: int, rng, level):
+    """Evenly along the whole side (inside the room), close to it and further out: what siblings
+    left free there (the second armchair in front of the fireplace, beside the first), which the
+    random spots of `side_spots` seldom hit."""
+    sbox = ctx.body(sup_key).box
+    toward = [0.0, 0.0]
+    toward[axis] = -sign
+    other = 1 - axis
     q = ctx.orient(item, facing_yaw((0.0, 0.0), toward))
     lo, hi = ctx.extents(item, q)
     ext = hi - lo
-    close = _side_gap(ctx, item, sup_key, sbox, ext, tries // 3, tries, rng)
+    close = _side_gap(ctx, item, sup_key, sbox, ext, SIDE_TRIES // 3, SIDE_TRIES, rng)
     limit = max(close, _reach(ext, sbox))
     for gap in (close, (close + limit) / 2, limit):
         c = [0.0, 0.0]
@@ -239,12 +246,17 @@ def side_place(ctx, item, edge, rng):
     (paper Table 2)."""
     key = edge.supporters[0]
     side = ctx.side_of(edge)
-    for level in ctx.levels(key, item):
-        if side is not None:
-            yield from side_spots(ctx, item, key, side[0], side[1], rng, level)
-            continue
-        for axis, sign in sides_in_order(ctx, item, key, rng):
-            yield from side_spots(ctx, item, key, axis, sign, rng, level, tries=12)
+    levels = ctx.levels(key, item)
+    tried = []  # (level, sides) in the order their random spots came
+    for level in levels:
+        sides = [side] if side is not None else sides_in_order(ctx, item, key, rng)
+        tried.append((level, sides))
+        for axis, sign in sides:
+            yield from side_spots(ctx, item, key, axis, sign, rng, level, **({} if side is not None else {"tries": 12}))
+    # only then evenly along each side: what the random spots missed (what siblings left free)
+    for level, sides in tried:
+        for axis, sign in sides:
+            yield from side_sweep(ctx, item, key, axis, sign, rng, level)
 
 
 def sides_in_order(ctx, item, sup_key: str, rng) -> list[tuple[int, int]]:

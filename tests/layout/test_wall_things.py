@@ -165,3 +165,19 @@ def test_a_cat_on_the_cushion_on_the_armchair_lies_on_the_cushion(seed):
     (cat,), (cushion,) = placed(layout, "cat"), placed(layout, "cushion")
     assert on(box_of(cat), box_of(cushion)), (box_of(cat), box_of(cushion))
     assert not any("no free spot" in d.message for d in sink.items)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_sweep_along_a_side_comes_after_every_levels_random_spots(seed):
+    # "a cat sleeping in a basket next to the radiator": the radiator, a root, is put beside the
+    # cat's likely spot from the first few candidates of `beside`; those must still reach the
+    # ground level (the sweep along each side comes last), or the radiator lands far away
+    ir = scene(
+        [("basket", "basket", 1), ("radiator", "radiator", 1), ("cat", "cat", 1)],
+        [("cat", "in", ["basket"]), ("cat", "beside", ["radiator"])],
+        room=None,
+        seed=seed,
+    )
+    layout, _ = lay(ir)
+    (cat,), (radiator,) = placed(layout, "cat"), placed(layout, "radiator")
+    assert any_side(box_of(cat), box_of(radiator)), (box_of(cat), box_of(radiator))
