@@ -38,7 +38,7 @@ from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part, mounted_variant
 from .room_place import backs_onto_wall
-from .room_rules import hung_variant, implied_mounts, openings_on_walls, record_opening, root_spots
+from .room_rules import hung_variant, implied_mounts, mounts, openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
@@ -363,7 +363,8 @@ class Engine:
         defaults (against a wall, on a wall, from the ceiling, on the floor)."""
         from .fallback import first_free
 
-        got = root_spot(self, item, waiting_only=True)
+        # a window or a picture goes on a wall, not onto the floor beside what waits for it
+        got = None if mounts(item) == "wall" else root_spot(self, item, waiting_only=True)
         if got is not None:
             return got
         if item.key not in self.plan.corner_needs:

@@ -181,3 +181,18 @@ def test_the_sweep_along_a_side_comes_after_every_levels_random_spots(seed):
     layout, _ = lay(ir)
     (cat,), (radiator,) = placed(layout, "cat"), placed(layout, "radiator")
     assert any_side(box_of(cat), box_of(radiator)), (box_of(cat), box_of(radiator))
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_a_window_something_waits_for_is_still_set_into_a_wall(seed):
+    # "a plant on the stool next to the window": the window is a root the plant waits for; it
+    # goes on a wall at its sill, not onto the floor beside the plant's likely spot
+    ir = scene(
+        [("stool", "stool", 1), ("window", "window", 1), ("plant", "plant", 1)],
+        [("plant", "on", ["stool"]), ("plant", "beside", ["window"])],
+        seed=seed,
+    )
+    layout, _ = lay(ir)
+    (window,) = placed(layout, "window")
+    wb = box_of(window)
+    assert abs(gap(layout, _wall_of(layout, wb), wb)) <= 0.2 and wb.lo[2] >= 0.3 and window.static
