@@ -29,7 +29,7 @@ from .arrange import Arranger, ground_size
 from .capacity import grow_containers
 from .check import Checker
 from .context import Body, Candidate, Item, PlaceContext
-from .folding import fold_textiles
+from .folding import fit_panels, fold_textiles
 from .geometry import GeomCache
 from .grid import Grid
 from .order import plan
@@ -37,7 +37,8 @@ from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
 from .room import frame_for, is_opening, is_part, mounted_variant
-from .room_rules import hung_variant, implied_mounts, openings_on_walls, record_opening, root_spots
+from .room_place import backs_onto_wall
+from .room_rules import hung_variant, implied_mounts, mounts, openings_on_walls, record_opening, root_spots
 from .roots import root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
@@ -362,8 +363,21 @@ class Engine:
         defaults (against a wall, on a wall, from the ceiling, on the floor)."""
         from .fallback import first_free
 
-        got = root_spot(self, item, waiting_only=True)
-        return got if got is not None else first_free(self, item, root_spots(self, item))
+        # a window or a picture goes on a wall, not onto the floor beside what waits for it
+        got = None if mounts(item) == "wall" else root_spot(self, item, waiting_only=True)
+        if got is not None:
+            return got
+        if item.key not in self.plan.corner_needs:
+            return first_free(self, item, root_spots(self, item))
+        from .search import corners_left
+
+        first = None  # the sofa with a plant in the corner next to it: not packed into that corner
+        for cand in root_spots(self, item):
+            got = self.checker.admit(item, cand)
+            if got is not None and corners_left(self, item, got):
+                return got
+            first = first or got
+        return first
 
     def _free_spot(self, item: Item, find):
         """`find()`, else — the room is full — the same search outside the room's walls, noted as
@@ -451,6 +465,9 @@ class Engine:
         self.grid.insert(item.key, body.lo, body.hi)
         if self.room is not None:
             record_opening(self, body)
+            if not item.oriented and backs_onto_wall(self.room, body.lo, body.hi, body.rot, is_opening(item.kind)):
+                # a fireplace the room stood against a wall: "in front of it" is its front (§14)
+                item.oriented = True
         if item.key not in self._anchored:
             e, lo, hi = self._frame_ext, body.lo, body.hi
             self._frame_ext = (
@@ -536,6 +553,7 @@ def _items(graph: SceneGraph, catalog, sink: Sink, registry: Registry) -> dict[s
 
     resizer = Resizer(items, catalog, sink, geoms, registry)
     fold_textiles(resizer)  # first: a folded towel takes less room in a basket
+    fit_panels(resizer)  # curtains share their window
     grow_containers(resizer, graph.settings.c_d)
     return items
 
