@@ -116,16 +116,9 @@ def list_ends_in_ellipsis(words: list[Word], start: int) -> bool:
     """Whether the "with" list after words[start] ends in a relation phrase whose landmark is left
     unsaid, across its commas and "and"s ("a hotel with palm trees, lamps and flags in front"):
     noun phrases, then the phrase, then the end of the clause or a side noun with no "of"."""
-    j = start + 1
-    while j < len(words) and words[j].relation is None:
-        if not _list_word(words, j):
-            return False  # a verb or a preposition of its own: the list is not only nouns
-        j += 1
-    if j >= len(words) or j == start + 1:
+    j = _after_list_phrase(words, start)  # None: a verb or a preposition of its own, not only nouns
+    if j is None:
         return False
-    j += 1
-    while j < len(words) and words[j].relation is not None and not words[j].phrase_start:
-        j += 1
     if j < len(words) and words[j].lower in SIDE_NOUNS and words[j].relation is None:
         j += 1  # "in front", "on top"
         if j < len(words) and words[j].lower == "of":
