@@ -36,10 +36,10 @@ from .order import plan
 from .poses import Layout, Placed
 from .regions import oriented, plan_stage, room_interior, stage_extent
 from .resize import Resizer
-from .room import frame_for, is_opening, is_part, mounted_variant
+from .room import along_axis, frame_for, is_opening, is_part, mounted_variant
 from .room_place import backs_onto_wall
 from .room_rules import hung_variant, implied_mounts, mounts, openings_on_walls, record_opening, root_spots
-from .roots import root_spot
+from .roots import AT_WALL, root_spot
 from .rotation import matrix, normalised, yaw_quat
 from .search import holds, search
 from .support import GROUND, INSIDE, cavity_of, surface_of
@@ -339,17 +339,33 @@ class Engine:
                     lambda: fallback.nearest_free(self, item, anchor) if anchor is not None else self._room_root(item),
                 )
             self.warnings.add("no-free-spot", first, item.key)
-        if self.short_walls:
+        if self.room is not None:
             self._note_short(item, chosen)
         self._accept(item, chosen)
 
     def _note_short(self, item: Item, chosen) -> None:
         """A `between` that does not hold where its ends stand on a wall too short for both and
-        the gap: the room is short along that wall (layout.room_grow)."""
+        the gap, or stand at one wall too close for it: the room is short along that wall
+        (layout.room_grow)."""
         for e in item.edges:
-            axes = self.short_walls.get(frozenset(e.supporters))
+            axes = self.short_walls.get(frozenset(e.supporters)) or self._shared_wall_axes(e)
             if axes and (chosen is None or not holds(self, e, chosen)):
                 self.short_axes |= axes
+
+    def _shared_wall_axes(self, edge) -> set[int]:
+        """The axis of the wall both ends of a `between` stand at ("a nightstand between the beds",
+        the beds against the back wall): when the second end found room at that wall only closer
+        than the gap (a window in the side wall kept it from its spot), the wall is short too."""
+        if len(edge.supporters) != 2 or not all(s in self.bodies for s in edge.supporters):
+            return set()
+        boxes = [self.bodies[s] for s in edge.supporters]
+        walls = {self.room.nearest_wall(b.lo, b.hi) for b in boxes}
+        if len(walls) != 1:
+            return set()
+        w = walls.pop()
+        if any(abs(self.room.wall_gap(w, b.lo, b.hi)) > AT_WALL for b in boxes):
+            return set()
+        return {along_axis(w)}
 
     def _place_root(self, item: Item) -> None:
         self.rng = self._rng_for(item.key)

@@ -227,6 +227,25 @@ def test_a_room_too_small_for_its_contents_grows_with_a_warning():
     assert all(inside(layout, p) for p in layout.placed)
 
 
+def test_a_between_at_one_wall_with_no_room_for_its_middle_grows_the_room():
+    """Two beds against the back wall with a nightstand between them and a window in the right
+    wall (its opening keeps the second bed from the corner): the beds stood 0.4 m apart and the
+    nightstand went elsewhere with a warning; the room grows along the back wall instead."""
+    objs = [("bed", "bed", 1), ("bed_2", "bed", 1), ("nightstand", "nightstand", 1), ("window", "window", 1)]
+    rels = [
+        ("bed", "against", ["wall_back"]),
+        ("bed_2", "against", ["wall_back"]),
+        ("nightstand", "between", ["bed", "bed_2"]),
+        ("window", "on", ["wall_right"]),
+    ]
+    layout, sink = lay(scene(objs, rels, room=("hotel room", None), seed=0))
+    assert not [d for d in sink.warnings if d.code == "layout-no-free-spot"], [d.message for d in sink.warnings]
+    b = {p.instance.object_id: box_of(p) for p in layout.placed}
+    stand = b["nightstand"]
+    left, right = sorted((b["bed"], b["bed_2"]), key=lambda x: x.c[0])
+    assert left.hi[0] <= stand.lo[0] + 0.02 and stand.hi[0] <= right.lo[0] + 0.02
+
+
 def test_a_room_that_fits_does_not_grow():
     layout, sink = lay(scene([("bed", "bed", 1)], [], room=("bedroom", (4.0, 3.5, 2.6))))
     assert layout.room.dims == (4.0, 3.5, 2.6) and not any(d.code == "layout-room-grown" for d in sink.warnings)
