@@ -572,7 +572,7 @@ def _join(facts: list[Fact], sink: Sink, registry: Registry, extras: list[Fact] 
             # and a rug on the floor": the place is the piano's, the lamp's, not the whole list's
             joined.append(Fact(waiting_nouns, [], waiting_nouns[0].span))
             waiting_nouns = []
-        elif waiting_nouns and (by_part := _holder_by_its_part(waiting_nouns, holders, fact, sink)) is not None:
+        elif waiting_nouns and (by_part := _holder_by_its_part(waiting_nouns, holders, fact)) is not None:
             # "a car with bikes and boxes on the roof", "a house with a bench and pots under the
             # window": where on its holder the list's last item is, which says nothing of where the
             # holder is (as `constructions` reads one item); the holder is not on its own roof
@@ -1202,7 +1202,7 @@ def _has_company(fragment: Fact, extras: list[Fact] | None) -> bool:
     )
 
 
-def _holder_by_its_part(nouns: list[NounPosi], holders: set[int], fact: Fact, sink: Sink) -> NounPosi | None:
+def _holder_by_its_part(nouns: list[NounPosi], holders: set[int], fact: Fact) -> NounPosi | None:
     """The waiting holder of a "with" list that the fact goes on with after an "and", when every
     landmark of the fact is a part of that holder ("… and boxes on the roof" of a car) or its own
     ("a cupboard with plates and cups on its shelves"); else None."""
@@ -1216,14 +1216,8 @@ def _holder_by_its_part(nouns: list[NounPosi], holders: set[int], fact: Fact, si
     landmarks = [s for r in fact.relations for s in r.supporters]
     if not landmarks or any(not r.supporters or r.negated for r in fact.relations):
         return None
-    text = sink.source.text if sink.source is not None else ""
-    return holder if all(_own_part(holder, s) or _its_own(s, text) for s in landmarks) else None
-
-
-def _its_own(np: NounPosi, text: str) -> bool:
-    """A noun phrase that opens with "its" ("on its shelves"): the thing's own, said of what "it" is."""
-    words = text[np.span.start : np.span.end].lower().split()
-    return bool(words) and words[0] == "its"
+    # "on its shelves": the thing's own, said of what "it" is
+    return holder if all(_own_part(holder, s) or s.possessive == "its" for s in landmarks) else None
 
 
 def _placed_its_company(nouns: list[NounPosi], fact: Fact, extras: list[Fact] | None) -> bool:

@@ -46,6 +46,7 @@ class NounPosi:
     # the noun phrase an elided "one" was named after ("two men, one in a red shirt": the men)
     antecedent: NounPosi | None = field(default=None, repr=False, compare=False)
     owner: str = ""  # "the teacher's desk": the possessor's words; an owned thing is its own object
+    possessive: str = ""  # "on its shelves": the possessive pronoun that opens the phrase
     of_part: str = ""  # "the edge of the table": the part noun the phrase named its object through
     writing: str = ""  # "the letters Dios es amor": the text the noun says (nlp/written.py)
     ellipsis: object | None = None  # a stand-in "it" for a landmark left unsaid ("in front"): `ellipsis.Ellipsis`
@@ -340,6 +341,8 @@ def read_phrase(words: list[Word]) -> NounPosi | None:
         plural=body[head].tag in ("NNS", "NNPS") or _plural_left_singular(body[head]),
     )
     _read_determiner(np, words, bool(poss))
+    if words[0].lower in POSSESSIVE_PRONOUNS:
+        np.possessive = words[0].lower
     before_noun = _without_likeness(np, before_noun)
     if poss:  # "the teacher's desk" (not "its"/"her" desk: a pronoun's thing may be one named before)
         np.owner = " ".join(w.lower for w in words[: poss[-1]] if w.pos != "DET")
